@@ -1,0 +1,11 @@
+# Executables: offroad-plan (CLI); later offroad-planner (GUI) and offroad-bench.
+find_package(CLI11 CONFIG REQUIRED)
+
+add_executable(offroad-plan
+  cli/main.cpp
+  cli/map_options.cpp
+  cli/info_command.cpp
+)
+target_link_libraries(offroad-plan PRIVATE planner_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(offroad-plan PRIVATE ${OFFROAD_WARNINGS})
+install(TARGETS offroad-plan RUNTIME DESTINATION bin)

@@ -1,0 +1,35 @@
+// offroad-plan: command-line front end of the planner (map info; later plan, grid).
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "info_command.hpp"
+#include "offroad/common/error.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"offroad-plan: offline route planner for off-road vehicles"};
+    app.require_subcommand(1);
+    int exit_code = 0;
+    offroad::cli::register_info_command(app, exit_code);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "offroad-plan: error: " << e.what() << " (see --help)\n";
+        return 2;
+    } catch (const offroad::common::InputError& e) {
+        std::cerr << "offroad-plan: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "offroad-plan: error: out of memory (try a larger --cell-size)\n";
+        return 4;
+    } catch (const std::exception& e) {
+        std::cerr << "offroad-plan: internal error: " << e.what() << "\n";
+        return 1;
+    }
+    return exit_code;
+}

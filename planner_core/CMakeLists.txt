@@ -1,0 +1,19 @@
+# planner_core: the planning library (no Qt). Geo I/O, intermediate map, searches, export.
+add_library(planner_core STATIC
+  src/stats.cpp
+  src/gdal_env.cpp
+  src/raster.cpp
+  src/frame.cpp
+  src/vector_io.cpp
+  src/classes.cpp
+  src/classify.cpp
+  src/rasterize.cpp
+  src/intermediate_map.cpp
+  src/map_builder.cpp
+  src/grid_writer.cpp
+)
+add_library(offroad::planner_core ALIAS planner_core)
+target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(planner_core PUBLIC GDAL::GDAL Boost::boost Threads::Threads)
+target_compile_options(planner_core PRIVATE ${OFFROAD_WARNINGS})
+set_target_properties(planner_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

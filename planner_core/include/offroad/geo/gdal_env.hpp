@@ -1,0 +1,14 @@
+#pragma once
+// GDAL/OGR process set-up and error capture, so GDAL's messages become our one-line errors.
+
+#include <string>
+
+namespace offroad::geo {
+
+/// Registers all GDAL/OGR drivers once and installs a quiet error handler (idempotent, thread-safe).
+void ensure_gdal();
+
+/// The text of the last GDAL/OGR error on this thread, or "" if none; clears it.
+std::string take_gdal_error();
+
+}  // namespace offroad::geo

@@ -1,0 +1,60 @@
+#pragma once
+// Classification of vector features from OSM-style tags, with the documented default widths.
+
+#include <optional>
+#include <string>
+
+#include "offroad/geo/vector_io.hpp"
+#include "offroad/map/classes.hpp"
+
+namespace offroad::map {
+
+/// Default widths (metres) used to buffer lines and points when a feature has no `width` tag.
+/// Tuning: these are the physical widths of the things; clearance is added by the planner.
+struct ClassWidths {
+    double trail_m = 3.0;         ///< trail surface painted as class trail (not blocking)
+    double road_m = 6.0;          ///< road surface painted as class road (not blocking)
+    double river_m = 10.0;        ///< waterway=river
+    double stream_m = 3.0;        ///< waterway=stream|canal|ditch|drain
+    double water_line_m = 3.0;    ///< other water lines (explicit water layer)
+    double tree_crown_m = 6.0;    ///< natural=tree: crown diameter (radius 3 m)
+    double barrier_m = 0.5;       ///< barrier=wall|fence
+    double obstacle_line_m = 1.0; ///< other obstacle lines/points (explicit obstacle layer)
+    double restricted_line_m = 1.0;
+    double passable_line_m = 1.0;
+
+    /// Default width for a class when nothing more specific is known.
+    double default_for(FeatureClass c) const;
+};
+
+/// The outcome of classifying one feature.
+struct Classification {
+    FeatureClass cls = FeatureClass::obstacle;
+    double width_m = 0.0;  ///< buffer width for lines and points (full width, not radius)
+    bool bridge = false;   ///< trail/road that stays passable over water
+};
+
+/// Classifies by OSM tags (first rule that matches wins):
+///  building=*                               -> obstacle
+///  barrier=wall|fence                       -> obstacle, 0.5 m
+///  boundary=protected_area or access=no     -> restricted
+///  highway=track|path|footway|bridleway|cycleway -> trail; other highway=* -> road
+///  waterway=river -> water 10 m; waterway=stream|canal|ditch|drain -> water 3 m;
+///  waterway=riverbank|dock                  -> water
+///  natural=water, landuse=reservoir|basin, water=* -> water
+///  natural=tree                             -> tree, crown diameter 6 m (tag diameter_crown wins)
+/// A `width` tag (metres, "3", "3.5 m") overrides the width; `bridge=*` other than "no" on a
+/// trail or road marks a bridge. Returns nullopt when no rule matches (feature ignored).
+std::optional<Classification> classify_by_tags(const geo::Tags& tags,
+                                               const ClassWidths& widths = {});
+
+/// Classification for a layer given a class explicitly: the class is forced; width is the layer
+/// width when given, else the feature's `width` tag, else the class default.
+Classification classify_forced(const geo::Tags& tags, FeatureClass cls,
+                               std::optional<double> layer_width_m,
+                               const ClassWidths& widths = {});
+
+/// Parses an OSM width value in metres ("3", "3.5", "3.5 m", "3,5"); nullopt if not a length.
+std::optional<double> parse_width_m(const std::string& value);
+
+}  // namespace offroad::map

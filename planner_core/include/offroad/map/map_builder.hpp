@@ -1,0 +1,118 @@
+#pragma once
+// MapBuilder: turns a georeferenced raster and vector layers into the intermediate map, and keeps
+// it up to date as user keep-out/passable areas are added or removed (paper §3.2, §3.8).
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "offroad/common/diagnostics.hpp"
+#include "offroad/common/stats.hpp"
+#include "offroad/geo/frame.hpp"
+#include "offroad/geo/raster.hpp"
+#include "offroad/geo/vector_io.hpp"
+#include "offroad/map/classes.hpp"
+#include "offroad/map/classify.hpp"
+#include "offroad/map/intermediate_map.hpp"
+
+namespace offroad::map {
+
+/// A vector file to load: auto-classified by tags, or forced to one class (optionally with a
+/// buffer width for its lines and points).
+struct LayerInput {
+    std::string path;
+    std::optional<FeatureClass> forced_class;
+    std::optional<double> width_m;
+};
+
+/// What one layer contributed.
+struct LayerReport {
+    std::string path;
+    std::optional<FeatureClass> forced_class;
+    std::array<int, kFeatureClassCount> features{};  ///< per FeatureClass, features inside
+    int unclassified = 0;  ///< features no tag rule matched (ignored)
+    geo::VectorFileSummary file;
+
+    int classified() const;
+};
+
+/// A classified feature in grid coordinates, ready to rasterise.
+struct MapFeature {
+    FeatureClass cls = FeatureClass::obstacle;
+    double width_m = 0.0;
+    bool bridge = false;
+    std::vector<geo::XY> points;
+    std::vector<std::vector<geo::XY>> lines;
+    std::vector<std::vector<std::vector<geo::XY>>> polygons;  ///< rings: outer first, then holes
+    CellWindow bounds;  ///< cells this feature can change (clipped to the grid)
+};
+
+/// Identifies a user area (restricted or passable) for later removal.
+using UserAreaId = std::uint64_t;
+
+/// Builds and maintains the intermediate map. Paint order inside any window: raster footprint
+/// (outside/free), road then trail surfaces, tree, water, obstacle, bridges (trail/road over
+/// water), passable areas (clear obstacle/water/tree), restricted areas (block, win).
+class MapBuilder {
+public:
+    /// Sets up the planning frame. cell_size_m: grid cell side; default the raster's resolution.
+    MapBuilder(const geo::GeoRaster& raster, std::optional<double> cell_size_m,
+               ClassWidths widths = {});
+    ~MapBuilder();
+    MapBuilder(const MapBuilder&) = delete;
+    MapBuilder& operator=(const MapBuilder&) = delete;
+
+    /// Reads and classifies one vector file. Restricted and passable features become user areas.
+    /// Throws common::InputError for an unreadable file; warnings go to diagnostics.
+    LayerReport add_layer(const LayerInput& input, common::Diagnostics& diagnostics);
+
+    /// Rasterises everything into a fresh map (stage times "rasterise" and "trail_layer").
+    void build(common::StageTimes* times = nullptr);
+    bool built() const { return built_; }
+
+    /// Adds a restricted or passable polygon (rings in planning CRS metres, outer first, then
+    /// holes). If the map is built, only the polygon's bounding box is recomputed.
+    UserAreaId add_user_area(FeatureClass kind, const std::vector<geo::Ring>& rings_m);
+    /// Same, rings given as WGS 84 lon/lat degrees. Throws InputError if they cannot be projected.
+    UserAreaId add_user_area_wgs84(FeatureClass kind, const std::vector<geo::Ring>& rings_deg);
+    /// Removes a user area; false if the id is unknown. Updates only its bounding box.
+    bool remove_user_area(UserAreaId id);
+    /// The cells recomputed by the last add/remove (empty after a full build).
+    const CellWindow& last_update_window() const { return last_update_; }
+
+    const IntermediateMap& map() const { return map_; }
+    const geo::PlanningFrame& frame() const { return frame_; }
+    const ClassWidths& widths() const { return widths_; }
+    /// Feature counts per FeatureClass (file features and user areas).
+    std::array<int, kFeatureClassCount> feature_counts() const;
+    std::size_t user_area_count() const { return user_areas_.size(); }
+
+private:
+    void rebuild_window(const CellWindow& window);
+    void paint_base(const CellWindow& window);
+    void paint_feature(const MapFeature& f, const CellWindow& window, int stage);
+    MapFeature make_feature(const Classification& c, const geo::VectorFeature& vf) const;
+    CellWindow bounds_of(const MapFeature& f) const;
+    geo::XY to_grid(const geo::XY& p) const;
+
+    geo::PlanningFrame frame_;
+    ClassWidths widths_;
+    geo::ValidityMask mask_;
+    std::vector<geo::XY> outline_grid_;
+    struct PixelLattice;
+    std::unique_ptr<PixelLattice> lattice_;  ///< grid -> raster pixel, only when mask_ is used
+    std::vector<MapFeature> features_;
+    struct Index;
+    std::unique_ptr<Index> index_;
+    std::map<UserAreaId, MapFeature> user_areas_;
+    UserAreaId next_id_ = 1;
+    IntermediateMap map_;
+    bool built_ = false;
+    CellWindow last_update_;
+};
+
+}  // namespace offroad::map

@@ -1,0 +1,253 @@
+#include "offroad/geo/frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <ogr_geometry.h>
+#include <ogr_spatialref.h>
+
+#include "offroad/common/error.hpp"
+#include "offroad/geo/gdal_env.hpp"
+
+namespace offroad::geo {
+
+using common::InputError;
+
+struct CoordTransform::Impl {
+    struct Destroy {
+        void operator()(OGRCoordinateTransformation* ct) const {
+            OGRCoordinateTransformation::DestroyCT(ct);
+        }
+    };
+    std::unique_ptr<OGRCoordinateTransformation, Destroy> ct;
+    mutable std::mutex mutex;
+};
+
+CoordTransform::CoordTransform(const OGRSpatialReference& from, const OGRSpatialReference& to)
+    : impl_(std::make_unique<Impl>()) {
+    OGRSpatialReference src = from;
+    OGRSpatialReference dst = to;
+    src.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    dst.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    take_gdal_error();
+    impl_->ct.reset(OGRCreateCoordinateTransformation(&src, &dst));
+    if (!impl_->ct)
+        throw InputError("no coordinate transformation from " + describe_crs(src) + " to " +
+                         describe_crs(dst) + " (" + take_gdal_error() + ")");
+}
+
+CoordTransform::~CoordTransform() = default;
+
+bool CoordTransform::transform(std::vector<XY>& points) const {
+    if (points.empty()) return true;
+    std::vector<double> xs(points.size());
+    std::vector<double> ys(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        xs[i] = points[i].x;
+        ys[i] = points[i].y;
+    }
+    std::vector<int> ok(points.size(), 0);
+    bool all = false;
+    {
+        const std::lock_guard lock(impl_->mutex);
+        all = impl_->ct->Transform(points.size(), xs.data(), ys.data(), nullptr, ok.data()) != 0;
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        points[i] = {xs[i], ys[i]};
+        if (ok[i] == 0 || !std::isfinite(xs[i]) || !std::isfinite(ys[i])) all = false;
+    }
+    return all;
+}
+
+bool CoordTransform::transform(XY& point) const {
+    double x = point.x;
+    double y = point.y;
+    const std::lock_guard lock(impl_->mutex);
+    if (impl_->ct->Transform(1, &x, &y) == 0 || !std::isfinite(x) || !std::isfinite(y))
+        return false;
+    point = {x, y};
+    return true;
+}
+
+bool CoordTransform::transform(OGRGeometry& geometry) const {
+    const std::lock_guard lock(impl_->mutex);
+    return geometry.transform(impl_->ct.get()) == OGRERR_NONE;
+}
+
+OGRSpatialReference wgs84_lonlat() {
+    OGRSpatialReference srs;
+    srs.importFromEPSG(4326);
+    srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    return srs;
+}
+
+int utm_epsg_for(double lon_deg, double lat_deg) {
+    int zone = static_cast<int>(std::floor((lon_deg + 180.0) / 6.0)) + 1;
+    zone = std::clamp(zone, 1, 60);
+    return (lat_deg < 0.0 ? 32700 : 32600) + zone;
+}
+
+PlanningFrame::PlanningFrame(PlanningFrame&&) noexcept = default;
+PlanningFrame& PlanningFrame::operator=(PlanningFrame&&) noexcept = default;
+PlanningFrame::~PlanningFrame() = default;
+
+PlanningFrame PlanningFrame::for_raster(const GeoRaster& raster, std::optional<double> cell_size_m) {
+    ensure_gdal();
+    PlanningFrame frame;
+    frame.raster_crs_ = raster.crs();
+    frame.raster_crs_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    frame.wgs84_ = wgs84_lonlat();
+    frame.pixel_affine_ = raster.pixel_to_crs();
+
+    const double w = raster.width();
+    const double h = raster.height();
+    const bool metric_projected =
+        raster.crs().IsProjected() != 0 && std::abs(raster.crs().GetLinearUnits() - 1.0) < 1e-9;
+    if (metric_projected) {
+        frame.crs_ = frame.raster_crs_;
+    } else {
+        // Centre of the raster in WGS 84 picks the UTM zone.
+        double cx = 0.0;
+        double cy = 0.0;
+        frame.pixel_affine_.forward(w / 2.0, h / 2.0, cx, cy);
+        XY centre{cx, cy};
+        const CoordTransform to_ll(frame.raster_crs_, frame.wgs84_);
+        if (!to_ll.transform(centre))
+            throw InputError(raster.path() + ": cannot locate the raster centre in WGS 84");
+        frame.crs_.importFromEPSG(utm_epsg_for(centre.x, centre.y));
+        frame.crs_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    }
+    frame.to_wgs84_ = std::make_unique<CoordTransform>(frame.crs_, frame.wgs84_);
+    frame.from_wgs84_ = std::make_unique<CoordTransform>(frame.wgs84_, frame.crs_);
+    if (frame.raster_crs_.IsSame(&frame.crs_) == 0) {
+        frame.raster_to_plan_ = std::make_unique<CoordTransform>(frame.raster_crs_, frame.crs_);
+        frame.plan_to_raster_ = std::make_unique<CoordTransform>(frame.crs_, frame.raster_crs_);
+    }
+
+    // Outline of the raster, densified so that curved edges are followed.
+    constexpr int kSteps = 64;
+    std::vector<XY> outline;
+    auto add_edge = [&](double x0, double y0, double x1, double y1) {
+        for (int i = 0; i < kSteps; ++i) {
+            const double t = static_cast<double>(i) / kSteps;
+            outline.push_back({x0 + (x1 - x0) * t, y0 + (y1 - y0) * t});
+        }
+    };
+    add_edge(0, 0, w, 0);
+    add_edge(w, 0, w, h);
+    add_edge(w, h, 0, h);
+    add_edge(0, h, 0, 0);
+    for (auto& p : outline) {
+        const auto q = frame.pixel_to_planning(p.x, p.y);
+        if (!q) throw InputError(raster.path() + ": raster corners cannot be projected to " +
+                                 frame.crs_name());
+        p = *q;
+    }
+    outline.push_back(outline.front());
+    frame.outline_ = outline;
+
+    // Ground size of one pixel at the centre.
+    const auto c0 = frame.pixel_to_planning(w / 2.0, h / 2.0);
+    const auto cx1 = frame.pixel_to_planning(w / 2.0 + 1.0, h / 2.0);
+    const auto cy1 = frame.pixel_to_planning(w / 2.0, h / 2.0 + 1.0);
+    if (!c0 || !cx1 || !cy1) throw InputError(raster.path() + ": cannot measure the pixel size");
+    frame.pixel_w_m_ = std::hypot(cx1->x - c0->x, cx1->y - c0->y);
+    frame.pixel_h_m_ = std::hypot(cy1->x - c0->x, cy1->y - c0->y);
+
+    const double cell = cell_size_m.value_or(std::min(frame.pixel_w_m_, frame.pixel_h_m_));
+    if (!(cell > 0.0) || !std::isfinite(cell))
+        throw InputError("cell size must be a positive number of metres");
+    frame.grid_.cell_size_m = cell;
+
+    const auto& gt = raster.pixel_to_crs().coefficients();
+    const bool aligned = !frame.raster_to_plan_ && gt[2] == 0.0 && gt[4] == 0.0 &&
+                         std::abs(gt[1] - cell) < 1e-9 * cell && std::abs(-gt[5] - cell) < 1e-9 * cell;
+    if (aligned) {
+        frame.grid_.origin_x = gt[0];
+        frame.grid_.origin_y = gt[3];
+        frame.grid_.width = raster.width();
+        frame.grid_.height = raster.height();
+    } else {
+        double minx = std::numeric_limits<double>::max();
+        double miny = minx;
+        double maxx = -minx;
+        double maxy = -minx;
+        for (const auto& p : outline) {
+            minx = std::min(minx, p.x);
+            maxx = std::max(maxx, p.x);
+            miny = std::min(miny, p.y);
+            maxy = std::max(maxy, p.y);
+        }
+        const double cols = std::ceil((maxx - minx) / cell - 1e-9);
+        const double rows = std::ceil((maxy - miny) / cell - 1e-9);
+        if (cols * rows > 2.0e9)
+            throw InputError("grid of " + std::to_string(static_cast<long long>(cols)) + " x " +
+                             std::to_string(static_cast<long long>(rows)) +
+                             " cells is too large: use a larger --cell-size");
+        frame.grid_.origin_x = minx;
+        frame.grid_.origin_y = maxy;
+        frame.grid_.width = static_cast<int>(cols);
+        frame.grid_.height = static_cast<int>(rows);
+    }
+    if (frame.grid_.width < 1 || frame.grid_.height < 1)
+        throw InputError(raster.path() + ": raster extent is smaller than one cell");
+    return frame;
+}
+
+std::optional<XY> PlanningFrame::wgs84_to_planning(double lon_deg, double lat_deg) const {
+    XY p{lon_deg, lat_deg};
+    if (!from_wgs84_->transform(p)) return std::nullopt;
+    return p;
+}
+
+std::optional<XY> PlanningFrame::planning_to_wgs84(double x_m, double y_m) const {
+    XY p{x_m, y_m};
+    if (!to_wgs84_->transform(p)) return std::nullopt;
+    return p;
+}
+
+std::optional<XY> PlanningFrame::pixel_to_planning(double px, double py) const {
+    XY p;
+    pixel_affine_.forward(px, py, p.x, p.y);
+    if (raster_to_plan_ && !raster_to_plan_->transform(p)) return std::nullopt;
+    return p;
+}
+
+std::optional<XY> PlanningFrame::planning_to_pixel(double x_m, double y_m) const {
+    XY p{x_m, y_m};
+    if (plan_to_raster_ && !plan_to_raster_->transform(p)) return std::nullopt;
+    XY px;
+    pixel_affine_.inverse(p.x, p.y, px.x, px.y);
+    return px;
+}
+
+std::optional<XY> PlanningFrame::wgs84_to_grid(double lon_deg, double lat_deg) const {
+    const auto p = wgs84_to_planning(lon_deg, lat_deg);
+    if (!p) return std::nullopt;
+    return grid_.planning_to_grid(p->x, p->y);
+}
+
+std::optional<XY> PlanningFrame::grid_to_wgs84(double u, double v) const {
+    const XY p = grid_.grid_to_planning(u, v);
+    return planning_to_wgs84(p.x, p.y);
+}
+
+std::optional<XY> PlanningFrame::pixel_to_wgs84(double px, double py) const {
+    const auto p = pixel_to_planning(px, py);
+    if (!p) return std::nullopt;
+    return planning_to_wgs84(p->x, p->y);
+}
+
+std::optional<XY> PlanningFrame::wgs84_to_pixel(double lon_deg, double lat_deg) const {
+    const auto p = wgs84_to_planning(lon_deg, lat_deg);
+    if (!p) return std::nullopt;
+    return planning_to_pixel(p->x, p->y);
+}
+
+std::unique_ptr<CoordTransform> PlanningFrame::transform_from(
+    const OGRSpatialReference& source) const {
+    return std::make_unique<CoordTransform>(source, crs_);
+}
+
+}  // namespace offroad::geo

@@ -1,0 +1,84 @@
+#include "offroad/map/grid_writer.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+
+#include <cpl_string.h>
+#include <gdal_priv.h>
+
+#include "offroad/common/error.hpp"
+#include "offroad/geo/gdal_env.hpp"
+
+namespace offroad::map {
+
+using common::InputError;
+
+void write_grid_geotiff(const IntermediateMap& map, const geo::PlanningFrame& frame,
+                        const std::string& path) {
+    geo::ensure_gdal();
+    GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
+    if (driver == nullptr) throw InputError(path + ": GDAL has no GTiff driver");
+    const std::filesystem::path target(path);
+    const std::filesystem::path tmp = target.string() + ".tmp-" + std::to_string(::getpid());
+    CPLStringList options;
+    options.SetNameValue("TILED", "YES");
+    options.SetNameValue("COMPRESS", "DEFLATE");
+    options.SetNameValue("BIGTIFF", "IF_SAFER");
+    const auto& g = map.grid();
+    {
+        struct Closer {
+            void operator()(GDALDataset* ds) const { GDALClose(ds); }
+        };
+        geo::take_gdal_error();
+        std::unique_ptr<GDALDataset, Closer> ds(
+            driver->Create(tmp.c_str(), g.width, g.height, 1, GDT_Byte, options.List()));
+        if (!ds) throw InputError(path + ": cannot be created (" + geo::take_gdal_error() + ")");
+        double gt[6] = {g.origin_x, g.cell_size_m, 0.0, g.origin_y, 0.0, -g.cell_size_m};
+        ds->SetGeoTransform(gt);
+        ds->SetSpatialRef(&frame.crs());
+        GDALRasterBand* band = ds->GetRasterBand(1);
+        GDALColorTable table;
+        CPLStringList names;
+        for (int i = 0; i < kCellClassCount; ++i) {
+            const auto c = static_cast<CellClass>(i);
+            const Rgba rgba = cell_colour(c);
+            const GDALColorEntry entry{rgba.r, rgba.g, rgba.b, rgba.a};
+            table.SetColorEntry(i, &entry);
+            names.AddString(std::string(to_string(c)).c_str());
+        }
+        band->SetColorTable(&table);
+        band->SetColorInterpretation(GCI_PaletteIndex);
+        band->SetCategoryNames(names.List());
+        band->SetDescription("cell class");
+        const auto cells = map.cells();
+        constexpr int kStrip = 256;
+        for (int r = 0; r < g.height; r += kStrip) {
+            const int rows = std::min(kStrip, g.height - r);
+            auto* data = const_cast<std::uint8_t*>(cells.data() + map.index(0, r));
+            if (band->RasterIO(GF_Write, 0, r, g.width, rows, data, g.width, rows, GDT_Byte, 0, 0,
+                               nullptr) != CE_None) {
+                const std::string why = geo::take_gdal_error();
+                ds.reset();
+                std::filesystem::remove(tmp);
+                throw InputError(path + ": write failed (" + why + ")");
+            }
+            band->FlushCache();  // one tile row at a time: keeps the block cache small
+        }
+        ds->FlushCache();
+        if (!geo::take_gdal_error().empty()) {
+            ds.reset();
+            std::filesystem::remove(tmp);
+            throw InputError(path + ": write failed (" + geo::take_gdal_error() + ")");
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, target, ec);
+    if (ec) {
+        std::filesystem::remove(tmp);
+        throw InputError(path + ": cannot be written (" + ec.message() + ")");
+    }
+}
+
+}  // namespace offroad::map

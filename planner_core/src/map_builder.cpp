@@ -1,0 +1,416 @@
+#include "offroad/map/map_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
+
+#include "offroad/common/error.hpp"
+
+namespace offroad::map {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+
+using common::InputError;
+using geo::XY;
+
+namespace {
+
+using BoxPoint = bg::model::point<int, 2, bg::cs::cartesian>;
+using Box = bg::model::box<BoxPoint>;
+using IndexEntry = std::pair<Box, std::size_t>;
+
+Box to_box(const CellWindow& w) { return Box(BoxPoint(w.c0, w.r0), BoxPoint(w.c1, w.r1)); }
+
+constexpr std::uint8_t code(CellClass c) { return static_cast<std::uint8_t>(c); }
+
+// Paint stages, in order.
+enum Stage : int {
+    kRoadSurface = 0,
+    kTrailSurface,
+    kTree,
+    kWater,
+    kObstacle,
+    kBridge,
+    kPassable,
+    kRestricted,
+};
+
+int stage_of(FeatureClass c) {
+    switch (c) {
+        case FeatureClass::road: return kRoadSurface;
+        case FeatureClass::trail: return kTrailSurface;
+        case FeatureClass::tree: return kTree;
+        case FeatureClass::water: return kWater;
+        case FeatureClass::obstacle: return kObstacle;
+        case FeatureClass::passable: return kPassable;
+        case FeatureClass::restricted: return kRestricted;
+    }
+    return kObstacle;
+}
+
+CellClass cell_class_of(FeatureClass c) {
+    switch (c) {
+        case FeatureClass::trail: return CellClass::trail;
+        case FeatureClass::road: return CellClass::road;
+        case FeatureClass::obstacle: return CellClass::obstacle;
+        case FeatureClass::water: return CellClass::water;
+        case FeatureClass::tree: return CellClass::tree;
+        case FeatureClass::restricted: return CellClass::restricted;
+        case FeatureClass::passable: return CellClass::free;
+    }
+    return CellClass::obstacle;
+}
+
+bool is_user_area(FeatureClass c) {
+    return c == FeatureClass::restricted || c == FeatureClass::passable;
+}
+
+}  // namespace
+
+struct MapBuilder::PixelLattice {
+    int step = 16;
+    int nx = 0;
+    int ny = 0;
+    std::vector<XY> nodes;  // raster pixel position of grid point (i*step, j*step)
+
+    XY at(double u, double v) const {
+        const double fu = std::clamp(u / step, 0.0, static_cast<double>(nx - 1));
+        const double fv = std::clamp(v / step, 0.0, static_cast<double>(ny - 1));
+        const int i = std::min(static_cast<int>(fu), nx - 2);
+        const int j = std::min(static_cast<int>(fv), ny - 2);
+        const double tu = fu - i;
+        const double tv = fv - j;
+        const auto& p00 = nodes[static_cast<std::size_t>(j) * nx + i];
+        const auto& p10 = nodes[static_cast<std::size_t>(j) * nx + i + 1];
+        const auto& p01 = nodes[static_cast<std::size_t>(j + 1) * nx + i];
+        const auto& p11 = nodes[static_cast<std::size_t>(j + 1) * nx + i + 1];
+        return {(1 - tv) * ((1 - tu) * p00.x + tu * p10.x) + tv * ((1 - tu) * p01.x + tu * p11.x),
+                (1 - tv) * ((1 - tu) * p00.y + tu * p10.y) + tv * ((1 - tu) * p01.y + tu * p11.y)};
+    }
+};
+
+struct MapBuilder::Index {
+    bgi::rtree<IndexEntry, bgi::quadratic<16>> tree;
+};
+
+int LayerReport::classified() const { return std::accumulate(features.begin(), features.end(), 0); }
+
+MapBuilder::MapBuilder(const geo::GeoRaster& raster, std::optional<double> cell_size_m,
+                       ClassWidths widths)
+    : frame_(geo::PlanningFrame::for_raster(raster, cell_size_m)),
+      widths_(widths),
+      mask_(raster.read_validity_mask()),
+      index_(std::make_unique<Index>()) {
+    for (const auto& p : frame_.raster_outline()) outline_grid_.push_back(to_grid(p));
+    if (!mask_.all_valid()) {
+        const auto& g = frame_.grid();
+        lattice_ = std::make_unique<PixelLattice>();
+        lattice_->nx = g.width / lattice_->step + 2;
+        lattice_->ny = g.height / lattice_->step + 2;
+        lattice_->nodes.resize(static_cast<std::size_t>(lattice_->nx) * lattice_->ny);
+        for (int j = 0; j < lattice_->ny; ++j) {
+            for (int i = 0; i < lattice_->nx; ++i) {
+                const XY pm = g.grid_to_planning(i * lattice_->step, j * lattice_->step);
+                const auto px = frame_.planning_to_pixel(pm.x, pm.y);
+                lattice_->nodes[static_cast<std::size_t>(j) * lattice_->nx + i] =
+                    px.value_or(XY{-1e9, -1e9});
+            }
+        }
+    }
+}
+
+MapBuilder::~MapBuilder() = default;
+
+XY MapBuilder::to_grid(const XY& p) const { return frame_.grid().planning_to_grid(p.x, p.y); }
+
+CellWindow MapBuilder::bounds_of(const MapFeature& f) const {
+    double minu = std::numeric_limits<double>::max();
+    double minv = minu;
+    double maxu = std::numeric_limits<double>::lowest();
+    double maxv = maxu;
+    auto add = [&](const XY& p) {
+        minu = std::min(minu, p.x);
+        maxu = std::max(maxu, p.x);
+        minv = std::min(minv, p.y);
+        maxv = std::max(maxv, p.y);
+    };
+    for (const auto& p : f.points) add(p);
+    for (const auto& l : f.lines)
+        for (const auto& p : l) add(p);
+    for (const auto& poly : f.polygons)
+        for (const auto& ring : poly)
+            for (const auto& p : ring) add(p);
+    const double pad = f.width_m / 2.0 / frame_.grid().cell_size_m + 2.0;
+    const auto& g = frame_.grid();
+    const CellWindow w{static_cast<int>(std::clamp(std::floor(minu - pad), -1.0, g.width + 1.0)),
+                       static_cast<int>(std::clamp(std::floor(minv - pad), -1.0, g.height + 1.0)),
+                       static_cast<int>(std::clamp(std::ceil(maxu + pad), -1.0, g.width + 1.0)),
+                       static_cast<int>(std::clamp(std::ceil(maxv + pad), -1.0, g.height + 1.0))};
+    return w.intersect({0, 0, g.width, g.height});
+}
+
+MapFeature MapBuilder::make_feature(const Classification& c, const geo::VectorFeature& vf) const {
+    MapFeature f;
+    f.cls = c.cls;
+    f.width_m = c.width_m;
+    f.bridge = c.bridge;
+    for (const auto& p : vf.points) f.points.push_back(to_grid(p));
+    for (const auto& line : vf.lines) {
+        std::vector<XY> g;
+        g.reserve(line.size());
+        for (const auto& p : line) g.push_back(to_grid(p));
+        f.lines.push_back(std::move(g));
+    }
+    for (const auto& poly : vf.polygons) {
+        std::vector<std::vector<XY>> rings;
+        for (const auto& ring : poly) {
+            std::vector<XY> g;
+            g.reserve(ring.size());
+            for (const auto& p : ring) g.push_back(to_grid(p));
+            rings.push_back(std::move(g));
+        }
+        f.polygons.push_back(std::move(rings));
+    }
+    f.bounds = bounds_of(f);
+    return f;
+}
+
+LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& diagnostics) {
+    LayerReport report;
+    report.path = input.path;
+    report.forced_class = input.forced_class;
+    constexpr double kClipMarginM = 100.0;
+    const auto raw =
+        geo::read_vector_file(input.path, frame_, kClipMarginM, diagnostics, &report.file);
+    for (const auto& vf : raw) {
+        std::optional<Classification> c;
+        if (input.forced_class)
+            c = classify_forced(vf.tags, *input.forced_class, input.width_m, widths_);
+        else
+            c = classify_by_tags(vf.tags, widths_);
+        if (!c) {
+            ++report.unclassified;
+            continue;
+        }
+        MapFeature f = make_feature(*c, vf);
+        if (f.bounds.empty()) continue;
+        ++report.features[static_cast<std::size_t>(c->cls)];
+        if (is_user_area(f.cls)) {
+            const UserAreaId id = next_id_++;
+            user_areas_.emplace(id, std::move(f));
+        } else {
+            index_->tree.insert({to_box(f.bounds), features_.size()});
+            features_.push_back(std::move(f));
+        }
+    }
+    if (report.file.features_inside == 0) {
+        diagnostics.warn(input.path + ": no feature inside the raster (" +
+                         std::to_string(report.file.features_read) + " read)");
+    } else if (report.classified() == 0) {
+        diagnostics.warn(input.path + ": none of its " + std::to_string(report.unclassified) +
+                         " features matched a classification rule (give the class with --layer)");
+    }
+    if (built_) {
+        CellWindow changed;
+        for (const auto& f : features_) changed = changed.unite(f.bounds);
+        rebuild_window(changed);
+    }
+    return report;
+}
+
+std::array<int, kFeatureClassCount> MapBuilder::feature_counts() const {
+    std::array<int, kFeatureClassCount> counts{};
+    for (const auto& f : features_) ++counts[static_cast<std::size_t>(f.cls)];
+    for (const auto& [id, f] : user_areas_) ++counts[static_cast<std::size_t>(f.cls)];
+    return counts;
+}
+
+void MapBuilder::build(common::StageTimes* times) {
+    common::Stopwatch sw;
+    map_ = IntermediateMap(frame_.grid());
+    built_ = true;
+    rebuild_window(map_.full_window());
+    last_update_ = {};
+    if (times != nullptr) times->add("rasterise", sw.elapsed_s());
+}
+
+void MapBuilder::paint_base(const CellWindow& w) {
+    auto cells = map_.mutable_cells();
+    for (int r = w.r0; r < w.r1; ++r)
+        std::fill_n(cells.begin() + static_cast<std::ptrdiff_t>(map_.index(w.c0, r)), w.c1 - w.c0,
+                    code(CellClass::outside));
+    fill_polygon({outline_grid_}, w, [&](int r, int b, int e) {
+        const std::size_t row = map_.index(0, r);
+        for (int c = b; c < e; ++c) {
+            if (lattice_) {
+                const XY px = lattice_->at(c + 0.5, r + 0.5);
+                if (!mask_.is_valid(px.x, px.y)) continue;
+            }
+            cells[row + static_cast<std::size_t>(c)] = code(CellClass::free);
+        }
+    });
+}
+
+void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, int stage) {
+    const CellWindow w = window.intersect(f.bounds);
+    if (w.empty()) return;
+    auto cells = map_.mutable_cells();
+    const std::uint8_t target = code(cell_class_of(f.cls));
+    const std::size_t width = static_cast<std::size_t>(map_.width());
+
+    auto apply = [&](auto&& op) {
+        return [&, op](int r, int b, int e) {
+            std::uint8_t* row = cells.data() + static_cast<std::size_t>(r) * width;
+            for (int c = b; c < e; ++c) op(row[c]);
+        };
+    };
+    SpanSink sink;
+    bool outline_cover = false;  // blocking features also take every cell their outline touches
+    switch (stage) {
+        case kRoadSurface:
+            sink = apply([](std::uint8_t& v) {
+                if (v == code(CellClass::free)) v = code(CellClass::road);
+            });
+            break;
+        case kTrailSurface:
+            sink = apply([](std::uint8_t& v) {
+                if (v == code(CellClass::free) || v == code(CellClass::road)) v = code(CellClass::trail);
+            });
+            break;
+        case kBridge: {
+            const std::uint8_t surface = f.cls == FeatureClass::trail ? code(CellClass::trail)
+                                                                      : code(CellClass::road);
+            sink = apply([surface](std::uint8_t& v) {
+                if (v == code(CellClass::water)) v = surface;
+            });
+            break;
+        }
+        case kPassable:
+            sink = apply([](std::uint8_t& v) {
+                if (v == code(CellClass::obstacle) || v == code(CellClass::water) ||
+                    v == code(CellClass::tree))
+                    v = code(CellClass::free);
+            });
+            break;
+        default:  // tree, water, obstacle, restricted
+            sink = apply([target](std::uint8_t& v) {
+                if (v != code(CellClass::outside)) v = target;
+            });
+            outline_cover = true;
+            break;
+    }
+    const double radius = f.width_m / 2.0 / map_.cell_size_m();
+    for (const auto& p : f.points) {
+        fill_capsule(p, p, radius, w, sink);
+        if (outline_cover) fill_supercover(p, p, w, sink);
+    }
+    for (const auto& line : f.lines) {
+        for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+            fill_capsule(line[i], line[i + 1], radius, w, sink);
+            if (outline_cover) fill_supercover(line[i], line[i + 1], w, sink);
+        }
+    }
+    if (stage == kBridge) return;  // a bridge is its line only, never an area
+    for (const auto& poly : f.polygons) {
+        fill_polygon(poly, w, sink);
+        if (!outline_cover) continue;
+        for (const auto& ring : poly)
+            for (std::size_t i = 0; i < ring.size(); ++i)
+                fill_supercover(ring[i], ring[(i + 1) % ring.size()], w, sink);
+    }
+}
+
+void MapBuilder::rebuild_window(const CellWindow& window) {
+    const CellWindow w = window.intersect(map_.full_window());
+    if (w.empty() || !built_) return;
+    paint_base(w);
+
+    std::vector<std::size_t> hits;
+    index_->tree.query(bgi::intersects(to_box(w)),
+                       boost::make_function_output_iterator(
+                           [&](const IndexEntry& e) { hits.push_back(e.second); }));
+    std::sort(hits.begin(), hits.end());  // load order within a stage
+    for (int stage = kRoadSurface; stage <= kObstacle; ++stage)
+        for (const std::size_t i : hits)
+            if (stage_of(features_[i].cls) == stage) paint_feature(features_[i], w, stage);
+    for (const std::size_t i : hits) {
+        const auto& f = features_[i];
+        if (f.bridge && (f.cls == FeatureClass::trail || f.cls == FeatureClass::road))
+            paint_feature(f, w, kBridge);
+    }
+    for (const int stage : {kPassable, kRestricted})
+        for (const auto& [id, f] : user_areas_)
+            if (stage_of(f.cls) == stage) paint_feature(f, w, stage);
+
+    // Trail centreline layer: cells a trail line passes through, inside the raster.
+    auto& bits = map_.mutable_trail_lines();
+    for (int r = w.r0; r < w.r1; ++r)
+        for (int c = w.c0; c < w.c1; ++c) bits.reset(map_.index(c, r));
+    const auto cells = map_.cells();
+    const SpanSink mark = [&](int r, int b, int e) {
+        for (int c = b; c < e; ++c) {
+            const std::size_t i = map_.index(c, r);
+            if (cells[i] != code(CellClass::outside)) bits.set(i);
+        }
+    };
+    for (const std::size_t i : hits) {
+        const auto& f = features_[i];
+        if (f.cls != FeatureClass::trail) continue;
+        const CellWindow fw = w.intersect(f.bounds);
+        for (const auto& line : f.lines)
+            for (std::size_t k = 0; k + 1 < line.size(); ++k)
+                fill_supercover(line[k], line[k + 1], fw, mark);
+    }
+}
+
+UserAreaId MapBuilder::add_user_area(FeatureClass kind, const std::vector<geo::Ring>& rings_m) {
+    if (!is_user_area(kind))
+        throw InputError("a user area must be restricted or passable, not " +
+                         std::string(to_string(kind)));
+    if (rings_m.empty() || rings_m.front().size() < 3)
+        throw InputError("a user area polygon needs at least 3 vertices");
+    geo::VectorFeature vf;
+    vf.polygons.push_back(rings_m);
+    MapFeature f = make_feature({kind, widths_.default_for(kind), false}, vf);
+    const UserAreaId id = next_id_++;
+    const CellWindow bounds = f.bounds;
+    user_areas_.emplace(id, std::move(f));
+    last_update_ = bounds;
+    rebuild_window(bounds);
+    return id;
+}
+
+UserAreaId MapBuilder::add_user_area_wgs84(FeatureClass kind,
+                                           const std::vector<geo::Ring>& rings_deg) {
+    std::vector<geo::Ring> rings_m;
+    for (const auto& ring : rings_deg) {
+        geo::Ring out;
+        for (const auto& p : ring) {
+            const auto q = frame_.wgs84_to_planning(p.x, p.y);
+            if (!q)
+                throw InputError("user area vertex (" + std::to_string(p.x) + ", " +
+                                 std::to_string(p.y) + ") cannot be projected");
+            out.push_back(*q);
+        }
+        rings_m.push_back(std::move(out));
+    }
+    return add_user_area(kind, rings_m);
+}
+
+bool MapBuilder::remove_user_area(UserAreaId id) {
+    const auto it = user_areas_.find(id);
+    if (it == user_areas_.end()) return false;
+    const CellWindow bounds = it->second.bounds;
+    user_areas_.erase(it);
+    last_update_ = bounds;
+    rebuild_window(bounds);
+    return true;
+}
+
+}  // namespace offroad::map

@@ -1,0 +1,231 @@
+#include "offroad/geo/vector_io.hpp"
+
+#include <filesystem>
+#include <memory>
+
+#include <gdal_priv.h>
+#include <ogr_geometry.h>
+#include <ogrsf_frmts.h>
+
+#include "offroad/common/error.hpp"
+#include "offroad/geo/gdal_env.hpp"
+
+namespace offroad::geo {
+
+using common::InputError;
+
+namespace {
+
+struct DatasetCloser {
+    void operator()(GDALDataset* ds) const { GDALClose(ds); }
+};
+
+bool is_absent(const std::string& value) { return value.empty() || value == "None"; }
+
+Ring ring_points(const OGRLinearRing& ring) {
+    Ring out;
+    out.reserve(static_cast<std::size_t>(ring.getNumPoints()));
+    for (int i = 0; i < ring.getNumPoints(); ++i) out.push_back({ring.getX(i), ring.getY(i)});
+    return out;
+}
+
+void collect(const OGRGeometry& g, VectorFeature& f) {
+    switch (wkbFlatten(g.getGeometryType())) {
+        case wkbPoint: {
+            const auto& p = *g.toPoint();
+            if (!p.IsEmpty()) f.points.push_back({p.getX(), p.getY()});
+            break;
+        }
+        case wkbLineString: {
+            const auto& ls = *g.toLineString();
+            Line line;
+            for (int i = 0; i < ls.getNumPoints(); ++i) line.push_back({ls.getX(i), ls.getY(i)});
+            if (line.size() >= 2) f.lines.push_back(std::move(line));
+            else if (line.size() == 1) f.points.push_back(line.front());
+            break;
+        }
+        case wkbPolygon: {
+            const auto& poly = *g.toPolygon();
+            if (poly.IsEmpty() || poly.getExteriorRing() == nullptr) break;
+            PolygonRings rings;
+            rings.push_back(ring_points(*poly.getExteriorRing()));
+            for (int i = 0; i < poly.getNumInteriorRings(); ++i)
+                rings.push_back(ring_points(*poly.getInteriorRing(i)));
+            if (rings.front().size() >= 3) f.polygons.push_back(std::move(rings));
+            break;
+        }
+        case wkbMultiPoint:
+        case wkbMultiLineString:
+        case wkbMultiPolygon:
+        case wkbGeometryCollection: {
+            for (const auto* part : *g.toGeometryCollection())
+                if (part != nullptr) collect(*part, f);
+            break;
+        }
+        default: {
+            // Curves and others: linearise and retry.
+            std::unique_ptr<OGRGeometry> linear(g.getLinearGeometry());
+            if (linear && wkbFlatten(linear->getGeometryType()) != wkbFlatten(g.getGeometryType()))
+                collect(*linear, f);
+            break;
+        }
+    }
+}
+
+}  // namespace
+
+void parse_other_tags(const std::string& hstore, Tags& tags) {
+    // Format: "key"=>"value","key2"=>"value2" with \" escapes.
+    std::size_t i = 0;
+    auto read_quoted = [&](std::string& out) {
+        while (i < hstore.size() && hstore[i] != '"') ++i;
+        if (i >= hstore.size()) return false;
+        ++i;
+        out.clear();
+        while (i < hstore.size() && hstore[i] != '"') {
+            if (hstore[i] == '\\' && i + 1 < hstore.size()) ++i;
+            out.push_back(hstore[i++]);
+        }
+        if (i >= hstore.size()) return false;
+        ++i;
+        return true;
+    };
+    std::string key;
+    std::string value;
+    while (read_quoted(key)) {
+        const auto arrow = hstore.find("=>", i);
+        if (arrow == std::string::npos) break;
+        i = arrow + 2;
+        if (!read_quoted(value)) break;
+        if (!is_absent(value) && tags.find(key) == tags.end()) tags[key] = value;
+    }
+}
+
+std::vector<VectorFeature> read_vector_file(const std::string& path, const PlanningFrame& frame,
+                                            double clip_margin_m, common::Diagnostics& diagnostics,
+                                            VectorFileSummary* summary) {
+    ensure_gdal();
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw InputError(path + ": vector file does not exist");
+    take_gdal_error();
+    std::unique_ptr<GDALDataset, DatasetCloser> ds(
+        GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
+    if (!ds) {
+        const std::string why = take_gdal_error();
+        throw InputError(path + ": cannot be read as a vector file" +
+                         (why.empty() ? "" : " (" + why + ")"));
+    }
+    VectorFileSummary local;
+    VectorFileSummary& sum = summary != nullptr ? *summary : local;
+    sum = VectorFileSummary{};
+    sum.path = path;
+    sum.layers = ds->GetLayerCount();
+    if (sum.layers == 0) throw InputError(path + ": contains no vector layer");
+
+    const GridSpec& grid = frame.grid();
+    const double x0 = grid.origin_x - clip_margin_m;
+    const double x1 = grid.origin_x + grid.width * grid.cell_size_m + clip_margin_m;
+    const double y1 = grid.origin_y + clip_margin_m;
+    const double y0 = grid.origin_y - grid.height * grid.cell_size_m - clip_margin_m;
+    OGRPolygon clip_box;
+    {
+        OGRLinearRing ring;
+        ring.addPoint(x0, y0);
+        ring.addPoint(x1, y0);
+        ring.addPoint(x1, y1);
+        ring.addPoint(x0, y1);
+        ring.addPoint(x0, y0);
+        clip_box.addRing(&ring);
+    }
+    OGREnvelope clip_env;
+    clip_box.getEnvelope(&clip_env);
+
+    const std::string file_name = std::filesystem::path(path).filename().string();
+    std::vector<VectorFeature> out;
+    for (OGRLayer* layer : ds->GetLayers()) {
+        const std::string source =
+            sum.layers > 1 ? file_name + ":" + layer->GetName() : file_name;
+        const OGRSpatialReference* layer_srs = layer->GetSpatialRef();
+        std::unique_ptr<CoordTransform> ct;
+        if (layer_srs == nullptr || layer_srs->IsEmpty()) {
+            diagnostics.warn(path + ": layer '" + layer->GetName() +
+                             "' has no CRS; assuming WGS 84 lon/lat");
+            ct = frame.transform_from(wgs84_lonlat());
+        } else {
+            ct = frame.transform_from(*layer_srs);
+        }
+        const OGRFeatureDefn* defn = layer->GetLayerDefn();
+        int other_tags_index = defn->GetFieldIndex("other_tags");
+        layer->ResetReading();
+        take_gdal_error();
+        for (;;) {
+            std::unique_ptr<OGRFeature> feature(layer->GetNextFeature());
+            if (!feature) {
+                const std::string why = take_gdal_error();
+                if (!why.empty())
+                    throw InputError(path + ": error while reading features (" + why + ")");
+                break;
+            }
+            ++sum.features_read;
+            const OGRGeometry* geom = feature->GetGeometryRef();
+            if (geom == nullptr || geom->IsEmpty()) {
+                ++sum.features_skipped;
+                diagnostics.warn(path + ": feature " + std::to_string(feature->GetFID()) +
+                                 " has no readable geometry; skipped");
+                continue;
+            }
+            std::unique_ptr<OGRGeometry> g(geom->clone());
+            if (!ct->transform(*g)) {
+                ++sum.features_skipped;
+                diagnostics.warn(path + ": feature " + std::to_string(feature->GetFID()) +
+                                 " cannot be reprojected to the planning CRS; skipped");
+                continue;
+            }
+            OGREnvelope env;
+            g->getEnvelope(&env);
+            if (!env.Intersects(clip_env)) continue;  // wholly outside the raster
+            VectorFeature vf;
+            vf.source = source;
+            vf.fid = feature->GetFID();
+            const bool polygonal = OGR_GT_IsSubClassOf(wkbFlatten(g->getGeometryType()),
+                                                       wkbCurvePolygon) ||
+                                   wkbFlatten(g->getGeometryType()) == wkbMultiPolygon;
+            if (polygonal) {
+                vf.valid_ogc = g->IsValid() != 0;
+                take_gdal_error();  // IsValid reports details as errors; they are not fatal here
+            }
+            if (!clip_env.Contains(env)) {
+                std::unique_ptr<OGRGeometry> clipped(vf.valid_ogc ? g->Intersection(&clip_box)
+                                                                   : nullptr);
+                take_gdal_error();
+                if (clipped) {
+                    if (clipped->IsEmpty()) continue;
+                    g = std::move(clipped);
+                }
+            }
+            collect(*g, vf);
+            if (vf.points.empty() && vf.lines.empty() && vf.polygons.empty()) {
+                ++sum.features_skipped;
+                diagnostics.warn(path + ": feature " + std::to_string(vf.fid) +
+                                 " has degenerate geometry (too few points); skipped");
+                continue;
+            }
+            if (!vf.valid_ogc)
+                diagnostics.warn(path + ": feature " + std::to_string(vf.fid) +
+                                 " has an invalid polygon (self-intersecting?); filled by the "
+                                 "winding-number rule");
+            for (int i = 0; i < defn->GetFieldCount(); ++i) {
+                if (i == other_tags_index || !feature->IsFieldSetAndNotNull(i)) continue;
+                std::string value = feature->GetFieldAsString(i);
+                if (!is_absent(value)) vf.tags[defn->GetFieldDefn(i)->GetNameRef()] = value;
+            }
+            if (other_tags_index >= 0 && feature->IsFieldSetAndNotNull(other_tags_index))
+                parse_other_tags(feature->GetFieldAsString(other_tags_index), vf.tags);
+            ++sum.features_inside;
+            out.push_back(std::move(vf));
+        }
+    }
+    return out;
+}
+
+}  // namespace offroad::geo

@@ -1,0 +1,1 @@
+# resources: see docs/ARCHITECTURE.md

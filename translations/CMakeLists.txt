@@ -1,0 +1,1 @@
+# translations: see docs/ARCHITECTURE.md
