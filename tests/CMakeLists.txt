@@ -1,1 +1,18 @@
-# tests: see docs/ARCHITECTURE.md
+# Test suite: GoogleTest for planner_core and the CLI (Qt Test for the GUI comes with it).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(OFFROAD_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Third-party data (../shared/data); tests that need it skip when it is absent")
+
+file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(planner_core_tests ${CORE_TEST_SOURCES})
+target_link_libraries(planner_core_tests PRIVATE planner_core GTest::gtest_main)
+target_compile_options(planner_core_tests PRIVATE ${OFFROAD_WARNINGS})
+target_compile_definitions(planner_core_tests PRIVATE
+  OFFROAD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  OFFROAD_SHARED_DATA_DIR="${OFFROAD_SHARED_DATA}"
+  OFFROAD_PLAN_EXE="$<TARGET_FILE:offroad-plan>"
+  OFFROAD_DEMO_DIR="${OFFROAD_DEMO_DIR}")
+add_dependencies(planner_core_tests offroad-plan)
+gtest_discover_tests(planner_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,6 +1,7 @@
 // offroad-plan: command-line front end of the planner (map info; later plan, grid).
 
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +13,16 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     int exit_code = 0;
     offroad::cli::register_info_command(app, exit_code);
+    if (argc > 1 && argv[1][0] != '-') {
+        const std::string command = argv[1];
+        bool known = false;
+        for (const auto* sub : app.get_subcommands({})) known = known || sub->get_name() == command;
+        if (!known) {
+            std::cerr << "offroad-plan: error: unknown command '" << command
+                      << "' (commands: info; see --help)\n";
+            return 2;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -111,7 +111,9 @@ ValidityMask GeoRaster::read_validity_mask(int max_side) const {
         throw InputError(path_ + ": cannot read the raster's validity mask (" + take_gdal_error() +
                          ")");
     }
-    for (auto& v : mask.valid) v = v != 0 ? 1 : 0;
+    // Alpha is coverage: a pixel holds data when it is at least half covered (nodata masks are
+    // 0/255 and behave the same).
+    for (auto& v : mask.valid) v = v >= 128 ? 1 : 0;
     if (std::all_of(mask.valid.begin(), mask.valid.end(), [](unsigned char v) { return v != 0; }))
         mask.valid.clear();
     return mask;

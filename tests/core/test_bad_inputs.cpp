@@ -1,0 +1,189 @@
+// Bad input gives a clear one-line error (exit 2 from the CLI) or a warning, never a crash.
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include "offroad/common/diagnostics.hpp"
+#include "offroad/common/error.hpp"
+#include "offroad/geo/raster.hpp"
+#include "offroad/map/map_builder.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using offroad::common::Diagnostics;
+using offroad::common::InputError;
+using offroad::geo::GeoRaster;
+using offroad::map::MapBuilder;
+using offroad::test::RasterSpec;
+using offroad::test::TempDir;
+
+struct CliResult {
+    int exit_code = -1;
+    std::string out;  // stdout and stderr together
+};
+
+CliResult run_cli(const std::string& args) {
+    const std::string cmd = std::string(OFFROAD_PLAN_EXE) + " " + args + " 2>&1";
+    CliResult res;
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    if (pipe == nullptr) return res;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) res.out += buf.data();
+    const int status = ::pclose(pipe);
+    res.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return res;
+}
+
+int line_count(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n' ? 1 : 0;
+    return n;
+}
+
+// Expects exit 2 and exactly one line "offroad-plan: error: ..." containing `needle`.
+void expect_one_line_error(const std::string& args, const std::string& needle) {
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    EXPECT_EQ(line_count(r.out), 1) << r.out;
+    EXPECT_EQ(r.out.rfind("offroad-plan: error: ", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find(needle), std::string::npos) << "missing '" << needle << "' in: " << r.out;
+}
+
+struct BadInputs : ::testing::Test {
+    TempDir dir{"bad"};
+    std::string raster;
+    void SetUp() override {
+        raster = dir.file("ok.tif");
+        offroad::test::write_geotiff(raster, RasterSpec{});
+    }
+    std::string info(const std::string& rest) const { return "info --raster " + raster + " " + rest; }
+};
+
+std::string data(const std::string& name) { return std::string(OFFROAD_TEST_DATA_DIR) + "/" + name; }
+
+TEST_F(BadInputs, MissingRaster) {
+    EXPECT_THROW(GeoRaster(dir.file("nope.tif")), InputError);
+    expect_one_line_error("info --raster " + dir.file("nope.tif"), "nope.tif: raster file does not exist");
+}
+
+TEST_F(BadInputs, CorruptTiff) {
+    const std::string path = dir.file("corrupt.tif");
+    std::string bytes = "II*";
+    bytes.push_back('\0');
+    for (int i = 0; i < 5000; ++i) bytes.push_back(static_cast<char>((i * 131) % 256));
+    offroad::test::write_text(path, bytes);
+    try {
+        GeoRaster r(path);
+        FAIL() << "corrupt TIFF accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("corrupt.tif: cannot be read as a raster"), std::string::npos)
+            << e.what();
+    }
+    expect_one_line_error("info --raster " + path, "corrupt.tif: cannot be read as a raster");
+    // A truncated real TIFF too.
+    std::ifstream in(raster, std::ios::binary);
+    std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    offroad::test::write_text(dir.file("truncated.tif"), whole.substr(0, 300));
+    expect_one_line_error("info --raster " + dir.file("truncated.tif"), "truncated.tif");
+}
+
+TEST_F(BadInputs, TiffWithoutGeoreferencing) {
+    RasterSpec spec;
+    spec.epsg.reset();
+    spec.geotransform.reset();
+    offroad::test::write_geotiff(dir.file("plain.tif"), spec);
+    expect_one_line_error("info --raster " + dir.file("plain.tif"),
+                          "plain.tif: raster has no georeferencing");
+    RasterSpec no_crs;
+    no_crs.epsg.reset();
+    offroad::test::write_geotiff(dir.file("nocrs.tif"), no_crs);
+    expect_one_line_error("info --raster " + dir.file("nocrs.tif"), "no coordinate reference system");
+}
+
+TEST_F(BadInputs, RasterPathIsADirectory) {
+    expect_one_line_error("info --raster " + dir.path().string(), "is a directory");
+}
+
+TEST_F(BadInputs, GeoJsonWithInvalidGeometry) {
+    // A polygon ring of two points, and coordinates that are not numbers: no usable geometry.
+    expect_one_line_error(info("--features " + data("invalid_geometry.geojson")),
+                          "invalid_geometry.geojson: none of its 2 features has a valid geometry");
+    // The library reports each such feature as a warning and goes on.
+    const GeoRaster r(raster);
+    MapBuilder b(r, std::nullopt);
+    Diagnostics d;
+    const auto report = b.add_layer({data("invalid_geometry.geojson"), std::nullopt, std::nullopt}, d);
+    EXPECT_EQ(report.file.features_skipped, 2);
+    EXPECT_GE(d.warnings.size(), 2u);
+    // A self-intersecting polygon is used (winding rule) with a warning; the CLI succeeds.
+    const CliResult ok = run_cli(info("--features " + data("bowtie.geojson")));
+    EXPECT_EQ(ok.exit_code, 0) << ok.out;
+    EXPECT_NE(ok.out.find("warning: "), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("winding-number rule"), std::string::npos) << ok.out;
+}
+
+TEST_F(BadInputs, UnparseableGeoJson) {
+    expect_one_line_error(info("--features " + data("truncated.geojson")),
+                          "truncated.geojson: cannot be read as a vector file");
+}
+
+TEST_F(BadInputs, MissingVectorFile) {
+    expect_one_line_error(info("--features " + dir.file("gone.geojson")),
+                          "gone.geojson: vector file does not exist");
+}
+
+TEST_F(BadInputs, EmptyLayer) {
+    expect_one_line_error(info("--layer restricted=" + data("empty.geojson")),
+                          "empty.geojson: layer is empty");
+    const GeoRaster r(raster);
+    MapBuilder b(r, std::nullopt);
+    Diagnostics d;
+    b.add_layer({data("empty.geojson"), std::nullopt, std::nullopt}, d);
+    ASSERT_EQ(d.warnings.size(), 1u);
+    EXPECT_NE(d.warnings[0].find("no feature inside the raster"), std::string::npos);
+    const CliResult ok = run_cli(info("--allow-empty-layers --features " + data("empty.geojson")));
+    EXPECT_EQ(ok.exit_code, 0) << ok.out;
+}
+
+TEST_F(BadInputs, LayerEntirelyOutsideTheRaster) {
+    expect_one_line_error(info("--features " + data("outside.geojson")),
+                          "outside.geojson: no feature inside the raster");
+    const GeoRaster r(raster);
+    MapBuilder b(r, std::nullopt);
+    Diagnostics d;
+    const auto report = b.add_layer({data("outside.geojson"), std::nullopt, std::nullopt}, d);
+    EXPECT_EQ(report.file.features_read, 2);
+    EXPECT_EQ(report.file.features_inside, 0);
+    ASSERT_EQ(d.warnings.size(), 1u);
+}
+
+TEST_F(BadInputs, BadArguments) {
+    expect_one_line_error(info("--layer bogus=" + data("empty.geojson")), "unknown class 'bogus'");
+    expect_one_line_error(info("--layer water"), "expected CLASS=FILE");
+    expect_one_line_error(info("--cell-size -1"), "--cell-size must be a positive");
+    expect_one_line_error(info("--cell-size abc"), "cell-size");
+    expect_one_line_error("info", "raster");
+    expect_one_line_error("frobnicate", "frobnicate");
+}
+
+TEST_F(BadInputs, GoodInputSucceedsWithJson) {
+    const CliResult r = run_cli(info("--json"));
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    for (const char* key : {"\"grid_width\": 200", "\"grid_height\": 200", "\"cell_size_m\": 1.0",
+                            "\"class_cells\"", "\"features\"", "\"times_s\"", "\"total\"",
+                            "\"peak_rss_mb\"", "\"free\": 40000"})
+        EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+}
+
+TEST_F(BadInputs, UnwritableGridOutput) {
+    expect_one_line_error(info("--write-grid /nonexistent-dir/x.tif"), "/nonexistent-dir/x.tif");
+}
+
+}  // namespace

@@ -1,0 +1,111 @@
+#include "test_support.hpp"
+
+#include <atomic>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include "offroad/geo/gdal_env.hpp"
+
+namespace offroad::test {
+
+TempDir::TempDir(const std::string& name) {
+    static std::atomic<int> counter{0};
+    path_ = std::filesystem::temp_directory_path() /
+            ("offroad-test-" + name + "-" + std::to_string(::getpid()) + "-" +
+             std::to_string(counter++));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+}
+
+void write_geotiff(const std::string& path, const RasterSpec& spec) {
+    geo::ensure_gdal();
+    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+    const int bands = spec.alpha_zero_columns ? 2 : 1;
+    char** options = nullptr;
+    if (spec.alpha_zero_columns) options = CSLSetNameValue(options, "ALPHA", "YES");
+    std::unique_ptr<GDALDataset> ds(
+        drv->Create(path.c_str(), spec.width, spec.height, bands, GDT_Byte, options));
+    CSLDestroy(options);
+    if (!ds) throw std::runtime_error("cannot create " + path);
+    if (spec.geotransform) {
+        auto gt = *spec.geotransform;
+        ds->SetGeoTransform(gt.data());
+    }
+    if (spec.epsg) {
+        OGRSpatialReference srs;
+        srs.importFromEPSG(*spec.epsg);
+        ds->SetSpatialRef(&srs);
+    }
+    std::vector<unsigned char> row(static_cast<std::size_t>(spec.width));
+    for (int r = 0; r < spec.height; ++r) {
+        for (int c = 0; c < spec.width; ++c) row[static_cast<std::size_t>(c)] = static_cast<unsigned char>((c * 7 + r * 3) % 251);
+        if (ds->GetRasterBand(1)->RasterIO(GF_Write, 0, r, spec.width, 1, row.data(), spec.width, 1,
+                                           GDT_Byte, 0, 0, nullptr) != CE_None)
+            throw std::runtime_error("cannot write " + path);
+        if (spec.alpha_zero_columns) {
+            std::vector<unsigned char> alpha(row.size());
+            for (int c = 0; c < spec.width; ++c)
+                alpha[static_cast<std::size_t>(c)] = c < *spec.alpha_zero_columns ? 0 : 255;
+            ds->GetRasterBand(2)->SetColorInterpretation(GCI_AlphaBand);
+            if (ds->GetRasterBand(2)->RasterIO(GF_Write, 0, r, spec.width, 1, alpha.data(),
+                                               spec.width, 1, GDT_Byte, 0, 0, nullptr) != CE_None)
+                throw std::runtime_error("cannot write " + path);
+        }
+    }
+}
+
+void write_text(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+std::string feature_collection(const std::vector<std::pair<std::string, std::string>>& features,
+                               int epsg) {
+    std::ostringstream s;
+    s << "{\"type\":\"FeatureCollection\",";
+    if (epsg != 4326)
+        s << "\"crs\":{\"type\":\"name\",\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::" << epsg
+          << "\"}},";
+    s << "\"features\":[";
+    for (std::size_t i = 0; i < features.size(); ++i) {
+        if (i > 0) s << ",";
+        s << "{\"type\":\"Feature\",\"properties\":" << features[i].first
+          << ",\"geometry\":" << features[i].second << "}";
+    }
+    s << "]}";
+    return s.str();
+}
+
+std::string coords(const std::vector<std::array<double, 2>>& points) {
+    std::ostringstream s;
+    s.precision(12);
+    s << "[";
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (i > 0) s << ",";
+        s << "[" << points[i][0] << "," << points[i][1] << "]";
+    }
+    s << "]";
+    return s.str();
+}
+
+std::string shared_data(const std::string& relative) {
+    const std::filesystem::path p = std::filesystem::path(OFFROAD_SHARED_DATA_DIR) / relative;
+    std::error_code ec;
+    return std::filesystem::exists(p, ec) ? p.string() : std::string();
+}
+
+}  // namespace offroad::test
