@@ -53,7 +53,8 @@ struct Edge {
     double vmin, vmax;  // half-open [vmin, vmax) in v
     double u_at_vmin;
     double dudv;
-    int dir;  // +1 when the edge runs towards increasing v (after orientation normalisation)
+    int dir;   // +1 when the edge runs towards increasing v
+    int ring;  // index of its ring: 0 outer, > 0 holes
 };
 
 /// Cell column range [begin, end) whose centres c+0.5 lie in [lo, hi], clipped to the window.
@@ -70,27 +71,26 @@ inline bool centre_range(double lo, double hi, const CellWindow& w, int& begin, 
 
 void fill_polygon(const std::vector<std::vector<XY>>& rings, const CellWindow& window,
                   const SpanSink& sink) {
-    if (window.empty() || rings.empty()) return;
+    if (window.empty() || rings.empty() || rings.front().size() < 3) return;
+    // Inside = winding number of the outer ring != 0 and of every hole == 0. Each ring keeps its
+    // own winding count, so orientation does not matter and overlapping or self-crossing holes
+    // still cut out exactly what they cover.
     std::vector<Edge> edges;
     double vmin_all = std::numeric_limits<double>::max();
     double vmax_all = std::numeric_limits<double>::lowest();
     for (std::size_t k = 0; k < rings.size(); ++k) {
         const auto& ring = rings[k];
         if (ring.size() < 3) continue;
-        const double area = signed_area(ring);
-        if (area == 0.0) continue;
-        // Outer ring positive, holes negative.
-        const bool reverse = (k == 0) ? (area < 0) : (area > 0);
         const std::size_t n = ring.size();
         for (std::size_t i = 0; i < n; ++i) {
-            XY a = ring[i];
-            XY b = ring[(i + 1) % n];
-            if (reverse) std::swap(a, b);
+            const XY& a = ring[i];
+            const XY& b = ring[(i + 1) % n];
             if (a.y == b.y) continue;
             const int dir = b.y > a.y ? 1 : -1;
             const XY& lo = a.y < b.y ? a : b;
             const XY& hi = a.y < b.y ? b : a;
-            edges.push_back({lo.y, hi.y, lo.x, (hi.x - lo.x) / (hi.y - lo.y), dir});
+            edges.push_back({lo.y, hi.y, lo.x, (hi.x - lo.x) / (hi.y - lo.y), dir,
+                             static_cast<int>(k)});
             vmin_all = std::min(vmin_all, lo.y);
             vmax_all = std::max(vmax_all, hi.y);
         }
@@ -100,8 +100,15 @@ void fill_polygon(const std::vector<std::vector<XY>>& rings, const CellWindow& w
     // Rows whose centre lies in [vmin_all, vmax_all).
     const int r_begin = std::max(window.r0, static_cast<int>(std::ceil(vmin_all - 0.5)));
     const int r_end = std::min(window.r1, static_cast<int>(std::ceil(vmax_all - 0.5)));
+    struct Crossing {
+        double u;
+        int dir;
+        int ring;
+        bool operator<(const Crossing& o) const { return u < o.u; }
+    };
     std::vector<const Edge*> active;
-    std::vector<std::pair<double, int>> crossings;
+    std::vector<Crossing> crossings;
+    std::vector<int> winding(rings.size(), 0);
     std::size_t next = 0;
     for (int r = r_begin; r < r_end; ++r) {
         const double yc = r + 0.5;
@@ -111,26 +118,29 @@ void fill_polygon(const std::vector<std::vector<XY>>& rings, const CellWindow& w
                      active.end());
         crossings.clear();
         for (const Edge* e : active)
-            if (e->vmin <= yc) crossings.emplace_back(e->u_at_vmin + (yc - e->vmin) * e->dudv, e->dir);
+            crossings.push_back({e->u_at_vmin + (yc - e->vmin) * e->dudv, e->dir, e->ring});
         if (crossings.size() < 2) continue;
         std::sort(crossings.begin(), crossings.end());
-        int wn = 0;
-        for (std::size_t i = 0; i + 1 < crossings.size(); ++i) {
-            wn += crossings[i].second;
-            if (wn == 0) continue;
-            // Merge consecutive inside intervals into one span.
-            const double lo = crossings[i].first;
-            std::size_t j = i + 1;
-            while (j + 1 < crossings.size() && wn + crossings[j].second != 0) {
-                wn += crossings[j].second;
-                ++j;
+        std::fill(winding.begin(), winding.end(), 0);
+        int holes_inside = 0;
+        bool in_span = false;
+        double span_lo = 0.0;
+        for (const Crossing& x : crossings) {
+            int& w = winding[static_cast<std::size_t>(x.ring)];
+            const bool was_nonzero = w != 0;
+            w += x.dir;
+            if (x.ring > 0 && was_nonzero != (w != 0)) holes_inside += w != 0 ? 1 : -1;
+            const bool inside = winding[0] != 0 && holes_inside == 0;
+            if (inside && !in_span) {
+                span_lo = x.u;
+                in_span = true;
+            } else if (!inside && in_span) {
+                // Centres c+0.5 in [lo, hi): begin = ceil(lo-0.5), end = ceil(hi-0.5).
+                const int b = static_cast<int>(std::max<double>(std::ceil(span_lo - 0.5), window.c0));
+                const int e = static_cast<int>(std::min<double>(std::ceil(x.u - 0.5), window.c1));
+                if (b < e) sink(r, b, e);
+                in_span = false;
             }
-            const double hi = crossings[j].first;
-            // Centres c+0.5 in [lo, hi): begin = ceil(lo-0.5), end = ceil(hi-0.5).
-            const int b = static_cast<int>(std::max<double>(std::ceil(lo - 0.5), window.c0));
-            const int e = static_cast<int>(std::min<double>(std::ceil(hi - 0.5), window.c1));
-            if (b < e) sink(r, b, e);
-            i = j - 1;
         }
     }
 }

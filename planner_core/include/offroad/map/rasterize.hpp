@@ -28,10 +28,9 @@ struct CellWindow {
 /// Receives the cells [c_begin, c_end) of row `row`. Spans of one call may overlap each other.
 using SpanSink = std::function<void(int row, int c_begin, int c_end)>;
 
-/// Cells whose centres have non-zero winding number with respect to the rings. Ring orientation
-/// is normalised first: the first ring counts as outer (positive), the others as holes
-/// (negative), so holes are cut out whatever their stored orientation. Self-crossing rings follow
-/// the non-zero winding rule.
+/// Cells whose centres are inside the polygon: winding number of the first (outer) ring != 0
+/// and of every other ring (hole) == 0. Ring orientation does not matter; self-crossing rings
+/// follow the non-zero winding rule, and overlapping holes cut out their union.
 void fill_polygon(const std::vector<std::vector<geo::XY>>& rings, const CellWindow& window,
                   const SpanSink& sink);
 
