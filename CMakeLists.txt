@@ -29,6 +29,8 @@ find_package(PkgConfig REQUIRED)
 # Debian's omplConfig.cmake names Boost components that are not installed: use pkg-config.
 pkg_check_modules(OMPL REQUIRED IMPORTED_TARGET ompl)
 
+set(OFFROAD_DEMO_DIR ${CMAKE_BINARY_DIR}/demo CACHE PATH "Where the build writes the demo map")
+
 add_subdirectory(planner_core)
 add_subdirectory(tools)
 add_subdirectory(app)

@@ -1,1 +1,10 @@
-# packaging: see docs/ARCHITECTURE.md
+# packaging: a Debian package of the installed executables (cpack -G DEB in the build dir).
+set(CPACK_PACKAGE_NAME "offroad-planner")
+set(CPACK_PACKAGE_VENDOR "offroad-planner")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Offline route planner for off-road vehicles")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_GENERATOR "DEB")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "offroad-planner developers")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)

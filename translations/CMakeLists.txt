@@ -1,1 +1,1 @@
-# translations: see docs/ARCHITECTURE.md
+# translations: Qt Linguist .ts files of the desktop app (with the widgets library, issue 5).
