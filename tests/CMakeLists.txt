@@ -13,6 +13,14 @@ target_compile_definitions(planner_core_tests PRIVATE
   OFFROAD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   OFFROAD_SHARED_DATA_DIR="${OFFROAD_SHARED_DATA}"
   OFFROAD_PLAN_EXE="$<TARGET_FILE:offroad-plan>"
+  OFFROAD_MAPGEN_EXE="$<TARGET_FILE:offroad-mapgen>"
   OFFROAD_DEMO_DIR="${OFFROAD_DEMO_DIR}")
-add_dependencies(planner_core_tests offroad-plan)
+add_dependencies(planner_core_tests offroad-plan offroad-mapgen demo-map)
 gtest_discover_tests(planner_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The generator's own structural checker (pure Python) on the demo map.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME mapgen_check_demo
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/mapgen/check_map.py ${OFFROAD_DEMO_DIR})
+endif()

@@ -1,6 +1,7 @@
 #include "offroad/geo/frame.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -82,12 +83,6 @@ OGRSpatialReference wgs84_lonlat() {
     return srs;
 }
 
-int utm_epsg_for(double lon_deg, double lat_deg) {
-    int zone = static_cast<int>(std::floor((lon_deg + 180.0) / 6.0)) + 1;
-    zone = std::clamp(zone, 1, 60);
-    return (lat_deg < 0.0 ? 32700 : 32600) + zone;
-}
-
 PlanningFrame::PlanningFrame(PlanningFrame&&) noexcept = default;
 PlanningFrame& PlanningFrame::operator=(PlanningFrame&&) noexcept = default;
 PlanningFrame::~PlanningFrame() = default;
@@ -107,7 +102,7 @@ PlanningFrame PlanningFrame::for_raster(const GeoRaster& raster, std::optional<d
     if (metric_projected) {
         frame.crs_ = frame.raster_crs_;
     } else {
-        // Centre of the raster in WGS 84 picks the UTM zone.
+        // The raster centre in WGS 84 is the projection centre.
         double cx = 0.0;
         double cy = 0.0;
         frame.pixel_affine_.forward(w / 2.0, h / 2.0, cx, cy);
@@ -115,7 +110,15 @@ PlanningFrame PlanningFrame::for_raster(const GeoRaster& raster, std::optional<d
         const CoordTransform to_ll(frame.raster_crs_, frame.wgs84_);
         if (!to_ll.transform(centre))
             throw InputError(raster.path() + ": cannot locate the raster centre in WGS 84");
-        frame.crs_.importFromEPSG(utm_epsg_for(centre.x, centre.y));
+        // Local transverse Mercator centred on the map, scale 1 there: planning metres are
+        // ground metres to about 1e-6 within 10 km of the centre (UTM can be 0.04 % off).
+        const double lon0 = std::round(centre.x * 1e6) / 1e6;
+        const double lat0 = std::round(centre.y * 1e6) / 1e6;
+        char name[128];
+        std::snprintf(name, sizeof name, "Local Transverse Mercator %.6f %.6f (WGS 84)", lon0, lat0);
+        frame.crs_.SetProjCS(name);
+        frame.crs_.SetWellKnownGeogCS("WGS84");
+        frame.crs_.SetTM(lat0, lon0, 1.0, 0.0, 0.0);
         frame.crs_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
     }
     frame.to_wgs84_ = std::make_unique<CoordTransform>(frame.crs_, frame.wgs84_);

@@ -329,6 +329,7 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
 void MapBuilder::rebuild_window(const CellWindow& window) {
     const CellWindow w = window.intersect(map_.full_window());
     if (w.empty() || !built_) return;
+    ++revision_;
     paint_base(w);
 
     std::vector<std::size_t> hits;

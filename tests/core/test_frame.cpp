@@ -47,13 +47,6 @@ void expect_round_trips(const std::string& path, std::uint32_t seed) {
     EXPECT_LE(worst_px, 1e-6) << path;
 }
 
-TEST(Frame, UtmZoneFromLonLat) {
-    EXPECT_EQ(offroad::geo::utm_epsg_for(20.5, -34.0), 32734);
-    EXPECT_EQ(offroad::geo::utm_epsg_for(2.35, 48.85), 32631);
-    EXPECT_EQ(offroad::geo::utm_epsg_for(-180.0, 10.0), 32601);
-    EXPECT_EQ(offroad::geo::utm_epsg_for(179.99, -1.0), 32760);
-}
-
 TEST(Frame, ProjectedRasterUsesItsOwnCrsAndPixels) {
     TempDir dir("frame-utm");
     RasterSpec spec;  // 200 x 200, 1 m, EPSG:32734
@@ -79,7 +72,7 @@ TEST(Frame, ProjectedRasterUsesItsOwnCrsAndPixels) {
     EXPECT_EQ(coarse.grid().height, 400);
 }
 
-TEST(Frame, GeographicRasterGetsSquareMetricCellsInUtm) {
+TEST(Frame, GeographicRasterGetsSquareMetricCellsInALocalTransverseMercator) {
     TempDir dir("frame-geo");
     RasterSpec spec;
     spec.width = 300;
@@ -90,7 +83,13 @@ TEST(Frame, GeographicRasterGetsSquareMetricCellsInUtm) {
     const GeoRaster raster(dir.file("geo.tif"));
     EXPECT_TRUE(raster.is_geographic());
     const auto frame = PlanningFrame::for_raster(raster, std::nullopt);
-    EXPECT_NE(frame.crs_name().find("32734"), std::string::npos);
+    EXPECT_NE(frame.crs_name().find("Local Transverse Mercator"), std::string::npos);
+    EXPECT_TRUE(frame.crs().IsProjected());
+    // Scale 1 at the centre: 0.01 deg of latitude there is 1108.9 m on the WGS 84 ellipsoid.
+    const auto n = frame.wgs84_to_planning(20.50375, -34.00500);
+    const auto s = frame.wgs84_to_planning(20.50375, -34.01500);
+    ASSERT_TRUE(n && s);
+    EXPECT_NEAR(n->y - s->y, 1108.9, 0.2);
     // 0.000025 deg at 34 S: about 2.31 m east-west, 2.77 m north-south.
     EXPECT_NEAR(frame.raster_pixel_width_m(), 2.31, 0.02);
     EXPECT_NEAR(frame.raster_pixel_height_m(), 2.77, 0.02);
@@ -142,13 +141,17 @@ TEST(Frame, SwellendamCopiesAgreeOnLocation) {
     const GeoRaster b(utm);
     const auto fa = PlanningFrame::for_raster(a, 0.5);
     const auto fb = PlanningFrame::for_raster(b, 0.5);
-    EXPECT_EQ(fa.crs_name(), fb.crs_name());
-    // Same place, same planning coordinates (both UTM 34S), whichever copy it came from.
-    const auto pa = fa.wgs84_to_planning(20.512, -34.04);
-    const auto pb = fb.wgs84_to_planning(20.512, -34.04);
-    ASSERT_TRUE(pa && pb);
-    EXPECT_NEAR(pa->x, pb->x, 1e-6);
-    EXPECT_NEAR(pa->y, pb->y, 1e-6);
+    // Ground distances agree between the local TM frame of the WGS 84 copy and the UTM frame of
+    // the UTM copy, to the UTM scale error (< 0.05 % here), and each frame round-trips exactly.
+    const auto a1 = fa.wgs84_to_planning(20.505, -34.01);
+    const auto a2 = fa.wgs84_to_planning(20.520, -34.06);
+    const auto b1 = fb.wgs84_to_planning(20.505, -34.01);
+    const auto b2 = fb.wgs84_to_planning(20.520, -34.06);
+    ASSERT_TRUE(a1 && a2 && b1 && b2);
+    const double da = std::hypot(a2->x - a1->x, a2->y - a1->y);
+    const double db = std::hypot(b2->x - b1->x, b2->y - b1->y);
+    EXPECT_NEAR(da / db, 1.0, 5e-4);
+    EXPECT_NEAR(da, 5762.0, 20.0);
     // About 5000 x 16900 cells at 0.5 m.
     EXPECT_NEAR(fa.grid().width, 5100, 150);
     EXPECT_NEAR(fa.grid().height, 16900, 150);

@@ -369,8 +369,9 @@ TEST(MapBuilder, GeographicRasterMarksCellsOutsideItsFootprint) {
     spec.width = 150;
     spec.height = 200;
     spec.epsg = 4326;
-    // Far from the UTM central meridian (21 E): the footprint is visibly rotated in UTM 34S.
-    spec.geotransform = std::array<double, 6>{18.20, 0.00005, 0.0, -34.00, 0.0, -0.00005};
+    // 3 x 4 degrees: in the local transverse Mercator the meridians at the edges converge by
+    // almost a degree and the parallels curve, so the footprint is far from a rectangle.
+    spec.geotransform = std::array<double, 6>{18.50, 0.02, 0.0, -32.00, 0.0, -0.02};
     Fixture fx(spec);
     const GeoRaster raster(fx.raster_path);
     MapBuilder b(raster, std::nullopt);

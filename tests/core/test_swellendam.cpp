@@ -159,7 +159,8 @@ TEST(Swellendam, WrittenGridMatchesTheOriginalVectorsWithinOneCell) {
     ASSERT_NE(grid->GetRasterBand(1)->GetColorTable(), nullptr);
     const OGRSpatialReference* srs = grid->GetSpatialRef();
     ASSERT_NE(srs, nullptr);
-    EXPECT_EQ(std::string(srs->GetAuthorityCode(nullptr)), "32734");
+    EXPECT_TRUE(srs->IsProjected());  // the planning CRS (local transverse Mercator)
+    EXPECT_NE(std::string(srs->GetName()).find("Transverse Mercator"), std::string::npos);
 
     struct Check {
         const char* file;

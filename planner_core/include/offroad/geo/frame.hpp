@@ -63,8 +63,9 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-/// The planning frame of one raster: metric CRS (the raster's own if projected in metres, else the
-/// UTM zone of the map centre), the grid covering the raster's extent, and exact transforms.
+/// The planning frame of one raster: metric CRS (the raster's own if projected in metres, else a
+/// local transverse Mercator centred on the map, scale 1 at the centre), the grid covering the
+/// raster's extent, and exact transforms.
 class PlanningFrame {
 public:
     /// Builds the frame; cell_size_m defaults to the raster's ground resolution (smaller pixel side).
@@ -116,8 +117,5 @@ private:
 
 /// WGS 84 with lon, lat axis order.
 OGRSpatialReference wgs84_lonlat();
-
-/// EPSG code of the WGS 84 UTM zone containing (lon, lat), e.g. 32734.
-int utm_epsg_for(double lon_deg, double lat_deg);
 
 }  // namespace offroad::geo

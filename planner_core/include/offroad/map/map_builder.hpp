@@ -90,6 +90,11 @@ public:
     /// Feature counts per FeatureClass (file features and user areas).
     std::array<int, kFeatureClassCount> feature_counts() const;
     std::size_t user_area_count() const { return user_areas_.size(); }
+    /// Classified file features (not user areas), in load order, in grid coordinates.
+    const std::vector<MapFeature>& features() const { return features_; }
+    /// Increases whenever cells may have changed (build, layer, user area): lets planners know
+    /// when their derived structures (clearance grid, trail network) are stale.
+    std::uint64_t revision() const { return revision_; }
 
 private:
     void rebuild_window(const CellWindow& window);
@@ -113,6 +118,7 @@ private:
     IntermediateMap map_;
     bool built_ = false;
     CellWindow last_update_;
+    std::uint64_t revision_ = 0;
 };
 
 }  // namespace offroad::map
