@@ -85,11 +85,12 @@ TEST(Frame, GeographicRasterGetsSquareMetricCellsInALocalTransverseMercator) {
     const auto frame = PlanningFrame::for_raster(raster, std::nullopt);
     EXPECT_NE(frame.crs_name().find("Local Transverse Mercator"), std::string::npos);
     EXPECT_TRUE(frame.crs().IsProjected());
-    // Scale 1 at the centre: 0.01 deg of latitude there is 1108.9 m on the WGS 84 ellipsoid.
+    // Scale 1 at the centre: 0.01 deg of latitude there is the WGS 84 meridian arc
+    // M * 0.01 deg, M = a (1 - e^2) / (1 - e^2 sin^2 phi)^1.5 = 6355403 m/rad: 1109.23 m.
     const auto n = frame.wgs84_to_planning(20.50375, -34.00500);
     const auto s = frame.wgs84_to_planning(20.50375, -34.01500);
     ASSERT_TRUE(n && s);
-    EXPECT_NEAR(n->y - s->y, 1108.9, 0.2);
+    EXPECT_NEAR(n->y - s->y, 1109.23, 0.05);
     // 0.000025 deg at 34 S: about 2.31 m east-west, 2.77 m north-south.
     EXPECT_NEAR(frame.raster_pixel_width_m(), 2.31, 0.02);
     EXPECT_NEAR(frame.raster_pixel_height_m(), 2.77, 0.02);
@@ -151,7 +152,7 @@ TEST(Frame, SwellendamCopiesAgreeOnLocation) {
     const double da = std::hypot(a2->x - a1->x, a2->y - a1->y);
     const double db = std::hypot(b2->x - b1->x, b2->y - b1->y);
     EXPECT_NEAR(da / db, 1.0, 5e-4);
-    EXPECT_NEAR(da, 5762.0, 20.0);
+    EXPECT_NEAR(da, 5716.5, 2.0);  // 0.05 deg of latitude and 0.015 deg of longitude at 34 S
     // About 5000 x 16900 cells at 0.5 m.
     EXPECT_NEAR(fa.grid().width, 5100, 150);
     EXPECT_NEAR(fa.grid().height, 16900, 150);

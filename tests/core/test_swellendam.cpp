@@ -67,14 +67,21 @@ TEST(Swellendam, Wgs84AndUtmCopiesGiveTheSameClassCounts) {
         }
         EXPECT_GT(x, 10000.0) << name;
         if (cls == CellClass::outside) {
-            // The UTM copy was warped (gdalwarp, 2.72 m pixels): its no-data rim follows the
-            // WGS 84 footprint as a staircase of whole pixels. Allow half a pixel along the
-            // ~21.8 km perimeter, i.e. 21800 m * 1.36 m / 0.25 m^2 = 119000 cells.
-            EXPECT_LE(std::abs(x - y), 21800.0 * 1.36 / 0.25) << name << ": " << x << " vs " << y;
+            // Not comparable: the WGS 84 copy is planned in a local transverse Mercator where
+            // its footprint is almost the whole grid, the UTM copy in UTM 34S where its rotated
+            // footprint leaves no-data triangles in its own bounding box. The ground covered
+            // by data is compared instead, below.
             continue;
         }
         EXPECT_LE(std::abs(x - y), 0.02 * std::max(x, y)) << name << ": " << x << " vs " << y;
     }
+    const auto inside = [](const ClassCounts& c) {
+        std::size_t n = 0;
+        for (int i = 0; i < offroad::map::kCellClassCount; ++i)
+            if (static_cast<CellClass>(i) != CellClass::outside) n += c[static_cast<std::size_t>(i)];
+        return static_cast<double>(n);
+    };
+    EXPECT_LE(std::abs(inside(a) - inside(b)), 0.02 * inside(a)) << inside(a) << " vs " << inside(b);
 }
 
 // The polygons of a vector file, read with OGR and reprojected by OGR into the grid CRS.
