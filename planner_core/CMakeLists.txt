@@ -11,9 +11,12 @@ add_library(planner_core STATIC
   src/intermediate_map.cpp
   src/map_builder.cpp
   src/grid_writer.cpp
+  src/route/route.cpp
+  src/route/export.cpp
 )
 add_library(offroad::planner_core ALIAS planner_core)
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner_core PUBLIC GDAL::GDAL Boost::boost Threads::Threads)
+target_link_libraries(planner_core PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(planner_core PRIVATE ${OFFROAD_WARNINGS})
 set_target_properties(planner_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,70 @@
+#pragma once
+// Route: the planner's result as ordered segments tagged by how they were made, in planning
+// coordinates (metres), plus what is exported with it.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "offroad/geo/frame.hpp"
+
+namespace offroad::route {
+
+/// How a piece of the route was made.
+enum class SegmentKind : unsigned char {
+    trail,         ///< along the trail network
+    offroad,       ///< grid search across open ground (A*/JPS leg)
+    hybrid_astar,  ///< re-planned with Hybrid A* for curvature
+    smoothed,      ///< smoothed (Voronoi field, curvature, smoothness)
+};
+inline constexpr int kSegmentKindCount = 4;
+std::string_view to_string(SegmentKind kind);
+
+/// One piece of the route: a polyline in planning CRS metres. Consecutive segments share their
+/// join point (the last point of one is the first of the next).
+struct Segment {
+    SegmentKind kind = SegmentKind::offroad;
+    std::vector<geo::XY> points_m;
+
+    double length_m() const;
+};
+
+/// The whole route.
+struct Route {
+    std::vector<Segment> segments;
+
+    double length_m() const;
+    /// Metres per kind, for every kind that occurs, in SegmentKind order.
+    std::vector<std::pair<SegmentKind, double>> length_by_kind_m() const;
+    /// All points in order, join points once.
+    std::vector<geo::XY> polyline_m() const;
+    bool empty() const { return segments.empty(); }
+};
+
+/// A start or goal as the user gave it: WGS 84 position and optional compass bearing
+/// (degrees clockwise from north).
+struct Endpoint {
+    double lon_deg = 0.0;
+    double lat_deg = 0.0;
+    std::optional<double> bearing_deg;
+};
+
+/// What is written beside the geometry.
+struct RouteInfo {
+    Endpoint start;
+    Endpoint goal;
+    /// Planner parameters as name -> value text (written as strings, in this order).
+    std::vector<std::pair<std::string, std::string>> parameters;
+    /// Extra numeric properties (metrics), written as numbers, in this order.
+    std::vector<std::pair<std::string, double>> metrics;
+    std::string generator = "offroad-planner";
+    /// ISO 8601 UTC creation time; empty = now.
+    std::string created_utc;
+};
+
+/// Current time as ISO 8601 UTC ("2026-12-13T04:13:26Z").
+std::string now_utc_iso8601();
+
+}  // namespace offroad::route

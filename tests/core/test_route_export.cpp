@@ -1,0 +1,484 @@
+// Route geometry helpers and GeoJSON / GPX export: read back with OGR, raw text checks, atomicity.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <cpl_minixml.h>
+#include <gdal_priv.h>
+#include <ogrsf_frmts.h>
+
+#include <nlohmann/json.hpp>
+
+#include "offroad/common/error.hpp"
+#include "offroad/geo/frame.hpp"
+#include "offroad/geo/gdal_env.hpp"
+#include "offroad/geo/raster.hpp"
+#include "offroad/route/export.hpp"
+#include "offroad/route/route.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using offroad::common::InputError;
+using offroad::geo::PlanningFrame;
+using offroad::geo::XY;
+using offroad::route::Route;
+using offroad::route::RouteInfo;
+using offroad::route::Segment;
+using offroad::route::SegmentKind;
+using offroad::test::TempDir;
+
+struct DatasetCloser {
+    void operator()(GDALDataset* ds) const { GDALClose(ds); }
+};
+using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
+
+struct XmlDeleter {
+    void operator()(CPLXMLNode* node) const { CPLDestroyXMLNode(node); }
+};
+
+// A frame over the default synthetic raster: 200 x 200 m in EPSG:32734 at (455000, 6234000).
+class RouteExport : public ::testing::Test {
+protected:
+    RouteExport() : dir_("route-export"), frame_(make_frame(dir_)) {}
+
+    static PlanningFrame make_frame(const TempDir& dir) {
+        const std::string tif = dir.file("map.tif");
+        offroad::test::write_geotiff(tif, offroad::test::RasterSpec{});
+        const offroad::geo::GeoRaster raster(tif);
+        return PlanningFrame::for_raster(raster, std::nullopt);
+    }
+
+    // Three segments (trail 3 points, offroad 4 points, smoothed 3 points) sharing their joins.
+    static Route three_segments() {
+        const double x0 = 455000.0;
+        const double y0 = 6234000.0;
+        Route route;
+        route.segments.push_back(
+            {SegmentKind::trail, {{x0 + 10.1234567, y0 - 20.7654321}, {x0 + 30.5, y0 - 25.25},
+                                  {x0 + 50.0, y0 - 40.0}}});
+        route.segments.push_back({SegmentKind::offroad,
+                                  {{x0 + 50.0, y0 - 40.0}, {x0 + 60.0, y0 - 70.0},
+                                   {x0 + 90.3, y0 - 80.1}, {x0 + 120.0, y0 - 100.0}}});
+        route.segments.push_back(
+            {SegmentKind::smoothed, {{x0 + 120.0, y0 - 100.0}, {x0 + 150.0, y0 - 130.0},
+                                     {x0 + 180.9876543, y0 - 170.1234567}}});
+        return route;
+    }
+
+    RouteInfo info() const {
+        RouteInfo i;
+        const auto s = frame_.planning_to_wgs84(455010.1234567, 6233979.2345679);
+        const auto g = frame_.planning_to_wgs84(455180.9876543, 6233829.8765433);
+        i.start = {s->x, s->y, std::nullopt};
+        i.goal = {g->x, g->y, 135.5};
+        i.parameters = {{"vehicle", "landcruiser"}, {"cell_size_m", "1"}, {"algorithm", "jps"}};
+        i.metrics = {{"plan_time_s", 0.25}, {"expanded_nodes", 12345.0}};
+        i.created_utc = "2026-12-13T04:13:26Z";
+        return i;
+    }
+
+    static std::string read_text(const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    // Names of the files in dir_ other than the raster.
+    std::vector<std::string> other_files() const {
+        std::vector<std::string> out;
+        for (const auto& entry : fs::recursive_directory_iterator(dir_.path())) {
+            const std::string name = entry.path().filename().string();
+            if (name != "map.tif") out.push_back(fs::relative(entry.path(), dir_.path()).string());
+        }
+        return out;
+    }
+
+    static DatasetPtr open_vector(const std::string& path, const char* driver) {
+        offroad::geo::ensure_gdal();
+        const char* const drivers[] = {driver, nullptr};
+        return DatasetPtr(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY,
+                                            drivers, nullptr, nullptr));
+    }
+
+    void expect_point(const OGRLineString& line, int i, const XY& planning_m) const {
+        const auto ll = frame_.planning_to_wgs84(planning_m.x, planning_m.y);
+        ASSERT_TRUE(ll);
+        EXPECT_NEAR(line.getX(i), ll->x, 1e-7) << "point " << i;
+        EXPECT_NEAR(line.getY(i), ll->y, 1e-7) << "point " << i;
+    }
+
+    TempDir dir_;
+    PlanningFrame frame_;
+};
+
+// Every number inside the "coordinates" arrays of a GeoJSON text.
+std::vector<std::string> coordinate_numbers(const std::string& text) {
+    std::vector<std::string> out;
+    std::size_t pos = 0;
+    while ((pos = text.find("\"coordinates\"", pos)) != std::string::npos) {
+        pos = text.find('[', pos);
+        int depth = 0;
+        std::string number;
+        for (; pos < text.size(); ++pos) {
+            const char c = text[pos];
+            if (c == '[') ++depth;
+            if (c == ']') --depth;
+            if ((c >= '0' && c <= '9') || c == '.' || c == '-' || c == 'e' || c == 'E' || c == '+') {
+                number += c;
+            } else {
+                if (!number.empty()) out.push_back(number);
+                number.clear();
+            }
+            if (depth == 0) break;
+        }
+    }
+    return out;
+}
+
+std::size_t decimals(const std::string& number) {
+    const auto dot = number.find('.');
+    if (dot == std::string::npos) return 0;
+    const auto end = number.find_first_of("eE", dot);
+    return (end == std::string::npos ? number.size() : end) - dot - 1;
+}
+
+TEST_F(RouteExport, RouteGeometryHelpers) {
+    EXPECT_EQ(offroad::route::to_string(SegmentKind::trail), "trail");
+    EXPECT_EQ(offroad::route::to_string(SegmentKind::offroad), "offroad");
+    EXPECT_EQ(offroad::route::to_string(SegmentKind::hybrid_astar), "hybrid_astar");
+    EXPECT_EQ(offroad::route::to_string(SegmentKind::smoothed), "smoothed");
+
+    Route route;
+    route.segments.push_back({SegmentKind::smoothed, {{0, 0}, {3, 4}}});        // 5 m
+    route.segments.push_back({SegmentKind::trail, {{3, 4}, {3, 14}, {6, 18}}});  // 15 m
+    route.segments.push_back({SegmentKind::smoothed, {{6, 18}, {6, 20}}});       // 2 m
+    EXPECT_DOUBLE_EQ(route.segments[1].length_m(), 15.0);
+    EXPECT_DOUBLE_EQ(route.length_m(), 22.0);
+    const auto by_kind = route.length_by_kind_m();
+    ASSERT_EQ(by_kind.size(), 2u);  // SegmentKind order: trail before smoothed
+    EXPECT_EQ(by_kind[0].first, SegmentKind::trail);
+    EXPECT_DOUBLE_EQ(by_kind[0].second, 15.0);
+    EXPECT_EQ(by_kind[1].first, SegmentKind::smoothed);
+    EXPECT_DOUBLE_EQ(by_kind[1].second, 7.0);
+    const auto line = route.polyline_m();
+    ASSERT_EQ(line.size(), 5u);
+    EXPECT_DOUBLE_EQ(line[2].y, 14.0);
+    EXPECT_DOUBLE_EQ(line[4].y, 20.0);
+    EXPECT_TRUE(Route{}.polyline_m().empty());
+    EXPECT_DOUBLE_EQ(Route{}.length_m(), 0.0);
+
+    const std::string now = offroad::route::now_utc_iso8601();
+    ASSERT_EQ(now.size(), 20u) << now;
+    EXPECT_EQ(now[4], '-');
+    EXPECT_EQ(now[10], 'T');
+    EXPECT_EQ(now[19], 'Z');
+}
+
+TEST_F(RouteExport, GeoJsonReadsBackWithOgr) {
+    const Route route = three_segments();
+    const std::string path = dir_.file("route.geojson");
+    offroad::route::write_geojson(route, frame_, info(), path);
+    EXPECT_EQ(other_files(), std::vector<std::string>{"route.geojson"});
+
+    const DatasetPtr ds = open_vector(path, "GeoJSON");
+    ASSERT_TRUE(ds);
+    ASSERT_EQ(ds->GetLayerCount(), 1);
+    OGRLayer* layer = ds->GetLayer(0);
+    ASSERT_EQ(layer->GetFeatureCount(), 4);
+    layer->ResetReading();
+
+    const OGRFeatureUniquePtr first(layer->GetNextFeature());
+    ASSERT_TRUE(first);
+    EXPECT_STREQ(first->GetFieldAsString("role"), "route");
+    EXPECT_NEAR(first->GetFieldAsDouble("length_m"), route.length_m(), 1e-6);
+    double sum_m = 0.0;
+    for (const Segment& s : route.segments) sum_m += s.length_m();
+    EXPECT_NEAR(first->GetFieldAsDouble("length_m"), sum_m, 1e-6);
+    EXPECT_NEAR(first->GetFieldAsDouble("plan_time_s"), 0.25, 1e-12);
+    EXPECT_GE(first->GetFieldIndex("created"), 0);  // OGR reads it as a DateTime; text checked below
+    EXPECT_STREQ(first->GetFieldAsString("generator"), "offroad-planner");
+    const OGRGeometry* geometry = first->GetGeometryRef();
+    ASSERT_NE(geometry, nullptr);
+    ASSERT_EQ(wkbFlatten(geometry->getGeometryType()), wkbLineString);
+    const auto* line = geometry->toLineString();
+    const auto polyline_m = route.polyline_m();
+    ASSERT_EQ(polyline_m.size(), 3u + 4u + 3u - 2u);
+    ASSERT_EQ(line->getNumPoints(), static_cast<int>(polyline_m.size()));
+    for (int i = 0; i < line->getNumPoints(); ++i)
+        expect_point(*line, i, polyline_m[static_cast<std::size_t>(i)]);
+    // lon, lat order (the raster is near 20.5 E, 34.0 S).
+    EXPECT_NEAR(line->getX(0), 20.5, 0.05);
+    EXPECT_NEAR(line->getY(0), -34.0, 0.05);
+
+    const char* kinds[] = {"trail", "offroad", "smoothed"};
+    for (int i = 0; i < 3; ++i) {
+        const OGRFeatureUniquePtr f(layer->GetNextFeature());
+        ASSERT_TRUE(f);
+        EXPECT_STREQ(f->GetFieldAsString("role"), "segment");
+        EXPECT_STREQ(f->GetFieldAsString("kind"), kinds[i]);
+        EXPECT_EQ(f->GetFieldAsInteger("index"), i);
+        const Segment& seg = route.segments[static_cast<std::size_t>(i)];
+        EXPECT_NEAR(f->GetFieldAsDouble("length_m"), seg.length_m(), 1e-6);
+        EXPECT_FALSE(f->IsFieldSetAndNotNull(f->GetFieldIndex("generator")));
+        const auto* seg_line = f->GetGeometryRef()->toLineString();
+        ASSERT_EQ(seg_line->getNumPoints(), static_cast<int>(seg.points_m.size()));
+        for (int k = 0; k < seg_line->getNumPoints(); ++k)
+            expect_point(*seg_line, k, seg.points_m[static_cast<std::size_t>(k)]);
+    }
+    EXPECT_FALSE(OGRFeatureUniquePtr(layer->GetNextFeature()));
+}
+
+TEST_F(RouteExport, GeoJsonRawTextIsRfc7946WithObjectProperties) {
+    const Route route = three_segments();
+    const std::string path = dir_.file("route.geojson");
+    const RouteInfo ri = info();
+    offroad::route::write_geojson(route, frame_, ri, path);
+    const std::string text = read_text(path);
+
+    const auto numbers = coordinate_numbers(text);
+    EXPECT_EQ(numbers.size(), 2u * (8u + 3u + 4u + 3u));
+    std::size_t max_decimals = 0;
+    for (const std::string& n : numbers) max_decimals = std::max(max_decimals, decimals(n));
+    EXPECT_LE(max_decimals, 7u);
+    EXPECT_GE(max_decimals, 5u);  // not rounded to nothing
+
+    const auto j = nlohmann::json::parse(text);
+    EXPECT_EQ(j.at("type"), "FeatureCollection");
+    EXPECT_FALSE(j.contains("crs"));
+    EXPECT_FALSE(j.contains("name"));
+    const auto& features = j.at("features");
+    ASSERT_EQ(features.size(), 4u);
+
+    const auto& props = features[0].at("properties");
+    EXPECT_EQ(props.at("role"), "route");
+    ASSERT_TRUE(props.at("length_by_kind_m").is_object());
+    const auto& by_kind = props.at("length_by_kind_m");
+    EXPECT_EQ(by_kind.size(), 3u);
+    EXPECT_NEAR(by_kind.at("trail").get<double>(), route.segments[0].length_m(), 1e-9);
+    EXPECT_NEAR(by_kind.at("offroad").get<double>(), route.segments[1].length_m(), 1e-9);
+    EXPECT_NEAR(by_kind.at("smoothed").get<double>(), route.segments[2].length_m(), 1e-9);
+    EXPECT_FALSE(by_kind.contains("hybrid_astar"));
+
+    const auto& start = props.at("start");
+    ASSERT_TRUE(start.is_object());
+    EXPECT_NEAR(start.at("lon").get<double>(), ri.start.lon_deg, 1e-7);
+    EXPECT_NEAR(start.at("lat").get<double>(), ri.start.lat_deg, 1e-7);
+    ASSERT_TRUE(start.contains("bearing_deg"));
+    EXPECT_TRUE(start.at("bearing_deg").is_null());
+    const auto& goal = props.at("goal");
+    ASSERT_TRUE(goal.is_object());
+    ASSERT_TRUE(goal.at("bearing_deg").is_number());
+    EXPECT_DOUBLE_EQ(goal.at("bearing_deg").get<double>(), 135.5);
+
+    const auto& parameters = props.at("parameters");
+    ASSERT_TRUE(parameters.is_object());
+    EXPECT_EQ(parameters.at("vehicle"), "landcruiser");
+    EXPECT_EQ(parameters.at("cell_size_m"), "1");
+    EXPECT_EQ(parameters.at("algorithm"), "jps");
+    // Written in the given order.
+    EXPECT_LT(text.find("\"vehicle\""), text.find("\"cell_size_m\""));
+    EXPECT_LT(text.find("\"cell_size_m\""), text.find("\"algorithm\""));
+
+    ASSERT_TRUE(props.at("expanded_nodes").is_number());
+    EXPECT_DOUBLE_EQ(props.at("expanded_nodes").get<double>(), 12345.0);
+    EXPECT_EQ(props.at("created"), "2026-12-13T04:13:26Z");
+    EXPECT_EQ(props.at("generator"), "offroad-planner");
+    EXPECT_FALSE(props.contains("kind"));
+    EXPECT_FALSE(props.contains("index"));
+    EXPECT_EQ(features[0].at("geometry").at("type"), "LineString");
+    EXPECT_EQ(features[0].at("geometry").at("coordinates").size(), 8u);
+
+    const char* kinds[] = {"trail", "offroad", "smoothed"};
+    for (std::size_t i = 0; i < 3; ++i) {
+        const auto& f = features[i + 1];
+        const auto& p = f.at("properties");
+        EXPECT_EQ(p.at("role"), "segment");
+        EXPECT_EQ(p.at("kind"), kinds[i]);
+        EXPECT_EQ(p.at("index"), static_cast<int>(i));
+        EXPECT_TRUE(p.at("length_m").is_number());
+        // Route-level properties are absent (or null) on segments.
+        for (const char* key : {"length_by_kind_m", "start", "goal", "parameters", "created",
+                                "generator", "plan_time_s"})
+            EXPECT_TRUE(!p.contains(key) || p.at(key).is_null()) << key;
+        EXPECT_EQ(f.at("geometry").at("coordinates").size(), route.segments[i].points_m.size());
+        const auto& c0 = f.at("geometry").at("coordinates")[0];
+        EXPECT_NEAR(c0[0].get<double>(), 20.5, 0.05);
+        EXPECT_NEAR(c0[1].get<double>(), -34.0, 0.05);
+    }
+}
+
+TEST_F(RouteExport, GpxReadsBackWithOgrAndIsGpx11) {
+    const Route route = three_segments();
+    const std::string path = dir_.file("route.gpx");
+    offroad::route::write_gpx(route, frame_, info(), path);
+    EXPECT_EQ(other_files(), std::vector<std::string>{"route.gpx"});
+
+    {
+        const DatasetPtr ds = open_vector(path, "GPX");
+        ASSERT_TRUE(ds);
+        OGRLayer* tracks = ds->GetLayerByName("tracks");
+        ASSERT_NE(tracks, nullptr);
+        ASSERT_EQ(tracks->GetFeatureCount(), 1);
+        tracks->ResetReading();
+        const OGRFeatureUniquePtr trk(tracks->GetNextFeature());
+        ASSERT_TRUE(trk);
+        EXPECT_STREQ(trk->GetFieldAsString("name"), "route");
+        EXPECT_NE(std::string(trk->GetFieldAsString("desc")).find("length"), std::string::npos);
+        const OGRGeometry* g = trk->GetGeometryRef();
+        ASSERT_NE(g, nullptr);
+        ASSERT_EQ(wkbFlatten(g->getGeometryType()), wkbMultiLineString);
+        const auto* multi = g->toMultiLineString();
+        ASSERT_EQ(multi->getNumGeometries(), 3);
+        for (int i = 0; i < 3; ++i) {
+            const auto* part = multi->getGeometryRef(i);
+            const Segment& seg = route.segments[static_cast<std::size_t>(i)];
+            ASSERT_EQ(part->getNumPoints(), static_cast<int>(seg.points_m.size()));
+            for (int k = 0; k < part->getNumPoints(); ++k)
+                expect_point(*part, k, seg.points_m[static_cast<std::size_t>(k)]);
+        }
+
+        OGRLayer* routes = ds->GetLayerByName("routes");
+        ASSERT_NE(routes, nullptr);
+        ASSERT_EQ(routes->GetFeatureCount(), 1);
+        routes->ResetReading();
+        const OGRFeatureUniquePtr rte(routes->GetNextFeature());
+        ASSERT_TRUE(rte);
+        const auto* rline = rte->GetGeometryRef()->toLineString();
+        ASSERT_EQ(rline->getNumPoints(), 4);
+        expect_point(*rline, 0, route.segments[0].points_m.front());
+        expect_point(*rline, 1, route.segments[0].points_m.back());
+        expect_point(*rline, 2, route.segments[1].points_m.back());
+        expect_point(*rline, 3, route.segments[2].points_m.back());
+        EXPECT_NEAR(rline->getX(0), 20.5, 0.05);
+        EXPECT_NEAR(rline->getY(0), -34.0, 0.05);
+    }
+
+    // GPX 1.1 root element, and the schema's element order: metadata?, wpt*, rte*, trk*.
+    const std::unique_ptr<CPLXMLNode, XmlDeleter> xml(CPLParseXMLFile(path.c_str()));
+    ASSERT_TRUE(xml);
+    const CPLXMLNode* gpx = CPLGetXMLNode(xml.get(), "=gpx");
+    ASSERT_NE(gpx, nullptr);
+    EXPECT_STREQ(CPLGetXMLValue(gpx, "version", ""), "1.1");
+    EXPECT_STREQ(CPLGetXMLValue(gpx, "xmlns", ""), "http://www.topografix.com/GPX/1/1");
+    EXPECT_STRNE(CPLGetXMLValue(gpx, "creator", ""), "");
+    const std::vector<std::string> order = {"metadata", "wpt", "rte", "trk", "extensions"};
+    std::size_t rank = 0;
+    int rte_count = 0;
+    int trk_count = 0;
+    int trkseg_count = 0;
+    for (const CPLXMLNode* child = gpx->psChild; child != nullptr; child = child->psNext) {
+        if (child->eType != CXT_Element) continue;
+        const std::string name = child->pszValue;
+        std::size_t r = 0;
+        while (r < order.size() && order[r] != name) ++r;
+        ASSERT_LT(r, order.size()) << "unexpected element <" << name << ">";
+        EXPECT_GE(r, rank) << "<" << name << "> out of GPX 1.1 order";
+        rank = r;
+        if (name == "rte") ++rte_count;
+        if (name == "trk") {
+            ++trk_count;
+            for (const CPLXMLNode* s = child->psChild; s != nullptr; s = s->psNext)
+                if (s->eType == CXT_Element && std::string(s->pszValue) == "trkseg") ++trkseg_count;
+        }
+    }
+    EXPECT_EQ(rte_count, 1);
+    EXPECT_EQ(trk_count, 1);
+    EXPECT_EQ(trkseg_count, 3);
+}
+
+TEST_F(RouteExport, MissingDirectoryThrowsNamingThePathAndLeavesNoTempFile) {
+    const Route route = three_segments();
+    for (const std::string name : {"route.geojson", "route.gpx"}) {
+        const std::string path = dir_.file("missing/" + name);
+        try {
+            if (name.ends_with(".gpx"))
+                offroad::route::write_gpx(route, frame_, info(), path);
+            else
+                offroad::route::write_geojson(route, frame_, info(), path);
+            ADD_FAILURE() << "no exception for " << path;
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what.rfind(path + ": cannot be written (", 0), 0u) << what;
+            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+        }
+        EXPECT_TRUE(other_files().empty());
+    }
+}
+
+TEST_F(RouteExport, FailedWriteLeavesExistingFileUnchanged) {
+    Route bad = three_segments();
+    bad.segments[1].points_m[2].x = std::numeric_limits<double>::quiet_NaN();
+    for (const std::string name : {"route.geojson", "route.gpx"}) {
+        const std::string path = dir_.file(name);
+        offroad::test::write_text(path, "old contents\n");
+        const auto write = [&](const Route& r) {
+            if (name.ends_with(".gpx"))
+                offroad::route::write_gpx(r, frame_, info(), path);
+            else
+                offroad::route::write_geojson(r, frame_, info(), path);
+        };
+        try {
+            write(bad);
+            ADD_FAILURE() << "no exception for " << path;
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what.rfind(path + ": cannot be written (", 0), 0u) << what;
+            EXPECT_NE(what.find("segment 1 point 2"), std::string::npos) << what;
+        }
+        EXPECT_EQ(read_text(path), "old contents\n");
+        EXPECT_EQ(other_files(), std::vector<std::string>{name});
+
+        // A good write replaces it.
+        write(three_segments());
+        EXPECT_NE(read_text(path), "old contents\n");
+        EXPECT_EQ(other_files(), std::vector<std::string>{name});
+        fs::remove(path);
+    }
+}
+
+TEST_F(RouteExport, FailedRenameRemovesTheTempFile) {
+    // The target is a non-empty directory: the file is written, then the rename fails.
+    const std::string path = dir_.file("route.geojson");
+    fs::create_directories(path);
+    offroad::test::write_text(dir_.file("route.geojson/keep"), "x");
+    EXPECT_THROW(offroad::route::write_geojson(three_segments(), frame_, info(), path), InputError);
+    EXPECT_EQ(other_files(), (std::vector<std::string>{"route.geojson", "route.geojson/keep"}));
+}
+
+TEST_F(RouteExport, EmptyRouteIsAnInputError) {
+    const std::string path = dir_.file("route.geojson");
+    for (const Route& route : {Route{}, Route{{Segment{SegmentKind::trail, {}}}}}) {
+        try {
+            offroad::route::write_geojson(route, frame_, info(), path);
+            ADD_FAILURE() << "no exception";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("route has no points"), std::string::npos)
+                << e.what();
+        }
+        EXPECT_THROW(offroad::route::write_gpx(route, frame_, info(), dir_.file("route.gpx")),
+                     InputError);
+    }
+    EXPECT_TRUE(other_files().empty());
+}
+
+TEST_F(RouteExport, MetricNameClashIsAnInputError) {
+    RouteInfo ri = info();
+    ri.metrics.emplace_back("length_m", 1.0);
+    EXPECT_THROW(offroad::route::write_geojson(three_segments(), frame_, ri,
+                                               dir_.file("route.geojson")),
+                 InputError);
+    EXPECT_TRUE(other_files().empty());
+}
+
+}  // namespace
