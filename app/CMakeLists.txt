@@ -5,7 +5,15 @@ add_executable(offroad-plan
   cli/main.cpp
   cli/map_options.cpp
   cli/info_command.cpp
+  cli/plan_command.cpp
+  cli/grid_command.cpp
 )
 target_link_libraries(offroad-plan PRIVATE planner_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(offroad-plan PRIVATE ${OFFROAD_WARNINGS})
+target_compile_definitions(offroad-plan PRIVATE OFFROAD_VERSION="${PROJECT_VERSION}")
 install(TARGETS offroad-plan RUNTIME DESTINATION bin)
+
+add_executable(offroad-bench bench/main.cpp cli/map_options.cpp)
+target_link_libraries(offroad-bench PRIVATE planner_core CLI11::CLI11)
+target_compile_options(offroad-bench PRIVATE ${OFFROAD_WARNINGS})
+install(TARGETS offroad-bench RUNTIME DESTINATION bin)

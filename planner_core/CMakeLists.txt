@@ -11,6 +11,16 @@ add_library(planner_core STATIC
   src/intermediate_map.cpp
   src/map_builder.cpp
   src/grid_writer.cpp
+  src/search/occupancy.cpp
+  src/search/distance_transform.cpp
+  src/search/astar.cpp
+  src/search/jps.cpp
+  src/search/movingai.cpp
+  src/trails/network.cpp
+  src/trails/snap.cpp
+  src/trails/router.cpp
+  src/planner/planner.cpp
+  src/planner/pair_sampler.cpp
   src/route/route.cpp
   src/route/export.cpp
 )

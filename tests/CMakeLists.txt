@@ -24,3 +24,8 @@ if(Python3_FOUND)
   add_test(NAME mapgen_check_demo
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/mapgen/check_map.py ${OFFROAD_DEMO_DIR})
 endif()
+
+# The vector route checker as a command for the benchmarks (not installed).
+add_executable(offroad-route-check route_check_main.cpp core/route_checker.cpp)
+target_link_libraries(offroad-route-check PRIVATE planner_core)
+target_compile_options(offroad-route-check PRIVATE ${OFFROAD_WARNINGS})

@@ -5,7 +5,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "grid_command.hpp"
 #include "info_command.hpp"
+#include "plan_command.hpp"
 #include "offroad/common/error.hpp"
 
 int main(int argc, char** argv) {
@@ -13,13 +15,15 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     int exit_code = 0;
     offroad::cli::register_info_command(app, exit_code);
+    offroad::cli::register_grid_command(app, exit_code);
+    offroad::cli::register_plan_command(app, exit_code);
     if (argc > 1 && argv[1][0] != '-') {
         const std::string command = argv[1];
         bool known = false;
         for (const auto* sub : app.get_subcommands({})) known = known || sub->get_name() == command;
         if (!known) {
             std::cerr << "offroad-plan: error: unknown command '" << command
-                      << "' (commands: info; see --help)\n";
+                      << "' (commands: info, plan, grid; see --help)\n";
             return 2;
         }
     }

@@ -1,0 +1,63 @@
+// offroad-bench: benchmark helpers. `pairs` samples seeded random start/goal pairs in free space
+// on a map (CSV in the format of `offroad-plan plan --pairs`).
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "../cli/map_options.hpp"
+#include "offroad/common/error.hpp"
+#include "offroad/planner/pair_sampler.hpp"
+#include "offroad/search/occupancy.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"offroad-bench: benchmark helpers for offroad-planner"};
+    app.require_subcommand(1);
+    offroad::cli::MapOptions map;
+    std::size_t count = 100;
+    double min_distance_m = 1000.0;
+    double clearance_m = 1.2;
+    std::uint64_t seed = 1;
+    std::string out;
+    CLI::App* pairs = app.add_subcommand("pairs", "Sample start/goal pairs in free space");
+    map.add_to(*pairs);
+    pairs->add_option("--count", count, "Number of pairs (default 100)");
+    pairs->add_option("--min-distance", min_distance_m, "Minimum start-goal distance in metres (default 1000)");
+    pairs->add_option("--clearance", clearance_m, "Both ends at least this far from obstacles, metres (default 1.2)");
+    pairs->add_option("--seed", seed, "Random seed (default 1)");
+    pairs->add_option("--out", out, "CSV file (default: stdout)");
+    try {
+        app.parse(argc, argv);
+        const auto loaded = offroad::cli::load_map(map);
+        const auto& builder = *loaded.builder;
+        const auto grid = offroad::search::OccupancyGrid::from_map(builder.map(), clearance_m);
+        const auto sampled = offroad::planner::sample_pairs(grid, builder.frame().grid(), count, min_distance_m, seed);
+        if (sampled.size() < count)
+            throw offroad::common::InputError("only " + std::to_string(sampled.size()) + " of " +
+                                              std::to_string(count) + " pairs could be sampled");
+        std::ofstream file;
+        if (!out.empty()) {
+            file.open(out);
+            if (!file) throw offroad::common::InputError(out + ": cannot be written");
+        }
+        std::ostream& os = out.empty() ? std::cout : file;
+        os << "start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing\n";
+        char line[160];
+        for (const auto& p : sampled) {
+            const auto s = builder.frame().planning_to_wgs84(p.start_m.x, p.start_m.y);
+            const auto g = builder.frame().planning_to_wgs84(p.goal_m.x, p.goal_m.y);
+            if (!s || !g) throw offroad::common::InputError("a sampled point cannot be projected to WGS 84");
+            std::snprintf(line, sizeof line, "%.7f,%.7f,%.1f,%.7f,%.7f,%.1f\n", s->x, s->y, p.start_bearing_deg,
+                          g->x, g->y, p.goal_bearing_deg);
+            os << line;
+        }
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const offroad::common::InputError& e) {
+        std::cerr << "offroad-bench: error: " << e.what() << "\n";
+        return 2;
+    }
+}

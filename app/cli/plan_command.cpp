@@ -1,0 +1,252 @@
+#include "plan_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "map_options.hpp"
+#include "offroad/common/error.hpp"
+#include "offroad/planner/planner.hpp"
+#include "offroad/route/export.hpp"
+
+namespace offroad::cli {
+
+using common::InputError;
+
+namespace {
+
+struct PlanOptions {
+    MapOptions map;
+    std::string start;
+    std::string goal;
+    std::string pairs;
+    std::string out_dir;
+    bool no_trails = false;
+    std::string search = "jps";
+    std::string trail_method = "graph";
+    double clearance_m = 1.2;
+    double time_limit_s = 10.0;
+    double offroad_cost = 1.5;
+    std::string out;
+    std::string gpx;
+    bool json = false;
+};
+
+route::Endpoint parse_endpoint(const std::string& text, const char* what) {
+    std::vector<double> v;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        if (item.empty() && v.size() == 2) break;  // "lon,lat," = no bearing
+        char* end = nullptr;
+        const double d = std::strtod(item.c_str(), &end);
+        if (end == item.c_str() || *end != '\0' || !std::isfinite(d))
+            throw InputError(std::string("--") + what + " " + text + ": expected LON,LAT[,BEARING] in degrees");
+        v.push_back(d);
+    }
+    if (v.size() < 2 || v.size() > 3)
+        throw InputError(std::string("--") + what + " " + text + ": expected LON,LAT[,BEARING] in degrees");
+    if (std::abs(v[0]) > 180.0 || std::abs(v[1]) > 90.0)
+        throw InputError(std::string("--") + what + " " + text + ": longitude or latitude out of range");
+    route::Endpoint e{v[0], v[1], std::nullopt};
+    if (v.size() == 3) e.bearing_deg = std::fmod(std::fmod(v[2], 360.0) + 360.0, 360.0);
+    return e;
+}
+
+struct PairRow {
+    route::Endpoint start;
+    route::Endpoint goal;
+};
+
+std::vector<PairRow> read_pairs(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": pairs file cannot be opened");
+    std::string line;
+    auto strip = [](std::string& s) {
+        while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) s.pop_back();
+    };
+    if (!std::getline(in, line)) throw InputError(path + ": pairs file is empty");
+    strip(line);
+    if (line != "start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing")
+        throw InputError(path + ": header must be start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing");
+    std::vector<PairRow> rows;
+    int number = 1;
+    while (std::getline(in, line)) {
+        ++number;
+        strip(line);
+        if (line.empty()) continue;
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        std::string item;
+        while (std::getline(ss, item, ',')) f.push_back(item);
+        if (line.back() == ',') f.emplace_back();
+        if (f.size() != 6) throw InputError(path + ": line " + std::to_string(number) + ": expected 6 fields");
+        try {
+            rows.push_back({parse_endpoint(f[0] + "," + f[1] + (f[2].empty() ? "" : "," + f[2]), "start"),
+                            parse_endpoint(f[3] + "," + f[4] + (f[5].empty() ? "" : "," + f[5]), "goal")});
+        } catch (const InputError& e) {
+            throw InputError(path + ": line " + std::to_string(number) + ": " + e.what());
+        }
+    }
+    return rows;
+}
+
+planner::Pose to_pose(const geo::PlanningFrame& frame, const route::Endpoint& e, const char* what) {
+    const auto p = frame.wgs84_to_planning(e.lon_deg, e.lat_deg);
+    if (!p) throw InputError(std::string(what) + " cannot be projected to the planning CRS");
+    return {*p, e.bearing_deg};
+}
+
+nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_build_s) {
+    nlohmann::ordered_json j;
+    j["ok"] = r.ok();
+    j["status"] = std::string(planner::to_string(r.status));
+    j["error"] = r.ok() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.error);
+    j["length_m"] = r.ok() ? r.route.length_m() : 0.0;
+    nlohmann::ordered_json by_kind = nlohmann::ordered_json::object();
+    for (const auto& [kind, m] : r.route.length_by_kind_m()) by_kind[std::string(route::to_string(kind))] = m;
+    j["length_by_kind_m"] = by_kind;
+    j["used_trails"] = r.used_trails;
+    nlohmann::ordered_json t;
+    t["map_build"] = map_build_s;
+    for (const auto& [stage, s] : r.times.stages()) t[stage] = s;
+    j["times_s"] = t;
+    j["expanded"] = r.expanded;
+    j["segments"] = r.route.segments.size();
+    return j;
+}
+
+route::RouteInfo route_info(const PlanOptions& o, const route::Endpoint& s, const route::Endpoint& g,
+                            const planner::PlanResult& r, double cell_size_m) {
+    route::RouteInfo info;
+    info.start = s;
+    info.goal = g;
+    info.parameters = {{"search", o.search},
+                       {"trail_method", o.no_trails ? "none" : o.trail_method},
+                       {"use_trails", o.no_trails ? "false" : "true"},
+                       {"clearance_m", std::to_string(o.clearance_m)},
+                       {"offroad_cost_factor", std::to_string(o.offroad_cost)},
+                       {"cell_size_m", std::to_string(cell_size_m)},
+                       {"time_limit_s", std::to_string(o.time_limit_s)}};
+    info.metrics = {{"plan_time_s", r.times.get("total")}};
+    info.generator = "offroad-plan " OFFROAD_VERSION;
+    return info;
+}
+
+int run_plan(const PlanOptions& o) {
+    planner::PlannerParams params;
+    params.use_trails = !o.no_trails;
+    params.clearance_m = o.clearance_m;
+    params.time_limit_s = o.time_limit_s;
+    params.offroad_cost_factor = o.offroad_cost;
+    if (!(o.offroad_cost >= 1.0)) throw InputError("--offroad-cost must be 1 or more");
+    if (!(o.clearance_m >= 0.0)) throw InputError("--clearance must be zero or more metres");
+    if (!(o.time_limit_s > 0.0)) throw InputError("--time-limit must be positive seconds");
+    if (o.search == "jps") params.search = planner::SearchMethod::jps;
+    else if (o.search == "astar") params.search = planner::SearchMethod::astar;
+    else throw InputError("--search " + o.search + ": expected jps or astar");
+    if (o.trail_method == "graph") params.trail_method = trails::TrailMethod::graph;
+    else if (o.trail_method == "wavefront") params.trail_method = trails::TrailMethod::wavefront;
+    else throw InputError("--trail-method " + o.trail_method + ": expected graph or wavefront");
+    const bool batch = !o.pairs.empty();
+    if (batch == (!o.start.empty() || !o.goal.empty()))
+        throw InputError(batch ? "--pairs cannot be combined with --start/--goal"
+                               : "--start and --goal are required (or --pairs FILE.csv)");
+    if (!batch && (o.start.empty() || o.goal.empty()))
+        throw InputError("--start and --goal are both required");
+    std::vector<PairRow> rows;
+    if (batch) {
+        rows = read_pairs(o.pairs);
+        if (!o.out_dir.empty()) {
+            std::error_code ec;
+            std::filesystem::create_directories(o.out_dir, ec);
+            if (ec) throw InputError(o.out_dir + ": cannot create directory (" + ec.message() + ")");
+        }
+    } else {
+        rows.push_back({parse_endpoint(o.start, "start"), parse_endpoint(o.goal, "goal")});
+    }
+
+    LoadedMap m = load_map(o.map);
+    for (const auto& w : m.diagnostics.warnings) std::cerr << "offroad-plan: warning: " << w << "\n";
+    const double map_build_s = m.times.total_s();
+    planner::Planner planner(*m.builder);
+    const auto& frame = m.builder->frame();
+    int failures = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const auto start = to_pose(frame, rows[i].start, "start");
+        const auto goal = to_pose(frame, rows[i].goal, "goal");
+        const planner::PlanResult r = planner.plan(start, goal, params);
+        if (!r.ok()) ++failures;
+        const auto info = route_info(o, rows[i].start, rows[i].goal, r, m.builder->map().cell_size_m());
+        if (batch) {
+            if (r.ok() && !o.out_dir.empty()) {
+                char name[48];
+                std::snprintf(name, sizeof name, "route_%03zu.geojson", i);
+                route::write_geojson(r.route, frame, info, (std::filesystem::path(o.out_dir) / name).string());
+            }
+            auto j = result_json(r, i == 0 ? map_build_s : 0.0);
+            nlohmann::ordered_json line;
+            line["index"] = i;
+            for (auto& [k, v] : j.items()) line[k] = v;
+            line["peak_rss_mb"] = common::peak_rss_mb();
+            std::cout << line.dump() << std::endl;
+            continue;
+        }
+        if (r.ok()) {
+            if (!o.out.empty()) route::write_geojson(r.route, frame, info, o.out);
+            if (!o.gpx.empty()) route::write_gpx(r.route, frame, info, o.gpx);
+        }
+        auto j = result_json(r, map_build_s);
+        j["peak_rss_mb"] = common::peak_rss_mb();
+        if (o.json) {
+            std::cout << j.dump(2) << "\n";
+        } else if (r.ok()) {
+            std::printf("route     %.1f m in %zu segments (", r.route.length_m(), r.route.segments.size());
+            bool first = true;
+            for (const auto& [kind, len] : r.route.length_by_kind_m()) {
+                std::printf("%s%s %.1f m", first ? "" : ", ", std::string(route::to_string(kind)).c_str(), len);
+                first = false;
+            }
+            std::printf(")\n");
+            std::printf("times (s)  map_build %.3f", map_build_s);
+            for (const auto& [stage, s] : r.times.stages()) std::printf("  %s %.3f", stage.c_str(), s);
+            std::printf("\nexpanded  %zu\npeak RSS  %.1f MB\n", r.expanded, common::peak_rss_mb());
+            if (!o.out.empty()) std::printf("wrote     %s\n", o.out.c_str());
+            if (!o.gpx.empty()) std::printf("wrote     %s\n", o.gpx.c_str());
+        }
+        if (!r.ok()) std::cerr << "offroad-plan: no route: " << r.error << "\n";
+    }
+    return failures == 0 ? 0 : 3;
+}
+
+}  // namespace
+
+void register_plan_command(CLI::App& app, int& exit_code) {
+    auto opt = std::make_shared<PlanOptions>();
+    CLI::App* sub = app.add_subcommand("plan", "Plan a route (or a batch of routes) on a map");
+    opt->map.add_to(*sub);
+    sub->add_option("--start", opt->start, "Start LON,LAT[,BEARING] (degrees; bearing clockwise from north)");
+    sub->add_option("--goal", opt->goal, "Goal LON,LAT[,BEARING]");
+    sub->add_option("--pairs", opt->pairs,
+                    "Batch: CSV with header start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing");
+    sub->add_option("--out-dir", opt->out_dir, "Batch: write DIR/route_NNN.geojson per routed pair");
+    sub->add_flag("--no-trails", opt->no_trails, "Purely off-road: ignore the trail network");
+    sub->add_option("--search", opt->search, "Off-road search: jps (default) or astar");
+    sub->add_option("--trail-method", opt->trail_method, "Trail routing: graph (default) or wavefront");
+    sub->add_option("--clearance", opt->clearance_m, "Required clearance from obstacles in metres (default 1.2)");
+    sub->add_option("--time-limit", opt->time_limit_s, "Time limit per query in seconds (default 10)");
+    sub->add_option("--offroad-cost", opt->offroad_cost,
+                    "Cost of an off-road metre relative to a trail metre (default 1.5; 1 = shortest)");
+    sub->add_option("--out", opt->out, "Write the route as GeoJSON");
+    sub->add_option("--gpx", opt->gpx, "Write the route as GPX 1.1");
+    sub->add_flag("--json", opt->json, "Print one JSON object");
+    sub->callback([opt, &exit_code] { exit_code = run_plan(*opt); });
+}
+
+}  // namespace offroad::cli

@@ -1,0 +1,89 @@
+#pragma once
+// Planner: the global route from a start to a goal pose on a built map — snapping to the trail
+// network (Algorithm 1), trail routing (wavefront or graph), off-trail legs by JPS or A*, or a
+// purely off-road route — returned as a route::Route with stage timings.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "offroad/common/stats.hpp"
+#include "offroad/geo/frame.hpp"
+#include "offroad/map/map_builder.hpp"
+#include "offroad/route/route.hpp"
+#include "offroad/search/grid_search.hpp"
+#include "offroad/search/occupancy.hpp"
+#include "offroad/trails/network.hpp"
+#include "offroad/trails/router.hpp"
+#include "offroad/trails/snap.hpp"
+
+namespace offroad::planner {
+
+enum class SearchMethod { jps, astar };
+
+/// Everything that shapes a plan. Defaults in brackets.
+struct PlannerParams {
+    double clearance_m = 1.2;   ///< [1.2] required distance from any blocked cell (half width + margin)
+    bool use_trails = true;     ///< [true] false: purely off-road (the paper's "without road network")
+    SearchMethod search = SearchMethod::jps;                   ///< [jps] for the off-road legs
+    trails::TrailMethod trail_method = trails::TrailMethod::graph;  ///< [graph]
+    int wavefront_downsample = 8;  ///< [8] d_f of the wavefront method
+    /// [1.5] cost of one metre off-road relative to one metre on the network (1..5): the route
+    /// minimises trail metres + factor x off-road metres, so trails are followed where that
+    /// helps. 1 = plain shortest length (the paper's choice of candidate pair).
+    double offroad_cost_factor = 1.5;
+    bool compare_direct = true;    ///< [true] also consider the purely off-road route by cost
+    double time_limit_s = 10.0;    ///< [10] per query
+    trails::NetworkParams network;
+    trails::SnapParams snap;
+};
+
+/// A pose in planning coordinates; the bearing is carried along for the export.
+struct Pose {
+    geo::XY position_m;
+    std::optional<double> bearing_deg;  ///< compass bearing, degrees clockwise from north
+};
+
+enum class PlanStatus { ok, start_blocked, goal_blocked, unreachable, time_limit, cancelled };
+std::string_view to_string(PlanStatus s);
+
+struct PlanResult {
+    PlanStatus status = PlanStatus::unreachable;
+    std::string error;  ///< one line, when not ok
+    route::Route route;
+    common::StageTimes times;  ///< query stages; "prepare" when derived structures were (re)built
+    std::size_t expanded = 0;  ///< search expansions, all searches together
+    bool used_trails = false;
+    std::vector<geo::XY> start_candidates;  ///< Algorithm 1 output, grid coordinates
+    std::vector<geo::XY> goal_candidates;
+
+    bool ok() const { return status == PlanStatus::ok; }
+};
+
+/// Plans on one MapBuilder's map. Caches the clearance grid and the trail network, and rebuilds
+/// them when the map's revision or the parameters that shape them change. Not thread-safe: one
+/// Planner per thread.
+class Planner {
+public:
+    explicit Planner(const map::MapBuilder& builder);
+    ~Planner();
+    Planner(const Planner&) = delete;
+    Planner& operator=(const Planner&) = delete;
+
+    PlanResult plan(const Pose& start, const Pose& goal, const PlannerParams& params,
+                    const std::atomic<bool>* cancel = nullptr);
+
+    /// Builds the derived structures for these parameters now (also done lazily by plan).
+    void prepare(const PlannerParams& params, common::StageTimes* times = nullptr);
+    /// Bytes of the cached structures (clearance grid, network, wavefront raster, workspace).
+    std::size_t memory_bytes() const;
+
+private:
+    struct Cache;
+    const map::MapBuilder& builder_;
+    std::unique_ptr<Cache> cache_;
+};
+
+}  // namespace offroad::planner

@@ -1,0 +1,62 @@
+#pragma once
+// Trail routing between candidate points: the paper's wavefront distance map on a downsampled
+// trail raster (§3.4), and the vector-graph Dijkstra beside it. Both pick, over every start and
+// goal candidate pair, the one with the least total cost (off-trail legs + trail).
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "offroad/geo/frame.hpp"
+#include "offroad/search/occupancy.hpp"
+#include "offroad/trails/network.hpp"
+
+namespace offroad::trails {
+
+enum class TrailMethod { graph, wavefront };
+
+/// Candidates on the network with the cost (cells) of the off-trail leg to or from each.
+struct TrailQuery {
+    std::vector<std::uint32_t> start_nodes;
+    std::vector<double> start_cost_cells;
+    std::vector<std::uint32_t> goal_nodes;
+    std::vector<double> goal_cost_cells;
+};
+
+struct TrailPath {
+    bool found = false;
+    std::size_t start_choice = 0;  ///< index into TrailQuery::start_nodes
+    std::size_t goal_choice = 0;   ///< index into TrailQuery::goal_nodes
+    double length_cells = 0.0;     ///< trail part only
+    double total_cells = 0.0;      ///< start leg + trail + goal leg
+    std::vector<geo::XY> points;   ///< grid coordinates, start candidate to goal candidate
+    std::size_t expanded = 0;
+};
+
+/// Multi-source Dijkstra on the network graph: exact polyline lengths along the lines.
+TrailPath route_on_graph(const TrailNetwork& network, const TrailQuery& query);
+
+/// The paper's §3.4: the trail raster (cells the usable network passes through) downsampled by
+/// d_f, a wavefront (Dijkstra) distance map over it from the start candidates, the best pair by
+/// total cost, a nanoflann KD-tree from full-resolution points to downsampled trail cells, and
+/// the full-resolution trail path by Dijkstra on trail cells inside the corridor of the
+/// downsampled path (falling back to all trail cells).
+class WavefrontRouter {
+public:
+    /// downsample: d_f [8] (1..32).
+    WavefrontRouter(const TrailNetwork& network, const search::OccupancyGrid& grid, int downsample = 8);
+    ~WavefrontRouter();
+    WavefrontRouter(const WavefrontRouter&) = delete;
+    WavefrontRouter& operator=(const WavefrontRouter&) = delete;
+
+    TrailPath route(const TrailQuery& query) const;
+    std::size_t trail_cell_count() const;
+    std::size_t coarse_cell_count() const;
+    std::size_t memory_bytes() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace offroad::trails

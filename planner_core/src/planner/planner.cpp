@@ -1,0 +1,316 @@
+#include "offroad/planner/planner.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace offroad::planner {
+
+using geo::XY;
+using search::Cell;
+using search::SearchStatus;
+
+std::string_view to_string(PlanStatus s) {
+    switch (s) {
+        case PlanStatus::ok: return "ok";
+        case PlanStatus::start_blocked: return "start_blocked";
+        case PlanStatus::goal_blocked: return "goal_blocked";
+        case PlanStatus::unreachable: return "unreachable";
+        case PlanStatus::time_limit: return "time_limit";
+        case PlanStatus::cancelled: return "cancelled";
+    }
+    return "?";
+}
+
+struct Planner::Cache {
+    std::uint64_t grid_revision = UINT64_MAX;
+    double clearance_m = -1.0;
+    std::unique_ptr<search::OccupancyGrid> grid;
+    bool network_fresh = false;
+    trails::NetworkParams network_params;
+    std::unique_ptr<trails::TrailNetwork> network;
+    int downsample = 0;
+    std::unique_ptr<trails::WavefrontRouter> wavefront;
+    search::SearchWorkspace workspace;
+};
+
+Planner::Planner(const map::MapBuilder& builder) : builder_(builder), cache_(std::make_unique<Cache>()) {}
+Planner::~Planner() = default;
+
+void Planner::prepare(const PlannerParams& p, common::StageTimes* times) {
+    Cache& c = *cache_;
+    common::Stopwatch sw;
+    if (!c.grid || c.grid_revision != builder_.revision() || c.clearance_m != p.clearance_m) {
+        c.grid = std::make_unique<search::OccupancyGrid>(
+            search::OccupancyGrid::from_map(builder_.map(), p.clearance_m));
+        c.grid_revision = builder_.revision();
+        c.clearance_m = p.clearance_m;
+        c.network.reset();
+        c.wavefront.reset();
+        if (times != nullptr) times->add("clearance_grid", sw.elapsed_s());
+        sw.restart();
+    }
+    if (!p.use_trails) return;
+    const bool same_net = c.network && c.network_params.include_roads == p.network.include_roads &&
+                          c.network_params.point_spacing_m == p.network.point_spacing_m &&
+                          c.network_params.junction_snap_m == p.network.junction_snap_m;
+    if (!same_net) {
+        c.network = std::make_unique<trails::TrailNetwork>(builder_, *c.grid, p.network);
+        c.network_params = p.network;
+        c.wavefront.reset();
+        if (times != nullptr) times->add("trail_network", sw.elapsed_s());
+        sw.restart();
+    }
+    if (p.trail_method == trails::TrailMethod::wavefront &&
+        (!c.wavefront || c.downsample != p.wavefront_downsample)) {
+        c.wavefront = std::make_unique<trails::WavefrontRouter>(*c.network, *c.grid, p.wavefront_downsample);
+        c.downsample = p.wavefront_downsample;
+        if (times != nullptr) times->add("wavefront_raster", sw.elapsed_s());
+    }
+}
+
+std::size_t Planner::memory_bytes() const {
+    const Cache& c = *cache_;
+    std::size_t b = c.workspace.memory_bytes();
+    if (c.grid) b += c.grid->memory_bytes();
+    if (c.network) b += c.network->memory_bytes();
+    if (c.wavefront) b += c.wavefront->memory_bytes();
+    return b;
+}
+
+namespace {
+
+std::string where(const geo::PlanningFrame& frame, const XY& p_m) {
+    char buf[64];
+    if (const auto ll = frame.planning_to_wgs84(p_m.x, p_m.y))
+        std::snprintf(buf, sizeof buf, "(%.6f, %.6f)", ll->x, ll->y);
+    else
+        std::snprintf(buf, sizeof buf, "(x %.1f m, y %.1f m)", p_m.x, p_m.y);
+    return buf;
+}
+
+std::string what_blocks(map::CellClass c) {
+    switch (c) {
+        case map::CellClass::obstacle: return "a building or other obstacle";
+        case map::CellClass::water: return "water";
+        case map::CellClass::tree: return "a tree";
+        case map::CellClass::restricted: return "a restricted (keep-out) area";
+        case map::CellClass::outside: return "no map data (outside the raster)";
+        default: return "free ground";
+    }
+}
+
+/// Why a pose's cell is not usable, or "" if it is.
+std::string diagnose(const map::IntermediateMap& m, const search::OccupancyGrid& grid, const Cell& cell,
+                     double clearance_m) {
+    if (!m.contains(cell.x, cell.y)) return "is outside the map";
+    const map::CellClass cls = m.at(cell.x, cell.y);
+    if (!map::is_traversable(cls)) return "is inside " + what_blocks(cls);
+    if (grid.free(cell.x, cell.y)) return "";
+    // Traversable but too close to something: find the nearest blocking cell.
+    const int r = static_cast<int>(std::ceil(clearance_m / m.cell_size_m())) + 1;
+    double best = std::numeric_limits<double>::max();
+    map::CellClass best_cls = map::CellClass::outside;
+    for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+            const int x = cell.x + dx;
+            const int y = cell.y + dy;
+            const map::CellClass c = m.contains(x, y) ? m.at(x, y) : map::CellClass::outside;
+            if (map::is_traversable(c)) continue;
+            const double d = std::hypot(dx, dy) * m.cell_size_m();
+            if (d < best) {
+                best = d;
+                best_cls = c;
+            }
+        }
+    }
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "is %.1f m from %s, closer than the %.1f m clearance", best,
+                  what_blocks(best_cls).c_str(), clearance_m);
+    return buf;
+}
+
+/// Cell path -> polyline of its turning points (cell centres), grid coordinates.
+std::vector<XY> corners(const std::vector<Cell>& path) {
+    std::vector<XY> out;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        if (i > 0 && i + 1 < path.size()) {
+            const int dx0 = path[i].x - path[i - 1].x;
+            const int dy0 = path[i].y - path[i - 1].y;
+            const int dx1 = path[i + 1].x - path[i].x;
+            const int dy1 = path[i + 1].y - path[i].y;
+            if (dx0 == dx1 && dy0 == dy1) continue;
+        }
+        out.push_back({path[i].x + 0.5, path[i].y + 0.5});
+    }
+    return out;
+}
+
+/// A leg as a polyline from exactly `from` (inside the path's first cell) to exactly `to`
+/// (inside its last cell) through the path's turning points.
+std::vector<XY> leg_polyline(const std::vector<Cell>& path, const XY& from, const XY& to) {
+    std::vector<XY> c = corners(path);
+    std::vector<XY> out{from};
+    for (std::size_t i = 1; i + 1 < c.size(); ++i) out.push_back(c[i]);
+    out.push_back(to);
+    return out;
+}
+
+Cell cell_of(const XY& g) {
+    return {static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))};
+}
+
+}  // namespace
+
+PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParams& p,
+                         const std::atomic<bool>* cancel) {
+    PlanResult res;
+    prepare(p, &res.times);
+    Cache& c = *cache_;
+    const auto& frame = builder_.frame();
+    const auto& grid_spec = frame.grid();
+    const auto& m = builder_.map();
+    const double factor = std::max(1.0, p.offroad_cost_factor);
+    common::Stopwatch total;
+    const double deadline = p.time_limit_s;
+    auto limits = [&]() {
+        search::SearchLimits l;
+        l.time_limit_s = std::max(0.0, deadline - total.elapsed_s());
+        l.cancel = cancel;
+        return l;
+    };
+    auto search = [&](Cell a, Cell b) {
+        auto r = p.search == SearchMethod::jps ? search::jps(*c.grid, a, b, c.workspace, limits())
+                                               : search::astar(*c.grid, a, b, c.workspace, limits());
+        res.expanded += r.expanded;
+        return r;
+    };
+    auto fail = [&](PlanStatus s, std::string why) {
+        res.status = s;
+        res.error = std::move(why);
+        res.route = {};
+        res.times.add("total", total.elapsed_s());
+        return res;
+    };
+
+    const auto cancelled = [&] { return cancel != nullptr && cancel->load(); };
+    if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
+
+    const XY sg = grid_spec.planning_to_grid(start.position_m.x, start.position_m.y);
+    const XY gg = grid_spec.planning_to_grid(goal.position_m.x, goal.position_m.y);
+    const Cell sc = cell_of(sg);
+    const Cell gc = cell_of(gg);
+    if (auto why = diagnose(m, *c.grid, sc, p.clearance_m); !why.empty())
+        return fail(PlanStatus::start_blocked, "start " + where(frame, start.position_m) + " " + why);
+    if (auto why = diagnose(m, *c.grid, gc, p.clearance_m); !why.empty())
+        return fail(PlanStatus::goal_blocked, "goal " + where(frame, goal.position_m) + " " + why);
+
+    // Candidate routes as polylines in grid coordinates, each piece with its kind.
+    struct Piece {
+        route::SegmentKind kind;
+        std::vector<XY> pts;
+    };
+    std::vector<Piece> best_route;
+    double best_len = std::numeric_limits<double>::infinity();
+    SearchStatus worst = SearchStatus::no_path;
+    auto note_failure = [&](SearchStatus s) {
+        if (s == SearchStatus::time_limit || s == SearchStatus::cancelled) worst = s;
+    };
+
+    if (p.use_trails && c.network && c.network->usable_count() > 0) {
+        common::Stopwatch sw;
+        const auto ss = trails::snap_to_network(*c.network, sg, gg, p.snap);
+        const auto gs = trails::snap_to_network(*c.network, gg, sg, p.snap);
+        res.start_candidates = ss.points;
+        res.goal_candidates = gs.points;
+        res.times.add("snap", sw.elapsed_s());
+        sw.restart();
+        trails::TrailQuery q;
+        std::vector<search::SearchResult> start_legs;
+        std::vector<search::SearchResult> goal_legs;
+        for (std::size_t i = 0; i < ss.nodes.size(); ++i) {
+            if (ss.nodes[i] == UINT32_MAX) continue;
+            auto r = search(sc, cell_of(ss.points[i]));
+            note_failure(r.status);
+            if (r.status != SearchStatus::found) continue;
+            q.start_nodes.push_back(ss.nodes[i]);
+            q.start_cost_cells.push_back(factor * r.length_cells);
+            start_legs.push_back(std::move(r));
+        }
+        for (std::size_t j = 0; j < gs.nodes.size(); ++j) {
+            if (gs.nodes[j] == UINT32_MAX) continue;
+            auto r = search(cell_of(gs.points[j]), gc);
+            note_failure(r.status);
+            if (r.status != SearchStatus::found) continue;
+            q.goal_nodes.push_back(gs.nodes[j]);
+            q.goal_cost_cells.push_back(factor * r.length_cells);
+            goal_legs.push_back(std::move(r));
+        }
+        res.times.add("legs", sw.elapsed_s());
+        sw.restart();
+        if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
+        if (!q.start_nodes.empty() && !q.goal_nodes.empty()) {
+            const trails::TrailPath tp = p.trail_method == trails::TrailMethod::graph
+                                             ? trails::route_on_graph(*c.network, q)
+                                             : c.wavefront->route(q);
+            res.expanded += tp.expanded;
+            if (tp.found) {
+                // Join exactly at the network points; begin and end exactly at the poses.
+                auto leg_s = leg_polyline(start_legs[tp.start_choice].path, sg, tp.points.front());
+                auto leg_g = leg_polyline(goal_legs[tp.goal_choice].path, tp.points.back(), gg);
+                best_route = {{route::SegmentKind::offroad, std::move(leg_s)},
+                              {route::SegmentKind::trail, tp.points},
+                              {route::SegmentKind::offroad, std::move(leg_g)}};
+                best_len = tp.total_cells;
+                res.used_trails = true;
+            }
+        }
+        res.times.add("trail_routing", sw.elapsed_s());
+    }
+    // Purely off-road, or as a comparison when it may be shorter than the trail route.
+    const bool try_direct = !p.use_trails || best_route.empty() ||
+                            (p.compare_direct && factor * search::octile_distance(sc, gc) < best_len);
+    if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
+    if (try_direct) {
+        common::Stopwatch sw;
+        const auto r = search(sc, gc);
+        note_failure(r.status);
+        if (r.status == SearchStatus::found && factor * r.length_cells < best_len) {
+            best_route = {{route::SegmentKind::offroad, leg_polyline(r.path, sg, gg)}};
+            best_len = factor * r.length_cells;
+            res.used_trails = false;
+        }
+        res.times.add("direct", sw.elapsed_s());
+    }
+    if (best_route.empty()) {
+        if (worst == SearchStatus::cancelled) return fail(PlanStatus::cancelled, "planning was cancelled");
+        if (worst == SearchStatus::time_limit) {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "no route within the %.1f s time limit", p.time_limit_s);
+            return fail(PlanStatus::time_limit, buf);
+        }
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " with %.2f m clearance", p.clearance_m);
+        return fail(PlanStatus::unreachable, "goal " + where(frame, goal.position_m) +
+                                                 " is unreachable from start " +
+                                                 where(frame, start.position_m) + buf);
+    }
+    // To planning metres.
+    for (auto& piece : best_route) {
+        route::Segment seg;
+        seg.kind = piece.kind;
+        for (const auto& q : piece.pts) seg.points_m.push_back(grid_spec.grid_to_planning(q.x, q.y));
+        if (seg.points_m.size() >= 2 && seg.length_m() > 0.0) res.route.segments.push_back(std::move(seg));
+    }
+    if (res.route.segments.empty()) {  // start and goal in the same spot
+        route::Segment seg;
+        seg.kind = route::SegmentKind::offroad;
+        seg.points_m = {start.position_m, goal.position_m};
+        res.route.segments.push_back(std::move(seg));
+    }
+    res.status = PlanStatus::ok;
+    res.times.add("total", total.elapsed_s());
+    return res;
+}
+
+}  // namespace offroad::planner

@@ -1,0 +1,575 @@
+#pragma once
+// Internals shared by astar.cpp and jps.cpp: exact path costs, the per-cell state tables (dense
+// and hashed), the open list, limit checks and path reconstruction.
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "offroad/common/stats.hpp"
+#include "offroad/search/grid_search.hpp"
+
+namespace offroad::search::detail {
+
+/// A path cost orth + diag * sqrt(2), kept exact as two integers (costs below 2^31 each).
+struct Cost {
+    std::int32_t orth = 0;
+    std::int32_t diag = 0;
+
+    Cost operator+(Cost o) const { return {orth + o.orth, diag + o.diag}; }
+    bool operator==(const Cost&) const = default;
+    /// The cost as a double, always computed from the two integers, never accumulated: equal
+    /// costs give bit-identical keys, and distinct costs keep their exact order, since for
+    /// integers p, q != 0 |p + q sqrt 2| >= 1 / (3 |q|) (> 3e-7 for |diag| < 2^20) while the
+    /// rounding error stays below 1e-8 for costs below 2^26.
+    double key() const { return orth + diag * std::numbers::sqrt2; }
+    double value() const { return key(); }
+};
+
+/// Octile heuristic as an exact cost.
+inline Cost octile(int x0, int y0, int x1, int y1) {
+    const int dx = std::abs(x1 - x0);
+    const int dy = std::abs(y1 - y0);
+    return {std::max(dx, dy) - std::min(dx, dy), std::min(dx, dy)};
+}
+
+/// Bit (dy + 1) * 3 + (dx + 1) is set when cell (x + dx, y + dy) is free, dx, dy in -1..1.
+inline unsigned free_neighbourhood(const OccupancyGrid& grid, int x, int y) {
+    const int x0 = x - 1;
+    unsigned m = 0;
+    if (x0 >= 0 && (x0 & 63) <= 61) {  // the three columns lie in one word (or its padding)
+        const auto k = static_cast<std::size_t>(x0 >> 6);
+        const int shift = x0 & 63;
+        for (int r = 0; r < 3; ++r) {
+            const auto bits = static_cast<unsigned>((grid.row_words(y - 1 + r)[k] >> shift) & 7U);
+            m |= (~bits & 7U) << (3 * r);
+        }
+        return m;
+    }
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            if (grid.free(x0 + c, y - 1 + r)) m |= 1U << (3 * r + c);
+    return m;
+}
+
+/// For a free_neighbourhood mask, the legal moves (same bit layout, centre clear): orthogonal
+/// moves into free cells, diagonal moves into free cells whose two orthogonal neighbours are free.
+inline constexpr auto kLegalMoves = [] {
+    std::array<std::uint16_t, 512> t{};
+    for (unsigned m = 0; m < 512; ++m) {
+        const auto f = [m](unsigned bit) { return ((m >> bit) & 1U) != 0; };
+        unsigned legal = m & 0xAAU;  // bits 1, 3, 5, 7: north, west, east, south
+        if (f(0) && f(1) && f(3)) legal |= 1U << 0;
+        if (f(2) && f(1) && f(5)) legal |= 1U << 2;
+        if (f(6) && f(3) && f(7)) legal |= 1U << 6;
+        if (f(8) && f(5) && f(7)) legal |= 1U << 8;
+        t[m] = static_cast<std::uint16_t>(legal);
+    }
+    return t;
+}();
+
+inline constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+/// Direction codes: (dy + 1) * 3 + (dx + 1) for a move (dx, dy), the same layout as
+/// free_neighbourhood; kNoDirection (the centre) marks the start.
+inline constexpr int kNoDirection = 4;
+inline constexpr int direction_code(int dx, int dy) { return (dy + 1) * 3 + (dx + 1); }
+
+/// Dense per-cell table for grids where cells + width + height < 2^22: 8 bytes per cell (a
+/// 15-bit search stamp, a closed flag, the direction of the move into the cell, and the exact
+/// cost as two 22-bit counts: a tree path on such a grid is an optimal path, at most cells - 1
+/// steps, plus one segment, so the counts fit). Records are laid out in 8 x 8 cell tiles so that
+/// a cell's neighbours mostly share its cache lines. The parent is not stored: it is the first
+/// touched cell back along the direction whose cost plus the segment cost is the cell's cost (the
+/// parent qualifies; any other cell that does also ends an optimal path to the cell).
+class DenseStore {
+public:
+    void begin(int width, int height) {
+        const auto tiles_x = static_cast<std::size_t>((width + 7) / 8);
+        const std::size_t size = tiles_x * static_cast<std::size_t>((height + 7) / 8) * 64;
+        tiles_x_ = tiles_x;
+        width_ = width;
+        height_ = height;
+        if (records_.size() != size) {
+            records_.assign(size, 0);
+            stamp_ = 0;
+        }
+        if (++stamp_ == kStampLimit) {  // wrapped: forget every old stamp
+            std::fill(records_.begin(), records_.end(), 0);
+            stamp_ = 1;
+        }
+        tag_ = static_cast<std::uint64_t>(stamp_) << 49;
+    }
+    /// Closes a touched cell and gives its cost; false when it was closed already (a stale
+    /// open-list entry: with a consistent heuristic a cell's first pop has its best cost).
+    bool close(std::uint32_t /*cell*/, int x, int y, Cost& g) {
+        std::uint64_t& r = records_[slot(x, y)];
+        if ((r & kClosed) != 0) return false;
+        r |= kClosed;
+        g = cost(r);
+        return true;
+    }
+    /// Records cost g (g_key = g.key()) reached by a move of direction `dir` from `parent`,
+    /// unless the cell is closed or already has a cost <= g; true when recorded.
+    bool improve(std::uint32_t /*cell*/, int x, int y, Cost g, double g_key,
+                 std::uint32_t /*parent*/, int dir) {
+        std::uint64_t& r = records_[slot(x, y)];
+        if ((r & kTagMask) == tag_) {
+            if ((r & kClosed) != 0 || cost(r).key() <= g_key) return false;
+        }
+        r = tag_ | (static_cast<std::uint64_t>(dir) << 44) |
+            (static_cast<std::uint64_t>(g.orth) << 22) | static_cast<std::uint64_t>(g.diag);
+        return true;
+    }
+    /// The direction code of the move into a touched cell (kNoDirection for the start).
+    int direction(std::uint32_t /*cell*/, int x, int y) const {
+        return static_cast<int>((records_[slot(x, y)] >> 44) & 15U);
+    }
+    /// The parent of a touched cell; false for the start.
+    bool parent(std::uint32_t /*cell*/, int x, int y, Cell& out) const {
+        const std::uint64_t r = records_[slot(x, y)];
+        const int dir = static_cast<int>((r >> 44) & 15U);
+        if (dir == kNoDirection) return false;
+        const int dx = dir % 3 - 1;
+        const int dy = dir / 3 - 1;
+        const Cost g = cost(r);
+        const Cost step = dx != 0 && dy != 0 ? Cost{0, 1} : Cost{1, 0};
+        Cost back = step;
+        for (int k = 1;; ++k, back = back + step) {
+            const int px = x - k * dx;
+            const int py = y - k * dy;
+            if (px < 0 || py < 0 || px >= width_ || py >= height_) break;
+            const std::uint64_t pr = records_[slot(px, py)];
+            if ((pr & kTagMask) == tag_ && cost(pr) + back == g) {
+                out = {px, py};
+                return true;
+            }
+        }
+        throw std::logic_error("search: broken parent chain");
+    }
+    std::size_t memory_bytes() const { return records_.capacity() * sizeof(std::uint64_t); }
+
+private:
+    static constexpr std::uint32_t kStampLimit = 1U << 15;
+    static constexpr std::uint64_t kTagMask = ~std::uint64_t{0} << 49;
+    static constexpr std::uint64_t kClosed = std::uint64_t{1} << 48;
+    static constexpr std::uint64_t kCountMask = (std::uint64_t{1} << 22) - 1;
+
+    static Cost cost(std::uint64_t r) {
+        return {static_cast<std::int32_t>((r >> 22) & kCountMask),
+                static_cast<std::int32_t>(r & kCountMask)};
+    }
+    std::size_t slot(int x, int y) const {
+        const auto ux = static_cast<std::size_t>(x);
+        const auto uy = static_cast<std::size_t>(y);
+        return (((uy >> 3) * tiles_x_ + (ux >> 3)) << 6) | ((uy & 7) << 3) | (ux & 7);
+    }
+
+    std::vector<std::uint64_t> records_;
+    std::size_t tiles_x_ = 0;
+    int width_ = 0;
+    int height_ = 0;
+    std::uint32_t stamp_ = 0;
+    std::uint64_t tag_ = 0;
+};
+
+/// Open-addressing hash table (linear probing, Fibonacci hashing, at most half full) keyed by
+/// cell index, for large grids; entries are never removed during a search. 16 bytes per slot.
+class HashStore {
+public:
+    void begin(int width) {
+        constexpr std::size_t kInitial = std::size_t{1} << 12;
+        width_ = static_cast<std::uint32_t>(width);
+        if (slots_.empty() ||
+            (slots_.size() > (std::size_t{1} << 22) && size_ * 8 < slots_.size())) {
+            slots_.assign(kInitial, Slot{});  // first use, or the last search was much larger
+            shift_ = 64 - 12;
+        } else if (size_ != 0) {
+            std::fill(slots_.begin(), slots_.end(), Slot{});
+        }
+        size_ = 0;
+    }
+    bool close(std::uint32_t cell, int /*x*/, int /*y*/, Cost& g) {
+        Slot* s = lookup(cell);
+        if (s->closed != 0) return false;
+        s->closed = 1;
+        g = {s->orth, static_cast<std::int32_t>(s->diag)};
+        return true;
+    }
+    bool improve(std::uint32_t cell, int /*x*/, int /*y*/, Cost g, double g_key,
+                 std::uint32_t parent, int /*dir*/) {
+        if ((size_ + 1) * 2 > slots_.size()) grow();
+        for (std::size_t i = slot(cell);; i = (i + 1) & (slots_.size() - 1)) {
+            Slot& s = slots_[i];
+            if (s.cell == cell) {
+                if (s.closed != 0 || Cost{s.orth, static_cast<std::int32_t>(s.diag)}.key() <= g_key)
+                    return false;
+                s.parent = parent;
+                s.orth = g.orth;
+                s.diag = static_cast<std::uint32_t>(g.diag);
+                return true;
+            }
+            if (s.cell == kNone) {
+                s = {cell, parent, g.orth, static_cast<std::uint32_t>(g.diag), 0};
+                ++size_;
+                return true;
+            }
+        }
+    }
+    int direction(std::uint32_t cell, int x, int y) const {
+        Cell p;
+        if (!parent(cell, x, y, p)) return kNoDirection;
+        return direction_code((x > p.x) - (x < p.x), (y > p.y) - (y < p.y));
+    }
+    bool parent(std::uint32_t cell, int /*x*/, int /*y*/, Cell& out) const {
+        const Slot* s = lookup(cell);
+        if (s->parent == kNone) return false;
+        out = {static_cast<int>(s->parent % width_), static_cast<int>(s->parent / width_)};
+        return true;
+    }
+    std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
+
+private:
+    struct Slot {
+        std::uint32_t cell = kNone;  ///< kNone: empty
+        std::uint32_t parent = kNone;
+        std::int32_t orth = 0;
+        std::uint32_t diag : 31 = 0;
+        std::uint32_t closed : 1 = 0;
+    };
+    static_assert(sizeof(Slot) == 16);
+
+    std::size_t slot(std::uint32_t cell) const {
+        return static_cast<std::size_t>((cell * 0x9E3779B97F4A7C15ULL) >> shift_);
+    }
+    /// The slot of a cell that is in the table (throws when it is not: a bug).
+    Slot* lookup(std::uint32_t cell) {
+        for (std::size_t i = slot(cell);; i = (i + 1) & (slots_.size() - 1)) {
+            if (slots_[i].cell == cell) return &slots_[i];
+            if (slots_[i].cell == kNone) throw std::logic_error("search: cell not in the table");
+        }
+    }
+    const Slot* lookup(std::uint32_t cell) const { return const_cast<HashStore*>(this)->lookup(cell); }
+    void grow() {
+        std::vector<Slot> old(slots_.size() * 2);
+        old.swap(slots_);
+        --shift_;
+        for (const Slot& s : old) {
+            if (s.cell == kNone) continue;
+            std::size_t i = slot(s.cell);
+            while (slots_[i].cell != kNone) i = (i + 1) & (slots_.size() - 1);
+            slots_[i] = s;
+        }
+    }
+
+    std::vector<Slot> slots_;
+    std::size_t size_ = 0;
+    int shift_ = 64 - 12;
+    std::uint32_t width_ = 1;
+};
+
+/// Open-list entry: f and g keys (Cost::key) and the cell.
+struct OpenEntry {
+    std::uint64_t f;  ///< bits of Cost::key() (non-negative doubles order like their bits)
+    std::uint64_t g;
+    std::uint32_t cell;
+    std::uint32_t y;  ///< the cell's row (saves a division when popping)
+};
+
+inline OpenEntry open_entry(double f_key, double g_key, std::uint32_t cell, int y) {
+    return {std::bit_cast<std::uint64_t>(f_key), std::bit_cast<std::uint64_t>(g_key), cell,
+            static_cast<std::uint32_t>(y)};
+}
+
+
+/// Strict order of open entries: lower f, then higher g, then lower cell index. Written without
+/// branches (heap comparisons are unpredictable).
+inline bool before(const OpenEntry& a, const OpenEntry& b) {
+    return (a.f < b.f) | ((a.f == b.f) & ((a.g > b.g) | ((a.g == b.g) & (a.cell < b.cell))));
+}
+
+/// Binary min-heap (under `before`) kept in a vector.
+inline void heap_push(std::vector<OpenEntry>& heap, const OpenEntry& e) {
+    std::size_t i = heap.size();
+    heap.push_back(e);
+    OpenEntry* h = heap.data();
+    while (i > 0) {  // sift the hole up
+        const std::size_t parent = (i - 1) / 2;
+        if (!before(e, h[parent])) break;
+        h[i] = h[parent];
+        i = parent;
+    }
+    h[i] = e;
+}
+
+inline OpenEntry heap_pop(std::vector<OpenEntry>& heap) {
+    const OpenEntry top = heap.front();
+    const OpenEntry last = heap.back();
+    heap.pop_back();
+    const std::size_t n = heap.size();
+    if (n == 0) return top;
+    OpenEntry* h = heap.data();
+    std::size_t i = 0;
+    for (;;) {  // sift the hole down
+        std::size_t child = 2 * i + 1;
+        if (child >= n) break;
+        if (child + 1 < n) child += before(h[child + 1], h[child]) ? 1 : 0;
+        if (!before(h[child], last)) break;
+        h[i] = h[child];
+        i = child;
+    }
+    h[i] = last;
+    return top;
+}
+
+inline void heap_make(std::vector<OpenEntry>& heap) {
+    std::make_heap(heap.begin(), heap.end(),
+                   [](const OpenEntry& a, const OpenEntry& b) { return before(b, a); });
+}
+
+/// The ties at the front of an open list. Let n be the entry popped last (the minimum then). A
+/// successor of n with the same f has a larger g than n, so (consistent heuristic, positive
+/// steps) it comes before every other open entry: those with n's f had g <= n's, the others a
+/// larger f. Such entries are kept here, in order, with the best at the back: each new batch
+/// (the successors of the entry just popped from here) comes before all older ones, so only the
+/// batch itself needs sorting. Runs of equal f (open ground, corridors) then cost no heap work.
+class TieFront {
+public:
+    void clear() {
+        front_.clear();
+        have_last_ = false;
+    }
+    bool empty() const { return front_.empty(); }
+    /// Takes e when it ties with the last popped entry; false otherwise (the caller queues it).
+    bool offer(const OpenEntry& e) {
+        if (!have_last_ || e.f != last_f_) return false;
+        front_.push_back(e);
+        for (std::size_t i = front_.size() - 1; i > 0 && before(front_[i - 1], front_[i]); --i)
+            std::swap(front_[i - 1], front_[i]);
+        return true;
+    }
+    OpenEntry pop() {
+        const OpenEntry e = front_.back();
+        front_.pop_back();
+        return e;
+    }
+    /// Every pop of the owning queue reports its entry here.
+    void popped(const OpenEntry& e) {
+        last_f_ = e.f;
+        have_last_ = true;
+    }
+    std::size_t memory_bytes() const { return front_.capacity() * sizeof(OpenEntry); }
+
+private:
+    std::vector<OpenEntry> front_;
+    std::uint64_t last_f_ = 0;
+    bool have_last_ = false;
+};
+
+/// JPS open list: a binary heap on `before` behind a TieFront.
+class OpenList {
+public:
+    void clear() {
+        heap_.clear();
+        front_.clear();
+    }
+    bool empty() const { return front_.empty() && heap_.empty(); }
+    void push(const OpenEntry& e) {
+        if (!front_.offer(e)) heap_push(heap_, e);
+    }
+    OpenEntry pop() {
+        const OpenEntry e = front_.empty() ? heap_pop(heap_) : front_.pop();
+        front_.popped(e);
+        return e;
+    }
+    std::size_t memory_bytes() const {
+        return heap_.capacity() * sizeof(OpenEntry) + front_.memory_bytes();
+    }
+
+private:
+    std::vector<OpenEntry> heap_;
+    TieFront front_;
+};
+
+/// A* open list: the same order as OpenList, with the heap replaced by a ring of buckets of f
+/// width 1/kPerCell and a binary heap in the current bucket only (a bitmap finds the next
+/// non-empty bucket). With a consistent heuristic every open f lies within 2 sqrt 2 (two
+/// steps' worth) above the smallest, so the ring never wraps, and each heap holds only the
+/// entries of one narrow f band.
+class BucketQueue {
+public:
+    static constexpr double kPerCell = 256.0;
+    static constexpr std::size_t kBuckets = 1024;  // > 2 sqrt(2) * kPerCell + 2
+
+    void clear() {
+        for (std::size_t w = 0; w < kWords; ++w) {
+            for (std::uint64_t m = occupied_[w]; m != 0; m &= m - 1)
+                buckets_[w * 64 + static_cast<std::size_t>(std::countr_zero(m))].clear();
+            occupied_[w] = 0;
+        }
+        queued_ = 0;
+        started_ = false;
+        front_.clear();
+    }
+    bool empty() const { return queued_ == 0 && front_.empty(); }
+    void push(const OpenEntry& e, double f_key) {
+        if (front_.offer(e)) return;
+        const auto b = static_cast<std::uint64_t>(f_key * kPerCell);
+        if (!started_) {
+            current_ = b;
+            started_ = true;
+        }
+        if (b < current_ || b >= current_ + kBuckets)
+            throw std::logic_error("search: f outside the bucket ring (inconsistent heuristic)");
+        ++queued_;
+        const std::size_t i = b & (kBuckets - 1);
+        occupied_[i >> 6] |= std::uint64_t{1} << (i & 63);
+        if (b == current_) {
+            heap_push(buckets_[i], e);
+        } else {
+            buckets_[i].push_back(e);  // made a heap when its bucket becomes current
+        }
+    }
+    /// Precondition: !empty().
+    OpenEntry pop() {
+        OpenEntry e;
+        if (!front_.empty()) {
+            e = front_.pop();
+        } else {
+            std::size_t i = current_ & (kBuckets - 1);
+            if (buckets_[i].empty()) {
+                const std::size_t next = next_occupied(i);
+                current_ += (next - i) & (kBuckets - 1);
+                i = next;
+                heap_make(buckets_[i]);
+            }
+            --queued_;
+            e = heap_pop(buckets_[i]);
+            if (buckets_[i].empty()) occupied_[i >> 6] &= ~(std::uint64_t{1} << (i & 63));
+        }
+        front_.popped(e);
+        return e;
+    }
+    std::size_t memory_bytes() const {
+        std::size_t n = 0;
+        for (const auto& b : buckets_) n += b.capacity();
+        return n * sizeof(OpenEntry) + front_.memory_bytes();
+    }
+
+private:
+    static constexpr std::size_t kWords = kBuckets / 64;
+
+    /// The first occupied bucket at or after ring position i (there is one: queued_ > 0).
+    std::size_t next_occupied(std::size_t i) const {
+        std::size_t w = i >> 6;
+        std::uint64_t m = occupied_[w] & (~std::uint64_t{0} << (i & 63));
+        while (m == 0) {
+            w = (w + 1) % kWords;
+            m = occupied_[w];
+        }
+        return w * 64 + static_cast<std::size_t>(std::countr_zero(m));
+    }
+
+    std::array<std::vector<OpenEntry>, kBuckets> buckets_;
+    std::array<std::uint64_t, kWords> occupied_{};
+    std::size_t queued_ = 0;
+    std::uint64_t current_ = 0;
+    bool started_ = false;
+    TieFront front_;
+};
+
+/// Checks the time limit and the cancel flag every `period` calls of tick().
+class LimitGuard {
+public:
+    LimitGuard(const SearchLimits& limits, std::uint32_t period) : limits_(limits), period_(period) {}
+    /// False when the search must stop; status() then says why.
+    bool tick() {
+        if (++count_ < period_) return true;
+        count_ = 0;
+        return check();
+    }
+    bool check() {
+        if (limits_.cancel != nullptr && limits_.cancel->load(std::memory_order_relaxed)) {
+            status_ = SearchStatus::cancelled;
+            return false;
+        }
+        if (clock_.elapsed_s() > limits_.time_limit_s) {
+            status_ = SearchStatus::time_limit;
+            return false;
+        }
+        return true;
+    }
+    SearchStatus status() const { return status_; }
+    double seconds() const { return clock_.elapsed_s(); }
+
+private:
+    const SearchLimits& limits_;
+    std::uint32_t period_;
+    std::uint32_t count_ = 0;
+    SearchStatus status_ = SearchStatus::found;
+    common::Stopwatch clock_;
+};
+
+}  // namespace offroad::search::detail
+
+namespace offroad::search {
+
+/// The memory behind a SearchWorkspace.
+struct SearchWorkspace::Impl {
+    detail::DenseStore dense;
+    detail::HashStore hashed;
+    detail::OpenList open;
+    detail::BucketQueue buckets;
+    std::vector<Cell> corners;  ///< scratch for path reconstruction
+};
+
+}  // namespace offroad::search
+
+namespace offroad::search::detail {
+
+/// Whether a grid is small enough for the dense state table.
+bool use_dense_store(const OccupancyGrid& grid);
+
+/// Statuses decided before any search: blocked endpoints and start == goal. True when `result`
+/// is final.
+bool trivial_result(const OccupancyGrid& grid, Cell start, Cell goal, SearchResult& result);
+
+/// Follows parents from goal to start and writes every cell of the path into `path`; the
+/// parent links are straight or diagonal segments (A*: single steps).
+template <class Store>
+void build_path(const Store& store, int width, Cell goal, std::vector<Cell>& corners,
+                std::vector<Cell>& path) {
+    const auto w = static_cast<std::uint32_t>(width);
+    corners.clear();
+    Cell c = goal;
+    for (;;) {
+        corners.push_back(c);
+        Cell p;
+        if (!store.parent(static_cast<std::uint32_t>(c.y) * w + static_cast<std::uint32_t>(c.x),
+                          c.x, c.y, p))
+            break;
+        c = p;
+    }
+    path.clear();
+    path.push_back(corners.back());
+    for (std::size_t i = corners.size() - 1; i > 0; --i) {
+        const Cell a = corners[i];
+        const Cell b = corners[i - 1];
+        const int sx = (b.x > a.x) - (b.x < a.x);
+        const int sy = (b.y > a.y) - (b.y < a.y);
+        for (Cell q = a; q != b;) {
+            q.x += sx;
+            q.y += sy;
+            path.push_back(q);
+        }
+    }
+}
+
+}  // namespace offroad::search::detail

@@ -1,0 +1,284 @@
+#include "offroad/trails/network.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+#include <unordered_set>
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/segment.hpp>
+#include <boost/geometry/index/rtree.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
+
+#include "offroad/map/rasterize.hpp"
+
+namespace offroad::trails {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+
+using geo::XY;
+using BPoint = bg::model::d2::point_xy<double>;
+using BSegment = bg::model::segment<BPoint>;
+using BBox = bg::model::box<BPoint>;
+using BPolygon = bg::model::polygon<BPoint, false, true>;  // counter-clockwise or either: we close it
+
+namespace {
+
+BPoint bp(const XY& p) { return {p.x, p.y}; }
+
+BPolygon to_polygon(const std::vector<XY>& pts) {
+    BPolygon poly;
+    for (const auto& p : pts) poly.outer().push_back(bp(p));
+    if (!pts.empty()) poly.outer().push_back(bp(pts.front()));
+    bg::correct(poly);
+    return poly;
+}
+
+struct SplitPoint {
+    std::size_t segment;
+    double t;
+    XY p;
+};
+
+}  // namespace
+
+struct TrailNetwork::Index {
+    bgi::rtree<std::pair<BPoint, std::uint32_t>, bgi::quadratic<16>> nodes;
+    bgi::rtree<std::pair<BSegment, std::pair<std::uint32_t, std::uint32_t>>, bgi::quadratic<16>> steps;
+};
+
+TrailNetwork::~TrailNetwork() = default;
+TrailNetwork::TrailNetwork(TrailNetwork&&) noexcept = default;
+TrailNetwork& TrailNetwork::operator=(TrailNetwork&&) noexcept = default;
+
+TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::OccupancyGrid& grid,
+                           const NetworkParams& params)
+    : cell_size_m_(builder.map().cell_size_m()), index_(std::make_unique<Index>()) {
+    // 1. Source polylines in grid coordinates.
+    std::vector<std::vector<XY>> src;
+    for (const auto& f : builder.features()) {
+        const bool take = f.cls == map::FeatureClass::trail ||
+                          (params.include_roads && f.cls == map::FeatureClass::road);
+        if (!take) continue;
+        for (const auto& line : f.lines)
+            if (line.size() >= 2) src.push_back(line);
+    }
+    const double snap = params.junction_snap_m / cell_size_m_;
+    const double spacing = std::max(params.point_spacing_m / cell_size_m_, 0.25);
+
+    // 2. Node the lines at their intersections (Boost.Geometry segment intersections found
+    // through an R-tree of all segments), and join line ends that stop just short of a line.
+    using SegValue = std::pair<BBox, std::pair<std::uint32_t, std::uint32_t>>;  // (line, segment)
+    std::vector<SegValue> seg_values;
+    for (std::uint32_t l = 0; l < src.size(); ++l) {
+        for (std::uint32_t s = 0; s + 1 < src[l].size(); ++s) {
+            BBox box;
+            bg::envelope(BSegment(bp(src[l][s]), bp(src[l][s + 1])), box);
+            seg_values.push_back({box, {l, s}});
+        }
+    }
+    const bgi::rtree<SegValue, bgi::quadratic<16>> seg_tree(seg_values);
+    std::vector<std::vector<SplitPoint>> splits(src.size());
+    auto param_on = [](const XY& a, const XY& b, const XY& p) {
+        const double dx = b.x - a.x;
+        const double dy = b.y - a.y;
+        const double len2 = dx * dx + dy * dy;
+        return len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+    };
+    for (const auto& [box, id] : seg_values) {
+        const auto [l, s] = id;
+        const BSegment seg(bp(src[l][s]), bp(src[l][s + 1]));
+        seg_tree.query(bgi::intersects(box), boost::make_function_output_iterator([&](const SegValue& o) {
+                           const auto [m, t] = o.second;
+                           if (m < l || (m == l && t <= s + 1)) return;  // each pair once, skip neighbours
+                           const BSegment other(bp(src[m][t]), bp(src[m][t + 1]));
+                           std::vector<BPoint> hits;
+                           bg::intersection(seg, other, hits);
+                           for (const auto& h : hits) {
+                               const XY p{h.x(), h.y()};
+                               splits[l].push_back({s, param_on(src[l][s], src[l][s + 1], p), p});
+                               splits[m].push_back({t, param_on(src[m][t], src[m][t + 1], p), p});
+                           }
+                       }));
+    }
+    if (snap > 0.0) {
+        for (std::uint32_t l = 0; l < src.size(); ++l) {
+            for (const bool at_end : {false, true}) {
+                XY& end = at_end ? src[l].back() : src[l].front();
+                const BBox around(BPoint(end.x - snap, end.y - snap), BPoint(end.x + snap, end.y + snap));
+                double best = snap;
+                std::uint32_t bm = UINT32_MAX;
+                std::uint32_t bs = 0;
+                XY bpnt{};
+                seg_tree.query(bgi::intersects(around), boost::make_function_output_iterator([&](const SegValue& o) {
+                                   const auto [m, t] = o.second;
+                                   if (m == l) return;
+                                   const XY& a = src[m][t];
+                                   const XY& b = src[m][t + 1];
+                                   const double u = param_on(a, b, end);
+                                   const XY q{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
+                                   const double d = std::hypot(q.x - end.x, q.y - end.y);
+                                   if (d > 1e-9 && d <= best) {
+                                       best = d;
+                                       bm = m;
+                                       bs = t;
+                                       bpnt = q;
+                                   }
+                               }));
+                if (bm != UINT32_MAX) {
+                    splits[bm].push_back({bs, param_on(src[bm][bs], src[bm][bs + 1], bpnt), bpnt});
+                    end = bpnt;
+                }
+            }
+        }
+    }
+
+    // 3. Densify each noded line and merge coincident points into nodes.
+    std::unordered_map<std::uint64_t, std::uint32_t> node_of;
+    auto node_id = [&](const XY& p) {
+        const auto qx = static_cast<std::int64_t>(std::llround(p.x * 1e4));
+        const auto qy = static_cast<std::int64_t>(std::llround(p.y * 1e4));
+        const std::uint64_t key = (static_cast<std::uint64_t>(qx) << 32) ^ static_cast<std::uint64_t>(qy & 0xffffffff);
+        const auto [it, inserted] = node_of.try_emplace(key, static_cast<std::uint32_t>(nodes_.size()));
+        if (inserted) nodes_.push_back(p);
+        return it->second;
+    };
+    for (std::uint32_t l = 0; l < src.size(); ++l) {
+        auto& sp = splits[l];
+        std::sort(sp.begin(), sp.end(), [](const SplitPoint& a, const SplitPoint& b) {
+            return a.segment != b.segment ? a.segment < b.segment : a.t < b.t;
+        });
+        std::vector<XY> pts;
+        std::size_t k = 0;
+        for (std::size_t s = 0; s + 1 < src[l].size(); ++s) {
+            pts.push_back(src[l][s]);
+            for (; k < sp.size() && sp[k].segment == s; ++k) pts.push_back(sp[k].p);
+        }
+        pts.push_back(src[l].back());
+        std::vector<std::uint32_t> ids;
+        auto push = [&](const XY& p) {
+            const std::uint32_t id = node_id(p);
+            if (ids.empty() || ids.back() != id) ids.push_back(id);
+        };
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+            const XY& a = pts[i];
+            const XY& b = pts[i + 1];
+            push(a);
+            const double len = std::hypot(b.x - a.x, b.y - a.y);
+            const int pieces = static_cast<int>(std::ceil(len / spacing));
+            for (int j = 1; j < pieces; ++j) {
+                const double t = static_cast<double>(j) / pieces;
+                push({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+            }
+        }
+        push(pts.back());
+        if (ids.size() >= 2) lines_.push_back(std::move(ids));
+    }
+
+    // 4. Usable nodes and collision-free steps.
+    usable_.resize(nodes_.size());
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+        usable_[i] = grid.free(static_cast<int>(std::floor(nodes_[i].x)),
+                               static_cast<int>(std::floor(nodes_[i].y)))
+                         ? 1
+                         : 0;
+    const map::CellWindow all{0, 0, grid.width(), grid.height()};
+    std::unordered_set<std::uint64_t> seen;
+    std::vector<std::pair<std::uint32_t, Edge>> half;
+    for (const auto& ids : lines_) {
+        for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
+            const std::uint32_t a = ids[i];
+            const std::uint32_t b = ids[i + 1];
+            if (!usable_[a] || !usable_[b]) continue;
+            const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+            if (!seen.insert(key).second) continue;
+            bool clear = true;
+            map::fill_supercover(nodes_[a], nodes_[b], all, [&](int r, int c0, int c1) {
+                for (int c = c0; c < c1 && clear; ++c) clear = grid.free(c, r);
+            });
+            if (!clear) continue;
+            const float len = static_cast<float>(std::hypot(nodes_[b].x - nodes_[a].x, nodes_[b].y - nodes_[a].y));
+            half.push_back({a, {b, len}});
+            half.push_back({b, {a, len}});
+        }
+    }
+    std::sort(half.begin(), half.end(), [](const auto& x, const auto& y) {
+        return x.first != y.first ? x.first < y.first : x.second.to < y.second.to;
+    });
+    offsets_.assign(nodes_.size() + 1, 0);
+    for (const auto& h : half) ++offsets_[h.first + 1];
+    for (std::size_t i = 0; i < nodes_.size(); ++i) offsets_[i + 1] += offsets_[i];
+    edges_.reserve(half.size());
+    for (const auto& h : half) edges_.push_back(h.second);
+
+    // 5. Spatial indexes over what is usable.
+    std::vector<std::pair<BPoint, std::uint32_t>> pv;
+    for (std::uint32_t i = 0; i < nodes_.size(); ++i)
+        if (usable_[i]) pv.push_back({bp(nodes_[i]), i});
+    index_->nodes = decltype(index_->nodes)(pv);
+    std::vector<std::pair<BSegment, std::pair<std::uint32_t, std::uint32_t>>> sv;
+    for (std::uint32_t i = 0; i < nodes_.size(); ++i)
+        for (const Edge& e : neighbours(i))
+            if (i < e.to) sv.push_back({BSegment(bp(nodes_[i]), bp(nodes_[e.to])), {i, e.to}});
+    index_->steps = decltype(index_->steps)(sv);
+}
+
+std::size_t TrailNetwork::usable_count() const {
+    return static_cast<std::size_t>(std::count(usable_.begin(), usable_.end(), std::uint8_t{1}));
+}
+
+std::vector<std::uint32_t> TrailNetwork::nodes_covered_by(const std::vector<XY>& polygon) const {
+    const BPolygon poly = to_polygon(polygon);
+    std::vector<std::uint32_t> out;
+    index_->nodes.query(bgi::covered_by(poly),
+                        boost::make_function_output_iterator(
+                            [&](const std::pair<BPoint, std::uint32_t>& v) { out.push_back(v.second); }));
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<TrailNetwork::Crossing> TrailNetwork::boundary_crossings(const std::vector<XY>& polygon) const {
+    const BPolygon poly = to_polygon(polygon);
+    std::vector<Crossing> out;
+    index_->steps.query(
+        bgi::intersects(poly),
+        boost::make_function_output_iterator([&](const std::pair<BSegment, std::pair<std::uint32_t, std::uint32_t>>& v) {
+            const auto& ring = poly.outer();
+            for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+                std::vector<BPoint> hits;
+                bg::intersection(v.first, BSegment(ring[i], ring[i + 1]), hits);
+                for (const auto& h : hits) {
+                    const XY p{h.x(), h.y()};
+                    const XY& a = nodes_[v.second.first];
+                    const XY& b = nodes_[v.second.second];
+                    const bool nearer_a = std::hypot(p.x - a.x, p.y - a.y) <= std::hypot(p.x - b.x, p.y - b.y);
+                    out.push_back({p, nearer_a ? v.second.first : v.second.second});
+                }
+            }
+        }));
+    std::sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) {
+        return a.point.x != b.point.x ? a.point.x < b.point.x : a.point.y < b.point.y;
+    });
+    return out;
+}
+
+std::uint32_t TrailNetwork::nearest_usable(const XY& p, double max_dist_cells) const {
+    std::uint32_t best = UINT32_MAX;
+    index_->nodes.query(bgi::nearest(bp(p), 1),
+                        boost::make_function_output_iterator([&](const std::pair<BPoint, std::uint32_t>& v) {
+                            if (bg::distance(v.first, bp(p)) <= max_dist_cells) best = v.second;
+                        }));
+    return best;
+}
+
+std::size_t TrailNetwork::memory_bytes() const {
+    std::size_t bytes = nodes_.size() * sizeof(XY) + usable_.size() + offsets_.size() * 4 +
+                        edges_.size() * sizeof(Edge);
+    for (const auto& l : lines_) bytes += l.size() * 4;
+    return bytes;
+}
+
+}  // namespace offroad::trails

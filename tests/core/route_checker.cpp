@@ -1,0 +1,158 @@
+#include "route_checker.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <gdal_priv.h>
+#include <ogr_geometry.h>
+#include <ogr_spatialref.h>
+#include <ogrsf_frmts.h>
+
+#include "offroad/geo/gdal_env.hpp"
+
+namespace offroad::test {
+
+struct VectorRouteChecker::Impl {
+    OGRSpatialReference utm;
+    mutable OGRSpatialReference wgs84;
+    std::vector<std::unique_ptr<OGRGeometry>> obstacles;
+    std::vector<OGREnvelope> envelopes;
+
+    std::unique_ptr<OGRGeometry> to_utm(const OGRGeometry& g) const {
+        std::unique_ptr<OGRGeometry> out(g.clone());
+        out->assignSpatialReference(g.getSpatialReference() != nullptr ? g.getSpatialReference() : &wgs84);
+        if (out->transformTo(const_cast<OGRSpatialReference*>(&utm)) != OGRERR_NONE) return nullptr;
+        return out;
+    }
+    OGRPoint point(double lon, double lat) const {
+        OGRPoint p(lon, lat);
+        p.assignSpatialReference(&wgs84);
+        p.transformTo(const_cast<OGRSpatialReference*>(&utm));
+        return p;
+    }
+};
+
+namespace {
+
+struct Closer {
+    void operator()(GDALDataset* d) const { GDALClose(d); }
+};
+
+std::string tag(OGRFeature& f, const char* key) {
+    const int i = f.GetFieldIndex(key);
+    if (i < 0 || !f.IsFieldSetAndNotNull(i)) return "";
+    std::string v = f.GetFieldAsString(i);
+    return v == "None" ? "" : v;
+}
+
+}  // namespace
+
+VectorRouteChecker::VectorRouteChecker(const std::vector<ObstacleSource>& sources,
+                                       const std::vector<std::string>& bridge_files, int utm_epsg)
+    : impl_(std::make_unique<Impl>()) {
+    geo::ensure_gdal();
+    impl_->utm.importFromEPSG(utm_epsg);
+    impl_->utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    impl_->wgs84.importFromEPSG(4326);
+    impl_->wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    // Bridge areas: bridge lines buffered generously (they are where rivers may be crossed).
+    std::unique_ptr<OGRGeometry> bridges;
+    for (const auto& path : bridge_files) {
+        std::unique_ptr<GDALDataset, Closer> ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR));
+        if (!ds) continue;
+        for (auto& f : *ds->GetLayer(0)) {
+            const std::string b = tag(*f, "bridge");
+            if (b.empty() || b == "no" || f->GetGeometryRef() == nullptr) continue;
+            auto g = impl_->to_utm(*f->GetGeometryRef());
+            if (!g) continue;
+            std::unique_ptr<OGRGeometry> area(g->Buffer(4.0));
+            bridges = bridges ? std::unique_ptr<OGRGeometry>(bridges->Union(area.get())) : std::move(area);
+        }
+    }
+    for (const auto& src : sources) {
+        std::unique_ptr<GDALDataset, Closer> ds(GDALDataset::Open(src.path.c_str(), GDAL_OF_VECTOR));
+        if (!ds) throw std::runtime_error("checker: cannot open " + src.path);
+        for (auto& f : *ds->GetLayer(0)) {
+            if (f->GetGeometryRef() == nullptr) continue;
+            auto g = impl_->to_utm(*f->GetGeometryRef());
+            if (!g) continue;
+            const auto type = wkbFlatten(g->getGeometryType());
+            const bool areal = type == wkbPolygon || type == wkbMultiPolygon;
+            if (!areal) {
+                double r = src.buffer_m;
+                if (const std::string d = tag(*f, "diameter_crown"); !d.empty()) r = std::stod(d) / 2.0;
+                if (src.waterway_widths) {
+                    const std::string w = tag(*f, "waterway");
+                    r = w == "river" ? 5.0 : (w.empty() ? src.buffer_m : 1.5);
+                }
+                g.reset(g->Buffer(r, 16));
+                if (bridges && src.waterway_widths) g.reset(g->Difference(bridges.get()));
+            }
+            if (!g || g->IsEmpty()) continue;
+            OGREnvelope e;
+            g->getEnvelope(&e);
+            impl_->envelopes.push_back(e);
+            impl_->obstacles.push_back(std::move(g));
+        }
+    }
+}
+
+VectorRouteChecker::~VectorRouteChecker() = default;
+
+std::size_t VectorRouteChecker::obstacle_count() const { return impl_->obstacles.size(); }
+
+double VectorRouteChecker::distance_to_obstacles(double lon, double lat) const {
+    const OGRPoint p = impl_->point(lon, lat);
+    double best = std::numeric_limits<double>::max();
+    for (const auto& g : impl_->obstacles) best = std::min(best, g->Distance(&p));
+    return best;
+}
+
+std::string VectorRouteChecker::check(const std::string& geojson_path, double clearance_m,
+                                      double tolerance_m, double start_lon, double start_lat,
+                                      double goal_lon, double goal_lat, double end_tolerance_m) const {
+    std::unique_ptr<GDALDataset, Closer> ds(GDALDataset::Open(geojson_path.c_str(), GDAL_OF_VECTOR));
+    if (!ds) return geojson_path + ": cannot be read";
+    std::unique_ptr<OGRGeometry> route;
+    for (auto& f : *ds->GetLayer(0)) {
+        if (tag(*f, "role") == "route" && f->GetGeometryRef() != nullptr) {
+            route = impl_->to_utm(*f->GetGeometryRef());
+            break;
+        }
+    }
+    if (!route || wkbFlatten(route->getGeometryType()) != wkbLineString) return geojson_path + ": no route LineString";
+    const auto* line = route->toLineString();
+    std::ostringstream why;
+    const OGRPoint s = impl_->point(start_lon, start_lat);
+    const OGRPoint g = impl_->point(goal_lon, goal_lat);
+    OGRPoint first;
+    OGRPoint last;
+    line->StartPoint(&first);
+    line->EndPoint(&last);
+    if (first.Distance(&s) > end_tolerance_m) {
+        why << "starts " << first.Distance(&s) << " m from the start";
+        return why.str();
+    }
+    if (last.Distance(&g) > end_tolerance_m) {
+        why << "ends " << last.Distance(&g) << " m from the goal";
+        return why.str();
+    }
+    OGREnvelope re;
+    line->getEnvelope(&re);
+    const double need = clearance_m - tolerance_m;
+    for (std::size_t i = 0; i < impl_->obstacles.size(); ++i) {
+        const auto& e = impl_->envelopes[i];
+        if (e.MaxX < re.MinX - clearance_m || e.MinX > re.MaxX + clearance_m || e.MaxY < re.MinY - clearance_m ||
+            e.MinY > re.MaxY + clearance_m)
+            continue;
+        const double d = line->Distance(impl_->obstacles[i].get());
+        if (d < need) {
+            why << "passes " << d << " m from obstacle " << i << " (needs " << need << " m)";
+            return why.str();
+        }
+    }
+    return "";
+}
+
+}  // namespace offroad::test

@@ -1,0 +1,45 @@
+#pragma once
+// Test-only route checker, independent of the planner: reads the original vector files with OGR,
+// reprojects them and the route with OGR into UTM, and measures clearances with GEOS.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class OGRGeometry;
+
+namespace offroad::test {
+
+/// One obstacle source: polygons are used as they are; lines and points are buffered by
+/// buffer_m (half the physical width). Features tagged bridge=* in `bridges` files cut gaps into
+/// line obstacles (rivers) where they cross.
+struct ObstacleSource {
+    std::string path;
+    double buffer_m = 0.0;             ///< for lines and points (a diameter_crown tag: half of it)
+    bool waterway_widths = false;      ///< river 5 m, stream/canal/ditch/drain 1.5 m half-width
+};
+
+class VectorRouteChecker {
+public:
+    /// utm_epsg: the metric CRS for the checks (e.g. 32734).
+    VectorRouteChecker(const std::vector<ObstacleSource>& sources,
+                       const std::vector<std::string>& bridge_files, int utm_epsg);
+    ~VectorRouteChecker();
+
+    /// "" when the route in `geojson_path` (the role=route feature) keeps at least
+    /// clearance_m - tolerance_m from every obstacle and starts/ends within end_tolerance_m of
+    /// the given lon/lat; else a one-line description of the first problem.
+    std::string check(const std::string& geojson_path, double clearance_m, double tolerance_m,
+                      double start_lon, double start_lat, double goal_lon, double goal_lat,
+                      double end_tolerance_m = 1.0) const;
+
+    /// Distance in metres from a lon/lat point to the nearest obstacle (0 inside).
+    double distance_to_obstacles(double lon, double lat) const;
+    std::size_t obstacle_count() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace offroad::test

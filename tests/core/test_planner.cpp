@@ -1,0 +1,421 @@
+// Global route (issue 3): Algorithm 1 cases, trail routing methods, the planner on the demo map
+// end to end through the CLI, with every route checked against the original vectors.
+
+#include <array>
+#include <random>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <sys/wait.h>
+
+#include <gdal_priv.h>
+#include <ogrsf_frmts.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "offroad/geo/raster.hpp"
+#include "offroad/map/map_builder.hpp"
+#include "offroad/planner/planner.hpp"
+#include "offroad/trails/network.hpp"
+#include "offroad/trails/router.hpp"
+#include "offroad/trails/snap.hpp"
+#include "route_checker.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using offroad::geo::XY;
+using offroad::test::TempDir;
+
+struct Cli {
+    int exit_code = -1;
+    std::string out;
+    std::string err;
+};
+
+Cli run_plan(const std::string& args, const std::string& dir) {
+    const std::string err_file = dir + "/stderr.txt";
+    const std::string cmd = std::string(OFFROAD_PLAN_EXE) + " plan " + args + " 2>" + err_file;
+    Cli r;
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    if (pipe == nullptr) return r;
+    std::array<char, 8192> buf{};
+    while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+    const int status = ::pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream e(err_file);
+    r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
+    return r;
+}
+
+const std::filesystem::path kDemo(OFFROAD_DEMO_DIR);
+
+std::string demo_map_args() {
+    std::string a = "--raster ";
+    a += (kDemo / "base.tif").string();
+    a += " --features";
+    for (const char* f : {"trails", "roads", "rivers", "water", "buildings", "trees"}) {
+        a += ' ';
+        a += (kDemo / (std::string(f) + ".geojson")).string();
+    }
+    a += " --layer restricted=";
+    a += (kDemo / "restricted.geojson").string();
+    return a;
+}
+
+std::unique_ptr<offroad::test::VectorRouteChecker> demo_checker() {
+    const auto p = [](const char* f) { return (kDemo / (std::string(f) + ".geojson")).string(); };
+    return std::make_unique<offroad::test::VectorRouteChecker>(
+        std::vector<offroad::test::ObstacleSource>{{p("buildings"), 0.0, false},
+                                                   {p("water"), 0.0, false},
+                                                   {p("rivers"), 1.5, true},
+                                                   {p("trees"), 3.0, false},
+                                                   {p("restricted"), 0.0, false}},
+        std::vector<std::string>{p("trails"), p("roads")}, 32734);
+}
+
+struct Pair {
+    double slon, slat, glon, glat;
+};
+
+std::vector<Pair> read_pairs(const std::filesystem::path& csv) {
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    std::vector<Pair> out;
+    while (std::getline(in, line)) {
+        std::stringstream ss(line);
+        std::array<std::string, 6> f;
+        for (auto& x : f) std::getline(ss, x, ',');
+        out.push_back({std::stod(f[0]), std::stod(f[1]), std::stod(f[3]), std::stod(f[4])});
+    }
+    return out;
+}
+
+#define REQUIRE_DEMO()                                                  \
+    if (!std::filesystem::exists(kDemo / "base.tif")) GTEST_SKIP() << "demo map not generated"
+
+// Every demo pair, three modes: all found, all clear of the original obstacles by the
+// clearance (within one 0.5 m cell), starting and ending at the given points.
+TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
+    REQUIRE_DEMO();
+    const auto checker = demo_checker();
+    ASSERT_GT(checker->obstacle_count(), 300u);
+    const auto pairs = read_pairs(kDemo / "pairs.csv");
+    ASSERT_EQ(pairs.size(), 100u);
+    for (const std::string mode : {"", "--no-trails", "--trail-method wavefront", "--search astar"}) {
+        TempDir dir("plan-demo");
+        const Cli r = run_plan(demo_map_args() + " --pairs " + (kDemo / "pairs.csv").string() +
+                                   " --out-dir " + dir.path().string() + " " + mode,
+                               dir.path().string());
+        ASSERT_EQ(r.exit_code, 0) << mode << ": " << r.err;
+        std::stringstream lines(r.out);
+        std::string line;
+        int n = 0;
+        int with_trails = 0;
+        while (std::getline(lines, line)) {
+            const auto j = nlohmann::json::parse(line);
+            const int index = j.at("index").get<int>();
+            ASSERT_EQ(index, n) << mode;
+            ASSERT_TRUE(j.at("ok").get<bool>()) << mode << " pair " << index << ": " << j.at("error");
+            for (const char* key : {"length_m", "length_by_kind_m", "times_s", "expanded", "peak_rss_mb"})
+                EXPECT_TRUE(j.contains(key)) << key;
+            with_trails += j.at("used_trails").get<bool>() ? 1 : 0;
+            char name[32];
+            std::snprintf(name, sizeof name, "route_%03d.geojson", index);
+            const auto& p = pairs[static_cast<std::size_t>(index)];
+            const std::string problem = checker->check((dir.path() / name).string(), 1.2, 0.5, p.slon,
+                                                       p.slat, p.glon, p.glat);
+            EXPECT_EQ(problem, "") << mode << " pair " << index;
+            ++n;
+        }
+        EXPECT_EQ(n, 100) << mode;
+        if (mode == "--no-trails") {
+            EXPECT_EQ(with_trails, 0);
+        } else {
+            EXPECT_GT(with_trails, 20) << mode << ": trails should help on many demo pairs";
+        }
+    }
+}
+
+// The checker is not blind: routes planned without clearance do come too close to obstacles.
+TEST(PlannerDemo, CheckerCatchesRoutesPlannedWithoutClearance) {
+    REQUIRE_DEMO();
+    const auto checker = demo_checker();
+    const auto pairs = read_pairs(kDemo / "pairs.csv");
+    TempDir dir("plan-noclear");
+    const Cli r = run_plan(demo_map_args() + " --clearance 0 --pairs " + (kDemo / "pairs.csv").string() +
+                               " --out-dir " + dir.path().string(),
+                           dir.path().string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    int too_close = 0;
+    for (int i = 0; i < 100; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "route_%03d.geojson", i);
+        const auto& p = pairs[static_cast<std::size_t>(i)];
+        if (!checker->check((dir.path() / name).string(), 1.2, 0.5, p.slon, p.slat, p.glon, p.glat).empty())
+            ++too_close;
+    }
+    EXPECT_GT(too_close, 5);
+}
+
+TEST(PlannerDemo, BlockedAndUnreachablePosesExitThreeWithTheReason) {
+    REQUIRE_DEMO();
+    TempDir dir("plan-blocked");
+    // A building's centre, a lake's centre, and the island in the lake (unreachable).
+    std::unique_ptr<GDALDataset> b(GDALDataset::Open((kDemo / "buildings.geojson").c_str(), GDAL_OF_VECTOR));
+    std::unique_ptr<GDALDataset> w(GDALDataset::Open((kDemo / "water.geojson").c_str(), GDAL_OF_VECTOR));
+    ASSERT_TRUE(b && w);
+    OGRPoint building;
+    b->GetLayer(0)->GetFeature(0)->GetGeometryRef()->Centroid(&building);
+    OGRPoint island;
+    OGRPoint lake_water;
+    bool have_island = false;
+    for (auto& f : *w->GetLayer(0)) {
+        const auto* poly = f->GetGeometryRef()->toPolygon();
+        if (poly->getNumInteriorRings() == 0) continue;
+        OGRPolygon hole;
+        OGRLinearRing hole_ring(*poly->getInteriorRing(0));
+        hole.addRing(&hole_ring);
+        hole.Centroid(&island);
+        OGRLinearRing outer(*poly->getExteriorRing());
+        // A water point: halfway between the hole's centroid and an outer vertex nearby.
+        OGRPoint v;
+        outer.getPoint(0, &v);
+        lake_water.setX(v.getX() + 0.15 * (island.getX() - v.getX()));
+        lake_water.setY(v.getY() + 0.15 * (island.getY() - v.getY()));
+        have_island = true;
+        break;
+    }
+    ASSERT_TRUE(have_island);
+    const auto pairs = read_pairs(kDemo / "pairs.csv");
+    char ok_pose[64];
+    std::snprintf(ok_pose, sizeof ok_pose, "%.7f,%.7f", pairs[0].slon, pairs[0].slat);
+    char at[64];
+
+    std::snprintf(at, sizeof at, "%.7f,%.7f", building.getX(), building.getY());
+    Cli r = run_plan(demo_map_args() + " --start " + at + " --goal " + ok_pose, dir.path().string());
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_NE(r.err.find("start ("), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("is inside a building"), std::string::npos) << r.err;
+
+    std::snprintf(at, sizeof at, "%.7f,%.7f", island.getX(), island.getY());
+    r = run_plan(demo_map_args() + " --start " + ok_pose + " --goal " + at + " --json", dir.path().string());
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j.at("ok").get<bool>());
+    EXPECT_EQ(j.at("status"), "unreachable") << j.dump();
+    EXPECT_NE(j.at("error").get<std::string>().find("unreachable"), std::string::npos);
+
+    std::snprintf(at, sizeof at, "%.7f,%.7f", lake_water.getX(), lake_water.getY());
+    r = run_plan(demo_map_args() + " --start " + ok_pose + " --goal " + at, dir.path().string());
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_NE(r.err.find("goal ("), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("water"), std::string::npos) << r.err;
+
+    // Bad pose text is bad input (exit 2), not "no route".
+    r = run_plan(demo_map_args() + " --start 20.5 --goal " + std::string(ok_pose), dir.path().string());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
+TEST(PlannerDemo, ExportsReadBackWithOgr) {
+    REQUIRE_DEMO();
+    TempDir dir("plan-export");
+    const auto pairs = read_pairs(kDemo / "pairs.csv");
+    char s[64];
+    char g[64];
+    std::snprintf(s, sizeof s, "%.7f,%.7f,90", pairs[3].slon, pairs[3].slat);
+    std::snprintf(g, sizeof g, "%.7f,%.7f", pairs[3].glon, pairs[3].glat);
+    const std::string gj = dir.file("r.geojson");
+    const std::string gpx = dir.file("r.gpx");
+    const Cli r = run_plan(demo_map_args() + " --start " + s + " --goal " + g + " --out " + gj +
+                               " --gpx " + gpx + " --json",
+                           dir.path().string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    std::unique_ptr<GDALDataset> ds(GDALDataset::Open(gj.c_str(), GDAL_OF_VECTOR));
+    ASSERT_TRUE(ds);
+    OGRLayer* layer = ds->GetLayer(0);
+    std::unique_ptr<OGRFeature> route(layer->GetNextFeature());
+    ASSERT_TRUE(route);
+    EXPECT_STREQ(route->GetFieldAsString("role"), "route");
+    EXPECT_NEAR(route->GetFieldAsDouble("length_m"), j.at("length_m").get<double>(), 1e-6);
+    const auto* line = route->GetGeometryRef()->toLineString();
+    EXPECT_NEAR(line->getX(0), pairs[3].slon, 1e-6);  // lon first
+    EXPECT_NEAR(line->getY(0), pairs[3].slat, 1e-6);
+    EXPECT_GE(layer->GetFeatureCount(), 2);
+    std::unique_ptr<GDALDataset> gp(GDALDataset::Open(gpx.c_str(), GDAL_OF_VECTOR));
+    ASSERT_TRUE(gp);
+    ASSERT_NE(gp->GetLayerByName("tracks"), nullptr);
+    EXPECT_EQ(gp->GetLayerByName("tracks")->GetFeatureCount(), 1);
+    ASSERT_NE(gp->GetLayerByName("routes"), nullptr);
+    EXPECT_EQ(gp->GetLayerByName("routes")->GetFeatureCount(), 1);
+}
+
+// --- Algorithm 1 and the trail routers on a small synthetic map ------------------------------
+
+struct SyntheticTrails {
+    TempDir dir{"trails"};
+    std::unique_ptr<offroad::geo::GeoRaster> raster;
+    std::unique_ptr<offroad::map::MapBuilder> builder;
+    std::unique_ptr<offroad::search::OccupancyGrid> grid;
+    std::unique_ptr<offroad::trails::TrailNetwork> network;
+
+    // 400 x 400 m at 1 m cells; lines given in metres from the top-left corner (x east, y south).
+    explicit SyntheticTrails(const std::vector<std::vector<std::array<double, 2>>>& lines,
+                             const std::vector<std::vector<std::array<double, 2>>>& buildings = {}) {
+        offroad::test::RasterSpec spec;
+        spec.width = 400;
+        spec.height = 400;
+        offroad::test::write_geotiff(dir.file("base.tif"), spec);
+        auto w = [](const std::array<double, 2>& p) { return std::array<double, 2>{455000.0 + p[0], 6234000.0 - p[1]}; };
+        std::vector<std::pair<std::string, std::string>> feats;
+        for (const auto& l : lines) {
+            std::vector<std::array<double, 2>> pts;
+            for (const auto& p : l) pts.push_back(w(p));
+            feats.emplace_back(R"({"highway":"track"})",
+                               "{\"type\":\"LineString\",\"coordinates\":" + offroad::test::coords(pts) + "}");
+        }
+        for (const auto& b : buildings) {
+            std::vector<std::array<double, 2>> pts;
+            for (const auto& p : b) pts.push_back(w(p));
+            pts.push_back(pts.front());
+            feats.emplace_back(R"({"building":"yes"})",
+                               "{\"type\":\"Polygon\",\"coordinates\":[" + offroad::test::coords(pts) + "]}");
+        }
+        offroad::test::write_text(dir.file("f.geojson"), offroad::test::feature_collection(feats));
+        raster = std::make_unique<offroad::geo::GeoRaster>(dir.file("base.tif"));
+        builder = std::make_unique<offroad::map::MapBuilder>(*raster, 1.0);
+        offroad::common::Diagnostics d;
+        builder->add_layer({dir.file("f.geojson"), std::nullopt, std::nullopt}, d);
+        builder->build();
+        grid = std::make_unique<offroad::search::OccupancyGrid>(
+            offroad::search::OccupancyGrid::from_map(builder->map(), 1.2));
+        network = std::make_unique<offroad::trails::TrailNetwork>(*builder, *grid);
+    }
+};
+
+TEST(Algorithm1, PoseNearOneTrailGivesOneCandidateOnIt) {
+    SyntheticTrails t({{{20, 200}, {380, 200}}});
+    const auto r = offroad::trails::snap_to_network(*t.network, {150.5, 170.5}, {300.5, 170.5});
+    EXPECT_EQ(r.source, offroad::trails::SnapSource::covered);
+    ASSERT_EQ(r.points.size(), 1u);
+    EXPECT_NEAR(r.points[0].y, 200.0, 1e-6);
+    // The nearest point of the covered part: just below the pose (within the point spacing).
+    EXPECT_NEAR(r.points[0].x, 150.5, 2.1);
+    EXPECT_EQ(r.clusters, 1);
+}
+
+TEST(Algorithm1, PoseBetweenTwoTrailsGivesTwoClustersAndTwoCandidates) {
+    SyntheticTrails t({{{20, 170}, {380, 170}}, {{20, 230}, {380, 230}}});
+    // Pose half-way between them, heading along them: the polygon reaches both at once.
+    const auto r = offroad::trails::snap_to_network(*t.network, {100.5, 200.5}, {350.5, 200.5});
+    EXPECT_EQ(r.source, offroad::trails::SnapSource::covered);
+    EXPECT_EQ(r.clusters, 2);
+    ASSERT_EQ(r.points.size(), 2u);
+    const double y0 = std::min(r.points[0].y, r.points[1].y);
+    const double y1 = std::max(r.points[0].y, r.points[1].y);
+    EXPECT_NEAR(y0, 170.0, 1e-6);
+    EXPECT_NEAR(y1, 230.0, 1e-6);
+}
+
+TEST(Algorithm1, NoTrailInRangeGivesThePoseItself) {
+    SyntheticTrails t({{{380, 20}, {390, 30}}});
+    offroad::trails::SnapParams p;
+    p.max_main_m = 100.0;
+    p.max_side_m = 100.0;
+    const auto r = offroad::trails::snap_to_network(*t.network, {20.5, 380.5}, {60.5, 380.5}, p);
+    EXPECT_EQ(r.source, offroad::trails::SnapSource::pose);
+    ASSERT_EQ(r.points.size(), 1u);
+    EXPECT_DOUBLE_EQ(r.points[0].x, 20.5);
+    EXPECT_EQ(r.nodes[0], UINT32_MAX);
+}
+
+TEST(Algorithm1, DbscanSeparatesByEps) {
+    const std::vector<XY> pts = {{0, 0}, {1, 0}, {2, 0}, {10, 0}, {11, 0}, {30, 30}};
+    const auto l = offroad::trails::dbscan(pts, 1.5, 1);
+    EXPECT_EQ(l[0], l[1]);
+    EXPECT_EQ(l[1], l[2]);
+    EXPECT_EQ(l[3], l[4]);
+    EXPECT_NE(l[0], l[3]);
+    EXPECT_NE(l[5], l[0]);
+    EXPECT_NE(l[5], l[3]);
+    const auto strict = offroad::trails::dbscan(pts, 1.5, 2);
+    EXPECT_EQ(strict[5], -1);  // isolated point is noise when a core needs 2 points
+}
+
+TEST(TrailNetwork, NodesLinesAtIntersectionsAndCutsBlockedSteps) {
+    // A cross without a shared vertex, and a building on the east arm.
+    SyntheticTrails t({{{20, 200}, {380, 200}}, {{200, 20}, {200, 380}}},
+                      {{{300, 195}, {310, 195}, {310, 205}, {300, 205}}});
+    const auto& n = *t.network;
+    // The crossing point is one node with 4 neighbours.
+    const auto centre = n.nearest_usable({200.0, 200.0}, 0.01);
+    ASSERT_NE(centre, UINT32_MAX);
+    EXPECT_EQ(n.neighbours(centre).size(), 4u);
+    // Routing from west to north works through the junction; west to east is cut by the building.
+    const auto west = n.nearest_usable({20.0, 200.0}, 0.5);
+    const auto north = n.nearest_usable({200.0, 20.0}, 0.5);
+    const auto east = n.nearest_usable({380.0, 200.0}, 0.5);
+    ASSERT_NE(west, UINT32_MAX);
+    ASSERT_NE(north, UINT32_MAX);
+    ASSERT_NE(east, UINT32_MAX);
+    offroad::trails::TrailQuery q{{west}, {0.0}, {north}, {0.0}};
+    const auto p = offroad::trails::route_on_graph(n, q);
+    ASSERT_TRUE(p.found);
+    EXPECT_NEAR(p.length_cells, 180.0 + 180.0, 1e-6);
+    offroad::trails::TrailQuery blocked{{west}, {0.0}, {east}, {0.0}};
+    EXPECT_FALSE(offroad::trails::route_on_graph(n, blocked).found);
+}
+
+TEST(TrailRouting, WavefrontAgreesWithGraphWithinTheDownsamplingError) {
+    REQUIRE_DEMO();
+    const offroad::geo::GeoRaster raster((kDemo / "base.tif").string());
+    offroad::map::MapBuilder b(raster, std::nullopt);
+    offroad::common::Diagnostics d;
+    for (const char* f : {"trails", "roads", "rivers", "water", "buildings", "trees"})
+        b.add_layer({(kDemo / (std::string(f) + ".geojson")).string(), std::nullopt, std::nullopt}, d);
+    b.build();
+    const auto grid = offroad::search::OccupancyGrid::from_map(b.map(), 1.2);
+    const offroad::trails::TrailNetwork net(b, grid);
+    const offroad::trails::WavefrontRouter wf(net, grid, 8);
+    std::vector<std::uint32_t> usable;
+    for (std::uint32_t i = 0; i < net.node_count(); ++i)
+        if (net.usable(i)) usable.push_back(i);
+    ASSERT_GT(usable.size(), 1000u);
+    std::mt19937 rng(3);
+    int compared = 0;
+    for (int k = 0; k < 60; ++k) {
+        const auto a = usable[rng() % usable.size()];
+        const auto c = usable[rng() % usable.size()];
+        const offroad::trails::TrailQuery q{{a}, {0.0}, {c}, {0.0}};
+        const auto pg = offroad::trails::route_on_graph(net, q);
+        const auto pw = wf.route(q);
+        ASSERT_EQ(pg.found, pw.found);
+        if (!pg.found || pg.length_cells < 50) continue;
+        // The wavefront's full-resolution path runs through cell centres (8-connected, so up to
+        // ~8 % longer on oblique trails); the downsampled distance map may pick another branch
+        // within d_f cells of the true one.
+        EXPECT_GE(pw.length_cells, 0.98 * pg.length_cells - 2.0) << k;
+        EXPECT_LE(pw.length_cells, 1.10 * pg.length_cells + 4.0 * 8) << k;
+        ++compared;
+    }
+    EXPECT_GT(compared, 30);
+}
+
+TEST(Planner, CancelledBeforeStartReportsCancelled) {
+    SyntheticTrails t({{{20, 200}, {380, 200}}});
+    offroad::planner::Planner planner(*t.builder);
+    const auto& g = t.builder->frame().grid();
+    const std::atomic<bool> cancel{true};
+    offroad::planner::PlannerParams p;
+    p.use_trails = false;
+    const auto r = planner.plan({g.grid_to_planning(10.5, 10.5), std::nullopt},
+                                {g.grid_to_planning(390.5, 390.5), std::nullopt}, p, &cancel);
+    EXPECT_EQ(r.status, offroad::planner::PlanStatus::cancelled) << r.error;
+}
+
+}  // namespace

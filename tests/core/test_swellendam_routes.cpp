@@ -1,0 +1,85 @@
+// Issue 3 acceptance on the real Swellendam data (skipped when ../shared/data is absent): 100
+// random pairs >= 1 km apart in free space, 0.5 m cells, clearance 1.2 m, with trails (both
+// methods) and without: >= 99 % routed, every route clear of the original buildings, dams and
+// park by the clearance (within one cell), starting and ending at the given points.
+
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "offroad/geo/raster.hpp"
+#include "offroad/map/map_builder.hpp"
+#include "offroad/planner/pair_sampler.hpp"
+#include "offroad/planner/planner.hpp"
+#include "offroad/route/export.hpp"
+#include "route_checker.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using offroad::planner::PlannerParams;
+
+TEST(SwellendamRoutes, HundredPairsRoutedAndClearOfTheRealObstacles) {
+    OFFROAD_REQUIRE_SHARED(raster_path, "swellendam/ortho_3420B_wgs84.tif");
+    const std::string dir = offroad::test::shared_data("swellendam");
+    const offroad::geo::GeoRaster raster(raster_path);
+    offroad::map::MapBuilder builder(raster, 0.5);
+    offroad::common::Diagnostics d;
+    for (const char* f : {"trails", "roads", "water", "buildings"})
+        builder.add_layer({dir + "/" + f + ".geojson", std::nullopt, std::nullopt}, d);
+    builder.add_layer({dir + "/protected_areas.geojson", offroad::map::FeatureClass::restricted, std::nullopt}, d);
+    builder.build();
+    const offroad::test::VectorRouteChecker checker(
+        {{dir + "/buildings.geojson", 0.0, false}, {dir + "/water.geojson", 0.0, false},
+         {dir + "/protected_areas.geojson", 0.0, false}},
+        {}, 32734);
+
+    const double clearance = 1.2;
+    const auto grid = offroad::search::OccupancyGrid::from_map(builder.map(), clearance);
+    const auto pairs = offroad::planner::sample_pairs(grid, builder.frame().grid(), 100, 1000.0, 2026);
+    ASSERT_EQ(pairs.size(), 100u);
+
+    offroad::planner::Planner planner(builder);
+    offroad::test::TempDir tmp("sw-routes");
+    struct Mode {
+        const char* name;
+        bool trails;
+        offroad::trails::TrailMethod method;
+    };
+    for (const Mode mode : {Mode{"graph", true, offroad::trails::TrailMethod::graph},
+                            Mode{"wavefront", true, offroad::trails::TrailMethod::wavefront},
+                            Mode{"no-trails", false, offroad::trails::TrailMethod::graph}}) {
+        PlannerParams p;
+        p.clearance_m = clearance;
+        p.use_trails = mode.trails;
+        p.trail_method = mode.method;
+        int found = 0;
+        int checked_bad = 0;
+        for (std::size_t i = 0; i < pairs.size(); ++i) {
+            const auto& pr = pairs[i];
+            const auto r = planner.plan({pr.start_m, pr.start_bearing_deg}, {pr.goal_m, pr.goal_bearing_deg}, p);
+            if (!r.ok()) {
+                ADD_FAILURE() << mode.name << " pair " << i << ": " << r.error;  // reported; 1 % allowed below
+                continue;
+            }
+            ++found;
+            const auto s = builder.frame().planning_to_wgs84(pr.start_m.x, pr.start_m.y);
+            const auto g = builder.frame().planning_to_wgs84(pr.goal_m.x, pr.goal_m.y);
+            ASSERT_TRUE(s && g);
+            offroad::route::RouteInfo info;
+            info.start = {s->x, s->y, pr.start_bearing_deg};
+            info.goal = {g->x, g->y, pr.goal_bearing_deg};
+            const std::string path = tmp.file(std::string(mode.name) + "_" + std::to_string(i) + ".geojson");
+            offroad::route::write_geojson(r.route, builder.frame(), info, path);
+            const std::string problem = checker.check(path, clearance, 0.5, s->x, s->y, g->x, g->y);
+            if (!problem.empty()) {
+                ++checked_bad;
+                ADD_FAILURE() << mode.name << " pair " << i << ": " << problem;
+            }
+        }
+        EXPECT_GE(found, 99) << mode.name;
+        EXPECT_EQ(checked_bad, 0) << mode.name;
+    }
+}
+
+}  // namespace
