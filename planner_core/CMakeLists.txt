@@ -21,6 +21,10 @@ add_library(planner_core STATIC
   src/trails/router.cpp
   src/planner/planner.cpp
   src/planner/pair_sampler.cpp
+  src/kinematics/vehicle.cpp
+  src/kinematics/corners.cpp
+  src/planner/shortcut.cpp
+  src/local/local_grid.cpp
   src/route/route.cpp
   src/route/export.cpp
 )

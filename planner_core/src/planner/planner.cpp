@@ -1,5 +1,7 @@
 #include "offroad/planner/planner.hpp"
 
+#include "offroad/planner/shortcut.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -185,6 +187,10 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         res.expanded += r.expanded;
         return r;
     };
+    auto leg = [&](const std::vector<Cell>& path, const XY& from, const XY& to) {
+        auto pts = leg_polyline(path, from, to);
+        return p.shortcut_legs ? shortcut_path(pts, *c.grid) : pts;
+    };
     auto fail = [&](PlanStatus s, std::string why) {
         res.status = s;
         res.error = std::move(why);
@@ -256,8 +262,8 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
             res.expanded += tp.expanded;
             if (tp.found) {
                 // Join exactly at the network points; begin and end exactly at the poses.
-                auto leg_s = leg_polyline(start_legs[tp.start_choice].path, sg, tp.points.front());
-                auto leg_g = leg_polyline(goal_legs[tp.goal_choice].path, tp.points.back(), gg);
+                auto leg_s = leg(start_legs[tp.start_choice].path, sg, tp.points.front());
+                auto leg_g = leg(goal_legs[tp.goal_choice].path, tp.points.back(), gg);
                 best_route = {{route::SegmentKind::offroad, std::move(leg_s)},
                               {route::SegmentKind::trail, tp.points},
                               {route::SegmentKind::offroad, std::move(leg_g)}};
@@ -276,7 +282,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         const auto r = search(sc, gc);
         note_failure(r.status);
         if (r.status == SearchStatus::found && factor * r.length_cells < best_len) {
-            best_route = {{route::SegmentKind::offroad, leg_polyline(r.path, sg, gg)}};
+            best_route = {{route::SegmentKind::offroad, leg(r.path, sg, gg)}};
             best_len = factor * r.length_cells;
             res.used_trails = false;
         }

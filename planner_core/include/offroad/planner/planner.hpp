@@ -36,6 +36,7 @@ struct PlannerParams {
     double offroad_cost_factor = 1.5;
     bool compare_direct = true;    ///< [true] also consider the purely off-road route by cost
     double time_limit_s = 10.0;    ///< [10] per query
+    bool shortcut_legs = true;     ///< [true] string-pull off-road legs into any-angle polylines
     trails::NetworkParams network;
     trails::SnapParams snap;
 };

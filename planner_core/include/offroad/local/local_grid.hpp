@@ -1,0 +1,54 @@
+#pragma once
+// LocalGrid: a rectangle of the intermediate map resampled into its own right-handed metric
+// frame (a "slice", paper §3.5 Fig. 10, or a smoothing region), with its obstacle distance field.
+// Hybrid A* and the smoother work in these local frames.
+
+#include <cstdint>
+#include <vector>
+
+#include "offroad/geo/frame.hpp"
+#include "offroad/map/intermediate_map.hpp"
+
+namespace offroad::local {
+
+/// Local frame: x along `axis_rad` (counter-clockwise from planning +x = east), y 90 deg to its
+/// left (right-handed, like the planning CRS). Cell (i, j) covers [i c, (i+1) c) x [j c, (j+1) c)
+/// in local metres, index j * width + i. Local (0, 0) is at `origin_m` (planning metres).
+struct LocalGrid {
+    int width = 0;
+    int height = 0;
+    double cell_m = 0.5;
+    geo::XY origin_m;
+    double axis_rad = 0.0;
+    std::vector<std::uint8_t> blocked;  ///< 1 = not traversable (or outside the map)
+    std::vector<float> distance_m;      ///< centre-to-centre distance to the nearest blocked cell
+
+    geo::XY to_planning(const geo::XY& local_m) const;
+    geo::XY to_local(const geo::XY& planning_m) const;
+    /// Headings: local angle <-> planning angle (radians, counter-clockwise).
+    double to_planning_heading(double local_rad) const { return local_rad + axis_rad; }
+    double to_local_heading(double planning_rad) const { return planning_rad - axis_rad; }
+
+    bool contains(double x_m, double y_m) const {
+        return x_m >= 0.0 && y_m >= 0.0 && x_m < width * cell_m && y_m < height * cell_m;
+    }
+    /// Distance to the nearest obstacle at a local point (nearest cell; 0 outside the grid).
+    float distance_at(double x_m, double y_m) const;
+    /// Bilinearly interpolated distance field and its gradient (for the smoother).
+    float distance_interpolated(double x_m, double y_m, float* ddx = nullptr, float* ddy = nullptr) const;
+    bool blocked_at(double x_m, double y_m) const;
+    std::size_t memory_bytes() const { return blocked.size() + distance_m.size() * sizeof(float); }
+};
+
+/// Cuts an oriented rectangle out of the map: corner `origin_m`, sides length_m along axis_rad
+/// and width_m to its left, cells of the map's cell size, nearest-neighbour resampling of the
+/// cell classes (non-traversable = blocked; outside the map = blocked), then the exact distance
+/// field (search::squared_edt) in metres.
+LocalGrid cut_local_grid(const map::IntermediateMap& map, const geo::XY& origin_m, double axis_rad,
+                         double length_m, double width_m);
+
+/// Axis-aligned variant for a bounding box in planning metres (grown by pad_m on every side).
+LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double min_y_m, double max_x_m,
+                        double max_y_m, double pad_m);
+
+}  // namespace offroad::local
