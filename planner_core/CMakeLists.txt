@@ -27,6 +27,7 @@ add_library(planner_core STATIC
   src/local/local_grid.cpp
   src/route/route.cpp
   src/route/export.cpp
+  src/route/metrics.cpp
 )
 add_library(offroad::planner_core ALIAS planner_core)
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -7,6 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libgdal-dev gdal-bin
   libeigen3-dev libboost-dev libnanoflann-dev libompl-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev  # named by ompl.pc
   libgtest-dev libgmock-dev nlohmann-json3-dev libcli11-dev
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-svg-dev qt6-positioning-dev libgl-dev
