@@ -24,10 +24,16 @@ add_library(planner_core STATIC
   src/kinematics/vehicle.cpp
   src/kinematics/corners.cpp
   src/planner/shortcut.cpp
+  src/planner/drivable.cpp
   src/local/local_grid.cpp
+  src/smoothing/voronoi_field.cpp
+  src/smoothing/smoother.cpp
   src/route/route.cpp
   src/route/export.cpp
   src/route/metrics.cpp
+  src/kinematics/curves.cpp
+  src/hybrid/hybrid_astar.cpp
+  src/hybrid/holonomic.cpp
 )
 add_library(offroad::planner_core ALIAS planner_core)
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,6 +1,7 @@
 #include "plan_command.hpp"
 
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -30,9 +31,17 @@ struct PlanOptions {
     bool no_trails = false;
     std::string search = "jps";
     std::string trail_method = "graph";
-    double clearance_m = 1.2;
     double time_limit_s = 10.0;
     double offroad_cost = 1.5;
+    std::optional<double> clearance_override;
+    std::string vehicle = "bicycle";
+    double wheelbase_m = 2.5;
+    double max_steer_deg = 30.0;
+    double min_radius_m = 0.0;
+    double width_m = 1.8;
+    double margin_m = 0.3;
+    bool reverse = false;
+    bool drivable = false;
     std::string out;
     std::string gpx;
     bool json = false;
@@ -118,23 +127,37 @@ nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_buil
     for (const auto& [stage, s] : r.times.stages()) t[stage] = s;
     j["times_s"] = t;
     j["expanded"] = r.expanded;
+    j["csd"] = r.metrics.csd;
+    j["mod_m"] = r.metrics.mod_m;
+    j["max_abs_curvature"] = r.metrics.max_abs_curvature;
+    j["hybrid_astar"] = {{"pieces", r.drivable.pieces}, {"solved", r.drivable.hybrid_pieces},
+                         {"length_m", r.drivable.hybrid_length_m}, {"regrowths", r.drivable.regrowths},
+                         {"fillets", r.drivable.fillets}, {"slice_cells", r.drivable.slice_cells}};
     j["segments"] = r.route.segments.size();
     return j;
 }
 
 route::RouteInfo route_info(const PlanOptions& o, const route::Endpoint& s, const route::Endpoint& g,
-                            const planner::PlanResult& r, double cell_size_m) {
+                            const planner::PlanResult& r, double cell_size_m, double rho_m) {
     route::RouteInfo info;
     info.start = s;
     info.goal = g;
     info.parameters = {{"search", o.search},
                        {"trail_method", o.no_trails ? "none" : o.trail_method},
                        {"use_trails", o.no_trails ? "false" : "true"},
-                       {"clearance_m", std::to_string(o.clearance_m)},
+                       {"clearance_m", std::to_string(o.clearance_override.value_or(o.width_m / 2 + o.margin_m))},
+                       {"vehicle", o.vehicle},
+                       {"min_turning_radius_m", std::to_string(rho_m)},
+                       {"reverse", o.reverse ? "true" : "false"},
                        {"offroad_cost_factor", std::to_string(o.offroad_cost)},
                        {"cell_size_m", std::to_string(cell_size_m)},
                        {"time_limit_s", std::to_string(o.time_limit_s)}};
-    info.metrics = {{"plan_time_s", r.times.get("total")}};
+    info.metrics = {{"plan_time_s", r.times.get("total")},
+                    {"csd", r.metrics.csd},
+                    {"mod_m", r.metrics.mod_m},
+                    {"max_abs_curvature", r.metrics.max_abs_curvature},
+                    {"hybrid_astar_pieces", static_cast<double>(r.drivable.hybrid_pieces)},
+                    {"hybrid_astar_length_m", r.drivable.hybrid_length_m}};
     info.generator = "offroad-plan " OFFROAD_VERSION;
     return info;
 }
@@ -142,11 +165,28 @@ route::RouteInfo route_info(const PlanOptions& o, const route::Endpoint& s, cons
 int run_plan(const PlanOptions& o) {
     planner::PlannerParams params;
     params.use_trails = !o.no_trails;
-    params.clearance_m = o.clearance_m;
+    auto& veh = params.drivable_params.vehicle;
+    if (o.vehicle == "bicycle") veh.model = kinematics::VehicleModel::bicycle;
+    else if (o.vehicle == "diff") veh.model = kinematics::VehicleModel::differential;
+    else if (o.vehicle == "skid") veh.model = kinematics::VehicleModel::skid;
+    else throw InputError("--vehicle " + o.vehicle + ": expected bicycle, diff or skid");
+    if (!(o.wheelbase_m > 0.0)) throw InputError("--wheelbase must be positive metres");
+    if (!(o.max_steer_deg > 0.0 && o.max_steer_deg < 89.0)) throw InputError("--max-steer must be in (0, 89) degrees");
+    if (!(o.min_radius_m >= 0.0)) throw InputError("--min-radius must be zero or more metres");
+    if (!(o.width_m > 0.0)) throw InputError("--width must be positive metres");
+    if (!(o.margin_m >= 0.0)) throw InputError("--margin must be zero or more metres");
+    veh.wheelbase_m = o.wheelbase_m;
+    veh.max_steer_rad = o.max_steer_deg * M_PI / 180.0;
+    veh.min_radius_m = o.min_radius_m;
+    veh.width_m = o.width_m;
+    veh.margin_m = o.margin_m;
+    veh.reverse = o.reverse;
+    params.clearance_m = o.clearance_override.value_or(veh.clearance_m());
+    params.drivable = o.drivable;
     params.time_limit_s = o.time_limit_s;
     params.offroad_cost_factor = o.offroad_cost;
     if (!(o.offroad_cost >= 1.0)) throw InputError("--offroad-cost must be 1 or more");
-    if (!(o.clearance_m >= 0.0)) throw InputError("--clearance must be zero or more metres");
+    if (!(params.clearance_m >= 0.0)) throw InputError("--clearance must be zero or more metres");
     if (!(o.time_limit_s > 0.0)) throw InputError("--time-limit must be positive seconds");
     if (o.search == "jps") params.search = planner::SearchMethod::jps;
     else if (o.search == "astar") params.search = planner::SearchMethod::astar;
@@ -183,7 +223,8 @@ int run_plan(const PlanOptions& o) {
         const auto goal = to_pose(frame, rows[i].goal, "goal");
         const planner::PlanResult r = planner.plan(start, goal, params);
         if (!r.ok()) ++failures;
-        const auto info = route_info(o, rows[i].start, rows[i].goal, r, m.builder->map().cell_size_m());
+        const auto info = route_info(o, rows[i].start, rows[i].goal, r, m.builder->map().cell_size_m(),
+                                     params.drivable_params.vehicle.min_turning_radius_m());
         if (batch) {
             if (r.ok() && !o.out_dir.empty()) {
                 char name[48];
@@ -239,7 +280,17 @@ void register_plan_command(CLI::App& app, int& exit_code) {
     sub->add_flag("--no-trails", opt->no_trails, "Purely off-road: ignore the trail network");
     sub->add_option("--search", opt->search, "Off-road search: jps (default) or astar");
     sub->add_option("--trail-method", opt->trail_method, "Trail routing: graph (default) or wavefront");
-    sub->add_option("--clearance", opt->clearance_m, "Required clearance from obstacles in metres (default 1.2)");
+    sub->add_option("--clearance", opt->clearance_override,
+                    "Required clearance from obstacles in metres (default: width/2 + margin = 1.2)");
+    sub->add_option("--vehicle", opt->vehicle, "Vehicle model: bicycle (default), diff or skid");
+    sub->add_option("--wheelbase", opt->wheelbase_m, "Bicycle wheelbase in metres (default 2.5)");
+    sub->add_option("--max-steer", opt->max_steer_deg, "Bicycle maximum steering angle in degrees (default 30)");
+    sub->add_option("--min-radius", opt->min_radius_m, "diff/skid minimum turning radius in metres (default 0: on the spot)");
+    sub->add_option("--width", opt->width_m, "Vehicle width in metres (default 1.8)");
+    sub->add_option("--margin", opt->margin_m, "Safety margin each side in metres (default 0.3)");
+    sub->add_flag("--reverse", opt->reverse, "The vehicle may drive backwards (Reeds-Shepp)");
+    sub->add_flag("--drivable", opt->drivable,
+                  "Experimental: make the route kinematically feasible (corner detection, Hybrid A* on slices, fillets)");
     sub->add_option("--time-limit", opt->time_limit_s, "Time limit per query in seconds (default 10)");
     sub->add_option("--offroad-cost", opt->offroad_cost,
                     "Cost of an off-road metre relative to a trail metre (default 1.5; 1 = shortest)");

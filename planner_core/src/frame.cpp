@@ -248,6 +248,27 @@ std::optional<XY> PlanningFrame::wgs84_to_pixel(double lon_deg, double lat_deg) 
     return planning_to_pixel(p->x, p->y);
 }
 
+std::optional<double> PlanningFrame::bearing_to_heading(double x_m, double y_m, double bearing_deg) const {
+    // Direction of true north at the point: step 1e-5 degree of latitude and project.
+    const auto ll = planning_to_wgs84(x_m, y_m);
+    if (!ll) return std::nullopt;
+    const auto north = wgs84_to_planning(ll->x, ll->y + 1e-5);
+    if (!north) return std::nullopt;
+    const double north_heading = std::atan2(north->y - y_m, north->x - x_m);
+    return north_heading - bearing_deg * M_PI / 180.0;
+}
+
+std::optional<double> PlanningFrame::heading_to_bearing(double x_m, double y_m, double heading_rad) const {
+    const auto ll = planning_to_wgs84(x_m, y_m);
+    if (!ll) return std::nullopt;
+    const auto north = wgs84_to_planning(ll->x, ll->y + 1e-5);
+    if (!north) return std::nullopt;
+    const double north_heading = std::atan2(north->y - y_m, north->x - x_m);
+    double b = (north_heading - heading_rad) * 180.0 / M_PI;
+    b = std::fmod(std::fmod(b, 360.0) + 360.0, 360.0);
+    return b;
+}
+
 std::unique_ptr<CoordTransform> PlanningFrame::transform_from(
     const OGRSpatialReference& source) const {
     return std::make_unique<CoordTransform>(source, crs_);

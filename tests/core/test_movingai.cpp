@@ -273,18 +273,28 @@ TEST(MovingAi, SharedBenchmarksAllOptimal) {
     std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.name < b.name; });
 
     // Work items: (job, search, chunk of scenarios), taken from a shared counter.
+    // Longest first (work grows about with the square of the path length; A* does more) so the
+    // threads finish together.
     struct Item {
         std::size_t job;
         bool jps;
         std::size_t begin;
         std::size_t end;
+        double work;
     };
     std::vector<Item> items;
-    constexpr std::size_t kChunk = 400;
-    for (std::size_t j = 0; j < jobs.size(); ++j)
-        for (const bool jps : {false, true})
-            for (std::size_t b = 0; b < jobs[j].scenarios.size(); b += kChunk)
-                items.push_back({j, jps, b, std::min(b + kChunk, jobs[j].scenarios.size())});
+    constexpr std::size_t kChunk = 200;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        for (const bool jps : {false, true}) {
+            for (std::size_t b = 0; b < jobs[j].scenarios.size(); b += kChunk) {
+                Item it{j, jps, b, std::min(b + kChunk, jobs[j].scenarios.size()), 0.0};
+                for (std::size_t k = it.begin; k < it.end; ++k)
+                    it.work += std::pow(jobs[j].scenarios[k].optimal_length, 2.0) * (jps ? 1.0 : 2.0);
+                items.push_back(it);
+            }
+        }
+    }
+    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.work > b.work; });
     struct Tally {
         std::size_t passed = 0;
         std::size_t failed = 0;

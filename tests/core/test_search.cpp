@@ -729,3 +729,108 @@ TEST(SearchLargeGrid, JpsOnHugeOpenMap) {
 }
 
 }  // namespace
+
+namespace {
+
+// Planning-size benchmark (not run by default: --gtest_also_run_disabled_tests). An 87 M-cell
+// intermediate map (5150 x 16900 at 0.5 m), inflated by 1.2 m, then JPS and A* on 1-5 km
+// queries. Prints the figures. Two obstacle layouts: "trees" (discs of radius 1-5 cells, 3.5 %
+// of the cells, plus building rectangles of 8-80 cells, 1.5 %) and "noise" (5 % single random
+// cells plus the same rectangles).
+void planning_size_benchmark(bool noise, double clearance_m) {
+    using offroad::common::peak_rss_mb;
+    using offroad::common::Stopwatch;
+    std::mt19937 rng(2024);
+    offroad::geo::GridSpec spec;
+    spec.width = 5150;
+    spec.height = 16900;
+    spec.cell_size_m = 0.5;
+    Stopwatch sw;
+    IntermediateMap m(spec);
+    auto cells = m.mutable_cells();
+    std::fill(cells.begin(), cells.end(), static_cast<std::uint8_t>(CellClass::free));
+    const auto paint = [&](int x, int y, CellClass c) {
+        if (m.contains(x, y)) cells[m.index(x, y)] = static_cast<std::uint8_t>(c);
+    };
+    const std::size_t total = m.grid().cell_count();
+    std::size_t painted = 0;
+    if (noise) {
+        std::bernoulli_distribution tree(0.05);
+        for (auto& c : cells)
+            if (tree(rng)) c = static_cast<std::uint8_t>(CellClass::tree);
+    } else {
+        while (painted < total * 35 / 1000) {
+            const int cx = std::uniform_int_distribution<int>(0, spec.width - 1)(rng);
+            const int cy = std::uniform_int_distribution<int>(0, spec.height - 1)(rng);
+            const int r = std::uniform_int_distribution<int>(1, 5)(rng);
+            for (int dy = -r; dy <= r; ++dy)
+                for (int dx = -r; dx <= r; ++dx)
+                    if (dx * dx + dy * dy <= r * r) {
+                        paint(cx + dx, cy + dy, CellClass::tree);
+                        ++painted;
+                    }
+        }
+    }
+    painted = 0;
+    while (painted < total * 15 / 1000) {
+        const int w = std::uniform_int_distribution<int>(8, 80)(rng);
+        const int h = std::uniform_int_distribution<int>(8, 80)(rng);
+        const int x0 = std::uniform_int_distribution<int>(0, spec.width - w)(rng);
+        const int y0 = std::uniform_int_distribution<int>(0, spec.height - h)(rng);
+        for (int y = y0; y < y0 + h; ++y)
+            for (int x = x0; x < x0 + w; ++x) paint(x, y, CellClass::obstacle);
+        painted += static_cast<std::size_t>(w * h);
+    }
+    const double build_s = sw.elapsed_s();
+    std::size_t blocked_raw = 0;
+    for (const auto c : cells) blocked_raw += offroad::map::is_traversable(c) ? 0 : 1;
+    const double rss0 = peak_rss_mb();
+    sw.restart();
+    const OccupancyGrid g = OccupancyGrid::from_map(m, clearance_m);
+    const double inflate_s = sw.elapsed_s();
+    const double rss1 = peak_rss_mb();
+    std::printf("[%s] map %d x %d = %.1f M cells, map memory %.1f MB, built in %.2f s; not traversable %.2f %%\n",
+                noise ? "noise" : "trees", spec.width, spec.height, static_cast<double>(total) / 1e6,
+                static_cast<double>(m.memory_bytes()) / 1048576.0, build_s,
+                100.0 * static_cast<double>(blocked_raw) / static_cast<double>(total));
+    std::printf("[%s] OccupancyGrid %zu bytes (%.1f MB); from_map clearance %.1f m: %.2f s, blocked %.2f %%; "
+                "peak RSS %.1f -> %.1f MB\n",
+                noise ? "noise" : "trees", g.memory_bytes(), static_cast<double>(g.memory_bytes()) / 1048576.0,
+                clearance_m, inflate_s,
+                100.0 * static_cast<double>(g.blocked_count()) / static_cast<double>(total), rss0, rss1);
+    SearchLimits limits;
+    limits.time_limit_s = 60.0;
+    for (const double km : {1.0, 2.0, 3.5, 5.0, 5.0}) {
+        const double cells_away = km * 1000.0 / spec.cell_size_m;
+        Cell s{};
+        Cell t{};
+        for (;;) {
+            s = random_free_cell(g, rng);
+            const double a = std::uniform_real_distribution<double>(0.0, 2.0 * std::numbers::pi)(rng);
+            t = {static_cast<int>(s.x + cells_away * std::cos(a)), static_cast<int>(s.y + cells_away * std::sin(a))};
+            if (g.free(t.x, t.y)) break;
+        }
+        SearchWorkspace jws;
+        const SearchResult j = offroad::search::jps(g, s, t, jws, limits);
+        SearchWorkspace aws;
+        const SearchResult a = offroad::search::astar(g, s, t, aws, limits);
+        std::printf("[%s] %.1f km (%d,%d)->(%d,%d) octile %.0f: JPS %s %.1f cells, %zu expanded, %.3f s, "
+                    "workspace %.1f MB | A* %s %.1f cells, %zu expanded, %.2f s, workspace %.1f MB | "
+                    "peak RSS %.1f MB\n",
+                    noise ? "noise" : "trees", km, s.x, s.y, t.x, t.y, offroad::search::octile_distance(s, t),
+                    std::string(offroad::search::to_string(j.status)).c_str(), j.length_cells, j.expanded,
+                    j.seconds, static_cast<double>(jws.memory_bytes()) / 1048576.0,
+                    std::string(offroad::search::to_string(a.status)).c_str(), a.length_cells,
+                    a.expanded, a.seconds, static_cast<double>(aws.memory_bytes()) / 1048576.0,
+                    peak_rss_mb());
+        if (j.status == SearchStatus::found && a.status == SearchStatus::found) {
+            EXPECT_NEAR(j.length_cells, a.length_cells, 1e-6);
+        }
+    }
+}
+
+TEST(SearchBenchmark, DISABLED_PlanningSizeMapTrees) { planning_size_benchmark(false, 1.2); }
+TEST(SearchBenchmark, DISABLED_PlanningSizeMapNoise) { planning_size_benchmark(true, 1.2); }
+TEST(SearchBenchmark, DISABLED_PlanningSizeMapNoisePlain) { planning_size_benchmark(true, 0.0); }
+
+}  // namespace

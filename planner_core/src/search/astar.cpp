@@ -128,7 +128,7 @@ SearchResult astar(const OccupancyGrid& grid, Cell start, Cell goal, SearchWorks
         ws.dense.begin(grid.width(), grid.height());
         return detail::run_astar(grid, start, goal, ws.dense, ws, limits);
     }
-    ws.hashed.begin(grid.width());
+    ws.hashed.begin(grid.width(), grid.height());
     return detail::run_astar(grid, start, goal, ws.hashed, ws, limits);
 }
 

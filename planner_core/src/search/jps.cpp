@@ -236,7 +236,7 @@ SearchResult jps(const OccupancyGrid& grid, Cell start, Cell goal, SearchWorkspa
         ws.dense.begin(grid.width(), grid.height());
         return detail::run_jps(grid, start, goal, ws.dense, ws, limits);
     }
-    ws.hashed.begin(grid.width());
+    ws.hashed.begin(grid.width(), grid.height());
     return detail::run_jps(grid, start, goal, ws.hashed, ws, limits);
 }
 

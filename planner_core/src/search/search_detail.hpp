@@ -82,13 +82,14 @@ inline constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max()
 inline constexpr int kNoDirection = 4;
 inline constexpr int direction_code(int dx, int dy) { return (dy + 1) * 3 + (dx + 1); }
 
-/// Dense per-cell table for grids where cells + width + height < 2^22: 8 bytes per cell (a
-/// 15-bit search stamp, a closed flag, the direction of the move into the cell, and the exact
-/// cost as two 22-bit counts: a tree path on such a grid is an optimal path, at most cells - 1
-/// steps, plus one segment, so the counts fit). Records are laid out in 8 x 8 cell tiles so that
-/// a cell's neighbours mostly share its cache lines. The parent is not stored: it is the first
-/// touched cell back along the direction whose cost plus the segment cost is the cell's cost (the
-/// parent qualifies; any other cell that does also ends an optimal path to the cell).
+/// Dense per-cell tables for grids where cells + width + height < 2^22. Two arrays: 2 bytes per
+/// cell of state (an 11-bit search stamp, a closed flag, the direction of the move into the
+/// cell), small enough to stay in cache, and 8 bytes per cell of exact cost (the counts are
+/// below 2^22: a tree path on such a grid is an optimal path of at most cells - 1 steps plus one
+/// segment), read only for cells not closed yet and to rebuild the path. Both are laid out in 8 x 8 cell
+/// tiles so that a cell's neighbours mostly share its cache lines. The parent is not stored: it
+/// is the first touched cell back along the direction whose cost plus the segment cost is the
+/// cell's cost (the parent qualifies; any other cell that does also ends an optimal path).
 class DenseStore {
 public:
     void begin(int width, int height) {
@@ -97,74 +98,77 @@ public:
         tiles_x_ = tiles_x;
         width_ = width;
         height_ = height;
-        if (records_.size() != size) {
-            records_.assign(size, 0);
+        if (state_.size() != size) {
+            state_.assign(size, 0);
+            cost_.assign(size, 0);
             stamp_ = 0;
         }
         if (++stamp_ == kStampLimit) {  // wrapped: forget every old stamp
-            std::fill(records_.begin(), records_.end(), 0);
+            std::fill(state_.begin(), state_.end(), std::uint16_t{0});
             stamp_ = 1;
         }
-        tag_ = static_cast<std::uint64_t>(stamp_) << 49;
+        tag_ = static_cast<std::uint16_t>(stamp_ << 5);
     }
     /// Closes a touched cell and gives its cost; false when it was closed already (a stale
     /// open-list entry: with a consistent heuristic a cell's first pop has its best cost).
     bool close(std::uint32_t /*cell*/, int x, int y, Cost& g) {
-        std::uint64_t& r = records_[slot(x, y)];
-        if ((r & kClosed) != 0) return false;
-        r |= kClosed;
-        g = cost(r);
+        const std::size_t i = slot(x, y);
+        std::uint16_t& st = state_[i];
+        if ((st & kClosed) != 0) return false;
+        st = static_cast<std::uint16_t>(st | kClosed);
+        g = unpack(cost_[i]);
         return true;
     }
     /// Records cost g (g_key = g.key()) reached by a move of direction `dir` from `parent`,
     /// unless the cell is closed or already has a cost <= g; true when recorded.
     bool improve(std::uint32_t /*cell*/, int x, int y, Cost g, double g_key,
                  std::uint32_t /*parent*/, int dir) {
-        std::uint64_t& r = records_[slot(x, y)];
-        if ((r & kTagMask) == tag_) {
-            if ((r & kClosed) != 0 || cost(r).key() <= g_key) return false;
+        const std::size_t i = slot(x, y);
+        std::uint16_t& st = state_[i];
+        if ((st & kTagMask) == tag_) {
+            if ((st & kClosed) != 0 || unpack(cost_[i]).key() <= g_key) return false;
         }
-        r = tag_ | (static_cast<std::uint64_t>(dir) << 44) |
-            (static_cast<std::uint64_t>(g.orth) << 22) | static_cast<std::uint64_t>(g.diag);
+        st = static_cast<std::uint16_t>(tag_ | dir);
+        cost_[i] = (static_cast<std::uint64_t>(g.orth) << 32) | static_cast<std::uint32_t>(g.diag);
         return true;
     }
     /// The direction code of the move into a touched cell (kNoDirection for the start).
     int direction(std::uint32_t /*cell*/, int x, int y) const {
-        return static_cast<int>((records_[slot(x, y)] >> 44) & 15U);
+        return state_[slot(x, y)] & 15;
     }
     /// The parent of a touched cell; false for the start.
     bool parent(std::uint32_t /*cell*/, int x, int y, Cell& out) const {
-        const std::uint64_t r = records_[slot(x, y)];
-        const int dir = static_cast<int>((r >> 44) & 15U);
+        const std::size_t i = slot(x, y);
+        const int dir = state_[i] & 15;
         if (dir == kNoDirection) return false;
         const int dx = dir % 3 - 1;
         const int dy = dir / 3 - 1;
-        const Cost g = cost(r);
+        const Cost g = unpack(cost_[i]);
         const Cost step = dx != 0 && dy != 0 ? Cost{0, 1} : Cost{1, 0};
         Cost back = step;
         for (int k = 1;; ++k, back = back + step) {
             const int px = x - k * dx;
             const int py = y - k * dy;
             if (px < 0 || py < 0 || px >= width_ || py >= height_) break;
-            const std::uint64_t pr = records_[slot(px, py)];
-            if ((pr & kTagMask) == tag_ && cost(pr) + back == g) {
+            const std::size_t j = slot(px, py);
+            if ((state_[j] & kTagMask) == tag_ && unpack(cost_[j]) + back == g) {
                 out = {px, py};
                 return true;
             }
         }
         throw std::logic_error("search: broken parent chain");
     }
-    std::size_t memory_bytes() const { return records_.capacity() * sizeof(std::uint64_t); }
+    std::size_t memory_bytes() const {
+        return state_.capacity() * sizeof(std::uint16_t) + cost_.capacity() * sizeof(std::uint64_t);
+    }
 
 private:
-    static constexpr std::uint32_t kStampLimit = 1U << 15;
-    static constexpr std::uint64_t kTagMask = ~std::uint64_t{0} << 49;
-    static constexpr std::uint64_t kClosed = std::uint64_t{1} << 48;
-    static constexpr std::uint64_t kCountMask = (std::uint64_t{1} << 22) - 1;
+    static constexpr std::uint32_t kStampLimit = 1U << 11;
+    static constexpr std::uint16_t kTagMask = 0xFFE0;
+    static constexpr std::uint16_t kClosed = 0x10;
 
-    static Cost cost(std::uint64_t r) {
-        return {static_cast<std::int32_t>((r >> 22) & kCountMask),
-                static_cast<std::int32_t>(r & kCountMask)};
+    static Cost unpack(std::uint64_t c) {
+        return {static_cast<std::int32_t>(c >> 32), static_cast<std::int32_t>(c & 0xFFFFFFFFU)};
     }
     std::size_t slot(int x, int y) const {
         const auto ux = static_cast<std::size_t>(x);
@@ -172,23 +176,28 @@ private:
         return (((uy >> 3) * tiles_x_ + (ux >> 3)) << 6) | ((uy & 7) << 3) | (ux & 7);
     }
 
-    std::vector<std::uint64_t> records_;
+    std::vector<std::uint16_t> state_;
+    std::vector<std::uint64_t> cost_;
     std::size_t tiles_x_ = 0;
     int width_ = 0;
     int height_ = 0;
     std::uint32_t stamp_ = 0;
-    std::uint64_t tag_ = 0;
+    std::uint16_t tag_ = 0;
 };
 
-/// Open-addressing hash table (linear probing, Fibonacci hashing, at most half full) keyed by
-/// cell index, for large grids; entries are never removed during a search. 16 bytes per slot.
+/// Open-addressing hash table (linear probing, Fibonacci hashing, at most 70 % full) keyed by
+/// cell index, for large grids: memory follows the touched cells (12 bytes per slot: the cell,
+/// the exact cost with up to 2^27 - 1 diagonal steps, a closed flag and the direction of the move
+/// into the cell; parents are found back along the direction as in DenseStore). Entries are never
+/// removed during a search.
 class HashStore {
 public:
-    void begin(int width) {
+    void begin(int width, int height) {
         constexpr std::size_t kInitial = std::size_t{1} << 12;
-        width_ = static_cast<std::uint32_t>(width);
+        width_ = width;
+        height_ = height;
         if (slots_.empty() ||
-            (slots_.size() > (std::size_t{1} << 22) && size_ * 8 < slots_.size())) {
+            (slots_.size() > (std::size_t{1} << 20) && size_ * 8 < slots_.size())) {
             slots_.assign(kInitial, Slot{});  // first use, or the last search was much larger
             shift_ = 64 - 12;
         } else if (size_ != 0) {
@@ -197,66 +206,87 @@ public:
         size_ = 0;
     }
     bool close(std::uint32_t cell, int /*x*/, int /*y*/, Cost& g) {
-        Slot* s = lookup(cell);
-        if (s->closed != 0) return false;
-        s->closed = 1;
-        g = {s->orth, static_cast<std::int32_t>(s->diag)};
+        Slot& s = *lookup(cell);
+        if ((s.packed & kClosed) != 0) return false;
+        s.packed |= kClosed;
+        g = cost(s);
         return true;
     }
     bool improve(std::uint32_t cell, int /*x*/, int /*y*/, Cost g, double g_key,
-                 std::uint32_t parent, int /*dir*/) {
-        if ((size_ + 1) * 2 > slots_.size()) grow();
+                 std::uint32_t /*parent*/, int dir) {
+        if ((size_ + 1) * 10 > slots_.size() * 7) grow();
         for (std::size_t i = slot(cell);; i = (i + 1) & (slots_.size() - 1)) {
             Slot& s = slots_[i];
             if (s.cell == cell) {
-                if (s.closed != 0 || Cost{s.orth, static_cast<std::int32_t>(s.diag)}.key() <= g_key)
-                    return false;
-                s.parent = parent;
-                s.orth = g.orth;
-                s.diag = static_cast<std::uint32_t>(g.diag);
+                if ((s.packed & kClosed) != 0 || cost(s).key() <= g_key) return false;
+                s = make(cell, g, dir);
                 return true;
             }
             if (s.cell == kNone) {
-                s = {cell, parent, g.orth, static_cast<std::uint32_t>(g.diag), 0};
+                s = make(cell, g, dir);
                 ++size_;
                 return true;
             }
         }
     }
-    int direction(std::uint32_t cell, int x, int y) const {
-        Cell p;
-        if (!parent(cell, x, y, p)) return kNoDirection;
-        return direction_code((x > p.x) - (x < p.x), (y > p.y) - (y < p.y));
+    int direction(std::uint32_t cell, int /*x*/, int /*y*/) const {
+        return static_cast<int>(lookup(cell)->packed & 15U);
     }
-    bool parent(std::uint32_t cell, int /*x*/, int /*y*/, Cell& out) const {
-        const Slot* s = lookup(cell);
-        if (s->parent == kNone) return false;
-        out = {static_cast<int>(s->parent % width_), static_cast<int>(s->parent / width_)};
-        return true;
+    bool parent(std::uint32_t cell, int x, int y, Cell& out) const {
+        const Slot& s = *lookup(cell);
+        const int dir = static_cast<int>(s.packed & 15U);
+        if (dir == kNoDirection) return false;
+        const int dx = dir % 3 - 1;
+        const int dy = dir / 3 - 1;
+        const Cost g = cost(s);
+        const Cost step = dx != 0 && dy != 0 ? Cost{0, 1} : Cost{1, 0};
+        Cost back = step;
+        for (int k = 1;; ++k, back = back + step) {
+            const int px = x - k * dx;
+            const int py = y - k * dy;
+            if (px < 0 || py < 0 || px >= width_ || py >= height_) break;
+            const Slot* p = find(static_cast<std::uint32_t>(py) * static_cast<std::uint32_t>(width_) +
+                                 static_cast<std::uint32_t>(px));
+            if (p != nullptr && cost(*p) + back == g) {
+                out = {px, py};
+                return true;
+            }
+        }
+        throw std::logic_error("search: broken parent chain");
     }
     std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
 
 private:
     struct Slot {
         std::uint32_t cell = kNone;  ///< kNone: empty
-        std::uint32_t parent = kNone;
         std::int32_t orth = 0;
-        std::uint32_t diag : 31 = 0;
-        std::uint32_t closed : 1 = 0;
+        std::uint32_t packed = 0;  ///< diag << 5 | closed << 4 | direction
     };
-    static_assert(sizeof(Slot) == 16);
+    static_assert(sizeof(Slot) == 12);
+    static constexpr std::uint32_t kClosed = 16;
 
+    static Slot make(std::uint32_t cell, Cost g, int dir) {
+        return {cell, g.orth, (static_cast<std::uint32_t>(g.diag) << 5) | static_cast<std::uint32_t>(dir)};
+    }
+    static Cost cost(const Slot& s) { return {s.orth, static_cast<std::int32_t>(s.packed >> 5)}; }
     std::size_t slot(std::uint32_t cell) const {
         return static_cast<std::size_t>((cell * 0x9E3779B97F4A7C15ULL) >> shift_);
     }
-    /// The slot of a cell that is in the table (throws when it is not: a bug).
-    Slot* lookup(std::uint32_t cell) {
+    const Slot* find(std::uint32_t cell) const {
         for (std::size_t i = slot(cell);; i = (i + 1) & (slots_.size() - 1)) {
             if (slots_[i].cell == cell) return &slots_[i];
-            if (slots_[i].cell == kNone) throw std::logic_error("search: cell not in the table");
+            if (slots_[i].cell == kNone) return nullptr;
         }
     }
-    const Slot* lookup(std::uint32_t cell) const { return const_cast<HashStore*>(this)->lookup(cell); }
+    /// The slot of a cell that is in the table (throws when it is not: a bug).
+    const Slot* lookup(std::uint32_t cell) const {
+        const Slot* s = find(cell);
+        if (s == nullptr) throw std::logic_error("search: cell not in the table");
+        return s;
+    }
+    Slot* lookup(std::uint32_t cell) {
+        return const_cast<Slot*>(static_cast<const HashStore*>(this)->lookup(cell));
+    }
     void grow() {
         std::vector<Slot> old(slots_.size() * 2);
         old.swap(slots_);
@@ -272,22 +302,23 @@ private:
     std::vector<Slot> slots_;
     std::size_t size_ = 0;
     int shift_ = 64 - 12;
-    std::uint32_t width_ = 1;
+    int width_ = 0;
+    int height_ = 0;
 };
 
 /// Open-list entry: f and g keys (Cost::key) and the cell.
 struct OpenEntry {
     std::uint64_t f;  ///< bits of Cost::key() (non-negative doubles order like their bits)
-    std::uint64_t g;
+    std::uint64_t g;  ///< bits of Cost::key()
     std::uint32_t cell;
     std::uint32_t y;  ///< the cell's row (saves a division when popping)
 };
+static_assert(sizeof(OpenEntry) == 24);
 
 inline OpenEntry open_entry(double f_key, double g_key, std::uint32_t cell, int y) {
     return {std::bit_cast<std::uint64_t>(f_key), std::bit_cast<std::uint64_t>(g_key), cell,
             static_cast<std::uint32_t>(y)};
 }
-
 
 /// Strict order of open entries: lower f, then higher g, then lower cell index. Written without
 /// branches (heap comparisons are unpredictable).

@@ -92,6 +92,12 @@ public:
     std::optional<XY> pixel_to_wgs84(double px, double py) const;
     std::optional<XY> wgs84_to_pixel(double lon_deg, double lat_deg) const;
 
+    /// Planning-frame heading (radians, counter-clockwise from +x) of a compass bearing (degrees
+    /// clockwise from true north) at a planning point; includes the grid convergence.
+    std::optional<double> bearing_to_heading(double x_m, double y_m, double bearing_deg) const;
+    /// The inverse: compass bearing in [0, 360) of a planning-frame heading at a planning point.
+    std::optional<double> heading_to_bearing(double x_m, double y_m, double heading_rad) const;
+
     /// Transform from any CRS into the planning CRS (used for vector layers).
     std::unique_ptr<CoordTransform> transform_from(const OGRSpatialReference& source) const;
 

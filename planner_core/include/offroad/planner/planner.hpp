@@ -12,6 +12,8 @@
 #include "offroad/common/stats.hpp"
 #include "offroad/geo/frame.hpp"
 #include "offroad/map/map_builder.hpp"
+#include "offroad/planner/drivable.hpp"
+#include "offroad/route/metrics.hpp"
 #include "offroad/route/route.hpp"
 #include "offroad/search/grid_search.hpp"
 #include "offroad/search/occupancy.hpp"
@@ -39,6 +41,10 @@ struct PlannerParams {
     bool shortcut_legs = true;     ///< [true] string-pull off-road legs into any-angle polylines
     trails::NetworkParams network;
     trails::SnapParams snap;
+    /// [false] make the route kinematically feasible (corners, Hybrid A*, fillets). Work in
+    /// progress: not yet solid enough to be the default (see docs/ARCHITECTURE.md).
+    bool drivable = false;
+    DrivableParams drivable_params;  ///< vehicle, Hybrid A*, smoother
 };
 
 /// A pose in planning coordinates; the bearing is carried along for the export.
@@ -59,6 +65,8 @@ struct PlanResult {
     bool used_trails = false;
     std::vector<geo::XY> start_candidates;  ///< Algorithm 1 output, grid coordinates
     std::vector<geo::XY> goal_candidates;
+    DrivableStats drivable;         ///< what the drivable stage did (when run)
+    route::RouteMetrics metrics;    ///< CSD, MOD, max |curvature| of the final route
 
     bool ok() const { return status == PlanStatus::ok; }
 };

@@ -41,10 +41,12 @@ struct SearchResult {
     double seconds = 0.0;
 };
 
-/// Search memory reused between queries (state table, open list). Grids of up to
-/// kDenseCellLimit cells use dense per-cell arrays (16 bytes per cell, kept for the next query
-/// on a grid of the same size); larger grids use an open-addressing hash table of the touched
-/// cells only (16 bytes per entry, at most half full). One workspace per thread.
+/// Search memory reused between queries (state table, open list). Grids with
+/// cells + width + height < kDenseCellLimit use dense per-cell arrays (10 bytes per cell, kept
+/// for the next query on a grid of the same size, cleared lazily by a search stamp); larger grids
+/// use an open-addressing hash table of the touched cells only (12 bytes per slot, at most 70 %
+/// full), so memory follows the search, not the grid. Open-list entries take 32 bytes. One
+/// workspace per thread.
 class SearchWorkspace {
 public:
     static constexpr std::size_t kDenseCellLimit = std::size_t{1} << 22;  // 4 M cells

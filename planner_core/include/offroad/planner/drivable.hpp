@@ -1,0 +1,63 @@
+#pragma once
+// Drivable route (paper §3.5–3.7): corner detection along the global route, Hybrid A* on dynamic
+// map slices for the corners the turning circle does not fit, fillet arcs for those it does, and
+// Voronoi-field smoothing of the rest — every piece verified, the unsmoothed one kept on failure.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "offroad/hybrid/hybrid_astar.hpp"
+#include "offroad/kinematics/vehicle.hpp"
+#include "offroad/map/intermediate_map.hpp"
+#include "offroad/route/route.hpp"
+#include "offroad/search/occupancy.hpp"
+#include "offroad/smoothing/smoother.hpp"
+
+namespace offroad::planner {
+
+/// Parameters of the drivable stage. Defaults in brackets.
+struct DrivableParams {
+    kinematics::Vehicle vehicle;
+    hybrid::HybridParams hybrid;
+    smoothing::SmootherParams smoother;
+    bool smooth = true;                ///< [true] run the smoother on non-Hybrid-A* stretches
+    double slice_offset_cells = 100;   ///< [100] initial d_x = d_y of a slice, in map cells (paper)
+    double slice_min_offset_m = 8.0;   ///< [8] d_x, d_y never below this (close Q1, Q2)
+    double slice_growth = 1.5;         ///< [1.5] factor when Hybrid A* fails in a slice
+    int max_regrowths = 3;             ///< [3] regrowths before giving up on a piece
+    double smooth_chunk_m = 150.0;     ///< [150] smoothing works on stretches of at most this length
+    double heading_tolerance_rad = 0.017;  ///< [1 deg] end bearings closer than this need no piece
+};
+
+/// What the drivable stage did, for the metrics.
+struct DrivableStats {
+    int pieces = 0;             ///< pieces handed to Hybrid A*
+    int hybrid_pieces = 0;      ///< of which solved
+    double hybrid_length_m = 0.0;
+    int regrowths = 0;
+    std::vector<std::pair<int, int>> slice_cells;  ///< width x height of each final slice
+    int fillets = 0;
+    int smoothed_stretches = 0;
+    int smoothing_rejected = 0;
+    double corner_s = 0.0;
+    double hybrid_s = 0.0;
+    double smoothing_s = 0.0;
+};
+
+struct DrivableResult {
+    bool ok = false;
+    std::string error;  ///< where and why, when not ok
+    route::Route route;
+    DrivableStats stats;
+};
+
+/// Makes `global` drivable for the vehicle. Headings are planning-frame angles (radians, CCW from
+/// +x); when given, the route starts/ends with them. `grid` is the clearance grid of `map` for
+/// vehicle.clearance_m(). A vehicle that turns on the spot (rho_min = 0) keeps the polyline: its
+/// corners are stops to turn, and the route says so (segment kind offroad/trail unchanged).
+DrivableResult make_drivable(const route::Route& global, const map::IntermediateMap& map,
+                             const search::OccupancyGrid& grid, std::optional<double> start_heading_rad,
+                             std::optional<double> goal_heading_rad, const DrivableParams& params);
+
+}  // namespace offroad::planner
