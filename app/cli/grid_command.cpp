@@ -96,18 +96,19 @@ int run_grid(const GridOptions& opt) {
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
         const auto& s = scenarios[i];
         const search::SearchResult r =
-            use_jps ? search::jps(grid, {s.start.x, s.start.y}, {s.goal.x, s.goal.y}, workspace, limits)
-                    : search::astar(grid, {s.start.x, s.start.y}, {s.goal.x, s.goal.y}, workspace,
-                                    limits);
+            use_jps
+                ? search::jps(grid, {s.start.x, s.start.y}, {s.goal.x, s.goal.y}, workspace, limits)
+                : search::astar(grid, {s.start.x, s.start.y}, {s.goal.x, s.goal.y}, workspace,
+                                limits);
         Row& row = rows[i];
         row.scenario = &s;
         row.status = r.status;
         row.length = r.status == search::SearchStatus::found ? r.length_cells : -1.0;
         row.expanded = r.expanded;
         row.seconds = r.seconds;
-        row.passed = r.status == search::SearchStatus::found &&
-                     std::abs(r.length_cells - s.optimal_length) <=
-                         1e-4 * std::max(1.0, s.optimal_length);
+        row.passed =
+            r.status == search::SearchStatus::found &&
+            std::abs(r.length_cells - s.optimal_length) <= 1e-4 * std::max(1.0, s.optimal_length);
         passed += row.passed ? 1 : 0;
         expanded += r.expanded;
         search_s += r.seconds;
@@ -120,10 +121,10 @@ int run_grid(const GridOptions& opt) {
         const Row& r = rows[i];
         if (r.passed) continue;
         if (reported++ == kMaxReported) break;
-        std::fprintf(stderr,
-                     "offroad-plan: scenario %zu (%s:%d): %s, length %.8f, expected %.8f\n", i,
-                     opt.scen.c_str(), r.scenario->line, std::string(search::to_string(r.status)).c_str(),
-                     r.length, r.scenario->optimal_length);
+        std::fprintf(stderr, "offroad-plan: scenario %zu (%s:%d): %s, length %.8f, expected %.8f\n",
+                     i, opt.scen.c_str(), r.scenario->line,
+                     std::string(search::to_string(r.status)).c_str(), r.length,
+                     r.scenario->optimal_length);
     }
     std::fflush(stderr);
     const std::size_t failed = rows.size() - passed;
@@ -143,9 +144,11 @@ int run_grid(const GridOptions& opt) {
 void register_grid_command(CLI::App& app, int& exit_code) {
     auto opt = std::make_shared<GridOptions>();
     CLI::App* sub = app.add_subcommand(
-        "grid", "Run a grid search on every scenario of a MovingAI benchmark and check the lengths");
+        "grid",
+        "Run a grid search on every scenario of a MovingAI benchmark and check the lengths");
     sub->add_option("--map", opt->map, "MovingAI .map file (type octile)")->required();
-    sub->add_option("--scen", opt->scen, "MovingAI .map.scen scenario file (version 1)")->required();
+    sub->add_option("--scen", opt->scen, "MovingAI .map.scen scenario file (version 1)")
+        ->required();
     sub->add_option("--search", opt->search, "Search: jps (default) or astar")
         ->check(CLI::IsMember({"astar", "jps"}));
     sub->add_option("--out", opt->out,

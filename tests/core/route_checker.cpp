@@ -111,7 +111,8 @@ double VectorRouteChecker::distance_to_obstacles(double lon, double lat) const {
 
 std::string VectorRouteChecker::check(const std::string& geojson_path, double clearance_m,
                                       double tolerance_m, double start_lon, double start_lat,
-                                      double goal_lon, double goal_lat, double end_tolerance_m) const {
+                                      double goal_lon, double goal_lat, double end_tolerance_m,
+                                      double max_curvature) const {
     std::unique_ptr<GDALDataset, Closer> ds(GDALDataset::Open(geojson_path.c_str(), GDAL_OF_VECTOR));
     if (!ds) return geojson_path + ": cannot be read";
     std::unique_ptr<OGRGeometry> route;
@@ -138,6 +139,13 @@ std::string VectorRouteChecker::check(const std::string& geojson_path, double cl
         why << "ends " << last.Distance(&g) << " m from the goal";
         return why.str();
     }
+    if (max_curvature > 0.0) {
+        const double k = max_curvature_of(*line, 1.0);
+        if (k > max_curvature) {
+            why << "curvature " << k << " 1/m exceeds " << max_curvature;
+            return why.str();
+        }
+    }
     OGREnvelope re;
     line->getEnvelope(&re);
     const double need = clearance_m - tolerance_m;
@@ -153,6 +161,30 @@ std::string VectorRouteChecker::check(const std::string& geojson_path, double cl
         }
     }
     return "";
+}
+
+double VectorRouteChecker::max_curvature_of(const OGRGeometry& g, double step_m) {
+    const auto* line = g.toLineString();
+    const double len = line->get_Length();
+    std::vector<OGRPoint> pts;
+    for (double d = 0.0; d <= len; d += step_m) {
+        OGRPoint p;
+        line->Value(d, &p);
+        pts.push_back(p);
+    }
+    double worst = 0.0;
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+        const double ax = pts[i].getX() - pts[i - 1].getX();
+        const double ay = pts[i].getY() - pts[i - 1].getY();
+        const double bx = pts[i + 1].getX() - pts[i].getX();
+        const double by = pts[i + 1].getY() - pts[i].getY();
+        const double turn = std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+        const double la = std::hypot(ax, ay);
+        const double lb = std::hypot(bx, by);
+        if (la < 1e-9 || lb < 1e-9) continue;
+        worst = std::max(worst, std::abs(turn) / (0.5 * (la + lb)));
+    }
+    return worst;
 }
 
 }  // namespace offroad::test

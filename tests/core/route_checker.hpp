@@ -27,11 +27,15 @@ public:
     ~VectorRouteChecker();
 
     /// "" when the route in `geojson_path` (the role=route feature) keeps at least
-    /// clearance_m - tolerance_m from every obstacle and starts/ends within end_tolerance_m of
-    /// the given lon/lat; else a one-line description of the first problem.
+    /// clearance_m - tolerance_m from every obstacle, starts/ends within end_tolerance_m of the
+    /// given lon/lat and, when max_curvature > 0, has |curvature| <= max_curvature resampled at
+    /// 1 m; else a one-line description of the first problem.
     std::string check(const std::string& geojson_path, double clearance_m, double tolerance_m,
                       double start_lon, double start_lat, double goal_lon, double goal_lat,
-                      double end_tolerance_m = 1.0) const;
+                      double end_tolerance_m = 1.0, double max_curvature = 0.0) const;
+    /// Largest |curvature| (1/m) of the route resampled every step_m by OGR (turning angle over
+    /// step), in the checker's own UTM frame.
+    static double max_curvature_of(const OGRGeometry& line_utm, double step_m);
 
     /// Distance in metres from a lon/lat point to the nearest obstacle (0 inside).
     double distance_to_obstacles(double lon, double lat) const;

@@ -92,7 +92,8 @@ void expect_input_error(const std::function<void()>& f, const std::vector<std::s
     } catch (const InputError& e) {
         const std::string msg = e.what();
         EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-        for (const auto& n : needles) EXPECT_NE(msg.find(n), std::string::npos) << "'" << n << "' not in: " << msg;
+        for (const auto& n : needles)
+            EXPECT_NE(msg.find(n), std::string::npos) << "'" << n << "' not in: " << msg;
     }
 }
 
@@ -148,8 +149,10 @@ TEST(MovingAi, JpsEqualsAstarOnTinyMaps) {
         for (const Scenario& s : load_movingai_scenarios(data(name + ".scen"))) {
             const SearchResult a = offroad::search::astar(g, s.start, s.goal, ws);
             const SearchResult j = offroad::search::jps(g, s.start, s.goal, ws);
-            EXPECT_TRUE(passes(a, s.optimal_length)) << name << " line " << s.line << ": " << a.length_cells;
-            EXPECT_TRUE(passes(j, s.optimal_length)) << name << " line " << s.line << ": " << j.length_cells;
+            EXPECT_TRUE(passes(a, s.optimal_length))
+                << name << " line " << s.line << ": " << a.length_cells;
+            EXPECT_TRUE(passes(j, s.optimal_length))
+                << name << " line " << s.line << ": " << j.length_cells;
             EXPECT_NEAR(a.length_cells, j.length_cells, 1e-9);
         }
     }
@@ -162,7 +165,8 @@ TEST(MovingAi, BadFilesGiveOneLineErrorsWithFileAndLine) {
         offroad::test::write_text(p, text);
         return p;
     };
-    expect_input_error([&] { load_movingai_map(dir.file("nope.map")); }, {"nope.map", "does not exist"});
+    expect_input_error([&] { load_movingai_map(dir.file("nope.map")); },
+                       {"nope.map", "does not exist"});
     const std::string no_type = write("a.map", "height 2\nwidth 2\nmap\n..\n..\n");
     expect_input_error([&] { load_movingai_map(no_type); }, {"a.map:3:", "type octile"});
     const std::string bad_type = write("b.map", "type hex\nheight 2\nwidth 2\nmap\n..\n..\n");
@@ -170,9 +174,12 @@ TEST(MovingAi, BadFilesGiveOneLineErrorsWithFileAndLine) {
     const std::string bad_height = write("c.map", "type octile\nheight x\nwidth 2\nmap\n..\n..\n");
     expect_input_error([&] { load_movingai_map(bad_height); }, {"c.map:2:", "height"});
     const std::string short_row = write("d.map", "type octile\nheight 2\nwidth 3\nmap\n...\n..\n");
-    expect_input_error([&] { load_movingai_map(short_row); }, {"d.map:6:", "row 1 has 2 cells, expected 3"});
-    const std::string few_rows = write("e.map", "type octile\r\nheight 3\r\nwidth 2\r\nmap\r\n..\r\n..\r\n");
-    expect_input_error([&] { load_movingai_map(few_rows); }, {"e.map:6:", "expected 3 map rows, found 2"});
+    expect_input_error([&] { load_movingai_map(short_row); },
+                       {"d.map:6:", "row 1 has 2 cells, expected 3"});
+    const std::string few_rows =
+        write("e.map", "type octile\r\nheight 3\r\nwidth 2\r\nmap\r\n..\r\n..\r\n");
+    expect_input_error([&] { load_movingai_map(few_rows); },
+                       {"e.map:6:", "expected 3 map rows, found 2"});
     const std::string extra = write("f.map", "type octile\nheight 1\nwidth 2\nmap\n..\n@@\n");
     expect_input_error([&] { load_movingai_map(extra); }, {"f.map:6:", "after the last map row"});
     const std::string no_map = write("g.map", "type octile\nheight 1\nwidth 2\n");
@@ -183,17 +190,21 @@ TEST(MovingAi, BadFilesGiveOneLineErrorsWithFileAndLine) {
     EXPECT_TRUE(g.free(0, 0));
     EXPECT_TRUE(g.blocked(1, 0));
 
-    expect_input_error([&] { load_movingai_scenarios(dir.file("nope.scen")); }, {"nope.scen", "does not exist"});
+    expect_input_error([&] { load_movingai_scenarios(dir.file("nope.scen")); },
+                       {"nope.scen", "does not exist"});
     const std::string no_version = write("a.scen", "0\tm.map\t2\t2\t0\t0\t1\t1\t1.4\n");
     expect_input_error([&] { load_movingai_scenarios(no_version); }, {"a.scen:1:", "version 1"});
     const std::string version2 = write("b.scen", "version 2\n");
     expect_input_error([&] { load_movingai_scenarios(version2); }, {"b.scen:1:", "version"});
     const std::string fields = write("c.scen", "version 1\n0\tm.map\t2\t2\t0\t0\t1\t1.4\n");
-    expect_input_error([&] { load_movingai_scenarios(fields); }, {"c.scen:2:", "9 tab-separated fields, found 8"});
-    const std::string bad_x = write("d.scen", "version 1\r\n\r\n0\tm.map\t2\t2\tz\t0\t1\t1\t1.4\r\n");
+    expect_input_error([&] { load_movingai_scenarios(fields); },
+                       {"c.scen:2:", "9 tab-separated fields, found 8"});
+    const std::string bad_x =
+        write("d.scen", "version 1\r\n\r\n0\tm.map\t2\t2\tz\t0\t1\t1\t1.4\r\n");
     expect_input_error([&] { load_movingai_scenarios(bad_x); }, {"d.scen:3:", "start x", "'z'"});
     const std::string outside = write("e.scen", "version 1\n0\tm.map\t2\t2\t0\t0\t2\t1\t1.4\n");
-    expect_input_error([&] { load_movingai_scenarios(outside); }, {"e.scen:2:", "outside the 2 x 2 map"});
+    expect_input_error([&] { load_movingai_scenarios(outside); },
+                       {"e.scen:2:", "outside the 2 x 2 map"});
     const std::string bad_len = write("f.scen", "version 1\n0\tm.map\t2\t2\t0\t0\t1\t1\tnan\n");
     expect_input_error([&] { load_movingai_scenarios(bad_len); }, {"f.scen:2:", "optimal length"});
 }
@@ -202,22 +213,25 @@ TEST(MovingAi, GridCommandPassesAndWritesCsv) {
     TempDir dir("movingai-cli");
     for (const std::string search : {"jps", "astar"}) {
         const std::string csv = dir.file("results-" + search + ".csv");
-        const CliResult r = run_cli("grid --map " + data("tiny.map") + " --scen " + data("tiny.map.scen") +
-                                        " --search " + search + " --out " + csv,
-                                    dir);
+        const CliResult r =
+            run_cli("grid --map " + data("tiny.map") + " --scen " + data("tiny.map.scen") +
+                        " --search " + search + " --out " + csv,
+                    dir);
         EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
         EXPECT_EQ(last_line(r.out), "9 passed, 0 failed") << r.out;
         const std::string text = read_file(csv);
-        EXPECT_EQ(text.rfind("index,start_x,start_y,goal_x,goal_y,optimal,length,expanded,micros\n", 0), 0u) << text;
+        EXPECT_EQ(
+            text.rfind("index,start_x,start_y,goal_x,goal_y,optimal,length,expanded,micros\n", 0),
+            0u)
+            << text;
         EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 10);
         EXPECT_NE(text.find("\n1,1,5,9,2,10.41421356,10.41421356,"), std::string::npos) << text;
         EXPECT_FALSE(std::filesystem::exists(csv + ".tmp"));
         for (const auto& e : std::filesystem::directory_iterator(dir.path()))
             EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
     }
-    const CliResult crlf = run_cli("grid --map " + data("spiral_crlf.map") + " --scen " +
-                                       data("spiral_crlf.map.scen"),
-                                   dir);
+    const CliResult crlf = run_cli(
+        "grid --map " + data("spiral_crlf.map") + " --scen " + data("spiral_crlf.map.scen"), dir);
     EXPECT_EQ(crlf.exit_code, 0) << crlf.out << crlf.err;
     EXPECT_EQ(last_line(crlf.out), "6 passed, 0 failed");
 }
@@ -236,13 +250,13 @@ TEST(MovingAi, GridCommandReportsFailuresAndBadInput) {
     EXPECT_EQ(last_line(r.out), "8 passed, 1 failed");
     EXPECT_NE(r.err.find("wrong.scen:3"), std::string::npos) << r.err;
     // Bad input: exit 2 with one error line.
-    const CliResult missing = run_cli("grid --map " + dir.file("none.map") + " --scen " + wrong, dir);
+    const CliResult missing =
+        run_cli("grid --map " + dir.file("none.map") + " --scen " + wrong, dir);
     EXPECT_EQ(missing.exit_code, 2);
     EXPECT_EQ(missing.err.rfind("offroad-plan: error: ", 0), 0u) << missing.err;
     EXPECT_NE(missing.err.find("none.map"), std::string::npos);
-    const CliResult mismatch = run_cli("grid --map " + data("spiral_crlf.map") + " --scen " +
-                                           data("tiny.map.scen"),
-                                       dir);
+    const CliResult mismatch =
+        run_cli("grid --map " + data("spiral_crlf.map") + " --scen " + data("tiny.map.scen"), dir);
     EXPECT_EQ(mismatch.exit_code, 2);
     EXPECT_NE(mismatch.err.find("12 x 8 map"), std::string::npos) << mismatch.err;
     const CliResult bad_search = run_cli("grid --map " + data("tiny.map") + " --scen " +
@@ -289,12 +303,14 @@ TEST(MovingAi, SharedBenchmarksAllOptimal) {
             for (std::size_t b = 0; b < jobs[j].scenarios.size(); b += kChunk) {
                 Item it{j, jps, b, std::min(b + kChunk, jobs[j].scenarios.size()), 0.0};
                 for (std::size_t k = it.begin; k < it.end; ++k)
-                    it.work += std::pow(jobs[j].scenarios[k].optimal_length, 2.0) * (jps ? 1.0 : 2.0);
+                    it.work +=
+                        std::pow(jobs[j].scenarios[k].optimal_length, 2.0) * (jps ? 1.0 : 2.0);
                 items.push_back(it);
             }
         }
     }
-    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.work > b.work; });
+    std::sort(items.begin(), items.end(),
+              [](const Item& a, const Item& b) { return a.work > b.work; });
     struct Tally {
         std::size_t passed = 0;
         std::size_t failed = 0;
@@ -312,16 +328,17 @@ TEST(MovingAi, SharedBenchmarksAllOptimal) {
             Tally t;
             for (std::size_t k = it.begin; k < it.end; ++k) {
                 const Scenario& s = job.scenarios[k];
-                const SearchResult r = it.jps ? offroad::search::jps(job.grid, s.start, s.goal, ws)
-                                              : offroad::search::astar(job.grid, s.start, s.goal, ws);
+                const SearchResult r = it.jps
+                                           ? offroad::search::jps(job.grid, s.start, s.goal, ws)
+                                           : offroad::search::astar(job.grid, s.start, s.goal, ws);
                 t.seconds += r.seconds;
                 if (passes(r, s.optimal_length)) {
                     ++t.passed;
                 } else if (t.failed++ == 0) {
                     t.first_failure = "line " + std::to_string(s.line) + ": " +
                                       std::string(offroad::search::to_string(r.status)) + " " +
-                                      std::to_string(r.length_cells) + " != " +
-                                      std::to_string(s.optimal_length);
+                                      std::to_string(r.length_cells) +
+                                      " != " + std::to_string(s.optimal_length);
                 }
             }
             const std::lock_guard lock(mutex);
@@ -342,12 +359,13 @@ TEST(MovingAi, SharedBenchmarksAllOptimal) {
             const Tally& t = tallies[j][static_cast<std::size_t>(s)];
             std::printf("%-22s %-5s %6zu passed, %zu failed, search %.2f s\n", jobs[j].name.c_str(),
                         s == 1 ? "jps" : "astar", t.passed, t.failed, t.seconds);
-            EXPECT_EQ(t.failed, 0u) << jobs[j].name << (s == 1 ? " jps " : " astar ") << t.first_failure;
+            EXPECT_EQ(t.failed, 0u)
+                << jobs[j].name << (s == 1 ? " jps " : " astar ") << t.first_failure;
             EXPECT_EQ(t.passed, jobs[j].scenarios.size());
         }
     }
-    std::printf("movingai: %zu maps, both searches, %u threads, %.1f s wall\n", jobs.size(), threads,
-                sw.elapsed_s());
+    std::printf("movingai: %zu maps, both searches, %u threads, %.1f s wall\n", jobs.size(),
+                threads, sw.elapsed_s());
 }
 
 }  // namespace

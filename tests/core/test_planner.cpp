@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "offroad/geo/gdal_env.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "offroad/planner/planner.hpp"
@@ -96,6 +97,7 @@ std::vector<Pair> read_pairs(const std::filesystem::path& csv) {
 }
 
 #define REQUIRE_DEMO()                                                  \
+    offroad::geo::ensure_gdal();                                        \
     if (!std::filesystem::exists(kDemo / "base.tif")) GTEST_SKIP() << "demo map not generated"
 
 // Every demo pair, three modes: all found, all clear of the original obstacles by the
@@ -139,6 +141,55 @@ TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
             EXPECT_GT(with_trails, 20) << mode << ": trails should help on many demo pairs";
         }
     }
+}
+
+// Drivable stage (issue 4, experimental): every route it returns meets the guarantees, checked
+// independently: clear of the original obstacles by the clearance (within one cell), |kappa| <=
+// 1.15 / rho_min when resampled at 1 m, ends within 1 m of the poses.
+TEST(PlannerDemo, DrivableRoutesMeetTheGuarantees) {
+    REQUIRE_DEMO();
+    const auto checker = demo_checker();
+    const auto pairs = read_pairs(kDemo / "pairs.csv");
+    TempDir dir("plan-drivable");
+    const Cli r = run_plan(demo_map_args() + " --drivable --pairs " + (kDemo / "pairs.csv").string() +
+                               " --out-dir " + dir.path().string(),
+                           dir.path().string());
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
+    const double rho = 2.5 / std::tan(M_PI / 6);
+    std::stringstream lines(r.out);
+    std::string line;
+    int found = 0;
+    int hybrid = 0;
+    while (std::getline(lines, line)) {
+        const auto j = nlohmann::json::parse(line);
+        if (!j.at("ok").get<bool>()) continue;
+        ++found;
+        const int index = j.at("index").get<int>();
+        hybrid += j.at("hybrid_astar").at("solved").get<int>();
+        char name[32];
+        std::snprintf(name, sizeof name, "route_%03d.geojson", index);
+        const auto& p = pairs[static_cast<std::size_t>(index)];
+        EXPECT_EQ(checker->check((dir.path() / name).string(), 1.2, 0.5, p.slon, p.slat, p.glon, p.glat, 1.0,
+                                 1.15 / rho),
+                  "")
+            << "pair " << index;
+        EXPECT_LE(j.at("max_abs_curvature").get<double>(), 1.15 / rho) << "pair " << index;
+    }
+    // Not yet the 99 % of the acceptance (narrow bridges defeat Hybrid A* at 1.2 m clearance);
+    // this guards against regressions.
+    EXPECT_GE(found, 85);
+    EXPECT_GT(hybrid, 50);
+}
+
+TEST(RouteChecker, CurvatureOfACornerAndOfAnArc) {
+    OGRLineString corner;
+    corner.addPoint(0, 0);
+    corner.addPoint(20, 0);
+    corner.addPoint(20, 20);
+    EXPECT_GT(offroad::test::VectorRouteChecker::max_curvature_of(corner, 1.0), 1.0);
+    OGRLineString arc;
+    for (int i = 0; i <= 400; ++i) arc.addPoint(10 * std::cos(i * M_PI / 400), 10 * std::sin(i * M_PI / 400));
+    EXPECT_NEAR(offroad::test::VectorRouteChecker::max_curvature_of(arc, 1.0), 0.1, 0.01);
 }
 
 // The checker is not blind: routes planned without clearance do come too close to obstacles.

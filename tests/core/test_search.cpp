@@ -47,7 +47,8 @@ std::vector<std::uint8_t> random_cells(int w, int h, double density, int rects, 
         const int y0 = std::uniform_int_distribution<int>(0, h - 1)(rng);
         for (int y = y0; y < std::min(h, y0 + rh); ++y)
             for (int x = x0; x < std::min(w, x0 + rw); ++x)
-                cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] = 1;
+                cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                      static_cast<std::size_t>(x)] = 1;
     }
     return cells;
 }
@@ -60,7 +61,10 @@ std::vector<double> dijkstra(const OccupancyGrid& g, Cell start) {
     std::vector<double> dist(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), kInf);
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> pq;
-    const auto at = [w](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x); };
+    const auto at = [w](int x, int y) {
+        return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+               static_cast<std::size_t>(x);
+    };
     if (g.blocked(start.x, start.y)) return dist;
     dist[at(start.x, start.y)] = 0.0;
     pq.push({0.0, static_cast<int>(at(start.x, start.y))});
@@ -132,11 +136,14 @@ void compare_with_dijkstra(const OccupancyGrid& g, std::mt19937& rng, int querie
         const std::vector<double> dist = dijkstra(g, start);
         for (int k = 0; k < 4; ++k) {
             const Cell goal = random_free_cell(g, rng);
-            const double expected = dist[static_cast<std::size_t>(goal.y) * static_cast<std::size_t>(g.width()) + static_cast<std::size_t>(goal.x)];
+            const double expected =
+                dist[static_cast<std::size_t>(goal.y) * static_cast<std::size_t>(g.width()) +
+                     static_cast<std::size_t>(goal.x)];
             const SearchResult a = offroad::search::astar(g, start, goal, ws);
             const SearchResult j = offroad::search::jps(g, start, goal, ws);
-            SCOPED_TRACE(what + " start " + std::to_string(start.x) + "," + std::to_string(start.y) +
-                         " goal " + std::to_string(goal.x) + "," + std::to_string(goal.y));
+            SCOPED_TRACE(what + " start " + std::to_string(start.x) + "," +
+                         std::to_string(start.y) + " goal " + std::to_string(goal.x) + "," +
+                         std::to_string(goal.y));
             if (expected == kInf) {
                 EXPECT_EQ(a.status, SearchStatus::no_path);
                 EXPECT_EQ(j.status, SearchStatus::no_path);
@@ -165,20 +172,30 @@ TEST(SearchOccupancy, Transpose64x64MatchesNaive) {
     offroad::search::transpose_64x64(m.data());
     for (int i = 0; i < 64; ++i)
         for (int j = 0; j < 64; ++j)
-            ASSERT_EQ((m[static_cast<std::size_t>(j)] >> i) & 1U, (orig[static_cast<std::size_t>(i)] >> j) & 1U) << i << "," << j;
+            ASSERT_EQ((m[static_cast<std::size_t>(j)] >> i) & 1U,
+                      (orig[static_cast<std::size_t>(i)] >> j) & 1U)
+                << i << "," << j;
 }
 
 TEST(SearchOccupancy, BitsScansAndTransposeAgreeWithCells) {
     std::mt19937 rng(11);
-    for (const auto& [w, h] : std::vector<std::pair<int, int>>{
-             {1, 1}, {1, 70}, {70, 1}, {63, 65}, {64, 64}, {65, 63}, {128, 3}, {130, 129}, {200, 77}}) {
+    for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1},
+                                                               {1, 70},
+                                                               {70, 1},
+                                                               {63, 65},
+                                                               {64, 64},
+                                                               {65, 63},
+                                                               {128, 3},
+                                                               {130, 129},
+                                                               {200, 77}}) {
         const auto cells = random_cells(w, h, 0.3, 2, rng);
         OccupancyGrid g = OccupancyGrid::from_cells(cells, w, h);
         ASSERT_EQ(g.width(), w);
         ASSERT_EQ(g.height(), h);
         const auto cell = [&](int x, int y) {
             if (x < 0 || y < 0 || x >= w || y >= h) return true;
-            return cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] != 0;
+            return cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                         static_cast<std::size_t>(x)] != 0;
         };
         std::size_t blocked = 0;
         for (int y = -1; y <= h; ++y) {
@@ -192,10 +209,12 @@ TEST(SearchOccupancy, BitsScansAndTransposeAgreeWithCells) {
         // Row words and column words hold the same bits; padding bits are set.
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < 64 * g.words_per_row(); ++x)
-                ASSERT_EQ((g.row_words(y)[x >> 6] >> (x & 63)) & 1U, x >= w ? 1U : (cell(x, y) ? 1U : 0U));
+                ASSERT_EQ((g.row_words(y)[x >> 6] >> (x & 63)) & 1U,
+                          x >= w ? 1U : (cell(x, y) ? 1U : 0U));
         for (int x = 0; x < w; ++x)
             for (int y = 0; y < 64 * g.words_per_column(); ++y)
-                ASSERT_EQ((g.column_words(x)[y >> 6] >> (y & 63)) & 1U, y >= h ? 1U : (cell(x, y) ? 1U : 0U));
+                ASSERT_EQ((g.column_words(x)[y >> 6] >> (y & 63)) & 1U,
+                          y >= h ? 1U : (cell(x, y) ? 1U : 0U));
         // Word scans against walking cell by cell.
         for (int y = 0; y < h; ++y) {
             for (int x = 0; x < w; ++x) {
@@ -231,8 +250,8 @@ TEST(SearchOccupancy, BitsScansAndTransposeAgreeWithCells) {
 
 TEST(SearchOccupancy, MemoryIsTwoBitsPerCell) {
     const OccupancyGrid g(5150, 16900);
-    const std::size_t rows = 81 * 16900 * 8;   // ceil(5150 / 64) words per row
-    const std::size_t cols = 265 * 5150 * 8;   // ceil(16900 / 64) words per column
+    const std::size_t rows = 81 * 16900 * 8;  // ceil(5150 / 64) words per row
+    const std::size_t cols = 265 * 5150 * 8;  // ceil(16900 / 64) words per column
     EXPECT_EQ(g.memory_bytes(), rows + cols + 265 * 8);
     EXPECT_LT(g.memory_bytes(), 22u * 1024 * 1024);
     EXPECT_EQ(g.blocked_count(), 0u);
@@ -249,13 +268,16 @@ TEST(SearchEdt, OneDimensionalMatchesBruteForce) {
         const int n = std::uniform_int_distribution<int>(1, 40)(rng);
         std::vector<double> f(static_cast<std::size_t>(n));
         for (auto& v : f)
-            v = std::bernoulli_distribution(0.3)(rng) ? kInf : std::uniform_int_distribution<int>(0, 30)(rng);
+            v = std::bernoulli_distribution(0.3)(rng)
+                    ? kInf
+                    : std::uniform_int_distribution<int>(0, 30)(rng);
         std::vector<double> out(f.size());
         offroad::search::squared_edt_1d(f, out);
         for (int q = 0; q < n; ++q) {
             double best = kInf;
             for (int p = 0; p < n; ++p)
-                if (f[static_cast<std::size_t>(p)] < kInf) best = std::min(best, (q - p) * (q - p) + f[static_cast<std::size_t>(p)]);
+                if (f[static_cast<std::size_t>(p)] < kInf)
+                    best = std::min(best, (q - p) * (q - p) + f[static_cast<std::size_t>(p)]);
             ASSERT_EQ(out[static_cast<std::size_t>(q)], best) << "trial " << trial << " q " << q;
         }
     }
@@ -276,14 +298,16 @@ TEST(SearchEdt, SquaredEdtMatchesBruteForce) {
                 for (int oy = 0; oy < h; ++oy)
                     for (int ox = 0; ox < w; ++ox)
                         if (cells[static_cast<std::size_t>(oy * w + ox)] != 0) {
-                            const long long d2 = static_cast<long long>(ox - x) * (ox - x) + static_cast<long long>(oy - y) * (oy - y);
+                            const long long d2 = static_cast<long long>(ox - x) * (ox - x) +
+                                                 static_cast<long long>(oy - y) * (oy - y);
                             if (best < 0 || d2 < best) best = d2;
                         }
                 const float got = d[static_cast<std::size_t>(y * w + x)];
                 if (best < 0) {
                     ASSERT_EQ(got, offroad::search::kNoObstacle);
                 } else {
-                    ASSERT_EQ(got, static_cast<float>(best)) << "trial " << trial << " at " << x << "," << y;
+                    ASSERT_EQ(got, static_cast<float>(best))
+                        << "trial " << trial << " at " << x << "," << y;
                 }
             }
         }
@@ -307,7 +331,8 @@ std::vector<std::uint8_t> brute_inflate(const std::vector<std::uint8_t>& cells, 
             for (int oy = 0; oy < h; ++oy)
                 for (int ox = 0; ox < w; ++ox)
                     if (cells[static_cast<std::size_t>(oy * w + ox)] != 0)
-                        best = std::min(best, static_cast<long long>(ox - x) * (ox - x) + static_cast<long long>(oy - y) * (oy - y));
+                        best = std::min(best, static_cast<long long>(ox - x) * (ox - x) +
+                                                  static_cast<long long>(oy - y) * (oy - y));
             out[static_cast<std::size_t>(y * w + x)] = best <= limit ? 1 : 0;
         }
     }
@@ -348,10 +373,18 @@ TEST(SearchEdt, StripedInflationMatchesBruteForce) {
         // Integer radii and square roots of integers hit the "equal counts as inside" edge.
         double radius = 0.0;
         switch (trial % 4) {
-            case 0: radius = std::uniform_real_distribution<double>(0.0, 9.0)(rng); break;
-            case 1: radius = std::uniform_int_distribution<int>(0, 8)(rng); break;
-            case 2: radius = std::sqrt(std::uniform_int_distribution<int>(1, 60)(rng)); break;
-            default: radius = std::uniform_real_distribution<double>(0.0, 2.5)(rng); break;
+            case 0:
+                radius = std::uniform_real_distribution<double>(0.0, 9.0)(rng);
+                break;
+            case 1:
+                radius = std::uniform_int_distribution<int>(0, 8)(rng);
+                break;
+            case 2:
+                radius = std::sqrt(std::uniform_int_distribution<int>(1, 60)(rng));
+                break;
+            default:
+                radius = std::uniform_real_distribution<double>(0.0, 2.5)(rng);
+                break;
         }
         const bool border = trial % 5 != 0;
         const int stripe = std::uniform_int_distribution<int>(1, 12)(rng);
@@ -388,10 +421,12 @@ TEST(SearchEdt, RejectsBadParameters) {
     p.radius_cells = -1.0;
     const auto noop_read = [](int, std::span<std::uint8_t>) {};
     const auto noop_write = [](int, std::span<const std::uint8_t>) {};
-    EXPECT_THROW(offroad::search::inflate_obstacles(p, noop_read, noop_write), std::invalid_argument);
+    EXPECT_THROW(offroad::search::inflate_obstacles(p, noop_read, noop_write),
+                 std::invalid_argument);
     p.radius_cells = 1.0;
     p.stripe_rows = 0;
-    EXPECT_THROW(offroad::search::inflate_obstacles(p, noop_read, noop_write), std::invalid_argument);
+    EXPECT_THROW(offroad::search::inflate_obstacles(p, noop_read, noop_write),
+                 std::invalid_argument);
     EXPECT_EQ(offroad::search::max_inflated_squared_distance(2.0), 4);
     EXPECT_EQ(offroad::search::max_inflated_squared_distance(1.2 / 0.5), 5);
     EXPECT_EQ(offroad::search::max_inflated_squared_distance(0.0), 0);
@@ -399,14 +434,15 @@ TEST(SearchEdt, RejectsBadParameters) {
 }
 
 /// A small intermediate map with random classes; `blocked_share` of the cells not traversable.
-IntermediateMap random_map(int w, int h, double cell_size_m, double blocked_share, std::mt19937& rng) {
+IntermediateMap random_map(int w, int h, double cell_size_m, double blocked_share,
+                           std::mt19937& rng) {
     offroad::geo::GridSpec spec;
     spec.width = w;
     spec.height = h;
     spec.cell_size_m = cell_size_m;
     IntermediateMap m(spec);
     std::bernoulli_distribution blocked(blocked_share);
-    std::uniform_int_distribution<int> free_class(0, 2);   // free, trail, road
+    std::uniform_int_distribution<int> free_class(0, 2);     // free, trail, road
     std::uniform_int_distribution<int> blocked_class(3, 7);  // obstacle .. outside
     for (auto& c : m.mutable_cells())
         c = static_cast<std::uint8_t>(blocked(rng) ? blocked_class(rng) : free_class(rng));
@@ -435,8 +471,8 @@ TEST(SearchEdt, FromMapMatchesDefinition) {
                             if (d <= clearance * (1 + 1e-9)) is_free = false;
                         }
                     }
-                    ASSERT_EQ(g.free(x, y), is_free)
-                        << "trial " << trial << " clearance " << clearance << " at " << x << "," << y;
+                    ASSERT_EQ(g.free(x, y), is_free) << "trial " << trial << " clearance "
+                                                     << clearance << " at " << x << "," << y;
                 }
             }
         }
@@ -461,7 +497,8 @@ TEST(SearchStatuses, EndpointsAndTrivialCases) {
     cells[static_cast<std::size_t>(3 * 20 + 3)] = 1;
     const OccupancyGrid g = OccupancyGrid::from_cells(cells, 20, 10);
     using Fn = SearchResult (*)(const OccupancyGrid&, Cell, Cell, const SearchLimits&);
-    for (const Fn search : {static_cast<Fn>(offroad::search::astar), static_cast<Fn>(offroad::search::jps)}) {
+    for (const Fn search :
+         {static_cast<Fn>(offroad::search::astar), static_cast<Fn>(offroad::search::jps)}) {
         EXPECT_EQ(search(g, {3, 3}, {5, 5}, {}).status, SearchStatus::start_blocked);
         EXPECT_EQ(search(g, {5, 5}, {3, 3}, {}).status, SearchStatus::goal_blocked);
         EXPECT_EQ(search(g, {3, 3}, {3, 3}, {}).status, SearchStatus::start_blocked);
@@ -482,7 +519,8 @@ TEST(SearchStatuses, EndpointsAndTrivialCases) {
         EXPECT_EQ(one.path.size(), 2u);
     }
     EXPECT_EQ(offroad::search::to_string(SearchStatus::goal_blocked), "goal_blocked");
-    EXPECT_NEAR(offroad::search::octile_distance({0, 0}, {3, 7}), 4 + 3 * std::numbers::sqrt2, 1e-12);
+    EXPECT_NEAR(offroad::search::octile_distance({0, 0}, {3, 7}), 4 + 3 * std::numbers::sqrt2,
+                1e-12);
 }
 
 TEST(SearchStatuses, NoCornerCutting) {
@@ -505,7 +543,8 @@ TEST(SearchStatuses, CancelAndTimeLimit) {
     std::vector<std::uint8_t> cells(static_cast<std::size_t>(w * h), 0);
     for (int y = 2; y < h; y += 4)
         for (int x = 0; x < w; ++x)
-            if ((y / 4) % 2 == 0 ? x < w - 1 : x > 0) cells[static_cast<std::size_t>(y * w + x)] = 1;
+            if ((y / 4) % 2 == 0 ? x < w - 1 : x > 0)
+                cells[static_cast<std::size_t>(y * w + x)] = 1;
     for (std::size_t i = 0; i < cells.size(); ++i)  // pillars in the corridors' middle rows
         if ((i / w) % 4 == 0 && std::bernoulli_distribution(0.2)(rng)) cells[i] = 1;
     const OccupancyGrid g = OccupancyGrid::from_cells(cells, w, h);
@@ -583,8 +622,9 @@ TEST(SearchRandomGrids, ClearanceGridsMatchDijkstra) {
         for (const double clearance : {0.0, 0.6, 1.2}) {
             const OccupancyGrid g = OccupancyGrid::from_map(m, clearance);
             if (g.blocked_count() == g.cell_count()) continue;
-            compare_with_dijkstra(g, rng, 2, ws,
-                                  "map " + std::to_string(trial) + " clearance " + std::to_string(clearance));
+            compare_with_dijkstra(
+                g, rng, 2, ws,
+                "map " + std::to_string(trial) + " clearance " + std::to_string(clearance));
         }
     }
 }
@@ -656,7 +696,8 @@ bool monotone_path_free(const OccupancyGrid& g, Cell a, Cell b, bool diagonal_fi
     const int oy = dx > dy ? 0 : sy;
     Cell c = a;
     const auto step_diag = [&] {
-        if (g.blocked(c.x + sx, c.y) || g.blocked(c.x, c.y + sy) || g.blocked(c.x + sx, c.y + sy)) return false;
+        if (g.blocked(c.x + sx, c.y) || g.blocked(c.x, c.y + sy) || g.blocked(c.x + sx, c.y + sy))
+            return false;
         c = {c.x + sx, c.y + sy};
         return true;
     };
@@ -703,8 +744,9 @@ TEST(SearchLargeGrid, JpsOnHugeOpenMap) {
             t = random_free_cell(g, rng);
         }
         const SearchResult j = offroad::search::jps(g, s, t, ws);
-        SCOPED_TRACE("query " + std::to_string(q) + " " + std::to_string(s.x) + "," + std::to_string(s.y) +
-                     " -> " + std::to_string(t.x) + "," + std::to_string(t.y));
+        SCOPED_TRACE("query " + std::to_string(q) + " " + std::to_string(s.x) + "," +
+                     std::to_string(s.y) + " -> " + std::to_string(t.x) + "," +
+                     std::to_string(t.y));
         ASSERT_EQ(j.status, SearchStatus::found);
         expect_legal_path(g, j, s, t);
         EXPECT_GE(j.length_cells, offroad::search::octile_distance(s, t) - 1e-9);
@@ -789,15 +831,19 @@ void planning_size_benchmark(bool noise, double clearance_m) {
     const OccupancyGrid g = OccupancyGrid::from_map(m, clearance_m);
     const double inflate_s = sw.elapsed_s();
     const double rss1 = peak_rss_mb();
-    std::printf("[%s] map %d x %d = %.1f M cells, map memory %.1f MB, built in %.2f s; not traversable %.2f %%\n",
-                noise ? "noise" : "trees", spec.width, spec.height, static_cast<double>(total) / 1e6,
-                static_cast<double>(m.memory_bytes()) / 1048576.0, build_s,
-                100.0 * static_cast<double>(blocked_raw) / static_cast<double>(total));
-    std::printf("[%s] OccupancyGrid %zu bytes (%.1f MB); from_map clearance %.1f m: %.2f s, blocked %.2f %%; "
-                "peak RSS %.1f -> %.1f MB\n",
-                noise ? "noise" : "trees", g.memory_bytes(), static_cast<double>(g.memory_bytes()) / 1048576.0,
-                clearance_m, inflate_s,
-                100.0 * static_cast<double>(g.blocked_count()) / static_cast<double>(total), rss0, rss1);
+    std::printf(
+        "[%s] map %d x %d = %.1f M cells, map memory %.1f MB, built in %.2f s; not traversable "
+        "%.2f %%\n",
+        noise ? "noise" : "trees", spec.width, spec.height, static_cast<double>(total) / 1e6,
+        static_cast<double>(m.memory_bytes()) / 1048576.0, build_s,
+        100.0 * static_cast<double>(blocked_raw) / static_cast<double>(total));
+    std::printf(
+        "[%s] OccupancyGrid %zu bytes (%.1f MB); from_map clearance %.1f m: %.2f s, blocked %.2f "
+        "%%; "
+        "peak RSS %.1f -> %.1f MB\n",
+        noise ? "noise" : "trees", g.memory_bytes(),
+        static_cast<double>(g.memory_bytes()) / 1048576.0, clearance_m, inflate_s,
+        100.0 * static_cast<double>(g.blocked_count()) / static_cast<double>(total), rss0, rss1);
     SearchLimits limits;
     limits.time_limit_s = 60.0;
     for (const double km : {1.0, 2.0, 3.5, 5.0, 5.0}) {
@@ -806,31 +852,40 @@ void planning_size_benchmark(bool noise, double clearance_m) {
         Cell t{};
         for (;;) {
             s = random_free_cell(g, rng);
-            const double a = std::uniform_real_distribution<double>(0.0, 2.0 * std::numbers::pi)(rng);
-            t = {static_cast<int>(s.x + cells_away * std::cos(a)), static_cast<int>(s.y + cells_away * std::sin(a))};
+            const double a =
+                std::uniform_real_distribution<double>(0.0, 2.0 * std::numbers::pi)(rng);
+            t = {static_cast<int>(s.x + cells_away * std::cos(a)),
+                 static_cast<int>(s.y + cells_away * std::sin(a))};
             if (g.free(t.x, t.y)) break;
         }
         SearchWorkspace jws;
         const SearchResult j = offroad::search::jps(g, s, t, jws, limits);
         SearchWorkspace aws;
         const SearchResult a = offroad::search::astar(g, s, t, aws, limits);
-        std::printf("[%s] %.1f km (%d,%d)->(%d,%d) octile %.0f: JPS %s %.1f cells, %zu expanded, %.3f s, "
-                    "workspace %.1f MB | A* %s %.1f cells, %zu expanded, %.2f s, workspace %.1f MB | "
-                    "peak RSS %.1f MB\n",
-                    noise ? "noise" : "trees", km, s.x, s.y, t.x, t.y, offroad::search::octile_distance(s, t),
-                    std::string(offroad::search::to_string(j.status)).c_str(), j.length_cells, j.expanded,
-                    j.seconds, static_cast<double>(jws.memory_bytes()) / 1048576.0,
-                    std::string(offroad::search::to_string(a.status)).c_str(), a.length_cells,
-                    a.expanded, a.seconds, static_cast<double>(aws.memory_bytes()) / 1048576.0,
-                    peak_rss_mb());
+        std::printf(
+            "[%s] %.1f km (%d,%d)->(%d,%d) octile %.0f: JPS %s %.1f cells, %zu expanded, %.3f s, "
+            "workspace %.1f MB | A* %s %.1f cells, %zu expanded, %.2f s, workspace %.1f MB | "
+            "peak RSS %.1f MB\n",
+            noise ? "noise" : "trees", km, s.x, s.y, t.x, t.y,
+            offroad::search::octile_distance(s, t),
+            std::string(offroad::search::to_string(j.status)).c_str(), j.length_cells, j.expanded,
+            j.seconds, static_cast<double>(jws.memory_bytes()) / 1048576.0,
+            std::string(offroad::search::to_string(a.status)).c_str(), a.length_cells, a.expanded,
+            a.seconds, static_cast<double>(aws.memory_bytes()) / 1048576.0, peak_rss_mb());
         if (j.status == SearchStatus::found && a.status == SearchStatus::found) {
             EXPECT_NEAR(j.length_cells, a.length_cells, 1e-6);
         }
     }
 }
 
-TEST(SearchBenchmark, DISABLED_PlanningSizeMapTrees) { planning_size_benchmark(false, 1.2); }
-TEST(SearchBenchmark, DISABLED_PlanningSizeMapNoise) { planning_size_benchmark(true, 1.2); }
-TEST(SearchBenchmark, DISABLED_PlanningSizeMapNoisePlain) { planning_size_benchmark(true, 0.0); }
+TEST(SearchBenchmark, DISABLED_PlanningSizeMapTrees) {
+    planning_size_benchmark(false, 1.2);
+}
+TEST(SearchBenchmark, DISABLED_PlanningSizeMapNoise) {
+    planning_size_benchmark(true, 1.2);
+}
+TEST(SearchBenchmark, DISABLED_PlanningSizeMapNoisePlain) {
+    planning_size_benchmark(true, 0.0);
+}
 
 }  // namespace

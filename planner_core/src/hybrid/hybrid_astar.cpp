@@ -127,8 +127,9 @@ double Search::heuristic(const Pose2& p) const {
 
 bool Search::primitive_free(const Pose2& from, double kappa, double s, Pose2& end) const {
     end = kinematics::advance(from, kappa, s);
-    const double half_cell = 0.5 * grid_.cell_m;
-    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(s) / half_cell - 1e-9)));
+    // Check every tenth of a cell so no blocked cell is crossed between two checked points.
+    const double check_step = 0.1 * grid_.cell_m;
+    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(s) / check_step - 1e-9)));
     for (int i = 1; i < n; ++i) {
         const Pose2 q = kinematics::advance(from, kappa, s * i / n);
         if (!free_at(q.x_m, q.y_m)) return false;
@@ -142,7 +143,7 @@ Curve Search::analytic(const Pose2& from) const {
 }
 
 bool Search::curve_free(const Curve& c) const {
-    return c.valid && c.visit(0.5 * grid_.cell_m, [&](const PathPoint& p) { return free_at(p.x_m, p.y_m); });
+    return c.valid && c.visit(0.1 * grid_.cell_m, [&](const PathPoint& p) { return free_at(p.x_m, p.y_m); });
 }
 
 bool Search::limits_hit(HybridResult& r) const {

@@ -87,6 +87,22 @@ bool clear_polyline(const search::OccupancyGrid& grid, const geo::GridSpec& spec
     return true;
 }
 
+/// Whether every point of the polyline, sampled every tenth of a cell, lies in a free cell.
+bool clear_points(const search::OccupancyGrid& grid, const geo::GridSpec& spec, const std::vector<XY>& pts_m) {
+    const double step = 0.1 * spec.cell_size_m;
+    for (std::size_t i = 0; i + 1 < pts_m.size(); ++i) {
+        const double len = dist(pts_m[i], pts_m[i + 1]);
+        const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+        for (int k = 0; k <= n; ++k) {
+            const double t = static_cast<double>(k) / n;
+            const XY q = spec.planning_to_grid(pts_m[i].x + t * (pts_m[i + 1].x - pts_m[i].x),
+                                               pts_m[i].y + t * (pts_m[i + 1].y - pts_m[i].y));
+            if (grid.blocked(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y)))) return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace
 
 DrivableResult make_drivable(const route::Route& global, const map::IntermediateMap& map,
@@ -198,13 +214,24 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         const double h2 = (r.b >= total - 1e-9 && goal_heading) ? *goal_heading : t.heading_at(r.b - 1e-9);
         double offset = std::max(p.slice_offset_cells * spec.cell_size_m, p.slice_min_offset_m);
         bool done = false;
+        std::string why;
         for (int attempt = 0; attempt <= p.max_regrowths && !done; ++attempt) {
             if (attempt > 0) {
                 ++res.stats.regrowths;
                 offset *= p.slice_growth;
             }
+            // The paper's oriented slice, cut as its axis-aligned bounding box snapped to the map's
+            // cells: the slice then holds exactly the map's cells and distances, so a pose that is
+            // clear on the global path is clear in the slice too.
             const auto sl = kinematics::slice_for(q1, q2, offset, offset, h1);
-            const auto lg = local::cut_local_grid(map, sl.origin, sl.axis_rad, sl.length_m, sl.width_m);
+            double x0 = sl.corners[0].x, x1 = x0, y0 = sl.corners[0].y, y1 = y0;
+            for (const auto& cnr : sl.corners) {
+                x0 = std::min(x0, cnr.x);
+                x1 = std::max(x1, cnr.x);
+                y0 = std::min(y0, cnr.y);
+                y1 = std::max(y1, cnr.y);
+            }
+            const auto lg = local::cut_local_box(map, x0, y0, x1, y1, 0.0);
             hybrid::HybridRequest req;
             req.grid = &lg;
             const XY l1 = lg.to_local(q1);
@@ -214,12 +241,18 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             req.vehicle = p.vehicle;
             req.clearance_m = p.vehicle.clearance_m();
             const auto hr = hybrid::hybrid_astar(req, p.hybrid);
-            if (hr.status != hybrid::HybridStatus::found) continue;
+            if (hr.status != hybrid::HybridStatus::found) {
+                why = std::string(hybrid::to_string(hr.status)) + (hr.message.empty() ? "" : ": " + hr.message);
+                continue;
+            }
             Solved s{r, {}};
             for (const auto& pp : hr.path) s.pts.push_back(lg.to_planning({pp.x_m, pp.y_m}));
             s.pts.front() = q1;
             s.pts.back() = q2;
-            if (!clear_polyline(grid, spec, s.pts)) continue;
+            if (!clear_points(grid, spec, s.pts)) {
+                why = "Hybrid A* path enters a cell blocked in the clearance grid";
+                continue;
+            }
             res.stats.slice_cells.emplace_back(lg.width, lg.height);
             res.stats.hybrid_length_m += hr.length_m;
             ++res.stats.hybrid_pieces;
@@ -230,7 +263,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             const auto ll = q1;
             char buf[160];
             std::snprintf(buf, sizeof buf, "no kinematically feasible path for the corner at (x %.1f m, y %.1f m)", ll.x, ll.y);
-            res.error = buf;
+            res.error = buf + (why.empty() ? std::string() : " (" + why + ")");
             res.stats.hybrid_s = sw.elapsed_s();
             return res;
         }

@@ -12,12 +12,18 @@ using detail::OpenEntry;
 
 std::string_view to_string(SearchStatus s) {
     switch (s) {
-        case SearchStatus::found: return "found";
-        case SearchStatus::no_path: return "no_path";
-        case SearchStatus::start_blocked: return "start_blocked";
-        case SearchStatus::goal_blocked: return "goal_blocked";
-        case SearchStatus::time_limit: return "time_limit";
-        case SearchStatus::cancelled: return "cancelled";
+        case SearchStatus::found:
+            return "found";
+        case SearchStatus::no_path:
+            return "no_path";
+        case SearchStatus::start_blocked:
+            return "start_blocked";
+        case SearchStatus::goal_blocked:
+            return "goal_blocked";
+        case SearchStatus::time_limit:
+            return "time_limit";
+        case SearchStatus::cancelled:
+            return "cancelled";
     }
     return "unknown";
 }
@@ -28,8 +34,8 @@ SearchWorkspace::SearchWorkspace(SearchWorkspace&&) noexcept = default;
 SearchWorkspace& SearchWorkspace::operator=(SearchWorkspace&&) noexcept = default;
 
 std::size_t SearchWorkspace::memory_bytes() const {
-    return impl_->dense.memory_bytes() + impl_->hashed.memory_bytes() +
-           impl_->open.memory_bytes() + impl_->buckets.memory_bytes() + impl_->corners.capacity() * sizeof(Cell);
+    return impl_->dense.memory_bytes() + impl_->hashed.memory_bytes() + impl_->open.memory_bytes() +
+           impl_->buckets.memory_bytes() + impl_->corners.capacity() * sizeof(Cell);
 }
 
 double octile_distance(Cell a, Cell b) {
@@ -78,7 +84,7 @@ SearchResult run_astar(const OccupancyGrid& grid, Cell start, Cell goal, Store& 
     open.clear();
     store.improve(index(start.x, start.y), start.x, start.y, Cost{}, 0.0, kNone, kNoDirection);
     const double f0 = octile(start.x, start.y, goal.x, goal.y).key();
-    open.push(open_entry(f0, 0.0, index(start.x, start.y), start.y), f0);
+    open.push(f0, 0.0, index(start.x, start.y), start.y);
     result.status = SearchStatus::no_path;
     while (!open.empty()) {
         const OpenEntry top = open.pop();
@@ -107,7 +113,7 @@ SearchResult run_astar(const OccupancyGrid& grid, Cell start, Cell goal, Store& 
             const double g_key = ng.key();
             if (!store.improve(ncell, nx, ny, ng, g_key, top.cell, dir)) continue;
             const double f_key = (ng + octile(nx, ny, goal.x, goal.y)).key();
-            open.push(open_entry(f_key, g_key, ncell, ny), f_key);
+            open.push(f_key, g_key, ncell, ny);
         }
     }
     if (result.status == SearchStatus::found)

@@ -14,7 +14,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Lower envelope of the parabolas y = (q - p)^2 + f[p] (Felzenszwalb & Huttenlocher 2012,
 /// "Distance Transforms of Sampled Functions", algorithm DT(f)); keeps its buffers between calls.
 class Envelope {
-public:
+  public:
     /// out[q] = min_p (q - p)^2 + f[p] over finite f[p]; +infinity when there is none.
     void transform(std::span<const double> f, std::span<double> out) {
         const std::size_t n = f.size();
@@ -55,7 +55,7 @@ public:
         }
     }
 
-private:
+  private:
     std::vector<std::size_t> vertex_;  // positions of the envelope's parabolas
     std::vector<double> bound_;        // bound_[k]..bound_[k+1]: where parabola k is lowest
 };
@@ -161,8 +161,7 @@ void inflate_obstacles(const InflateParams& params, const ObstacleRowReader& rea
         for (int y = b0; y < b1 - halo; ++y) {
             const std::uint8_t* o = obstacles.data() + static_cast<std::size_t>(y - b0) * w;
             for (std::size_t x = 0; x < w; ++x)
-                run[x] = o[x] != 0 ? std::uint32_t{0}
-                                   : std::min(run[x] + 1, cap);
+                run[x] = o[x] != 0 ? std::uint32_t{0} : std::min(run[x] + 1, cap);
             if (y >= y0)
                 std::copy(run.begin(), run.end(),
                           vertical.begin() + static_cast<std::ptrdiff_t>(y - y0) * width);
@@ -172,8 +171,7 @@ void inflate_obstacles(const InflateParams& params, const ObstacleRowReader& rea
         for (int y = b1 - 1; y >= y0; --y) {
             const std::uint8_t* o = obstacles.data() + static_cast<std::size_t>(y - b0) * w;
             for (std::size_t x = 0; x < w; ++x)
-                run[x] = o[x] != 0 ? std::uint32_t{0}
-                                   : std::min(run[x] + 1, cap);
+                run[x] = o[x] != 0 ? std::uint32_t{0} : std::min(run[x] + 1, cap);
             if (y < y1) {
                 std::uint32_t* v = vertical.data() + static_cast<std::size_t>(y - y0) * w;
                 for (std::size_t x = 0; x < w; ++x) v[x] = std::min(v[x], run[x]);

@@ -83,7 +83,7 @@ int scan_backward(const std::uint64_t* mid, const std::uint64_t* a, const std::u
 
 /// Jumps from a cell in one direction on one grid towards one goal.
 class Jumper {
-public:
+  public:
     Jumper(const OccupancyGrid& grid, Cell goal) : grid_(grid), goal_(goal) {}
 
     /// Straight jump from (x, y) along (dx, dy), one of them 0: the jump point's coordinate along
@@ -121,7 +121,7 @@ public:
         }
     }
 
-private:
+  private:
     const OccupancyGrid& grid_;
     Cell goal_;
 };
@@ -146,8 +146,8 @@ SearchResult run_jps(const OccupancyGrid& grid, Cell start, Cell goal, Store& st
     OpenList& open = ws.open;
     open.clear();
     store.improve(index(start.x, start.y), start.x, start.y, Cost{}, 0.0, kNone, kNoDirection);
-    open.push(open_entry(octile(start.x, start.y, goal.x, goal.y).key(), 0.0,
-                         index(start.x, start.y), start.y));
+    open.push(octile(start.x, start.y, goal.x, goal.y).key(), 0.0, index(start.x, start.y),
+              start.y);
     result.status = SearchStatus::no_path;
     Dir dirs[8];
     while (!open.empty()) {
@@ -166,36 +166,36 @@ SearchResult run_jps(const OccupancyGrid& grid, Cell start, Cell goal, Store& st
             result.length_cells = g.value();
             break;
         }
-        int n = 0;
+        // Successor directions as a mask of direction codes, limited to legal first steps
+        // (read from the 3 x 3 neighbourhood once instead of cell by cell).
+        const unsigned near = free_neighbourhood(grid, x, y);
+        const auto is_free = [near](int dx, int dy) {
+            return ((near >> direction_code(dx, dy)) & 1U) != 0;
+        };
+        const auto bit = [](int dx, int dy) { return 1U << direction_code(dx, dy); };
+        unsigned wanted = 0;
         const int from = store.direction(top.cell, x, y);
         if (from == kNoDirection) {  // the start: every direction
-            for (const Dir d : {Dir{1, 0}, Dir{0, 1}, Dir{-1, 0}, Dir{0, -1}, Dir{1, 1},
-                                Dir{-1, 1}, Dir{-1, -1}, Dir{1, -1}})
-                dirs[n++] = d;
+            wanted = 0x1EFU;
         } else {
             const int dx = from % 3 - 1;
             const int dy = from / 3 - 1;
             if (dx != 0 && dy != 0) {
-                dirs[n++] = {dx, 0};
-                dirs[n++] = {0, dy};
-                dirs[n++] = {dx, dy};
+                wanted = bit(dx, 0) | bit(0, dy) | bit(dx, dy);
             } else if (dy == 0) {
-                dirs[n++] = {dx, 0};
-                for (const int s : {-1, 1}) {
-                    if (grid.blocked(x - dx, y + s) && grid.free(x, y + s)) {
-                        dirs[n++] = {0, s};
-                        dirs[n++] = {dx, s};
-                    }
-                }
+                wanted = bit(dx, 0);
+                for (const int s : {-1, 1})
+                    if (!is_free(-dx, s) && is_free(0, s)) wanted |= bit(0, s) | bit(dx, s);
             } else {
-                dirs[n++] = {0, dy};
-                for (const int s : {-1, 1}) {
-                    if (grid.blocked(x + s, y - dy) && grid.free(x + s, y)) {
-                        dirs[n++] = {s, 0};
-                        dirs[n++] = {s, dy};
-                    }
-                }
+                wanted = bit(0, dy);
+                for (const int s : {-1, 1})
+                    if (!is_free(s, -dy) && is_free(s, 0)) wanted |= bit(s, 0) | bit(s, dy);
             }
+        }
+        int n = 0;
+        for (unsigned m = wanted & kLegalMoves[near]; m != 0; m &= m - 1) {
+            const int code = std::countr_zero(m);
+            dirs[n++] = {code % 3 - 1, code / 3 - 1};
         }
         for (int i = 0; i < n; ++i) {
             const Dir d = dirs[i];
@@ -215,7 +215,7 @@ SearchResult run_jps(const OccupancyGrid& grid, Cell start, Cell goal, Store& st
             const double g_key = ng.key();
             if (!store.improve(cell, to.x, to.y, ng, g_key, top.cell, direction_code(d.dx, d.dy)))
                 continue;
-            open.push(open_entry((ng + octile(to.x, to.y, goal.x, goal.y)).key(), g_key, cell, to.y));
+            open.push((ng + octile(to.x, to.y, goal.x, goal.y)).key(), g_key, cell, to.y);
         }
     }
     if (result.status == SearchStatus::found)

@@ -21,7 +21,7 @@ using common::InputError;
 
 /// Reads a text file line by line, tracking line numbers and stripping CR and trailing blanks.
 class LineReader {
-public:
+  public:
     LineReader(const std::string& path, const char* what) : path_(path) {
         std::error_code ec;
         if (!std::filesystem::exists(path, ec))
@@ -54,7 +54,7 @@ public:
         return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
     }
 
-private:
+  private:
     std::string path_;
     std::ifstream in_;
     std::string buffer_;
@@ -92,7 +92,9 @@ std::string quoted(std::string_view s) {
     return q;
 }
 
-bool passable(char c) { return c == '.' || c == 'G' || c == 'S'; }
+bool passable(char c) {
+    return c == '.' || c == 'G' || c == 'S';
+}
 
 /// Splits on tabs; when that does not give `fields` fields, on runs of blanks instead.
 std::vector<std::string_view> split_fields(std::string_view line, std::size_t fields) {

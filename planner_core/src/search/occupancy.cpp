@@ -83,7 +83,8 @@ OccupancyGrid OccupancyGrid::from_cells(std::span<const std::uint8_t> blocked, i
     if (blocked.size() != g.cell_count())
         throw std::invalid_argument("OccupancyGrid::from_cells: wrong number of cells");
     for (int y = 0; y < height; ++y)
-        g.set_row(y, blocked.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width));
+        g.set_row(y,
+                  blocked.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width));
     g.rebuild_columns();
     return g;
 }
@@ -143,7 +144,8 @@ void OccupancyGrid::rebuild_columns() {
 }
 
 void OccupancyGrid::set_blocked(int x, int y, bool is_blocked) {
-    if (!contains(x, y)) throw std::out_of_range("OccupancyGrid::set_blocked: cell outside the grid");
+    if (!contains(x, y))
+        throw std::out_of_range("OccupancyGrid::set_blocked: cell outside the grid");
     const std::uint64_t row_bit = std::uint64_t{1} << (x & 63);
     std::uint64_t& rw =
         rows_[static_cast<std::size_t>(y) * words_per_row_ + (static_cast<std::size_t>(x) >> 6)];

@@ -80,18 +80,20 @@ inline constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max()
 /// Direction codes: (dy + 1) * 3 + (dx + 1) for a move (dx, dy), the same layout as
 /// free_neighbourhood; kNoDirection (the centre) marks the start.
 inline constexpr int kNoDirection = 4;
-inline constexpr int direction_code(int dx, int dy) { return (dy + 1) * 3 + (dx + 1); }
+inline constexpr int direction_code(int dx, int dy) {
+    return (dy + 1) * 3 + (dx + 1);
+}
 
 /// Dense per-cell tables for grids where cells + width + height < 2^22. Two arrays: 2 bytes per
 /// cell of state (an 11-bit search stamp, a closed flag, the direction of the move into the
 /// cell), small enough to stay in cache, and 8 bytes per cell of exact cost (the counts are
 /// below 2^22: a tree path on such a grid is an optimal path of at most cells - 1 steps plus one
-/// segment), read only for cells not closed yet and to rebuild the path. Both are laid out in 8 x 8 cell
-/// tiles so that a cell's neighbours mostly share its cache lines. The parent is not stored: it
-/// is the first touched cell back along the direction whose cost plus the segment cost is the
+/// segment), read only for cells not closed yet and to rebuild the path. Both are laid out in 8 x 8
+/// cell tiles so that a cell's neighbours mostly share its cache lines. The parent is not stored:
+/// it is the first touched cell back along the direction whose cost plus the segment cost is the
 /// cell's cost (the parent qualifies; any other cell that does also ends an optimal path).
 class DenseStore {
-public:
+  public:
     void begin(int width, int height) {
         const auto tiles_x = static_cast<std::size_t>((width + 7) / 8);
         const std::size_t size = tiles_x * static_cast<std::size_t>((height + 7) / 8) * 64;
@@ -133,9 +135,7 @@ public:
         return true;
     }
     /// The direction code of the move into a touched cell (kNoDirection for the start).
-    int direction(std::uint32_t /*cell*/, int x, int y) const {
-        return state_[slot(x, y)] & 15;
-    }
+    int direction(std::uint32_t /*cell*/, int x, int y) const { return state_[slot(x, y)] & 15; }
     /// The parent of a touched cell; false for the start.
     bool parent(std::uint32_t /*cell*/, int x, int y, Cell& out) const {
         const std::size_t i = slot(x, y);
@@ -162,7 +162,7 @@ public:
         return state_.capacity() * sizeof(std::uint16_t) + cost_.capacity() * sizeof(std::uint64_t);
     }
 
-private:
+  private:
     static constexpr std::uint32_t kStampLimit = 1U << 11;
     static constexpr std::uint16_t kTagMask = 0xFFE0;
     static constexpr std::uint16_t kClosed = 0x10;
@@ -191,7 +191,7 @@ private:
 /// into the cell; parents are found back along the direction as in DenseStore). Entries are never
 /// removed during a search.
 class HashStore {
-public:
+  public:
     void begin(int width, int height) {
         constexpr std::size_t kInitial = std::size_t{1} << 12;
         width_ = width;
@@ -245,8 +245,9 @@ public:
             const int px = x - k * dx;
             const int py = y - k * dy;
             if (px < 0 || py < 0 || px >= width_ || py >= height_) break;
-            const Slot* p = find(static_cast<std::uint32_t>(py) * static_cast<std::uint32_t>(width_) +
-                                 static_cast<std::uint32_t>(px));
+            const Slot* p =
+                find(static_cast<std::uint32_t>(py) * static_cast<std::uint32_t>(width_) +
+                     static_cast<std::uint32_t>(px));
             if (p != nullptr && cost(*p) + back == g) {
                 out = {px, py};
                 return true;
@@ -256,7 +257,7 @@ public:
     }
     std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
 
-private:
+  private:
     struct Slot {
         std::uint32_t cell = kNone;  ///< kNone: empty
         std::int32_t orth = 0;
@@ -266,7 +267,8 @@ private:
     static constexpr std::uint32_t kClosed = 16;
 
     static Slot make(std::uint32_t cell, Cost g, int dir) {
-        return {cell, g.orth, (static_cast<std::uint32_t>(g.diag) << 5) | static_cast<std::uint32_t>(dir)};
+        return {cell, g.orth,
+                (static_cast<std::uint32_t>(g.diag) << 5) | static_cast<std::uint32_t>(dir)};
     }
     static Cost cost(const Slot& s) { return {s.orth, static_cast<std::int32_t>(s.packed >> 5)}; }
     std::size_t slot(std::uint32_t cell) const {
@@ -372,7 +374,7 @@ inline void heap_make(std::vector<OpenEntry>& heap) {
 /// (the successors of the entry just popped from here) comes before all older ones, so only the
 /// batch itself needs sorting. Runs of equal f (open ground, corridors) then cost no heap work.
 class TieFront {
-public:
+  public:
     void clear() {
         front_.clear();
         have_last_ = false;
@@ -398,7 +400,7 @@ public:
     }
     std::size_t memory_bytes() const { return front_.capacity() * sizeof(OpenEntry); }
 
-private:
+  private:
     std::vector<OpenEntry> front_;
     std::uint64_t last_f_ = 0;
     bool have_last_ = false;
@@ -406,13 +408,16 @@ private:
 
 /// JPS open list: a binary heap on `before` behind a TieFront.
 class OpenList {
-public:
+  public:
     void clear() {
         heap_.clear();
         front_.clear();
     }
     bool empty() const { return front_.empty() && heap_.empty(); }
-    void push(const OpenEntry& e) {
+    /// Takes the entry's fields rather than an OpenEntry: built here, it never makes a round trip
+    /// through the caller's stack (a store-forwarding stall on this hot path).
+    void push(double f_key, double g_key, std::uint32_t cell, int y) {
+        const OpenEntry e = open_entry(f_key, g_key, cell, y);
         if (!front_.offer(e)) heap_push(heap_, e);
     }
     OpenEntry pop() {
@@ -424,7 +429,7 @@ public:
         return heap_.capacity() * sizeof(OpenEntry) + front_.memory_bytes();
     }
 
-private:
+  private:
     std::vector<OpenEntry> heap_;
     TieFront front_;
 };
@@ -435,7 +440,7 @@ private:
 /// steps' worth) above the smallest, so the ring never wraps, and each heap holds only the
 /// entries of one narrow f band.
 class BucketQueue {
-public:
+  public:
     static constexpr double kPerCell = 256.0;
     static constexpr std::size_t kBuckets = 1024;  // > 2 sqrt(2) * kPerCell + 2
 
@@ -445,12 +450,18 @@ public:
                 buckets_[w * 64 + static_cast<std::size_t>(std::countr_zero(m))].clear();
             occupied_[w] = 0;
         }
+        // Each ring slot keeps the largest capacity it ever needed; over many searches that adds
+        // up to far more than one search uses, so large slots give their memory back.
+        for (auto& b : buckets_)
+            if (b.capacity() > kKeptCapacity) std::vector<OpenEntry>().swap(b);
         queued_ = 0;
         started_ = false;
         front_.clear();
     }
     bool empty() const { return queued_ == 0 && front_.empty(); }
-    void push(const OpenEntry& e, double f_key) {
+    /// Takes the entry's fields rather than an OpenEntry (see OpenList::push).
+    void push(double f_key, double g_key, std::uint32_t cell, int y) {
+        const OpenEntry e = open_entry(f_key, g_key, cell, y);
         if (front_.offer(e)) return;
         const auto b = static_cast<std::uint64_t>(f_key * kPerCell);
         if (!started_) {
@@ -494,8 +505,9 @@ public:
         return n * sizeof(OpenEntry) + front_.memory_bytes();
     }
 
-private:
+  private:
     static constexpr std::size_t kWords = kBuckets / 64;
+    static constexpr std::size_t kKeptCapacity = 256;
 
     /// The first occupied bucket at or after ring position i (there is one: queued_ > 0).
     std::size_t next_occupied(std::size_t i) const {
@@ -518,8 +530,9 @@ private:
 
 /// Checks the time limit and the cancel flag every `period` calls of tick().
 class LimitGuard {
-public:
-    LimitGuard(const SearchLimits& limits, std::uint32_t period) : limits_(limits), period_(period) {}
+  public:
+    LimitGuard(const SearchLimits& limits, std::uint32_t period)
+        : limits_(limits), period_(period) {}
     /// False when the search must stop; status() then says why.
     bool tick() {
         if (++count_ < period_) return true;
@@ -540,7 +553,7 @@ public:
     SearchStatus status() const { return status_; }
     double seconds() const { return clock_.elapsed_s(); }
 
-private:
+  private:
     const SearchLimits& limits_;
     std::uint32_t period_;
     std::uint32_t count_ = 0;

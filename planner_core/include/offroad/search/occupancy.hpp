@@ -22,7 +22,7 @@ namespace offroad::search {
 /// Both copies are kept in sync by every mutator. A grid has at most 2^32 - 2 cells so that the
 /// searches can key cells by a 32-bit index y * width + x.
 class OccupancyGrid {
-public:
+  public:
     OccupancyGrid() = default;
     /// All cells free. Throws std::length_error when the size is negative or too large.
     OccupancyGrid(int width, int height);
@@ -48,8 +48,8 @@ public:
     /// Whether cell (x, y) is blocked; cells outside the grid are blocked.
     bool blocked(int x, int y) const {
         if (!contains(x, y)) return true;
-        const std::size_t w = static_cast<std::size_t>(y) * words_per_row_ +
-                              (static_cast<std::size_t>(x) >> 6);
+        const std::size_t w =
+            static_cast<std::size_t>(y) * words_per_row_ + (static_cast<std::size_t>(x) >> 6);
         return ((rows_[w] >> (x & 63)) & 1U) != 0;
     }
     bool free(int x, int y) const { return !blocked(x, y); }
@@ -89,7 +89,7 @@ public:
         return width_ == o.width_ && height_ == o.height_ && rows_ == o.rows_;
     }
 
-private:
+  private:
     /// Writes row y from one byte per cell (nonzero = blocked); the column copy is stale until
     /// rebuild_columns().
     void set_row(int y, const std::uint8_t* blocked_row);
