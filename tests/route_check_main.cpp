@@ -1,6 +1,6 @@
 // offroad-route-check: the test-only vector route checker as a command, for benchmarks:
 //   offroad-route-check --dir D --pairs P.csv --clearance M --epsg N [--tolerance M]
-//       --obstacles F[:BUFFER_M] ... [--waterways F ...] [--bridges F ...]
+//       --obstacles F[:BUFFER_M] ... [--waterways F ...] [--bridges F ...] [--max-curvature K]
 // Checks every D/route_NNN.geojson against the original vector files; prints
 // "N passed, M failed" and exits 1 when any failed.
 
@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     std::string pairs;
     double clearance = 1.2;
     double tolerance = 0.5;
+    double max_curvature = 0.0;
     int epsg = 32734;
     std::vector<offroad::test::ObstacleSource> sources;
     std::vector<std::string> bridges;
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
         else if (k == "--pairs") pairs = v;
         else if (k == "--clearance") clearance = std::stod(v);
         else if (k == "--tolerance") tolerance = std::stod(v);
+        else if (k == "--max-curvature") max_curvature = std::stod(v);
         else if (k == "--epsg") epsg = std::stoi(v);
         else if (k == "--bridges") bridges.push_back(v);
         else if (k == "--waterways") sources.push_back({v, 1.5, true});
@@ -57,7 +59,8 @@ int main(int argc, char** argv) {
         const auto path = std::filesystem::path(dir) / name;
         if (std::filesystem::exists(path)) {
             const std::string problem = checker.check(path.string(), clearance, tolerance, std::stod(f[0]),
-                                                      std::stod(f[1]), std::stod(f[3]), std::stod(f[4]));
+                                                      std::stod(f[1]), std::stod(f[3]), std::stod(f[4]), 1.0,
+                                                      max_curvature);
             if (problem.empty()) {
                 ++passed;
             } else {

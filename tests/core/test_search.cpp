@@ -250,8 +250,8 @@ TEST(SearchOccupancy, BitsScansAndTransposeAgreeWithCells) {
 
 TEST(SearchOccupancy, MemoryIsTwoBitsPerCell) {
     const OccupancyGrid g(5150, 16900);
-    const std::size_t rows = 81 * 16900 * 8;  // ceil(5150 / 64) words per row
-    const std::size_t cols = 265 * 5150 * 8;  // ceil(16900 / 64) words per column
+    const std::size_t rows = 81 * (16900 + 2) * 8;  // ceil(5150 / 64) words per row, 2 guard rows
+    const std::size_t cols = 265 * (5150 + 2) * 8;  // ceil(16900 / 64) words per column, 2 guards
     EXPECT_EQ(g.memory_bytes(), rows + cols + 265 * 8);
     EXPECT_LT(g.memory_bytes(), 22u * 1024 * 1024);
     EXPECT_EQ(g.blocked_count(), 0u);
@@ -579,9 +579,9 @@ TEST(SearchRandomGrids, AstarAndJpsMatchDijkstra) {
     SearchWorkspace ws;
     int grids = 0;
     for (const double density : {0.0, 0.05, 0.15, 0.25, 0.35, 0.42}) {
-        for (int trial = 0; trial < 8; ++trial) {
-            const int w = std::uniform_int_distribution<int>(1, trial < 6 ? 60 : 200)(rng);
-            const int h = std::uniform_int_distribution<int>(1, trial < 6 ? 60 : 200)(rng);
+        for (int trial = 0; trial < 16; ++trial) {
+            const int w = std::uniform_int_distribution<int>(1, trial < 12 ? 60 : 200)(rng);
+            const int h = std::uniform_int_distribution<int>(1, trial < 12 ? 60 : 200)(rng);
             const auto cells = random_cells(w, h, density, trial % 3, rng);
             if (std::count(cells.begin(), cells.end(), 0) == 0) continue;
             const OccupancyGrid g = OccupancyGrid::from_cells(cells, w, h);
@@ -591,7 +591,7 @@ TEST(SearchRandomGrids, AstarAndJpsMatchDijkstra) {
             ++grids;
         }
     }
-    EXPECT_GT(grids, 40);
+    EXPECT_GT(grids, 80);
 }
 
 TEST(SearchRandomGrids, StructuredGridsMatchDijkstra) {

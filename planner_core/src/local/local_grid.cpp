@@ -65,7 +65,17 @@ float LocalGrid::distance_interpolated(double x_m, double y_m, float* ddx, float
 
 namespace {
 
-void finish(LocalGrid& g) {
+void finish(LocalGrid& g, bool border_is_obstacle) {
+    if (border_is_obstacle) {
+        for (int i = 0; i < g.width; ++i) {
+            g.blocked[static_cast<std::size_t>(i)] = 1;
+            g.blocked[static_cast<std::size_t>(g.height - 1) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(i)] = 1;
+        }
+        for (int j = 0; j < g.height; ++j) {
+            g.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width)] = 1;
+            g.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(g.width - 1)] = 1;
+        }
+    }
     const auto sq = search::squared_edt(g.blocked, g.width, g.height);
     g.distance_m.resize(sq.size());
     for (std::size_t k = 0; k < sq.size(); ++k)
@@ -75,7 +85,7 @@ void finish(LocalGrid& g) {
 }  // namespace
 
 LocalGrid cut_local_grid(const map::IntermediateMap& map, const XY& origin_m, double axis_rad, double length_m,
-                         double width_m) {
+                         double width_m, bool border_is_obstacle) {
     LocalGrid g;
     g.cell_m = map.cell_size_m();
     g.origin_m = origin_m;
@@ -103,12 +113,12 @@ LocalGrid cut_local_grid(const map::IntermediateMap& map, const XY& origin_m, do
                 map.traversable(cu, cv) ? 0 : 1;
         }
     }
-    finish(g);
+    finish(g, border_is_obstacle);
     return g;
 }
 
 LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double min_y_m, double max_x_m,
-                        double max_y_m, double pad_m) {
+                        double max_y_m, double pad_m, bool border_is_obstacle) {
     // Snap the box to the map's cells so that local cells coincide with map cells (no resampling).
     const auto& spec = map.grid();
     const XY a = spec.planning_to_grid(min_x_m - pad_m, max_y_m + pad_m);  // top-left in grid coords
@@ -119,7 +129,8 @@ LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double 
     const int r1 = static_cast<int>(std::ceil(b.y));
     // Local frame: axis east, y north; local (0,0) = south-west corner of cell (c0, r1 - 1).
     const XY origin = spec.grid_to_planning(c0, r1);
-    return cut_local_grid(map, origin, 0.0, (c1 - c0) * spec.cell_size_m, (r1 - r0) * spec.cell_size_m);
+    return cut_local_grid(map, origin, 0.0, (c1 - c0) * spec.cell_size_m, (r1 - r0) * spec.cell_size_m,
+                          border_is_obstacle);
 }
 
 }  // namespace offroad::local

@@ -231,7 +231,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 y0 = std::min(y0, cnr.y);
                 y1 = std::max(y1, cnr.y);
             }
-            const auto lg = local::cut_local_box(map, x0, y0, x1, y1, 0.0);
+            const auto lg = local::cut_local_box(map, x0, y0, x1, y1, 0.0, /*border_is_obstacle=*/true);
             hybrid::HybridRequest req;
             req.grid = &lg;
             const XY l1 = lg.to_local(q1);

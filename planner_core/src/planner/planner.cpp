@@ -281,6 +281,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         common::Stopwatch sw;
         const auto r = search(sc, gc);
         note_failure(r.status);
+        if (r.status == SearchStatus::found) res.grid_length_m = r.length_cells * m.cell_size_m();
         if (r.status == SearchStatus::found && factor * r.length_cells < best_len) {
             best_route = {{route::SegmentKind::offroad, leg(r.path, sg, gg)}};
             best_len = factor * r.length_cells;

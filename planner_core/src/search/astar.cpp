@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cmath>
+#include <numbers>
 
 #include "search_detail.hpp"
 
@@ -80,7 +81,14 @@ SearchResult run_astar(const OccupancyGrid& grid, Cell start, Cell goal, Store& 
     };
     const std::uint32_t goal_cell = index(goal.x, goal.y);
 
+    // Per direction code: the step in x, in y and in cell index.
+    constexpr int kDx[9] = {-1, 0, 1, -1, 0, 1, -1, 0, 1};
+    constexpr int kDy[9] = {-1, -1, -1, 0, 0, 0, 1, 1, 1};
+    std::int64_t offset[9];
+    for (int d = 0; d < 9; ++d) offset[d] = static_cast<std::int64_t>(kDy[d]) * w + kDx[d];
+
     BucketQueue& open = ws.buckets;
+    open.configure(2.0 * std::numbers::sqrt2, 256.0);  // two diagonal steps, 1/256-cell buckets
     open.clear();
     store.improve(index(start.x, start.y), start.x, start.y, Cost{}, 0.0, kNone, kNoDirection);
     const double f0 = octile(start.x, start.y, goal.x, goal.y).key();
@@ -106,10 +114,10 @@ SearchResult run_astar(const OccupancyGrid& grid, Cell start, Cell goal, Store& 
         while (moves != 0) {
             const int dir = std::countr_zero(moves);  // a direction code
             moves &= moves - 1;
-            const int nx = x + dir % 3 - 1;
-            const int ny = y + dir / 3 - 1;
+            const int nx = x + kDx[dir];
+            const int ny = y + kDy[dir];
             const Cost ng = g + ((dir & 1) != 0 ? Cost{1, 0} : Cost{0, 1});  // odd: orthogonal
-            const std::uint32_t ncell = index(nx, ny);
+            const auto ncell = static_cast<std::uint32_t>(top.cell + offset[dir]);
             const double g_key = ng.key();
             if (!store.improve(ncell, nx, ny, ng, g_key, top.cell, dir)) continue;
             const double f_key = (ng + octile(nx, ny, goal.x, goal.y)).key();

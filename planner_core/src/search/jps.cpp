@@ -11,7 +11,9 @@
 // and dies at a blocked cell; a diagonal jump stops at the goal or where one of its two straight
 // jumps stops, and dies where the next diagonal step is illegal.
 
+#include <algorithm>
 #include <bit>
+#include <numbers>
 
 #include "search_detail.hpp"
 
@@ -83,23 +85,23 @@ int scan_backward(const std::uint64_t* mid, const std::uint64_t* a, const std::u
 
 /// Jumps from a cell in one direction on one grid towards one goal.
 class Jumper {
-  public:
+public:
     Jumper(const OccupancyGrid& grid, Cell goal) : grid_(grid), goal_(goal) {}
 
     /// Straight jump from (x, y) along (dx, dy), one of them 0: the jump point's coordinate along
     /// the line (x for rows, y for columns), or -1 when the jump dies.
     int straight(int x, int y, int dx, int dy) const {
         if (dy == 0) {
-            const std::uint64_t* mid = grid_.row_words(y);
-            const std::uint64_t* a = grid_.row_words(y - 1);
-            const std::uint64_t* b = grid_.row_words(y + 1);
+            const std::uint64_t* mid = grid_.row_words_unchecked(y);  // (x, y) is in the grid
+            const std::uint64_t* a = grid_.row_words_unchecked(y - 1);
+            const std::uint64_t* b = grid_.row_words_unchecked(y + 1);
             const int target = goal_.y == y ? goal_.x : -1;
             return dx > 0 ? scan_forward(mid, a, b, grid_.words_per_row(), grid_.width(), x, target)
                           : scan_backward(mid, a, b, grid_.words_per_row(), x, target);
         }
-        const std::uint64_t* mid = grid_.column_words(x);
-        const std::uint64_t* a = grid_.column_words(x - 1);
-        const std::uint64_t* b = grid_.column_words(x + 1);
+        const std::uint64_t* mid = grid_.column_words_unchecked(x);
+        const std::uint64_t* a = grid_.column_words_unchecked(x - 1);
+        const std::uint64_t* b = grid_.column_words_unchecked(x + 1);
         const int target = goal_.x == x ? goal_.y : -1;
         return dy > 0 ? scan_forward(mid, a, b, grid_.words_per_column(), grid_.height(), y, target)
                       : scan_backward(mid, a, b, grid_.words_per_column(), y, target);
@@ -108,8 +110,10 @@ class Jumper {
     /// Diagonal jump from (x, y) along (dx, dy); true with the jump point in `out`.
     bool diagonal(int x, int y, int dx, int dy, Cell& out) const {
         for (;;) {
-            if (grid_.blocked(x + dx, y) || grid_.blocked(x, y + dy) ||
-                grid_.blocked(x + dx, y + dy))
+            // (x, y) is in the grid, so the guard column / row answer for the orthogonal
+            // neighbours; when both are free the diagonal one is inside the grid too.
+            if (blocked_in_column(x + dx, y) || blocked_in_row(x, y + dy) ||
+                blocked_in_row(x + dx, y + dy))
                 return false;
             x += dx;
             y += dy;
@@ -121,7 +125,16 @@ class Jumper {
         }
     }
 
-  private:
+private:
+    /// Whether (x, y) is blocked, for -1 <= x <= width and 0 <= y < height.
+    bool blocked_in_column(int x, int y) const {
+        return ((grid_.column_words_unchecked(x)[y >> 6] >> (y & 63)) & 1U) != 0;
+    }
+    /// Whether (x, y) is blocked, for 0 <= x < width and -1 <= y <= height.
+    bool blocked_in_row(int x, int y) const {
+        return ((grid_.row_words_unchecked(y)[x >> 6] >> (x & 63)) & 1U) != 0;
+    }
+
     const OccupancyGrid& grid_;
     Cell goal_;
 };
@@ -131,8 +144,8 @@ struct Dir {
     int dy;
 };
 
-template <class Store>
-SearchResult run_jps(const OccupancyGrid& grid, Cell start, Cell goal, Store& store,
+template <class Store, class Queue>
+SearchResult run_jps(const OccupancyGrid& grid, Cell start, Cell goal, Store& store, Queue& open,
                      SearchWorkspace::Impl& ws, const SearchLimits& limits) {
     SearchResult result;
     LimitGuard guard(limits, 256);
@@ -143,7 +156,6 @@ SearchResult run_jps(const OccupancyGrid& grid, Cell start, Cell goal, Store& st
     };
     const std::uint32_t goal_cell = index(goal.x, goal.y);
 
-    OpenList& open = ws.open;
     open.clear();
     store.improve(index(start.x, start.y), start.x, start.y, Cost{}, 0.0, kNone, kNoDirection);
     open.push(octile(start.x, start.y, goal.x, goal.y).key(), 0.0, index(start.x, start.y),
@@ -233,11 +245,17 @@ SearchResult jps(const OccupancyGrid& grid, Cell start, Cell goal, SearchWorkspa
     if (detail::trivial_result(grid, start, goal, result)) return result;
     auto& ws = workspace.impl();
     if (detail::use_dense_store(grid)) {
+        // Small grid: dense state and the bucket ring. A successor's f exceeds its parent's by at
+        // most twice the longest segment, a row, a column or a diagonal of the grid.
         ws.dense.begin(grid.width(), grid.height());
-        return detail::run_jps(grid, start, goal, ws.dense, ws, limits);
+        const double longest =
+            std::max({static_cast<double>(grid.width()), static_cast<double>(grid.height()),
+                      std::numbers::sqrt2 * std::min(grid.width(), grid.height())});
+        ws.buckets.configure(2.0 * longest + 3.0, 4.0);
+        return detail::run_jps(grid, start, goal, ws.dense, ws.buckets, ws, limits);
     }
     ws.hashed.begin(grid.width(), grid.height());
-    return detail::run_jps(grid, start, goal, ws.hashed, ws, limits);
+    return detail::run_jps(grid, start, goal, ws.hashed, ws.open, ws, limits);
 }
 
 SearchResult jps(const OccupancyGrid& grid, Cell start, Cell goal, const SearchLimits& limits) {

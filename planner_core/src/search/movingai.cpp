@@ -21,7 +21,7 @@ using common::InputError;
 
 /// Reads a text file line by line, tracking line numbers and stripping CR and trailing blanks.
 class LineReader {
-  public:
+public:
     LineReader(const std::string& path, const char* what) : path_(path) {
         std::error_code ec;
         if (!std::filesystem::exists(path, ec))
@@ -54,7 +54,7 @@ class LineReader {
         return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
     }
 
-  private:
+private:
     std::string path_;
     std::ifstream in_;
     std::string buffer_;

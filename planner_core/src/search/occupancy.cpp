@@ -66,15 +66,22 @@ OccupancyGrid::OccupancyGrid(int width, int height) : width_(width), height_(hei
                                 std::to_string(height) + " cells is more than 2^32 - 2");
     words_per_row_ = (static_cast<std::size_t>(width) + 63) / 64;
     words_per_column_ = (static_cast<std::size_t>(height) + 63) / 64;
-    rows_.assign(words_per_row_ * static_cast<std::size_t>(height), 0);
-    columns_.assign(words_per_column_ * static_cast<std::size_t>(width), 0);
+    // Guard rows (-1 and height) and columns (-1 and width) are all blocked.
+    rows_.assign(words_per_row_ * (static_cast<std::size_t>(height) + 2), kAll);
+    columns_.assign(words_per_column_ * (static_cast<std::size_t>(width) + 2), kAll);
     outside_.assign(std::max<std::size_t>({words_per_row_, words_per_column_, 1}), kAll);
-    if (const std::uint64_t pad = padding_mask(width); pad != 0)
-        for (std::size_t y = 0; y < static_cast<std::size_t>(height); ++y)
-            rows_[y * words_per_row_ + words_per_row_ - 1] = pad;
-    if (const std::uint64_t pad = padding_mask(height); pad != 0)
-        for (std::size_t x = 0; x < static_cast<std::size_t>(width); ++x)
-            columns_[x * words_per_column_ + words_per_column_ - 1] = pad;
+    const std::uint64_t row_pad = padding_mask(width);
+    for (int y = 0; y < height; ++y) {
+        std::uint64_t* r = row_ptr(y);
+        std::fill(r, r + words_per_row_, std::uint64_t{0});
+        if (row_pad != 0) r[words_per_row_ - 1] = row_pad;
+    }
+    const std::uint64_t column_pad = padding_mask(height);
+    for (int x = 0; x < width; ++x) {
+        std::uint64_t* c = column_ptr(x);
+        std::fill(c, c + words_per_column_, std::uint64_t{0});
+        if (column_pad != 0) c[words_per_column_ - 1] = column_pad;
+    }
 }
 
 OccupancyGrid OccupancyGrid::from_cells(std::span<const std::uint8_t> blocked, int width,
@@ -112,7 +119,7 @@ OccupancyGrid OccupancyGrid::from_map(const map::IntermediateMap& m, double clea
 }
 
 void OccupancyGrid::set_row(int y, const std::uint8_t* blocked_row) {
-    std::uint64_t* dst = rows_.data() + static_cast<std::size_t>(y) * words_per_row_;
+    std::uint64_t* dst = row_ptr(y);
     const auto w = static_cast<std::size_t>(width_);
     for (std::size_t k = 0; k < words_per_row_; ++k) {
         const std::size_t x0 = k * 64;
@@ -131,14 +138,13 @@ void OccupancyGrid::rebuild_columns() {
         for (std::size_t bx = 0; bx < words_per_row_; ++bx) {
             for (std::size_t i = 0; i < 64; ++i) {
                 const std::size_t y = y0 + i;
-                block[i] = y < static_cast<std::size_t>(height_) ? rows_[y * words_per_row_ + bx]
+                block[i] = y < static_cast<std::size_t>(height_) ? row_ptr(static_cast<int>(y))[bx]
                                                                  : kAll;  // padding rows
             }
             transpose_64x64(block.data());
             const std::size_t x0 = bx * 64;
             const std::size_t n = std::min<std::size_t>(64, static_cast<std::size_t>(width_) - x0);
-            for (std::size_t j = 0; j < n; ++j)
-                columns_[(x0 + j) * words_per_column_ + by] = block[j];
+            for (std::size_t j = 0; j < n; ++j) column_ptr(static_cast<int>(x0 + j))[by] = block[j];
         }
     }
 }
@@ -147,11 +153,9 @@ void OccupancyGrid::set_blocked(int x, int y, bool is_blocked) {
     if (!contains(x, y))
         throw std::out_of_range("OccupancyGrid::set_blocked: cell outside the grid");
     const std::uint64_t row_bit = std::uint64_t{1} << (x & 63);
-    std::uint64_t& rw =
-        rows_[static_cast<std::size_t>(y) * words_per_row_ + (static_cast<std::size_t>(x) >> 6)];
+    std::uint64_t& rw = row_ptr(y)[static_cast<std::size_t>(x) >> 6];
     const std::uint64_t col_bit = std::uint64_t{1} << (y & 63);
-    std::uint64_t& cw = columns_[static_cast<std::size_t>(x) * words_per_column_ +
-                                 (static_cast<std::size_t>(y) >> 6)];
+    std::uint64_t& cw = column_ptr(x)[static_cast<std::size_t>(y) >> 6];
     if (is_blocked) {
         rw |= row_bit;
         cw |= col_bit;
@@ -166,7 +170,7 @@ std::size_t OccupancyGrid::blocked_count() const {
     const std::uint64_t pad = padding_mask(width_);
     for (std::size_t y = 0; y < static_cast<std::size_t>(height_); ++y) {
         for (std::size_t k = 0; k < words_per_row_; ++k) {
-            std::uint64_t word = rows_[y * words_per_row_ + k];
+            std::uint64_t word = row_words_unchecked(static_cast<int>(y))[k];
             if (k + 1 == words_per_row_) word &= ~pad;
             n += static_cast<std::size_t>(std::popcount(word));
         }

@@ -43,16 +43,15 @@ inline Cost octile(int x0, int y0, int x1, int y1) {
 /// Bit (dy + 1) * 3 + (dx + 1) is set when cell (x + dx, y + dy) is free, dx, dy in -1..1.
 inline unsigned free_neighbourhood(const OccupancyGrid& grid, int x, int y) {
     const int x0 = x - 1;
-    unsigned m = 0;
     if (x0 >= 0 && (x0 & 63) <= 61) {  // the three columns lie in one word (or its padding)
         const auto k = static_cast<std::size_t>(x0 >> 6);
         const int shift = x0 & 63;
-        for (int r = 0; r < 3; ++r) {
-            const auto bits = static_cast<unsigned>((grid.row_words(y - 1 + r)[k] >> shift) & 7U);
-            m |= (~bits & 7U) << (3 * r);
-        }
-        return m;
+        const auto bits = [&](int row) {
+            return static_cast<unsigned>(~(grid.row_words_unchecked(row)[k] >> shift) & 7U);
+        };
+        return bits(y - 1) | (bits(y) << 3) | (bits(y + 1) << 6);
     }
+    unsigned m = 0;
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
             if (grid.free(x0 + c, y - 1 + r)) m |= 1U << (3 * r + c);
@@ -88,16 +87,14 @@ inline constexpr int direction_code(int dx, int dy) {
 /// cell of state (an 11-bit search stamp, a closed flag, the direction of the move into the
 /// cell), small enough to stay in cache, and 8 bytes per cell of exact cost (the counts are
 /// below 2^22: a tree path on such a grid is an optimal path of at most cells - 1 steps plus one
-/// segment), read only for cells not closed yet and to rebuild the path. Both are laid out in 8 x 8
-/// cell tiles so that a cell's neighbours mostly share its cache lines. The parent is not stored:
-/// it is the first touched cell back along the direction whose cost plus the segment cost is the
-/// cell's cost (the parent qualifies; any other cell that does also ends an optimal path).
+/// segment), read only for cells not closed yet and to rebuild the path. Both are indexed by the
+/// cell index. The parent is not stored: it is the first touched cell back along the direction
+/// whose cost plus the segment cost is the cell's cost (the parent qualifies; any other cell that
+/// does also ends an optimal path).
 class DenseStore {
-  public:
+public:
     void begin(int width, int height) {
-        const auto tiles_x = static_cast<std::size_t>((width + 7) / 8);
-        const std::size_t size = tiles_x * static_cast<std::size_t>((height + 7) / 8) * 64;
-        tiles_x_ = tiles_x;
+        const std::size_t size = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
         width_ = width;
         height_ = height;
         if (state_.size() != size) {
@@ -113,8 +110,8 @@ class DenseStore {
     }
     /// Closes a touched cell and gives its cost; false when it was closed already (a stale
     /// open-list entry: with a consistent heuristic a cell's first pop has its best cost).
-    bool close(std::uint32_t /*cell*/, int x, int y, Cost& g) {
-        const std::size_t i = slot(x, y);
+    bool close(std::uint32_t cell, int /*x*/, int /*y*/, Cost& g) {
+        const std::size_t i = cell;
         std::uint16_t& st = state_[i];
         if ((st & kClosed) != 0) return false;
         st = static_cast<std::uint16_t>(st | kClosed);
@@ -123,9 +120,9 @@ class DenseStore {
     }
     /// Records cost g (g_key = g.key()) reached by a move of direction `dir` from `parent`,
     /// unless the cell is closed or already has a cost <= g; true when recorded.
-    bool improve(std::uint32_t /*cell*/, int x, int y, Cost g, double g_key,
+    bool improve(std::uint32_t cell, int /*x*/, int /*y*/, Cost g, double g_key,
                  std::uint32_t /*parent*/, int dir) {
-        const std::size_t i = slot(x, y);
+        const std::size_t i = cell;
         std::uint16_t& st = state_[i];
         if ((st & kTagMask) == tag_) {
             if ((st & kClosed) != 0 || unpack(cost_[i]).key() <= g_key) return false;
@@ -135,10 +132,10 @@ class DenseStore {
         return true;
     }
     /// The direction code of the move into a touched cell (kNoDirection for the start).
-    int direction(std::uint32_t /*cell*/, int x, int y) const { return state_[slot(x, y)] & 15; }
+    int direction(std::uint32_t cell, int /*x*/, int /*y*/) const { return state_[cell] & 15; }
     /// The parent of a touched cell; false for the start.
-    bool parent(std::uint32_t /*cell*/, int x, int y, Cell& out) const {
-        const std::size_t i = slot(x, y);
+    bool parent(std::uint32_t cell, int x, int y, Cell& out) const {
+        const std::size_t i = cell;
         const int dir = state_[i] & 15;
         if (dir == kNoDirection) return false;
         const int dx = dir % 3 - 1;
@@ -150,7 +147,8 @@ class DenseStore {
             const int px = x - k * dx;
             const int py = y - k * dy;
             if (px < 0 || py < 0 || px >= width_ || py >= height_) break;
-            const std::size_t j = slot(px, py);
+            const std::size_t j = static_cast<std::size_t>(py) * static_cast<std::size_t>(width_) +
+                                  static_cast<std::size_t>(px);
             if ((state_[j] & kTagMask) == tag_ && unpack(cost_[j]) + back == g) {
                 out = {px, py};
                 return true;
@@ -162,7 +160,7 @@ class DenseStore {
         return state_.capacity() * sizeof(std::uint16_t) + cost_.capacity() * sizeof(std::uint64_t);
     }
 
-  private:
+private:
     static constexpr std::uint32_t kStampLimit = 1U << 11;
     static constexpr std::uint16_t kTagMask = 0xFFE0;
     static constexpr std::uint16_t kClosed = 0x10;
@@ -170,15 +168,8 @@ class DenseStore {
     static Cost unpack(std::uint64_t c) {
         return {static_cast<std::int32_t>(c >> 32), static_cast<std::int32_t>(c & 0xFFFFFFFFU)};
     }
-    std::size_t slot(int x, int y) const {
-        const auto ux = static_cast<std::size_t>(x);
-        const auto uy = static_cast<std::size_t>(y);
-        return (((uy >> 3) * tiles_x_ + (ux >> 3)) << 6) | ((uy & 7) << 3) | (ux & 7);
-    }
-
     std::vector<std::uint16_t> state_;
     std::vector<std::uint64_t> cost_;
-    std::size_t tiles_x_ = 0;
     int width_ = 0;
     int height_ = 0;
     std::uint32_t stamp_ = 0;
@@ -191,7 +182,7 @@ class DenseStore {
 /// into the cell; parents are found back along the direction as in DenseStore). Entries are never
 /// removed during a search.
 class HashStore {
-  public:
+public:
     void begin(int width, int height) {
         constexpr std::size_t kInitial = std::size_t{1} << 12;
         width_ = width;
@@ -257,7 +248,7 @@ class HashStore {
     }
     std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
 
-  private:
+private:
     struct Slot {
         std::uint32_t cell = kNone;  ///< kNone: empty
         std::int32_t orth = 0;
@@ -374,7 +365,7 @@ inline void heap_make(std::vector<OpenEntry>& heap) {
 /// (the successors of the entry just popped from here) comes before all older ones, so only the
 /// batch itself needs sorting. Runs of equal f (open ground, corridors) then cost no heap work.
 class TieFront {
-  public:
+public:
     void clear() {
         front_.clear();
         have_last_ = false;
@@ -400,7 +391,7 @@ class TieFront {
     }
     std::size_t memory_bytes() const { return front_.capacity() * sizeof(OpenEntry); }
 
-  private:
+private:
     std::vector<OpenEntry> front_;
     std::uint64_t last_f_ = 0;
     bool have_last_ = false;
@@ -408,7 +399,7 @@ class TieFront {
 
 /// JPS open list: a binary heap on `before` behind a TieFront.
 class OpenList {
-  public:
+public:
     void clear() {
         heap_.clear();
         front_.clear();
@@ -429,50 +420,68 @@ class OpenList {
         return heap_.capacity() * sizeof(OpenEntry) + front_.memory_bytes();
     }
 
-  private:
+private:
     std::vector<OpenEntry> heap_;
     TieFront front_;
 };
 
-/// A* open list: the same order as OpenList, with the heap replaced by a ring of buckets of f
-/// width 1/kPerCell and a binary heap in the current bucket only (a bitmap finds the next
-/// non-empty bucket). With a consistent heuristic every open f lies within 2 sqrt 2 (two
-/// steps' worth) above the smallest, so the ring never wraps, and each heap holds only the
-/// entries of one narrow f band.
+/// Open list in the same order as OpenList, with the heap replaced by a ring of buckets of f
+/// width 1 / per_cell and a binary heap in the current bucket only (a bitmap finds the next
+/// non-empty bucket). With a consistent heuristic every open f lies within a bounded span above
+/// the smallest: a successor's f exceeds its parent's (at most the smallest f) by at most twice
+/// the step cost. configure() sizes the ring for that span, so it never wraps, and each heap
+/// holds only the entries of one narrow f band.
 class BucketQueue {
-  public:
-    static constexpr double kPerCell = 256.0;
-    static constexpr std::size_t kBuckets = 1024;  // > 2 sqrt(2) * kPerCell + 2
-
+public:
+    /// Ring for open f values spanning at most span_cells, in buckets of width 1 / per_cell.
+    void configure(double span_cells, double per_cell) {
+        const auto needed = static_cast<std::size_t>(span_cells * per_cell) + 3;
+        const std::size_t ring = std::max<std::size_t>(64, std::bit_ceil(needed));
+        per_cell_ = per_cell;
+        if (ring == buckets_.size()) return;
+        buckets_ = std::vector<std::vector<OpenEntry>>(ring);
+        occupied_.assign(ring / 64, 0);
+        used_.assign(ring / 64, 0);
+        mask_ = ring - 1;
+        queued_ = 0;
+    }
     void clear() {
-        for (std::size_t w = 0; w < kWords; ++w) {
-            for (std::uint64_t m = occupied_[w]; m != 0; m &= m - 1)
-                buckets_[w * 64 + static_cast<std::size_t>(std::countr_zero(m))].clear();
+        for (std::size_t w = 0; w < used_.size(); ++w) {
+            for (std::uint64_t m = used_[w]; m != 0; m &= m - 1) {
+                // A slot keeps its capacity unless that grew large: over many searches the
+                // slots would otherwise add up to far more than any one search needs.
+                std::vector<OpenEntry>& b =
+                    buckets_[w * 64 + static_cast<std::size_t>(std::countr_zero(m))];
+                if (b.capacity() > kKeptCapacity) {
+                    std::vector<OpenEntry>().swap(b);
+                } else {
+                    b.clear();
+                }
+            }
+            used_[w] = 0;
             occupied_[w] = 0;
         }
-        // Each ring slot keeps the largest capacity it ever needed; over many searches that adds
-        // up to far more than one search uses, so large slots give their memory back.
-        for (auto& b : buckets_)
-            if (b.capacity() > kKeptCapacity) std::vector<OpenEntry>().swap(b);
         queued_ = 0;
         started_ = false;
         front_.clear();
     }
     bool empty() const { return queued_ == 0 && front_.empty(); }
     /// Takes the entry's fields rather than an OpenEntry (see OpenList::push).
-    void push(double f_key, double g_key, std::uint32_t cell, int y) {
+    [[gnu::always_inline]] void push(double f_key, double g_key, std::uint32_t cell, int y) {
         const OpenEntry e = open_entry(f_key, g_key, cell, y);
         if (front_.offer(e)) return;
-        const auto b = static_cast<std::uint64_t>(f_key * kPerCell);
+        const auto b = static_cast<std::uint64_t>(f_key * per_cell_);
         if (!started_) {
             current_ = b;
             started_ = true;
         }
-        if (b < current_ || b >= current_ + kBuckets)
+        if (b < current_ || b > current_ + mask_)
             throw std::logic_error("search: f outside the bucket ring (inconsistent heuristic)");
         ++queued_;
-        const std::size_t i = b & (kBuckets - 1);
-        occupied_[i >> 6] |= std::uint64_t{1} << (i & 63);
+        const std::size_t i = b & mask_;
+        const std::uint64_t bit = std::uint64_t{1} << (i & 63);
+        occupied_[i >> 6] |= bit;
+        used_[i >> 6] |= bit;
         if (b == current_) {
             heap_push(buckets_[i], e);
         } else {
@@ -480,15 +489,15 @@ class BucketQueue {
         }
     }
     /// Precondition: !empty().
-    OpenEntry pop() {
+    [[gnu::always_inline]] OpenEntry pop() {
         OpenEntry e;
         if (!front_.empty()) {
             e = front_.pop();
         } else {
-            std::size_t i = current_ & (kBuckets - 1);
+            std::size_t i = current_ & mask_;
             if (buckets_[i].empty()) {
                 const std::size_t next = next_occupied(i);
-                current_ += (next - i) & (kBuckets - 1);
+                current_ += (next - i) & mask_;
                 i = next;
                 heap_make(buckets_[i]);
             }
@@ -502,11 +511,12 @@ class BucketQueue {
     std::size_t memory_bytes() const {
         std::size_t n = 0;
         for (const auto& b : buckets_) n += b.capacity();
-        return n * sizeof(OpenEntry) + front_.memory_bytes();
+        return n * sizeof(OpenEntry) + buckets_.capacity() * sizeof(std::vector<OpenEntry>) +
+               (occupied_.capacity() + used_.capacity()) * sizeof(std::uint64_t) +
+               front_.memory_bytes();
     }
 
-  private:
-    static constexpr std::size_t kWords = kBuckets / 64;
+private:
     static constexpr std::size_t kKeptCapacity = 256;
 
     /// The first occupied bucket at or after ring position i (there is one: queued_ > 0).
@@ -514,14 +524,17 @@ class BucketQueue {
         std::size_t w = i >> 6;
         std::uint64_t m = occupied_[w] & (~std::uint64_t{0} << (i & 63));
         while (m == 0) {
-            w = (w + 1) % kWords;
+            w = (w + 1) & (occupied_.size() - 1);
             m = occupied_[w];
         }
         return w * 64 + static_cast<std::size_t>(std::countr_zero(m));
     }
 
-    std::array<std::vector<OpenEntry>, kBuckets> buckets_;
-    std::array<std::uint64_t, kWords> occupied_{};
+    std::vector<std::vector<OpenEntry>> buckets_;
+    std::vector<std::uint64_t> occupied_;  ///< buckets holding entries
+    std::vector<std::uint64_t> used_;      ///< buckets used in this search
+    std::size_t mask_ = 0;
+    double per_cell_ = 1.0;
     std::size_t queued_ = 0;
     std::uint64_t current_ = 0;
     bool started_ = false;
@@ -530,7 +543,7 @@ class BucketQueue {
 
 /// Checks the time limit and the cancel flag every `period` calls of tick().
 class LimitGuard {
-  public:
+public:
     LimitGuard(const SearchLimits& limits, std::uint32_t period)
         : limits_(limits), period_(period) {}
     /// False when the search must stop; status() then says why.
@@ -553,7 +566,7 @@ class LimitGuard {
     SearchStatus status() const { return status_; }
     double seconds() const { return clock_.elapsed_s(); }
 
-  private:
+private:
     const SearchLimits& limits_;
     std::uint32_t period_;
     std::uint32_t count_ = 0;

@@ -44,11 +44,13 @@ struct LocalGrid {
 /// and width_m to its left, cells of the map's cell size, nearest-neighbour resampling of the
 /// cell classes (non-traversable = blocked; outside the map = blocked), then the exact distance
 /// field (search::squared_edt) in metres.
+/// With border_is_obstacle, the outermost ring of cells counts as blocked too, so distances near
+/// the edge never overstate the clearance to obstacles beyond it (searches stay conservative).
 LocalGrid cut_local_grid(const map::IntermediateMap& map, const geo::XY& origin_m, double axis_rad,
-                         double length_m, double width_m);
+                         double length_m, double width_m, bool border_is_obstacle = false);
 
 /// Axis-aligned variant for a bounding box in planning metres (grown by pad_m on every side).
 LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double min_y_m, double max_x_m,
-                        double max_y_m, double pad_m);
+                        double max_y_m, double pad_m, bool border_is_obstacle = false);
 
 }  // namespace offroad::local

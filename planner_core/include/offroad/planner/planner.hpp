@@ -63,6 +63,7 @@ struct PlanResult {
     common::StageTimes times;  ///< query stages; "prepare" when derived structures were (re)built
     std::size_t expanded = 0;  ///< search expansions, all searches together
     bool used_trails = false;
+    double grid_length_m = 0.0;  ///< 8-connected optimum of the direct start-goal search (when run)
     std::vector<geo::XY> start_candidates;  ///< Algorithm 1 output, grid coordinates
     std::vector<geo::XY> goal_candidates;
     DrivableStats drivable;         ///< what the drivable stage did (when run)

@@ -48,7 +48,7 @@ struct SearchResult {
 /// full), so memory follows the search, not the grid. Open-list entries take 32 bytes. One
 /// workspace per thread.
 class SearchWorkspace {
-  public:
+public:
     static constexpr std::size_t kDenseCellLimit = std::size_t{1} << 22;  // 4 M cells
 
     SearchWorkspace();
@@ -64,7 +64,7 @@ class SearchWorkspace {
     struct Impl;
     Impl& impl() { return *impl_; }
 
-  private:
+private:
     std::unique_ptr<Impl> impl_;
 };
 

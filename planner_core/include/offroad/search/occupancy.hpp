@@ -17,12 +17,13 @@ namespace offroad::search {
 ///
 /// A set bit means blocked. Rows are stored in `words_per_row()` 64-bit words (bit i of word k is
 /// column 64k + i); the transposed copy stores each column in `words_per_column()` words (bit i of
-/// word k is row 64k + i). Padding bits past the last column / row are set (blocked), and every
-/// cell outside the grid reads as blocked, so scans stop at the border without special cases.
+/// word k is row 64k + i). Padding bits past the last column / row are set (blocked), rows -1 and
+/// height and columns -1 and width are stored as all-blocked guards, and every cell outside the
+/// grid reads as blocked, so scans stop at the border without special cases.
 /// Both copies are kept in sync by every mutator. A grid has at most 2^32 - 2 cells so that the
 /// searches can key cells by a 32-bit index y * width + x.
 class OccupancyGrid {
-  public:
+public:
     OccupancyGrid() = default;
     /// All cells free. Throws std::length_error when the size is negative or too large.
     OccupancyGrid(int width, int height);
@@ -48,9 +49,7 @@ class OccupancyGrid {
     /// Whether cell (x, y) is blocked; cells outside the grid are blocked.
     bool blocked(int x, int y) const {
         if (!contains(x, y)) return true;
-        const std::size_t w =
-            static_cast<std::size_t>(y) * words_per_row_ + (static_cast<std::size_t>(x) >> 6);
-        return ((rows_[w] >> (x & 63)) & 1U) != 0;
+        return ((row_words_unchecked(y)[static_cast<std::size_t>(x) >> 6] >> (x & 63)) & 1U) != 0;
     }
     bool free(int x, int y) const { return !blocked(x, y); }
 
@@ -76,32 +75,46 @@ class OccupancyGrid {
     int words_per_column() const { return static_cast<int>(words_per_column_); }
     /// The words of row y; for y outside [0, height) a row of set bits (all blocked).
     const std::uint64_t* row_words(int y) const {
-        if (y < 0 || y >= height_) return outside_.data();
-        return rows_.data() + static_cast<std::size_t>(y) * words_per_row_;
+        if (y < -1 || y > height_) return outside_.data();
+        return row_words_unchecked(y);
     }
     /// The words of column x (transposed copy); for x outside [0, width) all blocked.
     const std::uint64_t* column_words(int x) const {
-        if (x < 0 || x >= width_) return outside_.data();
-        return columns_.data() + static_cast<std::size_t>(x) * words_per_column_;
+        if (x < -1 || x > width_) return outside_.data();
+        return column_words_unchecked(x);
+    }
+    /// row_words without the range check, for -1 <= y <= height (the guard rows included).
+    const std::uint64_t* row_words_unchecked(int y) const {
+        return rows_.data() + static_cast<std::size_t>(y + 1) * words_per_row_;
+    }
+    /// column_words without the range check, for -1 <= x <= width.
+    const std::uint64_t* column_words_unchecked(int x) const {
+        return columns_.data() + static_cast<std::size_t>(x + 1) * words_per_column_;
     }
 
     bool operator==(const OccupancyGrid& o) const {
         return width_ == o.width_ && height_ == o.height_ && rows_ == o.rows_;
     }
 
-  private:
+private:
     /// Writes row y from one byte per cell (nonzero = blocked); the column copy is stale until
     /// rebuild_columns().
     void set_row(int y, const std::uint8_t* blocked_row);
     /// Rebuilds the column-major copy from the rows (64 x 64 bit-block transposes).
     void rebuild_columns();
+    std::uint64_t* row_ptr(int y) {
+        return rows_.data() + static_cast<std::size_t>(y + 1) * words_per_row_;
+    }
+    std::uint64_t* column_ptr(int x) {
+        return columns_.data() + static_cast<std::size_t>(x + 1) * words_per_column_;
+    }
 
     int width_ = 0;
     int height_ = 0;
     std::size_t words_per_row_ = 0;
     std::size_t words_per_column_ = 0;
-    std::vector<std::uint64_t> rows_;
-    std::vector<std::uint64_t> columns_;
+    std::vector<std::uint64_t> rows_;     ///< rows -1 .. height, words_per_row_ words each
+    std::vector<std::uint64_t> columns_;  ///< columns -1 .. width, words_per_column_ words each
     std::vector<std::uint64_t> outside_;  ///< all ones, max(words_per_row, words_per_column) long
 };
 
