@@ -24,21 +24,10 @@ using offroad::map::MapBuilder;
 using offroad::test::RasterSpec;
 using offroad::test::TempDir;
 
-struct CliResult {
-    int exit_code = -1;
-    std::string out;  // stdout and stderr together
-};
+using CliResult = offroad::test::CommandResult;
 
 CliResult run_cli(const std::string& args) {
-    const std::string cmd = std::string(OFFROAD_PLAN_EXE) + " " + args + " 2>&1";
-    CliResult res;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (pipe == nullptr) return res;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) res.out += buf.data();
-    const int status = ::pclose(pipe);
-    res.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return res;
+    return offroad::test::run_command(std::string(OFFROAD_PLAN_EXE) + " " + args);
 }
 
 int line_count(const std::string& s) {

@@ -42,27 +42,10 @@ std::string data(const std::string& name) {
     return std::string(OFFROAD_TEST_DATA_DIR) + "/movingai/" + name;
 }
 
-struct CliResult {
-    int exit_code = -1;
-    std::string out;  // stdout only
-    std::string err;  // stderr
-};
+using CliResult = offroad::test::CommandResult;
 
 CliResult run_cli(const std::string& args, const TempDir& dir) {
-    const std::string err_file = dir.file("stderr.txt");
-    const std::string cmd = std::string(OFFROAD_PLAN_EXE) + " " + args + " 2>" + err_file;
-    CliResult res;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (pipe == nullptr) return res;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) res.out += buf.data();
-    const int status = ::pclose(pipe);
-    res.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream e(err_file);
-    std::stringstream ss;
-    ss << e.rdbuf();
-    res.err = ss.str();
-    return res;
+    return offroad::test::run_command(std::string(OFFROAD_PLAN_EXE) + " " + args, dir.file("stderr.txt"));
 }
 
 std::string last_line(const std::string& s) {

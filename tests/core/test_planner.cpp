@@ -31,25 +31,10 @@ namespace {
 using offroad::geo::XY;
 using offroad::test::TempDir;
 
-struct Cli {
-    int exit_code = -1;
-    std::string out;
-    std::string err;
-};
+using Cli = offroad::test::CommandResult;
 
 Cli run_plan(const std::string& args, const std::string& dir) {
-    const std::string err_file = dir + "/stderr.txt";
-    const std::string cmd = std::string(OFFROAD_PLAN_EXE) + " plan " + args + " 2>" + err_file;
-    Cli r;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (pipe == nullptr) return r;
-    std::array<char, 8192> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
-    const int status = ::pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream e(err_file);
-    r.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
-    return r;
+    return offroad::test::run_command(std::string(OFFROAD_PLAN_EXE) + " plan " + args, dir + "/stderr.txt");
 }
 
 const std::filesystem::path kDemo(OFFROAD_DEMO_DIR);

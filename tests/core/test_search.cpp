@@ -215,6 +215,13 @@ TEST(SearchOccupancy, BitsScansAndTransposeAgreeWithCells) {
             for (int y = 0; y < 64 * g.words_per_column(); ++y)
                 ASSERT_EQ((g.column_words(x)[y >> 6] >> (y & 63)) & 1U,
                           y >= h ? 1U : (cell(x, y) ? 1U : 0U));
+        // Guard rows and columns, and anything farther out, are all blocked.
+        for (const int y : {-3, -1, h, h + 2})
+            for (int k = 0; k < g.words_per_row(); ++k)
+                ASSERT_EQ(g.row_words(y)[k], ~std::uint64_t{0}) << y;
+        for (const int x : {-3, -1, w, w + 2})
+            for (int k = 0; k < g.words_per_column(); ++k)
+                ASSERT_EQ(g.column_words(x)[k], ~std::uint64_t{0}) << x;
         // Word scans against walking cell by cell.
         for (int y = 0; y < h; ++y) {
             for (int x = 0; x < w; ++x) {

@@ -1,6 +1,11 @@
 #include "test_support.hpp"
 
+#include <array>
 #include <atomic>
+#include <cstdio>
+#include <iterator>
+
+#include <sys/wait.h>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -100,6 +105,22 @@ std::string coords(const std::vector<std::array<double, 2>>& points) {
     }
     s << "]";
     return s.str();
+}
+
+CommandResult run_command(const std::string& command, const std::string& err_file) {
+    const std::string cmd = command + (err_file.empty() ? " 2>&1" : " 2>" + err_file);
+    CommandResult res;
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    if (pipe == nullptr) return res;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), static_cast<int>(buf.size()), pipe) != nullptr) res.out += buf.data();
+    const int status = ::pclose(pipe);
+    res.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (!err_file.empty()) {
+        std::ifstream e(err_file);
+        res.err.assign(std::istreambuf_iterator<char>(e), std::istreambuf_iterator<char>());
+    }
+    return res;
 }
 
 std::string shared_data(const std::string& relative) {

@@ -48,6 +48,17 @@ std::string feature_collection(const std::vector<std::pair<std::string, std::str
 /// "[[x,y],[x,y],...]" from points.
 std::string coords(const std::vector<std::array<double, 2>>& points);
 
+/// Output and exit code of a shell command.
+struct CommandResult {
+    int exit_code = -1;  ///< -1 when it did not exit normally
+    std::string out;     ///< stdout (and stderr when err_file is empty)
+    std::string err;     ///< stderr, when err_file was given
+};
+
+/// Runs `command` through the shell. With an err_file, stderr goes there and is read back into
+/// `err`; without, it is merged into `out`.
+CommandResult run_command(const std::string& command, const std::string& err_file = "");
+
 /// ../shared/data/<relative> if present, else "".
 std::string shared_data(const std::string& relative);
 
