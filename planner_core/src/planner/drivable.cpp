@@ -304,7 +304,73 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     }
     emit_stretch(cursor, total);
 
-    // 4. Segments by kind (a point's kind is that of the segment leaving it).
+    // 4. Smoothing of the stretches between Hybrid A* pieces, in chunks of at most smooth_chunk_m,
+    // each with fixed ends and end headings; a chunk is replaced only when the smoother verified it.
+    if (p.smooth && flat.size() > 3) {
+        std::vector<std::pair<XY, SegmentKind>> out;
+        std::size_t i = 0;
+        while (i + 1 < flat.size()) {
+            if (flat[i].second == SegmentKind::hybrid_astar) {
+                out.push_back(flat[i]);
+                ++i;
+                continue;
+            }
+            // A run of non-Hybrid segments from i, cut at smooth_chunk_m.
+            std::size_t j = i;
+            double run = 0.0;
+            while (j + 1 < flat.size() && flat[j].second != SegmentKind::hybrid_astar && run < p.smooth_chunk_m) {
+                run += dist(flat[j].first, flat[j + 1].first);
+                ++j;
+            }
+            std::vector<XY> chunk;
+            for (std::size_t k = i; k <= j; ++k) chunk.push_back(flat[k].first);
+            bool replaced = false;
+            double bx0 = chunk[0].x, bx1 = bx0, by0 = chunk[0].y, by1 = by0;
+            for (const auto& q : chunk) {
+                bx0 = std::min(bx0, q.x);
+                bx1 = std::max(bx1, q.x);
+                by0 = std::min(by0, q.y);
+                by1 = std::max(by1, q.y);
+            }
+            // Long straight segments need no smoothing (and would make a huge region): skip them.
+            const bool small = std::max(bx1 - bx0, by1 - by0) <= 2.0 * p.smooth_chunk_m;
+            if (small && chunk.size() >= 4 && run > 4.0 * p.smoother.spacing_m) {
+                double x0 = chunk[0].x, x1 = x0, y0 = chunk[0].y, y1 = y0;
+                for (const auto& q : chunk) {
+                    x0 = std::min(x0, q.x);
+                    x1 = std::max(x1, q.x);
+                    y0 = std::min(y0, q.y);
+                    y1 = std::max(y1, q.y);
+                }
+                const auto lg = local::cut_local_box(map, x0, y0, x1, y1, p.smoother.d_max_m + 2.0, true);
+                const auto field = smoothing::build_voronoi_field(lg, p.smoother.alpha, p.smoother.d_max_m);
+                smoothing::SmoothInput in;
+                for (const auto& q : chunk) in.points_m.push_back(lg.to_local(q));
+                in.kappa_max = 1.0 / rho;
+                in.clearance_m = p.vehicle.clearance_m();
+                const auto sr = smoothing::smooth_path(field, lg, in, p.smoother);
+                if (sr.feasible) {
+                    std::vector<XY> back;
+                    for (const auto& q : sr.points_m) back.push_back(lg.to_planning(q));
+                    back.front() = chunk.front();
+                    back.back() = chunk.back();
+                    if (clear_points(grid, spec, back)) {
+                        for (std::size_t k = 0; k + 1 < back.size(); ++k) out.push_back({back[k], SegmentKind::smoothed});
+                        replaced = true;
+                        ++res.stats.smoothed_stretches;
+                    }
+                }
+                if (!replaced) ++res.stats.smoothing_rejected;
+            }
+            if (!replaced)
+                for (std::size_t k = i; k < j; ++k) out.push_back(flat[k]);
+            i = j;
+        }
+        out.push_back(flat.back());
+        flat = std::move(out);
+    }
+
+    // 5. Segments by kind (a point's kind is that of the segment leaving it).
     route::Route out;
     for (std::size_t i = 0; i + 1 < flat.size(); ++i) {
         const SegmentKind k = flat[i].second;

@@ -310,25 +310,25 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         if (seg.points_m.size() >= 2 && seg.length_m() > 0.0) res.route.segments.push_back(std::move(seg));
     }
     if (p.drivable && res.route.segments.size() > 0) {
-        common::Stopwatch dw;
         std::optional<double> h0;
         std::optional<double> h1;
         if (start.bearing_deg) h0 = frame.bearing_to_heading(start.position_m.x, start.position_m.y, *start.bearing_deg);
         if (goal.bearing_deg) h1 = frame.bearing_to_heading(goal.position_m.x, goal.position_m.y, *goal.bearing_deg);
         auto dp = p.drivable_params;
         dp.hybrid.cancel = cancel;
-        auto dr = make_drivable(res.route, m, *c.grid, h0, h1, dp);
+        DrivableResult dr;
+        try {
+            dr = make_drivable(res.route, m, *c.grid, h0, h1, dp);
+        } catch (const std::exception& e) {
+            dr.ok = false;
+            dr.error = e.what();
+        }
         res.drivable = dr.stats;
         res.times.add("corner_detection", dr.stats.corner_s);
         res.times.add("hybrid_astar", dr.stats.hybrid_s);
         res.times.add("assemble", dr.stats.smoothing_s);
-        if (!dr.ok) {
-            const XY gpos = {0, 0};
-            (void)gpos;
-            return fail(PlanStatus::unreachable, "no drivable route: " + dr.error);
-        }
+        if (!dr.ok) return fail(PlanStatus::unreachable, "no drivable route: " + dr.error);
         res.route = std::move(dr.route);
-        (void)dw;
     }
     if (res.route.segments.empty()) {  // start and goal in the same spot
         route::Segment seg;

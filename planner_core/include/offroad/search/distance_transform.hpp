@@ -17,7 +17,8 @@ inline constexpr float kNoObstacle = std::numeric_limits<float>::infinity();
 /// Squared distance, in cells, from each cell centre to the nearest blocked cell centre (0 on
 /// blocked cells, kNoObstacle when no cell is blocked). `blocked` is row-major, index y * width +
 /// x, nonzero = blocked. Exact for regions whose squared diagonal fits a float exactly (< 2^24,
-/// i.e. up to ~2896 x 2896 cells); memory 4 bytes per cell, time O(width x height).
+/// i.e. up to ~2896 x 2896 cells); memory 4 bytes per cell for the result plus 8 while running,
+/// time O(width x height).
 std::vector<float> squared_edt(const std::vector<std::uint8_t>& blocked, int width, int height);
 
 /// 1-D squared distance transform: out[q] = min_p ((q - p)^2 + f[p]) over p with finite f[p]

@@ -45,8 +45,9 @@ struct SearchResult {
 /// cells + width + height < kDenseCellLimit use dense per-cell arrays (10 bytes per cell, kept
 /// for the next query on a grid of the same size, cleared lazily by a search stamp); larger grids
 /// use an open-addressing hash table of the touched cells only (12 bytes per slot, at most 70 %
-/// full), so memory follows the search, not the grid. Open-list entries take 32 bytes. One
-/// workspace per thread.
+/// full), so memory follows the search, not the grid. Open-list entries take 24 bytes (A*: a ring
+/// of f buckets; JPS: the same ring on dense grids, a binary heap on large ones). Buffers are
+/// kept for the next query (large open-list buckets are released). One workspace per thread.
 class SearchWorkspace {
 public:
     static constexpr std::size_t kDenseCellLimit = std::size_t{1} << 22;  // 4 M cells
@@ -61,8 +62,8 @@ public:
     /// Bytes currently held (state tables and open list capacity).
     std::size_t memory_bytes() const;
 
-    struct Impl;
-    Impl& impl() { return *impl_; }
+    struct Impl;                     ///< defined by the search implementation
+    Impl& impl() { return *impl_; }  ///< for the search implementation only
 
 private:
     std::unique_ptr<Impl> impl_;
@@ -73,8 +74,10 @@ double octile_distance(Cell a, Cell b);
 
 /// A*: 8-connected, no corner cutting, octile heuristic. Ties in f = g + h go to the larger g,
 /// then to the lower cell index y * width + x; costs are compared exactly (a + b sqrt 2 with
-/// integer a, b), so results do not depend on rounding. Start (then goal) outside the grid or
-/// blocked gives start_blocked (goal_blocked); start == goal gives found with length 0.
+/// integer a, b; keys are computed from the integers, never accumulated), so results do not
+/// depend on rounding. Start (then goal) outside the grid or blocked gives start_blocked
+/// (goal_blocked); start == goal gives found with length 0. A path may have at most 2^31 - 1
+/// orthogonal and 2^27 - 1 diagonal steps.
 SearchResult astar(const OccupancyGrid& grid, Cell start, Cell goal, SearchWorkspace& workspace,
                    const SearchLimits& limits = {});
 SearchResult astar(const OccupancyGrid& grid, Cell start, Cell goal,
