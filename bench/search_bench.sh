@@ -24,7 +24,7 @@ if [ -d "$D" ]; then
       set -e
       read -r wall rss < "$W/time.txt"
       printf '%-22s %-6s %-22s %9.2f %10.1f\n' "$name" "$search" "$(tail -n 1 "$W/$name.$search.txt")" \
-        "$wall" "$(echo "$rss / 1024" | bc -l)"
+        "$wall" "$(awk -v k="$rss" 'BEGIN { print k / 1024 }')"
     done
   done
 else
