@@ -110,6 +110,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                              std::optional<double> goal_heading, const DrivableParams& p) {
     DrivableResult res;
     const double rho = p.vehicle.min_turning_radius_m();
+    const double clearance = p.clearance_m >= 0.0 ? p.clearance_m : p.vehicle.clearance_m();
     if (global.empty()) {
         res.error = "empty route";
         return res;
@@ -239,7 +240,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             req.start = {l1.x, l1.y, wrap(lg.to_local_heading(h1))};
             req.goal = {l2.x, l2.y, wrap(lg.to_local_heading(h2))};
             req.vehicle = p.vehicle;
-            req.clearance_m = p.vehicle.clearance_m();
+            req.clearance_m = clearance;
             const auto hr = hybrid::hybrid_astar(req, p.hybrid);
             if (hr.status != hybrid::HybridStatus::found) {
                 why = std::string(hybrid::to_string(hr.status)) + (hr.message.empty() ? "" : ": " + hr.message);
@@ -347,7 +348,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 smoothing::SmoothInput in;
                 for (const auto& q : chunk) in.points_m.push_back(lg.to_local(q));
                 in.kappa_max = 1.0 / rho;
-                in.clearance_m = p.vehicle.clearance_m();
+                in.clearance_m = clearance;
                 const auto sr = smoothing::smooth_path(field, lg, in, p.smoother);
                 if (sr.feasible) {
                     std::vector<XY> back;

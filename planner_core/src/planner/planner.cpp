@@ -316,6 +316,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         if (goal.bearing_deg) h1 = frame.bearing_to_heading(goal.position_m.x, goal.position_m.y, *goal.bearing_deg);
         auto dp = p.drivable_params;
         dp.hybrid.cancel = cancel;
+        dp.clearance_m = p.clearance_m;  // the clearance grid's, so every check agrees
         DrivableResult dr;
         try {
             dr = make_drivable(res.route, m, *c.grid, h0, h1, dp);

@@ -19,6 +19,7 @@ namespace offroad::planner {
 /// Parameters of the drivable stage. Defaults in brackets.
 struct DrivableParams {
     kinematics::Vehicle vehicle;
+    double clearance_m = -1.0;         ///< [-1 = vehicle.clearance_m()] must match the grid's
     hybrid::HybridParams hybrid;
     smoothing::SmootherParams smoother;
     bool smooth = true;                ///< [true] run the smoother on non-Hybrid-A* stretches
