@@ -336,14 +336,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             // Long straight segments need no smoothing (and would make a huge region): skip them.
             const bool small = std::max(bx1 - bx0, by1 - by0) <= 2.0 * p.smooth_chunk_m;
             if (small && chunk.size() >= 4 && run > 4.0 * p.smoother.spacing_m) {
-                double x0 = chunk[0].x, x1 = x0, y0 = chunk[0].y, y1 = y0;
-                for (const auto& q : chunk) {
-                    x0 = std::min(x0, q.x);
-                    x1 = std::max(x1, q.x);
-                    y0 = std::min(y0, q.y);
-                    y1 = std::max(y1, q.y);
-                }
-                const auto lg = local::cut_local_box(map, x0, y0, x1, y1, p.smoother.d_max_m + 2.0, true);
+                const auto lg = local::cut_local_box(map, bx0, by0, bx1, by1, p.smoother.d_max_m + 2.0, true);
                 const auto field = smoothing::build_voronoi_field(lg, p.smoother.alpha, p.smoother.d_max_m);
                 smoothing::SmoothInput in;
                 for (const auto& q : chunk) in.points_m.push_back(lg.to_local(q));
