@@ -33,12 +33,12 @@ set(OFFROAD_DEMO_DIR ${CMAKE_BINARY_DIR}/demo CACHE PATH "Where the build writes
 
 add_subdirectory(planner_core)
 add_subdirectory(tools)
-add_subdirectory(app)
-add_subdirectory(bench)
 if(OFFROAD_BUILD_GUI)
-  add_subdirectory(widgets)
+  add_subdirectory(widgets)   # before app/: the GUI executable links it
   add_subdirectory(translations)
 endif()
+add_subdirectory(app)
+add_subdirectory(bench)
 add_subdirectory(resources)
 
 if(OFFROAD_BUILD_TESTS)

@@ -17,3 +17,16 @@ add_executable(offroad-bench bench/main.cpp cli/map_options.cpp)
 target_link_libraries(offroad-bench PRIVATE planner_core CLI11::CLI11)
 target_compile_options(offroad-bench PRIVATE ${OFFROAD_WARNINGS})
 install(TARGETS offroad-bench RUNTIME DESTINATION bin)
+
+# offroad-planner: the Qt6 desktop application (sources in app/gui, widgets in widgets/).
+file(GLOB OFFROAD_GUI_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+if(TARGET offroad_widgets AND OFFROAD_GUI_APP_SOURCES)
+  add_executable(offroad-planner ${OFFROAD_GUI_APP_SOURCES})
+  set_target_properties(offroad-planner PROPERTIES AUTOMOC ON)
+  target_link_libraries(offroad-planner PRIVATE offroad_widgets)
+  target_compile_options(offroad-planner PRIVATE ${OFFROAD_WARNINGS})
+  target_compile_definitions(offroad-planner PRIVATE OFFROAD_VERSION="${PROJECT_VERSION}"
+                             OFFROAD_DEMO_DIR="${OFFROAD_DEMO_DIR}")
+  add_dependencies(offroad-planner demo-map)
+  install(TARGETS offroad-planner RUNTIME DESTINATION bin)
+endif()

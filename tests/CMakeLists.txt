@@ -30,3 +30,8 @@ endif()
 add_executable(offroad-route-check route_check_main.cpp core/route_checker.cpp)
 target_link_libraries(offroad-route-check PRIVATE planner_core)
 target_compile_options(offroad-route-check PRIVATE ${OFFROAD_WARNINGS})
+
+# Qt Test suite of the desktop app.
+if(TARGET offroad_widgets)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,22 @@
+# Qt Test suite of the desktop app: every tests/gui/test_*.cpp is one Qt Test executable
+# (one QObject test class with QTEST_MAIN), run by ctest under QT_QPA_PLATFORM=offscreen.
+file(GLOB GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB GUI_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.hpp)
+foreach(src ${GUI_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  set(target gui_${name})
+  add_executable(${target} ${src} ${GUI_TEST_SUPPORT})
+  set_target_properties(${target} PROPERTIES AUTOMOC ON)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE offroad_widgets Qt6::Test)
+  target_compile_options(${target} PRIVATE ${OFFROAD_WARNINGS})
+  target_compile_definitions(${target} PRIVATE
+    OFFROAD_SHARED_DATA_DIR="${OFFROAD_SHARED_DATA}"
+    OFFROAD_DEMO_DIR="${OFFROAD_DEMO_DIR}"
+    OFFROAD_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  add_dependencies(${target} demo-map)
+  add_test(NAME ${target} COMMAND ${target})
+  set_tests_properties(${target} PROPERTIES TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OFFROAD_GUI_TEST=1")
+endforeach()
