@@ -165,8 +165,12 @@ Cell cell_of(const XY& g) {
 }  // namespace
 
 PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParams& p,
-                         const std::atomic<bool>* cancel) {
+                         const std::atomic<bool>* cancel, const ProgressFn& progress) {
     PlanResult res;
+    const auto stage = [&](std::string_view name) {
+        if (progress) progress(name);
+    };
+    stage("prepare");
     prepare(p, &res.times);
     Cache& c = *cache_;
     const auto& frame = builder_.frame();
@@ -224,6 +228,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
     };
 
     if (p.use_trails && c.network && c.network->usable_count() > 0) {
+        stage("snap");
         common::Stopwatch sw;
         const auto ss = trails::snap_to_network(*c.network, sg, gg, p.snap);
         const auto gs = trails::snap_to_network(*c.network, gg, sg, p.snap);
@@ -231,6 +236,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         res.goal_candidates = gs.points;
         res.times.add("snap", sw.elapsed_s());
         sw.restart();
+        stage("legs");
         trails::TrailQuery q;
         std::vector<search::SearchResult> start_legs;
         std::vector<search::SearchResult> goal_legs;
@@ -256,6 +262,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         sw.restart();
         if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
         if (!q.start_nodes.empty() && !q.goal_nodes.empty()) {
+            stage("trail_routing");
             const trails::TrailPath tp = p.trail_method == trails::TrailMethod::graph
                                              ? trails::route_on_graph(*c.network, q)
                                              : c.wavefront->route(q);
@@ -278,6 +285,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
                             (p.compare_direct && factor * search::octile_distance(sc, gc) < best_len);
     if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
     if (try_direct) {
+        stage("direct");
         common::Stopwatch sw;
         const auto r = search(sc, gc);
         note_failure(r.status);
@@ -310,6 +318,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         if (seg.points_m.size() >= 2 && seg.length_m() > 0.0) res.route.segments.push_back(std::move(seg));
     }
     if (p.drivable && res.route.segments.size() > 0) {
+        stage("drivable");
         std::optional<double> h0;
         std::optional<double> h1;
         if (start.bearing_deg) h0 = frame.bearing_to_heading(start.position_m.x, start.position_m.y, *start.bearing_deg);

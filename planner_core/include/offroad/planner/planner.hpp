@@ -5,9 +5,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "offroad/common/stats.hpp"
 #include "offroad/geo/frame.hpp"
@@ -82,8 +84,14 @@ public:
     Planner(const Planner&) = delete;
     Planner& operator=(const Planner&) = delete;
 
+    /// Called from the planning thread as each stage begins: "prepare", "snap", "legs",
+    /// "trail_routing", "direct", "drivable".
+    using ProgressFn = std::function<void(std::string_view stage)>;
+
+    /// Plans one route. cancel: polled by every search (a set flag ends the plan with
+    /// PlanStatus::cancelled within milliseconds); progress: optional stage callback.
     PlanResult plan(const Pose& start, const Pose& goal, const PlannerParams& params,
-                    const std::atomic<bool>* cancel = nullptr);
+                    const std::atomic<bool>* cancel = nullptr, const ProgressFn& progress = {});
 
     /// Builds the derived structures for these parameters now (also done lazily by plan).
     void prepare(const PlannerParams& params, common::StageTimes* times = nullptr);
