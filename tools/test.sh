@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup-deps.sh
 JOBS="${JOBS:-$(nproc)}"
-cmake --preset release -DOFFROAD_WERROR=ON
+cmake --preset release -DOFFROAD_WERROR=ON -DOFFROAD_BUILD_TESTS=ON
 cmake --build --preset release -j "$JOBS"
 export QT_QPA_PLATFORM=offscreen
 ctest --preset release -j "$JOBS"

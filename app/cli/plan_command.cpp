@@ -132,7 +132,7 @@ nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_buil
     j["mod_m"] = r.metrics.mod_m;
     j["max_abs_curvature"] = r.metrics.max_abs_curvature;
     j["hybrid_astar"] = {{"pieces", r.drivable.pieces}, {"solved", r.drivable.hybrid_pieces},
-                         {"length_m", r.drivable.hybrid_length_m}, {"regrowths", r.drivable.regrowths},
+                         {"length_m", r.drivable.hybrid_length_m}, {"regrowths", r.drivable.regrowths}, {"extensions", r.drivable.extensions},
                          {"fillets", r.drivable.fillets}, {"slice_cells", r.drivable.slice_cells}};
     j["segments"] = r.route.segments.size();
     return j;

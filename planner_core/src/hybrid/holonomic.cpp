@@ -16,7 +16,7 @@ std::vector<float> holonomic_distances(const local::LocalGrid& grid, double clea
     constexpr float kInf = std::numeric_limits<float>::infinity();
     std::vector<float> dist(n, kInf);
     if (goal_cell < 0 || static_cast<std::size_t>(goal_cell) >= n) return dist;
-    const auto free = [&](std::size_t k) { return static_cast<double>(grid.distance_m[k]) > clearance_m; };
+    const auto free = [&](std::size_t k) { return local::clears(grid.distance_m[k], clearance_m); };
     if (!free(static_cast<std::size_t>(goal_cell))) return dist;
 
     const float straight = static_cast<float>(grid.cell_m);

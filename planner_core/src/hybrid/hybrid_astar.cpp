@@ -70,7 +70,7 @@ public:
     HybridResult run();
 
 private:
-    bool free_at(double x, double y) const { return static_cast<double>(grid_.distance_at(x, y)) > clearance_; }
+    bool free_at(double x, double y) const { return local::clears(grid_.distance_at(x, y), clearance_); }
     std::uint64_t key_of(const Pose2& p) const;
     int cell_of(double x, double y) const;
     double heuristic(const Pose2& p) const;
@@ -91,6 +91,8 @@ private:
     double rho_ = 0.0;
     double kappa_max_ = 0.0;
     double step_ = 0.0;
+    double res_ = 0.0;            ///< closed-set cell side
+    std::uint64_t res_width_ = 1;  ///< closed-set cells per row
     double bin_rad_ = 0.0;
     bool reverse_ = false;
     std::vector<float> holo_;
@@ -105,8 +107,10 @@ int Search::cell_of(double x, double y) const {
 }
 
 std::uint64_t Search::key_of(const Pose2& p) const {
-    const int c = cell_of(p.x_m, p.y_m);
-    if (c < 0) return kNoKey;
+    if (!grid_.contains(p.x_m, p.y_m)) return kNoKey;
+    const auto i = static_cast<std::uint64_t>(std::max(0.0, p.x_m / res_));
+    const auto j = static_cast<std::uint64_t>(std::max(0.0, p.y_m / res_));
+    const std::uint64_t c = j * res_width_ + std::min(i, res_width_ - 1);
     double a = std::fmod(p.theta_rad, kTwoPi);
     if (a < 0.0) a += kTwoPi;
     int bin = static_cast<int>(a / bin_rad_);
@@ -221,7 +225,9 @@ HybridResult Search::run() {
                       "hybrid A* needs a minimum turning radius > 0 (this vehicle turns on the spot)");
     kappa_max_ = 1.0 / rho_;
     bin_rad_ = kTwoPi / bins;
-    step_ = params_.step_m > 0.0 ? params_.step_m : std::max(1.5 * grid_.cell_m, rho_ * bin_rad_);
+    res_ = params_.xy_resolution_m > 0.0 ? params_.xy_resolution_m : std::max(grid_.cell_m, 0.5);
+    res_width_ = static_cast<std::uint64_t>(std::ceil(grid_.width * grid_.cell_m / res_)) + 1;
+    step_ = params_.step_m > 0.0 ? params_.step_m : std::max(1.5 * res_, rho_ * bin_rad_);
 
     const Pose2& start = req_.start;
     const Pose2& goal = req_.goal;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "offroad/common/stats.hpp"
 #include "offroad/kinematics/corners.hpp"
@@ -61,16 +62,6 @@ struct Range {
     double a;
     double b;
 };
-
-void merge(std::vector<Range>& r) {
-    std::sort(r.begin(), r.end(), [](const Range& x, const Range& y) { return x.a < y.a; });
-    std::vector<Range> out;
-    for (const auto& x : r) {
-        if (!out.empty() && x.a <= out.back().b + 1e-9) out.back().b = std::max(out.back().b, x.b);
-        else out.push_back(x);
-    }
-    r = std::move(out);
-}
 
 double wrap(double a) {
     while (a > M_PI) a -= 2 * M_PI;
@@ -135,88 +126,123 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
 
     // 1. Pieces: corners the circle does not fit, the route's ends when their bearings differ from
     // the path, and (iteratively) fillets that would not fit or would collide.
-    std::vector<Range> pieces;
-    for (const auto& pc : kinematics::corner_pieces(t.pts, rho)) pieces.push_back({pc.s_start_m, pc.s_end_m});
+    struct Piece {
+        Range r;
+        int level = 0;        // how often it was extended along the path after a failure
+        bool solved = false;
+        std::vector<XY> pts;  // the Hybrid A* path, planning metres, when solved
+        std::pair<int, int> slice{0, 0};
+        double length_m = 0.0;
+    };
+    const auto piece_of = [](double a, double b) {
+        Piece pc;
+        pc.r = {a, b};
+        return pc;
+    };
+    std::vector<Piece> pieces;
+    for (const auto& pc : kinematics::corner_pieces(t.pts, rho)) pieces.push_back(piece_of(pc.s_start_m, pc.s_end_m));
     if (start_heading && std::abs(wrap(*start_heading - t.heading_at(0.0))) > p.heading_tolerance_rad) {
         const double dh = std::abs(wrap(*start_heading - t.heading_at(0.0)));
-        pieces.push_back({0.0, std::min(total, rho / std::tan(std::max(1e-3, (M_PI - dh) / 2)) + rho)});
+        pieces.push_back(piece_of(0.0, std::min(total, rho / std::tan(std::max(1e-3, (M_PI - dh) / 2)) + rho)));
     }
     if (goal_heading && std::abs(wrap(*goal_heading - t.heading_at(total))) > p.heading_tolerance_rad) {
         const double dh = std::abs(wrap(*goal_heading - t.heading_at(total)));
-        pieces.push_back({std::max(0.0, total - rho / std::tan(std::max(1e-3, (M_PI - dh) / 2)) - rho), total});
+        pieces.push_back(piece_of(std::max(0.0, total - rho / std::tan(std::max(1e-3, (M_PI - dh) / 2)) - rho), total));
     }
-    merge(pieces);
+    // Sorts and merges overlapping or touching pieces; a merged piece is solved only if it is one
+    // solved piece unchanged.
+    const auto merge_pieces = [&]() {
+        std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) { return x.r.a < y.r.a; });
+        std::vector<Piece> out;
+        for (auto& x : pieces) {
+            if (!out.empty() && x.r.a <= out.back().r.b + 1e-9) {
+                Piece& m = out.back();
+                m.r.b = std::max(m.r.b, x.r.b);
+                m.level = std::max(m.level, x.level);
+                m.solved = false;
+                m.pts.clear();
+            } else {
+                out.push_back(std::move(x));
+            }
+        }
+        pieces = std::move(out);
+    };
+    merge_pieces();
     // Fillets for the other vertices, checked for room inside their stretch and for collisions.
     struct Fillet {
         std::size_t vertex;
         std::vector<XY> arc;
     };
     std::vector<Fillet> fillets;
-    for (int round = 0; round < 50; ++round) {
-        fillets.clear();
-        bool changed = false;
-        for (std::size_t i = 1; i + 1 < t.pts.size(); ++i) {
-            const double si = t.s[i];
-            bool inside = false;
-            double lo = 0.0;
-            double hi = total;
-            for (const auto& r : pieces) {
-                if (si >= r.a - 1e-9 && si <= r.b + 1e-9) inside = true;
-                if (r.b <= si) lo = std::max(lo, r.b);
-                if (r.a >= si) hi = std::min(hi, r.a);
-            }
-            if (inside) continue;
-            const auto c = kinematics::corner_at(t.pts[i - 1], t.pts[i], t.pts[i + 1], rho);
-            if (std::abs(c.alpha_rad - M_PI) < 1e-9) continue;
-            // Room: within the neighbouring vertices' halves (as the detector) and the stretch.
-            const double room_in = std::min(si - lo, (si - t.s[i - 1]) * (i - 1 == 0 ? 1.0 : 0.5));
-            const double room_out = std::min(hi - si, (t.s[i + 1] - si) * (i + 1 == t.pts.size() - 1 ? 1.0 : 0.5));
-            bool ok = c.tangent_m <= room_in + 1e-9 && c.tangent_m <= room_out + 1e-9;
-            Fillet f{i, {}};
-            if (ok) {
-                // Arc from q1 to q2 around the centre, the short way, every <= 0.25 m.
-                const double a0 = std::atan2(c.q1.y - c.centre.y, c.q1.x - c.centre.x);
-                const double a1 = std::atan2(c.q2.y - c.centre.y, c.q2.x - c.centre.x);
-                const double sweep = wrap(a1 - a0);
-                const int n = std::max(2, static_cast<int>(std::ceil(std::abs(sweep) * rho / 0.25)));
-                for (int k = 0; k <= n; ++k) {
-                    const double a = a0 + sweep * k / n;
-                    f.arc.push_back({c.centre.x + rho * std::cos(a), c.centre.y + rho * std::sin(a)});
+    const auto make_fillets = [&]() {
+        for (int round = 0; round < 50; ++round) {
+            fillets.clear();
+            bool changed = false;
+            for (std::size_t i = 1; i + 1 < t.pts.size(); ++i) {
+                const double si = t.s[i];
+                bool inside = false;
+                double lo = 0.0;
+                double hi = total;
+                for (const auto& pc : pieces) {
+                    const Range& r = pc.r;
+                    if (si >= r.a - 1e-9 && si <= r.b + 1e-9) inside = true;
+                    if (r.b <= si) lo = std::max(lo, r.b);
+                    if (r.a >= si) hi = std::min(hi, r.a);
                 }
-                f.arc.front() = c.q1;
-                f.arc.back() = c.q2;
-                ok = clear_polyline(grid, spec, f.arc);
+                if (inside) continue;
+                const auto c = kinematics::corner_at(t.pts[i - 1], t.pts[i], t.pts[i + 1], rho);
+                if (std::abs(c.alpha_rad - M_PI) < 1e-9) continue;
+                // Room: within the neighbouring vertices' halves (as the detector) and the stretch.
+                const double room_in = std::min(si - lo, (si - t.s[i - 1]) * (i - 1 == 0 ? 1.0 : 0.5));
+                const double room_out = std::min(hi - si, (t.s[i + 1] - si) * (i + 1 == t.pts.size() - 1 ? 1.0 : 0.5));
+                bool ok = c.tangent_m <= room_in + 1e-9 && c.tangent_m <= room_out + 1e-9;
+                Fillet f{i, {}};
+                if (ok) {
+                    // Arc from q1 to q2 around the centre, the short way, every <= 0.25 m.
+                    const double a0 = std::atan2(c.q1.y - c.centre.y, c.q1.x - c.centre.x);
+                    const double a1 = std::atan2(c.q2.y - c.centre.y, c.q2.x - c.centre.x);
+                    const double sweep = wrap(a1 - a0);
+                    const int n = std::max(2, static_cast<int>(std::ceil(std::abs(sweep) * rho / 0.25)));
+                    for (int k = 0; k <= n; ++k) {
+                        const double a = a0 + sweep * k / n;
+                        f.arc.push_back({c.centre.x + rho * std::cos(a), c.centre.y + rho * std::sin(a)});
+                    }
+                    f.arc.front() = c.q1;
+                    f.arc.back() = c.q2;
+                    ok = clear_polyline(grid, spec, f.arc);
+                }
+                if (!ok) {
+                    pieces.push_back(piece_of(std::max(0.0, si - std::max(c.tangent_m, 1.0)),
+                                              std::min(total, si + std::max(c.tangent_m, 1.0))));
+                    changed = true;
+                    continue;
+                }
+                fillets.push_back(std::move(f));
             }
-            if (!ok) {
-                pieces.push_back({std::max(0.0, si - std::max(c.tangent_m, 1.0)), std::min(total, si + std::max(c.tangent_m, 1.0))});
-                changed = true;
-                continue;
-            }
-            fillets.push_back(std::move(f));
+            if (!changed) break;
+            merge_pieces();
         }
-        if (!changed) break;
-        merge(pieces);
-    }
-    res.stats.corner_s = sw.elapsed_s();
-    res.stats.fillets = static_cast<int>(fillets.size());
-
-    // 2. Hybrid A* on a dynamic slice for every piece.
-    sw.restart();
-    struct Solved {
-        Range r;
-        std::vector<XY> pts;
     };
-    std::vector<Solved> solved;
-    for (const auto& r : pieces) {
-        ++res.stats.pieces;
+
+    // 2. Hybrid A* on a dynamic slice for every piece (paper §3.5): the slice grows by
+    // slice_growth when Hybrid A* fails in it; when it still fails, the piece itself is extended
+    // along the path (its ends move away from the tight spot, e.g. to both sides of a narrow
+    // bridge) and the fillets are redone around it.
+    common::Stopwatch budget;
+    static const bool trace = std::getenv("OFFROAD_TRACE_DRIVABLE") != nullptr;
+    const auto solve = [&](Piece& pc, std::string& why) {
+        const Range r = pc.r;
         const XY q1 = t.point_at(r.a);
         const XY q2 = t.point_at(r.b);
         const double h1 = (r.a <= 1e-9 && start_heading) ? *start_heading : t.heading_at(r.a);
         const double h2 = (r.b >= total - 1e-9 && goal_heading) ? *goal_heading : t.heading_at(r.b - 1e-9);
         double offset = std::max(p.slice_offset_cells * spec.cell_size_m, p.slice_min_offset_m);
-        bool done = false;
-        std::string why;
-        for (int attempt = 0; attempt <= p.max_regrowths && !done; ++attempt) {
+        for (int attempt = 0; attempt <= p.max_regrowths; ++attempt) {
+            const double left = p.time_limit_s - budget.elapsed_s();
+            if (left <= 0.0) {
+                why = "time limit of the drivable stage reached";
+                return false;
+            }
             if (attempt > 0) {
                 ++res.stats.regrowths;
                 offset *= p.slice_growth;
@@ -241,35 +267,99 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             req.goal = {l2.x, l2.y, wrap(lg.to_local_heading(h2))};
             req.vehicle = p.vehicle;
             req.clearance_m = clearance;
-            const auto hr = hybrid::hybrid_astar(req, p.hybrid);
+            auto hp = p.hybrid;
+            // Short searches first: a piece whose ends sit in a tight spot is solved sooner by
+            // extending it than by searching longer; each extension doubles the allowance.
+            hp.time_limit_s = std::min({hp.time_limit_s, left, p.piece_time_s * std::pow(2.0, pc.level)});
+            const auto hr = hybrid::hybrid_astar(req, hp);
+            if (trace)
+                std::fprintf(stderr, "drivable: piece [%.1f, %.1f] m of %.1f (level %d) at (%.1f, %.1f)->(%.1f, %.1f) slice %dx%d: %s %zu exp %.3f s %s\n",
+                             r.a, r.b, total, pc.level, q1.x, q1.y, q2.x, q2.y, lg.width, lg.height,
+                             std::string(hybrid::to_string(hr.status)).c_str(), hr.expansions, hr.seconds, hr.message.c_str());
+            if (hr.status == hybrid::HybridStatus::cancelled) {
+                why = "cancelled";
+                return false;
+            }
             if (hr.status != hybrid::HybridStatus::found) {
                 why = std::string(hybrid::to_string(hr.status)) + (hr.message.empty() ? "" : ": " + hr.message);
+                // The slice is regrown (paper) when the search ran out of states in it.
+                // A search stopped by its limit would not do better in a larger slice either.
+                if (hr.status == hybrid::HybridStatus::limit) return false;
                 continue;
             }
-            Solved s{r, {}};
-            for (const auto& pp : hr.path) s.pts.push_back(lg.to_planning({pp.x_m, pp.y_m}));
-            s.pts.front() = q1;
-            s.pts.back() = q2;
-            if (!clear_points(grid, spec, s.pts)) {
+            pc.pts.clear();
+            for (const auto& pp : hr.path) pc.pts.push_back(lg.to_planning({pp.x_m, pp.y_m}));
+            pc.pts.front() = q1;
+            pc.pts.back() = q2;
+            if (!clear_points(grid, spec, pc.pts)) {
+                if (trace) {
+                    for (std::size_t k = 0; k < pc.pts.size(); ++k) {
+                        const XY g = spec.planning_to_grid(pc.pts[k].x, pc.pts[k].y);
+                        const XY l = lg.to_local(pc.pts[k]);
+                        if (grid.blocked(static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))))
+                            std::fprintf(stderr, "  blocked point %zu/%zu (%.2f, %.2f) local dist %.3f\n", k, pc.pts.size(),
+                                         pc.pts[k].x, pc.pts[k].y, lg.distance_at(l.x, l.y));
+                    }
+                }
                 why = "Hybrid A* path enters a cell blocked in the clearance grid";
                 continue;
             }
-            res.stats.slice_cells.emplace_back(lg.width, lg.height);
-            res.stats.hybrid_length_m += hr.length_m;
-            ++res.stats.hybrid_pieces;
-            solved.push_back(std::move(s));
-            done = true;
+            pc.slice = {lg.width, lg.height};
+            pc.length_m = hr.length_m;
+            pc.solved = true;
+            return true;
         }
-        if (!done) {
-            const auto ll = q1;
-            char buf[160];
-            std::snprintf(buf, sizeof buf, "no kinematically feasible path for the corner at (x %.1f m, y %.1f m)", ll.x, ll.y);
-            res.error = buf + (why.empty() ? std::string() : " (" + why + ")");
-            res.stats.hybrid_s = sw.elapsed_s();
-            return res;
+        return false;
+    };
+    double corner_s = 0.0;
+    double hybrid_s = 0.0;
+    for (int round = 0;; ++round) {
+        sw.restart();
+        make_fillets();
+        corner_s += sw.elapsed_s();
+        sw.restart();
+        bool any_failed = false;
+        for (auto& pc : pieces) {
+            if (pc.solved) continue;
+            ++res.stats.pieces;
+            std::string why;
+            if (solve(pc, why)) continue;
+            any_failed = true;
+            const bool whole = pc.r.a <= 1e-9 && pc.r.b >= total - 1e-9;
+            if (why == "cancelled" || whole || pc.level >= p.max_extensions ||
+                budget.elapsed_s() >= p.time_limit_s) {
+                char buf[160];
+                const XY q = t.point_at(0.5 * (pc.r.a + pc.r.b));
+                std::snprintf(buf, sizeof buf,
+                              "no kinematically feasible path for the corner at (x %.1f m, y %.1f m)", q.x, q.y);
+                res.error = buf + (why.empty() ? std::string() : " (" + why + ")");
+                res.stats.corner_s = corner_s;
+                res.stats.hybrid_s = hybrid_s + sw.elapsed_s();
+                return res;
+            }
+            ++pc.level;
+            ++res.stats.extensions;
+            const double ext = p.extension_m * std::pow(2.0, pc.level - 1);
+            pc.r = {std::max(0.0, pc.r.a - ext), std::min(total, pc.r.b + ext)};
         }
+        hybrid_s += sw.elapsed_s();
+        if (!any_failed) break;
+        merge_pieces();
     }
-    res.stats.hybrid_s = sw.elapsed_s();
+    res.stats.corner_s = corner_s;
+    res.stats.hybrid_s = hybrid_s;
+    res.stats.fillets = static_cast<int>(fillets.size());
+    struct Solved {
+        Range r;
+        std::vector<XY> pts;
+    };
+    std::vector<Solved> solved;
+    for (auto& pc : pieces) {
+        res.stats.slice_cells.push_back(pc.slice);
+        res.stats.hybrid_length_m += pc.length_m;
+        ++res.stats.hybrid_pieces;
+        solved.push_back({pc.r, std::move(pc.pts)});
+    }
 
     // 3. Assemble: stretches with fillets between the solved pieces.
     sw.restart();
@@ -343,6 +433,10 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 in.kappa_max = 1.0 / rho;
                 in.clearance_m = clearance;
                 const auto sr = smoothing::smooth_path(field, lg, in, p.smoother);
+                if (trace)
+                    std::fprintf(stderr, "smooth: %zu pts %.1f m feasible %d maxk %.3f (max %.3f) clear %.2f J %.3f->%.3f it %d\n",
+                                 chunk.size(), run, sr.feasible ? 1 : 0, sr.max_abs_curvature, 1.0 / rho,
+                                 sr.min_clearance_m, sr.cost_before, sr.cost_after, sr.iterations);
                 if (sr.feasible) {
                     std::vector<XY> back;
                     for (const auto& q : sr.points_m) back.push_back(lg.to_planning(q));

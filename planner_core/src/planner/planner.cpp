@@ -2,9 +2,13 @@
 
 #include "offroad/planner/shortcut.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
+#include <numbers>
+#include <queue>
 
 namespace offroad::planner {
 
@@ -28,6 +32,8 @@ struct Planner::Cache {
     std::uint64_t grid_revision = UINT64_MAX;
     double clearance_m = -1.0;
     std::unique_ptr<search::OccupancyGrid> grid;
+    double comfort_m = -1.0;
+    std::unique_ptr<search::OccupancyGrid> comfort;  ///< at comfort_clearance_m, when enabled
     bool network_fresh = false;
     trails::NetworkParams network_params;
     std::unique_ptr<trails::TrailNetwork> network;
@@ -51,6 +57,18 @@ void Planner::prepare(const PlannerParams& p, common::StageTimes* times) {
         c.wavefront.reset();
         if (times != nullptr) times->add("clearance_grid", sw.elapsed_s());
         sw.restart();
+        c.comfort.reset();
+    }
+    if (p.comfort_clearance_m > p.clearance_m) {
+        if (!c.comfort || c.comfort_m != p.comfort_clearance_m) {
+            c.comfort = std::make_unique<search::OccupancyGrid>(
+                search::OccupancyGrid::from_map(builder_.map(), p.comfort_clearance_m));
+            c.comfort_m = p.comfort_clearance_m;
+            if (times != nullptr) times->add("comfort_grid", sw.elapsed_s());
+            sw.restart();
+        }
+    } else {
+        c.comfort.reset();
     }
     if (!p.use_trails) return;
     const bool same_net = c.network && c.network_params.include_roads == p.network.include_roads &&
@@ -75,6 +93,7 @@ std::size_t Planner::memory_bytes() const {
     const Cache& c = *cache_;
     std::size_t b = c.workspace.memory_bytes();
     if (c.grid) b += c.grid->memory_bytes();
+    if (c.comfort) b += c.comfort->memory_bytes();
     if (c.network) b += c.network->memory_bytes();
     if (c.wavefront) b += c.wavefront->memory_bytes();
     return b;
@@ -132,6 +151,67 @@ std::string diagnose(const map::IntermediateMap& m, const search::OccupancyGrid&
     return buf;
 }
 
+double octile_step(const Cell& a, const Cell& b) {
+    return (a.x != b.x && a.y != b.y) ? std::numbers::sqrt2 : 1.0;
+}
+
+double path_cells(const std::vector<Cell>& path) {
+    double len = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i) len += octile_step(path[i - 1], path[i]);
+    return len;
+}
+
+/// Shortest 8-connected path (no corner cutting) in `grid` from `from` to the nearest cell that
+/// is free in `target`, within `radius` cells of it; {from} when it is free there already, empty
+/// when there is none in reach.
+std::vector<Cell> escape_path(const search::OccupancyGrid& grid, const search::OccupancyGrid& target,
+                              const Cell& from, int radius) {
+    if (target.free(from.x, from.y)) return {from};
+    if (grid.blocked(from.x, from.y)) return {};
+    const int side = 2 * radius + 1;
+    const auto idx = [&](int x, int y) {
+        return static_cast<std::size_t>(y - from.y + radius) * side + static_cast<std::size_t>(x - from.x + radius);
+    };
+    std::vector<double> dist(static_cast<std::size_t>(side) * side, std::numeric_limits<double>::infinity());
+    std::vector<int> parent(dist.size(), -1);
+    using Item = std::pair<double, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    dist[idx(from.x, from.y)] = 0.0;
+    open.push({0.0, idx(from.x, from.y)});
+    while (!open.empty()) {
+        const auto [d, k] = open.top();
+        open.pop();
+        if (d > dist[k]) continue;
+        const int x = from.x - radius + static_cast<int>(k % side);
+        const int y = from.y - radius + static_cast<int>(k / side);
+        if (target.free(x, y)) {
+            std::vector<Cell> out;
+            for (int q = static_cast<int>(k); q >= 0; q = parent[static_cast<std::size_t>(q)])
+                out.push_back({from.x - radius + q % side, from.y - radius + q / side});
+            std::reverse(out.begin(), out.end());
+            return out;
+        }
+        for (int dy = -1; dy <= 1; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+                if (dx == 0 && dy == 0) continue;
+                const int nx = x + dx;
+                const int ny = y + dy;
+                if (std::abs(nx - from.x) > radius || std::abs(ny - from.y) > radius) continue;
+                if (grid.blocked(nx, ny)) continue;
+                if (dx != 0 && dy != 0 && (grid.blocked(x + dx, y) || grid.blocked(x, y + dy))) continue;
+                const double nd = d + ((dx != 0 && dy != 0) ? std::numbers::sqrt2 : 1.0);
+                const std::size_t nk = idx(nx, ny);
+                if (nd < dist[nk]) {
+                    dist[nk] = nd;
+                    parent[nk] = static_cast<int>(k);
+                    open.push({nd, nk});
+                }
+            }
+        }
+    }
+    return {};
+}
+
 /// Cell path -> polyline of its turning points (cell centres), grid coordinates.
 std::vector<XY> corners(const std::vector<Cell>& path) {
     std::vector<XY> out;
@@ -157,6 +237,13 @@ std::vector<XY> leg_polyline(const std::vector<Cell>& path, const XY& from, cons
     out.push_back(to);
     return out;
 }
+
+/// An off-road search result and whether its path keeps the comfort clearance.
+struct Leg {
+    search::SearchResult r;
+    bool comfort = false;
+    double optimum_cells = 0.0;  ///< length of the shortest path at the required clearance
+};
 
 Cell cell_of(const XY& g) {
     return {static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))};
@@ -185,15 +272,44 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         l.cancel = cancel;
         return l;
     };
-    auto search = [&](Cell a, Cell b) {
-        auto r = p.search == SearchMethod::jps ? search::jps(*c.grid, a, b, c.workspace, limits())
-                                               : search::astar(*c.grid, a, b, c.workspace, limits());
+    auto run = [&](const search::OccupancyGrid& g, Cell a, Cell b, const search::SearchLimits& l) {
+        auto r = p.search == SearchMethod::jps ? search::jps(g, a, b, c.workspace, l)
+                                               : search::astar(g, a, b, c.workspace, l);
         res.expanded += r.expanded;
         return r;
     };
-    auto leg = [&](const std::vector<Cell>& path, const XY& from, const XY& to) {
-        auto pts = leg_polyline(path, from, to);
-        return p.shortcut_legs ? shortcut_path(pts, *c.grid) : pts;
+    // The shortest path at the required clearance; then, when enabled, a path at the comfort
+    // clearance (escaping from the start's and goal's obstacle vicinity on the required grid),
+    // taken when it is at most comfort_detour longer.
+    const int escape_radius = c.comfort ? static_cast<int>(std::ceil(2.0 * (p.comfort_clearance_m - p.clearance_m) /
+                                                                     grid_spec.cell_size_m)) + 4
+                                        : 0;
+    auto search = [&](Cell a, Cell b) {
+        Leg out{run(*c.grid, a, b, limits()), false, 0.0};
+        out.optimum_cells = out.r.length_cells;
+        if (out.r.status != SearchStatus::found || !c.comfort) return out;
+        const auto ea = escape_path(*c.grid, *c.comfort, a, escape_radius);
+        const auto eb = escape_path(*c.grid, *c.comfort, b, escape_radius);
+        if (ea.empty() || eb.empty()) return out;
+        const double ends = path_cells(ea) + path_cells(eb);
+        auto l = limits();
+        l.max_cost_cells = (1.0 + p.comfort_detour) * out.r.length_cells - ends + 1e-9;
+        if (l.max_cost_cells < 0.0) return out;
+        auto rc = run(*c.comfort, ea.back(), eb.back(), l);
+        if (rc.status != SearchStatus::found) return out;
+        std::vector<Cell> path = ea;
+        path.insert(path.end(), rc.path.begin() + 1, rc.path.end());
+        for (auto it = eb.rbegin() + 1; it != eb.rend(); ++it) path.push_back(*it);
+        out.r.path = std::move(path);
+        out.r.length_cells = rc.length_cells + ends;
+        out.comfort = true;
+        return out;
+    };
+    auto leg = [&](const Leg& l, const XY& from, const XY& to) {
+        auto pts = leg_polyline(l.r.path, from, to);
+        if (!p.shortcut_legs) return pts;
+        // A comfort path is string-pulled on the comfort grid (its escapes keep their cells).
+        return shortcut_path(pts, l.comfort ? *c.comfort : *c.grid);
     };
     auto fail = [&](PlanStatus s, std::string why) {
         res.status = s;
@@ -238,24 +354,24 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         sw.restart();
         stage("legs");
         trails::TrailQuery q;
-        std::vector<search::SearchResult> start_legs;
-        std::vector<search::SearchResult> goal_legs;
+        std::vector<Leg> start_legs;
+        std::vector<Leg> goal_legs;
         for (std::size_t i = 0; i < ss.nodes.size(); ++i) {
             if (ss.nodes[i] == UINT32_MAX) continue;
             auto r = search(sc, cell_of(ss.points[i]));
-            note_failure(r.status);
-            if (r.status != SearchStatus::found) continue;
+            note_failure(r.r.status);
+            if (r.r.status != SearchStatus::found) continue;
             q.start_nodes.push_back(ss.nodes[i]);
-            q.start_cost_cells.push_back(factor * r.length_cells);
+            q.start_cost_cells.push_back(factor * r.r.length_cells);
             start_legs.push_back(std::move(r));
         }
         for (std::size_t j = 0; j < gs.nodes.size(); ++j) {
             if (gs.nodes[j] == UINT32_MAX) continue;
             auto r = search(cell_of(gs.points[j]), gc);
-            note_failure(r.status);
-            if (r.status != SearchStatus::found) continue;
+            note_failure(r.r.status);
+            if (r.r.status != SearchStatus::found) continue;
             q.goal_nodes.push_back(gs.nodes[j]);
-            q.goal_cost_cells.push_back(factor * r.length_cells);
+            q.goal_cost_cells.push_back(factor * r.r.length_cells);
             goal_legs.push_back(std::move(r));
         }
         res.times.add("legs", sw.elapsed_s());
@@ -269,8 +385,8 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
             res.expanded += tp.expanded;
             if (tp.found) {
                 // Join exactly at the network points; begin and end exactly at the poses.
-                auto leg_s = leg(start_legs[tp.start_choice].path, sg, tp.points.front());
-                auto leg_g = leg(goal_legs[tp.goal_choice].path, tp.points.back(), gg);
+                auto leg_s = leg(start_legs[tp.start_choice], sg, tp.points.front());
+                auto leg_g = leg(goal_legs[tp.goal_choice], tp.points.back(), gg);
                 best_route = {{route::SegmentKind::offroad, std::move(leg_s)},
                               {route::SegmentKind::trail, tp.points},
                               {route::SegmentKind::offroad, std::move(leg_g)}};
@@ -288,11 +404,11 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         stage("direct");
         common::Stopwatch sw;
         const auto r = search(sc, gc);
-        note_failure(r.status);
-        if (r.status == SearchStatus::found) res.grid_length_m = r.length_cells * m.cell_size_m();
-        if (r.status == SearchStatus::found && factor * r.length_cells < best_len) {
-            best_route = {{route::SegmentKind::offroad, leg(r.path, sg, gg)}};
-            best_len = factor * r.length_cells;
+        note_failure(r.r.status);
+        if (r.r.status == SearchStatus::found) res.grid_length_m = r.optimum_cells * m.cell_size_m();
+        if (r.r.status == SearchStatus::found && factor * r.r.length_cells < best_len) {
+            best_route = {{route::SegmentKind::offroad, leg(r, sg, gg)}};
+            best_len = factor * r.r.length_cells;
             res.used_trails = false;
         }
         res.times.add("direct", sw.elapsed_s());

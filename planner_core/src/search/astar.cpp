@@ -25,6 +25,8 @@ std::string_view to_string(SearchStatus s) {
             return "time_limit";
         case SearchStatus::cancelled:
             return "cancelled";
+        case SearchStatus::expansion_limit:
+            return "expansion_limit";
     }
     return "unknown";
 }
@@ -96,6 +98,7 @@ SearchResult run_astar(const OccupancyGrid& grid, Cell start, Cell goal, Store& 
     result.status = SearchStatus::no_path;
     while (!open.empty()) {
         const OpenEntry top = open.pop();
+        if (std::bit_cast<double>(top.f) > limits.max_cost_cells) break;  // no path within the bound
         const int y = static_cast<int>(top.y);
         const int x = static_cast<int>(top.cell - top.y * w);
         Cost g;

@@ -164,6 +164,7 @@ SearchResult run_jps(const OccupancyGrid& grid, Cell start, Cell goal, Store& st
     Dir dirs[8];
     while (!open.empty()) {
         const OpenEntry top = open.pop();
+        if (std::bit_cast<double>(top.f) > limits.max_cost_cells) break;  // no path within the bound
         const int y = static_cast<int>(top.y);
         const int x = static_cast<int>(top.cell - top.y * w);
         Cost g;

@@ -548,6 +548,10 @@ public:
         : limits_(limits), period_(period) {}
     /// False when the search must stop; status() then says why.
     bool tick() {
+        if (++total_ > limits_.max_expanded) {
+            status_ = SearchStatus::expansion_limit;
+            return false;
+        }
         if (++count_ < period_) return true;
         count_ = 0;
         return check();
@@ -570,6 +574,7 @@ private:
     const SearchLimits& limits_;
     std::uint32_t period_;
     std::uint32_t count_ = 0;
+    std::size_t total_ = 0;
     SearchStatus status_ = SearchStatus::found;
     common::Stopwatch clock_;
 };

@@ -191,10 +191,11 @@ bool path_clear(const local::LocalGrid& grid, const std::vector<XY>& points_m, d
             mind = std::min(mind, 0.0);
             return true;
         }
-        const double d = grid.distance_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(grid.width) +
+        const float df = grid.distance_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(grid.width) +
                                          static_cast<std::size_t>(i)];
+        const double d = df;
         mind = std::min(mind, d);
-        if (!(d > clearance_m)) ok = false;
+        if (!local::clears(df, clearance_m)) ok = false;
         return true;
     };
     if (points_m.size() == 1) traverse(grid.cell_m, points_m[0], points_m[0], visit);

@@ -19,9 +19,14 @@ struct HybridParams {
     /// [72] heading bins of the closed set (5 deg). 36..144: fewer = faster but coarser, more =
     /// finds tighter manoeuvres, more expansions.
     int heading_bins = 72;
-    /// [0 = auto] arc length of a motion primitive, metres. Auto: max(1.5 cell, rho_min * 2 pi /
-    /// heading_bins), so a primitive always leaves its cell and a full-lock primitive changes the
-    /// heading by at least one bin. 1..3 cells; longer = faster, may miss narrow passages.
+    /// [0 = auto] side of the closed set's position cells, metres. Auto: max(grid cell, 0.5 m):
+    /// on fine grids (0.2 m) a closed set per grid cell holds millions of (cell, heading) states
+    /// that differ by centimetres. 0.2..1 m: larger = faster, may miss very narrow passages.
+    double xy_resolution_m = 0.0;
+    /// [0 = auto] arc length of a motion primitive, metres. Auto: max(1.5 closed-set cells,
+    /// rho_min * 2 pi / heading_bins), so a primitive always leaves its cell and a full-lock
+    /// primitive changes the heading by at least one bin. 1..3 cells; longer = faster, may miss
+    /// narrow passages.
     double step_m = 0.0;
     /// [5] curvatures sampled evenly in [-kappa_max, kappa_max], odd so straight is one of them.
     /// 3..9: more = smoother, slower (primitives per expansion = steer_levels x directions).
@@ -77,7 +82,7 @@ struct HybridResult {
 };
 
 /// Hybrid A* from request.start to request.goal on *request.grid.
-/// - States are continuous (x, y, theta); the closed set is per (cell, heading bin).
+/// - States are continuous (x, y, theta); the closed set is per (xy_resolution cell, heading bin).
 /// - Primitives: arcs of arc length step_m at steer_levels curvatures, forwards, and backwards
 ///   when vehicle.reverse; every point along a primitive or the analytic curve is checked at most
 ///   every half cell against the clearance.

@@ -11,6 +11,13 @@
 
 namespace offroad::local {
 
+/// Whether a stored (float) obstacle distance is more than the clearance, as the clearance grid
+/// decides it (OccupancyGrid::from_map compares exact lattice distances): a cell whose distance
+/// is the clearance itself, give or take float rounding, is too close.
+inline bool clears(float distance_m, double clearance_m) {
+    return static_cast<double>(distance_m) > clearance_m + 1e-4;
+}
+
 /// Local frame: x along `axis_rad` (counter-clockwise from planning +x = east), y 90 deg to its
 /// left (right-handed, like the planning CRS). Cell (i, j) covers [i c, (i+1) c) x [j c, (j+1) c)
 /// in local metres, index j * width + i. Local (0, 0) is at `origin_m` (planning metres).

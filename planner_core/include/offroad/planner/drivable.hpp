@@ -25,9 +25,16 @@ struct DrivableParams {
     bool smooth = true;                ///< [true] run the smoother on non-Hybrid-A* stretches
     double slice_offset_cells = 100;   ///< [100] initial d_x = d_y of a slice, in map cells (paper)
     double slice_min_offset_m = 8.0;   ///< [8] d_x, d_y never below this (close Q1, Q2)
-    double slice_growth = 1.5;         ///< [1.5] factor when Hybrid A* fails in a slice
-    int max_regrowths = 3;             ///< [3] regrowths before giving up on a piece
-    double smooth_chunk_m = 150.0;     ///< [150] smoothing works on stretches of at most this length
+    double slice_growth = 1.5;         ///< [1.5] factor when Hybrid A* exhausts a slice
+    int max_regrowths = 1;             ///< [1] slice regrowths before the piece is extended
+    /// [4 m] when Hybrid A* fails in every slice of a piece, both ends of the piece move this far
+    /// along the path (doubling at each further failure) and it is tried again. 2..20 m.
+    double extension_m = 4.0;
+    int max_extensions = 5;            ///< [5] extensions of one piece before giving up
+    /// [0.25 s] Hybrid A* time allowance of a piece at its first try, doubled at each extension.
+    double piece_time_s = 0.25;
+    double time_limit_s = 4.0;         ///< [4] wall-clock budget of all Hybrid A* searches of a route
+    double smooth_chunk_m = 60.0;      ///< [60] smoothing works on stretches of at most this length
     double heading_tolerance_rad = 0.017;  ///< [1 deg] end bearings closer than this need no piece
 };
 
@@ -37,6 +44,7 @@ struct DrivableStats {
     int hybrid_pieces = 0;      ///< of which solved
     double hybrid_length_m = 0.0;
     int regrowths = 0;
+    int extensions = 0;         ///< pieces extended along the path after failing
     std::vector<std::pair<int, int>> slice_cells;  ///< width x height of each final slice
     int fillets = 0;
     int smoothed_stretches = 0;

@@ -30,6 +30,12 @@ enum class SearchMethod { jps, astar };
 /// Everything that shapes a plan. Defaults in brackets.
 struct PlannerParams {
     double clearance_m = 1.2;   ///< [1.2] required distance from any blocked cell (half width + margin)
+    /// [2.0] preferred clearance, metres: every off-road search is repeated on a grid with this
+    /// clearance (ends joined by the shortest escape from the obstacle's vicinity), and that path
+    /// is taken when it is at most comfort_detour longer. Keeps routes off obstacles where there
+    /// is room, so corners can be rounded and smoothing has space. <= clearance_m: off.
+    double comfort_clearance_m = 2.0;
+    double comfort_detour = 0.1;  ///< [0.1] accepted relative extra length of the comfort path (0..0.5)
     bool use_trails = true;     ///< [true] false: purely off-road (the paper's "without road network")
     SearchMethod search = SearchMethod::jps;                   ///< [jps] for the off-road legs
     trails::TrailMethod trail_method = trails::TrailMethod::graph;  ///< [graph]

@@ -3,6 +3,7 @@
 // corner cutting, with the octile heuristic and deterministic tie-breaking.
 
 #include <atomic>
+#include <limits>
 #include <cstddef>
 #include <memory>
 #include <string_view>
@@ -24,9 +25,15 @@ struct Cell {
 struct SearchLimits {
     double time_limit_s = 10.0;
     const std::atomic<bool>* cancel = nullptr;  ///< search stops soon after it becomes true
+    /// Expansions before the search gives up with SearchStatus::expansion_limit (deterministic,
+    /// unlike the time limit). Default: no limit.
+    std::size_t max_expanded = static_cast<std::size_t>(-1);
+    /// Paths longer than this (cells, octile units) are not wanted: the search ends with no_path
+    /// once every open node's f exceeds it. Default: no bound.
+    double max_cost_cells = std::numeric_limits<double>::infinity();
 };
 
-enum class SearchStatus { found, no_path, start_blocked, goal_blocked, time_limit, cancelled };
+enum class SearchStatus { found, no_path, start_blocked, goal_blocked, time_limit, cancelled, expansion_limit };
 
 std::string_view to_string(SearchStatus s);
 
