@@ -1,5 +1,6 @@
 # Qt Test suite of the desktop app: every tests/gui/test_*.cpp is one Qt Test executable
 # (one QObject test class with QTEST_MAIN), run by ctest under QT_QPA_PLATFORM=offscreen.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)  # imported targets are directory-scoped
 file(GLOB GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 file(GLOB GUI_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.hpp)
