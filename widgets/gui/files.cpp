@@ -1,0 +1,192 @@
+#include "gui/files.hpp"
+
+#include <exception>
+#include <memory>
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
+#include <QUndoStack>
+
+#include <gdal_priv.h>
+#include <ogrsf_frmts.h>
+
+#include "gui/commands.hpp"
+#include "offroad/common/error.hpp"
+#include "offroad/geo/gdal_env.hpp"
+#include "offroad/geo/vector_io.hpp"
+#include "offroad/map/classify.hpp"
+#include "offroad/route/export.hpp"
+
+namespace offroad::gui {
+
+namespace {
+QString tr(const char* s) { return QCoreApplication::translate("Files", s); }
+}  // namespace
+
+FileKind fileKind(const QString& path) {
+    const QString ext = QFileInfo(path).suffix().toLower();
+    static const QStringList raster = {"tif", "tiff", "vrt", "img", "jp2", "png", "jpg", "jpeg", "ecw", "sid", "asc"};
+    static const QStringList vector = {"geojson", "gpkg", "shp", "kml", "kmz", "gpx", "osm", "pbf", "gml", "fgb", "sqlite"};
+    if (raster.contains(ext)) return FileKind::raster;
+    if (vector.contains(ext)) return FileKind::vector;
+    if (ext == "offroad") return FileKind::project;
+    if (ext == "json") {
+        QFile f(path);
+        if (f.open(QIODevice::ReadOnly)) {
+            const QByteArray head = f.read(4096);
+            if (head.contains("\"offroad-planner-project\"")) return FileKind::project;
+            if (head.contains("\"FeatureCollection\"") || head.contains("\"Feature\"")) return FileKind::vector;
+        }
+    }
+    return FileKind::unknown;
+}
+
+QString rasterFileFilter() {
+    return tr("Rasters (*.tif *.tiff *.vrt *.img *.jp2 *.png *.jpg);;All files (*)");
+}
+QString vectorFileFilter() {
+    return tr("Vector files (*.geojson *.json *.gpkg *.shp *.kml *.gpx *.osm *.pbf *.fgb);;All files (*)");
+}
+
+route::RouteInfo routeInfo(const Session& session, const PlanOutcome& o) {
+    route::RouteInfo info;
+    const auto* frame = session.frame();
+    auto endpoint = [&](const planner::Pose& p) {
+        route::Endpoint e;
+        if (frame)
+            if (const auto ll = frame->planning_to_wgs84(p.position_m.x, p.position_m.y)) {
+                e.lon_deg = ll->x;
+                e.lat_deg = ll->y;
+            }
+        e.bearing_deg = p.bearing_deg;
+        return e;
+    };
+    info.start = endpoint(o.start);
+    info.goal = endpoint(o.goal);
+    const auto& s = o.settings;
+    const auto search = s.search == planner::SearchMethod::jps ? "jps" : "astar";
+    const auto method = !s.use_trails ? "none" : s.trail_method == trails::TrailMethod::graph ? "graph" : "wavefront";
+    info.parameters = {{"search", search},
+                       {"trail_method", method},
+                       {"use_trails", s.use_trails ? "true" : "false"},
+                       {"clearance_m", std::to_string(s.clearance_m())},
+                       {"vehicle", toString(s.model).toStdString()},
+                       {"min_turning_radius_m", std::to_string(s.min_turning_radius_m())},
+                       {"reverse", s.reverse ? "true" : "false"},
+                       {"offroad_cost_factor", std::to_string(s.offroad_cost_factor)},
+                       {"cell_size_m", std::to_string(frame ? frame->grid().cell_size_m : 0.0)},
+                       {"time_limit_s", std::to_string(s.time_limit_s)},
+                       {"drivable", s.drivable ? "true" : "false"}};
+    const auto& r = o.result;
+    info.metrics = {{"plan_time_s", r.times.get("total")},
+                    {"csd", r.metrics.csd},
+                    {"mod_m", r.metrics.mod_m},
+                    {"max_abs_curvature", r.metrics.max_abs_curvature},
+                    {"hybrid_astar_pieces", static_cast<double>(r.drivable.hybrid_pieces)},
+                    {"hybrid_astar_length_m", r.drivable.hybrid_length_m}};
+    info.generator = ("offroad-planner " + QCoreApplication::applicationVersion()).trimmed().toStdString();
+    return info;
+}
+
+namespace {
+QString exportRoute(const Session& session, const QString& path, bool gpx) {
+    const auto& o = session.lastOutcome();
+    if (!o || !o->result.ok() || o->result.route.empty()) return tr("No route to export: plan first (F5)");
+    if (!session.frame()) return tr("No map");
+    try {
+        const auto info = routeInfo(session, *o);
+        if (gpx) route::write_gpx(o->result.route, *session.frame(), info, path.toStdString());
+        else route::write_geojson(o->result.route, *session.frame(), info, path.toStdString());
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what()).section('\n', 0, 0);
+    }
+    return {};
+}
+}  // namespace
+
+QString exportRouteGeoJson(const Session& session, const QString& path) { return exportRoute(session, path, false); }
+QString exportRouteGpx(const Session& session, const QString& path) { return exportRoute(session, path, true); }
+
+QString exportAreas(const Session& session, const QString& path) {
+    const auto* frame = session.frame();
+    if (!frame) return tr("No map");
+    if (session.areas().empty()) return tr("There are no drawn areas to export");
+    geo::ensure_gdal();
+    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GeoJSON");
+    if (!drv) return tr("GDAL has no GeoJSON driver");
+    const QString tmp = path + ".part";
+    QFile::remove(tmp);
+    {
+        std::unique_ptr<GDALDataset> ds(drv->Create(tmp.toUtf8().constData(), 0, 0, 0, GDT_Unknown, nullptr));
+        if (!ds) return QStringLiteral("%1: %2").arg(path, tr("cannot be written"));
+        OGRSpatialReference wgs84 = geo::wgs84_lonlat();
+        char** opts = nullptr;
+        opts = CSLSetNameValue(opts, "RFC7946", "YES");
+        OGRLayer* layer = ds->CreateLayer("user_areas", &wgs84, wkbPolygon, opts);
+        CSLDestroy(opts);
+        if (!layer) return QStringLiteral("%1: %2").arg(path, tr("cannot create layer"));
+        OGRFieldDefn cls("class", OFTString);
+        layer->CreateField(&cls);
+        for (const auto& [id, area] : session.areas()) {
+            OGRLinearRing ring;
+            for (const auto& p : area.ring_m) {
+                const auto ll = frame->planning_to_wgs84(p.x, p.y);
+                if (!ll) return tr("An area cannot be converted to WGS 84");
+                ring.addPoint(ll->x, ll->y);
+            }
+            ring.closeRings();
+            OGRPolygon poly;
+            poly.addRing(&ring);
+            OGRFeature f(layer->GetLayerDefn());
+            f.SetField("class", std::string(map::to_string(area.kind)).c_str());
+            f.SetGeometry(&poly);
+            if (layer->CreateFeature(&f) != OGRERR_NONE)
+                return QStringLiteral("%1: %2").arg(path, tr("cannot write a feature"));
+        }
+    }
+    QFile::remove(path);
+    if (!QFile::rename(tmp, path)) return QStringLiteral("%1: %2").arg(path, tr("cannot be replaced"));
+    return {};
+}
+
+int importAreas(Session& session, const QString& path, QString* error) {
+    const auto* frame = session.frame();
+    if (!frame) {
+        if (error) *error = tr("Open a map before importing areas");
+        return 0;
+    }
+    std::vector<geo::VectorFeature> features;
+    common::Diagnostics diag;
+    try {
+        features = geo::read_vector_file(path.toStdString(), *frame, 0.0, diag);
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromUtf8(e.what()).section('\n', 0, 0);
+        return 0;
+    }
+    std::vector<UserArea> areas;
+    for (const auto& f : features) {
+        map::FeatureClass kind = map::FeatureClass::restricted;
+        if (auto it = f.tags.find("class"); it != f.tags.end()) {
+            if (it->second == "passable") kind = map::FeatureClass::passable;
+        } else if (const auto c = map::classify_by_tags(f.tags); c && c->cls == map::FeatureClass::passable) {
+            kind = map::FeatureClass::passable;
+        }
+        for (const auto& poly : f.polygons) {
+            if (poly.empty() || poly.front().size() < 3) continue;
+            geo::Ring ring = poly.front();  // outer ring; drawn areas have no holes
+            if (ring.size() > 3 && ring.front().x == ring.back().x && ring.front().y == ring.back().y) ring.pop_back();
+            areas.push_back({kind, std::move(ring)});
+        }
+    }
+    if (areas.empty()) {
+        if (error) *error = QStringLiteral("%1: %2").arg(path, tr("no polygon inside the map"));
+        return 0;
+    }
+    auto* macro = new QUndoCommand(tr("Import %1 areas").arg(areas.size()));
+    for (auto& a : areas) new AddAreaCommand(session, std::move(a), macro);
+    session.undoStack()->push(macro);
+    return static_cast<int>(areas.size());
+}
+
+}  // namespace offroad::gui

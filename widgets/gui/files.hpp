@@ -1,0 +1,33 @@
+#pragma once
+// File operations of the desktop app: route export (the CLI's GeoJSON/GPX writers), user-area
+// export/import as GeoJSON, and telling raster, vector and project files apart.
+
+#include <QString>
+#include <QStringList>
+
+#include "gui/session.hpp"
+#include "offroad/route/route.hpp"
+
+namespace offroad::gui {
+
+enum class FileKind { raster, vector, project, unknown };
+/// By extension (and, for .json, by a look at the content).
+FileKind fileKind(const QString& path);
+QString rasterFileFilter();
+QString vectorFileFilter();
+
+/// What the route files carry beside the geometry (as the CLI writes it).
+route::RouteInfo routeInfo(const Session& session, const PlanOutcome& outcome);
+
+/// Writes the last route; returns an empty string on success, else one line.
+QString exportRouteGeoJson(const Session& session, const QString& path);
+QString exportRouteGpx(const Session& session, const QString& path);
+
+/// Writes the user areas as a GeoJSON FeatureCollection (WGS 84) with a "class" property
+/// (restricted or passable); empty on success, else one line.
+QString exportAreas(const Session& session, const QString& path);
+/// Reads polygons of a vector file as user areas (class from a "class" property or the tags,
+/// else keep-out), pushed as one undo step. Returns the number added; *error on failure.
+int importAreas(Session& session, const QString& path, QString* error);
+
+}  // namespace offroad::gui

@@ -1,0 +1,146 @@
+#include "gui/layers_dock.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileInfo>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPainter>
+#include <QPixmap>
+#include <QPushButton>
+#include <QSlider>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "map/map_canvas.hpp"
+
+namespace offroad::gui {
+
+namespace {
+QIcon swatch(const QColor& c) {
+    QPixmap pm(14, 14);
+    pm.fill(c);
+    return QIcon(pm);
+}
+QString className(map::FeatureClass c) {
+    switch (c) {
+        case map::FeatureClass::trail: return QObject::tr("Trail");
+        case map::FeatureClass::road: return QObject::tr("Road");
+        case map::FeatureClass::obstacle: return QObject::tr("Obstacle (building)");
+        case map::FeatureClass::water: return QObject::tr("Water");
+        case map::FeatureClass::tree: return QObject::tr("Tree");
+        case map::FeatureClass::restricted: return QObject::tr("Restricted (keep-out)");
+        case map::FeatureClass::passable: return QObject::tr("Passable");
+    }
+    return {};
+}
+}  // namespace
+
+LayersDock::LayersDock(Session& session, mapview::MapCanvas& canvas, QWidget* parent)
+    : QWidget(parent), session_(session), canvas_(canvas) {
+    auto* layout = new QVBoxLayout(this);
+    table_ = new QTableWidget(0, 3);
+    table_->setObjectName("layerTable");
+    table_->setHorizontalHeaderLabels({tr("Layer"), tr("Features"), tr("Class")});
+    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+    table_->verticalHeader()->setVisible(false);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setToolTip(tr("Vector layers: classified by their tags, or forced to a class"));
+    layout->addWidget(table_, 1);
+    auto* buttons = new QHBoxLayout;
+    auto* add = new QPushButton(tr("&Add layer…"));
+    auto* remove = new QPushButton(tr("&Remove"));
+    remove->setToolTip(tr("Remove the selected layer from the map"));
+    buttons->addWidget(add);
+    buttons->addWidget(remove);
+    layout->addLayout(buttons);
+    connect(add, &QPushButton::clicked, this, &LayersDock::addLayerRequested);
+    connect(remove, &QPushButton::clicked, this, [this] {
+        const int r = table_->currentRow();
+        QList<LayerSpec> layers = session_.layers();
+        if (r < 0 || r >= layers.size()) return;
+        layers.removeAt(r);
+        session_.setLayers(layers);
+    });
+
+    auto* legend = new QGroupBox(tr("Legend (show/hide)"));
+    auto* ll = new QVBoxLayout(legend);
+    for (int i = 0; i < map::kFeatureClassCount; ++i) {
+        const auto cls = static_cast<map::FeatureClass>(i);
+        auto* cb = new QCheckBox(className(cls));
+        cb->setIcon(swatch(mapview::MapCanvas::classColour(cls)));
+        cb->setChecked(canvas_.classVisible(cls));
+        cb->setObjectName(QStringLiteral("legend_%1").arg(QString::fromStdString(std::string(map::to_string(cls)))));
+        connect(cb, &QCheckBox::toggled, this, [this, cls](bool on) { canvas_.setClassVisible(cls, on); });
+        ll->addWidget(cb);
+    }
+    layout->addWidget(legend);
+
+    auto* ov = new QGroupBox(tr("Intermediate map"));
+    auto* ol = new QVBoxLayout(ov);
+    overlay_ = new QCheckBox(tr("Show the class &overlay"));
+    overlay_->setObjectName("classOverlayToggle");
+    overlay_->setToolTip(tr("The planning grid's cell classes as a semi-transparent overlay"));
+    overlay_->setChecked(canvas_.classOverlayVisible());
+    connect(overlay_, &QCheckBox::toggled, this, [this](bool on) { canvas_.setClassOverlayVisible(on); });
+    ol->addWidget(overlay_);
+    auto* oh = new QHBoxLayout;
+    oh->addWidget(new QLabel(tr("Opacity:")));
+    opacity_ = new QSlider(Qt::Horizontal);
+    opacity_->setRange(0, 100);
+    opacity_->setValue(50);
+    opacity_->setToolTip(tr("Opacity of the class overlay"));
+    connect(opacity_, &QSlider::valueChanged, this, [this](int v) { canvas_.setClassOverlayOpacity(v / 100.0); });
+    oh->addWidget(opacity_);
+    ol->addLayout(oh);
+    layout->addWidget(ov);
+
+    connect(&session_, &Session::mapLoaded, this, &LayersDock::refresh);
+    refresh();
+}
+
+void LayersDock::refresh() {
+    const auto& status = session_.layerStatus();
+    table_->setRowCount(static_cast<int>(status.size()));
+    for (int r = 0; r < static_cast<int>(status.size()); ++r) {
+        const auto& st = status[static_cast<std::size_t>(r)];
+        auto* name = new QTableWidgetItem(QFileInfo(st.spec.path).fileName());
+        name->setToolTip(st.spec.path + (st.warning.isEmpty() ? QString() : "\n" + st.warning));
+        if (!st.warning.isEmpty()) name->setForeground(QColor(200, 100, 0));
+        table_->setItem(r, 0, name);
+        int total = 0;
+        QStringList parts;
+        for (int c = 0; c < map::kFeatureClassCount; ++c) {
+            total += st.features[static_cast<std::size_t>(c)];
+            if (st.features[static_cast<std::size_t>(c)] > 0)
+                parts << QStringLiteral("%1 %2").arg(st.features[static_cast<std::size_t>(c)])
+                             .arg(QString::fromStdString(std::string(map::to_string(static_cast<map::FeatureClass>(c)))));
+        }
+        auto* count = new QTableWidgetItem(st.warning.isEmpty() ? QString::number(total) : tr("%1 (!)").arg(total));
+        count->setToolTip(parts.join(", ") + (st.unclassified ? tr("; %1 unclassified").arg(st.unclassified) : QString()) +
+                          (st.warning.isEmpty() ? QString() : "\n" + st.warning));
+        table_->setItem(r, 1, count);
+        auto* combo = new QComboBox;
+        combo->addItem(tr("Auto (tags)"), -1);
+        for (int c = 0; c < map::kFeatureClassCount; ++c)
+            combo->addItem(swatch(mapview::MapCanvas::classColour(static_cast<map::FeatureClass>(c))),
+                           className(static_cast<map::FeatureClass>(c)), c);
+        combo->setCurrentIndex(st.spec.forced_class ? combo->findData(static_cast<int>(*st.spec.forced_class)) : 0);
+        combo->setToolTip(tr("Class of this layer's features: auto-classified by tags, or forced"));
+        connect(combo, &QComboBox::currentIndexChanged, this, [this, r, combo] {
+            QList<LayerSpec> layers = session_.layers();
+            if (r >= layers.size()) return;
+            const int v = combo->currentData().toInt();
+            layers[r].forced_class = v < 0 ? std::nullopt : std::optional(static_cast<map::FeatureClass>(v));
+            session_.setLayers(layers);
+        });
+        table_->setCellWidget(r, 2, combo);
+    }
+}
+
+}  // namespace offroad::gui

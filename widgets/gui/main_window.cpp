@@ -1,0 +1,812 @@
+#include "gui/main_window.hpp"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QCheckBox>
+#include <QElapsedTimer>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSaveFile>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTextStream>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QUndoView>
+#include <QUrl>
+
+#include "gui/commands.hpp"
+#include "gui/files.hpp"
+#include "gui/layers_dock.hpp"
+#include "gui/route_dock.hpp"
+#include "gui/scene_geo.hpp"
+#include "gui/scene_overlay.hpp"
+#include "gui/vehicle_dock.hpp"
+#include "map/map_canvas.hpp"
+
+namespace offroad::gui {
+
+namespace {
+constexpr int kMaxRecent = 8;
+
+QString cellClassName(map::CellClass c) {
+    return QString::fromStdString(std::string(map::to_string(c)));
+}
+
+QJsonObject poseJson(const geo::PlanningFrame& frame, const planner::Pose& p) {
+    QJsonObject o;
+    if (const auto ll = frame.planning_to_wgs84(p.position_m.x, p.position_m.y)) {
+        o["lon"] = ll->x;
+        o["lat"] = ll->y;
+    }
+    o["bearing_deg"] = p.bearing_deg ? QJsonValue(*p.bearing_deg) : QJsonValue();
+    return o;
+}
+
+std::optional<planner::Pose> poseFromJson(const geo::PlanningFrame& frame, const QJsonValue& v) {
+    if (!v.isObject()) return std::nullopt;
+    const QJsonObject o = v.toObject();
+    if (!o["lon"].isDouble() || !o["lat"].isDouble()) return std::nullopt;
+    const auto p = frame.wgs84_to_planning(o["lon"].toDouble(), o["lat"].toDouble());
+    if (!p) return std::nullopt;
+    planner::Pose pose{*p, std::nullopt};
+    if (o["bearing_deg"].isDouble()) pose.bearing_deg = normaliseBearing(o["bearing_deg"].toDouble());
+    return pose;
+}
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    setObjectName("MainWindow");
+    setWindowTitle(tr("offroad-planner"));
+    setAcceptDrops(true);
+    session_ = new Session(this);
+    canvas_ = new mapview::MapCanvas(this);
+    canvas_->setObjectName("mapCanvas");
+    canvas_->setFocusPolicy(Qt::StrongFocus);
+    canvas_->setMinimumSize(400, 300);
+    setCentralWidget(canvas_);
+    overlay_ = new SceneOverlay(*canvas_, *session_, this);
+
+    const MessageFn msg = [this](const QString& m) { showInfo(m); };
+    const ConfirmFn ask = [this](const QString& q) { return confirm(q); };
+    keep_out_tool_ = std::make_unique<PolygonTool>(*session_, *overlay_, map::FeatureClass::restricted, ask, msg);
+    passable_tool_ = std::make_unique<PolygonTool>(*session_, *overlay_, map::FeatureClass::passable, ask, msg);
+    start_tool_ = std::make_unique<PoseTool>(*session_, *overlay_, PoseRole::start, msg);
+    goal_tool_ = std::make_unique<PoseTool>(*session_, *overlay_, PoseRole::goal, msg);
+    select_tool_ = std::make_unique<SelectTool>(*session_, *overlay_, msg);
+
+    buildDocks();
+    buildActions();
+    buildStatusBar();
+
+    connect(session_, &Session::mapLoaded, this, &MainWindow::onMapLoaded);
+    connect(session_, &Session::mapFailed, this, &MainWindow::onMapFailed);
+    connect(session_, &Session::mapLoading, this, [this](const QString& path) {
+        showInfo(tr("Loading %1…").arg(QFileInfo(path).fileName()));
+    });
+    connect(session_, &Session::planError, this, &MainWindow::showError);
+    connect(session_, &Session::planProgress, this, [this](const QString& stage) {
+        statusBar()->showMessage(tr("Planning: %1…").arg(stage));
+    });
+    connect(session_, &Session::planFinished, this, [this] {
+        const auto& o = session_->lastOutcome();
+        if (o && o->result.ok()) {
+            last_error_.clear();
+            showInfo(tr("Route planned: %1 m in %2 s").arg(o->result.route.length_m(), 0, 'f', 1).arg(o->wall_s, 0, 'f', 2));
+        }
+    });
+    connect(session_, &Session::mapCellsChanged, this, [this](const map::CellWindow& w) {
+        if (const auto* b = session_->builder()) canvas_->updateClassOverlay(*b, w);
+    });
+    connect(canvas_, &mapview::MapCanvas::cursorMoved, this, &MainWindow::onCursor);
+    connect(canvas_, &mapview::MapCanvas::viewChanged, this, &MainWindow::updateScale);
+    connect(canvas_, &mapview::MapCanvas::filesDropped, this, &MainWindow::openFiles);
+    connect(canvas_, &mapview::MapCanvas::backgroundProgress, this, [this](int percent, const QString& what) {
+        if (percent < 100) statusBar()->showMessage(tr("%1 %2%").arg(what).arg(percent), 2000);
+    });
+
+    QSettings settings;
+    const PlannerSettings ps = PlannerSettings::load(settings);
+    vehicle_dock_->setSettings(ps);
+    session_->setSettings(ps);
+    session_->setAutoReplan(settings.value("planner/auto_replan", false).toBool());
+    action("actionAutoReplan")->setChecked(session_->autoReplan());
+    resize(1280, 800);
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+    rebuildRecentMenu();
+    setTool(ToolKind::navigate);
+}
+
+MainWindow::~MainWindow() {
+    canvas_->setTool(nullptr);
+}
+
+// --- construction ------------------------------------------------------------------------------
+
+void MainWindow::buildDocks() {
+    auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    layers_dock_ = new LayersDock(*session_, *canvas_);
+    auto* layers = dock(tr("Layers"), "layersDock", layers_dock_, Qt::LeftDockWidgetArea);
+    auto* history = dock(tr("History"), "historyDock", new QUndoView(session_->undoStack()), Qt::LeftDockWidgetArea);
+    tabifyDockWidget(layers, history);
+    layers->raise();
+    vehicle_dock_ = new VehicleDock;
+    dock(tr("Vehicle & planner"), "vehicleDock", vehicle_dock_, Qt::RightDockWidgetArea);
+    route_dock_ = new RouteDock(*session_);
+    dock(tr("Route"), "routeDock", route_dock_, Qt::RightDockWidgetArea);
+    connect(layers_dock_, &LayersDock::addLayerRequested, this, [this] { action("actionAddLayer")->trigger(); });
+    connect(vehicle_dock_, &VehicleDock::settingsEdited, this, [this](const PlannerSettings& s) {
+        const QString bad = s.validate();
+        if (!bad.isEmpty()) {
+            showError(bad);
+            return;
+        }
+        session_->setSettings(s);
+        QSettings settings;
+        s.save(settings);
+    });
+    connect(route_dock_, &RouteDock::planRequested, this, &MainWindow::plan);
+    connect(route_dock_, &RouteDock::cancelRequested, this, &MainWindow::cancelPlan);
+}
+
+void MainWindow::buildActions() {
+    auto make = [this](const QString& text, const QString& name, const QKeySequence& key, auto slot) {
+        auto* a = new QAction(text, this);
+        a->setObjectName(name);
+        if (!key.isEmpty()) a->setShortcut(key);
+        connect(a, &QAction::triggered, this, slot);
+        addAction(a);
+        return a;
+    };
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(make(tr("&Open Map…"), "actionOpenMap", QKeySequence::Open, [this] {
+        const QString p = QFileDialog::getOpenFileName(this, tr("Open map (raster or project)"), QString(),
+                                                       rasterFileFilter() + ";;" + tr("Projects (*.offroad)"));
+        if (!p.isEmpty()) openFiles({p});
+    }));
+    file->addAction(make(tr("&Add Layer…"), "actionAddLayer", QKeySequence(tr("Ctrl+L")), [this] {
+        const QStringList p = QFileDialog::getOpenFileNames(this, tr("Add vector layers"), QString(), vectorFileFilter());
+        if (!p.isEmpty()) addLayers(p);
+    }));
+    file->addAction(make(tr("Open &Demo Map"), "actionOpenDemo", QKeySequence(), [this] { openDemo(); }));
+    recent_menu_ = file->addMenu(tr("&Recent Files"));
+    file->addSeparator();
+    file->addAction(make(tr("&Save Project…"), "actionSaveProject", QKeySequence::Save, [this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Save project"), QString(), tr("Projects (*.offroad)"));
+        if (!p.isEmpty()) saveProject(p);
+    }));
+    file->addSeparator();
+    file->addAction(make(tr("Export Route as &GeoJSON…"), "actionExportGeoJson", QKeySequence(tr("Ctrl+E")), [this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export route"), "route.geojson", tr("GeoJSON (*.geojson)"));
+        if (!p.isEmpty()) exportRoute(p, false);
+    }));
+    file->addAction(make(tr("Export Route as G&PX…"), "actionExportGpx", QKeySequence(tr("Ctrl+Shift+E")), [this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export route"), "route.gpx", tr("GPX (*.gpx)"));
+        if (!p.isEmpty()) exportRoute(p, true);
+    }));
+    file->addAction(make(tr("E&xport Areas…"), "actionExportAreas", QKeySequence(), [this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export drawn areas"), "areas.geojson", tr("GeoJSON (*.geojson)"));
+        if (!p.isEmpty()) exportAreas(p);
+    }));
+    file->addAction(make(tr("&Import Areas…"), "actionImportAreas", QKeySequence(), [this] {
+        const QString p = QFileDialog::getOpenFileName(this, tr("Import areas"), QString(), vectorFileFilter());
+        if (!p.isEmpty()) importAreas(p);
+    }));
+    file->addSeparator();
+    file->addAction(make(tr("&Quit"), "actionQuit", QKeySequence::Quit, [this] { close(); }));
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = session_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName("actionUndo");
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = session_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName("actionRedo");
+    redo->setShortcuts({QKeySequence::Redo, QKeySequence(tr("Ctrl+Y"))});
+    addAction(undo);
+    addAction(redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(make(tr("&Delete Selected Vertex or Area\tDel"), "actionDelete", QKeySequence(), [this] {
+        if (tool_kind_ == ToolKind::select) select_tool_->deleteSelection();
+    }));
+    edit->addAction(make(tr("&Close Polygon\tEnter"), "actionClosePolygon", QKeySequence(), [this] {
+        if (tool_kind_ == ToolKind::keep_out) keep_out_tool_->finish();
+        if (tool_kind_ == ToolKind::passable) passable_tool_->finish();
+    }));
+    edit->addAction(make(tr("Clear &Start and Goal"), "actionClearPoses", QKeySequence(), [this] {
+        auto* m = new QUndoCommand(tr("Clear start and goal"));
+        new SetPoseCommand(*session_, PoseRole::start, std::nullopt, m);
+        new SetPoseCommand(*session_, PoseRole::goal, std::nullopt, m);
+        session_->undoStack()->push(m);
+    }));
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    QToolBar* bar = addToolBar(tr("Tools"));
+    bar->setObjectName("toolsToolBar");
+    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    tool_group_ = new QActionGroup(this);
+    auto tool = [&](const QString& text, const QString& name, const QKeySequence& key, ToolKind kind, const QString& tip) {
+        QAction* a = make(text, name, key, [this, kind] { setTool(kind); });
+        a->setCheckable(true);
+        a->setToolTip(tip + " (" + key.toString(QKeySequence::NativeText) + ")");
+        a->setData(static_cast<int>(kind));
+        tool_group_->addAction(a);
+        tools->addAction(a);
+        bar->addAction(a);
+    };
+    tool(tr("&Navigate"), "actionToolNavigate", QKeySequence(tr("N")), ToolKind::navigate, tr("Pan and zoom the map"));
+    tool(tr("&Edit Areas"), "actionToolSelect", QKeySequence(tr("E")), ToolKind::select,
+         tr("Select a polygon, drag its vertices, insert from mid-edge handles, Delete removes"));
+    tool(tr("&Keep-out Area"), "actionToolKeepOut", QKeySequence(tr("K")), ToolKind::keep_out,
+         tr("Draw a restricted polygon: click vertices, double-click or Enter closes"));
+    tool(tr("&Passable Area"), "actionToolPassable", QKeySequence(tr("P")), ToolKind::passable,
+         tr("Draw a passable polygon: click vertices, double-click or Enter closes"));
+    tool(tr("&Start"), "actionToolStart", QKeySequence(tr("S")), ToolKind::start,
+         tr("Press at the start and drag towards its heading"));
+    tool(tr("&Goal"), "actionToolGoal", QKeySequence(tr("G")), ToolKind::goal,
+         tr("Press at the goal and drag towards its heading"));
+    bar->addSeparator();
+
+    QMenu* planm = menuBar()->addMenu(tr("&Plan"));
+    QAction* planA = make(tr("&Plan Route"), "actionPlan", QKeySequence(Qt::Key_F5), [this] { plan(); });
+    planA->setToolTip(tr("Plan a route from the start to the goal (F5)"));
+    QAction* cancelA = make(tr("&Cancel Planning"), "actionCancelPlan", QKeySequence(Qt::SHIFT | Qt::Key_F5), [this] { cancelPlan(); });
+    cancelA->setEnabled(false);
+    QAction* autoA = make(tr("&Re-plan When a Pose Moves"), "actionAutoReplan", QKeySequence(), [this](bool on) {
+        session_->setAutoReplan(on);
+        QSettings().setValue("planner/auto_replan", on);
+    });
+    autoA->setCheckable(true);
+    planm->addAction(planA);
+    planm->addAction(cancelA);
+    planm->addSeparator();
+    planm->addAction(autoA);
+    bar->addAction(planA);
+    bar->addAction(cancelA);
+    connect(session_, &Session::idleChanged, this, [this, cancelA] { cancelA->setEnabled(session_->planning()); });
+    connect(session_, &Session::planStarted, this, [cancelA] { cancelA->setEnabled(true); });
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(make(tr("&Fit Map"), "actionFit", QKeySequence(tr("Ctrl+0")), [this] { canvas_->fitToMap(); }));
+    view->addAction(make(tr("Zoom &In"), "actionZoomIn", QKeySequence::ZoomIn, [this] {
+        canvas_->zoomBy(1.25, QPointF(canvas_->viewport()->rect().center()));
+    }));
+    view->addAction(make(tr("Zoom &Out"), "actionZoomOut", QKeySequence::ZoomOut, [this] {
+        canvas_->zoomBy(1 / 1.25, QPointF(canvas_->viewport()->rect().center()));
+    }));
+    QAction* overlayA = make(tr("&Class Overlay"), "actionClassOverlay", QKeySequence(tr("Ctrl+M")), [this](bool on) {
+        canvas_->setClassOverlayVisible(on);
+        layers_dock_->overlayToggle()->setChecked(on);
+    });
+    overlayA->setCheckable(true);
+    overlayA->setChecked(canvas_->classOverlayVisible());
+    connect(layers_dock_->overlayToggle(), &QAbstractButton::toggled, overlayA, &QAction::setChecked);
+    view->addAction(overlayA);
+    view->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+    view->addAction(bar->toggleViewAction());
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(make(tr("&Keyboard Shortcuts"), "actionShortcuts", QKeySequence::HelpContents, [this] {
+        QMessageBox::information(
+            this, tr("Keyboard shortcuts"),
+            tr("<table>"
+               "<tr><td>Ctrl+O / Ctrl+L</td><td>open map / add layer</td></tr>"
+               "<tr><td>N E K P S G</td><td>navigate, edit areas, keep-out, passable, start, goal</td></tr>"
+               "<tr><td>click, double-click / Enter</td><td>add vertex, close polygon</td></tr>"
+               "<tr><td>Backspace / Esc</td><td>remove last vertex / cancel polygon</td></tr>"
+               "<tr><td>Del</td><td>delete selected vertex or area</td></tr>"
+               "<tr><td>press-drag</td><td>place start/goal and set its bearing</td></tr>"
+               "<tr><td>F5 / Shift+F5, Esc</td><td>plan / cancel planning</td></tr>"
+               "<tr><td>Ctrl+Z / Ctrl+Shift+Z</td><td>undo / redo</td></tr>"
+               "<tr><td>Ctrl+E / Ctrl+Shift+E</td><td>export GeoJSON / GPX</td></tr>"
+               "<tr><td>arrows, +/-, Ctrl+0</td><td>pan, zoom, fit</td></tr></table>"));
+    }));
+    help->addAction(make(tr("&About"), "actionAbout", QKeySequence(), [this] {
+        QMessageBox::about(this, tr("About offroad-planner"),
+                           tr("offroad-planner %1\nOffline route planning for off-road vehicles.")
+                               .arg(QCoreApplication::applicationVersion()));
+    }));
+}
+
+void MainWindow::buildStatusBar() {
+    auto label = [this](const QString& name, const QString& tip, int min_width) {
+        auto* l = new QLabel;
+        l->setObjectName(name);
+        l->setToolTip(tip);
+        l->setMinimumWidth(min_width);
+        statusBar()->addPermanentWidget(l);
+        return l;
+    };
+    lonlat_label_ = label("statusLonLat", tr("Cursor latitude, longitude (WGS 84, decimal degrees)"), 170);
+    dms_label_ = label("statusDms", tr("Cursor position in degrees, minutes, seconds"), 200);
+    cell_label_ = label("statusCell", tr("Grid cell (column, row) under the cursor and its class"), 150);
+    scale_label_ = label("statusScale", tr("Map scale at 96 dpi"), 90);
+}
+
+// --- tools -------------------------------------------------------------------------------------
+
+void MainWindow::setConfirm(ConfirmFn c) { confirm_ = std::move(c); }
+
+bool MainWindow::confirm(const QString& question) {
+    if (confirm_) return confirm_(question);
+    return QMessageBox::question(this, tr("offroad-planner"), question, QMessageBox::Yes | QMessageBox::No,
+                                 QMessageBox::No) == QMessageBox::Yes;
+}
+
+PolygonTool& MainWindow::polygonTool(map::FeatureClass kind) {
+    return kind == map::FeatureClass::passable ? *passable_tool_ : *keep_out_tool_;
+}
+
+void MainWindow::setTool(ToolKind kind) {
+    tool_kind_ = kind;
+    mapview::CanvasTool* t = nullptr;
+    switch (kind) {
+        case ToolKind::navigate: t = nullptr; break;
+        case ToolKind::select: t = select_tool_.get(); break;
+        case ToolKind::keep_out: t = keep_out_tool_.get(); break;
+        case ToolKind::passable: t = passable_tool_.get(); break;
+        case ToolKind::start: t = start_tool_.get(); break;
+        case ToolKind::goal: t = goal_tool_.get(); break;
+    }
+    canvas_->setTool(t);
+    for (QAction* a : tool_group_->actions())
+        if (a->data().toInt() == static_cast<int>(kind)) a->setChecked(true);
+    canvas_->setFocus();
+}
+
+QAction* MainWindow::action(const QString& name) const { return findChild<QAction*>(name); }
+
+// --- files -------------------------------------------------------------------------------------
+
+void MainWindow::openFiles(const QStringList& paths) {
+    QString raster;
+    QString project;
+    QStringList vectors;
+    for (const QString& p : paths) {
+        if (!QFileInfo::exists(p)) {
+            showError(tr("%1: no such file").arg(p));
+            continue;
+        }
+        switch (fileKind(p)) {
+            case FileKind::raster:
+                if (raster.isEmpty()) raster = p;
+                break;
+            case FileKind::project: project = p; break;
+            case FileKind::vector: vectors << p; break;
+            case FileKind::unknown: showError(tr("%1: not a raster, vector layer or project").arg(p)); break;
+        }
+    }
+    if (!project.isEmpty()) {
+        openProject(project);
+        return;
+    }
+    if (!raster.isEmpty()) {
+        QList<LayerSpec> layers;
+        for (const QString& v : vectors) layers.append(LayerSpec{v, std::nullopt});
+        openMap(raster, layers);
+    } else if (!vectors.isEmpty()) {
+        addLayers(vectors);
+    }
+}
+
+void MainWindow::openMap(const QString& raster_path, const QList<LayerSpec>& layers) {
+    QString error;
+    if (!canvas_->openRaster(raster_path, &error)) {
+        showError(error.section('\n', 0, 0));
+        return;
+    }
+    canvas_->clearFeatures();
+    overlay_->clearAll();
+    session_->openMap(raster_path, layers);
+    setWindowTitle(tr("offroad-planner — %1").arg(QFileInfo(raster_path).fileName()));
+}
+
+void MainWindow::addLayers(const QStringList& paths) {
+    if (!session_->hasMap() && !session_->loading()) {
+        showError(tr("Open a map (raster) before adding layers"));
+        return;
+    }
+    session_->addLayers(paths);
+}
+
+bool MainWindow::openDemo() {
+    const QDir dir(demo_dir_);
+    if (demo_dir_.isEmpty() || !dir.exists("base.tif")) {
+        showError(tr("The demo map is missing (%1)").arg(dir.absoluteFilePath("base.tif")));
+        return false;
+    }
+    QList<LayerSpec> layers;
+    for (const char* name : {"trails", "roads", "rivers", "water", "buildings", "trees"})
+        if (dir.exists(QString(name) + ".geojson"))
+            layers.append(LayerSpec{dir.absoluteFilePath(QString(name) + ".geojson"), std::nullopt});
+    demo_poses_pending_ = true;
+    openMap(dir.absoluteFilePath("base.tif"), layers);
+    return true;
+}
+
+void MainWindow::onMapLoaded() {
+    const auto* b = session_->builder();
+    if (canvas_->rasterPath() != session_->rasterPath()) {
+        QString error;
+        canvas_->openRaster(session_->rasterPath(), &error);
+    }
+    if (b) {
+        canvas_->setFeatures(*b);
+        canvas_->setClassOverlay(*b);
+    }
+    addRecent(session_->rasterPath());
+    int warnings = 0;
+    for (const auto& st : session_->layerStatus())
+        if (!st.warning.isEmpty()) {
+            ++warnings;
+            showError(QStringLiteral("%1: %2").arg(QFileInfo(st.spec.path).fileName(), st.warning));
+        }
+    if (warnings == 0) {
+        last_error_.clear();
+        showInfo(tr("Map loaded: %1 (%2 layers, %3 × %4 cells of %5 m)")
+                     .arg(QFileInfo(session_->rasterPath()).fileName())
+                     .arg(session_->layers().size())
+                     .arg(session_->frame()->grid().width)
+                     .arg(session_->frame()->grid().height)
+                     .arg(session_->frame()->grid().cell_size_m, 0, 'g', 3));
+    }
+    if (demo_poses_pending_) {
+        demo_poses_pending_ = false;
+        // The demo's keep-out area as an editable user area (drawn, undoable, exported).
+        const QString restricted = QDir(demo_dir_).absoluteFilePath("restricted.geojson");
+        if (QFileInfo::exists(restricted)) {
+            QString err;
+            gui::importAreas(*session_, restricted, &err);
+        }
+        QFile f(QDir(demo_dir_).absoluteFilePath("pairs.csv"));
+        if (f.open(QIODevice::ReadOnly | QIODevice::Text)) {
+            QTextStream in(&f);
+            in.readLine();
+            const QStringList v = in.readLine().split(',');
+            const auto* frame = session_->frame();
+            if (v.size() == 6 && frame) {
+                auto pose = [&](int i) -> std::optional<planner::Pose> {
+                    const auto p = frame->wgs84_to_planning(v[i].toDouble(), v[i + 1].toDouble());
+                    if (!p) return std::nullopt;
+                    planner::Pose pose{*p, std::nullopt};
+                    bool ok = false;
+                    const double b = v[i + 2].toDouble(&ok);
+                    if (ok) pose.bearing_deg = normaliseBearing(b);
+                    return pose;
+                };
+                auto* m = new QUndoCommand(tr("Demo start and goal"));
+                new SetPoseCommand(*session_, PoseRole::start, pose(0), m);
+                new SetPoseCommand(*session_, PoseRole::goal, pose(3), m);
+                session_->undoStack()->push(m);
+            }
+        }
+    }
+    applyPendingProject();
+    if (plan_when_loaded_) {
+        plan_when_loaded_ = false;
+        plan();
+    }
+}
+
+void MainWindow::onMapFailed(const QString& error) {
+    demo_poses_pending_ = false;
+    pending_project_.reset();
+    plan_when_loaded_ = false;
+    showError(error);
+    // The canvas may show a raster the session could not load: go back to the session's map.
+    if (canvas_->rasterPath() != session_->rasterPath()) {
+        if (session_->hasMap()) {
+            QString e;
+            canvas_->openRaster(session_->rasterPath(), &e);
+            if (const auto* b = session_->builder()) {
+                canvas_->setFeatures(*b);
+                canvas_->setClassOverlay(*b);
+            }
+            setWindowTitle(tr("offroad-planner — %1").arg(QFileInfo(session_->rasterPath()).fileName()));
+        } else {
+            canvas_->closeRaster();
+            setWindowTitle(tr("offroad-planner"));
+        }
+    }
+    overlay_->rebuildAreas();
+    overlay_->rebuildPoses();
+    overlay_->rebuildRoute();
+}
+
+bool MainWindow::exportRoute(const QString& path, bool gpx) {
+    const QString err = gpx ? exportRouteGpx(*session_, path) : exportRouteGeoJson(*session_, path);
+    if (!err.isEmpty()) {
+        showError(err);
+        return false;
+    }
+    showInfo(tr("Wrote %1").arg(path));
+    return true;
+}
+
+bool MainWindow::exportAreas(const QString& path) {
+    const QString err = gui::exportAreas(*session_, path);
+    if (!err.isEmpty()) {
+        showError(err);
+        return false;
+    }
+    showInfo(tr("Wrote %1 areas to %2").arg(session_->areas().size()).arg(path));
+    return true;
+}
+
+bool MainWindow::importAreas(const QString& path) {
+    QString err;
+    const int n = gui::importAreas(*session_, path, &err);
+    if (n == 0) {
+        showError(err);
+        return false;
+    }
+    showInfo(tr("Imported %1 areas from %2").arg(n).arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+bool MainWindow::saveProject(const QString& path) {
+    const auto* frame = session_->frame();
+    if (!frame) {
+        showError(tr("Nothing to save: open a map first"));
+        return false;
+    }
+    QJsonObject o;
+    o["format"] = "offroad-planner-project";
+    o["version"] = 1;
+    o["raster"] = session_->rasterPath();
+    QJsonArray layers;
+    for (const auto& l : session_->layers()) {
+        QJsonObject lo;
+        lo["path"] = l.path;
+        lo["class"] = l.forced_class ? QString::fromStdString(std::string(map::to_string(*l.forced_class))) : "auto";
+        layers.append(lo);
+    }
+    o["layers"] = layers;
+    QJsonArray areas;
+    for (const auto& [id, a] : session_->areas()) {
+        QJsonObject ao;
+        ao["class"] = QString::fromStdString(std::string(map::to_string(a.kind)));
+        QJsonArray ring;
+        for (const auto& p : a.ring_m)
+            if (const auto ll = frame->planning_to_wgs84(p.x, p.y)) ring.append(QJsonArray{ll->x, ll->y});
+        ao["ring_lonlat"] = ring;
+        areas.append(ao);
+    }
+    o["areas"] = areas;
+    if (const auto& s = session_->pose(PoseRole::start)) o["start"] = poseJson(*frame, *s);
+    if (const auto& g = session_->pose(PoseRole::goal)) o["goal"] = poseJson(*frame, *g);
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson()) < 0 || !f.commit()) {
+        showError(tr("%1: cannot be written").arg(path));
+        return false;
+    }
+    addRecent(path);
+    showInfo(tr("Saved %1").arg(path));
+    return true;
+}
+
+void MainWindow::openProject(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        showError(tr("%1: cannot be read").arg(path));
+        return;
+    }
+    QJsonParseError perr;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &perr);
+    const QJsonObject o = doc.object();
+    if (perr.error != QJsonParseError::NoError || o["format"].toString() != "offroad-planner-project") {
+        showError(tr("%1: not an offroad-planner project").arg(path));
+        return;
+    }
+    const QDir base = QFileInfo(path).absoluteDir();
+    auto resolve = [&](const QString& p) { return QDir::isAbsolutePath(p) ? p : base.absoluteFilePath(p); };
+    QList<LayerSpec> layers;
+    for (const QJsonValue& v : o["layers"].toArray()) {
+        const QJsonObject lo = v.toObject();
+        LayerSpec spec{resolve(lo["path"].toString()), std::nullopt};
+        spec.forced_class = map::feature_class_from_string(lo["class"].toString().toStdString());
+        layers.append(spec);
+    }
+    pending_project_ = o;
+    addRecent(path);
+    openMap(resolve(o["raster"].toString()), layers);
+}
+
+void MainWindow::applyPendingProject() {
+    if (!pending_project_) return;
+    const QJsonObject o = *pending_project_;
+    pending_project_.reset();
+    const auto* frame = session_->frame();
+    if (!frame) return;
+    auto* m = new QUndoCommand(tr("Open project"));
+    for (const QJsonValue& v : o["areas"].toArray()) {
+        const QJsonObject ao = v.toObject();
+        UserArea a;
+        a.kind = ao["class"].toString() == "passable" ? map::FeatureClass::passable : map::FeatureClass::restricted;
+        for (const QJsonValue& pv : ao["ring_lonlat"].toArray()) {
+            const QJsonArray ll = pv.toArray();
+            if (const auto p = frame->wgs84_to_planning(ll.at(0).toDouble(), ll.at(1).toDouble())) a.ring_m.push_back(*p);
+        }
+        if (a.ring_m.size() >= 3) new AddAreaCommand(*session_, std::move(a), m);
+    }
+    if (const auto s = poseFromJson(*frame, o["start"])) new SetPoseCommand(*session_, PoseRole::start, s, m);
+    if (const auto g = poseFromJson(*frame, o["goal"])) new SetPoseCommand(*session_, PoseRole::goal, g, m);
+    if (m->childCount() > 0) {
+        session_->undoStack()->push(m);
+        session_->undoStack()->setClean();
+    } else {
+        delete m;
+    }
+}
+
+void MainWindow::addRecent(const QString& path) {
+    QSettings s;
+    QStringList list = s.value("recentFiles").toStringList();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    list.removeAll(abs);
+    list.prepend(abs);
+    while (list.size() > kMaxRecent) list.removeLast();
+    s.setValue("recentFiles", list);
+    rebuildRecentMenu();
+}
+
+QStringList MainWindow::recentFiles() const { return QSettings().value("recentFiles").toStringList(); }
+
+void MainWindow::rebuildRecentMenu() {
+    recent_menu_->clear();
+    const QStringList list = recentFiles();
+    int i = 1;
+    for (const QString& p : list) {
+        QAction* a = recent_menu_->addAction(QStringLiteral("&%1 %2").arg(i++).arg(QFileInfo(p).fileName()));
+        a->setToolTip(p);
+        connect(a, &QAction::triggered, this, [this, p] { openFiles({p}); });
+    }
+    recent_menu_->setEnabled(!list.isEmpty());
+}
+
+// --- planning ----------------------------------------------------------------------------------
+
+bool MainWindow::plan() {
+    QString why;
+    if (!session_->plan(&why)) return false;  // planError shows why
+    return true;
+}
+
+void MainWindow::cancelPlan() {
+    if (!session_->planning()) return;
+    session_->cancelPlan();
+    showInfo(tr("Cancelling…"));
+}
+
+// --- status bar --------------------------------------------------------------------------------
+
+void MainWindow::onCursor(QPointF scene) {
+    const auto* frame = session_->frame();
+    const auto ll = canvas_->sceneToLonLat(scene);
+    if (!ll) {
+        lonlat_label_->clear();
+        dms_label_->clear();
+        cell_label_->clear();
+        return;
+    }
+    lonlat_label_->setText(formatDecimal(ll->x(), ll->y()));
+    dms_label_->setText(formatDms(ll->x(), ll->y()));
+    if (!frame) {
+        cell_label_->clear();
+        return;
+    }
+    const auto p = toPlanning(*frame, scene);
+    int c = 0, r = 0;
+    const auto cls = p ? session_->cellClassAt(*p, &c, &r) : std::nullopt;
+    if (p && cls) cell_label_->setText(tr("cell %1, %2: %3").arg(c).arg(r).arg(cellClassName(*cls)));
+    else if (p) cell_label_->setText(tr("cell %1, %2").arg(c).arg(r));
+    else cell_label_->clear();
+}
+
+void MainWindow::updateScale() {
+    const double n = canvas_->scaleDenominator();
+    scale_label_->setText(n > 0 ? tr("1:%1").arg(QLocale().toString(qRound64(n))) : QString());
+}
+
+void MainWindow::showError(const QString& message) {
+    if (message.isEmpty()) return;
+    last_error_ = message;
+    route_dock_->showError(message);
+    statusBar()->showMessage(message, 15000);
+}
+
+void MainWindow::showInfo(const QString& message) { statusBar()->showMessage(message, 8000); }
+
+// --- settle / screenshot -----------------------------------------------------------------------
+
+bool MainWindow::settled() const {
+    return session_->idle() && !session_->loading() && !session_->planning() && session_->areasApplied() &&
+           !canvas_->tilesPending();
+}
+
+void MainWindow::whenSettled(std::function<void(bool)> then, int timeout_ms) {
+    auto* timer = new QTimer(this);
+    auto elapsed = std::make_shared<QElapsedTimer>();
+    elapsed->start();
+    auto stable = std::make_shared<int>(0);
+    connect(timer, &QTimer::timeout, this, [this, timer, elapsed, stable, then, timeout_ms] {
+        // settled for a few consecutive polls (queued results and repaints get through)
+        *stable = settled() ? *stable + 1 : 0;
+        if (*stable >= 3 || elapsed->elapsed() > timeout_ms) {
+            timer->stop();
+            timer->deleteLater();
+            then(*stable >= 3);
+        }
+    });
+    timer->start(100);
+}
+
+bool MainWindow::saveScreenshot(const QString& png_path) {
+    const QPixmap pm = grab();
+    return !pm.isNull() && pm.save(png_path, "PNG");
+}
+
+// --- events ------------------------------------------------------------------------------------
+
+void MainWindow::keyPressEvent(QKeyEvent* event) {
+    if (event->key() == Qt::Key_Escape && session_->planning()) {
+        cancelPlan();
+        return;
+    }
+    QMainWindow::keyPressEvent(event);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (keep_out_tool_->vertexCount() >= 3 || passable_tool_->vertexCount() >= 3) {
+        if (!confirm(tr("Quit and discard the unfinished polygon?"))) {
+            event->ignore();
+            return;
+        }
+    }
+    session_->cancelPlan();
+    QSettings s;
+    s.setValue("window/geometry", saveGeometry());
+    s.setValue("window/state", saveState());
+    vehicle_dock_->settings().save(s);
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    QStringList paths;
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile()) paths << url.toLocalFile();
+    if (!paths.isEmpty()) {
+        event->acceptProposedAction();
+        openFiles(paths);
+    }
+}
+
+}  // namespace offroad::gui

@@ -1,0 +1,132 @@
+#pragma once
+// MainWindow: the desktop app's window — the map canvas in the centre, the Layers, Vehicle &
+// planner, Route and History docks, menus and toolbar with shortcuts, the status bar (cursor
+// lon/lat in decimal and DMS, grid cell and its class, map scale), files (open, add layer, drag
+// and drop, recent files, projects, exports) and QSettings persistence.
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include <QJsonObject>
+#include <QMainWindow>
+#include <QStringList>
+
+#include "gui/session.hpp"
+#include "gui/tools.hpp"
+
+class QAction;
+class QActionGroup;
+class QLabel;
+class QMenu;
+
+namespace offroad::mapview {
+class MapCanvas;
+}
+
+namespace offroad::gui {
+
+class LayersDock;
+class RouteDock;
+class SceneOverlay;
+class VehicleDock;
+
+enum class ToolKind { navigate, select, keep_out, passable, start, goal };
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Session& session() { return *session_; }
+    mapview::MapCanvas& canvas() { return *canvas_; }
+    SceneOverlay& overlay() { return *overlay_; }
+    RouteDock& routeDock() { return *route_dock_; }
+    VehicleDock& vehicleDock() { return *vehicle_dock_; }
+    LayersDock& layersDock() { return *layers_dock_; }
+    /// The last one-line error shown (Route dock and status bar); empty if none since the last
+    /// success.
+    QString lastError() const { return last_error_; }
+
+    /// Replaces the yes/no question box (tests answer without a modal dialog).
+    void setConfirm(ConfirmFn confirm);
+    void setTool(ToolKind kind);
+    ToolKind toolKind() const { return tool_kind_; }
+    PolygonTool& polygonTool(map::FeatureClass kind);
+
+    /// Opens rasters, projects and vector layers by kind (File ▸ Open, drag and drop, command line).
+    void openFiles(const QStringList& paths);
+    void openMap(const QString& raster_path, const QList<LayerSpec>& layers = {});
+    void addLayers(const QStringList& paths);
+    /// The bundled demo map with example poses and its keep-out area; false if it is missing.
+    bool openDemo();
+    void setDemoDir(const QString& dir) { demo_dir_ = dir; }
+    /// Plan as soon as the map (and its poses) are loaded.
+    void setPlanWhenLoaded(bool on) { plan_when_loaded_ = on; }
+    bool plan();
+    void cancelPlan();
+
+    bool exportRoute(const QString& path, bool gpx);
+    bool exportAreas(const QString& path);
+    bool importAreas(const QString& path);
+    bool saveProject(const QString& path);
+
+    /// Calls then(true) once the map, any plan and the canvas tiles are done, or then(false)
+    /// after timeout_ms.
+    void whenSettled(std::function<void(bool)> then, int timeout_ms = 180000);
+    bool settled() const;
+    bool saveScreenshot(const QString& png_path);
+
+    QAction* action(const QString& name) const;  ///< by objectName (tests)
+    QStringList recentFiles() const;
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void buildActions();
+    void buildDocks();
+    void buildStatusBar();
+    void onMapLoaded();
+    void onMapFailed(const QString& error);
+    void onCursor(QPointF scene);
+    void updateScale();
+    void showError(const QString& message);
+    void showInfo(const QString& message);
+    void addRecent(const QString& path);
+    void rebuildRecentMenu();
+    void openProject(const QString& path);
+    void applyPendingProject();
+    bool confirm(const QString& question);
+
+    Session* session_ = nullptr;
+    mapview::MapCanvas* canvas_ = nullptr;
+    SceneOverlay* overlay_ = nullptr;
+    LayersDock* layers_dock_ = nullptr;
+    VehicleDock* vehicle_dock_ = nullptr;
+    RouteDock* route_dock_ = nullptr;
+    std::unique_ptr<PolygonTool> keep_out_tool_;
+    std::unique_ptr<PolygonTool> passable_tool_;
+    std::unique_ptr<PoseTool> start_tool_;
+    std::unique_ptr<PoseTool> goal_tool_;
+    std::unique_ptr<SelectTool> select_tool_;
+    ToolKind tool_kind_ = ToolKind::navigate;
+    QActionGroup* tool_group_ = nullptr;
+    QMenu* recent_menu_ = nullptr;
+    QLabel* lonlat_label_ = nullptr;
+    QLabel* dms_label_ = nullptr;
+    QLabel* cell_label_ = nullptr;
+    QLabel* scale_label_ = nullptr;
+    ConfirmFn confirm_;
+    QString last_error_;
+    bool plan_when_loaded_ = false;
+    bool demo_poses_pending_ = false;
+    QString demo_dir_;
+    std::optional<QJsonObject> pending_project_;
+};
+
+}  // namespace offroad::gui

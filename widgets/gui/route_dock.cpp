@@ -1,0 +1,268 @@
+#include "gui/route_dock.hpp"
+
+#include <cmath>
+
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPainter>
+#include <QPixmap>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QTableWidget>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include "gui/commands.hpp"
+#include "gui/scene_geo.hpp"
+#include "gui/scene_overlay.hpp"
+
+namespace offroad::gui {
+
+namespace {
+
+const char* const kStages[] = {"prepare", "snap", "legs", "trail_routing", "direct", "drivable"};
+constexpr int kStageCount = 6;
+
+QString kindLabel(route::SegmentKind k) {
+    switch (k) {
+        case route::SegmentKind::trail: return QObject::tr("Trail");
+        case route::SegmentKind::offroad: return QObject::tr("Off-road grid");
+        case route::SegmentKind::hybrid_astar: return QObject::tr("Hybrid A*");
+        case route::SegmentKind::smoothed: return QObject::tr("Smoothed");
+    }
+    return {};
+}
+
+QIcon swatch(const QColor& c) {
+    QPixmap pm(24, 8);
+    pm.fill(Qt::transparent);
+    QPainter p(&pm);
+    p.fillRect(QRect(0, 1, 24, 6), c);
+    return QIcon(pm);
+}
+
+}  // namespace
+
+RouteDock::RouteDock(Session& session, QWidget* parent) : QWidget(parent), session_(session) {
+    auto* layout = new QVBoxLayout(this);
+    auto* buttons = new QHBoxLayout;
+    plan_ = new QPushButton(tr("&Plan (F5)"));
+    plan_->setObjectName("planButton");
+    plan_->setToolTip(tr("Plan a route from the start to the goal on a worker thread"));
+    cancel_ = new QPushButton(tr("&Cancel"));
+    cancel_->setObjectName("cancelButton");
+    cancel_->setToolTip(tr("Stop the running plan (Shift+F5)"));
+    cancel_->setEnabled(false);
+    buttons->addWidget(plan_);
+    buttons->addWidget(cancel_);
+    layout->addLayout(buttons);
+    connect(plan_, &QPushButton::clicked, this, &RouteDock::planRequested);
+    connect(cancel_, &QPushButton::clicked, this, &RouteDock::cancelRequested);
+
+    progress_ = new QProgressBar;
+    progress_->setRange(0, kStageCount);
+    progress_->setValue(0);
+    progress_->setFormat(tr("idle"));
+    layout->addWidget(progress_);
+
+    status_ = new QLabel(tr("No route yet"));
+    status_->setObjectName("routeStatus");
+    status_->setWordWrap(true);
+    status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(status_);
+
+    figures_ = new QTableWidget(0, 2);
+    figures_->setObjectName("routeFigures");
+    figures_->horizontalHeader()->setVisible(false);
+    figures_->verticalHeader()->setVisible(false);
+    figures_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    figures_->horizontalHeader()->setStretchLastSection(true);
+    figures_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    figures_->setSelectionMode(QAbstractItemView::NoSelection);
+    figures_->setMinimumHeight(200);
+    layout->addWidget(figures_, 1);
+
+    auto* poses = new QGroupBox(tr("Start and goal (lon, lat °, bearing ° from north)"));
+    auto* pl = new QFormLayout(poses);
+    pl->addRow(tr("Start:"), makePoseEditor(PoseRole::start));
+    pl->addRow(tr("Goal:"), makePoseEditor(PoseRole::goal));
+    layout->addWidget(poses);
+
+    connect(&session_, &Session::posesChanged, this, &RouteDock::refreshPoses);
+    connect(&session_, &Session::mapLoaded, this, &RouteDock::refreshPoses);
+    connect(&session_, &Session::planFinished, this, &RouteDock::refreshResult);
+    connect(&session_, &Session::planError, this, &RouteDock::showError);
+    connect(&session_, &Session::planProgress, this, &RouteDock::onProgress);
+    connect(&session_, &Session::planStarted, this, [this] {
+        plan_->setEnabled(false);
+        cancel_->setEnabled(true);
+        progress_->setValue(0);
+        progress_->setFormat(tr("starting…"));
+        status_->setText(tr("Planning…"));
+    });
+    connect(&session_, &Session::idleChanged, this, [this](bool) {
+        plan_->setEnabled(!session_.planning());
+        cancel_->setEnabled(session_.planning());
+        if (!session_.planning()) {
+            progress_->setValue(progress_->maximum());
+            progress_->setFormat(tr("idle"));
+        }
+    });
+    auto stale = [this] {
+        if (session_.resultStale() && session_.lastOutcome() && !session_.planning())
+            status_->setText(tr("Route out of date: the areas or poses changed (F5 to re-plan)"));
+    };
+    connect(&session_, &Session::areasChanged, this, stale);
+    connect(&session_, &Session::posesChanged, this, stale);
+    refreshResult();
+    refreshPoses();
+}
+
+QString RouteDock::statusText() const { return status_->text(); }
+
+void RouteDock::showError(const QString& message) {
+    status_->setText(QStringLiteral("<span style='color:#c00000'>%1</span>").arg(message.toHtmlEscaped()));
+}
+
+void RouteDock::showStatus(const QString& message) { status_->setText(message); }
+
+void RouteDock::onProgress(const QString& stage) {
+    int i = 0;
+    for (; i < kStageCount; ++i)
+        if (stage == QLatin1String(kStages[i])) break;
+    progress_->setValue(std::min(i, kStageCount - 1));
+    progress_->setFormat(tr("%1 (%2 of %3)").arg(stage).arg(std::min(i + 1, kStageCount)).arg(kStageCount));
+}
+
+QWidget* RouteDock::makePoseEditor(PoseRole role) {
+    auto* w = new QWidget;
+    auto* h = new QHBoxLayout(w);
+    h->setContentsMargins(0, 0, 0, 0);
+    PoseEditor& e = editors_[static_cast<int>(role)];
+    const QString who = role == PoseRole::start ? "start" : "goal";
+    auto make = [&](double lo, double hi, int decimals, const QString& tip, const QString& name) {
+        auto* s = new QDoubleSpinBox;
+        s->setRange(lo, hi);
+        s->setDecimals(decimals);
+        s->setKeyboardTracking(false);
+        s->setToolTip(tip);
+        s->setObjectName(who + name);
+        s->setButtonSymbols(QAbstractSpinBox::NoButtons);
+        h->addWidget(s);
+        connect(s, &QDoubleSpinBox::valueChanged, this, [this, role] {
+            editors_[static_cast<int>(role)].edited = true;
+            commitPose(role);
+        });
+        return s;
+    };
+    e.lon = make(-180, 180, 7, tr("Longitude, degrees east (WGS 84)"), "Lon");
+    e.lat = make(-90, 90, 7, tr("Latitude, degrees north (WGS 84)"), "Lat");
+    e.bearing = make(-1, 360, 1, tr("Compass bearing, degrees clockwise from north; '—' = any heading"), "Bearing");
+    e.bearing->setSpecialValueText(QStringLiteral("—"));
+    e.bearing->setSuffix(QStringLiteral("°"));
+    return w;
+}
+
+void RouteDock::commitPose(PoseRole role) {
+    PoseEditor& e = editors_[static_cast<int>(role)];
+    if (!e.edited) return;
+    e.edited = false;
+    const auto* frame = session_.frame();
+    if (!frame) return;
+    const auto p = frame->wgs84_to_planning(e.lon->value(), e.lat->value());
+    if (!p) {
+        showError(tr("That position cannot be projected to the map's planning frame"));
+        return;
+    }
+    std::optional<double> bearing;
+    if (e.bearing->value() >= 0) bearing = normaliseBearing(e.bearing->value());
+    const auto& old = session_.pose(role);
+    if (old && std::hypot(old->position_m.x - p->x, old->position_m.y - p->y) < 1e-3 &&
+        old->bearing_deg.has_value() == bearing.has_value() &&
+        (!bearing || std::abs(*old->bearing_deg - *bearing) < 1e-6))
+        return;
+    session_.undoStack()->push(new SetPoseCommand(session_, role, planner::Pose{*p, bearing}));
+}
+
+void RouteDock::refreshPoses() {
+    const auto* frame = session_.frame();
+    for (const PoseRole role : {PoseRole::start, PoseRole::goal}) {
+        PoseEditor& e = editors_[static_cast<int>(role)];
+        const QSignalBlocker b1(e.lon), b2(e.lat), b3(e.bearing);
+        const auto& pose = session_.pose(role);
+        std::optional<geo::XY> ll;
+        if (frame && pose) ll = frame->planning_to_wgs84(pose->position_m.x, pose->position_m.y);
+        else if (frame) {  // suggest the map centre until a pose is placed
+            const auto& g = frame->grid();
+            const auto c = g.grid_to_planning(g.width / 2.0, g.height / 2.0);
+            ll = frame->planning_to_wgs84(c.x, c.y);
+        }
+        if (ll) {
+            e.lon->setValue(ll->x);
+            e.lat->setValue(ll->y);
+        }
+        e.bearing->setValue(pose && pose->bearing_deg ? *pose->bearing_deg : -1.0);
+        e.edited = false;
+    }
+}
+
+void RouteDock::refreshResult() {
+    figures_->setRowCount(0);
+    auto row = [this](const QString& name, const QString& value, const QIcon& icon = {}) {
+        const int r = figures_->rowCount();
+        figures_->insertRow(r);
+        auto* n = new QTableWidgetItem(icon, name);
+        figures_->setItem(r, 0, n);
+        figures_->setItem(r, 1, new QTableWidgetItem(value));
+    };
+    const auto& o = session_.lastOutcome();
+    // The legend is always there, with each kind's length when there is a route.
+    std::vector<std::pair<route::SegmentKind, double>> by_kind;
+    if (o && o->result.ok()) by_kind = o->result.route.length_by_kind_m();
+    if (o && o->result.ok()) {
+        const auto& r = o->result;
+        row(tr("Length"), tr("%1 m").arg(r.route.length_m(), 0, 'f', 1));
+    }
+    for (int k = 0; k < route::kSegmentKindCount; ++k) {
+        const auto kind = static_cast<route::SegmentKind>(k);
+        double len = 0.0;
+        for (const auto& [kk, m] : by_kind)
+            if (kk == kind) len = m;
+        row(kindLabel(kind), o && o->result.ok() ? tr("%1 m").arg(len, 0, 'f', 1) : QStringLiteral("—"),
+            swatch(SceneOverlay::segmentColour(kind)));
+    }
+    if (!o) return;
+    const auto& r = o->result;
+    if (!r.ok()) {
+        showError(QString::fromStdString(r.error));
+        for (const auto& [stage, s] : r.times.stages())
+            row(tr("Time %1").arg(QString::fromStdString(stage)), tr("%1 s").arg(s, 0, 'f', 3));
+        return;
+    }
+    const double kappa_max = o->settings.vehicle().max_curvature();
+    // The metric is measured on the resampled route: allow 1 % for its discretisation.
+    const bool over = std::isfinite(kappa_max) && r.metrics.max_abs_curvature > kappa_max * 1.01;
+    row(tr("Max curvature"),
+        std::isfinite(kappa_max)
+            ? tr("%1 1/m (vehicle limit %2 1/m%3)")
+                  .arg(r.metrics.max_abs_curvature, 0, 'f', 3)
+                  .arg(kappa_max, 0, 'f', 3)
+                  .arg(over ? tr(", EXCEEDED") : QString())
+            : tr("%1 1/m (vehicle turns on the spot)").arg(r.metrics.max_abs_curvature, 0, 'f', 3));
+    if (over) figures_->item(figures_->rowCount() - 1, 1)->setForeground(QColor(200, 0, 0));
+    row(tr("Min clearance"), tr("%1 m (required %2 m)").arg(r.metrics.mod_m, 0, 'f', 2).arg(o->settings.clearance_m(), 0, 'f', 2));
+    row(tr("CSD"), tr("%1 1/m").arg(r.metrics.csd, 0, 'f', 4));
+    if (o->settings.drivable)
+        row(tr("Hybrid A* pieces"), tr("%1 of %2 solved, %3 fillets").arg(r.drivable.hybrid_pieces).arg(r.drivable.pieces).arg(r.drivable.fillets));
+    for (const auto& [stage, s] : r.times.stages())
+        row(tr("Time %1").arg(QString::fromStdString(stage)), tr("%1 s").arg(s, 0, 'f', 3));
+    row(tr("Wall time"), tr("%1 s").arg(o->wall_s, 0, 'f', 3));
+    status_->setText(tr("Route %1 m, %2 segments").arg(r.route.length_m(), 0, 'f', 1).arg(r.route.segments.size()));
+}
+
+}  // namespace offroad::gui

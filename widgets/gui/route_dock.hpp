@@ -1,0 +1,62 @@
+#pragma once
+// RouteDock: Plan/Cancel with per-stage progress, the one-line status or error, the route's
+// figures (length, length per kind with the colour legend, max curvature against the vehicle's
+// limit, minimum clearance, CSD, time per stage) and numeric start/goal editing (lon, lat,
+// bearing).
+
+#include <optional>
+
+#include <QWidget>
+
+#include "gui/session.hpp"
+
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+
+namespace offroad::gui {
+
+class RouteDock : public QWidget {
+    Q_OBJECT
+public:
+    RouteDock(Session& session, QWidget* parent = nullptr);
+
+    QString statusText() const;
+    QPushButton* planButton() const { return plan_; }
+    QPushButton* cancelButton() const { return cancel_; }
+    /// The figures table (tests read it).
+    QTableWidget* figures() const { return figures_; }
+
+public slots:
+    void showError(const QString& message);
+    void showStatus(const QString& message);
+
+signals:
+    void planRequested();
+    void cancelRequested();
+
+private:
+    struct PoseEditor {
+        QDoubleSpinBox* lon = nullptr;
+        QDoubleSpinBox* lat = nullptr;
+        QDoubleSpinBox* bearing = nullptr;
+        bool edited = false;
+    };
+    QWidget* makePoseEditor(PoseRole role);
+    void commitPose(PoseRole role);
+    void refreshPoses();
+    void refreshResult();
+    void onProgress(const QString& stage);
+
+    Session& session_;
+    QPushButton* plan_ = nullptr;
+    QPushButton* cancel_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QLabel* status_ = nullptr;
+    QTableWidget* figures_ = nullptr;
+    PoseEditor editors_[2];
+};
+
+}  // namespace offroad::gui

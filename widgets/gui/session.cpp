@@ -1,0 +1,454 @@
+#include "gui/session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include <QCoreApplication>
+#include <QDeadlineTimer>
+#include <QFileInfo>
+#include <QPointer>
+#include <QThread>
+#include <QUndoStack>
+
+#include "gui/plan_worker.hpp"
+#include "offroad/common/error.hpp"
+#include "offroad/common/stats.hpp"
+#include "offroad/geo/gdal_env.hpp"
+#include "offroad/geo/raster.hpp"
+
+namespace offroad::gui {
+
+namespace {
+
+bool sameRing(const geo::Ring& a, const geo::Ring& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i].x != b[i].x || a[i].y != b[i].y) return false;
+    return true;
+}
+
+QString fromStd(const std::string& s) { return QString::fromStdString(s); }
+
+}  // namespace
+
+bool sameArea(const UserArea& a, const UserArea& b) {
+    return a.kind == b.kind && sameRing(a.ring_m, b.ring_m);
+}
+
+struct Session::MapState {
+    std::unique_ptr<geo::GeoRaster> raster;
+    std::unique_ptr<map::MapBuilder> builder;
+    std::unique_ptr<planner::Planner> planner;
+    QString raster_path;
+};
+
+namespace {
+
+/// One area edit for the worker: remove the builder's old polygon and/or add the new one.
+struct AreaOp {
+    AreaId id = 0;
+    std::optional<map::UserAreaId> remove;
+    std::optional<UserArea> add;
+};
+
+struct JobOutput {
+    std::vector<std::pair<AreaId, map::UserAreaId>> added;
+    std::vector<AreaId> failed;  ///< areas the builder rejected
+    QString area_error;
+    map::CellWindow window;
+    bool changed_cells = false;
+    std::optional<planner::PlanResult> result;
+    const QThread* thread = nullptr;
+    double wall_s = 0.0;
+};
+
+struct LoadOutput {
+    std::unique_ptr<geo::GeoRaster> raster;
+    std::unique_ptr<map::MapBuilder> builder;
+    std::unique_ptr<planner::Planner> planner;
+    std::vector<LayerStatus> status;
+    QString error;
+};
+
+}  // namespace
+
+Session::Session(QObject* parent)
+    : QObject(parent), undo_(new QUndoStack(this)), worker_(std::make_unique<PlanWorker>()) {
+    qRegisterMetaType<map::CellWindow>();
+    geo::ensure_gdal();
+}
+
+Session::~Session() {
+    if (cancel_) cancel_->store(true);
+    worker_->wait();
+}
+
+// --- map ---------------------------------------------------------------------------------------
+
+void Session::openMap(const QString& raster_path, const QList<LayerSpec>& layers) {
+    const bool new_raster =
+        !state_ || QFileInfo(raster_path).absoluteFilePath() != QFileInfo(state_->raster_path).absoluteFilePath();
+    startLoad(raster_path, layers, new_raster);
+}
+
+void Session::setLayers(const QList<LayerSpec>& layers) {
+    if (!state_) return;
+    startLoad(state_->raster_path, layers, false);
+}
+
+void Session::addLayers(const QStringList& paths) {
+    if (!state_) {
+        emit mapFailed(tr("Open a map (raster) before adding layers"));
+        return;
+    }
+    QList<LayerSpec> layers = pending_load_ ? pending_load_->layers : layers_;
+    for (const QString& p : paths) layers.append(LayerSpec{p, std::nullopt});
+    startLoad(state_->raster_path, layers, false);
+}
+
+void Session::startLoad(const QString& raster_path, const QList<LayerSpec>& layers, bool new_raster) {
+    const bool was_new = pending_load_ && pending_load_->new_raster;
+    pending_load_ = PendingLoad{raster_path, layers, was_new || new_raster};
+    loading_ = true;
+    emit mapLoading(raster_path);
+    if (plan_running_ && cancel_) cancel_->store(true);
+    kick();
+}
+
+bool Session::hasMap() const { return state_ != nullptr; }
+QString Session::rasterPath() const { return state_ ? state_->raster_path : QString(); }
+const geo::PlanningFrame* Session::frame() const { return state_ ? &state_->builder->frame() : nullptr; }
+const map::MapBuilder* Session::builder() const {
+    return state_ && !job_running_ ? state_->builder.get() : nullptr;
+}
+
+std::optional<map::CellClass> Session::cellClassAt(geo::XY p, int* col, int* row) const {
+    if (!state_) return std::nullopt;
+    const auto& grid = state_->builder->frame().grid();
+    const geo::XY g = grid.planning_to_grid(p.x, p.y);
+    const int c = static_cast<int>(std::floor(g.x));
+    const int r = static_cast<int>(std::floor(g.y));
+    if (col) *col = c;
+    if (row) *row = r;
+    const auto& m = state_->builder->map();
+    if (!m.contains(c, r)) return std::nullopt;
+    if (job_running_ && !plan_running_) return std::nullopt;  // the worker may be writing cells
+    if (!state_->builder->built()) return std::nullopt;
+    return m.at(c, r);
+}
+
+// --- areas and poses ---------------------------------------------------------------------------
+
+void Session::insertArea(AreaId id, const UserArea& area) {
+    areas_[id] = area;
+    if (id >= next_area_id_) next_area_id_ = id + 1;
+    emit areasChanged();
+    markStale();
+}
+
+void Session::removeArea(AreaId id) {
+    if (areas_.erase(id) == 0) return;
+    emit areasChanged();
+    markStale();
+}
+
+void Session::setAreaRing(AreaId id, const geo::Ring& ring_m) {
+    auto it = areas_.find(id);
+    if (it == areas_.end()) return;
+    it->second.ring_m = ring_m;
+    emit areasChanged();
+    markStale();
+}
+
+bool Session::areasApplied() const {
+    if (areas_.size() != applied_.size()) return false;
+    for (const auto& [id, a] : areas_) {
+        auto it = applied_.find(id);
+        if (it == applied_.end() || !sameArea(it->second.area, a)) return false;
+    }
+    return true;
+}
+
+const std::optional<planner::Pose>& Session::pose(PoseRole role) const {
+    return role == PoseRole::start ? start_ : goal_;
+}
+
+void Session::setPose(PoseRole role, const std::optional<planner::Pose>& p) {
+    (role == PoseRole::start ? start_ : goal_) = p;
+    emit posesChanged();
+    markStale();
+}
+
+void Session::markStale() {
+    result_stale_ = last_outcome_.has_value();
+    if (plan_running_ && cancel_) {
+        cancel_->store(true);  // its inputs changed: stop it and plan again with the new ones
+        plan_pending_ = true;
+    } else if (auto_replan_ && start_ && goal_ && state_) {
+        plan_pending_ = true;
+    }
+    kick();
+}
+
+// --- settings ----------------------------------------------------------------------------------
+
+void Session::setSettings(const PlannerSettings& s) {
+    if (s == settings_) return;
+    const bool reload = s.cell_size_m != settings_.cell_size_m;
+    settings_ = s;
+    emit settingsChanged();
+    if (reload && state_) startLoad(state_->raster_path, layers_, false);
+}
+
+// --- planning ----------------------------------------------------------------------------------
+
+bool Session::plan(QString* why) {
+    QString reason;
+    if (!state_ && !loading_) reason = tr("No map: open a map first (File ▸ Open Map)");
+    else if (!start_) reason = tr("No start pose: place it with the Start tool");
+    else if (!goal_) reason = tr("No goal pose: place it with the Goal tool");
+    else if (const QString bad = settings_.validate(); !bad.isEmpty()) reason = bad;
+    else if (plan_running_) reason = tr("Already planning");
+    if (!reason.isEmpty()) {
+        if (why) *why = reason;
+        emit planError(reason);
+        return false;
+    }
+    plan_pending_ = true;
+    kick();
+    return true;
+}
+
+void Session::cancelPlan() {
+    plan_pending_ = false;
+    if (plan_running_ && cancel_) cancel_->store(true);
+}
+
+void Session::setWorkerStageHook(std::function<void(std::string_view)> hook) {
+    stage_hook_ = std::move(hook);
+}
+
+bool Session::waitIdle(int timeout_ms) {
+    QDeadlineTimer deadline(timeout_ms);
+    auto busy = [this] {
+        return job_running_ || pending_load_.has_value() || plan_pending_ ||
+               (state_ && !areasApplied());
+    };
+    while (busy()) {
+        if (deadline.hasExpired()) return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        if (busy()) QThread::msleep(2);
+    }
+    return true;
+}
+
+// --- the job queue -----------------------------------------------------------------------------
+
+void Session::kick() {
+    if (job_running_) return;
+    if (pending_load_) {
+        const PendingLoad load = *pending_load_;
+        pending_load_.reset();
+        job_running_ = true;
+        emit idleChanged(false);
+        const std::optional<double> cell = settings_.cell_size_m;
+        auto out = std::make_shared<LoadOutput>();
+        worker_->run(
+            this,
+            [out, load, cell] {
+                try {
+                    out->raster = std::make_unique<geo::GeoRaster>(load.raster.toStdString());
+                    out->builder = std::make_unique<map::MapBuilder>(*out->raster, cell);
+                    common::Diagnostics diag;
+                    for (const auto& spec : load.layers) {
+                        map::LayerInput in{spec.path.toStdString(), spec.forced_class, std::nullopt};
+                        map::LayerReport rep;
+                        try {
+                            rep = out->builder->add_layer(in, diag);
+                        } catch (const std::exception& e) {
+                            throw common::InputError(e.what());
+                        }
+                        LayerStatus st;
+                        st.spec = spec;
+                        st.features = rep.features;
+                        st.unclassified = rep.unclassified;
+                        st.read = rep.file.features_read;
+                        if (rep.classified() == 0) {
+                            if (rep.file.features_read == 0) st.warning = tr("layer is empty");
+                            else if (rep.file.features_inside == 0)
+                                st.warning = tr("no feature inside the map");
+                            else st.warning = tr("no feature matched a class rule: set a class");
+                        }
+                        out->status.push_back(std::move(st));
+                    }
+                    out->builder->build();
+                    out->planner = std::make_unique<planner::Planner>(*out->builder);
+                } catch (const std::exception& e) {
+                    out->error = QString::fromUtf8(e.what());
+                    out->planner.reset();
+                    out->builder.reset();
+                    out->raster.reset();
+                }
+            },
+            [this, out, load] {
+                job_running_ = false;
+                if (!pending_load_) loading_ = false;
+                if (!out->error.isEmpty()) {
+                    emit mapFailed(out->error.section('\n', 0, 0));
+                } else {
+                    auto st = std::make_unique<MapState>();
+                    st->raster = std::move(out->raster);
+                    st->builder = std::move(out->builder);
+                    st->planner = std::move(out->planner);
+                    st->raster_path = load.raster;
+                    state_ = std::move(st);
+                    layers_ = load.layers;
+                    layer_status_ = std::move(out->status);
+                    applied_.clear();
+                    if (load.new_raster) {
+                        areas_.clear();
+                        start_.reset();
+                        goal_.reset();
+                        undo_->clear();
+                        last_outcome_.reset();
+                        result_stale_ = false;
+                        plan_pending_ = false;
+                    } else {
+                        result_stale_ = last_outcome_.has_value();
+                    }
+                    emit mapLoaded();
+                    if (load.new_raster) {
+                        emit areasChanged();
+                        emit posesChanged();
+                    }
+                }
+                kick();
+                if (!job_running_) emit idleChanged(true);
+            });
+        return;
+    }
+    if (!state_) {
+        plan_pending_ = false;
+        return;
+    }
+
+    // Area edits that bring the builder to the areas the user sees.
+    std::vector<AreaOp> ops;
+    for (const auto& [id, applied] : applied_) {
+        auto it = areas_.find(id);
+        if (it == areas_.end() || !sameArea(it->second, applied.area))
+            ops.push_back({id, applied.builder_id, std::nullopt});
+    }
+    for (const auto& [id, area] : areas_) {
+        auto it = applied_.find(id);
+        if (it == applied_.end() || !sameArea(it->second.area, area)) {
+            auto op = std::find_if(ops.begin(), ops.end(), [id](const AreaOp& o) { return o.id == id; });
+            if (op != ops.end()) op->add = area;
+            else ops.push_back({id, std::nullopt, area});
+        }
+    }
+    const bool do_plan = plan_pending_ && start_ && goal_ && settings_.validate().isEmpty();
+    plan_pending_ = false;
+    if (ops.empty() && !do_plan) return;
+
+    job_running_ = true;
+    plan_running_ = do_plan;
+    emit idleChanged(false);
+    cancel_ = std::make_shared<std::atomic<bool>>(false);
+    auto out = std::make_shared<JobOutput>();
+    map::MapBuilder* builder = state_->builder.get();
+    planner::Planner* planner = state_->planner.get();
+    const planner::Pose start = start_.value_or(planner::Pose{});
+    const planner::Pose goal = goal_.value_or(planner::Pose{});
+    const PlannerSettings settings = settings_;
+    auto cancel = cancel_;
+    auto hook = stage_hook_;
+    QPointer<Session> self(this);
+    if (do_plan) emit planStarted();
+    worker_->run(
+        this,
+        [=] {
+            common::Stopwatch sw;
+            out->thread = QThread::currentThread();
+            for (const auto& op : ops) {
+                if (op.remove && builder->remove_user_area(*op.remove)) {
+                    const auto& w = builder->last_update_window();
+                    out->window = out->changed_cells ? out->window.unite(w) : w;
+                    out->changed_cells = out->changed_cells || !w.empty();
+                }
+                if (op.add) {
+                    try {
+                        const auto bid = builder->add_user_area(op.add->kind, {op.add->ring_m});
+                        out->added.emplace_back(op.id, bid);
+                        const auto& w = builder->last_update_window();
+                        out->window = out->changed_cells ? out->window.unite(w) : w;
+                        out->changed_cells = out->changed_cells || !w.empty();
+                    } catch (const std::exception& e) {
+                        out->failed.push_back(op.id);
+                        out->area_error = QString::fromUtf8(e.what());
+                    }
+                }
+            }
+            if (do_plan) {
+                const auto progress = [self, hook](std::string_view stage) {
+                    const QString s = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()));
+                    if (self)
+                        QMetaObject::invokeMethod(
+                            self.data(), [self, s] { if (self) emit self->planProgress(s); },
+                            Qt::QueuedConnection);
+                    if (hook) hook(stage);
+                };
+                try {
+                    out->result = planner->plan(start, goal, settings.toParams(), cancel.get(), progress);
+                } catch (const std::exception& e) {
+                    planner::PlanResult r;
+                    r.status = planner::PlanStatus::unreachable;
+                    r.error = e.what();
+                    out->result = std::move(r);
+                }
+            }
+            out->wall_s = sw.elapsed_s();
+        },
+        [this, out, ops, settings, start, goal] {
+            job_running_ = false;
+            for (const auto& op : ops) {
+                if (op.remove) applied_.erase(op.id);
+            }
+            for (const auto& [id, bid] : out->added) {
+                const auto op = std::find_if(ops.begin(), ops.end(), [id = id](const AreaOp& o) { return o.id == id; });
+                applied_[id] = AppliedArea{bid, *op->add};
+            }
+            for (const AreaId id : out->failed) {
+                // The builder refused the polygon: drop it so the view matches the map.
+                areas_.erase(id);
+            }
+            if (!out->failed.empty()) {
+                emit areasChanged();
+                emit planError(tr("Area not applied: %1").arg(out->area_error));
+            }
+            if (out->changed_cells) emit mapCellsChanged(out->window);
+            if (out->result) {
+                plan_running_ = false;
+                const bool restarted = out->result->status == planner::PlanStatus::cancelled && plan_pending_;
+                if (!restarted) {
+                    PlanOutcome o;
+                    o.result = std::move(*out->result);
+                    o.settings = settings;
+                    o.start = start;
+                    o.goal = goal;
+                    o.wall_s = out->wall_s;
+                    o.thread = out->thread;
+                    last_outcome_ = std::move(o);
+                    result_stale_ = false;
+                    emit planFinished();
+                    if (!last_outcome_->result.ok())
+                        emit planError(fromStd(last_outcome_->result.error));
+                }
+            }
+            kick();
+            if (!job_running_) emit idleChanged(true);
+        });
+}
+
+}  // namespace offroad::gui

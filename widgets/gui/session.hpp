@@ -1,0 +1,193 @@
+#pragma once
+// Session: the open document of the desktop app — the map (raster, layers, MapBuilder, Planner),
+// the user's keep-out/passable areas and start/goal poses, the planner settings, the undo stack
+// and the last plan result. Every MapBuilder mutation and every plan runs on one worker thread
+// (PlanWorker), one job at a time; the GUI thread only reads the builder between jobs.
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include "gui/planner_settings.hpp"
+#include "offroad/geo/frame.hpp"
+#include "offroad/map/classes.hpp"
+#include "offroad/map/map_builder.hpp"
+#include "offroad/planner/planner.hpp"
+
+class QUndoStack;
+class QThread;
+
+namespace offroad::gui {
+
+class PlanWorker;
+
+/// A vector layer of the map: a file, auto-classified by tags unless a class is forced.
+struct LayerSpec {
+    QString path;
+    std::optional<map::FeatureClass> forced_class;
+    bool operator==(const LayerSpec&) const = default;
+};
+
+/// What loading a layer reported, for the Layers dock.
+struct LayerStatus {
+    LayerSpec spec;
+    std::array<int, map::kFeatureClassCount> features{};
+    int unclassified = 0;
+    int read = 0;
+    QString warning;  ///< e.g. "no feature inside the raster"
+};
+
+/// Session-local id of a user area (stable across undo/redo, unlike the builder's ids).
+using AreaId = int;
+
+/// A user keep-out (restricted) or passable polygon, ring in planning metres (not closed).
+struct UserArea {
+    map::FeatureClass kind = map::FeatureClass::restricted;
+    geo::Ring ring_m;
+};
+bool sameArea(const UserArea& a, const UserArea& b);
+
+enum class PoseRole { start, goal };
+
+/// The outcome of one plan, as the Route dock shows it.
+struct PlanOutcome {
+    planner::PlanResult result;
+    PlannerSettings settings;     ///< what it was planned with
+    planner::Pose start;
+    planner::Pose goal;
+    double wall_s = 0.0;          ///< wall-clock time of the job
+    const QThread* thread = nullptr;  ///< the thread it ran on (tests: never the GUI thread)
+};
+
+class Session : public QObject {
+    Q_OBJECT
+public:
+    explicit Session(QObject* parent = nullptr);
+    ~Session() override;
+
+    // --- map ---------------------------------------------------------------------------------
+    /// Loads a raster with layers on the worker; mapLoaded or mapFailed follows. The previous map
+    /// stays until the new one is built. A different raster clears areas, poses and undo history.
+    void openMap(const QString& raster_path, const QList<LayerSpec>& layers);
+    /// Reloads the current raster with these layers (add, remove, class override, cell size).
+    void setLayers(const QList<LayerSpec>& layers);
+    void addLayers(const QStringList& paths);
+    bool hasMap() const;
+    bool loading() const { return loading_; }
+    QString rasterPath() const;
+    const QList<LayerSpec>& layers() const { return layers_; }
+    const std::vector<LayerStatus>& layerStatus() const { return layer_status_; }
+    /// The planning frame (thread-safe transforms); nullptr without a map.
+    const geo::PlanningFrame* frame() const;
+    /// The builder, for display. Only valid to read while idle() (no job on the worker).
+    const map::MapBuilder* builder() const;
+    /// Class of the grid cell at a planning point, when the map is idle and the point is on it.
+    std::optional<map::CellClass> cellClassAt(geo::XY planning_m, int* col = nullptr,
+                                             int* row = nullptr) const;
+    /// No job running on the worker.
+    bool idle() const { return !job_running_; }
+
+    // --- user areas (called by undo commands) ------------------------------------------------
+    const std::map<AreaId, UserArea>& areas() const { return areas_; }
+    AreaId newAreaId() { return next_area_id_++; }
+    void insertArea(AreaId id, const UserArea& area);
+    void removeArea(AreaId id);
+    void setAreaRing(AreaId id, const geo::Ring& ring_m);
+    /// Areas whose effect is in the builder's map (false while an edit is still being applied).
+    bool areasApplied() const;
+
+    // --- poses (called by undo commands) -----------------------------------------------------
+    const std::optional<planner::Pose>& pose(PoseRole role) const;
+    void setPose(PoseRole role, const std::optional<planner::Pose>& pose);
+
+    // --- settings ----------------------------------------------------------------------------
+    const PlannerSettings& settings() const { return settings_; }
+    /// A cell size change reloads the map; other changes apply to the next plan.
+    void setSettings(const PlannerSettings& settings);
+    bool autoReplan() const { return auto_replan_; }
+    void setAutoReplan(bool on) { auto_replan_ = on; }
+
+    QUndoStack* undoStack() const { return undo_; }
+
+    // --- planning ----------------------------------------------------------------------------
+    /// Plans on the worker (after applying pending area edits). Returns false with *why set when
+    /// it cannot start (no map, no start or goal, bad settings).
+    bool plan(QString* why = nullptr);
+    /// Asks the running plan to stop (the planner polls the flag; it ends within milliseconds).
+    void cancelPlan();
+    bool planning() const { return plan_running_; }
+    const std::optional<PlanOutcome>& lastOutcome() const { return last_outcome_; }
+    /// True when areas or poses changed after the last plan.
+    bool resultStale() const { return result_stale_; }
+    /// Blocks (processing events) until the worker is idle and nothing is pending, or timeout.
+    bool waitIdle(int timeout_ms);
+
+    /// Test hook, called on the worker thread at every planner stage (after progress is sent).
+    void setWorkerStageHook(std::function<void(std::string_view)> hook);
+
+signals:
+    void mapLoading(const QString& raster_path);
+    void mapLoaded();
+    void mapFailed(const QString& error);
+    void areasChanged();
+    void posesChanged();
+    void settingsChanged();
+    /// The builder's map changed in this cell window (after area edits were applied).
+    void mapCellsChanged(const map::CellWindow& window);
+    void planStarted();
+    void planProgress(const QString& stage);
+    void planFinished();
+    /// A plan could not start, or failed: one line for the Route dock and the status bar.
+    void planError(const QString& message);
+    void idleChanged(bool idle);
+
+private:
+    struct MapState;
+    struct AppliedArea {
+        map::UserAreaId builder_id = 0;
+        UserArea area;
+    };
+    void startLoad(const QString& raster_path, const QList<LayerSpec>& layers, bool new_raster);
+    void kick();
+    void markStale();
+
+    QUndoStack* undo_ = nullptr;
+    std::unique_ptr<PlanWorker> worker_;
+    std::unique_ptr<MapState> state_;
+    QList<LayerSpec> layers_;
+    std::vector<LayerStatus> layer_status_;
+    std::map<AreaId, UserArea> areas_;
+    std::map<AreaId, AppliedArea> applied_;
+    AreaId next_area_id_ = 1;
+    std::optional<planner::Pose> start_;
+    std::optional<planner::Pose> goal_;
+    PlannerSettings settings_;
+    bool auto_replan_ = false;
+    bool loading_ = false;
+    bool job_running_ = false;
+    bool plan_running_ = false;
+    bool plan_pending_ = false;
+    bool result_stale_ = false;
+    std::shared_ptr<std::atomic<bool>> cancel_;
+    std::optional<PlanOutcome> last_outcome_;
+    struct PendingLoad {
+        QString raster;
+        QList<LayerSpec> layers;
+        bool new_raster = false;
+    };
+    std::optional<PendingLoad> pending_load_;
+    std::function<void(std::string_view)> stage_hook_;
+};
+
+}  // namespace offroad::gui
+
+Q_DECLARE_METATYPE(offroad::map::CellWindow)

@@ -1,0 +1,214 @@
+#include "gui/vehicle_dock.hpp"
+
+#include <cmath>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+
+namespace offroad::gui {
+
+namespace {
+QDoubleSpinBox* spin(double lo, double hi, double step, int decimals, const QString& suffix,
+                     const QString& tip) {
+    auto* s = new QDoubleSpinBox;
+    s->setRange(lo, hi);
+    s->setSingleStep(step);
+    s->setDecimals(decimals);
+    if (!suffix.isEmpty()) s->setSuffix(" " + suffix);
+    s->setToolTip(tip);
+    s->setKeyboardTracking(false);  // one change per committed value, not per keystroke
+    s->setAccelerated(true);
+    return s;
+}
+}  // namespace
+
+VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea;
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto* body = new QWidget;
+    auto* layout = new QVBoxLayout(body);
+    scroll->setWidget(body);
+    outer->addWidget(scroll);
+
+    auto* vehicle = new QGroupBox(tr("Vehicle"));
+    auto* vf = new QFormLayout(vehicle);
+    model_ = new QComboBox;
+    model_->addItem(tr("Bicycle / Ackermann"), static_cast<int>(kinematics::VehicleModel::bicycle));
+    model_->addItem(tr("Differential drive"), static_cast<int>(kinematics::VehicleModel::differential));
+    model_->addItem(tr("Skid-steer"), static_cast<int>(kinematics::VehicleModel::skid));
+    model_->setToolTip(tr("How the vehicle steers (--vehicle bicycle|diff|skid)"));
+    vf->addRow(tr("&Model:"), model_);
+    wheelbase_ = spin(0.5, 10, 0.1, 2, "m", tr("Bicycle model: distance between the axles (--wheelbase)"));
+    vf->addRow(tr("&Wheelbase:"), wheelbase_);
+    steer_ = spin(5, 60, 1, 1, "°", tr("Bicycle model: maximum steering angle (--max-steer)"));
+    vf->addRow(tr("Max &steering:"), steer_);
+    min_radius_ = spin(0, 50, 0.5, 2, "m",
+                       tr("Differential/skid: minimum turning radius, 0 = turns on the spot (--min-radius)"));
+    vf->addRow(tr("Min &radius:"), min_radius_);
+    width_ = spin(0.3, 5, 0.1, 2, "m", tr("Vehicle body width (--width)"));
+    vf->addRow(tr("W&idth:"), width_);
+    margin_ = spin(0, 2, 0.05, 2, "m", tr("Safety margin on each side (--margin)"));
+    vf->addRow(tr("M&argin:"), margin_);
+    reverse_ = new QCheckBox(tr("May drive backwards"));
+    reverse_->setToolTip(tr("Reeds-Shepp manoeuvres with reversing (--reverse)"));
+    vf->addRow(QString(), reverse_);
+    radius_label_ = new QLabel;
+    radius_label_->setObjectName("minTurningRadius");
+    radius_label_->setToolTip(tr("Minimum turning radius of this vehicle: wheelbase / tan(max steering) for a bicycle"));
+    vf->addRow(tr("Turning radius:"), radius_label_);
+    layout->addWidget(vehicle);
+
+    auto* planner = new QGroupBox(tr("Planner"));
+    auto* pf = new QFormLayout(planner);
+    clearance_auto_ = new QCheckBox(tr("Automatic (width/2 + margin)"));
+    clearance_auto_->setToolTip(tr("Clearance from every obstacle; automatic = half the width plus the margin"));
+    clearance_ = spin(0, 10, 0.1, 2, "m", tr("Required distance from any blocked cell (--clearance)"));
+    pf->addRow(tr("&Clearance:"), clearance_auto_);
+    pf->addRow(QString(), clearance_);
+    trails_ = new QCheckBox(tr("Use the trail network"));
+    trails_->setToolTip(tr("Off: purely off-road routes (--no-trails)"));
+    pf->addRow(QString(), trails_);
+    trail_method_ = new QComboBox;
+    trail_method_->addItem(tr("Graph"), static_cast<int>(trails::TrailMethod::graph));
+    trail_method_->addItem(tr("Wavefront"), static_cast<int>(trails::TrailMethod::wavefront));
+    trail_method_->setToolTip(tr("Routing along trails: vector graph or the paper's wavefront (--trail-method)"));
+    pf->addRow(tr("&Trail method:"), trail_method_);
+    search_ = new QComboBox;
+    search_->addItem(tr("JPS"), static_cast<int>(planner::SearchMethod::jps));
+    search_->addItem(tr("A*"), static_cast<int>(planner::SearchMethod::astar));
+    search_->setToolTip(tr("Grid search for the off-road legs (--search)"));
+    pf->addRow(tr("S&earch:"), search_);
+    offroad_cost_ = spin(1, 5, 0.1, 2, "×", tr("Cost of one off-road metre relative to one trail metre (--offroad-cost)"));
+    pf->addRow(tr("&Off-road cost:"), offroad_cost_);
+    time_limit_ = spin(0.5, 120, 1, 1, "s", tr("Time limit of one plan (--time-limit)"));
+    pf->addRow(tr("Time &limit:"), time_limit_);
+    cell_auto_ = new QCheckBox(tr("Raster resolution"));
+    cell_auto_->setToolTip(tr("Grid cell side: the raster's ground resolution, or a value (--cell-size); changing it rebuilds the map"));
+    cell_ = spin(0.1, 20, 0.1, 2, "m", tr("Grid cell side in metres (--cell-size); rebuilds the map"));
+    pf->addRow(tr("Cell si&ze:"), cell_auto_);
+    pf->addRow(QString(), cell_);
+    layout->addWidget(planner);
+
+    auto* drive = new QGroupBox(tr("Drivable route"));
+    auto* df = new QFormLayout(drive);
+    drivable_ = new QCheckBox(tr("Hybrid A* at tight corners"));
+    drivable_->setToolTip(tr("Make the route kinematically feasible: corner detection, Hybrid A*, fillets (--drivable)"));
+    df->addRow(QString(), drivable_);
+    smooth_ = new QCheckBox(tr("Smooth the rest"));
+    smooth_->setToolTip(tr("Voronoi-field smoother between the Hybrid A* pieces"));
+    df->addRow(QString(), smooth_);
+    w_obstacle_ = spin(0, 10, 0.05, 2, QString(), tr("λo: weight of the obstacle (Voronoi field) term"));
+    df->addRow(tr("Obstacle weight λo:"), w_obstacle_);
+    w_curvature_ = spin(0, 100, 0.05, 2, QString(), tr("λk: weight of the curvature penalty"));
+    df->addRow(tr("Curvature weight λk:"), w_curvature_);
+    w_smooth_ = spin(0, 10, 0.05, 2, QString(), tr("λs: weight of the smoothness term"));
+    df->addRow(tr("Smoothness weight λs:"), w_smooth_);
+    layout->addWidget(drive);
+
+    auto* reset = new QPushButton(tr("Reset to defaults"));
+    connect(reset, &QPushButton::clicked, this, [this] {
+        setSettings(PlannerSettings{});
+        onEdited();
+    });
+    layout->addWidget(reset);
+    layout->addStretch(1);
+
+    for (auto* s : {wheelbase_, steer_, min_radius_, width_, margin_, clearance_, offroad_cost_, time_limit_, cell_,
+                    w_obstacle_, w_curvature_, w_smooth_})
+        connect(s, &QDoubleSpinBox::valueChanged, this, [this] { onEdited(); });
+    for (auto* c : {reverse_, clearance_auto_, trails_, cell_auto_, drivable_, smooth_})
+        connect(c, &QCheckBox::toggled, this, [this] { onEdited(); });
+    for (auto* c : {model_, trail_method_, search_})
+        connect(c, &QComboBox::currentIndexChanged, this, [this] { onEdited(); });
+    setSettings(PlannerSettings{});
+}
+
+void VehicleDock::setSettings(const PlannerSettings& s) {
+    updating_ = true;
+    model_->setCurrentIndex(model_->findData(static_cast<int>(s.model)));
+    wheelbase_->setValue(s.wheelbase_m);
+    steer_->setValue(s.max_steer_deg);
+    min_radius_->setValue(s.min_radius_m);
+    width_->setValue(s.width_m);
+    margin_->setValue(s.margin_m);
+    reverse_->setChecked(s.reverse);
+    clearance_auto_->setChecked(!s.clearance_override_m);
+    clearance_->setValue(s.clearance_m());
+    trails_->setChecked(s.use_trails);
+    trail_method_->setCurrentIndex(trail_method_->findData(static_cast<int>(s.trail_method)));
+    search_->setCurrentIndex(search_->findData(static_cast<int>(s.search)));
+    offroad_cost_->setValue(s.offroad_cost_factor);
+    time_limit_->setValue(s.time_limit_s);
+    cell_auto_->setChecked(!s.cell_size_m);
+    cell_->setValue(s.cell_size_m.value_or(0.5));
+    drivable_->setChecked(s.drivable);
+    smooth_->setChecked(s.smooth);
+    w_obstacle_->setValue(s.w_obstacle);
+    w_curvature_->setValue(s.w_curvature);
+    w_smooth_->setValue(s.w_smooth);
+    updating_ = false;
+    updateDerived();
+}
+
+PlannerSettings VehicleDock::settings() const {
+    PlannerSettings s;
+    s.model = static_cast<kinematics::VehicleModel>(model_->currentData().toInt());
+    s.wheelbase_m = wheelbase_->value();
+    s.max_steer_deg = steer_->value();
+    s.min_radius_m = min_radius_->value();
+    s.width_m = width_->value();
+    s.margin_m = margin_->value();
+    s.reverse = reverse_->isChecked();
+    if (!clearance_auto_->isChecked()) s.clearance_override_m = clearance_->value();
+    s.use_trails = trails_->isChecked();
+    s.trail_method = static_cast<trails::TrailMethod>(trail_method_->currentData().toInt());
+    s.search = static_cast<planner::SearchMethod>(search_->currentData().toInt());
+    s.offroad_cost_factor = offroad_cost_->value();
+    s.time_limit_s = time_limit_->value();
+    if (!cell_auto_->isChecked()) s.cell_size_m = cell_->value();
+    s.drivable = drivable_->isChecked();
+    s.smooth = smooth_->isChecked();
+    s.w_obstacle = w_obstacle_->value();
+    s.w_curvature = w_curvature_->value();
+    s.w_smooth = w_smooth_->value();
+    return s;
+}
+
+void VehicleDock::updateDerived() {
+    const PlannerSettings s = settings();
+    const bool bicycle = s.model == kinematics::VehicleModel::bicycle;
+    wheelbase_->setEnabled(bicycle);
+    steer_->setEnabled(bicycle);
+    min_radius_->setEnabled(!bicycle);
+    clearance_->setEnabled(!clearance_auto_->isChecked());
+    if (clearance_auto_->isChecked()) {
+        const QSignalBlocker block(clearance_);
+        clearance_->setValue(s.clearance_m());
+    }
+    trail_method_->setEnabled(s.use_trails);
+    cell_->setEnabled(!cell_auto_->isChecked());
+    smooth_->setEnabled(s.drivable);
+    for (auto* w : {w_obstacle_, w_curvature_, w_smooth_}) w->setEnabled(s.drivable && s.smooth);
+    const double rho = s.min_turning_radius_m();
+    radius_label_->setText(rho > 0 ? tr("%1 m (max curvature %2 1/m)").arg(rho, 0, 'f', 2).arg(1.0 / rho, 0, 'f', 3)
+                                   : tr("0 m (turns on the spot)"));
+}
+
+void VehicleDock::onEdited() {
+    if (updating_) return;
+    updateDerived();
+    emit settingsEdited(settings());
+}
+
+}  // namespace offroad::gui
