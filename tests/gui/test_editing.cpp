@@ -1,0 +1,249 @@
+// Editing on the demo map with simulated mouse and key input: a keep-out polygon drawn across
+// the route makes the re-planned route avoid it; undo and redo; Esc/Backspace/Enter rules of the
+// polygon tool; vertex editing with the select tool.
+
+#include <QAction>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+
+#include "gui/scene_overlay.hpp"
+#include "map/map_canvas.hpp"
+#include "offroad/map/map_builder.hpp"
+#include "support/gui_support.hpp"
+
+using namespace offroad;
+using namespace offroad::guitest;
+
+namespace {
+
+/// A route point at least min_from_ends_m from both ends whose square of half-side r_m holds only
+/// free ground (so a keep-out square there leaves the detour open).
+std::optional<geo::XY> openGroundOnRoute(const gui::Session& s, const route::Route& r, double r_m,
+                                         double min_from_ends_m) {
+    const auto pts = densify(r, 2.0);
+    const auto* b = s.builder();
+    if (!b || pts.empty()) return std::nullopt;
+    const auto& grid = b->frame().grid();
+    const auto& m = b->map();
+    const double total = r.length_m();
+    double along = 0.0;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+        along += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+        if (along < min_from_ends_m || total - along < min_from_ends_m) continue;
+        bool free = true;
+        for (double dy = -r_m - 4; dy <= r_m + 4 && free; dy += grid.cell_size_m)
+            for (double dx = -r_m - 4; dx <= r_m + 4 && free; dx += grid.cell_size_m) {
+                const auto g = grid.planning_to_grid(pts[i].x + dx, pts[i].y + dy);
+                const int c = int(std::floor(g.x)), rr = int(std::floor(g.y));
+                // trees may be inside (they are blocked anyway); no water, building or trail
+                free = m.contains(c, rr) && (m.at(c, rr) == map::CellClass::free || m.at(c, rr) == map::CellClass::tree);
+            }
+        if (free) return pts[i];
+    }
+    return std::nullopt;
+}
+
+bool planAndWait(gui::MainWindow& w) {
+    w.action("actionPlan")->trigger();
+    return w.session().waitIdle(60000) && w.session().lastOutcome().has_value();
+}
+
+}  // namespace
+
+class TestEditing : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { isolateSettings(); }
+
+    void keepOutPolygonIsAvoidedAndUndoable() {
+        auto w = openDemoWindow();
+        if (!w) QSKIP("demo map not built");
+        auto& s = w->session();
+        QVERIFY(s.pose(gui::PoseRole::start) && s.pose(gui::PoseRole::goal));
+        QVERIFY(planAndWait(*w));
+        QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
+        const route::Route before = s.lastOutcome()->result.route;
+
+        const double half = 10.0;
+        const auto centre = openGroundOnRoute(s, before, half, 60.0);
+        QVERIFY2(centre, "no open ground on the demo route to block");
+        const geo::Ring square = {{centre->x - half, centre->y - half}, {centre->x + half, centre->y - half},
+                                  {centre->x + half, centre->y + half}, {centre->x - half, centre->y + half}};
+        QVERIFY(pointsInside(before, square) > 0);
+
+        // Draw it with the keep-out tool: zoom so the square is big on screen, click 3 corners,
+        // double-click the 4th.
+        w->canvas().centreOn(sceneOf(*w, *centre));
+        w->canvas().zoomBy(4.0, QPointF(w->canvas().viewport()->rect().center()));
+        w->setTool(gui::ToolKind::keep_out);
+        const std::size_t areas_before = s.areas().size();
+        QSignalSpy cells(&s, &gui::Session::mapCellsChanged);
+        click(*w, sceneOf(*w, square[0]));
+        click(*w, sceneOf(*w, square[1]));
+        click(*w, sceneOf(*w, square[2]));
+        QCOMPARE(w->polygonTool(map::FeatureClass::restricted).vertexCount(), 3);
+        doubleClick(*w, sceneOf(*w, square[3]));
+        QCOMPARE(w->polygonTool(map::FeatureClass::restricted).vertexCount(), 0);
+        QCOMPARE(s.areas().size(), areas_before + 1);
+        const auto& drawn = s.areas().rbegin()->second;
+        QCOMPARE(drawn.kind, map::FeatureClass::restricted);
+        QCOMPARE(drawn.ring_m.size(), std::size_t{4});
+        for (std::size_t i = 0; i < 4; ++i) {
+            QVERIFY(std::abs(drawn.ring_m[i].x - square[i].x) < 0.5);
+            QVERIFY(std::abs(drawn.ring_m[i].y - square[i].y) < 0.5);
+        }
+        QVERIFY(s.waitIdle(30000));
+        // The intermediate map was updated incrementally: the centre cell is restricted now, and
+        // only a window around the polygon was recomputed.
+        QVERIFY(cells.count() >= 1);
+        const auto win = cells.last().at(0).value<map::CellWindow>();
+        const auto& grid = s.builder()->frame().grid();
+        QVERIFY(!win.empty());
+        QVERIFY(double(win.c1 - win.c0) * (win.r1 - win.r0) < 0.25 * grid.width * grid.height);
+        const auto gc = grid.planning_to_grid(centre->x, centre->y);
+        QCOMPARE(s.builder()->map().at(int(gc.x), int(gc.y)), map::CellClass::restricted);
+        QVERIFY(s.resultStale());
+
+        // Re-plan: the route avoids the polygon.
+        QVERIFY(planAndWait(*w));
+        QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
+        const route::Route avoiding = s.lastOutcome()->result.route;
+        QCOMPARE(pointsInside(avoiding, drawn.ring_m), 0);
+        QVERIFY(w->overlay().routeItem(route::SegmentKind::offroad) != nullptr ||
+                w->overlay().routeItem(route::SegmentKind::trail) != nullptr);
+
+        // Undo removes it; the re-planned route goes through the square again.
+        w->action("actionUndo")->trigger();
+        QCOMPARE(s.areas().size(), areas_before);
+        QVERIFY(planAndWait(*w));
+        QVERIFY(s.lastOutcome()->result.ok());
+        QCOMPARE(s.builder()->map().at(int(gc.x), int(gc.y)), map::CellClass::free);
+        QVERIFY(pointsInside(s.lastOutcome()->result.route, square) > 0);
+
+        // Redo brings it back; the route avoids it again.
+        w->action("actionRedo")->trigger();
+        QCOMPARE(s.areas().size(), areas_before + 1);
+        QVERIFY(planAndWait(*w));
+        QVERIFY(s.lastOutcome()->result.ok());
+        QCOMPARE(pointsInside(s.lastOutcome()->result.route, s.areas().rbegin()->second.ring_m), 0);
+    }
+
+    void polygonToolKeys() {
+        auto w = openDemoWindow();
+        if (!w) QSKIP("demo map not built");
+        int asked = 0;
+        bool answer = false;
+        w->setConfirm([&](const QString&) {
+            ++asked;
+            return answer;
+        });
+        auto& s = w->session();
+        const std::size_t n0 = s.areas().size();
+        w->setTool(gui::ToolKind::passable);
+        auto& tool = w->polygonTool(map::FeatureClass::passable);
+        const QPointF c(800, 600);
+        click(*w, c);
+        click(*w, c + QPointF(60, 0));
+        // Esc with 2 vertices cancels without asking.
+        QTest::keyClick(&w->canvas(), Qt::Key_Escape);
+        QCOMPARE(tool.vertexCount(), 0);
+        QCOMPARE(asked, 0);
+        // 3 vertices: Esc asks; "no" keeps the polygon.
+        click(*w, c);
+        click(*w, c + QPointF(60, 0));
+        click(*w, c + QPointF(60, 60));
+        QTest::keyClick(&w->canvas(), Qt::Key_Escape);
+        QCOMPARE(asked, 1);
+        QCOMPARE(tool.vertexCount(), 3);
+        // The half-drawn polygon survives a tool switch.
+        w->setTool(gui::ToolKind::navigate);
+        w->setTool(gui::ToolKind::passable);
+        QCOMPARE(tool.vertexCount(), 3);
+        // Backspace removes the last vertex; Enter with 2 does not close.
+        QTest::keyClick(&w->canvas(), Qt::Key_Backspace);
+        QCOMPARE(tool.vertexCount(), 2);
+        QTest::keyClick(&w->canvas(), Qt::Key_Return);
+        QCOMPARE(tool.vertexCount(), 2);
+        QCOMPARE(s.areas().size(), n0);
+        // A concave shape, closed with Enter.
+        click(*w, c + QPointF(30, 20));
+        click(*w, c + QPointF(0, 60));
+        QTest::keyClick(&w->canvas(), Qt::Key_Return);
+        QCOMPARE(tool.vertexCount(), 0);
+        QCOMPARE(s.areas().size(), n0 + 1);
+        QCOMPARE(s.areas().rbegin()->second.kind, map::FeatureClass::passable);
+        QCOMPARE(s.areas().rbegin()->second.ring_m.size(), std::size_t{4});
+        // 3 vertices, Esc, "yes": dropped.
+        answer = true;
+        click(*w, c);
+        click(*w, c + QPointF(60, 0));
+        click(*w, c + QPointF(60, 60));
+        QTest::keyClick(&w->canvas(), Qt::Key_Escape);
+        QCOMPARE(asked, 2);
+        QCOMPARE(tool.vertexCount(), 0);
+        QCOMPARE(s.areas().size(), n0 + 1);
+        QCOMPARE(s.undoStack()->count() >= 1, true);
+    }
+
+    void vertexEditing() {
+        auto w = openDemoWindow();
+        if (!w) QSKIP("demo map not built");
+        auto& s = w->session();
+        w->setTool(gui::ToolKind::keep_out);
+        const QPointF c(900, 300);
+        const QPolygonF square{c, c + QPointF(80, 0), c + QPointF(80, 80), c + QPointF(0, 80)};
+        for (int i = 0; i < 3; ++i) click(*w, square[i]);
+        doubleClick(*w, square[3]);
+        const gui::AreaId id = s.areas().rbegin()->first;
+        const geo::Ring original = s.areas().at(id).ring_m;
+        QCOMPARE(original.size(), std::size_t{4});
+        const int undo_count = s.undoStack()->count();
+
+        w->setTool(gui::ToolKind::select);
+        click(*w, c + QPointF(40, 40));  // inside: selects
+        QCOMPARE(w->overlay().selectedArea().value_or(-1), id);
+        // Drag vertex 2 outwards: one undo step, only that vertex moves.
+        drag(*w, square[2], square[2] + QPointF(30, 20));
+        QCOMPARE(s.undoStack()->count(), undo_count + 1);
+        const geo::Ring moved = s.areas().at(id).ring_m;
+        QCOMPARE(moved.size(), std::size_t{4});
+        QCOMPARE(moved[0].x, original[0].x);
+        QCOMPARE(moved[1].y, original[1].y);
+        const auto want = toPlanningOrDie(*w, square[2] + QPointF(30, 20));
+        // within the rounding of the event to whole screen pixels
+        QVERIFY(std::hypot(moved[2].x - want.x, moved[2].y - want.y) < 1.5 * w->canvas().metresPerScreenPixel());
+        // Insert a vertex from the mid-edge handle of edge 0-1 and drag it.
+        const QPointF mid = (square[0] + square[1]) / 2.0;
+        drag(*w, mid, mid + QPointF(0, -25));
+        QCOMPARE(s.areas().at(id).ring_m.size(), std::size_t{5});
+        QCOMPARE(s.undoStack()->count(), undo_count + 2);
+        // Delete the selected (inserted) vertex, then the whole polygon.
+        QTest::keyClick(&w->canvas(), Qt::Key_Delete);
+        QCOMPARE(s.areas().at(id).ring_m.size(), std::size_t{4});
+        w->overlay().select(id);
+        QTest::keyClick(&w->canvas(), Qt::Key_Delete);
+        QVERIFY(!s.areas().count(id));
+        // Undo all three edits back to the moved square, then to the original.
+        w->action("actionUndo")->trigger();
+        QVERIFY(s.areas().count(id));
+        w->action("actionUndo")->trigger();
+        QCOMPARE(s.areas().at(id).ring_m.size(), std::size_t{5});
+        w->action("actionUndo")->trigger();
+        w->action("actionUndo")->trigger();
+        const geo::Ring back = s.areas().at(id).ring_m;
+        QCOMPARE(back.size(), std::size_t{4});
+        QCOMPARE(back[2].x, original[2].x);
+        QCOMPARE(back[2].y, original[2].y);
+        QVERIFY(s.waitIdle(30000));
+    }
+
+private:
+    static geo::XY toPlanningOrDie(gui::MainWindow& w, QPointF scene) {
+        const auto p = w.session().frame()->pixel_to_planning(scene.x(), scene.y());
+        return p ? *p : geo::XY{};
+    }
+};
+
+QTEST_MAIN(TestEditing)
+#include "test_editing.moc"
