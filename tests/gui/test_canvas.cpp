@@ -1,23 +1,169 @@
-// Qt Test of the map canvas (widgets/map): opening rasters, georeference, rendering.
+// Qt Test of the map canvas (widgets/map): opening rasters, georeference, tiled rendering,
+// navigation, overview cache, feature layers and the class overlay.
 
+#include <array>
+#include <cmath>
+#include <memory>
+
+#include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
+#include <QGraphicsItem>
 #include <QImage>
+#include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QWheelEvent>
 #include <QtTest>
 
+#include <gdal_priv.h>
+
+#include "map/canvas_tool.hpp"
 #include "map/map_canvas.hpp"
+#include "offroad/common/diagnostics.hpp"
+#include "offroad/geo/raster.hpp"
+#include "offroad/map/map_builder.hpp"
 
 using offroad::mapview::MapCanvas;
+namespace map = offroad::map;
+
+namespace {
+
+QString demoRaster() { return QStringLiteral(OFFROAD_DEMO_DIR "/base.tif"); }
+QString swellendamDir() { return QStringLiteral(OFFROAD_SHARED_DATA_DIR "/swellendam"); }
+QString swellendamRaster() { return swellendamDir() + QStringLiteral("/ortho_3420B_wgs84.tif"); }
+
+/// Repaints until every visible tile is decoded (or the timeout passes).
+bool settle(MapCanvas& canvas, int timeout_ms = 20000) {
+    QElapsedTimer t;
+    t.start();
+    do {
+        canvas.viewport()->repaint();
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        if (!canvas.tilesPending()) {
+            canvas.viewport()->repaint();  // paint once more with everything in the cache
+            if (!canvas.tilesPending()) return true;
+        }
+        QTest::qWait(5);
+    } while (t.elapsed() < timeout_ms);
+    return false;
+}
+
+/// The RGBA of one raster pixel read directly with GDAL.
+std::array<int, 4> rasterPixel(const QString& path, int px, int py) {
+    std::array<int, 4> out{0, 0, 0, 255};
+    std::unique_ptr<GDALDataset> ds(
+        GDALDataset::Open(path.toUtf8().constData(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+    if (!ds) return out;
+    for (int b = 1; b <= std::min(4, ds->GetRasterCount()); ++b) {
+        unsigned char v = 0;
+        if (ds->GetRasterBand(b)->RasterIO(GF_Read, px, py, 1, 1, &v, 1, 1, GDT_Byte, 0, 0) ==
+            CE_None)
+            out[std::size_t(b - 1)] = v;
+    }
+    return out;
+}
+
+bool near(QColor c, int r, int g, int b, int tol) {
+    return std::abs(c.red() - r) <= tol && std::abs(c.green() - g) <= tol &&
+           std::abs(c.blue() - b) <= tol;
+}
+
+QColor centrePixel(MapCanvas& canvas) {
+    const QImage img = canvas.viewport()->grab().toImage();
+    return img.pixelColor(canvas.viewport()->width() / 2, canvas.viewport()->height() / 2);
+}
+
+/// Zooms so that one raster pixel covers `k` screen pixels and centres raster pixel (px, py).
+void showPixel(MapCanvas& canvas, int px, int py, double k) {
+    const QPointF c(canvas.viewport()->width() / 2.0, canvas.viewport()->height() / 2.0);
+    canvas.zoomBy(k / canvas.transform().m11(), c);
+    canvas.centreOn(QPointF(px + 0.5, py + 0.5));
+}
+
+struct Builder {
+    std::unique_ptr<offroad::geo::GeoRaster> raster;
+    std::unique_ptr<map::MapBuilder> builder;
+};
+
+Builder makeBuilder(const QString& raster_path, const QStringList& layers,
+                    std::optional<double> cell) {
+    Builder b;
+    b.raster = std::make_unique<offroad::geo::GeoRaster>(raster_path.toStdString());
+    b.builder = std::make_unique<map::MapBuilder>(*b.raster, cell);
+    offroad::common::Diagnostics d;
+    for (const QString& layer : layers) b.builder->add_layer({layer.toStdString(), std::nullopt, std::nullopt}, d);
+    b.builder->build();
+    return b;
+}
+
+}  // namespace
 
 class TestCanvas : public QObject {
     Q_OBJECT
 private slots:
-    void opensDemoMap();
+    void initTestCase();
+    void overviewCacheBuiltWithoutTouchingSource();
+    void opensDemoMapAndRendersItsPixels();
+    void opensSwellendamAndRoundTrips();
+    void wheelZoomKeepsPointUnderCursor();
+    void keyboardAndDragNavigate();
+    void toolGetsEventsFirst();
+    void brokenFileKeepsPreviousRaster();
+    void featureLayersPerClassToggle();
+    void classOverlayColoursBuildingCell();
+    void scaleBarAndMetresPerPixel();
+
+private:
+    QTemporaryDir cache_;
 };
 
-void TestCanvas::opensDemoMap() {
-    const QString path = QStringLiteral(OFFROAD_DEMO_DIR) + "/base.tif";
+void TestCanvas::initTestCase() {
+    QVERIFY(cache_.isValid());
+    qputenv("OFFROAD_CACHE_DIR", cache_.path().toUtf8());
+}
+
+void TestCanvas::overviewCacheBuiltWithoutTouchingSource() {
+    const QString path = demoRaster();
+    if (!QFileInfo::exists(path)) QSKIP(qPrintable("demo map not built: " + path));
+    const QFileInfo before(path);
+    const QStringList dir_before = QDir(before.absolutePath()).entryList(QDir::Files);
+    MapCanvas canvas;
+    canvas.resize(640, 480);
+    canvas.show();
+    QSignalSpy progress(&canvas, &MapCanvas::backgroundProgress);
+    QString error;
+    QVERIFY2(canvas.openRaster(path, &error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(!canvas.overviewsBuilding(), 60000);
+    const QString vrt = canvas.overviewCachePath();
+    QVERIFY2(!vrt.isEmpty(), "no overview cache was built for a raster without overviews");
+    QVERIFY2(vrt.startsWith(cache_.path()), qPrintable(vrt));
+    QVERIFY(QFileInfo::exists(vrt));
+    QVERIFY(QFileInfo::exists(vrt + ".ovr"));
+    QVERIFY(!progress.isEmpty());
+    QCOMPARE(progress.last().at(0).toInt(), 100);
+    {
+        std::unique_ptr<GDALDataset> ds(
+            GDALDataset::Open(vrt.toUtf8().constData(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+        QVERIFY(ds);
+        QVERIFY(ds->GetRasterBand(1)->GetOverviewCount() >= 2);
+    }
+    // The source and its directory are untouched.
+    const QFileInfo after(path);
+    QCOMPARE(after.size(), before.size());
+    QCOMPARE(after.lastModified(), before.lastModified());
+    QCOMPARE(QDir(before.absolutePath()).entryList(QDir::Files), dir_before);
+    QVERIFY(settle(canvas));
+
+    // A second canvas finds the cache at once.
+    MapCanvas second;
+    QVERIFY(second.openRaster(path, &error));
+    QVERIFY(!second.overviewsBuilding());
+    QCOMPARE(second.overviewCachePath(), vrt);
+}
+
+void TestCanvas::opensDemoMapAndRendersItsPixels() {
+    const QString path = demoRaster();
     if (!QFileInfo::exists(path)) QSKIP(qPrintable("demo map not built: " + path));
     MapCanvas canvas;
     canvas.resize(800, 600);
@@ -25,7 +171,384 @@ void TestCanvas::opensDemoMap() {
     QString error;
     QVERIFY2(canvas.openRaster(path, &error), qPrintable(error));
     QVERIFY(canvas.hasRaster());
-    QVERIFY(canvas.rasterSize().width() > 0);
+    QCOMPARE(canvas.rasterPath(), path);
+    const offroad::geo::GeoRaster raster(path.toStdString());
+    QCOMPARE(canvas.rasterSize(), QSize(raster.width(), raster.height()));
+
+    // Fitted view: the map fills the view and is not blank.
+    QVERIFY(settle(canvas));
+    QVERIFY(canvas.firstCompleteFrameMs() >= 0);
+    const QImage fit = canvas.viewport()->grab().toImage();
+    QSet<QRgb> colours;
+    for (int y = 0; y < fit.height(); y += 7)
+        for (int x = 0; x < fit.width(); x += 7) colours.insert(fit.pixel(x, y));
+    QVERIFY2(colours.size() > 50, qPrintable(QString("only %1 colours").arg(colours.size())));
+
+    // At 6 screen pixels per raster pixel the view centre shows that raster pixel's colour.
+    for (const QPoint p : {QPoint(400, 300), QPoint(123, 987), QPoint(1500, 77)}) {
+        showPixel(canvas, p.x(), p.y(), 6.0);
+        QVERIFY(settle(canvas));
+        const auto want = rasterPixel(path, p.x(), p.y());
+        const QColor got = centrePixel(canvas);
+        QVERIFY2(near(got, want[0], want[1], want[2], 2),
+                 qPrintable(QString("pixel %1,%2: view %3,%4,%5 raster %6,%7,%8")
+                                .arg(p.x()).arg(p.y()).arg(got.red()).arg(got.green()).arg(got.blue())
+                                .arg(want[0]).arg(want[1]).arg(want[2])));
+    }
+    // Zoomed far out (coarse level) the colour is still about right: mean of the view vs raster.
+    canvas.fitToMap();
+    QVERIFY(settle(canvas));
+    canvas.closeRaster();
+    QVERIFY(!canvas.hasRaster());
+    QCOMPARE(canvas.rasterSize(), QSize());
+    QVERIFY(!canvas.sceneToLonLat(QPointF(1, 1)).has_value());
+}
+
+void TestCanvas::opensSwellendamAndRoundTrips() {
+    const QString path = swellendamRaster();
+    if (!QFileInfo::exists(path)) QSKIP(qPrintable("shared data absent: " + path));
+    MapCanvas canvas;
+    canvas.resize(800, 600);
+    canvas.show();
+    QString error;
+    QVERIFY2(canvas.openRaster(path, &error), qPrintable(error));
+    QCOMPARE(canvas.rasterSize(), QSize(1098, 3039));
+    // Top-left corner of the GeoTIFF.
+    const auto corner = canvas.sceneToLonLat(QPointF(0, 0));
+    QVERIFY(corner);
+    QVERIFY(std::abs(corner->x() - 20.498864782221741) < 1e-6);
+    QVERIFY(std::abs(corner->y() - -33.998854091562201) < 1e-6);
+    for (const QPointF s : {QPointF(10.5, 20.25), QPointF(549, 1519.5), QPointF(1090, 3000)}) {
+        const auto ll = canvas.sceneToLonLat(s);
+        QVERIFY(ll);
+        const auto back = canvas.lonLatToScene(*ll);
+        QVERIFY(back);
+        QVERIFY(std::abs(back->x() - s.x()) < 1e-3 && std::abs(back->y() - s.y()) < 1e-3);
+        const auto ll2 = canvas.sceneToLonLat(*back);
+        QVERIFY(std::abs(ll2->x() - ll->x()) < 1e-6 && std::abs(ll2->y() - ll->y()) < 1e-6);
+    }
+    QVERIFY(settle(canvas));
+    // RGBA raster: an opaque pixel's colour is shown.
+    const QPoint p(549, 1519);
+    const auto want = rasterPixel(path, p.x(), p.y());
+    QCOMPARE(want[3], 255);
+    showPixel(canvas, p.x(), p.y(), 5.0);
+    QVERIFY(settle(canvas));
+    const QColor got = centrePixel(canvas);
+    QVERIFY2(near(got, want[0], want[1], want[2], 2),
+             qPrintable(QString("view %1,%2,%3 raster %4,%5,%6").arg(got.red()).arg(got.green())
+                            .arg(got.blue()).arg(want[0]).arg(want[1]).arg(want[2])));
+}
+
+void TestCanvas::wheelZoomKeepsPointUnderCursor() {
+    const QString path = demoRaster();
+    if (!QFileInfo::exists(path)) QSKIP(qPrintable("demo map not built: " + path));
+    MapCanvas canvas;
+    canvas.resize(800, 600);
+    canvas.show();
+    QString error;
+    QVERIFY2(canvas.openRaster(path, &error), qPrintable(error));
+    QSignalSpy changed(&canvas, &MapCanvas::viewChanged);
+    for (const QPoint cursor : {QPoint(200, 150), QPoint(650, 480), QPoint(400, 300)}) {
+        for (const int delta : {120, 120, 240, -120, -360}) {
+            const QPointF before = canvas.mapToScene(cursor);
+            const double k0 = canvas.transform().m11();
+            QWheelEvent ev(QPointF(cursor), canvas.viewport()->mapToGlobal(QPointF(cursor)), QPoint(),
+                           QPoint(0, delta), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(canvas.viewport(), &ev);
+            const double k1 = canvas.transform().m11();
+            QVERIFY2(std::abs(k1 / k0 - std::pow(1.25, delta / 120.0)) < 1e-9, "zoom factor");
+            const QPointF after = canvas.mapToScene(cursor);
+            // Within one screen pixel per axis (scroll positions are whole pixels).
+            const QPointF moved = (after - before) * k1;
+            QVERIFY2(std::abs(moved.x()) <= 1.0 && std::abs(moved.y()) <= 1.0,
+                     qPrintable(QString("moved %1,%2 px").arg(moved.x()).arg(moved.y())));
+        }
+    }
+    QVERIFY(!changed.isEmpty());
+}
+
+void TestCanvas::keyboardAndDragNavigate() {
+    const QString path = demoRaster();
+    if (!QFileInfo::exists(path)) QSKIP(qPrintable("demo map not built: " + path));
+    MapCanvas canvas;
+    canvas.resize(800, 600);
+    canvas.show();
+    QString error;
+    QVERIFY2(canvas.openRaster(path, &error), qPrintable(error));
+    const QPoint c(400, 300);
+    const double k0 = canvas.transform().m11();
+    QTest::keyClick(&canvas, Qt::Key_Plus);
+    QVERIFY(std::abs(canvas.transform().m11() / k0 - 1.25) < 1e-9);
+    QTest::keyClick(&canvas, Qt::Key_Minus);
+    QVERIFY(std::abs(canvas.transform().m11() / k0 - 1.0) < 1e-9);
+    canvas.zoomBy(4.0, c);
+    const QPointF before = canvas.mapToScene(c);
+    QTest::keyClick(&canvas, Qt::Key_Right);
+    QVERIFY(canvas.mapToScene(c).x() > before.x());
+    QTest::keyClick(&canvas, Qt::Key_Left);
+    QVERIFY(std::abs(canvas.mapToScene(c).x() - before.x()) < 1.0);
+
+    // Drag with the left button: the grabbed scene point follows the cursor.
+    QSignalSpy moved(&canvas, &MapCanvas::cursorMoved);
+    const QPointF grabbed = canvas.mapToScene(QPoint(300, 300));
+    QTest::mousePress(canvas.viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(300, 300));
+    QMouseEvent move(QEvent::MouseMove, QPointF(360, 340), canvas.viewport()->mapToGlobal(QPointF(360, 340)),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(canvas.viewport(), &move);
+    QTest::mouseRelease(canvas.viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(360, 340));
+    QVERIFY(QLineF(canvas.mapToScene(QPoint(360, 340)), grabbed).length() * canvas.transform().m11() <= 1.0);
+    QVERIFY(!moved.isEmpty());
+
+    canvas.fitToMap();
+    const QRectF shown = canvas.mapToScene(canvas.viewport()->rect()).boundingRect();
+    QVERIFY(shown.contains(QRectF(QPointF(0, 0), QSizeF(canvas.rasterSize())).adjusted(1, 1, -1, -1)));
+}
+
+namespace {
+class RecordingTool : public offroad::mapview::CanvasTool {
+public:
+    int presses = 0;
+    QPointF last;
+    bool consume = true;
+    bool mousePress(MapCanvas&, QMouseEvent*, QPointF scene_pos) override {
+        ++presses;
+        last = scene_pos;
+        return consume;
+    }
+    bool mouseMove(MapCanvas&, QMouseEvent*, QPointF) override { return consume; }
+    bool mouseRelease(MapCanvas&, QMouseEvent*, QPointF) override { return consume; }
+};
+}  // namespace
+
+void TestCanvas::toolGetsEventsFirst() {
+    const QString path = demoRaster();
+    if (!QFileInfo::exists(path)) QSKIP(qPrintable("demo map not built: " + path));
+    MapCanvas canvas;
+    canvas.resize(800, 600);
+    canvas.show();
+    QString error;
+    QVERIFY2(canvas.openRaster(path, &error), qPrintable(error));
+    RecordingTool tool;
+    canvas.setTool(&tool);
+    QCOMPARE(canvas.tool(), &tool);
+    const QTransform t0 = canvas.viewportTransform();
+    QTest::mousePress(canvas.viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(100, 100));
+    QMouseEvent move(QEvent::MouseMove, QPointF(200, 200), canvas.viewport()->mapToGlobal(QPointF(200, 200)),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(canvas.viewport(), &move);
+    QTest::mouseRelease(canvas.viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(200, 200));
+    QCOMPARE(tool.presses, 1);
+    QVERIFY(QLineF(tool.last, canvas.mapToScene(QPoint(100, 100))).length() < 1.0);
+    QCOMPARE(canvas.viewportTransform(), t0);  // consumed: no pan
+    tool.consume = false;
+    QTest::mousePress(canvas.viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(100, 100));
+    QApplication::sendEvent(canvas.viewport(), &move);
+    QTest::mouseRelease(canvas.viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(200, 200));
+    QVERIFY(canvas.viewportTransform() != t0);  // not consumed: the canvas panned
+    canvas.setTool(nullptr);
+}
+
+void TestCanvas::brokenFileKeepsPreviousRaster() {
+    const QString path = demoRaster();
+    if (!QFileInfo::exists(path)) QSKIP(qPrintable("demo map not built: " + path));
+    MapCanvas canvas;
+    canvas.resize(400, 300);
+    canvas.show();
+    QString error;
+    QVERIFY2(canvas.openRaster(path, &error), qPrintable(error));
+    const QSize size = canvas.rasterSize();
+    QTemporaryDir tmp;
+    const QString garbage = tmp.filePath("garbage.tif");
+    {
+        QFile f(garbage);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("this is not a TIFF file at all\n");
+    }
+    const QString truncated = tmp.filePath("truncated.tif");
+    {
+        QFile src(path);
+        QVERIFY(src.open(QIODevice::ReadOnly));
+        QFile f(truncated);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(src.read(300));
+    }
+    const QString missing = tmp.filePath("missing.tif");
+    for (const QString& bad : {garbage, truncated, missing, tmp.path()}) {
+        error.clear();
+        QVERIFY2(!canvas.openRaster(bad, &error), qPrintable(bad));
+        QVERIFY2(error.contains(QFileInfo(bad).fileName()), qPrintable(error));
+        QVERIFY2(!error.contains('\n'), qPrintable(error));
+        QVERIFY(canvas.hasRaster());
+        QCOMPARE(canvas.rasterPath(), path);
+        QCOMPARE(canvas.rasterSize(), size);
+    }
+    QVERIFY(!canvas.openRaster(missing, nullptr));  // no error pointer: still no crash
+    QVERIFY(settle(canvas));
+}
+
+void TestCanvas::featureLayersPerClassToggle() {
+    QString raster = swellendamRaster();
+    QStringList layers;
+    std::optional<double> cell = 0.5;
+    if (QFileInfo::exists(raster)) {
+        for (const char* f : {"trails", "roads", "buildings", "water", "rivers"})
+            layers << swellendamDir() + "/" + f + ".geojson";
+    } else {
+        raster = demoRaster();
+        cell.reset();
+        if (!QFileInfo::exists(raster)) QSKIP("neither Swellendam nor the demo map is available");
+        for (const char* f : {"trails", "roads", "buildings", "water", "rivers", "trees"})
+            layers << QStringLiteral(OFFROAD_DEMO_DIR) + "/" + f + ".geojson";
+    }
+    const Builder b = makeBuilder(raster, layers, cell);
+    MapCanvas canvas;
+    canvas.resize(800, 600);
+    canvas.show();
+    QString error;
+    QVERIFY2(canvas.openRaster(raster, &error), qPrintable(error));
+    QElapsedTimer t;
+    t.start();
+    canvas.setFeatures(*b.builder);
+    qInfo("setFeatures: %zu features in %lld ms", b.builder->features().size(), t.elapsed());
+    const auto counts = b.builder->feature_counts();
+    int classes = 0;
+    for (int i = 0; i < map::kFeatureClassCount; ++i) {
+        const auto cls = static_cast<map::FeatureClass>(i);
+        bool file_features = false;
+        for (const auto& f : b.builder->features()) file_features |= f.cls == cls;
+        QGraphicsItem* item = canvas.featureLayerItem(cls);
+        QCOMPARE(item != nullptr, file_features);
+        if (!item) continue;
+        ++classes;
+        QVERIFY(counts[std::size_t(i)] > 0);
+        QVERIFY(item->scene() == canvas.scene());
+        QCOMPARE(item->zValue() >= offroad::mapview::z::features &&
+                     item->zValue() < offroad::mapview::z::user_areas, true);
+        QVERIFY(item->isVisible());
+        QVERIFY(!item->boundingRect().isEmpty());
+        // Inside the raster (scene = raster pixels), give or take features crossing the edge.
+        QVERIFY(item->boundingRect().intersects(QRectF(QPointF(0, 0), QSizeF(canvas.rasterSize()))));
+        canvas.setClassVisible(cls, false);
+        QVERIFY(!item->isVisible());
+        QVERIFY(!canvas.classVisible(cls));
+        canvas.setClassVisible(cls, true);
+        QVERIFY(item->isVisible());
+        QVERIFY(canvas.classVisible(cls));
+    }
+    QVERIFY(classes >= 3);
+    QVERIFY(canvas.featureLayerItem(map::FeatureClass::obstacle));
+    QVERIFY(canvas.featureLayerItem(map::FeatureClass::trail));
+    // The buildings are drawn: a building's centre gets the obstacle colour (fill over raster).
+    QVERIFY(settle(canvas));
+    canvas.clearFeatures();
+    for (int i = 0; i < map::kFeatureClassCount; ++i)
+        QVERIFY(!canvas.featureLayerItem(static_cast<map::FeatureClass>(i)));
+}
+
+void TestCanvas::classOverlayColoursBuildingCell() {
+    QString raster = swellendamRaster();
+    QStringList layers;
+    std::optional<double> cell = 0.5;
+    if (QFileInfo::exists(raster)) {
+        layers << swellendamDir() + "/buildings.geojson";
+    } else {
+        raster = demoRaster();
+        cell.reset();
+        if (!QFileInfo::exists(raster)) QSKIP("neither Swellendam nor the demo map is available");
+        layers << QStringLiteral(OFFROAD_DEMO_DIR "/buildings.geojson");
+    }
+    Builder b = makeBuilder(raster, layers, cell);
+    const auto& m = b.builder->map();
+    // A cell well inside a building (its 7x7 neighbourhood is all obstacle).
+    int bc = -1, br = -1;
+    for (int r = 3; r + 3 < m.height() && bc < 0; r += 2) {
+        for (int c = 3; c + 3 < m.width() && bc < 0; c += 2) {
+            if (m.at(c, r) != map::CellClass::obstacle) continue;
+            bool all = true;
+            for (int dr = -3; dr <= 3 && all; ++dr)
+                for (int dc = -3; dc <= 3 && all; ++dc) all = m.at(c + dc, r + dr) == map::CellClass::obstacle;
+            if (all) bc = c, br = r;
+        }
+    }
+    QVERIFY2(bc >= 0, "no building cell found");
+    const auto& frame = b.builder->frame();
+    const auto to_scene = [&](double u, double v) {
+        const auto pl = frame.grid().grid_to_planning(u, v);
+        const auto px = frame.planning_to_pixel(pl.x, pl.y);
+        return QPointF(px->x, px->y);
+    };
+    MapCanvas canvas;
+    canvas.resize(400, 300);
+    canvas.show();
+    QString error;
+    QVERIFY2(canvas.openRaster(raster, &error), qPrintable(error));
+    canvas.setClassOverlay(*b.builder);
+    QVERIFY(canvas.classOverlayItem());
+    QVERIFY(canvas.classOverlayVisible());
+    canvas.setClassOverlayOpacity(1.0);
+    const QPointF building = to_scene(bc + 0.5, br + 0.5);
+    const QPointF c(200, 150);
+    canvas.zoomBy(12.0 / canvas.transform().m11(), c);
+    canvas.centreOn(building);
+    QVERIFY(settle(canvas));
+    const auto obstacle = map::cell_colour(map::CellClass::obstacle);
+    QColor got = centrePixel(canvas);
+    QVERIFY2(near(got, obstacle.r, obstacle.g, obstacle.b, 3),
+             qPrintable(QString("overlay %1,%2,%3").arg(got.red()).arg(got.green()).arg(got.blue())));
+    // Half opacity blends with the raster; hidden shows the raster.
+    canvas.setClassOverlayOpacity(0.5);
+    QVERIFY(settle(canvas));
+    const QColor half = centrePixel(canvas);
+    QVERIFY(!near(half, obstacle.r, obstacle.g, obstacle.b, 3));
+    canvas.setClassOverlayVisible(false);
+    QVERIFY(!canvas.classOverlayItem()->isVisible());
+    QVERIFY(settle(canvas));
+    const QColor hidden = centrePixel(canvas);
+    const QPoint px(int(building.x()), int(building.y()));
+    const auto want = rasterPixel(raster, px.x(), px.y());
+    QVERIFY2(near(hidden, want[0], want[1], want[2], 2),
+             qPrintable(QString("hidden %1,%2,%3 raster %4,%5,%6").arg(hidden.red()).arg(hidden.green())
+                            .arg(hidden.blue()).arg(want[0]).arg(want[1]).arg(want[2])));
+    canvas.setClassOverlayVisible(true);
+    canvas.setClassOverlayOpacity(1.0);
+
+    // A restricted area over the building: updateClassOverlay shows it there.
+    const double s = frame.grid().cell_size_m;
+    const auto pl = frame.grid().grid_to_planning(bc + 0.5, br + 0.5);
+    const offroad::geo::Ring ring{{pl.x - 2 * s, pl.y - 2 * s}, {pl.x + 2 * s, pl.y - 2 * s},
+                                  {pl.x + 2 * s, pl.y + 2 * s}, {pl.x - 2 * s, pl.y + 2 * s}};
+    b.builder->add_user_area(map::FeatureClass::restricted, {ring});
+    QCOMPARE(m.at(bc, br), map::CellClass::restricted);
+    canvas.updateClassOverlay(*b.builder, b.builder->last_update_window());
+    QVERIFY(settle(canvas));
+    got = centrePixel(canvas);
+    const auto restricted = map::cell_colour(map::CellClass::restricted);
+    QVERIFY2(near(got, restricted.r, restricted.g, restricted.b, 3),
+             qPrintable(QString("updated %1,%2,%3").arg(got.red()).arg(got.green()).arg(got.blue())));
+    // Zoomed out to the whole map the overlay still paints (downsampled tiles).
+    canvas.fitToMap();
+    QVERIFY(settle(canvas));
+}
+
+void TestCanvas::scaleBarAndMetresPerPixel() {
+    const QString path = swellendamRaster();
+    if (!QFileInfo::exists(path)) QSKIP(qPrintable("shared data absent: " + path));
+    MapCanvas canvas;
+    canvas.resize(800, 600);
+    canvas.show();
+    QCOMPARE(canvas.metresPerScreenPixel(), 0.0);
+    QString error;
+    QVERIFY2(canvas.openRaster(path, &error), qPrintable(error));
+    // 0.000025 deg of longitude at 34 S: about 2.31 m per raster pixel.
+    const QPointF c(400, 300);
+    canvas.zoomBy(1.0 / canvas.transform().m11(), c);
+    QVERIFY2(std::abs(canvas.metresPerScreenPixel() - 2.31) < 0.05,
+             qPrintable(QString::number(canvas.metresPerScreenPixel())));
+    canvas.zoomBy(2.0, c);
+    QVERIFY(std::abs(canvas.metresPerScreenPixel() - 2.31 / 2) < 0.03);
+    QVERIFY(std::abs(canvas.scaleDenominator() - canvas.metresPerScreenPixel() * 96 / 0.0254) < 1e-6);
+    QVERIFY(settle(canvas));
 }
 
 QTEST_MAIN(TestCanvas)

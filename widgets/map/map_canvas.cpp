@@ -1,31 +1,37 @@
-// MapCanvas implementation (first, minimal version: synchronous decimated reads).
+// MapCanvas implementation: tile pyramid scheduling and drawing, navigation, layers.
 
 #include "map/map_canvas.hpp"
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <exception>
+#include <unordered_set>
 
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QElapsedTimer>
 #include <QFileInfo>
-#include <QGraphicsPathItem>
 #include <QGraphicsScene>
 #include <QImage>
 #include <QKeyEvent>
 #include <QMimeData>
 #include <QMouseEvent>
 #include <QPainter>
-#include <QPainterPath>
+#include <QPointer>
 #include <QScrollBar>
+#include <QThreadPool>
+#include <QTimer>
 #include <QUrl>
 #include <QWheelEvent>
 
-#include <gdal_priv.h>
-
 #include "map/canvas_tool.hpp"
+#include "map/class_overlay.hpp"
+#include "map/feature_layer.hpp"
+#include "map/raster_source.hpp"
+#include "map/scale_bar.hpp"
+#include "map/tile_cache.hpp"
 #include "offroad/geo/frame.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
@@ -34,25 +40,68 @@ namespace offroad::mapview {
 
 namespace {
 constexpr int kFeatureClassCount = map::kFeatureClassCount;
+constexpr double kMaxZoom = 32.0;        // screen pixels per raster pixel
+constexpr double kMinZoomOfFit = 0.25;   // smallest zoom, relative to fitToMap
+const QColor kBackground(205, 205, 200);
+const QColor kLoading(222, 222, 216);
+
+double view_scale(const QTransform& t) { return std::sqrt(std::abs(t.determinant())); }
+
+/// Device rectangle of a scene rectangle with edges rounded, so that neighbouring tiles abut.
+QRect snapped(const QTransform& t, const QRectF& scene_rect) {
+    const QRectF r = t.mapRect(scene_rect);
+    const int x0 = int(std::lround(r.left()));
+    const int y0 = int(std::lround(r.top()));
+    const int x1 = int(std::lround(r.right()));
+    const int y1 = int(std::lround(r.bottom()));
+    return QRect(QPoint(x0, y0), QPoint(x1 - 1, y1 - 1));
+}
+
 }  // namespace
 
 struct MapCanvas::Impl {
-    std::unique_ptr<geo::GeoRaster> raster;
+    std::shared_ptr<RasterSource> source;
     std::unique_ptr<geo::PlanningFrame> frame;
     QString path;
+    int generation = 0;  ///< bumped per open/close: late tiles of an old raster are dropped
+
+    TileCache cache{std::size_t{256} * 1024 * 1024};
+    QThreadPool pool;        ///< tile decoding
+    QThreadPool build_pool;  ///< overview building (one thread)
+    std::unordered_set<TileKey, TileKeyHash> in_flight;
+    std::vector<TileKey> queue;  ///< wanted tiles, most important first
+    int max_in_flight = 4;
+
+    std::shared_ptr<std::atomic<bool>> build_cancel;
+    bool building = false;
+    QString overview_path;
+
     CanvasTool* tool = nullptr;
-    std::array<QGraphicsPathItem*, kFeatureClassCount> feature_items{};
+    std::array<FeatureLayerItem*, kFeatureClassCount> feature_items{};
     std::array<bool, kFeatureClassCount> class_visible{true, true, true, true, true, true, true};
+    ClassOverlayItem* overlay = nullptr;
     bool overlay_visible = true;
     double overlay_opacity = 0.5;
+
     double last_paint_ms = 0.0;
+    QElapsedTimer since_open;
+    double first_complete_ms = -1.0;
+    // State of the last paint: tilesPending() is true until a paint of the current view saw
+    // every visible tile decoded.
+    bool last_paint_complete = false;
+    QTransform last_paint_transform;
+    QSize last_paint_size;
+
     bool panning = false;
     QPoint pan_last;
+    bool fitted = false;  ///< view still as fitToMap left it (refit on resize)
+    bool repaint_scheduled = false;
 };
 
 MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), d_(std::make_unique<Impl>()) {
     setScene(new QGraphicsScene(this));
     setMouseTracking(true);
+    viewport()->setMouseTracking(true);
     setAcceptDrops(true);
     setTransformationAnchor(QGraphicsView::NoAnchor);
     setResizeAnchor(QGraphicsView::AnchorViewCenter);
@@ -60,49 +109,138 @@ MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), d_(std::make_uniq
     setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setDragMode(QGraphicsView::NoDrag);
-    setBackgroundBrush(QColor(200, 200, 200));
+    setFrameShape(QFrame::NoFrame);
+    setFocusPolicy(Qt::StrongFocus);
+    setOptimizationFlag(QGraphicsView::DontAdjustForAntialiasing, true);
+    setBackgroundBrush(kBackground);
+    const int threads = std::clamp(QThread::idealThreadCount(), 2, 4);
+    d_->pool.setMaxThreadCount(threads);
+    d_->max_in_flight = threads * 2;
+    d_->build_pool.setMaxThreadCount(1);
+    const auto moved = [this] {
+        d_->fitted = false;
+        emit viewChanged();
+    };
+    connect(horizontalScrollBar(), &QScrollBar::valueChanged, this, moved);
+    connect(verticalScrollBar(), &QScrollBar::valueChanged, this, moved);
 }
 
-MapCanvas::~MapCanvas() = default;
+MapCanvas::~MapCanvas() {
+    // Stop background work before anything it reports to goes away.
+    if (d_->build_cancel) d_->build_cancel->store(true);
+    d_->queue.clear();
+    d_->pool.clear();
+    d_->pool.waitForDone();
+    d_->build_pool.clear();
+    d_->build_pool.waitForDone();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Raster
 
 bool MapCanvas::openRaster(const QString& path, QString* error) {
+    std::shared_ptr<RasterSource> source = RasterSource::open(path, error);
+    if (!source) return false;
+    std::unique_ptr<geo::PlanningFrame> frame;
     try {
-        auto raster = std::make_unique<geo::GeoRaster>(path.toStdString());
-        auto frame = std::make_unique<geo::PlanningFrame>(
-            geo::PlanningFrame::for_raster(*raster, std::nullopt));
-        d_->raster = std::move(raster);
-        d_->frame = std::move(frame);
-        d_->path = path;
+        const geo::GeoRaster raster(path.toStdString());
+        frame = std::make_unique<geo::PlanningFrame>(geo::PlanningFrame::for_raster(raster, std::nullopt));
     } catch (const std::exception& e) {
-        if (error) *error = QStringLiteral("%1: %2").arg(path, QString::fromUtf8(e.what()));
+        QString msg = QString::fromUtf8(e.what()).replace('\n', ' ').trimmed();
+        if (!msg.contains(path)) msg = QStringLiteral("%1: %2").arg(path, msg);
+        if (error) *error = msg;
         return false;
     }
+    closeRaster();
+    d_->source = std::move(source);
+    d_->frame = std::move(frame);
+    d_->path = path;
+    d_->since_open.start();
+    d_->first_complete_ms = -1.0;
+
     const QSize s = rasterSize();
-    // Generous margins so the user can pan the map's edge to the centre.
-    const double m = 3.0 * std::max(s.width(), s.height());
+    const double m = 4.0 * std::max(s.width(), s.height());
     scene()->setSceneRect(-m, -m, s.width() + 2 * m, s.height() + 2 * m);
+
+    // Overviews: the file's own, else a cached set, else build one in the background.
+    if (!d_->source->hasOverviews() && d_->source->levelCount() > 1) {
+        const QString cached = mapview::overviewCachePath(path);
+        if (QFileInfo::exists(cached) && QFileInfo::exists(cached + QStringLiteral(".ovr"))) {
+            d_->source->setReadPath(cached, true);
+            d_->overview_path = cached;
+        } else {
+            d_->building = true;
+            auto cancel = std::make_shared<std::atomic<bool>>(false);
+            d_->build_cancel = cancel;
+            const int gen = d_->generation;
+            const int levels = d_->source->levelCount();
+            const QString name = QFileInfo(path).fileName();
+            QPointer<MapCanvas> self(this);
+            d_->build_pool.start([self, cancel, gen, levels, path, name] {
+                QElapsedTimer t;
+                t.start();
+                int last_percent = -1;
+                const std::function<bool(double)> progress = [&](double f) {
+                    const int percent = int(f * 100.0);
+                    if (percent != last_percent && !cancel->load()) {
+                        last_percent = percent;
+                        QMetaObject::invokeMethod(self.data(), [self, cancel, percent, name] {
+                            if (self && !cancel->load())
+                                emit self->backgroundProgress(percent, tr("Building overviews of %1").arg(name));
+                        }, Qt::QueuedConnection);
+                    }
+                    return !cancel->load();
+                };
+                QString err;
+                const QString vrt = buildOverviewCache(path, levels, progress, &err);
+                const double ms = double(t.nsecsElapsed()) / 1e6;
+                QMetaObject::invokeMethod(self.data(), [self, cancel, gen, vrt, err, ms, name] {
+                    if (!self || cancel->load() || self->d_->generation != gen) return;
+                    self->d_->building = false;
+                    if (vrt.isEmpty()) {
+                        qWarning("%s", qPrintable(err));
+                        emit self->backgroundProgress(100, tr("No overviews for %1").arg(name));
+                        return;
+                    }
+                    qInfo("canvas: overviews of %s ready in %.0f ms (%s)", qPrintable(name), ms,
+                          qPrintable(vrt));
+                    self->d_->overview_path = vrt;
+                    self->d_->source->setReadPath(vrt, true);
+                    emit self->backgroundProgress(100, tr("Overviews of %1 ready").arg(name));
+                    self->viewport()->update();
+                }, Qt::QueuedConnection);
+            });
+        }
+    }
     fitToMap();
     viewport()->update();
     return true;
 }
 
 void MapCanvas::closeRaster() {
-    clearFeatures();
-    d_->raster.reset();
+    if (d_->build_cancel) d_->build_cancel->store(true);
+    d_->build_cancel.reset();
+    d_->building = false;
+    d_->overview_path.clear();
+    ++d_->generation;
+    d_->queue.clear();
+    d_->in_flight.clear();
+    d_->pool.clear();  // queued jobs; running ones finish and are dropped by generation
+    d_->cache.clear();
+    d_->source.reset();
     d_->frame.reset();
     d_->path.clear();
+    d_->first_complete_ms = -1.0;
     viewport()->update();
 }
 
-bool MapCanvas::hasRaster() const { return d_->raster != nullptr; }
+bool MapCanvas::hasRaster() const { return d_->source != nullptr; }
 QString MapCanvas::rasterPath() const { return d_->path; }
-QSize MapCanvas::rasterSize() const {
-    return d_->raster ? QSize(d_->raster->width(), d_->raster->height()) : QSize();
-}
+QSize MapCanvas::rasterSize() const { return d_->source ? d_->source->size() : QSize(); }
 
-std::optional<QPointF> MapCanvas::sceneToLonLat(QPointF scene) const {
+std::optional<QPointF> MapCanvas::sceneToLonLat(QPointF scene_pos) const {
     if (!d_->frame) return std::nullopt;
-    const auto p = d_->frame->pixel_to_wgs84(scene.x(), scene.y());
+    const auto p = d_->frame->pixel_to_wgs84(scene_pos.x(), scene_pos.y());
     if (!p) return std::nullopt;
     return QPointF(p->x, p->y);
 }
@@ -114,59 +252,65 @@ std::optional<QPointF> MapCanvas::lonLatToScene(QPointF lonlat) const {
     return QPointF(p->x, p->y);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Feature layers and class overlay
+
 void MapCanvas::setFeatures(const map::MapBuilder& builder) {
     clearFeatures();
-    std::array<QPainterPath, kFeatureClassCount> paths;
     const auto& frame = builder.frame();
-    const auto to_scene = [&](const geo::XY& g) -> std::optional<QPointF> {
-        const geo::XY pl = frame.grid().grid_to_planning(g.x, g.y);
+    const auto& grid = frame.grid();
+    const double px_m = std::max(1e-9, std::min(frame.raster_pixel_width_m(), frame.raster_pixel_height_m()));
+    // Grid -> scene through the exact transforms; a fitted affine for speed would also do,
+    // but thousands of features take only milliseconds this way.
+    const auto to_scene = [&](const geo::XY& g, QPointF& out) {
+        const geo::XY pl = grid.grid_to_planning(g.x, g.y);
         const auto px = frame.planning_to_pixel(pl.x, pl.y);
-        if (!px) return std::nullopt;
-        return QPointF(px->x, px->y);
+        if (!px) return false;
+        out = QPointF(px->x, px->y);
+        return true;
     };
+    const auto to_polygon = [&](const std::vector<geo::XY>& pts) {
+        QPolygonF poly;
+        poly.reserve(qsizetype(pts.size()));
+        QPointF p;
+        for (const auto& g : pts)
+            if (to_scene(g, p)) poly << p;
+        return poly;
+    };
+    std::array<std::unique_ptr<FeatureLayerItem>, kFeatureClassCount> items;
+    for (int i = 0; i < kFeatureClassCount; ++i) {
+        const auto cls = static_cast<map::FeatureClass>(i);
+        const double width = (cls == map::FeatureClass::road) ? 2.5 : (cls == map::FeatureClass::trail ? 2.0 : 1.5);
+        items[std::size_t(i)] = std::make_unique<FeatureLayerItem>(classColour(cls), width);
+    }
     for (const auto& f : builder.features()) {
-        auto& path = paths[static_cast<int>(f.cls)];
-        for (const auto& line : f.lines) {
-            bool first = true;
-            for (const auto& p : line) {
-                const auto s = to_scene(p);
-                if (!s) continue;
-                if (first) path.moveTo(*s); else path.lineTo(*s);
-                first = false;
-            }
-        }
+        FeatureLayerItem& item = *items[std::size_t(f.cls)];
+        for (const auto& line : f.lines) item.addLine(to_polygon(line));
         for (const auto& poly : f.polygons) {
-            for (const auto& ring : poly) {
-                bool first = true;
-                for (const auto& p : ring) {
-                    const auto s = to_scene(p);
-                    if (!s) continue;
-                    if (first) path.moveTo(*s); else path.lineTo(*s);
-                    first = false;
-                }
-                if (!first) path.closeSubpath();
-            }
+            std::vector<QPolygonF> rings;
+            rings.reserve(poly.size());
+            for (const auto& ring : poly) rings.push_back(to_polygon(ring));
+            item.addPolygon(rings);
         }
-        for (const auto& p : f.points) {
-            const auto s = to_scene(p);
-            if (s) path.addEllipse(*s, 1.5, 1.5);
-        }
+        const double radius = std::max(0.5, f.width_m / 2.0 / px_m);
+        QPointF p;
+        for (const auto& pt : f.points)
+            if (to_scene(pt, p)) item.addDisk(p, radius);
     }
     for (int i = 0; i < kFeatureClassCount; ++i) {
-        if (paths[i].isEmpty()) continue;
-        const auto cls = static_cast<map::FeatureClass>(i);
-        QPen pen(classColour(cls), 2.0);
-        pen.setCosmetic(true);
-        auto* item = scene()->addPath(paths[i], pen);
-        item->setZValue(z::features);
-        item->setVisible(d_->class_visible[i]);
-        d_->feature_items[i] = item;
+        auto& item = items[std::size_t(i)];
+        if (item->featureCount() == 0) continue;
+        item->finish();
+        item->setZValue(z::features + 0.1 * i);
+        item->setVisible(d_->class_visible[std::size_t(i)]);
+        d_->feature_items[std::size_t(i)] = item.get();
+        scene()->addItem(item.release());  // the scene owns it
     }
 }
 
 void MapCanvas::clearFeatures() {
     for (auto*& item : d_->feature_items) {
-        delete item;
+        delete item;  // removes it from the scene
         item = nullptr;
     }
 }
@@ -174,23 +318,64 @@ void MapCanvas::clearFeatures() {
 void MapCanvas::setClassVisible(map::FeatureClass cls, bool visible) {
     const int i = static_cast<int>(cls);
     if (i < 0 || i >= kFeatureClassCount) return;
-    d_->class_visible[i] = visible;
-    if (d_->feature_items[i]) d_->feature_items[i]->setVisible(visible);
+    d_->class_visible[std::size_t(i)] = visible;
+    if (auto* item = d_->feature_items[std::size_t(i)]) item->setVisible(visible);
 }
 
 bool MapCanvas::classVisible(map::FeatureClass cls) const {
     const int i = static_cast<int>(cls);
-    return i >= 0 && i < kFeatureClassCount && d_->class_visible[i];
+    return i >= 0 && i < kFeatureClassCount && d_->class_visible[std::size_t(i)];
 }
 
-void MapCanvas::setClassOverlay(const map::MapBuilder& /*builder*/) {}
-void MapCanvas::updateClassOverlay(const map::MapBuilder& /*builder*/,
-                                   const map::CellWindow& /*window*/) {}
-void MapCanvas::setClassOverlayVisible(bool visible) { d_->overlay_visible = visible; }
+QGraphicsItem* MapCanvas::featureLayerItem(map::FeatureClass cls) const {
+    const int i = static_cast<int>(cls);
+    return (i >= 0 && i < kFeatureClassCount) ? d_->feature_items[std::size_t(i)] : nullptr;
+}
+
+QGraphicsItem* MapCanvas::classOverlayItem() const { return d_->overlay; }
+
+void MapCanvas::setClassOverlay(const map::MapBuilder& builder) {
+    if (!d_->overlay) {
+        auto overlay = std::make_unique<ClassOverlayItem>();
+        overlay->setZValue(z::class_overlay);
+        overlay->setRepaintRequest([this] {
+            if (d_->repaint_scheduled) return;
+            d_->repaint_scheduled = true;
+            QTimer::singleShot(0, this, [this] {
+                d_->repaint_scheduled = false;
+                viewport()->update();
+            });
+        });
+        d_->overlay = overlay.get();
+        scene()->addItem(overlay.release());
+    }
+    d_->overlay->setMap(builder);
+    d_->overlay->setOpacity(d_->overlay_opacity);
+    d_->overlay->setVisible(d_->overlay_visible);
+}
+
+void MapCanvas::updateClassOverlay(const map::MapBuilder& builder, const map::CellWindow& window) {
+    if (!d_->overlay) {
+        setClassOverlay(builder);
+        return;
+    }
+    d_->overlay->updateWindow(builder, window);
+}
+
+void MapCanvas::setClassOverlayVisible(bool visible) {
+    d_->overlay_visible = visible;
+    if (d_->overlay) d_->overlay->setVisible(visible);
+}
+
 bool MapCanvas::classOverlayVisible() const { return d_->overlay_visible; }
+
 void MapCanvas::setClassOverlayOpacity(double opacity) {
     d_->overlay_opacity = std::clamp(opacity, 0.0, 1.0);
+    if (d_->overlay) d_->overlay->setOpacity(d_->overlay_opacity);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Navigation
 
 void MapCanvas::setTool(CanvasTool* tool) {
     if (d_->tool == tool) return;
@@ -198,110 +383,250 @@ void MapCanvas::setTool(CanvasTool* tool) {
     d_->tool = tool;
     if (d_->tool) d_->tool->activate(*this);
 }
+
 CanvasTool* MapCanvas::tool() const { return d_->tool; }
 
 void MapCanvas::fitToMap() {
     if (!hasRaster()) return;
     const QSize s = rasterSize();
-    resetTransform();
-    const double k = std::min(viewport()->width() / double(s.width()),
-                              viewport()->height() / double(s.height()));
-    if (k > 0) scale(k, k);
+    const QSize v = viewport()->size();
+    const double k = std::min(v.width() / double(s.width()), v.height() / double(s.height()));
+    if (!(k > 0)) return;
+    setTransform(QTransform::fromScale(k, k));
     centerOn(s.width() / 2.0, s.height() / 2.0);
+    d_->fitted = true;
     emit viewChanged();
 }
 
 void MapCanvas::zoomBy(double factor, QPointF view_anchor) {
-    if (!(factor > 0)) return;
-    const double cur = transform().m11();
-    const double target = std::clamp(cur * factor, 1e-4, 64.0);
-    factor = target / cur;
-    const QPointF scene_anchor = mapToScene(view_anchor.toPoint());
-    scale(factor, factor);
-    const QPointF centre_offset = QPointF(viewport()->rect().center()) - view_anchor;
-    centerOn(scene_anchor + centre_offset / target);
+    if (!(factor > 0) || !std::isfinite(factor)) return;
+    const double cur = view_scale(transform());
+    double min_k = 1e-6;
+    if (hasRaster()) {
+        const QSize s = rasterSize();
+        const QSize v = viewport()->size();
+        min_k = std::max(min_k, kMinZoomOfFit * std::min(v.width() / double(s.width()),
+                                                         v.height() / double(s.height())));
+    }
+    const double target = std::clamp(cur * factor, std::min(min_k, cur), std::max(kMaxZoom, cur));
+    if (target == cur) return;
+    const QPointF scene_anchor = mapToScene(view_anchor.toPoint()) +
+                                 (view_anchor - QPointF(view_anchor.toPoint())) / cur;
+    setTransform(QTransform::fromScale(target, target));
+    // Put scene_anchor back under view_anchor: the viewport centre must show this point.
+    const QPointF centre_view = QPointF(viewport()->width(), viewport()->height()) / 2.0;
+    centerOn(scene_anchor + (centre_view - view_anchor) / target);
+    d_->fitted = false;
     emit viewChanged();
 }
 
 void MapCanvas::centreOn(QPointF scene_pos) {
     centerOn(scene_pos);
+    d_->fitted = false;
     emit viewChanged();
 }
 
 double MapCanvas::metresPerScreenPixel() const {
     if (!d_->frame) return 0.0;
-    const double k = transform().m11();
+    const double k = view_scale(transform());
     if (!(k > 0)) return 0.0;
+    // Ground length of 100 screen pixels across the view centre, exact through the frame.
+    const QPointF c = mapToScene(viewport()->rect().center());
+    const double half = 50.0 / k;
+    const auto a = d_->frame->pixel_to_planning(c.x() - half, c.y());
+    const auto b = d_->frame->pixel_to_planning(c.x() + half, c.y());
+    if (a && b) {
+        const double d = std::hypot(b->x - a->x, b->y - a->y);
+        if (d > 0) return d / 100.0;
+    }
     return d_->frame->raster_pixel_width_m() / k;
 }
 
-double MapCanvas::scaleDenominator() const {
-    return metresPerScreenPixel() * 96.0 / 0.0254;
-}
+double MapCanvas::scaleDenominator() const { return metresPerScreenPixel() * 96.0 / 0.0254; }
 
 double MapCanvas::lastPaintMs() const { return d_->last_paint_ms; }
-bool MapCanvas::tilesPending() const { return false; }
+
+bool MapCanvas::tilesPending() const {
+    if (!d_->source) return false;
+    if (!d_->in_flight.empty()) return true;
+    if (d_->overlay && d_->overlay->isVisible() && d_->overlay->incomplete()) return true;
+    return !d_->last_paint_complete || d_->last_paint_transform != viewportTransform() ||
+           d_->last_paint_size != viewport()->size();
+}
+
+double MapCanvas::firstCompleteFrameMs() const { return d_->first_complete_ms; }
+QString MapCanvas::overviewCachePath() const { return d_->overview_path; }
+bool MapCanvas::overviewsBuilding() const { return d_->building; }
+void MapCanvas::setTileCacheBytes(std::size_t bytes) { d_->cache.setMaxBytes(bytes); }
 
 QColor MapCanvas::classColour(map::FeatureClass cls) {
+    const auto from = [](map::CellClass c) {
+        const map::Rgba rgba = map::cell_colour(c);
+        return QColor(rgba.r, rgba.g, rgba.b);
+    };
     switch (cls) {
-        case map::FeatureClass::trail: return {230, 150, 40};
-        case map::FeatureClass::road: return {160, 160, 160};
-        case map::FeatureClass::obstacle: return {220, 30, 30};
-        case map::FeatureClass::water: return {30, 90, 230};
-        case map::FeatureClass::tree: return {20, 130, 40};
-        case map::FeatureClass::restricted: return {170, 40, 200};
-        case map::FeatureClass::passable: return {40, 200, 200};
+        case map::FeatureClass::trail: return from(map::CellClass::trail);
+        case map::FeatureClass::road: return from(map::CellClass::road);
+        case map::FeatureClass::obstacle: return from(map::CellClass::obstacle);
+        case map::FeatureClass::water: return from(map::CellClass::water);
+        case map::FeatureClass::tree: return from(map::CellClass::tree);
+        case map::FeatureClass::restricted: return from(map::CellClass::restricted);
+        case map::FeatureClass::passable: return QColor(40, 200, 200);
     }
-    return {0, 0, 0};
+    return QColor(0, 0, 0);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Painting
 
 void MapCanvas::drawBackground(QPainter* painter, const QRectF& rect) {
-    painter->fillRect(rect, backgroundBrush());
-    if (!d_->raster) return;
-    const QRectF raster_rect(0, 0, d_->raster->width(), d_->raster->height());
-    const QRectF src = rect.intersected(raster_rect).toAlignedRect().intersected(raster_rect.toRect());
-    if (src.isEmpty()) return;
-    const double k = std::max(transform().m11(), 1e-6);
-    const int out_w = std::clamp(int(std::ceil(src.width() * std::min(k, 1.0))), 1, 4096);
-    const int out_h = std::clamp(int(std::ceil(src.height() * std::min(k, 1.0))), 1, 4096);
-    QImage img(out_w, out_h, QImage::Format_RGBA8888);
-    img.fill(Qt::transparent);
-    GDALDataset* ds = d_->raster->dataset();
-    const int bands = ds->GetRasterCount();
-    std::array<int, 4> band_map{1, 1, 1, 1};
-    int nb = 3;
-    if (bands >= 3) {
-        band_map = {1, 2, 3, bands >= 4 ? 4 : 1};
-        nb = bands >= 4 ? 4 : 3;
-    }
-    GDALRasterIOExtraArg extra;
-    INIT_RASTERIO_EXTRA_ARG(extra);
-    extra.eResampleAlg = GRIORA_NearestNeighbour;
-    const CPLErr err = ds->RasterIO(GF_Read, int(src.x()), int(src.y()), int(src.width()),
-                                    int(src.height()), img.bits(), out_w, out_h, GDT_Byte, nb,
-                                    band_map.data(), 4, img.bytesPerLine(), 1, &extra);
-    if (err != CE_None) return;
-    if (nb == 3) {
-        for (int y = 0; y < out_h; ++y) {
-            uchar* row = img.scanLine(y);
-            for (int x = 0; x < out_w; ++x) row[4 * x + 3] = 255;
+    painter->fillRect(rect, kBackground);
+    if (!d_->source) return;
+    const RasterSource& src = *d_->source;
+    const QTransform wt = painter->worldTransform();
+    const double k = view_scale(wt);
+    if (!(k > 0)) return;
+    const int levels = src.levelCount();
+    const int level = std::clamp(int(std::floor(std::log2(1.0 / k) + 1e-9)), 0, levels - 1);
+    const QRectF raster_rect(QPointF(0, 0), QSizeF(src.size()));
+    const QRectF visible = rect.intersected(raster_rect);
+
+    std::vector<TileKey> missing;
+    if (!visible.isEmpty()) {
+        const int span = kTileSize << level;
+        const int tx0 = std::max(0, int(std::floor(visible.left() / span)));
+        const int ty0 = std::max(0, int(std::floor(visible.top() / span)));
+        const int tx1 = std::min(src.tilesX(level) - 1, int(std::floor(visible.right() / span)));
+        const int ty1 = std::min(src.tilesY(level) - 1, int(std::floor(visible.bottom() / span)));
+        painter->save();
+        painter->resetTransform();
+        // Downscaled tiles (zoomed out between two levels) are filtered; magnified pixels stay sharp.
+        painter->setRenderHint(QPainter::SmoothPixmapTransform, k * double(1 << level) < 0.999);
+        for (int ty = ty0; ty <= ty1; ++ty) {
+            for (int tx = tx0; tx <= tx1; ++tx) {
+                const TileKey key{level, tx, ty};
+                const QRect tile_rect = src.tileRect(key);
+                const QRect target = snapped(wt, tile_rect);
+                if (const QImage* img = d_->cache.find(key)) {
+                    painter->drawImage(target, *img);
+                    continue;
+                }
+                missing.push_back(key);
+                // Stand-in: the best coarser tile already decoded, else a neutral colour.
+                bool drawn = false;
+                for (int l = level + 1; l < levels && !drawn; ++l) {
+                    const TileKey pk{l, tx >> (l - level), ty >> (l - level)};
+                    const QImage* parent = d_->cache.peek(pk);
+                    if (!parent) continue;
+                    const QRect pr = src.tileRect(pk);
+                    const double s = 1.0 / double(1 << l);
+                    const QRectF source((tile_rect.x() - pr.x()) * s, (tile_rect.y() - pr.y()) * s,
+                                        tile_rect.width() * s, tile_rect.height() * s);
+                    painter->drawImage(QRectF(target), *parent, source);
+                    drawn = true;
+                }
+                if (!drawn && level > 0) {
+                    // Finer tiles from before a zoom-out, if all four are there.
+                    std::array<const QImage*, 4> kids{};
+                    bool all = true;
+                    for (int i = 0; i < 4 && all; ++i) {
+                        const TileKey ck{level - 1, 2 * tx + (i & 1), 2 * ty + (i >> 1)};
+                        if (ck.tx >= src.tilesX(level - 1) || ck.ty >= src.tilesY(level - 1)) continue;
+                        kids[std::size_t(i)] = d_->cache.peek(ck);
+                        all = kids[std::size_t(i)] != nullptr;
+                    }
+                    if (all) {
+                        for (int i = 0; i < 4; ++i) {
+                            if (!kids[std::size_t(i)]) continue;
+                            const TileKey ck{level - 1, 2 * tx + (i & 1), 2 * ty + (i >> 1)};
+                            painter->drawImage(snapped(wt, src.tileRect(ck)), *kids[std::size_t(i)]);
+                        }
+                        drawn = true;
+                    }
+                }
+                if (!drawn) painter->fillRect(target, kLoading);
+            }
         }
+        painter->restore();
     }
-    painter->drawImage(src, img);
+
+    // Decode the missing tiles nearest the view centre first.
+    const QPointF centre = mapToScene(viewport()->rect().center());
+    std::sort(missing.begin(), missing.end(), [&](const TileKey& a, const TileKey& b) {
+        const QPointF ca = QRectF(src.tileRect(a)).center() - centre;
+        const QPointF cb = QRectF(src.tileRect(b)).center() - centre;
+        return QPointF::dotProduct(ca, ca) < QPointF::dotProduct(cb, cb);
+    });
+    d_->queue = std::move(missing);
+    const bool complete = d_->queue.empty();
+    d_->last_paint_complete = complete;
+    d_->last_paint_transform = viewportTransform();
+    d_->last_paint_size = viewport()->size();
+    if (complete && d_->first_complete_ms < 0 && d_->in_flight.empty())
+        d_->first_complete_ms = double(d_->since_open.nsecsElapsed()) / 1e6;
+    launchTileJobs();
 }
 
-void MapCanvas::drawForeground(QPainter* /*painter*/, const QRectF& /*rect*/) {}
+void MapCanvas::launchTileJobs() {
+    if (!d_->source) return;
+    const std::shared_ptr<RasterSource> source = d_->source;
+    const int gen = d_->generation;
+    std::size_t next = 0;
+    while (int(d_->in_flight.size()) < d_->max_in_flight && next < d_->queue.size()) {
+        const TileKey key = d_->queue[next++];
+        if (d_->in_flight.count(key) || d_->cache.contains(key)) continue;
+        d_->in_flight.insert(key);
+        QPointer<MapCanvas> self(this);
+        d_->pool.start([self, source, key, gen] {
+            QImage img = source->readTile(key);
+            QMetaObject::invokeMethod(self.data(), [self, key, gen, img = std::move(img)]() mutable {
+                if (self) self->tileLoaded(gen, key, std::move(img));
+            }, Qt::QueuedConnection);
+        });
+    }
+    d_->queue.erase(d_->queue.begin(), d_->queue.begin() + std::ptrdiff_t(next));
+}
+
+void MapCanvas::tileLoaded(int generation, const TileKey& key, QImage image) {
+    if (generation != d_->generation) return;
+    d_->in_flight.erase(key);
+    if (image.isNull()) {
+        // Unreadable tile (corrupt block): cache a neutral one so it is not retried forever.
+        const QRect r = d_->source->tileRect(key);
+        const int f = 1 << key.level;
+        image = QImage(std::max(1, r.width() / f), std::max(1, r.height() / f),
+                       QImage::Format_ARGB32_Premultiplied);
+        image.fill(kLoading);
+    }
+    d_->cache.insert(key, std::move(image));
+    launchTileJobs();
+    viewport()->update();
+}
+
+void MapCanvas::drawForeground(QPainter* painter, const QRectF& /*rect*/) {
+    if (!d_->source) return;
+    painter->save();
+    painter->resetTransform();
+    drawScaleBar(*painter, viewport()->rect(), metresPerScreenPixel());
+    painter->restore();
+}
 
 void MapCanvas::paintEvent(QPaintEvent* event) {
     QElapsedTimer timer;
     timer.start();
     QGraphicsView::paintEvent(event);
-    d_->last_paint_ms = timer.nsecsElapsed() / 1e6;
+    d_->last_paint_ms = double(timer.nsecsElapsed()) / 1e6;
 }
+
+// ---------------------------------------------------------------------------------------------
+// Events
 
 void MapCanvas::wheelEvent(QWheelEvent* event) {
     const double steps = event->angleDelta().y() / 120.0;
-    if (steps == 0) return;
+    if (steps == 0) {
+        event->ignore();
+        return;
+    }
     zoomBy(std::pow(1.25, steps), event->position());
     event->accept();
 }
@@ -312,7 +637,7 @@ void MapCanvas::mousePressEvent(QMouseEvent* event) {
     if (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton) {
         d_->panning = true;
         d_->pan_last = event->position().toPoint();
-        setCursor(Qt::ClosedHandCursor);
+        viewport()->setCursor(Qt::ClosedHandCursor);
         event->accept();
         return;
     }
@@ -329,7 +654,6 @@ void MapCanvas::mouseMoveEvent(QMouseEvent* event) {
         horizontalScrollBar()->setValue(horizontalScrollBar()->value() - delta.x());
         verticalScrollBar()->setValue(verticalScrollBar()->value() - delta.y());
         d_->pan_last = p;
-        emit viewChanged();
         event->accept();
         return;
     }
@@ -339,9 +663,9 @@ void MapCanvas::mouseMoveEvent(QMouseEvent* event) {
 void MapCanvas::mouseReleaseEvent(QMouseEvent* event) {
     const QPointF sp = mapToScene(event->position().toPoint());
     if (d_->tool && d_->tool->mouseRelease(*this, event, sp)) return;
-    if (d_->panning) {
+    if (d_->panning && (event->buttons() & (Qt::LeftButton | Qt::MiddleButton)) == 0) {
         d_->panning = false;
-        unsetCursor();
+        viewport()->unsetCursor();
         event->accept();
         return;
     }
@@ -351,42 +675,62 @@ void MapCanvas::mouseReleaseEvent(QMouseEvent* event) {
 void MapCanvas::mouseDoubleClickEvent(QMouseEvent* event) {
     const QPointF sp = mapToScene(event->position().toPoint());
     if (d_->tool && d_->tool->mouseDoubleClick(*this, event, sp)) return;
+    if (event->button() == Qt::LeftButton) {
+        zoomBy(2.0, event->position());
+        event->accept();
+        return;
+    }
     QGraphicsView::mouseDoubleClickEvent(event);
 }
 
 void MapCanvas::keyPressEvent(QKeyEvent* event) {
     if (d_->tool && d_->tool->keyPress(*this, event)) return;
-    const QPointF centre = viewport()->rect().center();
-    const int step = 64;
+    const QPointF centre = QPointF(viewport()->width(), viewport()->height()) / 2.0;
+    const int step = std::max(16, std::min(viewport()->width(), viewport()->height()) / 8);
+    const auto pan = [&](int dx, int dy) {
+        horizontalScrollBar()->setValue(horizontalScrollBar()->value() + dx);
+        verticalScrollBar()->setValue(verticalScrollBar()->value() + dy);
+    };
     switch (event->key()) {
         case Qt::Key_Plus:
-        case Qt::Key_Equal: zoomBy(1.25, centre); return;
-        case Qt::Key_Minus: zoomBy(1 / 1.25, centre); return;
-        case Qt::Key_Left: centreOn(mapToScene(viewport()->rect().center() - QPoint(step, 0))); return;
-        case Qt::Key_Right: centreOn(mapToScene(viewport()->rect().center() + QPoint(step, 0))); return;
-        case Qt::Key_Up: centreOn(mapToScene(viewport()->rect().center() - QPoint(0, step))); return;
-        case Qt::Key_Down: centreOn(mapToScene(viewport()->rect().center() + QPoint(0, step))); return;
-        default: break;
+        case Qt::Key_Equal: zoomBy(1.25, centre); break;
+        case Qt::Key_Minus: zoomBy(1 / 1.25, centre); break;
+        case Qt::Key_Left: pan(-step, 0); break;
+        case Qt::Key_Right: pan(step, 0); break;
+        case Qt::Key_Up: pan(0, -step); break;
+        case Qt::Key_Down: pan(0, step); break;
+        case Qt::Key_Home: fitToMap(); break;
+        default: QGraphicsView::keyPressEvent(event); return;
     }
-    QGraphicsView::keyPressEvent(event);
+    event->accept();
+}
+
+void MapCanvas::resizeEvent(QResizeEvent* event) {
+    const bool refit = d_->fitted;
+    QGraphicsView::resizeEvent(event);
+    if (refit) fitToMap();
 }
 
 void MapCanvas::dragEnterEvent(QDragEnterEvent* event) {
     if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+    else event->ignore();
 }
 
 void MapCanvas::dragMoveEvent(QDragMoveEvent* event) {
     if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+    else event->ignore();
 }
 
 void MapCanvas::dropEvent(QDropEvent* event) {
     QStringList paths;
     for (const QUrl& url : event->mimeData()->urls())
         if (url.isLocalFile()) paths << url.toLocalFile();
-    if (!paths.isEmpty()) {
-        event->acceptProposedAction();
-        emit filesDropped(paths);
+    if (paths.isEmpty()) {
+        event->ignore();
+        return;
     }
+    event->acceptProposedAction();
+    emit filesDropped(paths);
 }
 
 }  // namespace offroad::mapview

@@ -7,10 +7,12 @@
 // (user polygons, poses, the route) are ordinary QGraphicsItems the GUI adds to scene(), using
 // the z values below.
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 
 #include <QGraphicsView>
+#include <QImage>
 #include <QPointF>
 #include <QString>
 
@@ -24,6 +26,7 @@ class MapBuilder;
 namespace offroad::mapview {
 
 class CanvasTool;
+struct TileKey;
 
 /// Stacking order of scene items (the raster itself is the background).
 namespace z {
@@ -87,6 +90,20 @@ public:
     /// True while any tile of the current view is still being decoded.
     bool tilesPending() const;
 
+    // --- additions (canvas branch) ---
+    /// Milliseconds from openRaster to the first paint with every visible tile decoded; -1 until then.
+    double firstCompleteFrameMs() const;
+    /// The cached overview VRT tiles are read from ("" while reading the file itself).
+    QString overviewCachePath() const;
+    /// True while overviews are being built in the background.
+    bool overviewsBuilding() const;
+    /// The feature layer item of a class (nullptr when the class has no features).
+    QGraphicsItem* featureLayerItem(map::FeatureClass cls) const;
+    /// The class overlay item (nullptr before setClassOverlay).
+    QGraphicsItem* classOverlayItem() const;
+    /// Bound of the decoded-tile cache in bytes (default 256 MB).
+    void setTileCacheBytes(std::size_t bytes);
+
     /// The canonical colour of a feature class (legend, feature layers, overlay, route dock).
     static QColor classColour(map::FeatureClass cls);
 
@@ -110,11 +127,15 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dragMoveEvent(QDragMoveEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
 private:
+    void launchTileJobs();
+    void tileLoaded(int generation, const TileKey& key, QImage image);
+
     struct Impl;
     std::unique_ptr<Impl> d_;
 };

@@ -1,0 +1,55 @@
+#pragma once
+// ClassOverlayItem: the intermediate map (one class byte per grid cell) drawn as a semi-transparent
+// overlay in lazily built, zoom-dependent tiles; item coordinates are grid (u = column, v = row).
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <QGraphicsItem>
+#include <QTransform>
+
+#include "map/tile_cache.hpp"
+#include "offroad/map/intermediate_map.hpp"
+
+namespace offroad::map {
+class MapBuilder;
+}
+
+namespace offroad::mapview {
+
+class ClassOverlayItem : public QGraphicsItem {
+public:
+    explicit ClassOverlayItem(QGraphicsItem* parent = nullptr);
+
+    /// Copies the builder's cells and fits the grid -> scene (raster pixel) transform.
+    void setMap(const map::MapBuilder& builder);
+    /// Re-copies the cells of window and drops the tiles touching it.
+    void updateWindow(const map::MapBuilder& builder, const map::CellWindow& window);
+    /// Called when a paint could not build every visible tile within its time budget.
+    void setRepaintRequest(std::function<void()> request) { repaint_request_ = std::move(request); }
+    /// True when the last paint left visible tiles unbuilt.
+    bool incomplete() const { return incomplete_; }
+    int gridWidth() const { return width_; }
+    int gridHeight() const { return height_; }
+
+    QRectF boundingRect() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+private:
+    QImage buildTile(const TileKey& key) const;
+    int levelCount() const;
+
+    int width_ = 0;
+    int height_ = 0;
+    std::vector<std::uint8_t> cells_;
+    TileCache tiles_;
+    bool incomplete_ = false;
+    std::function<void()> repaint_request_;
+};
+
+/// Least-squares affine transform from grid (u, v) to raster pixel coordinates, fitted on a
+/// lattice of exactly transformed points (identity if the frame cannot transform any).
+QTransform fitGridToScene(const map::MapBuilder& builder);
+
+}  // namespace offroad::mapview
