@@ -1,0 +1,226 @@
+// Planning on the worker thread: the plan runs off the GUI thread, the GUI keeps processing
+// events while it runs, Cancel stops it; planner errors show in the Route dock and status bar;
+// the real Swellendam map when ../shared/data is present.
+
+#include <atomic>
+#include <mutex>
+#include <condition_variable>
+
+#include <QAction>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTest>
+#include <QThread>
+#include <QTimer>
+#include <QUndoStack>
+
+#include "gui/commands.hpp"
+#include "gui/route_dock.hpp"
+#include "gui/scene_overlay.hpp"
+#include "map/map_canvas.hpp"
+#include "offroad/map/map_builder.hpp"
+#include "support/gui_support.hpp"
+
+using namespace offroad;
+using namespace offroad::guitest;
+
+/// Blocks the worker at the first planner stage until released (a gate the test controls).
+struct Gate {
+    std::mutex m;
+    std::condition_variable cv;
+    bool open = false;
+    std::atomic<bool> reached{false};
+    std::atomic<const QThread*> thread{nullptr};
+    void wait() {
+        thread = QThread::currentThread();
+        reached = true;
+        std::unique_lock lock(m);
+        cv.wait(lock, [this] { return open; });
+    }
+    void release() {
+        {
+            std::lock_guard lock(m);
+            open = true;
+        }
+        cv.notify_all();
+    }
+};
+
+class TestPlanning : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { isolateSettings(); }
+
+    void plansOffTheGuiThreadAndCancels() {
+        auto w = openDemoWindow();
+        if (!w) QSKIP("demo map not built");
+        auto& s = w->session();
+        auto gate = std::make_shared<Gate>();
+        s.setWorkerStageHook([gate](std::string_view) {
+            if (!gate->open) gate->wait();
+        });
+        QSignalSpy progress(&s, &gui::Session::planProgress);
+        QVERIFY(w->plan());
+        QVERIFY(s.planning());
+        QVERIFY(waitFor([&] { return gate->reached.load(); }, 30000));
+        QVERIFY(gate->thread.load() != QThread::currentThread());
+        // While the worker sits in the planner, the GUI thread still runs timers and repaints.
+        int ticks = 0;
+        QTimer timer;
+        connect(&timer, &QTimer::timeout, [&] { ++ticks; });
+        timer.start(10);
+        QVERIFY(waitFor([&] { return ticks >= 5; }, 5000));
+        w->canvas().viewport()->repaint();
+        QVERIFY(w->routeDock().cancelButton()->isEnabled());
+        QVERIFY(!w->routeDock().planButton()->isEnabled());
+        // Cancel (the Route dock's button), then let the worker go on: the plan stops.
+        QTest::mouseClick(w->routeDock().cancelButton(), Qt::LeftButton);
+        gate->release();
+        QVERIFY(s.waitIdle(30000));
+        QVERIFY(!s.planning());
+        QVERIFY(s.lastOutcome().has_value());
+        QCOMPARE(s.lastOutcome()->result.status, planner::PlanStatus::cancelled);
+        QVERIFY(s.lastOutcome()->thread != QThread::currentThread());
+        QVERIFY(progress.count() >= 1);
+        QVERIFY(w->overlay().routeItem(route::SegmentKind::offroad) == nullptr);
+        QVERIFY(w->routeDock().planButton()->isEnabled());
+
+        // Without the gate, the next plan completes, on the worker thread, and is drawn.
+        s.setWorkerStageHook({});
+        QVERIFY(w->plan());
+        QVERIFY(s.waitIdle(60000));
+        QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
+        QVERIFY(s.lastOutcome()->thread != QThread::currentThread());
+        int drawn = 0;
+        for (int k = 0; k < route::kSegmentKindCount; ++k)
+            drawn += w->overlay().routeItem(static_cast<route::SegmentKind>(k)) != nullptr;
+        QVERIFY(drawn >= 1);
+        // The Route dock lists the length.
+        QVERIFY(w->routeDock().statusText().contains(QString::number(s.lastOutcome()->result.route.length_m(), 'f', 1)));
+    }
+
+    void editDuringPlanRestartsIt() {
+        auto w = openDemoWindow();
+        if (!w) QSKIP("demo map not built");
+        auto& s = w->session();
+        auto gate = std::make_shared<Gate>();
+        s.setWorkerStageHook([gate](std::string_view) {
+            if (!gate->open) gate->wait();
+        });
+        QVERIFY(w->plan());
+        QVERIFY(waitFor([&] { return gate->reached.load(); }, 30000));
+        // Move the goal while the plan runs: the builder is not touched, the plan is cancelled
+        // and re-run with the new goal.
+        auto goal = *s.pose(gui::PoseRole::goal);
+        goal.position_m.x -= 20.0;
+        s.undoStack()->push(new gui::SetPoseCommand(s, gui::PoseRole::goal, goal));
+        gate->release();
+        s.setWorkerStageHook({});
+        QVERIFY(s.waitIdle(60000));
+        QVERIFY(s.lastOutcome()->result.ok());
+        const auto end = s.lastOutcome()->result.route.polyline_m().back();
+        QVERIFY(std::hypot(end.x - goal.position_m.x, end.y - goal.position_m.y) < 1.0);
+    }
+
+    void startInsideABuildingIsAnError() {
+        auto w = openDemoWindow();
+        if (!w) QSKIP("demo map not built");
+        auto& s = w->session();
+        // The centre of the first building of the demo map.
+        const auto* b = s.builder();
+        std::optional<geo::XY> in_building;
+        for (const auto& f : b->features())
+            if (f.cls == map::FeatureClass::obstacle && !f.polygons.empty()) {
+                double x = 0, y = 0;
+                const auto& ring = f.polygons.front().front();
+                for (const auto& p : ring) { x += p.x; y += p.y; }
+                const auto g = geo::XY{x / ring.size(), y / ring.size()};
+                const int c = int(g.x), r = int(g.y);
+                if (b->map().at(c, r) == map::CellClass::obstacle) {
+                    in_building = b->frame().grid().grid_to_planning(g.x, g.y);
+                    break;
+                }
+            }
+        QVERIFY(in_building);
+        s.undoStack()->push(new gui::SetPoseCommand(s, gui::PoseRole::start, planner::Pose{*in_building, 90.0}));
+        QVERIFY(w->plan());
+        QVERIFY(s.waitIdle(60000));
+        QCOMPARE(s.lastOutcome()->result.status, planner::PlanStatus::start_blocked);
+        const QString error = QString::fromStdString(s.lastOutcome()->result.error);
+        QVERIFY(!error.isEmpty());
+        QVERIFY2(w->routeDock().statusText().contains(error.toHtmlEscaped()), qPrintable(w->routeDock().statusText()));
+        QCOMPARE(w->statusBar()->currentMessage(), error);
+        QVERIFY(w->isVisible());
+        // Planning without a goal: a one-line reason, nothing starts.
+        s.undoStack()->push(new gui::SetPoseCommand(s, gui::PoseRole::goal, std::nullopt));
+        QVERIFY(!w->plan());
+        QVERIFY(w->lastError().contains("goal", Qt::CaseInsensitive));
+        QVERIFY(!s.planning());
+    }
+
+    void swellendamPlanWithMeasuredResponsiveness() {
+        const QDir data(QStringLiteral(OFFROAD_SHARED_DATA_DIR) + "/swellendam");
+        if (!data.exists("ortho_3420B_wgs84.tif")) QSKIP("../shared/data/swellendam not present");
+        gui::MainWindow w;
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto settings = w.session().settings();
+        settings.cell_size_m = 0.5;  // as the CLI runs it there
+        w.session().setSettings(settings);
+        QList<gui::LayerSpec> layers;
+        for (const char* f : {"trails", "roads", "buildings", "water", "rivers", "protected_areas"})
+            layers.append({data.absoluteFilePath(QString(f) + ".geojson"), std::nullopt});
+        QElapsedTimer load;
+        load.start();
+        w.openMap(data.absoluteFilePath("ortho_3420B_wgs84.tif"), layers);
+        QVERIFY(waitFor([&] { return w.session().hasMap() && w.session().idle(); }, 300000));
+        qInfo("Swellendam map loaded on the worker in %.2f s", load.elapsed() / 1000.0);
+        auto& s = w.session();
+        // Start and goal as in the README example.
+        const auto a = s.frame()->wgs84_to_planning(20.5025, -34.0092);
+        const auto b = s.frame()->wgs84_to_planning(20.5113, -34.0005);
+        QVERIFY(a && b);
+        s.setPose(gui::PoseRole::start, planner::Pose{*a, 126.0});
+        s.setPose(gui::PoseRole::goal, planner::Pose{*b, std::nullopt});
+        // Measure the GUI thread's longest gap between 5 ms timer ticks while planning.
+        QElapsedTimer gap;
+        gap.start();
+        qint64 worst = 0;
+        QTimer probe;
+        connect(&probe, &QTimer::timeout, [&] {
+            worst = std::max(worst, gap.elapsed());
+            gap.restart();
+            w.canvas().viewport()->update();
+        });
+        QVERIFY(w.plan());
+        probe.start(5);
+        gap.restart();
+        QVERIFY(s.waitIdle(300000));
+        probe.stop();
+        QVERIFY(s.lastOutcome().has_value());
+        qInfo("Swellendam plan: %s in %.2f s; longest GUI event-loop gap %lld ms; last paint %.1f ms",
+              s.lastOutcome()->result.ok() ? "ok" : s.lastOutcome()->result.error.c_str(),
+              s.lastOutcome()->wall_s, worst, w.canvas().lastPaintMs());
+        QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
+        // Cancel a second plan a moment after it started (the clearance grid is cached now, so
+        // this cancels the search).
+        s.setPose(gui::PoseRole::goal, planner::Pose{*b, 200.0});
+        QElapsedTimer cancel_t;
+        QVERIFY(w.plan());
+        QTimer::singleShot(30, [&] {
+            cancel_t.start();
+            w.cancelPlan();
+        });
+        QVERIFY(s.waitIdle(300000));
+        qInfo("second plan: %s; %lld ms from Cancel to idle",
+              std::string(planner::to_string(s.lastOutcome()->result.status)).c_str(),
+              cancel_t.isValid() ? cancel_t.elapsed() : -1LL);
+    }
+};
+
+QTEST_MAIN(TestPlanning)
+#include "test_planning.moc"
