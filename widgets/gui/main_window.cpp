@@ -223,7 +223,11 @@ void MainWindow::buildActions() {
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = session_->undoStack()->createRedoAction(this, tr("&Redo"));
     redo->setObjectName("actionRedo");
-    redo->setShortcuts({QKeySequence::Redo, QKeySequence(tr("Ctrl+Y"))});
+    // The platform's redo keys plus Ctrl+Y, each once (a duplicate would make it ambiguous).
+    QList<QKeySequence> redo_keys = QKeySequence::keyBindings(QKeySequence::Redo);
+    for (const QKeySequence& k : {QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)})
+        if (!redo_keys.contains(k)) redo_keys << k;
+    redo->setShortcuts(redo_keys);
     addAction(undo);
     addAction(redo);
     edit->addAction(undo);
