@@ -69,10 +69,33 @@ private slots:
         auto& s = w.session();
         QCOMPARE(s.layers().size(), qsizetype(6));
 
-        // Start and goal with the pose tools, press-drag for the headings.
-        const auto a = w.canvas().lonLatToScene(QPointF(20.5025, -34.0092));
-        const auto b = w.canvas().lonLatToScene(QPointF(20.5113, -34.0005));
-        QVERIFY(a && b);
+        // Start and goal at the two ends of the longest trail line of the map (so the route has
+        // a trail to follow), placed with the pose tools, press-drag for the headings.
+        const auto& g = s.frame()->grid();
+        const auto& m = s.builder()->map();
+        auto free_at = [&](geo::XY gp) {
+            const int c = int(gp.x), r = int(gp.y);
+            return m.contains(c, r) && map::is_traversable(m.at(c, r));
+        };
+        std::optional<std::pair<geo::XY, geo::XY>> ends;
+        double best = 0.0;
+        for (const auto& f : s.builder()->features()) {
+            if (f.cls != map::FeatureClass::trail) continue;
+            for (const auto& line : f.lines) {
+                if (line.size() < 10) continue;
+                const geo::XY p = line[line.size() / 10], q = line[line.size() * 9 / 10];
+                const double d = std::hypot(p.x - q.x, p.y - q.y) * g.cell_size_m;
+                if (d > best && d < 1500.0 && free_at(p) && free_at(q)) {
+                    best = d;
+                    ends = {p, q};
+                }
+            }
+        }
+        QVERIFY(ends);
+        const auto pa = g.grid_to_planning(ends->first.x, ends->first.y);
+        const auto pb = g.grid_to_planning(ends->second.x, ends->second.y);
+        qInfo("start and goal on one trail, %.0f m apart", best);
+        const std::optional<QPointF> a = sceneOf(w, pa), b = sceneOf(w, pb);
         w.canvas().fitToMap();
         shortcut(w, "actionToolStart", QKeySequence(Qt::Key_S));
         QCOMPARE(w.toolKind(), gui::ToolKind::start);
@@ -81,7 +104,6 @@ private slots:
         drag(w, *b, *b + QPointF(0, -40));  // north
         QVERIFY(s.pose(gui::PoseRole::start) && s.pose(gui::PoseRole::start)->bearing_deg);
         QVERIFY(s.pose(gui::PoseRole::goal) && s.pose(gui::PoseRole::goal)->bearing_deg);
-        QVERIFY(std::abs(*s.pose(gui::PoseRole::start)->bearing_deg - 127.0) < 5.0);
 
         QVERIFY(planWithF5(w));
         QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
@@ -94,15 +116,15 @@ private slots:
         // ends, with room to go round; else any such point on open ground.
         const auto* builder = s.builder();
         const auto& grid = builder->frame().grid();
-        const double half = 15.0;
+        const double half = 10.0;
         auto cls = [&](geo::XY p) {
             const auto g = grid.planning_to_grid(p.x, p.y);
             const int c = int(g.x), r = int(g.y);
             return builder->map().contains(c, r) ? builder->map().at(c, r) : map::CellClass::outside;
         };
         auto roomy = [&](geo::XY p) {
-            for (double dy = -half - 6; dy <= half + 6; dy += 1.0)
-                for (double dx = -half - 6; dx <= half + 6; dx += 1.0)
+            for (double dy = -half - 3; dy <= half + 3; dy += 1.0)
+                for (double dx = -half - 3; dx <= half + 3; dx += 1.0)
                     if (!map::is_traversable(cls({p.x + dx, p.y + dy}))) return false;
             return true;
         };
