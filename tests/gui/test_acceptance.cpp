@@ -68,6 +68,8 @@ private slots:
         QVERIFY(waitFor([&] { return w.session().hasMap() && w.session().waitIdle(10); }, 300000));
         auto& s = w.session();
         QCOMPARE(s.layers().size(), qsizetype(6));
+        qInfo("map %d x %d cells of %.2f m", s.frame()->grid().width, s.frame()->grid().height,
+              s.frame()->grid().cell_size_m);
 
         // Start and goal at the two ends of the longest trail line of the map (so the route has
         // a trail to follow), placed with the pose tools, press-drag for the headings.

@@ -48,6 +48,8 @@ LayersDock::LayersDock(Session& session, mapview::MapCanvas& canvas, QWidget* pa
     table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     table_->verticalHeader()->setVisible(false);
+    table_->setMinimumWidth(320);
+    table_->setTextElideMode(Qt::ElideMiddle);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setToolTip(tr("Vector layers: classified by their tags, or forced to a class"));

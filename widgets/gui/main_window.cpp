@@ -463,6 +463,8 @@ void MainWindow::onMapLoaded() {
         canvas_->setClassOverlay(*b);
     }
     addRecent(session_->rasterPath());
+    onCursor(canvas_->mapToScene(canvas_->viewport()->rect().center()));  // status bar: the view centre
+    updateScale();
     int warnings = 0;
     for (const auto& st : session_->layerStatus())
         if (!st.warning.isEmpty()) {

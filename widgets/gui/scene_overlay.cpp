@@ -59,6 +59,15 @@ SceneOverlay::SceneOverlay(mapview::MapCanvas& canvas, Session& session, QObject
     connect(&session_, &Session::areasChanged, this, &SceneOverlay::rebuildAreas);
     connect(&session_, &Session::posesChanged, this, &SceneOverlay::rebuildPoses);
     connect(&session_, &Session::planFinished, this, &SceneOverlay::rebuildRoute);
+    // A route planned before the latest edits is drawn faded until it is re-planned.
+    const auto fade = [this] {
+        const double o = session_.resultStale() ? 0.35 : 1.0;
+        for (auto* item : route_items_)
+            if (item) item->setOpacity(o);
+        if (casing_) casing_->setOpacity(o);
+    };
+    connect(&session_, &Session::areasChanged, this, fade);
+    connect(&session_, &Session::posesChanged, this, fade);
     connect(&session_, &Session::mapLoaded, this, [this] {
         rebuildAreas();
         rebuildPoses();
@@ -72,7 +81,7 @@ QGraphicsScene* SceneOverlay::scene() const { return canvas_.scene(); }
 
 QColor SceneOverlay::segmentColour(route::SegmentKind kind) {
     switch (kind) {
-        case route::SegmentKind::trail: return {255, 140, 0};        // orange
+        case route::SegmentKind::trail: return {255, 235, 0};        // yellow (trail features are orange)
         case route::SegmentKind::offroad: return {0, 120, 255};      // blue
         case route::SegmentKind::hybrid_astar: return {230, 0, 200}; // magenta
         case route::SegmentKind::smoothed: return {0, 200, 60};      // green
@@ -232,6 +241,8 @@ void SceneOverlay::rebuildRoute() {
         delete item;
         item = nullptr;
     }
+    delete casing_;
+    casing_ = nullptr;
     const auto* frame = session_.frame();
     const auto& outcome = session_.lastOutcome();
     if (!frame || !outcome || !outcome->result.ok()) return;
@@ -247,6 +258,14 @@ void SceneOverlay::rebuildRoute() {
             first = false;
         }
     }
+    QPainterPath all;
+    for (const auto& p : paths) all.addPath(p);
+    QPen casing(QColor(20, 20, 20, 200), 7.0);
+    casing.setCosmetic(true);
+    casing.setCapStyle(Qt::RoundCap);
+    casing.setJoinStyle(Qt::RoundJoin);
+    casing_ = scene()->addPath(all, casing);  // dark outline: the route stands out on any map
+    casing_->setZValue(z::route - 0.05);
     for (int k = 0; k < route::kSegmentKindCount; ++k) {
         if (paths[k].isEmpty()) continue;
         QPen pen(segmentColour(static_cast<route::SegmentKind>(k)), 4.0);
@@ -270,6 +289,8 @@ void SceneOverlay::clearAll() {
         delete item;
         item = nullptr;
     }
+    delete casing_;
+    casing_ = nullptr;
     delete start_item_;
     start_item_ = nullptr;
     delete goal_item_;

@@ -78,6 +78,7 @@ private:
     std::optional<int> selected_vertex_;
     QGraphicsPathItem* drawing_ = nullptr;
     QGraphicsPathItem* route_items_[route::kSegmentKindCount] = {};
+    QGraphicsPathItem* casing_ = nullptr;
     QGraphicsPathItem* start_item_ = nullptr;
     QGraphicsPathItem* goal_item_ = nullptr;
     std::optional<PoseRole> pose_preview_;
