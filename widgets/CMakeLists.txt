@@ -17,4 +17,5 @@ if(OFFROAD_WIDGETS_SOURCES)
   target_link_libraries(offroad_widgets PUBLIC planner_core Qt6::Widgets Qt6::Concurrent Qt6::Svg
                         Qt6::Positioning)
   target_compile_options(offroad_widgets PRIVATE ${OFFROAD_WARNINGS})
+  include(${PROJECT_SOURCE_DIR}/translations/translations.cmake)
 endif()

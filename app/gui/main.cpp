@@ -6,7 +6,9 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
+#include <QLocale>
 #include <QTimer>
+#include <QTranslator>
 
 #include "gui/main_window.hpp"
 #include "gui/session.hpp"
@@ -16,6 +18,10 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName("offroad-planner");
     QApplication::setApplicationName("offroad-planner");
     QApplication::setApplicationVersion(OFFROAD_VERSION);
+
+    Q_INIT_RESOURCE(offroad_translations);
+    QTranslator translator;  // :/i18n/offroad-planner_<lang>.qm, embedded by translations/
+    if (translator.load(QLocale(), "offroad-planner", "_", ":/i18n")) QApplication::installTranslator(&translator);
 
     QCommandLineParser parser;
     parser.setApplicationDescription("Offline route planner for off-road vehicles");
