@@ -3,6 +3,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <memory>
 
 #include <QDateTime>
@@ -21,6 +23,7 @@
 #include "map/canvas_tool.hpp"
 #include "map/map_canvas.hpp"
 #include "offroad/common/diagnostics.hpp"
+#include "offroad/geo/gdal_env.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
 
@@ -113,6 +116,7 @@ private slots:
     void featureLayersPerClassToggle();
     void classOverlayColoursBuildingCell();
     void scaleBarAndMetresPerPixel();
+    void greyPaletteAndNodataRasters();
 
 private:
     QTemporaryDir cache_;
@@ -549,6 +553,112 @@ void TestCanvas::scaleBarAndMetresPerPixel() {
     QVERIFY(std::abs(canvas.metresPerScreenPixel() - 2.31 / 2) < 0.03);
     QVERIFY(std::abs(canvas.scaleDenominator() - canvas.metresPerScreenPixel() * 96 / 0.0254) < 1e-6);
     QVERIFY(settle(canvas));
+}
+
+namespace {
+bool io_ok = true;  ///< all RasterIO writes of the synthetic rasters succeeded
+
+/// Writes a small georeferenced GeoTIFF (WGS 84, 1e-5 deg pixels) whose bands are filled by fill.
+bool writeTiff(const QString& path, int w, int h, int bands, GDALDataType type,
+               const std::function<void(GDALDataset&)>& fill) {
+    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+    if (!drv) return false;
+    std::unique_ptr<GDALDataset> ds(drv->Create(path.toUtf8().constData(), w, h, bands, type, nullptr));
+    if (!ds) return false;
+    double gt[6] = {20.0, 1e-5, 0, -34.0, 0, -1e-5};
+    ds->SetGeoTransform(gt);
+    ds->SetProjection(R"(GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID["WGS 84",6378137,298.257223563]],PRIMEM["Greenwich",0],UNIT["degree",0.0174532925199433],AXIS["Latitude",NORTH],AXIS["Longitude",EAST],AUTHORITY["EPSG","4326"]])");
+    fill(*ds);
+    return true;
+}
+
+QColor pixelAt(MapCanvas& canvas, int px, int py) {
+    showPixel(canvas, px, py, 8.0);
+    settle(canvas);
+    return centrePixel(canvas);
+}
+}  // namespace
+
+void TestCanvas::greyPaletteAndNodataRasters() {
+    offroad::geo::ensure_gdal();
+    QTemporaryDir tmp;
+    const int w = 600, h = 400;
+    // 1-band grey with nodata 0: value = column % 200 + 20 (row 0..9: nodata).
+    const QString grey = tmp.filePath("grey.tif");
+    QVERIFY(writeTiff(grey, w, h, 1, GDT_Byte, [&](GDALDataset& ds) {
+        std::vector<unsigned char> v(std::size_t(w) * h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) v[std::size_t(y) * w + x] = y < 10 ? 0 : std::uint8_t(x % 200 + 20);
+        GDALRasterBand* b = ds.GetRasterBand(1);
+        b->SetNoDataValue(0);
+        io_ok &= (b->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_Byte, 0, 0) == CE_None);
+    }));
+    // Palette: index = row / 100 -> red, green, blue, yellow.
+    const QString pal = tmp.filePath("palette.tif");
+    QVERIFY(writeTiff(pal, w, h, 1, GDT_Byte, [&](GDALDataset& ds) {
+        GDALColorTable table;
+        const GDALColorEntry e[4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 0, 255}};
+        for (int i = 0; i < 4; ++i) table.SetColorEntry(i, &e[i]);
+        GDALRasterBand* b = ds.GetRasterBand(1);
+        b->SetColorTable(&table);
+        b->SetColorInterpretation(GCI_PaletteIndex);
+        std::vector<unsigned char> v(std::size_t(w) * h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) v[std::size_t(y) * w + x] = std::uint8_t(y / 100);
+        io_ok &= (b->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_Byte, 0, 0) == CE_None);
+    }));
+    // UInt16 elevation-like band 1000..3000 along x: scaled to grey by its min/max.
+    const QString u16 = tmp.filePath("u16.tif");
+    QVERIFY(writeTiff(u16, w, h, 1, GDT_UInt16, [&](GDALDataset& ds) {
+        std::vector<std::uint16_t> v(std::size_t(w) * h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) v[std::size_t(y) * w + x] = std::uint16_t(1000 + x * 2000 / (w - 1));
+        io_ok &= (ds.GetRasterBand(1)->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_UInt16, 0, 0) == CE_None);
+    }));
+    // RGBA: left half opaque orange, right half transparent.
+    const QString rgba = tmp.filePath("rgba.tif");
+    QVERIFY(writeTiff(rgba, w, h, 4, GDT_Byte, [&](GDALDataset& ds) {
+        const std::array<int, 4> colour{250, 140, 20, 255};
+        for (int b = 1; b <= 4; ++b) {
+            std::vector<unsigned char> v(std::size_t(w) * h);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x)
+                    v[std::size_t(y) * w + x] = std::uint8_t(b == 4 ? (x < w / 2 ? 255 : 0) : colour[std::size_t(b - 1)]);
+            ds.GetRasterBand(b)->SetColorInterpretation(b == 4 ? GCI_AlphaBand : GDALColorInterp(GCI_RedBand + b - 1));
+            io_ok &= (ds.GetRasterBand(b)->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_Byte, 0, 0) == CE_None);
+        }
+    }));
+
+    QVERIFY(io_ok);
+    MapCanvas canvas;
+    canvas.resize(300, 200);
+    canvas.show();
+    QString error;
+    QVERIFY2(canvas.openRaster(grey, &error), qPrintable(error));
+    QVERIFY(near(pixelAt(canvas, 50, 100), 70, 70, 70, 1));
+    const QColor background = pixelAt(canvas, 50, 3);  // nodata: the canvas background shows
+    QVERIFY2(!near(background, 20, 20, 20, 30) && !near(background, 0, 0, 0, 30),
+             qPrintable(QString("%1,%2,%3").arg(background.red()).arg(background.green()).arg(background.blue())));
+    QVERIFY2(canvas.openRaster(pal, &error), qPrintable(error));
+    QVERIFY(near(pixelAt(canvas, 300, 50), 255, 0, 0, 1));
+    QVERIFY(near(pixelAt(canvas, 300, 150), 0, 255, 0, 1));
+    QVERIFY(near(pixelAt(canvas, 300, 350), 255, 255, 0, 1));
+    QVERIFY2(canvas.openRaster(u16, &error), qPrintable(error));
+    QVERIFY(pixelAt(canvas, 5, 200).red() < 10);
+    QVERIFY(pixelAt(canvas, 595, 200).red() > 245);
+    QVERIFY(std::abs(pixelAt(canvas, 300, 200).red() - 128) < 4);
+    QVERIFY2(canvas.openRaster(rgba, &error), qPrintable(error));
+    QVERIFY(near(pixelAt(canvas, 100, 200), 250, 140, 20, 1));
+    QVERIFY(near(pixelAt(canvas, 500, 200), background.red(), background.green(), background.blue(), 1));
+    // Zoomed out (coarse level from the overview cache) the same holds.
+    canvas.fitToMap();
+    QTRY_VERIFY_WITH_TIMEOUT(!canvas.overviewsBuilding(), 30000);
+    QVERIFY(settle(canvas));
+    const QImage fit = canvas.viewport()->grab().toImage();
+    const QPointF left = canvas.mapFromScene(QPointF(100, 200));
+    const QPointF right = canvas.mapFromScene(QPointF(500, 200));
+    QVERIFY(near(fit.pixelColor(left.toPoint()), 250, 140, 20, 2));
+    QVERIFY(near(fit.pixelColor(right.toPoint()), background.red(), background.green(), background.blue(), 2));
 }
 
 QTEST_MAIN(TestCanvas)

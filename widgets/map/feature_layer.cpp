@@ -87,10 +87,12 @@ void FeatureLayerItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* 
     const double lod = option->levelOfDetailFromTransform(painter->worldTransform());
     // Margin of the exposed test: the cosmetic line width in scene units.
     const double margin = lod > 0 ? (line_width_ + 1.0) / lod : 0.0;
-    QPen line_pen(colour_, line_width_);
+    // Zoomed out, many lines are visible: 1-pixel cosmetic pens take Qt's fast stroker (wider
+    // ones go through QStroker at several times the cost). Zoomed in, the class width.
+    QPen line_pen(colour_, lod < 2.0 ? 1.0 : line_width_);
     line_pen.setCosmetic(true);
-    line_pen.setCapStyle(Qt::RoundCap);
-    line_pen.setJoinStyle(Qt::RoundJoin);
+    line_pen.setCapStyle(Qt::FlatCap);
+    line_pen.setJoinStyle(Qt::BevelJoin);
     QPen area_pen(colour_, 1.0);
     area_pen.setCosmetic(true);
     QColor fill = colour_;

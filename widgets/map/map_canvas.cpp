@@ -218,6 +218,10 @@ bool MapCanvas::openRaster(const QString& path, QString* error) {
 }
 
 void MapCanvas::closeRaster() {
+    // Feature layers and the overlay belong to the raster's builder: they go with it.
+    clearFeatures();
+    delete d_->overlay;
+    d_->overlay = nullptr;
     if (d_->build_cancel) d_->build_cancel->store(true);
     d_->build_cancel.reset();
     d_->building = false;
