@@ -118,12 +118,20 @@ void TestCanvasBench::frames() {
             }
         }
         if (overlay) builder->build();
+        QElapsedTimer t;
+        t.start();
         canvas.setFeatures(*builder);
+        const double features_ms = double(t.nsecsElapsed()) / 1e6;
         features = builder->features().size();
+        double overlay_ms = 0.0;
         if (overlay) {
+            t.restart();
             canvas.setClassOverlay(*builder);
             canvas.setClassOverlayOpacity(0.5);
+            overlay_ms = double(t.nsecsElapsed()) / 1e6;
         }
+        qInfo("canvas_bench %s: setFeatures %zu features %.0f ms, setClassOverlay %.0f ms", qPrintable(name),
+              features, features_ms, overlay_ms);
     }
     QVERIFY(settle(canvas));
 

@@ -42,6 +42,7 @@ namespace {
 constexpr int kFeatureClassCount = map::kFeatureClassCount;
 constexpr double kMaxZoom = 32.0;        // screen pixels per raster pixel
 constexpr double kMinZoomOfFit = 0.25;   // smallest zoom, relative to fitToMap
+constexpr double kMaxDecimatedWindow = 4096.0 * 4096.0;  // raster pixels per tile read
 const QColor kBackground(205, 205, 200);
 const QColor kLoading(222, 222, 216);
 
@@ -73,7 +74,8 @@ struct MapCanvas::Impl {
     int max_in_flight = 4;
 
     std::shared_ptr<std::atomic<bool>> build_cancel;
-    bool building = false;
+    bool building = false;       ///< overviews wanted or being built
+    bool build_started = false;
     QString overview_path;
 
     CanvasTool* tool = nullptr;
@@ -169,52 +171,65 @@ bool MapCanvas::openRaster(const QString& path, QString* error) {
             d_->source->setReadPath(cached, true);
             d_->overview_path = cached;
         } else {
+            // Built once the first frame is complete (the two would share the CPU and the
+            // disk), or after a short delay if the canvas is not painted.
             d_->building = true;
-            auto cancel = std::make_shared<std::atomic<bool>>(false);
-            d_->build_cancel = cancel;
+            d_->build_started = false;
             const int gen = d_->generation;
-            const int levels = d_->source->levelCount();
-            const QString name = QFileInfo(path).fileName();
-            QPointer<MapCanvas> self(this);
-            d_->build_pool.start([self, cancel, gen, levels, path, name] {
-                QElapsedTimer t;
-                t.start();
-                int last_percent = -1;
-                const std::function<bool(double)> progress = [&](double f) {
-                    const int percent = int(f * 100.0);
-                    if (percent != last_percent && !cancel->load()) {
-                        last_percent = percent;
-                        QMetaObject::invokeMethod(self.data(), [self, cancel, percent, name] {
-                            if (self && !cancel->load())
-                                emit self->backgroundProgress(percent, tr("Building overviews of %1").arg(name));
-                        }, Qt::QueuedConnection);
-                    }
-                    return !cancel->load();
-                };
-                QString err;
-                const QString vrt = buildOverviewCache(path, levels, progress, &err);
-                const double ms = double(t.nsecsElapsed()) / 1e6;
-                QMetaObject::invokeMethod(self.data(), [self, cancel, gen, vrt, err, ms, name] {
-                    if (!self || cancel->load() || self->d_->generation != gen) return;
-                    self->d_->building = false;
-                    if (vrt.isEmpty()) {
-                        qWarning("%s", qPrintable(err));
-                        emit self->backgroundProgress(100, tr("No overviews for %1").arg(name));
-                        return;
-                    }
-                    qInfo("canvas: overviews of %s ready in %.0f ms (%s)", qPrintable(name), ms,
-                          qPrintable(vrt));
-                    self->d_->overview_path = vrt;
-                    self->d_->source->setReadPath(vrt, true);
-                    emit self->backgroundProgress(100, tr("Overviews of %1 ready").arg(name));
-                    self->viewport()->update();
-                }, Qt::QueuedConnection);
+            QTimer::singleShot(1500, this, [this, gen] {
+                if (d_->generation == gen) startOverviewBuild();
             });
         }
     }
     fitToMap();
     viewport()->update();
     return true;
+}
+
+void MapCanvas::startOverviewBuild() {
+    if (!d_->source || !d_->building || d_->build_started) return;
+    d_->build_started = true;
+    const QString path = d_->path;
+    auto cancel = std::make_shared<std::atomic<bool>>(false);
+    d_->build_cancel = cancel;
+    const int gen = d_->generation;
+    const int levels = d_->source->levelCount();
+    const QString name = QFileInfo(path).fileName();
+    QPointer<MapCanvas> self(this);
+    d_->build_pool.start([self, cancel, gen, levels, path, name] {
+        QElapsedTimer t;
+        t.start();
+        int last_percent = -1;
+        const std::function<bool(double)> progress = [&](double f) {
+            const int percent = int(f * 100.0);
+            if (percent != last_percent && !cancel->load()) {
+                last_percent = percent;
+                QMetaObject::invokeMethod(self.data(), [self, cancel, percent, name] {
+                    if (self && !cancel->load())
+                        emit self->backgroundProgress(percent, tr("Building overviews of %1").arg(name));
+                }, Qt::QueuedConnection);
+            }
+            return !cancel->load();
+        };
+        QString err;
+        const QString vrt = buildOverviewCache(path, levels, progress, &err);
+        const double ms = double(t.nsecsElapsed()) / 1e6;
+        QMetaObject::invokeMethod(self.data(), [self, cancel, gen, vrt, err, ms, name] {
+            if (!self || cancel->load() || self->d_->generation != gen) return;
+            self->d_->building = false;
+            if (vrt.isEmpty()) {
+                qWarning("%s", qPrintable(err));
+                emit self->backgroundProgress(100, tr("No overviews for %1").arg(name));
+                return;
+            }
+            qInfo("canvas: overviews of %s ready in %.0f ms (%s)", qPrintable(name), ms,
+                  qPrintable(vrt));
+            self->d_->overview_path = vrt;
+            self->d_->source->setReadPath(vrt, true);
+            emit self->backgroundProgress(100, tr("Overviews of %1 ready").arg(name));
+            self->viewport()->update();
+        }, Qt::QueuedConnection);
+    });
 }
 
 void MapCanvas::closeRaster() {
@@ -491,7 +506,9 @@ void MapCanvas::drawBackground(QPainter* painter, const QRectF& rect) {
     const double k = view_scale(wt);
     if (!(k > 0)) return;
     const int levels = src.levelCount();
-    const int level = std::clamp(int(std::floor(std::log2(1.0 / k) + 1e-9)), 0, levels - 1);
+    // Device pixels per raster pixel decide the level (HiDPI screens get finer tiles).
+    const double kd = k * std::max(1.0, painter->device()->devicePixelRatioF());
+    const int level = std::clamp(int(std::floor(std::log2(1.0 / kd) + 1e-9)), 0, levels - 1);
     const QRectF raster_rect(QPointF(0, 0), QSizeF(src.size()));
     const QRectF visible = rect.intersected(raster_rect);
 
@@ -505,7 +522,7 @@ void MapCanvas::drawBackground(QPainter* painter, const QRectF& rect) {
         painter->save();
         painter->resetTransform();
         // Downscaled tiles (zoomed out between two levels) are filtered; magnified pixels stay sharp.
-        painter->setRenderHint(QPainter::SmoothPixmapTransform, k * double(1 << level) < 0.999);
+        painter->setRenderHint(QPainter::SmoothPixmapTransform, kd * double(1 << level) < 0.999);
         for (int ty = ty0; ty <= ty1; ++ty) {
             for (int tx = tx0; tx <= tx1; ++tx) {
                 const TileKey key{level, tx, ty};
@@ -568,6 +585,8 @@ void MapCanvas::drawBackground(QPainter* painter, const QRectF& rect) {
     d_->last_paint_size = viewport()->size();
     if (complete && d_->first_complete_ms < 0 && d_->in_flight.empty())
         d_->first_complete_ms = double(d_->since_open.nsecsElapsed()) / 1e6;
+    if (complete && d_->in_flight.empty() && d_->building && !d_->build_started)
+        QTimer::singleShot(0, this, [this] { startOverviewBuild(); });
     launchTileJobs();
 }
 
@@ -576,9 +595,24 @@ void MapCanvas::launchTileJobs() {
     const std::shared_ptr<RasterSource> source = d_->source;
     const int gen = d_->generation;
     std::size_t next = 0;
+    bool defer_checked = false;
+    bool defer_huge = false;
     while (int(d_->in_flight.size()) < d_->max_in_flight && next < d_->queue.size()) {
         const TileKey key = d_->queue[next++];
         if (d_->in_flight.count(key) || d_->cache.contains(key)) continue;
+        // Without overviews a coarse tile decimates a huge window of the full-resolution
+        // raster; while the overviews are being built, such tiles wait for them.
+        if (d_->building && key.level > 0 && !defer_checked) {
+            defer_huge = !source->hasOverviews();
+            defer_checked = true;
+        }
+        if (defer_huge) {
+            const QRect r = source->tileRect(key);
+            if (double(r.width()) * double(r.height()) > kMaxDecimatedWindow) {
+                if (!d_->build_started) QTimer::singleShot(0, this, [this] { startOverviewBuild(); });
+                continue;
+            }
+        }
         d_->in_flight.insert(key);
         QPointer<MapCanvas> self(this);
         d_->pool.start([self, source, key, gen] {

@@ -134,6 +134,7 @@ protected:
 
 private:
     void launchTileJobs();
+    void startOverviewBuild();
     void tileLoaded(int generation, const TileKey& key, QImage image);
 
     struct Impl;
