@@ -22,6 +22,7 @@
 
 #include "map/canvas_tool.hpp"
 #include "map/map_canvas.hpp"
+#include "map/scale_bar.hpp"
 #include "offroad/common/diagnostics.hpp"
 #include "offroad/geo/gdal_env.hpp"
 #include "offroad/geo/raster.hpp"
@@ -553,6 +554,22 @@ void TestCanvas::scaleBarAndMetresPerPixel() {
     QVERIFY(std::abs(canvas.metresPerScreenPixel() - 2.31 / 2) < 0.03);
     QVERIFY(std::abs(canvas.scaleDenominator() - canvas.metresPerScreenPixel() * 96 / 0.0254) < 1e-6);
     QVERIFY(settle(canvas));
+    // The scale bar: black left half of the bar at the bottom-left corner, white right half.
+    const QImage img = canvas.viewport()->grab().toImage();
+    const int bar_y = canvas.viewport()->height() - 10 - 3;
+    QVERIFY(near(img.pixelColor(13, bar_y), 0, 0, 0, 10));
+    const double metres = offroad::mapview::niceScaleLength(150 * canvas.metresPerScreenPixel());
+    const int len = int(std::lround(metres / canvas.metresPerScreenPixel()));
+    QVERIFY(len > 40 && len <= 150);
+    QVERIFY(near(img.pixelColor(10 + len - 3, bar_y), 255, 255, 255, 10));
+
+    QCOMPARE(offroad::mapview::niceScaleLength(730.0), 500.0);
+    QCOMPARE(offroad::mapview::niceScaleLength(199.0), 100.0);
+    QCOMPARE(offroad::mapview::niceScaleLength(0.3), 0.2);
+    QCOMPARE(offroad::mapview::niceScaleLength(0.0), 0.0);
+    QCOMPARE(offroad::mapview::formatDistance(2000.0), QStringLiteral("2 km"));
+    QCOMPARE(offroad::mapview::formatDistance(500.0), QStringLiteral("500 m"));
+    QCOMPARE(offroad::mapview::formatDistance(1500.0), QStringLiteral("1.5 km"));
 }
 
 namespace {
