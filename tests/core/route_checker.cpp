@@ -109,6 +109,47 @@ double VectorRouteChecker::distance_to_obstacles(double lon, double lat) const {
     return best;
 }
 
+std::optional<std::pair<double, double>> VectorRouteChecker::end_bearings_deg(const std::string& geojson_path) {
+    std::unique_ptr<GDALDataset, Closer> ds(GDALDataset::Open(geojson_path.c_str(), GDAL_OF_VECTOR));
+    if (!ds) return std::nullopt;
+    for (auto& f : *ds->GetLayer(0)) {
+        const OGRGeometry* g = f->GetGeometryRef();
+        if (tag(*f, "role") != "route" || g == nullptr || wkbFlatten(g->getGeometryType()) != wkbLineString)
+            continue;
+        const auto* line = g->toLineString();
+        const int n = line->getNumPoints();
+        if (n < 2) return std::nullopt;
+        // GeoJSON is lon/lat (x = lon, y = lat) whatever the axis order of EPSG:4326.
+        const auto bearing = [&](int i, int j) {
+            const double d2r = M_PI / 180.0;
+            const double p1 = line->getY(i) * d2r;
+            const double p2 = line->getY(j) * d2r;
+            const double dl = (line->getX(j) - line->getX(i)) * d2r;
+            const double b = std::atan2(std::sin(dl) * std::cos(p2),
+                                        std::cos(p1) * std::sin(p2) - std::sin(p1) * std::cos(p2) * std::cos(dl));
+            return std::fmod(b / d2r + 360.0, 360.0);
+        };
+        // From each end to the first vertex at least 0.2 m away (the exported coordinates are
+        // rounded to ~1 cm, so a centimetre-long first segment has no meaningful direction).
+        const auto metres = [&](int i, int j) {
+            const double lat = line->getY(i) * M_PI / 180.0;
+            return std::hypot((line->getX(j) - line->getX(i)) * 111320.0 * std::cos(lat),
+                              (line->getY(j) - line->getY(i)) * 110540.0);
+        };
+        int a = 1;
+        while (a + 1 < n && metres(0, a) < 0.2) ++a;
+        int b = n - 2;
+        while (b > 0 && metres(b, n - 1) < 0.2) --b;
+        return std::make_pair(bearing(0, a), bearing(b, n - 1));
+    }
+    return std::nullopt;
+}
+
+double VectorRouteChecker::bearing_difference_deg(double a_deg, double b_deg) {
+    const double d = std::fmod(std::fabs(a_deg - b_deg), 360.0);
+    return d > 180.0 ? 360.0 - d : d;
+}
+
 std::string VectorRouteChecker::check(const std::string& geojson_path, double clearance_m,
                                       double tolerance_m, double start_lon, double start_lat,
                                       double goal_lon, double goal_lat, double end_tolerance_m,

@@ -3,6 +3,7 @@
 // reprojects them and the route with OGR into UTM, and measures clearances with GEOS.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,14 @@ public:
     /// Largest |curvature| (1/m) of the route resampled every step_m by OGR (turning angle over
     /// step), in the checker's own UTM frame.
     static double max_curvature_of(const OGRGeometry& line_utm, double step_m);
+
+    /// Compass bearings (degrees clockwise from true north, [0, 360)) of the route at its ends:
+    /// from the first point to the first vertex >= 0.2 m away, and from the last vertex >= 0.2 m
+    /// before the end to the end, from the route's own lon/lat coordinates (great-circle initial
+    /// bearing; no planner code involved). nullopt when the file has no route LineString.
+    static std::optional<std::pair<double, double>> end_bearings_deg(const std::string& geojson_path);
+    /// Smallest difference between two compass bearings, degrees in [0, 180].
+    static double bearing_difference_deg(double a_deg, double b_deg);
 
     /// Distance in metres from a lon/lat point to the nearest obstacle (0 inside).
     double distance_to_obstacles(double lon, double lat) const;

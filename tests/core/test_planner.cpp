@@ -1,6 +1,7 @@
 // Global route (issue 3): Algorithm 1 cases, trail routing methods, the planner on the demo map
 // end to end through the CLI, with every route checked against the original vectors.
 
+#include <algorithm>
 #include <array>
 #include <random>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "offroad/common/error.hpp"
 #include "offroad/geo/gdal_env.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
@@ -65,6 +67,7 @@ std::unique_ptr<offroad::test::VectorRouteChecker> demo_checker() {
 
 struct Pair {
     double slon, slat, glon, glat;
+    double sbearing, gbearing;  ///< degrees clockwise from north
 };
 
 std::vector<Pair> read_pairs(const std::filesystem::path& csv) {
@@ -76,7 +79,8 @@ std::vector<Pair> read_pairs(const std::filesystem::path& csv) {
         std::stringstream ss(line);
         std::array<std::string, 6> f;
         for (auto& x : f) std::getline(ss, x, ',');
-        out.push_back({std::stod(f[0]), std::stod(f[1]), std::stod(f[3]), std::stod(f[4])});
+        out.push_back({std::stod(f[0]), std::stod(f[1]), std::stod(f[3]), std::stod(f[4]), std::stod(f[2]),
+                       std::stod(f[5])});
     }
     return out;
 }
@@ -159,10 +163,16 @@ TEST(PlannerDemo, DrivableRoutesMeetTheGuarantees) {
                   "")
             << "pair " << index;
         EXPECT_LE(j.at("max_abs_curvature").get<double>(), 1.15 / rho) << "pair " << index;
+        // The given bearings, met within 5 degrees (read back from the exported lon/lat).
+        const auto b = offroad::test::VectorRouteChecker::end_bearings_deg((dir.path() / name).string());
+        ASSERT_TRUE(b.has_value()) << "pair " << index;
+        EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->first, p.sbearing), 5.0)
+            << "pair " << index << " start bearing " << b->first << " vs " << p.sbearing;
+        EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->second, p.gbearing), 5.0)
+            << "pair " << index << " goal bearing " << b->second << " vs " << p.gbearing;
     }
-    // Not yet the 99 % of the acceptance (narrow bridges defeat Hybrid A* at 1.2 m clearance);
-    // this guards against regressions.
-    EXPECT_GE(found, 85);
+    // Not yet the 99 % of the acceptance; this guards against regressions.
+    EXPECT_GE(found, 95);
     EXPECT_GT(hybrid, 50);
 }
 
@@ -452,6 +462,34 @@ TEST(Planner, CancelledBeforeStartReportsCancelled) {
     const auto r = planner.plan({g.grid_to_planning(10.5, 10.5), std::nullopt},
                                 {g.grid_to_planning(390.5, 390.5), std::nullopt}, p, &cancel);
     EXPECT_EQ(r.status, offroad::planner::PlanStatus::cancelled) << r.error;
+}
+
+}  // namespace
+
+namespace {
+
+// A plan cancelled while the clearance grids are being built leaves the planner usable: the next
+// plan builds what is missing and finds the route.
+TEST(Planner, CancelDuringPrepareThenPlanAgain) {
+    SyntheticTrails t({{{20, 200}, {380, 200}}});
+    offroad::planner::Planner planner(*t.builder);
+    const auto& g = t.builder->frame().grid();
+    offroad::planner::PlannerParams p;
+    p.use_trails = false;
+    const offroad::planner::Pose a{g.grid_to_planning(10.5, 10.5), std::nullopt};
+    const offroad::planner::Pose b{g.grid_to_planning(390.5, 390.5), std::nullopt};
+    const std::atomic<bool> cancel{true};
+    std::vector<std::string> stages;
+    const auto r1 = planner.plan(a, b, p, &cancel, [&](std::string_view s) { stages.emplace_back(s); });
+    EXPECT_EQ(r1.status, offroad::planner::PlanStatus::cancelled) << r1.error;
+    ASSERT_FALSE(stages.empty());
+    EXPECT_EQ(stages.front(), "prepare");
+    EXPECT_THROW(planner.prepare(p, nullptr, &cancel), offroad::common::Cancelled);
+    stages.clear();
+    const auto r2 = planner.plan(a, b, p, nullptr, [&](std::string_view s) { stages.emplace_back(s); });
+    ASSERT_TRUE(r2.ok()) << r2.error;
+    EXPECT_GT(r2.route.length_m(), 0.0);
+    EXPECT_NE(std::find(stages.begin(), stages.end(), "direct"), stages.end());
 }
 
 }  // namespace

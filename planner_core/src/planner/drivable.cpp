@@ -458,7 +458,18 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         flat = std::move(out);
     }
 
-    // 5. Segments by kind (a point's kind is that of the segment leaving it).
+    // 5. Points closer than 2 cm to the previous one are dropped (a Dubins word's vanishing arc, a
+    // fillet's end on a vertex): they carry no shape, and their direction is noise once the
+    // route is written with ~1 cm precision. The ends stay exact.
+    if (flat.size() > 2) {
+        std::vector<std::pair<XY, SegmentKind>> kept{flat.front()};
+        for (std::size_t i = 1; i + 1 < flat.size(); ++i)
+            if (dist(kept.back().first, flat[i].first) >= 0.02) kept.push_back(flat[i]);
+        if (kept.size() > 1 && dist(kept.back().first, flat.back().first) < 0.02) kept.pop_back();
+        kept.push_back(flat.back());
+        flat = std::move(kept);
+    }
+    // 6. Segments by kind (a point's kind is that of the segment leaving it).
     route::Route out;
     for (std::size_t i = 0; i + 1 < flat.size(); ++i) {
         const SegmentKind k = flat[i].second;

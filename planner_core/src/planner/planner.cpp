@@ -1,5 +1,6 @@
 #include "offroad/planner/planner.hpp"
 
+#include "offroad/common/error.hpp"
 #include "offroad/planner/shortcut.hpp"
 
 #include <algorithm>
@@ -45,12 +46,12 @@ struct Planner::Cache {
 Planner::Planner(const map::MapBuilder& builder) : builder_(builder), cache_(std::make_unique<Cache>()) {}
 Planner::~Planner() = default;
 
-void Planner::prepare(const PlannerParams& p, common::StageTimes* times) {
+void Planner::prepare(const PlannerParams& p, common::StageTimes* times, const std::atomic<bool>* cancel) {
     Cache& c = *cache_;
     common::Stopwatch sw;
     if (!c.grid || c.grid_revision != builder_.revision() || c.clearance_m != p.clearance_m) {
         c.grid = std::make_unique<search::OccupancyGrid>(
-            search::OccupancyGrid::from_map(builder_.map(), p.clearance_m));
+            search::OccupancyGrid::from_map(builder_.map(), p.clearance_m, cancel));
         c.grid_revision = builder_.revision();
         c.clearance_m = p.clearance_m;
         c.network.reset();
@@ -62,7 +63,7 @@ void Planner::prepare(const PlannerParams& p, common::StageTimes* times) {
     if (p.comfort_clearance_m > p.clearance_m) {
         if (!c.comfort || c.comfort_m != p.comfort_clearance_m) {
             c.comfort = std::make_unique<search::OccupancyGrid>(
-                search::OccupancyGrid::from_map(builder_.map(), p.comfort_clearance_m));
+                search::OccupancyGrid::from_map(builder_.map(), p.comfort_clearance_m, cancel));
             c.comfort_m = p.comfort_clearance_m;
             if (times != nullptr) times->add("comfort_grid", sw.elapsed_s());
             sw.restart();
@@ -258,7 +259,13 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         if (progress) progress(name);
     };
     stage("prepare");
-    prepare(p, &res.times);
+    try {
+        prepare(p, &res.times, cancel);
+    } catch (const common::Cancelled&) {
+        res.status = PlanStatus::cancelled;
+        res.error = "planning was cancelled";
+        return res;
+    }
     Cache& c = *cache_;
     const auto& frame = builder_.frame();
     const auto& grid_spec = frame.grid();

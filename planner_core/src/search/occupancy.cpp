@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "offroad/common/error.hpp"
 #include "offroad/map/intermediate_map.hpp"
 #include "offroad/search/distance_transform.hpp"
 
@@ -96,7 +97,8 @@ OccupancyGrid OccupancyGrid::from_cells(std::span<const std::uint8_t> blocked, i
     return g;
 }
 
-OccupancyGrid OccupancyGrid::from_map(const map::IntermediateMap& m, double clearance_m) {
+OccupancyGrid OccupancyGrid::from_map(const map::IntermediateMap& m, double clearance_m,
+                                      const std::atomic<bool>* cancel) {
     if (!(clearance_m >= 0.0))
         throw std::invalid_argument("OccupancyGrid::from_map: clearance_m must be >= 0");
     OccupancyGrid g(m.width(), m.height());
@@ -110,6 +112,8 @@ OccupancyGrid OccupancyGrid::from_map(const map::IntermediateMap& m, double clea
     inflate_obstacles(
         params,
         [&](int y, std::span<std::uint8_t> out) {
+            if ((y & 63) == 0 && cancel != nullptr && cancel->load(std::memory_order_relaxed))
+                throw common::Cancelled();
             const std::uint8_t* src = cells.data() + static_cast<std::size_t>(y) * w;
             for (std::size_t x = 0; x < w; ++x) out[x] = map::is_traversable(src[x]) ? 0 : 1;
         },

@@ -12,4 +12,10 @@ public:
     explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// Thrown by long computations that poll a cancel flag when it was set.
+class Cancelled : public std::runtime_error {
+public:
+    Cancelled() : std::runtime_error("cancelled") {}
+};
+
 }  // namespace offroad::common

@@ -100,7 +100,10 @@ public:
                     const std::atomic<bool>* cancel = nullptr, const ProgressFn& progress = {});
 
     /// Builds the derived structures for these parameters now (also done lazily by plan).
-    void prepare(const PlannerParams& params, common::StageTimes* times = nullptr);
+    /// cancel: polled while the clearance grids are built; when set, throws common::Cancelled
+    /// (the cache stays consistent: a later call builds what is missing).
+    void prepare(const PlannerParams& params, common::StageTimes* times = nullptr,
+                 const std::atomic<bool>* cancel = nullptr);
     /// Bytes of the cached structures (clearance grid, network, wavefront raster, workspace).
     std::size_t memory_bytes() const;
 

@@ -2,6 +2,7 @@
 // OccupancyGrid: the blocked/free bitmap the grid searches run on (1 bit per cell, row-major
 // words plus a transposed column-major copy so that scans along columns are as fast as along rows).
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -37,7 +38,9 @@ public:
     /// traversability. Distances are exact (squared Euclidean, cell size m.cell_size_m()); a
     /// distance equal to clearance_m (to 1e-9 relative) counts as too close. Memory is the two
     /// bitmaps plus O(width x stripe) for the distance transform (see distance_transform.hpp).
-    static OccupancyGrid from_map(const map::IntermediateMap& m, double clearance_m);
+    /// cancel: polled every 64 rows; when set, throws common::Cancelled.
+    static OccupancyGrid from_map(const map::IntermediateMap& m, double clearance_m,
+                                  const std::atomic<bool>* cancel = nullptr);
 
     int width() const { return width_; }
     int height() const { return height_; }
