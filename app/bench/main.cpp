@@ -27,13 +27,18 @@ int main(int argc, char** argv) {
     pairs->add_option("--min-distance", min_distance_m, "Minimum start-goal distance in metres (default 1000)");
     pairs->add_option("--clearance", clearance_m, "Both ends at least this far from obstacles, metres (default 1.2)");
     pairs->add_option("--seed", seed, "Random seed (default 1)");
+    double drivable_radius_m = 0.0;
+    pairs->add_option("--drivable-radius", drivable_radius_m,
+                      "Only bearings a forward-only vehicle with this turning radius can leave / arrive "
+                      "along (metres; default 0 = any bearing)");
     pairs->add_option("--out", out, "CSV file (default: stdout)");
     try {
         app.parse(argc, argv);
         const auto loaded = offroad::cli::load_map(map);
         const auto& builder = *loaded.builder;
         const auto grid = offroad::search::OccupancyGrid::from_map(builder.map(), clearance_m);
-        const auto sampled = offroad::planner::sample_pairs(grid, builder.frame().grid(), count, min_distance_m, seed);
+        const auto sampled = offroad::planner::sample_pairs(grid, builder.frame().grid(), count, min_distance_m, seed,
+                                                                    drivable_radius_m);
         if (sampled.size() < count)
             throw offroad::common::InputError("only " + std::to_string(sampled.size()) + " of " +
                                               std::to_string(count) + " pairs could be sampled");

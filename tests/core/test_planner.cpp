@@ -493,3 +493,58 @@ TEST(Planner, CancelDuringPrepareThenPlanAgain) {
 }
 
 }  // namespace
+
+namespace {
+
+// Comfort clearance: around a lone building the route keeps the comfort distance (2 m) when
+// that costs little, and hugs the required clearance when comfort is off.
+TEST(Planner, ComfortClearanceKeepsRoutesOffObstacles) {
+    SyntheticTrails t({}, {{{180, 180}, {220, 180}, {220, 220}, {180, 220}}});
+    offroad::planner::Planner planner(*t.builder);
+    const auto& g = t.builder->frame().grid();
+    const offroad::planner::Pose a{g.grid_to_planning(100.5, 150.5), std::nullopt};
+    const offroad::planner::Pose b{g.grid_to_planning(300.5, 250.5), std::nullopt};
+    offroad::planner::PlannerParams p;
+    p.use_trails = false;
+    p.comfort_clearance_m = 0.0;
+    const auto hug = planner.plan(a, b, p);
+    ASSERT_TRUE(hug.ok()) << hug.error;
+    p.comfort_clearance_m = 2.0;
+    const auto comfy = planner.plan(a, b, p);
+    ASSERT_TRUE(comfy.ok()) << comfy.error;
+    // (1 m cells: distances are cell-centre distances, 1, 1.41, 2, 2.24, ...)
+    EXPECT_GE(comfy.metrics.mod_m, 2.2);
+    EXPECT_LT(hug.metrics.mod_m, comfy.metrics.mod_m);
+    std::printf("comfort: MOD %.2f m, length %.1f m; without: MOD %.2f m, length %.1f m; grid optimum %.1f m\n",
+                comfy.metrics.mod_m, comfy.route.length_m(), hug.metrics.mod_m, hug.route.length_m(),
+                comfy.grid_length_m);
+    // Both report the same 8-connected optimum at the required clearance; the comfort route is
+    // at most the allowed 10 % longer than it.
+    EXPECT_NEAR(hug.grid_length_m, comfy.grid_length_m, 1e-9);
+    EXPECT_LE(comfy.route.length_m(), 1.1 * comfy.grid_length_m);
+    EXPECT_GT(comfy.route.length_m(), hug.route.length_m());
+}
+
+// When the comfort clearance has no path (a gap narrower than 2 x comfort), the route still
+// goes through the gap at the required clearance.
+TEST(Planner, ComfortClearanceFallsBackInNarrowGaps) {
+    // Two buildings leave a 5 m gap: with 1 m cells one row of cells is free at 1.2 m (its centre
+    // 2.0 m from both sides), none at the 2.0 m comfort clearance.
+    SyntheticTrails t({}, {{{195, 0}, {205, 0}, {205, 198}, {195, 198}}, {{195, 203}, {205, 203}, {205, 400}, {195, 400}}});
+    offroad::planner::Planner planner(*t.builder);
+    const auto& g = t.builder->frame().grid();
+    offroad::planner::PlannerParams p;
+    p.use_trails = false;
+    const auto r = planner.plan({g.grid_to_planning(100.5, 200.5), std::nullopt},
+                                {g.grid_to_planning(300.5, 200.5), std::nullopt}, p);
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_LT(r.route.length_m(), 1.05 * 200.0);  // through the gap, not around a building
+    // At the comfort clearance itself there is no route at all.
+    p.clearance_m = 2.0;
+    p.comfort_clearance_m = 0.0;
+    const auto wide = planner.plan({g.grid_to_planning(100.5, 200.5), std::nullopt},
+                                   {g.grid_to_planning(300.5, 200.5), std::nullopt}, p);
+    EXPECT_EQ(wide.status, offroad::planner::PlanStatus::unreachable) << wide.error;
+}
+
+}  // namespace

@@ -317,6 +317,12 @@ HybridResult Search::run() {
                 double factor = 1.0 + params_.steer_penalty * std::abs(kappa) / kappa_max_;
                 if (cur.dir != 0) factor += params_.steer_change_penalty * std::abs(kappa - cur.kappa) / kappa_max_;
                 cost *= factor;
+                if (params_.proximity_m > clearance_) {
+                    const double d = static_cast<double>(grid_.distance_at(end.x_m, end.y_m));
+                    if (d < params_.proximity_m)
+                        cost += step_ * params_.proximity_weight * (params_.proximity_m - d) /
+                                (params_.proximity_m - clearance_);
+                }
                 if (cur.dir != 0 && cur.dir != dir) cost += params_.direction_switch_penalty;
                 const double g = cur.g + cost;
                 const auto it = index.find(k);

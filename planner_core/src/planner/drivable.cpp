@@ -120,9 +120,93 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         return res;
     }
     t.finish();
-    const double total = t.length();
     const auto& spec = map.grid();
     common::Stopwatch sw;
+    static const bool trace = std::getenv("OFFROAD_TRACE_DRIVABLE") != nullptr;
+
+    // 0. Voronoi-field smoothing of the off-road stretches first (paper §3.7), in chunks of at
+    // most smooth_chunk_m with fixed ends and end headings (joins inside straight segments keep
+    // the path C1). The smoother pulls grid paths away from obstacles towards the Voronoi edges
+    // and spreads their turns; a chunk is replaced only when the result is clear by the clearance
+    // in the clearance grid. The corners, fillets and Hybrid A* pieces below then make the
+    // result drivable whatever the smoother achieved for curvature.
+    if (p.presmooth) {
+        Tagged u;
+        std::size_t i = 0;
+        const auto emit_range = [&](double a, double b, SegmentKind k) {
+            // The original points of [a, b] with kind k for the segment leaving each.
+            u.push(t.point_at(a), k);
+            for (std::size_t v = 1; v + 1 < t.pts.size(); ++v)
+                if (t.s[v] > a + 1e-9 && t.s[v] < b - 1e-9) u.push(t.pts[v], t.kind[v]);
+            u.push(t.point_at(b), k);
+        };
+        while (i + 1 < t.pts.size()) {
+            std::size_t j = i;
+            while (j + 1 < t.pts.size() && t.kind[j] == t.kind[i]) ++j;
+            const double a = t.s[i];
+            const double b = t.s[j];
+            if (t.kind[i] != SegmentKind::offroad) {
+                for (std::size_t v = i; v < j; ++v) u.push(t.pts[v], t.kind[v]);
+                i = j;
+                continue;
+            }
+            const int n = std::max(1, static_cast<int>(std::ceil((b - a) / p.smooth_chunk_m - 1e-9)));
+            for (int c = 0; c < n; ++c) {
+                const double ca = a + (b - a) * c / n;
+                const double cb = c + 1 == n ? b : a + (b - a) * (c + 1) / n;
+                std::vector<XY> chunk{t.point_at(ca)};
+                for (std::size_t v = i + 1; v < j; ++v)
+                    if (t.s[v] > ca + 1e-9 && t.s[v] < cb - 1e-9) chunk.push_back(t.pts[v]);
+                chunk.push_back(t.point_at(cb));
+                bool replaced = false;
+                // A straight chunk at the comfort clearance gains nothing from smoothing.
+                const bool straight_clear = chunk.size() == 2 && p.comfort_grid != nullptr &&
+                                            line_of_sight(*p.comfort_grid, spec.planning_to_grid(chunk[0].x, chunk[0].y),
+                                                          spec.planning_to_grid(chunk[1].x, chunk[1].y));
+                if (!straight_clear && cb - ca > 4.0 * p.smoother.spacing_m) {
+                    double bx0 = chunk[0].x, bx1 = bx0, by0 = chunk[0].y, by1 = by0;
+                    for (const auto& q : chunk) {
+                        bx0 = std::min(bx0, q.x);
+                        bx1 = std::max(bx1, q.x);
+                        by0 = std::min(by0, q.y);
+                        by1 = std::max(by1, q.y);
+                    }
+                    const auto lg = local::cut_local_box(map, bx0, by0, bx1, by1, p.smoother.d_max_m + 2.0, true);
+                    const auto field = smoothing::build_voronoi_field(lg, p.smoother.alpha, p.smoother.d_max_m);
+                    smoothing::SmoothInput in;
+                    for (const auto& q : chunk) in.points_m.push_back(lg.to_local(q));
+                    in.kappa_max = 1.0 / rho;
+                    in.clearance_m = clearance;
+                    const auto sr = smoothing::smooth_path(field, lg, in, p.smoother);
+                    std::vector<XY> back;
+                    for (const auto& q : sr.points_m) back.push_back(lg.to_planning(q));
+                    back.front() = chunk.front();
+                    back.back() = chunk.back();
+                    const bool ok = sr.cost_after < sr.cost_before && smoothing::path_clear(lg, sr.points_m, clearance) &&
+                                    clear_points(grid, spec, back);
+                    if (trace)
+                        std::fprintf(stderr, "presmooth: %.1f m %zu pts -> %zu, maxk %.3f J %.3f->%.3f %s\n", cb - ca,
+                                     chunk.size(), back.size(), sr.max_abs_curvature, sr.cost_before, sr.cost_after,
+                                     ok ? "accepted" : "rejected");
+                    if (ok) {
+                        for (std::size_t k = 0; k + 1 < back.size(); ++k) u.push(back[k], SegmentKind::smoothed);
+                        replaced = true;
+                        ++res.stats.smoothed_stretches;
+                    } else {
+                        ++res.stats.smoothing_rejected;
+                    }
+                }
+                if (!replaced) emit_range(ca, cb, SegmentKind::offroad);  // its end is re-pushed next
+            }
+            i = j;
+        }
+        u.push(t.pts.back(), t.kind.back());
+        u.finish();
+        if (u.pts.size() >= 2) t = std::move(u);
+        res.stats.smoothing_s += sw.elapsed_s();
+        sw.restart();
+    }
+    const double total = t.length();
 
     // 1. Pieces: corners the circle does not fit, the route's ends when their bearings differ from
     // the path, and (iteratively) fillets that would not fit or would collide.
@@ -229,7 +313,6 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     // along the path (its ends move away from the tight spot, e.g. to both sides of a narrow
     // bridge) and the fillets are redone around it.
     common::Stopwatch budget;
-    static const bool trace = std::getenv("OFFROAD_TRACE_DRIVABLE") != nullptr;
     const auto solve = [&](Piece& pc, std::string& why) {
         const Range r = pc.r;
         const XY q1 = t.point_at(r.a);
@@ -313,9 +396,40 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     };
     double corner_s = 0.0;
     double hybrid_s = 0.0;
+    // A long chain of merged corners (a tree stand, a zig-zag) is one hard search; it is cut into
+    // pieces of at most max_piece_m, joined in the middle of a path segment (where the path's
+    // heading is well defined), each solved on its own. The pieces stay 1 um apart so that they
+    // are not merged again; a piece that fails is extended into its neighbours as usual.
+    const auto split_long = [&]() {
+        if (!(p.max_piece_m > 0.0)) return;
+        std::vector<Piece> out;
+        for (auto& pc : pieces) {
+            const double len = pc.r.b - pc.r.a;
+            if (pc.solved || pc.level > 0 || len <= p.max_piece_m) {
+                out.push_back(std::move(pc));
+                continue;
+            }
+            const int n = static_cast<int>(std::ceil(len / p.max_piece_m));
+            double a = pc.r.a;
+            for (int k = 1; k < n; ++k) {
+                const double target = pc.r.a + len * k / n;
+                const std::size_t seg = t.segment_at(target);
+                // Not within half a metre of a vertex (the heading must be the segment's).
+                const double mid = (target - t.s[seg] >= 0.5 && t.s[seg + 1] - target >= 0.5)
+                                       ? target
+                                       : 0.5 * (t.s[seg] + t.s[seg + 1]);
+                if (mid - a < 1.0 || pc.r.b - mid < 1.0) continue;
+                out.push_back(piece_of(a, mid - 0.5e-6));
+                a = mid + 0.5e-6;
+            }
+            out.push_back(piece_of(a, pc.r.b));
+        }
+        pieces = std::move(out);
+    };
     for (int round = 0;; ++round) {
         sw.restart();
         make_fillets();
+        split_long();
         corner_s += sw.elapsed_s();
         sw.restart();
         bool any_failed = false;
@@ -481,7 +595,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         }
         out.segments.back().points_m.push_back(flat[i + 1].first);
     }
-    res.stats.smoothing_s = sw.elapsed_s();
+    res.stats.smoothing_s += sw.elapsed_s();
     res.route = std::move(out);
     res.ok = true;
     return res;

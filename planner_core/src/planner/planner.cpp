@@ -449,6 +449,8 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         auto dp = p.drivable_params;
         dp.hybrid.cancel = cancel;
         dp.clearance_m = p.clearance_m;  // the clearance grid's, so every check agrees
+        dp.comfort_grid = c.comfort.get();
+        if (c.comfort && dp.hybrid.proximity_m <= 0.0) dp.hybrid.proximity_m = p.comfort_clearance_m;
         DrivableResult dr;
         try {
             dr = make_drivable(res.route, m, *c.grid, h0, h1, dp);

@@ -40,6 +40,12 @@ struct HybridParams {
     /// [0.1] relative extra cost of changing the curvature: step * steer_change_penalty *
     /// |kappa - kappa_parent| / kappa_max. 0..1; higher = fewer wiggles.
     double steer_change_penalty = 0.1;
+    /// [0 = off] preferred obstacle distance, metres: a primitive ending closer than this to an
+    /// obstacle costs step * proximity_weight * (proximity_m - d) / (proximity_m - clearance)
+    /// extra, so paths keep off obstacles where there is room (through a narrow bridge: its
+    /// middle). Typically the planner's comfort clearance (2 m). The heuristic stays admissible.
+    double proximity_m = 0.0;
+    double proximity_weight = 1.0;  ///< [1.0] 0..5: higher = wider berth, longer paths
     /// [0 = auto] try the analytic Dubins / Reeds–Shepp shot to the goal every N expansions; it is
     /// tried more often near the goal: every max(1, min(N, floor(h / (2 rho_min)))) expansions, h
     /// the heuristic. Auto: N = 10. 1..50: lower = more shots (each costs ~10-50 us).

@@ -22,7 +22,13 @@ struct DrivableParams {
     double clearance_m = -1.0;         ///< [-1 = vehicle.clearance_m()] must match the grid's
     hybrid::HybridParams hybrid;
     smoothing::SmootherParams smoother;
-    bool smooth = true;                ///< [true] run the smoother on non-Hybrid-A* stretches
+    /// [false] smooth the off-road stretches of the global path first (before corner detection)
+    bool presmooth = false;
+    /// [false] smooth the stretches between Hybrid A* pieces afterwards (curvature-verified)
+    bool smooth = false;
+    /// [nullptr] the planner's grid at its comfort clearance: straight chunks clear in it are not
+    /// smoothed (nothing to gain). Not owned.
+    const search::OccupancyGrid* comfort_grid = nullptr;
     double slice_offset_cells = 100;   ///< [100] initial d_x = d_y of a slice, in map cells (paper)
     double slice_min_offset_m = 8.0;   ///< [8] d_x, d_y never below this (close Q1, Q2)
     double slice_growth = 1.5;         ///< [1.5] factor when Hybrid A* exhausts a slice
@@ -30,11 +36,14 @@ struct DrivableParams {
     /// [4 m] when Hybrid A* fails in every slice of a piece, both ends of the piece move this far
     /// along the path (doubling at each further failure) and it is tried again. 2..20 m.
     double extension_m = 4.0;
+    /// [40 m] longer chains of merged corners are cut into pieces of at most this length, joined
+    /// mid-segment. 0 = never cut. 20..100 m: shorter = faster searches, more joins.
+    double max_piece_m = 40.0;
     int max_extensions = 5;            ///< [5] extensions of one piece before giving up
     /// [0.25 s] Hybrid A* time allowance of a piece at its first try, doubled at each extension.
     double piece_time_s = 0.25;
     double time_limit_s = 4.0;         ///< [4] wall-clock budget of all Hybrid A* searches of a route
-    double smooth_chunk_m = 60.0;      ///< [60] smoothing works on stretches of at most this length
+    double smooth_chunk_m = 60.0;      ///< [60] smoothing works on chunks of at most this length (20..150 m)
     double heading_tolerance_rad = 0.017;  ///< [1 deg] end bearings closer than this need no piece
 };
 

@@ -1,0 +1,184 @@
+// Drivable stage (issue 4) on hand-made intermediate maps: a sharp turn onto a narrow bridge that
+// only a piece extended along the path can solve, long corner chains cut into pieces, and every
+// result checked independently (free cells every 5 cm, curvature at 1 m, exact ends).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "offroad/map/intermediate_map.hpp"
+#include "offroad/planner/drivable.hpp"
+#include "offroad/route/metrics.hpp"
+#include "offroad/search/occupancy.hpp"
+
+namespace {
+
+using offroad::geo::XY;
+using offroad::map::CellClass;
+using offroad::map::IntermediateMap;
+using offroad::planner::DrivableParams;
+using offroad::planner::make_drivable;
+using offroad::route::Route;
+using offroad::route::SegmentKind;
+using offroad::search::OccupancyGrid;
+
+/// A free map of width_m x height_m at cell_m, planning origin (0, height_m) at its north-west
+/// corner, so planning (x, y) with 0 <= y <= height_m.
+IntermediateMap open_map(double width_m, double height_m, double cell_m) {
+    offroad::geo::GridSpec g;
+    g.width = static_cast<int>(std::lround(width_m / cell_m));
+    g.height = static_cast<int>(std::lround(height_m / cell_m));
+    g.cell_size_m = cell_m;
+    g.origin_x = 0.0;
+    g.origin_y = height_m;
+    IntermediateMap m(g);
+    for (auto& c : m.mutable_cells()) c = static_cast<std::uint8_t>(CellClass::free);
+    return m;
+}
+
+Route polyline(const std::vector<XY>& pts) {
+    Route r;
+    r.segments.push_back({SegmentKind::offroad, pts});
+    return r;
+}
+
+/// The guarantees of a drivable route, checked from its points alone.
+void expect_drivable(const Route& r, const IntermediateMap& m, const OccupancyGrid& grid, const XY& start,
+                     const XY& goal, double rho_m) {
+    const auto pts = r.polyline_m();
+    ASSERT_GE(pts.size(), 2u);
+    EXPECT_NEAR(pts.front().x, start.x, 1e-6);
+    EXPECT_NEAR(pts.front().y, start.y, 1e-6);
+    EXPECT_NEAR(pts.back().x, goal.x, 1e-6);
+    EXPECT_NEAR(pts.back().y, goal.y, 1e-6);
+    const auto& g = m.grid();
+    for (const auto& q : offroad::route::resample(pts, 0.05)) {
+        const XY c = g.planning_to_grid(q.x, q.y);
+        ASSERT_TRUE(grid.free(static_cast<int>(std::floor(c.x)), static_cast<int>(std::floor(c.y))))
+            << "route point (" << q.x << ", " << q.y << ") in a blocked cell";
+    }
+    const auto metrics = offroad::route::measure(r, m);
+    EXPECT_LE(metrics.max_abs_curvature, 1.15 / rho_m);
+}
+
+// A trail bridge 3 m wide across a 12 m river that runs north-west to south-east; the route comes
+// north-west along the bank, 1.5 m from the water, and turns 90 degrees right onto the bridge at
+// the bank. The corner's fillet cuts into the water's clearance: Hybrid A* swings away from the
+// bank first and lines up with the bridge.
+TEST(Drivable, SharpTurnOntoANarrowBridge) {
+    IntermediateMap m = open_map(100.0, 80.0, 0.2);
+    const auto& g = m.grid();
+    const double r2 = std::sqrt(2.0);
+    const double u0 = 56.0;            // river axis: u = (x + y) / sqrt 2
+    const double v0 = 0.0;             // bridge axis: v = (y - x) / sqrt 2 = 0
+    for (int r = 0; r < g.height; ++r)
+        for (int c = 0; c < g.width; ++c) {
+            const XY q = g.grid_to_planning(c + 0.5, r + 0.5);
+            const double u = (q.x + q.y) / r2;
+            const double v = (q.y - q.x) / r2;
+            if (std::abs(u - u0) < 6.0)
+                m.mutable_cells()[m.index(c, r)] =
+                    static_cast<std::uint8_t>(std::abs(v - v0) < 1.5 ? CellClass::trail : CellClass::water);
+        }
+    const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
+    const XY corner{48.5 / r2, 48.5 / r2};  // u = 48.5: 1.5 m before the bank, on the bridge axis
+    const XY start{corner.x + 20.0 / r2, corner.y - 20.0 / r2};  // along the bank
+    const XY goal{corner.x + 30.0 / r2, corner.y + 30.0 / r2};  // across the bridge
+    const Route global = polyline({start, corner, goal});
+    DrivableParams p;
+    p.clearance_m = 1.2;
+    const double rho = p.vehicle.min_turning_radius_m();
+    const auto res = make_drivable(global, m, grid, std::nullopt, std::nullopt, p);
+    ASSERT_TRUE(res.ok) << res.error;
+    EXPECT_GE(res.stats.hybrid_pieces, 1);
+    expect_drivable(res.route, m, grid, start, goal, rho);
+}
+
+// A 90-degree corner whose fillet would hit a post inside it. Between the corner's tangent points
+// the only curvature-bounded path is that fillet, so Hybrid A* fails on the piece however the
+// slice grows; extended along the path, the piece leaves room to turn in earlier and to straighten
+// out before it ends. Small slices (1.5 m around the piece) keep the search honest.
+TEST(Drivable, FailedPieceIsExtendedAlongThePath) {
+    IntermediateMap m = open_map(80.0, 80.0, 0.2);
+    const auto& g = m.grid();
+    for (int r = 0; r < g.height; ++r)
+        for (int c = 0; c < g.width; ++c) {
+            const XY q = g.grid_to_planning(c + 0.5, r + 0.5);
+            if (std::hypot(q.x - 38.2, q.y - 31.8) < 0.2)
+                m.mutable_cells()[m.index(c, r)] = static_cast<std::uint8_t>(CellClass::obstacle);
+        }
+    const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
+    const XY start{10.0, 30.0};
+    const XY goal{40.0, 70.0};
+    const Route global = polyline({start, {40.0, 30.0}, goal});
+    DrivableParams p;
+    p.clearance_m = 1.2;
+    p.slice_offset_cells = 0.0;
+    p.slice_min_offset_m = 1.5;
+    p.max_regrowths = 1;
+    const double rho = p.vehicle.min_turning_radius_m();
+    const auto res = make_drivable(global, m, grid, std::nullopt, std::nullopt, p);
+    ASSERT_TRUE(res.ok) << res.error;
+    EXPECT_GE(res.stats.extensions, 1);
+    EXPECT_EQ(res.stats.hybrid_pieces, 1);
+    expect_drivable(res.route, m, grid, start, goal, rho);
+
+    DrivableParams fixed = p;
+    fixed.max_extensions = 0;  // the paper's way: grow the slice, never the piece
+    const auto no = make_drivable(global, m, grid, std::nullopt, std::nullopt, fixed);
+    EXPECT_FALSE(no.ok);
+    EXPECT_NE(no.error.find("no kinematically feasible path"), std::string::npos) << no.error;
+}
+
+// A 150 m zig-zag in open ground: every corner is too sharp for the turning circle, so the
+// pieces merge into one chain; it is cut into pieces of at most max_piece_m.
+TEST(Drivable, LongCornerChainIsCutIntoPieces) {
+    IntermediateMap m = open_map(200.0, 60.0, 0.5);
+    const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
+    std::vector<XY> zig;
+    for (int i = 0; i <= 30; ++i) zig.push_back({20.0 + 5.0 * i, 30.0 + (i % 2 == 0 ? 2.0 : -2.0)});
+    const Route global = polyline(zig);
+    DrivableParams p;
+    p.clearance_m = 1.2;
+    const double rho = p.vehicle.min_turning_radius_m();
+    const auto cut = make_drivable(global, m, grid, std::nullopt, std::nullopt, p);
+    ASSERT_TRUE(cut.ok) << cut.error;
+    EXPECT_GE(cut.stats.hybrid_pieces, 4);
+    expect_drivable(cut.route, m, grid, zig.front(), zig.back(), rho);
+
+    DrivableParams whole = p;
+    whole.max_piece_m = 0.0;
+    const auto one = make_drivable(global, m, grid, std::nullopt, std::nullopt, whole);
+    ASSERT_TRUE(one.ok) << one.error;
+    EXPECT_EQ(one.stats.hybrid_pieces, 1);
+    expect_drivable(one.route, m, grid, zig.front(), zig.back(), rho);
+}
+
+// Start and goal bearings that differ from the path become pieces that end exactly with them.
+TEST(Drivable, EndHeadingsAreMet) {
+    IntermediateMap m = open_map(100.0, 60.0, 0.5);
+    const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
+    const XY start{20.0, 30.0};
+    const XY goal{80.0, 30.0};
+    DrivableParams p;
+    p.clearance_m = 1.2;
+    const double h0 = std::numbers::pi / 2;  // north, the path heads east
+    const double h1 = -std::numbers::pi / 2;  // arrive heading south
+    const auto res = make_drivable(polyline({start, goal}), m, grid, h0, h1, p);
+    ASSERT_TRUE(res.ok) << res.error;
+    expect_drivable(res.route, m, grid, start, goal, p.vehicle.min_turning_radius_m());
+    const auto pts = res.route.polyline_m();
+    // Direction over the first and last 0.2 m or more.
+    std::size_t a = 1;
+    while (a + 1 < pts.size() && std::hypot(pts[a].x - pts[0].x, pts[a].y - pts[0].y) < 0.2) ++a;
+    std::size_t b = pts.size() - 2;
+    while (b > 0 && std::hypot(pts.back().x - pts[b].x, pts.back().y - pts[b].y) < 0.2) --b;
+    const double s = std::atan2(pts[a].y - pts[0].y, pts[a].x - pts[0].x);
+    const double e = std::atan2(pts.back().y - pts[b].y, pts.back().x - pts[b].x);
+    const auto diff = [](double x, double y) { return std::abs(std::remainder(x - y, 2 * std::numbers::pi)); };
+    EXPECT_LE(diff(s, h0), 5.0 * std::numbers::pi / 180.0);
+    EXPECT_LE(diff(e, h1), 5.0 * std::numbers::pi / 180.0);
+}
+
+}  // namespace
