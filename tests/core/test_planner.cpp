@@ -21,7 +21,10 @@
 #include "offroad/geo/gdal_env.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
+#include "offroad/planner/pair_sampler.hpp"
 #include "offroad/planner/planner.hpp"
+#include "offroad/route/metrics.hpp"
+#include "offroad/search/occupancy.hpp"
 #include "offroad/trails/network.hpp"
 #include "offroad/trails/router.hpp"
 #include "offroad/trails/snap.hpp"
@@ -545,6 +548,104 @@ TEST(Planner, ComfortClearanceFallsBackInNarrowGaps) {
     const auto wide = planner.plan({g.grid_to_planning(100.5, 200.5), std::nullopt},
                                    {g.grid_to_planning(300.5, 200.5), std::nullopt}, p);
     EXPECT_EQ(wide.status, offroad::planner::PlanStatus::unreachable) << wide.error;
+}
+
+}  // namespace
+
+namespace {
+
+// Property test: on random maps of rectangular buildings, every drivable route the planner
+// returns keeps the clearance from the buildings' true outlines (within one 1 m cell), has
+// |curvature| <= 1.15 / rho_min resampled at 1 m, starts and ends at the poses and meets the
+// given bearings within 5 degrees — all checked from the route's points and the rectangles,
+// independently of the planner's rasters.
+TEST(PlannerProperty, RandomMapsDrivableRoutesMeetTheGuarantees) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const double rho = 2.5 / std::tan(M_PI / 6);
+    const double clearance = 1.2;
+    int found = 0;
+    int tried = 0;
+    for (int map_index = 0; map_index < 6; ++map_index) {
+        struct Rect {
+            double x0, y0, x1, y1;  // local metres, y south
+        };
+        std::vector<Rect> rects;
+        std::vector<std::vector<std::array<double, 2>>> polys;
+        for (int k = 0; k < 25; ++k) {
+            const double w = 4.0 + 16.0 * u01(rng);
+            const double h = 4.0 + 16.0 * u01(rng);
+            const double x = 20.0 + (360.0 - w) * u01(rng);
+            const double y = 20.0 + (360.0 - h) * u01(rng);
+            rects.push_back({x, y, x + w, y + h});
+            polys.push_back({{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}});
+        }
+        SyntheticTrails t({{{10, 200}, {390, 190}}, {{200, 10}, {190, 390}}}, polys);
+        offroad::planner::Planner planner(*t.builder);
+        const auto& spec = t.builder->frame().grid();
+        const auto to_local = [](const XY& p) { return XY{p.x - 455000.0, 6234000.0 - p.y}; };
+        const auto distance = [&](const XY& p_m) {
+            const XY q = to_local(p_m);
+            double best = 1e9;
+            for (const auto& r : rects) {
+                const double dx = std::max({r.x0 - q.x, 0.0, q.x - r.x1});
+                const double dy = std::max({r.y0 - q.y, 0.0, q.y - r.y1});
+                best = std::min(best, std::hypot(dx, dy));
+            }
+            return best;
+        };
+        const auto grid = offroad::search::OccupancyGrid::from_map(t.builder->map(), clearance);
+        const auto pairs = offroad::planner::sample_pairs(grid, spec, 5, 150.0, 100 + map_index, rho);
+        ASSERT_EQ(pairs.size(), 5u);
+        for (const auto& pr : pairs) {
+            for (const bool trails : {true, false}) {
+                offroad::planner::PlannerParams p;
+                p.clearance_m = clearance;
+                p.use_trails = trails;
+                p.drivable = true;
+                ++tried;
+                const auto r = planner.plan({pr.start_m, pr.start_bearing_deg}, {pr.goal_m, pr.goal_bearing_deg}, p);
+                if (!r.ok()) continue;
+                ++found;
+                const auto pts = r.route.polyline_m();
+                ASSERT_GE(pts.size(), 2u);
+                EXPECT_LT(std::hypot(pts.front().x - pr.start_m.x, pts.front().y - pr.start_m.y), 1e-6);
+                EXPECT_LT(std::hypot(pts.back().x - pr.goal_m.x, pts.back().y - pr.goal_m.y), 1e-6);
+                const auto dense = offroad::route::resample(pts, 0.25);
+                double mod = 1e9;
+                for (const auto& q : dense) mod = std::min(mod, distance(q));
+                // One cell of tolerance: the grid decides clearance between cell centres.
+                EXPECT_GE(mod, clearance - std::sqrt(0.5) * spec.cell_size_m)
+                    << "map " << map_index << (trails ? " trails" : " no trails");
+                // Curvature resampled at 1 m: turning angle over the step.
+                const auto one = offroad::route::resample(pts, 1.0);
+                double kmax = 0.0;
+                for (std::size_t i = 1; i + 1 < one.size(); ++i) {
+                    const double a0 = std::atan2(one[i].y - one[i - 1].y, one[i].x - one[i - 1].x);
+                    const double a1 = std::atan2(one[i + 1].y - one[i].y, one[i + 1].x - one[i].x);
+                    const double len = 0.5 * (std::hypot(one[i].x - one[i - 1].x, one[i].y - one[i - 1].y) +
+                                              std::hypot(one[i + 1].x - one[i].x, one[i + 1].y - one[i].y));
+                    kmax = std::max(kmax, std::abs(std::remainder(a1 - a0, 2 * M_PI)) / len);
+                }
+                EXPECT_LE(kmax, 1.15 / rho) << "map " << map_index;
+                // Bearings (planning frame = UTM here: convergence ignored, < 0.5 degrees).
+                const auto heading_of = [](const XY& a, const XY& b) { return std::atan2(b.y - a.y, b.x - a.x); };
+                std::size_t a = 1;
+                while (a + 1 < pts.size() && std::hypot(pts[a].x - pts[0].x, pts[a].y - pts[0].y) < 0.2) ++a;
+                std::size_t b = pts.size() - 2;
+                while (b > 0 && std::hypot(pts.back().x - pts[b].x, pts.back().y - pts[b].y) < 0.2) --b;
+                const auto bearing = [](double h) { return std::fmod(90.0 - h * 180.0 / M_PI + 720.0, 360.0); };
+                const auto diff = [](double x, double y) {
+                    const double d = std::fmod(std::fabs(x - y), 360.0);
+                    return d > 180.0 ? 360.0 - d : d;
+                };
+                EXPECT_LE(diff(bearing(heading_of(pts[0], pts[a])), pr.start_bearing_deg), 5.5) << "map " << map_index;
+                EXPECT_LE(diff(bearing(heading_of(pts[b], pts.back())), pr.goal_bearing_deg), 5.5) << "map " << map_index;
+            }
+        }
+    }
+    std::printf("random maps: %d of %d drivable routes found\n", found, tried);
+    EXPECT_GE(found, tried * 8 / 10);
 }
 
 }  // namespace

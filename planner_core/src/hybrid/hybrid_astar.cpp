@@ -91,6 +91,7 @@ private:
     double rho_ = 0.0;
     double kappa_max_ = 0.0;
     double step_ = 0.0;
+    double shot_berth_m_ = 0.0;   ///< analytic curves keep at least this distance (0: clearance only)
     double res_ = 0.0;            ///< closed-set cell side
     std::uint64_t res_width_ = 1;  ///< closed-set cells per row
     double bin_rad_ = 0.0;
@@ -147,7 +148,12 @@ Curve Search::analytic(const Pose2& from) const {
 }
 
 bool Search::curve_free(const Curve& c) const {
-    return c.valid && c.visit(0.1 * grid_.cell_m, [&](const PathPoint& p) { return free_at(p.x_m, p.y_m); });
+    // With a proximity preference the analytic curve must also keep the berth the search is
+    // asked for, as far as the two end poses allow (else it would hug what the search avoids).
+    return c.valid && c.visit(0.1 * grid_.cell_m, [&](const PathPoint& p) {
+        if (!free_at(p.x_m, p.y_m)) return false;
+        return !(shot_berth_m_ > 0.0) || static_cast<double>(grid_.distance_at(p.x_m, p.y_m)) >= shot_berth_m_;
+    });
 }
 
 bool Search::limits_hit(HybridResult& r) const {
@@ -169,6 +175,10 @@ void Search::reconstruct(int node, const Curve* tail, HybridResult& r) const {
     for (int k = node; k >= 0; k = nodes_[static_cast<std::size_t>(k)].parent) chain.push_back(k);
     std::reverse(chain.begin(), chain.end());
     const Pose2& s0 = req_.start;
+    // Points at most a quarter metre apart (and a cell): the chords of a full-lock arc then stay
+    // within 2 degrees of its tangent, so the route's first and last segments show its end
+    // headings even on coarse grids.
+    const double sample_m = std::min(grid_.cell_m, 0.25);
     r.path.clear();
     r.path.push_back({s0.x_m, s0.y_m, kinematics::wrap_angle(s0.theta_rad), 0.0, false});
     r.length_m = 0.0;
@@ -176,7 +186,7 @@ void Search::reconstruct(int node, const Curve* tail, HybridResult& r) const {
         const Node& from = nodes_[static_cast<std::size_t>(chain[c - 1])];
         const Node& to = nodes_[static_cast<std::size_t>(chain[c])];
         const double s = to.dir * step_;
-        const int n = std::max(1, static_cast<int>(std::ceil(step_ / grid_.cell_m - 1e-9)));
+        const int n = std::max(1, static_cast<int>(std::ceil(step_ / sample_m - 1e-9)));
         for (int i = 1; i <= n; ++i) {
             // The last point is the stored node pose itself (the exact start of the next piece).
             const Pose2 q = i == n ? to.pose : kinematics::advance(from.pose, to.kappa, s * i / n);
@@ -186,7 +196,7 @@ void Search::reconstruct(int node, const Curve* tail, HybridResult& r) const {
     }
     if (tail != nullptr) {
         bool first = true;
-        tail->visit(grid_.cell_m, [&](const PathPoint& p) {
+        tail->visit(sample_m, [&](const PathPoint& p) {
             if (!first) r.path.push_back(p);
             first = false;
             return true;
@@ -231,6 +241,8 @@ HybridResult Search::run() {
 
     const Pose2& start = req_.start;
     const Pose2& goal = req_.goal;
+    if (params_.proximity_m > clearance_ && req_.berth_m > clearance_)
+        shot_berth_m_ = std::min(params_.proximity_m, req_.berth_m) - 1e-6;
     if (!free_at(start.x_m, start.y_m))
         return finish(HybridStatus::start_blocked, "start is outside the grid or closer than the clearance to an obstacle");
     if (!free_at(goal.x_m, goal.y_m))

@@ -9,6 +9,7 @@
 #include "offroad/kinematics/corners.hpp"
 #include "offroad/local/local_grid.hpp"
 #include "offroad/planner/shortcut.hpp"
+#include "offroad/route/metrics.hpp"
 #include "offroad/smoothing/voronoi_field.hpp"
 
 namespace offroad::planner {
@@ -354,6 +355,19 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             // Short searches first: a piece whose ends sit in a tight spot is solved sooner by
             // extending it than by searching longer; each extension doubles the allowance.
             hp.time_limit_s = std::min({hp.time_limit_s, left, p.piece_time_s * std::pow(2.0, pc.level)});
+            // The berth from obstacles is a preference: a piece that failed once is searched for
+            // feasibility only.
+            if (pc.level > 0 || attempt > 0) hp.proximity_m = 0.0;
+            if (hp.proximity_m > clearance) {
+                // What the replaced stretch of path kept from obstacles: the analytic curve that
+                // ends the search must keep as much (up to the proximity distance).
+                double berth = hp.proximity_m;
+                for (double sa = r.a; sa <= r.b && berth > clearance; sa += 0.1) {
+                    const XY l = lg.to_local(t.point_at(sa));
+                    if (lg.contains(l.x, l.y)) berth = std::min(berth, static_cast<double>(lg.distance_at(l.x, l.y)));
+                }
+                req.berth_m = berth;
+            }
             const auto hr = hybrid::hybrid_astar(req, hp);
             if (trace)
                 std::fprintf(stderr, "drivable: piece [%.1f, %.1f] m of %.1f (level %d) at (%.1f, %.1f)->(%.1f, %.1f) slice %dx%d: %s %zu exp %.3f s %s\n",
@@ -556,7 +570,18 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                     for (const auto& q : sr.points_m) back.push_back(lg.to_planning(q));
                     back.front() = chunk.front();
                     back.back() = chunk.back();
-                    if (clear_points(grid, spec, back)) {
+                    // The joins with the unsmoothed neighbours must not turn sharper than the
+                    // vehicle can (a chunk may end on a vertex of the path).
+                    const auto join_ok = [&](const XY& a, const XY& b, const XY& c) {
+                        const double l1 = dist(a, b);
+                        const double l2 = dist(b, c);
+                        if (l1 < 1e-9 || l2 < 1e-9) return true;
+                        const double turn = std::abs(wrap(std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x)));
+                        return turn <= 0.5 * (l1 + l2) / rho + 1e-9;
+                    };
+                    const bool joins = back.size() >= 2 && (i == 0 || join_ok(flat[i - 1].first, back[0], back[1])) &&
+                                       (j + 1 >= flat.size() || join_ok(back[back.size() - 2], back.back(), flat[j + 1].first));
+                    if (joins && clear_points(grid, spec, back)) {
                         for (std::size_t k = 0; k + 1 < back.size(); ++k) out.push_back({back[k], SegmentKind::smoothed});
                         replaced = true;
                         ++res.stats.smoothed_stretches;
@@ -598,6 +623,19 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     res.stats.smoothing_s += sw.elapsed_s();
     res.route = std::move(out);
     res.ok = true;
+    // Safety net for the optional smoothing after the pieces: measured as the route is judged
+    // (resampled at 1 m), a curvature over 1.15 / rho_min means a smoothed chunk spoilt a join;
+    // the route is then made again without that smoothing.
+    if (p.smooth) {
+        const auto k = route::curvatures(route::resample(res.route.polyline_m(), 1.0));
+        double kmax = 0.0;
+        for (const double v : k) kmax = std::max(kmax, std::abs(v));
+        if (kmax > 1.15 / rho) {
+            DrivableParams plain = p;
+            plain.smooth = false;
+            return make_drivable(global, map, grid, start_heading, goal_heading, plain);
+        }
+    }
     return res;
 }
 

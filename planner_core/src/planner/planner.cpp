@@ -420,6 +420,8 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         }
         res.times.add("direct", sw.elapsed_s());
     }
+    // A cancelled plan never returns a route, even when some search finished before the flag.
+    if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
     if (best_route.empty()) {
         if (worst == SearchStatus::cancelled) return fail(PlanStatus::cancelled, "planning was cancelled");
         if (worst == SearchStatus::time_limit) {
@@ -462,6 +464,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         res.times.add("corner_detection", dr.stats.corner_s);
         res.times.add("hybrid_astar", dr.stats.hybrid_s);
         res.times.add("assemble", dr.stats.smoothing_s);
+        if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
         if (!dr.ok) return fail(PlanStatus::unreachable, "no drivable route: " + dr.error);
         res.route = std::move(dr.route);
     }

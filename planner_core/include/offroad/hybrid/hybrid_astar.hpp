@@ -69,6 +69,10 @@ struct HybridRequest {
     /// point; a point is free when grid.distance_at(x, y) > clearance_m (centre-to-centre cell
     /// distance of the point's cell, so accurate to about half a cell). < 0: vehicle.clearance_m().
     double clearance_m = -1.0;
+    /// [0 = none] the analytic curve that ends the search must keep at least this distance from
+    /// obstacles (distance_at), e.g. what the path being replaced kept. Only used together with
+    /// HybridParams::proximity_m; values <= the clearance mean none.
+    double berth_m = 0.0;
 };
 
 enum class HybridStatus { found, start_blocked, goal_blocked, no_path, limit, cancelled };
@@ -76,7 +80,7 @@ std::string_view to_string(HybridStatus s);
 
 struct HybridResult {
     HybridStatus status = HybridStatus::no_path;
-    /// Unless found, empty. Dense: consecutive points at most one grid cell apart in arc length,
+    /// Unless found, empty. Dense: consecutive points at most min(one grid cell, 0.25 m) apart in arc length,
     /// from the start exactly to the goal exactly (position and heading, headings wrapped to
     /// (-pi, pi]); every cusp is a point; curvature / reverse of the piece ending at each point.
     std::vector<kinematics::PathPoint> path;
