@@ -17,8 +17,8 @@ using namespace offroad::guitest;
 
 namespace {
 
-/// A route point at least min_from_ends_m from both ends whose square of half-side r_m holds only
-/// free ground (so a keep-out square there leaves the detour open).
+/// A route point at least min_from_ends_m from both ends whose square of half-side r_m (plus 3 m)
+/// holds only ground a vehicle can cross or trees (so a keep-out square there leaves a detour).
 std::optional<geo::XY> openGroundOnRoute(const gui::Session& s, const route::Route& r, double r_m,
                                          double min_from_ends_m) {
     const auto pts = densify(r, 2.0);
@@ -32,12 +32,12 @@ std::optional<geo::XY> openGroundOnRoute(const gui::Session& s, const route::Rou
         along += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
         if (along < min_from_ends_m || total - along < min_from_ends_m) continue;
         bool free = true;
-        for (double dy = -r_m - 4; dy <= r_m + 4 && free; dy += grid.cell_size_m)
-            for (double dx = -r_m - 4; dx <= r_m + 4 && free; dx += grid.cell_size_m) {
+        for (double dy = -r_m - 3; dy <= r_m + 3 && free; dy += grid.cell_size_m)
+            for (double dx = -r_m - 3; dx <= r_m + 3 && free; dx += grid.cell_size_m) {
                 const auto g = grid.planning_to_grid(pts[i].x + dx, pts[i].y + dy);
                 const int c = int(std::floor(g.x)), rr = int(std::floor(g.y));
-                // trees may be inside (they are blocked anyway); no water, building or trail
-                free = m.contains(c, rr) && (m.at(c, rr) == map::CellClass::free || m.at(c, rr) == map::CellClass::tree);
+                // trees may be inside (they are blocked anyway); no water, building or keep-out
+                free = m.contains(c, rr) && (map::is_traversable(m.at(c, rr)) || m.at(c, rr) == map::CellClass::tree);
             }
         if (free) return pts[i];
     }
@@ -65,12 +65,15 @@ private slots:
         QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
         const route::Route before = s.lastOutcome()->result.route;
 
-        const double half = 10.0;
+        const double half = 8.0;
         const auto centre = openGroundOnRoute(s, before, half, 60.0);
         QVERIFY2(centre, "no open ground on the demo route to block");
         const geo::Ring square = {{centre->x - half, centre->y - half}, {centre->x + half, centre->y - half},
                                   {centre->x + half, centre->y + half}, {centre->x - half, centre->y + half}};
         QVERIFY(pointsInside(before, square) > 0);
+        const auto& g0 = s.builder()->frame().grid();
+        const auto c0 = g0.planning_to_grid(centre->x, centre->y);
+        const map::CellClass centre_class = s.builder()->map().at(int(c0.x), int(c0.y));
 
         // Draw it with the keep-out tool: zoom so the square is big on screen, click 3 corners,
         // double-click the 4th.
@@ -118,7 +121,7 @@ private slots:
         QCOMPARE(s.areas().size(), areas_before);
         QVERIFY(planAndWait(*w));
         QVERIFY(s.lastOutcome()->result.ok());
-        QCOMPARE(s.builder()->map().at(int(gc.x), int(gc.y)), map::CellClass::free);
+        QCOMPARE(s.builder()->map().at(int(gc.x), int(gc.y)), centre_class);
         QVERIFY(pointsInside(s.lastOutcome()->result.route, square) > 0);
 
         // Redo brings it back; the route avoids it again.
