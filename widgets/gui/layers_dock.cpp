@@ -49,7 +49,7 @@ LayersDock::LayersDock(Session& session, mapview::MapCanvas& canvas, QWidget* pa
     table_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
     table_->verticalHeader()->setVisible(false);
     table_->setMinimumWidth(320);
-    table_->setTextElideMode(Qt::ElideMiddle);
+    table_->setTextElideMode(Qt::ElideRight);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setToolTip(tr("Vector layers: classified by their tags, or forced to a class"));
@@ -111,7 +111,7 @@ void LayersDock::refresh() {
     table_->setRowCount(static_cast<int>(status.size()));
     for (int r = 0; r < static_cast<int>(status.size()); ++r) {
         const auto& st = status[static_cast<std::size_t>(r)];
-        auto* name = new QTableWidgetItem(QFileInfo(st.spec.path).fileName());
+        auto* name = new QTableWidgetItem(QFileInfo(st.spec.path).completeBaseName());  // suffix in the tip
         name->setToolTip(st.spec.path + (st.warning.isEmpty() ? QString() : "\n" + st.warning));
         if (!st.warning.isEmpty()) name->setForeground(QColor(200, 100, 0));
         table_->setItem(r, 0, name);

@@ -131,6 +131,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     restoreState(settings.value("window/state").toByteArray());
     rebuildRecentMenu();
     setTool(ToolKind::navigate);
+    statusBar()->showMessage(tr("Open a map with File ▸ Open Map (Ctrl+O), or drop a raster and its layers on the window"));
 }
 
 MainWindow::~MainWindow() {
@@ -182,36 +183,36 @@ void MainWindow::buildActions() {
     };
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(make(tr("&Open Map…"), "actionOpenMap", QKeySequence::Open, [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open map (raster or project)"), QString(),
-                                                       rasterFileFilter() + ";;" + tr("Projects (*.offroad)"));
+        const QString p = askOpenFile(tr("Open map (raster or project)"),
+                                      rasterFileFilter() + ";;" + tr("Projects (*.offroad)"));
         if (!p.isEmpty()) openFiles({p});
     }));
     file->addAction(make(tr("&Add Layer…"), "actionAddLayer", QKeySequence(tr("Ctrl+L")), [this] {
-        const QStringList p = QFileDialog::getOpenFileNames(this, tr("Add vector layers"), QString(), vectorFileFilter());
+        const QStringList p = askOpenFiles(tr("Add vector layers"), vectorFileFilter());
         if (!p.isEmpty()) addLayers(p);
     }));
     file->addAction(make(tr("Open &Demo Map"), "actionOpenDemo", QKeySequence(), [this] { openDemo(); }));
     recent_menu_ = file->addMenu(tr("&Recent Files"));
     file->addSeparator();
     file->addAction(make(tr("&Save Project…"), "actionSaveProject", QKeySequence::Save, [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Save project"), QString(), tr("Projects (*.offroad)"));
+        const QString p = askSaveFile(tr("Save project"), "project.offroad", tr("Projects (*.offroad)"));
         if (!p.isEmpty()) saveProject(p);
     }));
     file->addSeparator();
     file->addAction(make(tr("Export Route as &GeoJSON…"), "actionExportGeoJson", QKeySequence(tr("Ctrl+E")), [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Export route"), "route.geojson", tr("GeoJSON (*.geojson)"));
+        const QString p = askSaveFile(tr("Export route"), "route.geojson", tr("GeoJSON (*.geojson)"));
         if (!p.isEmpty()) exportRoute(p, false);
     }));
     file->addAction(make(tr("Export Route as G&PX…"), "actionExportGpx", QKeySequence(tr("Ctrl+Shift+E")), [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Export route"), "route.gpx", tr("GPX (*.gpx)"));
+        const QString p = askSaveFile(tr("Export route"), "route.gpx", tr("GPX (*.gpx)"));
         if (!p.isEmpty()) exportRoute(p, true);
     }));
     file->addAction(make(tr("E&xport Areas…"), "actionExportAreas", QKeySequence(), [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Export drawn areas"), "areas.geojson", tr("GeoJSON (*.geojson)"));
+        const QString p = askSaveFile(tr("Export drawn areas"), "areas.geojson", tr("GeoJSON (*.geojson)"));
         if (!p.isEmpty()) exportAreas(p);
     }));
     file->addAction(make(tr("&Import Areas…"), "actionImportAreas", QKeySequence(), [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Import areas"), QString(), vectorFileFilter());
+        const QString p = askOpenFile(tr("Import areas"), vectorFileFilter());
         if (!p.isEmpty()) importAreas(p);
     }));
     file->addSeparator();
@@ -328,11 +329,13 @@ void MainWindow::buildActions() {
                "<tr><td>Ctrl+Z / Ctrl+Shift+Z</td><td>undo / redo</td></tr>"
                "<tr><td>Ctrl+E / Ctrl+Shift+E</td><td>export GeoJSON / GPX</td></tr>"
                "<tr><td>arrows, +/-, Ctrl+0</td><td>pan, zoom, fit</td></tr></table>"));
+        afterDialog();
     }));
     help->addAction(make(tr("&About"), "actionAbout", QKeySequence(), [this] {
         QMessageBox::about(this, tr("About offroad-planner"),
                            tr("offroad-planner %1\nOffline route planning for off-road vehicles.")
                                .arg(QCoreApplication::applicationVersion()));
+        afterDialog();
     }));
 }
 
@@ -351,14 +354,57 @@ void MainWindow::buildStatusBar() {
     scale_label_ = label("statusScale", tr("Map scale at 96 dpi"), 90);
 }
 
+// --- file dialogs ------------------------------------------------------------------------------
+
+namespace {
+constexpr const char* kLastDirKey = "files/lastDir";
+QString lastDir() {
+    const QString d = QSettings().value(kLastDirKey).toString();
+    return !d.isEmpty() && QDir(d).exists() ? d : QDir::currentPath();
+}
+void rememberDir(const QString& file) {
+    if (!file.isEmpty()) QSettings().setValue(kLastDirKey, QFileInfo(file).absolutePath());
+}
+}  // namespace
+
+void MainWindow::afterDialog() {
+    // Without a window manager (bare X servers, Xvfb) nobody gives the focus back to the window
+    // when a dialog closes, and the keyboard shortcuts would stop working.
+    activateWindow();
+    canvas_->setFocus();
+}
+
+QString MainWindow::askOpenFile(const QString& caption, const QString& filter) {
+    const QString p = QFileDialog::getOpenFileName(this, caption, lastDir(), filter);
+    afterDialog();
+    rememberDir(p);
+    return p;
+}
+
+QStringList MainWindow::askOpenFiles(const QString& caption, const QString& filter) {
+    const QStringList p = QFileDialog::getOpenFileNames(this, caption, lastDir(), filter);
+    afterDialog();
+    if (!p.isEmpty()) rememberDir(p.front());
+    return p;
+}
+
+QString MainWindow::askSaveFile(const QString& caption, const QString& name, const QString& filter) {
+    const QString p = QFileDialog::getSaveFileName(this, caption, QDir(lastDir()).filePath(name), filter);
+    afterDialog();
+    rememberDir(p);
+    return p;
+}
+
 // --- tools -------------------------------------------------------------------------------------
 
 void MainWindow::setConfirm(ConfirmFn c) { confirm_ = std::move(c); }
 
 bool MainWindow::confirm(const QString& question) {
     if (confirm_) return confirm_(question);
-    return QMessageBox::question(this, tr("offroad-planner"), question, QMessageBox::Yes | QMessageBox::No,
-                                 QMessageBox::No) == QMessageBox::Yes;
+    const bool yes = QMessageBox::question(this, tr("offroad-planner"), question, QMessageBox::Yes | QMessageBox::No,
+                                           QMessageBox::No) == QMessageBox::Yes;
+    afterDialog();
+    return yes;
 }
 
 PolygonTool& MainWindow::polygonTool(map::FeatureClass kind) {

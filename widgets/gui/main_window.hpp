@@ -102,6 +102,11 @@ private:
     void openProject(const QString& path);
     void applyPendingProject();
     bool confirm(const QString& question);
+    // File dialogs starting in the last directory used; the window gets the focus back after.
+    QString askOpenFile(const QString& caption, const QString& filter);
+    QStringList askOpenFiles(const QString& caption, const QString& filter);
+    QString askSaveFile(const QString& caption, const QString& name, const QString& filter);
+    void afterDialog();
 
     Session* session_ = nullptr;
     mapview::MapCanvas* canvas_ = nullptr;

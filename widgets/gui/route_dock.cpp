@@ -165,6 +165,12 @@ QWidget* RouteDock::makePoseEditor(PoseRole role) {
     e.bearing = make(-1, 360, 1, tr("Compass bearing, degrees clockwise from north; '—' = any heading"), "Bearing");
     e.bearing->setSpecialValueText(QStringLiteral("—"));
     e.bearing->setSuffix(QStringLiteral("°"));
+    e.state = new QLabel;
+    e.state->setObjectName(who + "State");
+    e.state->setToolTip(tr("Not placed yet: use the %1 tool (%2) or type a position and press Enter")
+                            .arg(role == PoseRole::start ? tr("Start") : tr("Goal"))
+                            .arg(role == PoseRole::start ? "S" : "G"));
+    h->addWidget(e.state);
     return w;
 }
 
@@ -207,6 +213,13 @@ void RouteDock::refreshPoses() {
             e.lat->setValue(ll->y);
         }
         e.bearing->setValue(pose && pose->bearing_deg ? *pose->bearing_deg : -1.0);
+        // Until placed, the fields only suggest the map centre: say so.
+        e.state->setText(pose ? QString() : tr("<i>not placed</i>"));
+        for (auto* f : {e.lon, e.lat, e.bearing}) {
+            QPalette pal = f->palette();
+            pal.setColor(QPalette::Text, pose ? palette().color(QPalette::Text) : palette().color(QPalette::PlaceholderText));
+            f->setPalette(pal);
+        }
         e.edited = false;
     }
 }

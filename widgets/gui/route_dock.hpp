@@ -42,6 +42,7 @@ private:
         QDoubleSpinBox* lon = nullptr;
         QDoubleSpinBox* lat = nullptr;
         QDoubleSpinBox* bearing = nullptr;
+        QLabel* state = nullptr;  ///< "not placed" until the pose exists
         bool edited = false;
     };
     QWidget* makePoseEditor(PoseRole role);

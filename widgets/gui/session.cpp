@@ -143,12 +143,14 @@ std::optional<map::CellClass> Session::cellClassAt(geo::XY p, int* col, int* row
 void Session::insertArea(AreaId id, const UserArea& area) {
     areas_[id] = area;
     if (id >= next_area_id_) next_area_id_ = id + 1;
+    result_stale_ = last_outcome_.has_value();  // before the signal: the Route dock reads it
     emit areasChanged();
     markStale();
 }
 
 void Session::removeArea(AreaId id) {
     if (areas_.erase(id) == 0) return;
+    result_stale_ = last_outcome_.has_value();  // before the signal: the Route dock reads it
     emit areasChanged();
     markStale();
 }
@@ -157,6 +159,7 @@ void Session::setAreaRing(AreaId id, const geo::Ring& ring_m) {
     auto it = areas_.find(id);
     if (it == areas_.end()) return;
     it->second.ring_m = ring_m;
+    result_stale_ = last_outcome_.has_value();  // before the signal: the Route dock reads it
     emit areasChanged();
     markStale();
 }
@@ -176,6 +179,7 @@ const std::optional<planner::Pose>& Session::pose(PoseRole role) const {
 
 void Session::setPose(PoseRole role, const std::optional<planner::Pose>& p) {
     (role == PoseRole::start ? start_ : goal_) = p;
+    result_stale_ = last_outcome_.has_value();
     emit posesChanged();
     markStale();
 }
@@ -276,9 +280,13 @@ void Session::kick() {
                         st.read = rep.file.features_read;
                         if (rep.classified() == 0) {
                             if (rep.file.features_read == 0) st.warning = tr("layer is empty");
-                            else if (rep.file.features_inside == 0)
-                                st.warning = tr("no feature inside the map");
-                            else st.warning = tr("no feature matched a class rule: set a class");
+                            else if (rep.file.features_inside == 0 || rep.unclassified == 0)
+                                // (features classified but lying only in the clip margin around
+                                // the raster count as inside for the reader, not for the map)
+                                st.warning = tr("none of its %1 features is on the map").arg(rep.file.features_read);
+                            else
+                                st.warning = tr("none of its %1 features matched a class rule: set a class")
+                                                 .arg(rep.unclassified);
                         }
                         out->status.push_back(std::move(st));
                     }

@@ -77,6 +77,7 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     pf->addRow(tr("&Clearance:"), clearance_auto_);
     pf->addRow(QString(), clearance_);
     trails_ = new QCheckBox(tr("Use the trail network"));
+    trails_->setObjectName("useTrails");
     trails_->setToolTip(tr("Off: purely off-road routes (--no-trails)"));
     pf->addRow(QString(), trails_);
     trail_method_ = new QComboBox;
@@ -94,8 +95,10 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     time_limit_ = spin(0.5, 120, 1, 1, "s", tr("Time limit of one plan (--time-limit)"));
     pf->addRow(tr("Time &limit:"), time_limit_);
     cell_auto_ = new QCheckBox(tr("Raster resolution"));
+    cell_auto_->setObjectName("cellSizeAuto");
     cell_auto_->setToolTip(tr("Grid cell side: the raster's ground resolution, or a value (--cell-size); changing it rebuilds the map"));
     cell_ = spin(0.1, 20, 0.1, 2, "m", tr("Grid cell side in metres (--cell-size); rebuilds the map"));
+    cell_->setObjectName("cellSize");
     pf->addRow(tr("Cell si&ze:"), cell_auto_);
     pf->addRow(QString(), cell_);
     layout->addWidget(planner);
@@ -103,6 +106,7 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     auto* drive = new QGroupBox(tr("Drivable route"));
     auto* df = new QFormLayout(drive);
     drivable_ = new QCheckBox(tr("Hybrid A* at tight corners"));
+    drivable_->setObjectName("drivable");
     drivable_->setToolTip(tr("Make the route kinematically feasible: corner detection, Hybrid A*, fillets (--drivable)"));
     df->addRow(QString(), drivable_);
     smooth_ = new QCheckBox(tr("Smooth the rest"));

@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers of the desktop app's Qt Tests: isolated settings, opening the demo map in a
-// MainWindow, simulated mouse input on the canvas at scene points, and route geometry checks.
+// MainWindow, simulated mouse/wheel input on the canvas at scene points, answering the File
+// menu's dialogs by typing into them, window screenshots, and route geometry checks.
 
 #include <functional>
 #include <memory>
@@ -32,6 +33,20 @@ void click(gui::MainWindow& w, QPointF scene);
 void doubleClick(gui::MainWindow& w, QPointF scene);
 /// A press, moves in steps, release.
 void drag(gui::MainWindow& w, QPointF from, QPointF to, int steps = 8);
+
+/// Mouse wheel over the canvas at a scene point: steps notches (positive zooms in).
+void wheel(gui::MainWindow& w, QPointF scene, int steps);
+/// Screen (viewport) position of a scene point.
+QPoint viewPos(gui::MainWindow& w, QPointF scene);
+
+/// Arms an answer for the next modal QFileDialog: once it is shown, types dir (if not empty) and
+/// Enter to go there, then replaces the file name text with `names` (one name, or several as
+/// "a" "b") and presses Enter, as a user would. The returned flag turns true when it answered.
+std::shared_ptr<bool> answerFileDialog(const QString& dir, const QString& names, int timeout_ms = 10000);
+
+/// Saves the window's image to $OFFROAD_SCREENSHOT_DIR (else <tmp>/offroad-gui-screenshots) as
+/// name.png; returns the path (empty on failure).
+QString screenshot(QWidget& w, const QString& name);
 
 QPointF sceneOf(gui::MainWindow& w, geo::XY planning_m);
 
