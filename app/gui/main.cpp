@@ -1,5 +1,6 @@
 // offroad-planner: the desktop app.
-//   offroad-planner [RASTER|PROJECT] [--demo] [--plan] [--screenshot FILE.png]
+//   offroad-planner [RASTER|PROJECT] [LAYERS...] [--demo] [--plan] [--screenshot FILE.png]
+// A missing, unknown or unreadable file argument: one line on stderr, exit status 2.
 
 #include <cstdio>
 
@@ -10,6 +11,7 @@
 #include <QTimer>
 #include <QTranslator>
 
+#include "gui/files.hpp"
 #include "gui/main_window.hpp"
 #include "gui/session.hpp"
 
@@ -36,17 +38,37 @@ int main(int argc, char** argv) {
     parser.addOptions({demo, plan, shot});
     parser.process(app);
 
+    // Bad file arguments: one line on stderr and exit 2, before any window shows.
+    const QStringList files = parser.positionalArguments();
+    const auto fail = [](const QString& message) {
+        std::fprintf(stderr, "offroad-planner: error: %s\n", qPrintable(message.section('\n', 0, 0)));
+        return 2;
+    };
+    for (const QString& f : files) {
+        if (!QFileInfo::exists(f)) return fail(QStringLiteral("%1: no such file").arg(f));
+        if (offroad::gui::fileKind(f) == offroad::gui::FileKind::unknown)
+            return fail(QStringLiteral("%1: not a raster, vector layer or project").arg(f));
+    }
+
     offroad::gui::MainWindow window;
     window.setDemoDir(OFFROAD_DEMO_DIR);
     if (parser.isSet(shot)) window.resize(1600, 1000);
     window.show();
 
-    const QStringList files = parser.positionalArguments();
     if (parser.isSet(plan)) window.setPlanWhenLoaded(true);
     if (parser.isSet(demo)) {
-        if (!window.openDemo()) std::fprintf(stderr, "offroad-planner: %s\n", qPrintable(window.lastError()));
+        if (!window.openDemo()) return fail(window.lastError());
     } else if (!files.isEmpty()) {
         window.openFiles(files);
+        if (!window.session().loading() && !window.session().hasMap() && !window.lastError().isEmpty())
+            return fail(window.lastError());  // e.g. a raster GDAL cannot open
+        // A map given on the command line that fails to load (a broken layer, ...) ends the app.
+        QObject::connect(&window.session(), &offroad::gui::Session::mapFailed, &window, [&window](const QString& e) {
+            if (!window.session().hasMap()) {
+                std::fprintf(stderr, "offroad-planner: error: %s\n", qPrintable(e.section('\n', 0, 0)));
+                QApplication::exit(2);
+            }
+        });
     }
 
     if (parser.isSet(shot)) {
@@ -58,7 +80,7 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "offroad-planner: %s\n", qPrintable(window.lastError()));
             if (ok) std::printf("offroad-planner: wrote %s\n", qPrintable(QFileInfo(path).absoluteFilePath()));
             else std::fprintf(stderr, "offroad-planner: cannot write %s\n", qPrintable(path));
-            QApplication::exit(ok ? 0 : 1);
+            QApplication::exit(!ok ? 1 : window.session().hasMap() ? 0 : 2);
         });
     }
     return QApplication::exec();

@@ -153,7 +153,8 @@ private slots:
             QVERIFY(s.lastOutcome().has_value());
         }
 
-        // A whole plan with the last clearance (cached now), measured.
+        // A whole plan with the last clearance, measured (it includes the preparation when the
+        // cancelled plans stopped inside it).
         probe.start();
         QElapsedTimer full;
         full.start();
@@ -164,7 +165,7 @@ private slots:
         const auto& r = s.lastOutcome()->result;
         QStringList stages;
         for (const auto& [name, secs] : r.times.stages()) stages << QString("%1 %2 s").arg(QString::fromStdString(name)).arg(secs, 0, 'f', 3);
-        qInfo("responsiveness: warm plan %s in %.2f s (%s); longest GUI stall %.0f ms, longest frame %.1f ms",
+        qInfo("responsiveness: full plan %s in %.2f s (%s); longest GUI stall %.0f ms, longest frame %.1f ms",
               r.ok() ? "ok" : r.error.c_str(), double(full.elapsed()) / 1000.0, qPrintable(stages.join(", ")),
               probe.worstGapMs(), probe.worstPaintMs());
 

@@ -90,7 +90,9 @@ QColor SceneOverlay::segmentColour(route::SegmentKind kind) {
 }
 
 QColor SceneOverlay::areaColour(map::FeatureClass kind) {
-    return kind == map::FeatureClass::passable ? QColor(0, 190, 190) : QColor(220, 0, 0);
+    // The legend's colours (purple keep-out, cyan passable): red read as a building.
+    return mapview::MapCanvas::classColour(kind == map::FeatureClass::passable ? map::FeatureClass::passable
+                                                                               : map::FeatureClass::restricted);
 }
 
 QColor SceneOverlay::poseColour(PoseRole role) {
