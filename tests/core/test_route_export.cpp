@@ -250,8 +250,9 @@ TEST_F(RouteExport, GeoJsonRawTextIsRfc7946WithObjectProperties) {
     EXPECT_EQ(numbers.size(), 2u * (8u + 3u + 4u + 3u));
     std::size_t max_decimals = 0;
     for (const std::string& n : numbers) max_decimals = std::max(max_decimals, decimals(n));
-    EXPECT_LE(max_decimals, 7u);
-    EXPECT_GE(max_decimals, 5u);  // not rounded to nothing
+    // 9 decimals (~1 mm), not RFC 7946's suggested 6-7: see CoordinatesNearWholeDegreesAreKept.
+    EXPECT_LE(max_decimals, 9u);
+    EXPECT_GE(max_decimals, 7u);  // not rounded to centimetres or worse
 
     const auto j = nlohmann::json::parse(text);
     EXPECT_EQ(j.at("type"), "FeatureCollection");
@@ -315,6 +316,32 @@ TEST_F(RouteExport, GeoJsonRawTextIsRfc7946WithObjectProperties) {
         const auto& c0 = f.at("geometry").at("coordinates")[0];
         EXPECT_NEAR(c0[0].get<double>(), 20.5, 0.05);
         EXPECT_NEAR(c0[1].get<double>(), -34.0, 0.05);
+    }
+}
+
+// Coordinates just off a whole degree survive the export (GDAL 3.6 writes -34.00000088 as
+// -34.0 at 7 decimals, a 10 cm jump that shows as a kink in the route's curvature).
+TEST_F(RouteExport, CoordinatesNearWholeDegreesAreKept) {
+    const auto base = frame_.wgs84_to_planning(20.5, -34.0);
+    ASSERT_TRUE(base);
+    Route route;
+    std::vector<XY> pts;
+    for (int i = 0; i < 7; ++i) pts.push_back({base->x + 0.5 * i, base->y - 0.05 * i});  // just south of -34
+    route.segments.push_back({SegmentKind::hybrid_astar, pts});
+    const std::string path = dir_.file("near.geojson");
+    offroad::route::write_geojson(route, frame_, info(), path);
+    const auto ds = open_vector(path, "GeoJSON");
+    ASSERT_TRUE(ds);
+    const OGRLineString* line = nullptr;
+    for (auto& f : *ds->GetLayer(0))
+        if (std::string(f->GetFieldAsString("role")) == "route") line = f->GetGeometryRef()->toLineString()->clone();
+    ASSERT_NE(line, nullptr);
+    const std::unique_ptr<const OGRLineString> owned(line);
+    ASSERT_EQ(line->getNumPoints(), 7);
+    for (int i = 0; i < 7; ++i) {
+        const auto ll = frame_.planning_to_wgs84(pts[static_cast<std::size_t>(i)].x, pts[static_cast<std::size_t>(i)].y);
+        EXPECT_NEAR(line->getY(i), ll->y, 2e-8) << "point " << i;  // ~2 mm
+        EXPECT_NEAR(line->getX(i), ll->x, 2e-8) << "point " << i;
     }
 }
 

@@ -270,7 +270,9 @@ void write_geojson_file(const Route& route, const LonLatRoute& lonlat, const Rou
     OGRSpatialReference wgs84 = geo::wgs84_lonlat();  // lon, lat axis order (GDAL 3.6 wants non-const)
     CPLStringList layer_options;
     layer_options.SetNameValue("RFC7946", "YES");
-    layer_options.SetNameValue("COORDINATE_PRECISION", "7");
+    // 9 decimals (~1 mm): GDAL 3.6 drops a last digit that follows six zeros as "noise", so
+    // with 7 decimals -34.00000088 was written as -34.0 (10 cm off, a kink in the route).
+    layer_options.SetNameValue("COORDINATE_PRECISION", "9");
     layer_options.SetNameValue("WRITE_NAME", "NO");
     layer_options.SetNameValue("WRITE_BBOX", "NO");
     OGRLayer* layer = ds->CreateLayer("route", &wgs84, wkbLineString, layer_options.List());
