@@ -426,7 +426,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         if (worst == SearchStatus::cancelled) return fail(PlanStatus::cancelled, "planning was cancelled");
         if (worst == SearchStatus::time_limit) {
             char buf[96];
-            std::snprintf(buf, sizeof buf, "no route within the %.1f s time limit", p.time_limit_s);
+            std::snprintf(buf, sizeof buf, "no route within the %g s time limit", p.time_limit_s);
             return fail(PlanStatus::time_limit, buf);
         }
         char buf[64];
