@@ -1,6 +1,7 @@
 // Editing on the demo map with simulated mouse and key input: a keep-out polygon drawn across
 // the route makes the re-planned route avoid it; undo and redo; Esc/Backspace/Enter rules of the
-// polygon tool; vertex editing with the select tool.
+// polygon tool; vertex editing with the select tool; the class overlay's copy of the map after a
+// load (made on the worker), a reload and area edits.
 
 #include <QAction>
 #include <QSignalSpy>
@@ -8,6 +9,7 @@
 #include <QUndoStack>
 
 #include "gui/scene_overlay.hpp"
+#include "map/class_overlay.hpp"
 #include "map/map_canvas.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "support/gui_support.hpp"
@@ -44,6 +46,23 @@ std::optional<geo::XY> openGroundOnRoute(const gui::Session& s, const route::Rou
     return std::nullopt;
 }
 
+std::uint8_t overlayCell(gui::MainWindow& w, int col, int row) {
+    const auto* item = dynamic_cast<const mapview::ClassOverlayItem*>(w.canvas().classOverlayItem());
+    return item ? item->cellAt(col, row) : std::uint8_t{255};
+}
+
+/// Number of cells where the class overlay's copy differs from the builder's map (-1: no overlay
+/// or a different size).
+long long overlayMismatches(gui::MainWindow& w) {
+    const auto* item = dynamic_cast<const mapview::ClassOverlayItem*>(w.canvas().classOverlayItem());
+    const auto& m = w.session().builder()->map();
+    if (!item || item->gridWidth() != m.width() || item->gridHeight() != m.height()) return -1;
+    long long bad = 0;
+    for (int r = 0; r < m.height(); ++r)
+        for (int c = 0; c < m.width(); ++c) bad += item->cellAt(c, r) != std::uint8_t(m.at(c, r));
+    return bad;
+}
+
 bool planAndWait(gui::MainWindow& w) {
     w.action("actionPlan")->trigger();
     return w.session().waitIdle(60000) && w.session().lastOutcome().has_value();
@@ -55,6 +74,27 @@ class TestEditing : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() { isolateSettings(); }
+
+    void classOverlayTakesTheWorkersCopyOfTheMap() {
+        auto w = openDemoWindow();
+        if (!w) QSKIP("demo map not built");
+        auto& s = w->session();
+        QVERIFY(s.waitIdle(30000));
+        // The cells copied on the worker were handed to the overlay (nothing left to take), and
+        // they are the builder's map cell for cell, including the demo's keep-out area.
+        QVERIFY(s.takeCellSnapshot().empty());
+        QCOMPARE(overlayMismatches(*w), 0LL);
+        // A reload of the same raster (the layers again) swaps in a new map, frees the old one
+        // on the worker, and the overlay follows it; the window keeps working.
+        const auto layers = s.layers();
+        QSignalSpy loaded(&s, &gui::Session::mapLoaded);
+        s.setLayers(layers);
+        QVERIFY(waitFor([&] { return loaded.count() == 1 && s.waitIdle(10); }, 60000));
+        QVERIFY(s.takeCellSnapshot().empty());
+        QCOMPARE(overlayMismatches(*w), 0LL);
+        QVERIFY(planAndWait(*w));
+        QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
+    }
 
     void keepOutPolygonIsAvoidedAndUndoable() {
         auto w = openDemoWindow();
@@ -106,6 +146,8 @@ private slots:
         QVERIFY(double(win.c1 - win.c0) * (win.r1 - win.r0) < 0.25 * grid.width * grid.height);
         const auto gc = grid.planning_to_grid(centre->x, centre->y);
         QCOMPARE(s.builder()->map().at(int(gc.x), int(gc.y)), map::CellClass::restricted);
+        // ... and the class overlay's copy of that window with it.
+        QCOMPARE(overlayCell(*w, int(gc.x), int(gc.y)), std::uint8_t(map::CellClass::restricted));
         QVERIFY(s.resultStale());
 
         // Re-plan: the route avoids the polygon.
@@ -122,6 +164,7 @@ private slots:
         QVERIFY(planAndWait(*w));
         QVERIFY(s.lastOutcome()->result.ok());
         QCOMPARE(s.builder()->map().at(int(gc.x), int(gc.y)), centre_class);
+        QCOMPARE(overlayCell(*w, int(gc.x), int(gc.y)), std::uint8_t(centre_class));
         QVERIFY(pointsInside(s.lastOutcome()->result.route, square) > 0);
 
         // Redo brings it back; the route avoids it again.

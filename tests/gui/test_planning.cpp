@@ -1,5 +1,6 @@
 // Planning on the worker thread: the plan runs off the GUI thread, the GUI keeps processing
 // events while it runs, Cancel stops it; planner errors show in the Route dock and status bar;
+// a time limit too short for the query shows its one-line error and the next plan works;
 // the real Swellendam map when ../shared/data is present.
 
 #include <atomic>
@@ -7,7 +8,10 @@
 #include <condition_variable>
 
 #include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -20,6 +24,7 @@
 #include "gui/commands.hpp"
 #include "gui/route_dock.hpp"
 #include "gui/scene_overlay.hpp"
+#include "gui/vehicle_dock.hpp"
 #include "map/map_canvas.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "support/gui_support.hpp"
@@ -159,6 +164,78 @@ private slots:
         QVERIFY(!w->plan());
         QVERIFY(w->lastError().contains("goal", Qt::CaseInsensitive));
         QVERIFY(!s.planning());
+    }
+
+    void timeLimitErrorShowsAndTheWindowStaysUsable() {
+        auto w = openDemoWindow();
+        if (!w) QSKIP("demo map not built");
+        auto& s = w->session();
+        QVERIFY(s.waitIdle(30000));
+        // Opposite corners of the demo map, purely off-road with A*: a search of some 10^5
+        // expansions, far more than a millisecond.
+        const auto* b = s.builder();
+        const auto& grid = b->frame().grid();
+        auto open_near = [&](double fx, double fy) -> std::optional<geo::XY> {
+            const int c0 = int(fx * grid.width), r0 = int(fy * grid.height);
+            for (int rad = 0; rad < 200; rad += 2)
+                for (int dr = -rad; dr <= rad; dr += 2)
+                    for (int dc = -rad; dc <= rad; dc += 2) {
+                        bool ok = true;  // a 10 m square of open ground
+                        for (int y = -10; y <= 10 && ok; ++y)
+                            for (int x = -10; x <= 10 && ok; ++x)
+                                ok = b->map().contains(c0 + dc + x, r0 + dr + y) &&
+                                     b->map().at(c0 + dc + x, r0 + dr + y) == map::CellClass::free;
+                        if (ok) return grid.grid_to_planning(c0 + dc + 0.5, r0 + dr + 0.5);
+                    }
+            return std::nullopt;
+        };
+        const auto a = open_near(0.08, 0.08), z = open_near(0.92, 0.92);
+        QVERIFY(a && z);
+        s.undoStack()->push(new gui::SetPoseCommand(s, gui::PoseRole::start, planner::Pose{*a, std::nullopt}));
+        s.undoStack()->push(new gui::SetPoseCommand(s, gui::PoseRole::goal, planner::Pose{*z, std::nullopt}));
+
+        // The settings through the Vehicle & planner dock's widgets.
+        auto& dock = w->vehicleDock();
+        auto* trails = dock.findChild<QCheckBox*>("useTrails");
+        auto* limit = dock.findChild<QDoubleSpinBox*>("timeLimit");
+        QVERIFY(trails && limit);
+        trails->setChecked(false);
+        auto* search = dock.findChild<QComboBox*>("search");
+        QVERIFY(search);
+        search->setCurrentIndex(search->findData(int(planner::SearchMethod::astar)));
+        limit->setValue(limit->minimum());
+        QCOMPARE(s.settings().time_limit_s, 0.001);
+        QCOMPARE(s.settings().search, planner::SearchMethod::astar);
+        QVERIFY(!s.settings().use_trails);
+
+        QVERIFY(w->plan());
+        QVERIFY(s.waitIdle(60000));
+        QVERIFY(s.lastOutcome().has_value());
+        QCOMPARE(s.lastOutcome()->result.status, planner::PlanStatus::time_limit);
+        const QString error = QString::fromStdString(s.lastOutcome()->result.error);
+        QCOMPARE(error, QStringLiteral("no route within the 0.001 s time limit"));
+        QVERIFY2(w->routeDock().statusText().contains(error.toHtmlEscaped()), qPrintable(w->routeDock().statusText()));
+        QCOMPARE(w->statusBar()->currentMessage(), error);
+        QCOMPARE(w->lastError(), error);
+        QVERIFY(w->overlay().routeItem(route::SegmentKind::offroad) == nullptr);
+        QVERIFY(w->isVisible());
+        QVERIFY(w->routeDock().planButton()->isEnabled());
+        QVERIFY(!w->routeDock().cancelButton()->isEnabled());
+
+        // A normal limit: the same query is planned, drawn, and the error is gone.
+        limit->setValue(10.0);
+        QCOMPARE(s.settings().time_limit_s, 10.0);
+        QTest::mouseClick(w->routeDock().planButton(), Qt::LeftButton);
+        QVERIFY(s.waitIdle(120000));
+        QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
+        int drawn = 0;
+        for (int k = 0; k < route::kSegmentKindCount; ++k)
+            drawn += w->overlay().routeItem(static_cast<route::SegmentKind>(k)) != nullptr;
+        QVERIFY(drawn >= 1);
+        QVERIFY(!w->routeDock().statusText().contains(error));
+        QVERIFY(w->routeDock().statusText().contains(
+            QString::number(s.lastOutcome()->result.route.length_m(), 'f', 1)));
+        QVERIFY(w->lastError().isEmpty());
     }
 
     void swellendamPlanWithMeasuredResponsiveness() {

@@ -1,9 +1,9 @@
 // Measurements on ../shared/data/swellendam at 0.5 m cells (skipped when absent), reported with
 // qInfo, never asserted (project rule: no timing assertions): the longest GUI event-loop stall and
-// frame paint while the map loads and while plans run; the latency from pressing the Route dock's
-// Cancel to the worker reporting the plan cancelled, at 20/50/100/300 ms after the plan started,
-// with the planner's preparation (clearance grids) still to do ("cold") and cached ("warm"), with
-// the drivable stage on and trails off (the heaviest searches). The test asserts only that plans
+// frame paint while the map loads (and reloads) and while plans run; the latency from pressing
+// the Route dock's Cancel to the worker reporting the plan cancelled, at 20/50/100/300 ms after
+// the plan started, with the planner's preparation (clearance grids) still to do ("cold") and
+// cached ("warm"), with the drivable stage on and trails off (the heaviest searches). The test asserts only that plans
 // ran and stopped. Summary lines start with "responsiveness:".
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTest>
 #include <QTimer>
 
@@ -94,6 +95,21 @@ private slots:
         qInfo("responsiveness: map load %.2f s (%d x %d cells of 0.5 m); longest GUI stall %.0f ms, longest frame %.1f ms "
               "(load and first tiles)",
               load_s, s.frame()->grid().width, s.frame()->grid().height, probe.worstGapMs(), probe.worstPaintMs());
+
+        // A reload of the same raster with the same layers: the new map is swapped in, the old
+        // one (builder, planner caches) freed on the worker, the overlay given the worker's copy.
+        {
+            QSignalSpy loaded(&s, &gui::Session::mapLoaded);
+            probe.start();
+            load.restart();
+            s.setLayers(layers);
+            QVERIFY(waitFor([&] { return loaded.count() == 1 && s.idle() && !s.loading(); }, 300000));
+            const double reload_s = double(load.elapsed()) / 1000.0;
+            QVERIFY(waitFor([&] { return !w.canvas().tilesPending(); }, 60000));
+            probe.stop();
+            qInfo("responsiveness: map reload %.2f s; longest GUI stall %.0f ms, longest frame %.1f ms", reload_s,
+                  probe.worstGapMs(), probe.worstPaintMs());
+        }
 
         // Start and goal of the README example.
         const auto a = s.frame()->wgs84_to_planning(20.5025, -34.0092);

@@ -506,9 +506,10 @@ void MainWindow::onMapLoaded() {
     }
     if (b) {
         canvas_->setFeatures(*b);
-        canvas_->setClassOverlay(*b);
+        canvas_->setClassOverlay(*b, session_->takeCellSnapshot());
     }
-    addRecent(session_->rasterPath());
+    // The settings file is written (and synced) in an event of its own, not in this one.
+    QTimer::singleShot(0, this, [this, path = session_->rasterPath()] { addRecent(path); });
     onCursor(canvas_->mapToScene(canvas_->viewport()->rect().center()));  // status bar: the view centre
     updateScale();
     int warnings = 0;

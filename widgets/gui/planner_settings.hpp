@@ -22,6 +22,9 @@ struct PlannerSettings {
     double margin_m = 0.3;
     bool reverse = false;
     std::optional<double> clearance_override_m;  ///< nullopt: width/2 + margin
+    /// Preferred distance from obstacles where it costs at most 10 % more length;
+    /// 0 or <= the clearance: off (--comfort-clearance).
+    double comfort_clearance_m = 2.0;
     bool use_trails = true;
     trails::TrailMethod trail_method = trails::TrailMethod::graph;
     planner::SearchMethod search = planner::SearchMethod::jps;

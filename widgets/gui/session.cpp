@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <utility>
 
 #include <QCoreApplication>
 #include <QDeadlineTimer>
@@ -30,6 +31,13 @@ bool sameRing(const geo::Ring& a, const geo::Ring& b) {
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 
+/// Seconds with up to 3 decimals, at least one: 10.0, 2.5, 0.25, 0.001.
+QString formatSeconds(double s) {
+    QString t = QString::number(s, 'f', 3);
+    while (t.endsWith('0') && t.indexOf('.') < t.size() - 2) t.chop(1);
+    return t;
+}
+
 }  // namespace
 
 bool sameArea(const UserArea& a, const UserArea& b) {
@@ -41,6 +49,7 @@ struct Session::MapState {
     std::unique_ptr<map::MapBuilder> builder;
     std::unique_ptr<planner::Planner> planner;
     QString raster_path;
+    std::vector<std::uint8_t> cell_snapshot;  ///< the map's cells as built (until taken)
 };
 
 namespace {
@@ -67,6 +76,7 @@ struct LoadOutput {
     std::unique_ptr<geo::GeoRaster> raster;
     std::unique_ptr<map::MapBuilder> builder;
     std::unique_ptr<planner::Planner> planner;
+    std::vector<std::uint8_t> cells;
     std::vector<LayerStatus> status;
     QString error;
 };
@@ -117,6 +127,11 @@ void Session::startLoad(const QString& raster_path, const QList<LayerSpec>& laye
 }
 
 bool Session::hasMap() const { return state_ != nullptr; }
+
+std::vector<std::uint8_t> Session::takeCellSnapshot() {
+    if (!state_) return {};
+    return std::exchange(state_->cell_snapshot, {});
+}
 QString Session::rasterPath() const { return state_ ? state_->raster_path : QString(); }
 const geo::PlanningFrame* Session::frame() const { return state_ ? &state_->builder->frame() : nullptr; }
 const map::MapBuilder* Session::builder() const {
@@ -292,6 +307,10 @@ void Session::kick() {
                     }
                     out->builder->build();
                     out->planner = std::make_unique<planner::Planner>(*out->builder);
+                    // The display's copy of the cells, made here rather than on the GUI thread
+                    // (85 MB on Swellendam at 0.5 m: ~40 ms).
+                    const auto cells = out->builder->map().cells();
+                    out->cells.assign(cells.begin(), cells.end());
                 } catch (const std::exception& e) {
                     out->error = QString::fromUtf8(e.what());
                     out->planner.reset();
@@ -310,6 +329,12 @@ void Session::kick() {
                     st->builder = std::move(out->builder);
                     st->planner = std::move(out->planner);
                     st->raster_path = load.raster;
+                    st->cell_snapshot = std::move(out->cells);
+                    // The previous map (builder, planner caches: 100+ MB) is freed on the worker.
+                    if (state_) {
+                        std::shared_ptr<MapState> old(std::move(state_));
+                        worker_->run(this, [old = std::move(old)]() mutable { old.reset(); }, [] {});
+                    }
                     state_ = std::move(st);
                     layers_ = load.layers;
                     layer_status_ = std::move(out->status);
@@ -435,13 +460,21 @@ void Session::kick() {
                 emit areasChanged();
                 emit planError(tr("Area not applied: %1").arg(out->area_error));
             }
-            if (out->changed_cells) emit mapCellsChanged(out->window);
+            if (out->changed_cells) {
+                if (state_) state_->cell_snapshot = {};  // out of date
+                emit mapCellsChanged(out->window);
+            }
             if (out->result) {
                 plan_running_ = false;
                 const bool restarted = out->result->status == planner::PlanStatus::cancelled && plan_pending_;
                 if (!restarted) {
                     PlanOutcome o;
                     o.result = std::move(*out->result);
+                    if (o.result.status == planner::PlanStatus::time_limit)
+                        // The core prints the limit with one decimal ("0.0 s" for 0.001 s).
+                        o.result.error = tr("no route within the %1 s time limit")
+                                             .arg(formatSeconds(settings.time_limit_s))
+                                             .toStdString();
                     o.settings = settings;
                     o.start = start;
                     o.goal = goal;

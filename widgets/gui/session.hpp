@@ -90,6 +90,10 @@ public:
     const geo::PlanningFrame* frame() const;
     /// The builder, for display. Only valid to read while idle() (no job on the worker).
     const map::MapBuilder* builder() const;
+    /// A copy of builder()->map().cells() made on the worker when the map was built, for the
+    /// class overlay (so the GUI thread does not copy the whole map); empty once taken, and
+    /// dropped when an area edit changes the map. Take it in a mapLoaded slot.
+    std::vector<std::uint8_t> takeCellSnapshot();
     /// Class of the grid cell at a planning point, when the map is idle and the point is on it.
     std::optional<map::CellClass> cellClassAt(geo::XY planning_m, int* col = nullptr,
                                              int* row = nullptr) const;

@@ -76,6 +76,12 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     clearance_ = spin(0, 10, 0.1, 2, "m", tr("Required distance from any blocked cell (--clearance)"));
     pf->addRow(tr("&Clearance:"), clearance_auto_);
     pf->addRow(QString(), clearance_);
+    comfort_ = spin(0, 20, 0.1, 2, "m",
+                    tr("Preferred distance from obstacles, kept where it makes the route at most 10 % longer; "
+                       "0 or not more than the clearance: off (--comfort-clearance)"));
+    comfort_->setObjectName("comfortClearance");
+    comfort_->setSpecialValueText(tr("Off"));
+    pf->addRow(tr("C&omfort clearance:"), comfort_);
     trails_ = new QCheckBox(tr("Use the trail network"));
     trails_->setObjectName("useTrails");
     trails_->setToolTip(tr("Off: purely off-road routes (--no-trails)"));
@@ -88,11 +94,14 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     search_ = new QComboBox;
     search_->addItem(tr("JPS"), static_cast<int>(planner::SearchMethod::jps));
     search_->addItem(tr("A*"), static_cast<int>(planner::SearchMethod::astar));
+    search_->setObjectName("search");
     search_->setToolTip(tr("Grid search for the off-road legs (--search)"));
     pf->addRow(tr("S&earch:"), search_);
     offroad_cost_ = spin(1, 5, 0.1, 2, "×", tr("Cost of one off-road metre relative to one trail metre (--offroad-cost)"));
     pf->addRow(tr("&Off-road cost:"), offroad_cost_);
-    time_limit_ = spin(0.5, 120, 1, 1, "s", tr("Time limit of one plan (--time-limit)"));
+    time_limit_ = spin(0.001, 600, 1, 3, "s", tr("Time limit of one plan (--time-limit)"));
+    time_limit_->setObjectName("timeLimit");
+    time_limit_->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
     pf->addRow(tr("Time &limit:"), time_limit_);
     cell_auto_ = new QCheckBox(tr("Raster resolution"));
     cell_auto_->setObjectName("cellSizeAuto");
@@ -128,7 +137,7 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     layout->addWidget(reset);
     layout->addStretch(1);
 
-    for (auto* s : {wheelbase_, steer_, min_radius_, width_, margin_, clearance_, offroad_cost_, time_limit_, cell_,
+    for (auto* s : {wheelbase_, steer_, min_radius_, width_, margin_, clearance_, comfort_, offroad_cost_, time_limit_, cell_,
                     w_obstacle_, w_curvature_, w_smooth_})
         connect(s, &QDoubleSpinBox::valueChanged, this, [this] { onEdited(); });
     for (auto* c : {reverse_, clearance_auto_, trails_, cell_auto_, drivable_, smooth_})
@@ -149,6 +158,7 @@ void VehicleDock::setSettings(const PlannerSettings& s) {
     reverse_->setChecked(s.reverse);
     clearance_auto_->setChecked(!s.clearance_override_m);
     clearance_->setValue(s.clearance_m());
+    comfort_->setValue(s.comfort_clearance_m);
     trails_->setChecked(s.use_trails);
     trail_method_->setCurrentIndex(trail_method_->findData(static_cast<int>(s.trail_method)));
     search_->setCurrentIndex(search_->findData(static_cast<int>(s.search)));
@@ -175,6 +185,7 @@ PlannerSettings VehicleDock::settings() const {
     s.margin_m = margin_->value();
     s.reverse = reverse_->isChecked();
     if (!clearance_auto_->isChecked()) s.clearance_override_m = clearance_->value();
+    s.comfort_clearance_m = comfort_->value();
     s.use_trails = trails_->isChecked();
     s.trail_method = static_cast<trails::TrailMethod>(trail_method_->currentData().toInt());
     s.search = static_cast<planner::SearchMethod>(search_->currentData().toInt());
@@ -199,6 +210,7 @@ void VehicleDock::updateDerived() {
     if (clearance_auto_->isChecked()) {
         const QSignalBlocker block(clearance_);
         clearance_->setValue(s.clearance_m());
+    comfort_->setValue(s.comfort_clearance_m);
     }
     trail_method_->setEnabled(s.use_trails);
     cell_->setEnabled(!cell_auto_->isChecked());

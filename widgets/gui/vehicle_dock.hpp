@@ -1,7 +1,8 @@
 #pragma once
 // VehicleDock: the "Vehicle & planner" dock — every parameter the CLI takes (vehicle model and
-// dimensions with the resulting minimum turning radius, clearance, trails, trail method, search,
-// cell size, time limit, drivable stage and smoothing weights), with units and tooltips.
+// dimensions with the resulting minimum turning radius, clearance, comfort clearance, trails,
+// trail method, search, off-road cost, cell size, time limit, drivable stage and smoothing
+// weights), with units and tooltips.
 
 #include <QWidget>
 
@@ -38,6 +39,7 @@ private:
     QLabel* radius_label_ = nullptr;
     QCheckBox* clearance_auto_ = nullptr;
     QDoubleSpinBox* clearance_ = nullptr;
+    QDoubleSpinBox* comfort_ = nullptr;
     QCheckBox* trails_ = nullptr;
     QComboBox* trail_method_ = nullptr;
     QComboBox* search_ = nullptr;

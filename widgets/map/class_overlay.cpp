@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 
 #include <QElapsedTimer>
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
+#include <QThreadPool>
 
 #include "offroad/map/map_builder.hpp"
 
@@ -86,14 +88,24 @@ ClassOverlayItem::ClassOverlayItem(QGraphicsItem* parent)
     setAcceptedMouseButtons(Qt::NoButton);
 }
 
-void ClassOverlayItem::setMap(const map::MapBuilder& builder) {
+void ClassOverlayItem::setMap(const map::MapBuilder& builder) { setMap(builder, {}); }
+
+void ClassOverlayItem::setMap(const map::MapBuilder& builder, std::vector<std::uint8_t>&& cells) {
     prepareGeometryChange();
     const auto& m = builder.map();
     width_ = m.width();
     height_ = m.height();
-    const auto cells = m.cells();
-    cells_.assign(cells.begin(), cells.end());
-    if (cells_.size() != std::size_t(std::max(width_, 0)) * std::size_t(std::max(height_, 0))) {
+    const std::size_t expected = std::size_t(std::max(width_, 0)) * std::size_t(std::max(height_, 0));
+    // Freeing ~100 MB takes milliseconds: hand the old cells to a pool thread.
+    if (cells_.capacity() >= std::size_t{1} << 20) {
+        auto old = std::make_shared<std::vector<std::uint8_t>>(std::move(cells_));
+        QThreadPool::globalInstance()->start([old = std::move(old)]() mutable { old.reset(); });
+    }
+    cells_ = {};
+    const auto src = m.cells();
+    if (cells.size() == src.size()) cells_ = std::move(cells);
+    else cells_.assign(src.begin(), src.end());
+    if (cells_.size() != expected) {
         width_ = height_ = 0;
         cells_.clear();
     }

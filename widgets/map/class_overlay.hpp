@@ -24,12 +24,23 @@ public:
 
     /// Copies the builder's cells and fits the grid -> scene (raster pixel) transform.
     void setMap(const map::MapBuilder& builder);
+    /// The same with cells already copied from builder.map() (e.g. on the thread that built it,
+    /// so the GUI thread does not copy the whole map): taken over without a copy when their size
+    /// matches the map, else the builder's cells are copied. The previous cells are freed on a
+    /// pool thread.
+    void setMap(const map::MapBuilder& builder, std::vector<std::uint8_t>&& cells);
     /// Re-copies the cells of window and drops the tiles touching it.
     void updateWindow(const map::MapBuilder& builder, const map::CellWindow& window);
     /// Called when a paint could not build every visible tile within its time budget.
     void setRepaintRequest(std::function<void()> request) { repaint_request_ = std::move(request); }
     /// True when the last paint left visible tiles unbuilt.
     bool incomplete() const { return incomplete_; }
+    /// The overlay's copy of a cell's class byte (tests); 0 outside the grid.
+    std::uint8_t cellAt(int col, int row) const {
+        return col >= 0 && row >= 0 && col < width_ && row < height_
+                   ? cells_[std::size_t(row) * std::size_t(width_) + std::size_t(col)]
+                   : std::uint8_t{0};
+    }
     int gridWidth() const { return width_; }
     int gridHeight() const { return height_; }
 

@@ -353,7 +353,9 @@ QGraphicsItem* MapCanvas::featureLayerItem(map::FeatureClass cls) const {
 
 QGraphicsItem* MapCanvas::classOverlayItem() const { return d_->overlay; }
 
-void MapCanvas::setClassOverlay(const map::MapBuilder& builder) {
+void MapCanvas::setClassOverlay(const map::MapBuilder& builder) { setClassOverlay(builder, {}); }
+
+void MapCanvas::setClassOverlay(const map::MapBuilder& builder, std::vector<std::uint8_t>&& cells) {
     if (!d_->overlay) {
         auto overlay = std::make_unique<ClassOverlayItem>();
         overlay->setZValue(z::class_overlay);
@@ -368,7 +370,7 @@ void MapCanvas::setClassOverlay(const map::MapBuilder& builder) {
         d_->overlay = overlay.get();
         scene()->addItem(overlay.release());
     }
-    d_->overlay->setMap(builder);
+    d_->overlay->setMap(builder, std::move(cells));
     d_->overlay->setOpacity(d_->overlay_opacity);
     d_->overlay->setVisible(d_->overlay_visible);
 }

@@ -8,8 +8,10 @@
 // the z values below.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <QGraphicsView>
 #include <QImage>
@@ -67,6 +69,8 @@ public:
     /// The intermediate map as a semi-transparent class overlay. updateClassOverlay redraws
     /// only the given cell window (after a user area was added or removed).
     void setClassOverlay(const map::MapBuilder& builder);
+    /// The same with a copy of builder.map()'s cells made elsewhere (no copy on the GUI thread).
+    void setClassOverlay(const map::MapBuilder& builder, std::vector<std::uint8_t>&& cells);
     void updateClassOverlay(const map::MapBuilder& builder, const map::CellWindow& window);
     void setClassOverlayVisible(bool visible);
     bool classOverlayVisible() const;
