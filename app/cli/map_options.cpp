@@ -77,6 +77,10 @@ LoadedMap load_map(const MapOptions& options) {
                 throw InputError(in.path + ": no feature inside the raster " + options.raster +
                                  " (" + std::to_string(f.features_read) +
                                  " read; --allow-empty-layers to continue)");
+            if (report.unclassified == 0)  // classified, but only in the margin around the raster
+                throw InputError(in.path + ": no feature on the raster " + options.raster + " (" +
+                                 std::to_string(f.features_inside) +
+                                 " only near its edge; --allow-empty-layers to continue)");
             throw InputError(in.path + ": none of its " + std::to_string(report.unclassified) +
                              " features matched a classification rule (use --layer CLASS=FILE)");
         }

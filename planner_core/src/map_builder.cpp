@@ -212,6 +212,9 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
     if (report.file.features_inside == 0) {
         diagnostics.warn(input.path + ": no feature inside the raster (" +
                          std::to_string(report.file.features_read) + " read)");
+    } else if (report.classified() == 0 && report.unclassified == 0) {
+        diagnostics.warn(input.path + ": no feature on the raster (" + std::to_string(report.file.features_inside) +
+                         " only near its edge)");
     } else if (report.classified() == 0) {
         diagnostics.warn(input.path + ": none of its " + std::to_string(report.unclassified) +
                          " features matched a classification rule (give the class with --layer)");

@@ -233,3 +233,29 @@ TEST(Swellendam, WrittenGridMatchesTheOriginalVectorsWithinOneCell) {
 }
 
 }  // namespace
+
+namespace {
+
+// Swellendam's rivers.geojson: its waterway=river features are classified, but lie only in the
+// margin around the orthophoto. The layer is refused with that reason, not as unclassifiable.
+TEST(Swellendam, LayerOnlyNearTheRasterSaysSo) {
+    OFFROAD_REQUIRE_SHARED(wgs, "swellendam/ortho_3420B_wgs84.tif");
+    OFFROAD_REQUIRE_SHARED(rivers, "swellendam/rivers.geojson");
+    offroad::geo::ensure_gdal();
+    const offroad::geo::GeoRaster r(wgs);
+    offroad::map::MapBuilder b(r, 0.5);
+    offroad::common::Diagnostics d;
+    const auto report = b.add_layer({rivers, std::nullopt, std::nullopt}, d);
+    EXPECT_EQ(report.classified(), 0);
+    EXPECT_EQ(report.unclassified, 0);
+    ASSERT_EQ(d.warnings.size(), 1u);
+    EXPECT_NE(d.warnings[0].find("no feature on the raster"), std::string::npos) << d.warnings[0];
+    const offroad::test::TempDir dir("rivers");
+    const auto cli = offroad::test::run_command(std::string(OFFROAD_PLAN_EXE) + " info --raster " + wgs +
+                                                    " --features " + rivers,
+                                                dir.file("err.txt"));
+    EXPECT_EQ(cli.exit_code, 2);
+    EXPECT_NE(cli.err.find("rivers.geojson: no feature on the raster"), std::string::npos) << cli.err;
+}
+
+}  // namespace
