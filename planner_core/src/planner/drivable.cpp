@@ -354,7 +354,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             auto hp = p.hybrid;
             // Short searches first: a piece whose ends sit in a tight spot is solved sooner by
             // extending it than by searching longer; each extension doubles the allowance.
-            hp.time_limit_s = std::min({hp.time_limit_s, left, p.piece_time_s * std::pow(2.0, pc.level)});
+            hp.max_expansions = p.piece_expansions << pc.level;
+            hp.time_limit_s = std::min(2.0, left);
             // The berth from obstacles is a preference: a piece that failed once is searched for
             // feasibility only.
             if (pc.level > 0 || attempt > 0) hp.proximity_m = 0.0;

@@ -1,7 +1,10 @@
 #include "offroad/planner/pair_sampler.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <unordered_set>
+#include <vector>
 
 #include "offroad/kinematics/curves.hpp"
 
@@ -30,19 +33,37 @@ std::vector<SampledPair> sample_pairs(const search::OccupancyGrid& grid, const g
             ++rejected;
             continue;
         }
-        // Whether a vehicle at `at` heading along `bearing` can move forwards (sign +1) or arrive
-        // there driving forwards (sign -1) over drivable_radius_m on some steering.
+        // Whether a forward-only vehicle at `at` heading along `bearing` can get away from it
+        // (sign +1), or come to it driving forwards (sign -1): a small search over 1 m arcs of
+        // curvature 0 and +-1/radius must reach 3 radii from the pose (a pose facing a wall, or in
+        // a pocket only reversing leaves, has no forward route at all).
         const auto usable = [&](const geo::XY& at, double bearing_deg, double sign) {
             if (!(drivable_radius_m > 0.0)) return true;
-            const kinematics::Pose2 pose{at.x, at.y, (90.0 - bearing_deg) * M_PI / 180.0};
-            for (const double kappa : {0.0, 1.0 / drivable_radius_m, -1.0 / drivable_radius_m}) {
-                bool clear = true;
-                for (double s = 0.1; s <= drivable_radius_m + 1e-9 && clear; s += 0.1) {
-                    const auto q = kinematics::advance(pose, kappa, sign * s);
-                    const geo::XY g = spec.planning_to_grid(q.x_m, q.y_m);
-                    clear = grid.free(static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y)));
+            const auto free_at = [&](const kinematics::Pose2& q) {
+                const geo::XY g = spec.planning_to_grid(q.x_m, q.y_m);
+                return grid.free(static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y)));
+            };
+            std::vector<kinematics::Pose2> open{{at.x, at.y, (90.0 - bearing_deg) * M_PI / 180.0}};
+            std::unordered_set<std::uint64_t> seen;
+            const auto key = [&](const kinematics::Pose2& q) {
+                const auto i = static_cast<std::int64_t>(std::floor((q.x_m - at.x) / 0.5)) + (1 << 20);
+                const auto j = static_cast<std::int64_t>(std::floor((q.y_m - at.y) / 0.5)) + (1 << 20);
+                const auto h = static_cast<std::int64_t>(std::floor(std::remainder(q.theta_rad, 2 * M_PI) / (M_PI / 8) + 8.5)) & 15;
+                return static_cast<std::uint64_t>((i << 26) ^ (j << 5) ^ h);
+            };
+            for (std::size_t n = 0; n < open.size() && n < 3000; ++n) {
+                const kinematics::Pose2 from = open[n];
+                for (const double kappa : {0.0, 1.0 / drivable_radius_m, -1.0 / drivable_radius_m}) {
+                    bool clear = true;
+                    kinematics::Pose2 q = from;
+                    for (double s = 0.1; s <= 1.0 + 1e-9 && clear; s += 0.1) {
+                        q = kinematics::advance(from, kappa, sign * s);
+                        clear = free_at(q);
+                    }
+                    if (!clear) continue;
+                    if (std::hypot(q.x_m - at.x, q.y_m - at.y) >= 3.0 * drivable_radius_m) return true;
+                    if (seen.insert(key(q)).second) open.push_back(q);
                 }
-                if (clear) return true;
             }
             return false;
         };

@@ -40,9 +40,11 @@ struct DrivableParams {
     /// mid-segment. 0 = never cut. 20..100 m: shorter = faster searches, more joins.
     double max_piece_m = 40.0;
     int max_extensions = 5;            ///< [5] extensions of one piece before giving up
-    /// [0.25 s] Hybrid A* time allowance of a piece at its first try, doubled at each extension.
-    double piece_time_s = 0.25;
-    double time_limit_s = 4.0;         ///< [4] wall-clock budget of all Hybrid A* searches of a route
+    /// [25000] Hybrid A* expansions allowed for a piece at its first try, doubled at each
+    /// extension (overrides hybrid.max_expansions; deterministic, unlike a time allowance).
+    /// 5000..200000: lower = quicker extension of hard pieces.
+    std::size_t piece_expansions = 25000;
+    double time_limit_s = 4.0;         ///< [4] wall-clock budget of all Hybrid A* searches of a route (safety net)
     double smooth_chunk_m = 60.0;      ///< [60] smoothing works on chunks of at most this length (20..150 m)
     double heading_tolerance_rad = 0.017;  ///< [1 deg] end bearings closer than this need no piece
 };
