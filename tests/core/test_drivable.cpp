@@ -182,3 +182,37 @@ TEST(Drivable, EndHeadingsAreMet) {
 }
 
 }  // namespace
+
+namespace {
+
+// The optional smoothing passes (before the pieces, and between them after) keep the guarantees:
+// a grid-like staircase path past a wall, smoothed both ways, stays clear and within the
+// curvature bound.
+TEST(Drivable, OptionalSmoothingKeepsTheGuarantees) {
+    IntermediateMap m = open_map(120.0, 60.0, 0.5);
+    const auto& g = m.grid();
+    for (int r = 0; r < g.height; ++r)
+        for (int c = 0; c < g.width; ++c) {
+            const XY q = g.grid_to_planning(c + 0.5, r + 0.5);
+            if (q.x >= 55.0 && q.x < 60.0 && q.y < 35.0)
+                m.mutable_cells()[m.index(c, r)] = static_cast<std::uint8_t>(CellClass::obstacle);
+        }
+    const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
+    std::vector<XY> stairs{{10.0, 20.0}};
+    for (int i = 1; i <= 8; ++i) stairs.push_back({10.0 + 5.0 * i, 20.0 + 2.5 * i});
+    stairs.push_back({70.0, 40.0});
+    stairs.push_back({110.0, 40.0});
+    for (const bool pre : {false, true}) {
+        for (const bool post : {false, true}) {
+            DrivableParams p;
+            p.clearance_m = 1.2;
+            p.presmooth = pre;
+            p.smooth = post;
+            const auto res = make_drivable(polyline(stairs), m, grid, std::nullopt, std::nullopt, p);
+            ASSERT_TRUE(res.ok) << res.error << " presmooth " << pre << " smooth " << post;
+            expect_drivable(res.route, m, grid, stairs.front(), stairs.back(), p.vehicle.min_turning_radius_m());
+        }
+    }
+}
+
+}  // namespace

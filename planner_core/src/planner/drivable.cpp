@@ -95,6 +95,39 @@ bool clear_points(const search::OccupancyGrid& grid, const geo::GridSpec& spec, 
     return true;
 }
 
+/// One smoothing chunk (planning metres) smoothed in a local grid cut around its bounding box:
+/// the smoother's result, its points back in planning metres (ends exactly the chunk's), and
+/// whether they are clear by the clearance in that grid.
+struct SmoothedChunk {
+    smoothing::SmoothResult result;
+    std::vector<XY> points_m;
+    bool clear = false;
+};
+
+SmoothedChunk smooth_chunk(const map::IntermediateMap& map, const std::vector<XY>& chunk, double rho,
+                           double clearance, const smoothing::SmootherParams& prm) {
+    double x0 = chunk[0].x, x1 = x0, y0 = chunk[0].y, y1 = y0;
+    for (const auto& q : chunk) {
+        x0 = std::min(x0, q.x);
+        x1 = std::max(x1, q.x);
+        y0 = std::min(y0, q.y);
+        y1 = std::max(y1, q.y);
+    }
+    const auto lg = local::cut_local_box(map, x0, y0, x1, y1, prm.d_max_m + 2.0, true);
+    const auto field = smoothing::build_voronoi_field(lg, prm.alpha, prm.d_max_m);
+    smoothing::SmoothInput in;
+    for (const auto& q : chunk) in.points_m.push_back(lg.to_local(q));
+    in.kappa_max = 1.0 / rho;
+    in.clearance_m = clearance;
+    SmoothedChunk out;
+    out.result = smoothing::smooth_path(field, lg, in, prm);
+    for (const auto& q : out.result.points_m) out.points_m.push_back(lg.to_planning(q));
+    out.points_m.front() = chunk.front();
+    out.points_m.back() = chunk.back();
+    out.clear = smoothing::path_clear(lg, out.result.points_m, clearance);
+    return out;
+}
+
 }  // namespace
 
 DrivableResult make_drivable(const route::Route& global, const map::IntermediateMap& map,
@@ -165,26 +198,10 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                                             line_of_sight(*p.comfort_grid, spec.planning_to_grid(chunk[0].x, chunk[0].y),
                                                           spec.planning_to_grid(chunk[1].x, chunk[1].y));
                 if (!straight_clear && cb - ca > 4.0 * p.smoother.spacing_m) {
-                    double bx0 = chunk[0].x, bx1 = bx0, by0 = chunk[0].y, by1 = by0;
-                    for (const auto& q : chunk) {
-                        bx0 = std::min(bx0, q.x);
-                        bx1 = std::max(bx1, q.x);
-                        by0 = std::min(by0, q.y);
-                        by1 = std::max(by1, q.y);
-                    }
-                    const auto lg = local::cut_local_box(map, bx0, by0, bx1, by1, p.smoother.d_max_m + 2.0, true);
-                    const auto field = smoothing::build_voronoi_field(lg, p.smoother.alpha, p.smoother.d_max_m);
-                    smoothing::SmoothInput in;
-                    for (const auto& q : chunk) in.points_m.push_back(lg.to_local(q));
-                    in.kappa_max = 1.0 / rho;
-                    in.clearance_m = clearance;
-                    const auto sr = smoothing::smooth_path(field, lg, in, p.smoother);
-                    std::vector<XY> back;
-                    for (const auto& q : sr.points_m) back.push_back(lg.to_planning(q));
-                    back.front() = chunk.front();
-                    back.back() = chunk.back();
-                    const bool ok = sr.cost_after < sr.cost_before && smoothing::path_clear(lg, sr.points_m, clearance) &&
-                                    clear_points(grid, spec, back);
+                    const auto sc = smooth_chunk(map, chunk, rho, clearance, p.smoother);
+                    const auto& sr = sc.result;
+                    const auto& back = sc.points_m;
+                    const bool ok = sr.cost_after < sr.cost_before && sc.clear && clear_points(grid, spec, back);
                     if (trace)
                         std::fprintf(stderr, "presmooth: %.1f m %zu pts -> %zu, maxk %.3f J %.3f->%.3f %s\n", cb - ca,
                                      chunk.size(), back.size(), sr.max_abs_curvature, sr.cost_before, sr.cost_after,
@@ -555,22 +572,14 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             // Long straight segments need no smoothing (and would make a huge region): skip them.
             const bool small = std::max(bx1 - bx0, by1 - by0) <= 2.0 * p.smooth_chunk_m;
             if (small && chunk.size() >= 4 && run > 4.0 * p.smoother.spacing_m) {
-                const auto lg = local::cut_local_box(map, bx0, by0, bx1, by1, p.smoother.d_max_m + 2.0, true);
-                const auto field = smoothing::build_voronoi_field(lg, p.smoother.alpha, p.smoother.d_max_m);
-                smoothing::SmoothInput in;
-                for (const auto& q : chunk) in.points_m.push_back(lg.to_local(q));
-                in.kappa_max = 1.0 / rho;
-                in.clearance_m = clearance;
-                const auto sr = smoothing::smooth_path(field, lg, in, p.smoother);
+                const auto sc = smooth_chunk(map, chunk, rho, clearance, p.smoother);
+                const auto& sr = sc.result;
                 if (trace)
                     std::fprintf(stderr, "smooth: %zu pts %.1f m feasible %d maxk %.3f (max %.3f) clear %.2f J %.3f->%.3f it %d\n",
                                  chunk.size(), run, sr.feasible ? 1 : 0, sr.max_abs_curvature, 1.0 / rho,
                                  sr.min_clearance_m, sr.cost_before, sr.cost_after, sr.iterations);
                 if (sr.feasible) {
-                    std::vector<XY> back;
-                    for (const auto& q : sr.points_m) back.push_back(lg.to_planning(q));
-                    back.front() = chunk.front();
-                    back.back() = chunk.back();
+                    const auto& back = sc.points_m;
                     // The joins with the unsmoothed neighbours must not turn sharper than the
                     // vehicle can (a chunk may end on a vertex of the path).
                     const auto join_ok = [&](const XY& a, const XY& b, const XY& c) {
