@@ -11,6 +11,7 @@
 #include "offroad/planner/drivable.hpp"
 #include "offroad/route/metrics.hpp"
 #include "offroad/search/occupancy.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -168,14 +169,8 @@ TEST(Drivable, EndHeadingsAreMet) {
     const auto res = make_drivable(polyline({start, goal}), m, grid, h0, h1, p);
     ASSERT_TRUE(res.ok) << res.error;
     expect_drivable(res.route, m, grid, start, goal, p.vehicle.min_turning_radius_m());
-    const auto pts = res.route.polyline_m();
     // Direction over the first and last 0.2 m or more.
-    std::size_t a = 1;
-    while (a + 1 < pts.size() && std::hypot(pts[a].x - pts[0].x, pts[a].y - pts[0].y) < 0.2) ++a;
-    std::size_t b = pts.size() - 2;
-    while (b > 0 && std::hypot(pts.back().x - pts[b].x, pts.back().y - pts[b].y) < 0.2) --b;
-    const double s = std::atan2(pts[a].y - pts[0].y, pts[a].x - pts[0].x);
-    const double e = std::atan2(pts.back().y - pts[b].y, pts.back().x - pts[b].x);
+    const auto [s, e] = offroad::test::end_headings_rad(res.route.polyline_m());
     const auto diff = [](double x, double y) { return std::abs(std::remainder(x - y, 2 * std::numbers::pi)); };
     EXPECT_LE(diff(s, h0), 5.0 * std::numbers::pi / 180.0);
     EXPECT_LE(diff(e, h1), 5.0 * std::numbers::pi / 180.0);

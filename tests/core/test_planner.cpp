@@ -629,18 +629,14 @@ TEST(PlannerProperty, RandomMapsDrivableRoutesMeetTheGuarantees) {
                 }
                 EXPECT_LE(kmax, 1.15 / rho) << "map " << map_index;
                 // Bearings (planning frame = UTM here: convergence ignored, < 0.5 degrees).
-                const auto heading_of = [](const XY& a, const XY& b) { return std::atan2(b.y - a.y, b.x - a.x); };
-                std::size_t a = 1;
-                while (a + 1 < pts.size() && std::hypot(pts[a].x - pts[0].x, pts[a].y - pts[0].y) < 0.2) ++a;
-                std::size_t b = pts.size() - 2;
-                while (b > 0 && std::hypot(pts.back().x - pts[b].x, pts.back().y - pts[b].y) < 0.2) --b;
+                const auto [h_start, h_goal] = offroad::test::end_headings_rad(pts);
                 const auto bearing = [](double h) { return std::fmod(90.0 - h * 180.0 / M_PI + 720.0, 360.0); };
                 const auto diff = [](double x, double y) {
                     const double d = std::fmod(std::fabs(x - y), 360.0);
                     return d > 180.0 ? 360.0 - d : d;
                 };
-                EXPECT_LE(diff(bearing(heading_of(pts[0], pts[a])), pr.start_bearing_deg), 5.5) << "map " << map_index;
-                EXPECT_LE(diff(bearing(heading_of(pts[b], pts.back())), pr.goal_bearing_deg), 5.5) << "map " << map_index;
+                EXPECT_LE(diff(bearing(h_start), pr.start_bearing_deg), 5.5) << "map " << map_index;
+                EXPECT_LE(diff(bearing(h_goal), pr.goal_bearing_deg), 5.5) << "map " << map_index;
             }
         }
     }

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <iterator>
 
@@ -127,6 +128,16 @@ std::string shared_data(const std::string& relative) {
     const std::filesystem::path p = std::filesystem::path(OFFROAD_SHARED_DATA_DIR) / relative;
     std::error_code ec;
     return std::filesystem::exists(p, ec) ? p.string() : std::string();
+}
+
+std::pair<double, double> end_headings_rad(const std::vector<geo::XY>& pts, double min_m) {
+    const auto far = [&](const geo::XY& a, const geo::XY& b) { return std::hypot(b.x - a.x, b.y - a.y) >= min_m; };
+    std::size_t a = 1;
+    while (a + 1 < pts.size() && !far(pts[0], pts[a])) ++a;
+    std::size_t b = pts.size() - 2;
+    while (b > 0 && !far(pts[b], pts.back())) --b;
+    return {std::atan2(pts[a].y - pts[0].y, pts[a].x - pts[0].x),
+            std::atan2(pts.back().y - pts[b].y, pts.back().x - pts[b].x)};
 }
 
 }  // namespace offroad::test

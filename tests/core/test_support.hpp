@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "offroad/geo/frame.hpp"
 
 namespace offroad::test {
 
@@ -49,6 +52,11 @@ std::string feature_collection(const std::vector<std::pair<std::string, std::str
 std::string coords(const std::vector<std::array<double, 2>>& points);
 
 /// Output and exit code of a shell command.
+/// Directions (radians, counter-clockwise from +x) of a polyline at its two ends: from the first
+/// point to the first vertex at least min_m away, and from the last vertex at least min_m before
+/// the end to the end (a centimetre-long end segment has no meaningful direction).
+std::pair<double, double> end_headings_rad(const std::vector<geo::XY>& pts, double min_m = 0.2);
+
 struct CommandResult {
     int exit_code = -1;  ///< -1 when it did not exit normally
     std::string out;     ///< stdout (and stderr when err_file is empty)

@@ -31,13 +31,6 @@ bool sameRing(const geo::Ring& a, const geo::Ring& b) {
 
 QString fromStd(const std::string& s) { return QString::fromStdString(s); }
 
-/// Seconds with up to 3 decimals, at least one: 10.0, 2.5, 0.25, 0.001.
-QString formatSeconds(double s) {
-    QString t = QString::number(s, 'f', 3);
-    while (t.endsWith('0') && t.indexOf('.') < t.size() - 2) t.chop(1);
-    return t;
-}
-
 }  // namespace
 
 bool sameArea(const UserArea& a, const UserArea& b) {
@@ -470,11 +463,6 @@ void Session::kick() {
                 if (!restarted) {
                     PlanOutcome o;
                     o.result = std::move(*out->result);
-                    if (o.result.status == planner::PlanStatus::time_limit)
-                        // The core prints the limit with one decimal ("0.0 s" for 0.001 s).
-                        o.result.error = tr("no route within the %1 s time limit")
-                                             .arg(formatSeconds(settings.time_limit_s))
-                                             .toStdString();
                     o.settings = settings;
                     o.start = start;
                     o.goal = goal;

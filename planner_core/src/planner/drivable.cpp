@@ -495,16 +495,10 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     res.stats.corner_s = corner_s;
     res.stats.hybrid_s = hybrid_s;
     res.stats.fillets = static_cast<int>(fillets.size());
-    struct Solved {
-        Range r;
-        std::vector<XY> pts;
-    };
-    std::vector<Solved> solved;
-    for (auto& pc : pieces) {
+    for (const auto& pc : pieces) {
         res.stats.slice_cells.push_back(pc.slice);
         res.stats.hybrid_length_m += pc.length_m;
         ++res.stats.hybrid_pieces;
-        solved.push_back({pc.r, std::move(pc.pts)});
     }
 
     // 3. Assemble: stretches with fillets between the solved pieces.
@@ -532,7 +526,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         }
         add_points(flat, t.point_at(b), t.kind[t.segment_at(b - 1e-9)]);
     };
-    for (const auto& s : solved) {
+    for (const auto& s : pieces) {  // sorted, disjoint, all solved
         emit_stretch(cursor, s.r.a);
         if (!flat.empty() && dist(flat.back().first, s.pts.front()) < 1e-9) flat.back().second = SegmentKind::hybrid_astar;
         for (const auto& q : s.pts) add_points(flat, q, SegmentKind::hybrid_astar);
