@@ -132,6 +132,28 @@ TEST(Drivable, FailedPieceIsExtendedAlongThePath) {
     EXPECT_NE(no.error.find("no kinematically feasible path"), std::string::npos) << no.error;
 }
 
+// Two 45-degree corners 1.5 m apart in open ground: their circles do not fit, and the merged
+// piece between their tangent points is too short for a 90-degree turn of radius rho, so a curve
+// between its ends would loop round (~30 m). The piece is lengthened to where the turn fits: the
+// drivable route is no longer than the polyline (it only cuts the corner), with no loop in it.
+TEST(Drivable, ShortSharpPieceIsSizedToItsTurnNotLooped) {
+    IntermediateMap m = open_map(80.0, 80.0, 0.2);
+    const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
+    const double d = 1.5 / std::numbers::sqrt2;
+    const XY start{10.0, 30.0};
+    const XY goal{40.0 + d, 70.0};
+    const Route global = polyline({start, {40.0, 30.0}, {40.0 + d, 30.0 + d}, goal});
+    DrivableParams p;
+    p.clearance_m = 1.2;
+    const double rho = p.vehicle.min_turning_radius_m();
+    const auto res = make_drivable(global, m, grid, std::nullopt, std::nullopt, p);
+    ASSERT_TRUE(res.ok) << res.error;
+    EXPECT_EQ(res.stats.hybrid_pieces, 1);
+    EXPECT_LE(res.route.length_m(), global.length_m());
+    EXPECT_LE(res.stats.hybrid_length_m, 2.0 * rho + 2.0);  // a quarter circle and short straights
+    expect_drivable(res.route, m, grid, start, goal, rho);
+}
+
 // A 150 m zig-zag in open ground: every corner is too sharp for the turning circle, so the
 // pieces merge into one chain; it is cut into pieces of at most max_piece_m.
 TEST(Drivable, LongCornerChainIsCutIntoPieces) {

@@ -7,6 +7,7 @@
 
 #include "offroad/common/stats.hpp"
 #include "offroad/kinematics/corners.hpp"
+#include "offroad/kinematics/curves.hpp"
 #include "offroad/local/local_grid.hpp"
 #include "offroad/planner/shortcut.hpp"
 #include "offroad/route/metrics.hpp"
@@ -232,6 +233,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         Range r;
         int level = 0;        // how often it was extended along the path after a failure
         bool solved = false;
+        bool sized = false;   // its ends were fitted to its turn (see size_pieces)
         std::vector<XY> pts;  // the Hybrid A* path, planning metres, when solved
         std::pair<int, int> slice{0, 0};
         double length_m = 0.0;
@@ -245,11 +247,11 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     for (const auto& pc : kinematics::corner_pieces(t.pts, rho)) pieces.push_back(piece_of(pc.s_start_m, pc.s_end_m));
     if (start_heading && std::abs(wrap(*start_heading - t.heading_at(0.0))) > p.heading_tolerance_rad) {
         const double dh = std::abs(wrap(*start_heading - t.heading_at(0.0)));
-        pieces.push_back(piece_of(0.0, std::min(total, rho / std::tan(std::max(1e-3, (M_PI - dh) / 2)) + rho)));
+        pieces.push_back(piece_of(0.0, std::min(total, rho * std::min(3.0, 1.0 + std::tan(dh / 2)))));
     }
     if (goal_heading && std::abs(wrap(*goal_heading - t.heading_at(total))) > p.heading_tolerance_rad) {
         const double dh = std::abs(wrap(*goal_heading - t.heading_at(total)));
-        pieces.push_back(piece_of(std::max(0.0, total - rho / std::tan(std::max(1e-3, (M_PI - dh) / 2)) - rho), total));
+        pieces.push_back(piece_of(std::max(0.0, total - rho * std::min(3.0, 1.0 + std::tan(dh / 2))), total));
     }
     // Sorts and merges overlapping or touching pieces; a merged piece is solved only if it is one
     // solved piece unchanged.
@@ -262,6 +264,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 m.r.b = std::max(m.r.b, x.r.b);
                 m.level = std::max(m.level, x.level);
                 m.solved = false;
+                m.sized = false;
                 m.pts.clear();
             } else {
                 out.push_back(std::move(x));
@@ -326,6 +329,58 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         }
     };
 
+    // The poses at a piece's ends: the path's tangent, or the user's bearing at the route's ends.
+    const auto pose_at = [&](double a, bool is_end) {
+        const XY q = t.point_at(a);
+        double h = 0.0;
+        if (!is_end)
+            h = (a <= 1e-9 && start_heading) ? *start_heading : t.heading_at(a);
+        else
+            h = (a >= total - 1e-9 && goal_heading) ? *goal_heading : t.heading_at(a - 1e-9);
+        return kinematics::Pose2{q.x, q.y, h};
+    };
+    // A piece too short for the turn it makes (a sharp corner between close vertices, a bearing
+    // against the path) would be solved by a loop: the shortest curve between its end poses is
+    // far longer than the stretch. Its free ends move along the path, in steps of rho / 4 up to
+    // 4 rho, to the first place where the curve's excess over the stretch is within 0.5 m of the
+    // least excess found (or below 0.5 m). Obstacles are not looked at: this only sizes the
+    // piece, Hybrid A* then finds the real path in it.
+    const auto size_pieces = [&]() {
+        bool changed = false;
+        const auto excess = [&](double a, double b) {
+            const auto pa = pose_at(a, false);
+            const auto pb = pose_at(b, true);
+            const double d = p.vehicle.reverse ? kinematics::reeds_shepp_length(pa, pb, rho)
+                                               : kinematics::dubins_length(pa, pb, rho);
+            return d - (b - a);
+        };
+        for (auto& pc : pieces) {
+            if (pc.solved || pc.sized || pc.level > 0) continue;
+            pc.sized = true;
+            const int steps = 16;
+            const double step = 0.25 * rho;
+            std::vector<std::pair<Range, double>> cand;
+            for (int k = 0; k <= steps; ++k) {
+                const Range r{std::max(0.0, pc.r.a - k * step), std::min(total, pc.r.b + k * step)};
+                cand.push_back({r, excess(r.a, r.b)});
+                if (r.a <= 0.0 && r.b >= total) break;
+            }
+            double least = cand[0].second;
+            for (const auto& c : cand) least = std::min(least, c.second);
+            const double good = std::max(0.5, least + 0.5);
+            for (const auto& c : cand) {
+                if (c.second <= good) {
+                    if (c.first.a < pc.r.a - 1e-9 || c.first.b > pc.r.b + 1e-9) {
+                        pc.r = c.first;
+                        changed = true;
+                    }
+                    break;
+                }
+            }
+        }
+        return changed;
+    };
+
     // 2. Hybrid A* on a dynamic slice for every piece (paper §3.5): the slice grows by
     // slice_growth when Hybrid A* fails in it; when it still fails, the piece itself is extended
     // along the path (its ends move away from the tight spot, e.g. to both sides of a narrow
@@ -335,8 +390,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         const Range r = pc.r;
         const XY q1 = t.point_at(r.a);
         const XY q2 = t.point_at(r.b);
-        const double h1 = (r.a <= 1e-9 && start_heading) ? *start_heading : t.heading_at(r.a);
-        const double h2 = (r.b >= total - 1e-9 && goal_heading) ? *goal_heading : t.heading_at(r.b - 1e-9);
+        const double h1 = pose_at(r.a, false).theta_rad;
+        const double h2 = pose_at(r.b, true).theta_rad;
         double offset = std::max(p.slice_offset_cells * spec.cell_size_m, p.slice_min_offset_m);
         for (int attempt = 0; attempt <= p.max_regrowths; ++attempt) {
             const double left = p.time_limit_s - budget.elapsed_s();
@@ -442,6 +497,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 continue;
             }
             const int n = static_cast<int>(std::ceil(len / p.max_piece_m));
+            const std::size_t first = out.size();
             double a = pc.r.a;
             for (int k = 1; k < n; ++k) {
                 const double target = pc.r.a + len * k / n;
@@ -455,13 +511,18 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 a = mid + 0.5e-6;
             }
             out.push_back(piece_of(a, pc.r.b));
+            for (std::size_t k = first; k < out.size(); ++k) out[k].sized = true;  // no re-growing into each other
         }
         pieces = std::move(out);
     };
     for (int round = 0;; ++round) {
         sw.restart();
-        make_fillets();
-        split_long();
+        for (int fit = 0;; ++fit) {
+            make_fillets();
+            split_long();
+            if (fit == 5 || !size_pieces()) break;
+            merge_pieces();
+        }
         corner_s += sw.elapsed_s();
         sw.restart();
         bool any_failed = false;
