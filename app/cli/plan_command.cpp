@@ -34,6 +34,7 @@ struct PlanOptions {
     double time_limit_s = 10.0;
     double offroad_cost = 1.5;
     double comfort_m = 2.0;
+    double comfort_detour = 0.1;
     std::optional<double> clearance_override;
     std::string vehicle = "bicycle";
     double wheelbase_m = 2.5;
@@ -188,6 +189,8 @@ int run_plan(const PlanOptions& o) {
     params.time_limit_s = o.time_limit_s;
     params.offroad_cost_factor = o.offroad_cost;
     params.comfort_clearance_m = o.comfort_m;
+    params.comfort_detour = o.comfort_detour;
+    if (!(o.comfort_detour >= 0.0)) throw InputError("--comfort-detour must be a fraction of zero or more");
     if (!(o.comfort_m >= 0.0)) throw InputError("--comfort-clearance must be zero or more metres");
     if (!(o.offroad_cost >= 1.0)) throw InputError("--offroad-cost must be 1 or more");
     if (!(params.clearance_m >= 0.0)) throw InputError("--clearance must be zero or more metres");
@@ -299,8 +302,10 @@ void register_plan_command(CLI::App& app, int& exit_code) {
     sub->add_option("--offroad-cost", opt->offroad_cost,
                     "Cost of an off-road metre relative to a trail metre (default 1.5; 1 = shortest)");
     sub->add_option("--comfort-clearance", opt->comfort_m,
-                    "Preferred distance from obstacles in metres where it costs at most 10 % more length "
-                    "(default 2; 0 or <= the clearance: off)");
+                    "Preferred distance from obstacles in metres where it costs at most --comfort-detour more "
+                    "length (default 2; 0 or <= the clearance: off)");
+    sub->add_option("--comfort-detour", opt->comfort_detour,
+                    "Length the comfort clearance may add, as a fraction of the shortest route (default 0.1)");
     sub->add_option("--out", opt->out, "Write the route as GeoJSON");
     sub->add_option("--gpx", opt->gpx, "Write the route as GPX 1.1");
     sub->add_flag("--json", opt->json, "Print one JSON object");

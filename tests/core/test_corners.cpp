@@ -132,4 +132,35 @@ TEST(Shortcut, StringPullingKeepsEndsAndAvoidsBlockedCells) {
     EXPECT_FALSE(offroad::planner::line_of_sight(grid, {10.5, 10.5}, {30.5, 10.5}));
 }
 
+// A detour over a 10 x 20-cell block that string pulling cannot shorten (its corners do not see
+// each other past the block): tightening pulls it onto the block's top corners, the taut string
+// (45.52 cells), never lengthening it and never touching a blocked cell.
+TEST(Shortcut, TighteningPullsADetourTautOverTheObstacle) {
+    offroad::search::OccupancyGrid grid(50, 50);
+    for (int y = 10; y < 30; ++y)
+        for (int x = 20; x < 30; ++x) grid.set_blocked(x, y);
+    const std::vector<XY> detour{{5.5, 20.5}, {15.5, 35.5}, {35.5, 35.5}, {45.5, 20.5}};
+    const auto length = [](const std::vector<XY>& p) {
+        double l = 0.0;
+        for (std::size_t i = 1; i < p.size(); ++i) l += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+        return l;
+    };
+    const auto pulled = offroad::planner::shortcut_path(detour, grid);
+    EXPECT_NEAR(length(pulled), length(detour), 1e-9);  // nothing to shortcut
+    const double taut = std::hypot(14.5, 9.5) + 10.0 + std::hypot(15.5, 9.5);
+    double previous = length(detour);
+    for (int passes = 1; passes <= 6; ++passes) {
+        const auto t = offroad::planner::tighten_path(detour, grid, passes, 0.05);
+        ASSERT_GE(t.size(), 2u);
+        EXPECT_DOUBLE_EQ(t.front().x, 5.5);
+        EXPECT_DOUBLE_EQ(t.back().x, 45.5);
+        for (std::size_t i = 0; i + 1 < t.size(); ++i)
+            EXPECT_TRUE(offroad::planner::line_of_sight(grid, t[i], t[i + 1])) << "segment " << i;
+        EXPECT_LE(length(t), previous + 1e-9);
+        EXPECT_GE(length(t), taut - 1e-6);
+        previous = length(t);
+    }
+    EXPECT_LT(previous, 1.01 * taut);
+}
+
 }  // namespace

@@ -32,7 +32,7 @@ private slots:
         const QString all = tips.join('\n');
         // app/cli/plan_command.cpp's planner and vehicle options (map inputs are the Layers dock's).
         for (const char* opt : {"--vehicle", "--wheelbase", "--max-steer", "--min-radius", "--width", "--margin",
-                                "--reverse", "--clearance", "--comfort-clearance", "--no-trails", "--trail-method",
+                                "--reverse", "--clearance", "--comfort-clearance", "--comfort-detour", "--no-trails", "--trail-method",
                                 "--search", "--cell-size", "--time-limit", "--offroad-cost", "--drivable"})
             QVERIFY2(all.contains(QLatin1String(opt)), opt);
     }
@@ -81,6 +81,20 @@ private slots:
         bad.comfort_clearance_m = -1.0;
         QVERIFY(!bad.validate().isEmpty());
         QSettings().clear();
+    }
+
+    void comfortDetourIsAPercentageThatReachesThePlanner() {
+        gui::VehicleDock dock;
+        auto* detour = dock.findChild<QDoubleSpinBox*>("comfortDetour");
+        QVERIFY(detour);
+        QCOMPARE(detour->suffix(), QStringLiteral(" %"));
+        QCOMPARE(dock.settings().toParams().comfort_detour, planner::PlannerParams{}.comfort_detour);  // default
+        detour->setValue(4.0);
+        QCOMPARE(dock.settings().comfort_detour_pct, 4.0);
+        QCOMPARE(dock.settings().toParams().comfort_detour, 0.04);
+        gui::PlannerSettings bad;
+        bad.comfort_detour_pct = -1.0;
+        QVERIFY(!bad.validate().isEmpty());
     }
 
     void timeLimitGoesDownToAMillisecond() {

@@ -27,6 +27,7 @@ planner::PlannerParams PlannerSettings::toParams() const {
     planner::PlannerParams p;
     p.clearance_m = clearance_m();
     p.comfort_clearance_m = comfort_clearance_m;
+    p.comfort_detour = comfort_detour_pct / 100.0;
     p.use_trails = use_trails;
     p.trail_method = trail_method;
     p.search = search;
@@ -51,6 +52,7 @@ QString PlannerSettings::validate() const {
     if (clearance_override_m && !(*clearance_override_m >= 0.0))
         return QObject::tr("Clearance must be zero or more metres");
     if (!(comfort_clearance_m >= 0.0)) return QObject::tr("Comfort clearance must be zero or more metres");
+    if (!(comfort_detour_pct >= 0.0)) return QObject::tr("Comfort detour must be zero or more per cent");
     if (!(offroad_cost_factor >= 1.0)) return QObject::tr("Off-road cost must be 1 or more");
     if (!(time_limit_s > 0.0)) return QObject::tr("Time limit must be positive seconds");
     if (cell_size_m && !(*cell_size_m > 0.0)) return QObject::tr("Cell size must be positive metres");
@@ -79,6 +81,7 @@ void PlannerSettings::save(QSettings& s) const {
     s.setValue("reverse", reverse);
     s.setValue("clearance_m", clearance_override_m ? *clearance_override_m : -1.0);
     s.setValue("comfort_clearance_m", comfort_clearance_m);
+    s.setValue("comfort_detour_pct", comfort_detour_pct);
     s.setValue("use_trails", use_trails);
     s.setValue("trail_method", trail_method == trails::TrailMethod::graph ? "graph" : "wavefront");
     s.setValue("search", search == planner::SearchMethod::jps ? "jps" : "astar");
@@ -114,6 +117,7 @@ PlannerSettings PlannerSettings::load(const QSettings& s) {
     const double c = num("clearance_m", -1.0);
     if (c >= 0.0) p.clearance_override_m = c;
     p.comfort_clearance_m = num("comfort_clearance_m", p.comfort_clearance_m);
+    p.comfort_detour_pct = num("comfort_detour_pct", p.comfort_detour_pct);
     p.use_trails = s.value(g + "use_trails", p.use_trails).toBool();
     p.trail_method = s.value(g + "trail_method", "graph").toString() == "wavefront"
                          ? trails::TrailMethod::wavefront

@@ -22,9 +22,10 @@ struct PlannerSettings {
     double margin_m = 0.3;
     bool reverse = false;
     std::optional<double> clearance_override_m;  ///< nullopt: width/2 + margin
-    /// Preferred distance from obstacles where it costs at most 10 % more length;
+    /// Preferred distance from obstacles where it costs at most comfort_detour_pct more length;
     /// 0 or <= the clearance: off (--comfort-clearance).
     double comfort_clearance_m = 2.0;
+    double comfort_detour_pct = 10.0;  ///< length the comfort clearance may add, % (--comfort-detour / 100)
     bool use_trails = true;
     trails::TrailMethod trail_method = trails::TrailMethod::graph;
     planner::SearchMethod search = planner::SearchMethod::jps;

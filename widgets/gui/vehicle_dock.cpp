@@ -77,11 +77,16 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     pf->addRow(tr("&Clearance:"), clearance_auto_);
     pf->addRow(QString(), clearance_);
     comfort_ = spin(0, 20, 0.1, 2, "m",
-                    tr("Preferred distance from obstacles, kept where it makes the route at most 10 % longer; "
-                       "0 or not more than the clearance: off (--comfort-clearance)"));
+                    tr("Preferred distance from obstacles, kept where it makes the route at most the comfort "
+                       "detour longer; 0 or not more than the clearance: off (--comfort-clearance)"));
     comfort_->setObjectName("comfortClearance");
     comfort_->setSpecialValueText(tr("Off"));
     pf->addRow(tr("C&omfort clearance:"), comfort_);
+    comfort_detour_ = spin(0, 50, 1, 0, "%",
+                           tr("Length the comfort clearance may add to the shortest route, in per cent "
+                              "(--comfort-detour, as a fraction)"));
+    comfort_detour_->setObjectName("comfortDetour");
+    pf->addRow(tr("Comfort &detour:"), comfort_detour_);
     trails_ = new QCheckBox(tr("Use the trail network"));
     trails_->setObjectName("useTrails");
     trails_->setToolTip(tr("Off: purely off-road routes (--no-trails)"));
@@ -137,7 +142,7 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     layout->addWidget(reset);
     layout->addStretch(1);
 
-    for (auto* s : {wheelbase_, steer_, min_radius_, width_, margin_, clearance_, comfort_, offroad_cost_, time_limit_, cell_,
+    for (auto* s : {wheelbase_, steer_, min_radius_, width_, margin_, clearance_, comfort_, comfort_detour_, offroad_cost_, time_limit_, cell_,
                     w_obstacle_, w_curvature_, w_smooth_})
         connect(s, &QDoubleSpinBox::valueChanged, this, [this] { onEdited(); });
     for (auto* c : {reverse_, clearance_auto_, trails_, cell_auto_, drivable_, smooth_})
@@ -159,6 +164,7 @@ void VehicleDock::setSettings(const PlannerSettings& s) {
     clearance_auto_->setChecked(!s.clearance_override_m);
     clearance_->setValue(s.clearance_m());
     comfort_->setValue(s.comfort_clearance_m);
+    comfort_detour_->setValue(s.comfort_detour_pct);
     trails_->setChecked(s.use_trails);
     trail_method_->setCurrentIndex(trail_method_->findData(static_cast<int>(s.trail_method)));
     search_->setCurrentIndex(search_->findData(static_cast<int>(s.search)));
@@ -186,6 +192,7 @@ PlannerSettings VehicleDock::settings() const {
     s.reverse = reverse_->isChecked();
     if (!clearance_auto_->isChecked()) s.clearance_override_m = clearance_->value();
     s.comfort_clearance_m = comfort_->value();
+    s.comfort_detour_pct = comfort_detour_->value();
     s.use_trails = trails_->isChecked();
     s.trail_method = static_cast<trails::TrailMethod>(trail_method_->currentData().toInt());
     s.search = static_cast<planner::SearchMethod>(search_->currentData().toInt());
@@ -210,7 +217,6 @@ void VehicleDock::updateDerived() {
     if (clearance_auto_->isChecked()) {
         const QSignalBlocker block(clearance_);
         clearance_->setValue(s.clearance_m());
-    comfort_->setValue(s.comfort_clearance_m);
     }
     trail_method_->setEnabled(s.use_trails);
     cell_->setEnabled(!cell_auto_->isChecked());

@@ -40,6 +40,7 @@ private:
     QCheckBox* clearance_auto_ = nullptr;
     QDoubleSpinBox* clearance_ = nullptr;
     QDoubleSpinBox* comfort_ = nullptr;
+    QDoubleSpinBox* comfort_detour_ = nullptr;
     QCheckBox* trails_ = nullptr;
     QComboBox* trail_method_ = nullptr;
     QComboBox* search_ = nullptr;

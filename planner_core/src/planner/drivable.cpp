@@ -317,8 +317,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                     ok = clear_polyline(grid, spec, f.arc);
                 }
                 if (!ok) {
-                    pieces.push_back(piece_of(std::max(0.0, si - std::max(c.tangent_m, 1.0)),
-                                              std::min(total, si + std::max(c.tangent_m, 1.0))));
+                    pieces.push_back(piece_of(std::max(0.0, si - std::max(c.tangent_m, 1.0 * rho)),
+                                              std::min(total, si + std::max(c.tangent_m, 1.0 * rho))));
                     changed = true;
                     continue;
                 }
@@ -430,7 +430,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             hp.time_limit_s = std::min(2.0, left);
             // The berth from obstacles is a preference: a piece that failed once is searched for
             // feasibility only.
-            if (pc.level > 0 || attempt > 0) hp.proximity_m = 0.0;
+            if (pc.level > 1 || attempt > 0) hp.proximity_m = 0.0;
             if (hp.proximity_m > clearance) {
                 // What the replaced stretch of path kept from obstacles: the analytic curve that
                 // ends the search must keep as much (up to the proximity distance).
@@ -443,9 +443,9 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             }
             const auto hr = hybrid::hybrid_astar(req, hp);
             if (trace)
-                std::fprintf(stderr, "drivable: piece [%.1f, %.1f] m of %.1f (level %d) at (%.1f, %.1f)->(%.1f, %.1f) slice %dx%d: %s %zu exp %.3f s %s\n",
+                std::fprintf(stderr, "drivable: piece [%.1f, %.1f] m of %.1f (level %d) at (%.1f, %.1f)->(%.1f, %.1f) slice %dx%d: %s len %.1f %zu exp %.3f s %s\n",
                              r.a, r.b, total, pc.level, q1.x, q1.y, q2.x, q2.y, lg.width, lg.height,
-                             std::string(hybrid::to_string(hr.status)).c_str(), hr.expansions, hr.seconds, hr.message.c_str());
+                             std::string(hybrid::to_string(hr.status)).c_str(), hr.length_m, hr.expansions, hr.seconds, hr.message.c_str());
             if (hr.status == hybrid::HybridStatus::cancelled) {
                 why = "cancelled";
                 return false;
@@ -456,6 +456,19 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 // A search stopped by its limit would not do better in a larger slice either.
                 if (hr.status == hybrid::HybridStatus::limit) return false;
                 continue;
+            }
+            // A path far longer than the shortest curve between the ends (a loop round an
+            // obstacle the piece is too short to swing wide of) is refused on the first tries:
+            // the extended piece usually has a much shorter one. Later tries take any path.
+            if (pc.level < p.detour_levels) {
+                const kinematics::Pose2 a{q1.x, q1.y, h1};
+                const kinematics::Pose2 b{q2.x, q2.y, h2};
+                const double shortest = p.vehicle.reverse ? kinematics::reeds_shepp_length(a, b, rho)
+                                                          : kinematics::dubins_length(a, b, rho);
+                if (hr.length_m > shortest + std::max(p.detour_min_m, p.detour_fraction * (r.b - r.a))) {
+                    why = "detour";
+                    return false;
+                }
             }
             pc.pts.clear();
             for (const auto& pp : hr.path) pc.pts.push_back(lg.to_planning({pp.x_m, pp.y_m}));
@@ -686,6 +699,18 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         out.segments.back().points_m.push_back(flat[i + 1].first);
     }
     res.stats.smoothing_s += sw.elapsed_s();
+    if (trace) {
+        double s0 = 0.0;
+        for (const auto& seg : out.segments) {
+            route::Route one;
+            one.segments.push_back(seg);
+            const auto mm = route::measure(one, map, 0.2);
+            if (mm.mod_m < 1.6)
+                std::fprintf(stderr, "segment %s at %.1f m, %.1f m long: MOD %.2f\n",
+                             std::string(route::to_string(seg.kind)).c_str(), s0, seg.length_m(), mm.mod_m);
+            s0 += seg.length_m();
+        }
+    }
     res.route = std::move(out);
     res.ok = true;
     // Safety net for the optional smoothing after the pieces: measured as the route is judged

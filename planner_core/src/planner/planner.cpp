@@ -244,7 +244,14 @@ struct Leg {
     search::SearchResult r;
     bool comfort = false;
     double optimum_cells = 0.0;  ///< length of the shortest path at the required clearance
+    std::vector<Cell> plain_path;  ///< when comfort: the shortest path at the required clearance
 };
+
+double polyline_length(const std::vector<XY>& pts) {
+    double len = 0.0;
+    for (std::size_t i = 1; i < pts.size(); ++i) len += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+    return len;
+}
 
 Cell cell_of(const XY& g) {
     return {static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))};
@@ -292,7 +299,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
                                                                      grid_spec.cell_size_m)) + 4
                                         : 0;
     auto search = [&](Cell a, Cell b) {
-        Leg out{run(*c.grid, a, b, limits()), false, 0.0};
+        Leg out{run(*c.grid, a, b, limits()), false, 0.0, {}};
         out.optimum_cells = out.r.length_cells;
         if (out.r.status != SearchStatus::found || !c.comfort) return out;
         const auto ea = escape_path(*c.grid, *c.comfort, a, escape_radius);
@@ -307,16 +314,26 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         std::vector<Cell> path = ea;
         path.insert(path.end(), rc.path.begin() + 1, rc.path.end());
         for (auto it = eb.rbegin() + 1; it != eb.rend(); ++it) path.push_back(*it);
+        out.plain_path = std::move(out.r.path);
         out.r.path = std::move(path);
         out.r.length_cells = rc.length_cells + ends;
         out.comfort = true;
         return out;
     };
-    auto leg = [&](const Leg& l, const XY& from, const XY& to) {
-        auto pts = leg_polyline(l.r.path, from, to);
+    auto polyline = [&](const std::vector<Cell>& path, const search::OccupancyGrid& g, const XY& from, const XY& to) {
+        auto pts = leg_polyline(path, from, to);
         if (!p.shortcut_legs) return pts;
-        // A comfort path is string-pulled on the comfort grid (its escapes keep their cells).
-        return shortcut_path(pts, l.comfort ? *c.comfort : *c.grid);
+        auto out = shortcut_path(pts, g);
+        if (p.tighten_passes > 0) out = tighten_path(std::move(out), g, p.tighten_passes);
+        return out;
+    };
+    // A comfort path is string-pulled on the comfort grid (its escapes keep their cells), and
+    // kept when, as a polyline, it is at most comfort_detour longer than the plain one.
+    auto leg = [&](const Leg& l, const XY& from, const XY& to) {
+        if (!l.comfort) return polyline(l.r.path, *c.grid, from, to);
+        auto comfy = polyline(l.r.path, *c.comfort, from, to);
+        auto plain = polyline(l.plain_path, *c.grid, from, to);
+        return polyline_length(comfy) <= (1.0 + p.comfort_detour) * polyline_length(plain) ? comfy : plain;
     };
     auto fail = [&](PlanStatus s, std::string why) {
         res.status = s;

@@ -2,6 +2,9 @@
 
 #include "offroad/map/rasterize.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace offroad::planner {
 
 bool line_of_sight(const search::OccupancyGrid& grid, const geo::XY& a, const geo::XY& b) {
@@ -29,6 +32,53 @@ std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points, const sea
         i = best;
     }
     return out;
+}
+
+std::vector<geo::XY> tighten_path(std::vector<geo::XY> pts, const search::OccupancyGrid& grid, int passes,
+                                   double min_cut_cells) {
+    const auto lerp = [](const geo::XY& a, const geo::XY& b, double t) {
+        return geo::XY{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    };
+    for (int pass = 0; pass < passes && pts.size() > 2; ++pass) {
+        bool changed = false;
+        std::vector<geo::XY> out{pts.front()};
+        for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+            const geo::XY& a = out.back();
+            const geo::XY& b = pts[i];
+            const geo::XY& c = pts[i + 1];
+            if (line_of_sight(grid, a, c)) {  // b is not needed
+                changed = true;
+                continue;
+            }
+            // Cut the corner at b: p on b->a, q on b->c at the same fraction t <= 1/2 (the
+            // neighbours' cuts keep the other halves), as far as the segment p-q stays clear.
+            const double shorter = std::min(std::hypot(a.x - b.x, a.y - b.y), std::hypot(c.x - b.x, c.y - b.y));
+            double lo = 0.0;
+            double hi = 0.5;
+            if (!line_of_sight(grid, lerp(b, a, hi), lerp(b, c, hi))) {
+                for (int k = 0; k < 10; ++k) {
+                    const double mid = 0.5 * (lo + hi);
+                    if (line_of_sight(grid, lerp(b, a, mid), lerp(b, c, mid)))
+                        lo = mid;
+                    else
+                        hi = mid;
+                }
+            } else {
+                lo = hi;
+            }
+            if (lo * shorter < min_cut_cells) {
+                out.push_back(b);
+                continue;
+            }
+            out.push_back(lerp(b, a, lo));
+            out.push_back(lerp(b, c, lo));
+            changed = true;
+        }
+        out.push_back(pts.back());
+        pts = std::move(out);
+        if (!changed) break;
+    }
+    return pts;
 }
 
 }  // namespace offroad::planner

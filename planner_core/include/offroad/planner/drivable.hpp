@@ -40,6 +40,12 @@ struct DrivableParams {
     /// mid-segment. 0 = never cut. 20..100 m: shorter = faster searches, more joins.
     double max_piece_m = 40.0;
     int max_extensions = 5;            ///< [5] extensions of one piece before giving up
+    /// [2] at extension levels below this, a Hybrid A* path longer than the shortest curve between
+    /// the piece's end poses by more than max(detour_min_m, detour_fraction x the piece's length)
+    /// counts as a failure (the piece is extended). 0 = take any path. 0..max_extensions.
+    int detour_levels = 2;
+    double detour_min_m = 2.0;         ///< [2 m] see detour_levels (1..10 m)
+    double detour_fraction = 0.2;      ///< [0.2] see detour_levels (0.05..1)
     /// [25000] Hybrid A* expansions allowed for a piece at its first try, doubled at each
     /// extension (overrides hybrid.max_expansions; deterministic, unlike a time allowance).
     /// 5000..200000: lower = quicker extension of hard pieces.

@@ -47,6 +47,9 @@ struct PlannerParams {
     bool compare_direct = true;    ///< [true] also consider the purely off-road route by cost
     double time_limit_s = 10.0;    ///< [10] per query
     bool shortcut_legs = true;     ///< [true] string-pull off-road legs into any-angle polylines
+    /// [4] passes of tighten_path after string pulling (towards the taut string; 0 = greedy
+    /// string pulling only). 0..8: each pass costs about one more line-of-sight test per vertex.
+    int tighten_passes = 4;
     trails::NetworkParams network;
     trails::SnapParams snap;
     /// [false] make the route kinematically feasible (corners, Hybrid A*, fillets). Work in

@@ -18,4 +18,12 @@ bool line_of_sight(const search::OccupancyGrid& grid, const geo::XY& a, const ge
 std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points, const search::OccupancyGrid& grid,
                                    std::size_t max_lookahead = 4096);
 
+/// Pulls a clear polyline tighter (towards the taut string in its homotopy class): each pass drops
+/// every vertex whose neighbours see each other and cuts every other corner b (between a and c)
+/// by the segment p-q, p = b + t (a - b), q = b + t (c - b), with the largest t <= 1/2 (to 1/1024)
+/// that keeps p-q clear; cuts shorter than min_cut_cells along the shorter leg are not made.
+/// Never lengthens the path and keeps it clear in `grid`; the ends stay exact. Grid coordinates.
+std::vector<geo::XY> tighten_path(std::vector<geo::XY> points, const search::OccupancyGrid& grid, int passes = 4,
+                                  double min_cut_cells = 1.0);
+
 }  // namespace offroad::planner
