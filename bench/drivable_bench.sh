@@ -27,7 +27,7 @@ run_map() {  # name, checker options (until --), map options...
     --out "$W/$name.dpairs.csv"
   for mode in trails no-trails; do
     o=(); [ $mode = no-trails ] && o=(--no-trails)
-    "$PLAN" plan "$@" --drivable --pairs "$W/$name.dpairs.csv" --out-dir "$W/drv.$name.$mode" "${o[@]}" \
+    "$PLAN" plan "$@" --pairs "$W/$name.dpairs.csv" --out-dir "$W/drv.$name.$mode" "${o[@]}" \
       > "$W/drv.$name.$mode.jsonl" || true
     args+=("$name $mode" "$W/drv.$name.$mode.jsonl")
     if [ -x "$CHECK" ]; then

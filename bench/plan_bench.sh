@@ -21,7 +21,7 @@ run_map() {  # name, map options...
     case $mode in
       graph) o=();; wavefront) o=(--trail-method wavefront);; no-trails) o=(--no-trails);;
     esac
-    "$PLAN" plan "$@" --clearance 1.2 --pairs "$W/$name.pairs.csv" --out-dir "$W/$name.$mode" "${o[@]}" \
+    "$PLAN" plan "$@" --global-only --clearance 1.2 --pairs "$W/$name.pairs.csv" --out-dir "$W/$name.$mode" "${o[@]}" \
       > "$W/$name.$mode.jsonl" || true
     args+=("$name $mode" "$W/$name.$mode.jsonl")
   done

@@ -43,7 +43,8 @@ struct PlanOptions {
     double width_m = 1.8;
     double margin_m = 0.3;
     bool reverse = false;
-    bool drivable = false;
+    bool drivable = true;
+    bool global_only = false;
     std::string out;
     std::string gpx;
     bool json = false;
@@ -152,6 +153,8 @@ route::RouteInfo route_info(const PlanOptions& o, const route::Endpoint& s, cons
                        {"vehicle", o.vehicle},
                        {"min_turning_radius_m", std::to_string(rho_m)},
                        {"reverse", o.reverse ? "true" : "false"},
+                       {"drivable", o.drivable && !o.global_only ? "true" : "false"},
+                       {"comfort_clearance_m", std::to_string(o.comfort_m)},
                        {"offroad_cost_factor", std::to_string(o.offroad_cost)},
                        {"cell_size_m", std::to_string(cell_size_m)},
                        {"time_limit_s", std::to_string(o.time_limit_s)}};
@@ -185,7 +188,7 @@ int run_plan(const PlanOptions& o) {
     veh.margin_m = o.margin_m;
     veh.reverse = o.reverse;
     params.clearance_m = o.clearance_override.value_or(veh.clearance_m());
-    params.drivable = o.drivable;
+    params.drivable = o.drivable && !o.global_only;
     params.time_limit_s = o.time_limit_s;
     params.offroad_cost_factor = o.offroad_cost;
     params.comfort_clearance_m = o.comfort_m;
@@ -297,7 +300,10 @@ void register_plan_command(CLI::App& app, int& exit_code) {
     sub->add_option("--margin", opt->margin_m, "Safety margin each side in metres (default 0.3)");
     sub->add_flag("--reverse", opt->reverse, "The vehicle may drive backwards (Reeds-Shepp)");
     sub->add_flag("--drivable", opt->drivable,
-                  "Experimental: make the route kinematically feasible (corner detection, Hybrid A* on slices, fillets)");
+                  "Make the route kinematically feasible: corner detection, Hybrid A* on map slices, fillets "
+                  "(the default; kept for scripts)");
+    sub->add_flag("--global-only", opt->global_only,
+                  "Skip the drivable stage: export the global route (string-pulled grid path and trails) as it is");
     sub->add_option("--time-limit", opt->time_limit_s, "Time limit per query in seconds (default 10)");
     sub->add_option("--offroad-cost", opt->offroad_cost,
                     "Cost of an off-road metre relative to a trail metre (default 1.5; 1 = shortest)");

@@ -135,15 +135,15 @@ TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
     }
 }
 
-// Drivable stage (issue 4, experimental): every route it returns meets the guarantees, checked
+// Drivable stage (issue 4, the CLI's default): every route it returns meets the guarantees, checked
 // independently: clear of the original obstacles by the clearance (within one cell), |kappa| <=
-// 1.15 / rho_min when resampled at 1 m, ends within 1 m of the poses.
+// 1.15 / rho_min when resampled at 1 m, ends within 1 m of the poses, bearings within 5 degrees.
 TEST(PlannerDemo, DrivableRoutesMeetTheGuarantees) {
     REQUIRE_DEMO();
     const auto checker = demo_checker();
     const auto pairs = read_pairs(kDemo / "pairs.csv");
     TempDir dir("plan-drivable");
-    const Cli r = run_plan(demo_map_args() + " --drivable --pairs " + (kDemo / "pairs.csv").string() +
+    const Cli r = run_plan(demo_map_args() + " --pairs " + (kDemo / "pairs.csv").string() +
                                " --out-dir " + dir.path().string(),
                            dir.path().string());
     ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
@@ -174,9 +174,41 @@ TEST(PlannerDemo, DrivableRoutesMeetTheGuarantees) {
         EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->second, p.gbearing), 5.0)
             << "pair " << index << " goal bearing " << b->second << " vs " << p.gbearing;
     }
-    // Not yet the 99 % of the acceptance; this guards against regressions.
-    EXPECT_GE(found, 95);
+    EXPECT_GE(found, 99);  // the acceptance's share
     EXPECT_GT(hybrid, 50);
+}
+
+// --global-only skips the drivable stage: the same pair (with bearings) then has no Hybrid A*
+// piece, and the GeoJSON says which stage made it.
+TEST(PlannerDemo, GlobalOnlySkipsTheDrivableStage) {
+    REQUIRE_DEMO();
+    const auto pairs = read_pairs(kDemo / "pairs.csv");
+    const auto& p = pairs.front();
+    char s[96];
+    char g[96];
+    std::snprintf(s, sizeof s, "%.7f,%.7f,%.1f", p.slon, p.slat, p.sbearing);
+    std::snprintf(g, sizeof g, "%.7f,%.7f,%.1f", p.glon, p.glat, p.gbearing);
+    const double rho = 2.5 / std::tan(M_PI / 6);
+    TempDir dir("plan-global-only");
+    for (const bool global : {false, true}) {
+        const std::string out = (dir.path() / (global ? "global.geojson" : "drivable.geojson")).string();
+        const Cli r = run_plan(demo_map_args() + " --start " + s + " --goal " + g + " --json --out " + out +
+                                   (global ? " --global-only" : ""),
+                               dir.path().string());
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        const auto text = offroad::test::read_file(out);
+        if (global) {
+            EXPECT_EQ(j.at("hybrid_astar").at("pieces").get<int>(), 0);
+            EXPECT_FALSE(j.at("length_by_kind_m").contains("hybrid_astar"));
+            EXPECT_NE(text.find("\"drivable\": \"false\""), std::string::npos);
+        } else {
+            EXPECT_GT(j.at("hybrid_astar").at("solved").get<int>(), 0);
+            EXPECT_TRUE(j.at("length_by_kind_m").contains("hybrid_astar"));
+            EXPECT_LE(j.at("max_abs_curvature").get<double>(), 1.15 / rho);
+            EXPECT_NE(text.find("\"drivable\": \"true\""), std::string::npos);
+        }
+    }
 }
 
 TEST(RouteChecker, CurvatureOfACornerAndOfAnArc) {

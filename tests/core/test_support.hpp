@@ -42,6 +42,8 @@ void write_geotiff(const std::string& path, const RasterSpec& spec);
 
 /// Writes text to a file.
 void write_text(const std::string& path, const std::string& text);
+/// The whole file as text; throws std::runtime_error when it cannot be read.
+std::string read_file(const std::string& path);
 
 /// A GeoJSON FeatureCollection in the given EPSG CRS (old-style "crs" member, which OGR reads;
 /// EPSG:4326 writes none). Each feature: properties JSON object text and geometry JSON text.
