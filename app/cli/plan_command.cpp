@@ -134,6 +134,7 @@ nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_buil
     j["csd"] = r.metrics.csd;
     j["mod_m"] = r.metrics.mod_m;
     j["max_abs_curvature"] = r.metrics.max_abs_curvature;
+    j["cusps"] = r.metrics.cusps;
     j["hybrid_astar"] = {{"pieces", r.drivable.pieces}, {"solved", r.drivable.hybrid_pieces},
                          {"length_m", r.drivable.hybrid_length_m}, {"regrowths", r.drivable.regrowths}, {"extensions", r.drivable.extensions},
                          {"fillets", r.drivable.fillets}, {"slice_cells", r.drivable.slice_cells}};
@@ -162,6 +163,7 @@ route::RouteInfo route_info(const PlanOptions& o, const route::Endpoint& s, cons
                     {"csd", r.metrics.csd},
                     {"mod_m", r.metrics.mod_m},
                     {"max_abs_curvature", r.metrics.max_abs_curvature},
+                    {"cusps", static_cast<double>(r.metrics.cusps)},
                     {"hybrid_astar_pieces", static_cast<double>(r.drivable.hybrid_pieces)},
                     {"hybrid_astar_length_m", r.drivable.hybrid_length_m}};
     info.generator = "offroad-plan " OFFROAD_VERSION;

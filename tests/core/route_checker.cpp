@@ -1,5 +1,6 @@
 #include "route_checker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -110,39 +111,65 @@ double VectorRouteChecker::distance_to_obstacles(double lon, double lat) const {
 }
 
 std::optional<std::pair<double, double>> VectorRouteChecker::end_bearings_deg(const std::string& geojson_path) {
+    // From the segments, in runs of one direction: the heading at an end is that of its run
+    // (turned by 180 degrees where it is driven backwards), never measured across a cusp.
+    const auto runs = direction_runs(geojson_path);
+    if (runs.empty() || runs.front().second.size() < 2 || runs.back().second.size() < 2) return std::nullopt;
+    // GeoJSON is lon/lat (x = lon, y = lat) whatever the axis order of EPSG:4326.
+    using P = std::array<double, 2>;
+    const auto bearing = [](const P& a, const P& b) {
+        const double d2r = M_PI / 180.0;
+        const double p1 = a[1] * d2r;
+        const double p2 = b[1] * d2r;
+        const double dl = (b[0] - a[0]) * d2r;
+        const double v = std::atan2(std::sin(dl) * std::cos(p2),
+                                    std::cos(p1) * std::sin(p2) - std::sin(p1) * std::cos(p2) * std::cos(dl));
+        return std::fmod(v / d2r + 360.0, 360.0);
+    };
+    const auto metres = [](const P& a, const P& b) {
+        const double lat = a[1] * M_PI / 180.0;
+        return std::hypot((b[0] - a[0]) * 111320.0 * std::cos(lat), (b[1] - a[1]) * 110540.0);
+    };
+    // From each end to the first vertex of its run at least 0.2 m away (the exported coordinates
+    // are rounded, so a centimetre-long first segment has no meaningful direction), or the run's
+    // other end when it is shorter.
+    const auto& f = runs.front().second;
+    std::size_t a = 1;
+    while (a + 1 < f.size() && metres(f[0], f[a]) < 0.2) ++a;
+    const auto& l = runs.back().second;
+    std::size_t b = l.size() - 2;
+    while (b > 0 && metres(l[b], l.back()) < 0.2) --b;
+    const double flip0 = runs.front().first ? 180.0 : 0.0;
+    const double flip1 = runs.back().first ? 180.0 : 0.0;
+    return std::make_pair(std::fmod(bearing(f[0], f[a]) + flip0, 360.0),
+                          std::fmod(bearing(l[b], l.back()) + flip1, 360.0));
+}
+
+std::vector<std::pair<bool, std::vector<std::array<double, 2>>>> VectorRouteChecker::direction_runs(
+    const std::string& geojson_path) {
+    std::vector<std::pair<bool, std::vector<std::array<double, 2>>>> runs;
     std::unique_ptr<GDALDataset, Closer> ds(GDALDataset::Open(geojson_path.c_str(), GDAL_OF_VECTOR));
-    if (!ds) return std::nullopt;
+    if (!ds) return runs;
+    std::vector<std::pair<int, std::pair<bool, std::vector<std::array<double, 2>>>>> segs;
     for (auto& f : *ds->GetLayer(0)) {
         const OGRGeometry* g = f->GetGeometryRef();
-        if (tag(*f, "role") != "route" || g == nullptr || wkbFlatten(g->getGeometryType()) != wkbLineString)
+        if (tag(*f, "role") != "segment" || g == nullptr || wkbFlatten(g->getGeometryType()) != wkbLineString)
             continue;
+        std::vector<std::array<double, 2>> pts;
         const auto* line = g->toLineString();
-        const int n = line->getNumPoints();
-        if (n < 2) return std::nullopt;
-        // GeoJSON is lon/lat (x = lon, y = lat) whatever the axis order of EPSG:4326.
-        const auto bearing = [&](int i, int j) {
-            const double d2r = M_PI / 180.0;
-            const double p1 = line->getY(i) * d2r;
-            const double p2 = line->getY(j) * d2r;
-            const double dl = (line->getX(j) - line->getX(i)) * d2r;
-            const double b = std::atan2(std::sin(dl) * std::cos(p2),
-                                        std::cos(p1) * std::sin(p2) - std::sin(p1) * std::cos(p2) * std::cos(dl));
-            return std::fmod(b / d2r + 360.0, 360.0);
-        };
-        // From each end to the first vertex at least 0.2 m away (the exported coordinates are
-        // rounded to ~1 cm, so a centimetre-long first segment has no meaningful direction).
-        const auto metres = [&](int i, int j) {
-            const double lat = line->getY(i) * M_PI / 180.0;
-            return std::hypot((line->getX(j) - line->getX(i)) * 111320.0 * std::cos(lat),
-                              (line->getY(j) - line->getY(i)) * 110540.0);
-        };
-        int a = 1;
-        while (a + 1 < n && metres(0, a) < 0.2) ++a;
-        int b = n - 2;
-        while (b > 0 && metres(b, n - 1) < 0.2) --b;
-        return std::make_pair(bearing(0, a), bearing(b, n - 1));
+        for (int i = 0; i < line->getNumPoints(); ++i) pts.push_back({line->getX(i), line->getY(i)});
+        segs.push_back({f->GetFieldAsInteger("index"), {tag(*f, "direction") == "reverse", std::move(pts)}});
     }
-    return std::nullopt;
+    std::sort(segs.begin(), segs.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (auto& [index, seg] : segs) {
+        if (runs.empty() || runs.back().first != seg.first) {
+            runs.push_back(std::move(seg));
+            continue;
+        }
+        auto& pts = runs.back().second;
+        pts.insert(pts.end(), seg.second.begin() + (pts.empty() ? 0 : 1), seg.second.end());
+    }
+    return runs;
 }
 
 double VectorRouteChecker::bearing_difference_deg(double a_deg, double b_deg) {
@@ -181,7 +208,19 @@ std::string VectorRouteChecker::check(const std::string& geojson_path, double cl
         return why.str();
     }
     if (max_curvature > 0.0) {
-        const double k = max_curvature_of(*line, 1.0);
+        // Per run driven in one direction: a cusp (stop, then the other way) is not a turn.
+        const auto runs = direction_runs(geojson_path);
+        double k = 0.0;
+        if (runs.size() > 1) {
+            for (const auto& [reverse, pts] : runs) {
+                OGRLineString run;
+                for (const auto& q : pts) run.addPoint(q[0], q[1]);
+                const auto utm = impl_->to_utm(run);
+                k = std::max(k, max_curvature_of(*utm, 1.0));
+            }
+        } else {
+            k = max_curvature_of(*line, 1.0);
+        }
         if (k > max_curvature) {
             why << "curvature " << k << " 1/m exceeds " << max_curvature;
             return why.str();

@@ -178,6 +178,49 @@ TEST(PlannerDemo, DrivableRoutesMeetTheGuarantees) {
     EXPECT_GT(hybrid, 50);
 }
 
+// A vehicle that may reverse (--reverse, Reeds-Shepp): the route says where it is driven
+// backwards (segment direction), every cusp is counted, and each run in one direction meets the
+// curvature bound; the bearings are the vehicle's heading (against the line where it reverses).
+TEST(PlannerDemo, ReversingRoutesMarkTheirCuspsAndMeetTheGuarantees) {
+    REQUIRE_DEMO();
+    const auto checker = demo_checker();
+    const auto pairs = read_pairs(kDemo / "pairs.csv");
+    TempDir dir("plan-reverse");
+    const Cli r = run_plan(demo_map_args() + " --reverse --pairs " + (kDemo / "pairs.csv").string() +
+                               " --out-dir " + dir.path().string(),
+                           dir.path().string());
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
+    const double rho = 2.5 / std::tan(M_PI / 6);
+    std::stringstream lines(r.out);
+    std::string line;
+    int found = 0;
+    int with_cusps = 0;
+    while (std::getline(lines, line)) {
+        const auto j = nlohmann::json::parse(line);
+        if (!j.at("ok").get<bool>()) continue;
+        ++found;
+        const int index = j.at("index").get<int>();
+        char name[32];
+        std::snprintf(name, sizeof name, "route_%03d.geojson", index);
+        const std::string file = (dir.path() / name).string();
+        const auto& p = pairs[static_cast<std::size_t>(index)];
+        EXPECT_EQ(checker->check(file, 1.2, 0.5, p.slon, p.slat, p.glon, p.glat, 1.0, 1.15 / rho), "")
+            << "pair " << index;
+        const auto runs = offroad::test::VectorRouteChecker::direction_runs(file);
+        ASSERT_FALSE(runs.empty()) << "pair " << index;
+        EXPECT_EQ(j.at("cusps").get<int>(), static_cast<int>(runs.size()) - 1) << "pair " << index;
+        with_cusps += runs.size() > 1 ? 1 : 0;
+        const auto b = offroad::test::VectorRouteChecker::end_bearings_deg(file);
+        ASSERT_TRUE(b.has_value()) << "pair " << index;
+        EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->first, p.sbearing), 5.0)
+            << "pair " << index;
+        EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->second, p.gbearing), 5.0)
+            << "pair " << index;
+    }
+    EXPECT_GE(found, 99);
+    EXPECT_GT(with_cusps, 0);  // the demo's bearings make some routes back up
+}
+
 // --global-only skips the drivable stage: the same pair (with bearings) then has no Hybrid A*
 // piece, and the GeoJSON says which stage made it.
 TEST(PlannerDemo, GlobalOnlySkipsTheDrivableStage) {

@@ -83,6 +83,7 @@ route::RouteInfo routeInfo(const Session& session, const PlanOutcome& o) {
                     {"csd", r.metrics.csd},
                     {"mod_m", r.metrics.mod_m},
                     {"max_abs_curvature", r.metrics.max_abs_curvature},
+                    {"cusps", static_cast<double>(r.metrics.cusps)},
                     {"hybrid_astar_pieces", static_cast<double>(r.drivable.hybrid_pieces)},
                     {"hybrid_astar_length_m", r.drivable.hybrid_length_m}};
     info.generator = ("offroad-planner " + QCoreApplication::applicationVersion()).trimmed().toStdString();

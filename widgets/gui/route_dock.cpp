@@ -270,6 +270,7 @@ void RouteDock::refreshResult() {
     if (over) figures_->item(figures_->rowCount() - 1, 1)->setForeground(QColor(200, 0, 0));
     row(tr("Min clearance"), tr("%1 m (required %2 m)").arg(r.metrics.mod_m, 0, 'f', 2).arg(o->settings.clearance_m(), 0, 'f', 2));
     row(tr("CSD"), tr("%1 1/m").arg(r.metrics.csd, 0, 'f', 4));
+    if (o->settings.reverse) row(tr("Stops to reverse"), QString::number(r.metrics.cusps));
     if (o->settings.drivable)
         row(tr("Hybrid A* pieces"), tr("%1 of %2 solved, %3 fillets").arg(r.drivable.hybrid_pieces).arg(r.drivable.pieces).arg(r.drivable.fillets));
     for (const auto& [stage, s] : r.times.stages())

@@ -143,8 +143,26 @@ bool Search::primitive_free(const Pose2& from, double kappa, double s, Pose2& en
 }
 
 Curve Search::analytic(const Pose2& from) const {
-    return reverse_ ? kinematics::reeds_shepp_shortest(from, req_.goal, rho_)
-                    : kinematics::dubins_shortest(from, req_.goal, rho_);
+    if (!reverse_) return kinematics::dubins_shortest(from, req_.goal, rho_);
+    // A vehicle that may reverse: the shortest Reeds-Shepp curve, or the forward-only Dubins one
+    // when it costs less by the search's own penalties for reversing and for stopping to change
+    // direction (a driver does not back up to save a few metres).
+    const Curve rs = kinematics::reeds_shepp_shortest(from, req_.goal, rho_);
+    const Curve db = kinematics::dubins_shortest(from, req_.goal, rho_);
+    const auto cost = [&](const Curve& c) {
+        double total = 0.0;
+        int last = 0;
+        for (int k = 0; k < c.segment_count; ++k) {
+            const double l = c.segments[static_cast<std::size_t>(k)].length_m;
+            if (l == 0.0) continue;
+            const int dir = l > 0.0 ? 1 : -1;
+            total += std::abs(l) * (dir < 0 ? params_.reverse_penalty : 1.0);
+            if (last != 0 && dir != last) total += params_.direction_switch_penalty;
+            last = dir;
+        }
+        return c.valid ? total : std::numeric_limits<double>::infinity();
+    };
+    return cost(db) <= cost(rs) ? db : rs;
 }
 
 bool Search::curve_free(const Curve& c) const {

@@ -65,6 +65,13 @@ struct Range {
     double b;
 };
 
+/// A point of the assembled route with the kind and direction of the segment leaving it.
+struct FlatPoint {
+    XY p;
+    SegmentKind kind;
+    bool reverse;  // driven backwards (Reeds-Shepp pieces)
+};
+
 double wrap(double a) {
     while (a > M_PI) a -= 2 * M_PI;
     while (a <= -M_PI) a += 2 * M_PI;
@@ -235,6 +242,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         bool solved = false;
         bool sized = false;   // its ends were fitted to its turn (see size_pieces)
         std::vector<XY> pts;  // the Hybrid A* path, planning metres, when solved
+        std::vector<bool> rev;  // rev[i]: the path leaving pts[i] is driven backwards
         std::pair<int, int> slice{0, 0};
         double length_m = 0.0;
     };
@@ -266,6 +274,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 m.solved = false;
                 m.sized = false;
                 m.pts.clear();
+                m.rev.clear();
             } else {
                 out.push_back(std::move(x));
             }
@@ -471,7 +480,27 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 }
             }
             pc.pts.clear();
-            for (const auto& pp : hr.path) pc.pts.push_back(lg.to_planning({pp.x_m, pp.y_m}));
+            pc.rev.clear();
+            for (std::size_t k = 0; k < hr.path.size(); ++k) {
+                const auto& pp = hr.path[k];
+                pc.pts.push_back(lg.to_planning({pp.x_m, pp.y_m}));
+                pc.rev.push_back(k + 1 < hr.path.size() ? hr.path[k + 1].reverse : false);
+            }
+            // A run in one direction shorter than 5 cm (a vanishing segment of a curve word) is
+            // no manoeuvre: it takes its neighbour's direction, so that it makes no cusp.
+            for (std::size_t k = 0; k + 1 < pc.pts.size();) {
+                std::size_t e = k;
+                double len = 0.0;
+                while (e + 1 < pc.pts.size() && pc.rev[e] == pc.rev[k]) {
+                    len += dist(pc.pts[e], pc.pts[e + 1]);
+                    ++e;
+                }
+                if (len < 0.05 && (k > 0 || e + 1 < pc.pts.size())) {
+                    const bool dir = k > 0 ? pc.rev[k - 1] : pc.rev[e];
+                    for (std::size_t q = k; q < e; ++q) pc.rev[q] = dir;
+                }
+                k = e;
+            }
             pc.pts.front() = q1;
             pc.pts.back() = q2;
             if (!clear_points(grid, spec, pc.pts)) {
@@ -579,11 +608,11 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     sw.restart();
     std::size_t next_fillet = 0;
     double cursor = 0.0;
-    auto add_points = [&](std::vector<std::pair<XY, SegmentKind>>& out, const XY& pt, SegmentKind k) {
-        if (!out.empty() && dist(out.back().first, pt) < 1e-9) return;
-        out.push_back({pt, k});
+    auto add_points = [&](std::vector<FlatPoint>& out, const XY& pt, SegmentKind k) {
+        if (!out.empty() && dist(out.back().p, pt) < 1e-9) return;
+        out.push_back({pt, k, false});
     };
-    std::vector<std::pair<XY, SegmentKind>> flat;
+    std::vector<FlatPoint> flat;
     auto emit_stretch = [&](double a, double b) {
         if (b - a <= 1e-9) return;
         add_points(flat, t.point_at(a), t.kind[t.segment_at(a)]);
@@ -593,7 +622,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             while (next_fillet < fillets.size() && fillets[next_fillet].vertex < i) ++next_fillet;
             if (next_fillet < fillets.size() && fillets[next_fillet].vertex == i) {
                 for (const auto& q : fillets[next_fillet].arc) add_points(flat, q, k_in);
-                flat.back().second = t.kind[i];
+                flat.back().kind = t.kind[i];
             } else {
                 add_points(flat, t.pts[i], t.kind[i]);
             }
@@ -602,20 +631,24 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     };
     for (const auto& s : pieces) {  // sorted, disjoint, all solved
         emit_stretch(cursor, s.r.a);
-        if (!flat.empty() && dist(flat.back().first, s.pts.front()) < 1e-9) flat.back().second = SegmentKind::hybrid_astar;
-        for (const auto& q : s.pts) add_points(flat, q, SegmentKind::hybrid_astar);
+        if (!flat.empty() && dist(flat.back().p, s.pts.front()) < 1e-9) flat.back().kind = SegmentKind::hybrid_astar;
+        for (std::size_t k = 0; k < s.pts.size(); ++k) {
+            add_points(flat, s.pts[k], SegmentKind::hybrid_astar);
+            flat.back().reverse = s.rev[k];
+        }
+        flat.back().reverse = false;  // the path after the piece is driven forwards
         cursor = s.r.b;
-        if (!flat.empty()) flat.back().second = t.kind[t.segment_at(std::min(cursor, total - 1e-9))];
+        if (!flat.empty()) flat.back().kind = t.kind[t.segment_at(std::min(cursor, total - 1e-9))];
     }
     emit_stretch(cursor, total);
 
     // 4. Smoothing of the stretches between Hybrid A* pieces, in chunks of at most smooth_chunk_m,
     // each with fixed ends and end headings; a chunk is replaced only when the smoother verified it.
     if (p.smooth && flat.size() > 3) {
-        std::vector<std::pair<XY, SegmentKind>> out;
+        std::vector<FlatPoint> out;
         std::size_t i = 0;
         while (i + 1 < flat.size()) {
-            if (flat[i].second == SegmentKind::hybrid_astar) {
+            if (flat[i].kind == SegmentKind::hybrid_astar) {
                 out.push_back(flat[i]);
                 ++i;
                 continue;
@@ -623,12 +656,12 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             // A run of non-Hybrid segments from i, cut at smooth_chunk_m.
             std::size_t j = i;
             double run = 0.0;
-            while (j + 1 < flat.size() && flat[j].second != SegmentKind::hybrid_astar && run < p.smooth_chunk_m) {
-                run += dist(flat[j].first, flat[j + 1].first);
+            while (j + 1 < flat.size() && flat[j].kind != SegmentKind::hybrid_astar && run < p.smooth_chunk_m) {
+                run += dist(flat[j].p, flat[j + 1].p);
                 ++j;
             }
             std::vector<XY> chunk;
-            for (std::size_t k = i; k <= j; ++k) chunk.push_back(flat[k].first);
+            for (std::size_t k = i; k <= j; ++k) chunk.push_back(flat[k].p);
             bool replaced = false;
             double bx0 = chunk[0].x, bx1 = bx0, by0 = chunk[0].y, by1 = by0;
             for (const auto& q : chunk) {
@@ -657,10 +690,10 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                         const double turn = std::abs(wrap(std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x)));
                         return turn <= 0.5 * (l1 + l2) / rho + 1e-9;
                     };
-                    const bool joins = back.size() >= 2 && (i == 0 || join_ok(flat[i - 1].first, back[0], back[1])) &&
-                                       (j + 1 >= flat.size() || join_ok(back[back.size() - 2], back.back(), flat[j + 1].first));
+                    const bool joins = back.size() >= 2 && (i == 0 || join_ok(flat[i - 1].p, back[0], back[1])) &&
+                                       (j + 1 >= flat.size() || join_ok(back[back.size() - 2], back.back(), flat[j + 1].p));
                     if (joins && clear_points(grid, spec, back)) {
-                        for (std::size_t k = 0; k + 1 < back.size(); ++k) out.push_back({back[k], SegmentKind::smoothed});
+                        for (std::size_t k = 0; k + 1 < back.size(); ++k) out.push_back({back[k], SegmentKind::smoothed, false});
                         replaced = true;
                         ++res.stats.smoothed_stretches;
                     }
@@ -679,24 +712,25 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     // fillet's end on a vertex): they carry no shape, and their direction is noise once the
     // route is written with ~1 cm precision. The ends stay exact.
     if (flat.size() > 2) {
-        std::vector<std::pair<XY, SegmentKind>> kept{flat.front()};
+        std::vector<FlatPoint> kept{flat.front()};
         for (std::size_t i = 1; i + 1 < flat.size(); ++i)
-            if (dist(kept.back().first, flat[i].first) >= 0.02) kept.push_back(flat[i]);
-        if (kept.size() > 1 && dist(kept.back().first, flat.back().first) < 0.02) kept.pop_back();
+            if (dist(kept.back().p, flat[i].p) >= 0.02 || flat[i].reverse != kept.back().reverse) kept.push_back(flat[i]);
+        if (kept.size() > 1 && dist(kept.back().p, flat.back().p) < 0.02) kept.pop_back();
         kept.push_back(flat.back());
         flat = std::move(kept);
     }
     // 6. Segments by kind (a point's kind is that of the segment leaving it).
     route::Route out;
     for (std::size_t i = 0; i + 1 < flat.size(); ++i) {
-        const SegmentKind k = flat[i].second;
-        if (out.segments.empty() || out.segments.back().kind != k) {
+        const SegmentKind k = flat[i].kind;
+        if (out.segments.empty() || out.segments.back().kind != k || out.segments.back().reverse != flat[i].reverse) {
             route::Segment seg;
             seg.kind = k;
-            seg.points_m.push_back(flat[i].first);
+            seg.reverse = flat[i].reverse;
+            seg.points_m.push_back(flat[i].p);
             out.segments.push_back(std::move(seg));
         }
-        out.segments.back().points_m.push_back(flat[i + 1].first);
+        out.segments.back().points_m.push_back(flat[i + 1].p);
     }
     res.stats.smoothing_s += sw.elapsed_s();
     if (trace) {
@@ -717,7 +751,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     // (resampled at 1 m), a curvature over 1.15 / rho_min means a smoothed chunk spoilt a join;
     // the route is then made again without that smoothing.
     if (p.smooth) {
-        const auto k = route::curvatures(route::resample(res.route.polyline_m(), 1.0));
+        const auto k = route::route_curvatures(res.route, 1.0);
         double kmax = 0.0;
         for (const double v : k) kmax = std::max(kmax, std::abs(v));
         if (kmax > 1.15 / rho) {

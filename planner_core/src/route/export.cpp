@@ -249,7 +249,7 @@ void create_feature(OGRLayer& layer, OGRFeature& feature) {
     if (layer.CreateFeature(&feature) != OGRERR_NONE) fail(gdal_reason("cannot write a feature"));
 }
 
-const char* const kGeoJsonFixedFields[] = {"role",    "kind",   "index",      "length_m",
+const char* const kGeoJsonFixedFields[] = {"role",    "kind",   "direction", "index",      "length_m",
                                            "length_by_kind_m", "start", "goal", "parameters",
                                            "created", "generator"};
 
@@ -280,6 +280,7 @@ void write_geojson_file(const Route& route, const LonLatRoute& lonlat, const Rou
 
     add_field(*layer, "role", OFTString);
     add_field(*layer, "kind", OFTString);
+    add_field(*layer, "direction", OFTString);
     add_field(*layer, "index", OFTInteger);
     add_field(*layer, "length_m", OFTReal);
     add_field(*layer, "length_by_kind_m", OFTString, OFSTJSON);
@@ -324,6 +325,7 @@ void write_geojson_file(const Route& route, const LonLatRoute& lonlat, const Rou
         OGRFeature feature(layer->GetLayerDefn());
         feature.SetField("role", "segment");
         feature.SetField("kind", std::string(to_string(segment.kind)).c_str());
+        feature.SetField("direction", segment.reverse ? "reverse" : "forward");
         feature.SetField("index", static_cast<int>(i));
         feature.SetField("length_m", segment.length_m());
         const OGRLineString line = line_string(lonlat.segments_deg[i]);
@@ -350,6 +352,7 @@ std::string gpx_description(const Route& route) {
         sep = ", ";
     }
     if (!by_kind.empty()) desc += ")";
+    if (const int c = route.cusps(); c > 0) desc += "; " + std::to_string(c) + (c == 1 ? " stop" : " stops") + " to change direction";
     return desc;
 }
 

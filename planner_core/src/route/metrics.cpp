@@ -46,11 +46,20 @@ std::vector<double> curvatures(const std::vector<XY>& p) {
     return k;
 }
 
+std::vector<double> route_curvatures(const Route& route, double step_m) {
+    std::vector<double> k;
+    for (const auto& run : route.direction_runs_m()) {
+        const auto part = curvatures(resample(run, step_m));
+        k.insert(k.end(), part.begin(), part.end());
+    }
+    return k;
+}
+
 RouteMetrics measure(const Route& route, const map::IntermediateMap& map, double step_m, double mod_cap_m) {
     RouteMetrics m;
     m.length_m = route.length_m();
-    const auto pts = resample(route.polyline_m(), step_m);
-    const auto k = curvatures(pts);
+    m.cusps = route.cusps();
+    const auto k = route_curvatures(route, step_m);
     if (!k.empty()) {
         double mean = 0.0;
         for (const double v : k) mean += v;

@@ -49,6 +49,26 @@ std::vector<std::pair<SegmentKind, double>> Route::length_by_kind_m() const {
     return out;
 }
 
+std::vector<std::vector<geo::XY>> Route::direction_runs_m() const {
+    std::vector<std::vector<geo::XY>> runs;
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        if (i == 0 || segments[i].reverse != segments[i - 1].reverse) runs.emplace_back();
+        auto& out = runs.back();
+        for (std::size_t k = 0; k < segments[i].points_m.size(); ++k) {
+            const geo::XY& p = segments[i].points_m[k];
+            if (k == 0 && !out.empty() && out.back().x == p.x && out.back().y == p.y) continue;
+            out.push_back(p);
+        }
+    }
+    return runs;
+}
+
+int Route::cusps() const {
+    int n = 0;
+    for (std::size_t i = 1; i < segments.size(); ++i) n += segments[i].reverse != segments[i - 1].reverse ? 1 : 0;
+    return n;
+}
+
 std::vector<geo::XY> Route::polyline_m() const {
     std::vector<geo::XY> out;
     std::size_t count = 0;

@@ -15,6 +15,7 @@ struct RouteMetrics {
     double csd = 0.0;                ///< standard deviation of curvature, 1/m
     double max_abs_curvature = 0.0;  ///< 1/m
     double mod_m = 0.0;              ///< minimum distance from the route to a blocked cell centre (capped)
+    int cusps = 0;                   ///< stops to change between forward and reverse
 };
 
 /// Points every step_m along a polyline (first and last exactly), planning metres.
@@ -24,8 +25,12 @@ std::vector<geo::XY> resample(const std::vector<geo::XY>& polyline, double step_
 /// by the mean of the two adjacent step lengths (signed, left turns positive).
 std::vector<double> curvatures(const std::vector<geo::XY>& points);
 
-/// Metrics of a route on a map: curvature on the route resampled at step_m; MOD from exact
-/// distance fields of map windows along the route, capped at mod_cap_m.
+/// Curvatures (as curvatures()) of each of the route's direction runs resampled at step_m: a cusp,
+/// where the vehicle stops and reverses, is not a turn.
+std::vector<double> route_curvatures(const Route& route, double step_m = 1.0);
+
+/// Metrics of a route on a map: curvature on the route's direction runs resampled at step_m; MOD
+/// from exact distance fields of map windows along the route, capped at mod_cap_m.
 RouteMetrics measure(const Route& route, const map::IntermediateMap& map, double step_m = 1.0,
                      double mod_cap_m = 20.0);
 

@@ -27,6 +27,9 @@ std::string_view to_string(SegmentKind kind);
 struct Segment {
     SegmentKind kind = SegmentKind::offroad;
     std::vector<geo::XY> points_m;
+    /// Driven backwards (a Reeds–Shepp piece of a vehicle that may reverse). Where the direction
+    /// changes between two segments the route has a cusp: the vehicle stops there.
+    bool reverse = false;
 
     double length_m() const;
 };
@@ -40,6 +43,10 @@ struct Route {
     std::vector<std::pair<SegmentKind, double>> length_by_kind_m() const;
     /// All points in order, join points once.
     std::vector<geo::XY> polyline_m() const;
+    /// The route cut at its cusps: one polyline per run of segments driven in one direction.
+    std::vector<std::vector<geo::XY>> direction_runs_m() const;
+    /// Changes of direction between consecutive segments.
+    int cusps() const;
     bool empty() const { return segments.empty(); }
 };
 
