@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
@@ -135,88 +136,71 @@ TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
     }
 }
 
-// Drivable stage (issue 4, the CLI's default): every route it returns meets the guarantees, checked
-// independently: clear of the original obstacles by the clearance (within one cell), |kappa| <=
-// 1.15 / rho_min when resampled at 1 m, ends within 1 m of the poses, bearings within 5 degrees.
-TEST(PlannerDemo, DrivableRoutesMeetTheGuarantees) {
-    REQUIRE_DEMO();
+/// Plans the demo pairs with `extra` options and checks every route found against the
+/// guarantees of a drivable route, independently of the planner: clear of the original obstacles
+/// by the clearance (within one cell), |kappa| <= 1.15 / rho_min resampled at 1 m (per run in one
+/// direction), ends within 1 m of the poses, bearings within 5 degrees (read back from the
+/// exported lon/lat). Calls more(json, geojson file) for each; returns the routes found.
+int check_demo_drivable(const std::string& extra, const std::string& name,
+                        const std::function<void(const nlohmann::json&, const std::string&)>& more) {
     const auto checker = demo_checker();
     const auto pairs = read_pairs(kDemo / "pairs.csv");
-    TempDir dir("plan-drivable");
-    const Cli r = run_plan(demo_map_args() + " --pairs " + (kDemo / "pairs.csv").string() +
+    TempDir dir(name);
+    const Cli r = run_plan(demo_map_args() + " " + extra + " --pairs " + (kDemo / "pairs.csv").string() +
                                " --out-dir " + dir.path().string(),
                            dir.path().string());
-    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
     const double rho = 2.5 / std::tan(M_PI / 6);
     std::stringstream lines(r.out);
     std::string line;
     int found = 0;
-    int hybrid = 0;
     while (std::getline(lines, line)) {
         const auto j = nlohmann::json::parse(line);
         if (!j.at("ok").get<bool>()) continue;
         ++found;
         const int index = j.at("index").get<int>();
-        hybrid += j.at("hybrid_astar").at("solved").get<int>();
-        char name[32];
-        std::snprintf(name, sizeof name, "route_%03d.geojson", index);
+        char file_name[32];
+        std::snprintf(file_name, sizeof file_name, "route_%03d.geojson", index);
+        const std::string file = (dir.path() / file_name).string();
         const auto& p = pairs[static_cast<std::size_t>(index)];
-        EXPECT_EQ(checker->check((dir.path() / name).string(), 1.2, 0.5, p.slon, p.slat, p.glon, p.glat, 1.0,
-                                 1.15 / rho),
-                  "")
+        EXPECT_EQ(checker->check(file, 1.2, 0.5, p.slon, p.slat, p.glon, p.glat, 1.0, 1.15 / rho), "")
             << "pair " << index;
         EXPECT_LE(j.at("max_abs_curvature").get<double>(), 1.15 / rho) << "pair " << index;
-        // The given bearings, met within 5 degrees (read back from the exported lon/lat).
-        const auto b = offroad::test::VectorRouteChecker::end_bearings_deg((dir.path() / name).string());
-        ASSERT_TRUE(b.has_value()) << "pair " << index;
+        const auto b = offroad::test::VectorRouteChecker::end_bearings_deg(file);
+        EXPECT_TRUE(b.has_value()) << "pair " << index;
+        if (!b) continue;
         EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->first, p.sbearing), 5.0)
             << "pair " << index << " start bearing " << b->first << " vs " << p.sbearing;
         EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->second, p.gbearing), 5.0)
             << "pair " << index << " goal bearing " << b->second << " vs " << p.gbearing;
+        more(j, file);
     }
+    return found;
+}
+
+// Drivable stage (issue 4, the CLI's default), default vehicle (forward only).
+TEST(PlannerDemo, DrivableRoutesMeetTheGuarantees) {
+    REQUIRE_DEMO();
+    int hybrid = 0;
+    const int found = check_demo_drivable("", "plan-drivable", [&](const nlohmann::json& j, const std::string&) {
+        hybrid += j.at("hybrid_astar").at("solved").get<int>();
+    });
     EXPECT_GE(found, 99);  // the acceptance's share
     EXPECT_GT(hybrid, 50);
 }
 
 // A vehicle that may reverse (--reverse, Reeds-Shepp): the route says where it is driven
-// backwards (segment direction), every cusp is counted, and each run in one direction meets the
-// curvature bound; the bearings are the vehicle's heading (against the line where it reverses).
+// backwards (segment direction) and counts every cusp; the guarantees hold per run in one
+// direction, and the bearings are the vehicle's heading (against the line where it reverses).
 TEST(PlannerDemo, ReversingRoutesMarkTheirCuspsAndMeetTheGuarantees) {
     REQUIRE_DEMO();
-    const auto checker = demo_checker();
-    const auto pairs = read_pairs(kDemo / "pairs.csv");
-    TempDir dir("plan-reverse");
-    const Cli r = run_plan(demo_map_args() + " --reverse --pairs " + (kDemo / "pairs.csv").string() +
-                               " --out-dir " + dir.path().string(),
-                           dir.path().string());
-    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
-    const double rho = 2.5 / std::tan(M_PI / 6);
-    std::stringstream lines(r.out);
-    std::string line;
-    int found = 0;
     int with_cusps = 0;
-    while (std::getline(lines, line)) {
-        const auto j = nlohmann::json::parse(line);
-        if (!j.at("ok").get<bool>()) continue;
-        ++found;
-        const int index = j.at("index").get<int>();
-        char name[32];
-        std::snprintf(name, sizeof name, "route_%03d.geojson", index);
-        const std::string file = (dir.path() / name).string();
-        const auto& p = pairs[static_cast<std::size_t>(index)];
-        EXPECT_EQ(checker->check(file, 1.2, 0.5, p.slon, p.slat, p.glon, p.glat, 1.0, 1.15 / rho), "")
-            << "pair " << index;
+    const int found = check_demo_drivable("--reverse", "plan-reverse", [&](const nlohmann::json& j, const std::string& file) {
         const auto runs = offroad::test::VectorRouteChecker::direction_runs(file);
-        ASSERT_FALSE(runs.empty()) << "pair " << index;
-        EXPECT_EQ(j.at("cusps").get<int>(), static_cast<int>(runs.size()) - 1) << "pair " << index;
+        ASSERT_FALSE(runs.empty()) << "pair " << j.at("index");
+        EXPECT_EQ(j.at("cusps").get<int>(), static_cast<int>(runs.size()) - 1) << "pair " << j.at("index");
         with_cusps += runs.size() > 1 ? 1 : 0;
-        const auto b = offroad::test::VectorRouteChecker::end_bearings_deg(file);
-        ASSERT_TRUE(b.has_value()) << "pair " << index;
-        EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->first, p.sbearing), 5.0)
-            << "pair " << index;
-        EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->second, p.gbearing), 5.0)
-            << "pair " << index;
-    }
+    });
     EXPECT_GE(found, 99);
     EXPECT_GT(with_cusps, 0);  // the demo's bearings make some routes back up
 }
