@@ -22,7 +22,8 @@ struct VectorRouteChecker::Impl {
 
     std::unique_ptr<OGRGeometry> to_utm(const OGRGeometry& g) const {
         std::unique_ptr<OGRGeometry> out(g.clone());
-        out->assignSpatialReference(g.getSpatialReference() != nullptr ? g.getSpatialReference() : &wgs84);
+        out->assignSpatialReference(g.getSpatialReference() != nullptr ? g.getSpatialReference()
+                                                                       : &wgs84);
         if (out->transformTo(const_cast<OGRSpatialReference*>(&utm)) != OGRERR_NONE) return nullptr;
         return out;
     }
@@ -68,11 +69,13 @@ VectorRouteChecker::VectorRouteChecker(const std::vector<ObstacleSource>& source
             auto g = impl_->to_utm(*f->GetGeometryRef());
             if (!g) continue;
             std::unique_ptr<OGRGeometry> area(g->Buffer(4.0));
-            bridges = bridges ? std::unique_ptr<OGRGeometry>(bridges->Union(area.get())) : std::move(area);
+            bridges = bridges ? std::unique_ptr<OGRGeometry>(bridges->Union(area.get()))
+                              : std::move(area);
         }
     }
     for (const auto& src : sources) {
-        std::unique_ptr<GDALDataset, Closer> ds(GDALDataset::Open(src.path.c_str(), GDAL_OF_VECTOR));
+        std::unique_ptr<GDALDataset, Closer> ds(
+            GDALDataset::Open(src.path.c_str(), GDAL_OF_VECTOR));
         if (!ds) throw std::runtime_error("checker: cannot open " + src.path);
         for (auto& f : *ds->GetLayer(0)) {
             if (f->GetGeometryRef() == nullptr) continue;
@@ -82,7 +85,8 @@ VectorRouteChecker::VectorRouteChecker(const std::vector<ObstacleSource>& source
             const bool areal = type == wkbPolygon || type == wkbMultiPolygon;
             if (!areal) {
                 double r = src.buffer_m;
-                if (const std::string d = tag(*f, "diameter_crown"); !d.empty()) r = std::stod(d) / 2.0;
+                if (const std::string d = tag(*f, "diameter_crown"); !d.empty())
+                    r = std::stod(d) / 2.0;
                 if (src.waterway_widths) {
                     const std::string w = tag(*f, "waterway");
                     r = w == "river" ? 5.0 : (w.empty() ? src.buffer_m : 1.5);
@@ -101,7 +105,9 @@ VectorRouteChecker::VectorRouteChecker(const std::vector<ObstacleSource>& source
 
 VectorRouteChecker::~VectorRouteChecker() = default;
 
-std::size_t VectorRouteChecker::obstacle_count() const { return impl_->obstacles.size(); }
+std::size_t VectorRouteChecker::obstacle_count() const {
+    return impl_->obstacles.size();
+}
 
 double VectorRouteChecker::distance_to_obstacles(double lon, double lat) const {
     const OGRPoint p = impl_->point(lon, lat);
@@ -110,11 +116,13 @@ double VectorRouteChecker::distance_to_obstacles(double lon, double lat) const {
     return best;
 }
 
-std::optional<std::pair<double, double>> VectorRouteChecker::end_bearings_deg(const std::string& geojson_path) {
+std::optional<std::pair<double, double>> VectorRouteChecker::end_bearings_deg(
+    const std::string& geojson_path) {
     // From the segments, in runs of one direction: the heading at an end is that of its run
     // (turned by 180 degrees where it is driven backwards), never measured across a cusp.
     const auto runs = direction_runs(geojson_path);
-    if (runs.empty() || runs.front().second.size() < 2 || runs.back().second.size() < 2) return std::nullopt;
+    if (runs.empty() || runs.front().second.size() < 2 || runs.back().second.size() < 2)
+        return std::nullopt;
     // GeoJSON is lon/lat (x = lon, y = lat) whatever the axis order of EPSG:4326.
     using P = std::array<double, 2>;
     const auto bearing = [](const P& a, const P& b) {
@@ -122,8 +130,9 @@ std::optional<std::pair<double, double>> VectorRouteChecker::end_bearings_deg(co
         const double p1 = a[1] * d2r;
         const double p2 = b[1] * d2r;
         const double dl = (b[0] - a[0]) * d2r;
-        const double v = std::atan2(std::sin(dl) * std::cos(p2),
-                                    std::cos(p1) * std::sin(p2) - std::sin(p1) * std::cos(p2) * std::cos(dl));
+        const double v =
+            std::atan2(std::sin(dl) * std::cos(p2),
+                       std::cos(p1) * std::sin(p2) - std::sin(p1) * std::cos(p2) * std::cos(dl));
         return std::fmod(v / d2r + 360.0, 360.0);
     };
     const auto metres = [](const P& a, const P& b) {
@@ -148,19 +157,24 @@ std::optional<std::pair<double, double>> VectorRouteChecker::end_bearings_deg(co
 std::vector<std::pair<bool, std::vector<std::array<double, 2>>>> VectorRouteChecker::direction_runs(
     const std::string& geojson_path) {
     std::vector<std::pair<bool, std::vector<std::array<double, 2>>>> runs;
-    std::unique_ptr<GDALDataset, Closer> ds(GDALDataset::Open(geojson_path.c_str(), GDAL_OF_VECTOR));
+    std::unique_ptr<GDALDataset, Closer> ds(
+        GDALDataset::Open(geojson_path.c_str(), GDAL_OF_VECTOR));
     if (!ds) return runs;
     std::vector<std::pair<int, std::pair<bool, std::vector<std::array<double, 2>>>>> segs;
     for (auto& f : *ds->GetLayer(0)) {
         const OGRGeometry* g = f->GetGeometryRef();
-        if (tag(*f, "role") != "segment" || g == nullptr || wkbFlatten(g->getGeometryType()) != wkbLineString)
+        if (tag(*f, "role") != "segment" || g == nullptr ||
+            wkbFlatten(g->getGeometryType()) != wkbLineString)
             continue;
         std::vector<std::array<double, 2>> pts;
         const auto* line = g->toLineString();
-        for (int i = 0; i < line->getNumPoints(); ++i) pts.push_back({line->getX(i), line->getY(i)});
-        segs.push_back({f->GetFieldAsInteger("index"), {tag(*f, "direction") == "reverse", std::move(pts)}});
+        for (int i = 0; i < line->getNumPoints(); ++i)
+            pts.push_back({line->getX(i), line->getY(i)});
+        segs.push_back(
+            {f->GetFieldAsInteger("index"), {tag(*f, "direction") == "reverse", std::move(pts)}});
     }
-    std::sort(segs.begin(), segs.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::sort(segs.begin(), segs.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
     for (auto& [index, seg] : segs) {
         if (runs.empty() || runs.back().first != seg.first) {
             runs.push_back(std::move(seg));
@@ -181,7 +195,8 @@ std::string VectorRouteChecker::check(const std::string& geojson_path, double cl
                                       double tolerance_m, double start_lon, double start_lat,
                                       double goal_lon, double goal_lat, double end_tolerance_m,
                                       double max_curvature) const {
-    std::unique_ptr<GDALDataset, Closer> ds(GDALDataset::Open(geojson_path.c_str(), GDAL_OF_VECTOR));
+    std::unique_ptr<GDALDataset, Closer> ds(
+        GDALDataset::Open(geojson_path.c_str(), GDAL_OF_VECTOR));
     if (!ds) return geojson_path + ": cannot be read";
     std::unique_ptr<OGRGeometry> route;
     for (auto& f : *ds->GetLayer(0)) {
@@ -190,7 +205,8 @@ std::string VectorRouteChecker::check(const std::string& geojson_path, double cl
             break;
         }
     }
-    if (!route || wkbFlatten(route->getGeometryType()) != wkbLineString) return geojson_path + ": no route LineString";
+    if (!route || wkbFlatten(route->getGeometryType()) != wkbLineString)
+        return geojson_path + ": no route LineString";
     const auto* line = route->toLineString();
     std::ostringstream why;
     const OGRPoint s = impl_->point(start_lon, start_lat);
@@ -231,8 +247,8 @@ std::string VectorRouteChecker::check(const std::string& geojson_path, double cl
     const double need = clearance_m - tolerance_m;
     for (std::size_t i = 0; i < impl_->obstacles.size(); ++i) {
         const auto& e = impl_->envelopes[i];
-        if (e.MaxX < re.MinX - clearance_m || e.MinX > re.MaxX + clearance_m || e.MaxY < re.MinY - clearance_m ||
-            e.MinY > re.MaxY + clearance_m)
+        if (e.MaxX < re.MinX - clearance_m || e.MinX > re.MaxX + clearance_m ||
+            e.MaxY < re.MinY - clearance_m || e.MinY > re.MaxY + clearance_m)
             continue;
         const double d = line->Distance(impl_->obstacles[i].get());
         if (d < need) {

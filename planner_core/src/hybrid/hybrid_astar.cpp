@@ -21,12 +21,18 @@ using kinematics::Pose2;
 
 std::string_view to_string(HybridStatus s) {
     switch (s) {
-        case HybridStatus::found: return "found";
-        case HybridStatus::start_blocked: return "start_blocked";
-        case HybridStatus::goal_blocked: return "goal_blocked";
-        case HybridStatus::no_path: return "no_path";
-        case HybridStatus::limit: return "limit";
-        case HybridStatus::cancelled: return "cancelled";
+        case HybridStatus::found:
+            return "found";
+        case HybridStatus::start_blocked:
+            return "start_blocked";
+        case HybridStatus::goal_blocked:
+            return "goal_blocked";
+        case HybridStatus::no_path:
+            return "no_path";
+        case HybridStatus::limit:
+            return "limit";
+        case HybridStatus::cancelled:
+            return "cancelled";
     }
     return "?";
 }
@@ -63,14 +69,16 @@ struct WorseEntry {
 };
 
 class Search {
-public:
+  public:
     Search(const HybridRequest& req, const HybridParams& params)
         : req_(req), params_(params), grid_(*req.grid) {}
 
     HybridResult run();
 
-private:
-    bool free_at(double x, double y) const { return local::clears(grid_.distance_at(x, y), clearance_); }
+  private:
+    bool free_at(double x, double y) const {
+        return local::clears(grid_.distance_at(x, y), clearance_);
+    }
     std::uint64_t key_of(const Pose2& p) const;
     int cell_of(double x, double y) const;
     double heuristic(const Pose2& p) const;
@@ -91,8 +99,9 @@ private:
     double rho_ = 0.0;
     double kappa_max_ = 0.0;
     double step_ = 0.0;
-    double shot_berth_m_ = 0.0;   ///< analytic curves keep at least this distance (0: clearance only)
-    double res_ = 0.0;            ///< closed-set cell side
+    double shot_berth_m_ =
+        0.0;            ///< analytic curves keep at least this distance (0: clearance only)
+    double res_ = 0.0;  ///< closed-set cell side
     std::uint64_t res_width_ = 1;  ///< closed-set cells per row
     double bin_rad_ = 0.0;
     bool reverse_ = false;
@@ -170,7 +179,8 @@ bool Search::curve_free(const Curve& c) const {
     // asked for, as far as the two end poses allow (else it would hug what the search avoids).
     return c.valid && c.visit(0.1 * grid_.cell_m, [&](const PathPoint& p) {
         if (!free_at(p.x_m, p.y_m)) return false;
-        return !(shot_berth_m_ > 0.0) || static_cast<double>(grid_.distance_at(p.x_m, p.y_m)) >= shot_berth_m_;
+        return !(shot_berth_m_ > 0.0) ||
+               static_cast<double>(grid_.distance_at(p.x_m, p.y_m)) >= shot_berth_m_;
     });
 }
 
@@ -208,7 +218,8 @@ void Search::reconstruct(int node, const Curve* tail, HybridResult& r) const {
         for (int i = 1; i <= n; ++i) {
             // The last point is the stored node pose itself (the exact start of the next piece).
             const Pose2 q = i == n ? to.pose : kinematics::advance(from.pose, to.kappa, s * i / n);
-            r.path.push_back({q.x_m, q.y_m, kinematics::wrap_angle(q.theta_rad), to.kappa, to.dir < 0});
+            r.path.push_back(
+                {q.x_m, q.y_m, kinematics::wrap_angle(q.theta_rad), to.kappa, to.dir < 0});
         }
         r.length_m += step_;
     }
@@ -249,8 +260,9 @@ HybridResult Search::run() {
         return std::move(r);
     };
     if (!(rho_ > 0.0) || !std::isfinite(rho_))
-        return finish(HybridStatus::no_path,
-                      "hybrid A* needs a minimum turning radius > 0 (this vehicle turns on the spot)");
+        return finish(
+            HybridStatus::no_path,
+            "hybrid A* needs a minimum turning radius > 0 (this vehicle turns on the spot)");
     kappa_max_ = 1.0 / rho_;
     bin_rad_ = kTwoPi / bins;
     res_ = params_.xy_resolution_m > 0.0 ? params_.xy_resolution_m : std::max(grid_.cell_m, 0.5);
@@ -262,9 +274,11 @@ HybridResult Search::run() {
     if (params_.proximity_m > clearance_ && req_.berth_m > clearance_)
         shot_berth_m_ = std::min(params_.proximity_m, req_.berth_m) - 1e-6;
     if (!free_at(start.x_m, start.y_m))
-        return finish(HybridStatus::start_blocked, "start is outside the grid or closer than the clearance to an obstacle");
+        return finish(HybridStatus::start_blocked,
+                      "start is outside the grid or closer than the clearance to an obstacle");
     if (!free_at(goal.x_m, goal.y_m))
-        return finish(HybridStatus::goal_blocked, "goal is outside the grid or closer than the clearance to an obstacle");
+        return finish(HybridStatus::goal_blocked,
+                      "goal is outside the grid or closer than the clearance to an obstacle");
 
     if (std::hypot(goal.x_m - start.x_m, goal.y_m - start.y_m) < 1e-9 &&
         std::abs(kinematics::wrap_angle(goal.theta_rad - start.theta_rad)) < 1e-9) {
@@ -286,7 +300,8 @@ HybridResult Search::run() {
     holo_ = detail::holonomic_distances(grid_, clearance_, cell_of(goal.x_m, goal.y_m));
     const double h0 = heuristic(start);
     if (!std::isfinite(h0))
-        return finish(HybridStatus::no_path, "start and goal are not connected through cells with the clearance");
+        return finish(HybridStatus::no_path,
+                      "start and goal are not connected through cells with the clearance");
 
     // Curvatures: evenly spaced, straight in the middle; directions: forwards, then backwards.
     std::vector<double> kappas;
@@ -317,7 +332,9 @@ HybridResult Search::run() {
         ++r.expansions;
         if ((r.expansions & 63u) == 0 && limits_hit(r)) return finish(r.status, r.message);
         if (r.expansions > params_.max_expansions)
-            return finish(HybridStatus::limit, "expansion limit of " + std::to_string(params_.max_expansions) + " reached");
+            return finish(
+                HybridStatus::limit,
+                "expansion limit of " + std::to_string(params_.max_expansions) + " reached");
 
         if (std::hypot(goal.x_m - cur.pose.x_m, goal.y_m - cur.pose.y_m) < 1e-9 &&
             std::abs(kinematics::wrap_angle(goal.theta_rad - cur.pose.theta_rad)) < 1e-9) {
@@ -345,7 +362,9 @@ HybridResult Search::run() {
                 if (k == kNoKey || k == cur_key) continue;
                 double cost = step_ * (dir < 0 ? params_.reverse_penalty : 1.0);
                 double factor = 1.0 + params_.steer_penalty * std::abs(kappa) / kappa_max_;
-                if (cur.dir != 0) factor += params_.steer_change_penalty * std::abs(kappa - cur.kappa) / kappa_max_;
+                if (cur.dir != 0)
+                    factor +=
+                        params_.steer_change_penalty * std::abs(kappa - cur.kappa) / kappa_max_;
                 cost *= factor;
                 if (params_.proximity_m > clearance_) {
                     const double d = static_cast<double>(grid_.distance_at(end.x_m, end.y_m));
@@ -375,7 +394,8 @@ HybridResult Search::run() {
             }
         }
     }
-    return finish(HybridStatus::no_path, "every reachable state was expanded without reaching the goal");
+    return finish(HybridStatus::no_path,
+                  "every reachable state was expanded without reaching the goal");
 }
 
 }  // namespace
@@ -384,9 +404,12 @@ HybridResult hybrid_astar(const HybridRequest& request, const HybridParams& para
     if (request.grid == nullptr) throw std::invalid_argument("hybrid_astar: request.grid is null");
     const local::LocalGrid& g = *request.grid;
     if (g.width <= 0 || g.height <= 0 || !(g.cell_m > 0.0) ||
-        g.distance_m.size() != static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height))
-        throw std::invalid_argument("hybrid_astar: the grid has no distance field of width x height cells");
-    if (params.heading_bins < 8) throw std::invalid_argument("hybrid_astar: heading_bins must be >= 8");
+        g.distance_m.size() !=
+            static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height))
+        throw std::invalid_argument(
+            "hybrid_astar: the grid has no distance field of width x height cells");
+    if (params.heading_bins < 8)
+        throw std::invalid_argument("hybrid_astar: heading_bins must be >= 8");
     if (params.steer_levels < 3 || params.steer_levels % 2 == 0)
         throw std::invalid_argument("hybrid_astar: steer_levels must be odd and >= 3");
     if (params.step_m < 0.0 || !std::isfinite(params.step_m))

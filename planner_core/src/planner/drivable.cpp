@@ -20,7 +20,9 @@ using route::SegmentKind;
 
 namespace {
 
-double dist(const XY& a, const XY& b) { return std::hypot(b.x - a.x, b.y - a.y); }
+double dist(const XY& a, const XY& b) {
+    return std::hypot(b.x - a.x, b.y - a.y);
+}
 
 /// The route as one polyline with the kind of the segment leaving each point.
 struct Tagged {
@@ -78,7 +80,8 @@ double wrap(double a) {
     return a;
 }
 
-bool clear_polyline(const search::OccupancyGrid& grid, const geo::GridSpec& spec, const std::vector<XY>& pts_m) {
+bool clear_polyline(const search::OccupancyGrid& grid, const geo::GridSpec& spec,
+                    const std::vector<XY>& pts_m) {
     for (std::size_t i = 0; i + 1 < pts_m.size(); ++i) {
         const XY a = spec.planning_to_grid(pts_m[i].x, pts_m[i].y);
         const XY b = spec.planning_to_grid(pts_m[i + 1].x, pts_m[i + 1].y);
@@ -88,7 +91,8 @@ bool clear_polyline(const search::OccupancyGrid& grid, const geo::GridSpec& spec
 }
 
 /// Whether every point of the polyline, sampled every tenth of a cell, lies in a free cell.
-bool clear_points(const search::OccupancyGrid& grid, const geo::GridSpec& spec, const std::vector<XY>& pts_m) {
+bool clear_points(const search::OccupancyGrid& grid, const geo::GridSpec& spec,
+                  const std::vector<XY>& pts_m) {
     const double step = 0.1 * spec.cell_size_m;
     for (std::size_t i = 0; i + 1 < pts_m.size(); ++i) {
         const double len = dist(pts_m[i], pts_m[i + 1]);
@@ -97,7 +101,8 @@ bool clear_points(const search::OccupancyGrid& grid, const geo::GridSpec& spec, 
             const double t = static_cast<double>(k) / n;
             const XY q = spec.planning_to_grid(pts_m[i].x + t * (pts_m[i + 1].x - pts_m[i].x),
                                                pts_m[i].y + t * (pts_m[i + 1].y - pts_m[i].y));
-            if (grid.blocked(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y)))) return false;
+            if (grid.blocked(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y))))
+                return false;
         }
     }
     return true;
@@ -112,8 +117,8 @@ struct SmoothedChunk {
     bool clear = false;
 };
 
-SmoothedChunk smooth_chunk(const map::IntermediateMap& map, const std::vector<XY>& chunk, double rho,
-                           double clearance, const smoothing::SmootherParams& prm) {
+SmoothedChunk smooth_chunk(const map::IntermediateMap& map, const std::vector<XY>& chunk,
+                           double rho, double clearance, const smoothing::SmootherParams& prm) {
     double x0 = chunk[0].x, x1 = x0, y0 = chunk[0].y, y1 = y0;
     for (const auto& q : chunk) {
         x0 = std::min(x0, q.x);
@@ -155,8 +160,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     }
     Tagged t;
     for (const auto& seg : global.segments)
-        for (std::size_t i = 0; i < seg.points_m.size(); ++i)
-            t.push(seg.points_m[i], seg.kind);
+        for (std::size_t i = 0; i < seg.points_m.size(); ++i) t.push(seg.points_m[i], seg.kind);
     if (t.pts.size() < 2) {
         res.error = "route has fewer than two distinct points";
         return res;
@@ -192,7 +196,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 i = j;
                 continue;
             }
-            const int n = std::max(1, static_cast<int>(std::ceil((b - a) / p.smooth_chunk_m - 1e-9)));
+            const int n =
+                std::max(1, static_cast<int>(std::ceil((b - a) / p.smooth_chunk_m - 1e-9)));
             for (int c = 0; c < n; ++c) {
                 const double ca = a + (b - a) * c / n;
                 const double cb = c + 1 == n ? b : a + (b - a) * (c + 1) / n;
@@ -202,27 +207,32 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 chunk.push_back(t.point_at(cb));
                 bool replaced = false;
                 // A straight chunk at the comfort clearance gains nothing from smoothing.
-                const bool straight_clear = chunk.size() == 2 && p.comfort_grid != nullptr &&
-                                            line_of_sight(*p.comfort_grid, spec.planning_to_grid(chunk[0].x, chunk[0].y),
-                                                          spec.planning_to_grid(chunk[1].x, chunk[1].y));
+                const bool straight_clear =
+                    chunk.size() == 2 && p.comfort_grid != nullptr &&
+                    line_of_sight(*p.comfort_grid, spec.planning_to_grid(chunk[0].x, chunk[0].y),
+                                  spec.planning_to_grid(chunk[1].x, chunk[1].y));
                 if (!straight_clear && cb - ca > 4.0 * p.smoother.spacing_m) {
                     const auto sc = smooth_chunk(map, chunk, rho, clearance, p.smoother);
                     const auto& sr = sc.result;
                     const auto& back = sc.points_m;
-                    const bool ok = sr.cost_after < sr.cost_before && sc.clear && clear_points(grid, spec, back);
+                    const bool ok = sr.cost_after < sr.cost_before && sc.clear &&
+                                    clear_points(grid, spec, back);
                     if (trace)
-                        std::fprintf(stderr, "presmooth: %.1f m %zu pts -> %zu, maxk %.3f J %.3f->%.3f %s\n", cb - ca,
-                                     chunk.size(), back.size(), sr.max_abs_curvature, sr.cost_before, sr.cost_after,
-                                     ok ? "accepted" : "rejected");
+                        std::fprintf(
+                            stderr, "presmooth: %.1f m %zu pts -> %zu, maxk %.3f J %.3f->%.3f %s\n",
+                            cb - ca, chunk.size(), back.size(), sr.max_abs_curvature,
+                            sr.cost_before, sr.cost_after, ok ? "accepted" : "rejected");
                     if (ok) {
-                        for (std::size_t k = 0; k + 1 < back.size(); ++k) u.push(back[k], SegmentKind::smoothed);
+                        for (std::size_t k = 0; k + 1 < back.size(); ++k)
+                            u.push(back[k], SegmentKind::smoothed);
                         replaced = true;
                         ++res.stats.smoothed_stretches;
                     } else {
                         ++res.stats.smoothing_rejected;
                     }
                 }
-                if (!replaced) emit_range(ca, cb, SegmentKind::offroad);  // its end is re-pushed next
+                if (!replaced)
+                    emit_range(ca, cb, SegmentKind::offroad);  // its end is re-pushed next
             }
             i = j;
         }
@@ -238,10 +248,10 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     // the path, and (iteratively) fillets that would not fit or would collide.
     struct Piece {
         Range r;
-        int level = 0;        // how often it was extended along the path after a failure
+        int level = 0;  // how often it was extended along the path after a failure
         bool solved = false;
-        bool sized = false;   // its ends were fitted to its turn (see size_pieces)
-        std::vector<XY> pts;  // the Hybrid A* path, planning metres, when solved
+        bool sized = false;     // its ends were fitted to its turn (see size_pieces)
+        std::vector<XY> pts;    // the Hybrid A* path, planning metres, when solved
         std::vector<bool> rev;  // rev[i]: the path leaving pts[i] is driven backwards
         std::pair<int, int> slice{0, 0};
         double length_m = 0.0;
@@ -252,19 +262,25 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         return pc;
     };
     std::vector<Piece> pieces;
-    for (const auto& pc : kinematics::corner_pieces(t.pts, rho)) pieces.push_back(piece_of(pc.s_start_m, pc.s_end_m));
-    if (start_heading && std::abs(wrap(*start_heading - t.heading_at(0.0))) > p.heading_tolerance_rad) {
+    for (const auto& pc : kinematics::corner_pieces(t.pts, rho))
+        pieces.push_back(piece_of(pc.s_start_m, pc.s_end_m));
+    if (start_heading &&
+        std::abs(wrap(*start_heading - t.heading_at(0.0))) > p.heading_tolerance_rad) {
         const double dh = std::abs(wrap(*start_heading - t.heading_at(0.0)));
-        pieces.push_back(piece_of(0.0, std::min(total, rho * std::min(3.0, 1.0 + std::tan(dh / 2)))));
+        pieces.push_back(
+            piece_of(0.0, std::min(total, rho * std::min(3.0, 1.0 + std::tan(dh / 2)))));
     }
-    if (goal_heading && std::abs(wrap(*goal_heading - t.heading_at(total))) > p.heading_tolerance_rad) {
+    if (goal_heading &&
+        std::abs(wrap(*goal_heading - t.heading_at(total))) > p.heading_tolerance_rad) {
         const double dh = std::abs(wrap(*goal_heading - t.heading_at(total)));
-        pieces.push_back(piece_of(std::max(0.0, total - rho * std::min(3.0, 1.0 + std::tan(dh / 2))), total));
+        pieces.push_back(
+            piece_of(std::max(0.0, total - rho * std::min(3.0, 1.0 + std::tan(dh / 2))), total));
     }
     // Sorts and merges overlapping or touching pieces; a merged piece is solved only if it is one
     // solved piece unchanged.
     const auto merge_pieces = [&]() {
-        std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) { return x.r.a < y.r.a; });
+        std::sort(pieces.begin(), pieces.end(),
+                  [](const Piece& x, const Piece& y) { return x.r.a < y.r.a; });
         std::vector<Piece> out;
         for (auto& x : pieces) {
             if (!out.empty() && x.r.a <= out.back().r.b + 1e-9) {
@@ -307,8 +323,10 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 const auto c = kinematics::corner_at(t.pts[i - 1], t.pts[i], t.pts[i + 1], rho);
                 if (std::abs(c.alpha_rad - M_PI) < 1e-9) continue;
                 // Room: within the neighbouring vertices' halves (as the detector) and the stretch.
-                const double room_in = std::min(si - lo, (si - t.s[i - 1]) * (i - 1 == 0 ? 1.0 : 0.5));
-                const double room_out = std::min(hi - si, (t.s[i + 1] - si) * (i + 1 == t.pts.size() - 1 ? 1.0 : 0.5));
+                const double room_in =
+                    std::min(si - lo, (si - t.s[i - 1]) * (i - 1 == 0 ? 1.0 : 0.5));
+                const double room_out =
+                    std::min(hi - si, (t.s[i + 1] - si) * (i + 1 == t.pts.size() - 1 ? 1.0 : 0.5));
                 bool ok = c.tangent_m <= room_in + 1e-9 && c.tangent_m <= room_out + 1e-9;
                 Fillet f{i, {}};
                 if (ok) {
@@ -316,18 +334,21 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                     const double a0 = std::atan2(c.q1.y - c.centre.y, c.q1.x - c.centre.x);
                     const double a1 = std::atan2(c.q2.y - c.centre.y, c.q2.x - c.centre.x);
                     const double sweep = wrap(a1 - a0);
-                    const int n = std::max(2, static_cast<int>(std::ceil(std::abs(sweep) * rho / 0.25)));
+                    const int n =
+                        std::max(2, static_cast<int>(std::ceil(std::abs(sweep) * rho / 0.25)));
                     for (int k = 0; k <= n; ++k) {
                         const double a = a0 + sweep * k / n;
-                        f.arc.push_back({c.centre.x + rho * std::cos(a), c.centre.y + rho * std::sin(a)});
+                        f.arc.push_back(
+                            {c.centre.x + rho * std::cos(a), c.centre.y + rho * std::sin(a)});
                     }
                     f.arc.front() = c.q1;
                     f.arc.back() = c.q2;
                     ok = clear_polyline(grid, spec, f.arc);
                 }
                 if (!ok) {
-                    pieces.push_back(piece_of(std::max(0.0, si - std::max(c.tangent_m, 1.0 * rho)),
-                                              std::min(total, si + std::max(c.tangent_m, 1.0 * rho))));
+                    pieces.push_back(
+                        piece_of(std::max(0.0, si - std::max(c.tangent_m, 1.0 * rho)),
+                                 std::min(total, si + std::max(c.tangent_m, 1.0 * rho))));
                     changed = true;
                     continue;
                 }
@@ -423,7 +444,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 y0 = std::min(y0, cnr.y);
                 y1 = std::max(y1, cnr.y);
             }
-            const auto lg = local::cut_local_box(map, x0, y0, x1, y1, 0.0, /*border_is_obstacle=*/true);
+            const auto lg =
+                local::cut_local_box(map, x0, y0, x1, y1, 0.0, /*border_is_obstacle=*/true);
             hybrid::HybridRequest req;
             req.grid = &lg;
             const XY l1 = lg.to_local(q1);
@@ -446,21 +468,26 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 double berth = hp.proximity_m;
                 for (double sa = r.a; sa <= r.b && berth > clearance; sa += 0.1) {
                     const XY l = lg.to_local(t.point_at(sa));
-                    if (lg.contains(l.x, l.y)) berth = std::min(berth, static_cast<double>(lg.distance_at(l.x, l.y)));
+                    if (lg.contains(l.x, l.y))
+                        berth = std::min(berth, static_cast<double>(lg.distance_at(l.x, l.y)));
                 }
                 req.berth_m = berth;
             }
             const auto hr = hybrid::hybrid_astar(req, hp);
             if (trace)
-                std::fprintf(stderr, "drivable: piece [%.1f, %.1f] m of %.1f (level %d) at (%.1f, %.1f)->(%.1f, %.1f) slice %dx%d: %s len %.1f %zu exp %.3f s %s\n",
+                std::fprintf(stderr,
+                             "drivable: piece [%.1f, %.1f] m of %.1f (level %d) at (%.1f, "
+                             "%.1f)->(%.1f, %.1f) slice %dx%d: %s len %.1f %zu exp %.3f s %s\n",
                              r.a, r.b, total, pc.level, q1.x, q1.y, q2.x, q2.y, lg.width, lg.height,
-                             std::string(hybrid::to_string(hr.status)).c_str(), hr.length_m, hr.expansions, hr.seconds, hr.message.c_str());
+                             std::string(hybrid::to_string(hr.status)).c_str(), hr.length_m,
+                             hr.expansions, hr.seconds, hr.message.c_str());
             if (hr.status == hybrid::HybridStatus::cancelled) {
                 why = "cancelled";
                 return false;
             }
             if (hr.status != hybrid::HybridStatus::found) {
-                why = std::string(hybrid::to_string(hr.status)) + (hr.message.empty() ? "" : ": " + hr.message);
+                why = std::string(hybrid::to_string(hr.status)) +
+                      (hr.message.empty() ? "" : ": " + hr.message);
                 // The slice is regrown (paper) when the search ran out of states in it.
                 // A search stopped by its limit would not do better in a larger slice either.
                 if (hr.status == hybrid::HybridStatus::limit) return false;
@@ -472,9 +499,11 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             if (pc.level < p.detour_levels) {
                 const kinematics::Pose2 a{q1.x, q1.y, h1};
                 const kinematics::Pose2 b{q2.x, q2.y, h2};
-                const double shortest = p.vehicle.reverse ? kinematics::reeds_shepp_length(a, b, rho)
-                                                          : kinematics::dubins_length(a, b, rho);
-                if (hr.length_m > shortest + std::max(p.detour_min_m, p.detour_fraction * (r.b - r.a))) {
+                const double shortest = p.vehicle.reverse
+                                            ? kinematics::reeds_shepp_length(a, b, rho)
+                                            : kinematics::dubins_length(a, b, rho);
+                if (hr.length_m >
+                    shortest + std::max(p.detour_min_m, p.detour_fraction * (r.b - r.a))) {
                     why = "detour";
                     return false;
                 }
@@ -508,9 +537,11 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                     for (std::size_t k = 0; k < pc.pts.size(); ++k) {
                         const XY g = spec.planning_to_grid(pc.pts[k].x, pc.pts[k].y);
                         const XY l = lg.to_local(pc.pts[k]);
-                        if (grid.blocked(static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))))
-                            std::fprintf(stderr, "  blocked point %zu/%zu (%.2f, %.2f) local dist %.3f\n", k, pc.pts.size(),
-                                         pc.pts[k].x, pc.pts[k].y, lg.distance_at(l.x, l.y));
+                        if (grid.blocked(static_cast<int>(std::floor(g.x)),
+                                         static_cast<int>(std::floor(g.y))))
+                            std::fprintf(
+                                stderr, "  blocked point %zu/%zu (%.2f, %.2f) local dist %.3f\n", k,
+                                pc.pts.size(), pc.pts[k].x, pc.pts[k].y, lg.distance_at(l.x, l.y));
                     }
                 }
                 why = "Hybrid A* path enters a cell blocked in the clearance grid";
@@ -553,7 +584,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 a = mid + 0.5e-6;
             }
             out.push_back(piece_of(a, pc.r.b));
-            for (std::size_t k = first; k < out.size(); ++k) out[k].sized = true;  // no re-growing into each other
+            for (std::size_t k = first; k < out.size(); ++k)
+                out[k].sized = true;  // no re-growing into each other
         }
         pieces = std::move(out);
     };
@@ -579,8 +611,10 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 budget.elapsed_s() >= p.time_limit_s) {
                 char buf[160];
                 const XY q = t.point_at(0.5 * (pc.r.a + pc.r.b));
-                std::snprintf(buf, sizeof buf,
-                              "no kinematically feasible path for the corner at (x %.1f m, y %.1f m)", q.x, q.y);
+                std::snprintf(
+                    buf, sizeof buf,
+                    "no kinematically feasible path for the corner at (x %.1f m, y %.1f m)", q.x,
+                    q.y);
                 res.error = buf + (why.empty() ? std::string() : " (" + why + ")");
                 res.stats.corner_s = corner_s;
                 res.stats.hybrid_s = hybrid_s + sw.elapsed_s();
@@ -631,7 +665,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     };
     for (const auto& s : pieces) {  // sorted, disjoint, all solved
         emit_stretch(cursor, s.r.a);
-        if (!flat.empty() && dist(flat.back().p, s.pts.front()) < 1e-9) flat.back().kind = SegmentKind::hybrid_astar;
+        if (!flat.empty() && dist(flat.back().p, s.pts.front()) < 1e-9)
+            flat.back().kind = SegmentKind::hybrid_astar;
         for (std::size_t k = 0; k < s.pts.size(); ++k) {
             add_points(flat, s.pts[k], SegmentKind::hybrid_astar);
             flat.back().reverse = s.rev[k];
@@ -643,7 +678,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     emit_stretch(cursor, total);
 
     // 4. Smoothing of the stretches between Hybrid A* pieces, in chunks of at most smooth_chunk_m,
-    // each with fixed ends and end headings; a chunk is replaced only when the smoother verified it.
+    // each with fixed ends and end headings; a chunk is replaced only when the smoother verified
+    // it.
     if (p.smooth && flat.size() > 3) {
         std::vector<FlatPoint> out;
         std::size_t i = 0;
@@ -656,7 +692,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             // A run of non-Hybrid segments from i, cut at smooth_chunk_m.
             std::size_t j = i;
             double run = 0.0;
-            while (j + 1 < flat.size() && flat[j].kind != SegmentKind::hybrid_astar && run < p.smooth_chunk_m) {
+            while (j + 1 < flat.size() && flat[j].kind != SegmentKind::hybrid_astar &&
+                   run < p.smooth_chunk_m) {
                 run += dist(flat[j].p, flat[j + 1].p);
                 ++j;
             }
@@ -676,9 +713,12 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 const auto sc = smooth_chunk(map, chunk, rho, clearance, p.smoother);
                 const auto& sr = sc.result;
                 if (trace)
-                    std::fprintf(stderr, "smooth: %zu pts %.1f m feasible %d maxk %.3f (max %.3f) clear %.2f J %.3f->%.3f it %d\n",
-                                 chunk.size(), run, sr.feasible ? 1 : 0, sr.max_abs_curvature, 1.0 / rho,
-                                 sr.min_clearance_m, sr.cost_before, sr.cost_after, sr.iterations);
+                    std::fprintf(stderr,
+                                 "smooth: %zu pts %.1f m feasible %d maxk %.3f (max %.3f) clear "
+                                 "%.2f J %.3f->%.3f it %d\n",
+                                 chunk.size(), run, sr.feasible ? 1 : 0, sr.max_abs_curvature,
+                                 1.0 / rho, sr.min_clearance_m, sr.cost_before, sr.cost_after,
+                                 sr.iterations);
                 if (sr.feasible) {
                     const auto& back = sc.points_m;
                     // The joins with the unsmoothed neighbours must not turn sharper than the
@@ -687,13 +727,17 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                         const double l1 = dist(a, b);
                         const double l2 = dist(b, c);
                         if (l1 < 1e-9 || l2 < 1e-9) return true;
-                        const double turn = std::abs(wrap(std::atan2(c.y - b.y, c.x - b.x) - std::atan2(b.y - a.y, b.x - a.x)));
+                        const double turn = std::abs(wrap(std::atan2(c.y - b.y, c.x - b.x) -
+                                                          std::atan2(b.y - a.y, b.x - a.x)));
                         return turn <= 0.5 * (l1 + l2) / rho + 1e-9;
                     };
-                    const bool joins = back.size() >= 2 && (i == 0 || join_ok(flat[i - 1].p, back[0], back[1])) &&
-                                       (j + 1 >= flat.size() || join_ok(back[back.size() - 2], back.back(), flat[j + 1].p));
+                    const bool joins = back.size() >= 2 &&
+                                       (i == 0 || join_ok(flat[i - 1].p, back[0], back[1])) &&
+                                       (j + 1 >= flat.size() ||
+                                        join_ok(back[back.size() - 2], back.back(), flat[j + 1].p));
                     if (joins && clear_points(grid, spec, back)) {
-                        for (std::size_t k = 0; k + 1 < back.size(); ++k) out.push_back({back[k], SegmentKind::smoothed, false});
+                        for (std::size_t k = 0; k + 1 < back.size(); ++k)
+                            out.push_back({back[k], SegmentKind::smoothed, false});
                         replaced = true;
                         ++res.stats.smoothed_stretches;
                     }
@@ -714,7 +758,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     if (flat.size() > 2) {
         std::vector<FlatPoint> kept{flat.front()};
         for (std::size_t i = 1; i + 1 < flat.size(); ++i)
-            if (dist(kept.back().p, flat[i].p) >= 0.02 || flat[i].reverse != kept.back().reverse) kept.push_back(flat[i]);
+            if (dist(kept.back().p, flat[i].p) >= 0.02 || flat[i].reverse != kept.back().reverse)
+                kept.push_back(flat[i]);
         if (kept.size() > 1 && dist(kept.back().p, flat.back().p) < 0.02) kept.pop_back();
         kept.push_back(flat.back());
         flat = std::move(kept);
@@ -723,7 +768,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     route::Route out;
     for (std::size_t i = 0; i + 1 < flat.size(); ++i) {
         const SegmentKind k = flat[i].kind;
-        if (out.segments.empty() || out.segments.back().kind != k || out.segments.back().reverse != flat[i].reverse) {
+        if (out.segments.empty() || out.segments.back().kind != k ||
+            out.segments.back().reverse != flat[i].reverse) {
             route::Segment seg;
             seg.kind = k;
             seg.reverse = flat[i].reverse;
@@ -741,7 +787,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             const auto mm = route::measure(one, map, 0.2);
             if (mm.mod_m < 1.6)
                 std::fprintf(stderr, "segment %s at %.1f m, %.1f m long: MOD %.2f\n",
-                             std::string(route::to_string(seg.kind)).c_str(), s0, seg.length_m(), mm.mod_m);
+                             std::string(route::to_string(seg.kind)).c_str(), s0, seg.length_m(),
+                             mm.mod_m);
             s0 += seg.length_m();
         }
     }

@@ -16,8 +16,8 @@ bool line_of_sight(const search::OccupancyGrid& grid, const geo::XY& a, const ge
     return clear;
 }
 
-std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points, const search::OccupancyGrid& grid,
-                                   std::size_t max_lookahead) {
+std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points,
+                                   const search::OccupancyGrid& grid, std::size_t max_lookahead) {
     if (points.size() <= 2) return points;
     std::vector<geo::XY> out{points.front()};
     std::size_t i = 0;
@@ -34,8 +34,8 @@ std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points, const sea
     return out;
 }
 
-std::vector<geo::XY> tighten_path(std::vector<geo::XY> pts, const search::OccupancyGrid& grid, int passes,
-                                   double min_cut_cells) {
+std::vector<geo::XY> tighten_path(std::vector<geo::XY> pts, const search::OccupancyGrid& grid,
+                                  int passes, double min_cut_cells) {
     const auto lerp = [](const geo::XY& a, const geo::XY& b, double t) {
         return geo::XY{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
     };
@@ -52,7 +52,8 @@ std::vector<geo::XY> tighten_path(std::vector<geo::XY> pts, const search::Occupa
             }
             // Cut the corner at b: p on b->a, q on b->c at the same fraction t <= 1/2 (the
             // neighbours' cuts keep the other halves), as far as the segment p-q stays clear.
-            const double shorter = std::min(std::hypot(a.x - b.x, a.y - b.y), std::hypot(c.x - b.x, c.y - b.y));
+            const double shorter =
+                std::min(std::hypot(a.x - b.x, a.y - b.y), std::hypot(c.x - b.x, c.y - b.y));
             double lo = 0.0;
             double hi = 0.5;
             if (!line_of_sight(grid, lerp(b, a, hi), lerp(b, c, hi))) {

@@ -55,7 +55,8 @@ std::vector<double> route_curvatures(const Route& route, double step_m) {
     return k;
 }
 
-RouteMetrics measure(const Route& route, const map::IntermediateMap& map, double step_m, double mod_cap_m) {
+RouteMetrics measure(const Route& route, const map::IntermediateMap& map, double step_m,
+                     double mod_cap_m) {
     RouteMetrics m;
     m.length_m = route.length_m();
     m.cusps = route.cusps();
@@ -74,7 +75,8 @@ RouteMetrics measure(const Route& route, const map::IntermediateMap& map, double
     // MOD: windows of up to 200 m of route, each with an exact distance field.
     m.mod_m = mod_cap_m;
     const auto dense = resample(route.polyline_m(), std::min(step_m, map.cell_size_m()));
-    const std::size_t chunk = static_cast<std::size_t>(200.0 / std::min(step_m, map.cell_size_m())) + 1;
+    const std::size_t chunk =
+        static_cast<std::size_t>(200.0 / std::min(step_m, map.cell_size_m())) + 1;
     for (std::size_t s = 0; s < dense.size(); s += chunk) {
         const std::size_t e = std::min(dense.size(), s + chunk);
         double x0 = dense[s].x, x1 = x0, y0 = dense[s].y, y1 = y0;

@@ -65,7 +65,8 @@ std::vector<std::vector<geo::XY>> Route::direction_runs_m() const {
 
 int Route::cusps() const {
     int n = 0;
-    for (std::size_t i = 1; i < segments.size(); ++i) n += segments[i].reverse != segments[i - 1].reverse ? 1 : 0;
+    for (std::size_t i = 1; i < segments.size(); ++i)
+        n += segments[i].reverse != segments[i - 1].reverse ? 1 : 0;
     return n;
 }
 
