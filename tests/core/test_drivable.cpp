@@ -198,6 +198,33 @@ TEST(Drivable, EndHeadingsAreMet) {
     EXPECT_LE(diff(e, h1), 5.0 * std::numbers::pi / 180.0);
 }
 
+// A start bearing across a 13 m wide corridor whose centreline the path follows, 6.5 m from
+// either wall: the manoeuvre that lines the vehicle up keeps the berth the path kept (up to the
+// 2 m proximity distance).
+TEST(Drivable, EndManoeuvreKeepsTheBerthOfThePath) {
+    IntermediateMap m = open_map(120.0, 60.0, 0.2);
+    const auto& g = m.grid();
+    for (int r = 0; r < g.height; ++r)
+        for (int c = 0; c < g.width; ++c) {
+            const XY q = g.grid_to_planning(c + 0.5, r + 0.5);
+            if (std::abs(q.y - 30.0) > 6.5) m.mutable_cells()[m.index(c, r)] = static_cast<std::uint8_t>(CellClass::obstacle);
+        }
+    const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
+    const XY start{20.0, 30.0};
+    const XY goal{100.0, 30.0};
+    DrivableParams p;
+    p.clearance_m = 1.2;
+    p.hybrid.proximity_m = 2.0;
+    const double rho = p.vehicle.min_turning_radius_m();
+    const auto mod_of = [&](const DrivableParams& prm) {
+        const auto res = make_drivable(polyline({start, goal}), m, grid, -std::numbers::pi / 2, 0.0, prm);
+        EXPECT_TRUE(res.ok) << res.error;
+        expect_drivable(res.route, m, grid, start, goal, rho);
+        return offroad::route::measure(res.route, m, 0.2).mod_m;
+    };
+    EXPECT_GE(mod_of(p), 2.0 - p.hard_berth_margin_m - 0.2);  // within a cell of the berth
+}
+
 }  // namespace
 
 namespace {

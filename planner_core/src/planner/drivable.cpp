@@ -473,7 +473,22 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 }
                 req.berth_m = berth;
             }
-            const auto hr = hybrid::hybrid_astar(req, hp);
+            // First try of a piece whose stretch kept a berth: that berth as a hard clearance (a
+            // short search), so the new path keeps what the global route kept; then the berth as
+            // a preference only.
+            hybrid::HybridResult hr;
+            if (pc.level == 0 && attempt == 0 && req.berth_m > clearance + p.hard_berth_margin_m) {
+                auto hard = req;
+                hard.clearance_m = req.berth_m - p.hard_berth_margin_m;
+                auto hhp = hp;
+                hhp.max_expansions = std::max<std::size_t>(1, p.piece_expansions / 4);
+                hr = hybrid::hybrid_astar(hard, hhp);
+                if (trace)
+                    std::fprintf(stderr, "drivable: hard berth %.2f m: %s %zu exp\n",
+                                 hard.clearance_m,
+                                 std::string(hybrid::to_string(hr.status)).c_str(), hr.expansions);
+            }
+            if (hr.status != hybrid::HybridStatus::found) hr = hybrid::hybrid_astar(req, hp);
             if (trace)
                 std::fprintf(stderr,
                              "drivable: piece [%.1f, %.1f] m of %.1f (level %d) at (%.1f, "

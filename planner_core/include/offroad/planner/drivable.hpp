@@ -50,6 +50,10 @@ struct DrivableParams {
     /// extension (overrides hybrid.max_expansions; deterministic, unlike a time allowance).
     /// 5000..200000: lower = quicker extension of hard pieces.
     std::size_t piece_expansions = 25000;
+    /// [0.1 m] a piece's first search keeps, as a hard clearance, the berth its stretch of path
+    /// kept (up to hybrid.proximity_m) less this margin, when that exceeds the clearance by more
+    /// than the margin; a short search (piece_expansions / 4), then the normal one. 0.05..0.5 m.
+    double hard_berth_margin_m = 0.1;
     double time_limit_s = 4.0;         ///< [4] wall-clock budget of all Hybrid A* searches of a route (safety net)
     double smooth_chunk_m = 60.0;      ///< [60] smoothing works on chunks of at most this length (20..150 m)
     double heading_tolerance_rad = 0.017;  ///< [1 deg] end bearings closer than this need no piece
