@@ -267,6 +267,14 @@ int run_plan(const PlanOptions& o) {
                 first = false;
             }
             std::printf(")\n");
+            const double rho = params.drivable_params.vehicle.min_turning_radius_m();
+            char limit[48] = "none: turns on the spot";
+            if (rho > 0.0) std::snprintf(limit, sizeof limit, "1/rho_min %.3f 1/m", 1.0 / rho);
+            std::printf("quality   max |curvature| %.3f 1/m at 1 m steps (vehicle: %s), CSD %.3f 1/m, "
+                        "min obstacle distance %.2f m",
+                        r.metrics.max_abs_curvature, limit, r.metrics.csd, r.metrics.mod_m);
+            if (r.metrics.cusps > 0) std::printf(", %d stops to change direction", r.metrics.cusps);
+            std::printf("%s\n", params.drivable ? "" : " (global route only)");
             std::printf("times (s)  map_build %.3f", map_build_s);
             for (const auto& [stage, s] : r.times.stages()) std::printf("  %s %.3f", stage.c_str(), s);
             std::printf("\nexpanded  %zu\npeak RSS  %.1f MB\n", r.expanded, common::peak_rss_mb());
