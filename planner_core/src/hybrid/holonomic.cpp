@@ -1,34 +1,46 @@
 #include "holonomic.hpp"
 
 #include <cmath>
-#include <cstdint>
-#include <functional>
 #include <limits>
-#include <queue>
-#include <utility>
 
 namespace offroad::hybrid::detail {
 
-std::vector<float> holonomic_distances(const local::LocalGrid& grid, double clearance_m, int goal_cell) {
-    const int w = grid.width;
-    const int h = grid.height;
-    const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    constexpr float kInf = std::numeric_limits<float>::infinity();
-    std::vector<float> dist(n, kInf);
-    if (goal_cell < 0 || static_cast<std::size_t>(goal_cell) >= n) return dist;
-    const auto free = [&](std::size_t k) { return local::clears(grid.distance_m[k], clearance_m); };
-    if (!free(static_cast<std::size_t>(goal_cell))) return dist;
+namespace {
+constexpr float kInf = std::numeric_limits<float>::infinity();
+}
 
-    const float straight = static_cast<float>(grid.cell_m);
-    const float diagonal = static_cast<float>(grid.cell_m * std::sqrt(2.0));
-    using Entry = std::pair<float, int>;  // (distance, cell); ties by cell index: deterministic
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    dist[static_cast<std::size_t>(goal_cell)] = 0.0f;
-    open.push({0.0f, goal_cell});
-    while (!open.empty()) {
-        const auto [d, c] = open.top();
-        open.pop();
-        if (d > dist[static_cast<std::size_t>(c)]) continue;
+HolonomicField::HolonomicField(const local::LocalGrid& grid, double clearance_m, int goal_cell)
+    : grid_(&grid), clearance_m_(clearance_m) {
+    const std::size_t n =
+        static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
+    dist_.assign(n, kInf);
+    done_.assign(n, 0);
+    if (goal_cell < 0 || static_cast<std::size_t>(goal_cell) >= n) return;
+    if (!free(static_cast<std::size_t>(goal_cell))) return;
+    dist_[static_cast<std::size_t>(goal_cell)] = 0.0f;
+    open_.push({0.0f, goal_cell});
+}
+
+bool HolonomicField::free(std::size_t k) const {
+    return local::clears(grid_->distance_m[k], clearance_m_);
+}
+
+float HolonomicField::at(int cell) {
+    if (grid_ == nullptr || cell < 0 || static_cast<std::size_t>(cell) >= dist_.size()) return kInf;
+    const auto target = static_cast<std::size_t>(cell);
+    if (done_[target] != 0) return dist_[target];
+    if (!free(target)) return kInf;
+    const int w = grid_->width;
+    const int h = grid_->height;
+    const float straight = static_cast<float>(grid_->cell_m);
+    const float diagonal = static_cast<float>(grid_->cell_m * std::sqrt(2.0));
+    while (!open_.empty() && done_[target] == 0) {
+        const auto [d, c] = open_.top();
+        open_.pop();
+        const auto ck = static_cast<std::size_t>(c);
+        if (done_[ck] != 0 || d > dist_[ck]) continue;
+        done_[ck] = 1;
+        ++settled_;
         const int i = c % w;
         const int j = c / w;
         for (int dj = -1; dj <= 1; ++dj) {
@@ -38,17 +50,18 @@ std::vector<float> holonomic_distances(const local::LocalGrid& grid, double clea
                 if (di == 0 && dj == 0) continue;
                 const int ni = i + di;
                 if (ni < 0 || ni >= w) continue;
-                const std::size_t k = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) + static_cast<std::size_t>(ni);
-                if (!free(k)) continue;
+                const std::size_t k = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
+                                      static_cast<std::size_t>(ni);
+                if (done_[k] != 0 || !free(k)) continue;
                 const float nd = d + ((di != 0 && dj != 0) ? diagonal : straight);
-                if (nd < dist[k]) {
-                    dist[k] = nd;
-                    open.push({nd, static_cast<int>(k)});
+                if (nd < dist_[k]) {
+                    dist_[k] = nd;
+                    open_.push({nd, static_cast<int>(k)});
                 }
             }
         }
     }
-    return dist;
+    return done_[target] != 0 ? dist_[target] : kInf;
 }
 
 }  // namespace offroad::hybrid::detail

@@ -1,16 +1,42 @@
 #pragma once
-// Private to hybrid A*: the holonomic-with-obstacles heuristic (2-D Dijkstra on a LocalGrid).
+// Private to hybrid A*: the holonomic-with-obstacles heuristic (2-D Dijkstra on a LocalGrid,
+// computed lazily: only as far from the goal as the search asks).
 
+#include <cstdint>
+#include <functional>
+#include <queue>
+#include <utility>
 #include <vector>
 
 #include "offroad/local/local_grid.hpp"
 
 namespace offroad::hybrid::detail {
 
-/// Shortest 8-connected path length in metres from every cell to `goal_cell` (index j * width + i)
+/// Shortest 8-connected path length in metres from a cell to `goal_cell` (index j * width + i)
 /// over the cells with distance_m > clearance_m (diagonal steps allowed between any two free
 /// cells, so it never exceeds a drivable path's length by more than the octile excess);
-/// +infinity for cells not free or not connected.
-std::vector<float> holonomic_distances(const local::LocalGrid& grid, double clearance_m, int goal_cell);
+/// +infinity for cells not free or not connected. A Dijkstra from the goal that settles cells in
+/// order of distance only until the asked cell is settled: a search between close poses touches
+/// a disc around the goal, not the whole slice. Values are exact whatever the order of queries.
+class HolonomicField {
+  public:
+    HolonomicField() = default;
+    HolonomicField(const local::LocalGrid& grid, double clearance_m, int goal_cell);
+
+    float at(int cell);
+    /// Cells settled so far.
+    std::size_t settled() const { return settled_; }
+
+  private:
+    bool free(std::size_t k) const;
+
+    const local::LocalGrid* grid_ = nullptr;
+    double clearance_m_ = 0.0;
+    std::vector<float> dist_;
+    std::vector<std::uint8_t> done_;
+    using Entry = std::pair<float, int>;  // (distance, cell); ties by cell index: deterministic
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
+    std::size_t settled_ = 0;
+};
 
 }  // namespace offroad::hybrid::detail

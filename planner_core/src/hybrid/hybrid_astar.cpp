@@ -81,7 +81,7 @@ class Search {
     }
     std::uint64_t key_of(const Pose2& p) const;
     int cell_of(double x, double y) const;
-    double heuristic(const Pose2& p) const;
+    double heuristic(const Pose2& p);
     bool primitive_free(const Pose2& from, double kappa, double s, Pose2& end) const;
     Curve analytic(const Pose2& from) const;
     bool curve_free(const Curve& c) const;
@@ -105,7 +105,7 @@ class Search {
     std::uint64_t res_width_ = 1;  ///< closed-set cells per row
     double bin_rad_ = 0.0;
     bool reverse_ = false;
-    std::vector<float> holo_;
+    detail::HolonomicField holo_;
     std::vector<Node> nodes_;
 };
 
@@ -129,10 +129,10 @@ std::uint64_t Search::key_of(const Pose2& p) const {
            static_cast<std::uint64_t>(bin);
 }
 
-double Search::heuristic(const Pose2& p) const {
+double Search::heuristic(const Pose2& p) {
     const int c = cell_of(p.x_m, p.y_m);
     if (c < 0) return std::numeric_limits<double>::infinity();
-    const double holo = static_cast<double>(holo_[static_cast<std::size_t>(c)]);
+    const double holo = static_cast<double>(holo_.at(c));
     if (!std::isfinite(holo)) return holo;
     const double nonholo = reverse_ ? kinematics::reeds_shepp_length(p, req_.goal, rho_)
                                     : kinematics::dubins_length(p, req_.goal, rho_);
@@ -297,7 +297,7 @@ HybridResult Search::run() {
         }
     }
 
-    holo_ = detail::holonomic_distances(grid_, clearance_, cell_of(goal.x_m, goal.y_m));
+    holo_ = detail::HolonomicField(grid_, clearance_, cell_of(goal.x_m, goal.y_m));
     const double h0 = heuristic(start);
     if (!std::isfinite(h0))
         return finish(HybridStatus::no_path,
