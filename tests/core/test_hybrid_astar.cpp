@@ -1,12 +1,17 @@
 // Hybrid A* on hand-made LocalGrids: exact ends, clearance, curvature bound, gaps, dead ends.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
+#include <queue>
+#include <random>
 #include <vector>
 
+#include "hybrid/holonomic.hpp"
 #include "offroad/hybrid/hybrid_astar.hpp"
 #include "offroad/search/distance_transform.hpp"
 
@@ -26,7 +31,7 @@ constexpr double kPi = std::numbers::pi;
 
 /// A LocalGrid built by hand: blocked rectangles, a blocked one-cell frame, exact distances.
 class TestGrid {
-public:
+  public:
     TestGrid(int width, int height, double cell_m = 0.5) {
         g_.width = width;
         g_.height = height;
@@ -48,16 +53,86 @@ public:
         const auto sq = offroad::search::squared_edt(g_.blocked, g_.width, g_.height);
         g_.distance_m.resize(sq.size());
         for (std::size_t k = 0; k < sq.size(); ++k)
-            g_.distance_m[k] = std::isinf(sq[k]) ? 1e9f : static_cast<float>(std::sqrt(sq[k]) * g_.cell_m);
+            g_.distance_m[k] =
+                std::isinf(sq[k]) ? 1e9f : static_cast<float>(std::sqrt(sq[k]) * g_.cell_m);
         return g_;
     }
 
-private:
+  private:
     void set(int i, int j, std::uint8_t v) {
-        g_.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g_.width) + static_cast<std::size_t>(i)] = v;
+        g_.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g_.width) +
+                   static_cast<std::size_t>(i)] = v;
     }
     LocalGrid g_;
 };
+
+// The lazy holonomic heuristic: exactly the same values whatever order the cells are asked in,
+// equal to a plain full Dijkstra, +infinity for blocked and unconnected cells, and a query near
+// the goal settles only part of the grid.
+TEST(HolonomicField, LazyValuesEqualAFullDijkstraInAnyQueryOrder) {
+    TestGrid tg(60, 40, 0.5);
+    tg.fill(10.0, 0.0, 11.0, 15.0).fill(20.0, 5.0, 21.0, 20.0).fill(4.0, 12.0, 12.0, 13.0);
+    tg.fill(24.0, 14.0, 30.0, 15.0).fill(24.0, 14.0, 25.0, 20.0).fill(29.0, 14.0, 30.0, 20.0);
+    tg.fill(24.0, 19.0, 30.0, 20.0);  // a closed box: its inside is not connected
+    const LocalGrid& g = tg.done();
+    const double clearance = 0.6;
+    const int goal = 8 * g.width + 5;
+    const auto n = static_cast<int>(g.distance_m.size());
+    // Reference: a plain Dijkstra over the same free cells and steps.
+    std::vector<double> ref(g.distance_m.size(), std::numeric_limits<double>::infinity());
+    const auto free = [&](int k) {
+        return offroad::local::clears(g.distance_m[static_cast<std::size_t>(k)], clearance);
+    };
+    std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>>
+        open;
+    ref[static_cast<std::size_t>(goal)] = 0.0;
+    open.push({0.0, goal});
+    while (!open.empty()) {
+        const auto [d, c] = open.top();
+        open.pop();
+        if (d > ref[static_cast<std::size_t>(c)]) continue;
+        for (int dj = -1; dj <= 1; ++dj)
+            for (int di = -1; di <= 1; ++di) {
+                const int i = c % g.width + di;
+                const int j = c / g.width + dj;
+                if ((di == 0 && dj == 0) || i < 0 || j < 0 || i >= g.width || j >= g.height)
+                    continue;
+                const int k = j * g.width + i;
+                if (!free(k)) continue;
+                const double nd = d + g.cell_m * ((di != 0 && dj != 0) ? std::sqrt(2.0) : 1.0);
+                if (nd < ref[static_cast<std::size_t>(k)]) {
+                    ref[static_cast<std::size_t>(k)] = nd;
+                    open.push({nd, k});
+                }
+            }
+    }
+    offroad::hybrid::detail::HolonomicField near(g, clearance, goal);
+    EXPECT_FLOAT_EQ(near.at(goal + 2), static_cast<float>(2 * g.cell_m));
+    EXPECT_LT(near.settled(), static_cast<std::size_t>(n) / 10);  // lazy: only around the goal
+
+    offroad::hybrid::detail::HolonomicField in_order(g, clearance, goal);
+    offroad::hybrid::detail::HolonomicField shuffled(g, clearance, goal);
+    std::vector<int> cells(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) cells[static_cast<std::size_t>(k)] = k;
+    std::shuffle(cells.begin(), cells.end(), std::mt19937(7));
+    std::vector<float> a(cells.size());
+    for (const int k : cells) a[static_cast<std::size_t>(k)] = shuffled.at(k);
+    int unreachable = 0;
+    for (int k = 0; k < n; ++k) {
+        const float v = in_order.at(k);
+        ASSERT_EQ(v, a[static_cast<std::size_t>(k)]) << "cell " << k;  // bit for bit
+        const double r = ref[static_cast<std::size_t>(k)];
+        if (std::isinf(r)) {
+            EXPECT_TRUE(std::isinf(v)) << "cell " << k;
+            unreachable += free(k) ? 1 : 0;
+        } else {
+            EXPECT_NEAR(v, r, 1e-3) << "cell " << k;
+        }
+    }
+    EXPECT_GT(unreachable, 0);  // the inside of the closed box
+    EXPECT_TRUE(std::isinf(in_order.at(-1)));
+    EXPECT_TRUE(std::isinf(in_order.at(n)));
+}
 
 Vehicle car(bool reverse) {
     Vehicle v;  // default bicycle: rho = 2.5 / tan(30 deg) = 4.33 m, clearance 1.2 m
@@ -103,7 +178,8 @@ void check_path(const HybridResult& res, const HybridRequest& req) {
         const double chord = std::hypot(dx, dy);
         EXPECT_LE(chord, g.cell_m + 1e-9) << "point " << i;
         const double dth = wrap_angle(p.theta_rad - q.theta_rad);
-        const double arc = std::abs(dth) < 1e-12 ? chord : chord * std::abs(dth / 2) / std::sin(std::abs(dth / 2));
+        const double arc =
+            std::abs(dth) < 1e-12 ? chord : chord * std::abs(dth / 2) / std::sin(std::abs(dth / 2));
         arc_total += arc;
         if (arc > 1e-9) {
             // Curvature measured from the samples: heading change per arc length.
@@ -123,16 +199,17 @@ bool has_reverse(const HybridResult& r) {
 }
 
 void report(const char* name, const LocalGrid& g, const HybridResult& r) {
-    std::printf("[ hybrid ] %-22s %4d x %-4d cells  %-13s %7zu expansions %4zu shots  %8.2f ms  %6.1f m\n", name,
-                g.width, g.height, std::string(offroad::hybrid::to_string(r.status)).c_str(), r.expansions,
-                r.analytic_shots, r.seconds * 1e3, r.length_m);
+    std::printf(
+        "[ hybrid ] %-22s %4d x %-4d cells  %-13s %7zu expansions %4zu shots  %8.2f ms  %6.1f m\n",
+        name, g.width, g.height, std::string(offroad::hybrid::to_string(r.status)).c_str(),
+        r.expansions, r.analytic_shots, r.seconds * 1e3, r.length_m);
 }
 
 /// 200 m x 100 m slice (400 x 200 cells at 0.5 m) with an L-shaped 10 m wide corridor.
 TestGrid corner_grid() {
     TestGrid t(400, 200);
     t.fill(0, 0, 200, 100);
-    t.fill(0, 20, 150, 30, 0);    // east-west leg
+    t.fill(0, 20, 150, 30, 0);     // east-west leg
     t.fill(140, 20, 150, 100, 0);  // south-north leg
     return t;
 }
@@ -217,7 +294,8 @@ TEST(HybridAStar, NarrowGap) {
                 }
             EXPECT_TRUE(through);
         } else {
-            EXPECT_TRUE(r.status == HybridStatus::no_path || r.status == HybridStatus::limit) << r.message;
+            EXPECT_TRUE(r.status == HybridStatus::no_path || r.status == HybridStatus::limit)
+                << r.message;
             EXPECT_TRUE(r.path.empty());
         }
     }
@@ -238,7 +316,8 @@ TEST(HybridAStar, DeadEndNarrowCorridor) {
     const auto fwd = request(g, {50, 15.25, 0}, {20, 15.25, 0}, false);
     const HybridResult r2 = offroad::hybrid::hybrid_astar(fwd);
     report("dead end narrow fwd", g, r2);
-    EXPECT_TRUE(r2.status == HybridStatus::no_path || r2.status == HybridStatus::limit) << r2.message;
+    EXPECT_TRUE(r2.status == HybridStatus::no_path || r2.status == HybridStatus::limit)
+        << r2.message;
     EXPECT_TRUE(r2.path.empty());
 }
 
@@ -317,7 +396,8 @@ TEST(HybridAStar, LimitsCancelAndBadInput) {
     nogrid.grid = nullptr;
     EXPECT_THROW((void)offroad::hybrid::hybrid_astar(nogrid), std::invalid_argument);
     // Start == goal: the one-point path.
-    const HybridResult same = offroad::hybrid::hybrid_astar(request(g, {20, 25, 0}, {20, 25, 0}, false));
+    const HybridResult same =
+        offroad::hybrid::hybrid_astar(request(g, {20, 25, 0}, {20, 25, 0}, false));
     EXPECT_EQ(same.status, HybridStatus::found);
     EXPECT_EQ(same.path.size(), 1u);
 }
