@@ -142,30 +142,13 @@ nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_buil
     return j;
 }
 
-route::RouteInfo route_info(const PlanOptions& o, const route::Endpoint& s, const route::Endpoint& g,
-                            const planner::PlanResult& r, double cell_size_m, double rho_m) {
+route::RouteInfo route_info(const planner::PlannerParams& params, const route::Endpoint& s,
+                            const route::Endpoint& g, const planner::PlanResult& r, double cell_size_m) {
     route::RouteInfo info;
     info.start = s;
     info.goal = g;
-    info.parameters = {{"search", o.search},
-                       {"trail_method", o.no_trails ? "none" : o.trail_method},
-                       {"use_trails", o.no_trails ? "false" : "true"},
-                       {"clearance_m", std::to_string(o.clearance_override.value_or(o.width_m / 2 + o.margin_m))},
-                       {"vehicle", o.vehicle},
-                       {"min_turning_radius_m", std::to_string(rho_m)},
-                       {"reverse", o.reverse ? "true" : "false"},
-                       {"drivable", o.drivable && !o.global_only ? "true" : "false"},
-                       {"comfort_clearance_m", std::to_string(o.comfort_m)},
-                       {"offroad_cost_factor", std::to_string(o.offroad_cost)},
-                       {"cell_size_m", std::to_string(cell_size_m)},
-                       {"time_limit_s", std::to_string(o.time_limit_s)}};
-    info.metrics = {{"plan_time_s", r.times.get("total")},
-                    {"csd", r.metrics.csd},
-                    {"mod_m", r.metrics.mod_m},
-                    {"max_abs_curvature", r.metrics.max_abs_curvature},
-                    {"cusps", static_cast<double>(r.metrics.cusps)},
-                    {"hybrid_astar_pieces", static_cast<double>(r.drivable.hybrid_pieces)},
-                    {"hybrid_astar_length_m", r.drivable.hybrid_length_m}};
+    info.parameters = planner::export_parameters(params, cell_size_m);
+    info.metrics = planner::export_metrics(r);
     info.generator = "offroad-plan " OFFROAD_VERSION;
     return info;
 }
@@ -235,8 +218,7 @@ int run_plan(const PlanOptions& o) {
         const auto goal = to_pose(frame, rows[i].goal, "goal");
         const planner::PlanResult r = planner.plan(start, goal, params);
         if (!r.ok()) ++failures;
-        const auto info = route_info(o, rows[i].start, rows[i].goal, r, m.builder->map().cell_size_m(),
-                                     params.drivable_params.vehicle.min_turning_radius_m());
+        const auto info = route_info(params, rows[i].start, rows[i].goal, r, m.builder->map().cell_size_m());
         if (batch) {
             if (r.ok() && !o.out_dir.empty()) {
                 char name[48];

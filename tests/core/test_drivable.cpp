@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "offroad/map/intermediate_map.hpp"
@@ -38,6 +39,17 @@ IntermediateMap open_map(double width_m, double height_m, double cell_m) {
     return m;
 }
 
+/// Sets every cell whose centre q (planning metres) has a class class_at(q) (a
+/// std::optional<CellClass>; nullopt leaves the cell as it is).
+template <class ClassAt>
+void paint(IntermediateMap& m, ClassAt&& class_at) {
+    const auto& g = m.grid();
+    for (int r = 0; r < g.height; ++r)
+        for (int c = 0; c < g.width; ++c)
+            if (const std::optional<CellClass> cls = class_at(g.grid_to_planning(c + 0.5, r + 0.5)))
+                m.mutable_cells()[m.index(c, r)] = static_cast<std::uint8_t>(*cls);
+}
+
 Route polyline(const std::vector<XY>& pts) {
     Route r;
     r.segments.push_back({SegmentKind::offroad, pts});
@@ -45,8 +57,8 @@ Route polyline(const std::vector<XY>& pts) {
 }
 
 /// The guarantees of a drivable route, checked from its points alone.
-void expect_drivable(const Route& r, const IntermediateMap& m, const OccupancyGrid& grid, const XY& start,
-                     const XY& goal, double rho_m) {
+void expect_drivable(const Route& r, const IntermediateMap& m, const OccupancyGrid& grid,
+                     const XY& start, const XY& goal, double rho_m) {
     const auto pts = r.polyline_m();
     ASSERT_GE(pts.size(), 2u);
     EXPECT_NEAR(pts.front().x, start.x, 1e-6);
@@ -69,23 +81,19 @@ void expect_drivable(const Route& r, const IntermediateMap& m, const OccupancyGr
 // bank first and lines up with the bridge.
 TEST(Drivable, SharpTurnOntoANarrowBridge) {
     IntermediateMap m = open_map(100.0, 80.0, 0.2);
-    const auto& g = m.grid();
     const double r2 = std::sqrt(2.0);
-    const double u0 = 56.0;            // river axis: u = (x + y) / sqrt 2
-    const double v0 = 0.0;             // bridge axis: v = (y - x) / sqrt 2 = 0
-    for (int r = 0; r < g.height; ++r)
-        for (int c = 0; c < g.width; ++c) {
-            const XY q = g.grid_to_planning(c + 0.5, r + 0.5);
-            const double u = (q.x + q.y) / r2;
-            const double v = (q.y - q.x) / r2;
-            if (std::abs(u - u0) < 6.0)
-                m.mutable_cells()[m.index(c, r)] =
-                    static_cast<std::uint8_t>(std::abs(v - v0) < 1.5 ? CellClass::trail : CellClass::water);
-        }
+    const double u0 = 56.0;  // river axis: u = (x + y) / sqrt 2
+    const double v0 = 0.0;   // bridge axis: v = (y - x) / sqrt 2 = 0
+    paint(m, [&](const XY& q) -> std::optional<CellClass> {
+        const double u = (q.x + q.y) / r2;
+        const double v = (q.y - q.x) / r2;
+        if (std::abs(u - u0) >= 6.0) return std::nullopt;
+        return std::abs(v - v0) < 1.5 ? CellClass::trail : CellClass::water;
+    });
     const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
     const XY corner{48.5 / r2, 48.5 / r2};  // u = 48.5: 1.5 m before the bank, on the bridge axis
     const XY start{corner.x + 20.0 / r2, corner.y - 20.0 / r2};  // along the bank
-    const XY goal{corner.x + 30.0 / r2, corner.y + 30.0 / r2};  // across the bridge
+    const XY goal{corner.x + 30.0 / r2, corner.y + 30.0 / r2};   // across the bridge
     const Route global = polyline({start, corner, goal});
     DrivableParams p;
     p.clearance_m = 1.2;
@@ -102,13 +110,10 @@ TEST(Drivable, SharpTurnOntoANarrowBridge) {
 // out before it ends. Small slices (1.5 m around the piece) keep the search honest.
 TEST(Drivable, FailedPieceIsExtendedAlongThePath) {
     IntermediateMap m = open_map(80.0, 80.0, 0.2);
-    const auto& g = m.grid();
-    for (int r = 0; r < g.height; ++r)
-        for (int c = 0; c < g.width; ++c) {
-            const XY q = g.grid_to_planning(c + 0.5, r + 0.5);
-            if (std::hypot(q.x - 38.2, q.y - 31.8) < 0.2)
-                m.mutable_cells()[m.index(c, r)] = static_cast<std::uint8_t>(CellClass::obstacle);
-        }
+    paint(m, [](const XY& q) -> std::optional<CellClass> {
+        if (std::hypot(q.x - 38.2, q.y - 31.8) < 0.2) return CellClass::obstacle;  // a post
+        return std::nullopt;
+    });
     const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
     const XY start{10.0, 30.0};
     const XY goal{40.0, 70.0};
@@ -186,29 +191,30 @@ TEST(Drivable, EndHeadingsAreMet) {
     const XY goal{80.0, 30.0};
     DrivableParams p;
     p.clearance_m = 1.2;
-    const double h0 = std::numbers::pi / 2;  // north, the path heads east
+    const double h0 = std::numbers::pi / 2;   // north, the path heads east
     const double h1 = -std::numbers::pi / 2;  // arrive heading south
     const auto res = make_drivable(polyline({start, goal}), m, grid, h0, h1, p);
     ASSERT_TRUE(res.ok) << res.error;
     expect_drivable(res.route, m, grid, start, goal, p.vehicle.min_turning_radius_m());
     // Direction over the first and last 0.2 m or more.
     const auto [s, e] = offroad::test::end_headings_rad(res.route.polyline_m());
-    const auto diff = [](double x, double y) { return std::abs(std::remainder(x - y, 2 * std::numbers::pi)); };
+    const auto diff = [](double x, double y) {
+        return std::abs(std::remainder(x - y, 2 * std::numbers::pi));
+    };
     EXPECT_LE(diff(s, h0), 5.0 * std::numbers::pi / 180.0);
     EXPECT_LE(diff(e, h1), 5.0 * std::numbers::pi / 180.0);
 }
 
 // A start bearing across a 13 m wide corridor whose centreline the path follows, 6.5 m from
 // either wall: the manoeuvre that lines the vehicle up keeps the berth the path kept (up to the
-// 2 m proximity distance).
+// 2 m proximity distance). (Here the berth as a preference already keeps it; the hard first
+// search matters in tighter spots, e.g. on map2.)
 TEST(Drivable, EndManoeuvreKeepsTheBerthOfThePath) {
     IntermediateMap m = open_map(120.0, 60.0, 0.2);
-    const auto& g = m.grid();
-    for (int r = 0; r < g.height; ++r)
-        for (int c = 0; c < g.width; ++c) {
-            const XY q = g.grid_to_planning(c + 0.5, r + 0.5);
-            if (std::abs(q.y - 30.0) > 6.5) m.mutable_cells()[m.index(c, r)] = static_cast<std::uint8_t>(CellClass::obstacle);
-        }
+    paint(m, [](const XY& q) -> std::optional<CellClass> {
+        if (std::abs(q.y - 30.0) > 6.5) return CellClass::obstacle;  // the corridor's walls
+        return std::nullopt;
+    });
     const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
     const XY start{20.0, 30.0};
     const XY goal{100.0, 30.0};
@@ -217,7 +223,8 @@ TEST(Drivable, EndManoeuvreKeepsTheBerthOfThePath) {
     p.hybrid.proximity_m = 2.0;
     const double rho = p.vehicle.min_turning_radius_m();
     const auto mod_of = [&](const DrivableParams& prm) {
-        const auto res = make_drivable(polyline({start, goal}), m, grid, -std::numbers::pi / 2, 0.0, prm);
+        const auto res =
+            make_drivable(polyline({start, goal}), m, grid, -std::numbers::pi / 2, 0.0, prm);
         EXPECT_TRUE(res.ok) << res.error;
         expect_drivable(res.route, m, grid, start, goal, rho);
         return offroad::route::measure(res.route, m, 0.2).mod_m;
@@ -234,13 +241,10 @@ namespace {
 // curvature bound.
 TEST(Drivable, OptionalSmoothingKeepsTheGuarantees) {
     IntermediateMap m = open_map(120.0, 60.0, 0.5);
-    const auto& g = m.grid();
-    for (int r = 0; r < g.height; ++r)
-        for (int c = 0; c < g.width; ++c) {
-            const XY q = g.grid_to_planning(c + 0.5, r + 0.5);
-            if (q.x >= 55.0 && q.x < 60.0 && q.y < 35.0)
-                m.mutable_cells()[m.index(c, r)] = static_cast<std::uint8_t>(CellClass::obstacle);
-        }
+    paint(m, [](const XY& q) -> std::optional<CellClass> {
+        if (q.x >= 55.0 && q.x < 60.0 && q.y < 35.0) return CellClass::obstacle;  // a wall
+        return std::nullopt;
+    });
     const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
     std::vector<XY> stairs{{10.0, 20.0}};
     for (int i = 1; i <= 8; ++i) stairs.push_back({10.0 + 5.0 * i, 20.0 + 2.5 * i});
@@ -252,9 +256,11 @@ TEST(Drivable, OptionalSmoothingKeepsTheGuarantees) {
             p.clearance_m = 1.2;
             p.presmooth = pre;
             p.smooth = post;
-            const auto res = make_drivable(polyline(stairs), m, grid, std::nullopt, std::nullopt, p);
+            const auto res =
+                make_drivable(polyline(stairs), m, grid, std::nullopt, std::nullopt, p);
             ASSERT_TRUE(res.ok) << res.error << " presmooth " << pre << " smooth " << post;
-            expect_drivable(res.route, m, grid, stairs.front(), stairs.back(), p.vehicle.min_turning_radius_m());
+            expect_drivable(res.route, m, grid, stairs.front(), stairs.back(),
+                            p.vehicle.min_turning_radius_m());
         }
     }
 }

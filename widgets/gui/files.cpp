@@ -64,28 +64,8 @@ route::RouteInfo routeInfo(const Session& session, const PlanOutcome& o) {
     };
     info.start = endpoint(o.start);
     info.goal = endpoint(o.goal);
-    const auto& s = o.settings;
-    const auto search = s.search == planner::SearchMethod::jps ? "jps" : "astar";
-    const auto method = !s.use_trails ? "none" : s.trail_method == trails::TrailMethod::graph ? "graph" : "wavefront";
-    info.parameters = {{"search", search},
-                       {"trail_method", method},
-                       {"use_trails", s.use_trails ? "true" : "false"},
-                       {"clearance_m", std::to_string(s.clearance_m())},
-                       {"vehicle", toString(s.model).toStdString()},
-                       {"min_turning_radius_m", std::to_string(s.min_turning_radius_m())},
-                       {"reverse", s.reverse ? "true" : "false"},
-                       {"offroad_cost_factor", std::to_string(s.offroad_cost_factor)},
-                       {"cell_size_m", std::to_string(frame ? frame->grid().cell_size_m : 0.0)},
-                       {"time_limit_s", std::to_string(s.time_limit_s)},
-                       {"drivable", s.drivable ? "true" : "false"}};
-    const auto& r = o.result;
-    info.metrics = {{"plan_time_s", r.times.get("total")},
-                    {"csd", r.metrics.csd},
-                    {"mod_m", r.metrics.mod_m},
-                    {"max_abs_curvature", r.metrics.max_abs_curvature},
-                    {"cusps", static_cast<double>(r.metrics.cusps)},
-                    {"hybrid_astar_pieces", static_cast<double>(r.drivable.hybrid_pieces)},
-                    {"hybrid_astar_length_m", r.drivable.hybrid_length_m}};
+    info.parameters = planner::export_parameters(o.settings.toParams(), frame ? frame->grid().cell_size_m : 0.0);
+    info.metrics = planner::export_metrics(o.result);
     info.generator = ("offroad-planner " + QCoreApplication::applicationVersion()).trimmed().toStdString();
     return info;
 }

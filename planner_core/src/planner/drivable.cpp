@@ -67,6 +67,22 @@ struct Range {
     double b;
 };
 
+/// Axis-aligned bounds of some points (a non-empty range of XY).
+struct Box {
+    double x0, y0, x1, y1;
+};
+template <class Points>
+Box bounds(const Points& pts) {
+    Box b{pts.begin()->x, pts.begin()->y, pts.begin()->x, pts.begin()->y};
+    for (const XY& q : pts) {
+        b.x0 = std::min(b.x0, q.x);
+        b.x1 = std::max(b.x1, q.x);
+        b.y0 = std::min(b.y0, q.y);
+        b.y1 = std::max(b.y1, q.y);
+    }
+    return b;
+}
+
 /// A point of the assembled route with the kind and direction of the segment leaving it.
 struct FlatPoint {
     XY p;
@@ -119,14 +135,8 @@ struct SmoothedChunk {
 
 SmoothedChunk smooth_chunk(const map::IntermediateMap& map, const std::vector<XY>& chunk,
                            double rho, double clearance, const smoothing::SmootherParams& prm) {
-    double x0 = chunk[0].x, x1 = x0, y0 = chunk[0].y, y1 = y0;
-    for (const auto& q : chunk) {
-        x0 = std::min(x0, q.x);
-        x1 = std::max(x1, q.x);
-        y0 = std::min(y0, q.y);
-        y1 = std::max(y1, q.y);
-    }
-    const auto lg = local::cut_local_box(map, x0, y0, x1, y1, prm.d_max_m + 2.0, true);
+    const Box b = bounds(chunk);
+    const auto lg = local::cut_local_box(map, b.x0, b.y0, b.x1, b.y1, prm.d_max_m + 2.0, true);
     const auto field = smoothing::build_voronoi_field(lg, prm.alpha, prm.d_max_m);
     smoothing::SmoothInput in;
     for (const auto& q : chunk) in.points_m.push_back(lg.to_local(q));
@@ -369,6 +379,11 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             h = (a >= total - 1e-9 && goal_heading) ? *goal_heading : t.heading_at(a - 1e-9);
         return kinematics::Pose2{q.x, q.y, h};
     };
+    // The shortest curvature-bounded curve between two poses, obstacles ignored.
+    const auto shortest_curve_m = [&](const kinematics::Pose2& a, const kinematics::Pose2& b) {
+        return p.vehicle.reverse ? kinematics::reeds_shepp_length(a, b, rho)
+                                 : kinematics::dubins_length(a, b, rho);
+    };
     // A piece too short for the turn it makes (a sharp corner between close vertices, a bearing
     // against the path) would be solved by a loop: the shortest curve between its end poses is
     // far longer than the stretch. Its free ends move along the path, in steps of rho / 4 up to
@@ -378,11 +393,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     const auto size_pieces = [&]() {
         bool changed = false;
         const auto excess = [&](double a, double b) {
-            const auto pa = pose_at(a, false);
-            const auto pb = pose_at(b, true);
-            const double d = p.vehicle.reverse ? kinematics::reeds_shepp_length(pa, pb, rho)
-                                               : kinematics::dubins_length(pa, pb, rho);
-            return d - (b - a);
+            return shortest_curve_m(pose_at(a, false), pose_at(b, true)) - (b - a);
         };
         for (auto& pc : pieces) {
             if (pc.solved || pc.sized || pc.level > 0) continue;
@@ -437,15 +448,9 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             // cells: the slice then holds exactly the map's cells and distances, so a pose that is
             // clear on the global path is clear in the slice too.
             const auto sl = kinematics::slice_for(q1, q2, offset, offset, h1);
-            double x0 = sl.corners[0].x, x1 = x0, y0 = sl.corners[0].y, y1 = y0;
-            for (const auto& cnr : sl.corners) {
-                x0 = std::min(x0, cnr.x);
-                x1 = std::max(x1, cnr.x);
-                y0 = std::min(y0, cnr.y);
-                y1 = std::max(y1, cnr.y);
-            }
-            const auto lg =
-                local::cut_local_box(map, x0, y0, x1, y1, 0.0, /*border_is_obstacle=*/true);
+            const Box box = bounds(sl.corners);
+            const auto lg = local::cut_local_box(map, box.x0, box.y0, box.x1, box.y1, 0.0,
+                                                 /*border_is_obstacle=*/true);
             hybrid::HybridRequest req;
             req.grid = &lg;
             const XY l1 = lg.to_local(q1);
@@ -512,11 +517,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             // obstacle the piece is too short to swing wide of) is refused on the first tries:
             // the extended piece usually has a much shorter one. Later tries take any path.
             if (pc.level < p.detour_levels) {
-                const kinematics::Pose2 a{q1.x, q1.y, h1};
-                const kinematics::Pose2 b{q2.x, q2.y, h2};
-                const double shortest = p.vehicle.reverse
-                                            ? kinematics::reeds_shepp_length(a, b, rho)
-                                            : kinematics::dubins_length(a, b, rho);
+                const double shortest = shortest_curve_m({q1.x, q1.y, h1}, {q2.x, q2.y, h2});
                 if (hr.length_m >
                     shortest + std::max(p.detour_min_m, p.detour_fraction * (r.b - r.a))) {
                     why = "detour";
@@ -715,15 +716,9 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             std::vector<XY> chunk;
             for (std::size_t k = i; k <= j; ++k) chunk.push_back(flat[k].p);
             bool replaced = false;
-            double bx0 = chunk[0].x, bx1 = bx0, by0 = chunk[0].y, by1 = by0;
-            for (const auto& q : chunk) {
-                bx0 = std::min(bx0, q.x);
-                bx1 = std::max(bx1, q.x);
-                by0 = std::min(by0, q.y);
-                by1 = std::max(by1, q.y);
-            }
             // Long straight segments need no smoothing (and would make a huge region): skip them.
-            const bool small = std::max(bx1 - bx0, by1 - by0) <= 2.0 * p.smooth_chunk_m;
+            const Box box = bounds(chunk);
+            const bool small = std::max(box.x1 - box.x0, box.y1 - box.y0) <= 2.0 * p.smooth_chunk_m;
             if (small && chunk.size() >= 4 && run > 4.0 * p.smoother.spacing_m) {
                 const auto sc = smooth_chunk(map, chunk, rho, clearance, p.smoother);
                 const auto& sr = sc.result;

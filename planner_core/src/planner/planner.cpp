@@ -247,17 +247,39 @@ struct Leg {
     std::vector<Cell> plain_path;  ///< when comfort: the shortest path at the required clearance
 };
 
-double polyline_length(const std::vector<XY>& pts) {
-    double len = 0.0;
-    for (std::size_t i = 1; i < pts.size(); ++i) len += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
-    return len;
-}
-
 Cell cell_of(const XY& g) {
     return {static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))};
 }
 
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> export_parameters(const PlannerParams& p, double cell_size_m) {
+    const auto& v = p.drivable_params.vehicle;
+    const char* method = !p.use_trails ? "none" : p.trail_method == trails::TrailMethod::graph ? "graph" : "wavefront";
+    return {{"search", p.search == SearchMethod::jps ? "jps" : "astar"},
+            {"trail_method", method},
+            {"use_trails", p.use_trails ? "true" : "false"},
+            {"clearance_m", std::to_string(p.clearance_m)},
+            {"vehicle", std::string(kinematics::to_string(v.model))},
+            {"min_turning_radius_m", std::to_string(v.min_turning_radius_m())},
+            {"reverse", v.reverse ? "true" : "false"},
+            {"drivable", p.drivable ? "true" : "false"},
+            {"comfort_clearance_m", std::to_string(p.comfort_clearance_m)},
+            {"comfort_detour", std::to_string(p.comfort_detour)},
+            {"offroad_cost_factor", std::to_string(p.offroad_cost_factor)},
+            {"cell_size_m", std::to_string(cell_size_m)},
+            {"time_limit_s", std::to_string(p.time_limit_s)}};
+}
+
+std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& r) {
+    return {{"plan_time_s", r.times.get("total")},
+            {"csd", r.metrics.csd},
+            {"mod_m", r.metrics.mod_m},
+            {"max_abs_curvature", r.metrics.max_abs_curvature},
+            {"cusps", static_cast<double>(r.metrics.cusps)},
+            {"hybrid_astar_pieces", static_cast<double>(r.drivable.hybrid_pieces)},
+            {"hybrid_astar_length_m", r.drivable.hybrid_length_m}};
+}
 
 PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParams& p,
                          const std::atomic<bool>* cancel, const ProgressFn& progress) {
@@ -333,7 +355,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         if (!l.comfort) return polyline(l.r.path, *c.grid, from, to);
         auto comfy = polyline(l.r.path, *c.comfort, from, to);
         auto plain = polyline(l.plain_path, *c.grid, from, to);
-        return polyline_length(comfy) <= (1.0 + p.comfort_detour) * polyline_length(plain) ? comfy : plain;
+        return route::polyline_length(comfy) <= (1.0 + p.comfort_detour) * route::polyline_length(plain) ? comfy : plain;
     };
     auto fail = [&](PlanStatus s, std::string why) {
         res.status = s;

@@ -21,12 +21,28 @@ std::string_view to_string(SegmentKind kind) {
     return "unknown";
 }
 
-double Segment::length_m() const {
-    double total_m = 0.0;
-    for (std::size_t i = 1; i < points_m.size(); ++i)
-        total_m += std::hypot(points_m[i].x - points_m[i - 1].x, points_m[i].y - points_m[i - 1].y);
-    return total_m;
+double polyline_length(const std::vector<geo::XY>& points) {
+    double total = 0.0;
+    for (std::size_t i = 1; i < points.size(); ++i)
+        total += std::hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y);
+    return total;
 }
+
+double Segment::length_m() const {
+    return polyline_length(points_m);
+}
+
+namespace {
+/// Appends a segment's points; its first point is the join with the previous segment: kept once.
+/// (A segment that does not start where the previous ended keeps all its points.)
+void append_points(std::vector<geo::XY>& out, const Segment& segment) {
+    for (std::size_t i = 0; i < segment.points_m.size(); ++i) {
+        const geo::XY& p = segment.points_m[i];
+        if (i == 0 && !out.empty() && out.back().x == p.x && out.back().y == p.y) continue;
+        out.push_back(p);
+    }
+}
+}  // namespace
 
 double Route::length_m() const {
     double total_m = 0.0;
@@ -53,12 +69,7 @@ std::vector<std::vector<geo::XY>> Route::direction_runs_m() const {
     std::vector<std::vector<geo::XY>> runs;
     for (std::size_t i = 0; i < segments.size(); ++i) {
         if (i == 0 || segments[i].reverse != segments[i - 1].reverse) runs.emplace_back();
-        auto& out = runs.back();
-        for (std::size_t k = 0; k < segments[i].points_m.size(); ++k) {
-            const geo::XY& p = segments[i].points_m[k];
-            if (k == 0 && !out.empty() && out.back().x == p.x && out.back().y == p.y) continue;
-            out.push_back(p);
-        }
+        append_points(runs.back(), segments[i]);
     }
     return runs;
 }
@@ -75,15 +86,7 @@ std::vector<geo::XY> Route::polyline_m() const {
     std::size_t count = 0;
     for (const Segment& segment : segments) count += segment.points_m.size();
     out.reserve(count);
-    for (const Segment& segment : segments) {
-        for (std::size_t i = 0; i < segment.points_m.size(); ++i) {
-            const geo::XY& p = segment.points_m[i];
-            // The first point of a segment is the join with the previous one: keep it once.
-            // (A segment that does not start where the previous ended keeps all its points.)
-            if (i == 0 && !out.empty() && out.back().x == p.x && out.back().y == p.y) continue;
-            out.push_back(p);
-        }
-    }
+    for (const Segment& segment : segments) append_points(out, segment);
     return out;
 }
 

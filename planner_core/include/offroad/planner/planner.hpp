@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "offroad/common/stats.hpp"
 #include "offroad/geo/frame.hpp"
@@ -86,6 +88,12 @@ struct PlanResult {
 /// Plans on one MapBuilder's map. Caches the clearance grid and the trail network, and rebuilds
 /// them when the map's revision or the parameters that shape them change. Not thread-safe: one
 /// Planner per thread.
+/// What an exported route says of how it was planned (route::RouteInfo parameters, as text, and
+/// metrics), the same from the CLI and the desktop app.
+std::vector<std::pair<std::string, std::string>> export_parameters(const PlannerParams& params,
+                                                                   double cell_size_m);
+std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& result);
+
 class Planner {
 public:
     explicit Planner(const map::MapBuilder& builder);

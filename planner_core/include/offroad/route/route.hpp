@@ -22,6 +22,9 @@ enum class SegmentKind : unsigned char {
 inline constexpr int kSegmentKindCount = 4;
 std::string_view to_string(SegmentKind kind);
 
+/// Length of a polyline, in the units of its coordinates.
+double polyline_length(const std::vector<geo::XY>& points);
+
 /// One piece of the route: a polyline in planning CRS metres. Consecutive segments share their
 /// join point (the last point of one is the first of the next).
 struct Segment {
