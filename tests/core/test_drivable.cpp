@@ -232,6 +232,30 @@ TEST(Drivable, EndManoeuvreKeepsTheBerthOfThePath) {
     EXPECT_GE(mod_of(p), 2.0 - p.hard_berth_margin_m - 0.2);  // within a cell of the berth
 }
 
+// A start bearing against the path (west, the path heads east) in a 14 m wide corridor: the
+// turn-around's first Hybrid A* paths are refused as detours (longer than the Dubins curve by
+// more than the allowance) and the piece is extended; a refused detour is no sign of a tight spot,
+// so the extended piece still keeps the path's 2 m berth (it lost it, MOD 1.4 m, when every
+// failure counted towards dropping the berth).
+TEST(Drivable, BerthSurvivesRefusedDetours) {
+    IntermediateMap m = open_map(120.0, 60.0, 0.2);
+    paint(m, [](const XY& q) -> std::optional<CellClass> {
+        if (std::abs(q.y - 30.0) > 7.0) return CellClass::obstacle;  // the corridor's walls
+        return std::nullopt;
+    });
+    const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
+    const XY start{20.0, 30.0};
+    const XY goal{100.0, 30.0};
+    DrivableParams p;
+    p.clearance_m = 1.2;
+    p.hybrid.proximity_m = 2.0;
+    const auto res = make_drivable(polyline({start, goal}), m, grid, std::numbers::pi, 0.0, p);
+    ASSERT_TRUE(res.ok) << res.error;
+    expect_drivable(res.route, m, grid, start, goal, p.vehicle.min_turning_radius_m());
+    EXPECT_GE(res.stats.extensions, 1);  // the detours were refused
+    EXPECT_GE(offroad::route::measure(res.route, m, 0.2).mod_m, 1.9);
+}
+
 }  // namespace
 
 namespace {

@@ -258,7 +258,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     // the path, and (iteratively) fillets that would not fit or would collide.
     struct Piece {
         Range r;
-        int level = 0;  // how often it was extended along the path after a failure
+        int level = 0;       // how often it was extended along the path after a failure
+        int infeasible = 0;  // of those failures, how many found no path (not a refused detour)
         bool solved = false;
         bool sized = false;     // its ends were fitted to its turn (see size_pieces)
         std::vector<XY> pts;    // the Hybrid A* path, planning metres, when solved
@@ -297,6 +298,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 Piece& m = out.back();
                 m.r.b = std::max(m.r.b, x.r.b);
                 m.level = std::max(m.level, x.level);
+                m.infeasible = std::max(m.infeasible, x.infeasible);
                 m.solved = false;
                 m.sized = false;
                 m.pts.clear();
@@ -464,9 +466,9 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             // extending it than by searching longer; each extension doubles the allowance.
             hp.max_expansions = p.piece_expansions << pc.level;
             hp.time_limit_s = std::min(2.0, left);
-            // The berth from obstacles is a preference: a piece that failed once is searched for
-            // feasibility only.
-            if (pc.level > 1 || attempt > 0) hp.proximity_m = 0.0;
+            // The berth from obstacles is a preference: a piece that found no path twice (a
+            // refused detour does not count) is searched for feasibility only.
+            if (pc.infeasible > 1 || attempt > 0) hp.proximity_m = 0.0;
             if (hp.proximity_m > clearance) {
                 // What the replaced stretch of path kept from obstacles: the analytic curve that
                 // ends the search must keep as much (up to the proximity distance).
@@ -637,6 +639,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                 return res;
             }
             ++pc.level;
+            if (why != "detour") ++pc.infeasible;
             ++res.stats.extensions;
             const double ext = p.extension_m * std::pow(2.0, pc.level - 1);
             pc.r = {std::max(0.0, pc.r.a - ext), std::min(total, pc.r.b + ext)};
