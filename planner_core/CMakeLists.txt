@@ -21,6 +21,7 @@ add_library(planner_core STATIC
   src/trails/router.cpp
   src/planner/planner.cpp
   src/planner/pair_sampler.cpp
+  src/planner/cell_size.cpp
   src/kinematics/vehicle.cpp
   src/kinematics/corners.cpp
   src/planner/shortcut.cpp

@@ -52,6 +52,8 @@ int run_info(const InfoOptions& opt) {
         j["grid_width"] = grid.width;
         j["grid_height"] = grid.height;
         j["cell_size_m"] = grid.cell_size_m;
+        j["cell_size_reason"] = m.cell.reason;
+        j["clearance_m"] = opt.map.clearance_m;
         j["grid_origin_m"] = {grid.origin_x, grid.origin_y};
         nlohmann::ordered_json cc;
         for (int i = 0; i < map::kCellClassCount; ++i)
@@ -97,6 +99,7 @@ int run_info(const InfoOptions& opt) {
         std::printf("grid      %d x %d cells of %.3f m (%.1f M cells, map %.1f MB)\n", grid.width,
                     grid.height, grid.cell_size_m, static_cast<double>(grid.cell_count()) / 1e6,
                     static_cast<double>(builder.map().memory_bytes()) / (1024.0 * 1024.0));
+        std::printf("          %s\n", m.cell.reason.c_str());
         for (const auto& l : m.layers) {
             std::printf("layer     %s [%s]: %d read, %d inside, %d unclassified\n", l.path.c_str(),
                         l.forced_class ? std::string(map::to_string(*l.forced_class)).c_str() : "auto",
@@ -134,6 +137,9 @@ void register_info_command(CLI::App& app, int& exit_code) {
     auto opt = std::make_shared<InfoOptions>();
     CLI::App* sub = app.add_subcommand("info", "Build the intermediate map and report on it");
     opt->map.add_to(*sub);
+    sub->add_option("--clearance", opt->map.clearance_m,
+                    "Clearance the map is planned at, metres (default 1.2, the default vehicle's): "
+                    "the default cell size follows from it");
     sub->add_flag("--json", opt->json, "Print one JSON object instead of text");
     sub->add_option("--write-grid", opt->write_grid,
                     "Write the intermediate map as a class-code GeoTIFF (grid CRS, colour table)");

@@ -17,7 +17,8 @@ void MapOptions::add_to(CLI::App& app) {
                    "CLASS=FILE[:WIDTH_M]: vector file forced to a class (trail, road, obstacle, "
                    "water, tree, restricted, passable), optional buffer width in metres");
     app.add_option("--cell-size", cell_size_m,
-                   "Grid cell side in metres (default: the raster's ground resolution)");
+                   "Grid cell side in metres (default: the raster's ground resolution, kept within "
+                   "[clearance / 8, clearance / 2])");
     app.add_flag("--allow-empty-layers", allow_empty_layers,
                  "Warn instead of failing when a vector file puts no feature on the map");
 }
@@ -60,7 +61,9 @@ LoadedMap load_map(const MapOptions& options) {
     loaded.raster = std::make_unique<geo::GeoRaster>(options.raster);
     loaded.times.add("open_raster", sw.elapsed_s());
     sw.restart();
-    loaded.builder = std::make_unique<map::MapBuilder>(*loaded.raster, options.cell_size_m);
+    loaded.cell = planner::choose_cell_size(*loaded.raster, options.cell_size_m, options.clearance_m);
+    if (!loaded.cell.warning.empty()) loaded.diagnostics.warn(loaded.cell.warning);
+    loaded.builder = std::make_unique<map::MapBuilder>(*loaded.raster, loaded.cell.cell_m);
     loaded.times.add("frame", sw.elapsed_s());
     sw.restart();
     for (const auto& in : inputs) {

@@ -13,6 +13,7 @@
 #include "offroad/common/stats.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
+#include "offroad/planner/cell_size.hpp"
 
 namespace offroad::cli {
 
@@ -22,6 +23,9 @@ struct MapOptions {
     std::vector<std::string> features;  ///< auto-classified by tags
     std::vector<std::string> layers;    ///< CLASS=FILE[:WIDTH_M]
     std::optional<double> cell_size_m;
+    /// The clearance the map is planned at (metres): the default cell size follows from it
+    /// (planner::choose_cell_size). Set by the subcommand before load_map.
+    double clearance_m = 1.2;
     bool allow_empty_layers = false;
 
     void add_to(CLI::App& app);
@@ -32,6 +36,7 @@ struct LoadedMap {
     std::unique_ptr<geo::GeoRaster> raster;
     std::unique_ptr<map::MapBuilder> builder;
     std::vector<map::LayerReport> layers;
+    planner::CellSizeChoice cell;  ///< the cell size and why (its warning is in diagnostics)
     common::Diagnostics diagnostics;
     common::StageTimes times;
 };
@@ -39,7 +44,8 @@ struct LoadedMap {
 /// Parses "CLASS=FILE[:WIDTH_M]"; throws common::InputError with the offending text.
 map::LayerInput parse_layer_spec(const std::string& spec);
 
-/// Opens the raster, reads and classifies every layer, builds the map. Throws common::InputError
+/// Opens the raster, chooses the cell size (planner::choose_cell_size: --cell-size or the default
+/// for options.clearance_m), reads and classifies every layer, builds the map. Throws common::InputError
 /// on bad input; with allow_empty_layers false, a file that puts no feature on the map is an error.
 LoadedMap load_map(const MapOptions& options);
 

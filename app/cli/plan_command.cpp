@@ -45,6 +45,8 @@ struct PlanOptions {
     bool reverse = false;
     bool drivable = true;
     bool global_only = false;
+    bool smooth = false;
+    bool presmooth = false;
     std::string out;
     std::string gpx;
     bool json = false;
@@ -175,6 +177,8 @@ int run_plan(const PlanOptions& o) {
     params.clearance_m = o.clearance_override.value_or(veh.clearance_m());
     params.drivable = o.drivable && !o.global_only;
     params.time_limit_s = o.time_limit_s;
+    params.drivable_params.smooth = o.smooth;
+    params.drivable_params.presmooth = o.presmooth;
     params.offroad_cost_factor = o.offroad_cost;
     params.comfort_clearance_m = o.comfort_m;
     params.comfort_detour = o.comfort_detour;
@@ -207,7 +211,9 @@ int run_plan(const PlanOptions& o) {
         rows.push_back({parse_endpoint(o.start, "start"), parse_endpoint(o.goal, "goal")});
     }
 
-    LoadedMap m = load_map(o.map);
+    MapOptions map_options = o.map;
+    map_options.clearance_m = params.clearance_m;
+    LoadedMap m = load_map(map_options);
     for (const auto& w : m.diagnostics.warnings) std::cerr << "offroad-plan: warning: " << w << "\n";
     const double map_build_s = m.times.total_s();
     planner::Planner planner(*m.builder);
@@ -239,9 +245,11 @@ int run_plan(const PlanOptions& o) {
         }
         auto j = result_json(r, map_build_s);
         j["peak_rss_mb"] = common::peak_rss_mb();
+        j["cell_size_m"] = m.builder->map().cell_size_m();
         if (o.json) {
             std::cout << j.dump(2) << "\n";
         } else if (r.ok()) {
+            std::printf("grid      %s\n", m.cell.reason.c_str());
             std::printf("route     %.1f m in %zu segments (", r.route.length_m(), r.route.segments.size());
             bool first = true;
             for (const auto& [kind, len] : r.route.length_by_kind_m()) {
@@ -296,6 +304,11 @@ void register_plan_command(CLI::App& app, int& exit_code) {
                   "(the default; kept for scripts)");
     sub->add_flag("--global-only", opt->global_only,
                   "Skip the drivable stage: export the global route (string-pulled grid path and trails) as it is");
+    sub->add_flag("--smooth", opt->smooth,
+                  "Voronoi-field smoothing of the stretches between Hybrid A* pieces, kept only when "
+                  "verified (the desktop app's default)");
+    sub->add_flag("--presmooth", opt->presmooth,
+                  "Voronoi-field smoothing of the off-road stretches before corner detection");
     sub->add_option("--time-limit", opt->time_limit_s, "Time limit per query in seconds (default 10)");
     sub->add_option("--offroad-cost", opt->offroad_cost,
                     "Cost of an off-road metre relative to a trail metre (default 1.5; 1 = shortest)");

@@ -308,7 +308,10 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
             outline_cover = true;
             break;
     }
-    const double radius = f.width_m / 2.0 / map_.cell_size_m();
+    // A blocking line or point takes every cell its buffer may touch (the ground rule of
+    // collision/ground_rule.hpp): cells whose centres are within the half-width plus half a cell
+    // diagonal. Surfaces and carving features (bridges, passable areas) go by cell centre.
+    const double radius = f.width_m / 2.0 / map_.cell_size_m() + (outline_cover ? M_SQRT1_2 : 0.0);
     for (const auto& p : f.points) {
         fill_capsule(p, p, radius, w, sink);
         if (outline_cover) fill_supercover(p, p, w, sink);

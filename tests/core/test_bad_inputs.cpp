@@ -163,12 +163,34 @@ TEST_F(BadInputs, BadArguments) {
 }
 
 TEST_F(BadInputs, GoodInputSucceedsWithJson) {
-    const CliResult r = run_cli(info("--json"));
+    const CliResult r = run_cli(info("--cell-size 1 --json"));
     EXPECT_EQ(r.exit_code, 0) << r.out;
     for (const char* key : {"\"grid_width\": 200", "\"grid_height\": 200", "\"cell_size_m\": 1.0",
                             "\"class_cells\"", "\"features\"", "\"times_s\"", "\"total\"",
                             "\"peak_rss_mb\"", "\"free\": 40000"})
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+}
+
+// Without --cell-size the 1 m raster is planned at clearance / 2 = 0.6 m, and info says why; a
+// coarser --cell-size warns with the consequence, a --clearance changes the default.
+TEST_F(BadInputs, DefaultCellSizeFollowsTheClearanceAndSaysSo) {
+    const CliResult d = run_cli(info("--json"));
+    ASSERT_EQ(d.exit_code, 0) << d.out;
+    for (const char* key : {"\"grid_width\": 334", "\"cell_size_m\": 0.6",
+                            "\"cell_size_reason\": \"cell size 0.6 m (clearance 1.2 m / 2; the raster's 1 m is coarser)\""})
+        EXPECT_NE(d.out.find(key), std::string::npos) << key << " in " << d.out;
+    EXPECT_NE(d.out.find("\"warnings\": []"), std::string::npos) << d.out;
+    const CliResult text = run_cli(info(""));
+    EXPECT_NE(text.out.find("cell size 0.6 m (clearance 1.2 m / 2"), std::string::npos) << text.out;
+    const CliResult wide = run_cli(info("--clearance 3 --json"));
+    EXPECT_NE(wide.out.find("\"cell_size_m\": 1.0"), std::string::npos) << wide.out;
+    EXPECT_NE(wide.out.find("the raster's resolution"), std::string::npos) << wide.out;
+    const CliResult coarse = run_cli(info("--cell-size 2"));
+    EXPECT_EQ(coarse.exit_code, 0) << coarse.out;
+    EXPECT_NE(coarse.out.find("offroad-plan: warning: cell size 2 m is coarser than 0.6 m (clearance 1.2 m / 2): "
+                              "routes keep up to a cell more than the clearance"),
+              std::string::npos)
+        << coarse.out;
 }
 
 TEST_F(BadInputs, UnwritableGridOutput) {

@@ -75,9 +75,10 @@ void expect_drivable(const Route& r, const IntermediateMap& m, const OccupancyGr
     EXPECT_LE(metrics.max_abs_curvature, 1.15 / rho_m);
 }
 
-// A trail bridge 3 m wide across a 12 m river that runs north-west to south-east; the route comes
-// north-west along the bank, 1.5 m from the water, and turns 90 degrees right onto the bridge at
-// the bank. The corner's fillet cuts into the water's clearance: Hybrid A* swings away from the
+// A trail bridge 3.6 m wide across a 12 m river that runs north-west to south-east (at 0.2 m cells
+// the ground rule keeps 1.2 m between the vehicle's cells and the water's, which leaves about a
+// cell of play on the deck); the route comes north-west along the bank, 1.8 m from the water, and
+// turns 90 degrees right onto the bridge at the bank. The corner's fillet cuts into the water's clearance: Hybrid A* swings away from the
 // bank first and lines up with the bridge.
 TEST(Drivable, SharpTurnOntoANarrowBridge) {
     IntermediateMap m = open_map(100.0, 80.0, 0.2);
@@ -88,10 +89,10 @@ TEST(Drivable, SharpTurnOntoANarrowBridge) {
         const double u = (q.x + q.y) / r2;
         const double v = (q.y - q.x) / r2;
         if (std::abs(u - u0) >= 6.0) return std::nullopt;
-        return std::abs(v - v0) < 1.5 ? CellClass::trail : CellClass::water;
+        return std::abs(v - v0) < 1.8 ? CellClass::trail : CellClass::water;
     });
     const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
-    const XY corner{48.5 / r2, 48.5 / r2};  // u = 48.5: 1.5 m before the bank, on the bridge axis
+    const XY corner{48.2 / r2, 48.2 / r2};  // u = 48.2: 1.8 m before the bank, on the bridge axis
     const XY start{corner.x + 20.0 / r2, corner.y - 20.0 / r2};  // along the bank
     const XY goal{corner.x + 30.0 / r2, corner.y + 30.0 / r2};   // across the bridge
     const Route global = polyline({start, corner, goal});

@@ -1,6 +1,7 @@
 // Intermediate map construction: buffer widths, paint order, bridges, user areas, incremental
 // updates, raster footprint and validity mask.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -89,7 +90,7 @@ TEST(MapBuilder, EmptyMapIsAllFreeInsideTheRaster) {
     EXPECT_EQ(b.map().memory_bytes(), 200u * 200u + (200u * 200u + 63) / 64 * 8);
 }
 
-TEST(MapBuilder, RiverIsBufferedToTenMetresAndStreamToThree) {
+TEST(MapBuilder, RiverCoversItsTenMetresAndStreamItsThree) {
     Fixture fx;
     const auto water = fx.layer(
         "water.geojson",
@@ -104,19 +105,32 @@ TEST(MapBuilder, RiverIsBufferedToTenMetresAndStreamToThree) {
         EXPECT_EQ(report.features[static_cast<int>(FeatureClass::water)], 3);
         b.build();
         const int col = b.map().width() / 2;
-        EXPECT_EQ(count_in_column(b.map(), col, CellClass::water) * cell, 10.0 + 3.0 + 6.0)
-            << "cell " << cell;
-        // The river band is where the line is: rows within 5 m of v = 100.3 m.
+        // A blocking buffer takes every cell its band may touch: rows whose centres are within the
+        // half-width plus half a cell diagonal of the line (the ground rule), so the bands of 10,
+        // 3 and 6 m cover 10 + 3 + 6 m plus at most 2 x 0.71 cells each.
+        const struct {
+            double v_m, half_m;
+        } bands[] = {{100.3, 5.0}, {50.3, 1.5}, {150.3, 3.0}};
+        int expected = 0;
         for (int r = 0; r < b.map().height(); ++r) {
             const double v_m = (r + 0.5) * cell;
-            if (std::abs(v_m - 100.3) <= 5.0 - 1e-9) {
-                EXPECT_EQ(b.map().at(col, r), CellClass::water) << r;
-            }
+            bool in = false;
+            for (const auto& band : bands)
+                in = in || std::abs(v_m - band.v_m) <= band.half_m + cell * M_SQRT1_2 + 1e-9;
+            expected += in ? 1 : 0;
+            EXPECT_EQ(b.map().at(col, r) == CellClass::water, in) << "cell " << cell << " row " << r;
+            // Every row the true band reaches is water.
+            for (const auto& band : bands)
+                if (v_m + cell / 2 > band.v_m - band.half_m && v_m - cell / 2 < band.v_m + band.half_m) {
+                    EXPECT_EQ(b.map().at(col, r), CellClass::water) << r;
+                }
         }
+        EXPECT_EQ(count_in_column(b.map(), col, CellClass::water), expected) << "cell " << cell;
+        EXPECT_LE(expected * cell, 19.0 + 3 * (2 * cell * M_SQRT1_2 + cell)) << "cell " << cell;
     }
 }
 
-TEST(MapBuilder, WallAndFenceAreHalfAMetreAndLeaveNoGap) {
+TEST(MapBuilder, WallAndFenceCoverHalfAMetreAndLeaveNoGap) {
     Fixture fx;
     const auto walls = fx.layer(
         "walls.geojson",
@@ -128,12 +142,13 @@ TEST(MapBuilder, WallAndFenceAreHalfAMetreAndLeaveNoGap) {
     b.add_layer({walls, std::nullopt, std::nullopt}, d);
     b.build();
     const auto& m = b.map();
-    // Horizontal wall at v = 30.3 m: 0.5 m = 2 rows of 0.25 m cells (rows 120, 121).
+    // Horizontal wall at v = 30.3 m, 0.5 m thick (v 30.05 .. 30.55): the rows of 0.25 m cells
+    // whose centres are within 0.25 m + half a cell diagonal (0.177 m) of the line, rows 119..122;
+    // rows 120..122 are those the true wall touches.
     int wall_rows = 0;
     for (int r = 100; r < 140; ++r) wall_rows += m.at(400, r) == CellClass::obstacle ? 1 : 0;
-    EXPECT_EQ(wall_rows, 2);
-    EXPECT_EQ(m.at(400, 120), CellClass::obstacle);
-    EXPECT_EQ(m.at(400, 121), CellClass::obstacle);
+    EXPECT_EQ(wall_rows, 4);
+    for (int r = 119; r <= 122; ++r) EXPECT_EQ(m.at(400, r), CellClass::obstacle) << r;
     // The diagonal fence is a barrier even for 8-connected moves without corner cutting: every
     // row it spans has a run of obstacle cells that overlaps or touches the run of the next row.
     int prev_lo = -1;
@@ -156,7 +171,7 @@ TEST(MapBuilder, WallAndFenceAreHalfAMetreAndLeaveNoGap) {
     }
 }
 
-TEST(MapBuilder, TreeCrownIsADiskOfThreeMetres) {
+TEST(MapBuilder, TreeCrownCoversADiskOfThreeMetres) {
     Fixture fx;
     const auto trees = fx.layer("trees.geojson", {{R"({"natural":"tree"})", point(60.2, 60.7)},
                                                   {R"({"natural":"tree","diameter_crown":"10"})",
@@ -174,10 +189,22 @@ TEST(MapBuilder, TreeCrownIsADiskOfThreeMetres) {
                 if (std::hypot((c + 0.5) * 0.5 - u, (r + 0.5) * 0.5 - v) <= radius_m) ++n;
         return n;
     };
+    // Blocking: every cell the crown may touch, centres within the radius + half a cell diagonal.
+    const double grow = 0.5 * M_SQRT1_2;
     const auto counts = m.count_classes();
     EXPECT_EQ(counts[static_cast<int>(CellClass::tree)],
-              static_cast<std::size_t>(expected(60.2, 60.7, 3.0) + expected(140.6, 120.1, 5.0)));
-    EXPECT_NEAR(static_cast<double>(expected(60.2, 60.7, 3.0)) * 0.25, M_PI * 9.0, 1.5);
+              static_cast<std::size_t>(expected(60.2, 60.7, 3.0 + grow) + expected(140.6, 120.1, 5.0 + grow)));
+    EXPECT_NEAR(static_cast<double>(expected(60.2, 60.7, 3.0 + grow)) * 0.25, M_PI * (3.0 + grow) * (3.0 + grow),
+                1.5);
+    // Every cell the true crown reaches is a tree cell.
+    for (int r = 100; r < 143; ++r)
+        for (int c = 100; c < 143; ++c) {
+            const double nx = std::clamp(60.2, c * 0.5, (c + 1) * 0.5);
+            const double ny = std::clamp(60.7, r * 0.5, (r + 1) * 0.5);
+            if (std::hypot(nx - 60.2, ny - 60.7) < 3.0) {
+                EXPECT_EQ(m.at(c, r), CellClass::tree) << c << "," << r;
+            }
+        }
 }
 
 TEST(MapBuilder, BuildingCellsCoverThePolygonWithinOneCell) {

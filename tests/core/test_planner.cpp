@@ -264,7 +264,9 @@ TEST(PlannerDemo, CheckerCatchesRoutesPlannedWithoutClearance) {
         char name[32];
         std::snprintf(name, sizeof name, "route_%03d.geojson", i);
         const auto& p = pairs[static_cast<std::size_t>(i)];
-        if (!checker->check((dir.path() / name).string(), 1.2, 0.5, p.slon, p.slat, p.glon, p.glat).empty())
+        // Strict: 1.2 m - 0.1 m (routes at clearance 0 still keep clear of the cells next to
+        // obstacles, so up to about a cell from them).
+        if (!checker->check((dir.path() / name).string(), 1.2, 0.1, p.slon, p.slat, p.glon, p.glat).empty())
             ++too_close;
     }
     EXPECT_GT(too_close, 5);
@@ -590,9 +592,11 @@ TEST(Planner, ComfortClearanceKeepsRoutesOffObstacles) {
 // When the comfort clearance has no path (a gap narrower than 2 x comfort), the route still
 // goes through the gap at the required clearance.
 TEST(Planner, ComfortClearanceFallsBackInNarrowGaps) {
-    // Two buildings leave a 5 m gap: with 1 m cells one row of cells is free at 1.2 m (its centre
-    // 2.0 m from both sides), none at the 2.0 m comfort clearance.
-    SyntheticTrails t({}, {{{195, 0}, {205, 0}, {205, 198}, {195, 198}}, {{195, 203}, {205, 203}, {205, 400}, {195, 400}}});
+    // Two buildings leave a 7 m gap (v 197.5 .. 204.5, blocked rows <= 197 and >= 204): with 1 m
+    // cells by the ground rule rows 200 and 201 are free at 1.2 m (2 m between their squares and
+    // the blocked ones), none at the 2.0 m comfort clearance.
+    SyntheticTrails t({}, {{{195, 0}, {205, 0}, {205, 197.5}, {195, 197.5}},
+                           {{195, 204.5}, {205, 204.5}, {205, 400}, {195, 400}}});
     offroad::planner::Planner planner(*t.builder);
     const auto& g = t.builder->frame().grid();
     offroad::planner::PlannerParams p;
@@ -607,6 +611,16 @@ TEST(Planner, ComfortClearanceFallsBackInNarrowGaps) {
     const auto wide = planner.plan({g.grid_to_planning(100.5, 200.5), std::nullopt},
                                    {g.grid_to_planning(300.5, 200.5), std::nullopt}, p);
     EXPECT_EQ(wide.status, offroad::planner::PlanStatus::unreachable) << wide.error;
+    // On the ground the gap's middle is 3.5 m from both buildings: the message says that the
+    // grid cannot prove the passage rather than that there is none.
+    EXPECT_NE(wide.error.find("the only connections pass gaps the grid cannot prove wide enough"), std::string::npos)
+        << wide.error;
+    // A gap that is too narrow on the ground gets no such hint.
+    p.clearance_m = 3.6;
+    const auto none = planner.plan({g.grid_to_planning(100.5, 200.5), std::nullopt},
+                                   {g.grid_to_planning(300.5, 200.5), std::nullopt}, p);
+    EXPECT_EQ(none.status, offroad::planner::PlanStatus::unreachable) << none.error;
+    EXPECT_EQ(none.error.find("cannot prove"), std::string::npos) << none.error;
 }
 
 }  // namespace

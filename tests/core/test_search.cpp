@@ -457,29 +457,39 @@ IntermediateMap random_map(int w, int h, double cell_size_m, double blocked_shar
 }
 
 TEST(SearchEdt, FromMapMatchesDefinition) {
+    using offroad::search::CellDistance;
     std::mt19937 rng(13);
     for (int trial = 0; trial < 40; ++trial) {
         const int w = std::uniform_int_distribution<int>(1, 50)(rng);
         const int h = std::uniform_int_distribution<int>(1, 50)(rng);
         const double cell = trial % 2 == 0 ? 0.5 : 0.3;
         const IntermediateMap m = random_map(w, h, cell, 0.04, rng);
-        for (const double clearance : {0.0, 0.5, 1.0, 1.2, 2.0}) {
-            const OccupancyGrid g = OccupancyGrid::from_map(m, clearance);
-            // Definition in metres: traversable, and farther than clearance from the centre of
-            // every non-traversable cell and of every cell outside the map.
-            for (int y = 0; y < h; ++y) {
-                for (int x = 0; x < w; ++x) {
-                    bool is_free = m.traversable(x, y);
-                    for (int oy = -1; oy <= h && is_free; ++oy) {
-                        for (int ox = -1; ox <= w && is_free; ++ox) {
-                            const bool obstacle = !m.contains(ox, oy) || !m.traversable(ox, oy);
-                            if (!obstacle) continue;
-                            const double d = std::hypot(ox - x, oy - y) * cell;
-                            if (d <= clearance * (1 + 1e-9)) is_free = false;
+        for (const CellDistance rule : {CellDistance::cell_squares, CellDistance::centres}) {
+            for (const double clearance : {0.0, 0.5, 1.0, 1.2, 2.0}) {
+                const OccupancyGrid g = OccupancyGrid::from_map(m, clearance, nullptr, rule);
+                // Definition in metres: traversable, and farther than clearance from every
+                // non-traversable cell and every cell outside the map — measured between the
+                // nearest points of the two cell squares (the ground rule), or between centres.
+                for (int y = 0; y < h; ++y) {
+                    for (int x = 0; x < w; ++x) {
+                        bool is_free = m.traversable(x, y);
+                        for (int oy = -1; oy <= h && is_free; ++oy) {
+                            for (int ox = -1; ox <= w && is_free; ++ox) {
+                                const bool obstacle = !m.contains(ox, oy) || !m.traversable(ox, oy);
+                                if (!obstacle) continue;
+                                const int dx = std::abs(ox - x);
+                                const int dy = std::abs(oy - y);
+                                const double d =
+                                    rule == CellDistance::centres
+                                        ? std::hypot(dx, dy) * cell
+                                        : std::hypot(std::max(dx - 1, 0), std::max(dy - 1, 0)) * cell;
+                                if (d <= clearance * (1 + 1e-9)) is_free = false;
+                            }
                         }
+                        ASSERT_EQ(g.free(x, y), is_free)
+                            << "trial " << trial << " clearance " << clearance << " rule "
+                            << static_cast<int>(rule) << " at " << x << "," << y;
                     }
-                    ASSERT_EQ(g.free(x, y), is_free) << "trial " << trial << " clearance "
-                                                     << clearance << " at " << x << "," << y;
                 }
             }
         }
@@ -489,9 +499,21 @@ TEST(SearchEdt, FromMapMatchesDefinition) {
 TEST(SearchEdt, FromMapClearanceZeroIsTraversability) {
     std::mt19937 rng(17);
     const IntermediateMap m = random_map(300, 170, 0.5, 0.3, rng);
-    const OccupancyGrid g = OccupancyGrid::from_map(m, 0.0);
+    // Centre to centre: clearance 0 is plain traversability.
+    const OccupancyGrid g =
+        OccupancyGrid::from_map(m, 0.0, nullptr, offroad::search::CellDistance::centres);
     for (int y = 0; y < m.height(); ++y)
         for (int x = 0; x < m.width(); ++x) ASSERT_EQ(g.free(x, y), m.traversable(x, y));
+    // By the ground rule a cell that touches a blocked one (or the border) has no clearance.
+    const OccupancyGrid ground = OccupancyGrid::from_map(m, 0.0);
+    for (int y = 0; y < m.height(); ++y)
+        for (int x = 0; x < m.width(); ++x) {
+            bool touches = false;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    touches = touches || !m.contains(x + dx, y + dy) || !m.traversable(x + dx, y + dy);
+            ASSERT_EQ(ground.free(x, y), !touches) << x << "," << y;
+        }
     EXPECT_THROW(OccupancyGrid::from_map(m, -1.0), std::invalid_argument);
 }
 

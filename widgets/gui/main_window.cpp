@@ -518,14 +518,19 @@ void MainWindow::onMapLoaded() {
             ++warnings;
             showError(QStringLiteral("%1: %2").arg(QFileInfo(st.spec.path).fileName(), st.warning));
         }
+    const auto* cell = session_->cellSize();
+    if (cell != nullptr && !cell->warning.empty()) {
+        ++warnings;
+        showError(QString::fromStdString(cell->warning));
+    }
     if (warnings == 0) {
         last_error_.clear();
-        showInfo(tr("Map loaded: %1 (%2 layers, %3 × %4 cells of %5 m)")
+        showInfo(tr("Map loaded: %1 (%2 layers, %3 × %4 cells; %5)")
                      .arg(QFileInfo(session_->rasterPath()).fileName())
                      .arg(session_->layers().size())
                      .arg(session_->frame()->grid().width)
                      .arg(session_->frame()->grid().height)
-                     .arg(session_->frame()->grid().cell_size_m, 0, 'g', 3));
+                     .arg(cell != nullptr ? QString::fromStdString(cell->reason) : QString()));
     }
     if (demo_poses_pending_) {
         demo_poses_pending_ = false;

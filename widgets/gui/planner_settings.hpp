@@ -31,7 +31,7 @@ struct PlannerSettings {
     planner::SearchMethod search = planner::SearchMethod::jps;
     double offroad_cost_factor = 1.5;
     double time_limit_s = 10.0;
-    std::optional<double> cell_size_m;  ///< nullopt: the raster's ground resolution
+    std::optional<double> cell_size_m;  ///< nullopt: planner::choose_cell_size for the clearance
     bool drivable = true;               ///< Hybrid A* and smoothing (the GUI's default)
     bool smooth = true;
     double w_obstacle = 0.3;

@@ -43,6 +43,7 @@ struct Session::MapState {
     std::unique_ptr<planner::Planner> planner;
     QString raster_path;
     std::vector<std::uint8_t> cell_snapshot;  ///< the map's cells as built (until taken)
+    planner::CellSizeChoice cell;             ///< the cell size and why
 };
 
 namespace {
@@ -71,6 +72,7 @@ struct LoadOutput {
     std::unique_ptr<planner::Planner> planner;
     std::vector<std::uint8_t> cells;
     std::vector<LayerStatus> status;
+    planner::CellSizeChoice cell;
     QString error;
 };
 
@@ -126,6 +128,8 @@ std::vector<std::uint8_t> Session::takeCellSnapshot() {
     return std::exchange(state_->cell_snapshot, {});
 }
 QString Session::rasterPath() const { return state_ ? state_->raster_path : QString(); }
+const planner::CellSizeChoice* Session::cellSize() const { return state_ ? &state_->cell : nullptr; }
+
 const geo::PlanningFrame* Session::frame() const { return state_ ? &state_->builder->frame() : nullptr; }
 const map::MapBuilder* Session::builder() const {
     return state_ && !job_running_ ? state_->builder.get() : nullptr;
@@ -207,7 +211,12 @@ void Session::markStale() {
 
 void Session::setSettings(const PlannerSettings& s) {
     if (s == settings_) return;
-    const bool reload = s.cell_size_m != settings_.cell_size_m;
+    // The map is rebuilt when its cell size changes: a new --cell-size, or (automatic size) a
+    // clearance whose default cell differs from the one the map has.
+    bool reload = s.cell_size_m != settings_.cell_size_m;
+    if (!reload && !s.cell_size_m && state_)
+        reload = planner::choose_cell_size(state_->cell.raster_m, std::nullopt, s.clearance_m()).cell_m !=
+                 state_->cell.cell_m;
     settings_ = s;
     emit settingsChanged();
     if (reload && state_) startLoad(state_->raster_path, layers_, false);
@@ -265,13 +274,15 @@ void Session::kick() {
         job_running_ = true;
         emit idleChanged(false);
         const std::optional<double> cell = settings_.cell_size_m;
+        const double clearance = settings_.clearance_m();
         auto out = std::make_shared<LoadOutput>();
         worker_->run(
             this,
-            [out, load, cell] {
+            [out, load, cell, clearance] {
                 try {
                     out->raster = std::make_unique<geo::GeoRaster>(load.raster.toStdString());
-                    out->builder = std::make_unique<map::MapBuilder>(*out->raster, cell);
+                    out->cell = planner::choose_cell_size(*out->raster, cell, clearance);
+                    out->builder = std::make_unique<map::MapBuilder>(*out->raster, out->cell.cell_m);
                     common::Diagnostics diag;
                     for (const auto& spec : load.layers) {
                         map::LayerInput in{spec.path.toStdString(), spec.forced_class, std::nullopt};
@@ -323,6 +334,7 @@ void Session::kick() {
                     st->planner = std::move(out->planner);
                     st->raster_path = load.raster;
                     st->cell_snapshot = std::move(out->cells);
+                    st->cell = out->cell;
                     // The previous map (builder, planner caches: 100+ MB) is freed on the worker.
                     if (state_) {
                         std::shared_ptr<MapState> old(std::move(state_));

@@ -21,6 +21,7 @@
 #include "offroad/geo/frame.hpp"
 #include "offroad/map/classes.hpp"
 #include "offroad/map/map_builder.hpp"
+#include "offroad/planner/cell_size.hpp"
 #include "offroad/planner/planner.hpp"
 
 class QUndoStack;
@@ -86,6 +87,8 @@ public:
     QString rasterPath() const;
     const QList<LayerSpec>& layers() const { return layers_; }
     const std::vector<LayerStatus>& layerStatus() const { return layer_status_; }
+    /// The map's cell size and how it was chosen (planner::choose_cell_size); nullptr without a map.
+    const planner::CellSizeChoice* cellSize() const;
     /// The planning frame (thread-safe transforms); nullptr without a map.
     const geo::PlanningFrame* frame() const;
     /// The builder, for display. Only valid to read while idle() (no job on the worker).

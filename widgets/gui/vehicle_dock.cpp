@@ -110,7 +110,7 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     pf->addRow(tr("Time &limit:"), time_limit_);
     cell_auto_ = new QCheckBox(tr("Raster resolution"));
     cell_auto_->setObjectName("cellSizeAuto");
-    cell_auto_->setToolTip(tr("Grid cell side: the raster's ground resolution, or a value (--cell-size); changing it rebuilds the map"));
+    cell_auto_->setToolTip(tr("Grid cell side: automatic is the raster's ground resolution kept within [clearance / 8, clearance / 2], or a value (--cell-size); changing it rebuilds the map"));
     cell_ = spin(0.1, 20, 0.1, 2, "m", tr("Grid cell side in metres (--cell-size); rebuilds the map"));
     cell_->setObjectName("cellSize");
     pf->addRow(tr("Cell si&ze:"), cell_auto_);

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "holonomic.hpp"
+#include "offroad/collision/ground_rule.hpp"
 
 namespace offroad::hybrid {
 
@@ -141,8 +142,9 @@ double Search::heuristic(const Pose2& p) {
 
 bool Search::primitive_free(const Pose2& from, double kappa, double s, Pose2& end) const {
     end = kinematics::advance(from, kappa, s);
-    // Check every tenth of a cell so no blocked cell is crossed between two checked points.
-    const double check_step = 0.1 * grid_.cell_m;
+    // Sampled by the ground rule (collision/ground_rule.hpp): between two clear samples the arc
+    // keeps the clearance within collision::kSampleTolerance_m.
+    const double check_step = collision::sample_step_m(grid_.cell_m);
     const int n = std::max(1, static_cast<int>(std::ceil(std::abs(s) / check_step - 1e-9)));
     for (int i = 1; i < n; ++i) {
         const Pose2 q = kinematics::advance(from, kappa, s * i / n);
@@ -177,7 +179,7 @@ Curve Search::analytic(const Pose2& from) const {
 bool Search::curve_free(const Curve& c) const {
     // With a proximity preference the analytic curve must also keep the berth the search is
     // asked for, as far as the two end poses allow (else it would hug what the search avoids).
-    return c.valid && c.visit(0.1 * grid_.cell_m, [&](const PathPoint& p) {
+    return c.valid && c.visit(collision::sample_step_m(grid_.cell_m), [&](const PathPoint& p) {
         if (!free_at(p.x_m, p.y_m)) return false;
         return !(shot_berth_m_ > 0.0) ||
                static_cast<double>(grid_.distance_at(p.x_m, p.y_m)) >= shot_berth_m_;

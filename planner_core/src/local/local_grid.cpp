@@ -65,7 +65,8 @@ float LocalGrid::distance_interpolated(double x_m, double y_m, float* ddx, float
 
 namespace {
 
-void finish(LocalGrid& g, bool border_is_obstacle) {
+void finish(LocalGrid& g, bool border_is_obstacle, search::CellDistance rule) {
+    g.rule = rule;
     if (border_is_obstacle) {
         for (int i = 0; i < g.width; ++i) {
             g.blocked[static_cast<std::size_t>(i)] = 1;
@@ -76,7 +77,28 @@ void finish(LocalGrid& g, bool border_is_obstacle) {
             g.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(g.width - 1)] = 1;
         }
     }
-    const auto sq = search::squared_edt(g.blocked, g.width, g.height);
+    // Ground rule (collision/ground_rule.hpp): the distance from the cell's nearest point to the
+    // nearest point of a blocked cell is the centre distance to the blocked set dilated by one
+    // cell in the 8 directions. Cells beyond the grid are not obstacles unless border_is_obstacle.
+    std::vector<std::uint8_t> dilated;
+    const std::vector<std::uint8_t>* source = &g.blocked;
+    if (rule == search::CellDistance::cell_squares) {
+        dilated.assign(g.blocked.size(), 0);
+        const auto at = [&](int i, int j) {
+            return g.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) +
+                             static_cast<std::size_t>(i)] != 0;
+        };
+        for (int j = 0; j < g.height; ++j)
+            for (int i = 0; i < g.width; ++i) {
+                if (!at(i, j)) continue;
+                for (int dj = std::max(0, j - 1); dj <= std::min(g.height - 1, j + 1); ++dj)
+                    for (int di = std::max(0, i - 1); di <= std::min(g.width - 1, i + 1); ++di)
+                        dilated[static_cast<std::size_t>(dj) * static_cast<std::size_t>(g.width) +
+                                static_cast<std::size_t>(di)] = 1;
+            }
+        source = &dilated;
+    }
+    const auto sq = search::squared_edt(*source, g.width, g.height);
     g.distance_m.resize(sq.size());
     for (std::size_t k = 0; k < sq.size(); ++k)
         g.distance_m[k] = std::isinf(sq[k]) ? 1e9f : static_cast<float>(std::sqrt(sq[k]) * g.cell_m);
@@ -85,7 +107,7 @@ void finish(LocalGrid& g, bool border_is_obstacle) {
 }  // namespace
 
 LocalGrid cut_local_grid(const map::IntermediateMap& map, const XY& origin_m, double axis_rad, double length_m,
-                         double width_m, bool border_is_obstacle) {
+                         double width_m, bool border_is_obstacle, search::CellDistance rule) {
     LocalGrid g;
     g.cell_m = map.cell_size_m();
     g.origin_m = origin_m;
@@ -113,12 +135,13 @@ LocalGrid cut_local_grid(const map::IntermediateMap& map, const XY& origin_m, do
                 map.traversable(cu, cv) ? 0 : 1;
         }
     }
-    finish(g, border_is_obstacle);
+    finish(g, border_is_obstacle, rule);
     return g;
 }
 
 LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double min_y_m, double max_x_m,
-                        double max_y_m, double pad_m, bool border_is_obstacle) {
+                        double max_y_m, double pad_m, bool border_is_obstacle,
+                        search::CellDistance rule) {
     // Snap the box to the map's cells so that local cells coincide with map cells (no resampling).
     const auto& spec = map.grid();
     const XY a = spec.planning_to_grid(min_x_m - pad_m, max_y_m + pad_m);  // top-left in grid coords
@@ -130,7 +153,7 @@ LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double 
     // Local frame: axis east, y north; local (0,0) = south-west corner of cell (c0, r1 - 1).
     const XY origin = spec.grid_to_planning(c0, r1);
     return cut_local_grid(map, origin, 0.0, (c1 - c0) * spec.cell_size_m, (r1 - r0) * spec.cell_size_m,
-                          border_is_obstacle);
+                          border_is_obstacle, rule);
 }
 
 }  // namespace offroad::local

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "offroad/collision/ground_rule.hpp"
 #include "offroad/common/stats.hpp"
 #include "offroad/kinematics/corners.hpp"
 #include "offroad/kinematics/curves.hpp"
@@ -106,10 +107,11 @@ bool clear_polyline(const search::OccupancyGrid& grid, const geo::GridSpec& spec
     return true;
 }
 
-/// Whether every point of the polyline, sampled every tenth of a cell, lies in a free cell.
+/// Whether every point of the polyline, sampled every collision::sample_step_m, lies in a free
+/// cell (the ground rule: within collision::kSampleTolerance_m of the clearance in between).
 bool clear_points(const search::OccupancyGrid& grid, const geo::GridSpec& spec,
                   const std::vector<XY>& pts_m) {
-    const double step = 0.1 * spec.cell_size_m;
+    const double step = collision::sample_step_m(spec.cell_size_m);
     for (std::size_t i = 0; i + 1 < pts_m.size(); ++i) {
         const double len = dist(pts_m[i], pts_m[i + 1]);
         const int n = std::max(1, static_cast<int>(std::ceil(len / step)));

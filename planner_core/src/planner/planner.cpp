@@ -35,6 +35,8 @@ struct Planner::Cache {
     std::unique_ptr<search::OccupancyGrid> grid;
     double comfort_m = -1.0;
     std::unique_ptr<search::OccupancyGrid> comfort;  ///< at comfort_clearance_m, when enabled
+    /// At clearance_m measured centre to centre: built only to explain a failed query.
+    std::unique_ptr<search::OccupancyGrid> optimistic;
     bool network_fresh = false;
     trails::NetworkParams network_params;
     std::unique_ptr<trails::TrailNetwork> network;
@@ -56,6 +58,7 @@ void Planner::prepare(const PlannerParams& p, common::StageTimes* times, const s
         c.clearance_m = p.clearance_m;
         c.network.reset();
         c.wavefront.reset();
+        c.optimistic.reset();
         if (times != nullptr) times->add("clearance_grid", sw.elapsed_s());
         sw.restart();
         c.comfort.reset();
@@ -122,15 +125,17 @@ std::string what_blocks(map::CellClass c) {
     }
 }
 
-/// Why a pose's cell is not usable, or "" if it is.
-std::string diagnose(const map::IntermediateMap& m, const search::OccupancyGrid& grid, const Cell& cell,
+/// Why a pose's cell is not usable, or "" if it is. pose: the pose in grid coordinates.
+std::string diagnose(const map::IntermediateMap& m, const search::OccupancyGrid& grid, const XY& pose,
                      double clearance_m) {
+    const Cell cell{static_cast<int>(std::floor(pose.x)), static_cast<int>(std::floor(pose.y))};
     if (!m.contains(cell.x, cell.y)) return "is outside the map";
     const map::CellClass cls = m.at(cell.x, cell.y);
     if (!map::is_traversable(cls)) return "is inside " + what_blocks(cls);
     if (grid.free(cell.x, cell.y)) return "";
-    // Traversable but too close to something: find the nearest blocking cell.
-    const int r = static_cast<int>(std::ceil(clearance_m / m.cell_size_m())) + 1;
+    // Traversable but too close to something: the nearest blocked cell, measured from the pose to
+    // the nearest point of that cell (what the map knows of the obstacle's edge).
+    const int r = static_cast<int>(std::ceil(clearance_m / m.cell_size_m())) + 2;
     double best = std::numeric_limits<double>::max();
     map::CellClass best_cls = map::CellClass::outside;
     for (int dy = -r; dy <= r; ++dy) {
@@ -139,16 +144,24 @@ std::string diagnose(const map::IntermediateMap& m, const search::OccupancyGrid&
             const int y = cell.y + dy;
             const map::CellClass c = m.contains(x, y) ? m.at(x, y) : map::CellClass::outside;
             if (map::is_traversable(c)) continue;
-            const double d = std::hypot(dx, dy) * m.cell_size_m();
+            const double ex = std::max({0.0, x - pose.x, pose.x - (x + 1)});
+            const double ey = std::max({0.0, y - pose.y, pose.y - (y + 1)});
+            const double d = std::hypot(ex, ey) * m.cell_size_m();
             if (d < best) {
                 best = d;
                 best_cls = c;
             }
         }
     }
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "is %.1f m from %s, closer than the %.1f m clearance", best,
-                  what_blocks(best_cls).c_str(), clearance_m);
+    char buf[200];
+    if (best > clearance_m)
+        std::snprintf(buf, sizeof buf,
+                      "is %.1f m from %s, but its %.3g m cell is not: at this cell size the clearance of "
+                      "%.1f m cannot be proven there (a finer --cell-size may)",
+                      best, what_blocks(best_cls).c_str(), m.cell_size_m(), clearance_m);
+    else
+        std::snprintf(buf, sizeof buf, "is %.1f m from %s, closer than the %.1f m clearance", best,
+                      what_blocks(best_cls).c_str(), clearance_m);
     return buf;
 }
 
@@ -372,9 +385,9 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
     const XY gg = grid_spec.planning_to_grid(goal.position_m.x, goal.position_m.y);
     const Cell sc = cell_of(sg);
     const Cell gc = cell_of(gg);
-    if (auto why = diagnose(m, *c.grid, sc, p.clearance_m); !why.empty())
+    if (auto why = diagnose(m, *c.grid, sg, p.clearance_m); !why.empty())
         return fail(PlanStatus::start_blocked, "start " + where(frame, start.position_m) + " " + why);
-    if (auto why = diagnose(m, *c.grid, gc, p.clearance_m); !why.empty())
+    if (auto why = diagnose(m, *c.grid, gg, p.clearance_m); !why.empty())
         return fail(PlanStatus::goal_blocked, "goal " + where(frame, goal.position_m) + " " + why);
 
     // Candidate routes as polylines in grid coordinates, each piece with its kind.
@@ -446,18 +459,30 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
     const bool try_direct = !p.use_trails || best_route.empty() ||
                             (p.compare_direct && factor * search::octile_distance(sc, gc) < best_len);
     if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
-    if (try_direct) {
+    // The direct route, kept as a fallback when the trail route cannot be made drivable.
+    std::vector<Piece> direct_route;
+    bool direct_tried = false;
+    const auto plan_direct = [&] {
         stage("direct");
         common::Stopwatch sw;
+        direct_tried = true;
         const auto r = search(sc, gc);
         note_failure(r.r.status);
-        if (r.r.status == SearchStatus::found) res.grid_length_m = r.optimum_cells * m.cell_size_m();
-        if (r.r.status == SearchStatus::found && factor * r.r.length_cells < best_len) {
-            best_route = {{route::SegmentKind::offroad, leg(r, sg, gg)}};
-            best_len = factor * r.r.length_cells;
-            res.used_trails = false;
+        if (r.r.status == SearchStatus::found) {
+            res.grid_length_m = r.optimum_cells * m.cell_size_m();
+            direct_route = {{route::SegmentKind::offroad, leg(r, sg, gg)}};
         }
         res.times.add("direct", sw.elapsed_s());
+        return r.r.status == SearchStatus::found ? factor * r.r.length_cells
+                                                 : std::numeric_limits<double>::infinity();
+    };
+    if (try_direct) {
+        const double direct_len = plan_direct();
+        if (direct_len < best_len) {
+            best_route = direct_route;
+            best_len = direct_len;
+            res.used_trails = false;
+        }
     }
     // A cancelled plan never returns a route, even when some search finished before the flag.
     if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
@@ -470,17 +495,34 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         }
         char buf[64];
         std::snprintf(buf, sizeof buf, " with %.2f m clearance", p.clearance_m);
-        return fail(PlanStatus::unreachable, "goal " + where(frame, goal.position_m) +
-                                                 " is unreachable from start " +
-                                                 where(frame, start.position_m) + buf);
+        std::string why = "goal " + where(frame, goal.position_m) + " is unreachable from start " +
+                          where(frame, start.position_m) + buf;
+        // A passage the vehicle may fit through on the ground but this grid cannot prove free
+        // (the ground rule's cost) is reported as such: is there a path when cells are measured
+        // centre to centre?
+        if (!c.optimistic)
+            c.optimistic = std::make_unique<search::OccupancyGrid>(search::OccupancyGrid::from_map(
+                m, p.clearance_m, cancel, search::CellDistance::centres));
+        if (run(*c.optimistic, sc, gc, limits()).status == SearchStatus::found) {
+            std::snprintf(buf, sizeof buf, "%.3g m", m.cell_size_m());
+            why += std::string(": at ") + buf +
+                   " cells the only connections pass gaps the grid cannot prove wide enough (a finer "
+                   "--cell-size may find one)";
+        }
+        return fail(PlanStatus::unreachable, why);
     }
     // To planning metres.
-    for (auto& piece : best_route) {
-        route::Segment seg;
-        seg.kind = piece.kind;
-        for (const auto& q : piece.pts) seg.points_m.push_back(grid_spec.grid_to_planning(q.x, q.y));
-        if (seg.points_m.size() >= 2 && seg.length_m() > 0.0) res.route.segments.push_back(std::move(seg));
-    }
+    const auto to_route = [&](const std::vector<Piece>& pieces) {
+        route::Route out;
+        for (const auto& piece : pieces) {
+            route::Segment seg;
+            seg.kind = piece.kind;
+            for (const auto& q : piece.pts) seg.points_m.push_back(grid_spec.grid_to_planning(q.x, q.y));
+            if (seg.points_m.size() >= 2 && seg.length_m() > 0.0) out.segments.push_back(std::move(seg));
+        }
+        return out;
+    };
+    res.route = to_route(best_route);
     if (p.drivable && res.route.segments.size() > 0) {
         stage("drivable");
         std::optional<double> h0;
@@ -492,17 +534,33 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         dp.clearance_m = p.clearance_m;  // the clearance grid's, so every check agrees
         dp.comfort_grid = c.comfort.get();
         if (c.comfort && dp.hybrid.proximity_m <= 0.0) dp.hybrid.proximity_m = p.comfort_clearance_m;
-        DrivableResult dr;
-        try {
-            dr = make_drivable(res.route, m, *c.grid, h0, h1, dp);
-        } catch (const std::exception& e) {
-            dr.ok = false;
-            dr.error = e.what();
+        const auto make = [&](const route::Route& global) {
+            DrivableResult dr;
+            try {
+                dr = make_drivable(global, m, *c.grid, h0, h1, dp);
+            } catch (const std::exception& e) {
+                dr.ok = false;
+                dr.error = e.what();
+            }
+            res.drivable = dr.stats;
+            res.times.add("corner_detection", dr.stats.corner_s);
+            res.times.add("hybrid_astar", dr.stats.hybrid_s);
+            res.times.add("assemble", dr.stats.smoothing_s);
+            return dr;
+        };
+        DrivableResult dr = make(res.route);
+        // A trail route that cannot be made drivable (a turn the vehicle cannot make where the
+        // network meets the ends) falls back to the purely off-road route, when there is one.
+        if (!dr.ok && res.used_trails && !cancelled()) {
+            if (!direct_tried) plan_direct();
+            if (!direct_route.empty()) {
+                DrivableResult alt = make(to_route(direct_route));
+                if (alt.ok) {
+                    dr = std::move(alt);
+                    res.used_trails = false;
+                }
+            }
         }
-        res.drivable = dr.stats;
-        res.times.add("corner_detection", dr.stats.corner_s);
-        res.times.add("hybrid_astar", dr.stats.hybrid_s);
-        res.times.add("assemble", dr.stats.smoothing_s);
         if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
         if (!dr.ok) return fail(PlanStatus::unreachable, "no drivable route: " + dr.error);
         res.route = std::move(dr.route);

@@ -86,7 +86,9 @@ RouteMetrics measure(const Route& route, const map::IntermediateMap& map, double
             y0 = std::min(y0, dense[i].y);
             y1 = std::max(y1, dense[i].y);
         }
-        const auto g = local::cut_local_box(map, x0, y0, x1, y1, mod_cap_m + map.cell_size_m());
+        // MOD is a measure, not a check: centre-to-centre distances (within a cell of the truth).
+        const auto g = local::cut_local_box(map, x0, y0, x1, y1, mod_cap_m + map.cell_size_m(), false,
+                                            search::CellDistance::centres);
         for (std::size_t i = s; i < e; ++i) {
             const XY l = g.to_local(dense[i]);
             m.mod_m = std::min(m.mod_m, static_cast<double>(g.distance_at(l.x, l.y)));

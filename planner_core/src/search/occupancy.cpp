@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "offroad/common/error.hpp"
 #include "offroad/map/intermediate_map.hpp"
@@ -98,26 +99,53 @@ OccupancyGrid OccupancyGrid::from_cells(std::span<const std::uint8_t> blocked, i
 }
 
 OccupancyGrid OccupancyGrid::from_map(const map::IntermediateMap& m, double clearance_m,
-                                      const std::atomic<bool>* cancel) {
+                                      const std::atomic<bool>* cancel, CellDistance rule) {
     if (!(clearance_m >= 0.0))
         throw std::invalid_argument("OccupancyGrid::from_map: clearance_m must be >= 0");
     OccupancyGrid g(m.width(), m.height());
     const auto cells = m.cells();
-    const auto w = static_cast<std::size_t>(m.width());
+    const int width = m.width();
+    const int height = m.height();
+    const auto w = static_cast<std::size_t>(width);
     InflateParams params;
-    params.width = m.width();
-    params.height = m.height();
+    params.width = width;
+    params.height = height;
     params.radius_cells = clearance_m / m.cell_size_m();
     params.border_is_obstacle = true;
-    inflate_obstacles(
-        params,
-        [&](int y, std::span<std::uint8_t> out) {
-            if ((y & 63) == 0 && cancel != nullptr && cancel->load(std::memory_order_relaxed))
-                throw common::Cancelled();
-            const std::uint8_t* src = cells.data() + static_cast<std::size_t>(y) * w;
-            for (std::size_t x = 0; x < w; ++x) out[x] = map::is_traversable(src[x]) ? 0 : 1;
-        },
-        [&](int y, std::span<const std::uint8_t> inflated) { g.set_row(y, inflated.data()); });
+    // Raw row y (1 = not traversable); rows outside the map are all blocked.
+    const auto raw_row = [&](int y, std::span<std::uint8_t> out) {
+        if (y < 0 || y >= height) {
+            std::fill(out.begin(), out.end(), std::uint8_t{1});
+            return;
+        }
+        const std::uint8_t* src = cells.data() + static_cast<std::size_t>(y) * w;
+        for (std::size_t x = 0; x < w; ++x) out[x] = map::is_traversable(src[x]) ? 0 : 1;
+    };
+    std::vector<std::uint8_t> rows(3 * w);
+    const auto read = [&](int y, std::span<std::uint8_t> out) {
+        if ((y & 63) == 0 && cancel != nullptr && cancel->load(std::memory_order_relaxed))
+            throw common::Cancelled();
+        if (rule == CellDistance::centres) {
+            raw_row(y, out);
+            return;
+        }
+        // Square-to-square distance: the blocked set dilated by one cell in the 8 directions
+        // (cells beyond the border count as blocked, as in the inflation itself).
+        const std::span<std::uint8_t> up(rows.data(), w), mid(rows.data() + w, w),
+            down(rows.data() + 2 * w, w);
+        raw_row(y - 1, up);
+        raw_row(y, mid);
+        raw_row(y + 1, down);
+        for (std::size_t x = 0; x < w; ++x) mid[x] = static_cast<std::uint8_t>(up[x] | mid[x] | down[x]);
+        for (std::size_t x = 0; x < w; ++x) {
+            const bool left = x == 0 || mid[x - 1] != 0;
+            const bool right = x + 1 == w || mid[x + 1] != 0;
+            out[x] = static_cast<std::uint8_t>(left || right || mid[x] != 0 ? 1 : 0);
+        }
+    };
+    inflate_obstacles(params, read, [&](int y, std::span<const std::uint8_t> inflated) {
+        g.set_row(y, inflated.data());
+    });
     g.rebuild_columns();
     return g;
 }

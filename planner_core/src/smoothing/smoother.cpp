@@ -72,8 +72,9 @@ bool traverse(double cell_m, const XY& a, const XY& b, Visit&& visit) {
 bool segment_clear(const local::LocalGrid& g, const XY& a, const XY& b, double clearance_m) {
     return traverse(g.cell_m, a, b, [&](int i, int j) {
         if (i < 0 || j < 0 || i >= g.width || j >= g.height) return false;
-        return g.distance_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) +
-                            static_cast<std::size_t>(i)] > clearance_m;
+        return local::clears(g.distance_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) +
+                                          static_cast<std::size_t>(i)],
+                             clearance_m);
     });
 }
 

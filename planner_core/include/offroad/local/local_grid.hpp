@@ -8,6 +8,7 @@
 
 #include "offroad/geo/frame.hpp"
 #include "offroad/map/intermediate_map.hpp"
+#include "offroad/search/occupancy.hpp"
 
 namespace offroad::local {
 
@@ -28,7 +29,11 @@ struct LocalGrid {
     geo::XY origin_m;
     double axis_rad = 0.0;
     std::vector<std::uint8_t> blocked;  ///< 1 = not traversable (or outside the map)
-    std::vector<float> distance_m;      ///< centre-to-centre distance to the nearest blocked cell
+    /// Distance to the nearest blocked cell, by the grid's rule: with CellDistance::cell_squares
+    /// (planning) from the nearest point of the cell to the nearest point of a blocked cell, so a
+    /// lower bound for every point of the cell; with CellDistance::centres centre to centre.
+    std::vector<float> distance_m;
+    search::CellDistance rule = search::CellDistance::cell_squares;
 
     geo::XY to_planning(const geo::XY& local_m) const;
     geo::XY to_local(const geo::XY& planning_m) const;
@@ -50,14 +55,19 @@ struct LocalGrid {
 /// Cuts an oriented rectangle out of the map: corner `origin_m`, sides length_m along axis_rad
 /// and width_m to its left, cells of the map's cell size, nearest-neighbour resampling of the
 /// cell classes (non-traversable = blocked; outside the map = blocked), then the exact distance
-/// field (search::squared_edt) in metres.
+/// field (search::squared_edt) in metres by `rule` (see LocalGrid::distance_m). A rotated grid
+/// resamples by cell centre and so does not keep the ground rule; the planner cuts only
+/// axis-aligned boxes (cut_local_box), whose cells are the map's own.
 /// With border_is_obstacle, the outermost ring of cells counts as blocked too, so distances near
 /// the edge never overstate the clearance to obstacles beyond it (searches stay conservative).
 LocalGrid cut_local_grid(const map::IntermediateMap& map, const geo::XY& origin_m, double axis_rad,
-                         double length_m, double width_m, bool border_is_obstacle = false);
+                         double length_m, double width_m, bool border_is_obstacle = false,
+                         search::CellDistance rule = search::CellDistance::cell_squares);
 
-/// Axis-aligned variant for a bounding box in planning metres (grown by pad_m on every side).
+/// Axis-aligned variant for a bounding box in planning metres (grown by pad_m on every side),
+/// snapped to the map's cells so that local cells are map cells.
 LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double min_y_m, double max_x_m,
-                        double max_y_m, double pad_m, bool border_is_obstacle = false);
+                        double max_y_m, double pad_m, bool border_is_obstacle = false,
+                        search::CellDistance rule = search::CellDistance::cell_squares);
 
 }  // namespace offroad::local

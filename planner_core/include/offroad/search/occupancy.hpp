@@ -14,6 +14,12 @@ class IntermediateMap;
 
 namespace offroad::search {
 
+/// How the clearance of a cell is measured from the blocked cells.
+enum class CellDistance {
+    cell_squares,  ///< nearest point of the cell to nearest point of a blocked cell (conservative)
+    centres,       ///< cell centre to blocked cell centre (optimistic by up to a cell diagonal)
+};
+
 /// Blocked/free bitmap of width x height cells; x = column (0 west), y = row (0 north).
 ///
 /// A set bit means blocked. Rows are stored in `words_per_row()` 64-bit words (bit i of word k is
@@ -32,15 +38,20 @@ public:
     /// From one byte per cell, row-major (index y * width + x); nonzero = blocked.
     static OccupancyGrid from_cells(std::span<const std::uint8_t> blocked, int width, int height);
 
-    /// The planning bitmap of an intermediate map: a cell is free iff it is traversable
-    /// (map::is_traversable) and its centre is farther than clearance_m from the centre of every
-    /// non-traversable cell and of every cell outside the map. clearance_m = 0 is plain
-    /// traversability. Distances are exact (squared Euclidean, cell size m.cell_size_m()); a
-    /// distance equal to clearance_m (to 1e-9 relative) counts as too close. Memory is the two
-    /// bitmaps plus O(width x stripe) for the distance transform (see distance_transform.hpp).
+    /// The planning bitmap of an intermediate map at clearance_m. With CellDistance::cell_squares
+    /// (the default, the ground rule of collision/ground_rule.hpp) a cell is free iff it is
+    /// traversable (map::is_traversable) and every point of it is farther than clearance_m from
+    /// every point of every non-traversable cell and of every cell outside the map (square-to-square
+    /// distance), so any point anywhere in a free cell keeps the clearance from whatever the blocked
+    /// cells hold. With CellDistance::centres the distance is measured between cell centres (the
+    /// optimistic rule, used only to tell whether a failed query could pass on a finer grid).
+    /// Distances are exact (squared Euclidean, cell size m.cell_size_m()); a distance equal to
+    /// clearance_m (to 1e-9 relative) counts as too close. Memory is the two bitmaps plus
+    /// O(width x stripe) for the distance transform (see distance_transform.hpp).
     /// cancel: polled every 64 rows; when set, throws common::Cancelled.
     static OccupancyGrid from_map(const map::IntermediateMap& m, double clearance_m,
-                                  const std::atomic<bool>* cancel = nullptr);
+                                  const std::atomic<bool>* cancel = nullptr,
+                                  CellDistance rule = CellDistance::cell_squares);
 
     int width() const { return width_; }
     int height() const { return height_; }

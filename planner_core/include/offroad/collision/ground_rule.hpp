@@ -1,0 +1,42 @@
+#pragma once
+// The ground clearance rule every collision test of the planner follows: what "keeps the
+// clearance" means in metres on the ground, whatever the cell size.
+//
+// 1. The map over-approximates the obstacles: a blocking feature takes every cell its geometry
+//    may touch (polygon interiors and outlines, and buffered lines and points grown by half a
+//    cell diagonal), so the true obstacle geometry lies inside the union of blocked cells.
+// 2. A cell is clear at clearance r only when *every point of it* is farther than r from *every
+//    point of every* blocked cell: the square-to-square distance. For cells of side s whose centres
+//    differ by (dx, dy) cells it is s * hypot(max(|dx| - 1, 0), max(|dy| - 1, 0)), which equals the
+//    centre-to-centre distance to the blocked set dilated by one cell in the 8 directions; that is
+//    how OccupancyGrid::from_map and the local grids compute it (one extra 3 x 3 dilation before
+//    the exact distance transform).
+// 3. Paths are checked either cell by cell (every cell a segment touches: line_of_sight, the
+//    smoother's traversal), which is exact, or by points sampled along them at most
+//    sample_step_m(cell) apart (curves: Hybrid A* arcs and analytic shots, assembled routes); a
+//    point between two clear samples is within half a step of one, so it keeps r - half a step.
+//
+// Guarantee: every route point keeps at least clearance - kSampleTolerance_m from the true
+// geometry of every blocking feature, at any cell size. Exceptions: features that carve passable
+// cells out of blocking ones (bridges, drawn passable areas) are painted by cell centre, so their
+// true edges are held to within half a cell diagonal.
+//
+// Cost: on top of the clearance, a free path stays up to one cell (plus the cell the feature's
+// edge falls in) away from obstacles, so a gap of true width W is passable only when
+// W >= 2 r + about 3 cells: at coarse cells narrow passages close, and the planner says so
+// (see planner::Planner's "cannot prove" message) rather than squeezing through them.
+
+#include <algorithm>
+
+namespace offroad::collision {
+
+/// Largest amount by which a sampled check may miss the clearance between two samples (metres).
+inline constexpr double kSampleTolerance_m = 0.05;
+
+/// Spacing of sampled collision checks along a path for cells of side cell_m: a tenth of a cell,
+/// and never more than twice kSampleTolerance_m (0.1 m).
+inline double sample_step_m(double cell_m) {
+    return std::min(0.1 * cell_m, 2.0 * kSampleTolerance_m);
+}
+
+}  // namespace offroad::collision
