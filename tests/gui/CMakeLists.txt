@@ -16,6 +16,10 @@ foreach(src ${GUI_TEST_SOURCES})
     OFFROAD_SHARED_DATA_DIR="${OFFROAD_SHARED_DATA}"
     OFFROAD_DEMO_DIR="${OFFROAD_DEMO_DIR}"
     OFFROAD_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  if(name STREQUAL "test_ground_clearance")  # checks exports with the vector route checker
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/core/route_checker.cpp)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  endif()
   add_dependencies(${target} demo-map)
   add_test(NAME ${target} COMMAND ${target})
   set_tests_properties(${target} PROPERTIES TIMEOUT 600
