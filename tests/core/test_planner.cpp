@@ -93,15 +93,15 @@ std::vector<Pair> read_pairs(const std::filesystem::path& csv) {
     offroad::geo::ensure_gdal();                                        \
     if (!std::filesystem::exists(kDemo / "base.tif")) GTEST_SKIP() << "demo map not generated"
 
-// Every demo pair, three modes: all found, all clear of the original obstacles by the
-// clearance (within one 0.5 m cell), starting and ending at the given points.
+// Every demo pair, five modes: all found, all clear of the original obstacles by the clearance
+// (within 0.1 m: the ground rule), starting and ending at the given points.
 TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
     REQUIRE_DEMO();
     const auto checker = demo_checker();
     ASSERT_GT(checker->obstacle_count(), 300u);
     const auto pairs = read_pairs(kDemo / "pairs.csv");
     ASSERT_EQ(pairs.size(), 100u);
-    for (const std::string mode : {"", "--no-trails", "--trail-method wavefront", "--search astar"}) {
+    for (const std::string mode : {"", "--no-trails", "--trail-method wavefront", "--search astar", "--smooth"}) {
         TempDir dir("plan-demo");
         const Cli r = run_plan(demo_map_args() + " --pairs " + (kDemo / "pairs.csv").string() +
                                    " --out-dir " + dir.path().string() + " " + mode,
@@ -122,7 +122,8 @@ TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
             char name[32];
             std::snprintf(name, sizeof name, "route_%03d.geojson", index);
             const auto& p = pairs[static_cast<std::size_t>(index)];
-            const std::string problem = checker->check((dir.path() / name).string(), 1.2, 0.5, p.slon,
+            // Strict: the ground rule keeps the clearance within 0.1 m of the vectors.
+            const std::string problem = checker->check((dir.path() / name).string(), 1.2, 0.1, p.slon,
                                                        p.slat, p.glon, p.glat);
             EXPECT_EQ(problem, "") << mode << " pair " << index;
             ++n;
@@ -138,7 +139,7 @@ TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
 
 /// Plans the demo pairs with `extra` options and checks every route found against the
 /// guarantees of a drivable route, independently of the planner: clear of the original obstacles
-/// by the clearance (within one cell), |kappa| <= 1.15 / rho_min resampled at 1 m (per run in one
+/// by the clearance (within 0.1 m: the ground rule), |kappa| <= 1.15 / rho_min resampled at 1 m (per run in one
 /// direction), ends within 1 m of the poses, bearings within 5 degrees (read back from the
 /// exported lon/lat). Calls more(json, geojson file) for each; returns the routes found.
 int check_demo_drivable(const std::string& extra, const std::string& name,
@@ -163,7 +164,7 @@ int check_demo_drivable(const std::string& extra, const std::string& name,
         std::snprintf(file_name, sizeof file_name, "route_%03d.geojson", index);
         const std::string file = (dir.path() / file_name).string();
         const auto& p = pairs[static_cast<std::size_t>(index)];
-        EXPECT_EQ(checker->check(file, 1.2, 0.5, p.slon, p.slat, p.glon, p.glat, 1.0, 1.15 / rho), "")
+        EXPECT_EQ(checker->check(file, 1.2, 0.1, p.slon, p.slat, p.glon, p.glat, 1.0, 1.15 / rho), "")
             << "pair " << index;
         EXPECT_LE(j.at("max_abs_curvature").get<double>(), 1.15 / rho) << "pair " << index;
         const auto b = offroad::test::VectorRouteChecker::end_bearings_deg(file);

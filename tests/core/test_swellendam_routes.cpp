@@ -1,7 +1,7 @@
 // Issue 3 acceptance on the real Swellendam data (skipped when ../shared/data is absent): 100
 // random pairs >= 1 km apart in free space, 0.5 m cells, clearance 1.2 m, with trails (both
 // methods) and without: >= 99 % routed, every route clear of the original buildings, dams and
-// park by the clearance (within one cell), starting and ending at the given points.
+// park by the clearance (within 0.1 m: the ground rule), starting and ending at the given points.
 
 #include <cstdio>
 
@@ -72,7 +72,7 @@ TEST(SwellendamRoutes, HundredPairsRoutedAndClearOfTheRealObstacles) {
             info.goal = {g->x, g->y, pr.goal_bearing_deg};
             const std::string path = tmp.file(std::string(mode.name) + "_" + std::to_string(i) + ".geojson");
             offroad::route::write_geojson(r.route, builder.frame(), info, path);
-            const std::string problem = checker.check(path, clearance, 0.5, s->x, s->y, g->x, g->y);
+            const std::string problem = checker.check(path, clearance, 0.1, s->x, s->y, g->x, g->y);
             if (!problem.empty()) {
                 ++checked_bad;
                 ADD_FAILURE() << mode.name << " pair " << i << ": " << problem;

@@ -534,7 +534,10 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         dp.clearance_m = p.clearance_m;  // the clearance grid's, so every check agrees
         dp.comfort_grid = c.comfort.get();
         if (c.comfort && dp.hybrid.proximity_m <= 0.0) dp.hybrid.proximity_m = p.comfort_clearance_m;
-        const auto make = [&](const route::Route& global) {
+        // The drivable stage gets what is left of the query's time limit: a trail route half of
+        // it (the rest is for its fallback, the direct route), the direct route all of it.
+        const auto make = [&](const route::Route& global, double share) {
+            dp.time_limit_s = std::max(0.0, share * (p.time_limit_s - total.elapsed_s()));
             DrivableResult dr;
             try {
                 dr = make_drivable(global, m, *c.grid, h0, h1, dp);
@@ -548,13 +551,13 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
             res.times.add("assemble", dr.stats.smoothing_s);
             return dr;
         };
-        DrivableResult dr = make(res.route);
+        DrivableResult dr = make(res.route, res.used_trails ? 0.5 : 1.0);
         // A trail route that cannot be made drivable (a turn the vehicle cannot make where the
         // network meets the ends) falls back to the purely off-road route, when there is one.
         if (!dr.ok && res.used_trails && !cancelled()) {
             if (!direct_tried) plan_direct();
             if (!direct_route.empty()) {
-                DrivableResult alt = make(to_route(direct_route));
+                DrivableResult alt = make(to_route(direct_route), 1.0);
                 if (alt.ok) {
                     dr = std::move(alt);
                     res.used_trails = false;

@@ -54,7 +54,10 @@ struct DrivableParams {
     /// kept (up to hybrid.proximity_m) less this margin, when that exceeds the clearance by more
     /// than the margin; a short search (piece_expansions / 4), then the normal one. 0.05..0.5 m.
     double hard_berth_margin_m = 0.1;
-    double time_limit_s = 4.0;         ///< [4] wall-clock budget of all Hybrid A* searches of a route (safety net)
+    /// [4] wall-clock budget of all Hybrid A* searches of a route (safety net); Planner::plan
+    /// sets it to what is left of the query's time limit (half of it for a trail route, whose
+    /// fallback is the direct route).
+    double time_limit_s = 4.0;
     double smooth_chunk_m = 60.0;      ///< [60] smoothing works on chunks of at most this length (20..150 m)
     double heading_tolerance_rad = 0.017;  ///< [1 deg] end bearings closer than this need no piece
 };
