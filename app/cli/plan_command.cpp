@@ -127,6 +127,7 @@ nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_buil
     for (const auto& [kind, m] : r.route.length_by_kind_m()) by_kind[std::string(route::to_string(kind))] = m;
     j["length_by_kind_m"] = by_kind;
     j["used_trails"] = r.used_trails;
+    j["ground_replanned"] = r.ground_replanned;
     j["grid_length_m"] = r.grid_length_m;
     nlohmann::ordered_json t;
     t["map_build"] = map_build_s;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "offroad/collision/ground_check.hpp"
 #include "offroad/collision/ground_rule.hpp"
 #include "offroad/common/diagnostics.hpp"
 #include "offroad/geo/raster.hpp"
@@ -174,8 +175,56 @@ TEST(GroundRule, BuildingCornerInsideACoarseCellNextToThePath) {
             EXPECT_EQ(checker.check(path, 1.2, 0.1, s->x, s->y, g->x, g->y), "")
                 << "cell " << cell << (drivable ? " drivable" : " global");
             EXPECT_LT(r.route.length_m(), 175.0) << cell;  // a swerve, not a detour round the block
+            // At 4 m cells the first try runs straight along row 21 and fails the ground check.
+            if (cell == 4.0) {
+                EXPECT_TRUE(r.ground_replanned);
+            }
         }
     }
+}
+
+// check_path measures the true polygon where the cells are too coarse to decide: paths 0.9, 1.1
+// and 1.14 m from the building are rejected, 1.18 and 1.4 m accepted (clearance 1.2 m, tolerance
+// 0.04 m), although all of them run through cells the ground rule's grid blocks.
+TEST(GroundRule, CheckPathMeasuresTheTrueGeometry) {
+    offroad::test::TempDir dir("ground-check");
+    const std::string raster_path = dir.file("base.tif");
+    offroad::test::write_geotiff(raster_path, {});
+    const std::string buildings = dir.file("buildings.geojson");
+    offroad::test::write_text(
+        buildings, offroad::test::feature_collection(
+                       {{R"({"building":"yes"})", world_ring({{90, 70}, {103.6, 70}, {103.6, 83.6}, {90, 83.6}})}}));
+    const offroad::geo::GeoRaster raster(raster_path);
+    offroad::map::MapBuilder builder(raster, 1.0);
+    offroad::common::Diagnostics d;
+    builder.add_layer({buildings, std::nullopt, std::nullopt}, d);
+    builder.build();
+    const auto ground = offroad::search::OccupancyGrid::from_map(builder.map(), 1.2);
+    const auto& g = builder.frame().grid();
+    const auto path_at = [&](double v) {
+        return std::vector<XY>{g.grid_to_planning(20.0, v), g.grid_to_planning(180.0, v)};
+    };
+    const struct {
+        double v;
+        bool ok;
+    } cases[] = {{84.5, false}, {84.7, false}, {84.74, false}, {84.78, true}, {85.0, true}};
+    for (const auto& c : cases) {
+        const auto r = offroad::collision::check_path(path_at(c.v), builder, ground, 1.2);
+        EXPECT_EQ(r.ok, c.ok) << "v " << c.v;
+        EXPECT_GT(r.measured, 0) << "v " << c.v;  // every case crosses blocked ground-grid cells
+        if (!r.ok) {
+            const XY w = g.planning_to_grid(r.worst_m.x, r.worst_m.y);
+            EXPECT_NEAR(w.y, c.v, 1e-6);
+            EXPECT_GT(w.x, 88.0);
+            EXPECT_LT(w.x, 106.0);
+        }
+    }
+    // Far from everything nothing is measured.
+    const auto far = offroad::collision::check_path(path_at(150.0), builder, ground, 1.2);
+    EXPECT_TRUE(far.ok);
+    EXPECT_EQ(far.measured, 0);
+    // The cells alone: to the building's cells (row 83 ends at v 84) the 85.0 path is 1.0 m.
+    EXPECT_NEAR(offroad::collision::distance_to_blocked_m(builder.map(), {100.0, 85.0}, 5.0), 1.0, 1e-9);
 }
 
 }  // namespace

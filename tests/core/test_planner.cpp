@@ -591,37 +591,44 @@ TEST(Planner, ComfortClearanceKeepsRoutesOffObstacles) {
 }
 
 // When the comfort clearance has no path (a gap narrower than 2 x comfort), the route still
-// goes through the gap at the required clearance.
+// goes through the gap at the required clearance; a gap the vehicle fits through on the ground
+// but that the cells cannot prove is reported as such.
 TEST(Planner, ComfortClearanceFallsBackInNarrowGaps) {
-    // Two buildings leave a 7 m gap (v 197.5 .. 204.5, blocked rows <= 197 and >= 204): with 1 m
-    // cells by the ground rule rows 200 and 201 are free at 1.2 m (2 m between their squares and
-    // the blocked ones), none at the 2.0 m comfort clearance.
-    SyntheticTrails t({}, {{{195, 0}, {205, 0}, {205, 197.5}, {195, 197.5}},
-                           {{195, 204.5}, {205, 204.5}, {205, 400}, {195, 400}}});
+    // Two buildings leave a 6 m gap on the ground (v 197.95 .. 203.95; blocked rows <= 197 and
+    // >= 203 at 1 m cells): its middle is 3.0 m from both.
+    SyntheticTrails t({}, {{{195, 0}, {205, 0}, {205, 197.95}, {195, 197.95}},
+                           {{195, 203.95}, {205, 203.95}, {205, 400}, {195, 400}}});
     offroad::planner::Planner planner(*t.builder);
     const auto& g = t.builder->frame().grid();
+    const offroad::planner::Pose a{g.grid_to_planning(100.5, 200.5), std::nullopt};
+    const offroad::planner::Pose b{g.grid_to_planning(300.5, 200.5), std::nullopt};
     offroad::planner::PlannerParams p;
     p.use_trails = false;
-    const auto r = planner.plan({g.grid_to_planning(100.5, 200.5), std::nullopt},
-                                {g.grid_to_planning(300.5, 200.5), std::nullopt}, p);
+    p.comfort_clearance_m = 3.2;  // more than the gap allows
+    const auto r = planner.plan(a, b, p);
     ASSERT_TRUE(r.ok()) << r.error;
     EXPECT_LT(r.route.length_m(), 1.05 * 200.0);  // through the gap, not around a building
-    // At the comfort clearance itself there is no route at all.
-    p.clearance_m = 2.0;
+    // At the comfort clearance itself there is no route at all, on the grid or on the ground.
+    p.clearance_m = 3.2;
     p.comfort_clearance_m = 0.0;
-    const auto wide = planner.plan({g.grid_to_planning(100.5, 200.5), std::nullopt},
-                                   {g.grid_to_planning(300.5, 200.5), std::nullopt}, p);
+    const auto wide = planner.plan(a, b, p);
     EXPECT_EQ(wide.status, offroad::planner::PlanStatus::unreachable) << wide.error;
-    // On the ground the gap's middle is 3.5 m from both buildings: the message says that the
-    // grid cannot prove the passage rather than that there is none.
-    EXPECT_NE(wide.error.find("the only connections pass gaps the grid cannot prove wide enough"), std::string::npos)
-        << wide.error;
-    // A gap that is too narrow on the ground gets no such hint.
-    p.clearance_m = 3.6;
-    const auto none = planner.plan({g.grid_to_planning(100.5, 200.5), std::nullopt},
-                                   {g.grid_to_planning(300.5, 200.5), std::nullopt}, p);
-    EXPECT_EQ(none.status, offroad::planner::PlanStatus::unreachable) << none.error;
-    EXPECT_EQ(none.error.find("cannot prove"), std::string::npos) << none.error;
+    EXPECT_EQ(wide.error.find("cannot prove"), std::string::npos) << wide.error;
+    // 2.9 m: measured centre to centre row 200 is 3 cells from both blocked rows, but its points
+    // are only 2.05..3.05 m from the lower building: the first try fails the ground check, and
+    // the ground rule's grid has no row at all (2 cells between squares on one side). On the
+    // ground 2.9 m would fit (3.0 m at the gap's middle): the message says the grid cannot prove it.
+    p.clearance_m = 2.9;
+    const auto tight = planner.plan(a, b, p);
+    EXPECT_EQ(tight.status, offroad::planner::PlanStatus::unreachable) << tight.error;
+    EXPECT_NE(tight.error.find("the only connections pass gaps the grid cannot prove wide enough"), std::string::npos)
+        << tight.error;
+    // 2.0 m: the first try's route through the gap keeps it on the ground and is kept as it is.
+    p.clearance_m = 2.0;
+    const auto fits = planner.plan(a, b, p);
+    ASSERT_TRUE(fits.ok()) << fits.error;
+    EXPECT_LT(fits.route.length_m(), 1.05 * 200.0);
+    EXPECT_FALSE(fits.ground_replanned);
 }
 
 }  // namespace

@@ -136,9 +136,10 @@ struct SmoothedChunk {
 };
 
 SmoothedChunk smooth_chunk(const map::IntermediateMap& map, const std::vector<XY>& chunk,
-                           double rho, double clearance, const smoothing::SmootherParams& prm) {
+                           double rho, double clearance, const smoothing::SmootherParams& prm,
+                           search::CellDistance rule) {
     const Box b = bounds(chunk);
-    const auto lg = local::cut_local_box(map, b.x0, b.y0, b.x1, b.y1, prm.d_max_m + 2.0, true);
+    const auto lg = local::cut_local_box(map, b.x0, b.y0, b.x1, b.y1, prm.d_max_m + 2.0, true, rule);
     const auto field = smoothing::build_voronoi_field(lg, prm.alpha, prm.d_max_m);
     smoothing::SmoothInput in;
     for (const auto& q : chunk) in.points_m.push_back(lg.to_local(q));
@@ -224,7 +225,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
                     line_of_sight(*p.comfort_grid, spec.planning_to_grid(chunk[0].x, chunk[0].y),
                                   spec.planning_to_grid(chunk[1].x, chunk[1].y));
                 if (!straight_clear && cb - ca > 4.0 * p.smoother.spacing_m) {
-                    const auto sc = smooth_chunk(map, chunk, rho, clearance, p.smoother);
+                    const auto sc = smooth_chunk(map, chunk, rho, clearance, p.smoother, p.local_rule);
                     const auto& sr = sc.result;
                     const auto& back = sc.points_m;
                     const bool ok = sr.cost_after < sr.cost_before && sc.clear &&
@@ -454,7 +455,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             const auto sl = kinematics::slice_for(q1, q2, offset, offset, h1);
             const Box box = bounds(sl.corners);
             const auto lg = local::cut_local_box(map, box.x0, box.y0, box.x1, box.y1, 0.0,
-                                                 /*border_is_obstacle=*/true);
+                                                 /*border_is_obstacle=*/true, p.local_rule);
             hybrid::HybridRequest req;
             req.grid = &lg;
             const XY l1 = lg.to_local(q1);
@@ -725,7 +726,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
             const Box box = bounds(chunk);
             const bool small = std::max(box.x1 - box.x0, box.y1 - box.y0) <= 2.0 * p.smooth_chunk_m;
             if (small && chunk.size() >= 4 && run > 4.0 * p.smoother.spacing_m) {
-                const auto sc = smooth_chunk(map, chunk, rho, clearance, p.smoother);
+                const auto sc = smooth_chunk(map, chunk, rho, clearance, p.smoother, p.local_rule);
                 const auto& sr = sc.result;
                 if (trace)
                     std::fprintf(stderr,

@@ -1,5 +1,6 @@
 #include "offroad/planner/planner.hpp"
 
+#include "offroad/collision/ground_check.hpp"
 #include "offroad/common/error.hpp"
 #include "offroad/planner/shortcut.hpp"
 
@@ -30,13 +31,15 @@ std::string_view to_string(PlanStatus s) {
 }
 
 struct Planner::Cache {
+    /// How the grids of this cache measure clearance: centres (the first try) or cell squares
+    /// (the ground rule, the retry).
+    search::CellDistance rule = search::CellDistance::cell_squares;
+    const char* prefix = "";  ///< stage-name prefix of its one-off timings ("" or "ground_")
     std::uint64_t grid_revision = UINT64_MAX;
     double clearance_m = -1.0;
     std::unique_ptr<search::OccupancyGrid> grid;
     double comfort_m = -1.0;
     std::unique_ptr<search::OccupancyGrid> comfort;  ///< at comfort_clearance_m, when enabled
-    /// At clearance_m measured centre to centre: built only to explain a failed query.
-    std::unique_ptr<search::OccupancyGrid> optimistic;
     bool network_fresh = false;
     trails::NetworkParams network_params;
     std::unique_ptr<trails::TrailNetwork> network;
@@ -45,31 +48,42 @@ struct Planner::Cache {
     search::SearchWorkspace workspace;
 };
 
-Planner::Planner(const map::MapBuilder& builder) : builder_(builder), cache_(std::make_unique<Cache>()) {}
+Planner::Planner(const map::MapBuilder& builder)
+    : builder_(builder), first_(std::make_unique<Cache>()), ground_(std::make_unique<Cache>()) {
+    first_->rule = search::CellDistance::centres;
+    ground_->prefix = "ground_";
+}
 Planner::~Planner() = default;
 
 void Planner::prepare(const PlannerParams& p, common::StageTimes* times, const std::atomic<bool>* cancel) {
-    Cache& c = *cache_;
+    prepare_cache(*first_, p, times, cancel, false);
+    prepare_cache(*ground_, p, times, cancel, true);  // its clearance grid checks every route
+}
+
+void Planner::prepare_cache(Cache& c, const PlannerParams& p, common::StageTimes* times,
+                            const std::atomic<bool>* cancel, bool grid_only) {
     common::Stopwatch sw;
+    const auto took = [&](const char* what) {
+        if (times != nullptr) times->add(std::string(c.prefix) + what, sw.elapsed_s());
+        sw.restart();
+    };
     if (!c.grid || c.grid_revision != builder_.revision() || c.clearance_m != p.clearance_m) {
         c.grid = std::make_unique<search::OccupancyGrid>(
-            search::OccupancyGrid::from_map(builder_.map(), p.clearance_m, cancel));
+            search::OccupancyGrid::from_map(builder_.map(), p.clearance_m, cancel, c.rule));
         c.grid_revision = builder_.revision();
         c.clearance_m = p.clearance_m;
         c.network.reset();
         c.wavefront.reset();
-        c.optimistic.reset();
-        if (times != nullptr) times->add("clearance_grid", sw.elapsed_s());
-        sw.restart();
+        took("clearance_grid");
         c.comfort.reset();
     }
+    if (grid_only) return;
     if (p.comfort_clearance_m > p.clearance_m) {
         if (!c.comfort || c.comfort_m != p.comfort_clearance_m) {
             c.comfort = std::make_unique<search::OccupancyGrid>(
-                search::OccupancyGrid::from_map(builder_.map(), p.comfort_clearance_m, cancel));
+                search::OccupancyGrid::from_map(builder_.map(), p.comfort_clearance_m, cancel, c.rule));
             c.comfort_m = p.comfort_clearance_m;
-            if (times != nullptr) times->add("comfort_grid", sw.elapsed_s());
-            sw.restart();
+            took("comfort_grid");
         }
     } else {
         c.comfort.reset();
@@ -82,24 +96,25 @@ void Planner::prepare(const PlannerParams& p, common::StageTimes* times, const s
         c.network = std::make_unique<trails::TrailNetwork>(builder_, *c.grid, p.network);
         c.network_params = p.network;
         c.wavefront.reset();
-        if (times != nullptr) times->add("trail_network", sw.elapsed_s());
-        sw.restart();
+        took("trail_network");
     }
     if (p.trail_method == trails::TrailMethod::wavefront &&
         (!c.wavefront || c.downsample != p.wavefront_downsample)) {
         c.wavefront = std::make_unique<trails::WavefrontRouter>(*c.network, *c.grid, p.wavefront_downsample);
         c.downsample = p.wavefront_downsample;
-        if (times != nullptr) times->add("wavefront_raster", sw.elapsed_s());
+        took("wavefront_raster");
     }
 }
 
 std::size_t Planner::memory_bytes() const {
-    const Cache& c = *cache_;
-    std::size_t b = c.workspace.memory_bytes();
-    if (c.grid) b += c.grid->memory_bytes();
-    if (c.comfort) b += c.comfort->memory_bytes();
-    if (c.network) b += c.network->memory_bytes();
-    if (c.wavefront) b += c.wavefront->memory_bytes();
+    std::size_t b = 0;
+    for (const Cache* c : {first_.get(), ground_.get()}) {
+        b += c->workspace.memory_bytes();
+        if (c->grid) b += c->grid->memory_bytes();
+        if (c->comfort) b += c->comfort->memory_bytes();
+        if (c->network) b += c->network->memory_bytes();
+        if (c->wavefront) b += c->wavefront->memory_bytes();
+    }
     return b;
 }
 
@@ -296,11 +311,9 @@ std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& r) 
 
 PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParams& p,
                          const std::atomic<bool>* cancel, const ProgressFn& progress) {
+    common::Stopwatch total;
     PlanResult res;
-    const auto stage = [&](std::string_view name) {
-        if (progress) progress(name);
-    };
-    stage("prepare");
+    if (progress) progress("prepare");
     try {
         prepare(p, &res.times, cancel);
     } catch (const common::Cancelled&) {
@@ -308,13 +321,55 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         res.error = "planning was cancelled";
         return res;
     }
-    Cache& c = *cache_;
+    // First try on the centre-to-centre grids; the route is kept when it keeps the clearance on
+    // the ground (exact distances to the blocked cells), else the query is planned again with
+    // the ground rule in every stage.
+    PlanResult first = plan_with(*first_, start, goal, p, p.time_limit_s, cancel, progress, false);
+    for (const auto& [stage, sec] : res.times.stages()) first.times.add(stage, sec);
+    if (!first.ok()) return first;
+    common::Stopwatch sw;
+    const auto check = collision::check_path(first.route.polyline_m(), builder_, *ground_->grid, p.clearance_m);
+    first.times.add("ground_check", sw.elapsed_s());
+    if (check.ok) {
+        first.times.add("total", sw.elapsed_s());
+        return first;
+    }
+    if (progress) progress("ground_replan");
+    PlanResult again = plan_with(*ground_, start, goal, p, std::max(0.0, p.time_limit_s - total.elapsed_s()), cancel,
+                                 progress, true);
+    again.times.add("first_try", first.times.get("total") + sw.elapsed_s());
+    again.times.add("total", first.times.get("total") + sw.elapsed_s());
+    for (const auto& [stage, sec] : first.times.stages())
+        if (stage.find("grid") != std::string::npos || stage.find("network") != std::string::npos ||
+            stage.find("raster") != std::string::npos)
+            again.times.add(stage, sec);
+    again.times.add("ground_check", first.times.get("ground_check"));
+    again.ground_replanned = true;
+    return again;
+}
+
+PlanResult Planner::plan_with(Cache& c, const Pose& start, const Pose& goal, const PlannerParams& p,
+                              double time_limit_s, const std::atomic<bool>* cancel, const ProgressFn& progress,
+                              bool retry) {
+    PlanResult res;
+    const auto stage = [&](std::string_view name) {
+        if (progress) progress(name);
+    };
+    if (retry) {
+        try {
+            prepare_cache(c, p, &res.times, cancel, false);
+        } catch (const common::Cancelled&) {
+            res.status = PlanStatus::cancelled;
+            res.error = "planning was cancelled";
+            return res;
+        }
+    }
     const auto& frame = builder_.frame();
     const auto& grid_spec = frame.grid();
     const auto& m = builder_.map();
     const double factor = std::max(1.0, p.offroad_cost_factor);
     common::Stopwatch total;
-    const double deadline = p.time_limit_s;
+    const double deadline = time_limit_s;
     auto limits = [&]() {
         search::SearchLimits l;
         l.time_limit_s = std::max(0.0, deadline - total.elapsed_s());
@@ -498,12 +553,8 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         std::string why = "goal " + where(frame, goal.position_m) + " is unreachable from start " +
                           where(frame, start.position_m) + buf;
         // A passage the vehicle may fit through on the ground but this grid cannot prove free
-        // (the ground rule's cost) is reported as such: is there a path when cells are measured
-        // centre to centre?
-        if (!c.optimistic)
-            c.optimistic = std::make_unique<search::OccupancyGrid>(search::OccupancyGrid::from_map(
-                m, p.clearance_m, cancel, search::CellDistance::centres));
-        if (run(*c.optimistic, sc, gc, limits()).status == SearchStatus::found) {
+        // (the ground rule's cost) is reported as such: the first try found a path there.
+        if (retry) {
             std::snprintf(buf, sizeof buf, "%.3g m", m.cell_size_m());
             why += std::string(": at ") + buf +
                    " cells the only connections pass gaps the grid cannot prove wide enough (a finer "
@@ -533,11 +584,12 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         dp.hybrid.cancel = cancel;
         dp.clearance_m = p.clearance_m;  // the clearance grid's, so every check agrees
         dp.comfort_grid = c.comfort.get();
+        dp.local_rule = c.rule;
         if (c.comfort && dp.hybrid.proximity_m <= 0.0) dp.hybrid.proximity_m = p.comfort_clearance_m;
         // The drivable stage gets what is left of the query's time limit: a trail route half of
         // it (the rest is for its fallback, the direct route), the direct route all of it.
         const auto make = [&](const route::Route& global, double share) {
-            dp.time_limit_s = std::max(0.0, share * (p.time_limit_s - total.elapsed_s()));
+            dp.time_limit_s = std::max(0.0, share * (deadline - total.elapsed_s()));
             DrivableResult dr;
             try {
                 dr = make_drivable(global, m, *c.grid, h0, h1, dp);
@@ -565,7 +617,12 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
             }
         }
         if (cancelled()) return fail(PlanStatus::cancelled, "planning was cancelled");
-        if (!dr.ok) return fail(PlanStatus::unreachable, "no drivable route: " + dr.error);
+        if (!dr.ok)
+            return fail(PlanStatus::unreachable,
+                        "no drivable route: " + dr.error +
+                            (retry ? " (planned again with the ground rule: the first route came closer than the "
+                                     "clearance to an obstacle at these cells; a finer --cell-size may help)"
+                                   : ""));
         res.route = std::move(dr.route);
     }
     if (res.route.segments.empty()) {  // start and goal in the same spot

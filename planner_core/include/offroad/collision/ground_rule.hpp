@@ -1,6 +1,6 @@
 #pragma once
-// The ground clearance rule every collision test of the planner follows: what "keeps the
-// clearance" means in metres on the ground, whatever the cell size.
+// The ground clearance rule of the planner: what "keeps the clearance" means in metres on the
+// ground, whatever the cell size, and how each stage keeps it.
 //
 // 1. The map over-approximates the obstacles: a blocking feature takes every cell its geometry
 //    may touch (polygon interiors and outlines, and buffered lines and points grown by half a
@@ -16,15 +16,22 @@
 //    sample_step_m(cell) apart (curves: Hybrid A* arcs and analytic shots, assembled routes); a
 //    point between two clear samples is within half a step of one, so it keeps r - half a step.
 //
-// Guarantee: every route point keeps at least clearance - kSampleTolerance_m from the true
-// geometry of every blocking feature, at any cell size. Exceptions: features that carve passable
-// cells out of blocking ones (bridges, drawn passable areas) are painted by cell centre, so their
-// true edges are held to within half a cell diagonal.
+// 4. The planner (planner::Planner) first plans on grids that measure clearance centre to
+//    centre (roomy, as fast as before), and keeps that route only when collision::check_path
+//    finds every sampled point at least clearance - kCheckTolerance_m from the true geometry of
+//    the blocking features (exact distances to polygons, buffered lines and points, restricted
+//    areas, and to the cells outside the map; near a bridge or passable area the cells decide);
+//    else it plans again with rules 2-3 in every stage.
 //
-// Cost: on top of the clearance, a free path stays up to one cell (plus the cell the feature's
-// edge falls in) away from obstacles, so a gap of true width W is passable only when
-// W >= 2 r + about 3 cells: at coarse cells narrow passages close, and the planner says so
-// (see planner::Planner's "cannot prove" message) rather than squeezing through them.
+// Guarantee: every route point keeps at least clearance - 0.09 m (kCheckTolerance_m +
+// kSampleTolerance_m; the issue's bound is 0.1 m) from the true geometry of every blocking feature, at any cell size.
+// Exceptions: features that carve passable cells out of blocking ones (bridges, drawn passable
+// areas) are painted by cell centre, so their true edges are held to within half a cell diagonal.
+//
+// Cost: a route that the first try cannot place is planned by rules 2-3, which keep up to one
+// cell (plus the cell the feature's edge falls in) of extra berth, so a gap of true width W is
+// passable there only when W >= 2 r + about 3 cells. A query that fails this way says so ("the
+// only connections pass gaps the grid cannot prove wide enough") rather than squeezing through.
 
 #include <algorithm>
 
@@ -32,6 +39,10 @@ namespace offroad::collision {
 
 /// Largest amount by which a sampled check may miss the clearance between two samples (metres).
 inline constexpr double kSampleTolerance_m = 0.05;
+/// How much less than the clearance collision::check_path accepts at a measured point (metres):
+/// with the sampling, a checked route keeps clearance - 0.09 m (a margin for the 0.04 % by
+/// which UTM grid distances read short).
+inline constexpr double kCheckTolerance_m = 0.04;
 
 /// Spacing of sampled collision checks along a path for cells of side cell_m: a tenth of a cell,
 /// and never more than twice kSampleTolerance_m (0.1 m).

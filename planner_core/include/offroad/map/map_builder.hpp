@@ -92,6 +92,8 @@ public:
     std::size_t user_area_count() const { return user_areas_.size(); }
     /// Classified file features (not user areas), in load order, in grid coordinates.
     const std::vector<MapFeature>& features() const { return features_; }
+    /// User areas (restricted and passable; drawn or loaded as such), in grid coordinates.
+    const std::map<UserAreaId, MapFeature>& user_areas() const { return user_areas_; }
     /// Increases whenever cells may have changed (build, layer, user area): lets planners know
     /// when their derived structures (clearance grid, trail network) are stale.
     std::uint64_t revision() const { return revision_; }

@@ -29,6 +29,10 @@ struct DrivableParams {
     /// [nullptr] the planner's grid at its comfort clearance: straight chunks clear in it are not
     /// smoothed (nothing to gain). Not owned.
     const search::OccupancyGrid* comfort_grid = nullptr;
+    /// [cell_squares] how the local grids (slices, smoothing regions) measure obstacle distance:
+    /// the ground rule, or centre to centre when the grid passed in is the optimistic one (the
+    /// planner's first try, whose result is checked on the ground afterwards).
+    search::CellDistance local_rule = search::CellDistance::cell_squares;
     double slice_offset_cells = 100;   ///< [100] initial d_x = d_y of a slice, in map cells (paper)
     double slice_min_offset_m = 8.0;   ///< [8] d_x, d_y never below this (close Q1, Q2)
     double slice_growth = 1.5;         ///< [1.5] factor when Hybrid A* exhausts a slice

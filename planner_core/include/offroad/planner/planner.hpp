@@ -80,20 +80,28 @@ struct PlanResult {
     std::vector<geo::XY> start_candidates;  ///< Algorithm 1 output, grid coordinates
     std::vector<geo::XY> goal_candidates;
     DrivableStats drivable;         ///< what the drivable stage did (when run)
+    /// The first try (centre-to-centre grids) came closer than the clearance on the ground, so the
+    /// query was planned again with the ground rule in every stage.
+    bool ground_replanned = false;
     route::RouteMetrics metrics;    ///< CSD, MOD, max |curvature| of the final route
 
     bool ok() const { return status == PlanStatus::ok; }
 };
 
-/// Plans on one MapBuilder's map. Caches the clearance grid and the trail network, and rebuilds
-/// them when the map's revision or the parameters that shape them change. Not thread-safe: one
-/// Planner per thread.
 /// What an exported route says of how it was planned (route::RouteInfo parameters, as text, and
 /// metrics), the same from the CLI and the desktop app.
 std::vector<std::pair<std::string, std::string>> export_parameters(const PlannerParams& params,
                                                                    double cell_size_m);
 std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& result);
 
+/// Plans on one MapBuilder's map. Caches the clearance grids and the trail networks, and rebuilds
+/// them when the map's revision or the parameters that shape them change. Every query is first
+/// planned on grids that measure clearance between cell centres (the fast, roomy first try);
+/// its route is kept only when collision::check_path finds every point more than the clearance
+/// from every blocked cell's square on the ground; else the query is planned again on grids of
+/// the ground rule (collision/ground_rule.hpp) in every stage, whose routes keep it by
+/// construction. Either way the route keeps the clearance within collision::kSampleTolerance_m
+/// of the true obstacle geometry. Not thread-safe: one Planner per thread.
 class Planner {
 public:
     explicit Planner(const map::MapBuilder& builder);
@@ -102,7 +110,7 @@ public:
     Planner& operator=(const Planner&) = delete;
 
     /// Called from the planning thread as each stage begins: "prepare", "snap", "legs",
-    /// "trail_routing", "direct", "drivable".
+    /// "trail_routing", "direct", "drivable", and "ground_replan" before the second try.
     using ProgressFn = std::function<void(std::string_view stage)>;
 
     /// Plans one route. cancel: polled by every search (a set flag ends the plan with
@@ -120,8 +128,16 @@ public:
 
 private:
     struct Cache;
+    void prepare_cache(Cache& c, const PlannerParams& params, common::StageTimes* times,
+                       const std::atomic<bool>* cancel, bool grid_only);
+    /// One plan on one cache's grids; retry: the ground rule's second try (its failures say that
+    /// the grid cannot prove what the first try found).
+    PlanResult plan_with(Cache& c, const Pose& start, const Pose& goal, const PlannerParams& params,
+                         double time_limit_s, const std::atomic<bool>* cancel, const ProgressFn& progress,
+                         bool retry);
     const map::MapBuilder& builder_;
-    std::unique_ptr<Cache> cache_;
+    std::unique_ptr<Cache> first_;   ///< centre-to-centre grids: the first try
+    std::unique_ptr<Cache> ground_;  ///< the ground rule's grids: every route's check, the retry
 };
 
 }  // namespace offroad::planner

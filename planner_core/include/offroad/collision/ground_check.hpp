@@ -1,0 +1,45 @@
+#pragma once
+// Ground check of a finished path: exact distances from its points to the true geometry of the
+// blocking features (and to the cells outside the map), so a path planned on the optimistic
+// centre-to-centre grid is accepted only when it keeps the clearance on the ground
+// (collision/ground_rule.hpp).
+
+#include <vector>
+
+#include "offroad/geo/frame.hpp"
+
+namespace offroad::map {
+class IntermediateMap;
+class MapBuilder;
+}  // namespace offroad::map
+namespace offroad::search {
+class OccupancyGrid;
+}
+
+namespace offroad::collision {
+
+/// Distance in metres from a point (grid coordinates) to the nearest point of a non-traversable
+/// cell (only_outside: of a cell outside the map or the raster's data) or of the area beyond the
+/// grid, searched up to limit_m (returns a value >= limit_m when nothing is that close).
+double distance_to_blocked_m(const map::IntermediateMap& m, const geo::XY& point_grid, double limit_m,
+                             bool only_outside = false);
+
+/// Result of check_path.
+struct GroundCheck {
+    bool ok = true;
+    int measured = 0;  ///< points that needed an exact distance
+    geo::XY worst_m;   ///< the first point too close (planning metres), when !ok
+};
+
+/// Whether every point of the polyline (planning metres), sampled at most sample_step_m(cell)
+/// apart (vertices included), keeps at least clearance_m - kCheckTolerance_m from obstacles:
+/// points in cells that `ground_grid` (the ground rule's clearance grid at clearance_m) has free
+/// pass at once; the others are measured to the blocked cells' squares, and when that is too
+/// close, to the true geometry of the blocking features (polygons, buffered lines and points,
+/// restricted areas) and to the cells outside the map — unless a carving feature (a bridge, a
+/// passable area) is near, whose true edges the map does not hold: then the cells decide.
+/// Between samples a checked path keeps clearance_m - kCheckTolerance_m - kSampleTolerance_m.
+GroundCheck check_path(const std::vector<geo::XY>& points_m, const map::MapBuilder& builder,
+                       const search::OccupancyGrid& ground_grid, double clearance_m);
+
+}  // namespace offroad::collision
