@@ -117,8 +117,19 @@ GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builde
         out.ok = false;
         out.worst_m = q;
     };
+    // A segment whose every cell is free in the ground grid keeps the clearance as it is.
+    const map::CellWindow all{-1, -1, ground_grid.width() + 1, ground_grid.height() + 1};
+    const auto all_free = [&](const XY& a_m, const XY& b_m) {
+        bool clear = true;
+        map::fill_supercover(spec.planning_to_grid(a_m.x, a_m.y), spec.planning_to_grid(b_m.x, b_m.y), all,
+                             [&](int r, int c0, int c1) {
+                                 for (int c = c0; c < c1 && clear; ++c) clear = ground_grid.free(c, r);
+                             });
+        return clear;
+    };
     if (pts.size() == 1) visit(pts.front());
     for (std::size_t i = 0; i + 1 < pts.size() && out.ok; ++i) {
+        if (all_free(pts[i], pts[i + 1])) continue;
         const double len = std::hypot(pts[i + 1].x - pts[i].x, pts[i + 1].y - pts[i].y);
         const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
         for (int k = i == 0 ? 0 : 1; k <= n && out.ok; ++k) {
