@@ -31,7 +31,9 @@ for label, path in zip(args[0::2], args[1::2]):
     stages = collections.defaultdict(list)
     for r in ok:
         for k, v in r["times_s"].items():
-            if k not in ("total", "map_build", "clearance_grid", "comfort_grid", "trail_network"):
+            if k not in ("total", "map_build", "clearance_grid", "comfort_grid", "trail_network", "wavefront_raster",
+                         "ground_clearance_grid", "ground_comfort_grid", "ground_trail_network",
+                         "ground_wavefront_raster"):
                 stages[k].append(v)
     st = " ".join(f"{k} {med(v):.3f}" for k, v in stages.items())
     print(f'{label:<28} {len(ok):>3}/{len(rows):<3} {med([r["csd"] for r in ok]):6.3f} '
