@@ -78,7 +78,8 @@ TEST(GroundRule, LocalDistanceIsALowerBoundForEveryPointOfTheCell) {
                     const double py = (j + unit(rng)) * lg.cell_m;
                     for (int bj = 0; bj < lg.height; ++bj)
                         for (int bi = 0; bi < lg.width; ++bi) {
-                            if (lg.blocked[static_cast<std::size_t>(bj * lg.width + bi)] == 0) continue;
+                            if (lg.blocked[static_cast<std::size_t>(bj * lg.width + bi)] == 0)
+                                continue;
                             const double qx = std::clamp(px, bi * lg.cell_m, (bi + 1) * lg.cell_m);
                             const double qy = std::clamp(py, bj * lg.cell_m, (bj + 1) * lg.cell_m);
                             ASSERT_GE(std::hypot(px - qx, py - qy), stored - 1e-4);
@@ -138,7 +139,8 @@ TEST(GroundRule, BuildingCornerInsideACoarseCellNextToThePath) {
     const std::string buildings = dir.file("buildings.geojson");
     offroad::test::write_text(
         buildings, offroad::test::feature_collection(
-                       {{R"({"building":"yes"})", world_ring({{90, 70}, {103.6, 70}, {103.6, 83.6}, {90, 83.6}})}}));
+                       {{R"({"building":"yes"})",
+                         world_ring({{90, 70}, {103.6, 70}, {103.6, 83.6}, {90, 83.6}})}}));
     const offroad::geo::GeoRaster raster(raster_path);
     const offroad::test::VectorRouteChecker checker({{buildings, 0.0, false}}, {}, 32734);
     ASSERT_EQ(checker.obstacle_count(), 1u);
@@ -193,7 +195,8 @@ TEST(GroundRule, CheckPathMeasuresTheTrueGeometry) {
     const std::string buildings = dir.file("buildings.geojson");
     offroad::test::write_text(
         buildings, offroad::test::feature_collection(
-                       {{R"({"building":"yes"})", world_ring({{90, 70}, {103.6, 70}, {103.6, 83.6}, {90, 83.6}})}}));
+                       {{R"({"building":"yes"})",
+                         world_ring({{90, 70}, {103.6, 70}, {103.6, 83.6}, {90, 83.6}})}}));
     const offroad::geo::GeoRaster raster(raster_path);
     offroad::map::MapBuilder builder(raster, 1.0);
     offroad::common::Diagnostics d;
@@ -224,7 +227,8 @@ TEST(GroundRule, CheckPathMeasuresTheTrueGeometry) {
     EXPECT_TRUE(far.ok);
     EXPECT_EQ(far.measured, 0);
     // The cells alone: to the building's cells (row 83 ends at v 84) the 85.0 path is 1.0 m.
-    EXPECT_NEAR(offroad::collision::distance_to_blocked_m(builder.map(), {100.0, 85.0}, 5.0), 1.0, 1e-9);
+    EXPECT_NEAR(offroad::collision::distance_to_blocked_m(builder.map(), {100.0, 85.0}, 5.0), 1.0,
+                1e-9);
 }
 
 }  // namespace

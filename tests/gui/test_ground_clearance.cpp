@@ -20,13 +20,14 @@ using namespace offroad::guitest;
 
 class TestGroundClearance : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase() { isolateSettings(); }
 
     void exportedRoutesKeepTheClearanceFromTheVectors() {
         const QDir data(QStringLiteral(OFFROAD_SHARED_DATA_DIR) + "/swellendam");
         if (!data.exists("ortho_3420B_wgs84.tif"))
-            QSKIP(qPrintable("Swellendam data absent (" + data.absolutePath() + "): the check needs ../shared/data"));
+            QSKIP(qPrintable("Swellendam data absent (" + data.absolutePath() +
+                             "): the check needs ../shared/data"));
         gui::Session s;  // default settings, as a new user has them
         QVERIFY(!s.settings().cell_size_m);
         QVERIFY(s.settings().drivable && s.settings().smooth);
@@ -47,12 +48,13 @@ private slots:
         const auto pairs = planner::sample_pairs(grid, s.frame()->grid(), 10, 1000.0, 1414, 4.33);
         QCOMPARE(pairs.size(), std::size_t{10});
         const std::string dir = data.absolutePath().toStdString();
-        const test::VectorRouteChecker checker(
-            {{dir + "/buildings.geojson", 0.0, false}, {dir + "/water.geojson", 0.0, false},
-             {dir + "/protected_areas.geojson", 0.0, false}},
-            {}, 32734);
+        const test::VectorRouteChecker checker({{dir + "/buildings.geojson", 0.0, false},
+                                                {dir + "/water.geojson", 0.0, false},
+                                                {dir + "/protected_areas.geojson", 0.0, false}},
+                                               {}, 32734);
         QTemporaryDir tmp;
-        const double kmax = 1.15 / s.settings().toParams().drivable_params.vehicle.min_turning_radius_m();
+        const double kmax =
+            1.15 / s.settings().toParams().drivable_params.vehicle.min_turning_radius_m();
         int n = 0;
         for (const auto& pr : pairs) {
             s.setPose(gui::PoseRole::start, planner::Pose{pr.start_m, pr.start_bearing_deg});
@@ -68,9 +70,10 @@ private slots:
             const auto a = s.frame()->planning_to_wgs84(pr.start_m.x, pr.start_m.y);
             const auto b = s.frame()->planning_to_wgs84(pr.goal_m.x, pr.goal_m.y);
             QVERIFY(a && b);
-            const std::string problem =
-                checker.check(path.toStdString(), clearance, 0.1, a->x, a->y, b->x, b->y, 1.0, kmax);
-            QVERIFY2(problem.empty(), qPrintable(QString("pair %1: %2").arg(n - 1).arg(problem.c_str())));
+            const std::string problem = checker.check(path.toStdString(), clearance, 0.1, a->x,
+                                                      a->y, b->x, b->y, 1.0, kmax);
+            QVERIFY2(problem.empty(),
+                     qPrintable(QString("pair %1: %2").arg(n - 1).arg(problem.c_str())));
         }
         qInfo("%d routes exported at the app's defaults, all >= 1.1 m from the vectors", n);
     }

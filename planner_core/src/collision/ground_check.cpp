@@ -20,13 +20,14 @@ double segment_distance(const XY& p, const XY& a, const XY& b) {
     const double dx = b.x - a.x;
     const double dy = b.y - a.y;
     const double l2 = dx * dx + dy * dy;
-    const double t = l2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
+    const double t =
+        l2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0) : 0.0;
     return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
 }
 
 bool blocking(map::FeatureClass c) {
-    return c == map::FeatureClass::obstacle || c == map::FeatureClass::water || c == map::FeatureClass::tree ||
-           c == map::FeatureClass::restricted;
+    return c == map::FeatureClass::obstacle || c == map::FeatureClass::water ||
+           c == map::FeatureClass::tree || c == map::FeatureClass::restricted;
 }
 
 /// Whether cell window w, grown by `pad` cells, contains point p (grid coordinates).
@@ -45,7 +46,8 @@ double feature_distance(const map::MapFeature& f, const XY& p, double cell_m) {
     for (const auto& poly : f.polygons) {
         if (poly.empty()) continue;
         bool inside = map::winding_number(poly.front(), p) != 0;
-        for (std::size_t k = 1; k < poly.size() && inside; ++k) inside = map::winding_number(poly[k], p) == 0;
+        for (std::size_t k = 1; k < poly.size() && inside; ++k)
+            inside = map::winding_number(poly[k], p) == 0;
         if (inside) return 0.0;
         for (const auto& ring : poly)
             for (std::size_t i = 0; i < ring.size(); ++i)
@@ -56,7 +58,8 @@ double feature_distance(const map::MapFeature& f, const XY& p, double cell_m) {
 
 }  // namespace
 
-double distance_to_blocked_m(const map::IntermediateMap& m, const XY& p, double limit_m, bool only_outside) {
+double distance_to_blocked_m(const map::IntermediateMap& m, const XY& p, double limit_m,
+                             bool only_outside) {
     const double s = m.cell_size_m();
     const int r = static_cast<int>(std::ceil(limit_m / s)) + 1;
     const int cx = static_cast<int>(std::floor(p.x));
@@ -95,23 +98,28 @@ GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builde
     std::vector<const map::MapFeature*> blockers;
     std::vector<const map::MapFeature*> carvers;
     for (const auto& f : builder.features()) {
-        if (blocking(f.cls)) blockers.push_back(&f);
-        else if (f.bridge) carvers.push_back(&f);
+        if (blocking(f.cls))
+            blockers.push_back(&f);
+        else if (f.bridge)
+            carvers.push_back(&f);
     }
     for (const auto& [id, f] : builder.user_areas())
         (f.cls == map::FeatureClass::passable ? carvers : blockers).push_back(&f);
     const auto on_ground = [&](const XY& g) {
         if (distance_to_blocked_m(m, g, limit) >= need) return true;
         for (const auto* f : carvers)
-            if (near(f->bounds, g, pad)) return false;  // the cells decide where features are carved
+            if (near(f->bounds, g, pad))
+                return false;  // the cells decide where features are carved
         if (distance_to_blocked_m(m, g, limit, true) < need) return false;
         for (const auto* f : blockers)
-            if (near(f->bounds, g, pad) && feature_distance(*f, g, cell) * cell < need) return false;
+            if (near(f->bounds, g, pad) && feature_distance(*f, g, cell) * cell < need)
+                return false;
         return true;
     };
     const auto visit = [&](const XY& q) {
         const XY g = spec.planning_to_grid(q.x, q.y);
-        if (ground_grid.free(static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y)))) return;
+        if (ground_grid.free(static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))))
+            return;
         ++out.measured;
         if (on_ground(g)) return;
         out.ok = false;
@@ -121,9 +129,10 @@ GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builde
     const map::CellWindow all{-1, -1, ground_grid.width() + 1, ground_grid.height() + 1};
     const auto all_free = [&](const XY& a_m, const XY& b_m) {
         bool clear = true;
-        map::fill_supercover(spec.planning_to_grid(a_m.x, a_m.y), spec.planning_to_grid(b_m.x, b_m.y), all,
-                             [&](int r, int c0, int c1) {
-                                 for (int c = c0; c < c1 && clear; ++c) clear = ground_grid.free(c, r);
+        map::fill_supercover(spec.planning_to_grid(a_m.x, a_m.y),
+                             spec.planning_to_grid(b_m.x, b_m.y), all, [&](int r, int c0, int c1) {
+                                 for (int c = c0; c < c1 && clear; ++c)
+                                     clear = ground_grid.free(c, r);
                              });
         return clear;
     };
@@ -134,7 +143,8 @@ GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builde
         const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
         for (int k = i == 0 ? 0 : 1; k <= n && out.ok; ++k) {
             const double t = static_cast<double>(k) / n;
-            visit({pts[i].x + t * (pts[i + 1].x - pts[i].x), pts[i].y + t * (pts[i + 1].y - pts[i].y)});
+            visit({pts[i].x + t * (pts[i + 1].x - pts[i].x),
+                   pts[i].y + t * (pts[i + 1].y - pts[i].y)});
         }
     }
     return out;

@@ -11,7 +11,9 @@ namespace offroad::planner {
 
 namespace {
 
-double floor_cm(double m) { return std::floor(m * 100.0 + 1e-6) / 100.0; }
+double floor_cm(double m) {
+    return std::floor(m * 100.0 + 1e-6) / 100.0;
+}
 
 std::string metres(double m) {
     char buf[32];
@@ -21,13 +23,16 @@ std::string metres(double m) {
 
 }  // namespace
 
-double coarsest_cell_m(double clearance_m) { return std::max(0.01, floor_cm(clearance_m / 2.0)); }
+double coarsest_cell_m(double clearance_m) {
+    return std::max(0.01, floor_cm(clearance_m / 2.0));
+}
 
 double finest_default_cell_m(double clearance_m) {
     return std::max(0.01, floor_cm(clearance_m / 8.0));
 }
 
-CellSizeChoice choose_cell_size(double raster_m, std::optional<double> user_cell_m, double clearance_m) {
+CellSizeChoice choose_cell_size(double raster_m, std::optional<double> user_cell_m,
+                                double clearance_m) {
     CellSizeChoice c;
     c.raster_m = raster_m;
     c.coarsest_m = clearance_m > 0.0 ? coarsest_cell_m(clearance_m) : raster_m;
@@ -36,10 +41,11 @@ CellSizeChoice choose_cell_size(double raster_m, std::optional<double> user_cell
         c.user_given = true;
         c.reason = "cell size " + metres(c.cell_m) + " (--cell-size)";
         if (clearance_m > 0.0 && c.cell_m > c.coarsest_m + 1e-9)
-            c.warning = "cell size " + metres(c.cell_m) + " is coarser than " + metres(c.coarsest_m) +
-                        " (clearance " + metres(clearance_m) +
-                        " / 2): routes keep up to a cell more than the clearance from obstacles, and "
-                        "gaps narrower than about 2 x clearance + 3 cells count as closed";
+            c.warning =
+                "cell size " + metres(c.cell_m) + " is coarser than " + metres(c.coarsest_m) +
+                " (clearance " + metres(clearance_m) +
+                " / 2): routes keep up to a cell more than the clearance from obstacles, and "
+                "gaps narrower than about 2 x clearance + 3 cells count as closed";
         return c;
     }
     if (!(clearance_m > 0.0)) {

@@ -21,8 +21,8 @@ namespace offroad::collision {
 /// Distance in metres from a point (grid coordinates) to the nearest point of a non-traversable
 /// cell (only_outside: of a cell outside the map or the raster's data) or of the area beyond the
 /// grid, searched up to limit_m (returns a value >= limit_m when nothing is that close).
-double distance_to_blocked_m(const map::IntermediateMap& m, const geo::XY& point_grid, double limit_m,
-                             bool only_outside = false);
+double distance_to_blocked_m(const map::IntermediateMap& m, const geo::XY& point_grid,
+                             double limit_m, bool only_outside = false);
 
 /// Result of check_path.
 struct GroundCheck {

@@ -24,9 +24,10 @@
 //    else it plans again with rules 2-3 in every stage.
 //
 // Guarantee: every route point keeps at least clearance - 0.09 m (kCheckTolerance_m +
-// kSampleTolerance_m; the bound is 0.1 m) from the true geometry of every blocking feature, at any cell size.
-// Exceptions: features that carve passable cells out of blocking ones (bridges, drawn passable
-// areas) are painted by cell centre, so their true edges are held to within half a cell diagonal.
+// kSampleTolerance_m; the bound is 0.1 m) from the true geometry of every blocking feature,
+// at any cell size. Exceptions: features that carve passable cells out of blocking ones (bridges,
+// drawn passable areas) are painted by cell centre, so their true edges are held to within half a
+// cell diagonal.
 //
 // Cost: a route that the first try cannot place is planned by rules 2-3, which keep up to one
 // cell (plus the cell the feature's edge falls in) of extra berth, so a gap of true width W is

@@ -13,17 +13,18 @@ namespace offroad::planner {
 
 /// What cell size a map is built with, and why.
 struct CellSizeChoice {
-    double cell_m = 0.0;        ///< the grid's cell side, metres
-    double raster_m = 0.0;      ///< the raster's ground resolution (smaller pixel side), metres
-    double coarsest_m = 0.0;    ///< the coarsest cell that suits the clearance (clearance / 2)
-    bool user_given = false;    ///< cell_m is the user's --cell-size
-    std::string reason;         ///< one line: how cell_m was chosen
-    std::string warning;        ///< one line when a user-given cell is coarser than coarsest_m
+    double cell_m = 0.0;      ///< the grid's cell side, metres
+    double raster_m = 0.0;    ///< the raster's ground resolution (smaller pixel side), metres
+    double coarsest_m = 0.0;  ///< the coarsest cell that suits the clearance (clearance / 2)
+    bool user_given = false;  ///< cell_m is the user's --cell-size
+    std::string reason;       ///< one line: how cell_m was chosen
+    std::string warning;      ///< one line when a user-given cell is coarser than coarsest_m
 };
 
 /// Coarsest default cell for a clearance: clearance / 2, floored to whole centimetres.
 double coarsest_cell_m(double clearance_m);
-/// Finest default cell for a clearance: clearance / 8, floored to whole centimetres (at least 1 cm).
+/// Finest default cell for a clearance: clearance / 8, floored to whole centimetres (at least 1
+/// cm).
 double finest_default_cell_m(double clearance_m);
 
 /// The cell size for a map of a raster with ground resolution raster_m and a vehicle clearance:
@@ -33,7 +34,8 @@ double finest_default_cell_m(double clearance_m);
 /// [clearance / 8, clearance / 2] — no coarser than the clearance needs, no finer than it needs
 /// (a 2.31 m orthophoto is planned at 0.6 m for a 1.2 m clearance, a 0.05 m drone image at
 /// 0.15 m). clearance_m <= 0: the raster's resolution.
-CellSizeChoice choose_cell_size(double raster_m, std::optional<double> user_cell_m, double clearance_m);
+CellSizeChoice choose_cell_size(double raster_m, std::optional<double> user_cell_m,
+                                double clearance_m);
 
 /// The same for an opened raster (its ground resolution at the map centre in the planning CRS).
 CellSizeChoice choose_cell_size(const geo::GeoRaster& raster, std::optional<double> user_cell_m,
