@@ -127,13 +127,9 @@ std::string world_ring(const std::vector<std::array<double, 2>>& grid_pts) {
     return R"({"type":"Polygon","coordinates":[)" + offroad::test::coords(pts) + "]}";
 }
 
-// A building whose south-east corner (u 103.6 m, v 83.6 m) lies inside a 4 m cell (column 25,
-// row 20), next to a straight start-goal line 0.9 m south of it (v = 84.5 m, in the free row 21).
-// Measured centre to centre the row-21 cells are 4 m from the blocked ones and look free at
-// 1.2 m, so the straight line would pass 0.9 m from the building. By the ground rule the route
-// swerves and keeps >= 1.1 m from the true polygon at every cell size.
-TEST(GroundRule, BuildingCornerInsideACoarseCellNextToThePath) {
-    offroad::test::TempDir dir("ground");
+// The synthetic raster and one building, south-east corner at (u 103.6 m, v 83.6 m), written
+// into dir: (raster path, buildings path).
+std::pair<std::string, std::string> corner_building_files(const offroad::test::TempDir& dir) {
     const std::string raster_path = dir.file("base.tif");
     offroad::test::write_geotiff(raster_path, {});
     const std::string buildings = dir.file("buildings.geojson");
@@ -141,6 +137,17 @@ TEST(GroundRule, BuildingCornerInsideACoarseCellNextToThePath) {
         buildings, offroad::test::feature_collection(
                        {{R"({"building":"yes"})",
                          world_ring({{90, 70}, {103.6, 70}, {103.6, 83.6}, {90, 83.6}})}}));
+    return {raster_path, buildings};
+}
+
+// A building whose south-east corner (u 103.6 m, v 83.6 m) lies inside a 4 m cell (column 25,
+// row 20), next to a straight start-goal line 0.9 m south of it (v = 84.5 m, in the free row 21).
+// Measured centre to centre the row-21 cells are 4 m from the blocked ones and look free at
+// 1.2 m, so the straight line would pass 0.9 m from the building. By the ground rule the route
+// swerves and keeps >= 1.1 m from the true polygon at every cell size.
+TEST(GroundRule, BuildingCornerInsideACoarseCellNextToThePath) {
+    offroad::test::TempDir dir("ground");
+    const auto [raster_path, buildings] = corner_building_files(dir);
     const offroad::geo::GeoRaster raster(raster_path);
     const offroad::test::VectorRouteChecker checker({{buildings, 0.0, false}}, {}, 32734);
     ASSERT_EQ(checker.obstacle_count(), 1u);
@@ -190,13 +197,7 @@ TEST(GroundRule, BuildingCornerInsideACoarseCellNextToThePath) {
 // 0.04 m), although all of them run through cells the ground rule's grid blocks.
 TEST(GroundRule, CheckPathMeasuresTheTrueGeometry) {
     offroad::test::TempDir dir("ground-check");
-    const std::string raster_path = dir.file("base.tif");
-    offroad::test::write_geotiff(raster_path, {});
-    const std::string buildings = dir.file("buildings.geojson");
-    offroad::test::write_text(
-        buildings, offroad::test::feature_collection(
-                       {{R"({"building":"yes"})",
-                         world_ring({{90, 70}, {103.6, 70}, {103.6, 83.6}, {90, 83.6}})}}));
+    const auto [raster_path, buildings] = corner_building_files(dir);
     const offroad::geo::GeoRaster raster(raster_path);
     offroad::map::MapBuilder builder(raster, 1.0);
     offroad::common::Diagnostics d;

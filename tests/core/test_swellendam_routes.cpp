@@ -20,16 +20,36 @@ namespace {
 
 using offroad::planner::PlannerParams;
 
-TEST(SwellendamRoutes, HundredPairsRoutedAndClearOfTheRealObstacles) {
-    OFFROAD_REQUIRE_SHARED(raster_path, "swellendam/ortho_3420B_wgs84.tif");
-    const std::string dir = offroad::test::shared_data("swellendam");
-    const offroad::geo::GeoRaster raster(raster_path);
-    offroad::map::MapBuilder builder(raster, 0.5);
+/// The route written as GeoJSON to `path` and checked against the vectors in strict mode (0.1 m):
+/// "" or the checker's problem.
+std::string export_and_check(const offroad::route::Route& route, const offroad::map::MapBuilder& builder,
+                             const offroad::planner::SampledPair& pr, const offroad::test::VectorRouteChecker& checker,
+                             const std::string& path, double clearance_m, double max_curvature = 0.0) {
+    const auto s = builder.frame().planning_to_wgs84(pr.start_m.x, pr.start_m.y);
+    const auto g = builder.frame().planning_to_wgs84(pr.goal_m.x, pr.goal_m.y);
+    if (!s || !g) return "pair ends cannot be projected";
+    offroad::route::RouteInfo info;
+    info.start = {s->x, s->y, pr.start_bearing_deg};
+    info.goal = {g->x, g->y, pr.goal_bearing_deg};
+    offroad::route::write_geojson(route, builder.frame(), info, path);
+    return checker.check(path, clearance_m, 0.1, s->x, s->y, g->x, g->y, 1.0, max_curvature);
+}
+
+/// Loads the Swellendam layers (the park as restricted) into the builder and builds the map.
+void add_swellendam_layers(offroad::map::MapBuilder& builder, const std::string& dir) {
     offroad::common::Diagnostics d;
     for (const char* f : {"trails", "roads", "water", "buildings"})
         builder.add_layer({dir + "/" + f + ".geojson", std::nullopt, std::nullopt}, d);
     builder.add_layer({dir + "/protected_areas.geojson", offroad::map::FeatureClass::restricted, std::nullopt}, d);
     builder.build();
+}
+
+TEST(SwellendamRoutes, HundredPairsRoutedAndClearOfTheRealObstacles) {
+    OFFROAD_REQUIRE_SHARED(raster_path, "swellendam/ortho_3420B_wgs84.tif");
+    const std::string dir = offroad::test::shared_data("swellendam");
+    const offroad::geo::GeoRaster raster(raster_path);
+    offroad::map::MapBuilder builder(raster, 0.5);
+    add_swellendam_layers(builder, dir);
     const offroad::test::VectorRouteChecker checker(
         {{dir + "/buildings.geojson", 0.0, false}, {dir + "/water.geojson", 0.0, false},
          {dir + "/protected_areas.geojson", 0.0, false}},
@@ -64,15 +84,9 @@ TEST(SwellendamRoutes, HundredPairsRoutedAndClearOfTheRealObstacles) {
                 continue;
             }
             ++found;
-            const auto s = builder.frame().planning_to_wgs84(pr.start_m.x, pr.start_m.y);
-            const auto g = builder.frame().planning_to_wgs84(pr.goal_m.x, pr.goal_m.y);
-            ASSERT_TRUE(s && g);
-            offroad::route::RouteInfo info;
-            info.start = {s->x, s->y, pr.start_bearing_deg};
-            info.goal = {g->x, g->y, pr.goal_bearing_deg};
-            const std::string path = tmp.file(std::string(mode.name) + "_" + std::to_string(i) + ".geojson");
-            offroad::route::write_geojson(r.route, builder.frame(), info, path);
-            const std::string problem = checker.check(path, clearance, 0.1, s->x, s->y, g->x, g->y);
+            const std::string problem =
+                export_and_check(r.route, builder, pr, checker,
+                                 tmp.file(std::string(mode.name) + "_" + std::to_string(i) + ".geojson"), clearance);
             if (!problem.empty()) {
                 ++checked_bad;
                 ADD_FAILURE() << mode.name << " pair " << i << ": " << problem;
@@ -105,11 +119,7 @@ TEST(SwellendamRoutes, ClearanceHoldsOnTheGroundAtEveryCellSize) {
     EXPECT_NEAR(choice.cell_m, 0.6, 1e-9) << choice.reason;
     for (const double cell : {0.5, 0.25, 1.0, 2.31, 4.0, choice.cell_m}) {
         offroad::map::MapBuilder builder(raster, cell);
-        offroad::common::Diagnostics d;
-        for (const char* f : {"trails", "roads", "water", "buildings"})
-            builder.add_layer({dir + "/" + f + ".geojson", std::nullopt, std::nullopt}, d);
-        builder.add_layer({dir + "/protected_areas.geojson", offroad::map::FeatureClass::restricted, std::nullopt}, d);
-        builder.build();
+        add_swellendam_layers(builder, dir);
         offroad::planner::Planner planner(builder);
         if (pairs.empty()) {  // sampled once, on the 0.5 m map
             const auto grid = offroad::search::OccupancyGrid::from_map(builder.map(), clearance);
@@ -140,15 +150,9 @@ TEST(SwellendamRoutes, ClearanceHoldsOnTheGroundAtEveryCellSize) {
                         continue;
                     }
                     ++found;
-                    const auto s = builder.frame().planning_to_wgs84(pr.start_m.x, pr.start_m.y);
-                    const auto g = builder.frame().planning_to_wgs84(pr.goal_m.x, pr.goal_m.y);
-                    ASSERT_TRUE(s && g);
-                    offroad::route::RouteInfo info;
-                    info.start = {s->x, s->y, pr.start_bearing_deg};
-                    info.goal = {g->x, g->y, pr.goal_bearing_deg};
-                    const std::string path = tmp.file("route.geojson");
-                    offroad::route::write_geojson(r.route, builder.frame(), info, path);
-                    EXPECT_EQ(checker.check(path, clearance, 0.1, s->x, s->y, g->x, g->y, 1.0, kmax), "") << label;
+                    EXPECT_EQ(export_and_check(r.route, builder, pr, checker, tmp.file("route.geojson"), clearance, kmax),
+                              "")
+                        << label;
                 }
                 std::printf("cell %.2f m %s%s: %d of %zu found\n", cell, trails ? "trails" : "no-trails",
                             smooth ? " smooth" : "", found, pairs.size());

@@ -59,7 +59,7 @@ double feature_distance(const map::MapFeature& f, const XY& p, double cell_m) {
 }  // namespace
 
 double distance_to_blocked_m(const map::IntermediateMap& m, const XY& p, double limit_m,
-                             bool only_outside) {
+                             bool only_outside, map::CellClass* nearest) {
     const double s = m.cell_size_m();
     const int r = static_cast<int>(std::ceil(limit_m / s)) + 1;
     const int cx = static_cast<int>(std::floor(p.x));
@@ -70,15 +70,14 @@ double distance_to_blocked_m(const map::IntermediateMap& m, const XY& p, double 
         const double ey = std::max({0.0, y - p.y, p.y - (y + 1)});
         if (ey * ey >= best2) continue;
         for (int x = cx - r; x <= cx + r; ++x) {
-            if (m.contains(x, y)) {
-                const map::CellClass c = m.at(x, y);
-                if (only_outside ? c != map::CellClass::outside : map::is_traversable(c)) continue;
-            }
+            const map::CellClass c = m.contains(x, y) ? m.at(x, y) : map::CellClass::outside;
+            if (only_outside ? c != map::CellClass::outside : map::is_traversable(c)) continue;
             const double ex = std::max({0.0, x - p.x, p.x - (x + 1)});
             const double d2 = ex * ex + ey * ey;
             if (d2 < best2) {
                 best2 = d2;
                 found = true;
+                if (nearest != nullptr) *nearest = c;
             }
         }
     }

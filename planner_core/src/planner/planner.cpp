@@ -150,24 +150,9 @@ std::string diagnose(const map::IntermediateMap& m, const search::OccupancyGrid&
     if (grid.free(cell.x, cell.y)) return "";
     // Traversable but too close to something: the nearest blocked cell, measured from the pose to
     // the nearest point of that cell (what the map knows of the obstacle's edge).
-    const int r = static_cast<int>(std::ceil(clearance_m / m.cell_size_m())) + 2;
-    double best = std::numeric_limits<double>::max();
     map::CellClass best_cls = map::CellClass::outside;
-    for (int dy = -r; dy <= r; ++dy) {
-        for (int dx = -r; dx <= r; ++dx) {
-            const int x = cell.x + dx;
-            const int y = cell.y + dy;
-            const map::CellClass c = m.contains(x, y) ? m.at(x, y) : map::CellClass::outside;
-            if (map::is_traversable(c)) continue;
-            const double ex = std::max({0.0, x - pose.x, pose.x - (x + 1)});
-            const double ey = std::max({0.0, y - pose.y, pose.y - (y + 1)});
-            const double d = std::hypot(ex, ey) * m.cell_size_m();
-            if (d < best) {
-                best = d;
-                best_cls = c;
-            }
-        }
-    }
+    const double best = collision::distance_to_blocked_m(m, pose, clearance_m + 2.0 * m.cell_size_m(),
+                                                         false, &best_cls);
     char buf[200];
     if (best > clearance_m)
         std::snprintf(buf, sizeof buf,
@@ -322,10 +307,11 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         return res;
     }
     // First try on the centre-to-centre grids; the route is kept when it keeps the clearance on
-    // the ground (exact distances to the blocked cells), else the query is planned again with
-    // the ground rule in every stage.
+    // the ground (collision::check_path: exact distances to the features' true geometry), else
+    // the query is planned again with the ground rule in every stage.
+    const common::StageTimes& one_off = res.times;  // the grids and networks built just now
     PlanResult first = plan_with(*first_, start, goal, p, p.time_limit_s, cancel, progress, false);
-    for (const auto& [stage, sec] : res.times.stages()) first.times.add(stage, sec);
+    for (const auto& [stage, sec] : one_off.stages()) first.times.add(stage, sec);
     if (!first.ok()) return first;
     common::Stopwatch sw;
     const auto check = collision::check_path(first.route.polyline_m(), builder_, *ground_->grid, p.clearance_m);
@@ -339,10 +325,7 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
                                  progress, true);
     again.times.add("first_try", first.times.get("total") + sw.elapsed_s());
     again.times.add("total", first.times.get("total") + sw.elapsed_s());
-    for (const auto& [stage, sec] : first.times.stages())
-        if (stage.find("grid") != std::string::npos || stage.find("network") != std::string::npos ||
-            stage.find("raster") != std::string::npos)
-            again.times.add(stage, sec);
+    for (const auto& [stage, sec] : one_off.stages()) again.times.add(stage, sec);
     again.times.add("ground_check", first.times.get("ground_check"));
     again.ground_replanned = true;
     return again;

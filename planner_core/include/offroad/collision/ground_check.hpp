@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "offroad/geo/frame.hpp"
+#include "offroad/map/classes.hpp"
 
 namespace offroad::map {
 class IntermediateMap;
@@ -21,8 +22,10 @@ namespace offroad::collision {
 /// Distance in metres from a point (grid coordinates) to the nearest point of a non-traversable
 /// cell (only_outside: of a cell outside the map or the raster's data) or of the area beyond the
 /// grid, searched up to limit_m (returns a value >= limit_m when nothing is that close).
+/// nearest, when given and something is that close: that cell's class (outside beyond the grid).
 double distance_to_blocked_m(const map::IntermediateMap& m, const geo::XY& point_grid,
-                             double limit_m, bool only_outside = false);
+                             double limit_m, bool only_outside = false,
+                             map::CellClass* nearest = nullptr);
 
 /// Result of check_path.
 struct GroundCheck {

@@ -44,7 +44,8 @@ public:
     /// every point of every non-traversable cell and of every cell outside the map (square-to-square
     /// distance), so any point anywhere in a free cell keeps the clearance from whatever the blocked
     /// cells hold. With CellDistance::centres the distance is measured between cell centres (the
-    /// optimistic rule, used only to tell whether a failed query could pass on a finer grid).
+    /// optimistic rule of the planner's first try, whose routes collision::check_path then
+    /// measures on the ground).
     /// Distances are exact (squared Euclidean, cell size m.cell_size_m()); a distance equal to
     /// clearance_m (to 1e-9 relative) counts as too close. Memory is the two bitmaps plus
     /// O(width x stripe) for the distance transform (see distance_transform.hpp).
