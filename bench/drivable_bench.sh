@@ -3,21 +3,33 @@
 # random bearings a forward-only car can leave / arrive along (--drivable-radius 4.33), default
 # vehicle, with trails and without, on the Swellendam orthophoto (0.5 m cells) and on
 # offroad-mapgen map1 and map2 (0.2 m cells); every route checked against the original vectors
-# (clearance 1.2 m within one cell, |curvature| <= 1.15 / 4.33 at 1 m, ends within 1 m).
-# Usage: bench/drivable_bench.sh [BUILD_DIR] [WORK_DIR]   (Release build with tests expected)
+# (clearance 1.2 m within 0.5 m, |curvature| <= 1.15 / 4.33 at 1 m, ends within 1 m, on the map
+# raster keeping the clearance from its edge).
+# Usage: bench/drivable_bench.sh [BUILD_DIR] [WORK_DIR] [MAP...]   (Release build with tests;
+#   MAP: swellendam, map2, map1 — all three by default)
+# Exit status: 0 when every planner run ended normally (exit 0, or 3 = some pair has no route,
+# which is a counted result) and every vector check passed; 1 otherwise (a planner crash or
+# error, a failed or missing check). The summary is printed in every case.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${1:-build/release}
 W=${2:-/tmp/offroad-bench}
+shift $(( $# > 2 ? 2 : $# ))
+MAPS=("$@")
+[ ${#MAPS[@]} -eq 0 ] && MAPS=(swellendam map2 map1)
 PLAN=$B/app/offroad-plan
 BENCH=$B/app/offroad-bench
 GEN=$B/tools/mapgen/offroad-mapgen
 CHECK=$B/tests/offroad-route-check
 S=../shared/data/swellendam
 KMAX=0.2656  # 1.15 / (2.5 / tan 30 deg)
+for exe in "$PLAN" "$BENCH" "$GEN" "$CHECK"; do
+  [ -x "$exe" ] || { echo "drivable_bench: $exe is missing (build it first)" >&2; exit 2; }
+done
 mkdir -p "$W"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 args=()
+problems=()
 run_map() {  # name, checker options (until --), map options...
   local name=$1; shift
   local check=()
@@ -27,29 +39,50 @@ run_map() {  # name, checker options (until --), map options...
     --out "$W/$name.dpairs.csv"
   for mode in trails no-trails; do
     o=(); [ $mode = no-trails ] && o=(--no-trails)
+    rm -rf "$W/drv.$name.$mode"
+    rc=0
     "$PLAN" plan "$@" --pairs "$W/$name.dpairs.csv" --out-dir "$W/drv.$name.$mode" "${o[@]}" \
-      > "$W/drv.$name.$mode.jsonl" || true
+      > "$W/drv.$name.$mode.jsonl" 2> "$W/drv.$name.$mode.err" || rc=$?
+    # 0: every pair routed; 3: some pair has no route (counted in the summary); else a failure.
+    if [ $rc -ne 0 ] && [ $rc -ne 3 ]; then
+      problems+=("$name $mode: offroad-plan exited with status $rc ($(tail -1 "$W/drv.$name.$mode.err"))")
+    fi
     args+=("$name $mode" "$W/drv.$name.$mode.jsonl")
-    if [ -x "$CHECK" ]; then
-      echo -n "$name $mode vector check: "
-      "$CHECK" --dir "$W/drv.$name.$mode" --pairs "$W/$name.dpairs.csv" --clearance 1.2 --tolerance 0.5 \
-        --max-curvature $KMAX "${check[@]}" | tail -1 || true
+    echo -n "$name $mode vector check: "
+    rc=0
+    "$CHECK" --dir "$W/drv.$name.$mode" --pairs "$W/$name.dpairs.csv" --clearance 1.2 --tolerance 0.5 \
+      --max-curvature $KMAX "${check[@]}" > "$W/drv.$name.$mode.check" 2>&1 || rc=$?
+    tail -1 "$W/drv.$name.$mode.check"
+    if [ $rc -ne 0 ]; then
+      grep -v passed "$W/drv.$name.$mode.check" | head -5 || true
+      problems+=("$name $mode: offroad-route-check exited with status $rc")
     fi
   done
 }
-if [ -d "$S" ]; then
-  run_map swellendam --obstacles "$S/buildings.geojson" --obstacles "$S/water.geojson" \
-    --obstacles "$S/protected_areas.geojson" --bridges "$S/roads.geojson" --bridges "$S/trails.geojson" -- \
-    --raster "$S/ortho_3420B_wgs84.tif" --features "$S"/{trails,roads,water,buildings}.geojson \
-    --layer "restricted=$S/protected_areas.geojson" --cell-size 0.5
-fi
-for p in map2 map1; do
-  [ -f "$W/$p/base.tif" ] || "$GEN" --preset "$p" --out "$W/$p" --quiet
-  D=$W/$p
-  run_map "$p" --obstacles "$D/buildings.geojson" --obstacles "$D/water.geojson" --waterways "$D/rivers.geojson" \
-    --obstacles "$D/trees.geojson:3" --obstacles "$D/restricted.geojson" --bridges "$D/trails.geojson" \
-    --bridges "$D/roads.geojson" -- \
-    --raster "$D/base.tif" --features "$D"/{trails,roads,rivers,water,buildings,trees}.geojson \
-    --layer "restricted=$D/restricted.geojson"
+for m in "${MAPS[@]}"; do
+  case $m in
+    swellendam)
+      if [ -d "$S" ]; then
+        run_map swellendam --obstacles "$S/buildings.geojson" --obstacles "$S/water.geojson" \
+          --obstacles "$S/protected_areas.geojson" --bridges "$S/roads.geojson" --bridges "$S/trails.geojson" \
+          --map "$S/ortho_3420B_wgs84.tif" -- \
+          --raster "$S/ortho_3420B_wgs84.tif" --features "$S"/{trails,roads,water,buildings}.geojson \
+          --layer "restricted=$S/protected_areas.geojson" --cell-size 0.5
+      else
+        echo "$S is absent: Swellendam part skipped"
+      fi;;
+    map1|map2)
+      [ -f "$W/$m/base.tif" ] || "$GEN" --preset "$m" --out "$W/$m" --quiet
+      D=$W/$m
+      run_map "$m" --obstacles "$D/buildings.geojson" --obstacles "$D/water.geojson" --waterways "$D/rivers.geojson" \
+        --obstacles "$D/trees.geojson:3" --obstacles "$D/restricted.geojson" --bridges "$D/trails.geojson" \
+        --bridges "$D/roads.geojson" --map "$D/base.tif" -- \
+        --raster "$D/base.tif" --features "$D"/{trails,roads,rivers,water,buildings,trees}.geojson \
+        --layer "restricted=$D/restricted.geojson";;
+    *) echo "drivable_bench: unknown map $m (swellendam, map2, map1)" >&2; exit 2;;
+  esac
 done
-python3 bench/drivable_summary.py "${args[@]}"
+status=0
+[ ${#args[@]} -gt 0 ] && { python3 bench/drivable_summary.py "${args[@]}" || status=1; }
+for p in "${problems[@]+"${problems[@]}"}"; do echo "FAILED: $p"; status=1; done
+exit $status

@@ -25,6 +25,9 @@ print(f'{"run":<28} {"found":>7} {"CSD":>6} {"MOD m":>6} {"max|k|":>7} {"len/opt
 args = sys.argv[1:]
 for label, path in zip(args[0::2], args[1::2]):
     rows = [json.loads(l) for l in open(path) if l.startswith("{")]
+    if not rows:
+        print(f'{label:<28} no results in {path}')
+        continue
     ok = [r for r in rows if r["ok"]]
     t = [r["times_s"]["total"] for r in ok]
     ratio = [r["length_m"] / r["grid_length_m"] for r in ok if r.get("grid_length_m")]

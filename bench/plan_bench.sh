@@ -3,6 +3,7 @@
 # clearance 1.2 m, with trails (graph and wavefront) and without, on the Swellendam orthophoto
 # (0.5 m cells) and on offroad-mapgen map1 and map2 (0.2 m cells).
 # Usage: bench/plan_bench.sh [BUILD_DIR] [WORK_DIR]   (Release build expected)
+# Exit status 1 when a planner run fails other than by exit 3 (some pair without a route).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${1:-build/release}
@@ -12,6 +13,7 @@ BENCH=$B/app/offroad-bench
 GEN=$B/tools/mapgen/offroad-mapgen
 S=../shared/data/swellendam
 mkdir -p "$W"
+status=0
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 run_map() {  # name, map options...
   local name=$1; shift
@@ -21,11 +23,14 @@ run_map() {  # name, map options...
     case $mode in
       graph) o=();; wavefront) o=(--trail-method wavefront);; no-trails) o=(--no-trails);;
     esac
+    rc=0
     "$PLAN" plan "$@" --global-only --clearance 1.2 --pairs "$W/$name.pairs.csv" --out-dir "$W/$name.$mode" "${o[@]}" \
-      > "$W/$name.$mode.jsonl" || true
+      > "$W/$name.$mode.jsonl" || rc=$?
+    # 0: every pair routed; 3: some pair has no route (counted in the summary); else a failure.
+    if [ $rc -ne 0 ] && [ $rc -ne 3 ]; then echo "FAILED: $name $mode: offroad-plan exited with status $rc"; status=1; fi
     args+=("$name $mode" "$W/$name.$mode.jsonl")
   done
-  python3 bench/summarize.py "${args[@]}"
+  python3 bench/summarize.py "${args[@]}" || status=1
 }
 if [ -d "$S" ]; then
   run_map swellendam --raster "$S/ortho_3420B_wgs84.tif" --features "$S"/{trails,roads,water,buildings}.geojson \
@@ -37,3 +42,4 @@ for p in map2 map1; do
   run_map "$p" --raster "$D/base.tif" --features "$D"/{trails,roads,rivers,water,buildings,trees}.geojson \
     --layer "restricted=$D/restricted.geojson"
 done
+exit $status

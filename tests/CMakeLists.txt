@@ -17,8 +17,9 @@ target_compile_definitions(planner_core_tests PRIVATE
   OFFROAD_SHARED_DATA_DIR="${OFFROAD_SHARED_DATA}"
   OFFROAD_PLAN_EXE="$<TARGET_FILE:offroad-plan>"
   OFFROAD_MAPGEN_EXE="$<TARGET_FILE:offroad-mapgen>"
+  OFFROAD_ROUTE_CHECK_EXE="$<TARGET_FILE:offroad-route-check>"
   OFFROAD_DEMO_DIR="${OFFROAD_DEMO_DIR}")
-add_dependencies(planner_core_tests offroad-plan offroad-mapgen demo-map)
+add_dependencies(planner_core_tests offroad-plan offroad-mapgen offroad-route-check demo-map)
 gtest_discover_tests(planner_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The generator's own structural checker (pure Python) on the demo map.
@@ -28,7 +29,8 @@ if(Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/mapgen/check_map.py ${OFFROAD_DEMO_DIR})
 endif()
 
-# The vector route checker as a command for the benchmarks (not installed).
+# The vector route checker as a command for the benchmarks (not installed); its tests are
+# RouteCheck* in planner_core_tests.
 add_executable(offroad-route-check route_check_main.cpp core/route_checker.cpp)
 target_link_libraries(offroad-route-check PRIVATE planner_core)
 target_compile_options(offroad-route-check PRIVATE ${OFFROAD_WARNINGS})

@@ -1,75 +1,179 @@
 // offroad-route-check: the test-only vector route checker as a command, for benchmarks:
-//   offroad-route-check --dir D --pairs P.csv --clearance M --epsg N [--tolerance M]
-//       --obstacles F[:BUFFER_M] ... [--waterways F ...] [--bridges F ...] [--max-curvature K]
-// Checks every D/route_NNN.geojson against the original vector files; prints
-// "N passed, M failed" and exits 1 when any failed.
+//   offroad-route-check --dir D --pairs P.csv [--clearance M] [--tolerance M] [--epsg N]
+//       [--obstacles F[:BUFFER_M] ...] [--waterways F ...] [--bridges F ...] [--map RASTER]
+//       [--max-curvature K]
+// Checks D/route_NNN.geojson for every pair NNN of P.csv (the planner writes one per routed
+// pair; a pair without a file was not routed and is counted as such) against the original
+// vector files; prints one line per failed route and "N passed, M failed, K not routed".
+// Exit status: 0 when every route checked passed and at least one was checked; 1 when a route
+// failed or none was checked; 2 on bad input (unknown option, missing value, a file or the
+// directory that cannot be read, a malformed pairs file), with one line on stderr naming it.
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/route_checker.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+/// A bad command line or input file: reported on one line, exit status 2.
+struct InputError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct Options {
     std::string dir;
     std::string pairs;
-    double clearance = 1.2;
-    double tolerance = 0.5;
+    double clearance_m = 1.2;
+    double tolerance_m = 0.5;
     double max_curvature = 0.0;
     int epsg = 32734;
     std::vector<offroad::test::ObstacleSource> sources;
     std::vector<std::string> bridges;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string k = argv[i];
-        const std::string v = argv[i + 1];
-        if (k == "--dir") dir = v;
-        else if (k == "--pairs") pairs = v;
-        else if (k == "--clearance") clearance = std::stod(v);
-        else if (k == "--tolerance") tolerance = std::stod(v);
-        else if (k == "--max-curvature") max_curvature = std::stod(v);
-        else if (k == "--epsg") epsg = std::stoi(v);
-        else if (k == "--bridges") bridges.push_back(v);
-        else if (k == "--waterways") sources.push_back({v, 1.5, true});
-        else if (k == "--obstacles") {
-            const auto colon = v.rfind(':');
-            if (colon != std::string::npos) sources.push_back({v.substr(0, colon), std::stod(v.substr(colon + 1)), false});
-            else sources.push_back({v, 0.0, false});
-        } else {
-            std::cerr << "offroad-route-check: unknown option " << k << "\n";
-            return 2;
-        }
+    std::string map;
+};
+
+struct PairEnds {
+    double start_lon, start_lat, goal_lon, goal_lat;
+};
+
+double number(const std::string& text, const std::string& what) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size()) return v;
+    } catch (const std::exception&) {
     }
-    const offroad::test::VectorRouteChecker checker(sources, bridges, epsg);
-    std::ifstream in(pairs);
+    throw InputError(what + ": '" + text + "' is not a number");
+}
+
+int epsg_code(const std::string& text) {
+    const double v = number(text, "--epsg");
+    if (v != std::floor(v) || v < 1.0 || v > 999999.0)
+        throw InputError("--epsg: '" + text + "' is not an EPSG code");
+    return static_cast<int>(v);
+}
+
+/// FILE or FILE:BUFFER_M.
+offroad::test::ObstacleSource obstacle_source(const std::string& v) {
+    const auto colon = v.rfind(':');
+    if (colon == std::string::npos) return {v, 0.0, false};
+    return {v.substr(0, colon), number(v.substr(colon + 1), "--obstacles " + v), false};
+}
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; i += 2) {
+        const std::string k = argv[i];
+        if (i + 1 >= argc) throw InputError("option " + k + " needs a value");
+        const std::string v = argv[i + 1];
+        if (k == "--dir")
+            o.dir = v;
+        else if (k == "--pairs")
+            o.pairs = v;
+        else if (k == "--clearance")
+            o.clearance_m = number(v, k);
+        else if (k == "--tolerance")
+            o.tolerance_m = number(v, k);
+        else if (k == "--max-curvature")
+            o.max_curvature = number(v, k);
+        else if (k == "--epsg")
+            o.epsg = epsg_code(v);
+        else if (k == "--bridges")
+            o.bridges.push_back(v);
+        else if (k == "--waterways")
+            o.sources.push_back({v, 1.5, true});
+        else if (k == "--obstacles")
+            o.sources.push_back(obstacle_source(v));
+        else if (k == "--map")
+            o.map = v;
+        else
+            throw InputError("unknown option " + k);
+    }
+    if (o.dir.empty()) throw InputError("--dir DIR is required");
+    if (o.pairs.empty()) throw InputError("--pairs FILE.csv is required");
+    if (!std::filesystem::is_directory(o.dir)) throw InputError(o.dir + ": no such directory");
+    return o;
+}
+
+/// The pairs of a start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing CSV file.
+std::vector<PairEnds> read_pairs(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": pairs file cannot be opened");
     std::string line;
-    std::getline(in, line);
-    int index = 0;
+    const auto strip = [](std::string& s) {
+        while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) s.pop_back();
+    };
+    if (!std::getline(in, line)) throw InputError(path + ": pairs file is empty");
+    strip(line);
+    if (line != "start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing")
+        throw InputError(path + ": not a pairs file (header: " + line + ")");
+    std::vector<PairEnds> pairs;
+    for (int line_no = 2; std::getline(in, line); ++line_no) {
+        strip(line);
+        if (line.empty()) continue;
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
+        if (line.back() == ',') f.emplace_back();
+        const std::string where = path + ": line " + std::to_string(line_no);
+        if (f.size() != 6) throw InputError(where + ": expected 6 fields");
+        pairs.push_back(
+            {number(f[0], where), number(f[1], where), number(f[3], where), number(f[4], where)});
+    }
+    if (pairs.empty()) throw InputError(path + ": no pairs");
+    return pairs;
+}
+
+int run(const Options& o) {
+    const auto pairs = read_pairs(o.pairs);
+    const offroad::test::VectorRouteChecker checker(o.sources, o.bridges, o.epsg, o.map);
     int passed = 0;
     int failed = 0;
-    while (std::getline(in, line)) {
-        std::stringstream ss(line);
-        std::string f[6];
-        for (auto& x : f) std::getline(ss, x, ',');
+    int not_routed = 0;
+    for (std::size_t index = 0; index < pairs.size(); ++index) {
         char name[48];
-        std::snprintf(name, sizeof name, "route_%03d.geojson", index);
-        const auto path = std::filesystem::path(dir) / name;
-        if (std::filesystem::exists(path)) {
-            const std::string problem = checker.check(path.string(), clearance, tolerance, std::stod(f[0]),
-                                                      std::stod(f[1]), std::stod(f[3]), std::stod(f[4]), 1.0,
-                                                      max_curvature);
-            if (problem.empty()) {
-                ++passed;
-            } else {
-                ++failed;
-                std::cout << "pair " << index << ": " << problem << "\n";
-            }
+        std::snprintf(name, sizeof name, "route_%03zu.geojson", index);
+        const auto path = std::filesystem::path(o.dir) / name;
+        if (!std::filesystem::exists(path)) {
+            ++not_routed;
+            continue;
         }
-        ++index;
+        const auto& p = pairs[index];
+        const auto v = checker.verdict(path.string(), o.clearance_m, o.tolerance_m, p.start_lon,
+                                       p.start_lat, p.goal_lon, p.goal_lat, 1.0, o.max_curvature);
+        if (v.ok()) {
+            ++passed;
+        } else {
+            ++failed;
+            std::cout << "pair " << index << ": " << to_string(v.problem) << ": " << v.message
+                      << "\n";
+        }
     }
-    std::cout << passed << " passed, " << failed << " failed\n";
+    std::cout << passed << " passed, " << failed << " failed, " << not_routed << " not routed\n";
+    if (passed + failed == 0) {
+        std::cerr << "offroad-route-check: no route checked: " << o.dir
+                  << " has no route_NNN.geojson for any of the " << pairs.size() << " pairs of "
+                  << o.pairs << "\n";
+        return 1;
+    }
     return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(parse(argc, argv));
+    } catch (const std::exception& e) {  // InputError, and the checker's errors on its inputs
+        std::cerr << "offroad-route-check: error: " << e.what() << "\n";
+        return 2;
+    }
 }
