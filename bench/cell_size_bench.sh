@@ -18,7 +18,7 @@ CELLS=("$@")
 PLAN=$B/app/offroad-plan
 BENCH=$B/app/offroad-bench
 CHECK=$B/tests/offroad-route-check
-S=../shared/data/swellendam
+S=${OFFROAD_SHARED_DATA:-../shared/data}/swellendam  # the data: OFFROAD_SHARED_DATA or ../shared/data
 KMAX=0.2656  # 1.15 / (2.5 / tan 30 deg)
 [ -d "$S" ] || { echo "cell_size_bench: $S is absent" >&2; exit 2; }
 mkdir -p "$W"
@@ -52,7 +52,7 @@ for cell in "${CELLS[@]}"; do
       if ! "$CHECK" --dir "$W/$run" --pairs "$W/pairs.csv" --clearance 1.2 --tolerance 0.1 \
           --max-curvature $KMAX "${OBST[@]}" > "$W/$run.check" 2>&1; then status=1; fi
       tail -1 "$W/$run.check"
-      grep -v passed "$W/$run.check" | head -5 || true
+      head -n -1 "$W/$run.check" | head -5 || true  # the first failures (the last line is shown above)
     done
   done
 done

@@ -5,7 +5,7 @@
 # offroad-mapgen map1 and map2 (0.2 m cells); every route checked against the original vectors
 # (clearance 1.2 m within 0.5 m, |curvature| <= 1.15 / 4.33 at 1 m, ends within 1 m, on the map
 # raster keeping the clearance from its edge).
-# Usage: bench/drivable_bench.sh [BUILD_DIR] [WORK_DIR] [MAP...]   (Release build with tests;
+# Usage: [OFFROAD_SHARED_DATA=DIR] bench/drivable_bench.sh [BUILD_DIR] [WORK_DIR] [MAP...]  (Release build with tests;
 #   MAP: swellendam, map2, map1 — all three by default)
 # Exit status: 0 when every planner run ended normally (exit 0, or 3 = some pair has no route,
 # which is a counted result) and every vector check passed; 1 otherwise (a planner crash or
@@ -21,7 +21,7 @@ PLAN=$B/app/offroad-plan
 BENCH=$B/app/offroad-bench
 GEN=$B/tools/mapgen/offroad-mapgen
 CHECK=$B/tests/offroad-route-check
-S=../shared/data/swellendam
+S=${OFFROAD_SHARED_DATA:-../shared/data}/swellendam  # the data: OFFROAD_SHARED_DATA or ../shared/data
 KMAX=0.2656  # 1.15 / (2.5 / tan 30 deg)
 for exe in "$PLAN" "$BENCH" "$GEN" "$CHECK"; do
   [ -x "$exe" ] || { echo "drivable_bench: $exe is missing (build it first)" >&2; exit 2; }
@@ -54,7 +54,7 @@ run_map() {  # name, checker options (until --), map options...
       --max-curvature $KMAX "${check[@]}" > "$W/drv.$name.$mode.check" 2>&1 || rc=$?
     tail -1 "$W/drv.$name.$mode.check"
     if [ $rc -ne 0 ]; then
-      grep -v passed "$W/drv.$name.$mode.check" | head -5 || true
+      head -n -1 "$W/drv.$name.$mode.check" | head -5 || true  # the first failures (the last line is shown above)
       problems+=("$name $mode: offroad-route-check exited with status $rc")
     fi
   done
@@ -82,7 +82,8 @@ for m in "${MAPS[@]}"; do
     *) echo "drivable_bench: unknown map $m (swellendam, map2, map1)" >&2; exit 2;;
   esac
 done
+[ ${#args[@]} -gt 0 ] || { echo "drivable_bench: nothing was run" >&2; exit 2; }
 status=0
-[ ${#args[@]} -gt 0 ] && { python3 bench/drivable_summary.py "${args[@]}" || status=1; }
+python3 bench/drivable_summary.py "${args[@]}" || status=1
 for p in "${problems[@]+"${problems[@]}"}"; do echo "FAILED: $p"; status=1; done
 exit $status

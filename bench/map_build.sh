@@ -8,7 +8,7 @@ B=${1:-build/release}
 W=${2:-/tmp/offroad-bench}
 PLAN=$B/app/offroad-plan
 GEN=$B/tools/mapgen/offroad-mapgen
-S=../shared/data/swellendam
+S=${OFFROAD_SHARED_DATA:-../shared/data}/swellendam  # the data: OFFROAD_SHARED_DATA or ../shared/data
 mkdir -p "$W"
 row() {  # name, json file
   python3 - "$1" "$2" <<'PY'

@@ -11,7 +11,7 @@ W=${2:-/tmp/offroad-bench}
 PLAN=$B/app/offroad-plan
 BENCH=$B/app/offroad-bench
 GEN=$B/tools/mapgen/offroad-mapgen
-S=../shared/data/swellendam
+S=${OFFROAD_SHARED_DATA:-../shared/data}/swellendam  # the data: OFFROAD_SHARED_DATA or ../shared/data
 mkdir -p "$W"
 status=0
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"

@@ -10,7 +10,7 @@ B=${1:-build/release}
 W=${2:-/tmp/offroad-search-bench}
 PLAN=$B/app/offroad-plan
 SEARCH_BENCH=$B/bench/offroad-search-bench
-D=../shared/data/movingai
+D=${OFFROAD_SHARED_DATA:-../shared/data}/movingai  # the data: OFFROAD_SHARED_DATA or ../shared/data
 mkdir -p "$W"
 status=0
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"

@@ -466,13 +466,14 @@ RouteVerdict VectorRouteChecker::verdict(const std::string& geojson_path, double
         return {RouteProblem::no_route, geojson_path + ": no route LineString"};
     const auto& line = *route->toLineString();
     const double need = clearance_m - tolerance_m;
-    for (const auto& problem :
-         {impl_->ends_problem(line, start_lon, start_lat, goal_lon, goal_lat, end_tolerance_m),
-          impl_->map_problem(line, need),
-          impl_->curvature_problem(geojson_path, line, max_curvature),
-          impl_->obstacle_problem(line, clearance_m, need)})
-        if (!problem.ok()) return problem;
-    return {};
+    // In order, each only when the ones before it passed.
+    if (auto v =
+            impl_->ends_problem(line, start_lon, start_lat, goal_lon, goal_lat, end_tolerance_m);
+        !v.ok())
+        return v;
+    if (auto v = impl_->map_problem(line, need); !v.ok()) return v;
+    if (auto v = impl_->curvature_problem(geojson_path, line, max_curvature); !v.ok()) return v;
+    return impl_->obstacle_problem(line, clearance_m, need);
 }
 
 std::string VectorRouteChecker::check(const std::string& geojson_path, double clearance_m,
