@@ -28,6 +28,12 @@ add_library(planner_core STATIC
   src/kinematics/corners.cpp
   src/planner/shortcut.cpp
   src/planner/drivable.cpp
+  src/planner/drivable/tagged.cpp
+  src/planner/drivable/pieces.cpp
+  src/planner/drivable/fillets.cpp
+  src/planner/drivable/solve_piece.cpp
+  src/planner/drivable/chunk_smoothing.cpp
+  src/planner/drivable/assembly.cpp
   src/local/local_grid.cpp
   src/smoothing/voronoi_field.cpp
   src/smoothing/smoother.cpp

@@ -1,6 +1,8 @@
 // Drivable stage (issue 4) on hand-made intermediate maps: a sharp turn onto a narrow bridge that
 // only a piece extended along the path can solve, long corner chains cut into pieces, and every
-// result checked independently (free cells every 5 cm, curvature at 1 m, exact ends).
+// result checked from its points alone, without the planner's own checks: the grid cell of a point
+// every 5 cm, the curvature of every direction run resampled at 1 m here (turn / mean step, as
+// the route is judged), exact ends.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,6 +58,45 @@ Route polyline(const std::vector<XY>& pts) {
     return r;
 }
 
+/// The largest |curvature| of the route, computed here: each run of segments driven in one
+/// direction resampled every 1 m of arc length (and at its end), the turn at each inner sample
+/// divided by the mean of its two steps.
+double max_curvature_at_1m(const Route& r) {
+    std::vector<std::vector<XY>> runs;
+    for (std::size_t k = 0; k < r.segments.size(); ++k) {
+        const auto& seg = r.segments[k];
+        if (runs.empty() || seg.reverse != r.segments[k - 1].reverse) runs.emplace_back();
+        for (const XY& q : seg.points_m)
+            if (runs.back().empty() || q.x != runs.back().back().x || q.y != runs.back().back().y)
+                runs.back().push_back(q);
+    }
+    double kmax = 0.0;
+    for (const auto& run : runs) {
+        std::vector<XY> pts;
+        double next = 0.0;  // arc length of the next sample
+        double s0 = 0.0;    // arc length at the start of the current segment
+        for (std::size_t i = 0; i + 1 < run.size(); ++i) {
+            const double len = std::hypot(run[i + 1].x - run[i].x, run[i + 1].y - run[i].y);
+            for (; next <= s0 + len; next += 1.0) {
+                const double t = (next - s0) / len;
+                pts.push_back({run[i].x + t * (run[i + 1].x - run[i].x),
+                               run[i].y + t * (run[i + 1].y - run[i].y)});
+            }
+            s0 += len;
+        }
+        if (run.size() >= 2 && next - 1.0 < s0 - 1e-9) pts.push_back(run.back());
+        for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+            const double ax = pts[i].x - pts[i - 1].x, ay = pts[i].y - pts[i - 1].y;
+            const double bx = pts[i + 1].x - pts[i].x, by = pts[i + 1].y - pts[i].y;
+            const double la = std::hypot(ax, ay), lb = std::hypot(bx, by);
+            if (la < 1e-9 || lb < 1e-9) continue;
+            const double turn = std::abs(std::atan2(ax * by - ay * bx, ax * bx + ay * by));
+            kmax = std::max(kmax, turn / (0.5 * (la + lb)));
+        }
+    }
+    return kmax;
+}
+
 /// The guarantees of a drivable route, checked from its points alone.
 void expect_drivable(const Route& r, const IntermediateMap& m, const OccupancyGrid& grid,
                      const XY& start, const XY& goal, double rho_m) {
@@ -71,15 +112,14 @@ void expect_drivable(const Route& r, const IntermediateMap& m, const OccupancyGr
         ASSERT_TRUE(grid.free(static_cast<int>(std::floor(c.x)), static_cast<int>(std::floor(c.y))))
             << "route point (" << q.x << ", " << q.y << ") in a blocked cell";
     }
-    const auto metrics = offroad::route::measure(r, m);
-    EXPECT_LE(metrics.max_abs_curvature, 1.15 / rho_m);
+    EXPECT_LE(max_curvature_at_1m(r), 1.15 / rho_m);
 }
 
 // A trail bridge 3.6 m wide across a 12 m river that runs north-west to south-east (at 0.2 m cells
 // the ground rule keeps 1.2 m between the vehicle's cells and the water's, which leaves about a
 // cell of play on the deck); the route comes north-west along the bank, 1.8 m from the water, and
-// turns 90 degrees right onto the bridge at the bank. The corner's fillet cuts into the water's clearance: Hybrid A* swings away from the
-// bank first and lines up with the bridge.
+// turns 90 degrees right onto the bridge at the bank. The corner's fillet cuts into the water's
+// clearance: Hybrid A* swings away from the bank first and lines up with the bridge.
 TEST(Drivable, SharpTurnOntoANarrowBridge) {
     IntermediateMap m = open_map(100.0, 80.0, 0.2);
     const double r2 = std::sqrt(2.0);
