@@ -619,3 +619,64 @@ TEST(DrivableAssembly, CurvatureFallbackRebuildsWithoutSmoothing) {
 }
 
 }  // namespace
+
+namespace {
+
+// --- the stage -----------------------------------------------------------------------------------
+
+// A smoother whose points lie 3 m apart keeps its own curvature bound at that spacing, but the
+// route judged at 1 m steps turns too sharply at its vertices: the smoothing after the pieces is
+// then dropped, and the route is exactly the one of the stage without that smoothing (what the
+// stage returned when it re-ran itself without smoothing).
+TEST(DrivableStage, CurvatureFallbackGivesTheRouteWithoutSmoothing) {
+    const IntermediateMap m = open_map(140, 60, 0.5);
+    const OccupancyGrid grid = OccupancyGrid::from_map(m, 1.2);
+    const offroad::collision::GridChecker checker(grid, m.grid());
+    std::vector<XY> gentle{{10, 30}};
+    for (int i = 1; i <= 8; ++i) gentle.push_back({10.0 + 14.0 * i, 30.0 + 2.0 * (i % 2)});
+    DrivableParams p;
+    p.clearance_m = 1.2;
+    p.smoother.spacing_m = 3.0;
+    p.smoother.w_curvature = 50.0;  // (so that the smoother meets its bound at that spacing)
+    p.smoother.max_iterations = 2000;
+    const double rho = p.vehicle.min_turning_radius_m();
+
+    // The steps: no pieces, every vertex a fillet; the smoothing replaces a chunk, and the
+    // result breaks the bound.
+    const dv::Tagged t = tagged(gentle);
+    std::vector<dv::Piece> pieces =
+        dv::detect_pieces(t, rho, std::nullopt, std::nullopt, p.heading_tolerance_rad);
+    ASSERT_TRUE(pieces.empty());
+    const auto fillets = dv::make_fillets(t, rho, checker, pieces);
+    ASSERT_TRUE(pieces.empty());
+    ASSERT_EQ(fillets.size(), gentle.size() - 2);
+    dv::ChunkSmoother sm(m, checker, rho, 1.2, p.smoother, p.local_rule);
+    const Route smoothed = dv::assemble_route(t, fillets, pieces, &sm, p.smooth_chunk_m);
+    ASSERT_GE(sm.smoothed(), 1);
+    ASSERT_FALSE(dv::curvature_within_bound(smoothed, rho));
+
+    // The stage.
+    const Route global{{{SegmentKind::offroad, gentle}}};
+    p.smooth = true;
+    const auto with =
+        offroad::planner::make_drivable(global, m, grid, std::nullopt, std::nullopt, p);
+    p.smooth = false;
+    const auto without =
+        offroad::planner::make_drivable(global, m, grid, std::nullopt, std::nullopt, p);
+    ASSERT_TRUE(with.ok && without.ok) << with.error << without.error;
+    ASSERT_EQ(with.route.segments.size(), without.route.segments.size());
+    for (std::size_t i = 0; i < with.route.segments.size(); ++i) {
+        EXPECT_EQ(with.route.segments[i].kind, without.route.segments[i].kind);
+        EXPECT_NE(with.route.segments[i].kind, SegmentKind::smoothed);
+        const auto& a = with.route.segments[i].points_m;
+        const auto& b = without.route.segments[i].points_m;
+        ASSERT_EQ(a.size(), b.size());
+        for (std::size_t k = 0; k < a.size(); ++k) expect_xy(a[k], b[k], 0.0);
+    }
+    EXPECT_EQ(with.stats.smoothed_stretches, without.stats.smoothed_stretches);
+    EXPECT_EQ(with.stats.smoothing_rejected, without.stats.smoothing_rejected);
+    EXPECT_EQ(with.stats.fillets, without.stats.fillets);
+    EXPECT_EQ(with.stats.pieces, without.stats.pieces);
+}
+
+}  // namespace

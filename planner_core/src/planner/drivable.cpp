@@ -197,6 +197,10 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     if (smoothed) {
         res.stats.smoothed_stretches += post.smoothed();
         res.stats.smoothing_rejected += post.rejected();
+    } else if (p.smooth && drivable::trace_enabled()) {
+        std::fprintf(stderr,
+                     "drivable: curvature over 1.15 / rho after smoothing: assembled "
+                     "again without it\n");
     }
     res.stats.smoothing_s += sw.elapsed_s();
     if (drivable::trace_enabled()) trace_close_segments(res.route, map);
