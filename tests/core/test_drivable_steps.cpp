@@ -528,7 +528,7 @@ TEST(DrivableAssembly, HandMadeSetInOrderWithKindsAndDirections) {
     dv::Piece pc = dv::piece_of(45, 55);  // on the last segment, from x 25 to 35
     pc.solved = true;
     pc.pts = {{25, 20}, {28, 21}, {28.005, 21}, {32, 21}, {35, 20}};
-    pc.rev = {false, true, true, false, false};
+    pc.rev = {false, true, true, false, true};  // (the last flag leaves the piece: not used)
     const auto flat = dv::flatten(t, fillets, {pc});
     const std::vector<XY> want{{0, 0},   {18, 0},      {19.5, 0.5}, {20, 2},  {20, 20}, {25, 20},
                                {28, 21}, {28.005, 21}, {32, 21},    {35, 20}, {40, 20}};

@@ -26,7 +26,7 @@ using drivable::Piece;
 using drivable::Tagged;
 
 /// The inputs of the stage's steps after the checks of make_drivable (nothing owned).
-struct Stage {
+struct StageInputs {
     const map::IntermediateMap& map;
     const collision::GridChecker& grid;
     const DrivableParams& p;
@@ -46,8 +46,8 @@ std::string corner_error(const Tagged& t, const Piece& pc, const std::string& wh
 
 /// Fillets for the vertices outside the pieces, long pieces cut and short ones sized to their
 /// turn, until no piece grows (at most 6 rounds). Returns the fillets.
-std::vector<Fillet> fit_pieces(const Tagged& t, const drivable::EndPoses& ends, const Stage& st,
-                               std::vector<Piece>& pieces) {
+std::vector<Fillet> fit_pieces(const Tagged& t, const drivable::EndPoses& ends,
+                               const StageInputs& st, std::vector<Piece>& pieces) {
     std::vector<Fillet> fillets;
     for (int fit = 0;; ++fit) {
         fillets = drivable::make_fillets(t, st.rho, st.grid, pieces);
@@ -92,7 +92,7 @@ Round solve_round(const Tagged& t, const drivable::PieceSearch& search, std::vec
 /// §3.5), round after round: a piece that fails in every slice is extended along the path (its
 /// ends move away from the tight spot, e.g. to both sides of a narrow bridge) and the fillets are
 /// redone around it. Fills the piece and fillet stats (and res.error on failure).
-bool place_pieces(const Tagged& t, const drivable::EndPoses& ends, const Stage& st,
+bool place_pieces(const Tagged& t, const drivable::EndPoses& ends, const StageInputs& st,
                   std::vector<Piece>& pieces, std::vector<Fillet>& fillets, DrivableResult& res) {
     drivable::merge_pieces(pieces);
     const common::Stopwatch budget;
@@ -141,7 +141,7 @@ void trace_close_segments(const route::Route& r, const map::IntermediateMap& map
 /// Step 0 (paper §3.7): Voronoi-field smoothing of the off-road stretches of t first; the
 /// corners, fillets and Hybrid A* pieces then make the result drivable whatever the smoother
 /// achieved for curvature.
-void presmooth_path(Tagged& t, const Stage& st, DrivableResult& res) {
+void presmooth_path(Tagged& t, const StageInputs& st, DrivableResult& res) {
     std::optional<collision::GridChecker> comfort;
     if (st.p.comfort_grid != nullptr) comfort.emplace(*st.p.comfort_grid, st.map.grid());
     drivable::ChunkSmoother smoother(st.map, st.grid, st.rho, st.clearance, st.p.smoother,
@@ -175,7 +175,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         return res;
     }
     const collision::GridChecker checker(grid, map.grid());
-    const Stage st{map, checker, p, rho, clearance};
+    const StageInputs st{map, checker, p, rho, clearance};
     common::Stopwatch sw;
     if (p.presmooth) {
         presmooth_path(t, st, res);
