@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "offroad/collision/checker.hpp"
 #include "offroad/common/stats.hpp"
@@ -17,7 +20,6 @@
 namespace offroad::planner {
 
 using geo::XY;
-using route::SegmentKind;
 
 namespace {
 
