@@ -1,8 +1,8 @@
 #include "offroad/geo/frame.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <ogr_geometry.h>
@@ -87,48 +87,38 @@ PlanningFrame::PlanningFrame(PlanningFrame&&) noexcept = default;
 PlanningFrame& PlanningFrame::operator=(PlanningFrame&&) noexcept = default;
 PlanningFrame::~PlanningFrame() = default;
 
-PlanningFrame PlanningFrame::for_raster(const GeoRaster& raster, std::optional<double> cell_size_m) {
-    ensure_gdal();
-    PlanningFrame frame;
-    frame.raster_crs_ = raster.crs();
-    frame.raster_crs_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    frame.wgs84_ = wgs84_lonlat();
-    frame.pixel_affine_ = raster.pixel_to_crs();
+namespace {
 
+/// Makes crs a local transverse Mercator centred on the raster (scale 1 at the centre), the
+/// centre rounded to 1e-6 degree.
+void set_local_transverse_mercator(const GeoRaster& raster, const Affine& pixel_affine,
+                                   const OGRSpatialReference& raster_crs,
+                                   const OGRSpatialReference& wgs84, OGRSpatialReference& crs) {
+    // The raster centre in WGS 84 is the projection centre.
+    double cx = 0.0;
+    double cy = 0.0;
+    pixel_affine.forward(raster.width() / 2.0, raster.height() / 2.0, cx, cy);
+    XY centre{cx, cy};
+    const CoordTransform to_ll(raster_crs, wgs84);
+    if (!to_ll.transform(centre))
+        throw InputError(raster.path() + ": cannot locate the raster centre in WGS 84");
+    // Local transverse Mercator centred on the map, scale 1 there: planning metres are
+    // ground metres to about 1e-6 within 10 km of the centre (UTM can be 0.04 % off).
+    const double lon0 = std::round(centre.x * 1e6) / 1e6;
+    const double lat0 = std::round(centre.y * 1e6) / 1e6;
+    char name[128];
+    std::snprintf(name, sizeof name, "Local Transverse Mercator %.6f %.6f (WGS 84)", lon0, lat0);
+    crs.SetProjCS(name);
+    crs.SetWellKnownGeogCS("WGS84");
+    crs.SetTM(lat0, lon0, 1.0, 0.0, 0.0);
+    crs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+}
+
+/// The raster's outline in planning coordinates: 64 points per edge so that curved edges are
+/// followed, closed (last point = first). Throws when a point cannot be projected.
+std::vector<XY> planning_outline(const PlanningFrame& frame, const GeoRaster& raster) {
     const double w = raster.width();
     const double h = raster.height();
-    const bool metric_projected =
-        raster.crs().IsProjected() != 0 && std::abs(raster.crs().GetLinearUnits() - 1.0) < 1e-9;
-    if (metric_projected) {
-        frame.crs_ = frame.raster_crs_;
-    } else {
-        // The raster centre in WGS 84 is the projection centre.
-        double cx = 0.0;
-        double cy = 0.0;
-        frame.pixel_affine_.forward(w / 2.0, h / 2.0, cx, cy);
-        XY centre{cx, cy};
-        const CoordTransform to_ll(frame.raster_crs_, frame.wgs84_);
-        if (!to_ll.transform(centre))
-            throw InputError(raster.path() + ": cannot locate the raster centre in WGS 84");
-        // Local transverse Mercator centred on the map, scale 1 there: planning metres are
-        // ground metres to about 1e-6 within 10 km of the centre (UTM can be 0.04 % off).
-        const double lon0 = std::round(centre.x * 1e6) / 1e6;
-        const double lat0 = std::round(centre.y * 1e6) / 1e6;
-        char name[128];
-        std::snprintf(name, sizeof name, "Local Transverse Mercator %.6f %.6f (WGS 84)", lon0, lat0);
-        frame.crs_.SetProjCS(name);
-        frame.crs_.SetWellKnownGeogCS("WGS84");
-        frame.crs_.SetTM(lat0, lon0, 1.0, 0.0, 0.0);
-        frame.crs_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    }
-    frame.to_wgs84_ = std::make_unique<CoordTransform>(frame.crs_, frame.wgs84_);
-    frame.from_wgs84_ = std::make_unique<CoordTransform>(frame.wgs84_, frame.crs_);
-    if (frame.raster_crs_.IsSame(&frame.crs_) == 0) {
-        frame.raster_to_plan_ = std::make_unique<CoordTransform>(frame.raster_crs_, frame.crs_);
-        frame.plan_to_raster_ = std::make_unique<CoordTransform>(frame.crs_, frame.raster_crs_);
-    }
-
-    // Outline of the raster, densified so that curved edges are followed.
     constexpr int kSteps = 64;
     std::vector<XY> outline;
     auto add_edge = [&](double x0, double y0, double x1, double y1) {
@@ -143,12 +133,70 @@ PlanningFrame PlanningFrame::for_raster(const GeoRaster& raster, std::optional<d
     add_edge(0, h, 0, 0);
     for (auto& p : outline) {
         const auto q = frame.pixel_to_planning(p.x, p.y);
-        if (!q) throw InputError(raster.path() + ": raster corners cannot be projected to " +
-                                 frame.crs_name());
+        if (!q)
+            throw InputError(raster.path() + ": raster corners cannot be projected to " +
+                             frame.crs_name());
         p = *q;
     }
     outline.push_back(outline.front());
-    frame.outline_ = outline;
+    return outline;
+}
+
+/// Sets grid's origin and size to square cells of side cell covering the outline's bounding box
+/// (origin at its north-west corner); throws when that would be more than 2e9 cells.
+void fit_grid_to_outline(const std::vector<XY>& outline, double cell, GridSpec& grid) {
+    double minx = std::numeric_limits<double>::max();
+    double miny = minx;
+    double maxx = -minx;
+    double maxy = -minx;
+    for (const auto& p : outline) {
+        minx = std::min(minx, p.x);
+        maxx = std::max(maxx, p.x);
+        miny = std::min(miny, p.y);
+        maxy = std::max(maxy, p.y);
+    }
+    const double cols = std::ceil((maxx - minx) / cell - 1e-9);
+    const double rows = std::ceil((maxy - miny) / cell - 1e-9);
+    if (cols * rows > 2.0e9)
+        throw InputError("grid of " + std::to_string(static_cast<long long>(cols)) + " x " +
+                         std::to_string(static_cast<long long>(rows)) +
+                         " cells is too large: use a larger --cell-size");
+    grid.origin_x = minx;
+    grid.origin_y = maxy;
+    grid.width = static_cast<int>(cols);
+    grid.height = static_cast<int>(rows);
+}
+
+}  // namespace
+
+PlanningFrame PlanningFrame::for_raster(const GeoRaster& raster,
+                                        std::optional<double> cell_size_m) {
+    ensure_gdal();
+    PlanningFrame frame;
+    frame.raster_crs_ = raster.crs();
+    frame.raster_crs_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    frame.wgs84_ = wgs84_lonlat();
+    frame.pixel_affine_ = raster.pixel_to_crs();
+
+    // Planning CRS: the raster's own when it is projected in metres, else a local TM.
+    const double w = raster.width();
+    const double h = raster.height();
+    const bool metric_projected =
+        raster.crs().IsProjected() != 0 && std::abs(raster.crs().GetLinearUnits() - 1.0) < 1e-9;
+    if (metric_projected) {
+        frame.crs_ = frame.raster_crs_;
+    } else {
+        set_local_transverse_mercator(raster, frame.pixel_affine_, frame.raster_crs_, frame.wgs84_,
+                                      frame.crs_);
+    }
+    // Transforms to and from WGS 84, and between raster and planning CRS when they differ.
+    frame.to_wgs84_ = std::make_unique<CoordTransform>(frame.crs_, frame.wgs84_);
+    frame.from_wgs84_ = std::make_unique<CoordTransform>(frame.wgs84_, frame.crs_);
+    if (frame.raster_crs_.IsSame(&frame.crs_) == 0) {
+        frame.raster_to_plan_ = std::make_unique<CoordTransform>(frame.raster_crs_, frame.crs_);
+        frame.plan_to_raster_ = std::make_unique<CoordTransform>(frame.crs_, frame.raster_crs_);
+    }
+    frame.outline_ = planning_outline(frame, raster);
 
     // Ground size of one pixel at the centre.
     const auto c0 = frame.pixel_to_planning(w / 2.0, h / 2.0);
@@ -163,35 +211,19 @@ PlanningFrame PlanningFrame::for_raster(const GeoRaster& raster, std::optional<d
         throw InputError("cell size must be a positive number of metres");
     frame.grid_.cell_size_m = cell;
 
+    // Grid: the raster's own pixels when they are north-up cells of that size in the planning
+    // CRS, else cells covering the outline's bounding box.
     const auto& gt = raster.pixel_to_crs().coefficients();
     const bool aligned = !frame.raster_to_plan_ && gt[2] == 0.0 && gt[4] == 0.0 &&
-                         std::abs(gt[1] - cell) < 1e-9 * cell && std::abs(-gt[5] - cell) < 1e-9 * cell;
+                         std::abs(gt[1] - cell) < 1e-9 * cell &&
+                         std::abs(-gt[5] - cell) < 1e-9 * cell;
     if (aligned) {
         frame.grid_.origin_x = gt[0];
         frame.grid_.origin_y = gt[3];
         frame.grid_.width = raster.width();
         frame.grid_.height = raster.height();
     } else {
-        double minx = std::numeric_limits<double>::max();
-        double miny = minx;
-        double maxx = -minx;
-        double maxy = -minx;
-        for (const auto& p : outline) {
-            minx = std::min(minx, p.x);
-            maxx = std::max(maxx, p.x);
-            miny = std::min(miny, p.y);
-            maxy = std::max(maxy, p.y);
-        }
-        const double cols = std::ceil((maxx - minx) / cell - 1e-9);
-        const double rows = std::ceil((maxy - miny) / cell - 1e-9);
-        if (cols * rows > 2.0e9)
-            throw InputError("grid of " + std::to_string(static_cast<long long>(cols)) + " x " +
-                             std::to_string(static_cast<long long>(rows)) +
-                             " cells is too large: use a larger --cell-size");
-        frame.grid_.origin_x = minx;
-        frame.grid_.origin_y = maxy;
-        frame.grid_.width = static_cast<int>(cols);
-        frame.grid_.height = static_cast<int>(rows);
+        fit_grid_to_outline(frame.outline_, cell, frame.grid_);
     }
     if (frame.grid_.width < 1 || frame.grid_.height < 1)
         throw InputError(raster.path() + ": raster extent is smaller than one cell");
@@ -248,7 +280,8 @@ std::optional<XY> PlanningFrame::wgs84_to_pixel(double lon_deg, double lat_deg) 
     return planning_to_pixel(p->x, p->y);
 }
 
-std::optional<double> PlanningFrame::bearing_to_heading(double x_m, double y_m, double bearing_deg) const {
+std::optional<double> PlanningFrame::bearing_to_heading(double x_m, double y_m,
+                                                        double bearing_deg) const {
     // Direction of true north at the point: step 1e-5 degree of latitude and project.
     const auto ll = planning_to_wgs84(x_m, y_m);
     if (!ll) return std::nullopt;
@@ -258,7 +291,8 @@ std::optional<double> PlanningFrame::bearing_to_heading(double x_m, double y_m, 
     return north_heading - bearing_deg * M_PI / 180.0;
 }
 
-std::optional<double> PlanningFrame::heading_to_bearing(double x_m, double y_m, double heading_rad) const {
+std::optional<double> PlanningFrame::heading_to_bearing(double x_m, double y_m,
+                                                        double heading_rad) const {
     const auto ll = planning_to_wgs84(x_m, y_m);
     if (!ll) return std::nullopt;
     const auto north = wgs84_to_planning(ll->x, ll->y + 1e-5);

@@ -20,7 +20,9 @@ struct DatasetCloser {
     void operator()(GDALDataset* ds) const { GDALClose(ds); }
 };
 
-bool is_absent(const std::string& value) { return value.empty() || value == "None"; }
+bool is_absent(const std::string& value) {
+    return value.empty() || value == "None";
+}
 
 Ring ring_points(const OGRLinearRing& ring) {
     Ring out;
@@ -40,8 +42,10 @@ void collect(const OGRGeometry& g, VectorFeature& f) {
             const auto& ls = *g.toLineString();
             Line line;
             for (int i = 0; i < ls.getNumPoints(); ++i) line.push_back({ls.getX(i), ls.getY(i)});
-            if (line.size() >= 2) f.lines.push_back(std::move(line));
-            else if (line.size() == 1) f.points.push_back(line.front());
+            if (line.size() >= 2)
+                f.lines.push_back(std::move(line));
+            else if (line.size() == 1)
+                f.points.push_back(line.front());
             break;
         }
         case wkbPolygon: {
@@ -101,65 +105,135 @@ void parse_other_tags(const std::string& hstore, Tags& tags) {
     }
 }
 
-std::vector<VectorFeature> read_vector_file(const std::string& path, const PlanningFrame& frame,
-                                            double clip_margin_m, common::Diagnostics& diagnostics,
-                                            VectorFileSummary* summary) {
-    ensure_gdal();
+namespace {
+
+using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
+
+/// Opens path as a read-only vector dataset; throws InputError when it is missing or unreadable.
+DatasetPtr open_vector_dataset(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw InputError(path + ": vector file does not exist");
     take_gdal_error();
-    std::unique_ptr<GDALDataset, DatasetCloser> ds(
-        GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
+    DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
     if (!ds) {
         const std::string why = take_gdal_error();
         throw InputError(path + ": cannot be read as a vector file" +
                          (why.empty() ? "" : " (" + why + ")"));
     }
-    VectorFileSummary local;
-    VectorFileSummary& sum = summary != nullptr ? *summary : local;
-    sum = VectorFileSummary{};
-    sum.path = path;
-    sum.layers = ds->GetLayerCount();
-    if (sum.layers == 0) throw InputError(path + ": contains no vector layer");
+    return ds;
+}
 
+/// The grid extent grown by a margin, as a polygon to clip with and its envelope.
+struct ClipArea {
+    OGRPolygon box;
+    OGREnvelope env;
+};
+
+/// Fills clip with the frame's grid extent grown by margin_m on every side.
+void make_clip_area(const PlanningFrame& frame, double margin_m, ClipArea& clip) {
     const GridSpec& grid = frame.grid();
-    const double x0 = grid.origin_x - clip_margin_m;
-    const double x1 = grid.origin_x + grid.width * grid.cell_size_m + clip_margin_m;
-    const double y1 = grid.origin_y + clip_margin_m;
-    const double y0 = grid.origin_y - grid.height * grid.cell_size_m - clip_margin_m;
-    OGRPolygon clip_box;
-    {
-        OGRLinearRing ring;
-        ring.addPoint(x0, y0);
-        ring.addPoint(x1, y0);
-        ring.addPoint(x1, y1);
-        ring.addPoint(x0, y1);
-        ring.addPoint(x0, y0);
-        clip_box.addRing(&ring);
-    }
-    OGREnvelope clip_env;
-    clip_box.getEnvelope(&clip_env);
+    const double x0 = grid.origin_x - margin_m;
+    const double x1 = grid.origin_x + grid.width * grid.cell_size_m + margin_m;
+    const double y1 = grid.origin_y + margin_m;
+    const double y0 = grid.origin_y - grid.height * grid.cell_size_m - margin_m;
+    OGRLinearRing ring;
+    ring.addPoint(x0, y0);
+    ring.addPoint(x1, y0);
+    ring.addPoint(x1, y1);
+    ring.addPoint(x0, y1);
+    ring.addPoint(x0, y0);
+    clip.box.addRing(&ring);
+    clip.box.getEnvelope(&clip.env);
+}
 
-    const std::string file_name = std::filesystem::path(path).filename().string();
-    std::vector<VectorFeature> out;
-    for (OGRLayer* layer : ds->GetLayers()) {
-        const std::string source =
-            sum.layers > 1 ? file_name + ":" + layer->GetName() : file_name;
-        const OGRSpatialReference* layer_srs = layer->GetSpatialRef();
-        std::unique_ptr<CoordTransform> ct;
+/// Reads the features of one layer of a vector file into planning coordinates.
+struct LayerReader {
+    const std::string& path;
+    const PlanningFrame& frame;
+    const ClipArea& clip;
+    common::Diagnostics& diagnostics;
+    VectorFileSummary& sum;
+
+    /// Transform from the layer's CRS (WGS 84 lon/lat, with a warning, when it has none).
+    std::unique_ptr<CoordTransform> transform_of(OGRLayer& layer) const {
+        const OGRSpatialReference* layer_srs = layer.GetSpatialRef();
         if (layer_srs == nullptr || layer_srs->IsEmpty()) {
-            diagnostics.warn(path + ": layer '" + layer->GetName() +
+            diagnostics.warn(path + ": layer '" + layer.GetName() +
                              "' has no CRS; assuming WGS 84 lon/lat");
-            ct = frame.transform_from(wgs84_lonlat());
-        } else {
-            ct = frame.transform_from(*layer_srs);
+            return frame.transform_from(wgs84_lonlat());
         }
-        const OGRFeatureDefn* defn = layer->GetLayerDefn();
-        int other_tags_index = defn->GetFieldIndex("other_tags");
-        layer->ResetReading();
+        return frame.transform_from(*layer_srs);
+    }
+
+    /// Warns that a feature is skipped and counts it.
+    void skip(long long fid, const std::string& why) const {
+        ++sum.features_skipped;
+        diagnostics.warn(path + ": feature " + std::to_string(fid) + " " + why + "; skipped");
+    }
+
+    /// The feature's geometry reprojected into the planning CRS, or null (skipped) when it has
+    /// none or cannot be reprojected.
+    std::unique_ptr<OGRGeometry> planning_geometry(OGRFeature& feature,
+                                                   const CoordTransform& ct) const {
+        const OGRGeometry* geom = feature.GetGeometryRef();
+        if (geom == nullptr || geom->IsEmpty()) {
+            skip(feature.GetFID(), "has no readable geometry");
+            return nullptr;
+        }
+        std::unique_ptr<OGRGeometry> g(geom->clone());
+        if (!ct.transform(*g)) {
+            skip(feature.GetFID(), "cannot be reprojected to the planning CRS");
+            return nullptr;
+        }
+        return g;
+    }
+
+    /// Records whether a polygonal g is valid (OGC) in vf and clips g to the clip area when it
+    /// crosses its edge; false when g lies wholly outside or nothing of it is left.
+    bool clip_to_area(std::unique_ptr<OGRGeometry>& g, VectorFeature& vf) const {
+        OGREnvelope env;
+        g->getEnvelope(&env);
+        if (!env.Intersects(clip.env)) return false;  // wholly outside the raster
+        const bool polygonal =
+            OGR_GT_IsSubClassOf(wkbFlatten(g->getGeometryType()), wkbCurvePolygon) ||
+            wkbFlatten(g->getGeometryType()) == wkbMultiPolygon;
+        if (polygonal) {
+            vf.valid_ogc = g->IsValid() != 0;
+            take_gdal_error();  // IsValid reports details as errors; they are not fatal here
+        }
+        if (!clip.env.Contains(env)) {
+            std::unique_ptr<OGRGeometry> clipped(vf.valid_ogc ? g->Intersection(&clip.box)
+                                                              : nullptr);
+            take_gdal_error();
+            if (clipped) {
+                if (clipped->IsEmpty()) return false;
+                g = std::move(clipped);
+            }
+        }
+        return true;
+    }
+
+    /// Copies the set, non-absent attribute values into tags, then the "other_tags" hstore.
+    static void copy_tags(OGRFeature& feature, const OGRFeatureDefn& defn, int other_tags_index,
+                          Tags& tags) {
+        for (int i = 0; i < defn.GetFieldCount(); ++i) {
+            if (i == other_tags_index || !feature.IsFieldSetAndNotNull(i)) continue;
+            std::string value = feature.GetFieldAsString(i);
+            if (!is_absent(value)) tags[defn.GetFieldDefn(i)->GetNameRef()] = value;
+        }
+        if (other_tags_index >= 0 && feature.IsFieldSetAndNotNull(other_tags_index))
+            parse_other_tags(feature.GetFieldAsString(other_tags_index), tags);
+    }
+
+    /// Appends the layer's features that reach the clip area to out, tagged with source.
+    void read(OGRLayer& layer, const std::string& source, std::vector<VectorFeature>& out) const {
+        const std::unique_ptr<CoordTransform> ct = transform_of(layer);
+        const OGRFeatureDefn* defn = layer.GetLayerDefn();
+        const int other_tags_index = defn->GetFieldIndex("other_tags");
+        layer.ResetReading();
         take_gdal_error();
         for (;;) {
-            std::unique_ptr<OGRFeature> feature(layer->GetNextFeature());
+            std::unique_ptr<OGRFeature> feature(layer.GetNextFeature());
             if (!feature) {
                 const std::string why = take_gdal_error();
                 if (!why.empty())
@@ -167,63 +241,50 @@ std::vector<VectorFeature> read_vector_file(const std::string& path, const Plann
                 break;
             }
             ++sum.features_read;
-            const OGRGeometry* geom = feature->GetGeometryRef();
-            if (geom == nullptr || geom->IsEmpty()) {
-                ++sum.features_skipped;
-                diagnostics.warn(path + ": feature " + std::to_string(feature->GetFID()) +
-                                 " has no readable geometry; skipped");
-                continue;
-            }
-            std::unique_ptr<OGRGeometry> g(geom->clone());
-            if (!ct->transform(*g)) {
-                ++sum.features_skipped;
-                diagnostics.warn(path + ": feature " + std::to_string(feature->GetFID()) +
-                                 " cannot be reprojected to the planning CRS; skipped");
-                continue;
-            }
-            OGREnvelope env;
-            g->getEnvelope(&env);
-            if (!env.Intersects(clip_env)) continue;  // wholly outside the raster
+            std::unique_ptr<OGRGeometry> g = planning_geometry(*feature, *ct);
+            if (!g) continue;
             VectorFeature vf;
             vf.source = source;
             vf.fid = feature->GetFID();
-            const bool polygonal = OGR_GT_IsSubClassOf(wkbFlatten(g->getGeometryType()),
-                                                       wkbCurvePolygon) ||
-                                   wkbFlatten(g->getGeometryType()) == wkbMultiPolygon;
-            if (polygonal) {
-                vf.valid_ogc = g->IsValid() != 0;
-                take_gdal_error();  // IsValid reports details as errors; they are not fatal here
-            }
-            if (!clip_env.Contains(env)) {
-                std::unique_ptr<OGRGeometry> clipped(vf.valid_ogc ? g->Intersection(&clip_box)
-                                                                   : nullptr);
-                take_gdal_error();
-                if (clipped) {
-                    if (clipped->IsEmpty()) continue;
-                    g = std::move(clipped);
-                }
-            }
+            if (!clip_to_area(g, vf)) continue;
             collect(*g, vf);
             if (vf.points.empty() && vf.lines.empty() && vf.polygons.empty()) {
-                ++sum.features_skipped;
-                diagnostics.warn(path + ": feature " + std::to_string(vf.fid) +
-                                 " has degenerate geometry (too few points); skipped");
+                skip(vf.fid, "has degenerate geometry (too few points)");
                 continue;
             }
             if (!vf.valid_ogc)
                 diagnostics.warn(path + ": feature " + std::to_string(vf.fid) +
                                  " has an invalid polygon (self-intersecting?); filled by the "
                                  "winding-number rule");
-            for (int i = 0; i < defn->GetFieldCount(); ++i) {
-                if (i == other_tags_index || !feature->IsFieldSetAndNotNull(i)) continue;
-                std::string value = feature->GetFieldAsString(i);
-                if (!is_absent(value)) vf.tags[defn->GetFieldDefn(i)->GetNameRef()] = value;
-            }
-            if (other_tags_index >= 0 && feature->IsFieldSetAndNotNull(other_tags_index))
-                parse_other_tags(feature->GetFieldAsString(other_tags_index), vf.tags);
+            copy_tags(*feature, *defn, other_tags_index, vf.tags);
             ++sum.features_inside;
             out.push_back(std::move(vf));
         }
+    }
+};
+
+}  // namespace
+
+std::vector<VectorFeature> read_vector_file(const std::string& path, const PlanningFrame& frame,
+                                            double clip_margin_m, common::Diagnostics& diagnostics,
+                                            VectorFileSummary* summary) {
+    ensure_gdal();
+    const DatasetPtr ds = open_vector_dataset(path);
+    VectorFileSummary local;
+    VectorFileSummary& sum = summary != nullptr ? *summary : local;
+    sum = VectorFileSummary{};
+    sum.path = path;
+    sum.layers = ds->GetLayerCount();
+    if (sum.layers == 0) throw InputError(path + ": contains no vector layer");
+
+    ClipArea clip;
+    make_clip_area(frame, clip_margin_m, clip);
+    const LayerReader reader{path, frame, clip, diagnostics, sum};
+    const std::string file_name = std::filesystem::path(path).filename().string();
+    std::vector<VectorFeature> out;
+    for (OGRLayer* layer : ds->GetLayers()) {
+        const std::string source = sum.layers > 1 ? file_name + ":" + layer->GetName() : file_name;
+        reader.read(*layer, source, out);
     }
     return out;
 }

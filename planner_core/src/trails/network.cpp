@@ -23,11 +23,14 @@ using geo::XY;
 using BPoint = bg::model::d2::point_xy<double>;
 using BSegment = bg::model::segment<BPoint>;
 using BBox = bg::model::box<BPoint>;
-using BPolygon = bg::model::polygon<BPoint, false, true>;  // counter-clockwise or either: we close it
+using BPolygon =
+    bg::model::polygon<BPoint, false, true>;  // counter-clockwise or either: we close it
 
 namespace {
 
-BPoint bp(const XY& p) { return {p.x, p.y}; }
+BPoint bp(const XY& p) {
+    return {p.x, p.y};
+}
 
 BPolygon to_polygon(const std::vector<XY>& pts) {
     BPolygon poly;
@@ -43,22 +46,22 @@ struct SplitPoint {
     XY p;
 };
 
-}  // namespace
+using Lines = std::vector<std::vector<XY>>;
+using SegValue = std::pair<BBox, std::pair<std::uint32_t, std::uint32_t>>;  // (line, segment)
+using SegTree = bgi::rtree<SegValue, bgi::quadratic<16>>;
+using HalfEdge = std::pair<std::uint32_t, Edge>;  // (from, edge)
 
-struct TrailNetwork::Index {
-    bgi::rtree<std::pair<BPoint, std::uint32_t>, bgi::quadratic<16>> nodes;
-    bgi::rtree<std::pair<BSegment, std::pair<std::uint32_t, std::uint32_t>>, bgi::quadratic<16>> steps;
-};
+/// Parameter in [0, 1] of the point of segment a-b nearest to p (0 for a zero-length segment).
+double param_on(const XY& a, const XY& b, const XY& p) {
+    const double dx = b.x - a.x;
+    const double dy = b.y - a.y;
+    const double len2 = dx * dx + dy * dy;
+    return len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+}
 
-TrailNetwork::~TrailNetwork() = default;
-TrailNetwork::TrailNetwork(TrailNetwork&&) noexcept = default;
-TrailNetwork& TrailNetwork::operator=(TrailNetwork&&) noexcept = default;
-
-TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::OccupancyGrid& grid,
-                           const NetworkParams& params)
-    : cell_size_m_(builder.map().cell_size_m()), index_(std::make_unique<Index>()) {
-    // 1. Source polylines in grid coordinates.
-    std::vector<std::vector<XY>> src;
+/// The trail (and, with include_roads, road) polylines of at least two points, grid coordinates.
+Lines source_lines(const map::MapBuilder& builder, const NetworkParams& params) {
+    Lines src;
     for (const auto& f : builder.features()) {
         const bool take = f.cls == map::FeatureClass::trail ||
                           (params.include_roads && f.cls == map::FeatureClass::road);
@@ -66,12 +69,11 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
         for (const auto& line : f.lines)
             if (line.size() >= 2) src.push_back(line);
     }
-    const double snap = params.junction_snap_m / cell_size_m_;
-    const double spacing = std::max(params.point_spacing_m / cell_size_m_, 0.25);
+    return src;
+}
 
-    // 2. Node the lines at their intersections (Boost.Geometry segment intersections found
-    // through an R-tree of all segments), and join line ends that stop just short of a line.
-    using SegValue = std::pair<BBox, std::pair<std::uint32_t, std::uint32_t>>;  // (line, segment)
+/// The bounding box of every segment, tagged with its (line, segment) index.
+std::vector<SegValue> segment_boxes(const Lines& src) {
     std::vector<SegValue> seg_values;
     for (std::uint32_t l = 0; l < src.size(); ++l) {
         for (std::uint32_t s = 0; s + 1 < src[l].size(); ++s) {
@@ -80,20 +82,21 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
             seg_values.push_back({box, {l, s}});
         }
     }
-    const bgi::rtree<SegValue, bgi::quadratic<16>> seg_tree(seg_values);
-    std::vector<std::vector<SplitPoint>> splits(src.size());
-    auto param_on = [](const XY& a, const XY& b, const XY& p) {
-        const double dx = b.x - a.x;
-        const double dy = b.y - a.y;
-        const double len2 = dx * dx + dy * dy;
-        return len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-    };
+    return seg_values;
+}
+
+/// Adds a split point to both lines wherever two segments intersect (Boost.Geometry segment
+/// intersections; each pair once, neighbouring segments of one line skipped).
+void split_at_intersections(const Lines& src, const std::vector<SegValue>& seg_values,
+                            const SegTree& seg_tree, std::vector<std::vector<SplitPoint>>& splits) {
     for (const auto& [box, id] : seg_values) {
         const auto [l, s] = id;
         const BSegment seg(bp(src[l][s]), bp(src[l][s + 1]));
-        seg_tree.query(bgi::intersects(box), boost::make_function_output_iterator([&](const SegValue& o) {
+        seg_tree.query(bgi::intersects(box),
+                       boost::make_function_output_iterator([&](const SegValue& o) {
                            const auto [m, t] = o.second;
-                           if (m < l || (m == l && t <= s + 1)) return;  // each pair once, skip neighbours
+                           if (m < l || (m == l && t <= s + 1))
+                               return;  // each pair once, skip neighbours
                            const BSegment other(bp(src[m][t]), bp(src[m][t + 1]));
                            std::vector<BPoint> hits;
                            bg::intersection(seg, other, hits);
@@ -104,60 +107,84 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
                            }
                        }));
     }
-    if (snap > 0.0) {
-        for (std::uint32_t l = 0; l < src.size(); ++l) {
-            for (const bool at_end : {false, true}) {
-                XY& end = at_end ? src[l].back() : src[l].front();
-                const BBox around(BPoint(end.x - snap, end.y - snap), BPoint(end.x + snap, end.y + snap));
-                double best = snap;
-                std::uint32_t bm = UINT32_MAX;
-                std::uint32_t bs = 0;
-                XY bpnt{};
-                seg_tree.query(bgi::intersects(around), boost::make_function_output_iterator([&](const SegValue& o) {
-                                   const auto [m, t] = o.second;
-                                   if (m == l) return;
-                                   const XY& a = src[m][t];
-                                   const XY& b = src[m][t + 1];
-                                   const double u = param_on(a, b, end);
-                                   const XY q{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
-                                   const double d = std::hypot(q.x - end.x, q.y - end.y);
-                                   if (d > 1e-9 && d <= best) {
-                                       best = d;
-                                       bm = m;
-                                       bs = t;
-                                       bpnt = q;
-                                   }
-                               }));
-                if (bm != UINT32_MAX) {
-                    splits[bm].push_back({bs, param_on(src[bm][bs], src[bm][bs + 1], bpnt), bpnt});
-                    end = bpnt;
-                }
+}
+
+/// Moves every line end that stops within snap cells of another line onto its nearest point
+/// there and splits that line at it. The R-tree holds the segments as they were before snapping.
+void snap_line_ends(Lines& src, const SegTree& seg_tree, double snap,
+                    std::vector<std::vector<SplitPoint>>& splits) {
+    for (std::uint32_t l = 0; l < src.size(); ++l) {
+        for (const bool at_end : {false, true}) {
+            XY& end = at_end ? src[l].back() : src[l].front();
+            const BBox around(BPoint(end.x - snap, end.y - snap),
+                              BPoint(end.x + snap, end.y + snap));
+            double best = snap;
+            std::uint32_t bm = UINT32_MAX;
+            std::uint32_t bs = 0;
+            XY bpnt{};
+            seg_tree.query(bgi::intersects(around),
+                           boost::make_function_output_iterator([&](const SegValue& o) {
+                               const auto [m, t] = o.second;
+                               if (m == l) return;
+                               const XY& a = src[m][t];
+                               const XY& b = src[m][t + 1];
+                               const double u = param_on(a, b, end);
+                               const XY q{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
+                               const double d = std::hypot(q.x - end.x, q.y - end.y);
+                               if (d > 1e-9 && d <= best) {
+                                   best = d;
+                                   bm = m;
+                                   bs = t;
+                                   bpnt = q;
+                               }
+                           }));
+            if (bm != UINT32_MAX) {
+                splits[bm].push_back({bs, param_on(src[bm][bs], src[bm][bs + 1], bpnt), bpnt});
+                end = bpnt;
             }
         }
     }
+}
 
-    // 3. Densify each noded line and merge coincident points into nodes.
+/// One line with its split points inserted in order along it (sorts the split points).
+std::vector<XY> noded_line(const std::vector<XY>& line, std::vector<SplitPoint>& sp) {
+    std::sort(sp.begin(), sp.end(), [](const SplitPoint& a, const SplitPoint& b) {
+        return a.segment != b.segment ? a.segment < b.segment : a.t < b.t;
+    });
+    std::vector<XY> pts;
+    std::size_t k = 0;
+    for (std::size_t s = 0; s + 1 < line.size(); ++s) {
+        pts.push_back(line[s]);
+        for (; k < sp.size() && sp[k].segment == s; ++k) pts.push_back(sp[k].p);
+    }
+    pts.push_back(line.back());
+    return pts;
+}
+
+/// The network's nodes and its lines as node-id polylines.
+struct NodedLines {
+    std::vector<XY> nodes;
+    std::vector<std::vector<std::uint32_t>> lines;
+};
+
+/// Densifies each noded line to steps of at most spacing cells and merges points that coincide
+/// (to 1e-4 cells) into one node; lines of fewer than two distinct nodes are dropped.
+NodedLines densify_and_merge(const Lines& src, std::vector<std::vector<SplitPoint>>& splits,
+                             double spacing) {
+    NodedLines out;
     std::unordered_map<std::uint64_t, std::uint32_t> node_of;
     auto node_id = [&](const XY& p) {
         const auto qx = static_cast<std::int64_t>(std::llround(p.x * 1e4));
         const auto qy = static_cast<std::int64_t>(std::llround(p.y * 1e4));
-        const std::uint64_t key = (static_cast<std::uint64_t>(qx) << 32) ^ static_cast<std::uint64_t>(qy & 0xffffffff);
-        const auto [it, inserted] = node_of.try_emplace(key, static_cast<std::uint32_t>(nodes_.size()));
-        if (inserted) nodes_.push_back(p);
+        const std::uint64_t key =
+            (static_cast<std::uint64_t>(qx) << 32) ^ static_cast<std::uint64_t>(qy & 0xffffffff);
+        const auto [it, inserted] =
+            node_of.try_emplace(key, static_cast<std::uint32_t>(out.nodes.size()));
+        if (inserted) out.nodes.push_back(p);
         return it->second;
     };
     for (std::uint32_t l = 0; l < src.size(); ++l) {
-        auto& sp = splits[l];
-        std::sort(sp.begin(), sp.end(), [](const SplitPoint& a, const SplitPoint& b) {
-            return a.segment != b.segment ? a.segment < b.segment : a.t < b.t;
-        });
-        std::vector<XY> pts;
-        std::size_t k = 0;
-        for (std::size_t s = 0; s + 1 < src[l].size(); ++s) {
-            pts.push_back(src[l][s]);
-            for (; k < sp.size() && sp[k].segment == s; ++k) pts.push_back(sp[k].p);
-        }
-        pts.push_back(src[l].back());
+        const std::vector<XY> pts = noded_line(src[l], splits[l]);
         std::vector<std::uint32_t> ids;
         auto push = [&](const XY& p) {
             const std::uint32_t id = node_id(p);
@@ -175,32 +202,47 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
             }
         }
         push(pts.back());
-        if (ids.size() >= 2) lines_.push_back(std::move(ids));
+        if (ids.size() >= 2) out.lines.push_back(std::move(ids));
     }
+    return out;
+}
 
-    // 4. Usable nodes and collision-free steps.
-    usable_.resize(nodes_.size());
-    for (std::size_t i = 0; i < nodes_.size(); ++i)
-        usable_[i] = grid.free(static_cast<int>(std::floor(nodes_[i].x)),
-                               static_cast<int>(std::floor(nodes_[i].y)))
-                         ? 1
-                         : 0;
+/// 1 for each node whose cell is free in the clearance grid, else 0.
+std::vector<std::uint8_t> usable_nodes(const std::vector<XY>& nodes,
+                                       const search::OccupancyGrid& grid) {
+    std::vector<std::uint8_t> usable(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        usable[i] = grid.free(static_cast<int>(std::floor(nodes[i].x)),
+                              static_cast<int>(std::floor(nodes[i].y)))
+                        ? 1
+                        : 0;
+    return usable;
+}
+
+/// Both directions of every step along a line between usable nodes whose supercover cells are
+/// all free (each node pair once), sorted by (from, to).
+std::vector<HalfEdge> clear_half_edges(const NodedLines& noded,
+                                       const std::vector<std::uint8_t>& usable,
+                                       const search::OccupancyGrid& grid) {
+    const auto& nodes = noded.nodes;
     const map::CellWindow all{0, 0, grid.width(), grid.height()};
     std::unordered_set<std::uint64_t> seen;
-    std::vector<std::pair<std::uint32_t, Edge>> half;
-    for (const auto& ids : lines_) {
+    std::vector<HalfEdge> half;
+    for (const auto& ids : noded.lines) {
         for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
             const std::uint32_t a = ids[i];
             const std::uint32_t b = ids[i + 1];
-            if (!usable_[a] || !usable_[b]) continue;
-            const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+            if (!usable[a] || !usable[b]) continue;
+            const std::uint64_t key =
+                (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
             if (!seen.insert(key).second) continue;
             bool clear = true;
-            map::fill_supercover(nodes_[a], nodes_[b], all, [&](int r, int c0, int c1) {
+            map::fill_supercover(nodes[a], nodes[b], all, [&](int r, int c0, int c1) {
                 for (int c = c0; c < c1 && clear; ++c) clear = grid.free(c, r);
             });
             if (!clear) continue;
-            const float len = static_cast<float>(std::hypot(nodes_[b].x - nodes_[a].x, nodes_[b].y - nodes_[a].y));
+            const float len =
+                static_cast<float>(std::hypot(nodes[b].x - nodes[a].x, nodes[b].y - nodes[a].y));
             half.push_back({a, {b, len}});
             half.push_back({b, {a, len}});
         }
@@ -208,6 +250,45 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
     std::sort(half.begin(), half.end(), [](const auto& x, const auto& y) {
         return x.first != y.first ? x.first < y.first : x.second.to < y.second.to;
     });
+    return half;
+}
+
+}  // namespace
+
+struct TrailNetwork::Index {
+    bgi::rtree<std::pair<BPoint, std::uint32_t>, bgi::quadratic<16>> nodes;
+    bgi::rtree<std::pair<BSegment, std::pair<std::uint32_t, std::uint32_t>>, bgi::quadratic<16>>
+        steps;
+};
+
+TrailNetwork::~TrailNetwork() = default;
+TrailNetwork::TrailNetwork(TrailNetwork&&) noexcept = default;
+TrailNetwork& TrailNetwork::operator=(TrailNetwork&&) noexcept = default;
+
+TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::OccupancyGrid& grid,
+                           const NetworkParams& params)
+    : cell_size_m_(builder.map().cell_size_m()), index_(std::make_unique<Index>()) {
+    // 1. Source polylines in grid coordinates.
+    Lines src = source_lines(builder, params);
+    const double snap = params.junction_snap_m / cell_size_m_;
+    const double spacing = std::max(params.point_spacing_m / cell_size_m_, 0.25);
+
+    // 2. Node the lines at their intersections (through an R-tree of all segments), and join
+    // line ends that stop just short of a line.
+    const std::vector<SegValue> seg_values = segment_boxes(src);
+    const SegTree seg_tree(seg_values);
+    std::vector<std::vector<SplitPoint>> splits(src.size());
+    split_at_intersections(src, seg_values, seg_tree, splits);
+    if (snap > 0.0) snap_line_ends(src, seg_tree, snap, splits);
+
+    // 3. Densify each noded line and merge coincident points into nodes.
+    NodedLines noded = densify_and_merge(src, splits, spacing);
+
+    // 4. Usable nodes and collision-free steps, stored as CSR adjacency.
+    usable_ = usable_nodes(noded.nodes, grid);
+    const std::vector<HalfEdge> half = clear_half_edges(noded, usable_, grid);
+    nodes_ = std::move(noded.nodes);
+    lines_ = std::move(noded.lines);
     offsets_.assign(nodes_.size() + 1, 0);
     for (const auto& h : half) ++offsets_[h.first + 1];
     for (std::size_t i = 0; i < nodes_.size(); ++i) offsets_[i + 1] += offsets_[i];
@@ -233,32 +314,36 @@ std::size_t TrailNetwork::usable_count() const {
 std::vector<std::uint32_t> TrailNetwork::nodes_covered_by(const std::vector<XY>& polygon) const {
     const BPolygon poly = to_polygon(polygon);
     std::vector<std::uint32_t> out;
-    index_->nodes.query(bgi::covered_by(poly),
-                        boost::make_function_output_iterator(
-                            [&](const std::pair<BPoint, std::uint32_t>& v) { out.push_back(v.second); }));
+    index_->nodes.query(bgi::covered_by(poly), boost::make_function_output_iterator(
+                                                   [&](const std::pair<BPoint, std::uint32_t>& v) {
+                                                       out.push_back(v.second);
+                                                   }));
     std::sort(out.begin(), out.end());
     return out;
 }
 
-std::vector<TrailNetwork::Crossing> TrailNetwork::boundary_crossings(const std::vector<XY>& polygon) const {
+std::vector<TrailNetwork::Crossing> TrailNetwork::boundary_crossings(
+    const std::vector<XY>& polygon) const {
     const BPolygon poly = to_polygon(polygon);
     std::vector<Crossing> out;
     index_->steps.query(
         bgi::intersects(poly),
-        boost::make_function_output_iterator([&](const std::pair<BSegment, std::pair<std::uint32_t, std::uint32_t>>& v) {
-            const auto& ring = poly.outer();
-            for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
-                std::vector<BPoint> hits;
-                bg::intersection(v.first, BSegment(ring[i], ring[i + 1]), hits);
-                for (const auto& h : hits) {
-                    const XY p{h.x(), h.y()};
-                    const XY& a = nodes_[v.second.first];
-                    const XY& b = nodes_[v.second.second];
-                    const bool nearer_a = std::hypot(p.x - a.x, p.y - a.y) <= std::hypot(p.x - b.x, p.y - b.y);
-                    out.push_back({p, nearer_a ? v.second.first : v.second.second});
+        boost::make_function_output_iterator(
+            [&](const std::pair<BSegment, std::pair<std::uint32_t, std::uint32_t>>& v) {
+                const auto& ring = poly.outer();
+                for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+                    std::vector<BPoint> hits;
+                    bg::intersection(v.first, BSegment(ring[i], ring[i + 1]), hits);
+                    for (const auto& h : hits) {
+                        const XY p{h.x(), h.y()};
+                        const XY& a = nodes_[v.second.first];
+                        const XY& b = nodes_[v.second.second];
+                        const bool nearer_a =
+                            std::hypot(p.x - a.x, p.y - a.y) <= std::hypot(p.x - b.x, p.y - b.y);
+                        out.push_back({p, nearer_a ? v.second.first : v.second.second});
+                    }
                 }
-            }
-        }));
+            }));
     std::sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) {
         return a.point.x != b.point.x ? a.point.x < b.point.x : a.point.y < b.point.y;
     });
@@ -267,10 +352,11 @@ std::vector<TrailNetwork::Crossing> TrailNetwork::boundary_crossings(const std::
 
 std::uint32_t TrailNetwork::nearest_usable(const XY& p, double max_dist_cells) const {
     std::uint32_t best = UINT32_MAX;
-    index_->nodes.query(bgi::nearest(bp(p), 1),
-                        boost::make_function_output_iterator([&](const std::pair<BPoint, std::uint32_t>& v) {
-                            if (bg::distance(v.first, bp(p)) <= max_dist_cells) best = v.second;
-                        }));
+    index_->nodes.query(
+        bgi::nearest(bp(p), 1),
+        boost::make_function_output_iterator([&](const std::pair<BPoint, std::uint32_t>& v) {
+            if (bg::distance(v.first, bp(p)) <= max_dist_cells) best = v.second;
+        }));
     return best;
 }
 

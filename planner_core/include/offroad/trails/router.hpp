@@ -42,9 +42,10 @@ TrailPath route_on_graph(const TrailNetwork& network, const TrailQuery& query);
 /// the full-resolution trail path by Dijkstra on trail cells inside the corridor of the
 /// downsampled path (falling back to all trail cells).
 class WavefrontRouter {
-public:
+  public:
     /// downsample: d_f [8] (1..32).
-    WavefrontRouter(const TrailNetwork& network, const search::OccupancyGrid& grid, int downsample = 8);
+    WavefrontRouter(const TrailNetwork& network, const search::OccupancyGrid& grid,
+                    int downsample = 8);
     ~WavefrontRouter();
     WavefrontRouter(const WavefrontRouter&) = delete;
     WavefrontRouter& operator=(const WavefrontRouter&) = delete;
@@ -54,7 +55,7 @@ public:
     std::size_t coarse_cell_count() const;
     std::size_t memory_bytes() const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
