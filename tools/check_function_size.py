@@ -319,14 +319,23 @@ def scan_lambdas(path: str, text: str) -> list[Lambda]:
 # Universal Ctags
 
 
+def universal_ctags() -> str:
+    """The Universal Ctags command: ctags-universal (Debian's name) or ctags."""
+    for name in ("ctags-universal", "ctags"):
+        try:
+            res = subprocess.run([name, "--version"], capture_output=True, text=True, check=False)
+        except FileNotFoundError:
+            continue
+        if res.stdout.startswith("Universal Ctags"):
+            return name
+    raise ScanError("Universal Ctags is not installed (Debian package universal-ctags)")
+
+
 def run_ctags(root: str, paths: list[str]) -> list[Tag]:
     """Function tags (lambdas included) with their end lines, from Universal Ctags."""
-    cmd = ["ctags", "-R", "--languages=C++", "--fields=+neZ", "--kinds-c++=f", "-x",
+    cmd = [universal_ctags(), "-R", "--languages=C++", "--fields=+neZ", "--kinds-c++=f", "-x",
            "--_xformat=%{end}\t%{line}\t%N\t%{scope}\t%F", *paths]
-    try:
-        res = subprocess.run(cmd, cwd=root, capture_output=True, text=True, check=False)
-    except FileNotFoundError as e:
-        raise ScanError("Universal Ctags (ctags) is not installed") from e
+    res = subprocess.run(cmd, cwd=root, capture_output=True, text=True, check=False)
     if res.returncode != 0:
         raise ScanError(f"ctags failed ({res.returncode}): {res.stderr.strip()}")
     tags = []
