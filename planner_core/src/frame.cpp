@@ -142,9 +142,9 @@ std::vector<XY> planning_outline(const PlanningFrame& frame, const GeoRaster& ra
     return outline;
 }
 
-/// Sets grid's origin and size to square cells of side cell covering the outline's bounding box
+/// Sets grid's origin and size to square cells of side cell_m covering the outline's bounding box
 /// (origin at its north-west corner); throws when that would be more than 2e9 cells.
-void fit_grid_to_outline(const std::vector<XY>& outline, double cell, GridSpec& grid) {
+void fit_grid_to_outline(const std::vector<XY>& outline, double cell_m, GridSpec& grid) {
     double minx = std::numeric_limits<double>::max();
     double miny = minx;
     double maxx = -minx;
@@ -155,8 +155,8 @@ void fit_grid_to_outline(const std::vector<XY>& outline, double cell, GridSpec& 
         miny = std::min(miny, p.y);
         maxy = std::max(maxy, p.y);
     }
-    const double cols = std::ceil((maxx - minx) / cell - 1e-9);
-    const double rows = std::ceil((maxy - miny) / cell - 1e-9);
+    const double cols = std::ceil((maxx - minx) / cell_m - 1e-9);
+    const double rows = std::ceil((maxy - miny) / cell_m - 1e-9);
     if (cols * rows > 2.0e9)
         throw InputError("grid of " + std::to_string(static_cast<long long>(cols)) + " x " +
                          std::to_string(static_cast<long long>(rows)) +
