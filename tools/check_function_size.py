@@ -3,7 +3,8 @@
 lambda nested more than --max-depth deep.
 
 Length is what Universal Ctags reports, end - line, for every function definition
-(ctags -R --fields=+neZ --kinds-c++=f), which includes the lambdas it recognises (named
+(ctags -R --languages=C++ --fields=+neZ --kinds-c++=f: the house rule's command, limited to C++
+so that CMake targets are not counted), which includes the lambdas it recognises (named
 __anon...). Lambda nesting is measured twice and the larger value counts:
   1. from ctags: the number of __anon function tags in a lambda's scope chain, itself included;
   2. by a brace-aware scanner (below) that blanks comments, string and character literals and
