@@ -12,6 +12,7 @@ PACKAGES=(
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-svg-dev qt6-positioning-dev libgl-dev
   xvfb xauth
+  python3 universal-ctags  # tools/check_function_size.py (a ctest test)
 )
 
 SUDO=""
