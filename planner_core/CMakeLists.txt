@@ -37,6 +37,10 @@ add_library(planner_core STATIC
   src/kinematics/curves.cpp
   src/hybrid/hybrid_astar.cpp
   src/hybrid/holonomic.cpp
+  src/hybrid/motion_table.cpp
+  src/hybrid/footprint_checker.cpp
+  src/hybrid/heuristic.cpp
+  src/hybrid/analytic_expansion.cpp
 )
 add_library(offroad::planner_core ALIAS planner_core)
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

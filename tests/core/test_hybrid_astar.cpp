@@ -11,7 +11,8 @@
 #include <random>
 #include <vector>
 
-#include "hybrid/holonomic.hpp"
+#include "offroad/collision/checker.hpp"
+#include "offroad/hybrid/holonomic.hpp"
 #include "offroad/hybrid/hybrid_astar.hpp"
 #include "offroad/search/distance_transform.hpp"
 
@@ -81,7 +82,8 @@ TEST(HolonomicField, LazyValuesEqualAFullDijkstraInAnyQueryOrder) {
     // Reference: a plain Dijkstra over the same free cells and steps.
     std::vector<double> ref(g.distance_m.size(), std::numeric_limits<double>::infinity());
     const auto free = [&](int k) {
-        return offroad::local::clears(g.distance_m[static_cast<std::size_t>(k)], clearance);
+        return offroad::collision::clears(
+            static_cast<double>(g.distance_m[static_cast<std::size_t>(k)]), clearance);
     };
     std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>>
         open;
@@ -106,12 +108,12 @@ TEST(HolonomicField, LazyValuesEqualAFullDijkstraInAnyQueryOrder) {
                 }
             }
     }
-    offroad::hybrid::detail::HolonomicField near(g, clearance, goal);
+    offroad::hybrid::HolonomicField near(g, clearance, goal);
     EXPECT_FLOAT_EQ(near.at(goal + 2), static_cast<float>(2 * g.cell_m));
     EXPECT_LT(near.settled(), static_cast<std::size_t>(n) / 10);  // lazy: only around the goal
 
-    offroad::hybrid::detail::HolonomicField in_order(g, clearance, goal);
-    offroad::hybrid::detail::HolonomicField shuffled(g, clearance, goal);
+    offroad::hybrid::HolonomicField in_order(g, clearance, goal);
+    offroad::hybrid::HolonomicField shuffled(g, clearance, goal);
     std::vector<int> cells(static_cast<std::size_t>(n));
     for (int k = 0; k < n; ++k) cells[static_cast<std::size_t>(k)] = k;
     std::shuffle(cells.begin(), cells.end(), std::mt19937(7));

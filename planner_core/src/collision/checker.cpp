@@ -14,11 +14,11 @@ bool GridChecker::point_free(const XY& p_m) const {
     return grid_.free(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y)));
 }
 
-bool GridChecker::segment_free_cells(const XY& a_cells, const XY& b_cells) const {
+bool segment_free_cells(const search::OccupancyGrid& grid, const XY& a_cells, const XY& b_cells) {
     bool clear = true;
-    const map::CellWindow all{-1, -1, grid_.width() + 1, grid_.height() + 1};
+    const map::CellWindow all{-1, -1, grid.width() + 1, grid.height() + 1};
     map::fill_supercover(a_cells, b_cells, all, [&](int r, int c0, int c1) {
-        for (int c = c0; c < c1 && clear; ++c) clear = grid_.free(c, r);
+        for (int c = c0; c < c1 && clear; ++c) clear = grid.free(c, r);
     });
     return clear;
 }

@@ -1,9 +1,11 @@
-#include "holonomic.hpp"
+#include "offroad/hybrid/holonomic.hpp"
 
 #include <cmath>
 #include <limits>
 
-namespace offroad::hybrid::detail {
+#include "offroad/collision/checker.hpp"
+
+namespace offroad::hybrid {
 
 namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -22,7 +24,7 @@ HolonomicField::HolonomicField(const local::LocalGrid& grid, double clearance_m,
 }
 
 bool HolonomicField::free(std::size_t k) const {
-    return local::clears(grid_->distance_m[k], clearance_m_);
+    return collision::clears(static_cast<double>(grid_->distance_m[k]), clearance_m_);
 }
 
 float HolonomicField::at(int cell) {
@@ -64,4 +66,4 @@ float HolonomicField::at(int cell) {
     return done_[target] != 0 ? dist_[target] : kInf;
 }
 
-}  // namespace offroad::hybrid::detail
+}  // namespace offroad::hybrid

@@ -6,6 +6,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "offroad/collision/checker.hpp"
 #include "offroad/kinematics/curves.hpp"
 
 namespace offroad::planner {
@@ -14,6 +15,7 @@ std::vector<SampledPair> sample_pairs(const search::OccupancyGrid& grid, const g
                                       std::size_t count, double min_distance_m, std::uint64_t seed,
                                       double drivable_radius_m) {
     std::mt19937_64 rng(seed);
+    const collision::GridChecker checker(grid, spec);
     auto uniform = [&](double lo, double hi) {
         return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0));
     };
@@ -39,29 +41,31 @@ std::vector<SampledPair> sample_pairs(const search::OccupancyGrid& grid, const g
         // a pocket only reversing leaves, has no forward route at all).
         const auto usable = [&](const geo::XY& at, double bearing_deg, double sign) {
             if (!(drivable_radius_m > 0.0)) return true;
-            const auto free_at = [&](const kinematics::Pose2& q) {
-                const geo::XY g = spec.planning_to_grid(q.x_m, q.y_m);
-                return grid.free(static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y)));
-            };
             std::vector<kinematics::Pose2> open{{at.x, at.y, (90.0 - bearing_deg) * M_PI / 180.0}};
             std::unordered_set<std::uint64_t> seen;
             const auto key = [&](const kinematics::Pose2& q) {
-                const auto i = static_cast<std::int64_t>(std::floor((q.x_m - at.x) / 0.5)) + (1 << 20);
-                const auto j = static_cast<std::int64_t>(std::floor((q.y_m - at.y) / 0.5)) + (1 << 20);
-                const auto h = static_cast<std::int64_t>(std::floor(std::remainder(q.theta_rad, 2 * M_PI) / (M_PI / 8) + 8.5)) & 15;
+                const auto i =
+                    static_cast<std::int64_t>(std::floor((q.x_m - at.x) / 0.5)) + (1 << 20);
+                const auto j =
+                    static_cast<std::int64_t>(std::floor((q.y_m - at.y) / 0.5)) + (1 << 20);
+                const auto h = static_cast<std::int64_t>(std::floor(
+                                   std::remainder(q.theta_rad, 2 * M_PI) / (M_PI / 8) + 8.5)) &
+                               15;
                 return static_cast<std::uint64_t>((i << 26) ^ (j << 5) ^ h);
             };
             for (std::size_t n = 0; n < open.size() && n < 3000; ++n) {
                 const kinematics::Pose2 from = open[n];
-                for (const double kappa : {0.0, 1.0 / drivable_radius_m, -1.0 / drivable_radius_m}) {
+                for (const double kappa :
+                     {0.0, 1.0 / drivable_radius_m, -1.0 / drivable_radius_m}) {
                     bool clear = true;
                     kinematics::Pose2 q = from;
                     for (double s = 0.1; s <= 1.0 + 1e-9 && clear; s += 0.1) {
                         q = kinematics::advance(from, kappa, sign * s);
-                        clear = free_at(q);
+                        clear = checker.point_free({q.x_m, q.y_m});
                     }
                     if (!clear) continue;
-                    if (std::hypot(q.x_m - at.x, q.y_m - at.y) >= 3.0 * drivable_radius_m) return true;
+                    if (std::hypot(q.x_m - at.x, q.y_m - at.y) >= 3.0 * drivable_radius_m)
+                        return true;
                     if (seen.insert(key(q)).second) open.push_back(q);
                 }
             }
@@ -74,7 +78,8 @@ std::vector<SampledPair> sample_pairs(const search::OccupancyGrid& grid, const g
             }
             return false;
         };
-        if (!draw_bearing(p.start_m, 1.0, p.start_bearing_deg) || !draw_bearing(p.goal_m, -1.0, p.goal_bearing_deg)) {
+        if (!draw_bearing(p.start_m, 1.0, p.start_bearing_deg) ||
+            !draw_bearing(p.goal_m, -1.0, p.goal_bearing_deg)) {
             ++rejected;
             continue;
         }

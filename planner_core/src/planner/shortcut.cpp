@@ -1,19 +1,14 @@
 #include "offroad/planner/shortcut.hpp"
 
-#include "offroad/map/rasterize.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "offroad/collision/checker.hpp"
 
 namespace offroad::planner {
 
 bool line_of_sight(const search::OccupancyGrid& grid, const geo::XY& a, const geo::XY& b) {
-    bool clear = true;
-    const map::CellWindow all{-1, -1, grid.width() + 1, grid.height() + 1};
-    map::fill_supercover(a, b, all, [&](int r, int c0, int c1) {
-        for (int c = c0; c < c1 && clear; ++c) clear = grid.free(c, r);
-    });
-    return clear;
+    return collision::segment_free_cells(grid, a, b);
 }
 
 std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points,

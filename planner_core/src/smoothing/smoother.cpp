@@ -1,19 +1,20 @@
-// Path smoother: densification, J and its analytic gradient, guarded gradient descent with
-// backtracking, and the clearance/curvature verification of the result.
+// Path smoother: densification, J and its analytic gradient, L-BFGS iterations with a guarded
+// backtracking line search, and the clearance/curvature verification of the result.
 
 #include "offroad/smoothing/smoother.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+
+#include "offroad/collision/checker.hpp"
 
 namespace offroad::smoothing {
 
 using geo::XY;
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::vector<XY> densify(const std::vector<XY>& in, double spacing_m) {
     std::vector<XY> out;
@@ -35,54 +36,16 @@ std::vector<XY> densify(const std::vector<XY>& in, double spacing_m) {
     return out;
 }
 
-/// Exact traversal of the cells met by segment a-b (cell coordinates = metres / cell_m). Calls
-/// visit(i, j) for every cell; stops and returns false as soon as visit returns false.
-template <class Visit>
-bool traverse(double cell_m, const XY& a, const XY& b, Visit&& visit) {
-    const double ux = a.x / cell_m, uy = a.y / cell_m;
-    const double vx = b.x / cell_m, vy = b.y / cell_m;
-    int i = static_cast<int>(std::floor(ux));
-    int j = static_cast<int>(std::floor(uy));
-    const int ie = static_cast<int>(std::floor(vx));
-    const int je = static_cast<int>(std::floor(vy));
-    if (!visit(i, j)) return false;
-    const double dx = vx - ux, dy = vy - uy;
-    const int sx = dx > 0 ? 1 : -1;
-    const int sy = dy > 0 ? 1 : -1;
-    double tmx = dx != 0 ? (sx > 0 ? (i + 1 - ux) : (ux - i)) / std::fabs(dx) : kInf;
-    double tmy = dy != 0 ? (sy > 0 ? (j + 1 - uy) : (uy - j)) / std::fabs(dy) : kInf;
-    const double tdx = dx != 0 ? 1.0 / std::fabs(dx) : kInf;
-    const double tdy = dy != 0 ? 1.0 / std::fabs(dy) : kInf;
-    const int steps = std::abs(ie - i) + std::abs(je - j);
-    for (int s = 0; s < steps; ++s) {
-        // Step along the axis whose next cell boundary comes first; never overshoot the end cell.
-        const bool step_x = (j == je) || (i != ie && tmx < tmy);
-        if (step_x) {
-            i += sx;
-            tmx += tdx;
-        } else {
-            j += sy;
-            tmy += tdy;
-        }
-        if (!visit(i, j)) return false;
-    }
-    return true;
+bool same(const XY& a, const XY& b) {
+    return a.x == b.x && a.y == b.y;
 }
 
-bool segment_clear(const local::LocalGrid& g, const XY& a, const XY& b, double clearance_m) {
-    return traverse(g.cell_m, a, b, [&](int i, int j) {
-        if (i < 0 || j < 0 || i >= g.width || j >= g.height) return false;
-        return local::clears(g.distance_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) +
-                                          static_cast<std::size_t>(i)],
-                             clearance_m);
-    });
-}
-
-bool same(const XY& a, const XY& b) { return a.x == b.x && a.y == b.y; }
-
-/// Puts back (to `old`) both endpoints of every segment of `cand` that is not clear, until all
-/// changed segments are clear. Terminates: every pass reverts at least one point or stops.
-void guard(const local::LocalGrid& g, double clearance_m, const std::vector<XY>& old, std::vector<XY>& cand) {
+/// The step guard: puts back (to `old`) both endpoints of every segment of `cand` that is not
+/// clear (collision::LocalChecker::segment_free: every cell the segment passes through is inside
+/// the grid and clears the clearance), until all changed segments are clear. Terminates: every
+/// pass reverts at least one point or stops.
+void guard(const collision::LocalChecker& checker, const std::vector<XY>& old,
+           std::vector<XY>& cand) {
     const std::size_t n = cand.size();
     bool changed = true;
     while (changed) {
@@ -91,7 +54,7 @@ void guard(const local::LocalGrid& g, double clearance_m, const std::vector<XY>&
             const bool m0 = !same(cand[k], old[k]);
             const bool m1 = !same(cand[k + 1], old[k + 1]);
             if (!m0 && !m1) continue;
-            if (segment_clear(g, cand[k], cand[k + 1], clearance_m)) continue;
+            if (checker.segment_free(cand[k], cand[k + 1])) continue;
             cand[k] = old[k];
             cand[k + 1] = old[k + 1];
             changed = true;
@@ -143,7 +106,8 @@ double cost_and_gradient(const VoronoiField& field, const std::vector<XY>& p, do
         if (e <= 0.0) continue;
         jk += e * e;
         if (grad == nullptr) continue;
-        // dκ/da = (dφ/da) / L − φ / L^2 · a / (2|a|), likewise for b (exact, not Dolgov's approximation).
+        // dκ/da = (dφ/da) / L − φ / L^2 · a / (2|a|), likewise for b (exact, not Dolgov's
+        // approximation).
         const double g = prm.w_curvature * 2.0 * e * (kappa > 0 ? 1.0 : -1.0);
         const double inv = 1.0 / (la2 * lb2);
         const XY dphi_da{(d * b.y - c * b.x) * inv, (-d * b.x - c * b.y) * inv};
@@ -177,176 +141,196 @@ double smoothing_cost(const VoronoiField& field, const std::vector<XY>& points_m
     return cost_and_gradient(field, points_m, kappa_max, params, nullptr);
 }
 
-double smoothing_cost_and_gradient(const VoronoiField& field, const std::vector<XY>& points_m, double kappa_max,
-                                   const SmootherParams& params, std::vector<XY>& grad) {
+double smoothing_cost_and_gradient(const VoronoiField& field, const std::vector<XY>& points_m,
+                                   double kappa_max, const SmootherParams& params,
+                                   std::vector<XY>& grad) {
     return cost_and_gradient(field, points_m, kappa_max, params, &grad);
 }
 
 bool path_clear(const local::LocalGrid& grid, const std::vector<XY>& points_m, double clearance_m,
                 double* min_distance_m) {
-    bool ok = true;
-    double mind = kInf;
-    auto visit = [&](int i, int j) {
-        if (i < 0 || j < 0 || i >= grid.width || j >= grid.height) {
-            ok = false;
-            mind = std::min(mind, 0.0);
-            return true;
-        }
-        const float df = grid.distance_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(grid.width) +
-                                         static_cast<std::size_t>(i)];
-        const double d = df;
-        mind = std::min(mind, d);
-        if (!local::clears(df, clearance_m)) ok = false;
-        return true;
-    };
-    if (points_m.size() == 1) traverse(grid.cell_m, points_m[0], points_m[0], visit);
-    for (std::size_t k = 0; k + 1 < points_m.size(); ++k) traverse(grid.cell_m, points_m[k], points_m[k + 1], visit);
-    if (min_distance_m != nullptr) *min_distance_m = mind;
-    return ok && !points_m.empty();
+    return collision::LocalChecker(grid, clearance_m).polyline_free(points_m, min_distance_m);
 }
 
-SmoothResult smooth_path(const VoronoiField& field, const local::LocalGrid& grid, const SmoothInput& in,
-                         const SmootherParams& prm) {
-    if (in.points_m.empty()) throw std::invalid_argument("smooth_path: empty path");
-    if (!(prm.spacing_m > 0.0)) throw std::invalid_argument("smooth_path: spacing_m must be > 0");
-    if (field.width() != grid.width || field.height() != grid.height)
-        throw std::invalid_argument("smooth_path: the Voronoi field was not built on this grid");
+namespace {
 
-    SmoothResult res;
-    std::vector<XY> pts = densify(in.points_m, prm.spacing_m);
-    const std::size_t n = pts.size();
-    const double kappa_target = in.kappa_max * (1.0 - prm.kappa_margin);
-    res.cost_before = smoothing_cost(field, pts, in.kappa_max, prm);
+double dot(const std::vector<XY>& u, const std::vector<XY>& v) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < u.size(); ++i) sum += u[i].x * v[i].x + u[i].y * v[i].y;
+    return sum;
+}
 
-    // Fixed points: the endpoints, and points 1 / n-2 for fixed end headings (n >= 1 here).
+/// Fixed points: the endpoints, and points 1 / n-2 for fixed end headings (n >= 1).
+std::vector<std::uint8_t> fixed_points(std::size_t n, const SmoothInput& in) {
     std::vector<std::uint8_t> fixed(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const bool end = i == 0 || i + 1 == n;
-        const bool head = n > 2 && ((i == 1 && in.fix_start_heading) || (i + 2 == n && in.fix_end_heading));
+        const bool head =
+            n > 2 && ((i == 1 && in.fix_start_heading) || (i + 2 == n && in.fix_end_heading));
         fixed[i] = (end || head) ? 1 : 0;
     }
+    return fixed;
+}
 
-    const double lo = 1e-6;
-    const double hi_x = grid.width * grid.cell_m - 1e-6;
-    const double hi_y = grid.height * grid.cell_m - 1e-6;
+/// The L-BFGS memory: the last m (step, gradient change) pairs in a ring buffer, and the
+/// two-loop recursion that turns a gradient into a search direction.
+class LbfgsMemory {
+  public:
+    explicit LbfgsMemory(int m) : m_(std::max(1, m)), alpha_(static_cast<std::size_t>(m_)) {}
 
-    // L-BFGS on the free coordinates (fixed points have zero gradient and direction), with a
-    // backtracking Armijo search on the guarded step and the displacement capped at max_move_m.
-    std::vector<XY> grad, cand, cand_grad, dir, s_new, y_new;
-    const auto zero_fixed = [&](std::vector<XY>& v) {
-        for (std::size_t i = 0; i < n; ++i)
-            if (fixed[i] != 0) v[i] = XY{};
-    };
-    const auto dot = [n](const std::vector<XY>& u, const std::vector<XY>& v) {
-        double sum = 0.0;
-        for (std::size_t i = 0; i < n; ++i) sum += u[i].x * v[i].x + u[i].y * v[i].y;
-        return sum;
-    };
-    const int m = std::max(1, prm.lbfgs_memory);
-    std::vector<std::vector<XY>> S, Y;  // ring buffers of steps and gradient changes
-    std::vector<double> rho, alpha_buf(static_cast<std::size_t>(m));
-    std::size_t head = 0;  // index of the oldest pair when the buffer is full
-
-    double J = cost_and_gradient(field, pts, kappa_target, prm, &grad);
-    zero_fixed(grad);
-    int stall = 0;
-    int it = 0;
-    const bool any_free = std::find(fixed.begin(), fixed.end(), 0) != fixed.end();
-    for (; any_free && it < prm.max_iterations; ++it) {
-        // Two-loop recursion: dir = -H grad.
+    bool empty() const { return S_.empty(); }
+    void clear() {
+        S_.clear();
+        Y_.clear();
+        rho_.clear();
+        head_ = 0;
+    }
+    /// dir = -H grad, H the inverse-Hessian estimate of the pairs (scaled by the newest pair's
+    /// s.y / y.y; with no pairs H = step I).
+    void direction(const std::vector<XY>& grad, double step, std::vector<XY>& dir) {
         dir = grad;
-        const std::size_t k = S.size();
+        const std::size_t k = S_.size();
+        const std::size_t n = dir.size();
         for (std::size_t q = 0; q < k; ++q) {
-            const std::size_t c = (head + k - 1 - q) % k;
-            alpha_buf[q] = rho[c] * dot(S[c], dir);
+            const std::size_t c = (head_ + k - 1 - q) % k;
+            alpha_[q] = rho_[c] * dot(S_[c], dir);
             for (std::size_t i = 0; i < n; ++i) {
-                dir[i].x -= alpha_buf[q] * Y[c][i].x;
-                dir[i].y -= alpha_buf[q] * Y[c][i].y;
+                dir[i].x -= alpha_[q] * Y_[c][i].x;
+                dir[i].y -= alpha_[q] * Y_[c][i].y;
             }
         }
         if (k > 0) {
-            const std::size_t c = (head + k - 1) % k;
-            const double gamma = dot(S[c], Y[c]) / dot(Y[c], Y[c]);
+            const std::size_t c = (head_ + k - 1) % k;
+            const double gamma = dot(S_[c], Y_[c]) / dot(Y_[c], Y_[c]);
             for (auto& d : dir) d = {d.x * gamma, d.y * gamma};
         } else {
-            for (auto& d : dir) d = {d.x * prm.step, d.y * prm.step};
+            for (auto& d : dir) d = {d.x * step, d.y * step};
         }
         for (std::size_t q = k; q-- > 0;) {
-            const std::size_t c = (head + k - 1 - q) % k;
-            const double beta = rho[c] * dot(Y[c], dir);
+            const std::size_t c = (head_ + k - 1 - q) % k;
+            const double beta = rho_[c] * dot(Y_[c], dir);
             for (std::size_t i = 0; i < n; ++i) {
-                dir[i].x += (alpha_buf[q] - beta) * S[c][i].x;
-                dir[i].y += (alpha_buf[q] - beta) * S[c][i].y;
+                dir[i].x += (alpha_[q] - beta) * S_[c][i].x;
+                dir[i].y += (alpha_[q] - beta) * S_[c][i].y;
             }
         }
         for (auto& d : dir) d = {-d.x, -d.y};
-        zero_fixed(dir);
+    }
+    /// Keeps the pair (s, y) when s.y > 1e-12 |s| |y| (the curvature condition), replacing the
+    /// oldest one when the memory is full. s and y may be swapped out (their contents are spent).
+    void add(std::vector<XY>& s, std::vector<XY>& y) {
+        const double sy = dot(s, y);
+        if (!(sy > 1e-12 * std::sqrt(dot(s, s) * dot(y, y)))) return;
+        if (static_cast<int>(S_.size()) < m_) {
+            S_.push_back(s);
+            Y_.push_back(y);
+            rho_.push_back(1.0 / sy);
+        } else {
+            S_[head_].swap(s);
+            Y_[head_].swap(y);
+            rho_[head_] = 1.0 / sy;
+            head_ = (head_ + 1) % S_.size();
+        }
+    }
+
+  private:
+    int m_;
+    std::vector<std::vector<XY>> S_, Y_;  // steps and gradient changes
+    std::vector<double> rho_, alpha_;
+    std::size_t head_ = 0;  // index of the oldest pair when the buffer is full
+};
+
+/// What one smoothing run minimises over, and where its points may go.
+struct Problem {
+    const VoronoiField& field;
+    const collision::LocalChecker& checker;  ///< the step guard's clearance test
+    const SmootherParams& prm;
+    const std::vector<std::uint8_t>& fixed;
+    double kappa_target;    ///< the curvature penalty's aim, kappa_max (1 - kappa_margin)
+    double lo, hi_x, hi_y;  ///< candidate coordinates are clamped into [lo, hi] (local metres)
+
+    void zero_fixed(std::vector<XY>& v) const {
+        for (std::size_t i = 0; i < v.size(); ++i)
+            if (fixed[i] != 0) v[i] = XY{};
+    }
+};
+
+/// Backtracking (Armijo) line search along dir from pts, starting at t0 and halving up to 20
+/// times: each candidate is clamped into the grid and guarded (guard()), and is accepted when
+/// its guarded step decreases J by at least 1e-4 of the first-order prediction. On success
+/// `cand`, `cand_grad` and `J_new` hold the accepted point, its gradient and cost.
+bool line_search(const Problem& pb, const std::vector<XY>& pts, const std::vector<XY>& grad,
+                 const std::vector<XY>& dir, double J, double t0, std::vector<XY>& cand,
+                 std::vector<XY>& cand_grad, double& J_new) {
+    const std::size_t n = pts.size();
+    double t = t0;
+    for (int tries = 0; tries < 20; ++tries, t *= 0.5) {
+        cand = pts;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (pb.fixed[i] != 0) continue;
+            cand[i].x = std::clamp(pts[i].x + t * dir[i].x, pb.lo, pb.hi_x);
+            cand[i].y = std::clamp(pts[i].y + t * dir[i].y, pb.lo, pb.hi_y);
+        }
+        guard(pb.checker, pts, cand);
+        double predicted = 0.0;  // first-order decrease of the (guarded) step
+        for (std::size_t i = 0; i < n; ++i)
+            predicted += grad[i].x * (pts[i].x - cand[i].x) + grad[i].y * (pts[i].y - cand[i].y);
+        if (!(predicted > 0.0)) continue;
+        J_new = cost_and_gradient(pb.field, cand, pb.kappa_target, pb.prm, &cand_grad);
+        if (J_new <= J - 1e-4 * predicted) return true;
+    }
+    return false;
+}
+
+/// L-BFGS iterations on the free coordinates of pts (fixed points have zero gradient and
+/// direction), each a guarded line search with the displacement capped at max_move_m. Stops
+/// after max_iterations, when no step decreases J, or after `patience` iterations that decrease
+/// J by less than the tolerances. Returns the number of iterations.
+int minimise(const Problem& pb, std::vector<XY>& pts) {
+    const SmootherParams& prm = pb.prm;
+    const std::size_t n = pts.size();
+    std::vector<XY> grad, cand, cand_grad, dir, s_new, y_new;
+    LbfgsMemory memory(prm.lbfgs_memory);
+    double J = cost_and_gradient(pb.field, pts, pb.kappa_target, prm, &grad);
+    pb.zero_fixed(grad);
+    int stall = 0;
+    int it = 0;
+    const bool any_free = std::find(pb.fixed.begin(), pb.fixed.end(), 0) != pb.fixed.end();
+    for (; any_free && it < prm.max_iterations; ++it) {
+        memory.direction(grad, prm.step, dir);
+        pb.zero_fixed(dir);
         if (dot(dir, grad) >= 0.0) {  // not a descent direction: restart from steepest descent
-            S.clear();
-            Y.clear();
-            rho.clear();
-            head = 0;
-            for (std::size_t i = 0; i < n; ++i) dir[i] = {-prm.step * grad[i].x, -prm.step * grad[i].y};
+            memory.clear();
+            for (std::size_t i = 0; i < n; ++i)
+                dir[i] = {-prm.step * grad[i].x, -prm.step * grad[i].y};
         }
         double dmax = 0.0;
         for (const auto& d : dir) dmax = std::max(dmax, d.x * d.x + d.y * d.y);
         dmax = std::sqrt(dmax);
         if (dmax <= 1e-12) break;
-        double t = std::min(1.0, prm.max_move_m / dmax);
-        bool accepted = false;
         double J_new = J;
-        for (int tries = 0; tries < 20; ++tries, t *= 0.5) {
-            cand = pts;
-            for (std::size_t i = 0; i < n; ++i) {
-                if (fixed[i] != 0) continue;
-                cand[i].x = std::clamp(pts[i].x + t * dir[i].x, lo, hi_x);
-                cand[i].y = std::clamp(pts[i].y + t * dir[i].y, lo, hi_y);
-            }
-            guard(grid, in.clearance_m, pts, cand);
-            double predicted = 0.0;  // first-order decrease of the (guarded) step
-            for (std::size_t i = 0; i < n; ++i)
-                predicted += grad[i].x * (pts[i].x - cand[i].x) + grad[i].y * (pts[i].y - cand[i].y);
-            if (!(predicted > 0.0)) continue;
-            J_new = cost_and_gradient(field, cand, kappa_target, prm, &cand_grad);
-            if (J_new <= J - 1e-4 * predicted) {
-                accepted = true;
-                break;
-            }
-        }
-        if (!accepted) {
-            if (S.empty()) break;  // even steepest descent fails: converged or blocked by the guard
-            S.clear();
-            Y.clear();
-            rho.clear();
-            head = 0;
+        if (!line_search(pb, pts, grad, dir, J, std::min(1.0, prm.max_move_m / dmax), cand,
+                         cand_grad, J_new)) {
+            if (memory.empty())
+                break;  // even steepest descent fails: converged or blocked by the guard
+            memory.clear();
             continue;
         }
-        zero_fixed(cand_grad);
+        pb.zero_fixed(cand_grad);
         s_new.resize(n);
         y_new.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             s_new[i] = {cand[i].x - pts[i].x, cand[i].y - pts[i].y};
             y_new[i] = {cand_grad[i].x - grad[i].x, cand_grad[i].y - grad[i].y};
         }
-        const double sy = dot(s_new, y_new);
-        if (sy > 1e-12 * std::sqrt(dot(s_new, s_new) * dot(y_new, y_new))) {
-            if (static_cast<int>(S.size()) < m) {
-                S.push_back(s_new);
-                Y.push_back(y_new);
-                rho.push_back(1.0 / sy);
-            } else {
-                S[head].swap(s_new);
-                Y[head].swap(y_new);
-                rho[head] = 1.0 / sy;
-                head = (head + 1) % S.size();
-            }
-        }
+        memory.add(s_new, y_new);
         const double abs_decrease = J - J_new;
         const double rel = abs_decrease / std::max(std::fabs(J), 1e-12);
         pts.swap(cand);
         grad.swap(cand_grad);
         J = J_new;
-        if (rel < prm.tolerance || abs_decrease < prm.abs_tolerance_per_point * static_cast<double>(n)) {
+        if (rel < prm.tolerance ||
+            abs_decrease < prm.abs_tolerance_per_point * static_cast<double>(n)) {
             if (++stall >= prm.patience) {
                 ++it;
                 break;
@@ -355,17 +339,48 @@ SmoothResult smooth_path(const VoronoiField& field, const local::LocalGrid& grid
             stall = 0;
         }
     }
+    return it;
+}
 
-    res.iterations = it;
+/// The verification of a smoothed path: costs, curvature and clearance (path_clear), into res.
+void verify(const VoronoiField& field, const local::LocalGrid& grid, const SmoothInput& in,
+            const SmootherParams& prm, std::vector<XY> pts, SmoothResult& res) {
     res.cost_after = smoothing_cost(field, pts, in.kappa_max, prm);
     double maxk = 0.0;
-    for (std::size_t i = 1; i + 1 < n; ++i) maxk = std::max(maxk, std::fabs(discrete_curvature(pts, i)));
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i)
+        maxk = std::max(maxk, std::fabs(discrete_curvature(pts, i)));
     res.max_abs_curvature = maxk;
     double mind = 0.0;
     const bool clear = path_clear(grid, pts, in.clearance_m, &mind);
     res.min_clearance_m = mind;
     res.feasible = clear && (!(maxk > in.kappa_max + 1e-6));
     res.points_m = std::move(pts);
+}
+
+}  // namespace
+
+SmoothResult smooth_path(const VoronoiField& field, const local::LocalGrid& grid,
+                         const SmoothInput& in, const SmootherParams& prm) {
+    if (in.points_m.empty()) throw std::invalid_argument("smooth_path: empty path");
+    if (!(prm.spacing_m > 0.0)) throw std::invalid_argument("smooth_path: spacing_m must be > 0");
+    if (field.width() != grid.width || field.height() != grid.height)
+        throw std::invalid_argument("smooth_path: the Voronoi field was not built on this grid");
+
+    SmoothResult res;
+    std::vector<XY> pts = densify(in.points_m, prm.spacing_m);
+    res.cost_before = smoothing_cost(field, pts, in.kappa_max, prm);
+    const std::vector<std::uint8_t> fixed = fixed_points(pts.size(), in);
+    const collision::LocalChecker checker(grid, in.clearance_m);
+    const Problem problem{field,
+                          checker,
+                          prm,
+                          fixed,
+                          in.kappa_max * (1.0 - prm.kappa_margin),
+                          1e-6,
+                          grid.width * grid.cell_m - 1e-6,
+                          grid.height * grid.cell_m - 1e-6};
+    res.iterations = minimise(problem, pts);
+    verify(field, grid, in, prm, std::move(pts), res);
     return res;
 }
 

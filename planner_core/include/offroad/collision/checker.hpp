@@ -40,6 +40,11 @@ inline bool clears(double distance_m, double clearance_m) {
 template <class Visit>
 bool traverse_cells(double cell_m, const geo::XY& a, const geo::XY& b, Visit&& visit);
 
+/// Whether every cell the closed segment a-b touches (supercover) is free in `grid` (whose free
+/// cells keep its clearance); cells outside the grid are blocked. Grid coordinates (cells).
+bool segment_free_cells(const search::OccupancyGrid& grid, const geo::XY& a_cells,
+                        const geo::XY& b_cells);
+
 /// Clearance checks on the planner's occupancy grid (whose free cells keep its clearance), with
 /// points in planning metres unless the name says cells.
 class GridChecker {
@@ -50,7 +55,9 @@ class GridChecker {
     /// Whether the cell containing the point (planning metres) is free.
     bool point_free(const geo::XY& p_m) const;
     /// Whether every cell the closed segment a-b touches (supercover) is free. Grid coordinates.
-    bool segment_free_cells(const geo::XY& a_cells, const geo::XY& b_cells) const;
+    bool segment_free_cells(const geo::XY& a_cells, const geo::XY& b_cells) const {
+        return collision::segment_free_cells(grid_, a_cells, b_cells);
+    }
     /// Every cell every segment touches is free (exact).
     bool polyline_free(std::span<const geo::XY> pts_m) const;
     /// Every point sampled along the polyline sample_step_m(cell) apart (both ends of each

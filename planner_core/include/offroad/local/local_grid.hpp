@@ -1,7 +1,8 @@
 #pragma once
 // LocalGrid: a rectangle of the intermediate map resampled into its own right-handed metric
 // frame (a "slice", paper §3.5 Fig. 10, or a smoothing region), with its obstacle distance field.
-// Hybrid A* and the smoother work in these local frames.
+// Hybrid A* and the smoother work in these local frames; whether a distance keeps a clearance is
+// decided by collision::clears / collision::LocalChecker (collision/checker.hpp).
 
 #include <cstdint>
 #include <vector>
@@ -11,13 +12,6 @@
 #include "offroad/search/occupancy.hpp"
 
 namespace offroad::local {
-
-/// Whether a stored (float) obstacle distance is more than the clearance, as the clearance grid
-/// decides it (OccupancyGrid::from_map compares exact lattice distances): a cell whose distance
-/// is the clearance itself, give or take float rounding, is too close.
-inline bool clears(float distance_m, double clearance_m) {
-    return static_cast<double>(distance_m) > clearance_m + 1e-4;
-}
 
 /// Local frame: x along `axis_rad` (counter-clockwise from planning +x = east), y 90 deg to its
 /// left (right-handed, like the planning CRS). Cell (i, j) covers [i c, (i+1) c) x [j c, (j+1) c)
@@ -47,7 +41,8 @@ struct LocalGrid {
     /// Distance to the nearest obstacle at a local point (nearest cell; 0 outside the grid).
     float distance_at(double x_m, double y_m) const;
     /// Bilinearly interpolated distance field and its gradient (for the smoother).
-    float distance_interpolated(double x_m, double y_m, float* ddx = nullptr, float* ddy = nullptr) const;
+    float distance_interpolated(double x_m, double y_m, float* ddx = nullptr,
+                                float* ddy = nullptr) const;
     bool blocked_at(double x_m, double y_m) const;
     std::size_t memory_bytes() const { return blocked.size() + distance_m.size() * sizeof(float); }
 };
@@ -66,8 +61,9 @@ LocalGrid cut_local_grid(const map::IntermediateMap& map, const geo::XY& origin_
 
 /// Axis-aligned variant for a bounding box in planning metres (grown by pad_m on every side),
 /// snapped to the map's cells so that local cells are map cells.
-LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double min_y_m, double max_x_m,
-                        double max_y_m, double pad_m, bool border_is_obstacle = false,
+LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double min_y_m,
+                        double max_x_m, double max_y_m, double pad_m,
+                        bool border_is_obstacle = false,
                         search::CellDistance rule = search::CellDistance::cell_squares);
 
 }  // namespace offroad::local

@@ -10,12 +10,15 @@
 namespace offroad::planner {
 
 /// Whether every cell the closed segment a-b touches (supercover) is free. Grid coordinates.
+/// A thin wrapper over collision::segment_free_cells (the planner's one collision checker),
+/// kept for its callers (string pulling, tightening, the drivable stage).
 bool line_of_sight(const search::OccupancyGrid& grid, const geo::XY& a, const geo::XY& b);
 
 /// Greedy string pulling: from each kept point, jump to the farthest later point still in line of
 /// sight (probing at most `max_lookahead` points ahead). Keeps the first and last points exactly.
 /// The result never touches a cell that is blocked in `grid`. Grid coordinates.
-std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points, const search::OccupancyGrid& grid,
+std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points,
+                                   const search::OccupancyGrid& grid,
                                    std::size_t max_lookahead = 4096);
 
 /// Pulls a clear polyline tighter (towards the taut string in its homotopy class): each pass drops
@@ -23,7 +26,7 @@ std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points, const sea
 /// by the segment p-q, p = b + t (a - b), q = b + t (c - b), with the largest t <= 1/2 (to 1/1024)
 /// that keeps p-q clear; cuts shorter than min_cut_cells along the shorter leg are not made.
 /// Never lengthens the path and keeps it clear in `grid`; the ends stay exact. Grid coordinates.
-std::vector<geo::XY> tighten_path(std::vector<geo::XY> points, const search::OccupancyGrid& grid, int passes = 4,
-                                  double min_cut_cells = 1.0);
+std::vector<geo::XY> tighten_path(std::vector<geo::XY> points, const search::OccupancyGrid& grid,
+                                  int passes = 4, double min_cut_cells = 1.0);
 
 }  // namespace offroad::planner

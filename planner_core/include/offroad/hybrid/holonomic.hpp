@@ -1,6 +1,6 @@
 #pragma once
-// Private to hybrid A*: the holonomic-with-obstacles heuristic (2-D Dijkstra on a LocalGrid,
-// computed lazily: only as far from the goal as the search asks).
+// HolonomicField: the holonomic-with-obstacles half of Hybrid A*'s heuristic (2-D Dijkstra on a
+// LocalGrid, computed lazily: only as far from the goal as the search asks).
 
 #include <cstdint>
 #include <functional>
@@ -10,10 +10,11 @@
 
 #include "offroad/local/local_grid.hpp"
 
-namespace offroad::hybrid::detail {
+namespace offroad::hybrid {
 
 /// Shortest 8-connected path length in metres from a cell to `goal_cell` (index j * width + i)
-/// over the cells with distance_m > clearance_m (diagonal steps allowed between any two free
+/// over the cells whose distance clears the clearance (collision::clears: d > clearance + 1e-4,
+/// the rule of every stage; diagonal steps allowed between any two free
 /// cells, so it never exceeds a drivable path's length by more than the octile excess);
 /// +infinity for cells not free or not connected. A Dijkstra from the goal that settles cells in
 /// order of distance only until the asked cell is settled: a search between close poses touches
@@ -39,4 +40,4 @@ class HolonomicField {
     std::size_t settled_ = 0;
 };
 
-}  // namespace offroad::hybrid::detail
+}  // namespace offroad::hybrid
