@@ -47,10 +47,6 @@ bool GridChecker::samples_free(std::span<const XY> pts_m) const {
     return true;
 }
 
-double LocalChecker::distance_m(double x_m, double y_m) const {
-    return static_cast<double>(grid_.distance_at(x_m, y_m));
-}
-
 namespace {
 /// The stored distance of local cell (i, j); 0 outside the grid.
 double cell_distance(const local::LocalGrid& g, int i, int j) {

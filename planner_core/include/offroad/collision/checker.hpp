@@ -80,7 +80,9 @@ class LocalChecker {
         : grid_(grid), clearance_m_(clearance_m) {}
 
     /// The stored distance of the point's cell (0 outside the grid).
-    double distance_m(double x_m, double y_m) const;
+    double distance_m(double x_m, double y_m) const {
+        return static_cast<double>(grid_.distance_at(x_m, y_m));
+    }
     /// Whether the point's cell clears the clearance.
     bool point_free(double x_m, double y_m) const {
         return clears(distance_m(x_m, y_m), clearance_m_);

@@ -45,7 +45,8 @@ struct HybridParams {
     /// [0 = off] preferred obstacle distance, metres: a primitive ending closer than this to an
     /// obstacle costs step * proximity_weight * (proximity_m - d) / (proximity_m - clearance)
     /// extra, so paths keep off obstacles where there is room (through a narrow bridge: its
-    /// middle). Typically the planner's comfort clearance (2 m). The heuristic stays admissible.
+    /// middle). Typically the planner's comfort clearance (2 m). It only adds to the cost of
+    /// primitives (never below their length), so the heuristic is unaffected.
     double proximity_m = 0.0;
     double proximity_weight = 1.0;  ///< [1.0] 0..5: higher = wider berth, longer paths
 
