@@ -76,6 +76,28 @@ TEST(CollisionChecker, LocalCheckerAgreesWithTheRuleAtExactlyTheClearance) {
     EXPECT_FALSE(c2.polyline_free(std::vector<XY>{{0.5, 0.5}, {3.5, 0.5}}, &mind));
     EXPECT_EQ(mind, 0.0);
     EXPECT_FALSE(c2.polyline_free(std::vector<XY>{}));
+    // The smoother's step guard (segment_free) refuses a segment that leaves the grid, even into
+    // what would be clear.
+    EXPECT_FALSE(c2.segment_free({0.5, 0.5}, {-0.5, 0.5}));
+    EXPECT_FALSE(c2.segment_free({2.5, 0.5}, {2.5, 1.5}));
+}
+
+TEST(CollisionChecker, SegmentFreeCellsIsTheGridCheckersSupercoverAndBlocksOutside) {
+    auto grid = search::OccupancyGrid(10, 10);
+    grid.set_blocked(5, 5);
+    const auto spec = spec10();
+    const collision::GridChecker c(grid, spec);
+    for (const auto& [a, b] : std::vector<std::pair<XY, XY>>{{{0.5, 5.5}, {9.5, 5.5}},
+                                                             {{0.5, 4.5}, {9.5, 4.5}},
+                                                             {{4.0, 4.0}, {6.0, 6.0}},
+                                                             {{2.2, 7.9}, {8.1, 1.3}},
+                                                             {{5.5, 0.5}, {5.5, 9.5}}})
+        EXPECT_EQ(collision::segment_free_cells(grid, a, b), c.segment_free_cells(a, b));
+    EXPECT_FALSE(collision::segment_free_cells(grid, {0.5, 5.5}, {9.5, 5.5}));
+    EXPECT_TRUE(collision::segment_free_cells(grid, {0.5, 4.5}, {9.5, 4.5}));
+    // Leaving the grid counts as blocked (cells outside are not free).
+    EXPECT_FALSE(collision::segment_free_cells(grid, {0.5, 4.5}, {10.5, 4.5}));
+    EXPECT_FALSE(collision::segment_free_cells(grid, {-0.5, 0.5}, {-0.5, 0.5}));
 }
 
 }  // namespace
