@@ -20,6 +20,9 @@ add_library(planner_core STATIC
   src/trails/snap.cpp
   src/trails/router.cpp
   src/planner/planner.cpp
+  src/planner/leg_search.cpp
+  src/planner/stages.cpp
+  src/planner/defaults.cpp
   src/planner/pair_sampler.cpp
   src/planner/cell_size.cpp
   src/collision/ground_check.cpp

@@ -9,6 +9,7 @@
 
 #include "../cli/map_options.hpp"
 #include "offroad/common/error.hpp"
+#include "offroad/planner/defaults.hpp"
 #include "offroad/planner/pair_sampler.hpp"
 #include "offroad/search/occupancy.hpp"
 
@@ -18,27 +19,31 @@ int main(int argc, char** argv) {
     offroad::cli::MapOptions map;
     std::size_t count = 100;
     double min_distance_m = 1000.0;
-    double clearance_m = 1.2;
+    double clearance_m = offroad::planner::default_params().clearance_m;
     std::uint64_t seed = 1;
     std::string out;
     CLI::App* pairs = app.add_subcommand("pairs", "Sample start/goal pairs in free space");
     map.add_to(*pairs);
     pairs->add_option("--count", count, "Number of pairs (default 100)");
-    pairs->add_option("--min-distance", min_distance_m, "Minimum start-goal distance in metres (default 1000)");
-    pairs->add_option("--clearance", clearance_m, "Both ends at least this far from obstacles, metres (default 1.2)");
+    pairs->add_option("--min-distance", min_distance_m,
+                      "Minimum start-goal distance in metres (default 1000)");
+    pairs->add_option("--clearance", clearance_m,
+                      "Both ends at least this far from obstacles, metres (default " +
+                          offroad::planner::format_default(clearance_m) + ")");
     pairs->add_option("--seed", seed, "Random seed (default 1)");
     double drivable_radius_m = 0.0;
-    pairs->add_option("--drivable-radius", drivable_radius_m,
-                      "Only bearings a forward-only vehicle with this turning radius can leave / arrive "
-                      "along (metres; default 0 = any bearing)");
+    pairs->add_option(
+        "--drivable-radius", drivable_radius_m,
+        "Only bearings a forward-only vehicle with this turning radius can leave / arrive "
+        "along (metres; default 0 = any bearing)");
     pairs->add_option("--out", out, "CSV file (default: stdout)");
     try {
         app.parse(argc, argv);
         const auto loaded = offroad::cli::load_map(map);
         const auto& builder = *loaded.builder;
         const auto grid = offroad::search::OccupancyGrid::from_map(builder.map(), clearance_m);
-        const auto sampled = offroad::planner::sample_pairs(grid, builder.frame().grid(), count, min_distance_m, seed,
-                                                                    drivable_radius_m);
+        const auto sampled = offroad::planner::sample_pairs(
+            grid, builder.frame().grid(), count, min_distance_m, seed, drivable_radius_m);
         if (sampled.size() < count)
             throw offroad::common::InputError("only " + std::to_string(sampled.size()) + " of " +
                                               std::to_string(count) + " pairs could be sampled");
@@ -53,9 +58,10 @@ int main(int argc, char** argv) {
         for (const auto& p : sampled) {
             const auto s = builder.frame().planning_to_wgs84(p.start_m.x, p.start_m.y);
             const auto g = builder.frame().planning_to_wgs84(p.goal_m.x, p.goal_m.y);
-            if (!s || !g) throw offroad::common::InputError("a sampled point cannot be projected to WGS 84");
-            std::snprintf(line, sizeof line, "%.7f,%.7f,%.1f,%.7f,%.7f,%.1f\n", s->x, s->y, p.start_bearing_deg,
-                          g->x, g->y, p.goal_bearing_deg);
+            if (!s || !g)
+                throw offroad::common::InputError("a sampled point cannot be projected to WGS 84");
+            std::snprintf(line, sizeof line, "%.7f,%.7f,%.1f,%.7f,%.7f,%.1f\n", s->x, s->y,
+                          p.start_bearing_deg, g->x, g->y, p.goal_bearing_deg);
             os << line;
         }
         return 0;

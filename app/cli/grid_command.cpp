@@ -13,6 +13,7 @@
 
 #include "offroad/common/error.hpp"
 #include "offroad/common/stats.hpp"
+#include "offroad/planner/defaults.hpp"
 #include "offroad/search/grid_search.hpp"
 #include "offroad/search/movingai.hpp"
 
@@ -23,9 +24,10 @@ namespace {
 struct GridOptions {
     std::string map;
     std::string scen;
-    std::string search = "jps";
+    std::string search = std::string(planner::to_string(planner::default_params().search));
     std::string out;
-    double time_limit_s = 10.0;
+    double time_limit_s =
+        search::SearchLimits{}.time_limit_s;  ///< per scenario: the search's own default
 };
 
 /// One scenario's outcome, as written to the CSV.
@@ -149,12 +151,14 @@ void register_grid_command(CLI::App& app, int& exit_code) {
     sub->add_option("--map", opt->map, "MovingAI .map file (type octile)")->required();
     sub->add_option("--scen", opt->scen, "MovingAI .map.scen scenario file (version 1)")
         ->required();
-    sub->add_option("--search", opt->search, "Search: jps (default) or astar")
+    sub->add_option("--search", opt->search, "Search: jps or astar (default " + opt->search + ")")
         ->check(CLI::IsMember({"astar", "jps"}));
     sub->add_option("--out", opt->out,
                     "Write per-scenario results as CSV (index,start_x,start_y,goal_x,goal_y,"
                     "optimal,length,expanded,micros; length -1 when no path)");
-    sub->add_option("--time-limit", opt->time_limit_s, "Time limit per scenario in seconds")
+    sub->add_option("--time-limit", opt->time_limit_s,
+                    "Time limit per scenario in seconds (default " +
+                        planner::format_default(opt->time_limit_s) + ")")
         ->check(CLI::PositiveNumber);
     sub->callback([opt, &exit_code] { exit_code = run_grid(*opt); });
 }

@@ -9,6 +9,7 @@
 #include "map_options.hpp"
 #include "offroad/common/error.hpp"
 #include "offroad/map/grid_writer.hpp"
+#include "offroad/planner/defaults.hpp"
 
 namespace offroad::cli {
 
@@ -20,114 +21,146 @@ struct InfoOptions {
     std::string write_grid;
 };
 
-int run_info(const InfoOptions& opt) {
-    common::Stopwatch total;
-    LoadedMap m = load_map(opt.map);
+/// What `info` reports besides the loaded map itself.
+struct InfoFigures {
+    map::ClassCounts counts;
+    std::size_t trail_line_cells = 0;
+    double total_s = 0.0;
+    double rss_mb = 0.0;
+};
+
+nlohmann::ordered_json layers_json(const LoadedMap& m) {
+    nlohmann::ordered_json layers = nlohmann::ordered_json::array();
+    for (const auto& l : m.layers) {
+        nlohmann::ordered_json lj;
+        lj["path"] = l.path;
+        lj["class"] = l.forced_class ? std::string(map::to_string(*l.forced_class)) : "auto";
+        lj["features_read"] = l.file.features_read;
+        lj["features_inside"] = l.file.features_inside;
+        lj["features_skipped"] = l.file.features_skipped;
+        lj["unclassified"] = l.unclassified;
+        nlohmann::ordered_json per;
+        for (int i = 0; i < map::kFeatureClassCount; ++i)
+            if (l.features[static_cast<std::size_t>(i)] > 0)
+                per[std::string(map::to_string(static_cast<map::FeatureClass>(i)))] =
+                    l.features[static_cast<std::size_t>(i)];
+        lj["features"] = per;
+        layers.push_back(lj);
+    }
+    return layers;
+}
+
+/// The --json report.
+nlohmann::ordered_json info_json(const InfoOptions& opt, const LoadedMap& m, const InfoFigures& f) {
     const auto& builder = *m.builder;
     const auto& grid = builder.map().grid();
+    const auto feature_counts = builder.feature_counts();
+    nlohmann::ordered_json j;
+    j["raster"] = {{"path", m.raster->path()},
+                   {"width", m.raster->width()},
+                   {"height", m.raster->height()},
+                   {"bands", m.raster->band_count()},
+                   {"crs", m.raster->crs_name()},
+                   {"pixel_width_m", builder.frame().raster_pixel_width_m()},
+                   {"pixel_height_m", builder.frame().raster_pixel_height_m()}};
+    j["planning_crs"] = builder.frame().crs_name();
+    j["grid_width"] = grid.width;
+    j["grid_height"] = grid.height;
+    j["cell_size_m"] = grid.cell_size_m;
+    j["cell_size_reason"] = m.cell.reason;
+    j["clearance_m"] = opt.map.clearance_m;
+    j["grid_origin_m"] = {grid.origin_x, grid.origin_y};
+    nlohmann::ordered_json cc;
+    for (int i = 0; i < map::kCellClassCount; ++i)
+        cc[std::string(map::to_string(static_cast<map::CellClass>(i)))] =
+            f.counts[static_cast<std::size_t>(i)];
+    j["class_cells"] = cc;
+    j["trail_line_cells"] = f.trail_line_cells;
+    nlohmann::ordered_json fc;
+    for (int i = 0; i < map::kFeatureClassCount; ++i)
+        fc[std::string(map::to_string(static_cast<map::FeatureClass>(i)))] =
+            feature_counts[static_cast<std::size_t>(i)];
+    j["features"] = fc;
+    j["layers"] = layers_json(m);
+    nlohmann::ordered_json times;
+    for (const auto& [stage, s] : m.times.stages()) times[stage] = s;
+    times["total"] = f.total_s;
+    j["times_s"] = times;
+    j["map_memory_mb"] = static_cast<double>(builder.map().memory_bytes()) / (1024.0 * 1024.0);
+    j["peak_rss_mb"] = f.rss_mb;
+    j["warnings"] = m.diagnostics.warnings;
+    if (!opt.write_grid.empty()) j["grid_file"] = opt.write_grid;
+    return j;
+}
 
+/// The text report's class table: features and cells per class.
+void print_classes(const LoadedMap& m, const InfoFigures& f) {
+    const auto feature_counts = m.builder->feature_counts();
+    std::printf("%-11s %9s %12s %8s\n", "class", "features", "cells", "share");
+    const double n = static_cast<double>(m.builder->map().grid().cell_count());
+    for (int i = 0; i < map::kCellClassCount; ++i) {
+        const auto c = static_cast<map::CellClass>(i);
+        int fcount = -1;
+        for (int k = 0; k < map::kFeatureClassCount; ++k)
+            if (map::to_string(static_cast<map::FeatureClass>(k)) == map::to_string(c))
+                fcount = feature_counts[static_cast<std::size_t>(k)];
+        const std::string fs = fcount >= 0 ? std::to_string(fcount) : "-";
+        std::printf("%-11s %9s %12zu %7.2f%%\n", std::string(map::to_string(c)).c_str(), fs.c_str(),
+                    f.counts[static_cast<std::size_t>(i)],
+                    100.0 * static_cast<double>(f.counts[static_cast<std::size_t>(i)]) / n);
+    }
+    std::printf("%-11s %9d\n", "passable",
+                feature_counts[static_cast<std::size_t>(map::FeatureClass::passable)]);
+}
+
+/// The text report.
+void print_info(const InfoOptions& opt, const LoadedMap& m, const InfoFigures& f) {
+    const auto& builder = *m.builder;
+    const auto& grid = builder.map().grid();
+    std::printf("raster    %s: %d x %d px, %d bands, %s, pixel %.3f x %.3f m\n",
+                m.raster->path().c_str(), m.raster->width(), m.raster->height(),
+                m.raster->band_count(), m.raster->crs_name().c_str(),
+                builder.frame().raster_pixel_width_m(), builder.frame().raster_pixel_height_m());
+    std::printf("planning  %s\n", builder.frame().crs_name().c_str());
+    std::printf("grid      %d x %d cells of %.3f m (%.1f M cells, map %.1f MB)\n", grid.width,
+                grid.height, grid.cell_size_m, static_cast<double>(grid.cell_count()) / 1e6,
+                static_cast<double>(builder.map().memory_bytes()) / (1024.0 * 1024.0));
+    std::printf("          %s\n", m.cell.reason.c_str());
+    for (const auto& l : m.layers) {
+        std::printf("layer     %s [%s]: %d read, %d inside, %d unclassified\n", l.path.c_str(),
+                    l.forced_class ? std::string(map::to_string(*l.forced_class)).c_str() : "auto",
+                    l.file.features_read, l.file.features_inside, l.unclassified);
+    }
+    print_classes(m, f);
+    std::printf("trail centreline cells: %zu\n", f.trail_line_cells);
+    std::printf("times (s)");
+    for (const auto& [stage, s] : m.times.stages()) std::printf("  %s %.3f", stage.c_str(), s);
+    std::printf("  total %.3f\n", f.total_s);
+    std::printf("peak RSS  %.1f MB\n", f.rss_mb);
+    if (!opt.write_grid.empty()) std::printf("grid file %s\n", opt.write_grid.c_str());
+}
+
+int run_info(const InfoOptions& opt) {
+    LoadedMap m = load_map(opt.map);
+    const auto& builder = *m.builder;
+    InfoFigures f;
     common::Stopwatch sw;
-    const map::ClassCounts counts = builder.map().count_classes();
-    const std::size_t trail_line_cells = builder.map().trail_lines().count();
+    f.counts = builder.map().count_classes();
+    f.trail_line_cells = builder.map().trail_lines().count();
     m.times.add("count", sw.elapsed_s());
     if (!opt.write_grid.empty()) {
         sw.restart();
         map::write_grid_geotiff(builder.map(), builder.frame(), opt.write_grid);
         m.times.add("write_grid", sw.elapsed_s());
     }
-    const double total_s = m.times.total_s();
-    const double rss = common::peak_rss_mb();
-    const auto feature_counts = builder.feature_counts();
-
-    if (opt.json) {
-        nlohmann::ordered_json j;
-        j["raster"] = {{"path", m.raster->path()},
-                       {"width", m.raster->width()},
-                       {"height", m.raster->height()},
-                       {"bands", m.raster->band_count()},
-                       {"crs", m.raster->crs_name()},
-                       {"pixel_width_m", builder.frame().raster_pixel_width_m()},
-                       {"pixel_height_m", builder.frame().raster_pixel_height_m()}};
-        j["planning_crs"] = builder.frame().crs_name();
-        j["grid_width"] = grid.width;
-        j["grid_height"] = grid.height;
-        j["cell_size_m"] = grid.cell_size_m;
-        j["cell_size_reason"] = m.cell.reason;
-        j["clearance_m"] = opt.map.clearance_m;
-        j["grid_origin_m"] = {grid.origin_x, grid.origin_y};
-        nlohmann::ordered_json cc;
-        for (int i = 0; i < map::kCellClassCount; ++i)
-            cc[std::string(map::to_string(static_cast<map::CellClass>(i)))] = counts[static_cast<std::size_t>(i)];
-        j["class_cells"] = cc;
-        j["trail_line_cells"] = trail_line_cells;
-        nlohmann::ordered_json fc;
-        for (int i = 0; i < map::kFeatureClassCount; ++i)
-            fc[std::string(map::to_string(static_cast<map::FeatureClass>(i)))] = feature_counts[static_cast<std::size_t>(i)];
-        j["features"] = fc;
-        nlohmann::ordered_json layers = nlohmann::ordered_json::array();
-        for (const auto& l : m.layers) {
-            nlohmann::ordered_json lj;
-            lj["path"] = l.path;
-            lj["class"] = l.forced_class ? std::string(map::to_string(*l.forced_class)) : "auto";
-            lj["features_read"] = l.file.features_read;
-            lj["features_inside"] = l.file.features_inside;
-            lj["features_skipped"] = l.file.features_skipped;
-            lj["unclassified"] = l.unclassified;
-            nlohmann::ordered_json per;
-            for (int i = 0; i < map::kFeatureClassCount; ++i)
-                if (l.features[static_cast<std::size_t>(i)] > 0)
-                    per[std::string(map::to_string(static_cast<map::FeatureClass>(i)))] = l.features[static_cast<std::size_t>(i)];
-            lj["features"] = per;
-            layers.push_back(lj);
-        }
-        j["layers"] = layers;
-        nlohmann::ordered_json times;
-        for (const auto& [stage, s] : m.times.stages()) times[stage] = s;
-        times["total"] = total_s;
-        j["times_s"] = times;
-        j["map_memory_mb"] = static_cast<double>(builder.map().memory_bytes()) / (1024.0 * 1024.0);
-        j["peak_rss_mb"] = rss;
-        j["warnings"] = m.diagnostics.warnings;
-        if (!opt.write_grid.empty()) j["grid_file"] = opt.write_grid;
-        std::cout << j.dump(2) << "\n";
-    } else {
-        std::printf("raster    %s: %d x %d px, %d bands, %s, pixel %.3f x %.3f m\n",
-                    m.raster->path().c_str(), m.raster->width(), m.raster->height(),
-                    m.raster->band_count(), m.raster->crs_name().c_str(),
-                    builder.frame().raster_pixel_width_m(), builder.frame().raster_pixel_height_m());
-        std::printf("planning  %s\n", builder.frame().crs_name().c_str());
-        std::printf("grid      %d x %d cells of %.3f m (%.1f M cells, map %.1f MB)\n", grid.width,
-                    grid.height, grid.cell_size_m, static_cast<double>(grid.cell_count()) / 1e6,
-                    static_cast<double>(builder.map().memory_bytes()) / (1024.0 * 1024.0));
-        std::printf("          %s\n", m.cell.reason.c_str());
-        for (const auto& l : m.layers) {
-            std::printf("layer     %s [%s]: %d read, %d inside, %d unclassified\n", l.path.c_str(),
-                        l.forced_class ? std::string(map::to_string(*l.forced_class)).c_str() : "auto",
-                        l.file.features_read, l.file.features_inside, l.unclassified);
-        }
-        std::printf("%-11s %9s %12s %8s\n", "class", "features", "cells", "share");
-        const double n = static_cast<double>(grid.cell_count());
-        for (int i = 0; i < map::kCellClassCount; ++i) {
-            const auto c = static_cast<map::CellClass>(i);
-            int f = -1;
-            for (int k = 0; k < map::kFeatureClassCount; ++k)
-                if (map::to_string(static_cast<map::FeatureClass>(k)) == map::to_string(c))
-                    f = feature_counts[static_cast<std::size_t>(k)];
-            const std::string fs = f >= 0 ? std::to_string(f) : "-";
-            std::printf("%-11s %9s %12zu %7.2f%%\n", std::string(map::to_string(c)).c_str(),
-                        fs.c_str(), counts[static_cast<std::size_t>(i)],
-                        100.0 * static_cast<double>(counts[static_cast<std::size_t>(i)]) / n);
-        }
-        std::printf("%-11s %9d\n", "passable", feature_counts[static_cast<std::size_t>(map::FeatureClass::passable)]);
-        std::printf("trail centreline cells: %zu\n", trail_line_cells);
-        std::printf("times (s)");
-        for (const auto& [stage, s] : m.times.stages()) std::printf("  %s %.3f", stage.c_str(), s);
-        std::printf("  total %.3f\n", total_s);
-        std::printf("peak RSS  %.1f MB\n", rss);
-        if (!opt.write_grid.empty()) std::printf("grid file %s\n", opt.write_grid.c_str());
-    }
-    for (const auto& w : m.diagnostics.warnings) std::cerr << "offroad-plan: warning: " << w << "\n";
-    (void)total;
+    f.total_s = m.times.total_s();
+    f.rss_mb = common::peak_rss_mb();
+    if (opt.json)
+        std::cout << info_json(opt, m, f).dump(2) << "\n";
+    else
+        print_info(opt, m, f);
+    for (const auto& w : m.diagnostics.warnings)
+        std::cerr << "offroad-plan: warning: " << w << "\n";
     return 0;
 }
 
@@ -138,8 +171,9 @@ void register_info_command(CLI::App& app, int& exit_code) {
     CLI::App* sub = app.add_subcommand("info", "Build the intermediate map and report on it");
     opt->map.add_to(*sub);
     sub->add_option("--clearance", opt->map.clearance_m,
-                    "Clearance the map is planned at, metres (default 1.2, the default vehicle's): "
-                    "the default cell size follows from it");
+                    "Clearance the map is planned at, metres (default " +
+                        planner::format_default(planner::default_params().clearance_m) +
+                        ", the default vehicle's): the default cell size follows from it");
     sub->add_flag("--json", opt->json, "Print one JSON object instead of text");
     sub->add_option("--write-grid", opt->write_grid,
                     "Write the intermediate map as a class-code GeoTIFF (grid CRS, colour table)");

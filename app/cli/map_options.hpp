@@ -14,6 +14,7 @@
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "offroad/planner/cell_size.hpp"
+#include "offroad/planner/defaults.hpp"
 
 namespace offroad::cli {
 
@@ -24,8 +25,8 @@ struct MapOptions {
     std::vector<std::string> layers;    ///< CLASS=FILE[:WIDTH_M]
     std::optional<double> cell_size_m;
     /// The clearance the map is planned at (metres): the default cell size follows from it
-    /// (planner::choose_cell_size). Set by the subcommand before load_map.
-    double clearance_m = 1.2;
+    /// (planner::choose_cell_size). Set by the subcommand before load_map; default the library's.
+    double clearance_m = planner::default_params().clearance_m;
     bool allow_empty_layers = false;
 
     void add_to(CLI::App& app);
@@ -45,8 +46,9 @@ struct LoadedMap {
 map::LayerInput parse_layer_spec(const std::string& spec);
 
 /// Opens the raster, chooses the cell size (planner::choose_cell_size: --cell-size or the default
-/// for options.clearance_m), reads and classifies every layer, builds the map. Throws common::InputError
-/// on bad input; with allow_empty_layers false, a file that puts no feature on the map is an error.
+/// for options.clearance_m), reads and classifies every layer, builds the map. Throws
+/// common::InputError on bad input; with allow_empty_layers false, a file that puts no feature on
+/// the map is an error.
 LoadedMap load_map(const MapOptions& options);
 
 }  // namespace offroad::cli

@@ -1,18 +1,19 @@
 #include "plan_command.hpp"
 
 #include <cmath>
-#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "map_options.hpp"
 #include "offroad/common/error.hpp"
+#include "offroad/planner/defaults.hpp"
 #include "offroad/planner/planner.hpp"
 #include "offroad/route/export.hpp"
 
@@ -22,31 +23,39 @@ using common::InputError;
 
 namespace {
 
+const planner::PlannerParams& defaults() {
+    return planner::default_params();
+}
+const kinematics::Vehicle& default_vehicle() {
+    return defaults().drivable_params.vehicle;
+}
+
+/// What `plan` was asked for; every default is the library's (planner::default_params()).
 struct PlanOptions {
     MapOptions map;
     std::string start;
     std::string goal;
     std::string pairs;
     std::string out_dir;
-    bool no_trails = false;
-    std::string search = "jps";
-    std::string trail_method = "graph";
-    double time_limit_s = 10.0;
-    double offroad_cost = 1.5;
-    double comfort_m = 2.0;
-    double comfort_detour = 0.1;
+    bool no_trails = !defaults().use_trails;
+    std::string search = std::string(planner::to_string(defaults().search));
+    std::string trail_method = std::string(planner::trail_method_name(defaults().trail_method));
+    double time_limit_s = defaults().time_limit_s;
+    double offroad_cost = defaults().offroad_cost_factor;
+    double comfort_m = defaults().comfort_clearance_m;
+    double comfort_detour = defaults().comfort_detour;
     std::optional<double> clearance_override;
-    std::string vehicle = "bicycle";
-    double wheelbase_m = 2.5;
-    double max_steer_deg = 30.0;
-    double min_radius_m = 0.0;
-    double width_m = 1.8;
-    double margin_m = 0.3;
-    bool reverse = false;
-    bool drivable = true;
+    std::string vehicle = std::string(kinematics::to_string(default_vehicle().model));
+    double wheelbase_m = default_vehicle().wheelbase_m;
+    double max_steer_deg = planner::steer_deg(default_vehicle().max_steer_rad);
+    double min_radius_m = default_vehicle().min_radius_m;
+    double width_m = default_vehicle().width_m;
+    double margin_m = default_vehicle().margin_m;
+    bool reverse = default_vehicle().reverse;
+    bool drivable = defaults().drivable;
     bool global_only = false;
-    bool smooth = false;
-    bool presmooth = false;
+    bool smooth = defaults().drivable_params.smooth;
+    bool presmooth = defaults().drivable_params.presmooth;
     std::string out;
     std::string gpx;
     bool json = false;
@@ -61,13 +70,16 @@ route::Endpoint parse_endpoint(const std::string& text, const char* what) {
         char* end = nullptr;
         const double d = std::strtod(item.c_str(), &end);
         if (end == item.c_str() || *end != '\0' || !std::isfinite(d))
-            throw InputError(std::string("--") + what + " " + text + ": expected LON,LAT[,BEARING] in degrees");
+            throw InputError(std::string("--") + what + " " + text +
+                             ": expected LON,LAT[,BEARING] in degrees");
         v.push_back(d);
     }
     if (v.size() < 2 || v.size() > 3)
-        throw InputError(std::string("--") + what + " " + text + ": expected LON,LAT[,BEARING] in degrees");
+        throw InputError(std::string("--") + what + " " + text +
+                         ": expected LON,LAT[,BEARING] in degrees");
     if (std::abs(v[0]) > 180.0 || std::abs(v[1]) > 90.0)
-        throw InputError(std::string("--") + what + " " + text + ": longitude or latitude out of range");
+        throw InputError(std::string("--") + what + " " + text +
+                         ": longitude or latitude out of range");
     route::Endpoint e{v[0], v[1], std::nullopt};
     if (v.size() == 3) e.bearing_deg = std::fmod(std::fmod(v[2], 360.0) + 360.0, 360.0);
     return e;
@@ -88,7 +100,9 @@ std::vector<PairRow> read_pairs(const std::string& path) {
     if (!std::getline(in, line)) throw InputError(path + ": pairs file is empty");
     strip(line);
     if (line != "start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing")
-        throw InputError(path + ": header must be start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing");
+        throw InputError(
+            path +
+            ": header must be start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing");
     std::vector<PairRow> rows;
     int number = 1;
     while (std::getline(in, line)) {
@@ -100,10 +114,12 @@ std::vector<PairRow> read_pairs(const std::string& path) {
         std::string item;
         while (std::getline(ss, item, ',')) f.push_back(item);
         if (line.back() == ',') f.emplace_back();
-        if (f.size() != 6) throw InputError(path + ": line " + std::to_string(number) + ": expected 6 fields");
+        if (f.size() != 6)
+            throw InputError(path + ": line " + std::to_string(number) + ": expected 6 fields");
         try {
-            rows.push_back({parse_endpoint(f[0] + "," + f[1] + (f[2].empty() ? "" : "," + f[2]), "start"),
-                            parse_endpoint(f[3] + "," + f[4] + (f[5].empty() ? "" : "," + f[5]), "goal")});
+            rows.push_back(
+                {parse_endpoint(f[0] + "," + f[1] + (f[2].empty() ? "" : "," + f[2]), "start"),
+                 parse_endpoint(f[3] + "," + f[4] + (f[5].empty() ? "" : "," + f[5]), "goal")});
         } catch (const InputError& e) {
             throw InputError(path + ": line " + std::to_string(number) + ": " + e.what());
         }
@@ -124,7 +140,8 @@ nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_buil
     j["error"] = r.ok() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.error);
     j["length_m"] = r.ok() ? r.route.length_m() : 0.0;
     nlohmann::ordered_json by_kind = nlohmann::ordered_json::object();
-    for (const auto& [kind, m] : r.route.length_by_kind_m()) by_kind[std::string(route::to_string(kind))] = m;
+    for (const auto& [kind, m] : r.route.length_by_kind_m())
+        by_kind[std::string(route::to_string(kind))] = m;
     j["length_by_kind_m"] = by_kind;
     j["used_trails"] = r.used_trails;
     j["ground_replanned"] = r.ground_replanned;
@@ -138,15 +155,20 @@ nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_buil
     j["mod_m"] = r.metrics.mod_m;
     j["max_abs_curvature"] = r.metrics.max_abs_curvature;
     j["cusps"] = r.metrics.cusps;
-    j["hybrid_astar"] = {{"pieces", r.drivable.pieces}, {"solved", r.drivable.hybrid_pieces},
-                         {"length_m", r.drivable.hybrid_length_m}, {"regrowths", r.drivable.regrowths}, {"extensions", r.drivable.extensions},
-                         {"fillets", r.drivable.fillets}, {"slice_cells", r.drivable.slice_cells}};
+    j["hybrid_astar"] = {{"pieces", r.drivable.pieces},
+                         {"solved", r.drivable.hybrid_pieces},
+                         {"length_m", r.drivable.hybrid_length_m},
+                         {"regrowths", r.drivable.regrowths},
+                         {"extensions", r.drivable.extensions},
+                         {"fillets", r.drivable.fillets},
+                         {"slice_cells", r.drivable.slice_cells}};
     j["segments"] = r.route.segments.size();
     return j;
 }
 
 route::RouteInfo route_info(const planner::PlannerParams& params, const route::Endpoint& s,
-                            const route::Endpoint& g, const planner::PlanResult& r, double cell_size_m) {
+                            const route::Endpoint& g, const planner::PlanResult& r,
+                            double cell_size_m) {
     route::RouteInfo info;
     info.start = s;
     info.goal = g;
@@ -156,16 +178,22 @@ route::RouteInfo route_info(const planner::PlannerParams& params, const route::E
     return info;
 }
 
-int run_plan(const PlanOptions& o) {
+/// The planner's parameters for these options; throws InputError naming the first bad option.
+planner::PlannerParams to_params(const PlanOptions& o) {
     planner::PlannerParams params;
     params.use_trails = !o.no_trails;
     auto& veh = params.drivable_params.vehicle;
-    if (o.vehicle == "bicycle") veh.model = kinematics::VehicleModel::bicycle;
-    else if (o.vehicle == "diff") veh.model = kinematics::VehicleModel::differential;
-    else if (o.vehicle == "skid") veh.model = kinematics::VehicleModel::skid;
-    else throw InputError("--vehicle " + o.vehicle + ": expected bicycle, diff or skid");
+    if (o.vehicle == "bicycle")
+        veh.model = kinematics::VehicleModel::bicycle;
+    else if (o.vehicle == "diff")
+        veh.model = kinematics::VehicleModel::differential;
+    else if (o.vehicle == "skid")
+        veh.model = kinematics::VehicleModel::skid;
+    else
+        throw InputError("--vehicle " + o.vehicle + ": expected bicycle, diff or skid");
     if (!(o.wheelbase_m > 0.0)) throw InputError("--wheelbase must be positive metres");
-    if (!(o.max_steer_deg > 0.0 && o.max_steer_deg < 89.0)) throw InputError("--max-steer must be in (0, 89) degrees");
+    if (!(o.max_steer_deg > 0.0 && o.max_steer_deg < 89.0))
+        throw InputError("--max-steer must be in (0, 89) degrees");
     if (!(o.min_radius_m >= 0.0)) throw InputError("--min-radius must be zero or more metres");
     if (!(o.width_m > 0.0)) throw InputError("--width must be positive metres");
     if (!(o.margin_m >= 0.0)) throw InputError("--margin must be zero or more metres");
@@ -183,17 +211,29 @@ int run_plan(const PlanOptions& o) {
     params.offroad_cost_factor = o.offroad_cost;
     params.comfort_clearance_m = o.comfort_m;
     params.comfort_detour = o.comfort_detour;
-    if (!(o.comfort_detour >= 0.0)) throw InputError("--comfort-detour must be a fraction of zero or more");
+    if (!(o.comfort_detour >= 0.0))
+        throw InputError("--comfort-detour must be a fraction of zero or more");
     if (!(o.comfort_m >= 0.0)) throw InputError("--comfort-clearance must be zero or more metres");
     if (!(o.offroad_cost >= 1.0)) throw InputError("--offroad-cost must be 1 or more");
     if (!(params.clearance_m >= 0.0)) throw InputError("--clearance must be zero or more metres");
     if (!(o.time_limit_s > 0.0)) throw InputError("--time-limit must be positive seconds");
-    if (o.search == "jps") params.search = planner::SearchMethod::jps;
-    else if (o.search == "astar") params.search = planner::SearchMethod::astar;
-    else throw InputError("--search " + o.search + ": expected jps or astar");
-    if (o.trail_method == "graph") params.trail_method = trails::TrailMethod::graph;
-    else if (o.trail_method == "wavefront") params.trail_method = trails::TrailMethod::wavefront;
-    else throw InputError("--trail-method " + o.trail_method + ": expected graph or wavefront");
+    if (o.search == "jps")
+        params.search = planner::SearchMethod::jps;
+    else if (o.search == "astar")
+        params.search = planner::SearchMethod::astar;
+    else
+        throw InputError("--search " + o.search + ": expected jps or astar");
+    if (o.trail_method == "graph")
+        params.trail_method = trails::TrailMethod::graph;
+    else if (o.trail_method == "wavefront")
+        params.trail_method = trails::TrailMethod::wavefront;
+    else
+        throw InputError("--trail-method " + o.trail_method + ": expected graph or wavefront");
+    return params;
+}
+
+/// The pairs to plan: the --pairs file's rows (its --out-dir created), or --start/--goal.
+std::vector<PairRow> input_rows(const PlanOptions& o) {
     const bool batch = !o.pairs.empty();
     if (batch == (!o.start.empty() || !o.goal.empty()))
         throw InputError(batch ? "--pairs cannot be combined with --start/--goal"
@@ -206,16 +246,88 @@ int run_plan(const PlanOptions& o) {
         if (!o.out_dir.empty()) {
             std::error_code ec;
             std::filesystem::create_directories(o.out_dir, ec);
-            if (ec) throw InputError(o.out_dir + ": cannot create directory (" + ec.message() + ")");
+            if (ec)
+                throw InputError(o.out_dir + ": cannot create directory (" + ec.message() + ")");
         }
     } else {
         rows.push_back({parse_endpoint(o.start, "start"), parse_endpoint(o.goal, "goal")});
     }
+    return rows;
+}
 
+/// The text report of one route found (without --json).
+void print_route(const PlanOptions& o, const LoadedMap& m, const planner::PlannerParams& params,
+                 const planner::PlanResult& r, double map_build_s) {
+    std::printf("grid      %s\n", m.cell.reason.c_str());
+    std::printf("route     %.1f m in %zu segments (", r.route.length_m(), r.route.segments.size());
+    bool first = true;
+    for (const auto& [kind, len] : r.route.length_by_kind_m()) {
+        std::printf("%s%s %.1f m", first ? "" : ", ", std::string(route::to_string(kind)).c_str(),
+                    len);
+        first = false;
+    }
+    std::printf(")\n");
+    const double rho = params.drivable_params.vehicle.min_turning_radius_m();
+    char limit[48] = "none: turns on the spot";
+    if (rho > 0.0) std::snprintf(limit, sizeof limit, "1/rho_min %.3f 1/m", 1.0 / rho);
+    std::printf(
+        "quality   max |curvature| %.3f 1/m at 1 m steps (vehicle: %s), CSD %.3f 1/m, "
+        "min obstacle distance %.2f m",
+        r.metrics.max_abs_curvature, limit, r.metrics.csd, r.metrics.mod_m);
+    if (r.metrics.cusps > 0) std::printf(", %d stops to change direction", r.metrics.cusps);
+    std::printf("%s\n", params.drivable ? "" : " (global route only)");
+    std::printf("times (s)  map_build %.3f", map_build_s);
+    for (const auto& [stage, s] : r.times.stages()) std::printf("  %s %.3f", stage.c_str(), s);
+    std::printf("\nexpanded  %zu\npeak RSS  %.1f MB\n", r.expanded, common::peak_rss_mb());
+    if (!o.out.empty()) std::printf("wrote     %s\n", o.out.c_str());
+    if (!o.gpx.empty()) std::printf("wrote     %s\n", o.gpx.c_str());
+}
+
+/// One batch line (JSON) of pair i, and its GeoJSON in --out-dir when found.
+void report_batch_pair(const PlanOptions& o, const LoadedMap& m, std::size_t i,
+                       const planner::PlanResult& r, const route::RouteInfo& info,
+                       double map_build_s) {
+    if (r.ok() && !o.out_dir.empty()) {
+        char name[48];
+        std::snprintf(name, sizeof name, "route_%03zu.geojson", i);
+        route::write_geojson(r.route, m.builder->frame(), info,
+                             (std::filesystem::path(o.out_dir) / name).string());
+    }
+    auto j = result_json(r, i == 0 ? map_build_s : 0.0);
+    nlohmann::ordered_json line;
+    line["index"] = i;
+    for (auto& [k, v] : j.items()) line[k] = v;
+    line["peak_rss_mb"] = common::peak_rss_mb();
+    std::cout << line.dump() << std::endl;
+}
+
+/// The report of a single --start/--goal query: its files, then JSON or text.
+void report_single(const PlanOptions& o, const LoadedMap& m, const planner::PlannerParams& params,
+                   const planner::PlanResult& r, const route::RouteInfo& info, double map_build_s) {
+    const auto& frame = m.builder->frame();
+    if (r.ok()) {
+        if (!o.out.empty()) route::write_geojson(r.route, frame, info, o.out);
+        if (!o.gpx.empty()) route::write_gpx(r.route, frame, info, o.gpx);
+    }
+    auto j = result_json(r, map_build_s);
+    j["peak_rss_mb"] = common::peak_rss_mb();
+    j["cell_size_m"] = m.builder->map().cell_size_m();
+    if (o.json) {
+        std::cout << j.dump(2) << "\n";
+    } else if (r.ok()) {
+        print_route(o, m, params, r, map_build_s);
+    }
+}
+
+int run_plan(const PlanOptions& o) {
+    const planner::PlannerParams params = to_params(o);
+    const std::vector<PairRow> rows = input_rows(o);
+    const bool batch = !o.pairs.empty();
     MapOptions map_options = o.map;
     map_options.clearance_m = params.clearance_m;
     LoadedMap m = load_map(map_options);
-    for (const auto& w : m.diagnostics.warnings) std::cerr << "offroad-plan: warning: " << w << "\n";
+    for (const auto& w : m.diagnostics.warnings)
+        std::cerr << "offroad-plan: warning: " << w << "\n";
     const double map_build_s = m.times.total_s();
     planner::Planner planner(*m.builder);
     const auto& frame = m.builder->frame();
@@ -225,53 +337,13 @@ int run_plan(const PlanOptions& o) {
         const auto goal = to_pose(frame, rows[i].goal, "goal");
         const planner::PlanResult r = planner.plan(start, goal, params);
         if (!r.ok()) ++failures;
-        const auto info = route_info(params, rows[i].start, rows[i].goal, r, m.builder->map().cell_size_m());
+        const auto info =
+            route_info(params, rows[i].start, rows[i].goal, r, m.builder->map().cell_size_m());
         if (batch) {
-            if (r.ok() && !o.out_dir.empty()) {
-                char name[48];
-                std::snprintf(name, sizeof name, "route_%03zu.geojson", i);
-                route::write_geojson(r.route, frame, info, (std::filesystem::path(o.out_dir) / name).string());
-            }
-            auto j = result_json(r, i == 0 ? map_build_s : 0.0);
-            nlohmann::ordered_json line;
-            line["index"] = i;
-            for (auto& [k, v] : j.items()) line[k] = v;
-            line["peak_rss_mb"] = common::peak_rss_mb();
-            std::cout << line.dump() << std::endl;
+            report_batch_pair(o, m, i, r, info, map_build_s);
             continue;
         }
-        if (r.ok()) {
-            if (!o.out.empty()) route::write_geojson(r.route, frame, info, o.out);
-            if (!o.gpx.empty()) route::write_gpx(r.route, frame, info, o.gpx);
-        }
-        auto j = result_json(r, map_build_s);
-        j["peak_rss_mb"] = common::peak_rss_mb();
-        j["cell_size_m"] = m.builder->map().cell_size_m();
-        if (o.json) {
-            std::cout << j.dump(2) << "\n";
-        } else if (r.ok()) {
-            std::printf("grid      %s\n", m.cell.reason.c_str());
-            std::printf("route     %.1f m in %zu segments (", r.route.length_m(), r.route.segments.size());
-            bool first = true;
-            for (const auto& [kind, len] : r.route.length_by_kind_m()) {
-                std::printf("%s%s %.1f m", first ? "" : ", ", std::string(route::to_string(kind)).c_str(), len);
-                first = false;
-            }
-            std::printf(")\n");
-            const double rho = params.drivable_params.vehicle.min_turning_radius_m();
-            char limit[48] = "none: turns on the spot";
-            if (rho > 0.0) std::snprintf(limit, sizeof limit, "1/rho_min %.3f 1/m", 1.0 / rho);
-            std::printf("quality   max |curvature| %.3f 1/m at 1 m steps (vehicle: %s), CSD %.3f 1/m, "
-                        "min obstacle distance %.2f m",
-                        r.metrics.max_abs_curvature, limit, r.metrics.csd, r.metrics.mod_m);
-            if (r.metrics.cusps > 0) std::printf(", %d stops to change direction", r.metrics.cusps);
-            std::printf("%s\n", params.drivable ? "" : " (global route only)");
-            std::printf("times (s)  map_build %.3f", map_build_s);
-            for (const auto& [stage, s] : r.times.stages()) std::printf("  %s %.3f", stage.c_str(), s);
-            std::printf("\nexpanded  %zu\npeak RSS  %.1f MB\n", r.expanded, common::peak_rss_mb());
-            if (!o.out.empty()) std::printf("wrote     %s\n", o.out.c_str());
-            if (!o.gpx.empty()) std::printf("wrote     %s\n", o.gpx.c_str());
-        }
+        report_single(o, m, params, r, info, map_build_s);
         if (!r.ok()) std::cerr << "offroad-plan: no route: " << r.error << "\n";
     }
     return failures == 0 ? 0 : 3;
@@ -281,43 +353,75 @@ int run_plan(const PlanOptions& o) {
 
 void register_plan_command(CLI::App& app, int& exit_code) {
     auto opt = std::make_shared<PlanOptions>();
+    const auto dflt = [](double v) { return " (default " + planner::format_default(v) + ")"; };
+    const auto& veh = default_vehicle();
     CLI::App* sub = app.add_subcommand("plan", "Plan a route (or a batch of routes) on a map");
     opt->map.add_to(*sub);
-    sub->add_option("--start", opt->start, "Start LON,LAT[,BEARING] (degrees; bearing clockwise from north)");
+    sub->add_option("--start", opt->start,
+                    "Start LON,LAT[,BEARING] (degrees; bearing clockwise from north)");
     sub->add_option("--goal", opt->goal, "Goal LON,LAT[,BEARING]");
-    sub->add_option("--pairs", opt->pairs,
-                    "Batch: CSV with header start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing");
-    sub->add_option("--out-dir", opt->out_dir, "Batch: write DIR/route_NNN.geojson per routed pair");
+    sub->add_option(
+        "--pairs", opt->pairs,
+        "Batch: CSV with header start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing");
+    sub->add_option("--out-dir", opt->out_dir,
+                    "Batch: write DIR/route_NNN.geojson per routed pair");
     sub->add_flag("--no-trails", opt->no_trails, "Purely off-road: ignore the trail network");
-    sub->add_option("--search", opt->search, "Off-road search: jps (default) or astar");
-    sub->add_option("--trail-method", opt->trail_method, "Trail routing: graph (default) or wavefront");
+    sub->add_option("--search", opt->search,
+                    "Off-road search: jps or astar (default " + opt->search + ")");
+    sub->add_option("--trail-method", opt->trail_method,
+                    "Trail routing: graph or wavefront (default " + opt->trail_method + ")");
     sub->add_option("--clearance", opt->clearance_override,
-                    "Required clearance from obstacles in metres (default: width/2 + margin = 1.2)");
-    sub->add_option("--vehicle", opt->vehicle, "Vehicle model: bicycle (default), diff or skid");
-    sub->add_option("--wheelbase", opt->wheelbase_m, "Bicycle wheelbase in metres (default 2.5)");
-    sub->add_option("--max-steer", opt->max_steer_deg, "Bicycle maximum steering angle in degrees (default 30)");
-    sub->add_option("--min-radius", opt->min_radius_m, "diff/skid minimum turning radius in metres (default 0: on the spot)");
-    sub->add_option("--width", opt->width_m, "Vehicle width in metres (default 1.8)");
-    sub->add_option("--margin", opt->margin_m, "Safety margin each side in metres (default 0.3)");
+                    "Required clearance from obstacles in metres (default: width/2 + margin = " +
+                        planner::format_default(veh.clearance_m()) + ")");
+    sub->add_option("--vehicle", opt->vehicle,
+                    "Vehicle model: bicycle, diff or skid (default " + opt->vehicle + ")");
+    sub->add_option("--wheelbase", opt->wheelbase_m,
+                    "Bicycle wheelbase in metres" + dflt(opt->wheelbase_m));
+    sub->add_option("--max-steer", opt->max_steer_deg,
+                    "Bicycle maximum steering angle in degrees" + dflt(opt->max_steer_deg));
+    sub->add_option("--min-radius", opt->min_radius_m,
+                    "diff/skid minimum turning radius in metres (default " +
+                        planner::format_default(opt->min_radius_m) +
+                        (opt->min_radius_m == 0.0 ? ": on the spot)" : ")"));
+    sub->add_option("--width", opt->width_m, "Vehicle width in metres" + dflt(opt->width_m));
+    sub->add_option("--margin", opt->margin_m,
+                    "Safety margin each side in metres" + dflt(opt->margin_m));
     sub->add_flag("--reverse", opt->reverse, "The vehicle may drive backwards (Reeds-Shepp)");
-    sub->add_flag("--drivable", opt->drivable,
-                  "Make the route kinematically feasible: corner detection, Hybrid A* on map slices, fillets "
-                  "(the default; kept for scripts)");
+    sub->add_flag(
+        "--drivable", opt->drivable,
+        std::string(
+            "Make the route kinematically feasible: corner detection, Hybrid A* on map slices, "
+            "fillets") +
+            (opt->drivable ? " (the default; kept for scripts)" : ""));
     sub->add_flag("--global-only", opt->global_only,
-                  "Skip the drivable stage: export the global route (string-pulled grid path and trails) as it is");
-    sub->add_flag("--smooth", opt->smooth,
-                  "Voronoi-field smoothing of the stretches between Hybrid A* pieces, kept only when "
-                  "verified (the desktop app's default)");
+                  "Skip the drivable stage: export the global route (string-pulled grid path and "
+                  "trails) as it is");
+    sub->add_flag(
+        "--smooth", opt->smooth,
+        std::string(
+            "Voronoi-field smoothing of the stretches between Hybrid A* pieces, kept only when "
+            "verified") +
+            (planner::app_default_params().drivable_params.smooth && !opt->smooth
+                 ? " (the desktop app's default)"
+                 : ""));
     sub->add_flag("--presmooth", opt->presmooth,
                   "Voronoi-field smoothing of the off-road stretches before corner detection");
-    sub->add_option("--time-limit", opt->time_limit_s, "Time limit per query in seconds (default 10)");
+    sub->add_option(
+        "--time-limit", opt->time_limit_s,
+        "Seconds shared by one query's searches and drivable stage, building the grids not "
+        "counted" +
+            dflt(opt->time_limit_s));
     sub->add_option("--offroad-cost", opt->offroad_cost,
-                    "Cost of an off-road metre relative to a trail metre (default 1.5; 1 = shortest)");
-    sub->add_option("--comfort-clearance", opt->comfort_m,
-                    "Preferred distance from obstacles in metres where it costs at most --comfort-detour more "
-                    "length (default 2; 0 or <= the clearance: off)");
+                    "Cost of an off-road metre relative to a trail metre (default " +
+                        planner::format_default(opt->offroad_cost) + "; 1 = shortest)");
+    sub->add_option(
+        "--comfort-clearance", opt->comfort_m,
+        "Preferred distance from obstacles in metres where it costs at most --comfort-detour more "
+        "length (default " +
+            planner::format_default(opt->comfort_m) + "; 0 or <= the clearance: off)");
     sub->add_option("--comfort-detour", opt->comfort_detour,
-                    "Length the comfort clearance may add, as a fraction of the shortest route (default 0.1)");
+                    "Length the comfort clearance may add, as a fraction of the shortest route" +
+                        dflt(opt->comfort_detour));
     sub->add_option("--out", opt->out, "Write the route as GeoJSON");
     sub->add_option("--gpx", opt->gpx, "Write the route as GPX 1.1");
     sub->add_flag("--json", opt->json, "Print one JSON object");

@@ -3,19 +3,20 @@
 
 #include <algorithm>
 #include <array>
-#include <random>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
+#include <random>
+#include <set>
 #include <sstream>
 
 #include <sys/wait.h>
 
 #include <gdal_priv.h>
-#include <ogrsf_frmts.h>
 #include <gtest/gtest.h>
+#include <ogrsf_frmts.h>
 #include <nlohmann/json.hpp>
 
 #include "offroad/common/error.hpp"
@@ -24,6 +25,7 @@
 #include "offroad/map/map_builder.hpp"
 #include "offroad/planner/pair_sampler.hpp"
 #include "offroad/planner/planner.hpp"
+#include "offroad/planner/stages.hpp"
 #include "offroad/route/metrics.hpp"
 #include "offroad/search/occupancy.hpp"
 #include "offroad/trails/network.hpp"
@@ -40,7 +42,8 @@ using offroad::test::TempDir;
 using Cli = offroad::test::CommandResult;
 
 Cli run_plan(const std::string& args, const std::string& dir) {
-    return offroad::test::run_command(std::string(OFFROAD_PLAN_EXE) + " plan " + args, dir + "/stderr.txt");
+    return offroad::test::run_command(std::string(OFFROAD_PLAN_EXE) + " plan " + args,
+                                      dir + "/stderr.txt");
 }
 
 const std::filesystem::path kDemo(OFFROAD_DEMO_DIR);
@@ -83,52 +86,88 @@ std::vector<Pair> read_pairs(const std::filesystem::path& csv) {
         std::stringstream ss(line);
         std::array<std::string, 6> f;
         for (auto& x : f) std::getline(ss, x, ',');
-        out.push_back({std::stod(f[0]), std::stod(f[1]), std::stod(f[3]), std::stod(f[4]), std::stod(f[2]),
-                       std::stod(f[5])});
+        out.push_back({std::stod(f[0]), std::stod(f[1]), std::stod(f[3]), std::stod(f[4]),
+                       std::stod(f[2]), std::stod(f[5])});
     }
     return out;
 }
 
-#define REQUIRE_DEMO()                                                  \
-    offroad::geo::ensure_gdal();                                        \
+#define REQUIRE_DEMO()           \
+    offroad::geo::ensure_gdal(); \
     if (!std::filesystem::exists(kDemo / "base.tif")) GTEST_SKIP() << "demo map not generated"
 
-// Every demo pair, five modes: all found, all clear of the original obstacles by the clearance
-// (within 0.1 m: the ground rule), starting and ending at the given points.
+/// Plans the demo pairs with `extra` options and checks every route found against the
+/// guarantees of a drivable route, independently of the planner: clear of the original obstacles
+/// by the clearance (within 0.1 m: the ground rule), |kappa| <= 1.15 / rho_min resampled at 1 m
+/// (per run in one direction), ends within 1 m of the poses, bearings within 5 degrees (read back
+/// from the exported lon/lat). Calls more(json, geojson file) for each; returns the routes found.
+int check_demo_drivable(
+    const std::string& extra, const std::string& name,
+    const std::function<void(const nlohmann::json&, const std::string&)>& more) {
+    const auto checker = demo_checker();
+    const auto pairs = read_pairs(kDemo / "pairs.csv");
+    TempDir dir(name);
+    const Cli r = run_plan(demo_map_args() + " " + extra + " --pairs " +
+                               (kDemo / "pairs.csv").string() + " --out-dir " + dir.path().string(),
+                           dir.path().string());
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
+    EXPECT_NE(r.out, "") << extra << ": no batch line: " << r.err;
+    const double rho = 2.5 / std::tan(M_PI / 6);
+    std::stringstream lines(r.out);
+    std::string line;
+    int found = 0;
+    while (std::getline(lines, line)) {
+        const auto j = nlohmann::json::parse(line);
+        if (!j.at("ok").get<bool>()) {
+            ADD_FAILURE() << extra << " pair " << j.at("index") << ": "
+                          << j.at("error");  // counted below
+            continue;
+        }
+        ++found;
+        const int index = j.at("index").get<int>();
+        char file_name[32];
+        std::snprintf(file_name, sizeof file_name, "route_%03d.geojson", index);
+        const std::string file = (dir.path() / file_name).string();
+        const auto& p = pairs[static_cast<std::size_t>(index)];
+        EXPECT_EQ(checker->check(file, 1.2, 0.1, p.slon, p.slat, p.glon, p.glat, 1.0, 1.15 / rho),
+                  "")
+            << "pair " << index;
+        EXPECT_LE(j.at("max_abs_curvature").get<double>(), 1.15 / rho) << "pair " << index;
+        const auto b = offroad::test::VectorRouteChecker::end_bearings_deg(file);
+        EXPECT_TRUE(b.has_value()) << "pair " << index;
+        if (!b) continue;
+        EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->first, p.sbearing),
+                  5.0)
+            << "pair " << index << " start bearing " << b->first << " vs " << p.sbearing;
+        EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->second, p.gbearing),
+                  5.0)
+            << "pair " << index << " goal bearing " << b->second << " vs " << p.gbearing;
+        more(j, file);
+    }
+    return found;
+}
+
+// Every demo pair, five modes (each drivable, the CLI's default): every pair found, and every
+// route meets the drivable guarantees — clear of the original obstacles by the clearance (within
+// 0.1 m: the ground rule), |kappa| <= 1.15 / rho_min, the ends and bearings at the given poses.
 TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
     REQUIRE_DEMO();
-    const auto checker = demo_checker();
-    ASSERT_GT(checker->obstacle_count(), 300u);
-    const auto pairs = read_pairs(kDemo / "pairs.csv");
-    ASSERT_EQ(pairs.size(), 100u);
-    for (const std::string mode : {"", "--no-trails", "--trail-method wavefront", "--search astar", "--smooth"}) {
-        TempDir dir("plan-demo");
-        const Cli r = run_plan(demo_map_args() + " --pairs " + (kDemo / "pairs.csv").string() +
-                                   " --out-dir " + dir.path().string() + " " + mode,
-                               dir.path().string());
-        ASSERT_EQ(r.exit_code, 0) << mode << ": " << r.err;
-        std::stringstream lines(r.out);
-        std::string line;
+    ASSERT_GT(demo_checker()->obstacle_count(), 300u);
+    ASSERT_EQ(read_pairs(kDemo / "pairs.csv").size(), 100u);
+    for (const std::string mode :
+         {"", "--no-trails", "--trail-method wavefront", "--search astar", "--smooth"}) {
         int n = 0;
         int with_trails = 0;
-        while (std::getline(lines, line)) {
-            const auto j = nlohmann::json::parse(line);
-            const int index = j.at("index").get<int>();
-            ASSERT_EQ(index, n) << mode;
-            ASSERT_TRUE(j.at("ok").get<bool>()) << mode << " pair " << index << ": " << j.at("error");
-            for (const char* key : {"length_m", "length_by_kind_m", "times_s", "expanded", "peak_rss_mb"})
-                EXPECT_TRUE(j.contains(key)) << key;
-            with_trails += j.at("used_trails").get<bool>() ? 1 : 0;
-            char name[32];
-            std::snprintf(name, sizeof name, "route_%03d.geojson", index);
-            const auto& p = pairs[static_cast<std::size_t>(index)];
-            // Strict: the ground rule keeps the clearance within 0.1 m of the vectors.
-            const std::string problem = checker->check((dir.path() / name).string(), 1.2, 0.1, p.slon,
-                                                       p.slat, p.glon, p.glat);
-            EXPECT_EQ(problem, "") << mode << " pair " << index;
-            ++n;
-        }
-        EXPECT_EQ(n, 100) << mode;
+        const int found = check_demo_drivable(
+            mode, "plan-demo", [&](const nlohmann::json& j, const std::string&) {
+                EXPECT_EQ(j.at("index").get<int>(), n) << mode;
+                for (const char* key :
+                     {"length_m", "length_by_kind_m", "times_s", "expanded", "peak_rss_mb"})
+                    EXPECT_TRUE(j.contains(key)) << key;
+                with_trails += j.at("used_trails").get<bool>() ? 1 : 0;
+                ++n;
+            });
+        EXPECT_EQ(found, 100) << mode;
         if (mode == "--no-trails") {
             EXPECT_EQ(with_trails, 0);
         } else {
@@ -137,56 +176,15 @@ TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
     }
 }
 
-/// Plans the demo pairs with `extra` options and checks every route found against the
-/// guarantees of a drivable route, independently of the planner: clear of the original obstacles
-/// by the clearance (within 0.1 m: the ground rule), |kappa| <= 1.15 / rho_min resampled at 1 m (per run in one
-/// direction), ends within 1 m of the poses, bearings within 5 degrees (read back from the
-/// exported lon/lat). Calls more(json, geojson file) for each; returns the routes found.
-int check_demo_drivable(const std::string& extra, const std::string& name,
-                        const std::function<void(const nlohmann::json&, const std::string&)>& more) {
-    const auto checker = demo_checker();
-    const auto pairs = read_pairs(kDemo / "pairs.csv");
-    TempDir dir(name);
-    const Cli r = run_plan(demo_map_args() + " " + extra + " --pairs " + (kDemo / "pairs.csv").string() +
-                               " --out-dir " + dir.path().string(),
-                           dir.path().string());
-    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
-    const double rho = 2.5 / std::tan(M_PI / 6);
-    std::stringstream lines(r.out);
-    std::string line;
-    int found = 0;
-    while (std::getline(lines, line)) {
-        const auto j = nlohmann::json::parse(line);
-        if (!j.at("ok").get<bool>()) continue;
-        ++found;
-        const int index = j.at("index").get<int>();
-        char file_name[32];
-        std::snprintf(file_name, sizeof file_name, "route_%03d.geojson", index);
-        const std::string file = (dir.path() / file_name).string();
-        const auto& p = pairs[static_cast<std::size_t>(index)];
-        EXPECT_EQ(checker->check(file, 1.2, 0.1, p.slon, p.slat, p.glon, p.glat, 1.0, 1.15 / rho), "")
-            << "pair " << index;
-        EXPECT_LE(j.at("max_abs_curvature").get<double>(), 1.15 / rho) << "pair " << index;
-        const auto b = offroad::test::VectorRouteChecker::end_bearings_deg(file);
-        EXPECT_TRUE(b.has_value()) << "pair " << index;
-        if (!b) continue;
-        EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->first, p.sbearing), 5.0)
-            << "pair " << index << " start bearing " << b->first << " vs " << p.sbearing;
-        EXPECT_LE(offroad::test::VectorRouteChecker::bearing_difference_deg(b->second, p.gbearing), 5.0)
-            << "pair " << index << " goal bearing " << b->second << " vs " << p.gbearing;
-        more(j, file);
-    }
-    return found;
-}
-
 // Drivable stage (issue 4, the CLI's default), default vehicle (forward only).
 TEST(PlannerDemo, DrivableRoutesMeetTheGuarantees) {
     REQUIRE_DEMO();
     int hybrid = 0;
-    const int found = check_demo_drivable("", "plan-drivable", [&](const nlohmann::json& j, const std::string&) {
-        hybrid += j.at("hybrid_astar").at("solved").get<int>();
-    });
-    EXPECT_GE(found, 99);  // the acceptance's share
+    const int found =
+        check_demo_drivable("", "plan-drivable", [&](const nlohmann::json& j, const std::string&) {
+            hybrid += j.at("hybrid_astar").at("solved").get<int>();
+        });
+    EXPECT_EQ(found, 100);  // every demo pair (measured: 100/100)
     EXPECT_GT(hybrid, 50);
 }
 
@@ -196,13 +194,15 @@ TEST(PlannerDemo, DrivableRoutesMeetTheGuarantees) {
 TEST(PlannerDemo, ReversingRoutesMarkTheirCuspsAndMeetTheGuarantees) {
     REQUIRE_DEMO();
     int with_cusps = 0;
-    const int found = check_demo_drivable("--reverse", "plan-reverse", [&](const nlohmann::json& j, const std::string& file) {
-        const auto runs = offroad::test::VectorRouteChecker::direction_runs(file);
-        ASSERT_FALSE(runs.empty()) << "pair " << j.at("index");
-        EXPECT_EQ(j.at("cusps").get<int>(), static_cast<int>(runs.size()) - 1) << "pair " << j.at("index");
-        with_cusps += runs.size() > 1 ? 1 : 0;
-    });
-    EXPECT_GE(found, 99);
+    const int found = check_demo_drivable(
+        "--reverse", "plan-reverse", [&](const nlohmann::json& j, const std::string& file) {
+            const auto runs = offroad::test::VectorRouteChecker::direction_runs(file);
+            ASSERT_FALSE(runs.empty()) << "pair " << j.at("index");
+            EXPECT_EQ(j.at("cusps").get<int>(), static_cast<int>(runs.size()) - 1)
+                << "pair " << j.at("index");
+            with_cusps += runs.size() > 1 ? 1 : 0;
+        });
+    EXPECT_EQ(found, 100);
     EXPECT_GT(with_cusps, 0);  // the demo's bearings make some routes back up
 }
 
@@ -219,9 +219,10 @@ TEST(PlannerDemo, GlobalOnlySkipsTheDrivableStage) {
     const double rho = 2.5 / std::tan(M_PI / 6);
     TempDir dir("plan-global-only");
     for (const bool global : {false, true}) {
-        const std::string out = (dir.path() / (global ? "global.geojson" : "drivable.geojson")).string();
-        const Cli r = run_plan(demo_map_args() + " --start " + s + " --goal " + g + " --json --out " + out +
-                                   (global ? " --global-only" : ""),
+        const std::string out =
+            (dir.path() / (global ? "global.geojson" : "drivable.geojson")).string();
+        const Cli r = run_plan(demo_map_args() + " --start " + s + " --goal " + g +
+                                   " --json --out " + out + (global ? " --global-only" : ""),
                                dir.path().string());
         ASSERT_EQ(r.exit_code, 0) << r.err;
         const auto j = nlohmann::json::parse(r.out);
@@ -246,7 +247,8 @@ TEST(RouteChecker, CurvatureOfACornerAndOfAnArc) {
     corner.addPoint(20, 20);
     EXPECT_GT(offroad::test::VectorRouteChecker::max_curvature_of(corner, 1.0), 1.0);
     OGRLineString arc;
-    for (int i = 0; i <= 400; ++i) arc.addPoint(10 * std::cos(i * M_PI / 400), 10 * std::sin(i * M_PI / 400));
+    for (int i = 0; i <= 400; ++i)
+        arc.addPoint(10 * std::cos(i * M_PI / 400), 10 * std::sin(i * M_PI / 400));
     EXPECT_NEAR(offroad::test::VectorRouteChecker::max_curvature_of(arc, 1.0), 0.1, 0.01);
 }
 
@@ -256,8 +258,8 @@ TEST(PlannerDemo, CheckerCatchesRoutesPlannedWithoutClearance) {
     const auto checker = demo_checker();
     const auto pairs = read_pairs(kDemo / "pairs.csv");
     TempDir dir("plan-noclear");
-    const Cli r = run_plan(demo_map_args() + " --clearance 0 --pairs " + (kDemo / "pairs.csv").string() +
-                               " --out-dir " + dir.path().string(),
+    const Cli r = run_plan(demo_map_args() + " --clearance 0 --pairs " +
+                               (kDemo / "pairs.csv").string() + " --out-dir " + dir.path().string(),
                            dir.path().string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
     int too_close = 0;
@@ -267,7 +269,8 @@ TEST(PlannerDemo, CheckerCatchesRoutesPlannedWithoutClearance) {
         const auto& p = pairs[static_cast<std::size_t>(i)];
         // Strict: 1.2 m - 0.1 m (routes at clearance 0 still keep clear of the cells next to
         // obstacles, so up to about a cell from them).
-        if (!checker->check((dir.path() / name).string(), 1.2, 0.1, p.slon, p.slat, p.glon, p.glat).empty())
+        if (!checker->check((dir.path() / name).string(), 1.2, 0.1, p.slon, p.slat, p.glon, p.glat)
+                 .empty())
             ++too_close;
     }
     EXPECT_GT(too_close, 5);
@@ -277,8 +280,10 @@ TEST(PlannerDemo, BlockedAndUnreachablePosesExitThreeWithTheReason) {
     REQUIRE_DEMO();
     TempDir dir("plan-blocked");
     // A building's centre, a lake's centre, and the island in the lake (unreachable).
-    std::unique_ptr<GDALDataset> b(GDALDataset::Open((kDemo / "buildings.geojson").c_str(), GDAL_OF_VECTOR));
-    std::unique_ptr<GDALDataset> w(GDALDataset::Open((kDemo / "water.geojson").c_str(), GDAL_OF_VECTOR));
+    std::unique_ptr<GDALDataset> b(
+        GDALDataset::Open((kDemo / "buildings.geojson").c_str(), GDAL_OF_VECTOR));
+    std::unique_ptr<GDALDataset> w(
+        GDALDataset::Open((kDemo / "water.geojson").c_str(), GDAL_OF_VECTOR));
     ASSERT_TRUE(b && w);
     OGRPoint building;
     b->GetLayer(0)->GetFeature(0)->GetGeometryRef()->Centroid(&building);
@@ -308,13 +313,15 @@ TEST(PlannerDemo, BlockedAndUnreachablePosesExitThreeWithTheReason) {
     char at[64];
 
     std::snprintf(at, sizeof at, "%.7f,%.7f", building.getX(), building.getY());
-    Cli r = run_plan(demo_map_args() + " --start " + at + " --goal " + ok_pose, dir.path().string());
+    Cli r =
+        run_plan(demo_map_args() + " --start " + at + " --goal " + ok_pose, dir.path().string());
     EXPECT_EQ(r.exit_code, 3) << r.err;
     EXPECT_NE(r.err.find("start ("), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("is inside a building"), std::string::npos) << r.err;
 
     std::snprintf(at, sizeof at, "%.7f,%.7f", island.getX(), island.getY());
-    r = run_plan(demo_map_args() + " --start " + ok_pose + " --goal " + at + " --json", dir.path().string());
+    r = run_plan(demo_map_args() + " --start " + ok_pose + " --goal " + at + " --json",
+                 dir.path().string());
     EXPECT_EQ(r.exit_code, 3) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_FALSE(j.at("ok").get<bool>());
@@ -328,7 +335,8 @@ TEST(PlannerDemo, BlockedAndUnreachablePosesExitThreeWithTheReason) {
     EXPECT_NE(r.err.find("water"), std::string::npos) << r.err;
 
     // Bad pose text is bad input (exit 2), not "no route".
-    r = run_plan(demo_map_args() + " --start 20.5 --goal " + std::string(ok_pose), dir.path().string());
+    r = run_plan(demo_map_args() + " --start 20.5 --goal " + std::string(ok_pose),
+                 dir.path().string());
     EXPECT_EQ(r.exit_code, 2) << r.err;
 }
 
@@ -376,26 +384,30 @@ struct SyntheticTrails {
     std::unique_ptr<offroad::trails::TrailNetwork> network;
 
     // 400 x 400 m at 1 m cells; lines given in metres from the top-left corner (x east, y south).
-    explicit SyntheticTrails(const std::vector<std::vector<std::array<double, 2>>>& lines,
-                             const std::vector<std::vector<std::array<double, 2>>>& buildings = {}) {
+    explicit SyntheticTrails(
+        const std::vector<std::vector<std::array<double, 2>>>& lines,
+        const std::vector<std::vector<std::array<double, 2>>>& buildings = {}) {
         offroad::test::RasterSpec spec;
         spec.width = 400;
         spec.height = 400;
         offroad::test::write_geotiff(dir.file("base.tif"), spec);
-        auto w = [](const std::array<double, 2>& p) { return std::array<double, 2>{455000.0 + p[0], 6234000.0 - p[1]}; };
+        auto w = [](const std::array<double, 2>& p) {
+            return std::array<double, 2>{455000.0 + p[0], 6234000.0 - p[1]};
+        };
         std::vector<std::pair<std::string, std::string>> feats;
         for (const auto& l : lines) {
             std::vector<std::array<double, 2>> pts;
             for (const auto& p : l) pts.push_back(w(p));
-            feats.emplace_back(R"({"highway":"track"})",
-                               "{\"type\":\"LineString\",\"coordinates\":" + offroad::test::coords(pts) + "}");
+            feats.emplace_back(
+                R"({"highway":"track"})",
+                "{\"type\":\"LineString\",\"coordinates\":" + offroad::test::coords(pts) + "}");
         }
         for (const auto& b : buildings) {
             std::vector<std::array<double, 2>> pts;
             for (const auto& p : b) pts.push_back(w(p));
             pts.push_back(pts.front());
-            feats.emplace_back(R"({"building":"yes"})",
-                               "{\"type\":\"Polygon\",\"coordinates\":[" + offroad::test::coords(pts) + "]}");
+            feats.emplace_back(R"({"building":"yes"})", "{\"type\":\"Polygon\",\"coordinates\":[" +
+                                                            offroad::test::coords(pts) + "]}");
         }
         offroad::test::write_text(dir.file("f.geojson"), offroad::test::feature_collection(feats));
         raster = std::make_unique<offroad::geo::GeoRaster>(dir.file("base.tif"));
@@ -488,7 +500,8 @@ TEST(TrailRouting, WavefrontAgreesWithGraphWithinTheDownsamplingError) {
     offroad::map::MapBuilder b(raster, std::nullopt);
     offroad::common::Diagnostics d;
     for (const char* f : {"trails", "roads", "rivers", "water", "buildings", "trees"})
-        b.add_layer({(kDemo / (std::string(f) + ".geojson")).string(), std::nullopt, std::nullopt}, d);
+        b.add_layer({(kDemo / (std::string(f) + ".geojson")).string(), std::nullopt, std::nullopt},
+                    d);
     b.build();
     const auto grid = offroad::search::OccupancyGrid::from_map(b.map(), 1.2);
     const offroad::trails::TrailNetwork net(b, grid);
@@ -541,20 +554,63 @@ TEST(Planner, CancelDuringPrepareThenPlanAgain) {
     const auto& g = t.builder->frame().grid();
     offroad::planner::PlannerParams p;
     p.use_trails = false;
+    p.drivable = false;  // the global route: this test is about the cancel
     const offroad::planner::Pose a{g.grid_to_planning(10.5, 10.5), std::nullopt};
     const offroad::planner::Pose b{g.grid_to_planning(390.5, 390.5), std::nullopt};
     const std::atomic<bool> cancel{true};
     std::vector<std::string> stages;
-    const auto r1 = planner.plan(a, b, p, &cancel, [&](std::string_view s) { stages.emplace_back(s); });
+    const auto r1 =
+        planner.plan(a, b, p, &cancel, [&](std::string_view s) { stages.emplace_back(s); });
     EXPECT_EQ(r1.status, offroad::planner::PlanStatus::cancelled) << r1.error;
     ASSERT_FALSE(stages.empty());
     EXPECT_EQ(stages.front(), "prepare");
     EXPECT_THROW(planner.prepare(p, nullptr, &cancel), offroad::common::Cancelled);
     stages.clear();
-    const auto r2 = planner.plan(a, b, p, nullptr, [&](std::string_view s) { stages.emplace_back(s); });
+    const auto r2 =
+        planner.plan(a, b, p, nullptr, [&](std::string_view s) { stages.emplace_back(s); });
     ASSERT_TRUE(r2.ok()) << r2.error;
     EXPECT_GT(r2.route.length_m(), 0.0);
     EXPECT_NE(std::find(stages.begin(), stages.end(), "direct"), stages.end());
+}
+
+// The names a plan reports are the planner's own (stages.hpp): every progress stage is a
+// PlanStage, prepare first; every times key a TimeKey (the ground rule's one-off builds with
+// "ground_"), never "prepare", always "total".
+TEST(Planner, ReportsOnlyNamedStagesAndTimeKeys) {
+    SyntheticTrails t({{{20, 200}, {380, 200}}});
+    offroad::planner::Planner planner(*t.builder);
+    const auto& g = t.builder->frame().grid();
+    for (const bool drivable : {false, true}) {
+        offroad::planner::PlannerParams p;
+        p.drivable = drivable;
+        std::vector<std::string> stages;
+        const auto r = planner.plan({g.grid_to_planning(100.5, 150.5), 90.0},
+                                    {g.grid_to_planning(300.5, 250.5), 90.0}, p, nullptr,
+                                    [&](std::string_view s) { stages.emplace_back(s); });
+        ASSERT_TRUE(r.ok()) << r.error;
+        ASSERT_FALSE(stages.empty());
+        EXPECT_EQ(stages.front(), to_string(offroad::planner::PlanStage::prepare));
+        for (const auto& s : stages)
+            EXPECT_TRUE(offroad::planner::parse_plan_stage(s).has_value()) << s;
+        const bool drove =
+            std::find(stages.begin(), stages.end(),
+                      to_string(offroad::planner::PlanStage::drivable)) != stages.end();
+        EXPECT_EQ(drove, drivable);
+        std::set<std::string> keys;
+        for (int i = 0; i < offroad::planner::kTimeKeyCount; ++i) {
+            const auto k = static_cast<offroad::planner::TimeKey>(i);
+            keys.insert(offroad::planner::time_key(k));
+            if (offroad::planner::is_one_off(k)) keys.insert(offroad::planner::time_key(k, true));
+        }
+        bool total = false;
+        for (const auto& [key, s] : r.times.stages()) {
+            EXPECT_TRUE(keys.contains(key)) << key;
+            EXPECT_NE(key, "prepare");
+            EXPECT_GE(s, 0.0) << key;
+            total = total || key == "total";
+        }
+        EXPECT_TRUE(total);
+    }
 }
 
 }  // namespace
@@ -571,6 +627,7 @@ TEST(Planner, ComfortClearanceKeepsRoutesOffObstacles) {
     const offroad::planner::Pose b{g.grid_to_planning(300.5, 250.5), std::nullopt};
     offroad::planner::PlannerParams p;
     p.use_trails = false;
+    p.drivable = false;  // the global route's berth and length
     p.comfort_clearance_m = 0.0;
     const auto hug = planner.plan(a, b, p);
     ASSERT_TRUE(hug.ok()) << hug.error;
@@ -580,9 +637,11 @@ TEST(Planner, ComfortClearanceKeepsRoutesOffObstacles) {
     // (1 m cells: distances are cell-centre distances, 1, 1.41, 2, 2.24, ...)
     EXPECT_GE(comfy.metrics.mod_m, 2.2);
     EXPECT_LT(hug.metrics.mod_m, comfy.metrics.mod_m);
-    std::printf("comfort: MOD %.2f m, length %.1f m; without: MOD %.2f m, length %.1f m; grid optimum %.1f m\n",
-                comfy.metrics.mod_m, comfy.route.length_m(), hug.metrics.mod_m, hug.route.length_m(),
-                comfy.grid_length_m);
+    std::printf(
+        "comfort: MOD %.2f m, length %.1f m; without: MOD %.2f m, length %.1f m; grid optimum %.1f "
+        "m\n",
+        comfy.metrics.mod_m, comfy.route.length_m(), hug.metrics.mod_m, hug.route.length_m(),
+        comfy.grid_length_m);
     // Both report the same 8-connected optimum at the required clearance; the comfort route is
     // at most the allowed 10 % longer than it.
     EXPECT_NEAR(hug.grid_length_m, comfy.grid_length_m, 1e-9);
@@ -604,6 +663,7 @@ TEST(Planner, ComfortClearanceFallsBackInNarrowGaps) {
     const offroad::planner::Pose b{g.grid_to_planning(300.5, 200.5), std::nullopt};
     offroad::planner::PlannerParams p;
     p.use_trails = false;
+    p.drivable = false;           // the global route through the gap
     p.comfort_clearance_m = 3.2;  // more than the gap allows
     const auto r = planner.plan(a, b, p);
     ASSERT_TRUE(r.ok()) << r.error;
@@ -617,11 +677,13 @@ TEST(Planner, ComfortClearanceFallsBackInNarrowGaps) {
     // 2.9 m: measured centre to centre row 200 is 3 cells from both blocked rows, but its points
     // are only 2.05..3.05 m from the lower building: the first try fails the ground check, and
     // the ground rule's grid has no row at all (2 cells between squares on one side). On the
-    // ground 2.9 m would fit (3.0 m at the gap's middle): the message says the grid cannot prove it.
+    // ground 2.9 m would fit (3.0 m at the gap's middle): the message says the grid cannot prove
+    // it.
     p.clearance_m = 2.9;
     const auto tight = planner.plan(a, b, p);
     EXPECT_EQ(tight.status, offroad::planner::PlanStatus::unreachable) << tight.error;
-    EXPECT_NE(tight.error.find("the only connections pass gaps the grid cannot prove wide enough"), std::string::npos)
+    EXPECT_NE(tight.error.find("the only connections pass gaps the grid cannot prove wide enough"),
+              std::string::npos)
         << tight.error;
     // 2.0 m: the first try's route through the gap keeps it on the ground and is kept as it is.
     p.clearance_m = 2.0;
@@ -676,7 +738,8 @@ TEST(PlannerProperty, RandomMapsDrivableRoutesMeetTheGuarantees) {
             return best;
         };
         const auto grid = offroad::search::OccupancyGrid::from_map(t.builder->map(), clearance);
-        const auto pairs = offroad::planner::sample_pairs(grid, spec, 5, 150.0, 100 + map_index, rho);
+        const auto pairs =
+            offroad::planner::sample_pairs(grid, spec, 5, 150.0, 100 + map_index, rho);
         ASSERT_EQ(pairs.size(), 5u);
         for (const auto& pr : pairs) {
             for (const bool trails : {true, false}) {
@@ -685,12 +748,14 @@ TEST(PlannerProperty, RandomMapsDrivableRoutesMeetTheGuarantees) {
                 p.use_trails = trails;
                 p.drivable = true;
                 ++tried;
-                const auto r = planner.plan({pr.start_m, pr.start_bearing_deg}, {pr.goal_m, pr.goal_bearing_deg}, p);
+                const auto r = planner.plan({pr.start_m, pr.start_bearing_deg},
+                                            {pr.goal_m, pr.goal_bearing_deg}, p);
                 if (!r.ok()) continue;
                 ++found;
                 const auto pts = r.route.polyline_m();
                 ASSERT_GE(pts.size(), 2u);
-                EXPECT_LT(std::hypot(pts.front().x - pr.start_m.x, pts.front().y - pr.start_m.y), 1e-6);
+                EXPECT_LT(std::hypot(pts.front().x - pr.start_m.x, pts.front().y - pr.start_m.y),
+                          1e-6);
                 EXPECT_LT(std::hypot(pts.back().x - pr.goal_m.x, pts.back().y - pr.goal_m.y), 1e-6);
                 const auto dense = offroad::route::resample(pts, 0.25);
                 double mod = 1e9;
@@ -704,14 +769,17 @@ TEST(PlannerProperty, RandomMapsDrivableRoutesMeetTheGuarantees) {
                 for (std::size_t i = 1; i + 1 < one.size(); ++i) {
                     const double a0 = std::atan2(one[i].y - one[i - 1].y, one[i].x - one[i - 1].x);
                     const double a1 = std::atan2(one[i + 1].y - one[i].y, one[i + 1].x - one[i].x);
-                    const double len = 0.5 * (std::hypot(one[i].x - one[i - 1].x, one[i].y - one[i - 1].y) +
-                                              std::hypot(one[i + 1].x - one[i].x, one[i + 1].y - one[i].y));
+                    const double len =
+                        0.5 * (std::hypot(one[i].x - one[i - 1].x, one[i].y - one[i - 1].y) +
+                               std::hypot(one[i + 1].x - one[i].x, one[i + 1].y - one[i].y));
                     kmax = std::max(kmax, std::abs(std::remainder(a1 - a0, 2 * M_PI)) / len);
                 }
                 EXPECT_LE(kmax, 1.15 / rho) << "map " << map_index;
                 // Bearings (planning frame = UTM here: convergence ignored, < 0.5 degrees).
                 const auto [h_start, h_goal] = offroad::test::end_headings_rad(pts);
-                const auto bearing = [](double h) { return std::fmod(90.0 - h * 180.0 / M_PI + 720.0, 360.0); };
+                const auto bearing = [](double h) {
+                    return std::fmod(90.0 - h * 180.0 / M_PI + 720.0, 360.0);
+                };
                 const auto diff = [](double x, double y) {
                     const double d = std::fmod(std::fabs(x - y), 360.0);
                     return d > 180.0 ? 360.0 - d : d;
@@ -722,7 +790,7 @@ TEST(PlannerProperty, RandomMapsDrivableRoutesMeetTheGuarantees) {
         }
     }
     std::printf("random maps: %d of %d drivable routes found\n", found, tried);
-    EXPECT_GE(found, tried * 8 / 10);
+    EXPECT_EQ(found, tried);  // measured: every one (60 of 60)
 }
 
 }  // namespace

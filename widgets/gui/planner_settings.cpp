@@ -7,6 +7,10 @@
 
 namespace offroad::gui {
 
+const planner::PlannerParams& appDefaults() {
+    return planner::app_default_params();
+}
+
 kinematics::Vehicle PlannerSettings::vehicle() const {
     kinematics::Vehicle v;
     v.model = model;
@@ -24,7 +28,7 @@ double PlannerSettings::clearance_m() const {
 }
 
 planner::PlannerParams PlannerSettings::toParams() const {
-    planner::PlannerParams p;
+    planner::PlannerParams p = appDefaults();  // what the settings below do not hold
     p.clearance_m = clearance_m();
     p.comfort_clearance_m = comfort_clearance_m;
     p.comfort_detour = comfort_detour_pct / 100.0;
@@ -51,11 +55,14 @@ QString PlannerSettings::validate() const {
     if (!(margin_m >= 0.0)) return QObject::tr("Margin must be zero or more metres");
     if (clearance_override_m && !(*clearance_override_m >= 0.0))
         return QObject::tr("Clearance must be zero or more metres");
-    if (!(comfort_clearance_m >= 0.0)) return QObject::tr("Comfort clearance must be zero or more metres");
-    if (!(comfort_detour_pct >= 0.0)) return QObject::tr("Comfort detour must be zero or more per cent");
+    if (!(comfort_clearance_m >= 0.0))
+        return QObject::tr("Comfort clearance must be zero or more metres");
+    if (!(comfort_detour_pct >= 0.0))
+        return QObject::tr("Comfort detour must be zero or more per cent");
     if (!(offroad_cost_factor >= 1.0)) return QObject::tr("Off-road cost must be 1 or more");
     if (!(time_limit_s > 0.0)) return QObject::tr("Time limit must be positive seconds");
-    if (cell_size_m && !(*cell_size_m > 0.0)) return QObject::tr("Cell size must be positive metres");
+    if (cell_size_m && !(*cell_size_m > 0.0))
+        return QObject::tr("Cell size must be positive metres");
     if (!(w_obstacle >= 0.0 && w_curvature >= 0.0 && w_smooth >= 0.0))
         return QObject::tr("Smoothing weights must be zero or more");
     return {};
@@ -63,9 +70,12 @@ QString PlannerSettings::validate() const {
 
 QString toString(kinematics::VehicleModel m) {
     switch (m) {
-        case kinematics::VehicleModel::bicycle: return QStringLiteral("bicycle");
-        case kinematics::VehicleModel::differential: return QStringLiteral("diff");
-        case kinematics::VehicleModel::skid: return QStringLiteral("skid");
+        case kinematics::VehicleModel::bicycle:
+            return QStringLiteral("bicycle");
+        case kinematics::VehicleModel::differential:
+            return QStringLiteral("diff");
+        case kinematics::VehicleModel::skid:
+            return QStringLiteral("skid");
     }
     return QStringLiteral("bicycle");
 }
@@ -123,7 +133,7 @@ PlannerSettings PlannerSettings::load(const QSettings& s) {
                          ? trails::TrailMethod::wavefront
                          : trails::TrailMethod::graph;
     p.search = s.value(g + "search", "jps").toString() == "astar" ? planner::SearchMethod::astar
-                                                                 : planner::SearchMethod::jps;
+                                                                  : planner::SearchMethod::jps;
     p.offroad_cost_factor = num("offroad_cost", p.offroad_cost_factor);
     p.time_limit_s = num("time_limit_s", p.time_limit_s);
     const double cs = num("cell_size_m", 0.0);

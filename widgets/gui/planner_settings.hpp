@@ -7,36 +7,42 @@
 #include <QString>
 
 #include "offroad/kinematics/vehicle.hpp"
+#include "offroad/planner/defaults.hpp"
 #include "offroad/planner/planner.hpp"
 
 class QSettings;
 
 namespace offroad::gui {
 
+/// The app's defaults: planner::app_default_params() (the library's defaults with the app's one
+/// deliberate difference, said there), in the units below.
+const planner::PlannerParams& appDefaults();
+
 struct PlannerSettings {
-    kinematics::VehicleModel model = kinematics::VehicleModel::bicycle;
-    double wheelbase_m = 2.5;
-    double max_steer_deg = 30.0;
-    double min_radius_m = 0.0;  ///< diff/skid only
-    double width_m = 1.8;
-    double margin_m = 0.3;
-    bool reverse = false;
+    kinematics::VehicleModel model = appDefaults().drivable_params.vehicle.model;
+    double wheelbase_m = appDefaults().drivable_params.vehicle.wheelbase_m;
+    double max_steer_deg = planner::steer_deg(appDefaults().drivable_params.vehicle.max_steer_rad);
+    double min_radius_m = appDefaults().drivable_params.vehicle.min_radius_m;  ///< diff/skid only
+    double width_m = appDefaults().drivable_params.vehicle.width_m;
+    double margin_m = appDefaults().drivable_params.vehicle.margin_m;
+    bool reverse = appDefaults().drivable_params.vehicle.reverse;
     std::optional<double> clearance_override_m;  ///< nullopt: width/2 + margin
     /// Preferred distance from obstacles where it costs at most comfort_detour_pct more length;
     /// 0 or <= the clearance: off (--comfort-clearance).
-    double comfort_clearance_m = 2.0;
-    double comfort_detour_pct = 10.0;  ///< length the comfort clearance may add, % (--comfort-detour / 100)
-    bool use_trails = true;
-    trails::TrailMethod trail_method = trails::TrailMethod::graph;
-    planner::SearchMethod search = planner::SearchMethod::jps;
-    double offroad_cost_factor = 1.5;
-    double time_limit_s = 10.0;
+    double comfort_clearance_m = appDefaults().comfort_clearance_m;
+    /// Length the comfort clearance may add, % (--comfort-detour x 100)
+    double comfort_detour_pct = appDefaults().comfort_detour * 100.0;
+    bool use_trails = appDefaults().use_trails;
+    trails::TrailMethod trail_method = appDefaults().trail_method;
+    planner::SearchMethod search = appDefaults().search;
+    double offroad_cost_factor = appDefaults().offroad_cost_factor;
+    double time_limit_s = appDefaults().time_limit_s;
     std::optional<double> cell_size_m;  ///< nullopt: planner::choose_cell_size for the clearance
-    bool drivable = true;               ///< Hybrid A* and smoothing (the GUI's default)
-    bool smooth = true;
-    double w_obstacle = 0.3;
-    double w_curvature = 0.4;
-    double w_smooth = 0.3;
+    bool drivable = appDefaults().drivable;  ///< the drivable stage (Hybrid A*, fillets)
+    bool smooth = appDefaults().drivable_params.smooth;  ///< smoothing between the Hybrid A* pieces
+    double w_obstacle = appDefaults().drivable_params.smoother.w_obstacle;
+    double w_curvature = appDefaults().drivable_params.smoother.w_curvature;
+    double w_smooth = appDefaults().drivable_params.smoother.w_smooth;
 
     kinematics::Vehicle vehicle() const;
     double clearance_m() const;

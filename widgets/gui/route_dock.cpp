@@ -20,20 +20,26 @@
 #include "gui/commands.hpp"
 #include "gui/scene_geo.hpp"
 #include "gui/scene_overlay.hpp"
+#include "offroad/planner/stages.hpp"
 
 namespace offroad::gui {
 
 namespace {
 
-const char* const kStages[] = {"prepare", "snap", "legs", "trail_routing", "direct", "drivable"};
-constexpr int kStageCount = 6;
+// The progress bar counts the stages of one try (planner::PlanStage prepare .. drivable); a
+// second try's ground_replan and its stages show as the last.
+constexpr int kStageCount = planner::kTryStageCount;
 
 QString kindLabel(route::SegmentKind k) {
     switch (k) {
-        case route::SegmentKind::trail: return QObject::tr("Trail");
-        case route::SegmentKind::offroad: return QObject::tr("Off-road grid");
-        case route::SegmentKind::hybrid_astar: return QObject::tr("Hybrid A*");
-        case route::SegmentKind::smoothed: return QObject::tr("Smoothed");
+        case route::SegmentKind::trail:
+            return QObject::tr("Trail");
+        case route::SegmentKind::offroad:
+            return QObject::tr("Off-road grid");
+        case route::SegmentKind::hybrid_astar:
+            return QObject::tr("Hybrid A*");
+        case route::SegmentKind::smoothed:
+            return QObject::tr("Smoothed");
     }
     return {};
 }
@@ -123,20 +129,26 @@ RouteDock::RouteDock(Session& session, QWidget* parent) : QWidget(parent), sessi
     refreshPoses();
 }
 
-QString RouteDock::statusText() const { return status_->text(); }
-
-void RouteDock::showError(const QString& message) {
-    status_->setText(QStringLiteral("<span style='color:#c00000'>%1</span>").arg(message.toHtmlEscaped()));
+QString RouteDock::statusText() const {
+    return status_->text();
 }
 
-void RouteDock::showStatus(const QString& message) { status_->setText(message); }
+void RouteDock::showError(const QString& message) {
+    status_->setText(
+        QStringLiteral("<span style='color:#c00000'>%1</span>").arg(message.toHtmlEscaped()));
+}
+
+void RouteDock::showStatus(const QString& message) {
+    status_->setText(message);
+}
 
 void RouteDock::onProgress(const QString& stage) {
-    int i = 0;
-    for (; i < kStageCount; ++i)
-        if (stage == QLatin1String(kStages[i])) break;
+    const auto known = planner::parse_plan_stage(stage.toStdString());
+    const int i =
+        known && static_cast<int>(*known) < kStageCount ? static_cast<int>(*known) : kStageCount;
     progress_->setValue(std::min(i, kStageCount - 1));
-    progress_->setFormat(tr("%1 (%2 of %3)").arg(stage).arg(std::min(i + 1, kStageCount)).arg(kStageCount));
+    progress_->setFormat(
+        tr("%1 (%2 of %3)").arg(stage).arg(std::min(i + 1, kStageCount)).arg(kStageCount));
 }
 
 QWidget* RouteDock::makePoseEditor(PoseRole role) {
@@ -162,14 +174,17 @@ QWidget* RouteDock::makePoseEditor(PoseRole role) {
     };
     e.lon = make(-180, 180, 7, tr("Longitude, degrees east (WGS 84)"), "Lon");
     e.lat = make(-90, 90, 7, tr("Latitude, degrees north (WGS 84)"), "Lat");
-    e.bearing = make(-1, 360, 1, tr("Compass bearing, degrees clockwise from north; '—' = any heading"), "Bearing");
+    e.bearing =
+        make(-1, 360, 1, tr("Compass bearing, degrees clockwise from north; '—' = any heading"),
+             "Bearing");
     e.bearing->setSpecialValueText(QStringLiteral("—"));
     e.bearing->setSuffix(QStringLiteral("°"));
     e.state = new QLabel;
     e.state->setObjectName(who + "State");
-    e.state->setToolTip(tr("Not placed yet: use the %1 tool (%2) or type a position and press Enter")
-                            .arg(role == PoseRole::start ? tr("Start") : tr("Goal"))
-                            .arg(role == PoseRole::start ? "S" : "G"));
+    e.state->setToolTip(
+        tr("Not placed yet: use the %1 tool (%2) or type a position and press Enter")
+            .arg(role == PoseRole::start ? tr("Start") : tr("Goal"))
+            .arg(role == PoseRole::start ? "S" : "G"));
     h->addWidget(e.state);
     return w;
 }
@@ -202,7 +217,8 @@ void RouteDock::refreshPoses() {
         const QSignalBlocker b1(e.lon), b2(e.lat), b3(e.bearing);
         const auto& pose = session_.pose(role);
         std::optional<geo::XY> ll;
-        if (frame && pose) ll = frame->planning_to_wgs84(pose->position_m.x, pose->position_m.y);
+        if (frame && pose)
+            ll = frame->planning_to_wgs84(pose->position_m.x, pose->position_m.y);
         else if (frame) {  // suggest the map centre until a pose is placed
             const auto& g = frame->grid();
             const auto c = g.grid_to_planning(g.width / 2.0, g.height / 2.0);
@@ -217,7 +233,8 @@ void RouteDock::refreshPoses() {
         e.state->setText(pose ? QString() : tr("<i>not placed</i>"));
         for (auto* f : {e.lon, e.lat, e.bearing}) {
             QPalette pal = f->palette();
-            pal.setColor(QPalette::Text, pose ? palette().color(QPalette::Text) : palette().color(QPalette::PlaceholderText));
+            pal.setColor(QPalette::Text, pose ? palette().color(QPalette::Text)
+                                              : palette().color(QPalette::PlaceholderText));
             f->setPalette(pal);
         }
         e.edited = false;
@@ -246,7 +263,8 @@ void RouteDock::refreshResult() {
         double len = 0.0;
         for (const auto& [kk, m] : by_kind)
             if (kk == kind) len = m;
-        row(kindLabel(kind), o && o->result.ok() ? tr("%1 m").arg(len, 0, 'f', 1) : QStringLiteral("—"),
+        row(kindLabel(kind),
+            o && o->result.ok() ? tr("%1 m").arg(len, 0, 'f', 1) : QStringLiteral("—"),
             swatch(SceneOverlay::segmentColour(kind)));
     }
     if (!o) return;
@@ -268,15 +286,22 @@ void RouteDock::refreshResult() {
                   .arg(over ? tr(", EXCEEDED") : QString())
             : tr("%1 1/m (vehicle turns on the spot)").arg(r.metrics.max_abs_curvature, 0, 'f', 3));
     if (over) figures_->item(figures_->rowCount() - 1, 1)->setForeground(QColor(200, 0, 0));
-    row(tr("Min clearance"), tr("%1 m (required %2 m)").arg(r.metrics.mod_m, 0, 'f', 2).arg(o->settings.clearance_m(), 0, 'f', 2));
+    row(tr("Min clearance"), tr("%1 m (required %2 m)")
+                                 .arg(r.metrics.mod_m, 0, 'f', 2)
+                                 .arg(o->settings.clearance_m(), 0, 'f', 2));
     row(tr("CSD"), tr("%1 1/m").arg(r.metrics.csd, 0, 'f', 4));
     if (o->settings.reverse) row(tr("Stops to reverse"), QString::number(r.metrics.cusps));
     if (o->settings.drivable)
-        row(tr("Hybrid A* pieces"), tr("%1 of %2 solved, %3 fillets").arg(r.drivable.hybrid_pieces).arg(r.drivable.pieces).arg(r.drivable.fillets));
+        row(tr("Hybrid A* pieces"), tr("%1 of %2 solved, %3 fillets")
+                                        .arg(r.drivable.hybrid_pieces)
+                                        .arg(r.drivable.pieces)
+                                        .arg(r.drivable.fillets));
     for (const auto& [stage, s] : r.times.stages())
         row(tr("Time %1").arg(QString::fromStdString(stage)), tr("%1 s").arg(s, 0, 'f', 3));
     row(tr("Wall time"), tr("%1 s").arg(o->wall_s, 0, 'f', 3));
-    status_->setText(tr("Route %1 m, %2 segments").arg(r.route.length_m(), 0, 'f', 1).arg(r.route.segments.size()));
+    status_->setText(tr("Route %1 m, %2 segments")
+                         .arg(r.route.length_m(), 0, 'f', 1)
+                         .arg(r.route.segments.size()));
 }
 
 }  // namespace offroad::gui

@@ -1,7 +1,8 @@
 #pragma once
-// Planner: the global route from a start to a goal pose on a built map — snapping to the trail
-// network (Algorithm 1), trail routing (wavefront or graph), off-trail legs by JPS or A*, or a
-// purely off-road route — returned as a route::Route with stage timings.
+// Planner: the route from a start to a goal pose on a built map — snapping to the trail network
+// (Algorithm 1), trail routing (wavefront or graph), off-trail legs by JPS or A* (LegSearcher), or
+// a purely off-road route, made drivable for the vehicle (the drivable stage) — returned as a
+// route::Route with stage timings (stages.hpp names them; defaults.hpp gives the defaults).
 
 #include <atomic>
 #include <cstdint>
@@ -29,35 +30,43 @@ namespace offroad::planner {
 
 enum class SearchMethod { jps, astar };
 
-/// Everything that shapes a plan. Defaults in brackets.
+/// Everything that shapes a plan. Defaults in brackets: these initialisers are the defaults of
+/// the library, the CLI and the app (defaults.hpp; the app's one difference is said there).
 struct PlannerParams {
-    double clearance_m = 1.2;   ///< [1.2] required distance from any blocked cell (half width + margin)
+    /// [1.2: the default vehicle's width/2 + margin] required distance from any blocked cell
+    double clearance_m = kinematics::Vehicle{}.clearance_m();
     /// [2.0] preferred clearance, metres: every off-road search is repeated on a grid with this
     /// clearance (ends joined by the shortest escape from the obstacle's vicinity), and that path
     /// is taken when it is at most comfort_detour longer. Keeps routes off obstacles where there
     /// is room, so corners can be rounded and smoothing has space. <= clearance_m: off.
     double comfort_clearance_m = 2.0;
-    double comfort_detour = 0.1;  ///< [0.1] accepted relative extra length of the comfort path (0..0.5)
-    bool use_trails = true;     ///< [true] false: purely off-road (the paper's "without road network")
-    SearchMethod search = SearchMethod::jps;                   ///< [jps] for the off-road legs
+    double comfort_detour =
+        0.1;                 ///< [0.1] accepted relative extra length of the comfort path (0..0.5)
+    bool use_trails = true;  ///< [true] false: purely off-road (the paper's "without road network")
+    SearchMethod search = SearchMethod::jps;                        ///< [jps] for the off-road legs
     trails::TrailMethod trail_method = trails::TrailMethod::graph;  ///< [graph]
     int wavefront_downsample = 8;  ///< [8] d_f of the wavefront method
     /// [1.5] cost of one metre off-road relative to one metre on the network (1..5): the route
     /// minimises trail metres + factor x off-road metres, so trails are followed where that
     /// helps. 1 = plain shortest length (the paper's choice of candidate pair).
     double offroad_cost_factor = 1.5;
-    bool compare_direct = true;    ///< [true] also consider the purely off-road route by cost
-    double time_limit_s = 10.0;    ///< [10] per query
-    bool shortcut_legs = true;     ///< [true] string-pull off-road legs into any-angle polylines
+    bool compare_direct = true;  ///< [true] also consider the purely off-road route by cost
+    /// [10] seconds for the searches and the drivable stage of one query, shared as Planner::plan
+    /// describes (the preparation of the grids and networks is not counted).
+    double time_limit_s = 10.0;
+    bool shortcut_legs = true;  ///< [true] string-pull off-road legs into any-angle polylines
     /// [4] passes of tighten_path after string pulling (towards the taut string; 0 = greedy
     /// string pulling only). 0..8: each pass costs about one more line-of-sight test per vertex.
     int tighten_passes = 4;
     trails::NetworkParams network;
     trails::SnapParams snap;
-    /// [false] make the route kinematically feasible (corners, Hybrid A*, fillets). Work in
-    /// progress: not yet solid enough to be the default (see docs/ARCHITECTURE.md).
-    bool drivable = false;
-    DrivableParams drivable_params;  ///< vehicle, Hybrid A*, smoother
+    /// [true] make the route kinematically feasible for drivable_params.vehicle (the drivable
+    /// stage: corner detection, Hybrid A* on map slices, fillets, optional smoothing); false: the
+    /// global route as it is (offroad-plan --global-only).
+    bool drivable = true;
+    /// vehicle, Hybrid A*, smoother. Planner::plan overrides its clearance_m (with clearance_m),
+    /// time_limit_s (what is left of the query's), hybrid.cancel, comfort_grid and local_rule.
+    DrivableParams drivable_params;
 };
 
 /// A pose in planning coordinates; the bearing is carried along for the export.
@@ -73,17 +82,20 @@ struct PlanResult {
     PlanStatus status = PlanStatus::unreachable;
     std::string error;  ///< one line, when not ok
     route::Route route;
-    common::StageTimes times;  ///< query stages; "prepare" when derived structures were (re)built
+    /// Seconds per TimeKey (stages.hpp lists the keys: the one-off builds of the derived
+    /// structures when this query built them — there is no "prepare" key —, the try's stages,
+    /// ground_check, first_try after a second try, and total).
+    common::StageTimes times;
     std::size_t expanded = 0;  ///< search expansions, all searches together
     bool used_trails = false;
     double grid_length_m = 0.0;  ///< 8-connected optimum of the direct start-goal search (when run)
     std::vector<geo::XY> start_candidates;  ///< Algorithm 1 output, grid coordinates
     std::vector<geo::XY> goal_candidates;
-    DrivableStats drivable;         ///< what the drivable stage did (when run)
+    DrivableStats drivable;  ///< what the drivable stage did (when run)
     /// The first try (centre-to-centre grids) came closer than the clearance on the ground, so the
     /// query was planned again with the ground rule in every stage.
     bool ground_replanned = false;
-    route::RouteMetrics metrics;    ///< CSD, MOD, max |curvature| of the final route
+    route::RouteMetrics metrics;  ///< CSD, MOD, max |curvature| of the final route
 
     bool ok() const { return status == PlanStatus::ok; }
 };
@@ -102,15 +114,36 @@ std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& res
 /// the ground rule (collision/ground_rule.hpp) in every stage, whose routes keep it by
 /// construction. Either way the route keeps the clearance within collision::kSampleTolerance_m
 /// of the true obstacle geometry. Not thread-safe: one Planner per thread.
+///
+/// One try is its list of stages: the ends (a blocked start or goal ends it), the route via
+/// trails (snap, legs, trail_routing; with use_trails and a usable network), the direct route
+/// (purely off-road; when there is no trail route, without trails, or when compare_direct and it
+/// may be cheaper), then the drivable stage on the cheaper of the two.
+///
+/// How params.time_limit_s is shared (wall-clock seconds):
+/// - prepare (clearance grids, networks, wavefront raster) is not limited: only cancel stops it;
+/// - the first try's clock starts after prepare, with the whole time_limit_s: every off-road
+///   search (JPS/A*, the comfort search too) gets what is left of it when it starts; snapping,
+///   trail routing and string pulling are not limited;
+/// - the drivable stage gets what is left when it starts (DrivableParams::time_limit_s, whose own
+///   default is replaced): a trail route half of it (the rest is for its fallback, the direct
+///   route), the direct route all of it; the fallback gets all that is then left. Within it,
+///   every Hybrid A* search is also capped by the drivable stage's per-search cap, and the
+///   smoothing and assembly are not limited;
+/// - the ground check is not limited; a second try gets time_limit_s less everything since plan
+///   began (prepare, the first try and its check), on a clock started after its own preparation
+///   (the ground rule's comfort grid and networks, not limited), shared as in the first try.
+/// So a query's wall time can exceed time_limit_s by the unlimited parts; a search that runs out
+/// of time makes the plan fail with PlanStatus::time_limit when no route was found.
 class Planner {
-public:
+  public:
     explicit Planner(const map::MapBuilder& builder);
     ~Planner();
     Planner(const Planner&) = delete;
     Planner& operator=(const Planner&) = delete;
 
-    /// Called from the planning thread as each stage begins: "prepare", "snap", "legs",
-    /// "trail_routing", "direct", "drivable", and "ground_replan" before the second try.
+    /// Called from the planning thread as each stage begins, with to_string(PlanStage): prepare,
+    /// the try's stages, and ground_replan before the second try (stages.hpp).
     using ProgressFn = std::function<void(std::string_view stage)>;
 
     /// Plans one route. cancel: polled by every search (a set flag ends the plan with
@@ -126,15 +159,16 @@ public:
     /// Bytes of the cached structures (clearance grid, network, wavefront raster, workspace).
     std::size_t memory_bytes() const;
 
-private:
+  private:
     struct Cache;
     void prepare_cache(Cache& c, const PlannerParams& params, common::StageTimes* times,
                        const std::atomic<bool>* cancel, bool grid_only);
-    /// One plan on one cache's grids; retry: the ground rule's second try (its failures say that
-    /// the grid cannot prove what the first try found).
+    /// One try on one cache's grids, time_limit_s from its start; retry: the ground rule's second
+    /// try (it prepares the cache first; its failures say that the grid cannot prove what the
+    /// first try found).
     PlanResult plan_with(Cache& c, const Pose& start, const Pose& goal, const PlannerParams& params,
-                         double time_limit_s, const std::atomic<bool>* cancel, const ProgressFn& progress,
-                         bool retry);
+                         double time_limit_s, const std::atomic<bool>* cancel,
+                         const ProgressFn& progress, bool retry);
     const map::MapBuilder& builder_;
     std::unique_ptr<Cache> first_;   ///< centre-to-centre grids: the first try
     std::unique_ptr<Cache> ground_;  ///< the ground rule's grids: every route's check, the retry

@@ -1,0 +1,100 @@
+#pragma once
+// LegSearcher: the search of one off-road leg on the planner's grids — the shortest 8-connected
+// path at the required clearance (JPS or A*), the comfort path when it costs at most
+// comfort_detour more — and its polyline, string-pulled and tightened. Also SearchBudget, the
+// time one try's searches share, and the cell-path helpers the legs are built from.
+
+#include <atomic>
+#include <cstddef>
+#include <vector>
+
+#include "offroad/common/stats.hpp"
+#include "offroad/geo/frame.hpp"
+#include "offroad/planner/planner.hpp"
+#include "offroad/search/grid_search.hpp"
+#include "offroad/search/occupancy.hpp"
+
+namespace offroad::planner {
+
+/// The time one try's searches share: every search gets what is left of deadline_s on clock
+/// (never less than zero) and the cancel flag. Not owned.
+struct SearchBudget {
+    const common::Stopwatch* clock = nullptr;
+    double deadline_s = 0.0;
+    const std::atomic<bool>* cancel = nullptr;
+
+    /// Seconds left: max(0, deadline_s - clock's elapsed time).
+    double left_s() const;
+    search::SearchLimits limits() const;
+};
+
+/// An off-road search result and whether its path keeps the comfort clearance.
+struct Leg {
+    search::SearchResult r;
+    bool comfort = false;
+    double optimum_cells = 0.0;  ///< length of the shortest path at the required clearance
+    std::vector<search::Cell>
+        plain_path;  ///< when comfort: the shortest path at the required clearance
+
+    bool found() const { return r.status == search::SearchStatus::found; }
+};
+
+/// Searches off-road legs on one try's grids with the parameters' search method, comfort
+/// clearance and string pulling. The grids, the workspace and the budget's clock must outlive it.
+class LegSearcher {
+  public:
+    /// grid: at params.clearance_m; comfort: at params.comfort_clearance_m, or nullptr (off);
+    /// cell_size_m: their cells' side. Throws std::invalid_argument when the grids differ in size,
+    /// the cell size is not positive or the budget has no clock.
+    LegSearcher(const search::OccupancyGrid& grid, const search::OccupancyGrid* comfort,
+                double cell_size_m, search::SearchWorkspace& workspace, const PlannerParams& params,
+                SearchBudget budget);
+
+    /// The shortest path from a to b on the grid; then, with a comfort grid, a path at the comfort
+    /// clearance (escaping from a's and b's obstacle vicinity on the grid), taken when it is at
+    /// most comfort_detour longer in cells.
+    Leg search(const search::Cell& a, const search::Cell& b);
+    /// The leg as a polyline from exactly `from` to exactly `to` (grid coordinates, inside the
+    /// path's first and last cells): its turning points, string-pulled and tightened when
+    /// shortcut_legs. A comfort leg is pulled on the comfort grid and kept when, as a polyline,
+    /// it is at most comfort_detour longer than the plain path's.
+    std::vector<geo::XY> polyline(const Leg& leg, const geo::XY& from, const geo::XY& to) const;
+    /// Expansions of every search so far.
+    std::size_t expanded() const { return expanded_; }
+    /// Cells an escape from an end to the comfort grid may go (0 without a comfort grid).
+    int escape_radius() const { return escape_radius_; }
+
+  private:
+    search::SearchResult run(const search::OccupancyGrid& g, const search::Cell& a,
+                             const search::Cell& b, const search::SearchLimits& l);
+    std::vector<geo::XY> pull(const std::vector<search::Cell>& path, const search::OccupancyGrid& g,
+                              const geo::XY& from, const geo::XY& to) const;
+
+    const search::OccupancyGrid& grid_;
+    const search::OccupancyGrid* comfort_;
+    search::SearchWorkspace& workspace_;
+    SearchMethod method_;
+    double comfort_detour_;
+    bool shortcut_;
+    int tighten_passes_;
+    SearchBudget budget_;
+    int escape_radius_ = 0;
+    std::size_t expanded_ = 0;
+};
+
+/// The cell containing grid point g.
+search::Cell cell_of(const geo::XY& g);
+/// Octile length of a cell path (1 per straight step, sqrt 2 per diagonal one).
+double path_cells(const std::vector<search::Cell>& path);
+/// Shortest 8-connected path (no corner cutting) in `grid` from `from` to the nearest cell that
+/// is free in `target`, within `radius` cells of it; {from} when it is free there already, empty
+/// when `from` is blocked in `grid` or there is none in reach.
+std::vector<search::Cell> escape_path(const search::OccupancyGrid& grid,
+                                      const search::OccupancyGrid& target, const search::Cell& from,
+                                      int radius);
+/// A cell path as a polyline from exactly `from` (inside the path's first cell) to exactly `to`
+/// (inside its last cell) through the path's turning points (cell centres).
+std::vector<geo::XY> leg_polyline(const std::vector<search::Cell>& path, const geo::XY& from,
+                                  const geo::XY& to);
+
+}  // namespace offroad::planner

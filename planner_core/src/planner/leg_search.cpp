@@ -1,0 +1,199 @@
+#include "offroad/planner/leg_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <queue>
+#include <stdexcept>
+#include <utility>
+
+#include "offroad/planner/shortcut.hpp"
+#include "offroad/route/route.hpp"
+
+namespace offroad::planner {
+
+using geo::XY;
+using search::Cell;
+using search::SearchStatus;
+
+double SearchBudget::left_s() const {
+    return std::max(0.0, deadline_s - clock->elapsed_s());
+}
+
+search::SearchLimits SearchBudget::limits() const {
+    search::SearchLimits l;
+    l.time_limit_s = left_s();
+    l.cancel = cancel;
+    return l;
+}
+
+namespace {
+
+double octile_step(const Cell& a, const Cell& b) {
+    return (a.x != b.x && a.y != b.y) ? std::numbers::sqrt2 : 1.0;
+}
+
+/// Cell path -> polyline of its turning points (cell centres), grid coordinates.
+std::vector<XY> corners(const std::vector<Cell>& path) {
+    std::vector<XY> out;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        if (i > 0 && i + 1 < path.size()) {
+            const int dx0 = path[i].x - path[i - 1].x;
+            const int dy0 = path[i].y - path[i - 1].y;
+            const int dx1 = path[i + 1].x - path[i].x;
+            const int dy1 = path[i + 1].y - path[i].y;
+            if (dx0 == dx1 && dy0 == dy1) continue;
+        }
+        out.push_back({path[i].x + 0.5, path[i].y + 0.5});
+    }
+    return out;
+}
+
+}  // namespace
+
+Cell cell_of(const XY& g) {
+    return {static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))};
+}
+
+double path_cells(const std::vector<Cell>& path) {
+    double len = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i) len += octile_step(path[i - 1], path[i]);
+    return len;
+}
+
+std::vector<Cell> escape_path(const search::OccupancyGrid& grid,
+                              const search::OccupancyGrid& target, const Cell& from, int radius) {
+    if (target.free(from.x, from.y)) return {from};
+    if (grid.blocked(from.x, from.y)) return {};
+    const int side = 2 * radius + 1;
+    const auto idx = [&](int x, int y) {
+        return static_cast<std::size_t>(y - from.y + radius) * side +
+               static_cast<std::size_t>(x - from.x + radius);
+    };
+    std::vector<double> dist(static_cast<std::size_t>(side) * side,
+                             std::numeric_limits<double>::infinity());
+    std::vector<int> parent(dist.size(), -1);
+    using Item = std::pair<double, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    dist[idx(from.x, from.y)] = 0.0;
+    open.push({0.0, idx(from.x, from.y)});
+    while (!open.empty()) {
+        const auto [d, k] = open.top();
+        open.pop();
+        if (d > dist[k]) continue;
+        const int x = from.x - radius + static_cast<int>(k % side);
+        const int y = from.y - radius + static_cast<int>(k / side);
+        if (target.free(x, y)) {
+            std::vector<Cell> out;
+            for (int q = static_cast<int>(k); q >= 0; q = parent[static_cast<std::size_t>(q)])
+                out.push_back({from.x - radius + q % side, from.y - radius + q / side});
+            std::reverse(out.begin(), out.end());
+            return out;
+        }
+        for (int dy = -1; dy <= 1; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+                if (dx == 0 && dy == 0) continue;
+                const int nx = x + dx;
+                const int ny = y + dy;
+                if (std::abs(nx - from.x) > radius || std::abs(ny - from.y) > radius) continue;
+                if (grid.blocked(nx, ny)) continue;
+                if (dx != 0 && dy != 0 && (grid.blocked(x + dx, y) || grid.blocked(x, y + dy)))
+                    continue;
+                const double nd = d + ((dx != 0 && dy != 0) ? std::numbers::sqrt2 : 1.0);
+                const std::size_t nk = idx(nx, ny);
+                if (nd < dist[nk]) {
+                    dist[nk] = nd;
+                    parent[nk] = static_cast<int>(k);
+                    open.push({nd, nk});
+                }
+            }
+        }
+    }
+    return {};
+}
+
+std::vector<XY> leg_polyline(const std::vector<Cell>& path, const XY& from, const XY& to) {
+    std::vector<XY> c = corners(path);
+    std::vector<XY> out{from};
+    for (std::size_t i = 1; i + 1 < c.size(); ++i) out.push_back(c[i]);
+    out.push_back(to);
+    return out;
+}
+
+LegSearcher::LegSearcher(const search::OccupancyGrid& grid, const search::OccupancyGrid* comfort,
+                         double cell_size_m, search::SearchWorkspace& workspace,
+                         const PlannerParams& p, SearchBudget budget)
+    : grid_(grid),
+      comfort_(comfort),
+      workspace_(workspace),
+      method_(p.search),
+      comfort_detour_(p.comfort_detour),
+      shortcut_(p.shortcut_legs),
+      tighten_passes_(p.tighten_passes),
+      budget_(budget) {
+    if (budget.clock == nullptr)
+        throw std::invalid_argument("LegSearcher: the budget has no clock");
+    if (!(cell_size_m > 0.0))
+        throw std::invalid_argument("LegSearcher: cell size must be positive");
+    if (comfort && (comfort->width() != grid.width() || comfort->height() != grid.height()))
+        throw std::invalid_argument("LegSearcher: the comfort grid differs in size from the grid");
+    // An escape may have to cross the band between the two clearances at both ends (twice its
+    // width), plus a few cells for the cells' rounding.
+    if (comfort)
+        escape_radius_ = static_cast<int>(std::ceil(2.0 * (p.comfort_clearance_m - p.clearance_m) /
+                                                    cell_size_m)) +
+                         4;
+}
+
+search::SearchResult LegSearcher::run(const search::OccupancyGrid& g, const Cell& a, const Cell& b,
+                                      const search::SearchLimits& l) {
+    auto r = method_ == SearchMethod::jps ? search::jps(g, a, b, workspace_, l)
+                                          : search::astar(g, a, b, workspace_, l);
+    expanded_ += r.expanded;
+    return r;
+}
+
+Leg LegSearcher::search(const Cell& a, const Cell& b) {
+    Leg out{run(grid_, a, b, budget_.limits()), false, 0.0, {}};
+    out.optimum_cells = out.r.length_cells;
+    if (out.r.status != SearchStatus::found || !comfort_) return out;
+    const auto ea = escape_path(grid_, *comfort_, a, escape_radius_);
+    const auto eb = escape_path(grid_, *comfort_, b, escape_radius_);
+    if (ea.empty() || eb.empty()) return out;
+    const double ends = path_cells(ea) + path_cells(eb);
+    auto l = budget_.limits();
+    l.max_cost_cells = (1.0 + comfort_detour_) * out.r.length_cells - ends + 1e-9;
+    if (l.max_cost_cells < 0.0) return out;
+    auto rc = run(*comfort_, ea.back(), eb.back(), l);
+    if (rc.status != SearchStatus::found) return out;
+    std::vector<Cell> path = ea;
+    path.insert(path.end(), rc.path.begin() + 1, rc.path.end());
+    for (auto it = eb.rbegin() + 1; it != eb.rend(); ++it) path.push_back(*it);
+    out.plain_path = std::move(out.r.path);
+    out.r.path = std::move(path);
+    out.r.length_cells = rc.length_cells + ends;
+    out.comfort = true;
+    return out;
+}
+
+std::vector<XY> LegSearcher::pull(const std::vector<Cell>& path, const search::OccupancyGrid& g,
+                                  const XY& from, const XY& to) const {
+    auto pts = leg_polyline(path, from, to);
+    if (!shortcut_) return pts;
+    auto out = shortcut_path(pts, g);
+    if (tighten_passes_ > 0) out = tighten_path(std::move(out), g, tighten_passes_);
+    return out;
+}
+
+std::vector<XY> LegSearcher::polyline(const Leg& l, const XY& from, const XY& to) const {
+    if (!l.comfort) return pull(l.r.path, grid_, from, to);
+    auto comfy = pull(l.r.path, *comfort_, from, to);
+    auto plain = pull(l.plain_path, grid_, from, to);
+    return route::polyline_length(comfy) <= (1.0 + comfort_detour_) * route::polyline_length(plain)
+               ? comfy
+               : plain;
+}
+
+}  // namespace offroad::planner
