@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 
@@ -13,6 +14,7 @@
 #include "offroad/common/error.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
+#include "offroad/planner/defaults.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -52,14 +54,19 @@ struct BadInputs : ::testing::Test {
         raster = dir.file("ok.tif");
         offroad::test::write_geotiff(raster, RasterSpec{});
     }
-    std::string info(const std::string& rest) const { return "info --raster " + raster + " " + rest; }
+    std::string info(const std::string& rest) const {
+        return "info --raster " + raster + " " + rest;
+    }
 };
 
-std::string data(const std::string& name) { return std::string(OFFROAD_TEST_DATA_DIR) + "/" + name; }
+std::string data(const std::string& name) {
+    return std::string(OFFROAD_TEST_DATA_DIR) + "/" + name;
+}
 
 TEST_F(BadInputs, MissingRaster) {
     EXPECT_THROW(GeoRaster(dir.file("nope.tif")), InputError);
-    expect_one_line_error("info --raster " + dir.file("nope.tif"), "nope.tif: raster file does not exist");
+    expect_one_line_error("info --raster " + dir.file("nope.tif"),
+                          "nope.tif: raster file does not exist");
 }
 
 TEST_F(BadInputs, CorruptTiff) {
@@ -72,7 +79,8 @@ TEST_F(BadInputs, CorruptTiff) {
         GeoRaster r(path);
         FAIL() << "corrupt TIFF accepted";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("corrupt.tif: cannot be read as a raster"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("corrupt.tif: cannot be read as a raster"),
+                  std::string::npos)
             << e.what();
     }
     expect_one_line_error("info --raster " + path, "corrupt.tif: cannot be read as a raster");
@@ -93,7 +101,8 @@ TEST_F(BadInputs, TiffWithoutGeoreferencing) {
     RasterSpec no_crs;
     no_crs.epsg.reset();
     offroad::test::write_geotiff(dir.file("nocrs.tif"), no_crs);
-    expect_one_line_error("info --raster " + dir.file("nocrs.tif"), "no coordinate reference system");
+    expect_one_line_error("info --raster " + dir.file("nocrs.tif"),
+                          "no coordinate reference system");
 }
 
 TEST_F(BadInputs, RasterPathIsADirectory) {
@@ -108,7 +117,8 @@ TEST_F(BadInputs, GeoJsonWithInvalidGeometry) {
     const GeoRaster r(raster);
     MapBuilder b(r, std::nullopt);
     Diagnostics d;
-    const auto report = b.add_layer({data("invalid_geometry.geojson"), std::nullopt, std::nullopt}, d);
+    const auto report =
+        b.add_layer({data("invalid_geometry.geojson"), std::nullopt, std::nullopt}, d);
     EXPECT_EQ(report.file.features_skipped, 2);
     EXPECT_GE(d.warnings.size(), 2u);
     // A self-intersecting polygon is used (winding rule) with a warning; the CLI succeeds.
@@ -165,9 +175,9 @@ TEST_F(BadInputs, BadArguments) {
 TEST_F(BadInputs, GoodInputSucceedsWithJson) {
     const CliResult r = run_cli(info("--cell-size 1 --json"));
     EXPECT_EQ(r.exit_code, 0) << r.out;
-    for (const char* key : {"\"grid_width\": 200", "\"grid_height\": 200", "\"cell_size_m\": 1.0",
-                            "\"class_cells\"", "\"features\"", "\"times_s\"", "\"total\"",
-                            "\"peak_rss_mb\"", "\"free\": 40000"})
+    for (const char* key :
+         {"\"grid_width\": 200", "\"grid_height\": 200", "\"cell_size_m\": 1.0", "\"class_cells\"",
+          "\"features\"", "\"times_s\"", "\"total\"", "\"peak_rss_mb\"", "\"free\": 40000"})
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
 }
 
@@ -177,7 +187,8 @@ TEST_F(BadInputs, DefaultCellSizeFollowsTheClearanceAndSaysSo) {
     const CliResult d = run_cli(info("--json"));
     ASSERT_EQ(d.exit_code, 0) << d.out;
     for (const char* key : {"\"grid_width\": 334", "\"cell_size_m\": 0.6",
-                            "\"cell_size_reason\": \"cell size 0.6 m (clearance 1.2 m / 2; the raster's 1 m is coarser)\""})
+                            "\"cell_size_reason\": \"cell size 0.6 m (clearance 1.2 m / 2; the "
+                            "raster's 1 m is coarser)\""})
         EXPECT_NE(d.out.find(key), std::string::npos) << key << " in " << d.out;
     EXPECT_NE(d.out.find("\"warnings\": []"), std::string::npos) << d.out;
     const CliResult text = run_cli(info(""));
@@ -187,14 +198,61 @@ TEST_F(BadInputs, DefaultCellSizeFollowsTheClearanceAndSaysSo) {
     EXPECT_NE(wide.out.find("the raster's resolution"), std::string::npos) << wide.out;
     const CliResult coarse = run_cli(info("--cell-size 2"));
     EXPECT_EQ(coarse.exit_code, 0) << coarse.out;
-    EXPECT_NE(coarse.out.find("offroad-plan: warning: cell size 2 m is coarser than 0.6 m (clearance 1.2 m / 2): "
-                              "routes keep up to a cell more than the clearance"),
-              std::string::npos)
+    EXPECT_NE(
+        coarse.out.find(
+            "offroad-plan: warning: cell size 2 m is coarser than 0.6 m (clearance 1.2 m / 2): "
+            "routes keep up to a cell more than the clearance"),
+        std::string::npos)
         << coarse.out;
+}
+
+// plan's options are checked before the map is read, each with its own one-line error.
+TEST_F(BadInputs, BadPlanOptions) {
+    const std::string plan = "plan --raster " + raster + " --start 20.5,-34 --goal 20.51,-34 ";
+    expect_one_line_error(plan + "--vehicle tank",
+                          "--vehicle tank: expected bicycle, diff or skid");
+    expect_one_line_error(plan + "--max-steer 95", "--max-steer must be in (0, 89) degrees");
+    expect_one_line_error(plan + "--wheelbase 0", "--wheelbase must be positive metres");
+    expect_one_line_error(plan + "--margin -1", "--margin must be zero or more metres");
+    expect_one_line_error(plan + "--comfort-detour -0.1",
+                          "--comfort-detour must be a fraction of zero or more");
+    expect_one_line_error(plan + "--offroad-cost 0.5", "--offroad-cost must be 1 or more");
+    expect_one_line_error(plan + "--time-limit 0", "--time-limit must be positive seconds");
+    expect_one_line_error(plan + "--search bfs", "--search bfs: expected jps or astar");
+    expect_one_line_error(plan + "--trail-method x",
+                          "--trail-method x: expected graph or wavefront");
+    expect_one_line_error("plan --raster " + raster + " --start 20.5,-34",
+                          "--start and --goal are both required");
+    expect_one_line_error(plan + "--pairs p.csv", "--pairs cannot be combined with --start/--goal");
 }
 
 TEST_F(BadInputs, UnwritableGridOutput) {
     expect_one_line_error(info("--write-grid /nonexistent-dir/x.tif"), "/nonexistent-dir/x.tif");
+}
+
+// The help texts print the library's defaults (planner::default_params()), not copies of them.
+TEST(CliHelp, PlanAndInfoHelpPrintTheLibraryDefaults) {
+    const auto& d = offroad::planner::default_params();
+    const auto& v = d.drivable_params.vehicle;
+    const auto f = [](double x) { return offroad::planner::format_default(x); };
+    const CliResult plan = run_cli("plan --help");
+    EXPECT_EQ(plan.exit_code, 0) << plan.out;
+    for (const std::string& s : std::vector<std::string>{
+             "(default " + f(d.time_limit_s) + ")", "width/2 + margin = " + f(d.clearance_m) + ")",
+             "(default " + f(d.offroad_cost_factor) + "; 1 = shortest)",
+             "(default " + f(d.comfort_clearance_m) + "; 0 or <= the clearance: off)",
+             "shortest route (default " + f(d.comfort_detour) + ")",
+             "wheelbase in metres (default " + f(v.wheelbase_m) + ")",
+             "steering angle in degrees (default 30)",
+             "width in metres (default " + f(v.width_m) + ")",
+             "(default " + std::string(offroad::planner::to_string(d.search)) + ")",
+             "(default graph)", "(default bicycle)", "(the default; kept for scripts)",
+             "(the desktop app's default)"})
+        EXPECT_NE(plan.out.find(s), std::string::npos) << "missing '" << s << "' in:\n" << plan.out;
+    const CliResult info = run_cli("info --help");
+    EXPECT_NE(info.out.find("(default " + f(d.clearance_m) + ", the default vehicle's)"),
+              std::string::npos)
+        << info.out;
 }
 
 }  // namespace

@@ -139,8 +139,8 @@ LegSearcher::LegSearcher(const search::OccupancyGrid& grid, const search::Occupa
         throw std::invalid_argument("LegSearcher: cell size must be positive");
     if (comfort && (comfort->width() != grid.width() || comfort->height() != grid.height()))
         throw std::invalid_argument("LegSearcher: the comfort grid differs in size from the grid");
-    // An escape may have to cross the band between the two clearances at both ends (twice its
-    // width), plus a few cells for the cells' rounding.
+    // Escapes search this many cells round an end: twice the band between the two clearances,
+    // in cells, plus 4.
     if (comfort)
         escape_radius_ = static_cast<int>(std::ceil(2.0 * (p.comfort_clearance_m - p.clearance_m) /
                                                     cell_size_m)) +

@@ -40,8 +40,8 @@ struct PlannerParams {
     /// is taken when it is at most comfort_detour longer. Keeps routes off obstacles where there
     /// is room, so corners can be rounded and smoothing has space. <= clearance_m: off.
     double comfort_clearance_m = 2.0;
-    double comfort_detour =
-        0.1;                 ///< [0.1] accepted relative extra length of the comfort path (0..0.5)
+    /// [0.1] accepted relative extra length of the comfort path (0..0.5)
+    double comfort_detour = 0.1;
     bool use_trails = true;  ///< [true] false: purely off-road (the paper's "without road network")
     SearchMethod search = SearchMethod::jps;                        ///< [jps] for the off-road legs
     trails::TrailMethod trail_method = trails::TrailMethod::graph;  ///< [graph]
@@ -65,7 +65,8 @@ struct PlannerParams {
     /// global route as it is (offroad-plan --global-only).
     bool drivable = true;
     /// vehicle, Hybrid A*, smoother. Planner::plan overrides its clearance_m (with clearance_m),
-    /// time_limit_s (what is left of the query's), hybrid.cancel, comfort_grid and local_rule.
+    /// time_limit_s (what is left of the query's), hybrid.cancel, comfort_grid and local_rule,
+    /// and sets hybrid.proximity_m to comfort_clearance_m when it is <= 0 and comfort is on.
     DrivableParams drivable_params;
 };
 
@@ -133,8 +134,9 @@ std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& res
 /// - the ground check is not limited; a second try gets time_limit_s less everything since plan
 ///   began (prepare, the first try and its check), on a clock started after its own preparation
 ///   (the ground rule's comfort grid and networks, not limited), shared as in the first try.
-/// So a query's wall time can exceed time_limit_s by the unlimited parts; a search that runs out
-/// of time makes the plan fail with PlanStatus::time_limit when no route was found.
+/// So a query's wall time can exceed time_limit_s by the unlimited parts. When searches ran out of
+/// time and no candidate route was found, the plan fails with PlanStatus::time_limit; when the
+/// drivable stage runs out, with PlanStatus::unreachable ("no drivable route: ..." says why).
 class Planner {
   public:
     explicit Planner(const map::MapBuilder& builder);
@@ -156,7 +158,8 @@ class Planner {
     /// (the cache stays consistent: a later call builds what is missing).
     void prepare(const PlannerParams& params, common::StageTimes* times = nullptr,
                  const std::atomic<bool>* cancel = nullptr);
-    /// Bytes of the cached structures (clearance grid, network, wavefront raster, workspace).
+    /// Bytes of the cached structures of both tries (clearance and comfort grids, trail networks,
+    /// wavefront rasters, search workspaces).
     std::size_t memory_bytes() const;
 
   private:
