@@ -1,4 +1,4 @@
-// offroad-plan: command-line front end of the planner (map info; later plan, grid).
+// offroad-plan: command-line front end of the planner (subcommands info, plan, grid).
 
 #include <iostream>
 #include <string>

@@ -100,14 +100,18 @@ std::vector<Pair> read_pairs(const std::filesystem::path& csv) {
 /// guarantees of a drivable route, independently of the planner: clear of the original obstacles
 /// by the clearance (within 0.1 m: the ground rule), |kappa| <= 1.15 / rho_min resampled at 1 m
 /// (per run in one direction), ends within 1 m of the poses, bearings within 5 degrees (read back
-/// from the exported lon/lat). Calls more(json, geojson file) for each; returns the routes found.
+/// from the exported lon/lat). Every batch line in pair order; a pair not found is a failure (its
+/// reason reported). The time limit is 30 s, not the default 10: these tests check the routes'
+/// guarantees, not the speed, which depends on the machine's load (demo pair 45 runs out of the
+/// default 10 s when other builds share the cores). Calls more(json, geojson file) for each route;
+/// returns the routes found.
 int check_demo_drivable(
     const std::string& extra, const std::string& name,
     const std::function<void(const nlohmann::json&, const std::string&)>& more) {
     const auto checker = demo_checker();
     const auto pairs = read_pairs(kDemo / "pairs.csv");
     TempDir dir(name);
-    const Cli r = run_plan(demo_map_args() + " " + extra + " --pairs " +
+    const Cli r = run_plan(demo_map_args() + " " + extra + " --time-limit 30 --pairs " +
                                (kDemo / "pairs.csv").string() + " --out-dir " + dir.path().string(),
                            dir.path().string());
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
@@ -116,8 +120,10 @@ int check_demo_drivable(
     std::stringstream lines(r.out);
     std::string line;
     int found = 0;
+    int n = 0;
     while (std::getline(lines, line)) {
         const auto j = nlohmann::json::parse(line);
+        EXPECT_EQ(j.at("index").get<int>(), n++) << extra;
         if (!j.at("ok").get<bool>()) {
             ADD_FAILURE() << extra << " pair " << j.at("index") << ": "
                           << j.at("error");  // counted below
@@ -156,16 +162,13 @@ TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
     ASSERT_EQ(read_pairs(kDemo / "pairs.csv").size(), 100u);
     for (const std::string mode :
          {"", "--no-trails", "--trail-method wavefront", "--search astar", "--smooth"}) {
-        int n = 0;
         int with_trails = 0;
         const int found = check_demo_drivable(
             mode, "plan-demo", [&](const nlohmann::json& j, const std::string&) {
-                EXPECT_EQ(j.at("index").get<int>(), n) << mode;
                 for (const char* key :
                      {"length_m", "length_by_kind_m", "times_s", "expanded", "peak_rss_mb"})
                     EXPECT_TRUE(j.contains(key)) << key;
                 with_trails += j.at("used_trails").get<bool>() ? 1 : 0;
-                ++n;
             });
         EXPECT_EQ(found, 100) << mode;
         if (mode == "--no-trails") {

@@ -93,8 +93,8 @@ void PlannerSettings::save(QSettings& s) const {
     s.setValue("comfort_clearance_m", comfort_clearance_m);
     s.setValue("comfort_detour_pct", comfort_detour_pct);
     s.setValue("use_trails", use_trails);
-    s.setValue("trail_method", trail_method == trails::TrailMethod::graph ? "graph" : "wavefront");
-    s.setValue("search", search == planner::SearchMethod::jps ? "jps" : "astar");
+    s.setValue("trail_method", QString::fromUtf8(planner::trail_method_name(trail_method)));
+    s.setValue("search", QString::fromUtf8(planner::to_string(search)));
     s.setValue("offroad_cost", offroad_cost_factor);
     s.setValue("time_limit_s", time_limit_s);
     s.setValue("cell_size_m", cell_size_m ? *cell_size_m : 0.0);
@@ -114,7 +114,7 @@ PlannerSettings PlannerSettings::load(const QSettings& s) {
         const double v = s.value(g + key, fallback).toDouble(&ok);
         return ok && std::isfinite(v) ? v : fallback;
     };
-    const QString veh = s.value(g + "vehicle", "bicycle").toString();
+    const QString veh = s.value(g + "vehicle", toString(p.model)).toString();
     p.model = veh == "diff"   ? kinematics::VehicleModel::differential
               : veh == "skid" ? kinematics::VehicleModel::skid
                               : kinematics::VehicleModel::bicycle;
@@ -129,11 +129,15 @@ PlannerSettings PlannerSettings::load(const QSettings& s) {
     p.comfort_clearance_m = num("comfort_clearance_m", p.comfort_clearance_m);
     p.comfort_detour_pct = num("comfort_detour_pct", p.comfort_detour_pct);
     p.use_trails = s.value(g + "use_trails", p.use_trails).toBool();
-    p.trail_method = s.value(g + "trail_method", "graph").toString() == "wavefront"
-                         ? trails::TrailMethod::wavefront
-                         : trails::TrailMethod::graph;
-    p.search = s.value(g + "search", "jps").toString() == "astar" ? planner::SearchMethod::astar
-                                                                  : planner::SearchMethod::jps;
+    p.trail_method =
+        s.value(g + "trail_method", QString::fromUtf8(planner::trail_method_name(p.trail_method)))
+                    .toString() == "wavefront"
+            ? trails::TrailMethod::wavefront
+            : trails::TrailMethod::graph;
+    p.search =
+        s.value(g + "search", QString::fromUtf8(planner::to_string(p.search))).toString() == "astar"
+            ? planner::SearchMethod::astar
+            : planner::SearchMethod::jps;
     p.offroad_cost_factor = num("offroad_cost", p.offroad_cost_factor);
     p.time_limit_s = num("time_limit_s", p.time_limit_s);
     const double cs = num("cell_size_m", 0.0);
