@@ -8,7 +8,7 @@ set(OFFROAD_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(planner_core_tests ${CORE_TEST_SOURCES})
 target_link_libraries(planner_core_tests PRIVATE planner_core GTest::gtest_main)
-# White-box tests of private helpers (e.g. src/hybrid/holonomic.hpp).
+# White-box tests may include private headers under planner_core/src.
 target_include_directories(planner_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner_core/src)
 target_link_libraries(planner_core_tests PRIVATE PkgConfig::OMPL)
 target_compile_options(planner_core_tests PRIVATE ${OFFROAD_WARNINGS})

@@ -74,6 +74,7 @@ TEST(SwellendamRoutes, HundredPairsRoutedAndClearOfTheRealObstacles) {
         p.clearance_m = clearance;
         p.use_trails = mode.trails;
         p.trail_method = mode.method;
+        p.drivable = false;  // this test is about the global routes (the drivable stage has its own)
         int found = 0;
         int checked_bad = 0;
         for (std::size_t i = 0; i < pairs.size(); ++i) {

@@ -27,7 +27,9 @@ struct DrivableParams {
     smoothing::SmootherParams smoother;
     /// [false] smooth the off-road stretches of the global path first (before corner detection)
     bool presmooth = false;
-    /// [false] smooth the stretches between Hybrid A* pieces afterwards (curvature-verified)
+    /// [false] smooth the stretches between Hybrid A* pieces afterwards (curvature-verified).
+    /// The planner copies PlannerParams::smooth here; the app's default is on
+    /// (planner::app_default_params()).
     bool smooth = false;
     /// [nullptr] the planner's grid at its comfort clearance: straight chunks clear in it are not
     /// smoothed (nothing to gain). Not owned.
