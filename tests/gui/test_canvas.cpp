@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include <QDateTime>
 #include <QDir>
@@ -21,6 +23,7 @@
 #include <gdal_priv.h>
 
 #include "map/canvas_tool.hpp"
+#include "map/feature_layer.hpp"
 #include "map/map_canvas.hpp"
 #include "map/scale_bar.hpp"
 #include "offroad/common/diagnostics.hpp"
@@ -33,9 +36,15 @@ namespace map = offroad::map;
 
 namespace {
 
-QString demoRaster() { return QStringLiteral(OFFROAD_DEMO_DIR "/base.tif"); }
-QString swellendamDir() { return QStringLiteral(OFFROAD_SHARED_DATA_DIR "/swellendam"); }
-QString swellendamRaster() { return swellendamDir() + QStringLiteral("/ortho_3420B_wgs84.tif"); }
+QString demoRaster() {
+    return QStringLiteral(OFFROAD_DEMO_DIR "/base.tif");
+}
+QString swellendamDir() {
+    return QStringLiteral(OFFROAD_SHARED_DATA_DIR "/swellendam");
+}
+QString swellendamRaster() {
+    return swellendamDir() + QStringLiteral("/ortho_3420B_wgs84.tif");
+}
 
 /// Repaints until every visible tile is decoded (or the timeout passes).
 bool settle(MapCanvas& canvas, int timeout_ms = 20000) {
@@ -68,6 +77,51 @@ std::array<int, 4> rasterPixel(const QString& path, int px, int py) {
     return out;
 }
 
+/// Mean RGB of a raster, read with GDAL at about 512 pixels across (nearest samples).
+std::optional<std::array<double, 3>> rasterMean(const QString& path) {
+    std::unique_ptr<GDALDataset> ds(
+        GDALDataset::Open(path.toUtf8().constData(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+    if (!ds || ds->GetRasterCount() < 3) return std::nullopt;
+    const int w = std::min(512, ds->GetRasterXSize());
+    const int h = std::max(1, int(double(ds->GetRasterYSize()) * w / ds->GetRasterXSize()));
+    std::array<double, 3> mean{};
+    std::vector<unsigned char> buf(std::size_t(w) * std::size_t(h));
+    for (int b = 1; b <= 3; ++b) {
+        if (ds->GetRasterBand(b)->RasterIO(GF_Read, 0, 0, ds->GetRasterXSize(),
+                                           ds->GetRasterYSize(), buf.data(), w, h, GDT_Byte, 0,
+                                           0) != CE_None)
+            return std::nullopt;
+        double sum = 0.0;
+        for (const unsigned char v : buf) sum += v;
+        mean[std::size_t(b - 1)] = sum / double(buf.size());
+    }
+    return mean;
+}
+
+/// The viewport pixels that show the raster (its scene rectangle, 2 px in from its edges).
+QRect mapRectInView(MapCanvas& canvas) {
+    const QRect r =
+        canvas.mapFromScene(QRectF(QPointF(0, 0), QSizeF(canvas.rasterSize()))).boundingRect();
+    return r.adjusted(2, 2, -2, -2).intersected(canvas.viewport()->rect());
+}
+
+/// Mean RGB of the viewport over the pixels that show the raster.
+std::optional<std::array<double, 3>> meanOfMapInView(MapCanvas& canvas) {
+    const QImage img = canvas.viewport()->grab().toImage();
+    const QRect r = mapRectInView(canvas);
+    if (r.isEmpty()) return std::nullopt;
+    std::array<double, 3> sum{};
+    for (int y = r.top(); y <= r.bottom(); ++y)
+        for (int x = r.left(); x <= r.right(); ++x) {
+            const QColor c = img.pixelColor(x, y);
+            sum[0] += c.red();
+            sum[1] += c.green();
+            sum[2] += c.blue();
+        }
+    const double n = double(r.width()) * double(r.height());
+    return std::array<double, 3>{sum[0] / n, sum[1] / n, sum[2] / n};
+}
+
 bool near(QColor c, int r, int g, int b, int tol) {
     return std::abs(c.red() - r) <= tol && std::abs(c.green() - g) <= tol &&
            std::abs(c.blue() - b) <= tol;
@@ -96,16 +150,40 @@ Builder makeBuilder(const QString& raster_path, const QStringList& layers,
     b.raster = std::make_unique<offroad::geo::GeoRaster>(raster_path.toStdString());
     b.builder = std::make_unique<map::MapBuilder>(*b.raster, cell);
     offroad::common::Diagnostics d;
-    for (const QString& layer : layers) b.builder->add_layer({layer.toStdString(), std::nullopt, std::nullopt}, d);
+    for (const QString& layer : layers)
+        b.builder->add_layer({layer.toStdString(), std::nullopt, std::nullopt}, d);
     b.builder->build();
     return b;
+}
+
+/// A cell well inside a building: its 7x7 neighbourhood is all obstacle; nullopt if none.
+std::optional<QPoint> buildingCell(const map::MapBuilder& builder) {
+    const auto& m = builder.map();
+    for (int r = 3; r + 3 < m.height(); r += 2)
+        for (int c = 3; c + 3 < m.width(); c += 2) {
+            if (m.at(c, r) != map::CellClass::obstacle) continue;
+            bool all = true;
+            for (int dr = -3; dr <= 3 && all; ++dr)
+                for (int dc = -3; dc <= 3 && all; ++dc)
+                    all = m.at(c + dc, r + dr) == map::CellClass::obstacle;
+            if (all) return QPoint(c, r);
+        }
+    return std::nullopt;
+}
+
+/// Scene (raster pixel) position of a cell centre.
+QPointF cellCentreInScene(const map::MapBuilder& builder, QPoint cell) {
+    const auto& frame = builder.frame();
+    const auto pl = frame.grid().grid_to_planning(cell.x() + 0.5, cell.y() + 0.5);
+    const auto px = frame.planning_to_pixel(pl.x, pl.y);
+    return px ? QPointF(px->x, px->y) : QPointF(-1, -1);
 }
 
 }  // namespace
 
 class TestCanvas : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase();
     void overviewCacheBuiltWithoutTouchingSource();
     void opensDemoMapAndRendersItsPixels();
@@ -119,7 +197,7 @@ private slots:
     void scaleBarAndMetresPerPixel();
     void greyPaletteAndNodataRasters();
 
-private:
+  private:
     QTemporaryDir cache_;
 };
 
@@ -197,12 +275,29 @@ void TestCanvas::opensDemoMapAndRendersItsPixels() {
         const QColor got = centrePixel(canvas);
         QVERIFY2(near(got, want[0], want[1], want[2], 2),
                  qPrintable(QString("pixel %1,%2: view %3,%4,%5 raster %6,%7,%8")
-                                .arg(p.x()).arg(p.y()).arg(got.red()).arg(got.green()).arg(got.blue())
-                                .arg(want[0]).arg(want[1]).arg(want[2])));
+                                .arg(p.x())
+                                .arg(p.y())
+                                .arg(got.red())
+                                .arg(got.green())
+                                .arg(got.blue())
+                                .arg(want[0])
+                                .arg(want[1])
+                                .arg(want[2])));
     }
     // Zoomed far out (coarse level) the colour is still about right: mean of the view vs raster.
     canvas.fitToMap();
     QVERIFY(settle(canvas));
+    {
+        const auto view_mean = meanOfMapInView(canvas);
+        const auto raster_mean = rasterMean(path);
+        QVERIFY(view_mean && raster_mean);
+        for (std::size_t i = 0; i < 3; ++i)
+            QVERIFY2(std::abs((*view_mean)[i] - (*raster_mean)[i]) < 8.0,
+                     qPrintable(QString("channel %1: view mean %2, raster mean %3")
+                                    .arg(i)
+                                    .arg((*view_mean)[i])
+                                    .arg((*raster_mean)[i])));
+    }
     canvas.closeRaster();
     QVERIFY(!canvas.hasRaster());
     QCOMPARE(canvas.rasterSize(), QSize());
@@ -241,8 +336,13 @@ void TestCanvas::opensSwellendamAndRoundTrips() {
     QVERIFY(settle(canvas));
     const QColor got = centrePixel(canvas);
     QVERIFY2(near(got, want[0], want[1], want[2], 2),
-             qPrintable(QString("view %1,%2,%3 raster %4,%5,%6").arg(got.red()).arg(got.green())
-                            .arg(got.blue()).arg(want[0]).arg(want[1]).arg(want[2])));
+             qPrintable(QString("view %1,%2,%3 raster %4,%5,%6")
+                            .arg(got.red())
+                            .arg(got.green())
+                            .arg(got.blue())
+                            .arg(want[0])
+                            .arg(want[1])
+                            .arg(want[2])));
 }
 
 void TestCanvas::wheelZoomKeepsPointUnderCursor() {
@@ -258,8 +358,9 @@ void TestCanvas::wheelZoomKeepsPointUnderCursor() {
         for (const int delta : {120, 120, 240, -120, -360}) {
             const QPointF before = canvas.mapToScene(cursor);
             const double k0 = canvas.transform().m11();
-            QWheelEvent ev(QPointF(cursor), canvas.viewport()->mapToGlobal(QPointF(cursor)), QPoint(),
-                           QPoint(0, delta), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+            QWheelEvent ev(QPointF(cursor), canvas.viewport()->mapToGlobal(QPointF(cursor)),
+                           QPoint(), QPoint(0, delta), Qt::NoButton, Qt::NoModifier,
+                           Qt::NoScrollPhase, false);
             QApplication::sendEvent(canvas.viewport(), &ev);
             const double k1 = canvas.transform().m11();
             QVERIFY2(std::abs(k1 / k0 - std::pow(1.25, delta / 120.0)) < 1e-9, "zoom factor");
@@ -298,21 +399,25 @@ void TestCanvas::keyboardAndDragNavigate() {
     QSignalSpy moved(&canvas, &MapCanvas::cursorMoved);
     const QPointF grabbed = canvas.mapToScene(QPoint(300, 300));
     QTest::mousePress(canvas.viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(300, 300));
-    QMouseEvent move(QEvent::MouseMove, QPointF(360, 340), canvas.viewport()->mapToGlobal(QPointF(360, 340)),
-                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, QPointF(360, 340),
+                     canvas.viewport()->mapToGlobal(QPointF(360, 340)), Qt::NoButton,
+                     Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(canvas.viewport(), &move);
     QTest::mouseRelease(canvas.viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(360, 340));
-    QVERIFY(QLineF(canvas.mapToScene(QPoint(360, 340)), grabbed).length() * canvas.transform().m11() <= 1.0);
+    QVERIFY(QLineF(canvas.mapToScene(QPoint(360, 340)), grabbed).length() *
+                canvas.transform().m11() <=
+            1.0);
     QVERIFY(!moved.isEmpty());
 
     canvas.fitToMap();
     const QRectF shown = canvas.mapToScene(canvas.viewport()->rect()).boundingRect();
-    QVERIFY(shown.contains(QRectF(QPointF(0, 0), QSizeF(canvas.rasterSize())).adjusted(1, 1, -1, -1)));
+    QVERIFY(
+        shown.contains(QRectF(QPointF(0, 0), QSizeF(canvas.rasterSize())).adjusted(1, 1, -1, -1)));
 }
 
 namespace {
 class RecordingTool : public offroad::mapview::CanvasTool {
-public:
+  public:
     int presses = 0;
     QPointF last;
     bool consume = true;
@@ -339,8 +444,9 @@ void TestCanvas::toolGetsEventsFirst() {
     QCOMPARE(canvas.tool(), &tool);
     const QTransform t0 = canvas.viewportTransform();
     QTest::mousePress(canvas.viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(100, 100));
-    QMouseEvent move(QEvent::MouseMove, QPointF(200, 200), canvas.viewport()->mapToGlobal(QPointF(200, 200)),
-                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, QPointF(200, 200),
+                     canvas.viewport()->mapToGlobal(QPointF(200, 200)), Qt::NoButton,
+                     Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(canvas.viewport(), &move);
     QTest::mouseRelease(canvas.viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(200, 200));
     QCOMPARE(tool.presses, 1);
@@ -429,11 +535,13 @@ void TestCanvas::featureLayersPerClassToggle() {
         QVERIFY(counts[std::size_t(i)] > 0);
         QVERIFY(item->scene() == canvas.scene());
         QCOMPARE(item->zValue() >= offroad::mapview::z::features &&
-                     item->zValue() < offroad::mapview::z::user_areas, true);
+                     item->zValue() < offroad::mapview::z::user_areas,
+                 true);
         QVERIFY(item->isVisible());
         QVERIFY(!item->boundingRect().isEmpty());
         // Inside the raster (scene = raster pixels), give or take features crossing the edge.
-        QVERIFY(item->boundingRect().intersects(QRectF(QPointF(0, 0), QSizeF(canvas.rasterSize()))));
+        QVERIFY(
+            item->boundingRect().intersects(QRectF(QPointF(0, 0), QSizeF(canvas.rasterSize()))));
         canvas.setClassVisible(cls, false);
         QVERIFY(!item->isVisible());
         QVERIFY(!canvas.classVisible(cls));
@@ -444,7 +552,41 @@ void TestCanvas::featureLayersPerClassToggle() {
     QVERIFY(classes >= 3);
     QVERIFY(canvas.featureLayerItem(map::FeatureClass::obstacle));
     QVERIFY(canvas.featureLayerItem(map::FeatureClass::trail));
-    // The buildings are drawn: a building's centre gets the obstacle colour (fill over raster).
+    // The buildings are drawn: a building's centre gets the obstacle colour (fill over raster),
+    // i.e. the layer's colour at the fill's alpha (90 of 255) over what is there without it.
+    {
+        const auto cell = buildingCell(*b.builder);
+        QVERIFY2(cell, "no building cell found");
+        const auto* buildings = dynamic_cast<const offroad::mapview::FeatureLayerItem*>(
+            canvas.featureLayerItem(map::FeatureClass::obstacle));
+        QVERIFY(buildings);
+        const QColor fill = buildings->colour();
+        const QPointF centre(canvas.viewport()->width() / 2.0, canvas.viewport()->height() / 2.0);
+        canvas.zoomBy(8.0 / canvas.transform().m11(), centre);
+        canvas.centreOn(cellCentreInScene(*b.builder, *cell));
+        canvas.setClassVisible(map::FeatureClass::obstacle, false);
+        QVERIFY(settle(canvas));
+        const QColor under = centrePixel(canvas);
+        canvas.setClassVisible(map::FeatureClass::obstacle, true);
+        QVERIFY(settle(canvas));
+        const QColor got = centrePixel(canvas);
+        const double a = 90.0 / 255.0;
+        const auto blend = [a](int over, int below) {
+            return int(std::lround(a * over + (1.0 - a) * below));
+        };
+        QVERIFY2(near(got, blend(fill.red(), under.red()), blend(fill.green(), under.green()),
+                      blend(fill.blue(), under.blue()), 4),
+                 qPrintable(QString("building centre %1,%2,%3; under it %4,%5,%6; fill %7,%8,%9")
+                                .arg(got.red())
+                                .arg(got.green())
+                                .arg(got.blue())
+                                .arg(under.red())
+                                .arg(under.green())
+                                .arg(under.blue())
+                                .arg(fill.red())
+                                .arg(fill.green())
+                                .arg(fill.blue())));
+    }
     QVERIFY(settle(canvas));
     canvas.clearFeatures();
     for (int i = 0; i < map::kFeatureClassCount; ++i)
@@ -472,7 +614,8 @@ void TestCanvas::classOverlayColoursBuildingCell() {
             if (m.at(c, r) != map::CellClass::obstacle) continue;
             bool all = true;
             for (int dr = -3; dr <= 3 && all; ++dr)
-                for (int dc = -3; dc <= 3 && all; ++dc) all = m.at(c + dc, r + dr) == map::CellClass::obstacle;
+                for (int dc = -3; dc <= 3 && all; ++dc)
+                    all = m.at(c + dc, r + dr) == map::CellClass::obstacle;
             if (all) bc = c, br = r;
         }
     }
@@ -499,8 +642,9 @@ void TestCanvas::classOverlayColoursBuildingCell() {
     QVERIFY(settle(canvas));
     const auto obstacle = map::cell_colour(map::CellClass::obstacle);
     QColor got = centrePixel(canvas);
-    QVERIFY2(near(got, obstacle.r, obstacle.g, obstacle.b, 3),
-             qPrintable(QString("overlay %1,%2,%3").arg(got.red()).arg(got.green()).arg(got.blue())));
+    QVERIFY2(
+        near(got, obstacle.r, obstacle.g, obstacle.b, 3),
+        qPrintable(QString("overlay %1,%2,%3").arg(got.red()).arg(got.green()).arg(got.blue())));
     // Half opacity blends with the raster; hidden shows the raster.
     canvas.setClassOverlayOpacity(0.5);
     QVERIFY(settle(canvas));
@@ -513,27 +657,59 @@ void TestCanvas::classOverlayColoursBuildingCell() {
     const QPoint px(int(building.x()), int(building.y()));
     const auto want = rasterPixel(raster, px.x(), px.y());
     QVERIFY2(near(hidden, want[0], want[1], want[2], 2),
-             qPrintable(QString("hidden %1,%2,%3 raster %4,%5,%6").arg(hidden.red()).arg(hidden.green())
-                            .arg(hidden.blue()).arg(want[0]).arg(want[1]).arg(want[2])));
+             qPrintable(QString("hidden %1,%2,%3 raster %4,%5,%6")
+                            .arg(hidden.red())
+                            .arg(hidden.green())
+                            .arg(hidden.blue())
+                            .arg(want[0])
+                            .arg(want[1])
+                            .arg(want[2])));
     canvas.setClassOverlayVisible(true);
     canvas.setClassOverlayOpacity(1.0);
 
     // A restricted area over the building: updateClassOverlay shows it there.
     const double s = frame.grid().cell_size_m;
     const auto pl = frame.grid().grid_to_planning(bc + 0.5, br + 0.5);
-    const offroad::geo::Ring ring{{pl.x - 2 * s, pl.y - 2 * s}, {pl.x + 2 * s, pl.y - 2 * s},
-                                  {pl.x + 2 * s, pl.y + 2 * s}, {pl.x - 2 * s, pl.y + 2 * s}};
+    const offroad::geo::Ring ring{{pl.x - 2 * s, pl.y - 2 * s},
+                                  {pl.x + 2 * s, pl.y - 2 * s},
+                                  {pl.x + 2 * s, pl.y + 2 * s},
+                                  {pl.x - 2 * s, pl.y + 2 * s}};
     b.builder->add_user_area(map::FeatureClass::restricted, {ring});
     QCOMPARE(m.at(bc, br), map::CellClass::restricted);
     canvas.updateClassOverlay(*b.builder, b.builder->last_update_window());
     QVERIFY(settle(canvas));
     got = centrePixel(canvas);
     const auto restricted = map::cell_colour(map::CellClass::restricted);
-    QVERIFY2(near(got, restricted.r, restricted.g, restricted.b, 3),
-             qPrintable(QString("updated %1,%2,%3").arg(got.red()).arg(got.green()).arg(got.blue())));
-    // Zoomed out to the whole map the overlay still paints (downsampled tiles).
+    QVERIFY2(
+        near(got, restricted.r, restricted.g, restricted.b, 3),
+        qPrintable(QString("updated %1,%2,%3").arg(got.red()).arg(got.green()).arg(got.blue())));
+    // Zoomed out to the whole map the overlay still paints (downsampled tiles): pixels of the map
+    // change when it is shown, towards the obstacle and keep-out colours (both red over green).
     canvas.fitToMap();
+    canvas.setClassOverlayVisible(false);
     QVERIFY(settle(canvas));
+    const QImage without = canvas.viewport()->grab().toImage();
+    canvas.setClassOverlayVisible(true);
+    QVERIFY(settle(canvas));
+    const QImage with = canvas.viewport()->grab().toImage();
+    const QRect in_view = mapRectInView(canvas);
+    QVERIFY(!in_view.isEmpty());
+    int changed = 0;
+    double redness_with = 0.0, redness_without = 0.0;  // sums of red - green over changed pixels
+    for (int y = in_view.top(); y <= in_view.bottom(); ++y)
+        for (int x = in_view.left(); x <= in_view.right(); ++x) {
+            const QColor a = with.pixelColor(x, y), b0 = without.pixelColor(x, y);
+            if (a == b0) continue;
+            ++changed;
+            redness_with += a.red() - a.green();
+            redness_without += b0.red() - b0.green();
+        }
+    QVERIFY2(changed >= 4, qPrintable(QString("%1 pixels changed by the overlay").arg(changed)));
+    QVERIFY2(redness_with / changed > redness_without / changed + 40.0,
+             qPrintable(QString("mean red-green %1 with the overlay, %2 without (%3 pixels)")
+                            .arg(redness_with / changed)
+                            .arg(redness_without / changed)
+                            .arg(changed)));
 }
 
 void TestCanvas::scaleBarAndMetresPerPixel() {
@@ -552,7 +728,8 @@ void TestCanvas::scaleBarAndMetresPerPixel() {
              qPrintable(QString::number(canvas.metresPerScreenPixel())));
     canvas.zoomBy(2.0, c);
     QVERIFY(std::abs(canvas.metresPerScreenPixel() - 2.31 / 2) < 0.03);
-    QVERIFY(std::abs(canvas.scaleDenominator() - canvas.metresPerScreenPixel() * 96 / 0.0254) < 1e-6);
+    QVERIFY(std::abs(canvas.scaleDenominator() - canvas.metresPerScreenPixel() * 96 / 0.0254) <
+            1e-6);
     QVERIFY(settle(canvas));
     // The scale bar: black left half of the bar at the bottom-left corner, white right half.
     const QImage img = canvas.viewport()->grab().toImage();
@@ -580,11 +757,13 @@ bool writeTiff(const QString& path, int w, int h, int bands, GDALDataType type,
                const std::function<void(GDALDataset&)>& fill) {
     GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
     if (!drv) return false;
-    std::unique_ptr<GDALDataset> ds(drv->Create(path.toUtf8().constData(), w, h, bands, type, nullptr));
+    std::unique_ptr<GDALDataset> ds(
+        drv->Create(path.toUtf8().constData(), w, h, bands, type, nullptr));
     if (!ds) return false;
     double gt[6] = {20.0, 1e-5, 0, -34.0, 0, -1e-5};
     ds->SetGeoTransform(gt);
-    ds->SetProjection(R"(GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID["WGS 84",6378137,298.257223563]],PRIMEM["Greenwich",0],UNIT["degree",0.0174532925199433],AXIS["Latitude",NORTH],AXIS["Longitude",EAST],AUTHORITY["EPSG","4326"]])");
+    ds->SetProjection(
+        R"(GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID["WGS 84",6378137,298.257223563]],PRIMEM["Greenwich",0],UNIT["degree",0.0174532925199433],AXIS["Latitude",NORTH],AXIS["Longitude",EAST],AUTHORITY["EPSG","4326"]])");
     fill(*ds);
     return true;
 }
@@ -605,7 +784,8 @@ void TestCanvas::greyPaletteAndNodataRasters() {
     QVERIFY(writeTiff(grey, w, h, 1, GDT_Byte, [&](GDALDataset& ds) {
         std::vector<unsigned char> v(std::size_t(w) * h);
         for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) v[std::size_t(y) * w + x] = y < 10 ? 0 : std::uint8_t(x % 200 + 20);
+            for (int x = 0; x < w; ++x)
+                v[std::size_t(y) * w + x] = y < 10 ? 0 : std::uint8_t(x % 200 + 20);
         GDALRasterBand* b = ds.GetRasterBand(1);
         b->SetNoDataValue(0);
         io_ok &= (b->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_Byte, 0, 0) == CE_None);
@@ -614,7 +794,8 @@ void TestCanvas::greyPaletteAndNodataRasters() {
     const QString pal = tmp.filePath("palette.tif");
     QVERIFY(writeTiff(pal, w, h, 1, GDT_Byte, [&](GDALDataset& ds) {
         GDALColorTable table;
-        const GDALColorEntry e[4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 0, 255}};
+        const GDALColorEntry e[4] = {
+            {255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 0, 255}};
         for (int i = 0; i < 4; ++i) table.SetColorEntry(i, &e[i]);
         GDALRasterBand* b = ds.GetRasterBand(1);
         b->SetColorTable(&table);
@@ -629,8 +810,10 @@ void TestCanvas::greyPaletteAndNodataRasters() {
     QVERIFY(writeTiff(u16, w, h, 1, GDT_UInt16, [&](GDALDataset& ds) {
         std::vector<std::uint16_t> v(std::size_t(w) * h);
         for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) v[std::size_t(y) * w + x] = std::uint16_t(1000 + x * 2000 / (w - 1));
-        io_ok &= (ds.GetRasterBand(1)->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_UInt16, 0, 0) == CE_None);
+            for (int x = 0; x < w; ++x)
+                v[std::size_t(y) * w + x] = std::uint16_t(1000 + x * 2000 / (w - 1));
+        io_ok &= (ds.GetRasterBand(1)->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_UInt16, 0,
+                                                0) == CE_None);
     }));
     // RGBA: left half opaque orange, right half transparent.
     const QString rgba = tmp.filePath("rgba.tif");
@@ -640,9 +823,12 @@ void TestCanvas::greyPaletteAndNodataRasters() {
             std::vector<unsigned char> v(std::size_t(w) * h);
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x)
-                    v[std::size_t(y) * w + x] = std::uint8_t(b == 4 ? (x < w / 2 ? 255 : 0) : colour[std::size_t(b - 1)]);
-            ds.GetRasterBand(b)->SetColorInterpretation(b == 4 ? GCI_AlphaBand : GDALColorInterp(GCI_RedBand + b - 1));
-            io_ok &= (ds.GetRasterBand(b)->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_Byte, 0, 0) == CE_None);
+                    v[std::size_t(y) * w + x] =
+                        std::uint8_t(b == 4 ? (x < w / 2 ? 255 : 0) : colour[std::size_t(b - 1)]);
+            ds.GetRasterBand(b)->SetColorInterpretation(
+                b == 4 ? GCI_AlphaBand : GDALColorInterp(GCI_RedBand + b - 1));
+            io_ok &= (ds.GetRasterBand(b)->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_Byte,
+                                                    0, 0) == CE_None);
         }
     }));
 
@@ -655,7 +841,10 @@ void TestCanvas::greyPaletteAndNodataRasters() {
     QVERIFY(near(pixelAt(canvas, 50, 100), 70, 70, 70, 1));
     const QColor background = pixelAt(canvas, 50, 3);  // nodata: the canvas background shows
     QVERIFY2(!near(background, 20, 20, 20, 30) && !near(background, 0, 0, 0, 30),
-             qPrintable(QString("%1,%2,%3").arg(background.red()).arg(background.green()).arg(background.blue())));
+             qPrintable(QString("%1,%2,%3")
+                            .arg(background.red())
+                            .arg(background.green())
+                            .arg(background.blue())));
     QVERIFY2(canvas.openRaster(pal, &error), qPrintable(error));
     QVERIFY(near(pixelAt(canvas, 300, 50), 255, 0, 0, 1));
     QVERIFY(near(pixelAt(canvas, 300, 150), 0, 255, 0, 1));
@@ -666,7 +855,8 @@ void TestCanvas::greyPaletteAndNodataRasters() {
     QVERIFY(std::abs(pixelAt(canvas, 300, 200).red() - 128) < 4);
     QVERIFY2(canvas.openRaster(rgba, &error), qPrintable(error));
     QVERIFY(near(pixelAt(canvas, 100, 200), 250, 140, 20, 1));
-    QVERIFY(near(pixelAt(canvas, 500, 200), background.red(), background.green(), background.blue(), 1));
+    QVERIFY(near(pixelAt(canvas, 500, 200), background.red(), background.green(), background.blue(),
+                 1));
     // Zoomed out (coarse level from the overview cache) the same holds.
     canvas.fitToMap();
     QTRY_VERIFY_WITH_TIMEOUT(!canvas.overviewsBuilding(), 30000);
@@ -675,7 +865,8 @@ void TestCanvas::greyPaletteAndNodataRasters() {
     const QPointF left = canvas.mapFromScene(QPointF(100, 200));
     const QPointF right = canvas.mapFromScene(QPointF(500, 200));
     QVERIFY(near(fit.pixelColor(left.toPoint()), 250, 140, 20, 2));
-    QVERIFY(near(fit.pixelColor(right.toPoint()), background.red(), background.green(), background.blue(), 2));
+    QVERIFY(near(fit.pixelColor(right.toPoint()), background.red(), background.green(),
+                 background.blue(), 2));
 }
 
 QTEST_MAIN(TestCanvas)

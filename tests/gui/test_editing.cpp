@@ -1,9 +1,17 @@
 // Editing on the demo map with simulated mouse and key input: a keep-out polygon drawn across
 // the route makes the re-planned route avoid it; undo and redo; Esc/Backspace/Enter rules of the
 // polygon tool; vertex editing with the select tool; the class overlay's copy of the map after a
-// load (made on the worker), a reload and area edits.
+// load (made on the worker), a reload and area edits; the status bar's cell class is not read
+// while a job applies area edits.
+
+#include <atomic>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <string_view>
 
 #include <QAction>
+#include <QSemaphore>
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
@@ -39,7 +47,8 @@ std::optional<geo::XY> openGroundOnRoute(const gui::Session& s, const route::Rou
                 const auto g = grid.planning_to_grid(pts[i].x + dx, pts[i].y + dy);
                 const int c = int(std::floor(g.x)), rr = int(std::floor(g.y));
                 // trees may be inside (they are blocked anyway); no water, building or keep-out
-                free = m.contains(c, rr) && (map::is_traversable(m.at(c, rr)) || m.at(c, rr) == map::CellClass::tree);
+                free = m.contains(c, rr) &&
+                       (map::is_traversable(m.at(c, rr)) || m.at(c, rr) == map::CellClass::tree);
             }
         if (free) return pts[i];
     }
@@ -47,14 +56,16 @@ std::optional<geo::XY> openGroundOnRoute(const gui::Session& s, const route::Rou
 }
 
 std::uint8_t overlayCell(gui::MainWindow& w, int col, int row) {
-    const auto* item = dynamic_cast<const mapview::ClassOverlayItem*>(w.canvas().classOverlayItem());
+    const auto* item =
+        dynamic_cast<const mapview::ClassOverlayItem*>(w.canvas().classOverlayItem());
     return item ? item->cellAt(col, row) : std::uint8_t{255};
 }
 
 /// Number of cells where the class overlay's copy differs from the builder's map (-1: no overlay
 /// or a different size).
 long long overlayMismatches(gui::MainWindow& w) {
-    const auto* item = dynamic_cast<const mapview::ClassOverlayItem*>(w.canvas().classOverlayItem());
+    const auto* item =
+        dynamic_cast<const mapview::ClassOverlayItem*>(w.canvas().classOverlayItem());
     const auto& m = w.session().builder()->map();
     if (!item || item->gridWidth() != m.width() || item->gridHeight() != m.height()) return -1;
     long long bad = 0;
@@ -72,12 +83,11 @@ bool planAndWait(gui::MainWindow& w) {
 
 class TestEditing : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase() { isolateSettings(); }
 
     void classOverlayTakesTheWorkersCopyOfTheMap() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();
         QVERIFY(s.waitIdle(30000));
         // The cells copied on the worker were handed to the overlay (nothing left to take), and
@@ -97,8 +107,7 @@ private slots:
     }
 
     void keepOutPolygonIsAvoidedAndUndoable() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();
         QVERIFY(s.pose(gui::PoseRole::start) && s.pose(gui::PoseRole::goal));
         QVERIFY(planAndWait(*w));
@@ -108,8 +117,10 @@ private slots:
         const double half = 8.0;
         const auto centre = openGroundOnRoute(s, before, half, 60.0);
         QVERIFY2(centre, "no open ground on the demo route to block");
-        const geo::Ring square = {{centre->x - half, centre->y - half}, {centre->x + half, centre->y - half},
-                                  {centre->x + half, centre->y + half}, {centre->x - half, centre->y + half}};
+        const geo::Ring square = {{centre->x - half, centre->y - half},
+                                  {centre->x + half, centre->y - half},
+                                  {centre->x + half, centre->y + half},
+                                  {centre->x - half, centre->y + half}};
         QVERIFY(pointsInside(before, square) > 0);
         const auto& g0 = s.builder()->frame().grid();
         const auto c0 = g0.planning_to_grid(centre->x, centre->y);
@@ -176,8 +187,7 @@ private slots:
     }
 
     void polygonToolKeys() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         int asked = 0;
         bool answer = false;
         w->setConfirm([&](const QString&) {
@@ -233,8 +243,7 @@ private slots:
     }
 
     void vertexEditing() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();
         w->setTool(gui::ToolKind::keep_out);
         const QPointF c(900, 300);
@@ -258,7 +267,8 @@ private slots:
         QCOMPARE(moved[1].y, original[1].y);
         const auto want = toPlanningOrDie(*w, square[2] + QPointF(30, 20));
         // within the rounding of the event to whole screen pixels
-        QVERIFY(std::hypot(moved[2].x - want.x, moved[2].y - want.y) < 1.5 * w->canvas().metresPerScreenPixel());
+        QVERIFY(std::hypot(moved[2].x - want.x, moved[2].y - want.y) <
+                1.5 * w->canvas().metresPerScreenPixel());
         // Insert a vertex from the mid-edge handle of edge 0-1 and drag it.
         const QPointF mid = (square[0] + square[1]) / 2.0;
         drag(*w, mid, mid + QPointF(0, -25));
@@ -284,7 +294,87 @@ private slots:
         QVERIFY(s.waitIdle(30000));
     }
 
-private:
+    // Session::cellClassAt reads the map from the GUI thread only when no job can write it: not
+    // while a job (here one that applies an area edit and then plans) is applying its edits,
+    // but again during its plan, which only reads the map, and after it.
+    void cellClassWaitsForAreaEditsOfAPlanningJob() {
+        OFFROAD_OPEN_DEMO_WINDOW(w);
+        auto& s = w->session();
+        QVERIFY(s.pose(gui::PoseRole::start).has_value());
+        const auto p = freeGroundNear(s, s.pose(gui::PoseRole::start)->position_m, 4.0);
+        QVERIFY2(p, "no open ground near the demo start");
+        QVERIFY(s.cellClassAt(*p) == std::optional<map::CellClass>(map::CellClass::free));
+
+        // The worker waits in the hooks until the test lets it go (or 30 s pass: no hang on
+        // failure); the guard lets it go whatever happens.
+        QSemaphore in_edit, go_edit, in_plan, go_plan;
+        std::atomic<bool> first_stage{true};
+        s.setWorkerEditHook([&] {
+            in_edit.release();
+            (void)go_edit.tryAcquire(1, 30000);
+        });
+        s.setWorkerStageHook([&](std::string_view) {
+            if (!first_stage.exchange(false)) return;
+            in_plan.release();
+            (void)go_plan.tryAcquire(1, 30000);
+        });
+        struct Release {
+            QSemaphore& a;
+            QSemaphore& b;
+            gui::Session& s;
+            ~Release() {
+                a.release();
+                b.release();
+                s.waitIdle(60000);
+                s.setWorkerEditHook({});
+                s.setWorkerStageHook({});
+            }
+        } release{go_edit, go_plan, s};
+
+        // Auto re-plan: the edit and the plan run as one job.
+        s.setAutoReplan(true);
+        const double h = 4.0;
+        s.insertArea(s.newAreaId(), gui::UserArea{map::FeatureClass::restricted,
+                                                  {{p->x - h, p->y - h},
+                                                   {p->x + h, p->y - h},
+                                                   {p->x + h, p->y + h},
+                                                   {p->x - h, p->y + h}}});
+        QVERIFY(in_edit.tryAcquire(1, 30000));
+        QVERIFY(s.planning());        // the job plans once its edit is applied
+        QVERIFY(!s.cellClassAt(*p));  // meanwhile the worker may be writing the cells
+        go_edit.release();
+        QVERIFY(in_plan.tryAcquire(1, 60000));
+        QVERIFY(s.planning());
+        QVERIFY(s.cellClassAt(*p) == std::optional<map::CellClass>(map::CellClass::restricted));
+        go_plan.release();
+        QVERIFY(s.waitIdle(60000));
+        QVERIFY(s.cellClassAt(*p) == std::optional<map::CellClass>(map::CellClass::restricted));
+        s.setAutoReplan(false);
+    }
+
+  private:
+    /// A point within 200 m of `from` whose square of half-side r_m is all free cells.
+    static std::optional<geo::XY> freeGroundNear(const gui::Session& s, geo::XY from, double r_m) {
+        const auto* b = s.builder();
+        if (!b) return std::nullopt;
+        const auto& grid = b->frame().grid();
+        const auto& m = b->map();
+        for (double d = 10.0; d < 200.0; d += 5.0)
+            for (int k = 0; k < 16; ++k) {
+                const double a = k * std::numbers::pi / 8.0;
+                const geo::XY q{from.x + d * std::cos(a), from.y + d * std::sin(a)};
+                bool free = true;
+                for (double dy = -r_m - 2; dy <= r_m + 2 && free; dy += grid.cell_size_m)
+                    for (double dx = -r_m - 2; dx <= r_m + 2 && free; dx += grid.cell_size_m) {
+                        const auto g = grid.planning_to_grid(q.x + dx, q.y + dy);
+                        const int c = int(std::floor(g.x)), r = int(std::floor(g.y));
+                        free = m.contains(c, r) && m.at(c, r) == map::CellClass::free;
+                    }
+                if (free) return q;
+            }
+        return std::nullopt;
+    }
+
     static geo::XY toPlanningOrDie(gui::MainWindow& w, QPointF scene) {
         const auto p = w.session().frame()->pixel_to_planning(scene.x(), scene.y());
         return p ? *p : geo::XY{};

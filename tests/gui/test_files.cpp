@@ -32,27 +32,27 @@ struct DsCloser {
 };
 using Ds = std::unique_ptr<GDALDataset, DsCloser>;
 Ds openVector(const QString& path) {
-    return Ds(static_cast<GDALDataset*>(GDALOpenEx(path.toUtf8().constData(), GDAL_OF_VECTOR | GDAL_OF_READONLY,
-                                                   nullptr, nullptr, nullptr)));
+    return Ds(static_cast<GDALDataset*>(GDALOpenEx(
+        path.toUtf8().constData(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
 }
 
 bool planAndWait(gui::MainWindow& w) {
     w.action("actionPlan")->trigger();
-    return w.session().waitIdle(60000) && w.session().lastOutcome() && w.session().lastOutcome()->result.ok();
+    return w.session().waitIdle(60000) && w.session().lastOutcome() &&
+           w.session().lastOutcome()->result.ok();
 }
 }  // namespace
 
 class TestFiles : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase() {
         isolateSettings();
         GDALAllRegister();
     }
 
     void routeExportsReadBackWithOgr() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         QTemporaryDir tmp;
         QVERIFY(!w->exportRoute(tmp.filePath("none.geojson"), false));  // no route yet
         QVERIFY(w->lastError().contains("plan", Qt::CaseInsensitive));
@@ -70,14 +70,17 @@ private slots:
         QCOMPARE(QString(first->GetFieldAsString("role")), QString("route"));
         QVERIFY(std::abs(first->GetFieldAsDouble("length_m") - r.length_m()) < 0.01);
         const auto* line = first->GetGeometryRef()->toLineString();
-        const auto s0 = frame->planning_to_wgs84(r.segments.front().points_m.front().x, r.segments.front().points_m.front().y);
+        const auto s0 = frame->planning_to_wgs84(r.segments.front().points_m.front().x,
+                                                 r.segments.front().points_m.front().y);
         QVERIFY(std::abs(line->getX(0) - s0->x) < 1e-6 && std::abs(line->getY(0) - s0->y) < 1e-6);
         int segments = 0;
-        for (std::unique_ptr<OGRFeature> f(layer->GetNextFeature()); f; f.reset(layer->GetNextFeature())) {
+        for (std::unique_ptr<OGRFeature> f(layer->GetNextFeature()); f;
+             f.reset(layer->GetNextFeature())) {
             QCOMPARE(QString(f->GetFieldAsString("role")), QString("segment"));
             const int i = f->GetFieldAsInteger("index");
             QCOMPARE(QString(f->GetFieldAsString("kind")),
-                     QString::fromStdString(std::string(route::to_string(r.segments[static_cast<std::size_t>(i)].kind))));
+                     QString::fromStdString(std::string(
+                         route::to_string(r.segments[static_cast<std::size_t>(i)].kind))));
             ++segments;
         }
         QCOMPARE(segments, int(r.segments.size()));
@@ -104,8 +107,7 @@ private slots:
     }
 
     void areasRoundTrip() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();
         // Add a passable triangle to the demo's keep-out area.
         w->setTool(gui::ToolKind::passable);
@@ -134,7 +136,8 @@ private slots:
             // RFC 7946 may reverse the ring (outer rings counter-clockwise): match vertex sets.
             for (const auto& p : a.ring_m) {
                 double best = 1e9;
-                for (const auto& q : it->second.ring_m) best = std::min(best, std::hypot(p.x - q.x, p.y - q.y));
+                for (const auto& q : it->second.ring_m)
+                    best = std::min(best, std::hypot(p.x - q.x, p.y - q.y));
                 QVERIFY2(best < 0.05, qPrintable(QString("vertex off by %1 m").arg(best)));
             }
             ++it;
@@ -147,8 +150,7 @@ private slots:
     }
 
     void projectRoundTrip() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         QTemporaryDir tmp;
         const QString path = tmp.filePath("demo.offroad");
         QVERIFY(w->saveProject(path));
@@ -157,12 +159,17 @@ private slots:
         gui::MainWindow w2;
         w2.show();
         w2.openFiles({path});
-        QVERIFY(waitFor([&] { return w2.session().hasMap() && w2.session().waitIdle(10) &&
-                                     w2.session().pose(gui::PoseRole::start).has_value(); }, 60000));
+        QVERIFY(waitFor(
+            [&] {
+                return w2.session().hasMap() && w2.session().waitIdle(10) &&
+                       w2.session().pose(gui::PoseRole::start).has_value();
+            },
+            60000));
         QCOMPARE(std::size_t(w2.session().layers().size()), layers);
         QCOMPARE(w2.session().areas().size(), w->session().areas().size());
         const auto s2 = *w2.session().pose(gui::PoseRole::start);
-        QVERIFY(std::hypot(s2.position_m.x - start.position_m.x, s2.position_m.y - start.position_m.y) < 0.05);
+        QVERIFY(std::hypot(s2.position_m.x - start.position_m.x,
+                           s2.position_m.y - start.position_m.y) < 0.05);
         QVERIFY(std::abs(*s2.bearing_deg - *start.bearing_deg) < 1e-9);
         QVERIFY(w2.recentFiles().contains(QFileInfo(path).absoluteFilePath()));
     }

@@ -4,8 +4,8 @@
 // the real Swellendam map when ../shared/data is present.
 
 #include <atomic>
-#include <mutex>
 #include <condition_variable>
+#include <mutex>
 
 #include <QAction>
 #include <QCheckBox>
@@ -56,12 +56,11 @@ struct Gate {
 
 class TestPlanning : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase() { isolateSettings(); }
 
     void plansOffTheGuiThreadAndCancels() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();
         auto gate = std::make_shared<Gate>();
         s.setWorkerStageHook([gate](std::string_view) {
@@ -104,12 +103,12 @@ private slots:
             drawn += w->overlay().routeItem(static_cast<route::SegmentKind>(k)) != nullptr;
         QVERIFY(drawn >= 1);
         // The Route dock lists the length.
-        QVERIFY(w->routeDock().statusText().contains(QString::number(s.lastOutcome()->result.route.length_m(), 'f', 1)));
+        QVERIFY(w->routeDock().statusText().contains(
+            QString::number(s.lastOutcome()->result.route.length_m(), 'f', 1)));
     }
 
     void editDuringPlanRestartsIt() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();
         auto gate = std::make_shared<Gate>();
         s.setWorkerStageHook([gate](std::string_view) {
@@ -131,8 +130,7 @@ private slots:
     }
 
     void startInsideABuildingIsAnError() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();
         // The centre of the first building of the demo map.
         const auto* b = s.builder();
@@ -141,7 +139,10 @@ private slots:
             if (f.cls == map::FeatureClass::obstacle && !f.polygons.empty()) {
                 double x = 0, y = 0;
                 const auto& ring = f.polygons.front().front();
-                for (const auto& p : ring) { x += p.x; y += p.y; }
+                for (const auto& p : ring) {
+                    x += p.x;
+                    y += p.y;
+                }
                 const auto g = geo::XY{x / ring.size(), y / ring.size()};
                 const int c = int(g.x), r = int(g.y);
                 if (b->map().at(c, r) == map::CellClass::obstacle) {
@@ -150,13 +151,15 @@ private slots:
                 }
             }
         QVERIFY(in_building);
-        s.undoStack()->push(new gui::SetPoseCommand(s, gui::PoseRole::start, planner::Pose{*in_building, 90.0}));
+        s.undoStack()->push(
+            new gui::SetPoseCommand(s, gui::PoseRole::start, planner::Pose{*in_building, 90.0}));
         QVERIFY(w->plan());
         QVERIFY(s.waitIdle(60000));
         QCOMPARE(s.lastOutcome()->result.status, planner::PlanStatus::start_blocked);
         const QString error = QString::fromStdString(s.lastOutcome()->result.error);
         QVERIFY(!error.isEmpty());
-        QVERIFY2(w->routeDock().statusText().contains(error.toHtmlEscaped()), qPrintable(w->routeDock().statusText()));
+        QVERIFY2(w->routeDock().statusText().contains(error.toHtmlEscaped()),
+                 qPrintable(w->routeDock().statusText()));
         QCOMPARE(w->statusBar()->currentMessage(), error);
         QVERIFY(w->isVisible());
         // Planning without a goal: a one-line reason, nothing starts.
@@ -167,8 +170,7 @@ private slots:
     }
 
     void timeLimitErrorShowsAndTheWindowStaysUsable() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();
         QVERIFY(s.waitIdle(30000));
         // Opposite corners of the demo map, purely off-road with A*: a search of some 10^5
@@ -191,8 +193,10 @@ private slots:
         };
         const auto a = open_near(0.08, 0.08), z = open_near(0.92, 0.92);
         QVERIFY(a && z);
-        s.undoStack()->push(new gui::SetPoseCommand(s, gui::PoseRole::start, planner::Pose{*a, std::nullopt}));
-        s.undoStack()->push(new gui::SetPoseCommand(s, gui::PoseRole::goal, planner::Pose{*z, std::nullopt}));
+        s.undoStack()->push(
+            new gui::SetPoseCommand(s, gui::PoseRole::start, planner::Pose{*a, std::nullopt}));
+        s.undoStack()->push(
+            new gui::SetPoseCommand(s, gui::PoseRole::goal, planner::Pose{*z, std::nullopt}));
 
         // The settings through the Vehicle & planner dock's widgets.
         auto& dock = w->vehicleDock();
@@ -214,7 +218,8 @@ private slots:
         QCOMPARE(s.lastOutcome()->result.status, planner::PlanStatus::time_limit);
         const QString error = QString::fromStdString(s.lastOutcome()->result.error);
         QCOMPARE(error, QStringLiteral("no route within the 0.001 s time limit"));
-        QVERIFY2(w->routeDock().statusText().contains(error.toHtmlEscaped()), qPrintable(w->routeDock().statusText()));
+        QVERIFY2(w->routeDock().statusText().contains(error.toHtmlEscaped()),
+                 qPrintable(w->routeDock().statusText()));
         QCOMPARE(w->statusBar()->currentMessage(), error);
         QCOMPARE(w->lastError(), error);
         QVERIFY(w->overlay().routeItem(route::SegmentKind::offroad) == nullptr);
@@ -279,9 +284,10 @@ private slots:
         QVERIFY(s.waitIdle(300000));
         probe.stop();
         QVERIFY(s.lastOutcome().has_value());
-        qInfo("Swellendam plan: %s in %.2f s; longest GUI event-loop gap %lld ms; last paint %.1f ms",
-              s.lastOutcome()->result.ok() ? "ok" : s.lastOutcome()->result.error.c_str(),
-              s.lastOutcome()->wall_s, worst, w.canvas().lastPaintMs());
+        qInfo(
+            "Swellendam plan: %s in %.2f s; longest GUI event-loop gap %lld ms; last paint %.1f ms",
+            s.lastOutcome()->result.ok() ? "ok" : s.lastOutcome()->result.error.c_str(),
+            s.lastOutcome()->wall_s, worst, w.canvas().lastPaintMs());
         QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
         // Cancel a second plan a moment after it started (the clearance grid is cached now, so
         // this cancels the search).

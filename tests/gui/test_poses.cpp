@@ -24,12 +24,11 @@ double angleDiff(double a, double b) {
 
 class TestPoses : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase() { isolateSettings(); }
 
     void goalPressDragSetsBearing() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();
         const auto* frame = s.frame();
         w->setTool(gui::ToolKind::goal);
@@ -43,13 +42,15 @@ private slots:
         const auto a = frame->pixel_to_wgs84(at.x(), at.y());
         const auto b = frame->pixel_to_wgs84(at.x() + 120, at.y());
         const double lat = a->y * M_PI / 180.0;
-        const double expected = std::atan2((b->x - a->x) * std::cos(lat), b->y - a->y) * 180.0 / M_PI;
+        const double expected =
+            std::atan2((b->x - a->x) * std::cos(lat), b->y - a->y) * 180.0 / M_PI;
         QVERIFY2(angleDiff(*g->bearing_deg, expected) < 0.5,
                  qPrintable(QString("bearing %1, expected %2").arg(*g->bearing_deg).arg(expected)));
         QVERIFY(angleDiff(*g->bearing_deg, 90.0) < 3.0);
         // Position is the press point, not the release point.
         const auto pos = frame->pixel_to_planning(at.x(), at.y());
-        QVERIFY(std::hypot(g->position_m.x - pos->x, g->position_m.y - pos->y) < 1.5 * w->canvas().metresPerScreenPixel());
+        QVERIFY(std::hypot(g->position_m.x - pos->x, g->position_m.y - pos->y) <
+                1.5 * w->canvas().metresPerScreenPixel());
         QVERIFY(w->overlay().poseItem(gui::PoseRole::goal) != nullptr);
 
         // Drag to the south-west.
@@ -61,7 +62,8 @@ private slots:
         QCOMPARE(*s.pose(gui::PoseRole::goal)->bearing_deg, kept);
         const auto moved = frame->pixel_to_planning(at.x() + 50, at.y() + 50);
         QVERIFY(std::hypot(s.pose(gui::PoseRole::goal)->position_m.x - moved->x,
-                           s.pose(gui::PoseRole::goal)->position_m.y - moved->y) < 1.5 * w->canvas().metresPerScreenPixel());
+                           s.pose(gui::PoseRole::goal)->position_m.y - moved->y) <
+                1.5 * w->canvas().metresPerScreenPixel());
         // Each drag was one undo step: undo twice gives the east-facing goal back.
         w->action("actionUndo")->trigger();
         w->action("actionUndo")->trigger();
@@ -73,8 +75,7 @@ private slots:
     }
 
     void numericPoseEditing() {
-        auto w = openDemoWindow();
-        if (!w) QSKIP("demo map not built");
+        OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();
         auto* lon = w->routeDock().findChild<QDoubleSpinBox*>("startLon");
         auto* lat = w->routeDock().findChild<QDoubleSpinBox*>("startLat");

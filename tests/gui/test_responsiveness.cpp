@@ -3,8 +3,9 @@
 // frame paint while the map loads (and reloads) and while plans run; the latency from pressing
 // the Route dock's Cancel to the worker reporting the plan cancelled, at 20/50/100/300 ms after
 // the plan started, with the planner's preparation (clearance grids) still to do ("cold") and
-// cached ("warm"), with the drivable stage on and trails off (the heaviest searches). The test asserts only that plans
-// ran and stopped. Summary lines start with "responsiveness:".
+// cached ("warm"), with the drivable stage on and trails off (the heaviest searches). The test
+// asserts only that plans ran and that every cancelled plan stopped (the worker went idle) within
+// 300 s. Summary lines start with "responsiveness:".
 
 #include <algorithm>
 #include <cmath>
@@ -31,7 +32,7 @@ namespace {
 /// Ticks every 5 ms on the GUI thread, asks the canvas for a frame each tick, and keeps the
 /// longest gap between ticks and the longest frame painted.
 class StallProbe {
-public:
+  public:
     explicit StallProbe(mapview::MapCanvas& canvas) : canvas_(canvas) {
         QObject::connect(&timer_, &QTimer::timeout, [this] {
             worst_gap_ms_ = std::max(worst_gap_ms_, double(gap_.nsecsElapsed()) / 1e6);
@@ -49,7 +50,7 @@ public:
     double worstGapMs() const { return worst_gap_ms_; }
     double worstPaintMs() const { return worst_paint_ms_; }
 
-private:
+  private:
     mapview::MapCanvas& canvas_;
     QTimer timer_;
     QElapsedTimer gap_;
@@ -61,13 +62,14 @@ private:
 
 class TestResponsiveness : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void initTestCase() { isolateSettings(); }
 
     void swellendamCancelAndStalls() {
         const QDir data(QStringLiteral(OFFROAD_SHARED_DATA_DIR) + "/swellendam");
         if (!data.exists("ortho_3420B_wgs84.tif"))
-            QSKIP(qPrintable("Swellendam data absent (" + data.absolutePath() + "): nothing to measure"));
+            QSKIP(qPrintable("Swellendam data absent (" + data.absolutePath() +
+                             "): nothing to measure"));
         gui::MainWindow w;
         w.resize(1920, 1080);
         w.show();
@@ -92,9 +94,12 @@ private slots:
         const double load_s = double(load.elapsed()) / 1000.0;
         QVERIFY(waitFor([&] { return !w.canvas().tilesPending(); }, 60000));
         probe.stop();
-        qInfo("responsiveness: map load %.2f s (%d x %d cells of 0.5 m); longest GUI stall %.0f ms, longest frame %.1f ms "
-              "(load and first tiles)",
-              load_s, s.frame()->grid().width, s.frame()->grid().height, probe.worstGapMs(), probe.worstPaintMs());
+        qInfo(
+            "responsiveness: map load %.2f s (%d x %d cells of 0.5 m); longest GUI stall %.0f ms, "
+            "longest frame %.1f ms "
+            "(load and first tiles)",
+            load_s, s.frame()->grid().width, s.frame()->grid().height, probe.worstGapMs(),
+            probe.worstPaintMs());
 
         // A reload of the same raster with the same layers: the new map is swapped in, the old
         // one (builder, planner caches) freed on the worker, the overlay given the worker's copy.
@@ -103,12 +108,15 @@ private slots:
             probe.start();
             load.restart();
             s.setLayers(layers);
-            QVERIFY(waitFor([&] { return loaded.count() == 1 && s.idle() && !s.loading(); }, 300000));
+            QVERIFY(
+                waitFor([&] { return loaded.count() == 1 && s.idle() && !s.loading(); }, 300000));
             const double reload_s = double(load.elapsed()) / 1000.0;
             QVERIFY(waitFor([&] { return !w.canvas().tilesPending(); }, 60000));
             probe.stop();
-            qInfo("responsiveness: map reload %.2f s; longest GUI stall %.0f ms, longest frame %.1f ms", reload_s,
-                  probe.worstGapMs(), probe.worstPaintMs());
+            qInfo(
+                "responsiveness: map reload %.2f s; longest GUI stall %.0f ms, longest frame %.1f "
+                "ms",
+                reload_s, probe.worstGapMs(), probe.worstPaintMs());
         }
 
         // Start and goal of the README example.
@@ -123,11 +131,14 @@ private slots:
         QElapsedTimer since_cancel;
         double latency_ms = -1.0;
         connect(&s, &gui::Session::planFinished, this, [&] {
-            if (since_cancel.isValid() && latency_ms < 0) latency_ms = double(since_cancel.nsecsElapsed()) / 1e6;
+            if (since_cancel.isValid() && latency_ms < 0)
+                latency_ms = double(since_cancel.nsecsElapsed()) / 1e6;
         });
 
-        // One plan with Cancel pressed `delay_ms` after it started; returns a summary line.
-        auto cancelled_plan = [&](int delay_ms, const char* what) {
+        // One plan with Cancel pressed `delay_ms` after it started; returns a summary line and sets
+        // stopped when the worker went idle afterwards.
+        auto cancelled_plan = [&](int delay_ms, const char* what, bool& stopped) {
+            stopped = false;
             stage.clear();
             since_cancel.invalidate();
             latency_ms = -1.0;
@@ -139,7 +150,7 @@ private slots:
                 since_cancel.start();
                 QTest::mouseClick(w.routeDock().cancelButton(), Qt::LeftButton);
             });
-            waitFor([&] { return since_cancel.isValid() && s.waitIdle(10); }, 300000);
+            stopped = waitFor([&] { return since_cancel.isValid() && s.waitIdle(10); }, 300000);
             probe.stop();
             const auto& o = s.lastOutcome();
             if (latency_ms < 0 && o)
@@ -148,8 +159,12 @@ private slots:
                     .arg(delay_ms)
                     .arg(QString::fromStdString(std::string(planner::to_string(o->result.status))))
                     .arg(o->wall_s, 0, 'f', 3);
-            const QString status = o ? QString::fromStdString(std::string(planner::to_string(o->result.status))) : "none";
-            return QString("%1 cancel at %2 ms during %3: %4 after %5 ms (longest GUI stall %6 ms, frame %7 ms)")
+            const QString status =
+                o ? QString::fromStdString(std::string(planner::to_string(o->result.status)))
+                  : "none";
+            return QString(
+                       "%1 cancel at %2 ms during %3: %4 after %5 ms (longest GUI stall %6 ms, "
+                       "frame %7 ms)")
                 .arg(what)
                 .arg(delay_ms)
                 .arg(stage_at_cancel, status)
@@ -165,7 +180,9 @@ private slots:
             c += 0.05;
             settings.clearance_override_m = c;
             s.setSettings(settings);
-            qInfo("responsiveness: %s", qPrintable(cancelled_plan(d, "cold")));
+            bool stopped = false;
+            qInfo("responsiveness: %s", qPrintable(cancelled_plan(d, "cold", stopped)));
+            QVERIFY2(stopped, "the cancelled cold plan did not stop within 300 s");
             QVERIFY(s.lastOutcome().has_value());
         }
 
@@ -180,10 +197,13 @@ private slots:
         QVERIFY(s.lastOutcome().has_value());
         const auto& r = s.lastOutcome()->result;
         QStringList stages;
-        for (const auto& [name, secs] : r.times.stages()) stages << QString("%1 %2 s").arg(QString::fromStdString(name)).arg(secs, 0, 'f', 3);
-        qInfo("responsiveness: full plan %s in %.2f s (%s); longest GUI stall %.0f ms, longest frame %.1f ms",
-              r.ok() ? "ok" : r.error.c_str(), double(full.elapsed()) / 1000.0, qPrintable(stages.join(", ")),
-              probe.worstGapMs(), probe.worstPaintMs());
+        for (const auto& [name, secs] : r.times.stages())
+            stages << QString("%1 %2 s").arg(QString::fromStdString(name)).arg(secs, 0, 'f', 3);
+        qInfo(
+            "responsiveness: full plan %s in %.2f s (%s); longest GUI stall %.0f ms, longest frame "
+            "%.1f ms",
+            r.ok() ? "ok" : r.error.c_str(), double(full.elapsed()) / 1000.0,
+            qPrintable(stages.join(", ")), probe.worstGapMs(), probe.worstPaintMs());
 
         // Warm: the same clearance, so the plan goes straight to the searches; a long query, from
         // the north end of the map to the south-east (~7 km off-road), so there is time to cancel.
@@ -198,7 +218,8 @@ private slots:
                         bool ok = true;  // a 10 m square of open ground
                         for (int y = -10; y <= 10 && ok; ++y)
                             for (int x = -10; x <= 10 && ok; ++x)
-                                ok = b->map().contains(c + x, r + y) && b->map().at(c + x, r + y) == map::CellClass::free;
+                                ok = b->map().contains(c + x, r + y) &&
+                                     b->map().at(c + x, r + y) == map::CellClass::free;
                         if (ok) return grid.grid_to_planning(c + 0.5, r + 0.5);
                     }
             return std::nullopt;
@@ -218,15 +239,20 @@ private slots:
             QStringList st;
             for (const auto& [name, secs] : lr.times.stages())
                 st << QString("%1 %2 s").arg(QString::fromStdString(name)).arg(secs, 0, 'f', 3);
-            qInfo("responsiveness: long warm plan (%.0f m apart) %s in %.2f s (%s); longest GUI stall %.0f ms, "
-                  "longest frame %.1f ms",
-                  std::hypot(far_a->x - far_b->x, far_a->y - far_b->y), lr.ok() ? "ok" : lr.error.c_str(),
-                  double(full.elapsed()) / 1000.0, qPrintable(st.join(", ")), probe.worstGapMs(), probe.worstPaintMs());
+            qInfo(
+                "responsiveness: long warm plan (%.0f m apart) %s in %.2f s (%s); longest GUI "
+                "stall %.0f ms, "
+                "longest frame %.1f ms",
+                std::hypot(far_a->x - far_b->x, far_a->y - far_b->y),
+                lr.ok() ? "ok" : lr.error.c_str(), double(full.elapsed()) / 1000.0,
+                qPrintable(st.join(", ")), probe.worstGapMs(), probe.worstPaintMs());
         }
         for (const int d : delays) {
             bearing += 5.0;  // a different start heading each time (nothing cached for it)
             s.setPose(gui::PoseRole::start, planner::Pose{*far_a, bearing});
-            qInfo("responsiveness: %s", qPrintable(cancelled_plan(d, "warm")));
+            bool stopped = false;
+            qInfo("responsiveness: %s", qPrintable(cancelled_plan(d, "warm", stopped)));
+            QVERIFY2(stopped, "the cancelled warm plan did not stop within 300 s");
             QVERIFY(s.lastOutcome().has_value());
         }
     }

@@ -2,28 +2,23 @@
 
 #include <QAction>
 #include <QActionGroup>
-#include <QCheckBox>
-#include <QElapsedTimer>
 #include <QApplication>
+#include <QCheckBox>
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFile>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QJsonArray>
-#include <QJsonDocument>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QSaveFile>
 #include <QSettings>
 #include <QStatusBar>
-#include <QTextStream>
 #include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
@@ -33,6 +28,7 @@
 #include "gui/commands.hpp"
 #include "gui/files.hpp"
 #include "gui/layers_dock.hpp"
+#include "gui/project_file.hpp"
 #include "gui/route_dock.hpp"
 #include "gui/scene_geo.hpp"
 #include "gui/scene_overlay.hpp"
@@ -48,26 +44,6 @@ QString cellClassName(map::CellClass c) {
     return QString::fromStdString(std::string(map::to_string(c)));
 }
 
-QJsonObject poseJson(const geo::PlanningFrame& frame, const planner::Pose& p) {
-    QJsonObject o;
-    if (const auto ll = frame.planning_to_wgs84(p.position_m.x, p.position_m.y)) {
-        o["lon"] = ll->x;
-        o["lat"] = ll->y;
-    }
-    o["bearing_deg"] = p.bearing_deg ? QJsonValue(*p.bearing_deg) : QJsonValue();
-    return o;
-}
-
-std::optional<planner::Pose> poseFromJson(const geo::PlanningFrame& frame, const QJsonValue& v) {
-    if (!v.isObject()) return std::nullopt;
-    const QJsonObject o = v.toObject();
-    if (!o["lon"].isDouble() || !o["lat"].isDouble()) return std::nullopt;
-    const auto p = frame.wgs84_to_planning(o["lon"].toDouble(), o["lat"].toDouble());
-    if (!p) return std::nullopt;
-    planner::Pose pose{*p, std::nullopt};
-    if (o["bearing_deg"].isDouble()) pose.bearing_deg = normaliseBearing(o["bearing_deg"].toDouble());
-    return pose;
-}
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -84,8 +60,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
     const MessageFn msg = [this](const QString& m) { showInfo(m); };
     const ConfirmFn ask = [this](const QString& q) { return confirm(q); };
-    keep_out_tool_ = std::make_unique<PolygonTool>(*session_, *overlay_, map::FeatureClass::restricted, ask, msg);
-    passable_tool_ = std::make_unique<PolygonTool>(*session_, *overlay_, map::FeatureClass::passable, ask, msg);
+    keep_out_tool_ = std::make_unique<PolygonTool>(*session_, *overlay_,
+                                                   map::FeatureClass::restricted, ask, msg);
+    passable_tool_ =
+        std::make_unique<PolygonTool>(*session_, *overlay_, map::FeatureClass::passable, ask, msg);
     start_tool_ = std::make_unique<PoseTool>(*session_, *overlay_, PoseRole::start, msg);
     goal_tool_ = std::make_unique<PoseTool>(*session_, *overlay_, PoseRole::goal, msg);
     select_tool_ = std::make_unique<SelectTool>(*session_, *overlay_, msg);
@@ -107,7 +85,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         const auto& o = session_->lastOutcome();
         if (o && o->result.ok()) {
             last_error_.clear();
-            showInfo(tr("Route planned: %1 m in %2 s").arg(o->result.route.length_m(), 0, 'f', 1).arg(o->wall_s, 0, 'f', 2));
+            showInfo(tr("Route planned: %1 m in %2 s")
+                         .arg(o->result.route.length_m(), 0, 'f', 1)
+                         .arg(o->wall_s, 0, 'f', 2));
         }
     });
     connect(session_, &Session::mapCellsChanged, this, [this](const map::CellWindow& w) {
@@ -116,9 +96,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(canvas_, &mapview::MapCanvas::cursorMoved, this, &MainWindow::onCursor);
     connect(canvas_, &mapview::MapCanvas::viewChanged, this, &MainWindow::updateScale);
     connect(canvas_, &mapview::MapCanvas::filesDropped, this, &MainWindow::openFiles);
-    connect(canvas_, &mapview::MapCanvas::backgroundProgress, this, [this](int percent, const QString& what) {
-        if (percent < 100) statusBar()->showMessage(tr("%1 %2%").arg(what).arg(percent), 2000);
-    });
+    connect(canvas_, &mapview::MapCanvas::backgroundProgress, this,
+            [this](int percent, const QString& what) {
+                if (percent < 100)
+                    statusBar()->showMessage(tr("%1 %2%").arg(what).arg(percent), 2000);
+            });
 
     QSettings settings;
     const PlannerSettings ps = PlannerSettings::load(settings);
@@ -131,7 +113,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     restoreState(settings.value("window/state").toByteArray());
     rebuildRecentMenu();
     setTool(ToolKind::navigate);
-    statusBar()->showMessage(tr("Open a map with File ▸ Open Map (Ctrl+O), or drop a raster and its layers on the window"));
+    statusBar()->showMessage(tr(
+        "Open a map with File ▸ Open Map (Ctrl+O), or drop a raster and its layers on the window"));
 }
 
 MainWindow::~MainWindow() {
@@ -141,7 +124,8 @@ MainWindow::~MainWindow() {
 // --- construction ------------------------------------------------------------------------------
 
 void MainWindow::buildDocks() {
-    auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+    auto dock = [this](const QString& title, const QString& name, QWidget* w,
+                       Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
         d->setWidget(w);
@@ -150,14 +134,16 @@ void MainWindow::buildDocks() {
     };
     layers_dock_ = new LayersDock(*session_, *canvas_);
     auto* layers = dock(tr("Layers"), "layersDock", layers_dock_, Qt::LeftDockWidgetArea);
-    auto* history = dock(tr("History"), "historyDock", new QUndoView(session_->undoStack()), Qt::LeftDockWidgetArea);
+    auto* history = dock(tr("History"), "historyDock", new QUndoView(session_->undoStack()),
+                         Qt::LeftDockWidgetArea);
     tabifyDockWidget(layers, history);
     layers->raise();
     vehicle_dock_ = new VehicleDock;
     dock(tr("Vehicle & planner"), "vehicleDock", vehicle_dock_, Qt::RightDockWidgetArea);
     route_dock_ = new RouteDock(*session_);
     dock(tr("Route"), "routeDock", route_dock_, Qt::RightDockWidgetArea);
-    connect(layers_dock_, &LayersDock::addLayerRequested, this, [this] { action("actionAddLayer")->trigger(); });
+    connect(layers_dock_, &LayersDock::addLayerRequested, this,
+            [this] { action("actionAddLayer")->trigger(); });
     connect(vehicle_dock_, &VehicleDock::settingsEdited, this, [this](const PlannerSettings& s) {
         const QString bad = s.validate();
         if (!bad.isEmpty()) {
@@ -172,52 +158,74 @@ void MainWindow::buildDocks() {
     connect(route_dock_, &RouteDock::cancelRequested, this, &MainWindow::cancelPlan);
 }
 
+template <typename Slot>
+QAction* MainWindow::makeAction(const QString& text, const QString& name, const QKeySequence& key,
+                                Slot slot) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    if (!key.isEmpty()) a->setShortcut(key);
+    connect(a, &QAction::triggered, this, slot);
+    addAction(a);
+    return a;
+}
+
 void MainWindow::buildActions() {
-    auto make = [this](const QString& text, const QString& name, const QKeySequence& key, auto slot) {
-        auto* a = new QAction(text, this);
-        a->setObjectName(name);
-        if (!key.isEmpty()) a->setShortcut(key);
-        connect(a, &QAction::triggered, this, slot);
-        addAction(a);
-        return a;
-    };
+    buildFileMenu();
+    buildEditMenu();
+    QToolBar* bar = buildToolsMenu();
+    buildPlanMenu(bar);
+    buildViewMenu(bar);
+    buildHelpMenu();
+}
+
+void MainWindow::buildFileMenu() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(make(tr("&Open Map…"), "actionOpenMap", QKeySequence::Open, [this] {
+    file->addAction(makeAction(tr("&Open Map…"), "actionOpenMap", QKeySequence::Open, [this] {
         const QString p = askOpenFile(tr("Open map (raster or project)"),
                                       rasterFileFilter() + ";;" + tr("Projects (*.offroad)"));
         if (!p.isEmpty()) openFiles({p});
     }));
-    file->addAction(make(tr("&Add Layer…"), "actionAddLayer", QKeySequence(tr("Ctrl+L")), [this] {
-        const QStringList p = askOpenFiles(tr("Add vector layers"), vectorFileFilter());
-        if (!p.isEmpty()) addLayers(p);
-    }));
-    file->addAction(make(tr("Open &Demo Map"), "actionOpenDemo", QKeySequence(), [this] { openDemo(); }));
+    file->addAction(
+        makeAction(tr("&Add Layer…"), "actionAddLayer", QKeySequence(tr("Ctrl+L")), [this] {
+            const QStringList p = askOpenFiles(tr("Add vector layers"), vectorFileFilter());
+            if (!p.isEmpty()) addLayers(p);
+        }));
+    file->addAction(
+        makeAction(tr("Open &Demo Map"), "actionOpenDemo", QKeySequence(), [this] { openDemo(); }));
     recent_menu_ = file->addMenu(tr("&Recent Files"));
     file->addSeparator();
-    file->addAction(make(tr("&Save Project…"), "actionSaveProject", QKeySequence::Save, [this] {
-        const QString p = askSaveFile(tr("Save project"), "project.offroad", tr("Projects (*.offroad)"));
-        if (!p.isEmpty()) saveProject(p);
-    }));
+    file->addAction(
+        makeAction(tr("&Save Project…"), "actionSaveProject", QKeySequence::Save, [this] {
+            const QString p =
+                askSaveFile(tr("Save project"), "project.offroad", tr("Projects (*.offroad)"));
+            if (!p.isEmpty()) saveProject(p);
+        }));
     file->addSeparator();
-    file->addAction(make(tr("Export Route as &GeoJSON…"), "actionExportGeoJson", QKeySequence(tr("Ctrl+E")), [this] {
-        const QString p = askSaveFile(tr("Export route"), "route.geojson", tr("GeoJSON (*.geojson)"));
-        if (!p.isEmpty()) exportRoute(p, false);
-    }));
-    file->addAction(make(tr("Export Route as G&PX…"), "actionExportGpx", QKeySequence(tr("Ctrl+Shift+E")), [this] {
-        const QString p = askSaveFile(tr("Export route"), "route.gpx", tr("GPX (*.gpx)"));
-        if (!p.isEmpty()) exportRoute(p, true);
-    }));
-    file->addAction(make(tr("E&xport Areas…"), "actionExportAreas", QKeySequence(), [this] {
-        const QString p = askSaveFile(tr("Export drawn areas"), "areas.geojson", tr("GeoJSON (*.geojson)"));
+    file->addAction(makeAction(
+        tr("Export Route as &GeoJSON…"), "actionExportGeoJson", QKeySequence(tr("Ctrl+E")), [this] {
+            const QString p =
+                askSaveFile(tr("Export route"), "route.geojson", tr("GeoJSON (*.geojson)"));
+            if (!p.isEmpty()) exportRoute(p, false);
+        }));
+    file->addAction(makeAction(
+        tr("Export Route as G&PX…"), "actionExportGpx", QKeySequence(tr("Ctrl+Shift+E")), [this] {
+            const QString p = askSaveFile(tr("Export route"), "route.gpx", tr("GPX (*.gpx)"));
+            if (!p.isEmpty()) exportRoute(p, true);
+        }));
+    file->addAction(makeAction(tr("E&xport Areas…"), "actionExportAreas", QKeySequence(), [this] {
+        const QString p =
+            askSaveFile(tr("Export drawn areas"), "areas.geojson", tr("GeoJSON (*.geojson)"));
         if (!p.isEmpty()) exportAreas(p);
     }));
-    file->addAction(make(tr("&Import Areas…"), "actionImportAreas", QKeySequence(), [this] {
+    file->addAction(makeAction(tr("&Import Areas…"), "actionImportAreas", QKeySequence(), [this] {
         const QString p = askOpenFile(tr("Import areas"), vectorFileFilter());
         if (!p.isEmpty()) importAreas(p);
     }));
     file->addSeparator();
-    file->addAction(make(tr("&Quit"), "actionQuit", QKeySequence::Quit, [this] { close(); }));
+    file->addAction(makeAction(tr("&Quit"), "actionQuit", QKeySequence::Quit, [this] { close(); }));
+}
 
+void MainWindow::buildEditMenu() {
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QAction* undo = session_->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setObjectName("actionUndo");
@@ -226,7 +234,8 @@ void MainWindow::buildActions() {
     redo->setObjectName("actionRedo");
     // The platform's redo keys plus Ctrl+Y, each once (a duplicate would make it ambiguous).
     QList<QKeySequence> redo_keys = QKeySequence::keyBindings(QKeySequence::Redo);
-    for (const QKeySequence& k : {QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)})
+    for (const QKeySequence& k :
+         {QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)})
         if (!redo_keys.contains(k)) redo_keys << k;
     redo->setShortcuts(redo_keys);
     addAction(undo);
@@ -234,27 +243,34 @@ void MainWindow::buildActions() {
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
-    edit->addAction(make(tr("&Delete Selected Vertex or Area\tDel"), "actionDelete", QKeySequence(), [this] {
-        if (tool_kind_ == ToolKind::select) select_tool_->deleteSelection();
-    }));
-    edit->addAction(make(tr("&Close Polygon\tEnter"), "actionClosePolygon", QKeySequence(), [this] {
-        if (tool_kind_ == ToolKind::keep_out) keep_out_tool_->finish();
-        if (tool_kind_ == ToolKind::passable) passable_tool_->finish();
-    }));
-    edit->addAction(make(tr("Clear &Start and Goal"), "actionClearPoses", QKeySequence(), [this] {
-        auto* m = new QUndoCommand(tr("Clear start and goal"));
-        new SetPoseCommand(*session_, PoseRole::start, std::nullopt, m);
-        new SetPoseCommand(*session_, PoseRole::goal, std::nullopt, m);
-        session_->undoStack()->push(m);
-    }));
+    edit->addAction(makeAction(tr("&Delete Selected Vertex or Area\tDel"), "actionDelete",
+                               QKeySequence(), [this] {
+                                   if (tool_kind_ == ToolKind::select)
+                                       select_tool_->deleteSelection();
+                               }));
+    edit->addAction(
+        makeAction(tr("&Close Polygon\tEnter"), "actionClosePolygon", QKeySequence(), [this] {
+            if (tool_kind_ == ToolKind::keep_out) keep_out_tool_->finish();
+            if (tool_kind_ == ToolKind::passable) passable_tool_->finish();
+        }));
+    edit->addAction(
+        makeAction(tr("Clear &Start and Goal"), "actionClearPoses", QKeySequence(), [this] {
+            auto* m = new QUndoCommand(tr("Clear start and goal"));
+            new SetPoseCommand(*session_, PoseRole::start, std::nullopt, m);
+            new SetPoseCommand(*session_, PoseRole::goal, std::nullopt, m);
+            session_->undoStack()->push(m);
+        }));
+}
 
+QToolBar* MainWindow::buildToolsMenu() {
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     QToolBar* bar = addToolBar(tr("Tools"));
     bar->setObjectName("toolsToolBar");
     bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
     tool_group_ = new QActionGroup(this);
-    auto tool = [&](const QString& text, const QString& name, const QKeySequence& key, ToolKind kind, const QString& tip) {
-        QAction* a = make(text, name, key, [this, kind] { setTool(kind); });
+    auto tool = [&](const QString& text, const QString& name, const QKeySequence& key,
+                    ToolKind kind, const QString& tip) {
+        QAction* a = makeAction(text, name, key, [this, kind] { setTool(kind); });
         a->setCheckable(true);
         a->setToolTip(tip + " (" + key.toString(QKeySequence::NativeText) + ")");
         a->setData(static_cast<int>(kind));
@@ -262,7 +278,8 @@ void MainWindow::buildActions() {
         tools->addAction(a);
         bar->addAction(a);
     };
-    tool(tr("&Navigate"), "actionToolNavigate", QKeySequence(tr("N")), ToolKind::navigate, tr("Pan and zoom the map"));
+    tool(tr("&Navigate"), "actionToolNavigate", QKeySequence(tr("N")), ToolKind::navigate,
+         tr("Pan and zoom the map"));
     tool(tr("&Edit Areas"), "actionToolSelect", QKeySequence(tr("E")), ToolKind::select,
          tr("Select a polygon, drag its vertices, insert from mid-edge handles, Delete removes"));
     tool(tr("&Keep-out Area"), "actionToolKeepOut", QKeySequence(tr("K")), ToolKind::keep_out,
@@ -274,16 +291,22 @@ void MainWindow::buildActions() {
     tool(tr("&Goal"), "actionToolGoal", QKeySequence(tr("G")), ToolKind::goal,
          tr("Press at the goal and drag towards its heading"));
     bar->addSeparator();
+    return bar;
+}
 
+void MainWindow::buildPlanMenu(QToolBar* bar) {
     QMenu* planm = menuBar()->addMenu(tr("&Plan"));
-    QAction* planA = make(tr("&Plan Route"), "actionPlan", QKeySequence(Qt::Key_F5), [this] { plan(); });
+    QAction* planA =
+        makeAction(tr("&Plan Route"), "actionPlan", QKeySequence(Qt::Key_F5), [this] { plan(); });
     planA->setToolTip(tr("Plan a route from the start to the goal (F5)"));
-    QAction* cancelA = make(tr("&Cancel Planning"), "actionCancelPlan", QKeySequence(Qt::SHIFT | Qt::Key_F5), [this] { cancelPlan(); });
+    QAction* cancelA = makeAction(tr("&Cancel Planning"), "actionCancelPlan",
+                                  QKeySequence(Qt::SHIFT | Qt::Key_F5), [this] { cancelPlan(); });
     cancelA->setEnabled(false);
-    QAction* autoA = make(tr("&Re-plan When a Pose Moves"), "actionAutoReplan", QKeySequence(), [this](bool on) {
-        session_->setAutoReplan(on);
-        QSettings().setValue("planner/auto_replan", on);
-    });
+    QAction* autoA = makeAction(tr("&Re-plan When a Pose Moves"), "actionAutoReplan",
+                                QKeySequence(), [this](bool on) {
+                                    session_->setAutoReplan(on);
+                                    QSettings().setValue("planner/auto_replan", on);
+                                });
     autoA->setCheckable(true);
     planm->addAction(planA);
     planm->addAction(cancelA);
@@ -291,47 +314,57 @@ void MainWindow::buildActions() {
     planm->addAction(autoA);
     bar->addAction(planA);
     bar->addAction(cancelA);
-    connect(session_, &Session::idleChanged, this, [this, cancelA] { cancelA->setEnabled(session_->planning()); });
+    connect(session_, &Session::idleChanged, this,
+            [this, cancelA] { cancelA->setEnabled(session_->planning()); });
     connect(session_, &Session::planStarted, this, [cancelA] { cancelA->setEnabled(true); });
+}
 
+void MainWindow::buildViewMenu(QToolBar* bar) {
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(make(tr("&Fit Map"), "actionFit", QKeySequence(tr("Ctrl+0")), [this] { canvas_->fitToMap(); }));
-    view->addAction(make(tr("Zoom &In"), "actionZoomIn", QKeySequence::ZoomIn, [this] {
+    view->addAction(makeAction(tr("&Fit Map"), "actionFit", QKeySequence(tr("Ctrl+0")),
+                               [this] { canvas_->fitToMap(); }));
+    view->addAction(makeAction(tr("Zoom &In"), "actionZoomIn", QKeySequence::ZoomIn, [this] {
         canvas_->zoomBy(1.25, QPointF(canvas_->viewport()->rect().center()));
     }));
-    view->addAction(make(tr("Zoom &Out"), "actionZoomOut", QKeySequence::ZoomOut, [this] {
+    view->addAction(makeAction(tr("Zoom &Out"), "actionZoomOut", QKeySequence::ZoomOut, [this] {
         canvas_->zoomBy(1 / 1.25, QPointF(canvas_->viewport()->rect().center()));
     }));
-    QAction* overlayA = make(tr("&Class Overlay"), "actionClassOverlay", QKeySequence(tr("Ctrl+M")), [this](bool on) {
-        canvas_->setClassOverlayVisible(on);
-        layers_dock_->overlayToggle()->setChecked(on);
-    });
+    QAction* overlayA = makeAction(tr("&Class Overlay"), "actionClassOverlay",
+                                   QKeySequence(tr("Ctrl+M")), [this](bool on) {
+                                       canvas_->setClassOverlayVisible(on);
+                                       layers_dock_->overlayToggle()->setChecked(on);
+                                   });
     overlayA->setCheckable(true);
     overlayA->setChecked(canvas_->classOverlayVisible());
-    connect(layers_dock_->overlayToggle(), &QAbstractButton::toggled, overlayA, &QAction::setChecked);
+    connect(layers_dock_->overlayToggle(), &QAbstractButton::toggled, overlayA,
+            &QAction::setChecked);
     view->addAction(overlayA);
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
     view->addAction(bar->toggleViewAction());
+}
 
+void MainWindow::buildHelpMenu() {
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(make(tr("&Keyboard Shortcuts"), "actionShortcuts", QKeySequence::HelpContents, [this] {
-        QMessageBox::information(
-            this, tr("Keyboard shortcuts"),
-            tr("<table>"
-               "<tr><td>Ctrl+O / Ctrl+L</td><td>open map / add layer</td></tr>"
-               "<tr><td>N E K P S G</td><td>navigate, edit areas, keep-out, passable, start, goal</td></tr>"
-               "<tr><td>click, double-click / Enter</td><td>add vertex, close polygon</td></tr>"
-               "<tr><td>Backspace / Esc</td><td>remove last vertex / cancel polygon</td></tr>"
-               "<tr><td>Del</td><td>delete selected vertex or area</td></tr>"
-               "<tr><td>press-drag</td><td>place start/goal and set its bearing</td></tr>"
-               "<tr><td>F5 / Shift+F5, Esc</td><td>plan / cancel planning</td></tr>"
-               "<tr><td>Ctrl+Z / Ctrl+Shift+Z</td><td>undo / redo</td></tr>"
-               "<tr><td>Ctrl+E / Ctrl+Shift+E</td><td>export GeoJSON / GPX</td></tr>"
-               "<tr><td>arrows, +/-, Ctrl+0</td><td>pan, zoom, fit</td></tr></table>"));
-        afterDialog();
-    }));
-    help->addAction(make(tr("&About"), "actionAbout", QKeySequence(), [this] {
+    help->addAction(makeAction(
+        tr("&Keyboard Shortcuts"), "actionShortcuts", QKeySequence::HelpContents, [this] {
+            QMessageBox::information(
+                this, tr("Keyboard shortcuts"),
+                tr("<table>"
+                   "<tr><td>Ctrl+O / Ctrl+L</td><td>open map / add layer</td></tr>"
+                   "<tr><td>N E K P S G</td><td>navigate, edit areas, keep-out, passable, start, "
+                   "goal</td></tr>"
+                   "<tr><td>click, double-click / Enter</td><td>add vertex, close polygon</td></tr>"
+                   "<tr><td>Backspace / Esc</td><td>remove last vertex / cancel polygon</td></tr>"
+                   "<tr><td>Del</td><td>delete selected vertex or area</td></tr>"
+                   "<tr><td>press-drag</td><td>place start/goal and set its bearing</td></tr>"
+                   "<tr><td>F5 / Shift+F5, Esc</td><td>plan / cancel planning</td></tr>"
+                   "<tr><td>Ctrl+Z / Ctrl+Shift+Z</td><td>undo / redo</td></tr>"
+                   "<tr><td>Ctrl+E / Ctrl+Shift+E</td><td>export GeoJSON / GPX</td></tr>"
+                   "<tr><td>arrows, +/-, Ctrl+0</td><td>pan, zoom, fit</td></tr></table>"));
+            afterDialog();
+        }));
+    help->addAction(makeAction(tr("&About"), "actionAbout", QKeySequence(), [this] {
         QMessageBox::about(this, tr("About offroad-planner"),
                            tr("offroad-planner %1\nOffline route planning for off-road vehicles.")
                                .arg(QCoreApplication::applicationVersion()));
@@ -348,9 +381,11 @@ void MainWindow::buildStatusBar() {
         statusBar()->addPermanentWidget(l);
         return l;
     };
-    lonlat_label_ = label("statusLonLat", tr("Cursor latitude, longitude (WGS 84, decimal degrees)"), 170);
+    lonlat_label_ =
+        label("statusLonLat", tr("Cursor latitude, longitude (WGS 84, decimal degrees)"), 170);
     dms_label_ = label("statusDms", tr("Cursor position in degrees, minutes, seconds"), 200);
-    cell_label_ = label("statusCell", tr("Grid cell (column, row) under the cursor and its class"), 150);
+    cell_label_ =
+        label("statusCell", tr("Grid cell (column, row) under the cursor and its class"), 150);
     scale_label_ = label("statusScale", tr("Map scale at 96 dpi"), 90);
 }
 
@@ -388,8 +423,10 @@ QStringList MainWindow::askOpenFiles(const QString& caption, const QString& filt
     return p;
 }
 
-QString MainWindow::askSaveFile(const QString& caption, const QString& name, const QString& filter) {
-    const QString p = QFileDialog::getSaveFileName(this, caption, QDir(lastDir()).filePath(name), filter);
+QString MainWindow::askSaveFile(const QString& caption, const QString& name,
+                                const QString& filter) {
+    const QString p =
+        QFileDialog::getSaveFileName(this, caption, QDir(lastDir()).filePath(name), filter);
     afterDialog();
     rememberDir(p);
     return p;
@@ -397,11 +434,14 @@ QString MainWindow::askSaveFile(const QString& caption, const QString& name, con
 
 // --- tools -------------------------------------------------------------------------------------
 
-void MainWindow::setConfirm(ConfirmFn c) { confirm_ = std::move(c); }
+void MainWindow::setConfirm(ConfirmFn c) {
+    confirm_ = std::move(c);
+}
 
 bool MainWindow::confirm(const QString& question) {
     if (confirm_) return confirm_(question);
-    const bool yes = QMessageBox::question(this, tr("offroad-planner"), question, QMessageBox::Yes | QMessageBox::No,
+    const bool yes = QMessageBox::question(this, tr("offroad-planner"), question,
+                                           QMessageBox::Yes | QMessageBox::No,
                                            QMessageBox::No) == QMessageBox::Yes;
     afterDialog();
     return yes;
@@ -415,12 +455,24 @@ void MainWindow::setTool(ToolKind kind) {
     tool_kind_ = kind;
     mapview::CanvasTool* t = nullptr;
     switch (kind) {
-        case ToolKind::navigate: t = nullptr; break;
-        case ToolKind::select: t = select_tool_.get(); break;
-        case ToolKind::keep_out: t = keep_out_tool_.get(); break;
-        case ToolKind::passable: t = passable_tool_.get(); break;
-        case ToolKind::start: t = start_tool_.get(); break;
-        case ToolKind::goal: t = goal_tool_.get(); break;
+        case ToolKind::navigate:
+            t = nullptr;
+            break;
+        case ToolKind::select:
+            t = select_tool_.get();
+            break;
+        case ToolKind::keep_out:
+            t = keep_out_tool_.get();
+            break;
+        case ToolKind::passable:
+            t = passable_tool_.get();
+            break;
+        case ToolKind::start:
+            t = start_tool_.get();
+            break;
+        case ToolKind::goal:
+            t = goal_tool_.get();
+            break;
     }
     canvas_->setTool(t);
     for (QAction* a : tool_group_->actions())
@@ -428,7 +480,9 @@ void MainWindow::setTool(ToolKind kind) {
     canvas_->setFocus();
 }
 
-QAction* MainWindow::action(const QString& name) const { return findChild<QAction*>(name); }
+QAction* MainWindow::action(const QString& name) const {
+    return findChild<QAction*>(name);
+}
 
 // --- files -------------------------------------------------------------------------------------
 
@@ -445,9 +499,15 @@ void MainWindow::openFiles(const QStringList& paths) {
             case FileKind::raster:
                 if (raster.isEmpty()) raster = p;
                 break;
-            case FileKind::project: project = p; break;
-            case FileKind::vector: vectors << p; break;
-            case FileKind::unknown: showError(tr("%1: not a raster, vector layer or project").arg(p)); break;
+            case FileKind::project:
+                project = p;
+                break;
+            case FileKind::vector:
+                vectors << p;
+                break;
+            case FileKind::unknown:
+                showError(tr("%1: not a raster, vector layer or project").arg(p));
+                break;
         }
     }
     if (!project.isEmpty()) {
@@ -492,7 +552,8 @@ bool MainWindow::openDemo() {
     QList<LayerSpec> layers;
     for (const char* name : {"trails", "roads", "rivers", "water", "buildings", "trees"})
         if (dir.exists(QString(name) + ".geojson"))
-            layers.append(LayerSpec{dir.absoluteFilePath(QString(name) + ".geojson"), std::nullopt});
+            layers.append(
+                LayerSpec{dir.absoluteFilePath(QString(name) + ".geojson"), std::nullopt});
     demo_poses_pending_ = true;
     openMap(dir.absoluteFilePath("base.tif"), layers);
     return true;
@@ -510,7 +571,8 @@ void MainWindow::onMapLoaded() {
     }
     // The settings file is written (and synced) in an event of its own, not in this one.
     QTimer::singleShot(0, this, [this, path = session_->rasterPath()] { addRecent(path); });
-    onCursor(canvas_->mapToScene(canvas_->viewport()->rect().center()));  // status bar: the view centre
+    onCursor(
+        canvas_->mapToScene(canvas_->viewport()->rect().center()));  // status bar: the view centre
     updateScale();
     int warnings = 0;
     for (const auto& st : session_->layerStatus())
@@ -540,27 +602,14 @@ void MainWindow::onMapLoaded() {
             QString err;
             gui::importAreas(*session_, restricted, &err);
         }
-        QFile f(QDir(demo_dir_).absoluteFilePath("pairs.csv"));
-        if (f.open(QIODevice::ReadOnly | QIODevice::Text)) {
-            QTextStream in(&f);
-            in.readLine();
-            const QStringList v = in.readLine().split(',');
-            const auto* frame = session_->frame();
-            if (v.size() == 6 && frame) {
-                auto pose = [&](int i) -> std::optional<planner::Pose> {
-                    const auto p = frame->wgs84_to_planning(v[i].toDouble(), v[i + 1].toDouble());
-                    if (!p) return std::nullopt;
-                    planner::Pose pose{*p, std::nullopt};
-                    bool ok = false;
-                    const double b = v[i + 2].toDouble(&ok);
-                    if (ok) pose.bearing_deg = normaliseBearing(b);
-                    return pose;
-                };
-                auto* m = new QUndoCommand(tr("Demo start and goal"));
-                new SetPoseCommand(*session_, PoseRole::start, pose(0), m);
-                new SetPoseCommand(*session_, PoseRole::goal, pose(3), m);
-                session_->undoStack()->push(m);
-            }
+        const auto* frame = session_->frame();
+        if (const auto poses =
+                frame ? readDemoPoses(QDir(demo_dir_).absoluteFilePath("pairs.csv"), *frame)
+                      : std::nullopt) {
+            auto* m = new QUndoCommand(tr("Demo start and goal"));
+            new SetPoseCommand(*session_, PoseRole::start, poses->start, m);
+            new SetPoseCommand(*session_, PoseRole::goal, poses->goal, m);
+            session_->undoStack()->push(m);
         }
     }
     applyPendingProject();
@@ -584,7 +633,8 @@ void MainWindow::onMapFailed(const QString& error) {
                 canvas_->setFeatures(*b);
                 canvas_->setClassOverlay(*b);
             }
-            setWindowTitle(tr("offroad-planner — %1").arg(QFileInfo(session_->rasterPath()).fileName()));
+            setWindowTitle(
+                tr("offroad-planner — %1").arg(QFileInfo(session_->rasterPath()).fileName()));
         } else {
             canvas_->closeRaster();
             setWindowTitle(tr("offroad-planner"));
@@ -627,38 +677,12 @@ bool MainWindow::importAreas(const QString& path) {
 }
 
 bool MainWindow::saveProject(const QString& path) {
-    const auto* frame = session_->frame();
-    if (!frame) {
+    const auto project = projectJson(*session_);
+    if (!project) {
         showError(tr("Nothing to save: open a map first"));
         return false;
     }
-    QJsonObject o;
-    o["format"] = "offroad-planner-project";
-    o["version"] = 1;
-    o["raster"] = session_->rasterPath();
-    QJsonArray layers;
-    for (const auto& l : session_->layers()) {
-        QJsonObject lo;
-        lo["path"] = l.path;
-        lo["class"] = l.forced_class ? QString::fromStdString(std::string(map::to_string(*l.forced_class))) : "auto";
-        layers.append(lo);
-    }
-    o["layers"] = layers;
-    QJsonArray areas;
-    for (const auto& [id, a] : session_->areas()) {
-        QJsonObject ao;
-        ao["class"] = QString::fromStdString(std::string(map::to_string(a.kind)));
-        QJsonArray ring;
-        for (const auto& p : a.ring_m)
-            if (const auto ll = frame->planning_to_wgs84(p.x, p.y)) ring.append(QJsonArray{ll->x, ll->y});
-        ao["ring_lonlat"] = ring;
-        areas.append(ao);
-    }
-    o["areas"] = areas;
-    if (const auto& s = session_->pose(PoseRole::start)) o["start"] = poseJson(*frame, *s);
-    if (const auto& g = session_->pose(PoseRole::goal)) o["goal"] = poseJson(*frame, *g);
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(o).toJson()) < 0 || !f.commit()) {
+    if (!writeProject(*project, path)) {
         showError(tr("%1: cannot be written").arg(path));
         return false;
     }
@@ -668,30 +692,17 @@ bool MainWindow::saveProject(const QString& path) {
 }
 
 void MainWindow::openProject(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        showError(tr("%1: cannot be read").arg(path));
+    ProjectReadError error = ProjectReadError::none;
+    const auto project = readProject(path, &error);
+    if (!project) {
+        showError(error == ProjectReadError::unreadable
+                      ? tr("%1: cannot be read").arg(path)
+                      : tr("%1: not an offroad-planner project").arg(path));
         return;
     }
-    QJsonParseError perr;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &perr);
-    const QJsonObject o = doc.object();
-    if (perr.error != QJsonParseError::NoError || o["format"].toString() != "offroad-planner-project") {
-        showError(tr("%1: not an offroad-planner project").arg(path));
-        return;
-    }
-    const QDir base = QFileInfo(path).absoluteDir();
-    auto resolve = [&](const QString& p) { return QDir::isAbsolutePath(p) ? p : base.absoluteFilePath(p); };
-    QList<LayerSpec> layers;
-    for (const QJsonValue& v : o["layers"].toArray()) {
-        const QJsonObject lo = v.toObject();
-        LayerSpec spec{resolve(lo["path"].toString()), std::nullopt};
-        spec.forced_class = map::feature_class_from_string(lo["class"].toString().toStdString());
-        layers.append(spec);
-    }
-    pending_project_ = o;
+    pending_project_ = project->json;
     addRecent(path);
-    openMap(resolve(o["raster"].toString()), layers);
+    openMap(project->raster, project->layers);
 }
 
 void MainWindow::applyPendingProject() {
@@ -700,19 +711,11 @@ void MainWindow::applyPendingProject() {
     pending_project_.reset();
     const auto* frame = session_->frame();
     if (!frame) return;
+    ProjectEdits edits = projectEdits(o, *frame);
     auto* m = new QUndoCommand(tr("Open project"));
-    for (const QJsonValue& v : o["areas"].toArray()) {
-        const QJsonObject ao = v.toObject();
-        UserArea a;
-        a.kind = ao["class"].toString() == "passable" ? map::FeatureClass::passable : map::FeatureClass::restricted;
-        for (const QJsonValue& pv : ao["ring_lonlat"].toArray()) {
-            const QJsonArray ll = pv.toArray();
-            if (const auto p = frame->wgs84_to_planning(ll.at(0).toDouble(), ll.at(1).toDouble())) a.ring_m.push_back(*p);
-        }
-        if (a.ring_m.size() >= 3) new AddAreaCommand(*session_, std::move(a), m);
-    }
-    if (const auto s = poseFromJson(*frame, o["start"])) new SetPoseCommand(*session_, PoseRole::start, s, m);
-    if (const auto g = poseFromJson(*frame, o["goal"])) new SetPoseCommand(*session_, PoseRole::goal, g, m);
+    for (UserArea& a : edits.areas) new AddAreaCommand(*session_, std::move(a), m);
+    if (edits.start) new SetPoseCommand(*session_, PoseRole::start, edits.start, m);
+    if (edits.goal) new SetPoseCommand(*session_, PoseRole::goal, edits.goal, m);
     if (m->childCount() > 0) {
         session_->undoStack()->push(m);
         session_->undoStack()->setClean();
@@ -732,14 +735,17 @@ void MainWindow::addRecent(const QString& path) {
     rebuildRecentMenu();
 }
 
-QStringList MainWindow::recentFiles() const { return QSettings().value("recentFiles").toStringList(); }
+QStringList MainWindow::recentFiles() const {
+    return QSettings().value("recentFiles").toStringList();
+}
 
 void MainWindow::rebuildRecentMenu() {
     recent_menu_->clear();
     const QStringList list = recentFiles();
     int i = 1;
     for (const QString& p : list) {
-        QAction* a = recent_menu_->addAction(QStringLiteral("&%1 %2").arg(i++).arg(QFileInfo(p).fileName()));
+        QAction* a =
+            recent_menu_->addAction(QStringLiteral("&%1 %2").arg(i++).arg(QFileInfo(p).fileName()));
         a->setToolTip(p);
         connect(a, &QAction::triggered, this, [this, p] { openFiles({p}); });
     }
@@ -780,9 +786,12 @@ void MainWindow::onCursor(QPointF scene) {
     const auto p = toPlanning(*frame, scene);
     int c = 0, r = 0;
     const auto cls = p ? session_->cellClassAt(*p, &c, &r) : std::nullopt;
-    if (p && cls) cell_label_->setText(tr("cell %1, %2: %3").arg(c).arg(r).arg(cellClassName(*cls)));
-    else if (p) cell_label_->setText(tr("cell %1, %2").arg(c).arg(r));
-    else cell_label_->clear();
+    if (p && cls)
+        cell_label_->setText(tr("cell %1, %2: %3").arg(c).arg(r).arg(cellClassName(*cls)));
+    else if (p)
+        cell_label_->setText(tr("cell %1, %2").arg(c).arg(r));
+    else
+        cell_label_->clear();
 }
 
 void MainWindow::updateScale() {
@@ -797,13 +806,15 @@ void MainWindow::showError(const QString& message) {
     statusBar()->showMessage(message, 15000);
 }
 
-void MainWindow::showInfo(const QString& message) { statusBar()->showMessage(message, 8000); }
+void MainWindow::showInfo(const QString& message) {
+    statusBar()->showMessage(message, 8000);
+}
 
 // --- settle / screenshot -----------------------------------------------------------------------
 
 bool MainWindow::settled() const {
-    return session_->idle() && !session_->loading() && !session_->planning() && session_->areasApplied() &&
-           !canvas_->tilesPending();
+    return session_->idle() && !session_->loading() && !session_->planning() &&
+           session_->areasApplied() && !canvas_->tilesPending();
 }
 
 void MainWindow::whenSettled(std::function<void(bool)> then, int timeout_ms) {

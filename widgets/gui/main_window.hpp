@@ -19,6 +19,7 @@ class QAction;
 class QActionGroup;
 class QLabel;
 class QMenu;
+class QToolBar;
 
 namespace offroad::mapview {
 class MapCanvas;
@@ -35,7 +36,7 @@ enum class ToolKind { navigate, select, keep_out, passable, start, goal };
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
@@ -55,7 +56,8 @@ public:
     ToolKind toolKind() const { return tool_kind_; }
     PolygonTool& polygonTool(map::FeatureClass kind);
 
-    /// Opens rasters, projects and vector layers by kind (File ▸ Open, drag and drop, command line).
+    /// Opens rasters, projects and vector layers by kind (File ▸ Open, drag and drop, command
+    /// line).
     void openFiles(const QStringList& paths);
     void openMap(const QString& raster_path, const QList<LayerSpec>& layers = {});
     void addLayers(const QStringList& paths);
@@ -81,14 +83,25 @@ public:
     QAction* action(const QString& name) const;  ///< by objectName (tests)
     QStringList recentFiles() const;
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
-private:
+  private:
+    /// The menus, toolbar and their actions: one builder per menu.
     void buildActions();
+    void buildFileMenu();
+    void buildEditMenu();
+    QToolBar* buildToolsMenu();  ///< also the toolbar, returned for the Plan and View menus
+    void buildPlanMenu(QToolBar* bar);
+    void buildViewMenu(QToolBar* bar);
+    void buildHelpMenu();
+    /// An action of the window with a name (tests find it), an optional shortcut and its slot.
+    template <typename Slot>
+    QAction* makeAction(const QString& text, const QString& name, const QKeySequence& key,
+                        Slot slot);
     void buildDocks();
     void buildStatusBar();
     void onMapLoaded();

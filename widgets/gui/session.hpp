@@ -62,16 +62,16 @@ enum class PoseRole { start, goal };
 /// The outcome of one plan, as the Route dock shows it.
 struct PlanOutcome {
     planner::PlanResult result;
-    PlannerSettings settings;     ///< what it was planned with
+    PlannerSettings settings;  ///< what it was planned with
     planner::Pose start;
     planner::Pose goal;
-    double wall_s = 0.0;          ///< wall-clock time of the job
+    double wall_s = 0.0;              ///< wall-clock time of the job
     const QThread* thread = nullptr;  ///< the thread it ran on (tests: never the GUI thread)
 };
 
 class Session : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit Session(QObject* parent = nullptr);
     ~Session() override;
 
@@ -87,7 +87,8 @@ public:
     QString rasterPath() const;
     const QList<LayerSpec>& layers() const { return layers_; }
     const std::vector<LayerStatus>& layerStatus() const { return layer_status_; }
-    /// The map's cell size and how it was chosen (planner::choose_cell_size); nullptr without a map.
+    /// The map's cell size and how it was chosen (planner::choose_cell_size); nullptr without a
+    /// map.
     const planner::CellSizeChoice* cellSize() const;
     /// The planning frame (thread-safe transforms); nullptr without a map.
     const geo::PlanningFrame* frame() const;
@@ -97,9 +98,12 @@ public:
     /// class overlay (so the GUI thread does not copy the whole map); empty once taken, and
     /// dropped when an area edit changes the map. Take it in a mapLoaded slot.
     std::vector<std::uint8_t> takeCellSnapshot();
-    /// Class of the grid cell at a planning point, when the map is idle and the point is on it.
+    /// Class of the grid cell at a planning point, when the point is on the map and no job can be
+    /// writing the map's cells: nothing while a map loads or while a job applies area edits (its
+    /// plan, which only reads the map, starts once the worker has published the edits); col and
+    /// row are set whenever there is a map.
     std::optional<map::CellClass> cellClassAt(geo::XY planning_m, int* col = nullptr,
-                                             int* row = nullptr) const;
+                                              int* row = nullptr) const;
     /// No job running on the worker.
     bool idle() const { return !job_running_; }
 
@@ -140,8 +144,10 @@ public:
 
     /// Test hook, called on the worker thread at every planner stage (after progress is sent).
     void setWorkerStageHook(std::function<void(std::string_view)> hook);
+    /// Test hook, called on the worker thread by a job that edits areas, before its first edit.
+    void setWorkerEditHook(std::function<void()> hook);
 
-signals:
+  signals:
     void mapLoading(const QString& raster_path);
     void mapLoaded();
     void mapFailed(const QString& error);
@@ -157,14 +163,29 @@ signals:
     void planError(const QString& message);
     void idleChanged(bool idle);
 
-private:
+  private:
     struct MapState;
     struct AppliedArea {
         map::UserAreaId builder_id = 0;
         UserArea area;
     };
+    struct AreaOp;
+    struct EditJob;
+    struct LoadJob;
+    struct PendingLoad {
+        QString raster;
+        QList<LayerSpec> layers;
+        bool new_raster = false;
+    };
     void startLoad(const QString& raster_path, const QList<LayerSpec>& layers, bool new_raster);
+    /// Starts the next job when none runs: a pending load first, else area edits and/or a plan.
     void kick();
+    /// The edits that bring the builder's map to the areas the user sees.
+    std::vector<AreaOp> areaDiff() const;
+    void startLoadJob(const PendingLoad& load);
+    void finishLoadJob(LoadJob& job, const PendingLoad& load);
+    void startEditPlanJob(std::vector<AreaOp> ops, bool do_plan);
+    void finishEditPlanJob(EditJob& job);
     void markStale();
 
     QUndoStack* undo_ = nullptr;
@@ -185,14 +206,13 @@ private:
     bool plan_pending_ = false;
     bool result_stale_ = false;
     std::shared_ptr<std::atomic<bool>> cancel_;
+    /// Set (release) by the running job's worker once it will not write the map any more; read
+    /// (acquire) by cellClassAt. False while a load or an area edit runs.
+    std::shared_ptr<const std::atomic<bool>> map_published_;
     std::optional<PlanOutcome> last_outcome_;
-    struct PendingLoad {
-        QString raster;
-        QList<LayerSpec> layers;
-        bool new_raster = false;
-    };
     std::optional<PendingLoad> pending_load_;
     std::function<void(std::string_view)> stage_hook_;
+    std::function<void()> edit_hook_;
 };
 
 }  // namespace offroad::gui

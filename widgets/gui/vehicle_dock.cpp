@@ -41,20 +41,39 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     scroll->setWidget(body);
     outer->addWidget(scroll);
 
+    layout->addWidget(buildVehicleBox());
+    layout->addWidget(buildPlannerBox());
+    layout->addWidget(buildDrivableBox());
+    auto* reset = new QPushButton(tr("Reset to defaults"));
+    connect(reset, &QPushButton::clicked, this, [this] {
+        setSettings(PlannerSettings{});
+        onEdited();
+    });
+    layout->addWidget(reset);
+    layout->addStretch(1);
+
+    connectEdits();
+    setSettings(PlannerSettings{});
+}
+
+QGroupBox* VehicleDock::buildVehicleBox() {
     auto* vehicle = new QGroupBox(tr("Vehicle"));
     auto* vf = new QFormLayout(vehicle);
     model_ = new QComboBox;
     model_->addItem(tr("Bicycle / Ackermann"), static_cast<int>(kinematics::VehicleModel::bicycle));
-    model_->addItem(tr("Differential drive"), static_cast<int>(kinematics::VehicleModel::differential));
+    model_->addItem(tr("Differential drive"),
+                    static_cast<int>(kinematics::VehicleModel::differential));
     model_->addItem(tr("Skid-steer"), static_cast<int>(kinematics::VehicleModel::skid));
     model_->setToolTip(tr("How the vehicle steers (--vehicle bicycle|diff|skid)"));
     vf->addRow(tr("&Model:"), model_);
-    wheelbase_ = spin(0.5, 10, 0.1, 2, "m", tr("Bicycle model: distance between the axles (--wheelbase)"));
+    wheelbase_ =
+        spin(0.5, 10, 0.1, 2, "m", tr("Bicycle model: distance between the axles (--wheelbase)"));
     vf->addRow(tr("&Wheelbase:"), wheelbase_);
     steer_ = spin(5, 60, 1, 1, "°", tr("Bicycle model: maximum steering angle (--max-steer)"));
     vf->addRow(tr("Max &steering:"), steer_);
-    min_radius_ = spin(0, 50, 0.5, 2, "m",
-                       tr("Differential/skid: minimum turning radius, 0 = turns on the spot (--min-radius)"));
+    min_radius_ =
+        spin(0, 50, 0.5, 2, "m",
+             tr("Differential/skid: minimum turning radius, 0 = turns on the spot (--min-radius)"));
     vf->addRow(tr("Min &radius:"), min_radius_);
     width_ = spin(0.3, 5, 0.1, 2, "m", tr("Vehicle body width (--width)"));
     vf->addRow(tr("W&idth:"), width_);
@@ -65,26 +84,33 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     vf->addRow(QString(), reverse_);
     radius_label_ = new QLabel;
     radius_label_->setObjectName("minTurningRadius");
-    radius_label_->setToolTip(tr("Minimum turning radius of this vehicle: wheelbase / tan(max steering) for a bicycle"));
+    radius_label_->setToolTip(
+        tr("Minimum turning radius of this vehicle: wheelbase / tan(max steering) for a bicycle"));
     vf->addRow(tr("Turning radius:"), radius_label_);
-    layout->addWidget(vehicle);
+    return vehicle;
+}
 
+QGroupBox* VehicleDock::buildPlannerBox() {
     auto* planner = new QGroupBox(tr("Planner"));
     auto* pf = new QFormLayout(planner);
     clearance_auto_ = new QCheckBox(tr("Automatic (width/2 + margin)"));
-    clearance_auto_->setToolTip(tr("Clearance from every obstacle; automatic = half the width plus the margin"));
-    clearance_ = spin(0, 10, 0.1, 2, "m", tr("Required distance from any blocked cell (--clearance)"));
+    clearance_auto_->setToolTip(
+        tr("Clearance from every obstacle; automatic = half the width plus the margin"));
+    clearance_ =
+        spin(0, 10, 0.1, 2, "m", tr("Required distance from any blocked cell (--clearance)"));
     pf->addRow(tr("&Clearance:"), clearance_auto_);
     pf->addRow(QString(), clearance_);
-    comfort_ = spin(0, 20, 0.1, 2, "m",
-                    tr("Preferred distance from obstacles, kept where it makes the route at most the comfort "
-                       "detour longer; 0 or not more than the clearance: off (--comfort-clearance)"));
+    comfort_ = spin(
+        0, 20, 0.1, 2, "m",
+        tr("Preferred distance from obstacles, kept where it makes the route at most the comfort "
+           "detour longer; 0 or not more than the clearance: off (--comfort-clearance)"));
     comfort_->setObjectName("comfortClearance");
     comfort_->setSpecialValueText(tr("Off"));
     pf->addRow(tr("C&omfort clearance:"), comfort_);
-    comfort_detour_ = spin(0, 50, 1, 0, "%",
-                           tr("Length the comfort clearance may add to the shortest route, in per cent "
-                              "(--comfort-detour, as a fraction)"));
+    comfort_detour_ =
+        spin(0, 50, 1, 0, "%",
+             tr("Length the comfort clearance may add to the shortest route, in per cent "
+                "(--comfort-detour, as a fraction)"));
     comfort_detour_->setObjectName("comfortDetour");
     pf->addRow(tr("Comfort &detour:"), comfort_detour_);
     trails_ = new QCheckBox(tr("Use the trail network"));
@@ -94,7 +120,8 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     trail_method_ = new QComboBox;
     trail_method_->addItem(tr("Graph"), static_cast<int>(trails::TrailMethod::graph));
     trail_method_->addItem(tr("Wavefront"), static_cast<int>(trails::TrailMethod::wavefront));
-    trail_method_->setToolTip(tr("Routing along trails: vector graph or the paper's wavefront (--trail-method)"));
+    trail_method_->setToolTip(
+        tr("Routing along trails: vector graph or the paper's wavefront (--trail-method)"));
     pf->addRow(tr("&Trail method:"), trail_method_);
     search_ = new QComboBox;
     search_->addItem(tr("JPS"), static_cast<int>(planner::SearchMethod::jps));
@@ -102,7 +129,9 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     search_->setObjectName("search");
     search_->setToolTip(tr("Grid search for the off-road legs (--search)"));
     pf->addRow(tr("S&earch:"), search_);
-    offroad_cost_ = spin(1, 5, 0.1, 2, "×", tr("Cost of one off-road metre relative to one trail metre (--offroad-cost)"));
+    offroad_cost_ =
+        spin(1, 5, 0.1, 2, "×",
+             tr("Cost of one off-road metre relative to one trail metre (--offroad-cost)"));
     pf->addRow(tr("&Off-road cost:"), offroad_cost_);
     time_limit_ = spin(0.001, 600, 1, 3, "s", tr("Time limit of one plan (--time-limit)"));
     time_limit_->setObjectName("timeLimit");
@@ -110,46 +139,48 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     pf->addRow(tr("Time &limit:"), time_limit_);
     cell_auto_ = new QCheckBox(tr("Raster resolution"));
     cell_auto_->setObjectName("cellSizeAuto");
-    cell_auto_->setToolTip(tr("Grid cell side: automatic is the raster's ground resolution kept within [clearance / 8, clearance / 2], or a value (--cell-size); changing it rebuilds the map"));
-    cell_ = spin(0.1, 20, 0.1, 2, "m", tr("Grid cell side in metres (--cell-size); rebuilds the map"));
+    cell_auto_->setToolTip(
+        tr("Grid cell side: automatic is the raster's ground resolution kept within [clearance / "
+           "8, clearance / 2], or a value (--cell-size); changing it rebuilds the map"));
+    cell_ =
+        spin(0.1, 20, 0.1, 2, "m", tr("Grid cell side in metres (--cell-size); rebuilds the map"));
     cell_->setObjectName("cellSize");
     pf->addRow(tr("Cell si&ze:"), cell_auto_);
     pf->addRow(QString(), cell_);
-    layout->addWidget(planner);
+    return planner;
+}
 
+QGroupBox* VehicleDock::buildDrivableBox() {
     auto* drive = new QGroupBox(tr("Drivable route"));
     auto* df = new QFormLayout(drive);
     drivable_ = new QCheckBox(tr("Hybrid A* at tight corners"));
     drivable_->setObjectName("drivable");
-    drivable_->setToolTip(tr("Make the route kinematically feasible: corner detection, Hybrid A*, fillets (--drivable)"));
+    drivable_->setToolTip(
+        tr("Make the route kinematically feasible: corner detection, Hybrid A*, fillets "
+           "(--drivable)"));
     df->addRow(QString(), drivable_);
     smooth_ = new QCheckBox(tr("Smooth the rest"));
     smooth_->setToolTip(tr("Voronoi-field smoother between the Hybrid A* pieces"));
     df->addRow(QString(), smooth_);
-    w_obstacle_ = spin(0, 10, 0.05, 2, QString(), tr("λo: weight of the obstacle (Voronoi field) term"));
+    w_obstacle_ =
+        spin(0, 10, 0.05, 2, QString(), tr("λo: weight of the obstacle (Voronoi field) term"));
     df->addRow(tr("Obstacle weight λo:"), w_obstacle_);
     w_curvature_ = spin(0, 100, 0.05, 2, QString(), tr("λk: weight of the curvature penalty"));
     df->addRow(tr("Curvature weight λk:"), w_curvature_);
     w_smooth_ = spin(0, 10, 0.05, 2, QString(), tr("λs: weight of the smoothness term"));
     df->addRow(tr("Smoothness weight λs:"), w_smooth_);
-    layout->addWidget(drive);
+    return drive;
+}
 
-    auto* reset = new QPushButton(tr("Reset to defaults"));
-    connect(reset, &QPushButton::clicked, this, [this] {
-        setSettings(PlannerSettings{});
-        onEdited();
-    });
-    layout->addWidget(reset);
-    layout->addStretch(1);
-
-    for (auto* s : {wheelbase_, steer_, min_radius_, width_, margin_, clearance_, comfort_, comfort_detour_, offroad_cost_, time_limit_, cell_,
-                    w_obstacle_, w_curvature_, w_smooth_})
+void VehicleDock::connectEdits() {
+    for (auto* s :
+         {wheelbase_, steer_, min_radius_, width_, margin_, clearance_, comfort_, comfort_detour_,
+          offroad_cost_, time_limit_, cell_, w_obstacle_, w_curvature_, w_smooth_})
         connect(s, &QDoubleSpinBox::valueChanged, this, [this] { onEdited(); });
     for (auto* c : {reverse_, clearance_auto_, trails_, cell_auto_, drivable_, smooth_})
         connect(c, &QCheckBox::toggled, this, [this] { onEdited(); });
     for (auto* c : {model_, trail_method_, search_})
         connect(c, &QComboBox::currentIndexChanged, this, [this] { onEdited(); });
-    setSettings(PlannerSettings{});
 }
 
 void VehicleDock::setSettings(const PlannerSettings& s) {
@@ -223,8 +254,9 @@ void VehicleDock::updateDerived() {
     smooth_->setEnabled(s.drivable);
     for (auto* w : {w_obstacle_, w_curvature_, w_smooth_}) w->setEnabled(s.drivable && s.smooth);
     const double rho = s.min_turning_radius_m();
-    radius_label_->setText(rho > 0 ? tr("%1 m (max curvature %2 1/m)").arg(rho, 0, 'f', 2).arg(1.0 / rho, 0, 'f', 3)
-                                   : tr("0 m (turns on the spot)"));
+    radius_label_->setText(
+        rho > 0 ? tr("%1 m (max curvature %2 1/m)").arg(rho, 0, 'f', 2).arg(1.0 / rho, 0, 'f', 3)
+                : tr("0 m (turns on the spot)"));
 }
 
 void VehicleDock::onEdited() {

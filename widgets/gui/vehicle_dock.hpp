@@ -11,21 +11,28 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 
 namespace offroad::gui {
 
 class VehicleDock : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit VehicleDock(QWidget* parent = nullptr);
     void setSettings(const PlannerSettings& settings);  ///< shows them (no signal)
     PlannerSettings settings() const;
 
-signals:
+  signals:
     void settingsEdited(const offroad::gui::PlannerSettings& settings);
 
-private:
+  private:
+    // The dock's group boxes, each with its fields (the constructor stacks them).
+    QGroupBox* buildVehicleBox();
+    QGroupBox* buildPlannerBox();
+    QGroupBox* buildDrivableBox();
+    /// Every field's change calls onEdited.
+    void connectEdits();
     void onEdited();
     void updateDerived();
 

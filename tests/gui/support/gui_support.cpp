@@ -3,21 +3,21 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <QAbstractItemView>
 #include <QApplication>
 #include <QCoreApplication>
-#include <QAbstractItemView>
 #include <QDialogButtonBox>
 #include <QDir>
-#include <QPushButton>
 #include <QFileDialog>
 #include <QLineEdit>
 #include <QMouseEvent>
-#include <QTimer>
-#include <QWheelEvent>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTest>
 #include <QThread>
+#include <QTimer>
+#include <QWheelEvent>
 
 #include "gui/scene_geo.hpp"
 #include "map/map_canvas.hpp"
@@ -48,19 +48,29 @@ std::unique_ptr<gui::MainWindow> openDemoWindow() {
         qWarning("demo map missing in %s", qPrintable(dir));
         return nullptr;
     }
+    // From here on the demo exists: anything that keeps it from loading is a failure.
+    const auto fail = [](const QString& why) -> std::unique_ptr<gui::MainWindow> {
+        QTest::qFail(qPrintable(why), __FILE__, __LINE__);
+        return nullptr;
+    };
     auto w = std::make_unique<gui::MainWindow>();
     w->setDemoDir(dir);
     w->setConfirm([](const QString&) { return true; });
     w->resize(1400, 900);
     w->show();
     if (!QTest::qWaitForWindowExposed(w.get())) qWarning("window not exposed");
-    if (!w->openDemo()) return nullptr;
-    if (!waitFor([&] { return w->session().hasMap() && w->session().waitIdle(10); }, 60000)) return nullptr;
+    if (!w->openDemo())
+        return fail("openDemo() refused the demo map in " + dir + ": " + w->lastError());
+    if (!waitFor([&] { return w->session().hasMap() && w->session().waitIdle(10); }, 60000))
+        return fail(w->session().hasMap()
+                        ? "the demo map did not settle within 60 s"
+                        : "the demo map did not load within 60 s: " + w->lastError());
     return w;
 }
 
 namespace {
-void send(gui::MainWindow& w, QEvent::Type type, QPointF scene, Qt::MouseButton b, Qt::MouseButtons held) {
+void send(gui::MainWindow& w, QEvent::Type type, QPointF scene, Qt::MouseButton b,
+          Qt::MouseButtons held) {
     QWidget* vp = w.canvas().viewport();
     const QPointF pos = w.canvas().mapFromScene(scene);
     QMouseEvent e(type, pos, vp->mapToGlobal(pos), b, held, Qt::NoModifier);
@@ -68,9 +78,15 @@ void send(gui::MainWindow& w, QEvent::Type type, QPointF scene, Qt::MouseButton 
 }
 }  // namespace
 
-void press(gui::MainWindow& w, QPointF s, Qt::MouseButton b) { send(w, QEvent::MouseButtonPress, s, b, b); }
-void move(gui::MainWindow& w, QPointF s, Qt::MouseButtons held) { send(w, QEvent::MouseMove, s, Qt::NoButton, held); }
-void release(gui::MainWindow& w, QPointF s, Qt::MouseButton b) { send(w, QEvent::MouseButtonRelease, s, b, Qt::NoButton); }
+void press(gui::MainWindow& w, QPointF s, Qt::MouseButton b) {
+    send(w, QEvent::MouseButtonPress, s, b, b);
+}
+void move(gui::MainWindow& w, QPointF s, Qt::MouseButtons held) {
+    send(w, QEvent::MouseMove, s, Qt::NoButton, held);
+}
+void release(gui::MainWindow& w, QPointF s, Qt::MouseButton b) {
+    send(w, QEvent::MouseButtonRelease, s, b, Qt::NoButton);
+}
 void click(gui::MainWindow& w, QPointF s) {
     move(w, s, Qt::NoButton);
     press(w, s);
@@ -93,13 +109,15 @@ void wheel(gui::MainWindow& w, QPointF scene, int steps) {
     const QPointF pos = w.canvas().mapFromScene(scene);
     move(w, scene, Qt::NoButton);
     for (int i = 0; i < std::abs(steps); ++i) {
-        QWheelEvent e(pos, vp->mapToGlobal(pos), QPoint(), QPoint(0, steps > 0 ? 120 : -120), Qt::NoButton,
-                      Qt::NoModifier, Qt::NoScrollPhase, false);
+        QWheelEvent e(pos, vp->mapToGlobal(pos), QPoint(), QPoint(0, steps > 0 ? 120 : -120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(vp, &e);
     }
 }
 
-QPoint viewPos(gui::MainWindow& w, QPointF scene) { return w.canvas().mapFromScene(scene); }
+QPoint viewPos(gui::MainWindow& w, QPointF scene) {
+    return w.canvas().mapFromScene(scene);
+}
 
 std::shared_ptr<bool> answerFileDialog(const QString& dir, const QString& names, int timeout_ms) {
     auto done = std::make_shared<bool>(false);
@@ -127,7 +145,9 @@ std::shared_ptr<bool> answerFileDialog(const QString& dir, const QString& names,
         // directory listing load first, so that selection holds every file named.
         auto listed = [dialog] {
             for (auto* view : dialog->findChildren<QAbstractItemView*>())
-                if (view->isVisible() && view->model() && view->model()->rowCount(view->rootIndex()) > 0) return true;
+                if (view->isVisible() && view->model() &&
+                    view->model()->rowCount(view->rootIndex()) > 0)
+                    return true;
             return false;
         };
         auto type = [dialog, edit, listed](const QString& text, bool closes) {
@@ -142,19 +162,25 @@ std::shared_ptr<bool> answerFileDialog(const QString& dir, const QString& names,
             }
         };
         if (!dir.isEmpty()) type(dir, false);
-        const QStringList many = names.startsWith('"') ? names.split('"', Qt::SkipEmptyParts) : QStringList();
+        const QStringList many =
+            names.startsWith('"') ? names.split('"', Qt::SkipEmptyParts) : QStringList();
         if (many.size() > 1) {
-            // Several files: click the first in the list, Ctrl+click the others, click Open. (Typing
-            // "a" "b" into the field loses a name when the dialog mirrors its selection back.)
+            // Several files: click the first in the list, Ctrl+click the others, click Open.
+            // (Typing "a" "b" into the field loses a name when the dialog mirrors its selection
+            // back.)
             QAbstractItemView* view = nullptr;
             auto find = [&view](const QString& name) {
-                const auto found = view->model()->match(view->model()->index(0, 0, view->rootIndex()),
-                                                        Qt::DisplayRole, name.trimmed(), 1, Qt::MatchExactly);
+                const auto found =
+                    view->model()->match(view->model()->index(0, 0, view->rootIndex()),
+                                         Qt::DisplayRole, name.trimmed(), 1, Qt::MatchExactly);
                 return found.isEmpty() ? QModelIndex() : found.front();
             };
             for (int i = 0; i < 150; ++i) {  // the new directory's listing loads asynchronously
-                for (auto* v : dialog->findChildren<QAbstractItemView*>()) {  // the file list, not the sidebar
-                    if (!v->isVisible() || !v->model() || v->model()->rowCount(v->rootIndex()) == 0) continue;
+                for (auto* v :
+                     dialog
+                         ->findChildren<QAbstractItemView*>()) {  // the file list, not the sidebar
+                    if (!v->isVisible() || !v->model() || v->model()->rowCount(v->rootIndex()) == 0)
+                        continue;
                     view = v;
                     if (find(many.front()).isValid()) break;
                     view = nullptr;
@@ -169,20 +195,23 @@ std::shared_ptr<bool> answerFileDialog(const QString& dir, const QString& names,
                 const QModelIndex at = find(name);
                 if (!at.isValid()) continue;
                 view->scrollTo(at);
-                QTest::mouseClick(view->viewport(), Qt::LeftButton, clicked == 0 ? Qt::NoModifier : Qt::ControlModifier,
+                QTest::mouseClick(view->viewport(), Qt::LeftButton,
+                                  clicked == 0 ? Qt::NoModifier : Qt::ControlModifier,
                                   view->visualRect(at).center());
                 ++clicked;
             }
             if (auto* box = dialog->findChild<QDialogButtonBox*>("buttonBox"))
                 for (QAbstractButton* b : box->buttons())
-                    if (box->buttonRole(b) == QDialogButtonBox::AcceptRole) QTest::mouseClick(b, Qt::LeftButton);
+                    if (box->buttonRole(b) == QDialogButtonBox::AcceptRole)
+                        QTest::mouseClick(b, Qt::LeftButton);
         } else {
             type(names, true);
         }
         *done = true;
         if (dialog->isVisible()) {  // the dialog did not take it: do not hang the test
-            qWarning("file dialog in %s did not accept %s (its field: %s)", qPrintable(dialog->directory().absolutePath()),
-                     qPrintable(names), qPrintable(edit->text()));
+            qWarning("file dialog in %s did not accept %s (its field: %s)",
+                     qPrintable(dialog->directory().absolutePath()), qPrintable(names),
+                     qPrintable(edit->text()));
             dialog->reject();
             *done = false;
         }
@@ -212,7 +241,8 @@ bool inside(const geo::Ring& ring, geo::XY p) {
     for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
         const auto& a = ring[i];
         const auto& b = ring[j];
-        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
+            in = !in;
     }
     return in;
 }

@@ -9,6 +9,7 @@
 
 #include <QPointF>
 #include <QString>
+#include <QTest>
 
 #include "gui/main_window.hpp"
 #include "offroad/geo/frame.hpp"
@@ -21,8 +22,16 @@ void isolateSettings();
 /// Processes events until pred() holds or timeout_ms passes; returns pred().
 bool waitFor(const std::function<bool()>& pred, int timeout_ms);
 /// A shown MainWindow with the demo map (and its poses and keep-out area) loaded; nullptr (and
-/// a QWARN) when the demo map is missing.
+/// a QWARN) when the demo map file is absent; nullptr after recording a test failure when the
+/// demo exists but does not load (or does not settle) within 60 s. Use OFFROAD_OPEN_DEMO_WINDOW.
 std::unique_ptr<gui::MainWindow> openDemoWindow();
+
+/// In a test slot: `auto w` = the demo window; the slot skips when the demo map was not built
+/// and stops (failed) when it exists but does not load.
+#define OFFROAD_OPEN_DEMO_WINDOW(w)                 \
+    auto w = ::offroad::guitest::openDemoWindow();  \
+    if (!(w) && QTest::currentTestFailed()) return; \
+    if (!(w)) QSKIP("demo map not built")
 
 // Mouse input on the canvas's viewport at scene (raster pixel) positions.
 void press(gui::MainWindow& w, QPointF scene, Qt::MouseButton b = Qt::LeftButton);
@@ -42,7 +51,8 @@ QPoint viewPos(gui::MainWindow& w, QPointF scene);
 /// Arms an answer for the next modal QFileDialog: once it is shown, types dir (if not empty) and
 /// Enter to go there, then replaces the file name text with `names` (one name, or several as
 /// "a" "b") and presses Enter, as a user would. The returned flag turns true when it answered.
-std::shared_ptr<bool> answerFileDialog(const QString& dir, const QString& names, int timeout_ms = 10000);
+std::shared_ptr<bool> answerFileDialog(const QString& dir, const QString& names,
+                                       int timeout_ms = 10000);
 
 /// Saves the window's image to $OFFROAD_SCREENSHOT_DIR (else <tmp>/offroad-gui-screenshots) as
 /// name.png; returns the path (empty on failure).

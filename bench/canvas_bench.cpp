@@ -1,7 +1,9 @@
-// Frame-time benchmark of the map canvas: a 1920x1080 view, a scripted sequence of pans and
-// zooms, paint time per frame right after each move (tile misses) and once tiles settled.
-// Speed is reported with qInfo, never asserted; the test asserts only that frames were painted.
-// Manual run on another raster: OFFROAD_BENCH_RASTER=/tmp/map1/base.tif [OFFROAD_BENCH_LAYERS=dir].
+// offroad-canvas-bench: frame-time benchmark of the map canvas (a measurement, not a test: ctest
+// does not run it). A 1920x1080 view, a scripted sequence of pans and zooms, paint time per frame
+// right after each move (tile misses) and once tiles settled, reported with qInfo ("canvas_bench"
+// lines); it stops with a failure only when it cannot measure (raster does not open, tiles never
+// settle). Run: QT_QPA_PLATFORM=offscreen build/release/bench/offroad-canvas-bench; another raster:
+// OFFROAD_BENCH_RASTER=/tmp/map1/base.tif [OFFROAD_BENCH_LAYERS=dir].
 
 #include <algorithm>
 #include <memory>
@@ -25,7 +27,8 @@ namespace {
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
-    const auto i = std::size_t(std::clamp(p * double(v.size() - 1) + 0.5, 0.0, double(v.size() - 1)));
+    const auto i =
+        std::size_t(std::clamp(p * double(v.size() - 1) + 0.5, 0.0, double(v.size() - 1)));
     return v[i];
 }
 
@@ -53,7 +56,7 @@ struct Run {
 
 class TestCanvasBench : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void frames_data();
     void frames();
 };
@@ -112,7 +115,8 @@ void TestCanvasBench::frames() {
         offroad::common::Diagnostics d;
         for (const QString& f : QDir(layers).entryList({"*.geojson"}, QDir::Files)) {
             try {
-                builder->add_layer({QDir(layers).filePath(f).toStdString(), std::nullopt, std::nullopt}, d);
+                builder->add_layer(
+                    {QDir(layers).filePath(f).toStdString(), std::nullopt, std::nullopt}, d);
             } catch (const std::exception& e) {
                 qWarning("%s", e.what());
             }
@@ -130,8 +134,8 @@ void TestCanvasBench::frames() {
             canvas.setClassOverlayOpacity(0.5);
             overlay_ms = double(t.nsecsElapsed()) / 1e6;
         }
-        qInfo("canvas_bench %s: setFeatures %zu features %.0f ms, setClassOverlay %.0f ms", qPrintable(name),
-              features, features_ms, overlay_ms);
+        qInfo("canvas_bench %s: setFeatures %zu features %.0f ms, setClassOverlay %.0f ms",
+              qPrintable(name), features, features_ms, overlay_ms);
     }
     QVERIFY(settle(canvas));
 
@@ -140,13 +144,16 @@ void TestCanvasBench::frames() {
     const QPointF centre(960, 540);
     for (const QPointF at : {QPointF(960, 540), QPointF(500, 300), QPointF(1400, 800)})
         for (int i = 0; i < 6; ++i) steps.emplace_back([&canvas, at] { canvas.zoomBy(1.25, at); });
-    for (const QPoint d : {QPoint(120, 0), QPoint(0, 120), QPoint(-120, 0), QPoint(0, -120), QPoint(200, 150),
-                           QPoint(-200, -150), QPoint(300, 0), QPoint(0, 300)})
+    for (const QPoint d : {QPoint(120, 0), QPoint(0, 120), QPoint(-120, 0), QPoint(0, -120),
+                           QPoint(200, 150), QPoint(-200, -150), QPoint(300, 0), QPoint(0, 300)})
         for (int i = 0; i < 3; ++i)
-            steps.emplace_back([&canvas, d] { canvas.centreOn(canvas.mapToScene(QPoint(960, 540) + d)); });
-    for (int i = 0; i < 14; ++i) steps.emplace_back([&canvas, centre] { canvas.zoomBy(1 / 1.25, centre); });
+            steps.emplace_back(
+                [&canvas, d] { canvas.centreOn(canvas.mapToScene(QPoint(960, 540) + d)); });
+    for (int i = 0; i < 14; ++i)
+        steps.emplace_back([&canvas, centre] { canvas.zoomBy(1 / 1.25, centre); });
     for (int i = 0; i < 8; ++i)
-        steps.emplace_back([&canvas] { canvas.centreOn(canvas.mapToScene(QPoint(960 + 150, 540 + 100))); });
+        steps.emplace_back(
+            [&canvas] { canvas.centreOn(canvas.mapToScene(QPoint(960 + 150, 540 + 100))); });
 
     std::vector<double> miss_frames;     // painted right after the move (tiles may be missing)
     std::vector<double> settled_frames;  // painted again once every visible tile is decoded
@@ -166,14 +173,15 @@ void TestCanvasBench::frames() {
     QCOMPARE(settled_frames.size(), steps.size());
     for (const double ms : settled_frames) QVERIFY(ms > 0.0);
 
-    qInfo("canvas_bench %s 1920x1080: median paint %.1f ms, p95 %.1f ms (settled, %zu frames); "
-          "with tile misses median %.1f ms, p95 %.1f ms (%d of %zu frames missed tiles); "
-          "first frame %.0f ms (openRaster %.0f ms); overviews %s %.0f ms; %zu features%s",
-          qPrintable(name), percentile(settled_frames, 0.5), percentile(settled_frames, 0.95),
-          settled_frames.size(), percentile(miss_frames, 0.5), percentile(miss_frames, 0.95), miss_count,
-          miss_frames.size(), first_frame_ms, open_ms, built ? "built in" : "not needed,", overview_ms,
-          features, overlay ? ", class overlay on" : "");
+    qInfo(
+        "canvas_bench %s 1920x1080: median paint %.1f ms, p95 %.1f ms (settled, %zu frames); "
+        "with tile misses median %.1f ms, p95 %.1f ms (%d of %zu frames missed tiles); "
+        "first frame %.0f ms (openRaster %.0f ms); overviews %s %.0f ms; %zu features%s",
+        qPrintable(name), percentile(settled_frames, 0.5), percentile(settled_frames, 0.95),
+        settled_frames.size(), percentile(miss_frames, 0.5), percentile(miss_frames, 0.95),
+        miss_count, miss_frames.size(), first_frame_ms, open_ms, built ? "built in" : "not needed,",
+        overview_ms, features, overlay ? ", class overlay on" : "");
 }
 
 QTEST_MAIN(TestCanvasBench)
-#include "test_canvas_bench.moc"
+#include "canvas_bench.moc"

@@ -1,0 +1,148 @@
+#include "gui/project_file.hpp"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonParseError>
+#include <QSaveFile>
+#include <QStringList>
+#include <QTextStream>
+
+#include "gui/scene_geo.hpp"
+#include "offroad/map/classes.hpp"
+
+namespace offroad::gui {
+
+QJsonObject poseJson(const geo::PlanningFrame& frame, const planner::Pose& p) {
+    QJsonObject o;
+    if (const auto ll = frame.planning_to_wgs84(p.position_m.x, p.position_m.y)) {
+        o["lon"] = ll->x;
+        o["lat"] = ll->y;
+    }
+    o["bearing_deg"] = p.bearing_deg ? QJsonValue(*p.bearing_deg) : QJsonValue();
+    return o;
+}
+
+std::optional<planner::Pose> poseFromJson(const geo::PlanningFrame& frame, const QJsonValue& v) {
+    if (!v.isObject()) return std::nullopt;
+    const QJsonObject o = v.toObject();
+    if (!o["lon"].isDouble() || !o["lat"].isDouble()) return std::nullopt;
+    const auto p = frame.wgs84_to_planning(o["lon"].toDouble(), o["lat"].toDouble());
+    if (!p) return std::nullopt;
+    planner::Pose pose{*p, std::nullopt};
+    if (o["bearing_deg"].isDouble())
+        pose.bearing_deg = normaliseBearing(o["bearing_deg"].toDouble());
+    return pose;
+}
+
+std::optional<QJsonObject> projectJson(const Session& session) {
+    const auto* frame = session.frame();
+    if (!frame) return std::nullopt;
+    QJsonObject o;
+    o["format"] = "offroad-planner-project";
+    o["version"] = 1;
+    o["raster"] = session.rasterPath();
+    QJsonArray layers;
+    for (const auto& l : session.layers()) {
+        QJsonObject lo;
+        lo["path"] = l.path;
+        lo["class"] = l.forced_class
+                          ? QString::fromStdString(std::string(map::to_string(*l.forced_class)))
+                          : "auto";
+        layers.append(lo);
+    }
+    o["layers"] = layers;
+    QJsonArray areas;
+    for (const auto& [id, a] : session.areas()) {
+        QJsonObject ao;
+        ao["class"] = QString::fromStdString(std::string(map::to_string(a.kind)));
+        QJsonArray ring;
+        for (const auto& p : a.ring_m)
+            if (const auto ll = frame->planning_to_wgs84(p.x, p.y))
+                ring.append(QJsonArray{ll->x, ll->y});
+        ao["ring_lonlat"] = ring;
+        areas.append(ao);
+    }
+    o["areas"] = areas;
+    if (const auto& s = session.pose(PoseRole::start)) o["start"] = poseJson(*frame, *s);
+    if (const auto& g = session.pose(PoseRole::goal)) o["goal"] = poseJson(*frame, *g);
+    return o;
+}
+
+bool writeProject(const QJsonObject& project, const QString& path) {
+    QSaveFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(QJsonDocument(project).toJson()) >= 0 &&
+           f.commit();
+}
+
+std::optional<ProjectFile> readProject(const QString& path, ProjectReadError* error) {
+    const auto fail = [error](ProjectReadError e) -> std::optional<ProjectFile> {
+        if (error) *error = e;
+        return std::nullopt;
+    };
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return fail(ProjectReadError::unreadable);
+    QJsonParseError perr;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &perr);
+    const QJsonObject o = doc.object();
+    if (perr.error != QJsonParseError::NoError ||
+        o["format"].toString() != "offroad-planner-project")
+        return fail(ProjectReadError::not_a_project);
+    const QDir base = QFileInfo(path).absoluteDir();
+    auto resolve = [&](const QString& p) {
+        return QDir::isAbsolutePath(p) ? p : base.absoluteFilePath(p);
+    };
+    ProjectFile out;
+    for (const QJsonValue& v : o["layers"].toArray()) {
+        const QJsonObject lo = v.toObject();
+        LayerSpec spec{resolve(lo["path"].toString()), std::nullopt};
+        spec.forced_class = map::feature_class_from_string(lo["class"].toString().toStdString());
+        out.layers.append(spec);
+    }
+    out.raster = resolve(o["raster"].toString());
+    out.json = o;
+    if (error) *error = ProjectReadError::none;
+    return out;
+}
+
+ProjectEdits projectEdits(const QJsonObject& o, const geo::PlanningFrame& frame) {
+    ProjectEdits edits;
+    for (const QJsonValue& v : o["areas"].toArray()) {
+        const QJsonObject ao = v.toObject();
+        UserArea a;
+        a.kind = ao["class"].toString() == "passable" ? map::FeatureClass::passable
+                                                      : map::FeatureClass::restricted;
+        for (const QJsonValue& pv : ao["ring_lonlat"].toArray()) {
+            const QJsonArray ll = pv.toArray();
+            if (const auto p = frame.wgs84_to_planning(ll.at(0).toDouble(), ll.at(1).toDouble()))
+                a.ring_m.push_back(*p);
+        }
+        if (a.ring_m.size() >= 3) edits.areas.push_back(std::move(a));
+    }
+    edits.start = poseFromJson(frame, o["start"]);
+    edits.goal = poseFromJson(frame, o["goal"]);
+    return edits;
+}
+
+std::optional<DemoPoses> readDemoPoses(const QString& pairs_csv, const geo::PlanningFrame& frame) {
+    QFile f(pairs_csv);
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) return std::nullopt;
+    QTextStream in(&f);
+    in.readLine();
+    const QStringList v = in.readLine().split(',');
+    if (v.size() != 6) return std::nullopt;
+    auto pose = [&](int i) -> std::optional<planner::Pose> {
+        const auto p = frame.wgs84_to_planning(v[i].toDouble(), v[i + 1].toDouble());
+        if (!p) return std::nullopt;
+        planner::Pose pose{*p, std::nullopt};
+        bool ok = false;
+        const double b = v[i + 2].toDouble(&ok);
+        if (ok) pose.bearing_deg = normaliseBearing(b);
+        return pose;
+    };
+    return DemoPoses{pose(0), pose(3)};
+}
+
+}  // namespace offroad::gui

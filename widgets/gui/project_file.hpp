@@ -1,0 +1,58 @@
+#pragma once
+// Project files (*.offroad, JSON) and the demo map's example poses: reading and writing what a
+// project holds — raster, layers, user areas and start/goal poses in WGS 84 — without widgets.
+// The window shows the messages; these functions only say what went wrong.
+
+#include <optional>
+#include <vector>
+
+#include <QJsonObject>
+#include <QList>
+#include <QString>
+
+#include "gui/session.hpp"
+#include "offroad/geo/frame.hpp"
+#include "offroad/planner/planner.hpp"
+
+namespace offroad::gui {
+
+/// The project of a session with a map: format, version, raster, layers (path and class or
+/// "auto"), areas (class and ring in lon/lat) and the poses that are set; nullopt without a map.
+std::optional<QJsonObject> projectJson(const Session& session);
+/// Writes a project atomically (QSaveFile); false when the file cannot be written.
+bool writeProject(const QJsonObject& project, const QString& path);
+
+/// A project file as read: its raster and layers (relative paths resolved against the file's
+/// directory) and the whole JSON, whose areas and poses apply once the map is loaded.
+struct ProjectFile {
+    QString raster;
+    QList<LayerSpec> layers;
+    QJsonObject json;
+};
+enum class ProjectReadError { none, unreadable, not_a_project };
+/// Reads a project; nullopt and *error (unreadable file, or not JSON of the project format).
+std::optional<ProjectFile> readProject(const QString& path, ProjectReadError* error = nullptr);
+
+/// The areas (rings of at least 3 points that project onto the frame) and poses of a project.
+struct ProjectEdits {
+    std::vector<UserArea> areas;
+    std::optional<planner::Pose> start;
+    std::optional<planner::Pose> goal;
+};
+ProjectEdits projectEdits(const QJsonObject& project, const geo::PlanningFrame& frame);
+
+/// A pose as a project stores it: lon, lat (when the point projects) and bearing_deg (or null).
+QJsonObject poseJson(const geo::PlanningFrame& frame, const planner::Pose& pose);
+/// The pose of poseJson(); nullopt unless lon and lat are numbers that project onto the frame.
+std::optional<planner::Pose> poseFromJson(const geo::PlanningFrame& frame, const QJsonValue& value);
+
+/// The demo map's example start and goal: the first data line of pairs.csv
+/// (start lon, lat, bearing, goal lon, lat, bearing; a bearing that is not a number means none).
+struct DemoPoses {
+    std::optional<planner::Pose> start;  ///< nullopt when the point does not project
+    std::optional<planner::Pose> goal;
+};
+/// nullopt when the file cannot be read or its first data line has not 6 fields.
+std::optional<DemoPoses> readDemoPoses(const QString& pairs_csv, const geo::PlanningFrame& frame);
+
+}  // namespace offroad::gui
