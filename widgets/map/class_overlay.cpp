@@ -18,8 +18,8 @@ namespace offroad::mapview {
 
 namespace {
 
-constexpr int kOverlayTile = 256;        // output pixels per tile side
-constexpr double kBuildBudgetMs = 8.0;   // tile building per paint
+constexpr int kOverlayTile = 256;       // output pixels per tile side
+constexpr double kBuildBudgetMs = 8.0;  // tile building per paint
 
 /// Which class wins when several cells share one output pixel: blocking classes first.
 constexpr std::array<int, map::kCellClassCount> kRank{0, 3, 2, 6, 5, 4, 7, 1};
@@ -37,16 +37,21 @@ bool solve3(std::array<std::array<double, 4>, 3> m, std::array<double, 3>& out) 
     for (int col = 0; col < 3; ++col) {
         int piv = col;
         for (int r = col + 1; r < 3; ++r)
-            if (std::abs(m[std::size_t(r)][std::size_t(col)]) > std::abs(m[std::size_t(piv)][std::size_t(col)])) piv = r;
+            if (std::abs(m[std::size_t(r)][std::size_t(col)]) >
+                std::abs(m[std::size_t(piv)][std::size_t(col)]))
+                piv = r;
         if (std::abs(m[std::size_t(piv)][std::size_t(col)]) < 1e-12) return false;
         std::swap(m[std::size_t(col)], m[std::size_t(piv)]);
         for (int r = 0; r < 3; ++r) {
             if (r == col) continue;
-            const double f = m[std::size_t(r)][std::size_t(col)] / m[std::size_t(col)][std::size_t(col)];
-            for (int c = col; c < 4; ++c) m[std::size_t(r)][std::size_t(c)] -= f * m[std::size_t(col)][std::size_t(c)];
+            const double f =
+                m[std::size_t(r)][std::size_t(col)] / m[std::size_t(col)][std::size_t(col)];
+            for (int c = col; c < 4; ++c)
+                m[std::size_t(r)][std::size_t(c)] -= f * m[std::size_t(col)][std::size_t(c)];
         }
     }
-    for (int i = 0; i < 3; ++i) out[std::size_t(i)] = m[std::size_t(i)][3] / m[std::size_t(i)][std::size_t(i)];
+    for (int i = 0; i < 3; ++i)
+        out[std::size_t(i)] = m[std::size_t(i)][3] / m[std::size_t(i)][std::size_t(i)];
     return true;
 }
 
@@ -88,14 +93,17 @@ ClassOverlayItem::ClassOverlayItem(QGraphicsItem* parent)
     setAcceptedMouseButtons(Qt::NoButton);
 }
 
-void ClassOverlayItem::setMap(const map::MapBuilder& builder) { setMap(builder, {}); }
+void ClassOverlayItem::setMap(const map::MapBuilder& builder) {
+    setMap(builder, {});
+}
 
 void ClassOverlayItem::setMap(const map::MapBuilder& builder, std::vector<std::uint8_t>&& cells) {
     prepareGeometryChange();
     const auto& m = builder.map();
     width_ = m.width();
     height_ = m.height();
-    const std::size_t expected = std::size_t(std::max(width_, 0)) * std::size_t(std::max(height_, 0));
+    const std::size_t expected =
+        std::size_t(std::max(width_, 0)) * std::size_t(std::max(height_, 0));
     // Freeing ~100 MB takes milliseconds: hand the old cells to a pool thread.
     if (cells_.capacity() >= std::size_t{1} << 20) {
         auto old = std::make_shared<std::vector<std::uint8_t>>(std::move(cells_));
@@ -103,8 +111,10 @@ void ClassOverlayItem::setMap(const map::MapBuilder& builder, std::vector<std::u
     }
     cells_ = {};
     const auto src = m.cells();
-    if (cells.size() == src.size()) cells_ = std::move(cells);
-    else cells_.assign(src.begin(), src.end());
+    if (cells.size() == src.size())
+        cells_ = std::move(cells);
+    else
+        cells_.assign(src.begin(), src.end());
     if (cells_.size() != expected) {
         width_ = height_ = 0;
         cells_.clear();
@@ -125,13 +135,15 @@ void ClassOverlayItem::updateWindow(const map::MapBuilder& builder, const map::C
     const auto cells = m.cells();
     for (int r = w.r0; r < w.r1; ++r) {
         const std::size_t i = m.index(w.c0, r);
-        std::copy(cells.begin() + std::ptrdiff_t(i), cells.begin() + std::ptrdiff_t(i + std::size_t(w.c1 - w.c0)),
+        std::copy(cells.begin() + std::ptrdiff_t(i),
+                  cells.begin() + std::ptrdiff_t(i + std::size_t(w.c1 - w.c0)),
                   cells_.begin() + std::ptrdiff_t(i));
     }
     for (int level = 0; level < levelCount(); ++level) {
         const int span = kOverlayTile << level;
         for (int ty = w.r0 / span; ty <= (w.r1 - 1) / span; ++ty)
-            for (int tx = w.c0 / span; tx <= (w.c1 - 1) / span; ++tx) tiles_.remove({level, tx, ty});
+            for (int tx = w.c0 / span; tx <= (w.c1 - 1) / span; ++tx)
+                tiles_.remove({level, tx, ty});
     }
     update(QRectF(w.c0, w.r0, w.c1 - w.c0, w.r1 - w.r0));
 }
@@ -142,7 +154,9 @@ int ClassOverlayItem::levelCount() const {
     return levels;
 }
 
-QRectF ClassOverlayItem::boundingRect() const { return QRectF(0, 0, width_, height_); }
+QRectF ClassOverlayItem::boundingRect() const {
+    return QRectF(0, 0, width_, height_);
+}
 
 QImage ClassOverlayItem::buildTile(const TileKey& key) const {
     static const std::array<QRgb, map::kCellClassCount> colours = colour_table();
@@ -184,7 +198,8 @@ void ClassOverlayItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* 
                              QWidget* /*widget*/) {
     incomplete_ = false;
     if (width_ <= 0 || height_ <= 0) return;
-    const double lod = option->levelOfDetailFromTransform(painter->worldTransform());  // px per cell
+    const double lod =
+        option->levelOfDetailFromTransform(painter->worldTransform());  // px per cell
     const int levels = levelCount();
     int level = lod > 0 ? int(std::floor(std::log2(1.0 / lod))) : levels - 1;
     level = std::clamp(level, 0, levels - 1);
@@ -220,8 +235,9 @@ void ClassOverlayItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* 
                 const QImage* parent = tiles_.peek(pk);
                 if (!parent || parent->isNull()) continue;
                 const double s = 1.0 / double(1 << l);
-                const QRectF src((target.left() - pk.tx * pspan) * s, (target.top() - pk.ty * pspan) * s,
-                                 target.width() * s, target.height() * s);
+                const QRectF src((target.left() - pk.tx * pspan) * s,
+                                 (target.top() - pk.ty * pspan) * s, target.width() * s,
+                                 target.height() * s);
                 painter->drawImage(target, *parent, src);
                 break;
             }

@@ -40,13 +40,15 @@ namespace offroad::mapview {
 
 namespace {
 constexpr int kFeatureClassCount = map::kFeatureClassCount;
-constexpr double kMaxZoom = 32.0;        // screen pixels per raster pixel
-constexpr double kMinZoomOfFit = 0.25;   // smallest zoom, relative to fitToMap
+constexpr double kMaxZoom = 32.0;                        // screen pixels per raster pixel
+constexpr double kMinZoomOfFit = 0.25;                   // smallest zoom, relative to fitToMap
 constexpr double kMaxDecimatedWindow = 4096.0 * 4096.0;  // raster pixels per tile read
 const QColor kBackground(205, 205, 200);
 const QColor kLoading(222, 222, 216);
 
-double view_scale(const QTransform& t) { return std::sqrt(std::abs(t.determinant())); }
+double view_scale(const QTransform& t) {
+    return std::sqrt(std::abs(t.determinant()));
+}
 
 /// Device rectangle of a scene rectangle with edges rounded, so that neighbouring tiles abut.
 QRect snapped(const QTransform& t, const QRectF& scene_rect) {
@@ -74,7 +76,7 @@ struct MapCanvas::Impl {
     int max_in_flight = 4;
 
     std::shared_ptr<std::atomic<bool>> build_cancel;
-    bool building = false;       ///< overviews wanted or being built
+    bool building = false;  ///< overviews wanted or being built
     bool build_started = false;
     QString overview_path;
 
@@ -146,7 +148,8 @@ bool MapCanvas::openRaster(const QString& path, QString* error) {
     std::unique_ptr<geo::PlanningFrame> frame;
     try {
         const geo::GeoRaster raster(path.toStdString());
-        frame = std::make_unique<geo::PlanningFrame>(geo::PlanningFrame::for_raster(raster, std::nullopt));
+        frame = std::make_unique<geo::PlanningFrame>(
+            geo::PlanningFrame::for_raster(raster, std::nullopt));
     } catch (const std::exception& e) {
         QString msg = QString::fromUtf8(e.what()).replace('\n', ' ').trimmed();
         if (!msg.contains(path)) msg = QStringLiteral("%1: %2").arg(path, msg);
@@ -204,31 +207,38 @@ void MapCanvas::startOverviewBuild() {
             const int percent = int(f * 100.0);
             if (percent != last_percent && !cancel->load()) {
                 last_percent = percent;
-                QMetaObject::invokeMethod(self.data(), [self, cancel, percent, name] {
-                    if (self && !cancel->load())
-                        emit self->backgroundProgress(percent, tr("Building overviews of %1").arg(name));
-                }, Qt::QueuedConnection);
+                QMetaObject::invokeMethod(
+                    self.data(),
+                    [self, cancel, percent, name] {
+                        if (self && !cancel->load())
+                            emit self->backgroundProgress(percent,
+                                                          tr("Building overviews of %1").arg(name));
+                    },
+                    Qt::QueuedConnection);
             }
             return !cancel->load();
         };
         QString err;
         const QString vrt = buildOverviewCache(path, levels, progress, &err);
         const double ms = double(t.nsecsElapsed()) / 1e6;
-        QMetaObject::invokeMethod(self.data(), [self, cancel, gen, vrt, err, ms, name] {
-            if (!self || cancel->load() || self->d_->generation != gen) return;
-            self->d_->building = false;
-            if (vrt.isEmpty()) {
-                qWarning("%s", qPrintable(err));
-                emit self->backgroundProgress(100, tr("No overviews for %1").arg(name));
-                return;
-            }
-            qInfo("canvas: overviews of %s ready in %.0f ms (%s)", qPrintable(name), ms,
-                  qPrintable(vrt));
-            self->d_->overview_path = vrt;
-            self->d_->source->setReadPath(vrt, true);
-            emit self->backgroundProgress(100, tr("Overviews of %1 ready").arg(name));
-            self->viewport()->update();
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            self.data(),
+            [self, cancel, gen, vrt, err, ms, name] {
+                if (!self || cancel->load() || self->d_->generation != gen) return;
+                self->d_->building = false;
+                if (vrt.isEmpty()) {
+                    qWarning("%s", qPrintable(err));
+                    emit self->backgroundProgress(100, tr("No overviews for %1").arg(name));
+                    return;
+                }
+                qInfo("canvas: overviews of %s ready in %.0f ms (%s)", qPrintable(name), ms,
+                      qPrintable(vrt));
+                self->d_->overview_path = vrt;
+                self->d_->source->setReadPath(vrt, true);
+                emit self->backgroundProgress(100, tr("Overviews of %1 ready").arg(name));
+                self->viewport()->update();
+            },
+            Qt::QueuedConnection);
     });
 }
 
@@ -253,9 +263,15 @@ void MapCanvas::closeRaster() {
     viewport()->update();
 }
 
-bool MapCanvas::hasRaster() const { return d_->source != nullptr; }
-QString MapCanvas::rasterPath() const { return d_->path; }
-QSize MapCanvas::rasterSize() const { return d_->source ? d_->source->size() : QSize(); }
+bool MapCanvas::hasRaster() const {
+    return d_->source != nullptr;
+}
+QString MapCanvas::rasterPath() const {
+    return d_->path;
+}
+QSize MapCanvas::rasterSize() const {
+    return d_->source ? d_->source->size() : QSize();
+}
 
 std::optional<QPointF> MapCanvas::sceneToLonLat(QPointF scene_pos) const {
     if (!d_->frame) return std::nullopt;
@@ -278,7 +294,8 @@ void MapCanvas::setFeatures(const map::MapBuilder& builder) {
     clearFeatures();
     const auto& frame = builder.frame();
     const auto& grid = frame.grid();
-    const double px_m = std::max(1e-9, std::min(frame.raster_pixel_width_m(), frame.raster_pixel_height_m()));
+    const double px_m =
+        std::max(1e-9, std::min(frame.raster_pixel_width_m(), frame.raster_pixel_height_m()));
     // Grid -> scene through the exact transforms; a fitted affine for speed would also do,
     // but thousands of features take only milliseconds this way.
     const auto to_scene = [&](const geo::XY& g, QPointF& out) {
@@ -299,7 +316,8 @@ void MapCanvas::setFeatures(const map::MapBuilder& builder) {
     std::array<std::unique_ptr<FeatureLayerItem>, kFeatureClassCount> items;
     for (int i = 0; i < kFeatureClassCount; ++i) {
         const auto cls = static_cast<map::FeatureClass>(i);
-        const double width = (cls == map::FeatureClass::road) ? 2.5 : (cls == map::FeatureClass::trail ? 2.0 : 1.5);
+        const double width =
+            (cls == map::FeatureClass::road) ? 2.5 : (cls == map::FeatureClass::trail ? 2.0 : 1.5);
         items[std::size_t(i)] = std::make_unique<FeatureLayerItem>(classColour(cls), width);
     }
     for (const auto& f : builder.features()) {
@@ -351,9 +369,13 @@ QGraphicsItem* MapCanvas::featureLayerItem(map::FeatureClass cls) const {
     return (i >= 0 && i < kFeatureClassCount) ? d_->feature_items[std::size_t(i)] : nullptr;
 }
 
-QGraphicsItem* MapCanvas::classOverlayItem() const { return d_->overlay; }
+QGraphicsItem* MapCanvas::classOverlayItem() const {
+    return d_->overlay;
+}
 
-void MapCanvas::setClassOverlay(const map::MapBuilder& builder) { setClassOverlay(builder, {}); }
+void MapCanvas::setClassOverlay(const map::MapBuilder& builder) {
+    setClassOverlay(builder, {});
+}
 
 void MapCanvas::setClassOverlay(const map::MapBuilder& builder, std::vector<std::uint8_t>&& cells) {
     if (!d_->overlay) {
@@ -388,7 +410,9 @@ void MapCanvas::setClassOverlayVisible(bool visible) {
     if (d_->overlay) d_->overlay->setVisible(visible);
 }
 
-bool MapCanvas::classOverlayVisible() const { return d_->overlay_visible; }
+bool MapCanvas::classOverlayVisible() const {
+    return d_->overlay_visible;
+}
 
 void MapCanvas::setClassOverlayOpacity(double opacity) {
     d_->overlay_opacity = std::clamp(opacity, 0.0, 1.0);
@@ -405,7 +429,9 @@ void MapCanvas::setTool(CanvasTool* tool) {
     if (d_->tool) d_->tool->activate(*this);
 }
 
-CanvasTool* MapCanvas::tool() const { return d_->tool; }
+CanvasTool* MapCanvas::tool() const {
+    return d_->tool;
+}
 
 void MapCanvas::fitToMap() {
     if (!hasRaster()) return;
@@ -431,8 +457,8 @@ void MapCanvas::zoomBy(double factor, QPointF view_anchor) {
     }
     const double target = std::clamp(cur * factor, std::min(min_k, cur), std::max(kMaxZoom, cur));
     if (target == cur) return;
-    const QPointF scene_anchor = mapToScene(view_anchor.toPoint()) +
-                                 (view_anchor - QPointF(view_anchor.toPoint())) / cur;
+    const QPointF scene_anchor =
+        mapToScene(view_anchor.toPoint()) + (view_anchor - QPointF(view_anchor.toPoint())) / cur;
     setTransform(QTransform::fromScale(target, target));
     // Put scene_anchor back under view_anchor: the viewport centre must show this point.
     const QPointF centre_view = QPointF(viewport()->width(), viewport()->height()) / 2.0;
@@ -463,9 +489,13 @@ double MapCanvas::metresPerScreenPixel() const {
     return d_->frame->raster_pixel_width_m() / k;
 }
 
-double MapCanvas::scaleDenominator() const { return metresPerScreenPixel() * 96.0 / 0.0254; }
+double MapCanvas::scaleDenominator() const {
+    return metresPerScreenPixel() * 96.0 / 0.0254;
+}
 
-double MapCanvas::lastPaintMs() const { return d_->last_paint_ms; }
+double MapCanvas::lastPaintMs() const {
+    return d_->last_paint_ms;
+}
 
 bool MapCanvas::tilesPending() const {
     if (!d_->source) return false;
@@ -475,10 +505,18 @@ bool MapCanvas::tilesPending() const {
            d_->last_paint_size != viewport()->size();
 }
 
-double MapCanvas::firstCompleteFrameMs() const { return d_->first_complete_ms; }
-QString MapCanvas::overviewCachePath() const { return d_->overview_path; }
-bool MapCanvas::overviewsBuilding() const { return d_->building; }
-void MapCanvas::setTileCacheBytes(std::size_t bytes) { d_->cache.setMaxBytes(bytes); }
+double MapCanvas::firstCompleteFrameMs() const {
+    return d_->first_complete_ms;
+}
+QString MapCanvas::overviewCachePath() const {
+    return d_->overview_path;
+}
+bool MapCanvas::overviewsBuilding() const {
+    return d_->building;
+}
+void MapCanvas::setTileCacheBytes(std::size_t bytes) {
+    d_->cache.setMaxBytes(bytes);
+}
 
 QColor MapCanvas::classColour(map::FeatureClass cls) {
     const auto from = [](map::CellClass c) {
@@ -486,13 +524,20 @@ QColor MapCanvas::classColour(map::FeatureClass cls) {
         return QColor(rgba.r, rgba.g, rgba.b);
     };
     switch (cls) {
-        case map::FeatureClass::trail: return from(map::CellClass::trail);
-        case map::FeatureClass::road: return from(map::CellClass::road);
-        case map::FeatureClass::obstacle: return from(map::CellClass::obstacle);
-        case map::FeatureClass::water: return from(map::CellClass::water);
-        case map::FeatureClass::tree: return from(map::CellClass::tree);
-        case map::FeatureClass::restricted: return from(map::CellClass::restricted);
-        case map::FeatureClass::passable: return QColor(40, 200, 200);
+        case map::FeatureClass::trail:
+            return from(map::CellClass::trail);
+        case map::FeatureClass::road:
+            return from(map::CellClass::road);
+        case map::FeatureClass::obstacle:
+            return from(map::CellClass::obstacle);
+        case map::FeatureClass::water:
+            return from(map::CellClass::water);
+        case map::FeatureClass::tree:
+            return from(map::CellClass::tree);
+        case map::FeatureClass::restricted:
+            return from(map::CellClass::restricted);
+        case map::FeatureClass::passable:
+            return QColor(40, 200, 200);
     }
     return QColor(0, 0, 0);
 }
@@ -523,7 +568,8 @@ void MapCanvas::drawBackground(QPainter* painter, const QRectF& rect) {
         const int ty1 = std::min(src.tilesY(level) - 1, int(std::floor(visible.bottom() / span)));
         painter->save();
         painter->resetTransform();
-        // Downscaled tiles (zoomed out between two levels) are filtered; magnified pixels stay sharp.
+        // Downscaled tiles (zoomed out between two levels) are filtered; magnified pixels stay
+        // sharp.
         painter->setRenderHint(QPainter::SmoothPixmapTransform, kd * double(1 << level) < 0.999);
         for (int ty = ty0; ty <= ty1; ++ty) {
             for (int tx = tx0; tx <= tx1; ++tx) {
@@ -554,7 +600,8 @@ void MapCanvas::drawBackground(QPainter* painter, const QRectF& rect) {
                     bool all = true;
                     for (int i = 0; i < 4 && all; ++i) {
                         const TileKey ck{level - 1, 2 * tx + (i & 1), 2 * ty + (i >> 1)};
-                        if (ck.tx >= src.tilesX(level - 1) || ck.ty >= src.tilesY(level - 1)) continue;
+                        if (ck.tx >= src.tilesX(level - 1) || ck.ty >= src.tilesY(level - 1))
+                            continue;
                         kids[std::size_t(i)] = d_->cache.peek(ck);
                         all = kids[std::size_t(i)] != nullptr;
                     }
@@ -562,7 +609,8 @@ void MapCanvas::drawBackground(QPainter* painter, const QRectF& rect) {
                         for (int i = 0; i < 4; ++i) {
                             if (!kids[std::size_t(i)]) continue;
                             const TileKey ck{level - 1, 2 * tx + (i & 1), 2 * ty + (i >> 1)};
-                            painter->drawImage(snapped(wt, src.tileRect(ck)), *kids[std::size_t(i)]);
+                            painter->drawImage(snapped(wt, src.tileRect(ck)),
+                                               *kids[std::size_t(i)]);
                         }
                         drawn = true;
                     }
@@ -611,7 +659,8 @@ void MapCanvas::launchTileJobs() {
         if (defer_huge) {
             const QRect r = source->tileRect(key);
             if (double(r.width()) * double(r.height()) > kMaxDecimatedWindow) {
-                if (!d_->build_started) QTimer::singleShot(0, this, [this] { startOverviewBuild(); });
+                if (!d_->build_started)
+                    QTimer::singleShot(0, this, [this] { startOverviewBuild(); });
                 continue;
             }
         }
@@ -619,9 +668,12 @@ void MapCanvas::launchTileJobs() {
         QPointer<MapCanvas> self(this);
         d_->pool.start([self, source, key, gen] {
             QImage img = source->readTile(key);
-            QMetaObject::invokeMethod(self.data(), [self, key, gen, img = std::move(img)]() mutable {
-                if (self) self->tileLoaded(gen, key, std::move(img));
-            }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                self.data(),
+                [self, key, gen, img = std::move(img)]() mutable {
+                    if (self) self->tileLoaded(gen, key, std::move(img));
+                },
+                Qt::QueuedConnection);
         });
     }
     d_->queue.erase(d_->queue.begin(), d_->queue.begin() + std::ptrdiff_t(next));
@@ -733,14 +785,30 @@ void MapCanvas::keyPressEvent(QKeyEvent* event) {
     };
     switch (event->key()) {
         case Qt::Key_Plus:
-        case Qt::Key_Equal: zoomBy(1.25, centre); break;
-        case Qt::Key_Minus: zoomBy(1 / 1.25, centre); break;
-        case Qt::Key_Left: pan(-step, 0); break;
-        case Qt::Key_Right: pan(step, 0); break;
-        case Qt::Key_Up: pan(0, -step); break;
-        case Qt::Key_Down: pan(0, step); break;
-        case Qt::Key_Home: fitToMap(); break;
-        default: QGraphicsView::keyPressEvent(event); return;
+        case Qt::Key_Equal:
+            zoomBy(1.25, centre);
+            break;
+        case Qt::Key_Minus:
+            zoomBy(1 / 1.25, centre);
+            break;
+        case Qt::Key_Left:
+            pan(-step, 0);
+            break;
+        case Qt::Key_Right:
+            pan(step, 0);
+            break;
+        case Qt::Key_Up:
+            pan(0, -step);
+            break;
+        case Qt::Key_Down:
+            pan(0, step);
+            break;
+        case Qt::Key_Home:
+            fitToMap();
+            break;
+        default:
+            QGraphicsView::keyPressEvent(event);
+            return;
     }
     event->accept();
 }
@@ -752,13 +820,17 @@ void MapCanvas::resizeEvent(QResizeEvent* event) {
 }
 
 void MapCanvas::dragEnterEvent(QDragEnterEvent* event) {
-    if (event->mimeData()->hasUrls()) event->acceptProposedAction();
-    else event->ignore();
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+    else
+        event->ignore();
 }
 
 void MapCanvas::dragMoveEvent(QDragMoveEvent* event) {
-    if (event->mimeData()->hasUrls()) event->acceptProposedAction();
-    else event->ignore();
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+    else
+        event->ignore();
 }
 
 void MapCanvas::dropEvent(QDropEvent* event) {

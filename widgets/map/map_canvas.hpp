@@ -42,7 +42,7 @@ inline constexpr double handles = 50.0;
 
 class MapCanvas : public QGraphicsView {
     Q_OBJECT
-public:
+  public:
     explicit MapCanvas(QWidget* parent = nullptr);
     ~MapCanvas() override;
 
@@ -95,7 +95,8 @@ public:
     bool tilesPending() const;
 
     // --- additions (canvas branch) ---
-    /// Milliseconds from openRaster to the first paint with every visible tile decoded; -1 until then.
+    /// Milliseconds from openRaster to the first paint with every visible tile decoded; -1 until
+    /// then.
     double firstCompleteFrameMs() const;
     /// The cached overview VRT tiles are read from ("" while reading the file itself).
     QString overviewCachePath() const;
@@ -111,7 +112,7 @@ public:
     /// The canonical colour of a feature class (legend, feature layers, overlay, route dock).
     static QColor classColour(map::FeatureClass cls);
 
-signals:
+  signals:
     /// The cursor moved over the map: scene position (raster pixel).
     void cursorMoved(QPointF scene_pos);
     /// Zoom or pan changed (scale bar, status bar scale).
@@ -121,7 +122,7 @@ signals:
     /// Files dropped onto the canvas.
     void filesDropped(const QStringList& paths);
 
-protected:
+  protected:
     void drawBackground(QPainter* painter, const QRectF& rect) override;
     void drawForeground(QPainter* painter, const QRectF& rect) override;
     void paintEvent(QPaintEvent* event) override;
@@ -136,7 +137,7 @@ protected:
     void dragMoveEvent(QDragMoveEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
-private:
+  private:
     void launchTileJobs();
     void startOverviewBuild();
     void tileLoaded(int generation, const TileKey& key, QImage image);
