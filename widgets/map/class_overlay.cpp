@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <mutex>
+#include <vector>
 
 #include <QElapsedTimer>
 #include <QPainter>
@@ -53,6 +55,31 @@ bool solve3(std::array<std::array<double, 4>, 3> m, std::array<double, 3>& out) 
     for (int i = 0; i < 3; ++i)
         out[std::size_t(i)] = m[std::size_t(i)][3] / m[std::size_t(i)][std::size_t(i)];
     return true;
+}
+
+/// Old cell arrays waiting to be freed on a pool thread. They are handed over under the mutex
+/// (not in the pool task's captures): ThreadSanitizer does not see QThreadPool's own lock.
+struct CellGraveyard {
+    std::mutex mutex;
+    std::vector<std::vector<std::uint8_t>> cells;
+};
+
+CellGraveyard& graveyard() {
+    static auto* const g = new CellGraveyard;  // never destroyed: a late task still finds it
+    return *g;
+}
+
+/// Frees cells on a pool thread (freeing ~100 MB takes milliseconds).
+void free_in_background(std::vector<std::uint8_t>&& cells) {
+    {
+        const std::lock_guard lock(graveyard().mutex);
+        graveyard().cells.push_back(std::move(cells));
+    }
+    QThreadPool::globalInstance()->start([] {
+        std::vector<std::vector<std::uint8_t>> old;
+        const std::lock_guard lock(graveyard().mutex);
+        old.swap(graveyard().cells);
+    });  // the lock is released before old (declared first) frees the cells
 }
 
 }  // namespace
@@ -105,10 +132,7 @@ void ClassOverlayItem::setMap(const map::MapBuilder& builder, std::vector<std::u
     const std::size_t expected =
         std::size_t(std::max(width_, 0)) * std::size_t(std::max(height_, 0));
     // Freeing ~100 MB takes milliseconds: hand the old cells to a pool thread.
-    if (cells_.capacity() >= std::size_t{1} << 20) {
-        auto old = std::make_shared<std::vector<std::uint8_t>>(std::move(cells_));
-        QThreadPool::globalInstance()->start([old = std::move(old)]() mutable { old.reset(); });
-    }
+    if (cells_.capacity() >= std::size_t{1} << 20) free_in_background(std::move(cells_));
     cells_ = {};
     const auto src = m.cells();
     if (cells.size() == src.size())

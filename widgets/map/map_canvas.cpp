@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <functional>
+#include <memory>
 #include <unordered_set>
 
 #include <QDragEnterEvent>
@@ -19,13 +21,13 @@
 #include <QMimeData>
 #include <QMouseEvent>
 #include <QPainter>
-#include <QPointer>
 #include <QScrollBar>
-#include <QThreadPool>
+#include <QThread>
 #include <QTimer>
 #include <QUrl>
 #include <QWheelEvent>
 
+#include "map/background_jobs.hpp"
 #include "map/canvas_tool.hpp"
 #include "map/class_overlay.hpp"
 #include "map/feature_layer.hpp"
@@ -60,17 +62,31 @@ QRect snapped(const QTransform& t, const QRectF& scene_rect) {
     return QRect(QPoint(x0, y0), QPoint(x1 - 1, y1 - 1));
 }
 
+/// Tile decoding threads: the cores, at least 2 and at most 4.
+int tile_threads() {
+    return std::clamp(QThread::idealThreadCount(), 2, 4);
+}
+
+/// What an overview build job hands to its done call.
+struct OverviewBuild {
+    QString vrt;  ///< empty on failure
+    QString error;
+    double ms = 0.0;
+};
+
 }  // namespace
 
 struct MapCanvas::Impl {
+    explicit Impl(MapCanvas* canvas) : tiles(canvas, tile_threads()), builds(canvas, 1) {}
+
     std::shared_ptr<RasterSource> source;
     std::unique_ptr<geo::PlanningFrame> frame;
     QString path;
     int generation = 0;  ///< bumped per open/close: late tiles of an old raster are dropped
 
     TileCache cache{std::size_t{256} * 1024 * 1024};
-    QThreadPool pool;        ///< tile decoding
-    QThreadPool build_pool;  ///< overview building (one thread)
+    BackgroundJobs tiles;   ///< tile decoding
+    BackgroundJobs builds;  ///< overview building (one thread)
     std::unordered_set<TileKey, TileKeyHash> in_flight;
     std::vector<TileKey> queue;  ///< wanted tiles, most important first
     int max_in_flight = 4;
@@ -102,7 +118,7 @@ struct MapCanvas::Impl {
     bool repaint_scheduled = false;
 };
 
-MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), d_(std::make_unique<Impl>()) {
+MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), d_(std::make_unique<Impl>(this)) {
     setScene(new QGraphicsScene(this));
     setMouseTracking(true);
     viewport()->setMouseTracking(true);
@@ -117,10 +133,7 @@ MapCanvas::MapCanvas(QWidget* parent) : QGraphicsView(parent), d_(std::make_uniq
     setFocusPolicy(Qt::StrongFocus);
     setOptimizationFlag(QGraphicsView::DontAdjustForAntialiasing, true);
     setBackgroundBrush(kBackground);
-    const int threads = std::clamp(QThread::idealThreadCount(), 2, 4);
-    d_->pool.setMaxThreadCount(threads);
-    d_->max_in_flight = threads * 2;
-    d_->build_pool.setMaxThreadCount(1);
+    d_->max_in_flight = tile_threads() * 2;
     const auto moved = [this] {
         d_->fitted = false;
         emit viewChanged();
@@ -133,10 +146,8 @@ MapCanvas::~MapCanvas() {
     // Stop background work before anything it reports to goes away.
     if (d_->build_cancel) d_->build_cancel->store(true);
     d_->queue.clear();
-    d_->pool.clear();
-    d_->pool.waitForDone();
-    d_->build_pool.clear();
-    d_->build_pool.waitForDone();
+    d_->tiles.clearAndWait();
+    d_->builds.clearAndWait();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -198,48 +209,45 @@ void MapCanvas::startOverviewBuild() {
     const int gen = d_->generation;
     const int levels = d_->source->levelCount();
     const QString name = QFileInfo(path).fileName();
-    QPointer<MapCanvas> self(this);
-    d_->build_pool.start([self, cancel, gen, levels, path, name] {
-        QElapsedTimer t;
-        t.start();
-        int last_percent = -1;
-        const std::function<bool(double)> progress = [&](double f) {
-            const int percent = int(f * 100.0);
-            if (percent != last_percent && !cancel->load()) {
-                last_percent = percent;
-                QMetaObject::invokeMethod(
-                    self.data(),
-                    [self, cancel, percent, name] {
-                        if (self && !cancel->load())
-                            emit self->backgroundProgress(percent,
-                                                          tr("Building overviews of %1").arg(name));
-                    },
-                    Qt::QueuedConnection);
-            }
-            return !cancel->load();
-        };
-        QString err;
-        const QString vrt = buildOverviewCache(path, levels, progress, &err);
-        const double ms = double(t.nsecsElapsed()) / 1e6;
-        QMetaObject::invokeMethod(
-            self.data(),
-            [self, cancel, gen, vrt, err, ms, name] {
-                if (!self || cancel->load() || self->d_->generation != gen) return;
-                self->d_->building = false;
-                if (vrt.isEmpty()) {
-                    qWarning("%s", qPrintable(err));
-                    emit self->backgroundProgress(100, tr("No overviews for %1").arg(name));
-                    return;
+    auto result = std::make_shared<OverviewBuild>();  // written by the job, read by done
+    BackgroundJobs* const jobs = &d_->builds;
+    d_->builds.run(
+        [this, jobs, cancel, levels, path, name, result] {
+            // Pool thread: the canvas (this) is not touched here, only passed to the progress
+            // calls, which run on the GUI thread.
+            QElapsedTimer t;
+            t.start();
+            int last_percent = -1;
+            const std::function<bool(double)> progress = [&](double f) {
+                const int percent = int(f * 100.0);
+                if (percent != last_percent && !cancel->load()) {
+                    last_percent = percent;
+                    jobs->post([this, cancel, percent, name] {
+                        if (!cancel->load())
+                            emit backgroundProgress(percent,
+                                                    tr("Building overviews of %1").arg(name));
+                    });
                 }
-                qInfo("canvas: overviews of %s ready in %.0f ms (%s)", qPrintable(name), ms,
-                      qPrintable(vrt));
-                self->d_->overview_path = vrt;
-                self->d_->source->setReadPath(vrt, true);
-                emit self->backgroundProgress(100, tr("Overviews of %1 ready").arg(name));
-                self->viewport()->update();
-            },
-            Qt::QueuedConnection);
-    });
+                return !cancel->load();
+            };
+            result->vrt = buildOverviewCache(path, levels, progress, &result->error);
+            result->ms = double(t.nsecsElapsed()) / 1e6;
+        },
+        [this, cancel, gen, name, result] {
+            if (cancel->load() || d_->generation != gen) return;
+            d_->building = false;
+            if (result->vrt.isEmpty()) {
+                qWarning("%s", qPrintable(result->error));
+                emit backgroundProgress(100, tr("No overviews for %1").arg(name));
+                return;
+            }
+            qInfo("canvas: overviews of %s ready in %.0f ms (%s)", qPrintable(name), result->ms,
+                  qPrintable(result->vrt));
+            d_->overview_path = result->vrt;
+            d_->source->setReadPath(result->vrt, true);
+            emit backgroundProgress(100, tr("Overviews of %1 ready").arg(name));
+            viewport()->update();
+        });
 }
 
 void MapCanvas::closeRaster() {
@@ -254,7 +262,7 @@ void MapCanvas::closeRaster() {
     ++d_->generation;
     d_->queue.clear();
     d_->in_flight.clear();
-    d_->pool.clear();  // queued jobs; running ones finish and are dropped by generation
+    d_->tiles.clear();  // queued jobs; running ones finish and are dropped by generation
     d_->cache.clear();
     d_->source.reset();
     d_->frame.reset();
@@ -665,16 +673,11 @@ void MapCanvas::launchTileJobs() {
             }
         }
         d_->in_flight.insert(key);
-        QPointer<MapCanvas> self(this);
-        d_->pool.start([self, source, key, gen] {
-            QImage img = source->readTile(key);
-            QMetaObject::invokeMethod(
-                self.data(),
-                [self, key, gen, img = std::move(img)]() mutable {
-                    if (self) self->tileLoaded(gen, key, std::move(img));
-                },
-                Qt::QueuedConnection);
-        });
+        // The job writes the image, its done call (GUI thread) reads it: BackgroundJobs
+        // orders the two.
+        auto image = std::make_shared<QImage>();
+        d_->tiles.run([source, key, image] { *image = source->readTile(key); },
+                      [this, gen, key, image] { tileLoaded(gen, key, std::move(*image)); });
     }
     d_->queue.erase(d_->queue.begin(), d_->queue.begin() + std::ptrdiff_t(next));
 }
