@@ -1,7 +1,9 @@
 // Qt Test of the map canvas (widgets/map): opening rasters, georeference, tiled rendering,
-// navigation, overview cache, feature layers and the class overlay.
+// navigation, overview cache, feature layers, the class overlay and the background jobs behind
+// tile decoding.
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -17,11 +19,13 @@
 #include <QImage>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QWheelEvent>
 #include <QtTest>
 
 #include <gdal_priv.h>
 
+#include "map/background_jobs.hpp"
 #include "map/canvas_tool.hpp"
 #include "map/feature_layer.hpp"
 #include "map/map_canvas.hpp"
@@ -196,6 +200,8 @@ class TestCanvas : public QObject {
     void classOverlayColoursBuildingCell();
     void scaleBarAndMetresPerPixel();
     void greyPaletteAndNodataRasters();
+    void backgroundJobsRunOffTheGuiThreadInOrder();
+    void backgroundJobsDropClearedJobsAndGoneReceivers();
 
   private:
     QTemporaryDir cache_;
@@ -867,6 +873,89 @@ void TestCanvas::greyPaletteAndNodataRasters() {
     QVERIFY(near(fit.pixelColor(left.toPoint()), 250, 140, 20, 2));
     QVERIFY(near(fit.pixelColor(right.toPoint()), background.red(), background.green(),
                  background.blue(), 2));
+}
+
+void TestCanvas::backgroundJobsRunOffTheGuiThreadInOrder() {
+    QObject receiver;
+    offroad::mapview::BackgroundJobs jobs(&receiver, 1);
+    QThread* const gui = QThread::currentThread();
+    constexpr int kJobs = 5;
+    std::vector<QThread*> work_threads(kJobs, nullptr);  // slot i: written by job i, read after
+    std::vector<int> posted;
+    std::vector<int> done;
+    bool done_on_gui = true;
+    bool posted_first = true;  // each job's post arrives before its done call
+    for (int i = 0; i < kJobs; ++i) {
+        jobs.run(
+            [&, i] {
+                work_threads[std::size_t(i)] = QThread::currentThread();
+                jobs.post([&posted, i] { posted.push_back(i); });
+            },
+            [&, i] {
+                done_on_gui = done_on_gui && QThread::currentThread() == gui;
+                posted_first = posted_first && posted.size() == std::size_t(i) + 1;
+                done.push_back(i);
+            });
+    }
+    QVERIFY(done.empty());  // done calls come through the event loop, never inside run
+    QTRY_COMPARE(done.size(), std::size_t{kJobs});
+    QCOMPARE(done, (std::vector<int>{0, 1, 2, 3, 4}));
+    QCOMPARE(posted, done);
+    QVERIFY(done_on_gui);
+    QVERIFY(posted_first);
+    for (QThread* t : work_threads) {
+        QVERIFY(t != nullptr);
+        QVERIFY(t != gui);
+    }
+}
+
+void TestCanvas::backgroundJobsDropClearedJobsAndGoneReceivers() {
+    auto receiver = std::make_unique<QObject>();
+    offroad::mapview::BackgroundJobs jobs(receiver.get(), 1);
+    std::atomic<bool> started{false};
+    std::atomic<bool> release{false};
+    std::atomic<int> worked{0};
+    int done = 0;
+    const auto wait_for = [](const std::atomic<bool>& flag) {
+        while (!flag.load()) QThread::msleep(1);  // no event processing: no delivery meanwhile
+    };
+    // The one thread is busy with the first job while three more queue up behind it.
+    jobs.run(
+        [&] {
+            started = true;
+            wait_for(release);
+            ++worked;
+        },
+        [&] { ++done; });
+    wait_for(started);
+    for (int i = 0; i < 3; ++i) jobs.run([&] { ++worked; }, [&] { ++done; });
+    jobs.clear();  // drops the three, not the running one
+    release = true;
+    jobs.clearAndWait();
+    QCOMPARE(worked.load(), 1);
+    QTRY_COMPARE(done, 1);
+    QTest::qWait(50);
+    QCOMPARE(done, 1);
+
+    // Jobs queued after a clear run (the pool tasks left by the dropped jobs find nothing).
+    jobs.run([&] { ++worked; }, [&] { ++done; });
+    QTRY_COMPARE(done, 2);
+    QCOMPARE(worked.load(), 2);
+
+    // A job whose receiver is gone by the time its done call would run: dropped.
+    std::atomic<bool> finished{false};
+    jobs.run(
+        [&] {
+            ++worked;
+            finished = true;
+        },
+        [&] { ++done; });
+    wait_for(finished);
+    jobs.clearAndWait();
+    receiver.reset();
+    QTest::qWait(50);
+    QCOMPARE(worked.load(), 3);
+    QCOMPARE(done, 2);
 }
 
 QTEST_MAIN(TestCanvas)
