@@ -7,8 +7,8 @@
 
 #include "grid_command.hpp"
 #include "info_command.hpp"
-#include "plan_command.hpp"
 #include "offroad/common/error.hpp"
+#include "plan_command.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"offroad-plan: offline route planner for off-road vehicles"};

@@ -482,7 +482,8 @@ TEST(SearchEdt, FromMapMatchesDefinition) {
                                 const double d =
                                     rule == CellDistance::centres
                                         ? std::hypot(dx, dy) * cell
-                                        : std::hypot(std::max(dx - 1, 0), std::max(dy - 1, 0)) * cell;
+                                        : std::hypot(std::max(dx - 1, 0), std::max(dy - 1, 0)) *
+                                              cell;
                                 if (d <= clearance * (1 + 1e-9)) is_free = false;
                             }
                         }
@@ -511,7 +512,8 @@ TEST(SearchEdt, FromMapClearanceZeroIsTraversability) {
             bool touches = false;
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx)
-                    touches = touches || !m.contains(x + dx, y + dy) || !m.traversable(x + dx, y + dy);
+                    touches =
+                        touches || !m.contains(x + dx, y + dy) || !m.traversable(x + dx, y + dy);
             ASSERT_EQ(ground.free(x, y), !touches) << x << "," << y;
         }
     EXPECT_THROW(OccupancyGrid::from_map(m, -1.0), std::invalid_argument);

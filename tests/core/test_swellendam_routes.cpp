@@ -22,9 +22,12 @@ using offroad::planner::PlannerParams;
 
 /// The route written as GeoJSON to `path` and checked against the vectors in strict mode (0.1 m):
 /// "" or the checker's problem.
-std::string export_and_check(const offroad::route::Route& route, const offroad::map::MapBuilder& builder,
-                             const offroad::planner::SampledPair& pr, const offroad::test::VectorRouteChecker& checker,
-                             const std::string& path, double clearance_m, double max_curvature = 0.0) {
+std::string export_and_check(const offroad::route::Route& route,
+                             const offroad::map::MapBuilder& builder,
+                             const offroad::planner::SampledPair& pr,
+                             const offroad::test::VectorRouteChecker& checker,
+                             const std::string& path, double clearance_m,
+                             double max_curvature = 0.0) {
     const auto s = builder.frame().planning_to_wgs84(pr.start_m.x, pr.start_m.y);
     const auto g = builder.frame().planning_to_wgs84(pr.goal_m.x, pr.goal_m.y);
     if (!s || !g) return "pair ends cannot be projected";
@@ -40,7 +43,9 @@ void add_swellendam_layers(offroad::map::MapBuilder& builder, const std::string&
     offroad::common::Diagnostics d;
     for (const char* f : {"trails", "roads", "water", "buildings"})
         builder.add_layer({dir + "/" + f + ".geojson", std::nullopt, std::nullopt}, d);
-    builder.add_layer({dir + "/protected_areas.geojson", offroad::map::FeatureClass::restricted, std::nullopt}, d);
+    builder.add_layer(
+        {dir + "/protected_areas.geojson", offroad::map::FeatureClass::restricted, std::nullopt},
+        d);
     builder.build();
 }
 
@@ -51,13 +56,15 @@ TEST(SwellendamRoutes, HundredPairsRoutedAndClearOfTheRealObstacles) {
     offroad::map::MapBuilder builder(raster, 0.5);
     add_swellendam_layers(builder, dir);
     const offroad::test::VectorRouteChecker checker(
-        {{dir + "/buildings.geojson", 0.0, false}, {dir + "/water.geojson", 0.0, false},
+        {{dir + "/buildings.geojson", 0.0, false},
+         {dir + "/water.geojson", 0.0, false},
          {dir + "/protected_areas.geojson", 0.0, false}},
         {}, 32734);
 
     const double clearance = 1.2;
     const auto grid = offroad::search::OccupancyGrid::from_map(builder.map(), clearance);
-    const auto pairs = offroad::planner::sample_pairs(grid, builder.frame().grid(), 100, 1000.0, 2026);
+    const auto pairs =
+        offroad::planner::sample_pairs(grid, builder.frame().grid(), 100, 1000.0, 2026);
     ASSERT_EQ(pairs.size(), 100u);
 
     offroad::planner::Planner planner(builder);
@@ -74,20 +81,23 @@ TEST(SwellendamRoutes, HundredPairsRoutedAndClearOfTheRealObstacles) {
         p.clearance_m = clearance;
         p.use_trails = mode.trails;
         p.trail_method = mode.method;
-        p.drivable = false;  // this test is about the global routes (the drivable stage has its own)
+        p.drivable =
+            false;  // this test is about the global routes (the drivable stage has its own)
         int found = 0;
         int checked_bad = 0;
         for (std::size_t i = 0; i < pairs.size(); ++i) {
             const auto& pr = pairs[i];
-            const auto r = planner.plan({pr.start_m, pr.start_bearing_deg}, {pr.goal_m, pr.goal_bearing_deg}, p);
+            const auto r = planner.plan({pr.start_m, pr.start_bearing_deg},
+                                        {pr.goal_m, pr.goal_bearing_deg}, p);
             if (!r.ok()) {
-                ADD_FAILURE() << mode.name << " pair " << i << ": " << r.error;  // reported; 1 % allowed below
+                ADD_FAILURE() << mode.name << " pair " << i << ": "
+                              << r.error;  // reported; 1 % allowed below
                 continue;
             }
             ++found;
-            const std::string problem =
-                export_and_check(r.route, builder, pr, checker,
-                                 tmp.file(std::string(mode.name) + "_" + std::to_string(i) + ".geojson"), clearance);
+            const std::string problem = export_and_check(
+                r.route, builder, pr, checker,
+                tmp.file(std::string(mode.name) + "_" + std::to_string(i) + ".geojson"), clearance);
             if (!problem.empty()) {
                 ++checked_bad;
                 ADD_FAILURE() << mode.name << " pair " << i << ": " << problem;
@@ -110,7 +120,8 @@ TEST(SwellendamRoutes, ClearanceHoldsOnTheGroundAtEveryCellSize) {
     const std::string dir = offroad::test::shared_data("swellendam");
     const offroad::geo::GeoRaster raster(raster_path);
     const offroad::test::VectorRouteChecker checker(
-        {{dir + "/buildings.geojson", 0.0, false}, {dir + "/water.geojson", 0.0, false},
+        {{dir + "/buildings.geojson", 0.0, false},
+         {dir + "/water.geojson", 0.0, false},
          {dir + "/protected_areas.geojson", 0.0, false}},
         {}, 32734);
     const double clearance = 1.2;
@@ -124,7 +135,8 @@ TEST(SwellendamRoutes, ClearanceHoldsOnTheGroundAtEveryCellSize) {
         offroad::planner::Planner planner(builder);
         if (pairs.empty()) {  // sampled once, on the 0.5 m map
             const auto grid = offroad::search::OccupancyGrid::from_map(builder.map(), clearance);
-            pairs = offroad::planner::sample_pairs(grid, builder.frame().grid(), 100, 1000.0, 1, 4.33);
+            pairs =
+                offroad::planner::sample_pairs(grid, builder.frame().grid(), 100, 1000.0, 1, 4.33);
             ASSERT_EQ(pairs.size(), 100u);
         }
         for (const bool trails : {true, false}) {
@@ -138,25 +150,29 @@ TEST(SwellendamRoutes, ClearanceHoldsOnTheGroundAtEveryCellSize) {
                 int found = 0;
                 for (std::size_t i = 0; i < pairs.size(); ++i) {
                     const auto& pr = pairs[i];
-                    const std::string label = "cell " + std::to_string(cell) + (trails ? " trails" : " no-trails") +
-                                              (smooth ? " smooth" : "") + " pair " + std::to_string(i);
-                    const auto r =
-                        planner.plan({pr.start_m, pr.start_bearing_deg}, {pr.goal_m, pr.goal_bearing_deg}, p);
+                    const std::string label =
+                        "cell " + std::to_string(cell) + (trails ? " trails" : " no-trails") +
+                        (smooth ? " smooth" : "") + " pair " + std::to_string(i);
+                    const auto r = planner.plan({pr.start_m, pr.start_bearing_deg},
+                                                {pr.goal_m, pr.goal_bearing_deg}, p);
                     if (!r.ok()) {
                         // Not planned: the reason names the pose or what stopped it.
-                        EXPECT_TRUE(r.error.rfind("start ", 0) == 0 || r.error.rfind("goal ", 0) == 0 ||
+                        EXPECT_TRUE(r.error.rfind("start ", 0) == 0 ||
+                                    r.error.rfind("goal ", 0) == 0 ||
                                     r.error.rfind("no drivable route", 0) == 0)
                             << label << ": " << r.error;
                         std::printf("%s: %s\n", label.c_str(), r.error.c_str());
                         continue;
                     }
                     ++found;
-                    EXPECT_EQ(export_and_check(r.route, builder, pr, checker, tmp.file("route.geojson"), clearance, kmax),
+                    EXPECT_EQ(export_and_check(r.route, builder, pr, checker,
+                                               tmp.file("route.geojson"), clearance, kmax),
                               "")
                         << label;
                 }
-                std::printf("cell %.2f m %s%s: %d of %zu found\n", cell, trails ? "trails" : "no-trails",
-                            smooth ? " smooth" : "", found, pairs.size());
+                std::printf("cell %.2f m %s%s: %d of %zu found\n", cell,
+                            trails ? "trails" : "no-trails", smooth ? " smooth" : "", found,
+                            pairs.size());
                 // Where the cells are no coarser than the default, every pair is planned.
                 if (cell <= choice.cell_m + 1e-9) {
                     EXPECT_EQ(found, static_cast<int>(pairs.size())) << cell;
