@@ -11,7 +11,7 @@
 #include <QThread>
 #include <QUndoStack>
 
-#include "gui/plan_worker.hpp"
+#include "map/background_jobs.hpp"
 #include "offroad/common/error.hpp"
 #include "offroad/common/stats.hpp"
 #include "offroad/geo/gdal_env.hpp"
@@ -127,14 +127,16 @@ LayerStatus statusOfLayer(const LayerSpec& spec, const map::LayerReport& rep) {
 }  // namespace
 
 Session::Session(QObject* parent)
-    : QObject(parent), undo_(new QUndoStack(this)), worker_(std::make_unique<PlanWorker>()) {
+    : QObject(parent),
+      undo_(new QUndoStack(this)),
+      worker_(std::make_unique<mapview::BackgroundJobs>(this, 1, true)) {
     qRegisterMetaType<map::CellWindow>();
     geo::ensure_gdal();
 }
 
 Session::~Session() {
     if (cancel_) cancel_->store(true);
-    worker_->wait();
+    worker_->clearAndWait();
 }
 
 // --- map ---------------------------------------------------------------------------------------
@@ -445,9 +447,8 @@ void Session::startLoadJob(const PendingLoad& load) {
     const std::optional<double> cell = settings_.cell_size_m;
     const double clearance = settings_.clearance_m();
     auto job = std::make_shared<LoadJob>();
-    worker_->run(
-        this, [job, load, cell, clearance] { job->load(load, cell, clearance); },
-        [this, job, load] { finishLoadJob(*job, load); });
+    worker_->run([job, load, cell, clearance] { job->load(load, cell, clearance); },
+                 [this, job, load] { finishLoadJob(*job, load); });
 }
 
 void Session::finishLoadJob(LoadJob& job, const PendingLoad& load) {
@@ -466,8 +467,7 @@ void Session::finishLoadJob(LoadJob& job, const PendingLoad& load) {
         // The previous map (builder, planner caches: 100+ MB) is freed on the worker.
         if (state_) {
             std::shared_ptr<MapState> old(std::move(state_));
-            worker_->run(
-                this, [old = std::move(old)]() mutable { old.reset(); }, [] {});
+            worker_->run([old = std::move(old)]() mutable { old.reset(); }, [] {});
         }
         state_ = std::move(st);
         layers_ = load.layers;
@@ -513,15 +513,14 @@ void Session::startEditPlanJob(std::vector<AreaOp> ops, bool do_plan) {
     auto cancel = cancel_;
     auto hook = stage_hook_;
     auto edit_hook = job->ops.empty() ? std::function<void()>() : edit_hook_;
-    PlanWorker* worker = worker_.get();
+    mapview::BackgroundJobs* worker = worker_.get();
     const auto progress = [worker, session = this, hook](std::string_view stage) {
         const QString s = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()));
-        worker->post(session, [session, s] { emit session->planProgress(s); });
+        worker->post([session, s] { emit session->planProgress(s); });
         if (hook) hook(stage);
     };
     if (do_plan) emit planStarted();
     worker_->run(
-        this,
         [job, builder, planner, cancel, published, edit_hook, progress] {
             if (edit_hook) edit_hook();  // (tests) before the clock starts
             common::Stopwatch sw;

@@ -2,7 +2,8 @@
 // Session: the open document of the desktop app — the map (raster, layers, MapBuilder, Planner),
 // the user's keep-out/passable areas and start/goal poses, the planner settings, the undo stack
 // and the last plan result. Every MapBuilder mutation and every plan runs on one worker thread
-// (PlanWorker), one job at a time; the GUI thread only reads the builder between jobs.
+// (a one-thread mapview::BackgroundJobs), one job at a time; the GUI thread reads the builder only
+// between jobs (and, for cellClassAt, once a plan job has published its area edits).
 
 #include <atomic>
 #include <functional>
@@ -27,9 +28,11 @@
 class QUndoStack;
 class QThread;
 
-namespace offroad::gui {
+namespace offroad::mapview {
+class BackgroundJobs;
+}
 
-class PlanWorker;
+namespace offroad::gui {
 
 /// A vector layer of the map: a file, auto-classified by tags unless a class is forced.
 struct LayerSpec {
@@ -189,7 +192,7 @@ class Session : public QObject {
     void markStale();
 
     QUndoStack* undo_ = nullptr;
-    std::unique_ptr<PlanWorker> worker_;
+    std::unique_ptr<mapview::BackgroundJobs> worker_;  ///< one thread, kept
     std::unique_ptr<MapState> state_;
     QList<LayerSpec> layers_;
     std::vector<LayerStatus> layer_status_;

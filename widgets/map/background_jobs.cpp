@@ -6,8 +6,10 @@
 
 namespace offroad::mapview {
 
-BackgroundJobs::BackgroundJobs(QObject* receiver, int threads) : receiver_(receiver) {
+BackgroundJobs::BackgroundJobs(QObject* receiver, int threads, bool keep_threads)
+    : receiver_(receiver) {
     pool_.setMaxThreadCount(threads);
+    if (keep_threads) pool_.setExpiryTimeout(-1);
 }
 
 BackgroundJobs::~BackgroundJobs() {

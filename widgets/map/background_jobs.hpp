@@ -15,8 +15,9 @@ namespace offroad::mapview {
 class BackgroundJobs : public QObject {
     Q_OBJECT
   public:
-    /// Results are delivered only while receiver (on the GUI thread) still exists.
-    BackgroundJobs(QObject* receiver, int threads);
+    /// Results are delivered only while receiver (on the GUI thread) still exists. keep_threads:
+    /// the pool's threads never expire (per-thread PROJ/GDAL contexts stay warm).
+    BackgroundJobs(QObject* receiver, int threads, bool keep_threads = false);
     ~BackgroundJobs() override;  ///< drops the queued jobs, waits for the running ones
     BackgroundJobs(const BackgroundJobs&) = delete;
     BackgroundJobs& operator=(const BackgroundJobs&) = delete;
