@@ -50,6 +50,12 @@ add_library(planner_core STATIC
   src/hybrid/footprint_checker.cpp
   src/hybrid/heuristic.cpp
   src/hybrid/analytic_expansion.cpp
+  src/terrain/terrain.cpp
+  src/terrain/landcover.cpp
+  src/terrain/profile.cpp
+  src/terrain/profile_json.cpp
+  src/terrain/travel_cost.cpp
+  src/terrain/route_report.cpp
 )
 add_library(offroad::planner_core ALIAS planner_core)
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

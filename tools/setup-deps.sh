@@ -10,7 +10,7 @@ PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev  # named by ompl.pc
   libgtest-dev libgmock-dev nlohmann-json3-dev libcli11-dev
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
-  qt6-svg-dev qt6-positioning-dev libgl-dev
+  qt6-svg-dev qt6-positioning-dev qt6-charts-dev libgl-dev
   xvfb xauth
   python3 universal-ctags  # tools/check_function_size.py (a ctest test)
 )

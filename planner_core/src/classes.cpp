@@ -11,6 +11,7 @@ std::string_view to_string(FeatureClass c) {
         case FeatureClass::tree: return "tree";
         case FeatureClass::restricted: return "restricted";
         case FeatureClass::passable: return "passable";
+        case FeatureClass::ground: return "ground";
     }
     return "?";
 }
@@ -25,8 +26,47 @@ std::string_view to_string(CellClass c) {
         case CellClass::tree: return "tree";
         case CellClass::restricted: return "restricted";
         case CellClass::outside: return "outside";
+        case CellClass::forest: return "forest";
+        case CellClass::scrub: return "scrub";
+        case CellClass::grass: return "grass";
+        case CellClass::wetland: return "wetland";
+        case CellClass::loose: return "loose";
+        case CellClass::rock: return "rock";
+        case CellClass::built: return "built";
+        case CellClass::steep: return "steep";
     }
     return "?";
+}
+
+std::string_view to_string(GroundClass g) {
+    switch (g) {
+        case GroundClass::open: return "open";
+        case GroundClass::forest: return "forest";
+        case GroundClass::scrub: return "scrub";
+        case GroundClass::grass: return "grass";
+        case GroundClass::wetland: return "wetland";
+        case GroundClass::loose: return "loose";
+        case GroundClass::rock: return "rock";
+        case GroundClass::built: return "built";
+    }
+    return "?";
+}
+
+std::optional<GroundClass> ground_class_from_string(std::string_view name) {
+    for (int i = 0; i < kGroundClassCount; ++i) {
+        const auto g = static_cast<GroundClass>(i);
+        if (to_string(g) == name) return g;
+    }
+    return std::nullopt;
+}
+
+std::optional<CellClass> cell_class_from_string(std::string_view name) {
+    for (int i = 0; i < kCellClassCount; ++i) {
+        const auto c = static_cast<CellClass>(i);
+        if (to_string(c) == name) return c;
+    }
+    if (const auto g = ground_class_from_string(name)) return ground_cell(*g);
+    return std::nullopt;
 }
 
 std::optional<FeatureClass> feature_class_from_string(std::string_view name) {
@@ -49,6 +89,14 @@ Rgba cell_colour(CellClass c) {
         case CellClass::tree: return {20, 130, 40, 255};
         case CellClass::restricted: return {170, 40, 200, 255};
         case CellClass::outside: return {40, 40, 40, 255};
+        case CellClass::forest: return {40, 100, 50, 110};
+        case CellClass::scrub: return {120, 150, 60, 110};
+        case CellClass::grass: return {170, 210, 110, 90};
+        case CellClass::wetland: return {80, 170, 170, 130};
+        case CellClass::loose: return {230, 210, 140, 120};
+        case CellClass::rock: return {150, 140, 130, 120};
+        case CellClass::built: return {200, 150, 150, 100};
+        case CellClass::steep: return {250, 60, 160, 200};
     }
     return {0, 0, 0, 0};
 }

@@ -37,6 +37,7 @@ double ClassWidths::default_for(FeatureClass c) const {
         case FeatureClass::tree: return tree_crown_m;
         case FeatureClass::restricted: return restricted_line_m;
         case FeatureClass::passable: return passable_line_m;
+        case FeatureClass::ground: return 1.0;
     }
     return 1.0;
 }

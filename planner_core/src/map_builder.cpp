@@ -31,7 +31,8 @@ constexpr std::uint8_t code(CellClass c) { return static_cast<std::uint8_t>(c); 
 
 // Paint stages, in order.
 enum Stage : int {
-    kRoadSurface = 0,
+    kGround = 0,
+    kRoadSurface,
     kTrailSurface,
     kTree,
     kWater,
@@ -50,6 +51,7 @@ int stage_of(FeatureClass c) {
         case FeatureClass::obstacle: return kObstacle;
         case FeatureClass::passable: return kPassable;
         case FeatureClass::restricted: return kRestricted;
+        case FeatureClass::ground: return kGround;
     }
     return kObstacle;
 }
@@ -63,6 +65,7 @@ CellClass cell_class_of(FeatureClass c) {
         case FeatureClass::tree: return CellClass::tree;
         case FeatureClass::restricted: return CellClass::restricted;
         case FeatureClass::passable: return CellClass::free;
+        case FeatureClass::ground: return CellClass::free;  // the feature's GroundClass decides
     }
     return CellClass::obstacle;
 }
@@ -418,6 +421,27 @@ bool MapBuilder::remove_user_area(UserAreaId id) {
     last_update_ = bounds;
     rebuild_window(bounds);
     return true;
+}
+
+}  // namespace offroad::map
+
+namespace offroad::map {
+
+void MapBuilder::set_terrain(TerrainPtr terrain,
+                             double max_slope_deg) {
+    terrain_ = std::move(terrain);
+    max_slope_deg_ = max_slope_deg;
+    if (built_) build();
+}
+
+void MapBuilder::set_max_slope(double max_slope_deg) {
+    max_slope_deg_ = max_slope_deg;
+    if (built_ && terrain_) build();
+}
+
+void MapBuilder::set_landcover(LandCoverPtr landcover) {
+    landcover_ = std::move(landcover);
+    if (built_) build();
 }
 
 }  // namespace offroad::map

@@ -33,6 +33,7 @@ QString className(map::FeatureClass c) {
         case map::FeatureClass::tree: return QObject::tr("Tree");
         case map::FeatureClass::restricted: return QObject::tr("Restricted (keep-out)");
         case map::FeatureClass::passable: return QObject::tr("Passable");
+        case map::FeatureClass::ground: return QObject::tr("Ground cover");
     }
     return {};
 }

@@ -24,7 +24,7 @@ constexpr int kOverlayTile = 256;       // output pixels per tile side
 constexpr double kBuildBudgetMs = 8.0;  // tile building per paint
 
 /// Which class wins when several cells share one output pixel: blocking classes first.
-constexpr std::array<int, map::kCellClassCount> kRank{0, 3, 2, 6, 5, 4, 7, 1};
+constexpr std::array<int, map::kCellClassCount> kRank{0, 11, 10, 14, 13, 12, 15, 9, 3, 4, 1, 7, 5, 6, 2, 8};
 
 std::array<QRgb, map::kCellClassCount> colour_table() {
     std::array<QRgb, map::kCellClassCount> t{};

@@ -98,7 +98,7 @@ struct MapCanvas::Impl {
 
     CanvasTool* tool = nullptr;
     std::array<FeatureLayerItem*, kFeatureClassCount> feature_items{};
-    std::array<bool, kFeatureClassCount> class_visible{true, true, true, true, true, true, true};
+    std::array<bool, kFeatureClassCount> class_visible{true, true, true, true, true, true, true, true};
     ClassOverlayItem* overlay = nullptr;
     bool overlay_visible = true;
     double overlay_opacity = 0.5;
@@ -546,6 +546,8 @@ QColor MapCanvas::classColour(map::FeatureClass cls) {
             return from(map::CellClass::restricted);
         case map::FeatureClass::passable:
             return QColor(40, 200, 200);
+        case map::FeatureClass::ground:
+            return from(map::CellClass::grass);
     }
     return QColor(0, 0, 0);
 }

@@ -32,6 +32,7 @@ struct Classification {
     FeatureClass cls = FeatureClass::obstacle;
     double width_m = 0.0;  ///< buffer width for lines and points (full width, not radius)
     bool bridge = false;   ///< trail/road that stays passable over water
+    GroundClass ground = GroundClass::open;  ///< cls == ground: which cover
 };
 
 /// Classifies by OSM tags (first rule that matches wins):

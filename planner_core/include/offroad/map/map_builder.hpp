@@ -18,6 +18,8 @@
 #include "offroad/map/classes.hpp"
 #include "offroad/map/classify.hpp"
 #include "offroad/map/intermediate_map.hpp"
+#include "offroad/terrain/landcover.hpp"
+#include "offroad/terrain/terrain.hpp"
 
 namespace offroad::map {
 
@@ -45,11 +47,16 @@ struct MapFeature {
     FeatureClass cls = FeatureClass::obstacle;
     double width_m = 0.0;
     bool bridge = false;
+    GroundClass ground = GroundClass::open;  ///< cls == ground: which cover
     std::vector<geo::XY> points;
     std::vector<std::vector<geo::XY>> lines;
     std::vector<std::vector<std::vector<geo::XY>>> polygons;  ///< rings: outer first, then holes
     CellWindow bounds;  ///< cells this feature can change (clipped to the grid)
 };
+
+/// Shared, immutable terrain and land cover (the planner and the app read them too).
+using TerrainPtr = std::shared_ptr<const terrain::Terrain>;
+using LandCoverPtr = std::shared_ptr<const terrain::LandCover>;
 
 /// Identifies a user area (restricted or passable) for later removal.
 using UserAreaId = std::uint64_t;
@@ -69,6 +76,22 @@ public:
     /// Reads and classifies one vector file. Restricted and passable features become user areas.
     /// Throws common::InputError for an unreadable file; warnings go to diagnostics.
     LayerReport add_layer(const LayerInput& input, common::Diagnostics& diagnostics);
+
+    /// Terrain for the slope limit: every traversable cell whose slope at its centre
+    /// (Terrain::slope_deg) exceeds max_slope_deg becomes CellClass::steep (blocked; cells of
+    /// unknown slope stay as they are; passable areas clear it). Null: no terrain. Rebuilds the
+    /// whole map when it is built.
+    void set_terrain(TerrainPtr terrain, double max_slope_deg);
+    /// Changes only the slope limit (rebuilds when built and a terrain is set).
+    void set_max_slope(double max_slope_deg);
+    /// Land cover painted under the vector features: cells with a mapped code take its class
+    /// (ground classes, or water/obstacle) before the ground features and everything else are
+    /// painted. Null: none. Rebuilds the whole map when it is built.
+    void set_landcover(LandCoverPtr landcover);
+    const terrain::Terrain* terrain() const { return terrain_.get(); }
+    const TerrainPtr& terrain_shared() const { return terrain_; }
+    const terrain::LandCover* landcover() const { return landcover_.get(); }
+    double max_slope_deg() const { return max_slope_deg_; }
 
     /// Rasterises everything into a fresh map (stage times "rasterise" and "trail_layer").
     void build(common::StageTimes* times = nullptr);
@@ -118,6 +141,9 @@ private:
     std::map<UserAreaId, MapFeature> user_areas_;
     UserAreaId next_id_ = 1;
     IntermediateMap map_;
+    TerrainPtr terrain_;
+    LandCoverPtr landcover_;
+    double max_slope_deg_ = 20.0;
     bool built_ = false;
     CellWindow last_update_;
     std::uint64_t revision_ = 0;

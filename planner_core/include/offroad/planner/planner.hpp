@@ -22,6 +22,8 @@
 #include "offroad/route/route.hpp"
 #include "offroad/search/grid_search.hpp"
 #include "offroad/search/occupancy.hpp"
+#include "offroad/terrain/profile.hpp"
+#include "offroad/terrain/travel_cost.hpp"
 #include "offroad/trails/network.hpp"
 #include "offroad/trails/router.hpp"
 #include "offroad/trails/snap.hpp"
@@ -51,6 +53,13 @@ struct PlannerParams {
     /// helps. 1 = plain shortest length (the paper's choice of candidate pair).
     double offroad_cost_factor = 1.5;
     bool compare_direct = true;  ///< [true] also consider the purely off-road route by cost
+    /// [time] what every stage minimises (terrain/travel_cost.hpp): travel time by `profile`, or
+    /// length (trail metres + offroad_cost_factor x off-road metres, the old rule).
+    terrain::Objective objective = terrain::Objective::time;
+    /// [car4x4] speeds per ground class and trail kind, slope limit, grade function. The slope
+    /// limit that blocks cells is the MapBuilder's (set_terrain); callers set it from
+    /// profile.max_slope_deg.
+    terrain::VehicleProfile profile = terrain::default_profile();
     /// [10] seconds for the searches and the drivable stage of one query, shared as Planner::plan
     /// describes (the preparation of the grids and networks is not counted).
     double time_limit_s = 10.0;

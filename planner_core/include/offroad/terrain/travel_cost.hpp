@@ -1,0 +1,49 @@
+#pragma once
+// TravelCost: what every stage of the planner minimises — travel time by the vehicle profile
+// (ground speed x grade factor along the direction of travel), or plain length.
+
+#include <array>
+#include <string_view>
+
+#include "offroad/geo/frame.hpp"
+#include "offroad/map/classes.hpp"
+#include "offroad/terrain/profile.hpp"
+#include "offroad/terrain/terrain.hpp"
+
+namespace offroad::terrain {
+
+enum class Objective { time, length };
+std::string_view to_string(Objective o);
+
+/// Cost of travel, in seconds for the time objective and in metres for the length objective.
+/// The length objective keeps the old rule: a metre on the network costs 1, a metre off the
+/// network offroad_factor. Cheap to copy; holds a non-owning pointer to the terrain (may be null).
+class TravelCost {
+public:
+    TravelCost(const VehicleProfile& profile, Objective objective, const Terrain* terrain,
+               double offroad_factor = 1.5);
+
+    Objective objective() const { return objective_; }
+    /// Cost of one metre on a cell of this class on level ground (infinity when impassable).
+    double per_m(map::CellClass c) const { return per_m_[static_cast<std::size_t>(c)]; }
+    /// Cost of a straight step from a to b (planning metres) over ground of class c, including
+    /// the grade factor from the terrain's elevations at a and b (time objective with terrain).
+    double step(map::CellClass c, geo::XY a_m, geo::XY b_m) const;
+    /// A lower bound of the cost of one metre anywhere (for admissible heuristics).
+    double min_per_m() const { return min_per_m_; }
+    /// Whether every traversable off-road class costs the same per metre and no grade applies:
+    /// then the shortest off-road path is also the cheapest, and JPS may be used.
+    bool uniform_offroad() const { return uniform_offroad_; }
+    const Terrain* terrain() const { return terrain_; }
+    const VehicleProfile& profile() const { return profile_; }
+
+private:
+    VehicleProfile profile_;
+    Objective objective_;
+    const Terrain* terrain_;
+    std::array<double, map::kCellClassCount> per_m_{};
+    double min_per_m_ = 1.0;
+    bool uniform_offroad_ = true;
+};
+
+}  // namespace offroad::terrain
