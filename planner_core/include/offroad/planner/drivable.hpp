@@ -16,6 +16,7 @@
 #include "offroad/route/route.hpp"
 #include "offroad/search/occupancy.hpp"
 #include "offroad/smoothing/smoother.hpp"
+#include "offroad/terrain/travel_cost.hpp"
 
 namespace offroad::planner {
 
@@ -31,6 +32,9 @@ struct DrivableParams {
     /// The planner copies PlannerParams::smooth here; the app's default is on
     /// (planner::app_default_params()).
     bool smooth = false;
+    /// [nullptr = length] what the Hybrid A* searches minimise (ground speed and grade under the
+    /// time objective). Set by the planner for each query. Not owned.
+    const terrain::TravelCost* travel_cost = nullptr;
     /// [nullptr] the planner's grid at its comfort clearance: straight chunks clear in it are not
     /// smoothed (nothing to gain). Not owned.
     const search::OccupancyGrid* comfort_grid = nullptr;

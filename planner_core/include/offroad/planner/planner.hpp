@@ -23,6 +23,7 @@
 #include "offroad/search/grid_search.hpp"
 #include "offroad/search/occupancy.hpp"
 #include "offroad/terrain/profile.hpp"
+#include "offroad/terrain/route_report.hpp"
 #include "offroad/terrain/travel_cost.hpp"
 #include "offroad/trails/network.hpp"
 #include "offroad/trails/router.hpp"
@@ -106,6 +107,9 @@ struct PlanResult {
     /// query was planned again with the ground rule in every stage.
     bool ground_replanned = false;
     route::RouteMetrics metrics;  ///< CSD, MOD, max |curvature| of the final route
+    /// ETA, metres per ground class, climb/descent, grade and slope of the final route
+    /// (terrain::report_route with the query's profile and the map's terrain).
+    terrain::RouteReport report;
 
     bool ok() const { return status == PlanStatus::ok; }
 };
