@@ -16,8 +16,11 @@ namespace offroad::terrain {
 
 /// How a DEM is read. Defaults in brackets.
 struct DemOptions {
-    /// [false] a DEM that does not cover the whole map is an error (InputError, "does not cover");
-    /// true: a warning, and the uncovered cells are unknown ground (see Terrain).
+    /// [false] a DEM whose extent covers less than 99.9 % of the map is an error (InputError
+    /// "DEM F covers only 63.2 % of the map; --allow-partial-dem plans the rest as unknown
+    /// ground"); true: a warning, and the uncovered cells are unknown ground (see Terrain). A DEM
+    /// covering none of it ("does not cover the map") is an error either way; no-data cells
+    /// inside its extent are a warning either way.
     bool allow_partial = false;
 };
 
@@ -52,7 +55,8 @@ public:
     double pixel_m() const;  ///< pixel side of the warped DEM, metres
     double west_m() const;
     double north_m() const;
-    /// Share (0..1) of the planning grid's cells whose centre has an elevation.
+    /// Share (0..1) of the planning grid's cells whose centre has an elevation (load: sampled
+    /// on about 1e6 cell centres; from_elevation: the share of its own pixels with data).
     double coverage() const;
     const std::string& source() const;  ///< the file it was read from ("" for from_elevation)
     std::size_t memory_bytes() const;
