@@ -52,6 +52,7 @@ add_library(planner_core STATIC
   src/hybrid/analytic_expansion.cpp
   src/terrain/terrain.cpp
   src/terrain/landcover.cpp
+  src/terrain/gdal_warp.cpp
   src/terrain/profile.cpp
   src/terrain/profile_json.cpp
   src/terrain/travel_cost.cpp

@@ -16,6 +16,7 @@
 #include <ogr_spatialref.h>
 #include <ogr_srs_api.h>
 
+#include "gdal_warp.hpp"
 #include "offroad/common/error.hpp"
 #include "offroad/geo/gdal_env.hpp"
 
@@ -31,26 +32,12 @@ struct Terrain::Data {
 
 namespace {
 
+using detail::DatasetPtr;
+using detail::handle;
+using detail::SourceRaster;
+using detail::StringList;
+
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-
-/// Closes a GDAL dataset handle.
-struct DatasetCloser {
-    void operator()(void* ds) const {
-        if (ds != nullptr) GDALClose(static_cast<GDALDatasetH>(ds));
-    }
-};
-using DatasetPtr = std::unique_ptr<void, DatasetCloser>;
-
-/// GDAL utility option list from words; freed by the caller through CSLDestroy.
-struct StringList {
-    char** list = nullptr;
-    explicit StringList(const std::vector<std::string>& words) {
-        for (const auto& w : words) list = CSLAddString(list, w.c_str());
-    }
-    ~StringList() { CSLDestroy(list); }
-    StringList(const StringList&) = delete;
-    StringList& operator=(const StringList&) = delete;
-};
 
 /// Band 1 of a dataset as floats, its no-data value (if any) turned into NaN.
 std::vector<float> read_band_nan(GDALDatasetH ds) {
@@ -74,12 +61,12 @@ std::vector<float> read_band_nan(GDALDatasetH ds) {
 /// NaN where the source has no data. The source's geotransform must be in metres.
 std::vector<float> horn_slope_deg(GDALDatasetH dem) {
     const StringList words({"-of", "MEM", "-alg", "Horn", "-compute_edges"});
-    GDALDEMProcessingOptions* options = GDALDEMProcessingOptionsNew(words.list, nullptr);
+    GDALDEMProcessingOptions* options = GDALDEMProcessingOptionsNew(words.get(), nullptr);
     int usage_error = 0;
     const DatasetPtr slope(GDALDEMProcessing("", dem, "slope", nullptr, options, &usage_error));
     GDALDEMProcessingOptionsFree(options);
     if (!slope) throw std::runtime_error("slope computation failed: " + geo::take_gdal_error());
-    return read_band_nan(static_cast<GDALDatasetH>(slope.get()));
+    return read_band_nan(handle(slope));
 }
 
 /// A MEM dataset holding the elevations (Float32, no data = NaN) on a north-up grid.
@@ -89,7 +76,7 @@ DatasetPtr mem_dem(const std::vector<float>& elevation, int width, int height, d
     GDALDriverH mem = GDALGetDriverByName("MEM");
     DatasetPtr ds(GDALCreate(mem, "", width, height, 1, GDT_Float32, nullptr));
     if (!ds) throw std::runtime_error("cannot create an in-memory DEM: " + geo::take_gdal_error());
-    const auto h = static_cast<GDALDatasetH>(ds.get());
+    const GDALDatasetH h = handle(ds);
     std::array<double, 6> gt{west_m, pixel_m, 0.0, north_m, 0.0, -pixel_m};
     GDALSetGeoTransform(h, gt.data());
     GDALRasterBandH band = GDALGetRasterBand(h, 1);
@@ -128,122 +115,6 @@ std::optional<double> bilinear(const std::vector<float>& values, int width, int 
     return top + (bottom - top) * ty;
 }
 
-/// The DEM as opened: the dataset (band 1 only), its CRS and pixel -> CRS affine.
-struct Source {
-    std::string path;
-    DatasetPtr ds;
-    OGRSpatialReference crs;
-    std::array<double, 6> gt{};
-};
-
-Source open_dem(const std::string& path) {
-    geo::ensure_gdal();
-    geo::take_gdal_error();
-    Source s;
-    s.path = path;
-    s.ds.reset(GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
-                          nullptr, nullptr, nullptr));
-    if (!s.ds) {
-        const std::string why = geo::take_gdal_error();
-        throw common::InputError(path + ": cannot open the DEM as a raster" +
-                                 (why.empty() ? "" : " (" + why + ")"));
-    }
-    const auto h = static_cast<GDALDatasetH>(s.ds.get());
-    if (GDALGetRasterCount(h) < 1) throw common::InputError(path + ": the DEM has no raster band");
-    const OGRSpatialReferenceH srs = GDALGetSpatialRef(h);
-    if (srs == nullptr || OGRSpatialReference::FromHandle(srs)->IsEmpty())
-        throw common::InputError(path + ": the DEM has no coordinate reference system");
-    s.crs = *OGRSpatialReference::FromHandle(srs);
-    s.crs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    if (GDALGetGeoTransform(h, s.gt.data()) != CE_None)
-        throw common::InputError(path + ": the DEM has no georeferencing (geotransform)");
-    if (GDALGetRasterCount(h) > 1) {  // warp band 1 only: a VRT of it
-        const StringList words({"-of", "VRT", "-b", "1"});
-        GDALTranslateOptions* opts = GDALTranslateOptionsNew(words.list, nullptr);
-        DatasetPtr one(GDALTranslate("", h, opts, nullptr));
-        GDALTranslateOptionsFree(opts);
-        if (!one) throw common::InputError(path + ": cannot read band 1 of the DEM");
-        s.ds = std::move(one);
-    }
-    return s;
-}
-
-/// The DEM's pixel size in planning metres at the map centre (the smaller side): its pixel at
-/// the map centre and its two neighbours projected into the planning CRS.
-double source_resolution_m(const Source& src, const geo::PlanningFrame& frame) {
-    const auto& g = frame.grid();
-    const geo::XY centre = g.grid_to_planning(g.width / 2.0, g.height / 2.0);
-    const geo::CoordTransform to_dem(frame.crs(), src.crs);
-    const geo::CoordTransform to_plan(src.crs, frame.crs());
-    geo::XY c = centre;
-    const auto& t = src.gt;
-    const double det = t[1] * t[5] - t[2] * t[4];
-    std::vector<geo::XY> pts;
-    if (to_dem.transform(c) && det != 0.0) {
-        const double px = (t[5] * (c.x - t[0]) - t[2] * (c.y - t[3])) / det;
-        const double py = (-t[4] * (c.x - t[0]) + t[1] * (c.y - t[3])) / det;
-        const auto crs_of = [&](double u, double v) {
-            return geo::XY{t[0] + u * t[1] + v * t[2], t[3] + u * t[4] + v * t[5]};
-        };
-        pts = {crs_of(px, py), crs_of(px + 1, py), crs_of(px, py + 1)};
-    }
-    if (pts.empty() || !to_plan.transform(pts))
-        throw common::InputError(src.path +
-                                 ": the map centre cannot be projected into the DEM's CRS");
-    const double dx = std::hypot(pts[1].x - pts[0].x, pts[1].y - pts[0].y);
-    const double dy = std::hypot(pts[2].x - pts[0].x, pts[2].y - pts[0].y);
-    const double res = std::min(dx, dy);
-    if (!(res > 0.0) || !std::isfinite(res))
-        throw common::InputError(src.path + ": the DEM's pixel size cannot be measured");
-    return res;
-}
-
-std::string to_wkt(const OGRSpatialReference& crs) {
-    char* wkt = nullptr;
-    const char* const opts[] = {"FORMAT=WKT2_2018", nullptr};
-    crs.exportToWkt(&wkt, opts);
-    std::string out = wkt != nullptr ? wkt : "";
-    CPLFree(wkt);
-    return out;
-}
-
-/// gdalwarp's words for the DEM warp: the grid's extent plus 2 DEM pixels, snapped to whole
-/// pixels of res_m from the grid's north-west corner.
-std::vector<std::string> warp_words(const geo::PlanningFrame& frame, double res_m) {
-    const auto& g = frame.grid();
-    const double margin = 2.0 * res_m;
-    const double west = g.origin_x - margin;
-    const double north = g.origin_y + margin;
-    const double span_x = g.width * g.cell_size_m + 2.0 * margin;
-    const double span_y = g.height * g.cell_size_m + 2.0 * margin;
-    const double east = west + std::ceil(span_x / res_m - 1e-9) * res_m;
-    const double south = north - std::ceil(span_y / res_m - 1e-9) * res_m;
-    const auto num = [](double v) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.17g", v);
-        return std::string(buf);
-    };
-    return {"-of",      "MEM",      "-r",         "bilinear", "-t_srs",   to_wkt(frame.crs()),
-            "-te",      num(west),  num(south),   num(east),  num(north), "-tr",
-            num(res_m), num(res_m), "-dstnodata", "nan",      "-ot",      "Float32"};
-}
-
-DatasetPtr warp_dem(const Source& src, const geo::PlanningFrame& frame, double res_m) {
-    const StringList words(warp_words(frame, res_m));
-    GDALWarpAppOptions* opts = GDALWarpAppOptionsNew(words.list, nullptr);
-    if (opts == nullptr)
-        throw common::InputError(src.path + ": bad warp options: " + geo::take_gdal_error());
-    GDALDatasetH in = static_cast<GDALDatasetH>(src.ds.get());
-    int usage_error = 0;
-    geo::take_gdal_error();
-    DatasetPtr out(GDALWarp("", nullptr, 1, &in, opts, &usage_error));
-    GDALWarpAppOptionsFree(opts);
-    if (!out)
-        throw common::InputError(src.path + ": warping the DEM to " + frame.crs_name() +
-                                 " failed (" + geo::take_gdal_error() + ")");
-    return out;
-}
-
 /// How the DEM covers the planning grid, measured on sampled cell centres.
 struct Cover {
     double with_elevation = 0;  ///< share of samples with an elevation
@@ -254,7 +125,8 @@ struct Cover {
 /// Samples every k-th cell centre of the grid (k so that about 1e6 samples are taken): the share
 /// with an elevation, and of those without, the share inside the source DEM's extent (more than
 /// one DEM pixel from its edge) = no data there, the rest = not covered.
-Cover measure_cover(const Terrain::Data& d, const Source& src, const geo::PlanningFrame& frame) {
+Cover measure_cover(const Terrain::Data& d, const SourceRaster& src,
+                    const geo::PlanningFrame& frame) {
     const auto& g = frame.grid();
     const auto cells = static_cast<double>(g.cell_count());
     const int k = std::max(1, static_cast<int>(std::ceil(std::sqrt(cells / 1e6))));
@@ -275,16 +147,12 @@ Cover measure_cover(const Terrain::Data& d, const Source& src, const geo::Planni
     if (samples == 0) return cover;
     const geo::CoordTransform to_dem(frame.crs(), src.crs);
     to_dem.transform(missing);  // failed points are non-finite and count as not covered
-    const auto h = static_cast<GDALDatasetH>(src.ds.get());
-    const double w_px = GDALGetRasterXSize(h);
-    const double h_px = GDALGetRasterYSize(h);
-    const auto& t = src.gt;
-    const double det = t[1] * t[5] - t[2] * t[4];
     std::size_t no_data = 0;
     for (const geo::XY& q : missing) {
-        const double px = (t[5] * (q.x - t[0]) - t[2] * (q.y - t[3])) / det;
-        const double py = (-t[4] * (q.x - t[0]) + t[1] * (q.y - t[3])) / det;
-        if (px >= 1.0 && px <= w_px - 1.0 && py >= 1.0 && py <= h_px - 1.0) ++no_data;
+        const auto px = src.crs_to_pixel(q);
+        if (px && px->x >= 1.0 && px->x <= src.width - 1.0 && px->y >= 1.0 &&
+            px->y <= src.height - 1.0)
+            ++no_data;
     }
     const auto n = static_cast<double>(samples);
     cover.with_elevation = static_cast<double>(with) / n;
@@ -328,10 +196,11 @@ Terrain::Terrain(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
 
 Terrain Terrain::load(const std::string& path, const geo::PlanningFrame& frame,
                       const DemOptions& options, common::Diagnostics& diagnostics) {
-    const Source src = open_dem(path);
-    const double res_m = source_resolution_m(src, frame);
-    const DatasetPtr warped = warp_dem(src, frame, res_m);
-    const auto wh = static_cast<GDALDatasetH>(warped.get());
+    const SourceRaster src = detail::open_source(path, "DEM");
+    const double res_m = detail::source_resolution_m(src, frame);
+    const DatasetPtr warped =
+        detail::warp_to_frame(src, frame, res_m, {"bilinear", "Float32", "nan"}, 2);
+    const GDALDatasetH wh = handle(warped);
     std::array<double, 6> gt{};
     GDALGetGeoTransform(wh, gt.data());
     auto d = std::make_shared<Data>();

@@ -1,0 +1,152 @@
+#include "gdal_warp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <cpl_conv.h>
+#include <cpl_string.h>
+#include <gdal_utils.h>
+
+#include "offroad/common/error.hpp"
+#include "offroad/geo/gdal_env.hpp"
+
+namespace offroad::terrain::detail {
+
+using common::InputError;
+
+StringList::StringList(const std::vector<std::string>& words) {
+    for (const auto& w : words) list_ = CSLAddString(list_, w.c_str());
+}
+StringList::~StringList() {
+    CSLDestroy(list_);
+}
+
+std::optional<geo::XY> SourceRaster::crs_to_pixel(geo::XY p) const {
+    const auto& t = gt;
+    const double det = t[1] * t[5] - t[2] * t[4];
+    if (det == 0.0) return std::nullopt;
+    return geo::XY{(t[5] * (p.x - t[0]) - t[2] * (p.y - t[3])) / det,
+                   (-t[4] * (p.x - t[0]) + t[1] * (p.y - t[3])) / det};
+}
+
+namespace {
+
+/// Band 1 alone as a VRT (so the warper reads no other band).
+DatasetPtr band_one(const SourceRaster& s) {
+    const StringList words({"-of", "VRT", "-b", "1"});
+    GDALTranslateOptions* opts = GDALTranslateOptionsNew(words.get(), nullptr);
+    DatasetPtr one(GDALTranslate("", handle(s.ds), opts, nullptr));
+    GDALTranslateOptionsFree(opts);
+    if (!one) throw InputError(s.path + ": cannot read band 1 of the " + s.what);
+    return one;
+}
+
+}  // namespace
+
+SourceRaster open_source(const std::string& path, const std::string& what) {
+    geo::ensure_gdal();
+    geo::take_gdal_error();
+    SourceRaster s;
+    s.path = path;
+    s.what = what;
+    s.ds.reset(
+        GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+    if (!s.ds) {
+        const std::string why = geo::take_gdal_error();
+        throw InputError(path + ": cannot open the " + what + " as a raster" +
+                         (why.empty() ? "" : " (" + why + ")"));
+    }
+    const GDALDatasetH h = handle(s.ds);
+    if (GDALGetRasterCount(h) < 1) throw InputError(path + ": the " + what + " has no raster band");
+    const OGRSpatialReferenceH srs = GDALGetSpatialRef(h);
+    if (srs == nullptr || OGRSpatialReference::FromHandle(srs)->IsEmpty())
+        throw InputError(path + ": the " + what + " has no coordinate reference system");
+    s.crs = *OGRSpatialReference::FromHandle(srs);
+    s.crs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    if (GDALGetGeoTransform(h, s.gt.data()) != CE_None)
+        throw InputError(path + ": the " + what + " has no georeferencing (geotransform)");
+    s.width = GDALGetRasterXSize(h);
+    s.height = GDALGetRasterYSize(h);
+    s.type = GDALGetRasterDataType(GDALGetRasterBand(h, 1));
+    if (GDALGetRasterCount(h) > 1) s.ds = band_one(s);
+    return s;
+}
+
+double source_resolution_m(const SourceRaster& src, const geo::PlanningFrame& frame) {
+    const auto& g = frame.grid();
+    geo::XY c = g.grid_to_planning(g.width / 2.0, g.height / 2.0);
+    const geo::CoordTransform to_src(frame.crs(), src.crs);
+    const geo::CoordTransform to_plan(src.crs, frame.crs());
+    std::vector<geo::XY> pts;
+    if (to_src.transform(c)) {
+        if (const auto px = src.crs_to_pixel(c)) {
+            const auto& t = src.gt;
+            const auto crs_of = [&t](double u, double v) {
+                return geo::XY{t[0] + u * t[1] + v * t[2], t[3] + u * t[4] + v * t[5]};
+            };
+            pts = {crs_of(px->x, px->y), crs_of(px->x + 1, px->y), crs_of(px->x, px->y + 1)};
+        }
+    }
+    if (pts.empty() || !to_plan.transform(pts))
+        throw InputError(src.path + ": the map centre cannot be projected into the " + src.what +
+                         "'s CRS");
+    const double dx = std::hypot(pts[1].x - pts[0].x, pts[1].y - pts[0].y);
+    const double dy = std::hypot(pts[2].x - pts[0].x, pts[2].y - pts[0].y);
+    const double res = std::min(dx, dy);
+    if (!(res > 0.0) || !std::isfinite(res))
+        throw InputError(src.path + ": the " + src.what + "'s pixel size cannot be measured");
+    return res;
+}
+
+std::string to_wkt(const OGRSpatialReference& crs) {
+    char* wkt = nullptr;
+    const char* const opts[] = {"FORMAT=WKT2_2018", nullptr};
+    crs.exportToWkt(&wkt, opts);
+    std::string out = wkt != nullptr ? wkt : "";
+    CPLFree(wkt);
+    return out;
+}
+
+namespace {
+
+std::vector<std::string> warp_words(const geo::PlanningFrame& frame, double res_m,
+                                    const WarpSpec& spec, int margin_px) {
+    const auto& g = frame.grid();
+    const double margin = margin_px * res_m;
+    const double west = g.origin_x - margin;
+    const double north = g.origin_y + margin;
+    const double span_x = g.width * g.cell_size_m + 2.0 * margin;
+    const double span_y = g.height * g.cell_size_m + 2.0 * margin;
+    const double east = west + std::ceil(span_x / res_m - 1e-9) * res_m;
+    const double south = north - std::ceil(span_y / res_m - 1e-9) * res_m;
+    const auto num = [](double v) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.17g", v);
+        return std::string(buf);
+    };
+    return {"-of",      "MEM",      "-r",         spec.resampling, "-t_srs",   to_wkt(frame.crs()),
+            "-te",      num(west),  num(south),   num(east),       num(north), "-tr",
+            num(res_m), num(res_m), "-dstnodata", spec.dst_nodata, "-ot",      spec.type};
+}
+
+}  // namespace
+
+DatasetPtr warp_to_frame(const SourceRaster& src, const geo::PlanningFrame& frame, double res_m,
+                         const WarpSpec& spec, int margin_px) {
+    const StringList words(warp_words(frame, res_m, spec, margin_px));
+    GDALWarpAppOptions* opts = GDALWarpAppOptionsNew(words.get(), nullptr);
+    if (opts == nullptr)
+        throw InputError(src.path + ": bad warp options (" + geo::take_gdal_error() + ")");
+    GDALDatasetH in = handle(src.ds);
+    int usage_error = 0;
+    geo::take_gdal_error();
+    DatasetPtr out(GDALWarp("", nullptr, 1, &in, opts, &usage_error));
+    GDALWarpAppOptionsFree(opts);
+    if (!out)
+        throw InputError(src.path + ": warping the " + src.what + " to " + frame.crs_name() +
+                         " failed (" + geo::take_gdal_error() + ")");
+    return out;
+}
+
+}  // namespace offroad::terrain::detail
