@@ -2,6 +2,9 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mapgen/CMakeLists.txt)
   add_subdirectory(mapgen)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/terrain/CMakeLists.txt)
+  add_subdirectory(terrain)
+endif()
 
 # The house rule on function size (check_function_size.py: no function over 100 lines by
 # Universal Ctags end - line, no lambda nested over 3 deep) on planner_core/, widgets/ and app/,
