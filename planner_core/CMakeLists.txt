@@ -56,6 +56,7 @@ add_library(planner_core STATIC
   src/terrain/profile_json.cpp
   src/terrain/travel_cost.cpp
   src/terrain/route_report.cpp
+  src/terrain/sampling.cpp
 )
 add_library(offroad::planner_core ALIAS planner_core)
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

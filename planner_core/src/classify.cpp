@@ -21,6 +21,25 @@ bool tag_is(const geo::Tags& tags, const char* key, std::initializer_list<const 
     return false;
 }
 
+/// The ground rules (after every blocking and network rule), first match wins.
+/// Wetland comes first: a wetland=* qualifier marks wet ground whatever the vegetation on it
+/// (a wet meadow, a swamp forest), and it is the slowest and riskiest cover.
+std::optional<GroundClass> ground_by_tags(const geo::Tags& tags) {
+    if (tag_is(tags, "natural", {"wetland"}) || tag(tags, "wetland") != nullptr)
+        return GroundClass::wetland;
+    if (tag_is(tags, "landuse", {"forest"}) || tag_is(tags, "natural", {"wood"}))
+        return GroundClass::forest;
+    if (tag_is(tags, "natural", {"scrub", "heath"})) return GroundClass::scrub;
+    if (tag_is(tags, "landuse", {"meadow", "grass", "farmland", "farmyard"}) ||
+        tag_is(tags, "natural", {"grassland"}))
+        return GroundClass::grass;
+    if (tag_is(tags, "natural", {"sand", "beach", "scree", "shingle"})) return GroundClass::loose;
+    if (tag_is(tags, "natural", {"bare_rock", "rock"})) return GroundClass::rock;
+    if (tag_is(tags, "landuse", {"residential", "industrial", "commercial"}))
+        return GroundClass::built;
+    return std::nullopt;
+}
+
 bool is_bridge(const geo::Tags& tags) {
     const std::string* v = tag(tags, "bridge");
     return v != nullptr && *v != "no";
@@ -30,14 +49,22 @@ bool is_bridge(const geo::Tags& tags) {
 
 double ClassWidths::default_for(FeatureClass c) const {
     switch (c) {
-        case FeatureClass::trail: return trail_m;
-        case FeatureClass::road: return road_m;
-        case FeatureClass::obstacle: return obstacle_line_m;
-        case FeatureClass::water: return water_line_m;
-        case FeatureClass::tree: return tree_crown_m;
-        case FeatureClass::restricted: return restricted_line_m;
-        case FeatureClass::passable: return passable_line_m;
-        case FeatureClass::ground: return 1.0;
+        case FeatureClass::trail:
+            return trail_m;
+        case FeatureClass::road:
+            return road_m;
+        case FeatureClass::obstacle:
+            return obstacle_line_m;
+        case FeatureClass::water:
+            return water_line_m;
+        case FeatureClass::tree:
+            return tree_crown_m;
+        case FeatureClass::restricted:
+            return restricted_line_m;
+        case FeatureClass::passable:
+            return passable_line_m;
+        case FeatureClass::ground:
+            return 1.0;  // unused: only ground polygons are painted
     }
     return 1.0;
 }
@@ -87,6 +114,12 @@ std::optional<Classification> classify_by_tags(const geo::Tags& tags, const Clas
         out = {FeatureClass::tree, widths.tree_crown_m, false};
         if (const auto* d = tag(tags, "diameter_crown"))
             if (auto dm = parse_width_m(*d)) out.width_m = *dm;
+    } else if (tag_is(tags, "natural", {"cliff"})) {
+        out = {FeatureClass::obstacle, widths.cliff_m, false};
+    } else if (tag_is(tags, "barrier", {"hedge"})) {
+        out = {FeatureClass::obstacle, widths.hedge_m, false};
+    } else if (const auto g = ground_by_tags(tags)) {
+        out = {FeatureClass::ground, widths.default_for(FeatureClass::ground), false, *g};
     } else {
         return std::nullopt;
     }
@@ -102,6 +135,7 @@ Classification classify_forced(const geo::Tags& tags, FeatureClass cls,
         out = *by_tags;
     else if (const auto* w = tag(tags, "width"))
         if (auto wm = parse_width_m(*w)) out.width_m = *wm;
+    if (cls == FeatureClass::ground) out.ground = ground_by_tags(tags).value_or(GroundClass::open);
     if (cls == FeatureClass::trail || cls == FeatureClass::road)
         if (const auto* b = tag(tags, "bridge"); b != nullptr && *b != "no") out.bridge = true;
     if (layer_width_m) out.width_m = *layer_width_m;

@@ -1,7 +1,9 @@
 #include "offroad/map/map_builder.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 
@@ -10,6 +12,7 @@
 #include <boost/iterator/function_output_iterator.hpp>
 
 #include "offroad/common/error.hpp"
+#include "offroad/terrain/sampling.hpp"
 
 namespace offroad::map {
 
@@ -25,9 +28,40 @@ using BoxPoint = bg::model::point<int, 2, bg::cs::cartesian>;
 using Box = bg::model::box<BoxPoint>;
 using IndexEntry = std::pair<Box, std::size_t>;
 
-Box to_box(const CellWindow& w) { return Box(BoxPoint(w.c0, w.r0), BoxPoint(w.c1, w.r1)); }
+Box to_box(const CellWindow& w) {
+    return Box(BoxPoint(w.c0, w.r0), BoxPoint(w.c1, w.r1));
+}
 
-constexpr std::uint8_t code(CellClass c) { return static_cast<std::uint8_t>(c); }
+constexpr std::uint8_t code(CellClass c) {
+    return static_cast<std::uint8_t>(c);
+}
+
+/// Whether a cell byte is traversable off-road ground (free or a ground class): what ground
+/// features, roads and trails paint over.
+constexpr bool is_offroad_ground(std::uint8_t v) {
+    return ground_of(static_cast<CellClass>(v)).has_value();
+}
+
+/// Ground features are painted in this order, so where they overlap the later one wins whatever
+/// the load order: the slower or riskier cover is kept.
+constexpr std::array<GroundClass, kGroundClassCount> kGroundPaintOrder{
+    GroundClass::open,   GroundClass::grass, GroundClass::built, GroundClass::scrub,
+    GroundClass::forest, GroundClass::loose, GroundClass::rock,  GroundClass::wetland};
+
+/// Land-cover classes that are painted (others are ignored): ground, water, obstacle, tree.
+constexpr bool landcover_paints(CellClass c) {
+    return ground_of(c).has_value() || c == CellClass::water || c == CellClass::obstacle ||
+           c == CellClass::tree;
+}
+
+void check_max_slope(double max_slope_deg) {
+    if (!(max_slope_deg >= 0.0 && max_slope_deg <= 90.0)) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "max slope %g deg: must be between 0 and 90 degrees",
+                      max_slope_deg);
+        throw InputError(buf);
+    }
+}
 
 // Paint stages, in order.
 enum Stage : int {
@@ -44,28 +78,44 @@ enum Stage : int {
 
 int stage_of(FeatureClass c) {
     switch (c) {
-        case FeatureClass::road: return kRoadSurface;
-        case FeatureClass::trail: return kTrailSurface;
-        case FeatureClass::tree: return kTree;
-        case FeatureClass::water: return kWater;
-        case FeatureClass::obstacle: return kObstacle;
-        case FeatureClass::passable: return kPassable;
-        case FeatureClass::restricted: return kRestricted;
-        case FeatureClass::ground: return kGround;
+        case FeatureClass::road:
+            return kRoadSurface;
+        case FeatureClass::trail:
+            return kTrailSurface;
+        case FeatureClass::tree:
+            return kTree;
+        case FeatureClass::water:
+            return kWater;
+        case FeatureClass::obstacle:
+            return kObstacle;
+        case FeatureClass::passable:
+            return kPassable;
+        case FeatureClass::restricted:
+            return kRestricted;
+        case FeatureClass::ground:
+            return kGround;
     }
     return kObstacle;
 }
 
 CellClass cell_class_of(FeatureClass c) {
     switch (c) {
-        case FeatureClass::trail: return CellClass::trail;
-        case FeatureClass::road: return CellClass::road;
-        case FeatureClass::obstacle: return CellClass::obstacle;
-        case FeatureClass::water: return CellClass::water;
-        case FeatureClass::tree: return CellClass::tree;
-        case FeatureClass::restricted: return CellClass::restricted;
-        case FeatureClass::passable: return CellClass::free;
-        case FeatureClass::ground: return CellClass::free;  // the feature's GroundClass decides
+        case FeatureClass::trail:
+            return CellClass::trail;
+        case FeatureClass::road:
+            return CellClass::road;
+        case FeatureClass::obstacle:
+            return CellClass::obstacle;
+        case FeatureClass::water:
+            return CellClass::water;
+        case FeatureClass::tree:
+            return CellClass::tree;
+        case FeatureClass::restricted:
+            return CellClass::restricted;
+        case FeatureClass::passable:
+            return CellClass::free;
+        case FeatureClass::ground:
+            return CellClass::free;  // the feature's GroundClass decides
     }
     return CellClass::obstacle;
 }
@@ -102,7 +152,9 @@ struct MapBuilder::Index {
     bgi::rtree<IndexEntry, bgi::quadratic<16>> tree;
 };
 
-int LayerReport::classified() const { return std::accumulate(features.begin(), features.end(), 0); }
+int LayerReport::classified() const {
+    return std::accumulate(features.begin(), features.end(), 0);
+}
 
 MapBuilder::MapBuilder(const geo::GeoRaster& raster, std::optional<double> cell_size_m,
                        ClassWidths widths)
@@ -130,7 +182,9 @@ MapBuilder::MapBuilder(const geo::GeoRaster& raster, std::optional<double> cell_
 
 MapBuilder::~MapBuilder() = default;
 
-XY MapBuilder::to_grid(const XY& p) const { return frame_.grid().planning_to_grid(p.x, p.y); }
+XY MapBuilder::to_grid(const XY& p) const {
+    return frame_.grid().planning_to_grid(p.x, p.y);
+}
 
 CellWindow MapBuilder::bounds_of(const MapFeature& f) const {
     double minu = std::numeric_limits<double>::max();
@@ -163,12 +217,15 @@ MapFeature MapBuilder::make_feature(const Classification& c, const geo::VectorFe
     f.cls = c.cls;
     f.width_m = c.width_m;
     f.bridge = c.bridge;
-    for (const auto& p : vf.points) f.points.push_back(to_grid(p));
-    for (const auto& line : vf.lines) {
-        std::vector<XY> g;
-        g.reserve(line.size());
-        for (const auto& p : line) g.push_back(to_grid(p));
-        f.lines.push_back(std::move(g));
+    f.ground = c.ground;
+    if (c.cls != FeatureClass::ground) {  // ground cover is painted from its polygons only
+        for (const auto& p : vf.points) f.points.push_back(to_grid(p));
+        for (const auto& line : vf.lines) {
+            std::vector<XY> g;
+            g.reserve(line.size());
+            for (const auto& p : line) g.push_back(to_grid(p));
+            f.lines.push_back(std::move(g));
+        }
     }
     for (const auto& poly : vf.polygons) {
         std::vector<std::vector<XY>> rings;
@@ -201,9 +258,14 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
             ++report.unclassified;
             continue;
         }
+        if (c->cls == FeatureClass::ground && vf.polygons.empty()) {
+            ++report.ground_without_area;
+            continue;
+        }
         MapFeature f = make_feature(*c, vf);
         if (f.bounds.empty()) continue;
         ++report.features[static_cast<std::size_t>(c->cls)];
+        if (c->cls == FeatureClass::ground) ++report.ground[static_cast<std::size_t>(c->ground)];
         if (is_user_area(f.cls)) {
             const UserAreaId id = next_id_++;
             user_areas_.emplace(id, std::move(f));
@@ -216,12 +278,15 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
         diagnostics.warn(input.path + ": no feature inside the raster (" +
                          std::to_string(report.file.features_read) + " read)");
     } else if (report.classified() == 0 && report.unclassified == 0) {
-        diagnostics.warn(input.path + ": no feature on the raster (" + std::to_string(report.file.features_inside) +
-                         " only near its edge)");
+        diagnostics.warn(input.path + ": no feature on the raster (" +
+                         std::to_string(report.file.features_inside) + " only near its edge)");
     } else if (report.classified() == 0) {
         diagnostics.warn(input.path + ": none of its " + std::to_string(report.unclassified) +
                          " features matched a classification rule (give the class with --layer)");
     }
+    if (report.ground_without_area > 0)
+        diagnostics.warn(input.path + ": " + std::to_string(report.ground_without_area) +
+                         " ground-cover lines or points ignored (ground is painted from polygons)");
     if (built_) {
         CellWindow changed;
         for (const auto& f : features_) changed = changed.unite(f.bounds);
@@ -234,6 +299,13 @@ std::array<int, kFeatureClassCount> MapBuilder::feature_counts() const {
     std::array<int, kFeatureClassCount> counts{};
     for (const auto& f : features_) ++counts[static_cast<std::size_t>(f.cls)];
     for (const auto& [id, f] : user_areas_) ++counts[static_cast<std::size_t>(f.cls)];
+    return counts;
+}
+
+std::array<int, kGroundClassCount> MapBuilder::ground_counts() const {
+    std::array<int, kGroundClassCount> counts{};
+    for (const auto& f : features_)
+        if (f.cls == FeatureClass::ground) ++counts[static_cast<std::size_t>(f.ground)];
     return counts;
 }
 
@@ -267,7 +339,6 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
     const CellWindow w = window.intersect(f.bounds);
     if (w.empty()) return;
     auto cells = map_.mutable_cells();
-    const std::uint8_t target = code(cell_class_of(f.cls));
     const std::size_t width = static_cast<std::size_t>(map_.width());
 
     auto apply = [&](auto&& op) {
@@ -279,19 +350,26 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
     SpanSink sink;
     bool outline_cover = false;  // blocking features also take every cell their outline touches
     switch (stage) {
+        case kGround: {
+            const std::uint8_t cover = code(ground_cell(f.ground));
+            sink = apply([cover](std::uint8_t& v) {
+                if (is_offroad_ground(v)) v = cover;
+            });
+            break;
+        }
         case kRoadSurface:
             sink = apply([](std::uint8_t& v) {
-                if (v == code(CellClass::free)) v = code(CellClass::road);
+                if (is_offroad_ground(v)) v = code(CellClass::road);
             });
             break;
         case kTrailSurface:
             sink = apply([](std::uint8_t& v) {
-                if (v == code(CellClass::free) || v == code(CellClass::road)) v = code(CellClass::trail);
+                if (is_offroad_ground(v) || v == code(CellClass::road)) v = code(CellClass::trail);
             });
             break;
         case kBridge: {
-            const std::uint8_t surface = f.cls == FeatureClass::trail ? code(CellClass::trail)
-                                                                      : code(CellClass::road);
+            const std::uint8_t surface =
+                f.cls == FeatureClass::trail ? code(CellClass::trail) : code(CellClass::road);
             sink = apply([surface](std::uint8_t& v) {
                 if (v == code(CellClass::water)) v = surface;
             });
@@ -300,16 +378,18 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
         case kPassable:
             sink = apply([](std::uint8_t& v) {
                 if (v == code(CellClass::obstacle) || v == code(CellClass::water) ||
-                    v == code(CellClass::tree))
+                    v == code(CellClass::tree) || v == code(CellClass::steep))
                     v = code(CellClass::free);
             });
             break;
-        default:  // tree, water, obstacle, restricted
+        default: {  // tree, water, obstacle, restricted
+            const std::uint8_t target = code(cell_class_of(f.cls));
             sink = apply([target](std::uint8_t& v) {
                 if (v != code(CellClass::outside)) v = target;
             });
             outline_cover = true;
             break;
+        }
     }
     // A blocking line or point takes every cell its buffer may touch (the ground rule of
     // collision/ground_rule.hpp): cells whose centres are within the half-width plus half a cell
@@ -335,17 +415,38 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
     }
 }
 
-void MapBuilder::rebuild_window(const CellWindow& window) {
-    const CellWindow w = window.intersect(map_.full_window());
-    if (w.empty() || !built_) return;
-    ++revision_;
-    paint_base(w);
+void MapBuilder::paint_landcover(const CellWindow& w) {
+    if (!landcover_) return;
+    const terrain::LandCoverSampler sampler(*landcover_, map_.grid());
+    auto cells = map_.mutable_cells();
+    for (int r = w.r0; r < w.r1; ++r) {
+        std::uint8_t* row = cells.data() + map_.index(0, r);
+        for (int c = w.c0; c < w.c1; ++c) {
+            if (row[c] == code(CellClass::outside)) continue;
+            const auto cls = sampler.at(c, r);
+            if (cls && landcover_paints(*cls)) row[c] = code(*cls);
+        }
+    }
+}
 
-    std::vector<std::size_t> hits;
-    index_->tree.query(bgi::intersects(to_box(w)),
-                       boost::make_function_output_iterator(
-                           [&](const IndexEntry& e) { hits.push_back(e.second); }));
-    std::sort(hits.begin(), hits.end());  // load order within a stage
+void MapBuilder::paint_steep(const CellWindow& w) {
+    if (!terrain_) return;
+    terrain::SlopeSampler sampler(*terrain_, map_.grid());
+    auto cells = map_.mutable_cells();
+    for (int r = w.r0; r < w.r1; ++r) {
+        sampler.set_row(r);
+        std::uint8_t* row = cells.data() + map_.index(0, r);
+        for (int c = w.c0; c < w.c1; ++c)  // NaN (unknown slope) compares false: the cell stays
+            if (is_traversable(row[c]) && sampler.at(c) > max_slope_deg_)
+                row[c] = code(CellClass::steep);
+    }
+}
+
+void MapBuilder::paint_features(const CellWindow& w, const std::vector<std::size_t>& hits) {
+    for (const GroundClass g : kGroundPaintOrder)
+        for (const std::size_t i : hits)
+            if (features_[i].cls == FeatureClass::ground && features_[i].ground == g)
+                paint_feature(features_[i], w, kGround);
     for (int stage = kRoadSurface; stage <= kObstacle; ++stage)
         for (const std::size_t i : hits)
             if (stage_of(features_[i].cls) == stage) paint_feature(features_[i], w, stage);
@@ -354,10 +455,9 @@ void MapBuilder::rebuild_window(const CellWindow& window) {
         if (f.bridge && (f.cls == FeatureClass::trail || f.cls == FeatureClass::road))
             paint_feature(f, w, kBridge);
     }
-    for (const int stage : {kPassable, kRestricted})
-        for (const auto& [id, f] : user_areas_)
-            if (stage_of(f.cls) == stage) paint_feature(f, w, stage);
+}
 
+void MapBuilder::paint_trail_lines(const CellWindow& w, const std::vector<std::size_t>& hits) {
     // Trail centreline layer: cells a trail line passes through, inside the raster.
     auto& bits = map_.mutable_trail_lines();
     for (int r = w.r0; r < w.r1; ++r)
@@ -377,6 +477,26 @@ void MapBuilder::rebuild_window(const CellWindow& window) {
             for (std::size_t k = 0; k + 1 < line.size(); ++k)
                 fill_supercover(line[k], line[k + 1], fw, mark);
     }
+}
+
+void MapBuilder::rebuild_window(const CellWindow& window) {
+    const CellWindow w = window.intersect(map_.full_window());
+    if (w.empty() || !built_) return;
+    ++revision_;
+    paint_base(w);
+    paint_landcover(w);
+
+    std::vector<std::size_t> hits;
+    index_->tree.query(bgi::intersects(to_box(w)),
+                       boost::make_function_output_iterator(
+                           [&](const IndexEntry& e) { hits.push_back(e.second); }));
+    std::sort(hits.begin(), hits.end());  // load order within a stage
+    paint_features(w, hits);
+    paint_steep(w);
+    for (const int stage : {kPassable, kRestricted})
+        for (const auto& [id, f] : user_areas_)
+            if (stage_of(f.cls) == stage) paint_feature(f, w, stage);
+    paint_trail_lines(w, hits);
 }
 
 UserAreaId MapBuilder::add_user_area(FeatureClass kind, const std::vector<geo::Ring>& rings_m) {
@@ -423,25 +543,30 @@ bool MapBuilder::remove_user_area(UserAreaId id) {
     return true;
 }
 
-}  // namespace offroad::map
+void MapBuilder::rebuild_all() {
+    ++revision_;
+    if (!built_) return;
+    rebuild_window(map_.full_window());
+    last_update_ = {};
+}
 
-namespace offroad::map {
-
-void MapBuilder::set_terrain(TerrainPtr terrain,
-                             double max_slope_deg) {
+void MapBuilder::set_terrain(TerrainPtr terrain, double max_slope_deg) {
+    check_max_slope(max_slope_deg);
     terrain_ = std::move(terrain);
     max_slope_deg_ = max_slope_deg;
-    if (built_) build();
+    rebuild_all();
 }
 
 void MapBuilder::set_max_slope(double max_slope_deg) {
+    check_max_slope(max_slope_deg);
+    if (max_slope_deg == max_slope_deg_) return;
     max_slope_deg_ = max_slope_deg;
-    if (built_ && terrain_) build();
+    if (terrain_) rebuild_all();
 }
 
 void MapBuilder::set_landcover(LandCoverPtr landcover) {
     landcover_ = std::move(landcover);
-    if (built_) build();
+    rebuild_all();
 }
 
 }  // namespace offroad::map

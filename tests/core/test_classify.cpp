@@ -136,11 +136,13 @@ TEST(Classify, WaterAreas) {
     expect_class({{"water", "anything"}}, FeatureClass::water, w.water_line_m, false, w);
 }
 
-TEST(Classify, NonWaterNaturalAndLanduseAreIgnored) {
-    EXPECT_FALSE(classify_by_tags({{"natural", "wood"}}).has_value());
-    EXPECT_FALSE(classify_by_tags({{"natural", "scrub"}}).has_value());
-    EXPECT_FALSE(classify_by_tags({{"landuse", "forest"}}).has_value());
-    EXPECT_FALSE(classify_by_tags({{"landuse", "farmland"}}).has_value());
+TEST(Classify, OtherNaturalAndLanduseValuesAreIgnored) {
+    EXPECT_FALSE(classify_by_tags({{"natural", "peak"}}).has_value());
+    EXPECT_FALSE(classify_by_tags({{"natural", "spring"}}).has_value());
+    EXPECT_FALSE(classify_by_tags({{"natural", "tree_row"}}).has_value());
+    EXPECT_FALSE(classify_by_tags({{"landuse", "conservation"}}).has_value());
+    EXPECT_FALSE(classify_by_tags({{"landuse", "cemetery"}}).has_value());
+    EXPECT_FALSE(classify_by_tags({{"landuse", "Forest"}}).has_value());  // values are exact
 }
 
 // --- buildings -------------------------------------------------------------------------------
@@ -194,7 +196,7 @@ TEST(Classify, WallAndFence) {
 }
 
 TEST(Classify, OtherBarriersAreIgnored) {
-    for (const char* v : {"gate", "bollard", "hedge", "kerb", "Wall"}) {
+    for (const char* v : {"gate", "bollard", "lift_gate", "kerb", "Wall"}) {
         SCOPED_TRACE(v);
         EXPECT_FALSE(classify_by_tags({{"barrier", v}}).has_value());
     }
@@ -432,4 +434,117 @@ TEST(Classify, ParseWidthRejectsNonLengths) {
         SCOPED_TRACE(v);
         EXPECT_FALSE(parse_width_m(v).has_value());
     }
+}
+
+// --- cliffs, hedges and ground cover ----------------------------------------------------------
+
+namespace {
+
+using offroad::map::GroundClass;
+
+void expect_ground(const Tags& tags, GroundClass g) {
+    const auto c = classify_by_tags(tags);
+    ASSERT_TRUE(c.has_value());
+    EXPECT_EQ(c->cls, FeatureClass::ground);
+    EXPECT_EQ(c->ground, g);
+    EXPECT_FALSE(c->bridge);
+}
+
+}  // namespace
+
+TEST(Classify, CliffAndHedgeAreOneMetreObstacles) {
+    const ClassWidths defaults;
+    EXPECT_DOUBLE_EQ(defaults.cliff_m, 1.0);
+    EXPECT_DOUBLE_EQ(defaults.hedge_m, 1.0);
+    ClassWidths w = distinct_widths();
+    w.cliff_m = 1.3;
+    w.hedge_m = 1.7;
+    expect_class({{"natural", "cliff"}}, FeatureClass::obstacle, 1.3, false, w);
+    expect_class({{"barrier", "hedge"}}, FeatureClass::obstacle, 1.7, false, w);
+    expect_class({{"barrier", "hedge"}, {"width", "2.5"}}, FeatureClass::obstacle, 2.5, false, w);
+    // Not ground: a hedge is no scrub area.
+    EXPECT_EQ(classify_by_tags({{"barrier", "hedge"}})->ground, GroundClass::open);
+}
+
+TEST(Classify, EveryGroundRule) {
+    expect_ground({{"landuse", "forest"}}, GroundClass::forest);
+    expect_ground({{"natural", "wood"}}, GroundClass::forest);
+    expect_ground({{"natural", "scrub"}}, GroundClass::scrub);
+    expect_ground({{"natural", "heath"}}, GroundClass::scrub);
+    for (const char* v : {"meadow", "grass", "farmland", "farmyard"})
+        expect_ground({{"landuse", v}}, GroundClass::grass);
+    expect_ground({{"natural", "grassland"}}, GroundClass::grass);
+    expect_ground({{"natural", "wetland"}}, GroundClass::wetland);
+    expect_ground({{"wetland", "marsh"}}, GroundClass::wetland);
+    expect_ground({{"wetland", "anything"}}, GroundClass::wetland);
+    for (const char* v : {"sand", "beach", "scree", "shingle"})
+        expect_ground({{"natural", v}}, GroundClass::loose);
+    expect_ground({{"natural", "bare_rock"}}, GroundClass::rock);
+    expect_ground({{"natural", "rock"}}, GroundClass::rock);
+    for (const char* v : {"residential", "industrial", "commercial"})
+        expect_ground({{"landuse", v}}, GroundClass::built);
+    // Near misses stay unclassified.
+    EXPECT_FALSE(classify_by_tags({{"landuse", "retail"}}).has_value());
+    EXPECT_FALSE(classify_by_tags({{"natural", "cliffs"}}).has_value());
+    EXPECT_FALSE(classify_by_tags({{"barrier", "hedge_bank"}}).has_value());
+}
+
+TEST(Classify, GroundRulesComeAfterEveryBlockingAndNetworkRule) {
+    // Restricted wins: a forest tagged access=no stays restricted as before.
+    EXPECT_EQ(classify_by_tags({{"landuse", "forest"}, {"access", "no"}})->cls,
+              FeatureClass::restricted);
+    EXPECT_EQ(classify_by_tags({{"natural", "wood"}, {"boundary", "protected_area"}})->cls,
+              FeatureClass::restricted);
+    // Water first: natural=wetland carrying water=* is water (blocked), wetland=* on water too.
+    EXPECT_EQ(classify_by_tags({{"natural", "wetland"}, {"water", "pond"}})->cls,
+              FeatureClass::water);
+    EXPECT_EQ(classify_by_tags({{"natural", "water"}, {"wetland", "marsh"}})->cls,
+              FeatureClass::water);
+    EXPECT_EQ(classify_by_tags({{"landuse", "residential"}, {"building", "yes"}})->cls,
+              FeatureClass::obstacle);
+    EXPECT_EQ(classify_by_tags({{"landuse", "farmland"}, {"highway", "track"}})->cls,
+              FeatureClass::trail);
+    EXPECT_EQ(classify_by_tags({{"landuse", "forest"}, {"natural", "tree"}})->cls,
+              FeatureClass::tree);
+    EXPECT_EQ(classify_by_tags({{"landuse", "forest"}, {"waterway", "stream"}})->cls,
+              FeatureClass::water);
+    // Cliff and hedge come before the ground rules.
+    EXPECT_EQ(classify_by_tags({{"natural", "cliff"}, {"landuse", "forest"}})->cls,
+              FeatureClass::obstacle);
+    EXPECT_EQ(classify_by_tags({{"barrier", "hedge"}, {"landuse", "farmland"}})->cls,
+              FeatureClass::obstacle);
+    // The wall/fence rule still comes first (its own width).
+    expect_class({{"barrier", "fence"}, {"natural", "cliff"}}, FeatureClass::obstacle, 0.5);
+}
+
+TEST(Classify, GroundRulesInTheirOwnOrder) {
+    // wetland=* marks wet ground whatever grows on it.
+    expect_ground({{"landuse", "meadow"}, {"wetland", "wet_meadow"}}, GroundClass::wetland);
+    expect_ground({{"natural", "wood"}, {"wetland", "swamp"}}, GroundClass::wetland);
+    // Then forest, scrub, grass, loose, rock, built.
+    expect_ground({{"landuse", "forest"}, {"natural", "scrub"}}, GroundClass::forest);
+    expect_ground({{"landuse", "grass"}, {"natural", "heath"}}, GroundClass::scrub);
+    expect_ground({{"landuse", "meadow"}, {"natural", "sand"}}, GroundClass::grass);
+    expect_ground({{"landuse", "residential"}, {"natural", "scree"}}, GroundClass::loose);
+    expect_ground({{"landuse", "industrial"}, {"natural", "bare_rock"}}, GroundClass::rock);
+}
+
+TEST(Classify, ForcedGroundTakesTheCoverFromTheTags) {
+    const Classification none = classify_forced({}, FeatureClass::ground, std::nullopt);
+    EXPECT_EQ(none.cls, FeatureClass::ground);
+    EXPECT_EQ(none.ground, GroundClass::open);
+    EXPECT_EQ(classify_forced({{"natural", "wood"}}, FeatureClass::ground, std::nullopt).ground,
+              GroundClass::forest);
+    // Other rules the tags match do not hide the cover.
+    const Classification b = classify_forced({{"building", "yes"}, {"landuse", "industrial"}},
+                                             FeatureClass::ground, std::nullopt);
+    EXPECT_EQ(b.cls, FeatureClass::ground);
+    EXPECT_EQ(b.ground, GroundClass::built);
+    EXPECT_EQ(classify_forced({{"highway", "track"}}, FeatureClass::ground, std::nullopt).ground,
+              GroundClass::open);
+    // A forced non-ground layer keeps open ground even with ground tags.
+    const Classification t = classify_forced({{"landuse", "forest"}}, FeatureClass::trail,
+                                             std::nullopt);
+    EXPECT_EQ(t.cls, FeatureClass::trail);
+    EXPECT_EQ(t.ground, GroundClass::open);
 }

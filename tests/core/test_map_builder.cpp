@@ -2,7 +2,9 @@
 // updates, raster footprint and validity mask.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -11,6 +13,8 @@
 #include "offroad/common/diagnostics.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
+#include "offroad/terrain/landcover.hpp"
+#include "offroad/terrain/terrain.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -73,6 +77,34 @@ struct Fixture {
         return path;
     }
 };
+
+/// A DEM of 2 m pixels over grid metres [-20, 220]^2 with a 30 degree ramp rising east from
+/// u = 80 to u = 120 (flat elsewhere), and no data at v > 170 for u in [90, 110].
+std::shared_ptr<const offroad::terrain::Terrain> ramp_dem() {
+    constexpr int n = 120;
+    std::vector<float> z(static_cast<std::size_t>(n) * n);
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) {
+            const double u = -19.0 + 2.0 * c;
+            const double v = -19.0 + 2.0 * r;
+            const bool hole = v > 170.0 && u >= 90.0 && u <= 110.0;
+            z[static_cast<std::size_t>(r) * n + c] = hole ? std::nanf("") :
+                static_cast<float>(std::tan(M_PI / 6.0) * std::clamp(u - 80.0, 0.0, 40.0));
+        }
+    return std::make_shared<const offroad::terrain::Terrain>(
+        offroad::terrain::Terrain::from_elevation(std::move(z), n, n, X0 - 20.0, Y0 + 20.0, 2.0));
+}
+
+/// Land cover of 7 m pixels from (X0 - 3, Y0 + 3): forest, grass, water, unmapped by column.
+std::shared_ptr<const offroad::terrain::LandCover> striped_landcover() {
+    constexpr int n = 30;
+    std::vector<int> codes(static_cast<std::size_t>(n) * n);
+    for (std::size_t i = 0; i < codes.size(); ++i) codes[i] = std::array{10, 30, 80, 99}[(i % n) / 3 % 4];
+    offroad::terrain::LandcoverMapping mapping;
+    mapping.codes = {{10, CellClass::forest}, {30, CellClass::grass}, {80, CellClass::water}};
+    return std::make_shared<const offroad::terrain::LandCover>(offroad::terrain::LandCover::from_codes(
+        std::move(codes), n, n, X0 - 3.0, Y0 + 3.0, 7.0, mapping));
+}
 
 int count_in_column(const offroad::map::IntermediateMap& m, int c, CellClass cls) {
     int n = 0;
@@ -341,14 +373,29 @@ TEST(MapBuilder, IncrementalUserAreaUpdateEqualsFullRebuild) {
                       {R"({"highway":"track"})", line({{0.3, 10.2}, {100.7, 190.4}, {199.1, 5.5}})},
                       {R"({"highway":"track","bridge":"yes"})", line({{60.2, 90.1}, {62.3, 115.8}})},
                       {R"({"natural":"tree"})", point(150.3, 150.9)}});
+    const auto ground = fx.layer(
+        "g.geojson", {{R"({"landuse":"forest"})", polygon({{{10.3, 100.2}, {130.1, 95.7}, {120.4, 190.9}}})},
+                      {R"({"natural":"wetland"})", polygon({{{70.3, 120.2}, {190.1, 135.7}, {160.4, 180.9}}})},
+                      {R"({"natural":"cliff"})", line({{20.2, 60.3}, {70.9, 75.1}})},
+                      {R"({"barrier":"hedge"})", line({{140.2, 70.3}, {190.9, 85.1}})}});
     const GeoRaster raster(fx.raster_path);
+    const auto dem = ramp_dem();
+    const auto landcover = striped_landcover();
     std::mt19937 rng(42);
     for (const double cell : {1.0, 0.7}) {
         MapBuilder incremental(raster, cell);
         Diagnostics d;
         incremental.add_layer({water, std::nullopt, std::nullopt}, d);
         incremental.add_layer({other, std::nullopt, std::nullopt}, d);
+        incremental.add_layer({ground, std::nullopt, std::nullopt}, d);
+        incremental.set_terrain(dem, 20.0);
+        incremental.set_landcover(landcover);
         incremental.build();
+        // The terrain, the land cover and the ground layer all show in the map.
+        const auto classes = incremental.map().count_classes();
+        for (const CellClass c : {CellClass::steep, CellClass::forest, CellClass::wetland,
+                                  CellClass::grass, CellClass::water, CellClass::obstacle})
+            EXPECT_GT(classes[static_cast<std::size_t>(c)], 0u) << to_string(c);
         const auto before = std::vector<std::uint8_t>(incremental.map().cells().begin(),
                                                       incremental.map().cells().end());
         std::uniform_real_distribution<double> pos(10.0, 190.0);
@@ -372,6 +419,9 @@ TEST(MapBuilder, IncrementalUserAreaUpdateEqualsFullRebuild) {
         MapBuilder full(raster, cell);
         full.add_layer({water, std::nullopt, std::nullopt}, d);
         full.add_layer({other, std::nullopt, std::nullopt}, d);
+        full.add_layer({ground, std::nullopt, std::nullopt}, d);
+        full.set_landcover(landcover);
+        full.set_terrain(dem, 20.0);
         for (int i = 0; i < 6; ++i)
             if (i != 1 && i != 4) full.add_user_area(areas[i].first, areas[i].second);
         full.build();
@@ -388,6 +438,18 @@ TEST(MapBuilder, IncrementalUserAreaUpdateEqualsFullRebuild) {
         EXPECT_TRUE(std::equal(before.begin(), before.end(), incremental.map().cells().begin()));
         // And the user areas did change something while they were there.
         EXPECT_FALSE(std::equal(before.begin(), before.end(), full.map().cells().begin()));
+        // A changed slope limit re-marks the map as a fresh build at that limit does.
+        incremental.set_max_slope(25.0);
+        MapBuilder at25(raster, cell);
+        at25.add_layer({water, std::nullopt, std::nullopt}, d);
+        at25.add_layer({other, std::nullopt, std::nullopt}, d);
+        at25.add_layer({ground, std::nullopt, std::nullopt}, d);
+        at25.set_terrain(dem, 25.0);
+        at25.set_landcover(landcover);
+        at25.build();
+        EXPECT_TRUE(std::equal(at25.map().cells().begin(), at25.map().cells().end(),
+                               incremental.map().cells().begin()));
+        EXPECT_FALSE(std::equal(before.begin(), before.end(), incremental.map().cells().begin()));
     }
 }
 

@@ -71,7 +71,8 @@ double distance_to_blocked_m(const map::IntermediateMap& m, const XY& p, double 
         if (ey * ey >= best2) continue;
         for (int x = cx - r; x <= cx + r; ++x) {
             const map::CellClass c = m.contains(x, y) ? m.at(x, y) : map::CellClass::outside;
-            if (only_outside ? c != map::CellClass::outside : map::is_traversable(c)) continue;
+            const bool geometry_free = c == map::CellClass::outside || c == map::CellClass::steep;
+            if (only_outside ? !geometry_free : map::is_traversable(c)) continue;
             const double ex = std::max({0.0, x - p.x, p.x - (x + 1)});
             const double d2 = ex * ex + ey * ey;
             if (d2 < best2) {
@@ -106,6 +107,7 @@ GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builde
         (f.cls == map::FeatureClass::passable ? carvers : blockers).push_back(&f);
     const auto on_ground = [&](const XY& g) {
         if (distance_to_blocked_m(m, g, limit) >= need) return true;
+        if (builder.landcover() != nullptr) return false;  // its blocked cells have no geometry
         for (const auto* f : carvers)
             if (near(f->bounds, g, pad))
                 return false;  // the cells decide where features are carved

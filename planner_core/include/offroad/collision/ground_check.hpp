@@ -20,7 +20,8 @@ class OccupancyGrid;
 namespace offroad::collision {
 
 /// Distance in metres from a point (grid coordinates) to the nearest point of a non-traversable
-/// cell (only_outside: of a cell outside the map or the raster's data) or of the area beyond the
+/// cell (only_outside: of a cell no feature geometry explains — outside the map or the raster's
+/// data, or steep) or of the area beyond the
 /// grid, searched up to limit_m (returns a value >= limit_m when nothing is that close).
 /// nearest, when given and something is that close: that cell's class (outside beyond the grid).
 double distance_to_blocked_m(const map::IntermediateMap& m, const geo::XY& point_grid,
@@ -39,8 +40,9 @@ struct GroundCheck {
 /// points in cells that `ground_grid` (the ground rule's clearance grid at clearance_m) has free
 /// pass at once; the others are measured to the blocked cells' squares, and when that is too
 /// close, to the true geometry of the blocking features (polygons, buffered lines and points,
-/// restricted areas) and to the cells outside the map — unless a carving feature (a bridge, a
-/// passable area) is near, whose true edges the map does not hold: then the cells decide.
+/// restricted areas) and to the cells outside the map and the steep cells — unless a carving
+/// feature (a bridge, a passable area) is near or the builder has land cover (whose blocked
+/// cells have no geometry), whose true edges the map does not hold: then the cells decide.
 /// Between samples a checked path keeps clearance_m - kCheckTolerance_m - kSampleTolerance_m.
 GroundCheck check_path(const std::vector<geo::XY>& points_m, const map::MapBuilder& builder,
                        const search::OccupancyGrid& ground_grid, double clearance_m);

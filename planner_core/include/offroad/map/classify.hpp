@@ -12,16 +12,18 @@ namespace offroad::map {
 /// Default widths (metres) used to buffer lines and points when a feature has no `width` tag.
 /// Tuning: these are the physical widths of the things; clearance is added by the planner.
 struct ClassWidths {
-    double trail_m = 3.0;         ///< trail surface painted as class trail (not blocking)
-    double road_m = 6.0;          ///< road surface painted as class road (not blocking)
-    double river_m = 10.0;        ///< waterway=river
-    double stream_m = 3.0;        ///< waterway=stream|canal|ditch|drain
-    double water_line_m = 3.0;    ///< other water lines (explicit water layer)
-    double tree_crown_m = 6.0;    ///< natural=tree: crown diameter (radius 3 m)
-    double barrier_m = 0.5;       ///< barrier=wall|fence
-    double obstacle_line_m = 1.0; ///< other obstacle lines/points (explicit obstacle layer)
+    double trail_m = 3.0;          ///< trail surface painted as class trail (not blocking)
+    double road_m = 6.0;           ///< road surface painted as class road (not blocking)
+    double river_m = 10.0;         ///< waterway=river
+    double stream_m = 3.0;         ///< waterway=stream|canal|ditch|drain
+    double water_line_m = 3.0;     ///< other water lines (explicit water layer)
+    double tree_crown_m = 6.0;     ///< natural=tree: crown diameter (radius 3 m)
+    double barrier_m = 0.5;        ///< barrier=wall|fence
+    double obstacle_line_m = 1.0;  ///< other obstacle lines/points (explicit obstacle layer)
     double restricted_line_m = 1.0;
     double passable_line_m = 1.0;
+    double cliff_m = 1.0;  ///< natural=cliff (its line is the cliff edge)
+    double hedge_m = 1.0;  ///< barrier=hedge
 
     /// Default width for a class when nothing more specific is known.
     double default_for(FeatureClass c) const;
@@ -35,25 +37,40 @@ struct Classification {
     GroundClass ground = GroundClass::open;  ///< cls == ground: which cover
 };
 
-/// Classifies by OSM tags (first rule that matches wins):
+/// Classifies by OSM tags (first rule that matches wins, in this order):
 ///  building=*                               -> obstacle
 ///  barrier=wall|fence                       -> obstacle, 0.5 m
-///  boundary=protected_area or access=no     -> restricted
+///  boundary=protected_area or access=no     -> restricted (so a forest tagged access=no is
+///                                              restricted, not forest)
 ///  highway=track|path|footway|bridleway|cycleway -> trail; other highway=* -> road
 ///  waterway=river -> water 10 m; waterway=stream|canal|ditch|drain -> water 3 m;
 ///  waterway=riverbank|dock                  -> water
-///  natural=water, landuse=reservoir|basin, water=* -> water
+///  natural=water, landuse=reservoir|basin, water=* -> water (so natural=wetland with a water=*
+///                                              tag is water, the blocked reading)
 ///  natural=tree                             -> tree, crown diameter 6 m (tag diameter_crown wins)
+///  natural=cliff                            -> obstacle, 1 m (the cliff line)
+///  barrier=hedge                            -> obstacle, 1 m
+///  natural=wetland, wetland=*               -> ground wetland (before the other ground rules:
+///                                              landuse=meadow + wetland=wet_meadow is wetland)
+///  landuse=forest, natural=wood             -> ground forest
+///  natural=scrub|heath                      -> ground scrub
+///  landuse=meadow|grass|farmland|farmyard, natural=grassland -> ground grass
+///  natural=sand|beach|scree|shingle         -> ground loose
+///  natural=bare_rock|rock                   -> ground rock
+///  landuse=residential|industrial|commercial -> ground built
+/// Ground features (FeatureClass::ground, Classification::ground says which cover) are
+/// traversable; only their polygons are painted (MapBuilder ignores ground lines and points).
 /// A `width` tag (metres, "3", "3.5 m") overrides the width; `bridge=*` other than "no" on a
 /// trail or road marks a bridge. Returns nullopt when no rule matches (feature ignored).
 std::optional<Classification> classify_by_tags(const geo::Tags& tags,
                                                const ClassWidths& widths = {});
 
 /// Classification for a layer given a class explicitly: the class is forced; width is the layer
-/// width when given, else the feature's `width` tag, else the class default.
+/// width when given, else the feature's `width` tag, else the class default. A forced ground
+/// layer (`--layer ground=FILE`) takes the cover from the tags (the ground rules above, whatever
+/// other rule the tags also match), open ground when none of them matches.
 Classification classify_forced(const geo::Tags& tags, FeatureClass cls,
-                               std::optional<double> layer_width_m,
-                               const ClassWidths& widths = {});
+                               std::optional<double> layer_width_m, const ClassWidths& widths = {});
 
 /// Parses an OSM width value in metres ("3", "3.5", "3.5 m", "3,5"); nullopt if not a length.
 std::optional<double> parse_width_m(const std::string& value);

@@ -36,7 +36,9 @@ struct LayerReport {
     std::string path;
     std::optional<FeatureClass> forced_class;
     std::array<int, kFeatureClassCount> features{};  ///< per FeatureClass, features inside
-    int unclassified = 0;  ///< features no tag rule matched (ignored)
+    std::array<int, kGroundClassCount> ground{};     ///< ground features inside, per GroundClass
+    int unclassified = 0;                            ///< features no tag rule matched (ignored)
+    int ground_without_area = 0;  ///< ground-cover lines/points (ignored: no polygon)
     geo::VectorFileSummary file;
 
     int classified() const;
@@ -61,11 +63,23 @@ using LandCoverPtr = std::shared_ptr<const terrain::LandCover>;
 /// Identifies a user area (restricted or passable) for later removal.
 using UserAreaId = std::uint64_t;
 
-/// Builds and maintains the intermediate map. Paint order inside any window: raster footprint
-/// (outside/free), road then trail surfaces, tree, water, obstacle, bridges (trail/road over
-/// water), passable areas (clear obstacle/water/tree), restricted areas (block, win).
+/// Builds and maintains the intermediate map. Paint order inside any window:
+///  1. raster footprint (outside / free);
+///  2. land cover (set_landcover): LandCover::class_at at each cell centre inside the footprint —
+///     ground classes, water, obstacle and tree codes are painted, others ignored;
+///  3. ground features (polygons only) over free and ground cells, in the fixed priority
+///     open < grass < built < scrub < forest < loose < rock < wetland (the later wins where they
+///     overlap, whatever the load order);
+///  4. road, then trail surfaces (over free, ground, and for trails road cells), tree, water,
+///     obstacle, bridges (trail/road over water);
+///  5. steep (set_terrain): every traversable cell — trail and road included — whose
+///     Terrain::slope_deg at the centre exceeds max_slope_deg (unknown slope: the cell stays);
+///  6. passable areas (clear obstacle/water/tree/steep to free), restricted areas (block, win);
+///  7. the trail-centreline bits.
+/// Each cell's value depends only on the inputs and the cell, so rebuilding any window gives the
+/// same bytes as a full rebuild there.
 class MapBuilder {
-public:
+  public:
     /// Sets up the planning frame. cell_size_m: grid cell side; default the raster's resolution.
     MapBuilder(const geo::GeoRaster& raster, std::optional<double> cell_size_m,
                ClassWidths widths = {});
@@ -79,14 +93,16 @@ public:
 
     /// Terrain for the slope limit: every traversable cell whose slope at its centre
     /// (Terrain::slope_deg) exceeds max_slope_deg becomes CellClass::steep (blocked; cells of
-    /// unknown slope stay as they are; passable areas clear it). Null: no terrain. Rebuilds the
-    /// whole map when it is built.
+    /// unknown slope stay as they are; passable areas clear it). Null: no terrain. Bumps the
+    /// revision and, when built, rebuilds every cell (last_update_window() is then empty, as
+    /// after build). Throws common::InputError for a limit outside [0, 90] degrees.
     void set_terrain(TerrainPtr terrain, double max_slope_deg);
-    /// Changes only the slope limit (rebuilds when built and a terrain is set).
+    /// Changes only the slope limit (rebuilds as set_terrain when built, a terrain is set and the
+    /// limit differs). Throws common::InputError for a limit outside [0, 90] degrees.
     void set_max_slope(double max_slope_deg);
     /// Land cover painted under the vector features: cells with a mapped code take its class
-    /// (ground classes, or water/obstacle) before the ground features and everything else are
-    /// painted. Null: none. Rebuilds the whole map when it is built.
+    /// (ground classes, or water/obstacle/tree) before the ground features and everything else
+    /// are painted. Null: none. Bumps the revision and rebuilds like set_terrain.
     void set_landcover(LandCoverPtr landcover);
     const terrain::Terrain* terrain() const { return terrain_.get(); }
     const TerrainPtr& terrain_shared() const { return terrain_; }
@@ -112,6 +128,8 @@ public:
     const ClassWidths& widths() const { return widths_; }
     /// Feature counts per FeatureClass (file features and user areas).
     std::array<int, kFeatureClassCount> feature_counts() const;
+    /// Ground features (file features of FeatureClass::ground) per GroundClass.
+    std::array<int, kGroundClassCount> ground_counts() const;
     std::size_t user_area_count() const { return user_areas_.size(); }
     /// Classified file features (not user areas), in load order, in grid coordinates.
     const std::vector<MapFeature>& features() const { return features_; }
@@ -121,9 +139,14 @@ public:
     /// when their derived structures (clearance grid, trail network) are stale.
     std::uint64_t revision() const { return revision_; }
 
-private:
+  private:
     void rebuild_window(const CellWindow& window);
+    void rebuild_all();
     void paint_base(const CellWindow& window);
+    void paint_landcover(const CellWindow& window);
+    void paint_features(const CellWindow& window, const std::vector<std::size_t>& hits);
+    void paint_steep(const CellWindow& window);
+    void paint_trail_lines(const CellWindow& window, const std::vector<std::size_t>& hits);
     void paint_feature(const MapFeature& f, const CellWindow& window, int stage);
     MapFeature make_feature(const Classification& c, const geo::VectorFeature& vf) const;
     CellWindow bounds_of(const MapFeature& f) const;
