@@ -22,3 +22,9 @@ if(TARGET offroad_widgets)
     OFFROAD_SHARED_DATA_DIR="${_bench_shared_data}" OFFROAD_DEMO_DIR="${OFFROAD_DEMO_DIR}")
   add_dependencies(offroad-canvas-bench demo-map)
 endif()
+
+# offroad-terrain-map-build (bench/terrain_map_build.cpp): map build time and peak RSS with and
+# without a DEM (--dem, --max-slope) and land cover, one mode per run (bench/README.md).
+add_executable(offroad-terrain-map-build terrain_map_build.cpp)
+target_link_libraries(offroad-terrain-map-build PRIVATE planner_core)
+target_compile_options(offroad-terrain-map-build PRIVATE ${OFFROAD_WARNINGS})

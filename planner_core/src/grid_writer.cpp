@@ -4,7 +4,10 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
 
+#include <cpl_conv.h>
 #include <cpl_string.h>
 #include <gdal_priv.h>
 
@@ -14,6 +17,32 @@
 namespace offroad::map {
 
 using common::InputError;
+
+namespace {
+
+/// Turns GDAL's side-car files (PAM) on for this thread while alive: ensure_gdal turns them off
+/// so that nothing is written next to the user's data, but the class names of our own output
+/// live in one (<file>.aux.xml, which GIS read).
+class PamOnThisThread {
+  public:
+    PamOnThisThread()
+        : previous_(CPLGetThreadLocalConfigOption("GDAL_PAM_ENABLED", nullptr) != nullptr
+                        ? std::optional<std::string>(
+                              CPLGetThreadLocalConfigOption("GDAL_PAM_ENABLED", nullptr))
+                        : std::nullopt) {
+        CPLSetThreadLocalConfigOption("GDAL_PAM_ENABLED", "YES");
+    }
+    ~PamOnThisThread() {
+        CPLSetThreadLocalConfigOption("GDAL_PAM_ENABLED", previous_ ? previous_->c_str() : nullptr);
+    }
+    PamOnThisThread(const PamOnThisThread&) = delete;
+    PamOnThisThread& operator=(const PamOnThisThread&) = delete;
+
+  private:
+    std::optional<std::string> previous_;
+};
+
+}  // namespace
 
 void write_grid_geotiff(const IntermediateMap& map, const geo::PlanningFrame& frame,
                         const std::string& path) {
@@ -28,6 +57,7 @@ void write_grid_geotiff(const IntermediateMap& map, const geo::PlanningFrame& fr
     options.SetNameValue("BIGTIFF", "IF_SAFER");
     const auto& g = map.grid();
     {
+        const PamOnThisThread pam;  // until the dataset is closed (it writes the side-car then)
         struct Closer {
             void operator()(GDALDataset* ds) const { GDALClose(ds); }
         };
@@ -73,11 +103,23 @@ void write_grid_geotiff(const IntermediateMap& map, const geo::PlanningFrame& fr
             throw InputError(path + ": write failed (" + geo::take_gdal_error() + ")");
         }
     }
+    // GDAL keeps the category names in a side-car file (PAM, <file>.aux.xml) named after the
+    // temporary file: it moves with the raster, and a stale one of an earlier write goes.
+    const std::filesystem::path tmp_aux = tmp.string() + ".aux.xml";
+    const std::filesystem::path target_aux = target.string() + ".aux.xml";
     std::error_code ec;
     std::filesystem::rename(tmp, target, ec);
     if (ec) {
         std::filesystem::remove(tmp);
+        std::filesystem::remove(tmp_aux, ec);
         throw InputError(path + ": cannot be written (" + ec.message() + ")");
+    }
+    if (std::filesystem::exists(tmp_aux)) {
+        std::filesystem::rename(tmp_aux, target_aux, ec);
+        if (ec)
+            throw InputError(target_aux.string() + ": cannot be written (" + ec.message() + ")");
+    } else {
+        std::filesystem::remove(target_aux, ec);
     }
 }
 

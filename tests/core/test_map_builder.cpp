@@ -439,15 +439,15 @@ TEST(MapBuilder, IncrementalUserAreaUpdateEqualsFullRebuild) {
         // And the user areas did change something while they were there.
         EXPECT_FALSE(std::equal(before.begin(), before.end(), full.map().cells().begin()));
         // A changed slope limit re-marks the map as a fresh build at that limit does.
-        incremental.set_max_slope(25.0);
-        MapBuilder at25(raster, cell);
-        at25.add_layer({water, std::nullopt, std::nullopt}, d);
-        at25.add_layer({other, std::nullopt, std::nullopt}, d);
-        at25.add_layer({ground, std::nullopt, std::nullopt}, d);
-        at25.set_terrain(dem, 25.0);
-        at25.set_landcover(landcover);
-        at25.build();
-        EXPECT_TRUE(std::equal(at25.map().cells().begin(), at25.map().cells().end(),
+        incremental.set_max_slope(28.0);
+        MapBuilder at28(raster, cell);
+        at28.add_layer({water, std::nullopt, std::nullopt}, d);
+        at28.add_layer({other, std::nullopt, std::nullopt}, d);
+        at28.add_layer({ground, std::nullopt, std::nullopt}, d);
+        at28.set_terrain(dem, 28.0);
+        at28.set_landcover(landcover);
+        at28.build();
+        EXPECT_TRUE(std::equal(at28.map().cells().begin(), at28.map().cells().end(),
                                incremental.map().cells().begin()));
         EXPECT_FALSE(std::equal(before.begin(), before.end(), incremental.map().cells().begin()));
     }

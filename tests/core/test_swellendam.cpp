@@ -65,6 +65,10 @@ TEST(Swellendam, Wgs84AndUtmCopiesGiveTheSameClassCounts) {
             EXPECT_EQ(x + y, 0.0);  // no tree layer here
             continue;
         }
+        if (cls == CellClass::steep || (cls != CellClass::free && offroad::map::ground_of(cls))) {
+            EXPECT_EQ(x + y, 0.0) << name;  // no ground-cover tags, land cover or DEM here
+            continue;
+        }
         EXPECT_GT(x, 10000.0) << name;
         if (cls == CellClass::outside) {
             // Not comparable: the WGS 84 copy is planned in a local transverse Mercator where

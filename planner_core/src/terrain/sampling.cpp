@@ -13,16 +13,19 @@ SlopeSampler::SlopeSampler(const Terrain& terrain, const geo::GridSpec& grid)
 
 void SlopeSampler::set_row(int r) {
     upper_ = lower_ = nullptr;
-    // A DEM of fewer than 2 x 2 pixels has no bilinear lattice.
-    if (width_ < 2 || height_ < 2 || slope_.size() < static_cast<std::size_t>(width_) * height_)
+    if (width_ < 1 || height_ < 1 ||
+        slope_.size() < static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_))
         return;
     const double y = grid_.origin_y - (r + 0.5) * grid_.cell_size_m;
-    const double fy = (north_m_ - y) / pixel_m_ - 0.5;
-    if (!(fy >= 0.0) || fy > height_ - 1.0) return;
-    const int j = std::min(static_cast<int>(fy), height_ - 2);
-    ty_ = fy - j;
-    upper_ = slope_.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(width_);
-    lower_ = upper_ + width_;
+    const double py = (north_m_ - y) / pixel_m_;
+    if (!(py >= 0.0 && py <= height_)) return;
+    const double fy = py - 0.5;
+    const int r0 = std::clamp(static_cast<int>(std::floor(fy)), 0, std::max(0, height_ - 2));
+    const int r1 = std::min(r0 + 1, height_ - 1);
+    ty_ = r1 == r0 ? 0.0 : fy - r0;
+    const auto w = static_cast<std::size_t>(width_);
+    upper_ = slope_.data() + static_cast<std::size_t>(r0) * w;
+    lower_ = slope_.data() + static_cast<std::size_t>(r1) * w;
 }
 
 std::optional<map::CellClass> LandCoverSampler::at(int c, int r) const {

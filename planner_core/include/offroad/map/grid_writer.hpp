@@ -12,7 +12,8 @@
 
 namespace offroad::map {
 
-/// Writes atomically (temporary file in the same directory, then rename). Throws
+/// Writes atomically (temporary file in the same directory, then rename; GDAL's side-car
+/// <path>.aux.xml, which holds the category names, is renamed with it). Throws
 /// common::InputError naming the path when it cannot be written.
 void write_grid_geotiff(const IntermediateMap& map, const geo::PlanningFrame& frame,
                         const std::string& path);

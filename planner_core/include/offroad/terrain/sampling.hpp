@@ -4,6 +4,7 @@
 // each cell centre, without a call and a coordinate transform per cell.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -17,9 +18,11 @@
 namespace offroad::terrain {
 
 /// Bilinear Horn slope at the cell centres of one grid row at a time, from the terrain's public
-/// rasters (slope_raster, west_m, north_m, pixel_m). A value is NaN where Terrain::slope_deg is
-/// nullopt: outside the lattice of DEM pixel centres or when one of the four pixels is no-data.
-/// The terrain must outlive the sampler.
+/// rasters (slope_raster, width, height, west_m, north_m, pixel_m), computed exactly as
+/// Terrain::slope_deg does (same arithmetic, so the same doubles): NaN where slope_deg is
+/// nullopt — outside the DEM's extent or when one of the four pixels is no-data; the value is
+/// clamped to [0, 90] (the half pixel at the DEM's edge is extrapolated). The terrain must
+/// outlive the sampler.
 class SlopeSampler {
   public:
     SlopeSampler(const Terrain& terrain, const geo::GridSpec& grid);
@@ -30,13 +33,18 @@ class SlopeSampler {
     double at(int c) const {
         if (upper_ == nullptr) return kUnknown;
         const double x = grid_.origin_x + (c + 0.5) * grid_.cell_size_m;
-        const double fx = (x - west_m_) / pixel_m_ - 0.5;
-        if (!(fx >= 0.0) || fx > width_ - 1.0) return kUnknown;
-        const int i = std::min(static_cast<int>(fx), width_ - 2);
-        const double tx = fx - i;
-        const auto k = static_cast<std::size_t>(i);
-        return (1.0 - ty_) * ((1.0 - tx) * upper_[k] + tx * upper_[k + 1]) +
-               ty_ * ((1.0 - tx) * lower_[k] + tx * lower_[k + 1]);
+        const double px = (x - west_m_) / pixel_m_;
+        if (!(px >= 0.0 && px <= width_)) return kUnknown;
+        const double fx = px - 0.5;
+        const int c0 = std::clamp(static_cast<int>(std::floor(fx)), 0, std::max(0, width_ - 2));
+        const int c1 = std::min(c0 + 1, width_ - 1);
+        const double tx = c1 == c0 ? 0.0 : fx - c0;
+        const double v00 = upper_[c0], v10 = upper_[c1], v01 = lower_[c0], v11 = lower_[c1];
+        if (std::isnan(v00) || std::isnan(v10) || std::isnan(v01) || std::isnan(v11))
+            return kUnknown;
+        const double top = v00 + (v10 - v00) * tx;
+        const double bottom = v01 + (v11 - v01) * tx;
+        return std::clamp(top + (bottom - top) * ty_, 0.0, 90.0);
     }
 
   private:
@@ -49,7 +57,7 @@ class SlopeSampler {
     double north_m_ = 0.0;
     double pixel_m_ = 1.0;
     const float* upper_ = nullptr;  ///< DEM row above the current grid row; null: row unknown
-    const float* lower_ = nullptr;  ///< DEM row below
+    const float* lower_ = nullptr;  ///< DEM row below (the same row for a one-row DEM)
     double ty_ = 0.0;               ///< weight of the lower row
 };
 
