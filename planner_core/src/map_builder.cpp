@@ -436,9 +436,10 @@ void MapBuilder::paint_steep(const CellWindow& w) {
     for (int r = w.r0; r < w.r1; ++r) {
         sampler.set_row(r);
         std::uint8_t* row = cells.data() + map_.index(0, r);
-        for (int c = w.c0; c < w.c1; ++c)  // NaN (unknown slope) compares false: the cell stays
-            if (is_traversable(row[c]) && sampler.at(c) > max_slope_deg_)
-                row[c] = code(CellClass::steep);
+        // Unknown slope is never over the limit: such cells stay as they are.
+        sampler.cells_over(w.c0, w.c1, max_slope_deg_, [row](int c) {
+            if (is_traversable(row[c])) row[c] = code(CellClass::steep);
+        });
     }
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <vector>
 
@@ -340,6 +341,50 @@ TEST(GroundCover, SlopeSamplerEqualsSlopeDegAtEveryCellCentre) {
     EXPECT_GT(known, 50000u);
     EXPECT_GT(unknown, 5000u);
     EXPECT_GT(steep, 5000u);
+}
+
+TEST(GroundCover, SlopeSamplerCellsOverAreTheCellsOverTheLimit) {
+    // The ramp (whole stretches over or under) and a rough DEM (stretches crossing the limit),
+    // on a grid reaching past the DEM's edges (its extrapolated half pixels).
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> noise(0.0F, 8.0F);
+    std::vector<float> rough(60 * 50);
+    for (auto& z : rough) z = noise(rng);
+    rough[5 * 60 + 30] = std::nanf("");
+    const auto rough_dem = std::make_shared<const Terrain>(
+        Terrain::from_elevation(std::move(rough), 60, 50, X0 - 10.0, Y0 + 5.0, 3.3));
+    offroad::geo::GridSpec grid;
+    grid.width = 330;
+    grid.height = 260;
+    grid.cell_size_m = 0.7;
+    grid.origin_x = X0 - 30.0;
+    grid.origin_y = Y0 + 25.0;
+    for (const auto& dem : {ramp_dem(30.0, true), rough_dem}) {
+        offroad::terrain::SlopeSampler sampler(*dem, grid);
+        for (const double limit : {0.0, 5.0, 20.0, 23.0, 29.99, 30.0, 45.0, 90.0}) {
+            SCOPED_TRACE(limit);
+            std::size_t n = 0;
+            for (int r = 0; r < grid.height; ++r) {
+                sampler.set_row(r);
+                std::vector<int> want;
+                for (int c = 0; c < grid.width; ++c)
+                    if (sampler.at(c) > limit) want.push_back(c);
+                std::vector<int> got;
+                sampler.cells_over(0, grid.width, limit, [&](int c) { got.push_back(c); });
+                ASSERT_EQ(got, want) << "row " << r;
+                std::vector<int> part;  // a window of the row gives its part
+                sampler.cells_over(101, 230, limit, [&](int c) { part.push_back(c); });
+                std::vector<int> want_part;
+                for (const int c : want)
+                    if (c >= 101 && c < 230) want_part.push_back(c);
+                ASSERT_EQ(part, want_part) << "row " << r;
+                n += got.size();
+            }
+            if (limit < 29.0) {
+                EXPECT_GT(n, 1000u);
+            }
+        }
+    }
 }
 
 TEST(GroundCover, SteepCellsAreTheTraversableCellsOverTheLimit) {
