@@ -1,12 +1,16 @@
 // Route geometry helpers and GeoJSON / GPX export: read back with OGR, raw text checks, atomicity.
 
 #include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -506,6 +510,225 @@ TEST_F(RouteExport, MetricNameClashIsAnInputError) {
                                                dir_.file("route.geojson")),
                  InputError);
     EXPECT_TRUE(other_files().empty());
+}
+
+// ---- elevation, length by ground, route report metrics ----
+
+// A tilted plane over the map: 120 m at the raster's north-west corner, +0.1 m per metre east,
+// +0.05 m per metre south; unknown (nullopt) east of x0 + hole_from_m.
+std::function<std::optional<double>(XY)> plane_sampler(double hole_from_m = 1e9) {
+    return [hole_from_m](XY p) -> std::optional<double> {
+        const double dx = p.x - 455000.0;
+        if (dx >= hole_from_m) return std::nullopt;
+        return 120.0 + 0.1 * dx + 0.05 * (6234000.0 - p.y);
+    };
+}
+
+TEST_F(RouteExport, GeoJsonCoordinatesCarryTheElevation) {
+    const Route route = three_segments();
+    RouteInfo ri = info();
+    ri.elevation_m = plane_sampler();
+    const std::string path = dir_.file("route3d.geojson");
+    offroad::route::write_geojson(route, frame_, ri, path);
+
+    const DatasetPtr ds = open_vector(path, "GeoJSON");
+    ASSERT_TRUE(ds);
+    OGRLayer* layer = ds->GetLayer(0);
+    EXPECT_TRUE(OGR_GT_HasZ(layer->GetGeomType())) << OGRGeometryTypeToName(layer->GetGeomType());
+    layer->ResetReading();
+    const OGRFeatureUniquePtr first(layer->GetNextFeature());
+    ASSERT_TRUE(first);
+    const OGRGeometry* g = first->GetGeometryRef();
+    ASSERT_NE(g, nullptr);
+    EXPECT_EQ(g->getGeometryType(), wkbLineString25D);
+    const auto* line = g->toLineString();
+    const auto polyline_m = route.polyline_m();
+    ASSERT_EQ(line->getNumPoints(), static_cast<int>(polyline_m.size()));
+    for (int i = 0; i < line->getNumPoints(); ++i) {
+        const XY& p = polyline_m[static_cast<std::size_t>(i)];
+        expect_point(*line, i, p);
+        EXPECT_NEAR(line->getZ(i), *ri.elevation_m(p), 1e-6) << "point " << i;
+    }
+    for (const Segment& seg : route.segments) {
+        const OGRFeatureUniquePtr f(layer->GetNextFeature());
+        ASSERT_TRUE(f);
+        const auto* seg_line = f->GetGeometryRef()->toLineString();
+        ASSERT_TRUE(seg_line->Is3D());
+        ASSERT_EQ(seg_line->getNumPoints(), static_cast<int>(seg.points_m.size()));
+        for (int k = 0; k < seg_line->getNumPoints(); ++k)
+            EXPECT_NEAR(seg_line->getZ(k), *ri.elevation_m(seg.points_m[static_cast<std::size_t>(k)]),
+                        1e-6);
+    }
+    // Raw text: three numbers per position (RFC 7946 section 3.1.1).
+    const auto j = nlohmann::json::parse(read_text(path));
+    for (const auto& f : j.at("features"))
+        for (const auto& position : f.at("geometry").at("coordinates"))
+            EXPECT_EQ(position.size(), 3u) << position.dump();
+    EXPECT_EQ(coordinate_numbers(read_text(path)).size(), 3u * (8u + 3u + 4u + 3u));
+}
+
+TEST_F(RouteExport, UnknownElevationsAreInterpolatedAlongTheRoute) {
+    const Route route = three_segments();
+    RouteInfo ri = info();
+    ri.elevation_m = plane_sampler(55.0);  // known for the first 3 route points only
+    const std::string path = dir_.file("partial.geojson");
+    offroad::route::write_geojson(route, frame_, ri, path);
+    const auto j = nlohmann::json::parse(read_text(path));
+    const auto& coords = j.at("features")[0].at("geometry").at("coordinates");
+    const auto polyline_m = route.polyline_m();
+    ASSERT_EQ(coords.size(), polyline_m.size());
+    // Points 0..2 (x <= 50) are known; 3..7 lie beyond the last known one and keep its value.
+    const double last_known = *ri.elevation_m(polyline_m[2]);
+    for (std::size_t i = 0; i < coords.size(); ++i) {
+        ASSERT_EQ(coords[i].size(), 3u);
+        const double expected = i <= 2 ? *ri.elevation_m(polyline_m[i]) : last_known;
+        EXPECT_NEAR(coords[i][2].get<double>(), expected, 1e-6) << i;
+    }
+
+    // A gap between known points is interpolated linearly in arc length.
+    const auto gap = [](XY p) -> std::optional<double> {
+        const double dx = p.x - 455000.0;
+        if (dx > 55.0 && dx < 130.0) return std::nullopt;  // route points 3, 4, 5 unknown
+        return dx;
+    };
+    ri.elevation_m = gap;
+    offroad::route::write_geojson(route, frame_, ri, path);
+    const auto k = nlohmann::json::parse(read_text(path));
+    const auto& c2 = k.at("features")[0].at("geometry").at("coordinates");
+    std::vector<double> s(polyline_m.size(), 0.0);
+    for (std::size_t i = 1; i < s.size(); ++i)
+        s[i] = s[i - 1] + std::hypot(polyline_m[i].x - polyline_m[i - 1].x,
+                                     polyline_m[i].y - polyline_m[i - 1].y);
+    const double z2 = 50.0;
+    const double z6 = 150.0;
+    for (std::size_t i = 3; i <= 5; ++i)
+        EXPECT_NEAR(c2[i][2].get<double>(), z2 + (z6 - z2) * (s[i] - s[2]) / (s[6] - s[2]), 1e-6)
+            << i;
+    // The segments carry the same values at their joins.
+    const auto& seg1 = k.at("features")[2].at("geometry").at("coordinates");
+    EXPECT_NEAR(seg1[0][2].get<double>(), c2[2][2].get<double>(), 1e-9);
+    EXPECT_NEAR(seg1[2][2].get<double>(), c2[4][2].get<double>(), 1e-9);
+
+    // Unknown everywhere: plain 2-D.
+    ri.elevation_m = [](XY) -> std::optional<double> { return std::nullopt; };
+    offroad::route::write_geojson(route, frame_, ri, path);
+    const auto flat = nlohmann::json::parse(read_text(path));
+    EXPECT_EQ(flat.at("features")[0].at("geometry").at("coordinates")[0].size(), 2u);
+}
+
+TEST_F(RouteExport, GpxPointsHaveEle) {
+    const Route route = three_segments();
+    RouteInfo ri = info();
+    ri.elevation_m = plane_sampler();
+    const std::string path = dir_.file("route3d.gpx");
+    offroad::route::write_gpx(route, frame_, ri, path);
+
+    const std::unique_ptr<CPLXMLNode, XmlDeleter> xml(CPLParseXMLFile(path.c_str()));
+    ASSERT_TRUE(xml);
+    const CPLXMLNode* gpx = CPLGetXMLNode(xml.get(), "=gpx");
+    ASSERT_NE(gpx, nullptr);
+    std::vector<double> trk_ele;
+    std::vector<double> rte_ele;
+    for (const CPLXMLNode* child = gpx->psChild; child != nullptr; child = child->psNext) {
+        if (child->eType != CXT_Element) continue;
+        const std::string name = child->pszValue;
+        for (const CPLXMLNode* a = child->psChild; a != nullptr; a = a->psNext) {
+            if (a->eType != CXT_Element) continue;
+            if (name == "rte" && std::string(a->pszValue) == "rtept") {
+                const char* ele = CPLGetXMLValue(a, "ele", nullptr);
+                ASSERT_NE(ele, nullptr) << "rtept without <ele>";
+                rte_ele.push_back(std::atof(ele));
+            }
+            if (name != "trk" || std::string(a->pszValue) != "trkseg") continue;
+            for (const CPLXMLNode* pt = a->psChild; pt != nullptr; pt = pt->psNext) {
+                if (pt->eType != CXT_Element || std::string(pt->pszValue) != "trkpt") continue;
+                const char* ele = CPLGetXMLValue(pt, "ele", nullptr);
+                ASSERT_NE(ele, nullptr) << "trkpt without <ele>";
+                trk_ele.push_back(std::atof(ele));
+            }
+        }
+    }
+    std::vector<double> expected;
+    for (const Segment& seg : route.segments)
+        for (const XY& p : seg.points_m) expected.push_back(*ri.elevation_m(p));
+    ASSERT_EQ(trk_ele.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(trk_ele[i], expected[i], 1e-3) << i;
+    ASSERT_EQ(rte_ele.size(), 4u);
+    EXPECT_NEAR(rte_ele[0], *ri.elevation_m(route.segments[0].points_m.front()), 1e-3);
+    EXPECT_NEAR(rte_ele[3], *ri.elevation_m(route.segments[2].points_m.back()), 1e-3);
+
+    // OGR reads the track as 2.5-D with the same elevations (GPX open option ELE_AS_25D).
+    const char* const drivers[] = {"GPX", nullptr};
+    const char* const open_options[] = {"ELE_AS_25D=YES", nullptr};
+    const DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers,
+                                          open_options, nullptr));
+    ASSERT_TRUE(ds);
+    OGRLayer* tracks = ds->GetLayerByName("tracks");
+    ASSERT_NE(tracks, nullptr);
+    tracks->ResetReading();
+    const OGRFeatureUniquePtr trk(tracks->GetNextFeature());
+    ASSERT_TRUE(trk);
+    const auto* part = trk->GetGeometryRef()->toMultiLineString()->getGeometryRef(1);
+    ASSERT_TRUE(part->Is3D());
+    EXPECT_NEAR(part->getZ(2), *ri.elevation_m(route.segments[1].points_m[2]), 1e-3);
+
+    // Without a sampler there is no <ele>.
+    offroad::route::write_gpx(route, frame_, info(), path);
+    EXPECT_EQ(read_text(path).find("<ele>"), std::string::npos);
+}
+
+TEST_F(RouteExport, LengthByGroundAndReportMetricsAreProperties) {
+    const Route route = three_segments();
+    RouteInfo ri = info();
+    ri.length_by_ground_m = {{"trail", 812.0}, {"free", 40.5}, {"forest", 12.25}};
+    for (const auto& m : std::vector<std::pair<std::string, double>>{
+             {"eta_s", 321.5}, {"climb_m", 12.0}, {"descent_m", 3.5}, {"max_grade_pct", 14.2},
+             {"max_slope_deg", 9.75}})
+        ri.metrics.push_back(m);
+    const std::string path = dir_.file("ground.geojson");
+    offroad::route::write_geojson(route, frame_, ri, path);
+
+    // Through OGR: a JSON string field holding an object.
+    const DatasetPtr ds = open_vector(path, "GeoJSON");
+    ASSERT_TRUE(ds);
+    OGRLayer* layer = ds->GetLayer(0);
+    layer->ResetReading();
+    const OGRFeatureUniquePtr first(layer->GetNextFeature());
+    ASSERT_TRUE(first);
+    const int index = first->GetFieldIndex("length_by_ground_m");
+    ASSERT_GE(index, 0);
+    EXPECT_EQ(first->GetFieldDefnRef(index)->GetSubType(), OFSTJSON);
+    const auto by_ground = nlohmann::json::parse(first->GetFieldAsString(index));
+    ASSERT_TRUE(by_ground.is_object());
+    EXPECT_EQ(by_ground.size(), 3u);
+    EXPECT_DOUBLE_EQ(by_ground.at("trail").get<double>(), 812.0);
+    EXPECT_DOUBLE_EQ(by_ground.at("free").get<double>(), 40.5);
+    EXPECT_DOUBLE_EQ(by_ground.at("forest").get<double>(), 12.25);
+    EXPECT_DOUBLE_EQ(first->GetFieldAsDouble("eta_s"), 321.5);
+
+    // Raw text: an object in the given order, and the metrics as numbers.
+    const std::string text = read_text(path);
+    const auto props = nlohmann::json::parse(text).at("features")[0].at("properties");
+    ASSERT_TRUE(props.at("length_by_ground_m").is_object());
+    EXPECT_LT(text.find("\"free\""), text.find("\"forest\""));
+    for (const char* key : {"eta_s", "climb_m", "descent_m", "max_grade_pct", "max_slope_deg"})
+        EXPECT_TRUE(props.at(key).is_number()) << key;
+    EXPECT_DOUBLE_EQ(props.at("max_slope_deg").get<double>(), 9.75);
+    // Segments do not repeat it; a route without it omits it.
+    const auto seg_props = nlohmann::json::parse(text).at("features")[1].at("properties");
+    EXPECT_TRUE(!seg_props.contains("length_by_ground_m") || seg_props.at("length_by_ground_m").is_null());
+    offroad::route::write_geojson(route, frame_, info(), path);
+    const auto plain = nlohmann::json::parse(read_text(path)).at("features")[0].at("properties");
+    EXPECT_TRUE(!plain.contains("length_by_ground_m") || plain.at("length_by_ground_m").is_null());
+
+    // A name given twice is refused, naming it.
+    ri.length_by_ground_m.emplace_back("trail", 1.0);
+    try {
+        offroad::route::write_geojson(route, frame_, ri, dir_.file("twice.geojson"));
+        ADD_FAILURE() << "no exception";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("\"trail\" is used twice"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

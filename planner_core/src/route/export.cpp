@@ -10,7 +10,9 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <set>
 #include <system_error>
 
@@ -173,10 +175,15 @@ void close_dataset(DatasetPtr& ds) {
 
 // ---- WGS 84 geometry ----
 
-/// Route points in WGS 84 (x = lon, y = lat): per segment, and the joined polyline.
+/// Route points in WGS 84 (x = lon, y = lat): per segment, and the joined polyline; with their
+/// elevations in metres (all empty: 2-D).
 struct LonLatRoute {
     std::vector<std::vector<XY>> segments_deg;
     std::vector<XY> polyline_deg;
+    std::vector<std::vector<double>> segments_z;
+    std::vector<double> polyline_z;
+
+    bool has_z() const { return !polyline_z.empty(); }
 };
 
 std::vector<XY> to_wgs84(const std::vector<XY>& points_m, const geo::PlanningFrame& frame,
@@ -197,8 +204,62 @@ std::vector<XY> to_wgs84(const std::vector<XY>& points_m, const geo::PlanningFra
     return out;
 }
 
+/// Elevations of the polyline's points by the sampler; unknown ones interpolated linearly in arc
+/// length between the nearest known ones (held beyond the first and last). Empty when no point
+/// has one.
+std::vector<double> polyline_elevations(const std::vector<XY>& polyline_m,
+                                        const std::function<std::optional<double>(XY)>& sampler) {
+    const std::size_t n = polyline_m.size();
+    std::vector<double> z(n, std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> s(n, 0.0);  // arc length
+    std::vector<std::size_t> known;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i > 0) s[i] = s[i - 1] + std::hypot(polyline_m[i].x - polyline_m[i - 1].x,
+                                                polyline_m[i].y - polyline_m[i - 1].y);
+        const std::optional<double> e = sampler(polyline_m[i]);
+        if (e && std::isfinite(*e)) {
+            z[i] = *e;
+            known.push_back(i);
+        }
+    }
+    if (known.empty()) return {};
+    for (std::size_t i = 0; i < known.front(); ++i) z[i] = z[known.front()];
+    for (std::size_t i = known.back() + 1; i < n; ++i) z[i] = z[known.back()];
+    for (std::size_t k = 0; k + 1 < known.size(); ++k) {
+        const std::size_t a = known[k];
+        const std::size_t b = known[k + 1];
+        for (std::size_t i = a + 1; i < b; ++i) {
+            const double span = s[b] - s[a];
+            const double t = span > 0.0 ? (s[i] - s[a]) / span : 0.0;
+            z[i] = z[a] + t * (z[b] - z[a]);
+        }
+    }
+    return z;
+}
+
+/// Splits the polyline's elevations into the segments' points: a segment's first point is the
+/// previous segment's last polyline point when they coincide (as Route::polyline_m joins them).
+std::vector<std::vector<double>> segment_elevations(const Route& route,
+                                                    const std::vector<XY>& polyline_m,
+                                                    const std::vector<double>& polyline_z) {
+    std::vector<std::vector<double>> out;
+    std::size_t next = 0;  // polyline index of the next new point
+    for (const Segment& segment : route.segments) {
+        std::vector<double> z;
+        for (std::size_t k = 0; k < segment.points_m.size(); ++k) {
+            const XY& p = segment.points_m[k];
+            const bool joined = k == 0 && next > 0 && polyline_m[next - 1].x == p.x &&
+                                polyline_m[next - 1].y == p.y;
+            z.push_back(polyline_z[joined ? next - 1 : next++]);
+        }
+        out.push_back(std::move(z));
+    }
+    return out;
+}
+
 /// Checks the route and transforms it; nothing is written before this succeeds.
-LonLatRoute checked_lonlat(const Route& route, const geo::PlanningFrame& frame) {
+LonLatRoute checked_lonlat(const Route& route, const geo::PlanningFrame& frame,
+                           const RouteInfo& info) {
     const std::vector<XY> polyline_m = route.polyline_m();
     if (polyline_m.empty()) fail("route has no points");
     LonLatRoute out;
@@ -208,14 +269,23 @@ LonLatRoute checked_lonlat(const Route& route, const geo::PlanningFrame& frame) 
         out.segments_deg.push_back(to_wgs84(route.segments[i].points_m, frame, what));
     }
     out.polyline_deg = to_wgs84(polyline_m, frame, "route");
+    if (info.elevation_m) {
+        out.polyline_z = polyline_elevations(polyline_m, info.elevation_m);
+        if (out.has_z()) out.segments_z = segment_elevations(route, polyline_m, out.polyline_z);
+    }
     return out;
 }
 
-OGRLineString line_string(const std::vector<XY>& points_deg) {
+/// A 2-D line string, or a 2.5-D one when z (one value per point) is given.
+OGRLineString line_string(const std::vector<XY>& points_deg, const std::vector<double>& z = {}) {
     OGRLineString line;
     line.setNumPoints(static_cast<int>(points_deg.size()), FALSE);
-    for (std::size_t i = 0; i < points_deg.size(); ++i)
-        line.setPoint(static_cast<int>(i), points_deg[i].x, points_deg[i].y);
+    for (std::size_t i = 0; i < points_deg.size(); ++i) {
+        if (z.empty())
+            line.setPoint(static_cast<int>(i), points_deg[i].x, points_deg[i].y);
+        else
+            line.setPoint(static_cast<int>(i), points_deg[i].x, points_deg[i].y, z[i]);
+    }
     return line;
 }
 
@@ -249,9 +319,9 @@ void create_feature(OGRLayer& layer, OGRFeature& feature) {
     if (layer.CreateFeature(&feature) != OGRERR_NONE) fail(gdal_reason("cannot write a feature"));
 }
 
-const char* const kGeoJsonFixedFields[] = {"role",    "kind",   "direction", "index",      "length_m",
-                                           "length_by_kind_m", "start", "goal", "parameters",
-                                           "created", "generator"};
+const char* const kGeoJsonFixedFields[] = {
+    "role",  "kind", "direction",  "index",   "length_m",  "length_by_kind_m", "length_by_ground_m",
+    "start", "goal", "parameters", "created", "generator"};
 
 void check_metric_names(const RouteInfo& info) {
     std::set<std::string> names(std::begin(kGeoJsonFixedFields), std::end(kGeoJsonFixedFields));
@@ -259,6 +329,12 @@ void check_metric_names(const RouteInfo& info) {
         if (name.empty()) fail("a metric has an empty name");
         if (!names.insert(name).second)
             fail("metric name \"" + name + "\" is used twice or clashes with a route property");
+    }
+    std::set<std::string> ground;
+    for (const auto& [name, metres] : info.length_by_ground_m) {
+        if (name.empty()) fail("a length_by_ground_m entry has an empty name");
+        if (!ground.insert(name).second)
+            fail("length_by_ground_m name \"" + name + "\" is used twice");
     }
 }
 
@@ -275,7 +351,8 @@ void write_geojson_file(const Route& route, const LonLatRoute& lonlat, const Rou
     layer_options.SetNameValue("COORDINATE_PRECISION", "9");
     layer_options.SetNameValue("WRITE_NAME", "NO");
     layer_options.SetNameValue("WRITE_BBOX", "NO");
-    OGRLayer* layer = ds->CreateLayer("route", &wgs84, wkbLineString, layer_options.List());
+    const OGRwkbGeometryType type = lonlat.has_z() ? wkbLineString25D : wkbLineString;
+    OGRLayer* layer = ds->CreateLayer("route", &wgs84, type, layer_options.List());
     if (layer == nullptr) fail(gdal_reason("cannot create the layer"));
 
     add_field(*layer, "role", OFTString);
@@ -284,6 +361,7 @@ void write_geojson_file(const Route& route, const LonLatRoute& lonlat, const Rou
     add_field(*layer, "index", OFTInteger);
     add_field(*layer, "length_m", OFTReal);
     add_field(*layer, "length_by_kind_m", OFTString, OFSTJSON);
+    add_field(*layer, "length_by_ground_m", OFTString, OFSTJSON);
     add_field(*layer, "start", OFTString, OFSTJSON);
     add_field(*layer, "goal", OFTString, OFSTJSON);
     add_field(*layer, "parameters", OFTString, OFSTJSON);
@@ -303,6 +381,11 @@ void write_geojson_file(const Route& route, const LonLatRoute& lonlat, const Rou
         feature.SetField("role", "route");
         feature.SetField("length_m", route.length_m());
         feature.SetField("length_by_kind_m", json_text(by_kind).c_str());
+        if (!info.length_by_ground_m.empty()) {
+            nlohmann::ordered_json by_ground = nlohmann::ordered_json::object();
+            for (const auto& [name, length_m] : info.length_by_ground_m) by_ground[name] = length_m;
+            feature.SetField("length_by_ground_m", json_text(by_ground).c_str());
+        }
         feature.SetField("start", json_text(endpoint_json(info.start)).c_str());
         feature.SetField("goal", json_text(endpoint_json(info.goal)).c_str());
         feature.SetField("parameters", json_text(parameters).c_str());
@@ -315,7 +398,7 @@ void write_geojson_file(const Route& route, const LonLatRoute& lonlat, const Rou
         const std::string created = info.created_utc.empty() ? now_utc_iso8601() : info.created_utc;
         feature.SetField("created", created.c_str());
         feature.SetField("generator", info.generator.c_str());
-        const OGRLineString line = line_string(lonlat.polyline_deg);
+        const OGRLineString line = line_string(lonlat.polyline_deg, lonlat.polyline_z);
         feature.SetGeometry(&line);
         create_feature(*layer, feature);
     }
@@ -328,7 +411,8 @@ void write_geojson_file(const Route& route, const LonLatRoute& lonlat, const Rou
         feature.SetField("direction", segment.reverse ? "reverse" : "forward");
         feature.SetField("index", static_cast<int>(i));
         feature.SetField("length_m", segment.length_m());
-        const OGRLineString line = line_string(lonlat.segments_deg[i]);
+        const OGRLineString line = line_string(
+            lonlat.segments_deg[i], lonlat.has_z() ? lonlat.segments_z[i] : std::vector<double>{});
         feature.SetGeometry(&line);
         create_feature(*layer, feature);
     }
@@ -377,28 +461,37 @@ void write_gpx_file(const Route& route, const LonLatRoute& lonlat, const RouteIn
     OGRSpatialReference wgs84 = geo::wgs84_lonlat();  // non-const for GDAL 3.6 CreateLayer
     const std::string desc = gpx_description(route);
     // GPX 1.1 puts every <rte> before any <trk>: write the route first.
-    OGRLayer* routes = ds->CreateLayer("routes", &wgs84, wkbLineString, nullptr);
+    const bool z = lonlat.has_z();
+    OGRLayer* routes =
+        ds->CreateLayer("routes", &wgs84, z ? wkbLineString25D : wkbLineString, nullptr);
     if (routes == nullptr) fail(gdal_reason("cannot create the routes layer"));
     {
         std::vector<XY> rtepts_deg;
-        for (const std::vector<XY>& segment : lonlat.segments_deg) {
+        std::vector<double> rtepts_z;
+        for (std::size_t i = 0; i < lonlat.segments_deg.size(); ++i) {
+            const std::vector<XY>& segment = lonlat.segments_deg[i];
             if (rtepts_deg.empty()) rtepts_deg.push_back(segment.front());
             rtepts_deg.push_back(segment.back());
+            if (!z) continue;
+            if (rtepts_z.empty()) rtepts_z.push_back(lonlat.segments_z[i].front());
+            rtepts_z.push_back(lonlat.segments_z[i].back());
         }
         OGRFeature feature(routes->GetLayerDefn());
         set_if_present(feature, "name", "route");
         set_if_present(feature, "desc", "start, joins between segments, goal; " + desc);
         set_if_present(feature, "src", info.generator);
-        const OGRLineString line = line_string(rtepts_deg);
+        const OGRLineString line = line_string(rtepts_deg, rtepts_z);
         feature.SetGeometry(&line);
         create_feature(*routes, feature);
     }
-    OGRLayer* tracks = ds->CreateLayer("tracks", &wgs84, wkbMultiLineString, nullptr);
+    OGRLayer* tracks =
+        ds->CreateLayer("tracks", &wgs84, z ? wkbMultiLineString25D : wkbMultiLineString, nullptr);
     if (tracks == nullptr) fail(gdal_reason("cannot create the tracks layer"));
     {
         OGRMultiLineString multi;
-        for (const std::vector<XY>& segment : lonlat.segments_deg) {
-            const OGRLineString line = line_string(segment);
+        for (std::size_t i = 0; i < lonlat.segments_deg.size(); ++i) {
+            const OGRLineString line = line_string(
+                lonlat.segments_deg[i], z ? lonlat.segments_z[i] : std::vector<double>{});
             multi.addGeometry(&line);
         }
         OGRFeature feature(tracks->GetLayerDefn());
@@ -422,7 +515,7 @@ void write_geojson(const Route& route, const geo::PlanningFrame& frame, const Ro
                    const std::string& path) {
     write_atomically(path, [&](const fs::path& file) {
         check_metric_names(info);
-        const LonLatRoute lonlat = checked_lonlat(route, frame);
+        const LonLatRoute lonlat = checked_lonlat(route, frame, info);
         write_geojson_file(route, lonlat, info, file);
     });
 }
@@ -430,7 +523,7 @@ void write_geojson(const Route& route, const geo::PlanningFrame& frame, const Ro
 void write_gpx(const Route& route, const geo::PlanningFrame& frame, const RouteInfo& info,
                const std::string& path) {
     write_atomically(path, [&](const fs::path& file) {
-        const LonLatRoute lonlat = checked_lonlat(route, frame);
+        const LonLatRoute lonlat = checked_lonlat(route, frame, info);
         write_gpx_file(route, lonlat, info, file);
     });
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "offroad/common/error.hpp"
@@ -39,7 +40,7 @@ VehicleProfile make_preset(std::string name, const PresetSpeeds& s, double max_s
 
 double VehicleProfile::critical_grade() const {
     if (grade.critical_grade_pct > 0.0) return grade.critical_grade_pct / 100.0;
-    return std::tan(max_slope_deg * M_PI / 180.0);
+    return std::tan(max_slope_deg * std::numbers::pi / 180.0);
 }
 
 double VehicleProfile::grade_factor(double g) const {
@@ -58,16 +59,19 @@ double VehicleProfile::max_speed_kmh() const {
     return best;
 }
 
-std::vector<std::string_view> preset_names() { return {"car4x4", "tracked", "atv"}; }
+std::vector<std::string_view> preset_names() {
+    return {"car4x4", "tracked", "atv"};
+}
 
 VehicleProfile preset(std::string_view name) {
-    //                                open forest scrub grass wetland loose rock built trail road
+    // km/h; reasoning and sources of the numbers in docs/PROFILE.md ("Presets").
+    //                                  open forest scrub grass wetland loose rock built trail road
     if (name == "car4x4") return make_preset("car4x4", {20, 6, 10, 20, 4, 12, 8, 15, 30, 50}, 20.0);
     if (name == "tracked")
-        return make_preset("tracked", {15, 8, 12, 15, 6, 12, 10, 12, 20, 30}, 30.0);
-    if (name == "atv") return make_preset("atv", {25, 8, 12, 25, 5, 15, 10, 15, 35, 45}, 25.0);
-    throw common::InputError("profile " + std::string(name) +
-                             ": unknown preset (car4x4, tracked, atv)");
+        return make_preset("tracked", {20, 8, 12, 20, 8, 15, 10, 12, 25, 40}, 30.0);
+    if (name == "atv") return make_preset("atv", {25, 10, 12, 25, 6, 15, 10, 15, 35, 45}, 25.0);
+    throw common::InputError("profile \"" + std::string(name) +
+                             "\": unknown preset (car4x4, tracked, atv)");
 }
 
 const VehicleProfile& default_profile() {
@@ -76,8 +80,8 @@ const VehicleProfile& default_profile() {
 }
 
 bool operator==(const GradeSpeed& a, const GradeSpeed& b) {
-    return a.critical_grade_pct == b.critical_grade_pct &&
-           a.downhill_weight == b.downhill_weight && a.min_factor == b.min_factor;
+    return a.critical_grade_pct == b.critical_grade_pct && a.downhill_weight == b.downhill_weight &&
+           a.min_factor == b.min_factor;
 }
 bool operator==(const VehicleProfile& a, const VehicleProfile& b) {
     return a.name == b.name && a.speed_kmh == b.speed_kmh && a.max_slope_deg == b.max_slope_deg &&

@@ -2,6 +2,7 @@
 // Route: the planner's result as ordered segments tagged by how they were made, in planning
 // coordinates (metres), plus what is exported with it.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -67,8 +68,18 @@ struct RouteInfo {
     Endpoint goal;
     /// Planner parameters as name -> value text (written as strings, in this order).
     std::vector<std::pair<std::string, std::string>> parameters;
-    /// Extra numeric properties (metrics), written as numbers, in this order.
+    /// Extra numeric properties (metrics), written as numbers, in this order (the route report's
+    /// are terrain::report_metrics: eta_s, climb_m, descent_m, max_grade_pct, max_slope_deg).
     std::vector<std::pair<std::string, double>> metrics;
+    /// Metres per ground class name ("trail", "free", "forest", ...: terrain::RouteReport's
+    /// length_by_ground_m), written as one GeoJSON object property in this order; empty: omitted.
+    std::vector<std::pair<std::string, double>> length_by_ground_m;
+    /// Elevation in metres at a planning point (nullopt or non-finite where unknown). When set
+    /// and known at one route point at least, every exported point gets an elevation (GeoJSON's
+    /// third coordinate, GPX <ele>); points where it is unknown get it interpolated linearly
+    /// along the route between the nearest known points (the nearest known one beyond the
+    /// first/last). Unset, or unknown everywhere: 2-D output.
+    std::function<std::optional<double>(geo::XY planning_m)> elevation_m;
     std::string generator = "offroad-planner";
     /// ISO 8601 UTC creation time; empty = now.
     std::string created_utc;

@@ -18,8 +18,8 @@ namespace offroad::terrain {
 /// downhill at the same |g| whenever downhill_weight < 1.
 struct GradeSpeed {
     double critical_grade_pct = 0.0;  ///< [0 = tan(max_slope_deg) x 100] g_c in percent (> 0)
-    double downhill_weight = 0.5;     ///< [0.5] 0..1: how much a descent slows compared with a climb
-    double min_factor = 0.2;          ///< [0.2] 0.05..1: floor of the factor near g_c
+    double downhill_weight = 0.5;  ///< [0.5] 0..1: how much a descent slows compared with a climb
+    double min_factor = 0.2;       ///< [0.2] 0.05..1: floor of the factor near g_c
 };
 
 /// Speeds in km/h per cell class (0 = impassable; blocked classes are always 0): the ground

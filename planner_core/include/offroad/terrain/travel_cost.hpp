@@ -17,27 +17,34 @@ std::string_view to_string(Objective o);
 
 /// Cost of travel, in seconds for the time objective and in metres for the length objective.
 /// The length objective keeps the old rule: a metre on the network costs 1, a metre off the
-/// network offroad_factor. Cheap to copy; holds a non-owning pointer to the terrain (may be null).
+/// network offroad_factor. Under both objectives a class the profile gives 0 km/h (and every
+/// blocked class) is impassable: infinite cost. Cheap to copy; holds a non-owning pointer to the
+/// terrain (may be null).
 class TravelCost {
-public:
+  public:
     TravelCost(const VehicleProfile& profile, Objective objective, const Terrain* terrain,
                double offroad_factor = 1.5);
 
     Objective objective() const { return objective_; }
-    /// Cost of one metre on a cell of this class on level ground (infinity when impassable).
+    /// Cost of one metre on a cell of this class on level ground (infinity when impassable):
+    /// time: 3.6 / speed_kmh seconds; length: 1 on trail/road, max(1, offroad_factor) off-road.
     double per_m(map::CellClass c) const { return per_m_[static_cast<std::size_t>(c)]; }
     /// Cost of a straight step from a to b (planning metres) over ground of class c, including
-    /// the grade factor from the terrain's elevations at a and b (time objective with terrain).
+    /// the grade factor from the terrain's elevations at a and b (time objective with terrain):
+    /// per_m(c) x |ab| / grade_factor((z_b - z_a) / |ab|), |ab| the horizontal length; no grade
+    /// where a or b has no elevation. 0 for a zero-length step, infinity on an impassable class.
     double step(map::CellClass c, geo::XY a_m, geo::XY b_m) const;
     /// A lower bound of the cost of one metre anywhere (for admissible heuristics).
     double min_per_m() const { return min_per_m_; }
     /// Whether every traversable off-road class costs the same per metre and no grade applies:
-    /// then the shortest off-road path is also the cheapest, and JPS may be used.
+    /// then the shortest off-road path is also the cheapest, and JPS may be used. False when an
+    /// off-road class is impassable for the profile, or under the time objective with terrain
+    /// (unless grade.min_factor is 1, which makes the grade factor 1 everywhere).
     bool uniform_offroad() const { return uniform_offroad_; }
     const Terrain* terrain() const { return terrain_; }
     const VehicleProfile& profile() const { return profile_; }
 
-private:
+  private:
     VehicleProfile profile_;
     Objective objective_;
     const Terrain* terrain_;
