@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cpl_conv.h>
 #include <cpl_minixml.h>
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
@@ -547,7 +548,7 @@ TEST_F(RouteExport, GeoJsonCoordinatesCarryTheElevation) {
     for (int i = 0; i < line->getNumPoints(); ++i) {
         const XY& p = polyline_m[static_cast<std::size_t>(i)];
         expect_point(*line, i, p);
-        EXPECT_NEAR(line->getZ(i), *ri.elevation_m(p), 1e-6) << "point " << i;
+        EXPECT_NEAR(line->getZ(i), *ri.elevation_m(p), 5e-4) << "point " << i;
     }
     for (const Segment& seg : route.segments) {
         const OGRFeatureUniquePtr f(layer->GetNextFeature());
@@ -556,8 +557,8 @@ TEST_F(RouteExport, GeoJsonCoordinatesCarryTheElevation) {
         ASSERT_TRUE(seg_line->Is3D());
         ASSERT_EQ(seg_line->getNumPoints(), static_cast<int>(seg.points_m.size()));
         for (int k = 0; k < seg_line->getNumPoints(); ++k)
-            EXPECT_NEAR(seg_line->getZ(k), *ri.elevation_m(seg.points_m[static_cast<std::size_t>(k)]),
-                        1e-6);
+            EXPECT_NEAR(seg_line->getZ(k),
+                        *ri.elevation_m(seg.points_m[static_cast<std::size_t>(k)]), 5e-4);
     }
     // Raw text: three numbers per position (RFC 7946 section 3.1.1).
     const auto j = nlohmann::json::parse(read_text(path));
@@ -582,7 +583,7 @@ TEST_F(RouteExport, UnknownElevationsAreInterpolatedAlongTheRoute) {
     for (std::size_t i = 0; i < coords.size(); ++i) {
         ASSERT_EQ(coords[i].size(), 3u);
         const double expected = i <= 2 ? *ri.elevation_m(polyline_m[i]) : last_known;
-        EXPECT_NEAR(coords[i][2].get<double>(), expected, 1e-6) << i;
+        EXPECT_NEAR(coords[i][2].get<double>(), expected, 5e-4) << i;
     }
 
     // A gap between known points is interpolated linearly in arc length.
@@ -602,7 +603,7 @@ TEST_F(RouteExport, UnknownElevationsAreInterpolatedAlongTheRoute) {
     const double z2 = 50.0;
     const double z6 = 150.0;
     for (std::size_t i = 3; i <= 5; ++i)
-        EXPECT_NEAR(c2[i][2].get<double>(), z2 + (z6 - z2) * (s[i] - s[2]) / (s[6] - s[2]), 1e-6)
+        EXPECT_NEAR(c2[i][2].get<double>(), z2 + (z6 - z2) * (s[i] - s[2]) / (s[6] - s[2]), 5e-4)
             << i;
     // The segments carry the same values at their joins.
     const auto& seg1 = k.at("features")[2].at("geometry").at("coordinates");
@@ -652,16 +653,17 @@ TEST_F(RouteExport, GpxPointsHaveEle) {
     for (const Segment& seg : route.segments)
         for (const XY& p : seg.points_m) expected.push_back(*ri.elevation_m(p));
     ASSERT_EQ(trk_ele.size(), expected.size());
-    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(trk_ele[i], expected[i], 1e-3) << i;
+    for (std::size_t i = 0; i < expected.size(); ++i)
+        EXPECT_NEAR(trk_ele[i], expected[i], 1e-3) << i;
     ASSERT_EQ(rte_ele.size(), 4u);
     EXPECT_NEAR(rte_ele[0], *ri.elevation_m(route.segments[0].points_m.front()), 1e-3);
     EXPECT_NEAR(rte_ele[3], *ri.elevation_m(route.segments[2].points_m.back()), 1e-3);
 
-    // OGR reads the track as 2.5-D with the same elevations (GPX open option ELE_AS_25D).
-    const char* const drivers[] = {"GPX", nullptr};
-    const char* const open_options[] = {"ELE_AS_25D=YES", nullptr};
-    const DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers,
-                                          open_options, nullptr));
+    // OGR reads the track as 2.5-D with the same elevations (config option GPX_ELE_AS_25D, read
+    // when the layers are made).
+    CPLSetThreadLocalConfigOption("GPX_ELE_AS_25D", "YES");
+    const DatasetPtr ds = open_vector(path, "GPX");
+    CPLSetThreadLocalConfigOption("GPX_ELE_AS_25D", nullptr);
     ASSERT_TRUE(ds);
     OGRLayer* tracks = ds->GetLayerByName("tracks");
     ASSERT_NE(tracks, nullptr);
@@ -681,9 +683,11 @@ TEST_F(RouteExport, LengthByGroundAndReportMetricsAreProperties) {
     const Route route = three_segments();
     RouteInfo ri = info();
     ri.length_by_ground_m = {{"trail", 812.0}, {"free", 40.5}, {"forest", 12.25}};
-    for (const auto& m : std::vector<std::pair<std::string, double>>{
-             {"eta_s", 321.5}, {"climb_m", 12.0}, {"descent_m", 3.5}, {"max_grade_pct", 14.2},
-             {"max_slope_deg", 9.75}})
+    for (const auto& m : std::vector<std::pair<std::string, double>>{{"eta_s", 321.5},
+                                                                     {"climb_m", 12.0},
+                                                                     {"descent_m", 3.5},
+                                                                     {"max_grade_pct", 14.2},
+                                                                     {"max_slope_deg", 9.75}})
         ri.metrics.push_back(m);
     const std::string path = dir_.file("ground.geojson");
     offroad::route::write_geojson(route, frame_, ri, path);
@@ -716,7 +720,8 @@ TEST_F(RouteExport, LengthByGroundAndReportMetricsAreProperties) {
     EXPECT_DOUBLE_EQ(props.at("max_slope_deg").get<double>(), 9.75);
     // Segments do not repeat it; a route without it omits it.
     const auto seg_props = nlohmann::json::parse(text).at("features")[1].at("properties");
-    EXPECT_TRUE(!seg_props.contains("length_by_ground_m") || seg_props.at("length_by_ground_m").is_null());
+    EXPECT_TRUE(!seg_props.contains("length_by_ground_m") ||
+                seg_props.at("length_by_ground_m").is_null());
     offroad::route::write_geojson(route, frame_, info(), path);
     const auto plain = nlohmann::json::parse(read_text(path)).at("features")[0].at("properties");
     EXPECT_TRUE(!plain.contains("length_by_ground_m") || plain.at("length_by_ground_m").is_null());
@@ -727,7 +732,8 @@ TEST_F(RouteExport, LengthByGroundAndReportMetricsAreProperties) {
         offroad::route::write_geojson(route, frame_, ri, dir_.file("twice.geojson"));
         ADD_FAILURE() << "no exception";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("\"trail\" is used twice"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("\"trail\" is used twice"), std::string::npos)
+            << e.what();
     }
 }
 

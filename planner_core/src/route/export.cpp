@@ -46,7 +46,9 @@ struct WriteFailure {
     std::string reason;
 };
 
-[[noreturn]] void fail(const std::string& reason) { throw WriteFailure{reason}; }
+[[noreturn]] void fail(const std::string& reason) {
+    throw WriteFailure{reason};
+}
 
 /// The GDAL error text, or `fallback` when GDAL said nothing.
 std::string gdal_reason(const std::string& fallback) {
@@ -56,13 +58,12 @@ std::string gdal_reason(const std::string& fallback) {
 
 /// A temporary file beside the target; removed on destruction unless committed.
 class TempFile {
-public:
+  public:
     explicit TempFile(const fs::path& target) {
         static std::atomic<unsigned> counter{0};
         const std::string name = target.filename().string();
-        path_ = target.parent_path() /
-                ("." + name + ".tmp-" + std::to_string(::getpid()) + "-" +
-                 std::to_string(counter++) + target.extension().string());
+        path_ = target.parent_path() / ("." + name + ".tmp-" + std::to_string(::getpid()) + "-" +
+                                        std::to_string(counter++) + target.extension().string());
         std::error_code ec;
         fs::remove(path_, ec);  // a stale file of ours (same pid) would make the driver refuse
     }
@@ -89,11 +90,12 @@ public:
         sync_path(dir, /*required=*/false);
     }
 
-private:
+  private:
     static void sync_path(const fs::path& p, bool required) {
         const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
         if (fd < 0) {
-            if (required) fail(std::string("cannot reopen the temporary file: ") + std::strerror(errno));
+            if (required)
+                fail(std::string("cannot reopen the temporary file: ") + std::strerror(errno));
             return;
         }
         const int rc = ::fsync(fd);
@@ -155,7 +157,8 @@ GDALDriver& driver(const char* name) {
 
 bool driver_has_creation_option(GDALDriver& d, const char* option) {
     const char* list = d.GetMetadataItem(GDAL_DMD_CREATIONOPTIONLIST);
-    return list != nullptr && std::strstr(list, ("\"" + std::string(option) + "\"").c_str()) != nullptr;
+    return list != nullptr &&
+           std::strstr(list, ("\"" + std::string(option) + "\"").c_str()) != nullptr;
 }
 
 DatasetPtr create_dataset(GDALDriver& d, const fs::path& file, const CPLStringList& options) {
@@ -204,9 +207,9 @@ std::vector<XY> to_wgs84(const std::vector<XY>& points_m, const geo::PlanningFra
     return out;
 }
 
-/// Elevations of the polyline's points by the sampler; unknown ones interpolated linearly in arc
-/// length between the nearest known ones (held beyond the first and last). Empty when no point
-/// has one.
+/// Elevations of the polyline's points by the sampler, rounded to millimetres; unknown ones
+/// interpolated linearly in arc length between the nearest known ones (held beyond the first and
+/// last). Empty when no point has one.
 std::vector<double> polyline_elevations(const std::vector<XY>& polyline_m,
                                         const std::function<std::optional<double>(XY)>& sampler) {
     const std::size_t n = polyline_m.size();
@@ -214,8 +217,9 @@ std::vector<double> polyline_elevations(const std::vector<XY>& polyline_m,
     std::vector<double> s(n, 0.0);  // arc length
     std::vector<std::size_t> known;
     for (std::size_t i = 0; i < n; ++i) {
-        if (i > 0) s[i] = s[i - 1] + std::hypot(polyline_m[i].x - polyline_m[i - 1].x,
-                                                polyline_m[i].y - polyline_m[i - 1].y);
+        if (i > 0)
+            s[i] = s[i - 1] + std::hypot(polyline_m[i].x - polyline_m[i - 1].x,
+                                         polyline_m[i].y - polyline_m[i - 1].y);
         const std::optional<double> e = sampler(polyline_m[i]);
         if (e && std::isfinite(*e)) {
             z[i] = *e;
@@ -234,6 +238,7 @@ std::vector<double> polyline_elevations(const std::vector<XY>& polyline_m,
             z[i] = z[a] + t * (z[b] - z[a]);
         }
     }
+    for (double& v : z) v = std::round(v * 1000.0) / 1000.0;
     return z;
 }
 
@@ -292,7 +297,9 @@ OGRLineString line_string(const std::vector<XY>& points_deg, const std::vector<d
 // ---- GeoJSON ----
 
 /// Rounds degrees to the 7 decimals the geometry is written with.
-double round_7(double deg) { return std::isfinite(deg) ? std::round(deg * 1e7) / 1e7 : deg; }
+double round_7(double deg) {
+    return std::isfinite(deg) ? std::round(deg * 1e7) / 1e7 : deg;
+}
 
 nlohmann::ordered_json endpoint_json(const Endpoint& e) {
     nlohmann::ordered_json j;
@@ -320,7 +327,7 @@ void create_feature(OGRLayer& layer, OGRFeature& feature) {
 }
 
 const char* const kGeoJsonFixedFields[] = {
-    "role",  "kind", "direction",  "index",   "length_m",  "length_by_kind_m", "length_by_ground_m",
+    "role",  "kind", "direction",  "index",   "length_m", "length_by_kind_m", "length_by_ground_m",
     "start", "goal", "parameters", "created", "generator"};
 
 void check_metric_names(const RouteInfo& info) {
@@ -343,7 +350,8 @@ void write_geojson_file(const Route& route, const LonLatRoute& lonlat, const Rou
     GDALDriver& d = driver("GeoJSON");
     DatasetPtr ds = create_dataset(d, file, CPLStringList());
 
-    OGRSpatialReference wgs84 = geo::wgs84_lonlat();  // lon, lat axis order (GDAL 3.6 wants non-const)
+    OGRSpatialReference wgs84 =
+        geo::wgs84_lonlat();  // lon, lat axis order (GDAL 3.6 wants non-const)
     CPLStringList layer_options;
     layer_options.SetNameValue("RFC7946", "YES");
     // 9 decimals (~1 mm): GDAL 3.6 drops a last digit that follows six zeros as "noise", so
@@ -436,7 +444,8 @@ std::string gpx_description(const Route& route) {
         sep = ", ";
     }
     if (!by_kind.empty()) desc += ")";
-    if (const int c = route.cusps(); c > 0) desc += "; " + std::to_string(c) + (c == 1 ? " stop" : " stops") + " to change direction";
+    if (const int c = route.cusps(); c > 0)
+        desc += "; " + std::to_string(c) + (c == 1 ? " stop" : " stops") + " to change direction";
     return desc;
 }
 
@@ -454,8 +463,9 @@ void write_gpx_file(const Route& route, const LonLatRoute& lonlat, const RouteIn
     if (driver_has_creation_option(d, "CREATOR"))
         options.SetNameValue("CREATOR", info.generator.c_str());
     if (driver_has_creation_option(d, "METADATA_TIME"))
-        options.SetNameValue("METADATA_TIME",
-                             (info.created_utc.empty() ? now_utc_iso8601() : info.created_utc).c_str());
+        options.SetNameValue(
+            "METADATA_TIME",
+            (info.created_utc.empty() ? now_utc_iso8601() : info.created_utc).c_str());
     DatasetPtr ds = create_dataset(d, file, options);
 
     OGRSpatialReference wgs84 = geo::wgs84_lonlat();  // non-const for GDAL 3.6 CreateLayer

@@ -75,7 +75,8 @@ struct RouteInfo {
     /// length_by_ground_m), written as one GeoJSON object property in this order; empty: omitted.
     std::vector<std::pair<std::string, double>> length_by_ground_m;
     /// Elevation in metres at a planning point (nullopt or non-finite where unknown). When set
-    /// and known at one route point at least, every exported point gets an elevation (GeoJSON's
+    /// and known at one route point at least, every exported point gets an elevation, rounded to
+    /// millimetres (GeoJSON's
     /// third coordinate, GPX <ele>); points where it is unknown get it interpolated linearly
     /// along the route between the nearest known points (the nearest known one beyond the
     /// first/last). Unset, or unknown everywhere: 2-D output.
