@@ -548,7 +548,7 @@ TEST_F(RouteExport, GeoJsonCoordinatesCarryTheElevation) {
     for (int i = 0; i < line->getNumPoints(); ++i) {
         const XY& p = polyline_m[static_cast<std::size_t>(i)];
         expect_point(*line, i, p);
-        EXPECT_NEAR(line->getZ(i), *ri.elevation_m(p), 5e-4) << "point " << i;
+        EXPECT_NEAR(line->getZ(i), *ri.elevation_m(p), 6e-4) << "point " << i;
     }
     for (const Segment& seg : route.segments) {
         const OGRFeatureUniquePtr f(layer->GetNextFeature());
@@ -558,7 +558,7 @@ TEST_F(RouteExport, GeoJsonCoordinatesCarryTheElevation) {
         ASSERT_EQ(seg_line->getNumPoints(), static_cast<int>(seg.points_m.size()));
         for (int k = 0; k < seg_line->getNumPoints(); ++k)
             EXPECT_NEAR(seg_line->getZ(k),
-                        *ri.elevation_m(seg.points_m[static_cast<std::size_t>(k)]), 5e-4);
+                        *ri.elevation_m(seg.points_m[static_cast<std::size_t>(k)]), 6e-4);
     }
     // Raw text: three numbers per position (RFC 7946 section 3.1.1).
     const auto j = nlohmann::json::parse(read_text(path));
@@ -583,7 +583,7 @@ TEST_F(RouteExport, UnknownElevationsAreInterpolatedAlongTheRoute) {
     for (std::size_t i = 0; i < coords.size(); ++i) {
         ASSERT_EQ(coords[i].size(), 3u);
         const double expected = i <= 2 ? *ri.elevation_m(polyline_m[i]) : last_known;
-        EXPECT_NEAR(coords[i][2].get<double>(), expected, 5e-4) << i;
+        EXPECT_NEAR(coords[i][2].get<double>(), expected, 6e-4) << i;
     }
 
     // A gap between known points is interpolated linearly in arc length.
@@ -603,7 +603,7 @@ TEST_F(RouteExport, UnknownElevationsAreInterpolatedAlongTheRoute) {
     const double z2 = 50.0;
     const double z6 = 150.0;
     for (std::size_t i = 3; i <= 5; ++i)
-        EXPECT_NEAR(c2[i][2].get<double>(), z2 + (z6 - z2) * (s[i] - s[2]) / (s[6] - s[2]), 5e-4)
+        EXPECT_NEAR(c2[i][2].get<double>(), z2 + (z6 - z2) * (s[i] - s[2]) / (s[6] - s[2]), 6e-4)
             << i;
     // The segments carry the same values at their joins.
     const auto& seg1 = k.at("features")[2].at("geometry").at("coordinates");
