@@ -1,7 +1,9 @@
 #include "info_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -25,9 +27,73 @@ struct InfoOptions {
 struct InfoFigures {
     map::ClassCounts counts;
     std::size_t trail_line_cells = 0;
+    double elevation_min_m = std::numeric_limits<double>::quiet_NaN();  ///< of the warped DEM
+    double elevation_max_m = std::numeric_limits<double>::quiet_NaN();
     double total_s = 0.0;
     double rss_mb = 0.0;
 };
+
+/// Share (0..1) of the grid's cells of class c.
+double share(const LoadedMap& m, const InfoFigures& f, map::CellClass c) {
+    const double n = static_cast<double>(m.builder->map().grid().cell_count());
+    return n > 0.0 ? static_cast<double>(f.counts[static_cast<std::size_t>(c)]) / n : 0.0;
+}
+
+/// The ground classes (open, forest, ...) in class order.
+std::vector<map::GroundClass> ground_classes() {
+    std::vector<map::GroundClass> out;
+    for (int g = 0; g < map::kGroundClassCount; ++g)
+        out.push_back(static_cast<map::GroundClass>(g));
+    return out;
+}
+
+/// The terrain part of the --json report: profile, DEM, land cover, ground shares, steep share.
+void terrain_json(nlohmann::ordered_json& j, const LoadedMap& m, const InfoFigures& f) {
+    j["profile"] = m.profile.name;
+    j["max_slope_deg"] = m.profile.max_slope_deg;
+    if (m.terrain) {
+        const auto& t = *m.terrain;
+        j["dem"] = {{"path", t.source()},
+                    {"pixel_m", t.pixel_m()},
+                    {"width", t.width()},
+                    {"height", t.height()},
+                    {"coverage", t.coverage()},
+                    {"elevation_min_m", f.elevation_min_m},
+                    {"elevation_max_m", f.elevation_max_m}};
+    } else {
+        j["dem"] = nullptr;
+    }
+    j["landcover"] = m.landcover ? nlohmann::ordered_json{{"path", m.landcover->source()}}
+                                 : nlohmann::ordered_json(nullptr);
+    nlohmann::ordered_json ground;
+    for (const auto g : ground_classes())
+        ground[std::string(map::to_string(g))] = share(m, f, map::ground_cell(g));
+    j["ground_share"] = ground;
+    j["steep_share"] = share(m, f, map::CellClass::steep);
+}
+
+/// The text report's terrain lines.
+void print_terrain(const LoadedMap& m, const InfoFigures& f) {
+    std::printf("profile   %s (max slope %g deg)\n", m.profile.name.c_str(),
+                m.profile.max_slope_deg);
+    if (m.terrain) {
+        const auto& t = *m.terrain;
+        std::printf(
+            "dem       %s: warped to %.2f m pixels (%d x %d), covers %.1f %% of the map, "
+            "elevation %.1f .. %.1f m\n",
+            t.source().c_str(), t.pixel_m(), t.width(), t.height(), 100.0 * t.coverage(),
+            f.elevation_min_m, f.elevation_max_m);
+    } else {
+        std::printf("dem       none (no slope limit, no grade)\n");
+    }
+    std::printf("landcover %s\n", m.landcover ? m.landcover->source().c_str() : "none");
+    std::printf("ground   ");
+    for (const auto g : ground_classes())
+        std::printf(" %s %.1f %%", std::string(map::to_string(g)).c_str(),
+                    100.0 * share(m, f, map::ground_cell(g)));
+    std::printf("\nsteep (> %g\u00b0): %.1f %%\n", m.profile.max_slope_deg,
+                100.0 * share(m, f, map::CellClass::steep));
+}
 
 nlohmann::ordered_json layers_json(const LoadedMap& m) {
     nlohmann::ordered_json layers = nlohmann::ordered_json::array();
@@ -82,6 +148,7 @@ nlohmann::ordered_json info_json(const InfoOptions& opt, const LoadedMap& m, con
             feature_counts[static_cast<std::size_t>(i)];
     j["features"] = fc;
     j["layers"] = layers_json(m);
+    terrain_json(j, m, f);
     nlohmann::ordered_json times;
     for (const auto& [stage, s] : m.times.stages()) times[stage] = s;
     times["total"] = f.total_s;
@@ -132,6 +199,7 @@ void print_info(const InfoOptions& opt, const LoadedMap& m, const InfoFigures& f
                     l.file.features_read, l.file.features_inside, l.unclassified);
     }
     print_classes(m, f);
+    print_terrain(m, f);
     std::printf("trail centreline cells: %zu\n", f.trail_line_cells);
     std::printf("times (s)");
     for (const auto& [stage, s] : m.times.stages()) std::printf("  %s %.3f", stage.c_str(), s);
@@ -147,6 +215,19 @@ int run_info(const InfoOptions& opt) {
     common::Stopwatch sw;
     f.counts = builder.map().count_classes();
     f.trail_line_cells = builder.map().trail_lines().count();
+    if (m.terrain) {
+        double lo = std::numeric_limits<double>::infinity();
+        double hi = -lo;
+        for (const float z : m.terrain->elevation_raster())
+            if (std::isfinite(z)) {
+                lo = std::min(lo, static_cast<double>(z));
+                hi = std::max(hi, static_cast<double>(z));
+            }
+        if (lo <= hi) {
+            f.elevation_min_m = lo;
+            f.elevation_max_m = hi;
+        }
+    }
     m.times.add("count", sw.elapsed_s());
     if (!opt.write_grid.empty()) {
         sw.restart();
@@ -175,8 +256,12 @@ void register_info_command(CLI::App& app, int& exit_code) {
                         planner::format_default(planner::default_params().clearance_m) +
                         ", the default vehicle's): the default cell size follows from it");
     sub->add_flag("--json", opt->json, "Print one JSON object instead of text");
-    sub->add_option("--write-grid", opt->write_grid,
-                    "Write the intermediate map as a class-code GeoTIFF (grid CRS, colour table)");
+    sub->add_option(
+        "--write-grid", opt->write_grid,
+        "Write the intermediate map as a class-code GeoTIFF (grid CRS, colour table; the byte "
+        "is the cell class: 0 free, 1 trail, 2 road, 3 obstacle, 4 water, 5 tree, 6 "
+        "restricted, 7 outside, 8..14 forest, scrub, grass, wetland, loose, rock, "
+        "built, 15 steep)");
     sub->callback([opt, &exit_code] { exit_code = run_info(*opt); });
 }
 

@@ -56,6 +56,7 @@ struct PlanOptions {
     bool global_only = false;
     bool smooth = defaults().drivable_params.smooth;
     bool presmooth = defaults().drivable_params.presmooth;
+    std::string objective = std::string(terrain::to_string(defaults().objective));
     std::string out;
     std::string gpx;
     bool json = false;
@@ -133,6 +134,33 @@ planner::Pose to_pose(const geo::PlanningFrame& frame, const route::Endpoint& e,
     return {*p, e.bearing_deg};
 }
 
+/// The route report's figures (PlanResult::report) as JSON members of j.
+void report_json(nlohmann::ordered_json& j, const terrain::RouteReport& report) {
+    j["eta_s"] = report.eta_s;
+    nlohmann::ordered_json by_ground = nlohmann::ordered_json::object();
+    for (const auto& [ground, m] : report.length_by_ground_m) by_ground[ground] = m;
+    j["length_by_ground_m"] = by_ground;
+    j["has_elevation"] = report.has_elevation;
+    j["climb_m"] = report.climb_m;
+    j["descent_m"] = report.descent_m;
+    j["max_grade_pct"] = report.max_grade_pct;
+    j["max_slope_deg"] = report.max_slope_deg;
+}
+
+/// "12 min 30 s", "1 h 05 min", "45 s".
+std::string format_duration(double seconds) {
+    const long s = std::lround(std::max(0.0, seconds));
+    char text[48];
+    const long minutes = (s + 30) / 60;  // hours and minutes, rounded to the minute
+    if (s >= 3600)
+        std::snprintf(text, sizeof text, "%ld h %02ld min", minutes / 60, minutes % 60);
+    else if (s >= 60)
+        std::snprintf(text, sizeof text, "%ld min %ld s", s / 60, s % 60);
+    else
+        std::snprintf(text, sizeof text, "%ld s", s);
+    return text;
+}
+
 nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_build_s) {
     nlohmann::ordered_json j;
     j["ok"] = r.ok();
@@ -163,6 +191,7 @@ nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_buil
                          {"fillets", r.drivable.fillets},
                          {"slice_cells", r.drivable.slice_cells}};
     j["segments"] = r.route.segments.size();
+    report_json(j, r.report);
     return j;
 }
 
@@ -229,6 +258,12 @@ planner::PlannerParams to_params(const PlanOptions& o) {
         params.trail_method = trails::TrailMethod::wavefront;
     else
         throw InputError("--trail-method " + o.trail_method + ": expected graph or wavefront");
+    if (o.objective == "time")
+        params.objective = terrain::Objective::time;
+    else if (o.objective == "length")
+        params.objective = terrain::Objective::length;
+    else
+        throw InputError("--objective " + o.objective + ": expected time or length");
     return params;
 }
 
@@ -255,6 +290,25 @@ std::vector<PairRow> input_rows(const PlanOptions& o) {
     return rows;
 }
 
+/// The text report's ETA, climb and ground lines.
+void print_report(const planner::PlannerParams& params, const terrain::RouteReport& report) {
+    std::printf("ETA %s", format_duration(report.eta_s).c_str());
+    if (report.has_elevation)
+        std::printf(", climb %.0f m, descent %.0f m, max grade %.0f %%, max slope %.1f deg",
+                    report.climb_m, report.descent_m, report.max_grade_pct, report.max_slope_deg);
+    else
+        std::printf(" (no DEM: no climb or grade)");
+    std::printf(" (%s, objective %s)\n", params.profile.name.c_str(),
+                std::string(terrain::to_string(params.objective)).c_str());
+    std::printf("ground   ");
+    bool first = true;
+    for (const auto& [ground, m] : report.length_by_ground_m) {
+        std::printf("%s %s %.1f m", first ? "" : ",", ground.c_str(), m);
+        first = false;
+    }
+    std::printf("\n");
+}
+
 /// The text report of one route found (without --json).
 void print_route(const PlanOptions& o, const LoadedMap& m, const planner::PlannerParams& params,
                  const planner::PlanResult& r, double map_build_s) {
@@ -276,6 +330,7 @@ void print_route(const PlanOptions& o, const LoadedMap& m, const planner::Planne
         r.metrics.max_abs_curvature, limit, r.metrics.csd, r.metrics.mod_m);
     if (r.metrics.cusps > 0) std::printf(", %d stops to change direction", r.metrics.cusps);
     std::printf("%s\n", params.drivable ? "" : " (global route only)");
+    print_report(params, r.report);
     std::printf("times (s)  map_build %.3f", map_build_s);
     for (const auto& [stage, s] : r.times.stages()) std::printf("  %s %.3f", stage.c_str(), s);
     std::printf("\nexpanded  %zu\npeak RSS  %.1f MB\n", r.expanded, common::peak_rss_mb());
@@ -320,12 +375,13 @@ void report_single(const PlanOptions& o, const LoadedMap& m, const planner::Plan
 }
 
 int run_plan(const PlanOptions& o) {
-    const planner::PlannerParams params = to_params(o);
+    planner::PlannerParams params = to_params(o);
     const std::vector<PairRow> rows = input_rows(o);
     const bool batch = !o.pairs.empty();
     MapOptions map_options = o.map;
     map_options.clearance_m = params.clearance_m;
     LoadedMap m = load_map(map_options);
+    params.profile = m.profile;
     for (const auto& w : m.diagnostics.warnings)
         std::cerr << "offroad-plan: warning: " << w << "\n";
     const double map_build_s = m.times.total_s();
@@ -422,6 +478,11 @@ void register_plan_command(CLI::App& app, int& exit_code) {
     sub->add_option("--comfort-detour", opt->comfort_detour,
                     "Length the comfort clearance may add, as a fraction of the shortest route" +
                         dflt(opt->comfort_detour));
+    sub->add_option("--objective", opt->objective,
+                    "What the route minimises: time (travel time by the --profile's speeds and "
+                    "grade function) or length (trail metres + --offroad-cost x off-road metres) "
+                    "(default " +
+                        opt->objective + ")");
     sub->add_option("--out", opt->out, "Write the route as GeoJSON");
     sub->add_option("--gpx", opt->gpx, "Write the route as GPX 1.1");
     sub->add_flag("--json", opt->json, "Print one JSON object");
