@@ -959,6 +959,7 @@ double VectorRouteChecker::max_curvature_of(const OGRGeometry& g, double step_m)
 
 struct GridConnectivity::Impl {
     ByteGrid grid;
+    std::array<bool, 16> passable{};   ///< per class byte: traversable (by the profile)
     std::vector<std::uint8_t> usable;  ///< 1: traversable and clear of every blocked cell
     std::size_t usable_count = 0;
     struct Run {
@@ -973,7 +974,7 @@ struct GridConnectivity::Impl {
         return static_cast<std::size_t>(r) * static_cast<std::size_t>(grid.grid.width) +
                static_cast<std::size_t>(c);
     }
-    void mark_usable(const std::array<bool, 16>& passable, double radius_cells);
+    void mark_usable(double radius_cells);
     void join_runs();
     /// The run holding cell (r, c); nullopt when the cell is not usable.
     std::optional<std::size_t> run_of(int r, int c) const;
@@ -982,8 +983,7 @@ struct GridConnectivity::Impl {
                                                                const char* what) const;
 };
 
-void GridConnectivity::Impl::mark_usable(const std::array<bool, 16>& passable,
-                                         double radius_cells) {
+void GridConnectivity::Impl::mark_usable(double radius_cells) {
     const int w = grid.grid.width;
     const int h = grid.grid.height;
     const auto open = [&](int r, int c) {
@@ -1080,7 +1080,7 @@ std::pair<std::optional<std::size_t>, std::string> GridConnectivity::Impl::end_r
     const int c = static_cast<int>(u);
     if (const auto run = run_of(r, c)) return {run, ""};
     const std::uint8_t code = grid.cells[index(r, c)];
-    if (!drivable_class(code) || usable[index(r, c)] == 0) {
+    if (code >= 16 || !passable[code]) {
         const std::string name = code < 16 ? kClassNames[code] : std::to_string(code);
         return {std::nullopt, std::string(what) + " cell is not usable (class " + name + ")"};
     }
@@ -1097,11 +1097,10 @@ GridConnectivity::GridConnectivity(const std::string& grid_path, double clearanc
     const double cell_m = std::abs(gt[1]);
     if (std::abs(std::abs(gt[5]) - cell_m) > 1e-9 * cell_m)
         fail(grid_path + ": cells are not square");
-    std::array<bool, 16> passable{};
-    for (std::size_t i = 0; i < passable.size(); ++i)
-        passable[i] = drivable_class(static_cast<std::uint8_t>(i)) &&
-                      (profile == nullptr || profile->speed_kmh[i] > 0.0);
-    impl_->mark_usable(passable, (clearance_m + 1e-4) / cell_m);
+    for (std::size_t i = 0; i < impl_->passable.size(); ++i)
+        impl_->passable[i] = drivable_class(static_cast<std::uint8_t>(i)) &&
+                             (profile == nullptr || profile->speed_kmh[i] > 0.0);
+    impl_->mark_usable((clearance_m + 1e-4) / cell_m);
     impl_->join_runs();
     OGRSpatialReference wgs84;
     wgs84.importFromEPSG(4326);
