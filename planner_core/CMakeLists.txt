@@ -15,6 +15,7 @@ add_library(planner_core STATIC
   src/search/distance_transform.cpp
   src/search/astar.cpp
   src/search/jps.cpp
+  src/search/cost_search.cpp
   src/search/movingai.cpp
   src/trails/network.cpp
   src/trails/snap.cpp

@@ -440,6 +440,64 @@ struct SyntheticTrails {
     }
 };
 
+// Slope messages: a pose on ground steeper than the slope limit says so; a goal that only steep
+// ground separates from the start is "unreachable: the only connections climb more than 20°";
+// one walled in by buildings keeps the plain message. Steep cells are painted into the map
+// directly (before any Planner reads it).
+TEST(Planner, SlopeMessagesNameTheSlopeLimit) {
+    const auto paint_ring = [](const offroad::map::MapBuilder& b, int cx, int cy, int r0, int r1) {
+        auto& m = const_cast<offroad::map::IntermediateMap&>(b.map());
+        for (int y = cy - r1; y <= cy + r1; ++y)
+            for (int x = cx - r1; x <= cx + r1; ++x) {
+                const int d = std::max(std::abs(x - cx), std::abs(y - cy));
+                if (d >= r0 && d <= r1)
+                    m.mutable_cells()[m.index(x, y)] =
+                        static_cast<std::uint8_t>(offroad::map::CellClass::steep);
+            }
+    };
+    SyntheticTrails t({});
+    paint_ring(*t.builder, 300, 200, 20, 30);                 // a steep ring round (300, 200)
+    paint_ring(*t.builder, 100, 100, 0, 5);                   // a steep knoll at (100, 100)
+    offroad::planner::Planner planner(*t.builder);
+    const auto& g = t.builder->frame().grid();
+    offroad::planner::PlannerParams p;
+    p.drivable = false;
+    const offroad::planner::Pose open{g.grid_to_planning(100.5, 300.5), std::nullopt};
+    const offroad::planner::Pose knoll{g.grid_to_planning(100.5, 100.5), std::nullopt};
+    const offroad::planner::Pose ringed{g.grid_to_planning(300.5, 200.5), std::nullopt};
+    const auto on_steep = planner.plan(open, knoll, p);
+    EXPECT_EQ(on_steep.status, offroad::planner::PlanStatus::goal_blocked);
+    EXPECT_NE(on_steep.error.find("goal ("), std::string::npos) << on_steep.error;
+    EXPECT_NE(on_steep.error.find(" is on ground steeper than 20\u00b0"), std::string::npos)
+        << on_steep.error;
+    const auto start_steep = planner.plan(knoll, open, p);
+    EXPECT_EQ(start_steep.status, offroad::planner::PlanStatus::start_blocked);
+    EXPECT_NE(start_steep.error.find("start ("), std::string::npos) << start_steep.error;
+    EXPECT_NE(start_steep.error.find("is on ground steeper than 20\u00b0"), std::string::npos);
+    const auto walled = planner.plan(open, ringed, p);
+    EXPECT_EQ(walled.status, offroad::planner::PlanStatus::unreachable);
+    EXPECT_NE(walled.error.find("unreachable: the only connections climb more than 20\u00b0"),
+              std::string::npos)
+        << walled.error;
+    // Close to steep ground (within the clearance): named as such.
+    const offroad::planner::Pose near{g.grid_to_planning(100.5, 106.8), std::nullopt};
+    const auto close = planner.plan(open, near, p);
+    EXPECT_EQ(close.status, offroad::planner::PlanStatus::goal_blocked);
+    EXPECT_NE(close.error.find("from ground steeper than 20\u00b0"), std::string::npos)
+        << close.error;
+
+    // The same ring of buildings: not a slope problem.
+    SyntheticTrails b({}, {{{270, 170}, {330, 170}, {330, 175}, {270, 175}},
+                           {{270, 225}, {330, 225}, {330, 230}, {270, 230}},
+                           {{270, 170}, {275, 170}, {275, 230}, {270, 230}},
+                           {{325, 170}, {330, 170}, {330, 230}, {325, 230}}});
+    offroad::planner::Planner pb(*b.builder);
+    const auto boxed = pb.plan(open, ringed, p);
+    EXPECT_EQ(boxed.status, offroad::planner::PlanStatus::unreachable);
+    EXPECT_EQ(boxed.error.find("climb"), std::string::npos) << boxed.error;
+    EXPECT_NE(boxed.error.find("is unreachable from start"), std::string::npos) << boxed.error;
+}
+
 TEST(Algorithm1, PoseNearOneTrailGivesOneCandidateOnIt) {
     SyntheticTrails t({{{20, 200}, {380, 200}}});
     const auto r = offroad::trails::snap_to_network(*t.network, {150.5, 170.5}, {300.5, 170.5});

@@ -124,7 +124,7 @@ std::vector<XY> leg_polyline(const std::vector<Cell>& path, const XY& from, cons
 
 LegSearcher::LegSearcher(const search::OccupancyGrid& grid, const search::OccupancyGrid* comfort,
                          double cell_size_m, search::SearchWorkspace& workspace,
-                         const PlannerParams& p, SearchBudget budget)
+                         const PlannerParams& p, SearchBudget budget, LegPricing pricing)
     : grid_(grid),
       comfort_(comfort),
       workspace_(workspace),
@@ -132,7 +132,10 @@ LegSearcher::LegSearcher(const search::OccupancyGrid& grid, const search::Occupa
       comfort_detour_(p.comfort_detour),
       shortcut_(p.shortcut_legs),
       tighten_passes_(p.tighten_passes),
-      budget_(budget) {
+      budget_(budget),
+      pricing_(pricing) {
+    if (pricing.field != nullptr && pricing.cost == nullptr)
+        throw std::invalid_argument("LegSearcher: a cost field needs its travel cost");
     if (budget.clock == nullptr)
         throw std::invalid_argument("LegSearcher: the budget has no clock");
     if (!(cell_size_m > 0.0))
@@ -148,15 +151,24 @@ LegSearcher::LegSearcher(const search::OccupancyGrid& grid, const search::Occupa
 }
 
 search::SearchResult LegSearcher::run(const search::OccupancyGrid& g, const Cell& a, const Cell& b,
-                                      const search::SearchLimits& l) {
-    auto r = method_ == SearchMethod::jps ? search::jps(g, a, b, workspace_, l)
-                                          : search::astar(g, a, b, workspace_, l);
+                                      const search::SearchLimits& l, double& cost) {
+    search::SearchResult r;
+    if (uniform()) {
+        r = method_ == SearchMethod::jps ? search::jps(g, a, b, workspace_, l)
+                                         : search::astar(g, a, b, workspace_, l);
+        cost = pricing_.per_cell * r.length_cells;
+    } else {
+        auto cr = search::cost_search(g, *pricing_.field, *pricing_.cost, a, b, workspace_, l);
+        cost = cr.cost;
+        r = std::move(cr);
+    }
     expanded_ += r.expanded;
     return r;
 }
 
 Leg LegSearcher::search(const Cell& a, const Cell& b) {
-    Leg out{run(grid_, a, b, budget_.limits()), false, 0.0, {}};
+    Leg out;
+    out.r = run(grid_, a, b, budget_.limits(), out.cost);
     out.optimum_cells = out.r.length_cells;
     if (out.r.status != SearchStatus::found || !comfort_) return out;
     const auto ea = escape_path(grid_, *comfort_, a, escape_radius_);
@@ -164,9 +176,19 @@ Leg LegSearcher::search(const Cell& a, const Cell& b) {
     if (ea.empty() || eb.empty()) return out;
     const double ends = path_cells(ea) + path_cells(eb);
     auto l = budget_.limits();
-    l.max_cost_cells = (1.0 + comfort_detour_) * out.r.length_cells - ends + 1e-9;
+    double ends_cost = 0.0;
+    if (uniform()) {
+        l.max_cost_cells = (1.0 + comfort_detour_) * out.r.length_cells - ends + 1e-9;
+    } else {  // the bound is on the cost; eb is driven from the comfort grid to b
+        const std::vector<Cell> back(eb.rbegin(), eb.rend());
+        const auto& m = pricing_.field->map();
+        ends_cost = search::path_cost(m, *pricing_.cost, ea) +
+                    search::path_cost(m, *pricing_.cost, back);
+        l.max_cost_cells = (1.0 + comfort_detour_) * out.cost - ends_cost + 1e-9;
+    }
     if (l.max_cost_cells < 0.0) return out;
-    auto rc = run(*comfort_, ea.back(), eb.back(), l);
+    double comfort_cost = 0.0;
+    auto rc = run(*comfort_, ea.back(), eb.back(), l, comfort_cost);
     if (rc.status != SearchStatus::found) return out;
     std::vector<Cell> path = ea;
     path.insert(path.end(), rc.path.begin() + 1, rc.path.end());
@@ -174,16 +196,29 @@ Leg LegSearcher::search(const Cell& a, const Cell& b) {
     out.plain_path = std::move(out.r.path);
     out.r.path = std::move(path);
     out.r.length_cells = rc.length_cells + ends;
+    out.cost = uniform() ? pricing_.per_cell * out.r.length_cells : comfort_cost + ends_cost;
     out.comfort = true;
     return out;
+}
+
+double LegSearcher::polyline_cost(const std::vector<XY>& pts) const {
+    double sum = 0.0;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+        sum += search::segment_cost(pricing_.field->map(), *pricing_.cost, pts[i - 1], pts[i]);
+    return sum;
 }
 
 std::vector<XY> LegSearcher::pull(const std::vector<Cell>& path, const search::OccupancyGrid& g,
                                   const XY& from, const XY& to) const {
     auto pts = leg_polyline(path, from, to);
     if (!shortcut_) return pts;
-    auto out = shortcut_path(pts, g);
-    if (tighten_passes_ > 0) out = tighten_path(std::move(out), g, tighten_passes_);
+    SegmentCost cost;
+    if (!uniform())
+        cost = [this](const XY& a, const XY& b) {
+            return search::segment_cost(pricing_.field->map(), *pricing_.cost, a, b);
+        };
+    auto out = shortcut_path(pts, g, cost);
+    if (tighten_passes_ > 0) out = tighten_path(std::move(out), g, cost, tighten_passes_);
     return out;
 }
 
@@ -191,6 +226,9 @@ std::vector<XY> LegSearcher::polyline(const Leg& l, const XY& from, const XY& to
     if (!l.comfort) return pull(l.r.path, grid_, from, to);
     auto comfy = pull(l.r.path, *comfort_, from, to);
     auto plain = pull(l.plain_path, grid_, from, to);
+    if (!uniform())
+        return polyline_cost(comfy) <= (1.0 + comfort_detour_) * polyline_cost(plain) ? comfy
+                                                                                        : plain;
     return route::polyline_length(comfy) <= (1.0 + comfort_detour_) * route::polyline_length(plain)
                ? comfy
                : plain;

@@ -4,6 +4,7 @@
 #include "offroad/common/error.hpp"
 #include "offroad/planner/leg_search.hpp"
 #include "offroad/planner/stages.hpp"
+#include "offroad/search/cost_search.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,11 @@
 #include <utility>
 
 namespace offroad::planner {
+
+namespace {
+/// Side of cost_search's heuristic blocks, cells (cost_search.hpp; measured in bench/README.md).
+constexpr int kFieldBlockCells = 16;
+}  // namespace
 
 using geo::XY;
 using search::Cell;
@@ -53,6 +59,8 @@ struct Planner::Cache {
     std::unique_ptr<trails::TrailNetwork> network;
     int downsample = 0;
     std::unique_ptr<trails::WavefrontRouter> wavefront;
+    /// Block summary of `grid` for cost_search (built when a query's cost is not uniform).
+    std::unique_ptr<search::CostField> field;
     search::SearchWorkspace workspace;
 };
 
@@ -83,6 +91,7 @@ void Planner::prepare_cache(Cache& c, const PlannerParams& p, common::StageTimes
         c.clearance_m = p.clearance_m;
         c.network.reset();
         c.wavefront.reset();
+        c.field.reset();
         took(TimeKey::clearance_grid);
         c.comfort.reset();
     }
@@ -124,6 +133,7 @@ std::size_t Planner::memory_bytes() const {
         if (c->comfort) b += c->comfort->memory_bytes();
         if (c->network) b += c->network->memory_bytes();
         if (c->wavefront) b += c->wavefront->memory_bytes();
+        if (c->field) b += c->field->memory_bytes();
     }
     return b;
 }
@@ -139,8 +149,21 @@ std::string where(const geo::PlanningFrame& frame, const XY& p_m) {
     return buf;
 }
 
-std::string what_blocks(map::CellClass c) {
+/// "20°": the builder's slope limit in messages.
+std::string degrees(double deg) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g\u00b0", deg);
+    return buf;
+}
+
+std::string steeper_than(double max_slope_deg) {
+    return "ground steeper than " + degrees(max_slope_deg);
+}
+
+std::string what_blocks(map::CellClass c, double max_slope_deg) {
     switch (c) {
+        case map::CellClass::steep:
+            return steeper_than(max_slope_deg);
         case map::CellClass::obstacle:
             return "a building or other obstacle";
         case map::CellClass::water:
@@ -158,11 +181,12 @@ std::string what_blocks(map::CellClass c) {
 
 /// Why a pose's cell is not usable, or "" if it is. pose: the pose in grid coordinates.
 std::string diagnose(const map::IntermediateMap& m, const search::OccupancyGrid& grid,
-                     const XY& pose, double clearance_m) {
+                     const XY& pose, double clearance_m, double max_slope_deg) {
     const Cell cell{static_cast<int>(std::floor(pose.x)), static_cast<int>(std::floor(pose.y))};
     if (!m.contains(cell.x, cell.y)) return "is outside the map";
     const map::CellClass cls = m.at(cell.x, cell.y);
-    if (!map::is_traversable(cls)) return "is inside " + what_blocks(cls);
+    if (cls == map::CellClass::steep) return "is on " + steeper_than(max_slope_deg);
+    if (!map::is_traversable(cls)) return "is inside " + what_blocks(cls, max_slope_deg);
     if (grid.free(cell.x, cell.y)) return "";
     // Traversable but too close to something: the nearest blocked cell, measured from the pose to
     // the nearest point of that cell (what the map knows of the obstacle's edge).
@@ -175,10 +199,10 @@ std::string diagnose(const map::IntermediateMap& m, const search::OccupancyGrid&
             buf, sizeof buf,
             "is %.1f m from %s, but its %.3g m cell is not: at this cell size the clearance of "
             "%.1f m cannot be proven there (a finer --cell-size may)",
-            best, what_blocks(best_cls).c_str(), m.cell_size_m(), clearance_m);
+            best, what_blocks(best_cls, max_slope_deg).c_str(), m.cell_size_m(), clearance_m);
     else
         std::snprintf(buf, sizeof buf, "is %.1f m from %s, closer than the %.1f m clearance", best,
-                      what_blocks(best_cls).c_str(), clearance_m);
+                      what_blocks(best_cls, max_slope_deg).c_str(), clearance_m);
     return buf;
 }
 
@@ -198,6 +222,17 @@ struct TryGrids {
     search::CellDistance rule;
 };
 
+/// How one query prices its off-road legs and its network steps.
+struct QueryCost {
+    terrain::TravelCost cost;  ///< the query's (profile, objective, the map's terrain)
+    LegPricing pricing;        ///< legs: uniform (JPS/A*) or cost_search on the cache's field
+    /// Lower bound of an off-road leg's cost per cell of octile distance (the direct route's
+    /// bound): the uniform per-cell cost, else cell x the least off-road per-metre cost.
+    double lb_per_cell = 1.0;
+    double max_slope_deg = 20.0;  ///< the builder's slope limit (messages)
+    bool has_steep = false;       ///< the map has steep cells
+};
+
 /// One try of a query on one cache's grids: its inputs, its clock (every search and the drivable
 /// stage get what is left of its time limit), the leg searcher, the candidate routes found so far
 /// and the result being filled.
@@ -205,9 +240,10 @@ struct Try {
     Try(const map::MapBuilder& builder, const TryGrids& grids, search::SearchWorkspace& workspace,
         const PlannerParams& params, const Pose& start, const Pose& goal, double time_limit_s,
         const std::atomic<bool>* cancel, const Planner::ProgressFn& progress, bool retry,
-        PlanResult& res)
+        const QueryCost& qc, PlanResult& res)
         : builder(builder),
           grids(grids),
+          q(qc),
           p(params),
           start(start),
           goal(goal),
@@ -217,8 +253,7 @@ struct Try {
           res(res),
           deadline_s(time_limit_s),
           legs(grids.grid, grids.comfort, builder.frame().grid().cell_size_m, workspace, params,
-               SearchBudget{&clock, time_limit_s, cancel}),
-          factor(std::max(1.0, params.offroad_cost_factor)),
+               SearchBudget{&clock, time_limit_s, cancel}, qc.pricing),
           sg(builder.frame().grid().planning_to_grid(start.position_m.x, start.position_m.y)),
           gg(builder.frame().grid().planning_to_grid(goal.position_m.x, goal.position_m.y)),
           sc(cell_of(sg)),
@@ -226,6 +261,7 @@ struct Try {
 
     const map::MapBuilder& builder;
     const TryGrids grids;
+    const QueryCost& q;
     const PlannerParams& p;
     const Pose& start;
     const Pose& goal;
@@ -236,7 +272,6 @@ struct Try {
     common::Stopwatch clock;  ///< started with the try (after a second try's own preparation)
     const double deadline_s;  ///< the try's time limit, seconds on clock
     LegSearcher legs;
-    const double factor;  ///< cost of an off-road cell relative to a trail cell
     const XY sg;          ///< start, grid coordinates
     const XY gg;          ///< goal, grid coordinates
     const Cell sc;
@@ -288,10 +323,11 @@ struct Try {
 std::optional<PlanResult> blocked_end(Try& t) {
     const auto& m = t.builder.map();
     const auto& frame = t.builder.frame();
-    if (auto why = diagnose(m, t.grids.grid, t.sg, t.p.clearance_m); !why.empty())
+    const double slope = t.q.max_slope_deg;
+    if (auto why = diagnose(m, t.grids.grid, t.sg, t.p.clearance_m, slope); !why.empty())
         return t.fail(PlanStatus::start_blocked,
                       "start " + where(frame, t.start.position_m) + " " + why);
-    if (auto why = diagnose(m, t.grids.grid, t.gg, t.p.clearance_m); !why.empty())
+    if (auto why = diagnose(m, t.grids.grid, t.gg, t.p.clearance_m, slope); !why.empty())
         return t.fail(PlanStatus::goal_blocked,
                       "goal " + where(frame, t.goal.position_m) + " " + why);
     return std::nullopt;
@@ -309,15 +345,38 @@ std::vector<Leg> candidate_legs(Try& t, const trails::SnapResult& snap, bool at_
         t.note_failure(r.r.status);
         if (!r.found()) continue;
         (at_start ? q.start_nodes : q.goal_nodes).push_back(snap.nodes[i]);
-        (at_start ? q.start_cost_cells : q.goal_cost_cells).push_back(t.factor * r.r.length_cells);
+        (at_start ? q.start_cost_cells : q.goal_cost_cells).push_back(r.cost);
         legs.push_back(std::move(r));
     }
     return legs;
 }
 
+/// The time objective's cost of a network step: its length at the speed of its kind (the class of
+/// the cell under its midpoint: road, else trail), with the grade along it when there is a
+/// terrain. The length objective keeps plain length (no step cost).
+trails::NetworkStepCost network_step_cost(const Try& t) {
+    if (t.q.cost.objective() != terrain::Objective::time) return {};
+    const auto& network = *t.grids.network;
+    const auto& m = t.builder.map();
+    const double cell_m = m.cell_size_m();
+    const terrain::TravelCost* cost = &t.q.cost;
+    return [&network, &m, cell_m, cost](std::uint32_t a, std::uint32_t b, double length_cells) {
+        const XY& pa = network.node(a);
+        const XY& pb = network.node(b);
+        const int cx = static_cast<int>(std::floor(0.5 * (pa.x + pb.x)));
+        const int cy = static_cast<int>(std::floor(0.5 * (pa.y + pb.y)));
+        const bool road = m.contains(cx, cy) && m.at(cx, cy) == map::CellClass::road;
+        const auto kind = road ? map::CellClass::road : map::CellClass::trail;
+        if (cost->terrain() == nullptr) return length_cells * cell_m * cost->per_m(kind);
+        const auto& g = m.grid();
+        return cost->step(kind, g.grid_to_planning(pa.x, pa.y), g.grid_to_planning(pb.x, pb.y));
+    };
+}
+
 /// Route via trails: snaps both poses to the network (Algorithm 1), searches the off-road legs
-/// to the candidates, routes on the network between the legs found (by trail length + factor x
-/// leg lengths) and makes the route found the best candidate. false when cancelled after the legs.
+/// to the candidates, routes on the network between the legs found (by the objective: trail
+/// length + factor x leg lengths, or travel time) and makes the route found the best candidate.
+/// false when cancelled after the legs.
 bool route_via_trails(Try& t) {
     const auto& network = *t.grids.network;
     t.stage(PlanStage::snap);
@@ -330,6 +389,9 @@ bool route_via_trails(Try& t) {
     sw.restart();
     t.stage(PlanStage::legs);
     trails::TrailQuery q;
+    q.step_cost = network_step_cost(t);
+    if (t.q.cost.objective() == terrain::Objective::time)
+        q.wavefront_per_cell = t.builder.map().cell_size_m() * t.q.cost.per_m(map::CellClass::trail);
     const std::vector<Leg> start_legs = candidate_legs(t, ss, true, q);
     const std::vector<Leg> goal_legs = candidate_legs(t, gs, false, q);
     t.res.times.add(time_key(TimeKey::legs), sw.elapsed_s());
@@ -357,7 +419,7 @@ bool route_via_trails(Try& t) {
 }
 
 /// The direct route: one off-road leg from the start to the goal, kept in t.direct (the
-/// fallback of a trail route's drivable stage). Returns its cost (factor x cells), or infinity.
+/// fallback of a trail route's drivable stage). Returns its cost (the leg's), or infinity.
 double plan_direct(Try& t) {
     t.stage(PlanStage::direct);
     common::Stopwatch sw;
@@ -369,15 +431,15 @@ double plan_direct(Try& t) {
         t.direct = {{route::SegmentKind::offroad, t.legs.polyline(r, t.sg, t.gg)}};
     }
     t.res.times.add(time_key(TimeKey::direct), sw.elapsed_s());
-    return r.found() ? t.factor * r.r.length_cells : std::numeric_limits<double>::infinity();
+    return r.found() ? r.cost : std::numeric_limits<double>::infinity();
 }
 
-/// Purely off-road, or as a comparison when its lower bound (factor x the octile distance) is
-/// below the trail route's cost: the direct route, taken when it is cheaper.
+/// Purely off-road, or as a comparison when its lower bound (lb_per_cell x the octile distance)
+/// is below the trail route's cost: the direct route, taken when it is cheaper.
 void consider_direct(Try& t) {
     const bool try_direct =
         !t.p.use_trails || t.best.empty() ||
-        (t.p.compare_direct && t.factor * search::octile_distance(t.sc, t.gc) < t.best_len);
+        (t.p.compare_direct && t.q.lb_per_cell * search::octile_distance(t.sc, t.gc) < t.best_len);
     if (!try_direct) return;
     const double direct_len = plan_direct(t);
     if (direct_len < t.best_len) {
@@ -385,6 +447,53 @@ void consider_direct(Try& t) {
         t.best_len = direct_len;
         t.res.used_trails = false;
     }
+}
+
+/// Whether a cell is passable when steep ground is not blocked: free in the grid, steep, or a
+/// traversable cell with a steep cell within the clearance (+ 1 cell) — blocked, maybe, only by
+/// the steep ground's clearance.
+bool passable_without_steep(const Try& t, int x, int y, int reach) {
+    if (t.grids.grid.free(x, y)) return true;
+    const auto& m = t.builder.map();
+    if (!m.contains(x, y)) return false;
+    const auto cls = m.at(x, y);
+    if (cls == map::CellClass::steep) return true;
+    if (!map::is_traversable(cls)) return false;
+    for (int yy = std::max(0, y - reach); yy <= std::min(m.height() - 1, y + reach); ++yy)
+        for (int xx = std::max(0, x - reach); xx <= std::min(m.width() - 1, x + reach); ++xx)
+            if (m.at(xx, yy) == map::CellClass::steep) return true;
+    return false;
+}
+
+/// Whether the start's and the goal's cells would be connected (8-connected flood fill) if steep
+/// ground were free: then only slope separates them. Gives up (false) after 40 M cells.
+bool connected_without_steep(const Try& t) {
+    const auto& m = t.builder.map();
+    const int reach = static_cast<int>(std::ceil(t.p.clearance_m / m.cell_size_m())) + 1;
+    std::vector<std::uint64_t> seen((m.grid().cell_count() + 63) / 64, 0);
+    const auto visit = [&seen, &m](int x, int y) {
+        const std::size_t i = m.index(x, y);
+        const bool was = ((seen[i >> 6] >> (i & 63)) & 1U) != 0;
+        seen[i >> 6] |= std::uint64_t{1} << (i & 63);
+        return !was;
+    };
+    std::vector<Cell> stack{t.sc};
+    visit(t.sc.x, t.sc.y);
+    std::size_t count = 0;
+    while (!stack.empty() && ++count < 40'000'000) {
+        const Cell c = stack.back();
+        stack.pop_back();
+        if (c == t.gc) return true;
+        for (int dy = -1; dy <= 1; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int x = c.x + dx;
+                const int y = c.y + dy;
+                if (!m.contains(x, y) || !passable_without_steep(t, x, y, reach)) continue;
+                if (visit(x, y)) stack.push_back({x, y});
+            }
+        }
+    }
+    return false;
 }
 
 /// The try's failure when no candidate route was found: cancelled, time limit or unreachable.
@@ -397,6 +506,12 @@ PlanResult no_route(Try& t) {
     }
     const auto& frame = t.builder.frame();
     std::snprintf(buf, sizeof buf, " with %.2f m clearance", t.p.clearance_m);
+    if (t.q.has_steep && connected_without_steep(t))
+        return t.fail(PlanStatus::unreachable,
+                      "goal " + where(frame, t.goal.position_m) +
+                          " is unreachable: the only connections climb more than " +
+                          degrees(t.q.max_slope_deg) + " (from start " +
+                          where(frame, t.start.position_m) + ")");
     std::string why = "goal " + where(frame, t.goal.position_m) + " is unreachable from start " +
                       where(frame, t.start.position_m) + buf;
     // A passage the vehicle may fit through on the ground but this grid cannot prove free
@@ -417,6 +532,7 @@ DrivableParams drivable_params(const Try& t) {
     dp.clearance_m = t.p.clearance_m;  // the clearance grid's, so every check agrees
     dp.comfort_grid = t.grids.comfort;
     dp.local_rule = t.grids.rule;
+    dp.travel_cost = &t.q.cost;
     if (t.grids.comfort && dp.hybrid.proximity_m <= 0.0)
         dp.hybrid.proximity_m = t.p.comfort_clearance_m;
     return dp;
@@ -493,7 +609,50 @@ PlanResult finish(Try& t) {
     t.res.status = PlanStatus::ok;
     t.close();
     t.res.metrics = route::measure(t.res.route, t.builder.map());
+    t.res.report = terrain::report_route(t.res.route, t.builder.map(), t.builder.terrain(),
+                                         t.p.profile);
     return t.res;
+}
+
+/// Whether off-road cost is uniform on this map: the cost says so, or (no grade) every ground
+/// class the map has costs what open ground costs.
+bool uniform_on_map(const terrain::TravelCost& cost, const map::ClassCounts& counts) {
+    if (cost.uniform_offroad()) return true;
+    if (cost.objective() == terrain::Objective::time && cost.terrain() != nullptr) return false;
+    const double open = cost.per_m(map::CellClass::free);
+    for (int i = 0; i < map::kCellClassCount; ++i) {
+        const auto c = static_cast<map::CellClass>(i);
+        if (c == map::CellClass::free || !map::ground_of(c)) continue;
+        if (counts[static_cast<std::size_t>(i)] > 0 && cost.per_m(c) != open) return false;
+    }
+    return true;
+}
+
+/// The query's cost: TravelCost of the profile, objective and terrain; uniform legs cost
+/// per_cell (length: the offroad factor; time: cell x per_m(free)); otherwise the field is
+/// needed (the caller sets pricing.field).
+QueryCost make_query_cost(const PlannerParams& p, const map::MapBuilder& builder,
+                          const map::ClassCounts& counts) {
+    QueryCost qc{terrain::TravelCost(p.profile, p.objective, builder.terrain(),
+                                     p.offroad_cost_factor),
+                 {}, 1.0, builder.max_slope_deg(),
+                 counts[static_cast<std::size_t>(map::CellClass::steep)] > 0};
+    const double cell_m = builder.map().cell_size_m();
+    if (p.objective == terrain::Objective::length)
+        qc.pricing.per_cell = std::max(1.0, p.offroad_cost_factor);
+    else
+        qc.pricing.per_cell = cell_m * qc.cost.per_m(map::CellClass::free);
+    qc.lb_per_cell = qc.pricing.per_cell;
+    if (!uniform_on_map(qc.cost, counts)) {
+        double least = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < map::kCellClassCount; ++i) {
+            const auto c = static_cast<map::CellClass>(i);
+            if (map::is_traversable(c)) least = std::min(least, qc.cost.per_m(search::leg_class(c)));
+        }
+        qc.lb_per_cell = cell_m * least;
+        qc.pricing.cost = &qc.cost;  // re-pointed by the caller once qc is in place
+    }
+    return qc;
 }
 
 }  // namespace
@@ -586,8 +745,23 @@ PlanResult Planner::plan_with(Cache& c, const Pose& start, const Pose& goal, con
             return res;
         }
     }
+    if (classes_revision_ != builder_.revision()) {
+        classes_ = builder_.map().count_classes();
+        classes_revision_ = builder_.revision();
+    }
+    QueryCost qc = make_query_cost(p, builder_, classes_);
+    if (qc.pricing.cost != nullptr) {  // not uniform: cost_search on the cache's field
+        qc.pricing.cost = &qc.cost;
+        if (!c.field) {
+            common::Stopwatch sw;
+            c.field = std::make_unique<search::CostField>(*c.grid, builder_.map(), kFieldBlockCells);
+            res.times.add(time_key(TimeKey::cost_field, c.ground), sw.elapsed_s());
+        }
+        qc.pricing.field = c.field.get();
+    }
     const TryGrids grids{*c.grid, c.comfort.get(), c.network.get(), c.wavefront.get(), c.rule};
-    Try t(builder_, grids, c.workspace, p, start, goal, time_limit_s, cancel, progress, retry, res);
+    Try t(builder_, grids, c.workspace, p, start, goal, time_limit_s, cancel, progress, retry, qc,
+          res);
     if (t.cancelled()) return t.fail_cancelled();
     if (auto blocked = blocked_end(t)) return *blocked;
     if (p.use_trails && c.network && c.network->usable_count() > 0 && !route_via_trails(t))

@@ -7,22 +7,51 @@
 
 namespace offroad::planner {
 
+namespace {
+
+/// Relative slack of the cost comparisons (sampling rounding of equal stretches).
+constexpr double kCostSlack = 1e-9;
+
+bool not_costlier(double replacement, double replaced) {
+    return replacement <= replaced * (1.0 + kCostSlack);
+}
+
+}  // namespace
+
 bool line_of_sight(const search::OccupancyGrid& grid, const geo::XY& a, const geo::XY& b) {
     return collision::segment_free_cells(grid, a, b);
 }
 
 std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points,
                                    const search::OccupancyGrid& grid, std::size_t max_lookahead) {
+    return shortcut_path(points, grid, SegmentCost{}, max_lookahead);
+}
+
+std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points,
+                                   const search::OccupancyGrid& grid, const SegmentCost& cost,
+                                   std::size_t max_lookahead) {
     if (points.size() <= 2) return points;
+    // With a cost: prefix sums of the input's segment costs, so a stretch's cost is a difference.
+    std::vector<double> prefix;
+    if (cost) {
+        prefix.assign(points.size(), 0.0);
+        for (std::size_t k = 1; k < points.size(); ++k)
+            prefix[k] = prefix[k - 1] + cost(points[k - 1], points[k]);
+    }
     std::vector<geo::XY> out{points.front()};
     std::size_t i = 0;
     while (i + 1 < points.size()) {
         // The next point is always reachable (the input path is collision-free); probe further
-        // points and keep the farthest one in sight.
+        // points and keep the farthest one in sight (and, with a cost, not costlier).
+        // Probed from the farthest down: the first that passes is the farthest that does.
         std::size_t best = i + 1;
         const std::size_t limit = std::min(points.size() - 1, i + max_lookahead);
-        for (std::size_t j = i + 2; j <= limit; ++j)
-            if (line_of_sight(grid, points[i], points[j])) best = j;
+        for (std::size_t j = limit; j >= i + 2; --j) {
+            if (!line_of_sight(grid, points[i], points[j])) continue;
+            if (cost && !not_costlier(cost(points[i], points[j]), prefix[j] - prefix[i])) continue;
+            best = j;
+            break;
+        }
         out.push_back(points[best]);
         i = best;
     }
@@ -31,8 +60,17 @@ std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points,
 
 std::vector<geo::XY> tighten_path(std::vector<geo::XY> pts, const search::OccupancyGrid& grid,
                                   int passes, double min_cut_cells) {
+    return tighten_path(std::move(pts), grid, SegmentCost{}, passes, min_cut_cells);
+}
+
+std::vector<geo::XY> tighten_path(std::vector<geo::XY> pts, const search::OccupancyGrid& grid,
+                                  const SegmentCost& cost, int passes, double min_cut_cells) {
     const auto lerp = [](const geo::XY& a, const geo::XY& b, double t) {
         return geo::XY{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    };
+    // Whether replacing a-b-c by a-c is not costlier (always, without a cost).
+    const auto cheaper = [&cost](const geo::XY& a, const geo::XY& b, const geo::XY& c) {
+        return !cost || not_costlier(cost(a, c), cost(a, b) + cost(b, c));
     };
     for (int pass = 0; pass < passes && pts.size() > 2; ++pass) {
         bool changed = false;
@@ -41,7 +79,7 @@ std::vector<geo::XY> tighten_path(std::vector<geo::XY> pts, const search::Occupa
             const geo::XY& a = out.back();
             const geo::XY& b = pts[i];
             const geo::XY& c = pts[i + 1];
-            if (line_of_sight(grid, a, c)) {  // b is not needed
+            if (line_of_sight(grid, a, c) && cheaper(a, b, c)) {  // b is not needed
                 changed = true;
                 continue;
             }
@@ -62,7 +100,7 @@ std::vector<geo::XY> tighten_path(std::vector<geo::XY> pts, const search::Occupa
             } else {
                 lo = hi;
             }
-            if (lo * shorter < min_cut_cells) {
+            if (lo * shorter < min_cut_cells || !cheaper(lerp(b, a, lo), b, lerp(b, c, lo))) {
                 out.push_back(b);
                 continue;
             }

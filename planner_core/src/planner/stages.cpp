@@ -42,6 +42,8 @@ std::string_view to_string(TimeKey k) {
             return "trail_network";
         case TimeKey::wavefront_raster:
             return "wavefront_raster";
+        case TimeKey::cost_field:
+            return "cost_field";
         case TimeKey::snap:
             return "snap";
         case TimeKey::legs:
@@ -68,7 +70,8 @@ std::string_view to_string(TimeKey k) {
 
 bool is_one_off(TimeKey k) {
     return k == TimeKey::clearance_grid || k == TimeKey::comfort_grid ||
-           k == TimeKey::trail_network || k == TimeKey::wavefront_raster;
+           k == TimeKey::trail_network || k == TimeKey::wavefront_raster ||
+           k == TimeKey::cost_field;
 }
 
 std::string time_key(TimeKey k, bool ground) {

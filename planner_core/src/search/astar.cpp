@@ -38,7 +38,8 @@ SearchWorkspace& SearchWorkspace::operator=(SearchWorkspace&&) noexcept = defaul
 
 std::size_t SearchWorkspace::memory_bytes() const {
     return impl_->dense.memory_bytes() + impl_->hashed.memory_bytes() + impl_->open.memory_bytes() +
-           impl_->buckets.memory_bytes() + impl_->corners.capacity() * sizeof(Cell);
+           impl_->buckets.memory_bytes() + impl_->corners.capacity() * sizeof(Cell) +
+           impl_->cost.memory_bytes();
 }
 
 double octile_distance(Cell a, Cell b) {

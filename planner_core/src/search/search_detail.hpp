@@ -581,6 +581,94 @@ private:
 
 }  // namespace offroad::search::detail
 
+namespace offroad::search::detail {
+
+/// cost_search's per-cell state of the touched cells only: an open-addressing table (at most
+/// 70 % full) of 24-byte slots — cost so far, parent cell, the cell's elevation and heuristic
+/// (computed once per cell).
+class CostStore {
+public:
+    struct Slot {
+        std::uint32_t cell = kNone;  ///< kNone: empty
+        std::uint32_t parent = kNone;
+        double g = std::numeric_limits<double>::infinity();
+        float elevation = 0.0F;  ///< NaN: unknown
+        float h = 0.0F;
+    };
+    static_assert(sizeof(Slot) == 24);
+
+    void begin() {
+        if (slots_.empty() || slots_.size() > (std::size_t{1} << 16)) {
+            slots_.assign(std::size_t{1} << 12, Slot{});
+            shift_ = 64 - 12;
+        } else {
+            std::fill(slots_.begin(), slots_.end(), Slot{});
+        }
+        size_ = 0;
+    }
+    /// The cell's slot; `fresh` says whether it was just added (its g is then infinity).
+    Slot& get(std::uint32_t cell, bool& fresh) {
+        if (10 * (size_ + 1) > 7 * slots_.size()) grow();
+        std::size_t i = slot(cell);
+        while (slots_[i].cell != cell && slots_[i].cell != kNone) i = (i + 1) & (slots_.size() - 1);
+        fresh = slots_[i].cell == kNone;
+        if (fresh) {
+            slots_[i].cell = cell;
+            ++size_;
+        }
+        return slots_[i];
+    }
+    /// The slot of a cell in the table (throws when it is not: a bug).
+    const Slot& at(std::uint32_t cell) const {
+        for (std::size_t i = slot(cell);; i = (i + 1) & (slots_.size() - 1)) {
+            if (slots_[i].cell == cell) return slots_[i];
+            if (slots_[i].cell == kNone) throw std::logic_error("cost_search: cell not in table");
+        }
+    }
+    std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
+
+private:
+    std::size_t slot(std::uint32_t cell) const {
+        return static_cast<std::size_t>((cell * 0x9E3779B97F4A7C15ULL) >> shift_);
+    }
+    void grow() {
+        std::vector<Slot> old(slots_.size() * 2);
+        old.swap(slots_);
+        --shift_;
+        for (const Slot& s : old) {
+            if (s.cell == kNone) continue;
+            std::size_t i = slot(s.cell);
+            while (slots_[i].cell != kNone) i = (i + 1) & (slots_.size() - 1);
+            slots_[i] = s;
+        }
+    }
+    std::vector<Slot> slots_;
+    std::size_t size_ = 0;
+    int shift_ = 64 - 12;
+};
+
+/// cost_search's memory: the cell table, the open heap and the coarse heuristic of the last goal
+/// (H per block, kept while the field, the goal's block and the per-class costs are the same).
+struct CostSpace {
+    CostStore store;
+    std::vector<OpenEntry> heap;
+    std::vector<double> coarse_h;            ///< H per block; infinity: not reached
+    std::vector<std::uint8_t> coarse_state;  ///< 0 unseen, 1 open, 2 settled
+    std::vector<std::pair<double, std::uint32_t>> coarse_open;
+    const void* field = nullptr;  ///< the CostField H was computed on
+    std::uint32_t goal_block = kNone;
+    std::array<double, 16> per_m{};
+    double settled_to = 0.0;  ///< H of blocks not settled is at least this
+    bool exhausted = false;   ///< the coarse Dijkstra ran out of blocks: unsettled = unreachable
+    std::size_t memory_bytes() const {
+        return store.memory_bytes() + heap.capacity() * sizeof(OpenEntry) +
+               coarse_h.capacity() * sizeof(double) + coarse_state.capacity() +
+               coarse_open.capacity() * sizeof(std::pair<double, std::uint32_t>);
+    }
+};
+
+}  // namespace offroad::search::detail
+
 namespace offroad::search {
 
 /// The memory behind a SearchWorkspace.
@@ -590,6 +678,7 @@ struct SearchWorkspace::Impl {
     detail::OpenList open;
     detail::BucketQueue buckets;
     std::vector<Cell> corners;  ///< scratch for path reconstruction
+    detail::CostSpace cost;     ///< cost_search's tables
 };
 
 }  // namespace offroad::search

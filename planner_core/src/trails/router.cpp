@@ -100,7 +100,12 @@ TrailPath route_on_graph(const TrailNetwork& network, const TrailQuery& q) {
     TrailPath out = multi_source(
         network.node_count(), q.start_nodes, q.start_cost_cells, q.goal_nodes, q.goal_cost_cells,
         [&](std::uint32_t u, auto&& relax) {
-            for (const Edge& e : network.neighbours(u)) relax(e.to, e.length_cells);
+            if (q.step_cost) {
+                for (const Edge& e : network.neighbours(u))
+                    relax(e.to, q.step_cost(u, e.to, e.length_cells));
+            } else {
+                for (const Edge& e : network.neighbours(u)) relax(e.to, e.length_cells);
+            }
         },
         nodes);
     if (!out.found) return out;
@@ -250,7 +255,7 @@ TrailPath WavefrontRouter::Impl::coarse_route(const TrailQuery& q,
     std::vector<std::uint32_t> cg;
     for (const auto n : q.start_nodes) cs.push_back(nearest_coarse(network->node(n)));
     for (const auto n : q.goal_nodes) cg.push_back(nearest_coarse(network->node(n)));
-    const double dfd = df;
+    const double dfd = df * q.wavefront_per_cell;
     return multi_source(
         coarse.size(), cs, q.start_cost_cells, cg, q.goal_cost_cells,
         [&](std::uint32_t u, auto&& relax) {
@@ -370,7 +375,7 @@ TrailPath WavefrontRouter::route(const TrailQuery& q) const {
     for (std::size_t i = 1; i < out.points.size(); ++i)
         out.length_cells += std::hypot(out.points[i].x - out.points[i - 1].x,
                                        out.points[i].y - out.points[i - 1].y);
-    out.total_cells = q.start_cost_cells[out.start_choice] + out.length_cells +
+    out.total_cells = q.start_cost_cells[out.start_choice] + out.length_cells * q.wavefront_per_cell +
                       q.goal_cost_cells[out.goal_choice];
     return out;
 }

@@ -11,6 +11,7 @@
 #include "offroad/common/stats.hpp"
 #include "offroad/geo/frame.hpp"
 #include "offroad/planner/planner.hpp"
+#include "offroad/search/cost_search.hpp"
 #include "offroad/search/grid_search.hpp"
 #include "offroad/search/occupancy.hpp"
 
@@ -28,9 +29,22 @@ struct SearchBudget {
     search::SearchLimits limits() const;
 };
 
+/// How off-road legs are priced. Uniform (no field): the searcher's JPS/A* (shortest = cheapest)
+/// and a leg costs per_cell x its length in cells. Otherwise (field and cost set): cost_search on
+/// the cost field, and string pulling takes only shortcuts that are not costlier.
+struct LegPricing {
+    /// Cost of one cell of length (uniform): the length objective's offroad factor, the time
+    /// objective's cell x per_m(free).
+    double per_cell = 1.0;
+    const terrain::TravelCost* cost = nullptr;  ///< the query's cost (non-uniform)
+    const search::CostField* field = nullptr;   ///< non-null: non-uniform, cost_search
+};
+
 /// An off-road search result and whether its path keeps the comfort clearance.
 struct Leg {
     search::SearchResult r;
+    /// The leg's cost in the objective's units (per_cell x length_cells, or cost_search's cost).
+    double cost = 0.0;
     bool comfort = false;
     double optimum_cells = 0.0;  ///< length of the shortest path at the required clearance
     std::vector<search::Cell>
@@ -48,16 +62,17 @@ class LegSearcher {
     /// the cell size is not positive or the budget has no clock.
     LegSearcher(const search::OccupancyGrid& grid, const search::OccupancyGrid* comfort,
                 double cell_size_m, search::SearchWorkspace& workspace, const PlannerParams& params,
-                SearchBudget budget);
+                SearchBudget budget, LegPricing pricing = {});
 
-    /// The shortest path from a to b on the grid; then, with a comfort grid, a path at the comfort
-    /// clearance (escaping from a's and b's obstacle vicinity on the grid), taken when it is at
-    /// most comfort_detour longer in cells.
+    /// The cheapest path from a to b on the grid (uniform: the shortest); then, with a comfort
+    /// grid, a path at the comfort clearance (escaping from a's and b's obstacle vicinity on the
+    /// grid), taken when it costs at most comfort_detour more.
     Leg search(const search::Cell& a, const search::Cell& b);
     /// The leg as a polyline from exactly `from` to exactly `to` (grid coordinates, inside the
     /// path's first and last cells): its turning points, string-pulled and tightened when
-    /// shortcut_legs. A comfort leg is pulled on the comfort grid and kept when, as a polyline,
-    /// it is at most comfort_detour longer than the plain path's.
+    /// shortcut_legs (non-uniform: only shortcuts not costlier by search::segment_cost). A comfort
+    /// leg is pulled on the comfort grid and kept when, as a polyline, it is at most
+    /// comfort_detour longer (non-uniform: costlier) than the plain path's.
     std::vector<geo::XY> polyline(const Leg& leg, const geo::XY& from, const geo::XY& to) const;
     /// Expansions of every search so far.
     std::size_t expanded() const { return expanded_; }
@@ -66,7 +81,9 @@ class LegSearcher {
 
   private:
     search::SearchResult run(const search::OccupancyGrid& g, const search::Cell& a,
-                             const search::Cell& b, const search::SearchLimits& l);
+                             const search::Cell& b, const search::SearchLimits& l, double& cost);
+    bool uniform() const { return pricing_.field == nullptr; }
+    double polyline_cost(const std::vector<geo::XY>& pts) const;
     std::vector<geo::XY> pull(const std::vector<search::Cell>& path, const search::OccupancyGrid& g,
                               const geo::XY& from, const geo::XY& to) const;
 
@@ -78,6 +95,7 @@ class LegSearcher {
     bool shortcut_;
     int tighten_passes_;
     SearchBudget budget_;
+    LegPricing pricing_;
     int escape_radius_ = 0;
     std::size_t expanded_ = 0;
 };

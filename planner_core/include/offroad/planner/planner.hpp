@@ -186,6 +186,10 @@ class Planner {
                          double time_limit_s, const std::atomic<bool>* cancel,
                          const ProgressFn& progress, bool retry);
     const map::MapBuilder& builder_;
+    /// Cells per class of the builder's map at classes_revision_: which ground the map has (is
+    /// off-road cost uniform?) and whether it has steep cells.
+    map::ClassCounts classes_{};
+    std::uint64_t classes_revision_ = UINT64_MAX;
     std::unique_ptr<Cache> first_;   ///< centre-to-centre grids: the first try
     std::unique_ptr<Cache> ground_;  ///< the ground rule's grids: every route's check, the retry
 };

@@ -24,7 +24,8 @@ std::string_view to_string(PlanStage s);
 std::optional<PlanStage> parse_plan_stage(std::string_view name);
 
 /// The keys of PlanResult::times (seconds; a key recorded twice accumulates):
-/// - clearance_grid, comfort_grid, trail_network, wavefront_raster: one-off builds of the
+/// - clearance_grid, comfort_grid, trail_network, wavefront_raster, cost_field (cost_search's
+///   block summary, for a query whose off-road cost is not uniform): one-off builds of the
 ///   planner's caches, present only when this query built them; those of the ground rule's cache
 ///   (built for every route's ground check, and for a second try) carry the prefix "ground_"
 ///   (time_key(k, true)). There is no "prepare" key: the prepare stage is these builds.
@@ -41,6 +42,7 @@ enum class TimeKey {
     comfort_grid,
     trail_network,
     wavefront_raster,
+    cost_field,
     snap,
     legs,
     trail_routing,
@@ -52,10 +54,10 @@ enum class TimeKey {
     first_try,
     total,
 };
-inline constexpr int kTimeKeyCount = 14;
+inline constexpr int kTimeKeyCount = 15;
 
 std::string_view to_string(TimeKey k);
-/// True for the one-off builds (clearance_grid .. wavefront_raster).
+/// True for the one-off builds (clearance_grid .. cost_field).
 bool is_one_off(TimeKey k);
 /// The key as stored in PlanResult::times: to_string(k), prefixed "ground_" when ground is true
 /// (the ground rule's cache); throws std::invalid_argument for ground with a key that is not a

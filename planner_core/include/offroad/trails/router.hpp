@@ -4,6 +4,7 @@
 // goal candidate pair, the one with the least total cost (off-trail legs + trail).
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -15,25 +16,37 @@ namespace offroad::trails {
 
 enum class TrailMethod { graph, wavefront };
 
-/// Candidates on the network with the cost (cells) of the off-trail leg to or from each.
+/// Cost of driving the network step from node `from` to its neighbour `to` (directional, e.g.
+/// travel time with the grade), given the step's length in cells.
+using NetworkStepCost =
+    std::function<double(std::uint32_t from, std::uint32_t to, double length_cells)>;
+
+/// Candidates on the network with the cost of the off-trail leg to or from each. Costs are in
+/// one unit throughout: cells of length by default, or what step_cost measures (seconds for the
+/// time objective).
 struct TrailQuery {
     std::vector<std::uint32_t> start_nodes;
     std::vector<double> start_cost_cells;
     std::vector<std::uint32_t> goal_nodes;
     std::vector<double> goal_cost_cells;
+    /// Empty: a step costs its length in cells (route_on_graph).
+    NetworkStepCost step_cost = {};
+    /// The wavefront's cost of one cell of network length (it has no per-edge kind or grade).
+    double wavefront_per_cell = 1.0;
 };
 
 struct TrailPath {
     bool found = false;
     std::size_t start_choice = 0;  ///< index into TrailQuery::start_nodes
     std::size_t goal_choice = 0;   ///< index into TrailQuery::goal_nodes
-    double length_cells = 0.0;     ///< trail part only
-    double total_cells = 0.0;      ///< start leg + trail + goal leg
+    double length_cells = 0.0;     ///< trail part only, cells of length
+    double total_cells = 0.0;      ///< cost of start leg + trail + goal leg (the query's unit)
     std::vector<geo::XY> points;   ///< grid coordinates, start candidate to goal candidate
     std::size_t expanded = 0;
 };
 
-/// Multi-source Dijkstra on the network graph: exact polyline lengths along the lines.
+/// Multi-source Dijkstra on the network graph: exact polyline lengths along the lines, or the
+/// query's step_cost.
 TrailPath route_on_graph(const TrailNetwork& network, const TrailQuery& query);
 
 /// The paper's §3.4: the trail raster (cells the usable network passes through) downsampled by

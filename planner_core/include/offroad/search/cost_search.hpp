@@ -1,0 +1,102 @@
+#pragma once
+// cost_search: the cheapest 8-connected path on an OccupancyGrid under a terrain::TravelCost (the
+// ground class of every cell and the grade between cell centres by the terrain's elevations) —
+// A* with a coarse-to-fine lower bound (CostField), used for off-road legs when the cost is not
+// uniform (JPS keeps the uniform case).
+//
+// The heuristic (the choice, and why): h(c) = max(octile(c, goal) x cell x m_min, H(block(c))).
+// m_min is the least per-metre cost of any off-road class; H is a Dijkstra from the goal on the
+// grid of blocks of B x B cells (CostField, B = 16 in the planner): a block's m is the least
+// per-metre cost of the classes of its free cells (no free cell: the block is not a node), M(X)
+// the least m over X and its 8 neighbours, a step from block X to an 8-neighbour costs
+// B x cell x M(X), and the blocks within one block of the goal's cost 0. H is admissible: cut
+// any path from c into pieces that each end when the path is first B cells (max-norm) from the
+// piece's first cell p_j; every cell of a piece lies in the 3 x 3 blocks round block(p_j), so the
+// piece costs at least B x cell x M(block(p_j)); consecutive blocks(p_j) are 8-neighbours, and the
+// last one lies within one block of the goal's. Grade only slows (factor <= 1), so minima over
+// classes bound it too. H is not consistent (it drops by up to B x cell x M at block borders), so
+// the search reopens closed cells when it finds them cheaper: it stays optimal. The coarse
+// Dijkstra is run to the start's block and on up to twice its value; blocks left unsettled get
+// the last value settled (still a lower bound); blocks it cannot reach at all get none: no path
+// passes them (pruned). H is kept in the workspace for the next search to the same goal.
+// Alternatives measured (bench/README.md, "cost search"): octile x m_min alone expands up to 6x
+// more cells behind forest bands and wetlands; a corridor around a coarse path is not optimal.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "offroad/map/intermediate_map.hpp"
+#include "offroad/search/grid_search.hpp"
+#include "offroad/search/occupancy.hpp"
+#include "offroad/terrain/travel_cost.hpp"
+
+namespace offroad::search {
+
+/// The class an off-road leg pays for on a cell: its ground (free = open ground, forest, ...);
+/// trail and road cells are paid as open ground (the network is routed on its own graph).
+constexpr map::CellClass leg_class(map::CellClass c) {
+    return (c == map::CellClass::trail || c == map::CellClass::road) ? map::CellClass::free : c;
+}
+
+/// Per-block summary of a clearance grid and its map for cost_search's heuristic: for each block
+/// of block_cells x block_cells cells, the set of cell classes (bit per CellClass) of its cells
+/// that are free in the grid. Built once per grid (one pass over it); immutable. Valid for the
+/// grid it was built from and for any grid whose free cells are a subset (a comfort grid).
+class CostField {
+public:
+    /// Throws std::invalid_argument when map and grid differ in size or block_cells < 2.
+    CostField(const OccupancyGrid& grid, const map::IntermediateMap& map, int block_cells = 16);
+
+    const map::IntermediateMap& map() const { return *map_; }
+    int block_cells() const { return block_; }
+    int blocks_x() const { return bx_; }
+    int blocks_y() const { return by_; }
+    /// Bit c set when a cell of class c in block (bx, by) is free in the grid.
+    std::uint16_t classes(int bx, int by) const {
+        return masks_[static_cast<std::size_t>(by) * static_cast<std::size_t>(bx_) +
+                      static_cast<std::size_t>(bx)];
+    }
+    /// The union of every block's classes: the classes of the grid's free cells.
+    std::uint16_t all_classes() const { return all_; }
+    std::size_t memory_bytes() const { return masks_.size() * sizeof(std::uint16_t); }
+
+private:
+    const map::IntermediateMap* map_;
+    int block_ = 16;
+    int bx_ = 0;
+    int by_ = 0;
+    std::vector<std::uint16_t> masks_;
+    std::uint16_t all_ = 0;
+};
+
+/// Outcome of cost_search: SearchResult (path, its octile length in cells, expansions) and the
+/// path's cost in TravelCost units (seconds for the time objective).
+struct CostSearchResult : SearchResult {
+    double cost = 0.0;
+};
+
+/// Cost of the 8-connected step from cell a to its neighbour b: half the step's length on each
+/// cell's leg_class at its per-metre cost, divided by the grade factor of the rise between the
+/// cell centres (time objective with a terrain; no factor where an elevation is unknown).
+double step_cost(const map::IntermediateMap& map, const terrain::TravelCost& cost, Cell a, Cell b);
+/// Sum of step_cost along a cell path (consecutive cells 8-neighbours).
+double path_cost(const map::IntermediateMap& map, const terrain::TravelCost& cost,
+                 const std::vector<Cell>& path);
+/// Cost of the straight segment a-b (grid coordinates) sampled in steps of at most half a cell:
+/// each step TravelCost::step on the leg_class of the cell under its midpoint. Used to compare a
+/// shortcut with the stretch it replaces.
+double segment_cost(const map::IntermediateMap& map, const terrain::TravelCost& cost,
+                    const geo::XY& a, const geo::XY& b);
+
+/// A* from start to goal on grid's free cells (8-connected, no corner cutting) minimising
+/// step_cost, with the heuristic above from `field` (built from this grid or one whose free cells
+/// include this grid's). Optimal (admissible heuristic, closed cells reopened) and deterministic
+/// (ties in f go to the larger g, then to the lower cell index). Statuses as astar's;
+/// limits.max_cost_cells bounds the *cost* (TravelCost units): no path costing more is wanted.
+/// The workspace keeps its tables and the last goal's coarse heuristic for the next call.
+CostSearchResult cost_search(const OccupancyGrid& grid, const CostField& field,
+                             const terrain::TravelCost& cost, Cell start, Cell goal,
+                             SearchWorkspace& workspace, const SearchLimits& limits = {});
+
+}  // namespace offroad::search

@@ -1,0 +1,462 @@
+// Time objective (issue 11): fast road detours are taken for time and not for length, a uniform
+// map gives the same route under both objectives, slow ground bands are gone around when that is
+// cheaper, cost_search is optimal (against a plain Dijkstra) and deterministic, cost-aware string
+// pulling never raises a leg's cost, and routes keep clear of steep ground.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "offroad/common/diagnostics.hpp"
+#include "offroad/geo/raster.hpp"
+#include "offroad/map/map_builder.hpp"
+#include "offroad/planner/planner.hpp"
+#include "offroad/planner/shortcut.hpp"
+#include "offroad/search/cost_search.hpp"
+#include "offroad/search/occupancy.hpp"
+#include "offroad/terrain/profile.hpp"
+#include "offroad/terrain/travel_cost.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using offroad::geo::XY;
+using offroad::map::CellClass;
+using offroad::planner::Planner;
+using offroad::planner::PlannerParams;
+using offroad::planner::Pose;
+using offroad::search::Cell;
+using offroad::terrain::Objective;
+using offroad::terrain::TravelCost;
+
+/// A 400 x 400 m map at 1 m cells with lines (tags, points in metres from the top-left corner,
+/// x east, y south) and rectangular buildings.
+struct SynthMap {
+    offroad::test::TempDir dir{"time_objective"};
+    std::unique_ptr<offroad::geo::GeoRaster> raster;
+    std::unique_ptr<offroad::map::MapBuilder> builder;
+
+    using Line = std::pair<std::string, std::vector<std::array<double, 2>>>;
+    explicit SynthMap(const std::vector<Line>& lines,
+                      const std::vector<std::array<double, 4>>& buildings = {}) {
+        offroad::test::RasterSpec spec;
+        spec.width = 400;
+        spec.height = 400;
+        offroad::test::write_geotiff(dir.file("base.tif"), spec);
+        const auto w = [](double x, double y) {
+            return std::array<double, 2>{455000.0 + x, 6234000.0 - y};
+        };
+        std::vector<std::pair<std::string, std::string>> feats;
+        for (const auto& [tags, pts] : lines) {
+            std::vector<std::array<double, 2>> q;
+            for (const auto& p : pts) q.push_back(w(p[0], p[1]));
+            feats.emplace_back(tags, "{\"type\":\"LineString\",\"coordinates\":" +
+                                         offroad::test::coords(q) + "}");
+        }
+        for (const auto& b : buildings) {
+            const std::vector<std::array<double, 2>> q{w(b[0], b[1]), w(b[2], b[1]),
+                                                       w(b[2], b[3]), w(b[0], b[3]),
+                                                       w(b[0], b[1])};
+            feats.emplace_back(R"({"building":"yes"})", "{\"type\":\"Polygon\",\"coordinates\":[" +
+                                                            offroad::test::coords(q) + "]}");
+        }
+        offroad::test::write_text(dir.file("f.geojson"), offroad::test::feature_collection(feats));
+        raster = std::make_unique<offroad::geo::GeoRaster>(dir.file("base.tif"));
+        builder = std::make_unique<offroad::map::MapBuilder>(*raster, 1.0);
+        offroad::common::Diagnostics d;
+        if (!feats.empty()) builder->add_layer({dir.file("f.geojson"), std::nullopt, std::nullopt}, d);
+        builder->build();
+    }
+    /// Paints cells of class c in [x0, x1) x [y0, y1) (metres = cells). Test only, before any
+    /// Planner reads the map (the builder cannot paint ground classes on this branch yet).
+    void paint(int x0, int y0, int x1, int y1, CellClass c) {
+        auto& m = const_cast<offroad::map::IntermediateMap&>(builder->map());
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) m.mutable_cells()[m.index(x, y)] = static_cast<std::uint8_t>(c);
+    }
+    Pose pose(double x, double y) const {
+        return {builder->frame().grid().grid_to_planning(x, y), std::nullopt};
+    }
+    /// The route sampled every step_m: each sample's grid point.
+    std::vector<XY> samples(const offroad::route::Route& r, double step_m = 0.25) const {
+        std::vector<XY> out;
+        const auto pts = r.polyline_m();
+        const auto& g = builder->frame().grid();
+        for (std::size_t i = 1; i < pts.size(); ++i) {
+            const double len = std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y);
+            const int n = std::max(1, static_cast<int>(std::ceil(len / step_m)));
+            for (int k = 0; k < n; ++k) {
+                const double t = static_cast<double>(k) / n;
+                out.push_back(g.planning_to_grid(pts[i - 1].x + t * (pts[i].x - pts[i - 1].x),
+                                                 pts[i - 1].y + t * (pts[i].y - pts[i - 1].y)));
+            }
+        }
+        return out;
+    }
+    /// Travel time of a route by the profile's speeds (s), independent of the planner: every
+    /// 0.25 m step at the speed of the class of the cell under its midpoint.
+    double eta_s(const offroad::route::Route& r) const {
+        const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+        const auto& m = builder->map();
+        const auto pts = samples(r);
+        double sum = 0.0;
+        for (std::size_t i = 1; i < pts.size(); ++i) {
+            const XY mid{0.5 * (pts[i].x + pts[i - 1].x), 0.5 * (pts[i].y + pts[i - 1].y)};
+            const auto c = m.at(static_cast<int>(mid.x), static_cast<int>(mid.y));
+            sum += std::hypot(pts[i].x - pts[i - 1].x, pts[i].y - pts[i - 1].y) * cost.per_m(c);
+        }
+        return sum;
+    }
+    int count_class(const offroad::route::Route& r, CellClass c) const {
+        int n = 0;
+        for (const auto& p : samples(r))
+            n += builder->map().at(static_cast<int>(p.x), static_cast<int>(p.y)) == c ? 1 : 0;
+        return n;
+    }
+};
+
+PlannerParams global_params(Objective o) {
+    PlannerParams p;
+    p.objective = o;
+    p.drivable = false;  // the global route: what the objective chooses
+    return p;
+}
+
+// A road loop round the straight line: 480 m at 50 km/h (35 s) plus 20 m off-road beats 320 m
+// off-road at 20 km/h (58 s), but by length (480 + 1.5 x 20 = 510) the straight line (1.5 x 320 =
+// 480) wins.
+TEST(TimeObjective, FastRoadDetourIsTakenForTimeNotForLength) {
+    SynthMap t({{R"({"highway":"primary"})", {{50, 200}, {50, 110}, {350, 110}, {350, 200}}}});
+    Planner planner(*t.builder);
+    const Pose a = t.pose(40.5, 200.5);
+    const Pose b = t.pose(360.5, 200.5);
+    const auto fast = planner.plan(a, b, global_params(Objective::time));
+    ASSERT_TRUE(fast.ok()) << fast.error;
+    const auto shortest = planner.plan(a, b, global_params(Objective::length));
+    ASSERT_TRUE(shortest.ok()) << shortest.error;
+    EXPECT_TRUE(fast.used_trails);
+    EXPECT_FALSE(shortest.used_trails);
+    EXPECT_GT(fast.route.length_m(), 450.0);
+    EXPECT_LT(shortest.route.length_m(), 330.0);
+    const double eta_fast = t.eta_s(fast.route);
+    const double eta_short = t.eta_s(shortest.route);
+    std::printf("time objective: %.0f m, ETA %.1f s; length objective: %.0f m, ETA %.1f s\n",
+                fast.route.length_m(), eta_fast, shortest.route.length_m(), eta_short);
+    EXPECT_LT(eta_fast, 0.75 * eta_short);
+    if (fast.report.eta_s > 0.0) {  // report_route measures the same within 2 %
+        EXPECT_NEAR(fast.report.eta_s, eta_fast, 0.02 * eta_fast);
+        EXPECT_LT(fast.report.eta_s, shortest.report.eta_s);
+    }
+}
+
+// No trails, no ground classes: off-road cost is uniform, both objectives search the shortest
+// path, and the routes are the same.
+TEST(TimeObjective, UniformMapGivesTheSameRouteForBothObjectives) {
+    SynthMap t({}, {{150, 150, 200, 260}, {240, 100, 260, 230}, {90, 220, 130, 240}});
+    Planner planner(*t.builder);
+    for (const auto& [a, b] : std::vector<std::pair<Pose, Pose>>{
+             {t.pose(50.5, 200.5), t.pose(350.5, 180.5)},
+             {t.pose(120.5, 300.5), t.pose(300.5, 60.5)}}) {
+        const auto by_time = planner.plan(a, b, global_params(Objective::time));
+        const auto by_length = planner.plan(a, b, global_params(Objective::length));
+        ASSERT_TRUE(by_time.ok()) << by_time.error;
+        ASSERT_TRUE(by_length.ok()) << by_length.error;
+        EXPECT_LE(by_length.route.length_m(), by_time.route.length_m() + 1e-9);
+        EXPECT_EQ(by_length.route.polyline_m().size(), by_time.route.polyline_m().size());
+        EXPECT_NEAR(by_length.route.length_m(), by_time.route.length_m(), 1e-9);
+        EXPECT_EQ(by_time.grid_length_m, by_length.grid_length_m);
+    }
+}
+
+// A forest band (6 km/h against 20 on open ground) between start and goal with open ground round
+// its south end: the time route goes round it (390 m, 70 s against 96 s straight through); the
+// length objective goes straight through. A band spanning the whole map is crossed.
+TEST(TimeObjective, GoesRoundASlowForestBandWhenCheaper) {
+    SynthMap t({});
+    t.paint(150, 0, 250, 300, CellClass::forest);
+    Planner planner(*t.builder);
+    const Pose a = t.pose(50.5, 200.5);
+    const Pose b = t.pose(350.5, 200.5);
+    const auto fast = planner.plan(a, b, global_params(Objective::time));
+    ASSERT_TRUE(fast.ok()) << fast.error;
+    const auto shortest = planner.plan(a, b, global_params(Objective::length));
+    ASSERT_TRUE(shortest.ok()) << shortest.error;
+    EXPECT_EQ(t.count_class(fast.route, CellClass::forest), 0);
+    EXPECT_GT(t.count_class(shortest.route, CellClass::forest), 300);  // 100 m at 0.25 m
+    EXPECT_LT(t.eta_s(fast.route), 0.8 * t.eta_s(shortest.route));
+    std::printf("forest band: time route %.0f m (ETA %.1f s), length route %.0f m (ETA %.1f s)\n",
+                fast.route.length_m(), t.eta_s(fast.route), shortest.route.length_m(),
+                t.eta_s(shortest.route));
+
+    SynthMap wide({});
+    wide.paint(180, 0, 220, 400, CellClass::forest);  // no way round: crossed straight
+    Planner p2(*wide.builder);
+    const auto across = p2.plan(a, b, global_params(Objective::time));
+    ASSERT_TRUE(across.ok()) << across.error;
+    EXPECT_LT(across.route.length_m(), 305.0);
+    EXPECT_GT(wide.count_class(across.route, CellClass::forest), 150);
+    EXPECT_LT(wide.count_class(across.route, CellClass::forest), 170);  // 40 m, not along it
+}
+
+// --- cost_search against a plain Dijkstra ------------------------------------------------------
+
+/// A small map whose cells are random ground classes (some blocked) and its occupancy grid.
+struct RandomCostGrid {
+    offroad::map::IntermediateMap map;
+    offroad::search::OccupancyGrid grid{1, 1};
+
+    RandomCostGrid(int w, int h, unsigned seed) {
+        offroad::geo::GridSpec spec;
+        spec.width = w;
+        spec.height = h;
+        spec.cell_size_m = 0.5;
+        map = offroad::map::IntermediateMap(spec);
+        std::mt19937 rng(seed);
+        const std::array<CellClass, 7> classes{CellClass::free,  CellClass::forest,
+                                               CellClass::scrub, CellClass::wetland,
+                                               CellClass::grass, CellClass::trail,
+                                               CellClass::obstacle};
+        std::discrete_distribution<int> pick({30, 15, 10, 8, 10, 5, 22});
+        std::vector<std::uint8_t> blocked(static_cast<std::size_t>(w) * h);
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                const CellClass c = classes[static_cast<std::size_t>(pick(rng))];
+                map.mutable_cells()[map.index(x, y)] = static_cast<std::uint8_t>(c);
+                blocked[map.index(x, y)] = offroad::map::is_traversable(c) ? 0 : 1;
+            }
+        }
+        grid = offroad::search::OccupancyGrid::from_cells(blocked, w, h);
+    }
+
+    /// Plain Dijkstra with the same step costs (8-connected, no corner cutting).
+    double dijkstra(const TravelCost& cost, Cell s, Cell g) const {
+        const int w = map.width();
+        std::vector<double> dist(static_cast<std::size_t>(w) * map.height(),
+                                 std::numeric_limits<double>::infinity());
+        using Item = std::pair<double, int>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+        dist[static_cast<std::size_t>(s.y * w + s.x)] = 0.0;
+        open.push({0.0, s.y * w + s.x});
+        while (!open.empty()) {
+            const auto [d, k] = open.top();
+            open.pop();
+            if (d > dist[static_cast<std::size_t>(k)]) continue;
+            const Cell c{k % w, k / w};
+            if (c == g) return d;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const Cell n{c.x + dx, c.y + dy};
+                    if ((dx == 0 && dy == 0) || grid.blocked(n.x, n.y)) continue;
+                    if (dx != 0 && dy != 0 && (grid.blocked(c.x + dx, c.y) || grid.blocked(c.x, c.y + dy)))
+                        continue;
+                    const double nd = d + offroad::search::step_cost(map, cost, c, n);
+                    auto& slot = dist[static_cast<std::size_t>(n.y * w + n.x)];
+                    if (nd < slot) {
+                        slot = nd;
+                        open.push({nd, n.y * w + n.x});
+                    }
+                }
+            }
+        }
+        return std::numeric_limits<double>::infinity();
+    }
+};
+
+Cell random_free(const RandomCostGrid& g, std::mt19937& rng) {
+    std::uniform_int_distribution<int> x(0, g.map.width() - 1);
+    std::uniform_int_distribution<int> y(0, g.map.height() - 1);
+    for (;;) {
+        const Cell c{x(rng), y(rng)};
+        if (g.grid.free(c.x, c.y)) return c;
+    }
+}
+
+TEST(TimeObjectiveCostSearch, EqualsPlainDijkstraOnRandomCostGrids) {
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    offroad::search::SearchWorkspace ws;
+    int found = 0;
+    int none = 0;
+    for (unsigned seed = 1; seed <= 60; ++seed) {
+        const RandomCostGrid g(48 + static_cast<int>(seed % 5) * 7, 40 + static_cast<int>(seed % 3) * 9,
+                               seed);
+        const offroad::search::CostField field(g.grid, g.map, 2 + static_cast<int>(seed % 4) * 2);
+        std::mt19937 rng(seed * 7919U);
+        for (int q = 0; q < 6; ++q) {
+            const Cell s = random_free(g, rng);
+            const Cell t = random_free(g, rng);
+            const auto r = offroad::search::cost_search(g.grid, field, cost, s, t, ws);
+            const double want = g.dijkstra(cost, s, t);
+            if (!std::isfinite(want)) {
+                EXPECT_EQ(r.status, offroad::search::SearchStatus::no_path) << seed;
+                ++none;
+                continue;
+            }
+            ASSERT_EQ(r.status, offroad::search::SearchStatus::found) << "seed " << seed;
+            ++found;
+            EXPECT_NEAR(r.cost, want, 1e-9 * want) << "seed " << seed << " query " << q;
+            EXPECT_NEAR(offroad::search::path_cost(g.map, cost, r.path), r.cost, 1e-9 * want);
+            ASSERT_EQ(r.path.front(), s);
+            ASSERT_EQ(r.path.back(), t);
+            for (std::size_t i = 1; i < r.path.size(); ++i) {
+                const int dx = r.path[i].x - r.path[i - 1].x;
+                const int dy = r.path[i].y - r.path[i - 1].y;
+                ASSERT_TRUE(std::abs(dx) <= 1 && std::abs(dy) <= 1 && (dx != 0 || dy != 0));
+                ASSERT_TRUE(g.grid.free(r.path[i].x, r.path[i].y));
+                if (dx != 0 && dy != 0) {
+                    ASSERT_TRUE(g.grid.free(r.path[i - 1].x + dx, r.path[i - 1].y) &&
+                                g.grid.free(r.path[i - 1].x, r.path[i - 1].y + dy));
+                }
+            }
+        }
+    }
+    EXPECT_GT(found, 200);  // most random pairs are connected; some are not
+    std::printf("cost_search = Dijkstra on %d connected pairs, %d unconnected\n", found, none);
+}
+
+TEST(TimeObjectiveCostSearch, DeterministicAndBoundedByMaxCost) {
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    const RandomCostGrid g(80, 70, 42);
+    const offroad::search::CostField field(g.grid, g.map, 4);
+    std::mt19937 rng(5);
+    offroad::search::SearchWorkspace ws1;
+    offroad::search::SearchWorkspace ws2;
+    for (int q = 0; q < 20; ++q) {
+        const Cell s = random_free(g, rng);
+        const Cell t = random_free(g, rng);
+        const auto r1 = offroad::search::cost_search(g.grid, field, cost, s, t, ws1);
+        const auto r2 = offroad::search::cost_search(g.grid, field, cost, s, t, ws2);
+        const auto r3 = offroad::search::cost_search(g.grid, field, cost, s, t, ws1);  // reused
+        EXPECT_EQ(r1.status, r2.status);
+        EXPECT_EQ(r1.path, r2.path);
+        EXPECT_EQ(r1.path, r3.path);
+        EXPECT_EQ(r1.cost, r3.cost);
+        if (r1.status != offroad::search::SearchStatus::found || r1.cost == 0.0) continue;
+        offroad::search::SearchLimits tight;
+        tight.max_cost_cells = 0.99 * r1.cost;
+        EXPECT_EQ(offroad::search::cost_search(g.grid, field, cost, s, t, ws1, tight).status,
+                  offroad::search::SearchStatus::no_path);
+        tight.max_cost_cells = 1.01 * r1.cost;
+        EXPECT_EQ(offroad::search::cost_search(g.grid, field, cost, s, t, ws1, tight).cost, r1.cost);
+    }
+    Cell blocked{0, 0};
+    while (g.grid.free(blocked.x, blocked.y)) ++blocked.x;
+    EXPECT_EQ(offroad::search::cost_search(g.grid, field, cost, blocked, random_free(g, rng), ws1)
+                  .status,
+              offroad::search::SearchStatus::start_blocked);
+    EXPECT_THROW(offroad::search::CostField(offroad::search::OccupancyGrid(3, 3), g.map),
+                 std::invalid_argument);
+}
+
+// String pulling under a non-uniform cost: a path that skirts a forest block is not pulled
+// through it (the shortcut would cost more), while plain string pulling does cut through.
+TEST(TimeObjectiveCostSearch, CostAwareStringPullingNeverRaisesTheCost) {
+    offroad::geo::GridSpec spec;
+    spec.width = 60;
+    spec.height = 60;
+    offroad::map::IntermediateMap m(spec);
+    std::fill(m.mutable_cells().begin(), m.mutable_cells().end(), std::uint8_t{0});  // open
+    for (int y = 10; y < 50; ++y)
+        for (int x = 20; x < 40; ++x) m.mutable_cells()[m.index(x, y)] = 8;  // forest
+    const auto grid = offroad::search::OccupancyGrid(60, 60);
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    const offroad::planner::SegmentCost seg = [&](const XY& a, const XY& b) {
+        return offroad::search::segment_cost(m, cost, a, b);
+    };
+    const std::vector<XY> around{{10.5, 30.5}, {20.5, 55.5}, {40.5, 55.5}, {50.5, 30.5}};
+    const auto total = [&](const std::vector<XY>& pts) {
+        double s = 0.0;
+        for (std::size_t i = 1; i < pts.size(); ++i) s += seg(pts[i - 1], pts[i]);
+        return s;
+    };
+    const auto plain = offroad::planner::shortcut_path(around, grid);
+    EXPECT_EQ(plain.size(), 2U);  // cuts straight through the forest
+    EXPECT_GT(total(plain), total(around));
+    const auto pulled = offroad::planner::shortcut_path(around, grid, seg);
+    EXPECT_LE(total(pulled), total(around) * (1.0 + 1e-9));
+    EXPECT_GT(pulled.size(), 2U);
+    const auto tight = offroad::planner::tighten_path(pulled, grid, seg, 4, 0.5);
+    EXPECT_LE(total(tight), total(pulled) * (1.0 + 1e-9));
+    // Plain tightening cuts the corners into the forest; cost-aware tightening does not.
+    EXPECT_GT(total(offroad::planner::tighten_path(around, grid, 4, 0.5)), total(around));
+    EXPECT_LE(total(offroad::planner::tighten_path(around, grid, seg, 4, 0.5)),
+              total(around) * (1.0 + 1e-9));
+}
+
+// --- steep ground ----------------------------------------------------------------------------
+
+/// Slope (degrees) of a random field of Gaussian hills at (x, y) metres: the analytic gradient.
+struct Hills {
+    struct Hill {
+        double x, y, height, sigma;
+    };
+    std::vector<Hill> hills;
+    explicit Hills(unsigned seed) {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> pos(40.0, 360.0);
+        std::uniform_real_distribution<double> height(5.0, 40.0);
+        std::uniform_real_distribution<double> sigma(10.0, 40.0);
+        for (int i = 0; i < 8; ++i) hills.push_back({pos(rng), pos(rng), height(rng), sigma(rng)});
+    }
+    double slope_deg(double x, double y) const {
+        double gx = 0.0;
+        double gy = 0.0;
+        for (const auto& h : hills) {
+            const double dx = x - h.x;
+            const double dy = y - h.y;
+            const double e = h.height * std::exp(-(dx * dx + dy * dy) / (2 * h.sigma * h.sigma));
+            gx += -dx / (h.sigma * h.sigma) * e;
+            gy += -dy / (h.sigma * h.sigma) * e;
+        }
+        return std::atan(std::hypot(gx, gy)) * 180.0 / M_PI;
+    }
+};
+
+// Property: on random hills with the cells steeper than 20 degrees painted steep, no route
+// sample (every 0.25 m) lies on a steep cell or within the clearance of one.
+TEST(TimeObjectiveSlope, RandomHillsRoutesKeepClearOfSteepGround) {
+    int routed = 0;
+    for (unsigned seed = 1; seed <= 8; ++seed) {
+        SynthMap t({});
+        const Hills hills(seed);
+        for (int y = 0; y < 400; ++y)
+            for (int x = 0; x < 400; ++x)
+                if (hills.slope_deg(x + 0.5, y + 0.5) > 20.0) t.paint(x, y, x + 1, y + 1, CellClass::steep);
+        Planner planner(*t.builder);
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> pos(10.0, 390.0);
+        for (int q = 0; q < 4; ++q) {
+            PlannerParams p = global_params(Objective::time);
+            p.drivable = (q % 2) == 1;
+            const auto r = planner.plan(t.pose(pos(rng), pos(rng)), t.pose(pos(rng), pos(rng)), p);
+            if (!r.ok()) continue;
+            ++routed;
+            const auto& m = t.builder->map();
+            const double c = p.clearance_m - 0.05;
+            for (const XY& s : t.samples(r.route)) {
+                const int x0 = static_cast<int>(std::floor(s.x - c - 1));
+                const int y0 = static_cast<int>(std::floor(s.y - c - 1));
+                for (int y = std::max(0, y0); y <= std::min(399, y0 + static_cast<int>(2 * c + 3)); ++y)
+                    for (int x = std::max(0, x0); x <= std::min(399, x0 + static_cast<int>(2 * c + 3)); ++x) {
+                        if (m.at(x, y) != CellClass::steep) continue;
+                        const double dx = std::max({x - s.x, 0.0, s.x - (x + 1)});
+                        const double dy = std::max({y - s.y, 0.0, s.y - (y + 1)});
+                        ASSERT_GT(std::hypot(dx, dy), c) << "seed " << seed << " query " << q
+                                                         << " at " << s.x << ", " << s.y;
+                    }
+            }
+        }
+    }
+    EXPECT_GT(routed, 10);
+}
+
+}  // namespace
