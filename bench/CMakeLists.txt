@@ -22,3 +22,9 @@ if(TARGET offroad_widgets)
     OFFROAD_SHARED_DATA_DIR="${_bench_shared_data}" OFFROAD_DEMO_DIR="${OFFROAD_DEMO_DIR}")
   add_dependencies(offroad-canvas-bench demo-map)
 endif()
+
+# offroad-cost-search-bench (bench/cost_search_bench.cpp): cost_search at planning size with
+# several heuristic block sizes, flat or with a DEM (--dem). Not run by ctest.
+add_executable(offroad-cost-search-bench cost_search_bench.cpp)
+target_link_libraries(offroad-cost-search-bench PRIVATE planner_core)
+target_compile_options(offroad-cost-search-bench PRIVATE ${OFFROAD_WARNINGS})

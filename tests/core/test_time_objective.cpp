@@ -281,14 +281,41 @@ Cell random_free(const RandomCostGrid& g, std::mt19937& rng) {
     }
 }
 
+/// Random elevations (metres, 1 m pixels) over a RandomCostGrid's planning extent (x from 0 east,
+/// y from 0 south at 0.5 m cells): grades up to about 30 %.
+offroad::terrain::Terrain random_dem(int w, int h, unsigned seed) {
+    const int pw = w / 2 + 4;
+    const int ph = h / 2 + 4;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> dz(-0.3F, 0.3F);
+    std::vector<float> z(static_cast<std::size_t>(pw) * ph);
+    for (int r = 0; r < ph; ++r)
+        for (int c = 0; c < pw; ++c)
+            z[static_cast<std::size_t>(r) * pw + c] =
+                0.15F * static_cast<float>(c + r) + dz(rng);  // a slope plus noise
+    return offroad::terrain::Terrain::from_elevation(std::move(z), pw, ph, -2.0, 2.0, 1.0);
+}
+
 TEST(TimeObjectiveCostSearch, EqualsPlainDijkstraOnRandomCostGrids) {
-    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
     offroad::search::SearchWorkspace ws;
     int found = 0;
     int none = 0;
+    int graded = 0;
     for (unsigned seed = 1; seed <= 60; ++seed) {
-        const RandomCostGrid g(48 + static_cast<int>(seed % 5) * 7, 40 + static_cast<int>(seed % 3) * 9,
-                               seed);
+        const int w = 48 + static_cast<int>(seed % 5) * 7;
+        const int h = 40 + static_cast<int>(seed % 3) * 9;
+        const RandomCostGrid g(w, h, seed);
+        const auto dem = random_dem(w, h, seed);
+        // Odd seeds on flat ground, even seeds with the DEM's grade (directional costs).
+        const TravelCost cost(offroad::terrain::default_profile(), Objective::time,
+                              seed % 2 == 0 ? &dem : nullptr);
+        if (seed % 2 == 0) {
+            const Cell a{1, 1};
+            const Cell b{2, 2};
+            if (offroad::search::step_cost(g.map, cost, a, b) !=
+                offroad::search::step_cost(g.map, cost, b, a))
+                ++graded;
+        }
         const offroad::search::CostField field(g.grid, g.map, 2 + static_cast<int>(seed % 4) * 2);
         std::mt19937 rng(seed * 7919U);
         for (int q = 0; q < 6; ++q) {
@@ -320,6 +347,7 @@ TEST(TimeObjectiveCostSearch, EqualsPlainDijkstraOnRandomCostGrids) {
         }
     }
     EXPECT_GT(found, 200);  // most random pairs are connected; some are not
+    EXPECT_GT(graded, 0);   // the DEM makes costs directional
     std::printf("cost_search = Dijkstra on %d connected pairs, %d unconnected\n", found, none);
 }
 
@@ -394,43 +422,36 @@ TEST(TimeObjectiveCostSearch, CostAwareStringPullingNeverRaisesTheCost) {
 
 // --- steep ground ----------------------------------------------------------------------------
 
-/// Slope (degrees) of a random field of Gaussian hills at (x, y) metres: the analytic gradient.
-struct Hills {
-    struct Hill {
-        double x, y, height, sigma;
-    };
-    std::vector<Hill> hills;
-    explicit Hills(unsigned seed) {
-        std::mt19937 rng(seed);
-        std::uniform_real_distribution<double> pos(40.0, 360.0);
-        std::uniform_real_distribution<double> height(5.0, 40.0);
-        std::uniform_real_distribution<double> sigma(10.0, 40.0);
-        for (int i = 0; i < 8; ++i) hills.push_back({pos(rng), pos(rng), height(rng), sigma(rng)});
-    }
-    double slope_deg(double x, double y) const {
-        double gx = 0.0;
-        double gy = 0.0;
-        for (const auto& h : hills) {
-            const double dx = x - h.x;
-            const double dy = y - h.y;
-            const double e = h.height * std::exp(-(dx * dx + dy * dy) / (2 * h.sigma * h.sigma));
-            gx += -dx / (h.sigma * h.sigma) * e;
-            gy += -dy / (h.sigma * h.sigma) * e;
-        }
-        return std::atan(std::hypot(gx, gy)) * 180.0 / M_PI;
-    }
-};
+/// Random hills (Gaussians) as a DEM over SynthMap's extent, 2 m pixels, in its planning CRS.
+std::shared_ptr<const offroad::terrain::Terrain> random_hills(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> pos(0.0, 200.0);
+    std::uniform_real_distribution<double> height(5.0, 40.0);
+    std::uniform_real_distribution<double> sigma(5.0, 20.0);
+    std::vector<std::array<double, 4>> hills;
+    for (int i = 0; i < 8; ++i) hills.push_back({pos(rng), pos(rng), height(rng), sigma(rng)});
+    std::vector<float> z(202 * 202, 0.0F);
+    for (int r = 0; r < 202; ++r)
+        for (int c = 0; c < 202; ++c)
+            for (const auto& [x, y, a, sg] : hills)
+                z[static_cast<std::size_t>(r) * 202 + c] += static_cast<float>(
+                    a * std::exp(-((c - x) * (c - x) + (r - y) * (r - y)) / (2 * sg * sg)));
+    return std::make_shared<const offroad::terrain::Terrain>(
+        offroad::terrain::Terrain::from_elevation(std::move(z), 202, 202, 455000.0 - 2.0,
+                                                  6234000.0 + 2.0, 2.0));
+}
 
-// Property: on random hills with the cells steeper than 20 degrees painted steep, no route
-// sample (every 0.25 m) lies on a steep cell or within the clearance of one.
+// Property: on random hills (MapBuilder::set_terrain paints the cells steeper than 20 degrees
+// steep), every route (time objective: cost_search with the grade) has no sample every 0.25 m on
+// a steep cell or within the clearance of one.
 TEST(TimeObjectiveSlope, RandomHillsRoutesKeepClearOfSteepGround) {
     int routed = 0;
+    int steep_maps = 0;
     for (unsigned seed = 1; seed <= 8; ++seed) {
         SynthMap t({});
-        const Hills hills(seed);
-        for (int y = 0; y < 400; ++y)
-            for (int x = 0; x < 400; ++x)
-                if (hills.slope_deg(x + 0.5, y + 0.5) > 20.0) t.paint(x, y, x + 1, y + 1, CellClass::steep);
+        t.builder->set_terrain(random_hills(seed), 20.0);
+        const auto& m = t.builder->map();
+        steep_maps += m.count_classes()[static_cast<std::size_t>(CellClass::steep)] > 500 ? 1 : 0;
         Planner planner(*t.builder);
         std::mt19937 rng(seed);
         std::uniform_real_distribution<double> pos(10.0, 390.0);
@@ -440,22 +461,24 @@ TEST(TimeObjectiveSlope, RandomHillsRoutesKeepClearOfSteepGround) {
             const auto r = planner.plan(t.pose(pos(rng), pos(rng)), t.pose(pos(rng), pos(rng)), p);
             if (!r.ok()) continue;
             ++routed;
-            const auto& m = t.builder->map();
             const double c = p.clearance_m - 0.05;
+            const int reach = static_cast<int>(std::ceil(c)) + 1;
             for (const XY& s : t.samples(r.route)) {
-                const int x0 = static_cast<int>(std::floor(s.x - c - 1));
-                const int y0 = static_cast<int>(std::floor(s.y - c - 1));
-                for (int y = std::max(0, y0); y <= std::min(399, y0 + static_cast<int>(2 * c + 3)); ++y)
-                    for (int x = std::max(0, x0); x <= std::min(399, x0 + static_cast<int>(2 * c + 3)); ++x) {
+                const int sx = static_cast<int>(std::floor(s.x));
+                const int sy = static_cast<int>(std::floor(s.y));
+                for (int y = std::max(0, sy - reach); y <= std::min(399, sy + reach); ++y) {
+                    for (int x = std::max(0, sx - reach); x <= std::min(399, sx + reach); ++x) {
                         if (m.at(x, y) != CellClass::steep) continue;
                         const double dx = std::max({x - s.x, 0.0, s.x - (x + 1)});
                         const double dy = std::max({y - s.y, 0.0, s.y - (y + 1)});
-                        ASSERT_GT(std::hypot(dx, dy), c) << "seed " << seed << " query " << q
-                                                         << " at " << s.x << ", " << s.y;
+                        ASSERT_GT(std::hypot(dx, dy), c)
+                            << "seed " << seed << " query " << q << " at " << s.x << ", " << s.y;
                     }
+                }
             }
         }
     }
+    EXPECT_GE(steep_maps, 4);  // the hills do make steep ground
     EXPECT_GT(routed, 10);
 }
 
