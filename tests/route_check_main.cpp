@@ -8,7 +8,8 @@
 // vector files, the terrain slope under the route (own gdalwarp + gdaldem slope of DEM in
 // EPSG:N, sampled every 1 m; limit DEG + tolerance, default 1) and the route's eta_s
 // (recomputed from GRID's class bytes, the profile's speeds and the grade from DEM or the
-// route's Z; default tolerance 0.02 = 2 %); prints one line per failed route and "N passed,
+// route's Z; --max-slope also sets the profile's slope limit, as in offroad-plan; default
+// tolerance 0.02 = 2 %); prints one line per failed route and "N passed,
 // M failed, K not routed"; --report writes index,problem,max_slope_deg,eta_s,recomputed_eta_s
 // per checked route.
 //   offroad-route-check connected --grid GRID.tif --clearance M --pairs P.csv [--out CSV]
@@ -219,9 +220,12 @@ std::unique_ptr<offroad::test::VectorRouteChecker> make_checker(const Options& o
         std::make_unique<offroad::test::VectorRouteChecker>(o.sources, o.bridges, o.epsg, o.map);
     if (!o.dem.empty()) checker->set_dem(o.dem);
     if (o.max_slope_deg) checker->set_slope_limit(o.dem, *o.max_slope_deg, o.slope_tolerance_deg);
-    if (!o.grid.empty())
-        checker->set_eta_check(o.grid, offroad::test::EtaProfile::from_spec(o.profile),
-                               o.eta_tolerance);
+    if (!o.grid.empty()) {
+        auto profile = offroad::test::EtaProfile::from_spec(o.profile);
+        // As offroad-plan: --max-slope overrides the profile's (and so its default g_c).
+        if (o.max_slope_deg) profile.max_slope_deg = *o.max_slope_deg;
+        checker->set_eta_check(o.grid, profile, o.eta_tolerance);
+    }
     return checker;
 }
 

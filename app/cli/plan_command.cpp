@@ -1,5 +1,6 @@
 #include "plan_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -195,14 +196,38 @@ nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_buil
     return j;
 }
 
+/// Appends the entries of `more` whose key `to` does not have yet.
+template <typename V>
+void add_missing(std::vector<std::pair<std::string, V>>& to,
+                 const std::vector<std::pair<std::string, V>>& more) {
+    for (const auto& [key, value] : more) {
+        const bool present =
+            std::any_of(to.begin(), to.end(), [&key](const auto& kv) { return kv.first == key; });
+        if (!present) to.emplace_back(key, value);
+    }
+}
+
+/// What the exported files say of the route: ends, parameters, metrics and the route report
+/// (eta_s, climb, ... as metrics, metres per ground class), elevations from the DEM when given.
 route::RouteInfo route_info(const planner::PlannerParams& params, const route::Endpoint& s,
                             const route::Endpoint& g, const planner::PlanResult& r,
-                            double cell_size_m) {
+                            const LoadedMap& m) {
     route::RouteInfo info;
     info.start = s;
     info.goal = g;
-    info.parameters = planner::export_parameters(params, cell_size_m);
+    info.parameters = planner::export_parameters(params, m.builder->map().cell_size_m());
     info.metrics = planner::export_metrics(r);
+    add_missing(info.metrics, terrain::report_metrics(r.report));
+    add_missing(info.parameters,
+                {{"objective", std::string(terrain::to_string(params.objective))},
+                 {"profile", params.profile.name},
+                 {"max_slope_deg", planner::format_default(m.profile.max_slope_deg)},
+                 {"dem", m.terrain ? m.terrain->source() : std::string()},
+                 {"landcover", m.landcover ? m.landcover->source() : std::string()}});
+    info.length_by_ground_m = r.report.length_by_ground_m;
+    if (m.terrain) {
+        info.elevation_m = [terrain = m.terrain](geo::XY p) { return terrain->elevation_m(p); };
+    }
     info.generator = "offroad-plan " OFFROAD_VERSION;
     return info;
 }
@@ -393,8 +418,7 @@ int run_plan(const PlanOptions& o) {
         const auto goal = to_pose(frame, rows[i].goal, "goal");
         const planner::PlanResult r = planner.plan(start, goal, params);
         if (!r.ok()) ++failures;
-        const auto info =
-            route_info(params, rows[i].start, rows[i].goal, r, m.builder->map().cell_size_m());
+        const auto info = route_info(params, rows[i].start, rows[i].goal, r, m);
         if (batch) {
             report_batch_pair(o, m, i, r, info, map_build_s);
             continue;

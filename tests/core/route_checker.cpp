@@ -277,10 +277,42 @@ CPLStringList arguments(std::initializer_list<std::string> args) {
     return list;
 }
 
-/// `gdalwarp -of MEM -t_srs EPSG:N -r bilinear -dstnodata -32768 SRC`.
+/// The smaller side, in metres of EPSG:epsg, of the DEM's pixel at the DEM's centre: the DEM's
+/// own resolution.
+double native_resolution_m(GDALDataset& src, const std::string& path, int epsg) {
+    std::array<double, 6> gt{};
+    if (src.GetGeoTransform(gt.data()) != CE_None) fail(path + ": has no geotransform");
+    OGRSpatialReference from(*src.GetSpatialRef());
+    from.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    OGRSpatialReference to;
+    to.importFromEPSG(epsg);
+    to.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    const std::unique_ptr<OGRCoordinateTransformation> ct(
+        OGRCreateCoordinateTransformation(&from, &to));
+    const double u = src.GetRasterXSize() / 2.0;
+    const double v = src.GetRasterYSize() / 2.0;
+    std::array<double, 3> x{};
+    std::array<double, 3> y{};
+    const std::array<std::array<double, 2>, 3> px{{{u, v}, {u + 1, v}, {u, v + 1}}};
+    for (std::size_t i = 0; i < 3; ++i) {
+        x[i] = gt[0] + px[i][0] * gt[1] + px[i][1] * gt[2];
+        y[i] = gt[3] + px[i][0] * gt[4] + px[i][1] * gt[5];
+    }
+    if (!ct || !ct->Transform(3, x.data(), y.data()))
+        fail(path + ": its centre cannot be projected to EPSG:" + std::to_string(epsg));
+    const double res =
+        std::min(std::hypot(x[1] - x[0], y[1] - y[0]), std::hypot(x[2] - x[0], y[2] - y[0]));
+    if (!(res > 0.0) || !std::isfinite(res)) fail(path + ": its pixel size cannot be measured");
+    return res;
+}
+
+/// `gdalwarp -of MEM -t_srs EPSG:N -tr R R -r bilinear -dstnodata -32768 SRC`, R the DEM's own
+/// resolution (native_resolution_m).
 Dataset warp_to_epsg(GDALDataset& src, const std::string& path, int epsg) {
-    CPLStringList args = arguments({"-of", "MEM", "-t_srs", "EPSG:" + std::to_string(epsg), "-r",
-                                    "bilinear", "-dstnodata", "-32768"});
+    char res[32];
+    std::snprintf(res, sizeof res, "%.12g", native_resolution_m(src, path, epsg));
+    CPLStringList args = arguments({"-of", "MEM", "-t_srs", "EPSG:" + std::to_string(epsg), "-tr",
+                                    res, res, "-r", "bilinear", "-dstnodata", "-32768"});
     GDALWarpAppOptions* options = GDALWarpAppOptionsNew(args.List(), nullptr);
     GDALDatasetH in = GDALDataset::ToHandle(&src);
     int usage_error = 0;
