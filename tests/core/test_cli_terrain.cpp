@@ -85,9 +85,10 @@ class CliTerrain : public ::testing::Test {
     }
     std::string plan(const std::string& dem, double from_e, double to_e,
                      const std::string& more = "") const {
+        const std::string bearing = to_e > from_e ? ",90" : ",270";  // along the line
         return "plan --raster " + raster() + " --dem " + dir_.file(dem) + " --start " +
-               lonlat(from_e, kN + 100.0) + ",90 --goal " + lonlat(to_e, kN + 100.0) + ",90 " +
-               more;
+               lonlat(from_e, kN + 100.0) + bearing + " --goal " + lonlat(to_e, kN + 100.0) +
+               bearing + " " + more;
     }
     TempDir dir_{"cli-terrain"};
 };
@@ -182,7 +183,8 @@ TEST_F(CliTerrain, PlanReportsEtaAndClimbOnThePlane) {
     // The other way round: the same climb becomes the descent, and the drive is quicker.
     const auto back = json_of(plan("plane.tif", kE + 180.0, kE + 20.0, "--json"));
     EXPECT_NEAR(back["descent_m"].get<double>(), 16.0, 1.0);
-    EXPECT_LT(back["eta_s"].get<double>(), j["eta_s"].get<double>());
+    EXPECT_LT(back["eta_s"].get<double>() / back["length_m"].get<double>(),
+              j["eta_s"].get<double>() / length);
 }
 
 TEST_F(CliTerrain, LengthObjectiveAndNoDemAreAccepted) {
