@@ -9,7 +9,8 @@
 #               of its recomputation from the written grid, the profile and the DEM)
 #   objective   the same pairs with trails and --objective length: median ETA of time vs length
 #   andorra     a 4 km x 4 km Andorra window (tools/terrain/make_andorra_window.sh), 0.5 m cells,
-#               default car profile (max slope 20), 50 pairs, trails; the same checks (obstacles:
+#               default car profile (max slope 20), 50 pairs connected on its grid (of 400 sampled),
+#               trails; the same checks (obstacles:
 #               OSM buildings and water polygons), reported per pair
 #   landcover   Swellendam as above plus --landcover from offroad-landcover-synth (ESA codes),
 #               the same pairs, trails
@@ -111,9 +112,19 @@ for part in "${PARTS[@]}"; do
       ogr2ogr -overwrite -where "natural = 'water'" "$A/chk_water.geojson" "$A/osm_multipolygons.geojson"
       AD_MAP=(--raster "$A/base.tif" --features "$A"/osm_{lines,multipolygons,points}.geojson
               --dem "$A/dem.tif" --cell-size 0.5 --allow-empty-layers)
-      [ -f "$W/ad.pairs.csv" ] || "$BENCH" pairs "${AD_MAP[@]}" --count 50 --min-distance 1000 \
-        --clearance 1.2 --seed 1 --drivable-radius 4.33 --out "$W/ad.pairs.csv"
       info_grid ad "${AD_MAP[@]}"
+      # Most of the window is steeper than 20 deg: of 8 x 50 sampled pairs, the first 50 that are
+      # connected on the written grid (offroad-route-check connected), so the run tests routing,
+      # not sampling luck.
+      if [ ! -f "$W/ad.pairs.csv" ]; then
+        "$BENCH" pairs "${AD_MAP[@]}" --count 400 --min-distance 1000 --clearance 1.2 --seed 1 \
+          --drivable-radius 4.33 --out "$W/ad.sampled.csv"
+        "$CHECK" connected --grid "$W/ad.grid.tif" --clearance 1.2 --pairs "$W/ad.sampled.csv" \
+          --out "$W/ad.sampled.conn.csv" > /dev/null
+        awk -F, 'NR == FNR { if (FNR > 1 && $2 == 1) keep[$1 + 2] = 1; next }
+                 FNR == 1 || (FNR in keep && n++ < 50)' "$W/ad.sampled.conn.csv" "$W/ad.sampled.csv" \
+          > "$W/ad.pairs.csv"
+      fi
       AD_CHECK=(--obstacles "$A/chk_buildings.geojson" --obstacles "$A/chk_water.geojson"
                 --map "$A/base.tif" --epsg 32631 --dem "$A/dem.tif" --max-slope 20)
       run ad.trails "$W/ad.pairs.csv" "$W/ad.grid.tif" car4x4 "${AD_CHECK[@]}" -- "${AD_MAP[@]}";;
