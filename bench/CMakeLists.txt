@@ -28,3 +28,8 @@ endif()
 add_executable(offroad-terrain-map-build terrain_map_build.cpp)
 target_link_libraries(offroad-terrain-map-build PRIVATE planner_core)
 target_compile_options(offroad-terrain-map-build PRIVATE ${OFFROAD_WARNINGS})
+# offroad-cost-search-bench (bench/cost_search_bench.cpp): cost_search at planning size with
+# several heuristic block sizes, flat or with a DEM (--dem). Not run by ctest.
+add_executable(offroad-cost-search-bench cost_search_bench.cpp)
+target_link_libraries(offroad-cost-search-bench PRIVATE planner_core)
+target_compile_options(offroad-cost-search-bench PRIVATE ${OFFROAD_WARNINGS})
