@@ -23,8 +23,22 @@ namespace {
 constexpr int kOverlayTile = 256;       // output pixels per tile side
 constexpr double kBuildBudgetMs = 8.0;  // tile building per paint
 
-/// Which class wins when several cells share one output pixel: blocking classes first.
-constexpr std::array<int, map::kCellClassCount> kRank{0, 11, 10, 14, 13, 12, 15, 9, 3, 4, 1, 7, 5, 6, 2, 8};
+/// Which class wins when several cells share one output pixel (higher rank wins): the blocking
+/// classes first (restricted, obstacle, water, tree, steep), then the thin network lines (trail,
+/// road), the map's edge (outside), then the ground classes from the slowest to the fastest
+/// (wetland, rock, loose, forest, scrub, built, grass) and open ground last.
+constexpr std::array<int, map::kCellClassCount> kRank = [] {
+    using map::CellClass;
+    constexpr std::array<CellClass, map::kCellClassCount> order{
+        CellClass::free,    CellClass::grass,  CellClass::built,  CellClass::scrub,
+        CellClass::forest,  CellClass::loose,  CellClass::rock,   CellClass::wetland,
+        CellClass::outside, CellClass::road,   CellClass::trail,  CellClass::steep,
+        CellClass::tree,    CellClass::water,  CellClass::obstacle, CellClass::restricted};
+    std::array<int, map::kCellClassCount> rank{};
+    for (int i = 0; i < map::kCellClassCount; ++i)
+        rank[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])] = i;
+    return rank;
+}();
 
 std::array<QRgb, map::kCellClassCount> colour_table() {
     std::array<QRgb, map::kCellClassCount> t{};
@@ -85,16 +99,21 @@ void free_in_background(std::vector<std::uint8_t>&& cells) {
 }  // namespace
 
 QTransform fitGridToScene(const map::MapBuilder& builder) {
-    const auto& frame = builder.frame();
-    const auto& grid = frame.grid();
+    const auto& grid = builder.frame().grid();
+    return fitAffineToScene(builder.frame(), grid.width, grid.height,
+                            [&grid](double u, double v) { return grid.grid_to_planning(u, v); });
+}
+
+QTransform fitAffineToScene(const geo::PlanningFrame& frame, double width, double height,
+                            const std::function<geo::XY(double u, double v)>& item_to_planning) {
     // Normal equations of x = a u + b v + c and y = d u + e v + f over a 9x9 lattice.
     std::array<std::array<double, 4>, 3> mx{}, my{};
     int n = 0;
     for (int i = 0; i <= 8; ++i) {
         for (int j = 0; j <= 8; ++j) {
-            const double u = grid.width * i / 8.0;
-            const double v = grid.height * j / 8.0;
-            const geo::XY pl = grid.grid_to_planning(u, v);
+            const double u = width * i / 8.0;
+            const double v = height * j / 8.0;
+            const geo::XY pl = item_to_planning(u, v);
             const auto px = frame.planning_to_pixel(pl.x, pl.y);
             if (!px) continue;
             const std::array<double, 3> row{u, v, 1.0};

@@ -10,6 +10,7 @@
 #include <QTransform>
 
 #include "map/tile_cache.hpp"
+#include "offroad/geo/frame.hpp"
 #include "offroad/map/intermediate_map.hpp"
 
 namespace offroad::map {
@@ -62,5 +63,9 @@ private:
 /// Least-squares affine transform from grid (u, v) to raster pixel coordinates, fitted on a
 /// lattice of exactly transformed points (identity if the frame cannot transform any).
 QTransform fitGridToScene(const map::MapBuilder& builder);
+/// The same for any item coordinates: item (u, v) in [0, width] x [0, height] -> planning metres
+/// by item_to_planning, then to raster pixels by the frame's exact transform.
+QTransform fitAffineToScene(const geo::PlanningFrame& frame, double width, double height,
+                            const std::function<geo::XY(double u, double v)>& item_to_planning);
 
 }  // namespace offroad::mapview

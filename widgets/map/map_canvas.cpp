@@ -33,6 +33,7 @@
 #include "map/feature_layer.hpp"
 #include "map/raster_source.hpp"
 #include "map/scale_bar.hpp"
+#include "map/terrain_layers.hpp"
 #include "map/tile_cache.hpp"
 #include "offroad/geo/frame.hpp"
 #include "offroad/geo/raster.hpp"
@@ -102,6 +103,16 @@ struct MapCanvas::Impl {
     ClassOverlayItem* overlay = nullptr;
     bool overlay_visible = true;
     double overlay_opacity = 0.5;
+
+    std::shared_ptr<const terrain::Terrain> terrain;
+    TerrainImageItem* hillshade = nullptr;
+    TerrainImageItem* slope = nullptr;
+    bool hillshade_visible = true;
+    double hillshade_opacity = 0.6;
+    bool slope_visible = true;
+    double slope_opacity = 0.6;
+    double slope_limit_deg = 20.0;
+    int slope_marked = 0;
 
     double last_paint_ms = 0.0;
     QElapsedTimer since_open;
@@ -253,6 +264,7 @@ void MapCanvas::startOverviewBuild() {
 void MapCanvas::closeRaster() {
     // Feature layers and the overlay belong to the raster's builder: they go with it.
     clearFeatures();
+    clearTerrain();
     delete d_->overlay;
     d_->overlay = nullptr;
     if (d_->build_cancel) d_->build_cancel->store(true);
@@ -425,6 +437,90 @@ bool MapCanvas::classOverlayVisible() const {
 void MapCanvas::setClassOverlayOpacity(double opacity) {
     d_->overlay_opacity = std::clamp(opacity, 0.0, 1.0);
     if (d_->overlay) d_->overlay->setOpacity(d_->overlay_opacity);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Terrain layers
+
+void MapCanvas::setTerrain(std::shared_ptr<const terrain::Terrain> terrain, QImage hillshade) {
+    clearTerrain();
+    if (!terrain || !d_->frame) return;
+    d_->terrain = std::move(terrain);
+    auto shade = std::make_unique<TerrainImageItem>(QPainter::CompositionMode_Multiply);
+    shade->setZValue(z::hillshade);
+    shade->setTransform(
+        fitTerrainToScene(*d_->terrain, *d_->frame, hillshade.width(), hillshade.height()));
+    shade->setImage(std::move(hillshade));
+    shade->setOpacity(d_->hillshade_opacity);
+    shade->setVisible(d_->hillshade_visible);
+    d_->hillshade = shade.get();
+    scene()->addItem(shade.release());
+    auto slope = std::make_unique<TerrainImageItem>();
+    slope->setZValue(z::slope);
+    slope->setTransform(
+        fitTerrainToScene(*d_->terrain, *d_->frame, d_->terrain->width(), d_->terrain->height()));
+    slope->setOpacity(d_->slope_opacity);
+    slope->setVisible(d_->slope_visible);
+    d_->slope = slope.get();
+    scene()->addItem(slope.release());
+    setSlopeLimit(d_->slope_limit_deg);
+}
+
+void MapCanvas::clearTerrain() {
+    delete d_->hillshade;  // removes it from the scene
+    d_->hillshade = nullptr;
+    delete d_->slope;
+    d_->slope = nullptr;
+    d_->terrain.reset();
+    d_->slope_marked = 0;
+}
+
+bool MapCanvas::hasTerrain() const {
+    return d_->terrain != nullptr;
+}
+
+void MapCanvas::setSlopeLimit(double limit_deg) {
+    d_->slope_limit_deg = limit_deg;
+    if (!d_->slope || !d_->terrain) return;
+    const map::Rgba c = map::cell_colour(map::CellClass::steep);
+    d_->slope->setImage(
+        slopeImage(*d_->terrain, limit_deg, QColor(c.r, c.g, c.b, 255), &d_->slope_marked));
+}
+
+double MapCanvas::slopeLimit() const {
+    return d_->slope_limit_deg;
+}
+int MapCanvas::slopeMarkedPixels() const {
+    return d_->slope_marked;
+}
+
+void MapCanvas::setHillshadeVisible(bool visible) {
+    d_->hillshade_visible = visible;
+    if (d_->hillshade) d_->hillshade->setVisible(visible);
+}
+bool MapCanvas::hillshadeVisible() const {
+    return d_->hillshade_visible;
+}
+void MapCanvas::setHillshadeOpacity(double opacity) {
+    d_->hillshade_opacity = std::clamp(opacity, 0.0, 1.0);
+    if (d_->hillshade) d_->hillshade->setOpacity(d_->hillshade_opacity);
+}
+void MapCanvas::setSlopeOverlayVisible(bool visible) {
+    d_->slope_visible = visible;
+    if (d_->slope) d_->slope->setVisible(visible);
+}
+bool MapCanvas::slopeOverlayVisible() const {
+    return d_->slope_visible;
+}
+void MapCanvas::setSlopeOverlayOpacity(double opacity) {
+    d_->slope_opacity = std::clamp(opacity, 0.0, 1.0);
+    if (d_->slope) d_->slope->setOpacity(d_->slope_opacity);
+}
+QGraphicsItem* MapCanvas::hillshadeItem() const {
+    return d_->hillshade;
+}
+QGraphicsItem* MapCanvas::slopeItem() const {
+    return d_->slope;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -20,6 +20,7 @@
 
 #include "offroad/map/classes.hpp"
 #include "offroad/map/intermediate_map.hpp"
+#include "offroad/terrain/terrain.hpp"
 
 namespace offroad::map {
 class MapBuilder;
@@ -32,11 +33,14 @@ struct TileKey;
 
 /// Stacking order of scene items (the raster itself is the background).
 namespace z {
+inline constexpr double hillshade = 2.0;
+inline constexpr double slope = 4.0;
 inline constexpr double class_overlay = 5.0;
 inline constexpr double features = 10.0;
 inline constexpr double user_areas = 20.0;
 inline constexpr double route = 30.0;
 inline constexpr double poses = 40.0;
+inline constexpr double profile_marker = 45.0;
 inline constexpr double handles = 50.0;
 }  // namespace z
 
@@ -75,6 +79,27 @@ class MapCanvas : public QGraphicsView {
     void setClassOverlayVisible(bool visible);
     bool classOverlayVisible() const;
     void setClassOverlayOpacity(double opacity);  ///< 0..1
+
+    /// The DEM's layers, under the class overlay and the features: its hillshade (an image from
+    /// hillshadeImage over the DEM's extent, multiplied with the raster) and the slope overlay
+    /// (DEM pixels steeper than the slope limit). Null terrain: no terrain layers.
+    void setTerrain(std::shared_ptr<const terrain::Terrain> terrain, QImage hillshade);
+    void clearTerrain();
+    bool hasTerrain() const;
+    /// Redraws the slope overlay for this limit (degrees).
+    void setSlopeLimit(double limit_deg);
+    double slopeLimit() const;
+    /// DEM pixels the slope overlay marks (steeper than the limit).
+    int slopeMarkedPixels() const;
+    void setHillshadeVisible(bool visible);
+    bool hillshadeVisible() const;
+    void setHillshadeOpacity(double opacity);  ///< 0..1
+    void setSlopeOverlayVisible(bool visible);
+    bool slopeOverlayVisible() const;
+    void setSlopeOverlayOpacity(double opacity);  ///< 0..1
+    /// The hillshade and slope items (nullptr without a terrain).
+    QGraphicsItem* hillshadeItem() const;
+    QGraphicsItem* slopeItem() const;
 
     /// The active editing tool (not owned; nullptr = navigate only).
     void setTool(CanvasTool* tool);
