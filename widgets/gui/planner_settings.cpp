@@ -1,6 +1,7 @@
 #include "gui/planner_settings.hpp"
 
 #include <cmath>
+#include <exception>
 #include <numbers>
 
 #include <QSettings>
@@ -43,6 +44,8 @@ planner::PlannerParams PlannerSettings::toParams() const {
     p.drivable_params.smoother.w_obstacle = w_obstacle;
     p.drivable_params.smoother.w_curvature = w_curvature;
     p.drivable_params.smoother.w_smooth = w_smooth;
+    p.objective = objective;
+    p.profile = profile;
     return p;
 }
 
@@ -65,6 +68,13 @@ QString PlannerSettings::validate() const {
         return QObject::tr("Cell size must be positive metres");
     if (!(w_obstacle >= 0.0 && w_curvature >= 0.0 && w_smooth >= 0.0))
         return QObject::tr("Smoothing weights must be zero or more");
+    if (!(profile.max_slope_deg > 0.0 && profile.max_slope_deg < 90.0))
+        return QObject::tr("Slope limit must be in (0, 90) degrees");
+    for (const double v : profile.speed_kmh)
+        if (!(v >= 0.0 && std::isfinite(v)))
+            return QObject::tr("Speeds must be zero (impassable) or more km/h");
+    if (!(profile.max_speed_kmh() > 0.0))
+        return QObject::tr("At least one ground class needs a speed above 0 km/h");
     return {};
 }
 
@@ -78,6 +88,20 @@ QString toString(kinematics::VehicleModel m) {
             return QStringLiteral("skid");
     }
     return QStringLiteral("bicycle");
+}
+
+QString profileJson(const terrain::VehicleProfile& profile) {
+    return QString::fromStdString(terrain::to_json(profile));
+}
+
+std::optional<terrain::VehicleProfile> profileFromJson(const QString& json, const QString& what,
+                                                       QString* error) {
+    try {
+        return terrain::parse_profile(json.toStdString(), what.toStdString());
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromUtf8(e.what()).section('\n', 0, 0);
+        return std::nullopt;
+    }
 }
 
 void PlannerSettings::save(QSettings& s) const {
@@ -103,6 +127,8 @@ void PlannerSettings::save(QSettings& s) const {
     s.setValue("w_obstacle", w_obstacle);
     s.setValue("w_curvature", w_curvature);
     s.setValue("w_smooth", w_smooth);
+    s.setValue("objective", QString::fromUtf8(terrain::to_string(objective)));
+    s.setValue("profile", profileJson(profile));
     s.endGroup();
 }
 
@@ -147,6 +173,11 @@ PlannerSettings PlannerSettings::load(const QSettings& s) {
     p.w_obstacle = num("w_obstacle", p.w_obstacle);
     p.w_curvature = num("w_curvature", p.w_curvature);
     p.w_smooth = num("w_smooth", p.w_smooth);
+    p.objective = s.value(g + "objective").toString() == "length" ? terrain::Objective::length
+                                                                   : terrain::Objective::time;
+    if (const QString json = s.value(g + "profile").toString(); !json.isEmpty())
+        if (const auto profile = profileFromJson(json, QStringLiteral("settings profile")))
+            p.profile = *profile;
     if (!p.validate().isEmpty()) return PlannerSettings{};
     return p;
 }

@@ -9,6 +9,8 @@
 #include "offroad/kinematics/vehicle.hpp"
 #include "offroad/planner/defaults.hpp"
 #include "offroad/planner/planner.hpp"
+#include "offroad/terrain/profile.hpp"
+#include "offroad/terrain/travel_cost.hpp"
 
 class QSettings;
 
@@ -43,6 +45,11 @@ struct PlannerSettings {
     double w_obstacle = appDefaults().drivable_params.smoother.w_obstacle;
     double w_curvature = appDefaults().drivable_params.smoother.w_curvature;
     double w_smooth = appDefaults().drivable_params.smoother.w_smooth;
+    /// What every stage minimises (--objective): travel time by the profile, or length.
+    terrain::Objective objective = appDefaults().objective;
+    /// Speeds per ground class, the slope limit and the grade function (--profile); the slope
+    /// limit also decides which cells of a DEM's map are too steep.
+    terrain::VehicleProfile profile = appDefaults().profile;
 
     kinematics::Vehicle vehicle() const;
     double clearance_m() const;
@@ -59,5 +66,10 @@ struct PlannerSettings {
 };
 
 QString toString(kinematics::VehicleModel m);
+/// The profile as the JSON text of terrain::to_json / parse_profile (QSettings and projects).
+QString profileJson(const terrain::VehicleProfile& profile);
+/// The profile of that text; nullopt and *error (one line) when it does not parse.
+std::optional<terrain::VehicleProfile> profileFromJson(const QString& json, const QString& what,
+                                                       QString* error = nullptr);
 
 }  // namespace offroad::gui

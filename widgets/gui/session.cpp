@@ -12,10 +12,13 @@
 #include <QUndoStack>
 
 #include "map/background_jobs.hpp"
+#include "map/terrain_layers.hpp"
 #include "offroad/common/error.hpp"
 #include "offroad/common/stats.hpp"
 #include "offroad/geo/gdal_env.hpp"
 #include "offroad/geo/raster.hpp"
+#include "offroad/terrain/landcover.hpp"
+#include "offroad/terrain/terrain.hpp"
 
 namespace offroad::gui {
 
@@ -45,7 +48,65 @@ struct Session::MapState {
     QString raster_path;
     std::vector<std::uint8_t> cell_snapshot;  ///< the map's cells as built (until taken)
     planner::CellSizeChoice cell;             ///< the cell size and why
+    TerrainFiles files;                       ///< the DEM and land cover in the builder
+    map::TerrainPtr terrain;
+    QImage hillshade;
 };
+
+namespace {
+
+/// What reading a terrain file gave: the terrain (or land cover), warnings, or an error.
+struct TerrainRead {
+    map::TerrainPtr terrain;
+    map::LandCoverPtr landcover;
+    QImage hillshade;
+    QString error;
+    QStringList warnings;
+};
+
+QStringList warningsOf(const common::Diagnostics& diag) {
+    QStringList out;
+    for (const auto& w : diag.warnings) out << QString::fromStdString(w).section('\n', 0, 0);
+    return out;
+}
+
+/// Worker: reads a DEM into the frame (a partial cover is a warning, none an error) and shades it.
+TerrainRead readDem(const QString& path, const geo::PlanningFrame& frame) {
+    TerrainRead r;
+    try {
+        common::Diagnostics diag;
+        terrain::DemOptions options;
+        options.allow_partial = true;  // the app warns and treats the rest as unknown ground
+        auto t = std::make_shared<const terrain::Terrain>(
+            terrain::Terrain::load(path.toStdString(), frame, options, diag));
+        if (!(t->coverage() > 0.0))
+            throw common::InputError(path.toStdString() + ": the DEM does not cover the map");
+        r.warnings = warningsOf(diag);
+        QString shade_error;
+        r.hillshade = mapview::hillshadeImage(*t, &shade_error);
+        if (r.hillshade.isNull()) r.warnings << QStringLiteral("%1: %2").arg(path, shade_error);
+        r.terrain = std::move(t);
+    } catch (const std::exception& e) {
+        r.error = QString::fromUtf8(e.what()).section('\n', 0, 0);
+    }
+    return r;
+}
+
+/// Worker: reads a land-cover raster with the ESA WorldCover codes.
+TerrainRead readLandcover(const QString& path, const geo::PlanningFrame& frame) {
+    TerrainRead r;
+    try {
+        common::Diagnostics diag;
+        r.landcover = std::make_shared<const terrain::LandCover>(terrain::LandCover::load(
+            path.toStdString(), frame, terrain::esa_worldcover(), diag));
+        r.warnings = warningsOf(diag);
+    } catch (const std::exception& e) {
+        r.error = QString::fromUtf8(e.what()).section('\n', 0, 0);
+    }
+    return r;
+}
+
+}  // namespace
 
 /// One area edit for the worker: remove the builder's old polygon and/or add the new one.
 struct Session::AreaOp {
@@ -94,10 +155,32 @@ struct Session::LoadJob {
     std::vector<LayerStatus> status;
     planner::CellSizeChoice cell;
     QString error;
+    TerrainFiles files;  ///< the terrain files that could be used
+    map::TerrainPtr terrain;
+    QImage hillshade;
+    QStringList terrain_errors;  ///< terrain files left out (the map loads without them)
+    QStringList terrain_warnings;
 
     /// Worker: reads the raster and layers and builds the map and its planner; on failure sets
     /// error and leaves nothing built.
-    void load(const PendingLoad& what, std::optional<double> cell_m, double clearance_m);
+    void load(const PendingLoad& what, std::optional<double> cell_m, double clearance_m,
+              double max_slope_deg);
+    /// Worker: gives the builder the load's DEM and land cover (before it is built).
+    void addTerrain(const TerrainFiles& wanted, double max_slope_deg);
+};
+
+/// A terrain job: a DEM, land cover or slope limit applied to the builder (which rebuilds the
+/// map), with the new cells for the class overlay.
+struct Session::TerrainJob {
+    PendingTerrain what;
+    double max_slope_deg = 20.0;
+    TerrainRead dem;
+    TerrainRead landcover;
+    std::vector<std::uint8_t> cells;
+    QString error;
+
+    /// Worker: reads what changed; on an error leaves the builder as it was.
+    void run(map::MapBuilder& builder);
 };
 
 namespace {
@@ -141,15 +224,16 @@ Session::~Session() {
 
 // --- map ---------------------------------------------------------------------------------------
 
-void Session::openMap(const QString& raster_path, const QList<LayerSpec>& layers) {
+void Session::openMap(const QString& raster_path, const QList<LayerSpec>& layers,
+                      const TerrainFiles& terrain) {
     const bool new_raster = !state_ || QFileInfo(raster_path).absoluteFilePath() !=
                                            QFileInfo(state_->raster_path).absoluteFilePath();
-    startLoad(raster_path, layers, new_raster);
+    startLoad(raster_path, layers, terrain, new_raster);
 }
 
 void Session::setLayers(const QList<LayerSpec>& layers) {
     if (!state_) return;
-    startLoad(state_->raster_path, layers, false);
+    startLoad(state_->raster_path, layers, terrainFiles(), false);
 }
 
 void Session::addLayers(const QStringList& paths) {
@@ -159,16 +243,65 @@ void Session::addLayers(const QStringList& paths) {
     }
     QList<LayerSpec> layers = pending_load_ ? pending_load_->layers : layers_;
     for (const QString& p : paths) layers.append(LayerSpec{p, std::nullopt});
-    startLoad(state_->raster_path, layers, false);
+    startLoad(state_->raster_path, layers, terrainFiles(), false);
 }
 
 void Session::startLoad(const QString& raster_path, const QList<LayerSpec>& layers,
-                        bool new_raster) {
+                        const TerrainFiles& terrain, bool new_raster) {
     const bool was_new = pending_load_ && pending_load_->new_raster;
-    pending_load_ = PendingLoad{raster_path, layers, was_new || new_raster};
+    pending_load_ = PendingLoad{raster_path, layers, terrain, was_new || new_raster};
+    pending_terrain_.reset();  // the load reads the terrain files itself
     loading_ = true;
     emit mapLoading(raster_path);
     if (plan_running_ && cancel_) cancel_->store(true);
+    kick();
+}
+
+void Session::setDem(const QString& path) {
+    TerrainFiles files = terrainFiles();
+    files.dem = path;
+    requestTerrain(files, true, false, false);
+}
+
+void Session::setLandcover(const QString& path) {
+    TerrainFiles files = terrainFiles();
+    files.landcover = path;
+    requestTerrain(files, false, true, false);
+}
+
+TerrainFiles Session::terrainFiles() const {
+    if (pending_load_) return pending_load_->terrain;
+    if (pending_terrain_) return pending_terrain_->files;
+    return state_ ? state_->files : TerrainFiles{};
+}
+
+std::shared_ptr<const terrain::Terrain> Session::terrain() const {
+    return state_ ? state_->terrain : nullptr;
+}
+
+QImage Session::hillshade() const {
+    return state_ ? state_->hillshade : QImage();
+}
+
+void Session::requestTerrain(const TerrainFiles& files, bool dem, bool landcover, bool slope) {
+    if (!state_ && !loading_) {
+        emit terrainFailed(tr("Open a map (raster) before adding elevation or land cover"));
+        return;
+    }
+    if (pending_load_) {  // the load reads them (and uses the current slope limit)
+        pending_load_->terrain = files;
+        return;
+    }
+    PendingTerrain p = pending_terrain_.value_or(PendingTerrain{});
+    p.files = files;
+    p.dem_changed = p.dem_changed || dem;
+    p.landcover_changed = p.landcover_changed || landcover;
+    p.slope_changed = p.slope_changed || slope;
+    pending_terrain_ = p;
+    if (plan_running_ && cancel_) {
+        cancel_->store(true);  // the map changes under it: plan again once it is rebuilt
+        plan_pending_ = true;
+    }
     kick();
 }
 
@@ -279,9 +412,13 @@ void Session::setSettings(const PlannerSettings& s) {
     if (!reload && !s.cell_size_m && state_)
         reload = planner::choose_cell_size(state_->cell.raster_m, std::nullopt, s.clearance_m())
                      .cell_m != state_->cell.cell_m;
+    const bool slope_changed = s.profile.max_slope_deg != settings_.profile.max_slope_deg;
     settings_ = s;
     emit settingsChanged();
-    if (reload && state_) startLoad(state_->raster_path, layers_, false);
+    if (reload && state_)
+        startLoad(state_->raster_path, layers_, terrainFiles(), false);
+    else if (slope_changed && (state_ || loading_))
+        requestTerrain(terrainFiles(), false, false, true);
 }
 
 // --- planning ----------------------------------------------------------------------------------
@@ -324,7 +461,8 @@ void Session::setWorkerEditHook(std::function<void()> hook) {
 bool Session::waitIdle(int timeout_ms) {
     QDeadlineTimer deadline(timeout_ms);
     auto busy = [this] {
-        return job_running_ || pending_load_.has_value() || plan_pending_ ||
+        return job_running_ || pending_load_.has_value() || pending_terrain_.has_value() ||
+               plan_pending_ ||
                (state_ && !areasApplied());
     };
     while (busy()) {
@@ -337,8 +475,34 @@ bool Session::waitIdle(int timeout_ms) {
 
 // --- the jobs, on the worker -------------------------------------------------------------------
 
+void Session::LoadJob::addTerrain(const TerrainFiles& wanted, double max_slope_deg) {
+    builder->set_max_slope(max_slope_deg);
+    if (!wanted.dem.isEmpty()) {
+        TerrainRead r = readDem(wanted.dem, builder->frame());
+        terrain_warnings << r.warnings;
+        if (r.error.isEmpty()) {
+            files.dem = wanted.dem;
+            terrain = r.terrain;
+            hillshade = std::move(r.hillshade);
+            builder->set_terrain(terrain, max_slope_deg);
+        } else {
+            terrain_errors << r.error;
+        }
+    }
+    if (!wanted.landcover.isEmpty()) {
+        TerrainRead r = readLandcover(wanted.landcover, builder->frame());
+        terrain_warnings << r.warnings;
+        if (r.error.isEmpty()) {
+            files.landcover = wanted.landcover;
+            builder->set_landcover(r.landcover);
+        } else {
+            terrain_errors << r.error;
+        }
+    }
+}
+
 void Session::LoadJob::load(const PendingLoad& what, std::optional<double> cell_m,
-                            double clearance_m) {
+                            double clearance_m, double max_slope_deg) {
     try {
         raster = std::make_unique<geo::GeoRaster>(what.raster.toStdString());
         cell = planner::choose_cell_size(*raster, cell_m, clearance_m);
@@ -354,6 +518,7 @@ void Session::LoadJob::load(const PendingLoad& what, std::optional<double> cell_
             }
             status.push_back(statusOfLayer(spec, rep));
         }
+        addTerrain(what.terrain, max_slope_deg);
         builder->build();
         planner = std::make_unique<planner::Planner>(*builder);
         // The display's copy of the cells, made here rather than on the GUI thread
@@ -365,7 +530,24 @@ void Session::LoadJob::load(const PendingLoad& what, std::optional<double> cell_
         planner.reset();
         builder.reset();
         raster.reset();
+        terrain.reset();
     }
+}
+
+void Session::TerrainJob::run(map::MapBuilder& builder) {
+    if (what.dem_changed && !what.files.dem.isEmpty())
+        dem = readDem(what.files.dem, builder.frame());
+    if (what.landcover_changed && !what.files.landcover.isEmpty())
+        landcover = readLandcover(what.files.landcover, builder.frame());
+    error = !dem.error.isEmpty() ? dem.error : landcover.error;
+    if (!error.isEmpty()) return;  // the builder stays as it was
+    if (what.dem_changed)
+        builder.set_terrain(dem.terrain, max_slope_deg);
+    else if (what.slope_changed)
+        builder.set_max_slope(max_slope_deg);
+    if (what.landcover_changed) builder.set_landcover(landcover.landcover);
+    const auto c = builder.map().cells();
+    cells.assign(c.begin(), c.end());
 }
 
 void Session::EditJob::applyAreaOps(map::MapBuilder& builder) {
@@ -411,6 +593,12 @@ void Session::kick() {
         plan_pending_ = false;
         return;
     }
+    if (pending_terrain_) {
+        const PendingTerrain what = *pending_terrain_;
+        pending_terrain_.reset();
+        startTerrainJob(what);
+        return;
+    }
     std::vector<AreaOp> ops = areaDiff();
     const bool do_plan = plan_pending_ && start_ && goal_ && settings_.validate().isEmpty();
     plan_pending_ = false;
@@ -446,8 +634,10 @@ void Session::startLoadJob(const PendingLoad& load) {
     emit idleChanged(false);
     const std::optional<double> cell = settings_.cell_size_m;
     const double clearance = settings_.clearance_m();
+    const double max_slope = settings_.profile.max_slope_deg;
     auto job = std::make_shared<LoadJob>();
-    worker_->run([job, load, cell, clearance] { job->load(load, cell, clearance); },
+    worker_->run([job, load, cell, clearance,
+                  max_slope] { job->load(load, cell, clearance, max_slope); },
                  [this, job, load] { finishLoadJob(*job, load); });
 }
 
@@ -464,6 +654,9 @@ void Session::finishLoadJob(LoadJob& job, const PendingLoad& load) {
         st->raster_path = load.raster;
         st->cell_snapshot = std::move(job.cells);
         st->cell = job.cell;
+        st->files = job.files;
+        st->terrain = std::move(job.terrain);
+        st->hillshade = std::move(job.hillshade);
         // The previous map (builder, planner caches: 100+ MB) is freed on the worker.
         if (state_) {
             std::shared_ptr<MapState> old(std::move(state_));
@@ -489,6 +682,45 @@ void Session::finishLoadJob(LoadJob& job, const PendingLoad& load) {
             emit areasChanged();
             emit posesChanged();
         }
+        for (const QString& e : job.terrain_errors) emit terrainFailed(e);
+        for (const QString& w : job.terrain_warnings) emit terrainWarning(w);
+    }
+    kick();
+    if (!job_running_) emit idleChanged(true);
+}
+
+void Session::startTerrainJob(const PendingTerrain& what) {
+    job_running_ = true;
+    map_published_ =
+        std::make_shared<const std::atomic<bool>>(false);  // the job rebuilds the whole map
+    emit idleChanged(false);
+    auto job = std::make_shared<TerrainJob>();
+    job->what = what;
+    job->max_slope_deg = settings_.profile.max_slope_deg;
+    map::MapBuilder* builder = state_->builder.get();
+    worker_->run([job, builder] { job->run(*builder); },
+                 [this, job] { finishTerrainJob(*job); });
+}
+
+void Session::finishTerrainJob(TerrainJob& job) {
+    job_running_ = false;
+    if (!job.error.isEmpty()) {
+        emit terrainFailed(job.error);
+    } else if (state_) {
+        if (job.what.dem_changed) {
+            state_->files.dem = job.what.files.dem;
+            state_->terrain = job.dem.terrain;
+            state_->hillshade = std::move(job.dem.hillshade);
+        }
+        if (job.what.landcover_changed) state_->files.landcover = job.what.files.landcover;
+        state_->cell_snapshot = std::move(job.cells);
+        if (last_outcome_) {
+            result_stale_ = true;
+            // The ground changed under the route: plan it again.
+            if (start_ && goal_) plan_pending_ = true;
+        }
+        emit terrainChanged();
+        for (const QString& w : job.dem.warnings + job.landcover.warnings) emit terrainWarning(w);
     }
     kick();
     if (!job_running_) emit idleChanged(true);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <QElapsedTimer>
+#include <QImage>
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -39,6 +40,14 @@ struct LayerSpec {
     QString path;
     std::optional<map::FeatureClass> forced_class;
     bool operator==(const LayerSpec&) const = default;
+};
+
+/// The terrain inputs of a map: a DEM (any GDAL raster with a CRS) and a categorical land-cover
+/// raster read with the ESA WorldCover codes (terrain::esa_worldcover()); empty = none.
+struct TerrainFiles {
+    QString dem;
+    QString landcover;
+    bool operator==(const TerrainFiles&) const = default;
 };
 
 /// What loading a layer reported, for the Layers dock.
@@ -81,11 +90,24 @@ class Session : public QObject {
     // --- map ---------------------------------------------------------------------------------
     /// Loads a raster with layers on the worker; mapLoaded or mapFailed follows. The previous map
     /// stays until the new one is built. A different raster clears areas, poses and undo history.
-    void openMap(const QString& raster_path, const QList<LayerSpec>& layers);
+    void openMap(const QString& raster_path, const QList<LayerSpec>& layers,
+                 const TerrainFiles& terrain = {});
     /// Reloads the current raster with these layers (add, remove, class override, cell size).
     void setLayers(const QList<LayerSpec>& layers);
     void addLayers(const QStringList& paths);
     bool hasMap() const;
+    /// Gives the map a DEM (its slope limit: settings().profile.max_slope_deg) or, with "",
+    /// removes it; read and applied on the worker (MapBuilder::set_terrain rebuilds the map), then
+    /// terrainChanged, or terrainFailed with one line and the map as it was.
+    void setDem(const QString& path);
+    /// The same for land cover (MapBuilder::set_landcover, ESA WorldCover codes).
+    void setLandcover(const QString& path);
+    /// The terrain files of the map as loaded (or as they will be once pending work is done).
+    TerrainFiles terrainFiles() const;
+    /// The map's DEM (shared with the builder; immutable) and its hillshade image (made on the
+    /// worker with mapview::hillshadeImage); null without a DEM.
+    std::shared_ptr<const terrain::Terrain> terrain() const;
+    QImage hillshade() const;
     bool loading() const { return loading_; }
     QString rasterPath() const;
     const QList<LayerSpec>& layers() const { return layers_; }
@@ -154,6 +176,12 @@ class Session : public QObject {
     void mapLoading(const QString& raster_path);
     void mapLoaded();
     void mapFailed(const QString& error);
+    /// A DEM, land cover or slope limit changed the map (after mapLoaded for a load).
+    void terrainChanged();
+    /// A DEM or land cover could not be used: one line (the map stays as it was).
+    void terrainFailed(const QString& error);
+    /// A warning of a DEM or land cover that was used (partial cover, no-data): one line.
+    void terrainWarning(const QString& warning);
     void areasChanged();
     void posesChanged();
     void settingsChanged();
@@ -175,12 +203,26 @@ class Session : public QObject {
     struct AreaOp;
     struct EditJob;
     struct LoadJob;
+    struct TerrainJob;
     struct PendingLoad {
         QString raster;
         QList<LayerSpec> layers;
+        TerrainFiles terrain;
         bool new_raster = false;
     };
-    void startLoad(const QString& raster_path, const QList<LayerSpec>& layers, bool new_raster);
+    /// A terrain change for the worker: the files wanted and what changed.
+    struct PendingTerrain {
+        TerrainFiles files;
+        bool dem_changed = false;
+        bool landcover_changed = false;
+        bool slope_changed = false;
+    };
+    void startLoad(const QString& raster_path, const QList<LayerSpec>& layers,
+                   const TerrainFiles& terrain, bool new_raster);
+    /// Queues a terrain job (or folds the files into a pending load).
+    void requestTerrain(const TerrainFiles& files, bool dem, bool landcover, bool slope);
+    void startTerrainJob(const PendingTerrain& what);
+    void finishTerrainJob(TerrainJob& job);
     /// Starts the next job when none runs: a pending load first, else area edits and/or a plan.
     void kick();
     /// The edits that bring the builder's map to the areas the user sees.
@@ -214,6 +256,7 @@ class Session : public QObject {
     std::shared_ptr<const std::atomic<bool>> map_published_;
     std::optional<PlanOutcome> last_outcome_;
     std::optional<PendingLoad> pending_load_;
+    std::optional<PendingTerrain> pending_terrain_;
     std::function<void(std::string_view)> stage_hook_;
     std::function<void()> edit_hook_;
 };
