@@ -28,7 +28,8 @@ FileKind fileKind(const QString& path) {
     const QString ext = QFileInfo(path).suffix().toLower();
     static const QStringList raster = {"tif", "tiff", "vrt", "img", "jp2", "png", "jpg", "jpeg", "ecw", "sid", "asc"};
     static const QStringList vector = {"geojson", "gpkg", "shp", "kml", "kmz", "gpx", "osm", "pbf", "gml", "fgb", "sqlite"};
-    if (raster.contains(ext)) return FileKind::raster;
+    if (ext == "hgt") return FileKind::dem;
+    if (raster.contains(ext)) return isDemRaster(path) ? FileKind::dem : FileKind::raster;
     if (vector.contains(ext)) return FileKind::vector;
     if (ext == "offroad") return FileKind::project;
     if (ext == "json") {
@@ -40,6 +41,24 @@ FileKind fileKind(const QString& path) {
         }
     }
     return FileKind::unknown;
+}
+
+bool isDemRaster(const QString& path) {
+    if (QFileInfo(path).suffix().toLower() == "hgt") return true;
+    geo::ensure_gdal();
+    CPLPushErrorHandler(CPLQuietErrorHandler);
+    std::unique_ptr<GDALDataset> ds(GDALDataset::Open(path.toUtf8().constData(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+    CPLPopErrorHandler();
+    if (!ds || ds->GetRasterCount() != 1) return false;
+    const GDALDataType t = ds->GetRasterBand(1)->GetRasterDataType();
+    const bool numeric = t == GDT_Int16 || t == GDT_UInt16 || t == GDT_Int32 || t == GDT_UInt32 ||
+                         t == GDT_Float32 || t == GDT_Float64;
+    const OGRSpatialReference* srs = ds->GetSpatialRef();
+    return numeric && srs != nullptr && !srs->IsEmpty();
+}
+
+QString demFileFilter() {
+    return tr("Elevation (*.tif *.tiff *.hgt *.vrt *.img *.asc *.dem);;All files (*)");
 }
 
 QString rasterFileFilter() {

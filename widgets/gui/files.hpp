@@ -10,10 +10,17 @@
 
 namespace offroad::gui {
 
-enum class FileKind { raster, vector, project, unknown };
-/// By extension (and, for .json, by a look at the content).
+enum class FileKind { raster, dem, vector, project, unknown };
+/// By extension (and, for .json, by a look at the content). A raster is a DEM when it is an SRTM
+/// .hgt file, or has a single band whose type is not 8-bit (Int16, UInt16, Int32, UInt32,
+/// Float32, Float64) and a CRS (isDemRaster); any other raster is a map. A categorical (byte)
+/// land-cover raster cannot be told from a grey map raster: it is added only by File ▸ Add Land
+/// Cover.
 FileKind fileKind(const QString& path);
+/// The DEM rule above, read with GDAL (false when GDAL cannot open the file).
+bool isDemRaster(const QString& path);
 QString rasterFileFilter();
+QString demFileFilter();
 QString vectorFileFilter();
 
 /// What the route files carry beside the geometry (as the CLI writes it).

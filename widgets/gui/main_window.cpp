@@ -28,6 +28,7 @@
 #include "gui/commands.hpp"
 #include "gui/files.hpp"
 #include "gui/layers_dock.hpp"
+#include "gui/profile_plot.hpp"
 #include "gui/project_file.hpp"
 #include "gui/route_dock.hpp"
 #include "gui/scene_geo.hpp"
@@ -90,6 +91,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                          .arg(o->wall_s, 0, 'f', 2));
         }
     });
+    connect(session_, &Session::terrainChanged, this, [this] {
+        if (const auto* b = session_->builder()) canvas_->setClassOverlay(*b, session_->takeCellSnapshot());
+        showTerrain();
+        const auto t = session_->terrain();
+        showInfo(t ? tr("Elevation: %1 (%2 × %3 pixels of %4 m)")
+                         .arg(QFileInfo(session_->terrainFiles().dem).fileName())
+                         .arg(t->width())
+                         .arg(t->height())
+                         .arg(t->pixel_m(), 0, 'f', 1)
+                   : tr("Map rebuilt"));
+    });
+    connect(session_, &Session::terrainFailed, this, &MainWindow::showError);
+    connect(session_, &Session::terrainWarning, this, &MainWindow::showError);
+    connect(session_, &Session::settingsChanged, this,
+            [this] { canvas_->setSlopeLimit(session_->settings().profile.max_slope_deg); });
     connect(session_, &Session::mapCellsChanged, this, [this](const map::CellWindow& w) {
         if (const auto* b = session_->builder()) canvas_->updateClassOverlay(*b, w);
     });
@@ -154,6 +170,21 @@ void MainWindow::buildDocks() {
         QSettings settings;
         s.save(settings);
     });
+    profile_plot_ = new ProfilePlot;
+    auto* profile = dock(tr("Elevation profile"), "profileDock", profile_plot_,
+                         Qt::BottomDockWidgetArea);
+    profile->setMinimumHeight(170);
+    connect(profile_plot_, &ProfilePlot::hovered, overlay_, &SceneOverlay::setProfileMarker);
+    connect(session_, &Session::planFinished, this, [this] {
+        const auto& o = session_->lastOutcome();
+        if (o && o->result.ok())
+            profile_plot_->setReport(o->result.report);
+        else
+            profile_plot_->clear();
+    });
+    connect(session_, &Session::mapLoaded, profile_plot_, [this] {
+        if (!session_->lastOutcome()) profile_plot_->clear();
+    });
     connect(route_dock_, &RouteDock::planRequested, this, &MainWindow::plan);
     connect(route_dock_, &RouteDock::cancelRequested, this, &MainWindow::cancelPlan);
 }
@@ -190,6 +221,14 @@ void MainWindow::buildFileMenu() {
             const QStringList p = askOpenFiles(tr("Add vector layers"), vectorFileFilter());
             if (!p.isEmpty()) addLayers(p);
         }));
+    file->addAction(makeAction(tr("Add &Elevation (DEM)…"), "actionAddDem", QKeySequence(), [this] {
+        const QString p = askOpenFile(tr("Add elevation (DEM)"), demFileFilter());
+        if (!p.isEmpty()) addDem(p);
+    }));
+    file->addAction(makeAction(tr("Add Land &Cover…"), "actionAddLandcover", QKeySequence(), [this] {
+        const QString p = askOpenFile(tr("Add land cover (ESA WorldCover codes)"), rasterFileFilter());
+        if (!p.isEmpty()) addLandcover(p);
+    }));
     file->addAction(
         makeAction(tr("Open &Demo Map"), "actionOpenDemo", QKeySequence(), [this] { openDemo(); }));
     recent_menu_ = file->addMenu(tr("&Recent Files"));
@@ -488,6 +527,7 @@ QAction* MainWindow::action(const QString& name) const {
 
 void MainWindow::openFiles(const QStringList& paths) {
     QString raster;
+    QString dem;
     QString project;
     QStringList vectors;
     for (const QString& p : paths) {
@@ -499,6 +539,9 @@ void MainWindow::openFiles(const QStringList& paths) {
             case FileKind::raster:
                 if (raster.isEmpty()) raster = p;
                 break;
+            case FileKind::dem:
+                if (dem.isEmpty()) dem = p;
+                break;
             case FileKind::project:
                 project = p;
                 break;
@@ -506,7 +549,7 @@ void MainWindow::openFiles(const QStringList& paths) {
                 vectors << p;
                 break;
             case FileKind::unknown:
-                showError(tr("%1: not a raster, vector layer or project").arg(p));
+                showError(tr("%1: not a raster, DEM, vector layer or project").arg(p));
                 break;
         }
     }
@@ -514,16 +557,20 @@ void MainWindow::openFiles(const QStringList& paths) {
         openProject(project);
         return;
     }
+    const bool have_map = session_->hasMap() || session_->loading();
+    if (raster.isEmpty() && !dem.isEmpty() && !have_map) raster = dem;  // the DEM is the map
     if (!raster.isEmpty()) {
         QList<LayerSpec> layers;
         for (const QString& v : vectors) layers.append(LayerSpec{v, std::nullopt});
-        openMap(raster, layers);
-    } else if (!vectors.isEmpty()) {
-        addLayers(vectors);
+        openMap(raster, layers, TerrainFiles{dem, {}});
+        return;
     }
+    if (!vectors.isEmpty()) addLayers(vectors);
+    if (!dem.isEmpty()) addDem(dem);
 }
 
-void MainWindow::openMap(const QString& raster_path, const QList<LayerSpec>& layers) {
+void MainWindow::openMap(const QString& raster_path, const QList<LayerSpec>& layers,
+                         const TerrainFiles& terrain) {
     QString error;
     if (!canvas_->openRaster(raster_path, &error)) {
         showError(error.section('\n', 0, 0));
@@ -531,8 +578,38 @@ void MainWindow::openMap(const QString& raster_path, const QList<LayerSpec>& lay
     }
     canvas_->clearFeatures();
     overlay_->clearAll();
-    session_->openMap(raster_path, layers);
+    profile_plot_->clear();
+    session_->openMap(raster_path, layers, terrain);
     setWindowTitle(tr("offroad-planner — %1").arg(QFileInfo(raster_path).fileName()));
+}
+
+void MainWindow::addDem(const QString& path) {
+    if (!session_->hasMap() && !session_->loading()) {
+        showError(tr("Open a map (raster) before adding elevation"));
+        return;
+    }
+    showInfo(tr("Loading elevation %1…").arg(QFileInfo(path).fileName()));
+    session_->setDem(path);
+}
+
+void MainWindow::addLandcover(const QString& path) {
+    if (!session_->hasMap() && !session_->loading()) {
+        showError(tr("Open a map (raster) before adding land cover"));
+        return;
+    }
+    showInfo(tr("Loading land cover %1…").arg(QFileInfo(path).fileName()));
+    session_->setLandcover(path);
+}
+
+void MainWindow::showTerrain() {
+    const auto t = session_->terrain();
+    if (t != canvas_->terrain()) {
+        if (t)
+            canvas_->setTerrain(t, session_->hillshade());
+        else
+            canvas_->clearTerrain();
+    }
+    canvas_->setSlopeLimit(session_->settings().profile.max_slope_deg);
 }
 
 void MainWindow::addLayers(const QStringList& paths) {
@@ -569,6 +646,7 @@ void MainWindow::onMapLoaded() {
         canvas_->setFeatures(*b);
         canvas_->setClassOverlay(*b, session_->takeCellSnapshot());
     }
+    showTerrain();
     // The settings file is written (and synced) in an event of its own, not in this one.
     QTimer::singleShot(0, this, [this, path = session_->rasterPath()] { addRecent(path); });
     onCursor(
@@ -633,6 +711,7 @@ void MainWindow::onMapFailed(const QString& error) {
                 canvas_->setFeatures(*b);
                 canvas_->setClassOverlay(*b);
             }
+            showTerrain();
             setWindowTitle(
                 tr("offroad-planner — %1").arg(QFileInfo(session_->rasterPath()).fileName()));
         } else {

@@ -28,6 +28,7 @@ class MapCanvas;
 namespace offroad::gui {
 
 class LayersDock;
+class ProfilePlot;
 class RouteDock;
 class SceneOverlay;
 class VehicleDock;
@@ -46,6 +47,7 @@ class MainWindow : public QMainWindow {
     RouteDock& routeDock() { return *route_dock_; }
     VehicleDock& vehicleDock() { return *vehicle_dock_; }
     LayersDock& layersDock() { return *layers_dock_; }
+    ProfilePlot& profilePlot() { return *profile_plot_; }
     /// The last one-line error shown (Route dock and status bar); empty if none since the last
     /// success.
     QString lastError() const { return last_error_; }
@@ -56,11 +58,18 @@ class MainWindow : public QMainWindow {
     ToolKind toolKind() const { return tool_kind_; }
     PolygonTool& polygonTool(map::FeatureClass kind);
 
-    /// Opens rasters, projects and vector layers by kind (File ▸ Open, drag and drop, command
-    /// line).
+    /// Opens rasters, DEMs, projects and vector layers by kind (File ▸ Open, drag and drop,
+    /// command line; files.hpp's fileKind tells a DEM from a map raster). A DEM given with a map
+    /// raster, or dropped on an open map, becomes the map's elevation; a DEM alone without a map
+    /// is opened as the map and is its elevation too.
     void openFiles(const QStringList& paths);
-    void openMap(const QString& raster_path, const QList<LayerSpec>& layers = {});
+    void openMap(const QString& raster_path, const QList<LayerSpec>& layers = {},
+                 const TerrainFiles& terrain = {});
     void addLayers(const QStringList& paths);
+    /// The map's elevation / land cover (File ▸ Add Elevation, Add Land Cover), loaded off the
+    /// GUI thread; errors are one line in the status bar and the Route dock.
+    void addDem(const QString& path);
+    void addLandcover(const QString& path);
     /// The bundled demo map with example poses and its keep-out area; false if it is missing.
     bool openDemo();
     void setDemoDir(const QString& dir) { demo_dir_ = dir; }
@@ -106,6 +115,8 @@ class MainWindow : public QMainWindow {
     void buildStatusBar();
     void onMapLoaded();
     void onMapFailed(const QString& error);
+    /// The canvas's terrain layers, class overlay and slope limit from the session.
+    void showTerrain();
     void onCursor(QPointF scene);
     void updateScale();
     void showError(const QString& message);
@@ -127,6 +138,7 @@ class MainWindow : public QMainWindow {
     LayersDock* layers_dock_ = nullptr;
     VehicleDock* vehicle_dock_ = nullptr;
     RouteDock* route_dock_ = nullptr;
+    ProfilePlot* profile_plot_ = nullptr;
     std::unique_ptr<PolygonTool> keep_out_tool_;
     std::unique_ptr<PolygonTool> passable_tool_;
     std::unique_ptr<PoseTool> start_tool_;

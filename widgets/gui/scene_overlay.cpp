@@ -280,7 +280,33 @@ void SceneOverlay::rebuildRoute() {
     }
 }
 
+const QGraphicsItem* SceneOverlay::profileMarker() const {
+    return profile_marker_;
+}
+
+void SceneOverlay::setProfileMarker(std::optional<geo::XY> position_m) {
+    const auto* frame = session_.frame();
+    const auto at = frame && position_m ? toScene(*frame, *position_m) : std::nullopt;
+    if (!at) {
+        if (profile_marker_) profile_marker_->hide();
+        return;
+    }
+    if (!profile_marker_) {
+        QPainterPath p;
+        p.addEllipse(QPointF(0, 0), 7, 7);
+        p.addEllipse(QPointF(0, 0), 2, 2);
+        p.setFillRule(Qt::OddEvenFill);
+        profile_marker_ = scene()->addPath(p, QPen(QColor(30, 30, 120), 2), QBrush(Qt::white));
+        profile_marker_->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+        profile_marker_->setZValue(z::profile_marker);
+        profile_marker_->setToolTip(tr("Point of the elevation profile under the mouse"));
+    }
+    profile_marker_->setPos(*at);
+    profile_marker_->show();
+}
+
 void SceneOverlay::clearAll() {
+    if (profile_marker_) profile_marker_->hide();
     for (auto& [id, item] : area_items_) delete item;
     area_items_.clear();
     scene_rings_.clear();

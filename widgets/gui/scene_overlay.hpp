@@ -57,12 +57,16 @@ public:
     /// The route item of a kind (tests: what is drawn); nullptr when that kind is absent.
     const QGraphicsPathItem* routeItem(route::SegmentKind kind) const;
     const QGraphicsItem* poseItem(PoseRole role) const;
+    /// The elevation profile's hover marker (nullptr until first shown; hidden when not hovering).
+    const QGraphicsItem* profileMarker() const;
 
 public slots:
     void rebuildAreas();
     void rebuildPoses();
     void rebuildRoute();
     void clearAll();
+    /// Shows the profile's hover marker at a route point (planning metres), or hides it.
+    void setProfileMarker(std::optional<offroad::geo::XY> position_m);
 
 private:
     void rebuildHandles();
@@ -82,6 +86,7 @@ private:
     QGraphicsPathItem* start_item_ = nullptr;
     QGraphicsPathItem* goal_item_ = nullptr;
     std::optional<PoseRole> pose_preview_;
+    QGraphicsPathItem* profile_marker_ = nullptr;
 };
 
 }  // namespace offroad::gui

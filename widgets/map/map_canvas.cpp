@@ -478,6 +478,9 @@ void MapCanvas::clearTerrain() {
 bool MapCanvas::hasTerrain() const {
     return d_->terrain != nullptr;
 }
+const std::shared_ptr<const terrain::Terrain>& MapCanvas::terrain() const {
+    return d_->terrain;
+}
 
 void MapCanvas::setSlopeLimit(double limit_deg) {
     d_->slope_limit_deg = limit_deg;

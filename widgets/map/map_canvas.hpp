@@ -86,6 +86,7 @@ class MapCanvas : public QGraphicsView {
     void setTerrain(std::shared_ptr<const terrain::Terrain> terrain, QImage hillshade);
     void clearTerrain();
     bool hasTerrain() const;
+    const std::shared_ptr<const terrain::Terrain>& terrain() const;
     /// Redraws the slope overlay for this limit (degrees).
     void setSlopeLimit(double limit_deg);
     double slopeLimit() const;
