@@ -1,8 +1,11 @@
 #include "gui/layers_dock.hpp"
 
+#include <cmath>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFileInfo>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -36,6 +39,20 @@ QString className(map::FeatureClass c) {
         case map::FeatureClass::ground: return QObject::tr("Ground cover");
     }
     return {};
+}
+QString groundName(map::CellClass c) {
+    switch (c) {
+        case map::CellClass::free: return QObject::tr("Open ground");
+        case map::CellClass::forest: return QObject::tr("Forest");
+        case map::CellClass::scrub: return QObject::tr("Scrub");
+        case map::CellClass::grass: return QObject::tr("Grass, crop");
+        case map::CellClass::wetland: return QObject::tr("Wetland");
+        case map::CellClass::loose: return QObject::tr("Sand, scree");
+        case map::CellClass::rock: return QObject::tr("Bare rock");
+        case map::CellClass::built: return QObject::tr("Built-up");
+        case map::CellClass::steep: return QObject::tr("Too steep");
+        default: return QString::fromStdString(std::string(map::to_string(c)));
+    }
 }
 }  // namespace
 
@@ -101,13 +118,95 @@ LayersDock::LayersDock(Session& session, mapview::MapCanvas& canvas, QWidget* pa
     connect(opacity_, &QSlider::valueChanged, this, [this](int v) { canvas_.setClassOverlayOpacity(v / 100.0); });
     oh->addWidget(opacity_);
     ol->addLayout(oh);
+    ol->addWidget(buildGroundLegend());
     layout->addWidget(ov);
+    layout->addWidget(buildTerrainBox());
 
     connect(&session_, &Session::mapLoaded, this, &LayersDock::refresh);
+    connect(&session_, &Session::terrainChanged, this, &LayersDock::refresh);
     refresh();
 }
 
+QWidget* LayersDock::buildGroundLegend() {
+    // The classes the overlay shows for ground (cell_colour), two per line.
+    auto* w = new QWidget;
+    auto* grid = new QGridLayout(w);
+    grid->setContentsMargins(0, 0, 0, 0);
+    const map::CellClass classes[] = {map::CellClass::free,    map::CellClass::forest,
+                                      map::CellClass::scrub,   map::CellClass::grass,
+                                      map::CellClass::wetland, map::CellClass::loose,
+                                      map::CellClass::rock,    map::CellClass::built,
+                                      map::CellClass::steep};
+    int i = 0;
+    for (const map::CellClass c : classes) {
+        const map::Rgba rgba = map::cell_colour(c);
+        auto* l = new QLabel;
+        QPixmap pm(14, 14);
+        pm.fill(QColor(rgba.r, rgba.g, rgba.b));
+        auto* icon = new QLabel;
+        icon->setPixmap(pm);
+        l->setText(groundName(c));
+        l->setObjectName(QStringLiteral("groundLegend_%1").arg(QString::fromStdString(std::string(map::to_string(c)))));
+        grid->addWidget(icon, i / 2, (i % 2) * 2);
+        grid->addWidget(l, i / 2, (i % 2) * 2 + 1);
+        ++i;
+    }
+    w->setToolTip(tr("Ground classes of the class overlay (from land cover and ground-cover tags); steep: "
+                     "steeper than the vehicle's slope limit, blocked"));
+    return w;
+}
+
+QWidget* LayersDock::buildTerrainBox() {
+    auto* box = new QGroupBox(tr("Terrain (elevation)"));
+    auto* tl = new QVBoxLayout(box);
+    terrain_label_ = new QLabel(tr("No DEM: File ▸ Add Elevation, or drop one on the map"));
+    terrain_label_->setObjectName("terrainLabel");
+    terrain_label_->setWordWrap(true);
+    tl->addWidget(terrain_label_);
+    auto row = [&](QCheckBox*& toggle, QSlider*& opacity, const QString& text, const QString& name,
+                   const QString& tip, bool on, double value, auto set_visible, auto set_opacity) {
+        toggle = new QCheckBox(text);
+        toggle->setObjectName(name);
+        toggle->setToolTip(tip);
+        toggle->setChecked(on);
+        connect(toggle, &QCheckBox::toggled, this, set_visible);
+        tl->addWidget(toggle);
+        auto* h = new QHBoxLayout;
+        h->addWidget(new QLabel(tr("Opacity:")));
+        opacity = new QSlider(Qt::Horizontal);
+        opacity->setObjectName(name + "Opacity");
+        opacity->setRange(0, 100);
+        opacity->setValue(int(std::lround(value * 100)));
+        opacity->setToolTip(tr("Opacity of the layer"));
+        connect(opacity, &QSlider::valueChanged, this, [set_opacity](int v) { set_opacity(v / 100.0); });
+        h->addWidget(opacity);
+        tl->addLayout(h);
+    };
+    row(hillshade_, hillshade_opacity_, tr("Show the &hillshade"), "hillshadeToggle",
+        tr("Shaded relief of the DEM (GDAL hillshade, light from the north-west)"), canvas_.hillshadeVisible(), 0.6,
+        [this](bool on) { canvas_.setHillshadeVisible(on); }, [this](double o) { canvas_.setHillshadeOpacity(o); });
+    row(slope_, slope_opacity_, tr("Show ground over the &slope limit"), "slopeToggle",
+        tr("DEM pixels steeper than the vehicle's slope limit (Vehicle & planner dock)"), canvas_.slopeOverlayVisible(),
+        0.6, [this](bool on) { canvas_.setSlopeOverlayVisible(on); },
+        [this](double o) { canvas_.setSlopeOverlayOpacity(o); });
+    return box;
+}
+
 void LayersDock::refresh() {
+    const TerrainFiles files = session_.terrainFiles();
+    const auto t = session_.terrain();
+    QStringList parts;
+    if (t)
+        parts << tr("DEM %1: %2 × %3 pixels of %4 m")
+                     .arg(QFileInfo(files.dem).fileName())
+                     .arg(t->width())
+                     .arg(t->height())
+                     .arg(t->pixel_m(), 0, 'f', 1);
+    else
+        parts << tr("No DEM: File ▸ Add Elevation, or drop one on the map");
+    if (!files.landcover.isEmpty()) parts << tr("Land cover %1").arg(QFileInfo(files.landcover).fileName());
+    terrain_label_->setText(parts.join("\n"));
+
     const auto& status = session_.layerStatus();
     table_->setRowCount(static_cast<int>(status.size()));
     for (int r = 0; r < static_cast<int>(status.size()); ++r) {

@@ -781,7 +781,17 @@ void MainWindow::openProject(const QString& path) {
     }
     pending_project_ = project->json;
     addRecent(path);
-    openMap(project->raster, project->layers);
+    if (!project->profile_error.isEmpty()) showError(project->profile_error);
+    if (project->profile || project->objective) {
+        PlannerSettings s = session_->settings();
+        if (project->profile) s.profile = *project->profile;
+        if (project->objective) s.objective = *project->objective;
+        if (s.validate().isEmpty()) {
+            vehicle_dock_->setSettings(s);
+            session_->setSettings(s);
+        }
+    }
+    openMap(project->raster, project->layers, project->terrain);
 }
 
 void MainWindow::applyPendingProject() {

@@ -54,6 +54,12 @@ std::optional<QJsonObject> projectJson(const Session& session) {
         layers.append(lo);
     }
     o["layers"] = layers;
+    const TerrainFiles files = session.terrainFiles();
+    if (!files.dem.isEmpty()) o["dem"] = files.dem;
+    if (!files.landcover.isEmpty()) o["landcover"] = files.landcover;
+    o["profile"] =
+        QJsonDocument::fromJson(profileJson(session.settings().profile).toUtf8()).object();
+    o["objective"] = QString::fromUtf8(terrain::to_string(session.settings().objective));
     QJsonArray areas;
     for (const auto& [id, a] : session.areas()) {
         QJsonObject ao;
@@ -102,6 +108,14 @@ std::optional<ProjectFile> readProject(const QString& path, ProjectReadError* er
         out.layers.append(spec);
     }
     out.raster = resolve(o["raster"].toString());
+    if (o["dem"].isString()) out.terrain.dem = resolve(o["dem"].toString());
+    if (o["landcover"].isString()) out.terrain.landcover = resolve(o["landcover"].toString());
+    if (o["profile"].isObject())
+        out.profile = profileFromJson(
+            QString::fromUtf8(QJsonDocument(o["profile"].toObject()).toJson()),
+            path + ": profile", &out.profile_error);
+    if (o["objective"] == "time") out.objective = terrain::Objective::time;
+    if (o["objective"] == "length") out.objective = terrain::Objective::length;
     out.json = o;
     if (error) *error = ProjectReadError::none;
     return out;

@@ -1,6 +1,7 @@
 #pragma once
 // Project files (*.offroad, JSON) and the demo map's example poses: reading and writing what a
-// project holds — raster, layers, user areas and start/goal poses in WGS 84 — without widgets.
+// project holds — raster, layers, DEM and land cover, the vehicle profile and objective, user
+// areas and start/goal poses in WGS 84 — without widgets.
 // The window shows the messages; these functions only say what went wrong.
 
 #include <optional>
@@ -17,7 +18,9 @@
 namespace offroad::gui {
 
 /// The project of a session with a map: format, version, raster, layers (path and class or
-/// "auto"), areas (class and ring in lon/lat) and the poses that are set; nullopt without a map.
+/// "auto"), "dem" and "landcover" (paths, when set), "profile" (terrain::to_json's object) and
+/// "objective" ("time"/"length"), areas (class and ring in lon/lat) and the poses that are set;
+/// nullopt without a map.
 std::optional<QJsonObject> projectJson(const Session& session);
 /// Writes a project atomically (QSaveFile); false when the file cannot be written.
 bool writeProject(const QJsonObject& project, const QString& path);
@@ -27,6 +30,10 @@ bool writeProject(const QJsonObject& project, const QString& path);
 struct ProjectFile {
     QString raster;
     QList<LayerSpec> layers;
+    TerrainFiles terrain;
+    std::optional<terrain::VehicleProfile> profile;  ///< when the project has a valid one
+    std::optional<terrain::Objective> objective;
+    QString profile_error;  ///< one line when its profile does not parse (the project still opens)
     QJsonObject json;
 };
 enum class ProjectReadError { none, unreadable, not_a_project };

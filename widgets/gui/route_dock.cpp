@@ -52,7 +52,24 @@ QIcon swatch(const QColor& c) {
     return QIcon(pm);
 }
 
+QIcon cellSwatch(map::CellClass c) {
+    const map::Rgba rgba = map::cell_colour(c);
+    return swatch(QColor(rgba.r, rgba.g, rgba.b));
+}
+
 }  // namespace
+
+QString formatDuration(double seconds) {
+    if (!std::isfinite(seconds) || seconds < 0) return QStringLiteral("—");
+    const long long total = std::llround(seconds);
+    const long long h = total / 3600;
+    const long long m = (total % 3600) / 60;
+    const long long sec = total % 60;
+    if (h > 0)
+        return QObject::tr("%1 h %2 min %3 s").arg(h).arg(m, 2, 10, QChar('0')).arg(sec, 2, 10, QChar('0'));
+    if (m > 0) return QObject::tr("%1 min %2 s").arg(m).arg(sec, 2, 10, QChar('0'));
+    return QObject::tr("%1 s").arg(sec);
+}
 
 RouteDock::RouteDock(Session& session, QWidget* parent) : QWidget(parent), session_(session) {
     auto* layout = new QVBoxLayout(this);
@@ -127,6 +144,13 @@ RouteDock::RouteDock(Session& session, QWidget* parent) : QWidget(parent), sessi
     connect(&session_, &Session::posesChanged, this, stale);
     refreshResult();
     refreshPoses();
+}
+
+QString RouteDock::figure(const QString& name) const {
+    for (int r = 0; r < figures_->rowCount(); ++r)
+        if (figures_->item(r, 0) && figures_->item(r, 0)->text() == name)
+            return figures_->item(r, 1) ? figures_->item(r, 1)->text() : QString();
+    return {};
 }
 
 QString RouteDock::statusText() const {
@@ -241,7 +265,38 @@ void RouteDock::refreshPoses() {
     }
 }
 
+void RouteDock::addReportRows(const terrain::RouteReport& rep,
+                              const terrain::VehicleProfile& profile) {
+    auto row = [this](const QString& name, const QString& value, const QIcon& icon = {}) {
+        const int r = figures_->rowCount();
+        figures_->insertRow(r);
+        figures_->setItem(r, 0, new QTableWidgetItem(icon, name));
+        figures_->setItem(r, 1, new QTableWidgetItem(value));
+        return r;
+    };
+    eta_row_ = row(tr("ETA"), tr("%1 (%2 profile)").arg(formatDuration(rep.eta_s),
+                                                       QString::fromStdString(profile.name)));
+    if (rep.has_elevation) {
+        row(tr("Climb"), tr("%1 m").arg(rep.climb_m, 0, 'f', 0));
+        row(tr("Descent"), tr("%1 m").arg(rep.descent_m, 0, 'f', 0));
+        row(tr("Max grade"), tr("%1 %").arg(rep.max_grade_pct, 0, 'f', 1));
+        const int r = row(tr("Max terrain slope"), tr("%1° (limit %2°)")
+                                                       .arg(rep.max_slope_deg, 0, 'f', 1)
+                                                       .arg(profile.max_slope_deg, 0, 'f', 1));
+        if (rep.max_slope_deg > profile.max_slope_deg)
+            figures_->item(r, 1)->setForeground(QColor(200, 0, 0));
+    } else {
+        row(tr("Climb"), tr("— (no DEM)"));
+    }
+    for (const auto& [name, m] : rep.length_by_ground_m) {
+        const auto c = map::cell_class_from_string(name);
+        row(tr("On %1").arg(QString::fromStdString(name == "free" ? std::string("open ground") : name)),
+            tr("%1 m").arg(m, 0, 'f', 1), c ? cellSwatch(*c) : QIcon());
+    }
+}
+
 void RouteDock::refreshResult() {
+    eta_row_ = -1;
     figures_->setRowCount(0);
     auto row = [this](const QString& name, const QString& value, const QIcon& icon = {}) {
         const int r = figures_->rowCount();
@@ -275,6 +330,7 @@ void RouteDock::refreshResult() {
             row(tr("Time %1").arg(QString::fromStdString(stage)), tr("%1 s").arg(s, 0, 'f', 3));
         return;
     }
+    addReportRows(r.report, o->settings.profile);
     const double kappa_max = o->settings.vehicle().max_curvature();
     // The metric is measured on the resampled route: allow 1 % for its discretisation.
     const bool over = std::isfinite(kappa_max) && r.metrics.max_abs_curvature > kappa_max * 1.01;
@@ -299,9 +355,13 @@ void RouteDock::refreshResult() {
     for (const auto& [stage, s] : r.times.stages())
         row(tr("Time %1").arg(QString::fromStdString(stage)), tr("%1 s").arg(s, 0, 'f', 3));
     row(tr("Wall time"), tr("%1 s").arg(o->wall_s, 0, 'f', 3));
-    status_->setText(tr("Route %1 m, %2 segments")
+    status_->setText(tr("Route %1 m, %2 segments, ETA %3%4")
                          .arg(r.route.length_m(), 0, 'f', 1)
-                         .arg(r.route.segments.size()));
+                         .arg(r.route.segments.size())
+                         .arg(formatDuration(r.report.eta_s))
+                         .arg(r.report.has_elevation
+                                  ? tr(", climb %1 m").arg(r.report.climb_m, 0, 'f', 0)
+                                  : QString()));
 }
 
 }  // namespace offroad::gui

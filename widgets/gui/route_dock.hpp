@@ -1,8 +1,9 @@
 #pragma once
 // RouteDock: Plan/Cancel with per-stage progress, the one-line status or error, the route's
-// figures (length, length per kind with the colour legend, max curvature against the vehicle's
-// limit, minimum clearance, CSD, time per stage) and numeric start/goal editing (lon, lat,
-// bearing).
+// figures (length, length per kind with the colour legend, the ground report — ETA, climb,
+// descent, max grade and terrain slope, metres per ground class —, max curvature against the
+// vehicle's limit, minimum clearance, CSD, time per stage) and numeric start/goal editing (lon,
+// lat, bearing).
 
 #include <optional>
 
@@ -18,6 +19,9 @@ class QTableWidget;
 
 namespace offroad::gui {
 
+/// "1 h 05 min 12 s", "12 min 03 s", "45 s" ("—" for a negative or infinite time).
+QString formatDuration(double seconds);
+
 class RouteDock : public QWidget {
     Q_OBJECT
 public:
@@ -28,6 +32,8 @@ public:
     QPushButton* cancelButton() const { return cancel_; }
     /// The figures table (tests read it).
     QTableWidget* figures() const { return figures_; }
+    /// The figure of a row by its name ("ETA", "Climb", ...); empty when absent.
+    QString figure(const QString& name) const;
 
 public slots:
     void showError(const QString& message);
@@ -49,6 +55,7 @@ private:
     void commitPose(PoseRole role);
     void refreshPoses();
     void refreshResult();
+    void addReportRows(const terrain::RouteReport& report, const terrain::VehicleProfile& profile);
     void onProgress(const QString& stage);
 
     Session& session_;
@@ -58,6 +65,7 @@ private:
     QLabel* status_ = nullptr;
     QTableWidget* figures_ = nullptr;
     PoseEditor editors_[2];
+    int eta_row_ = -1;
 };
 
 }  // namespace offroad::gui

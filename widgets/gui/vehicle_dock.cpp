@@ -1,12 +1,17 @@
 #include "gui/vehicle_dock.hpp"
 
 #include <cmath>
+#include <exception>
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QHeaderView>
+#include <QPainter>
+#include <QPixmap>
+#include <QTableWidget>
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
@@ -42,6 +47,7 @@ VehicleDock::VehicleDock(QWidget* parent) : QWidget(parent) {
     outer->addWidget(scroll);
 
     layout->addWidget(buildVehicleBox());
+    layout->addWidget(buildProfileBox());
     layout->addWidget(buildPlannerBox());
     layout->addWidget(buildDrivableBox());
     auto* reset = new QPushButton(tr("Reset to defaults"));
@@ -172,7 +178,120 @@ QGroupBox* VehicleDock::buildDrivableBox() {
     return drive;
 }
 
+const std::array<map::CellClass, 10>& VehicleDock::speedClasses() {
+    using map::CellClass;
+    static const std::array<CellClass, 10> classes{
+        CellClass::road,  CellClass::trail,   CellClass::free,  CellClass::grass,
+        CellClass::built, CellClass::scrub,   CellClass::loose, CellClass::rock,
+        CellClass::forest, CellClass::wetland};
+    return classes;
+}
+
+QDoubleSpinBox* VehicleDock::speedBox(map::CellClass c) const {
+    const auto& classes = speedClasses();
+    for (std::size_t i = 0; i < classes.size(); ++i)
+        if (classes[i] == c) return speed_boxes_[i];
+    return nullptr;
+}
+
+namespace {
+QString speedClassName(map::CellClass c) {
+    switch (c) {
+        case map::CellClass::road: return QObject::tr("Road");
+        case map::CellClass::trail: return QObject::tr("Trail, track");
+        case map::CellClass::free: return QObject::tr("Open ground");
+        case map::CellClass::grass: return QObject::tr("Grass, crop");
+        case map::CellClass::built: return QObject::tr("Built-up");
+        case map::CellClass::scrub: return QObject::tr("Scrub");
+        case map::CellClass::loose: return QObject::tr("Sand, scree");
+        case map::CellClass::rock: return QObject::tr("Bare rock");
+        case map::CellClass::forest: return QObject::tr("Forest");
+        case map::CellClass::wetland: return QObject::tr("Wetland");
+        default: return QString::fromStdString(std::string(map::to_string(c)));
+    }
+}
+}  // namespace
+
+QGroupBox* VehicleDock::buildProfileBox() {
+    auto* box = new QGroupBox(tr("Ground and slope (vehicle profile)"));
+    auto* f = new QFormLayout(box);
+    preset_ = new QComboBox;
+    preset_->setObjectName("profilePreset");
+    for (const auto name : terrain::preset_names())
+        preset_->addItem(QString::fromUtf8(name.data(), qsizetype(name.size())));
+    preset_->setToolTip(tr("Built-in profiles: speeds per ground class and slope limit "
+                           "(--profile); choosing one replaces the fields below"));
+    preset_state_ = new QLabel;
+    preset_state_->setObjectName("profileModified");
+    auto* ph = new QHBoxLayout;
+    ph->addWidget(preset_, 1);
+    ph->addWidget(preset_state_);
+    f->addRow(tr("&Preset:"), ph);
+    objective_ = new QComboBox;
+    objective_->setObjectName("objective");
+    objective_->addItem(tr("Fastest (time)"), static_cast<int>(terrain::Objective::time));
+    objective_->addItem(tr("Shortest (length)"), static_cast<int>(terrain::Objective::length));
+    objective_->setToolTip(tr("What the planner minimises: travel time by the speeds below and "
+                              "the grade, or length (--objective)"));
+    f->addRow(tr("O&bjective:"), objective_);
+    max_slope_ = spin(1, 60, 1, 1, "°",
+                      tr("Ground steeper than this is blocked (--max-slope); changing it rebuilds "
+                         "the map and plans again"));
+    max_slope_->setObjectName("maxSlope");
+    f->addRow(tr("Slope &limit:"), max_slope_);
+    speeds_ = new QTableWidget(int(speedClasses().size()), 2);
+    speeds_->setObjectName("speedTable");
+    speeds_->setHorizontalHeaderLabels({tr("Ground"), tr("Speed")});
+    speeds_->verticalHeader()->setVisible(false);
+    speeds_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    speeds_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    speeds_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    speeds_->setSelectionMode(QAbstractItemView::NoSelection);
+    speeds_->setToolTip(tr("Speed on level ground per class, km/h; 0 = impassable"));
+    for (std::size_t i = 0; i < speedClasses().size(); ++i) {
+        const map::CellClass c = speedClasses()[i];
+        const map::Rgba rgba = map::cell_colour(c);
+        QPixmap pm(12, 12);
+        pm.fill(QColor(rgba.r, rgba.g, rgba.b));
+        speeds_->setItem(int(i), 0, new QTableWidgetItem(QIcon(pm), speedClassName(c)));
+        auto* sb = spin(0, 150, 1, 1, "km/h", tr("Speed on %1, km/h (0 = impassable)").arg(speedClassName(c)));
+        sb->setSpecialValueText(tr("impassable"));
+        sb->setObjectName(QStringLiteral("speed_%1").arg(QString::fromStdString(std::string(map::to_string(c)))));
+        speeds_->setCellWidget(int(i), 1, sb);
+        speed_boxes_[i] = sb;
+    }
+    speeds_->resizeRowsToContents();
+    speeds_->setMinimumHeight(speeds_->horizontalHeader()->height() +
+                              speeds_->rowHeight(0) * int(speedClasses().size()) + 4);
+    f->addRow(speeds_);
+    connect(preset_, &QComboBox::activated, this, [this](int) {
+        try {
+            const terrain::VehicleProfile p = terrain::preset(preset_->currentText().toStdString());
+            showProfile(p);
+            onEdited();
+        } catch (const std::exception&) {
+        }
+    });
+    return box;
+}
+
+void VehicleDock::showProfile(const terrain::VehicleProfile& p) {
+    const bool was = updating_;
+    updating_ = true;
+    profile_ = p;
+    const QString name = QString::fromStdString(p.name);
+    if (preset_->findText(name) < 0) preset_->addItem(name);
+    preset_->setCurrentIndex(preset_->findText(name));
+    max_slope_->setValue(p.max_slope_deg);
+    for (std::size_t i = 0; i < speedClasses().size(); ++i)
+        speed_boxes_[i]->setValue(p.speed_kmh_of(speedClasses()[i]));
+    updating_ = was;
+}
+
 void VehicleDock::connectEdits() {
+    connect(max_slope_, &QDoubleSpinBox::valueChanged, this, [this] { onEdited(); });
+    for (auto* s : speed_boxes_) connect(s, &QDoubleSpinBox::valueChanged, this, [this] { onEdited(); });
+    connect(objective_, &QComboBox::currentIndexChanged, this, [this] { onEdited(); });
     for (auto* s :
          {wheelbase_, steer_, min_radius_, width_, margin_, clearance_, comfort_, comfort_detour_,
           offroad_cost_, time_limit_, cell_, w_obstacle_, w_curvature_, w_smooth_})
@@ -208,6 +327,8 @@ void VehicleDock::setSettings(const PlannerSettings& s) {
     w_obstacle_->setValue(s.w_obstacle);
     w_curvature_->setValue(s.w_curvature);
     w_smooth_->setValue(s.w_smooth);
+    objective_->setCurrentIndex(objective_->findData(static_cast<int>(s.objective)));
+    showProfile(s.profile);
     updating_ = false;
     updateDerived();
 }
@@ -235,6 +356,12 @@ PlannerSettings VehicleDock::settings() const {
     s.w_obstacle = w_obstacle_->value();
     s.w_curvature = w_curvature_->value();
     s.w_smooth = w_smooth_->value();
+    s.objective = static_cast<terrain::Objective>(objective_->currentData().toInt());
+    s.profile = profile_;
+    s.profile.name = preset_->currentText().toStdString();
+    s.profile.max_slope_deg = max_slope_->value();
+    for (std::size_t i = 0; i < speedClasses().size(); ++i)
+        s.profile.speed_kmh[static_cast<std::size_t>(speedClasses()[i])] = speed_boxes_[i]->value();
     return s;
 }
 
@@ -253,6 +380,13 @@ void VehicleDock::updateDerived() {
     cell_->setEnabled(!cell_auto_->isChecked());
     smooth_->setEnabled(s.drivable);
     for (auto* w : {w_obstacle_, w_curvature_, w_smooth_}) w->setEnabled(s.drivable && s.smooth);
+    offroad_cost_->setEnabled(s.objective == terrain::Objective::length);
+    bool is_preset = false;
+    try {
+        is_preset = terrain::preset(s.profile.name) == s.profile;
+    } catch (const std::exception&) {
+    }
+    preset_state_->setText(is_preset ? QString() : tr("(modified)"));
     const double rho = s.min_turning_radius_m();
     radius_label_->setText(
         rho > 0 ? tr("%1 m (max curvature %2 1/m)").arg(rho, 0, 'f', 2).arg(1.0 / rho, 0, 'f', 3)

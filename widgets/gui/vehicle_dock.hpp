@@ -2,7 +2,10 @@
 // VehicleDock: the "Vehicle & planner" dock — every parameter the CLI takes (vehicle model and
 // dimensions with the resulting minimum turning radius, clearance, comfort clearance, trails,
 // trail method, search, off-road cost, cell size, time limit, drivable stage and smoothing
-// weights), with units and tooltips.
+// weights) and the ground profile (preset, objective, slope limit, speed per ground class), with
+// units and tooltips.
+
+#include <array>
 
 #include <QWidget>
 
@@ -13,6 +16,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
+class QTableWidget;
 
 namespace offroad::gui {
 
@@ -22,6 +26,14 @@ class VehicleDock : public QWidget {
     explicit VehicleDock(QWidget* parent = nullptr);
     void setSettings(const PlannerSettings& settings);  ///< shows them (no signal)
     PlannerSettings settings() const;
+    /// The profile editor's fields (tests edit them as a user would).
+    QComboBox* presetBox() const { return preset_; }
+    QComboBox* objectiveBox() const { return objective_; }
+    QDoubleSpinBox* maxSlopeBox() const { return max_slope_; }
+    /// The km/h field of a cell class in the speed table (nullptr for a class without a speed).
+    QDoubleSpinBox* speedBox(map::CellClass c) const;
+    /// The cell classes of the speed table, in its order.
+    static const std::array<map::CellClass, 10>& speedClasses();
 
   signals:
     void settingsEdited(const offroad::gui::PlannerSettings& settings);
@@ -31,6 +43,9 @@ class VehicleDock : public QWidget {
     QGroupBox* buildVehicleBox();
     QGroupBox* buildPlannerBox();
     QGroupBox* buildDrivableBox();
+    QGroupBox* buildProfileBox();
+    /// Shows a profile in the profile editor's fields (no signal).
+    void showProfile(const terrain::VehicleProfile& profile);
     /// Every field's change calls onEdited.
     void connectEdits();
     void onEdited();
@@ -60,6 +75,13 @@ class VehicleDock : public QWidget {
     QDoubleSpinBox* w_obstacle_ = nullptr;
     QDoubleSpinBox* w_curvature_ = nullptr;
     QDoubleSpinBox* w_smooth_ = nullptr;
+    QComboBox* preset_ = nullptr;
+    QComboBox* objective_ = nullptr;
+    QDoubleSpinBox* max_slope_ = nullptr;
+    QTableWidget* speeds_ = nullptr;
+    std::array<QDoubleSpinBox*, 10> speed_boxes_{};
+    QLabel* preset_state_ = nullptr;
+    terrain::VehicleProfile profile_;  ///< what the fields do not show (grade function) comes from it
     bool updating_ = false;
 };
 
