@@ -52,10 +52,12 @@ add_library(planner_core STATIC
   src/hybrid/analytic_expansion.cpp
   src/terrain/terrain.cpp
   src/terrain/landcover.cpp
+  src/terrain/gdal_warp.cpp
   src/terrain/profile.cpp
   src/terrain/profile_json.cpp
   src/terrain/travel_cost.cpp
   src/terrain/route_report.cpp
+  src/terrain/sampling.cpp
 )
 add_library(offroad::planner_core ALIAS planner_core)
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
