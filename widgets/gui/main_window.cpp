@@ -17,6 +17,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -149,7 +150,11 @@ void MainWindow::buildDocks() {
         return d;
     };
     layers_dock_ = new LayersDock(*session_, *canvas_);
-    auto* layers = dock(tr("Layers"), "layersDock", layers_dock_, Qt::LeftDockWidgetArea);
+    auto* layers_scroll = new QScrollArea;  // the dock is taller than small screens
+    layers_scroll->setWidgetResizable(true);
+    layers_scroll->setFrameShape(QFrame::NoFrame);
+    layers_scroll->setWidget(layers_dock_);
+    auto* layers = dock(tr("Layers"), "layersDock", layers_scroll, Qt::LeftDockWidgetArea);
     auto* history = dock(tr("History"), "historyDock", new QUndoView(session_->undoStack()),
                          Qt::LeftDockWidgetArea);
     tabifyDockWidget(layers, history);

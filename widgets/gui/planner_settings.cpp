@@ -174,7 +174,7 @@ PlannerSettings PlannerSettings::load(const QSettings& s) {
     p.w_curvature = num("w_curvature", p.w_curvature);
     p.w_smooth = num("w_smooth", p.w_smooth);
     p.objective = s.value(g + "objective").toString() == "length" ? terrain::Objective::length
-                                                                   : terrain::Objective::time;
+                                                                  : terrain::Objective::time;
     if (const QString json = s.value(g + "profile").toString(); !json.isEmpty())
         if (const auto profile = profileFromJson(json, QStringLiteral("settings profile")))
             p.profile = *profile;

@@ -10,8 +10,8 @@
 #include <QLineSeries>
 #include <QMouseEvent>
 #include <QScatterSeries>
-#include <QValueAxis>
 #include <QVBoxLayout>
+#include <QValueAxis>
 
 namespace offroad::gui {
 
@@ -46,9 +46,10 @@ ProfilePlot::ProfilePlot(QWidget* parent) : QWidget(parent) {
     layout->setContentsMargins(2, 2, 2, 2);
     readout_ = new QLabel(tr("No route yet"));
     readout_->setObjectName("profileReadout");
-    readout_->setToolTip(tr("Move the mouse over the profile: the elevation and grade there, and "
-                            "a marker at that point of the route on the map. Line colour: grade "
-                            "below 8 % green, below 15 % yellow, steeper red."));
+    readout_->setToolTip(
+        tr("Move the mouse over the profile: the elevation and grade there, and "
+           "a marker at that point of the route on the map. Line colour: grade "
+           "below 8 % green, below 15 % yellow, steeper red."));
     layout->addWidget(readout_);
     chart_ = new QChart;
     chart_->legend()->hide();
@@ -70,15 +71,13 @@ ProfilePlot::ProfilePlot(QWidget* parent) : QWidget(parent) {
     y_axis_->setLabelFormat("%.0f");
     chart_->addAxis(x_axis_, Qt::AlignBottom);
     chart_->addAxis(y_axis_, Qt::AlignLeft);
-    for (QLineSeries* s : {line_, cursor_, static_cast<QLineSeries*>(nullptr)}) {
-        if (!s) continue;
+    for (QAbstractSeries* s :
+         {static_cast<QAbstractSeries*>(line_), static_cast<QAbstractSeries*>(cursor_),
+          static_cast<QAbstractSeries*>(marker_)}) {
         chart_->addSeries(s);
         s->attachAxis(x_axis_);
         s->attachAxis(y_axis_);
     }
-    chart_->addSeries(marker_);
-    marker_->attachAxis(x_axis_);
-    marker_->attachAxis(y_axis_);
     view_ = new QChartView(chart_);
     view_->setObjectName("profileChart");
     view_->setRenderHint(QPainter::Antialiasing);
@@ -169,8 +168,8 @@ void ProfilePlot::addRuns() {
     flush(n - 1);
     run_count_ = static_cast<int>(runs_.size());
     // The cursor and the marker stay on top of the runs.
-    for (QAbstractSeries* s : {static_cast<QAbstractSeries*>(cursor_),
-                               static_cast<QAbstractSeries*>(marker_)}) {
+    for (QAbstractSeries* s :
+         {static_cast<QAbstractSeries*>(cursor_), static_cast<QAbstractSeries*>(marker_)}) {
         chart_->removeSeries(s);
         chart_->addSeries(s);
         s->attachAxis(x_axis_);
@@ -184,9 +183,8 @@ int ProfilePlot::pointCount() const {
 
 void ProfilePlot::hoverDistance(double distance_m) {
     if (samples_.empty()) return;
-    const auto it = std::lower_bound(
-        samples_.begin(), samples_.end(), distance_m,
-        [](const Sample& s, double d) { return s.distance_m < d; });
+    const auto it = std::lower_bound(samples_.begin(), samples_.end(), distance_m,
+                                     [](const Sample& s, double d) { return s.distance_m < d; });
     auto i = static_cast<int>(it - samples_.begin());
     if (i >= static_cast<int>(samples_.size())) i = static_cast<int>(samples_.size()) - 1;
     if (i > 0 && std::abs(samples_[std::size_t(i - 1)].distance_m - distance_m) <
@@ -195,8 +193,7 @@ void ProfilePlot::hoverDistance(double distance_m) {
     const Sample& s = samples_[std::size_t(i)];
     hovered_ = i;
     marker_->replace(QList<QPointF>{QPointF(s.distance_m, s.elevation_m)});
-    cursor_->replace(
-        QList<QPointF>{QPointF(s.distance_m, y_min_), QPointF(s.distance_m, y_max_)});
+    cursor_->replace(QList<QPointF>{QPointF(s.distance_m, y_min_), QPointF(s.distance_m, y_max_)});
     readout_->setText(tr("%1 m: elevation %2 m, grade %3 %")
                           .arg(s.distance_m, 0, 'f', 0)
                           .arg(s.elevation_m, 0, 'f', 1)

@@ -111,9 +111,9 @@ std::optional<ProjectFile> readProject(const QString& path, ProjectReadError* er
     if (o["dem"].isString()) out.terrain.dem = resolve(o["dem"].toString());
     if (o["landcover"].isString()) out.terrain.landcover = resolve(o["landcover"].toString());
     if (o["profile"].isObject())
-        out.profile = profileFromJson(
-            QString::fromUtf8(QJsonDocument(o["profile"].toObject()).toJson()),
-            path + ": profile", &out.profile_error);
+        out.profile =
+            profileFromJson(QString::fromUtf8(QJsonDocument(o["profile"].toObject()).toJson()),
+                            path + ": profile", &out.profile_error);
     if (o["objective"] == "time") out.objective = terrain::Objective::time;
     if (o["objective"] == "length") out.objective = terrain::Objective::length;
     out.json = o;

@@ -66,7 +66,10 @@ QString formatDuration(double seconds) {
     const long long m = (total % 3600) / 60;
     const long long sec = total % 60;
     if (h > 0)
-        return QObject::tr("%1 h %2 min %3 s").arg(h).arg(m, 2, 10, QChar('0')).arg(sec, 2, 10, QChar('0'));
+        return QObject::tr("%1 h %2 min %3 s")
+            .arg(h)
+            .arg(m, 2, 10, QChar('0'))
+            .arg(sec, 2, 10, QChar('0'));
     if (m > 0) return QObject::tr("%1 min %2 s").arg(m).arg(sec, 2, 10, QChar('0'));
     return QObject::tr("%1 s").arg(sec);
 }
@@ -274,8 +277,9 @@ void RouteDock::addReportRows(const terrain::RouteReport& rep,
         figures_->setItem(r, 1, new QTableWidgetItem(value));
         return r;
     };
-    eta_row_ = row(tr("ETA"), tr("%1 (%2 profile)").arg(formatDuration(rep.eta_s),
-                                                       QString::fromStdString(profile.name)));
+    eta_row_ = row(
+        tr("ETA"),
+        tr("%1 (%2 profile)").arg(formatDuration(rep.eta_s), QString::fromStdString(profile.name)));
     if (rep.has_elevation) {
         row(tr("Climb"), tr("%1 m").arg(rep.climb_m, 0, 'f', 0));
         row(tr("Descent"), tr("%1 m").arg(rep.descent_m, 0, 'f', 0));
@@ -290,7 +294,8 @@ void RouteDock::addReportRows(const terrain::RouteReport& rep,
     }
     for (const auto& [name, m] : rep.length_by_ground_m) {
         const auto c = map::cell_class_from_string(name);
-        row(tr("On %1").arg(QString::fromStdString(name == "free" ? std::string("open ground") : name)),
+        row(tr("On %1").arg(
+                QString::fromStdString(name == "free" ? std::string("open ground") : name)),
             tr("%1 m").arg(m, 0, 'f', 1), c ? cellSwatch(*c) : QIcon());
     }
 }

@@ -24,7 +24,7 @@ QString formatDuration(double seconds);
 
 class RouteDock : public QWidget {
     Q_OBJECT
-public:
+  public:
     RouteDock(Session& session, QWidget* parent = nullptr);
 
     QString statusText() const;
@@ -35,15 +35,15 @@ public:
     /// The figure of a row by its name ("ETA", "Climb", ...); empty when absent.
     QString figure(const QString& name) const;
 
-public slots:
+  public slots:
     void showError(const QString& message);
     void showStatus(const QString& message);
 
-signals:
+  signals:
     void planRequested();
     void cancelRequested();
 
-private:
+  private:
     struct PoseEditor {
         QDoubleSpinBox* lon = nullptr;
         QDoubleSpinBox* lat = nullptr;

@@ -45,7 +45,9 @@ QPainterPath poseShape(bool with_bearing) {
 QGraphicsRectItem* handle(QGraphicsScene* scene, QPointF at, bool mid, bool selected) {
     const double r = mid ? 3.5 : 5.0;
     auto* h = scene->addRect(QRectF(-r, -r, 2 * r, 2 * r), QPen(Qt::black, 1),
-                             QBrush(selected ? QColor(255, 220, 0) : mid ? QColor(200, 200, 200) : Qt::white));
+                             QBrush(selected ? QColor(255, 220, 0)
+                                    : mid    ? QColor(200, 200, 200)
+                                             : Qt::white));
     h->setFlag(QGraphicsItem::ItemIgnoresTransformations);
     h->setPos(at);
     h->setZValue(z::handles);
@@ -77,22 +79,29 @@ SceneOverlay::SceneOverlay(mapview::MapCanvas& canvas, Session& session, QObject
 
 SceneOverlay::~SceneOverlay() = default;
 
-QGraphicsScene* SceneOverlay::scene() const { return canvas_.scene(); }
+QGraphicsScene* SceneOverlay::scene() const {
+    return canvas_.scene();
+}
 
 QColor SceneOverlay::segmentColour(route::SegmentKind kind) {
     switch (kind) {
-        case route::SegmentKind::trail: return {255, 235, 0};        // yellow (trail features are orange)
-        case route::SegmentKind::offroad: return {0, 120, 255};      // blue
-        case route::SegmentKind::hybrid_astar: return {230, 0, 200}; // magenta
-        case route::SegmentKind::smoothed: return {0, 200, 60};      // green
+        case route::SegmentKind::trail:
+            return {255, 235, 0};  // yellow (trail features are orange)
+        case route::SegmentKind::offroad:
+            return {0, 120, 255};  // blue
+        case route::SegmentKind::hybrid_astar:
+            return {230, 0, 200};  // magenta
+        case route::SegmentKind::smoothed:
+            return {0, 200, 60};  // green
     }
     return Qt::black;
 }
 
 QColor SceneOverlay::areaColour(map::FeatureClass kind) {
     // The legend's colours (purple keep-out, cyan passable): red read as a building.
-    return mapview::MapCanvas::classColour(kind == map::FeatureClass::passable ? map::FeatureClass::passable
-                                                                               : map::FeatureClass::restricted);
+    return mapview::MapCanvas::classColour(kind == map::FeatureClass::passable
+                                               ? map::FeatureClass::passable
+                                               : map::FeatureClass::restricted);
 }
 
 QColor SceneOverlay::poseColour(PoseRole role) {
@@ -128,7 +137,9 @@ void SceneOverlay::setAreaPreview(AreaId id, const QPolygonF& ring) {
     rebuildHandles();
 }
 
-void SceneOverlay::clearAreaPreview() { rebuildAreas(); }
+void SceneOverlay::clearAreaPreview() {
+    rebuildAreas();
+}
 
 void SceneOverlay::rebuildAreas() {
     for (auto& [id, item] : area_items_) delete item;
@@ -144,9 +155,10 @@ void SceneOverlay::rebuildAreas() {
             pen.setCosmetic(true);
             QColor fill = c;
             fill.setAlpha(70);
-            auto* item = scene()->addPath(ringPath(ring), pen, QBrush(fill, area.kind == map::FeatureClass::passable
-                                                                                 ? Qt::BDiagPattern
-                                                                                 : Qt::SolidPattern));
+            auto* item = scene()->addPath(
+                ringPath(ring), pen,
+                QBrush(fill, area.kind == map::FeatureClass::passable ? Qt::BDiagPattern
+                                                                      : Qt::SolidPattern));
             item->setZValue(z::user_areas);
             item->setData(0, id);
             area_items_[id] = item;
@@ -168,11 +180,13 @@ void SceneOverlay::rebuildHandles() {
     const int n = static_cast<int>(ring.size());
     for (int i = 0; i < n; ++i) {
         handles_.push_back(handle(scene(), (ring[i] + ring[(i + 1) % n]) / 2.0, true, false));
-        handles_.push_back(handle(scene(), ring[i], false, selected_vertex_ && *selected_vertex_ == i));
+        handles_.push_back(
+            handle(scene(), ring[i], false, selected_vertex_ && *selected_vertex_ == i));
     }
 }
 
-void SceneOverlay::setDrawing(const QPolygonF& vertices, std::optional<QPointF> cursor, map::FeatureClass kind) {
+void SceneOverlay::setDrawing(const QPolygonF& vertices, std::optional<QPointF> cursor,
+                              map::FeatureClass kind) {
     if (!drawing_) {
         drawing_ = scene()->addPath(QPainterPath());
         drawing_->setZValue(z::handles - 1);
@@ -209,7 +223,8 @@ void SceneOverlay::setPosePreview(PoseRole role, QPointF at, std::optional<doubl
     const QColor c = poseColour(role);
     item->setPen(QPen(Qt::white, 1.5));
     item->setBrush(c);
-    const std::optional<double> angle = bearing_deg ? sceneAngleOfBearing(*frame, at, *bearing_deg) : std::nullopt;
+    const std::optional<double> angle =
+        bearing_deg ? sceneAngleOfBearing(*frame, at, *bearing_deg) : std::nullopt;
     item->setPath(poseShape(angle.has_value()));
     item->setPos(at);
     item->setRotation(angle.value_or(0.0));
@@ -255,8 +270,10 @@ void SceneOverlay::rebuildRoute() {
         for (const auto& p : seg.points_m) {
             const auto s = toScene(*frame, p);
             if (!s) continue;
-            if (first) path.moveTo(*s);
-            else path.lineTo(*s);
+            if (first)
+                path.moveTo(*s);
+            else
+                path.lineTo(*s);
             first = false;
         }
     }

@@ -27,7 +27,7 @@ namespace offroad::gui {
 
 class SceneOverlay : public QObject {
     Q_OBJECT
-public:
+  public:
     SceneOverlay(mapview::MapCanvas& canvas, Session& session, QObject* parent = nullptr);
     ~SceneOverlay() override;
 
@@ -44,7 +44,8 @@ public:
     void clearAreaPreview();
 
     /// The polygon being drawn (open polyline plus the rubber band to the cursor).
-    void setDrawing(const QPolygonF& vertices, std::optional<QPointF> cursor, map::FeatureClass kind);
+    void setDrawing(const QPolygonF& vertices, std::optional<QPointF> cursor,
+                    map::FeatureClass kind);
     void clearDrawing();
     /// A pose being placed (drawn instead of the session's until cleared).
     void setPosePreview(PoseRole role, QPointF scene, std::optional<double> bearing_deg);
@@ -60,7 +61,7 @@ public:
     /// The elevation profile's hover marker (nullptr until first shown; hidden when not hovering).
     const QGraphicsItem* profileMarker() const;
 
-public slots:
+  public slots:
     void rebuildAreas();
     void rebuildPoses();
     void rebuildRoute();
@@ -68,7 +69,7 @@ public slots:
     /// Shows the profile's hover marker at a route point (planning metres), or hides it.
     void setProfileMarker(std::optional<offroad::geo::XY> position_m);
 
-private:
+  private:
     void rebuildHandles();
     void updateAreaItem(AreaId id, const QPolygonF& ring);
     QGraphicsScene* scene() const;

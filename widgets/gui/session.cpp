@@ -97,8 +97,8 @@ TerrainRead readLandcover(const QString& path, const geo::PlanningFrame& frame) 
     TerrainRead r;
     try {
         common::Diagnostics diag;
-        r.landcover = std::make_shared<const terrain::LandCover>(terrain::LandCover::load(
-            path.toStdString(), frame, terrain::esa_worldcover(), diag));
+        r.landcover = std::make_shared<const terrain::LandCover>(
+            terrain::LandCover::load(path.toStdString(), frame, terrain::esa_worldcover(), diag));
         r.warnings = warningsOf(diag);
     } catch (const std::exception& e) {
         r.error = QString::fromUtf8(e.what()).section('\n', 0, 0);
@@ -462,8 +462,7 @@ bool Session::waitIdle(int timeout_ms) {
     QDeadlineTimer deadline(timeout_ms);
     auto busy = [this] {
         return job_running_ || pending_load_.has_value() || pending_terrain_.has_value() ||
-               plan_pending_ ||
-               (state_ && !areasApplied());
+               plan_pending_ || (state_ && !areasApplied());
     };
     while (busy()) {
         if (deadline.hasExpired()) return false;
@@ -636,9 +635,9 @@ void Session::startLoadJob(const PendingLoad& load) {
     const double clearance = settings_.clearance_m();
     const double max_slope = settings_.profile.max_slope_deg;
     auto job = std::make_shared<LoadJob>();
-    worker_->run([job, load, cell, clearance,
-                  max_slope] { job->load(load, cell, clearance, max_slope); },
-                 [this, job, load] { finishLoadJob(*job, load); });
+    worker_->run(
+        [job, load, cell, clearance, max_slope] { job->load(load, cell, clearance, max_slope); },
+        [this, job, load] { finishLoadJob(*job, load); });
 }
 
 void Session::finishLoadJob(LoadJob& job, const PendingLoad& load) {
@@ -698,8 +697,7 @@ void Session::startTerrainJob(const PendingTerrain& what) {
     job->what = what;
     job->max_slope_deg = settings_.profile.max_slope_deg;
     map::MapBuilder* builder = state_->builder.get();
-    worker_->run([job, builder] { job->run(*builder); },
-                 [this, job] { finishTerrainJob(*job); });
+    worker_->run([job, builder] { job->run(*builder); }, [this, job] { finishTerrainJob(*job); });
 }
 
 void Session::finishTerrainJob(TerrainJob& job) {

@@ -9,13 +9,13 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHeaderView>
+#include <QLabel>
 #include <QPainter>
 #include <QPixmap>
-#include <QTableWidget>
-#include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
+#include <QTableWidget>
 #include <QVBoxLayout>
 
 namespace offroad::gui {
@@ -181,9 +181,8 @@ QGroupBox* VehicleDock::buildDrivableBox() {
 const std::array<map::CellClass, 10>& VehicleDock::speedClasses() {
     using map::CellClass;
     static const std::array<CellClass, 10> classes{
-        CellClass::road,  CellClass::trail,   CellClass::free,  CellClass::grass,
-        CellClass::built, CellClass::scrub,   CellClass::loose, CellClass::rock,
-        CellClass::forest, CellClass::wetland};
+        CellClass::road,  CellClass::trail, CellClass::free, CellClass::grass,  CellClass::built,
+        CellClass::scrub, CellClass::loose, CellClass::rock, CellClass::forest, CellClass::wetland};
     return classes;
 }
 
@@ -197,17 +196,28 @@ QDoubleSpinBox* VehicleDock::speedBox(map::CellClass c) const {
 namespace {
 QString speedClassName(map::CellClass c) {
     switch (c) {
-        case map::CellClass::road: return QObject::tr("Road");
-        case map::CellClass::trail: return QObject::tr("Trail, track");
-        case map::CellClass::free: return QObject::tr("Open ground");
-        case map::CellClass::grass: return QObject::tr("Grass, crop");
-        case map::CellClass::built: return QObject::tr("Built-up");
-        case map::CellClass::scrub: return QObject::tr("Scrub");
-        case map::CellClass::loose: return QObject::tr("Sand, scree");
-        case map::CellClass::rock: return QObject::tr("Bare rock");
-        case map::CellClass::forest: return QObject::tr("Forest");
-        case map::CellClass::wetland: return QObject::tr("Wetland");
-        default: return QString::fromStdString(std::string(map::to_string(c)));
+        case map::CellClass::road:
+            return QObject::tr("Road");
+        case map::CellClass::trail:
+            return QObject::tr("Trail, track");
+        case map::CellClass::free:
+            return QObject::tr("Open ground");
+        case map::CellClass::grass:
+            return QObject::tr("Grass, crop");
+        case map::CellClass::built:
+            return QObject::tr("Built-up");
+        case map::CellClass::scrub:
+            return QObject::tr("Scrub");
+        case map::CellClass::loose:
+            return QObject::tr("Sand, scree");
+        case map::CellClass::rock:
+            return QObject::tr("Bare rock");
+        case map::CellClass::forest:
+            return QObject::tr("Forest");
+        case map::CellClass::wetland:
+            return QObject::tr("Wetland");
+        default:
+            return QString::fromStdString(std::string(map::to_string(c)));
     }
 }
 }  // namespace
@@ -219,8 +229,9 @@ QGroupBox* VehicleDock::buildProfileBox() {
     preset_->setObjectName("profilePreset");
     for (const auto name : terrain::preset_names())
         preset_->addItem(QString::fromUtf8(name.data(), qsizetype(name.size())));
-    preset_->setToolTip(tr("Built-in profiles: speeds per ground class and slope limit "
-                           "(--profile); choosing one replaces the fields below"));
+    preset_->setToolTip(
+        tr("Built-in profiles: speeds per ground class and slope limit "
+           "(--profile); choosing one replaces the fields below"));
     preset_state_ = new QLabel;
     preset_state_->setObjectName("profileModified");
     auto* ph = new QHBoxLayout;
@@ -231,8 +242,9 @@ QGroupBox* VehicleDock::buildProfileBox() {
     objective_->setObjectName("objective");
     objective_->addItem(tr("Fastest (time)"), static_cast<int>(terrain::Objective::time));
     objective_->addItem(tr("Shortest (length)"), static_cast<int>(terrain::Objective::length));
-    objective_->setToolTip(tr("What the planner minimises: travel time by the speeds below and "
-                              "the grade, or length (--objective)"));
+    objective_->setToolTip(
+        tr("What the planner minimises: travel time by the speeds below and "
+           "the grade, or length (--objective)"));
     f->addRow(tr("O&bjective:"), objective_);
     max_slope_ = spin(1, 60, 1, 1, "°",
                       tr("Ground steeper than this is blocked (--max-slope); changing it rebuilds "
@@ -254,9 +266,11 @@ QGroupBox* VehicleDock::buildProfileBox() {
         QPixmap pm(12, 12);
         pm.fill(QColor(rgba.r, rgba.g, rgba.b));
         speeds_->setItem(int(i), 0, new QTableWidgetItem(QIcon(pm), speedClassName(c)));
-        auto* sb = spin(0, 150, 1, 1, "km/h", tr("Speed on %1, km/h (0 = impassable)").arg(speedClassName(c)));
+        auto* sb = spin(0, 150, 1, 1, "km/h",
+                        tr("Speed on %1, km/h (0 = impassable)").arg(speedClassName(c)));
         sb->setSpecialValueText(tr("impassable"));
-        sb->setObjectName(QStringLiteral("speed_%1").arg(QString::fromStdString(std::string(map::to_string(c)))));
+        sb->setObjectName(
+            QStringLiteral("speed_%1").arg(QString::fromStdString(std::string(map::to_string(c)))));
         speeds_->setCellWidget(int(i), 1, sb);
         speed_boxes_[i] = sb;
     }
@@ -290,7 +304,8 @@ void VehicleDock::showProfile(const terrain::VehicleProfile& p) {
 
 void VehicleDock::connectEdits() {
     connect(max_slope_, &QDoubleSpinBox::valueChanged, this, [this] { onEdited(); });
-    for (auto* s : speed_boxes_) connect(s, &QDoubleSpinBox::valueChanged, this, [this] { onEdited(); });
+    for (auto* s : speed_boxes_)
+        connect(s, &QDoubleSpinBox::valueChanged, this, [this] { onEdited(); });
     connect(objective_, &QComboBox::currentIndexChanged, this, [this] { onEdited(); });
     for (auto* s :
          {wheelbase_, steer_, min_radius_, width_, margin_, clearance_, comfort_, comfort_detour_,

@@ -81,7 +81,8 @@ class VehicleDock : public QWidget {
     QTableWidget* speeds_ = nullptr;
     std::array<QDoubleSpinBox*, 10> speed_boxes_{};
     QLabel* preset_state_ = nullptr;
-    terrain::VehicleProfile profile_;  ///< what the fields do not show (grade function) comes from it
+    terrain::VehicleProfile
+        profile_;  ///< what the fields do not show (grade function) comes from it
     bool updating_ = false;
 };
 

@@ -30,10 +30,10 @@ constexpr double kBuildBudgetMs = 8.0;  // tile building per paint
 constexpr std::array<int, map::kCellClassCount> kRank = [] {
     using map::CellClass;
     constexpr std::array<CellClass, map::kCellClassCount> order{
-        CellClass::free,    CellClass::grass,  CellClass::built,  CellClass::scrub,
-        CellClass::forest,  CellClass::loose,  CellClass::rock,   CellClass::wetland,
-        CellClass::outside, CellClass::road,   CellClass::trail,  CellClass::steep,
-        CellClass::tree,    CellClass::water,  CellClass::obstacle, CellClass::restricted};
+        CellClass::free,    CellClass::grass, CellClass::built,    CellClass::scrub,
+        CellClass::forest,  CellClass::loose, CellClass::rock,     CellClass::wetland,
+        CellClass::outside, CellClass::road,  CellClass::trail,    CellClass::steep,
+        CellClass::tree,    CellClass::water, CellClass::obstacle, CellClass::restricted};
     std::array<int, map::kCellClassCount> rank{};
     for (int i = 0; i < map::kCellClassCount; ++i)
         rank[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])] = i;

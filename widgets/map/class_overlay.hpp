@@ -20,7 +20,7 @@ class MapBuilder;
 namespace offroad::mapview {
 
 class ClassOverlayItem : public QGraphicsItem {
-public:
+  public:
     explicit ClassOverlayItem(QGraphicsItem* parent = nullptr);
 
     /// Copies the builder's cells and fits the grid -> scene (raster pixel) transform.
@@ -48,7 +48,7 @@ public:
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
-private:
+  private:
     QImage buildTile(const TileKey& key) const;
     int levelCount() const;
 

@@ -99,7 +99,8 @@ struct MapCanvas::Impl {
 
     CanvasTool* tool = nullptr;
     std::array<FeatureLayerItem*, kFeatureClassCount> feature_items{};
-    std::array<bool, kFeatureClassCount> class_visible{true, true, true, true, true, true, true, true};
+    std::array<bool, kFeatureClassCount> class_visible{true, true, true, true,
+                                                       true, true, true, true};
     ClassOverlayItem* overlay = nullptr;
     bool overlay_visible = true;
     double overlay_opacity = 0.5;

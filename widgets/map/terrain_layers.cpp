@@ -55,8 +55,8 @@ std::vector<float> averaged(GDALDataset& src, int out_w, int out_h) {
     INIT_RASTERIO_EXTRA_ARG(extra);
     extra.eResampleAlg = GRIORA_Average;
     GDALRasterBand* band = src.GetRasterBand(1);
-    if (band->RasterIO(GF_Read, 0, 0, src.GetRasterXSize(), src.GetRasterYSize(), out.data(),
-                       out_w, out_h, GDT_Float32, 0, 0, &extra) != CE_None)
+    if (band->RasterIO(GF_Read, 0, 0, src.GetRasterXSize(), src.GetRasterYSize(), out.data(), out_w,
+                       out_h, GDT_Float32, 0, 0, &extra) != CE_None)
         return {};
     for (float& v : out)
         if (v == kNoData) v = std::nanf("");
@@ -77,8 +77,8 @@ QImage hillshadeImage(const terrain::Terrain& t, QString* error, int max_side) {
         setError(error, QObject::tr("DEM too small for a hillshade (%1 x %2)").arg(w).arg(h));
         return {};
     }
-    DatasetPtr src = memDem(t.elevation_raster(), w, h, t.west_m(), t.north_m(), t.pixel_m(),
-                            t.pixel_m());
+    DatasetPtr src =
+        memDem(t.elevation_raster(), w, h, t.west_m(), t.north_m(), t.pixel_m(), t.pixel_m());
     if (!src) {
         setError(error, QObject::tr("GDAL cannot hold the DEM in memory"));
         return {};
@@ -97,22 +97,22 @@ QImage hillshadeImage(const terrain::Terrain& t, QString* error, int max_side) {
         if (!src) return {};
     }
     const char* argv[] = {"-of", "MEM", "-compute_edges", "-az", "315", "-alt", "45", nullptr};
-    GDALDEMProcessingOptions* opts =
-        GDALDEMProcessingOptionsNew(const_cast<char**>(argv), nullptr);
+    GDALDEMProcessingOptions* opts = GDALDEMProcessingOptionsNew(const_cast<char**>(argv), nullptr);
     int usage_error = 0;
     DatasetPtr out(GDALDataset::FromHandle(GDALDEMProcessing(
         "", GDALDataset::ToHandle(src.get()), "hillshade", nullptr, opts, &usage_error)));
     GDALDEMProcessingOptionsFree(opts);
     if (!out) {
-        setError(error, QObject::tr("GDAL hillshade failed: %1")
-                            .arg(QString::fromUtf8(CPLGetLastErrorMsg())));
+        setError(
+            error,
+            QObject::tr("GDAL hillshade failed: %1").arg(QString::fromUtf8(CPLGetLastErrorMsg())));
         return {};
     }
     const int ow = out->GetRasterXSize();
     const int oh = out->GetRasterYSize();
     std::vector<std::uint8_t> shade(std::size_t(ow) * std::size_t(oh), 0);
-    if (out->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, ow, oh, shade.data(), ow, oh, GDT_Byte, 0,
-                                        0, nullptr) != CE_None) {
+    if (out->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, ow, oh, shade.data(), ow, oh, GDT_Byte, 0, 0,
+                                        nullptr) != CE_None) {
         setError(error, QObject::tr("GDAL hillshade cannot be read"));
         return {};
     }

@@ -42,8 +42,7 @@ class TerrainImageItem : public QGraphicsItem {
     const QImage& image() const { return image_; }
 
     QRectF boundingRect() const override;
-    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
-               QWidget* widget) override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
   private:
     QImage image_;

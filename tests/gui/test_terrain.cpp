@@ -1,0 +1,394 @@
+// Qt Test of terrain in the desktop app: a synthetic ramp DEM (GeoTIFF in WGS 84 written here over
+// the demo map, rising 10 % from the demo's start towards its goal) added by File ▸ Add Elevation
+// → hillshade item shown and hidden by its toggle; the slope overlay and the class overlay's steep
+// cells for a low slope limit and none for a high one; a plan's report climbs and the elevation
+// profile has one point per sample; hovering the profile puts the map marker at the matching
+// route point; the profile editor's values reach PlannerParams, QSettings and a project file;
+// DEM files told from map rasters, a DEM dropped on the window, a bad DEM refused in one line.
+
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QMimeData>
+#include <QMouseEvent>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUrl>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include "gui/files.hpp"
+#include "gui/layers_dock.hpp"
+#include "gui/main_window.hpp"
+#include "gui/profile_plot.hpp"
+#include "gui/project_file.hpp"
+#include "gui/route_dock.hpp"
+#include "gui/scene_geo.hpp"
+#include "gui/scene_overlay.hpp"
+#include "gui/vehicle_dock.hpp"
+#include "map/class_overlay.hpp"
+#include "map/map_canvas.hpp"
+#include "offroad/geo/gdal_env.hpp"
+#include "support/gui_support.hpp"
+
+using namespace offroad;
+using guitest::waitFor;
+
+namespace {
+
+constexpr double kGrade = 0.10;  // rise per metre along start -> goal
+
+struct GdalClose {
+    void operator()(GDALDataset* d) const { GDALClose(d); }
+};
+
+/// A WGS 84 GeoTIFF covering the demo map with a margin: elevation 100 m + kGrade x the distance
+/// along the demo's start -> goal direction (planning metres through the map's frame).
+bool writeRampDem(const QString& path, const geo::PlanningFrame& frame, geo::XY start,
+                  geo::XY goal) {
+    const double west = 20.4946, north = -33.9963, step = 0.00002;  // ~2 m pixels
+    const int w = 540, h = 500;                                     // to 20.5054, -34.0063
+    const double len = std::hypot(goal.x - start.x, goal.y - start.y);
+    const geo::XY u{(goal.x - start.x) / len, (goal.y - start.y) / len};
+    std::vector<float> z(std::size_t(w) * std::size_t(h));
+    for (int r = 0; r < h; ++r)
+        for (int c = 0; c < w; ++c) {
+            const auto p =
+                frame.wgs84_to_planning(west + (c + 0.5) * step, north - (r + 0.5) * step);
+            if (!p) return false;
+            const double s = (p->x - start.x) * u.x + (p->y - start.y) * u.y;
+            z[std::size_t(r) * std::size_t(w) + std::size_t(c)] = float(100.0 + kGrade * s);
+        }
+    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+    std::unique_ptr<GDALDataset, GdalClose> ds(
+        drv->Create(path.toUtf8().constData(), w, h, 1, GDT_Float32, nullptr));
+    if (!ds) return false;
+    double gt[6] = {west, step, 0, north, 0, -step};
+    ds->SetGeoTransform(gt);
+    OGRSpatialReference wgs84;
+    wgs84.importFromEPSG(4326);
+    wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    ds->SetSpatialRef(&wgs84);
+    return ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, w, h, z.data(), w, h, GDT_Float32, 0, 0,
+                                          nullptr) == CE_None;
+}
+
+/// A byte raster without a CRS: neither a DEM nor usable as one.
+bool writeBadRaster(const QString& path) {
+    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+    std::unique_ptr<GDALDataset, GdalClose> ds(
+        drv->Create(path.toUtf8().constData(), 16, 16, 1, GDT_Byte, nullptr));
+    return ds != nullptr;
+}
+
+/// Cells of a class in the class overlay's copy, on every 4th row and column.
+int overlayCells(const mapview::MapCanvas& canvas, map::CellClass cls) {
+    const auto* item = dynamic_cast<const mapview::ClassOverlayItem*>(canvas.classOverlayItem());
+    if (!item) return -1;
+    int n = 0;
+    for (int r = 0; r < item->gridHeight(); r += 4)
+        for (int c = 0; c < item->gridWidth(); c += 4)
+            n += item->cellAt(c, r) == static_cast<std::uint8_t>(cls) ? 1 : 0;
+    return n;
+}
+
+bool settle(gui::MainWindow& w, int timeout_ms = 120000) {
+    return waitFor([&] { return w.session().waitIdle(10); }, timeout_ms);
+}
+
+/// Sets the slope limit in the Vehicle dock as a user would (the field, then Enter).
+void setSlopeLimit(gui::MainWindow& w, double deg) {
+    QDoubleSpinBox* box = w.vehicleDock().maxSlopeBox();
+    box->setValue(deg);
+}
+
+}  // namespace
+
+class TestTerrain : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        guitest::isolateSettings();
+        geo::ensure_gdal();
+        QVERIFY(tmp_.isValid());
+    }
+
+    void demFilesAreToldFromMapRasters() {
+        OFFROAD_OPEN_DEMO_WINDOW(w);
+        QVERIFY(makeDem(*w));
+        QCOMPARE(gui::fileKind(dem_), gui::FileKind::dem);
+        QVERIFY(gui::isDemRaster(dem_));
+        // The demo's RGB orthophoto is a map raster, a byte raster without a CRS too.
+        QCOMPARE(gui::fileKind(QDir(OFFROAD_DEMO_DIR).filePath("base.tif")), gui::FileKind::raster);
+        const QString bad = tmp_.filePath("bad.tif");
+        QVERIFY(writeBadRaster(bad));
+        QCOMPARE(gui::fileKind(bad), gui::FileKind::raster);
+        QVERIFY(!gui::isDemRaster(bad));
+        QCOMPARE(gui::fileKind(tmp_.filePath("N42E001.hgt")), gui::FileKind::dem);
+    }
+
+    void demAddedByTheMenuShowsAHillshadeItsToggleHides() {
+        OFFROAD_OPEN_DEMO_WINDOW(w);
+        QVERIFY(makeDem(*w));
+        QVERIFY(!w->canvas().hillshadeItem());  // no DEM yet
+        auto answered = guitest::answerFileDialog({}, dem_);
+        w->action("actionAddDem")->trigger();
+        QVERIFY(*answered);
+        QVERIFY(settle(*w));
+        QVERIFY2(w->session().terrain(), qPrintable(w->lastError()));
+        QCOMPARE(w->session().terrainFiles().dem, dem_);
+        QGraphicsItem* shade = w->canvas().hillshadeItem();
+        QVERIFY(shade);
+        QVERIFY(shade->isVisible());
+        QVERIFY(shade->boundingRect().width() > 100);
+        // It lies over the map: its scene rectangle covers the raster.
+        const QRectF on_scene = shade->sceneBoundingRect();
+        QVERIFY2(on_scene.contains(QRectF(QPointF(0, 0), QSizeF(w->canvas().rasterSize()))),
+                 qPrintable(QStringLiteral("%1,%2 %3x%4")
+                                .arg(on_scene.x())
+                                .arg(on_scene.y())
+                                .arg(on_scene.width())
+                                .arg(on_scene.height())));
+        QVERIFY(shade->zValue() < mapview::z::features);
+        w->layersDock().hillshadeToggle()->click();
+        QVERIFY(!w->layersDock().hillshadeToggle()->isChecked());
+        QVERIFY(!shade->isVisible());
+        w->layersDock().hillshadeToggle()->click();
+        QVERIFY(shade->isVisible());
+        guitest::screenshot(*w, "terrain_hillshade");
+    }
+
+    void slopeOverlayMarksGroundOverTheLimit() {
+        OFFROAD_OPEN_DEMO_WINDOW(w);
+        QVERIFY(makeDem(*w));
+        w->addDem(dem_);
+        QVERIFY(settle(*w));
+        QVERIFY(w->canvas().slopeItem());
+        // The ramp is 5.7° steep everywhere: a 3° limit marks all of it, 30° none.
+        setSlopeLimit(*w, 3.0);
+        QVERIFY(settle(*w));
+        QCOMPARE(w->session().settings().profile.max_slope_deg, 3.0);
+        const auto t = w->session().terrain();
+        QVERIFY(t);
+        const int pixels = t->width() * t->height();
+        QVERIFY2(w->canvas().slopeMarkedPixels() > pixels * 9 / 10,
+                 qPrintable(QString::number(w->canvas().slopeMarkedPixels())));
+        const int steep_low = overlayCells(w->canvas(), map::CellClass::steep);
+        QVERIFY2(steep_low > 1000, qPrintable(QString::number(steep_low)));
+        setSlopeLimit(*w, 30.0);
+        QVERIFY(settle(*w));
+        QCOMPARE(w->canvas().slopeMarkedPixels(), 0);
+        QCOMPARE(overlayCells(w->canvas(), map::CellClass::steep), 0);
+        w->layersDock().slopeToggle()->click();
+        QVERIFY(!w->canvas().slopeItem()->isVisible());
+    }
+
+    void planReportsClimbAndTheProfileFollowsOnTheMap() {
+        OFFROAD_OPEN_DEMO_WINDOW(w);
+        QVERIFY(makeDem(*w));
+        w->addDem(dem_);
+        QVERIFY(settle(*w));
+        setSlopeLimit(*w, 30.0);
+        QVERIFY(settle(*w));
+        QVERIFY(w->plan());
+        QVERIFY(settle(*w));
+        const auto& o = w->session().lastOutcome();
+        QVERIFY(o);
+        QVERIFY2(o->result.ok(), o->result.error.c_str());
+        const auto& rep = o->result.report;
+        QVERIFY(rep.has_elevation);
+        // Start -> goal rises 10 % over ~360 m: some 36 m net climb.
+        QVERIFY2(rep.climb_m > 20.0, qPrintable(QString::number(rep.climb_m)));
+        QVERIFY(rep.eta_s > 0.0);
+        int with_elevation = 0;
+        for (const auto& s : rep.samples) with_elevation += s.elevation_m ? 1 : 0;
+        QVERIFY(with_elevation > 100);
+        QCOMPARE(w->profilePlot().pointCount(), with_elevation);
+        QVERIFY(w->profilePlot().runCount() >= 1);
+        // The Route dock shows the figures.
+        QVERIFY(!w->routeDock().figure(QStringLiteral("ETA")).isEmpty());
+        QCOMPARE(w->routeDock().figure(QStringLiteral("Climb")),
+                 QStringLiteral("%1 m").arg(rep.climb_m, 0, 'f', 0));
+        QVERIFY(!w->routeDock().figure(QStringLiteral("Max grade")).isEmpty());
+
+        // Hover the chart at 40 % of the route: the map marker sits on the nearest sample.
+        auto* view = w->profilePlot().chartView();
+        auto* chart = view->chart();
+        const double d = rep.samples.back().distance_m * 0.4;
+        const auto nearest = [&](double dist) {
+            const terrain::ProfileSample* best = nullptr;
+            for (const auto& s : rep.samples)
+                if (s.elevation_m &&
+                    (!best || std::abs(s.distance_m - dist) < std::abs(best->distance_m - dist)))
+                    best = &s;
+            return best;
+        };
+        const auto* target = nearest(d);
+        QVERIFY(target);
+        const QPointF chart_pos = chart->mapToPosition(QPointF(d, *target->elevation_m),
+                                                       w->profilePlot().elevationSeries());
+        const QPoint vp = view->mapFromScene(chart->mapToScene(chart_pos));
+        QMouseEvent move(QEvent::MouseMove, QPointF(vp), view->viewport()->mapToGlobal(QPointF(vp)),
+                         Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(view->viewport(), &move);
+        const QGraphicsItem* marker = w->overlay().profileMarker();
+        QVERIFY(marker);
+        QVERIFY(marker->isVisible());
+        const auto expected = gui::toScene(*w->session().frame(), target->position_m);
+        QVERIFY(expected);
+        // Within a screen pixel of the chart's resolution: one pixel of the chart is a few
+        // metres of route, so allow that many samples either side.
+        const double metres_per_px =
+            rep.samples.back().distance_m / std::max(1.0, chart->plotArea().width());
+        const auto* hovered =
+            nearest(rep.samples[std::size_t(*w->profilePlot().hoveredSample())].distance_m);
+        QVERIFY(std::abs(hovered->distance_m - d) <= metres_per_px + 1.0);
+        const double px_m = w->session().frame()->raster_pixel_width_m();
+        const QPointF off = marker->pos() - *expected;
+        QVERIFY2(std::hypot(off.x(), off.y()) * px_m <= metres_per_px + 1.5,
+                 qPrintable(QStringLiteral("marker %1 m from the route point")
+                                .arg(std::hypot(off.x(), off.y()) * px_m)));
+        QVERIFY(w->profilePlot().readout().contains(QStringLiteral("grade")));
+        // It follows: further along, further along the route.
+        const QPointF far_pos =
+            chart->mapToPosition(QPointF(rep.samples.back().distance_m * 0.9, *target->elevation_m),
+                                 w->profilePlot().elevationSeries());
+        const QPoint vp2 = view->mapFromScene(chart->mapToScene(far_pos));
+        QMouseEvent move2(QEvent::MouseMove, QPointF(vp2),
+                          view->viewport()->mapToGlobal(QPointF(vp2)), Qt::NoButton, Qt::NoButton,
+                          Qt::NoModifier);
+        QApplication::sendEvent(view->viewport(), &move2);
+        const auto* far_target = nearest(rep.samples.back().distance_m * 0.9);
+        const auto far_expected = gui::toScene(*w->session().frame(), far_target->position_m);
+        const QPointF off2 = marker->pos() - *far_expected;
+        QVERIFY(std::hypot(off2.x(), off2.y()) * px_m <= metres_per_px + 1.5);
+        QVERIFY(marker->pos() != *expected);
+        QEvent leave(QEvent::Leave);
+        QApplication::sendEvent(view->viewport(), &leave);
+        QVERIFY(!marker->isVisible());
+        guitest::screenshot(*w, "terrain_profile");
+    }
+
+    void profileEditorReachesParamsSettingsAndProjects() {
+        OFFROAD_OPEN_DEMO_WINDOW(w);
+        QVERIFY(makeDem(*w));
+        w->addDem(dem_);
+        QVERIFY(settle(*w));
+        auto& dock = w->vehicleDock();
+        // The preset by keyboard, as a user picks it: car4x4 -> tracked.
+        QCOMPARE(dock.presetBox()->currentText(), QStringLiteral("car4x4"));
+        dock.presetBox()->setFocus();
+        QTest::keyClick(dock.presetBox(), Qt::Key_Down);
+        QCOMPARE(dock.presetBox()->currentText(), QStringLiteral("tracked"));
+        QCOMPARE(w->session().settings().profile, terrain::preset("tracked"));
+        dock.speedBox(map::CellClass::forest)->setValue(3.5);
+        dock.speedBox(map::CellClass::wetland)->setValue(0.0);  // impassable
+        dock.maxSlopeBox()->setValue(17.0);
+        dock.objectiveBox()->setCurrentIndex(
+            dock.objectiveBox()->findData(static_cast<int>(terrain::Objective::length)));
+        QVERIFY(settle(*w));
+        const planner::PlannerParams params = w->session().settings().toParams();
+        QCOMPARE(params.profile.speed_kmh_of(map::CellClass::forest), 3.5);
+        QCOMPARE(params.profile.speed_kmh_of(map::CellClass::wetland), 0.0);
+        QCOMPARE(params.profile.max_slope_deg, 17.0);
+        QCOMPARE(params.profile.name, std::string("tracked"));
+        QCOMPARE(params.objective, terrain::Objective::length);
+        QCOMPARE(w->session().builder()->max_slope_deg(), 17.0);  // applied to the map
+        const terrain::VehicleProfile edited = params.profile;
+        // Saved with the settings.
+        QCOMPARE(gui::PlannerSettings::load(QSettings()).profile, edited);
+        QCOMPARE(gui::PlannerSettings::load(QSettings()).objective, terrain::Objective::length);
+
+        // ... and in a project, which reads back DEM, profile and objective.
+        const QString project = tmp_.filePath("terrain.offroad");
+        QVERIFY(w->saveProject(project));
+        const auto read = gui::readProject(project);
+        QVERIFY(read);
+        QCOMPARE(read->terrain.dem, dem_);
+        QVERIFY2(read->profile, qPrintable(read->profile_error));
+        QCOMPARE(*read->profile, edited);
+        QCOMPARE(*read->objective, terrain::Objective::length);
+
+        gui::PlannerSettings defaults = w->session().settings();
+        defaults.profile = terrain::default_profile();
+        defaults.objective = terrain::Objective::time;
+        dock.setSettings(defaults);
+        w->session().setSettings(defaults);
+        w->session().setDem({});
+        QVERIFY(settle(*w));
+        QVERIFY(!w->session().terrain());
+        QVERIFY(w->session().settings().profile != edited);
+
+        w->openFiles({project});
+        QVERIFY(settle(*w));
+        QVERIFY(w->session().terrain());
+        QVERIFY(w->canvas().hillshadeItem());
+        QCOMPARE(w->session().settings().profile, edited);
+        QCOMPARE(dock.settings().profile, edited);
+        QCOMPARE(dock.speedBox(map::CellClass::forest)->value(), 3.5);
+        QCOMPARE(w->session().settings().objective, terrain::Objective::length);
+    }
+
+    void demDroppedOnTheWindowAndABadOneRefused() {
+        OFFROAD_OPEN_DEMO_WINDOW(w);
+        QVERIFY(makeDem(*w));
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(dem_)});
+        // What a drop delivers: drag enter, then the drop, on the map canvas.
+        QWidget* target = w->canvas().viewport();
+        const QPointF at(200, 200);
+        QDragEnterEvent enter(at.toPoint(), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(target, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(target, &drop);
+        QVERIFY(drop.isAccepted());
+        QVERIFY(settle(*w));
+        QVERIFY2(w->session().terrain(), qPrintable(w->lastError()));
+        QCOMPARE(w->session().rasterPath(), QDir(OFFROAD_DEMO_DIR).filePath("base.tif"));
+
+        // A raster without a CRS as the DEM: one line, the map and its DEM stay.
+        const QString bad = tmp_.filePath("bad.tif");
+        QVERIFY(writeBadRaster(bad));
+        w->addDem(bad);
+        QVERIFY(settle(*w));
+        QVERIFY(!w->lastError().isEmpty());
+        QVERIFY(!w->lastError().contains('\n'));
+        QVERIFY2(w->lastError().contains("bad.tif"), qPrintable(w->lastError()));
+        QVERIFY(w->session().hasMap());
+        QCOMPARE(w->session().terrainFiles().dem, dem_);
+        QVERIFY(w->canvas().hillshadeItem());
+    }
+
+  private:
+    /// The ramp DEM over the demo window's map (written once).
+    bool makeDem(gui::MainWindow& w) {
+        if (!dem_.isEmpty()) return true;
+        const auto* frame = w.session().frame();
+        const auto& s = w.session().pose(gui::PoseRole::start);
+        const auto& g = w.session().pose(gui::PoseRole::goal);
+        if (!frame || !s || !g) return false;
+        const QString path = tmp_.filePath("ramp_dem.tif");
+        if (!writeRampDem(path, *frame, s->position_m, g->position_m)) return false;
+        dem_ = path;
+        return true;
+    }
+
+    QTemporaryDir tmp_;
+    QString dem_;
+};
+
+QTEST_MAIN(TestTerrain)
+#include "test_terrain.moc"
