@@ -142,7 +142,7 @@ QWidget* LayersDock::buildGroundLegend() {
         const map::Rgba rgba = map::cell_colour(c);
         auto* l = new QLabel;
         QPixmap pm(14, 14);
-        pm.fill(QColor(rgba.r, rgba.g, rgba.b));
+        pm.fill(rgba.a == 0 ? QColor(255, 255, 255) : QColor(rgba.r, rgba.g, rgba.b));  // open: none
         auto* icon = new QLabel;
         icon->setPixmap(pm);
         l->setText(groundName(c));
@@ -183,7 +183,7 @@ QWidget* LayersDock::buildTerrainBox() {
         tl->addLayout(h);
     };
     row(hillshade_, hillshade_opacity_, tr("Show the &hillshade"), "hillshadeToggle",
-        tr("Shaded relief of the DEM (GDAL hillshade, light from the north-west)"), canvas_.hillshadeVisible(), 0.6,
+        tr("Shaded relief of the DEM (GDAL hillshade, light from the north-west)"), canvas_.hillshadeVisible(), 0.8,
         [this](bool on) { canvas_.setHillshadeVisible(on); }, [this](double o) { canvas_.setHillshadeOpacity(o); });
     row(slope_, slope_opacity_, tr("Show ground over the &slope limit"), "slopeToggle",
         tr("DEM pixels steeper than the vehicle's slope limit (Vehicle & planner dock)"), canvas_.slopeOverlayVisible(),

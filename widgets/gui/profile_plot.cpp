@@ -99,8 +99,8 @@ void ProfilePlot::clear() {
     run_count_ = 0;
     line_->clear();
     clearHover();
-    x_axis_->setRange(0.0, 1.0);
-    y_axis_->setRange(0.0, 1.0);
+    x_axis_->setRange(0.0, 100.0);
+    y_axis_->setRange(0.0, 100.0);
     readout_->setText(tr("No route yet"));
 }
 

@@ -109,7 +109,7 @@ struct MapCanvas::Impl {
     TerrainImageItem* hillshade = nullptr;
     TerrainImageItem* slope = nullptr;
     bool hillshade_visible = true;
-    double hillshade_opacity = 0.6;
+    double hillshade_opacity = 0.8;
     bool slope_visible = true;
     double slope_opacity = 0.6;
     double slope_limit_deg = 20.0;
@@ -447,7 +447,7 @@ void MapCanvas::setTerrain(std::shared_ptr<const terrain::Terrain> terrain, QIma
     clearTerrain();
     if (!terrain || !d_->frame) return;
     d_->terrain = std::move(terrain);
-    auto shade = std::make_unique<TerrainImageItem>(QPainter::CompositionMode_Multiply);
+    auto shade = std::make_unique<TerrainImageItem>(QPainter::CompositionMode_Overlay);
     shade->setZValue(z::hillshade);
     shade->setTransform(
         fitTerrainToScene(*d_->terrain, *d_->frame, hillshade.width(), hillshade.height()));

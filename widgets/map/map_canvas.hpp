@@ -81,7 +81,7 @@ class MapCanvas : public QGraphicsView {
     void setClassOverlayOpacity(double opacity);  ///< 0..1
 
     /// The DEM's layers, under the class overlay and the features: its hillshade (an image from
-    /// hillshadeImage over the DEM's extent, multiplied with the raster) and the slope overlay
+    /// hillshadeImage over the DEM's extent, overlay-blended with the raster) and the slope overlay
     /// (DEM pixels steeper than the slope limit). Null terrain: no terrain layers.
     void setTerrain(std::shared_ptr<const terrain::Terrain> terrain, QImage hillshade);
     void clearTerrain();

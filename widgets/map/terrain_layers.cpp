@@ -20,8 +20,9 @@ namespace offroad::mapview {
 namespace {
 
 constexpr float kNoData = -32768.0F;
-/// Flat ground (hillshade ~181 at 45° altitude) is drawn white: multiplying only shades slopes.
-constexpr double kFlatGain = 255.0 / 181.0;
+/// Flat ground (hillshade ~181 at 45° altitude) is drawn mid grey, neutral in the overlay blend:
+/// slopes facing the light brighten the raster, the others darken it.
+constexpr double kFlatGain = 128.0 / 181.0;
 
 struct DatasetCloser {
     void operator()(GDALDataset* ds) const { GDALClose(ds); }

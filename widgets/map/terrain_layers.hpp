@@ -33,7 +33,7 @@ QTransform fitTerrainToScene(const terrain::Terrain& terrain, const geo::Plannin
                              int image_width, int image_height);
 
 /// A QImage drawn over its own pixel rectangle (0, 0, w, h), smoothly scaled, with a composition
-/// mode (the hillshade multiplies the raster under it).
+/// mode (the hillshade is overlay-blended with the raster under it).
 class TerrainImageItem : public QGraphicsItem {
   public:
     explicit TerrainImageItem(QPainter::CompositionMode mode = QPainter::CompositionMode_SourceOver,
