@@ -118,19 +118,20 @@ int main(int argc, char** argv) {
         std::vector<double> exps;
         for (std::size_t i = 0; i < pairs.size(); ++i) {
             sw.restart();
-            const auto r = offroad::search::cost_search(g, field, cost, pairs[i].first,
-                                                        pairs[i].second, ws);
+            const auto r =
+                offroad::search::cost_search(g, field, cost, pairs[i].first, pairs[i].second, ws);
             secs.push_back(sw.elapsed_s());
             exps.push_back(static_cast<double>(r.expanded));
             const double c = r.status == offroad::search::SearchStatus::found ? r.cost : -1.0;
             if (reference.size() <= i) reference.push_back(c);
             if (std::abs(reference[i] - c) > 1e-6 * std::abs(c)) ++mismatches;
         }
-        std::printf("%s block %-8s field %.2f s: median %.3f s, p95 %.3f s, max %.3f s; expanded "
-                    "median %.0f, p95 %.0f; workspace %.0f MB\n",
-                    dem ? "dem" : "flat", block > kH ? "octile" : std::to_string(block).c_str(),
-                    field_s, pct(secs, 0.5), pct(secs, 0.95), pct(secs, 1.0), pct(exps, 0.5),
-                    pct(exps, 0.95), ws.memory_bytes() / 1e6);
+        std::printf(
+            "%s block %-8s field %.2f s: median %.3f s, p95 %.3f s, max %.3f s; expanded "
+            "median %.0f, p95 %.0f; workspace %.0f MB\n",
+            dem ? "dem" : "flat", block > kH ? "octile" : std::to_string(block).c_str(), field_s,
+            pct(secs, 0.5), pct(secs, 0.95), pct(secs, 1.0), pct(exps, 0.5), pct(exps, 0.95),
+            ws.memory_bytes() / 1e6);
     }
     std::printf("mismatched costs: %d\n", mismatches);
     return mismatches == 0 ? 0 : 1;

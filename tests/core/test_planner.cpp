@@ -456,8 +456,8 @@ TEST(Planner, SlopeMessagesNameTheSlopeLimit) {
             }
     };
     SyntheticTrails t({});
-    paint_ring(*t.builder, 300, 200, 20, 30);                 // a steep ring round (300, 200)
-    paint_ring(*t.builder, 100, 100, 0, 5);                   // a steep knoll at (100, 100)
+    paint_ring(*t.builder, 300, 200, 20, 30);  // a steep ring round (300, 200)
+    paint_ring(*t.builder, 100, 100, 0, 5);    // a steep knoll at (100, 100)
     offroad::planner::Planner planner(*t.builder);
     const auto& g = t.builder->frame().grid();
     offroad::planner::PlannerParams p;

@@ -60,13 +60,12 @@ struct SynthMap {
         for (const auto& [tags, pts] : lines) {
             std::vector<std::array<double, 2>> q;
             for (const auto& p : pts) q.push_back(w(p[0], p[1]));
-            feats.emplace_back(tags, "{\"type\":\"LineString\",\"coordinates\":" +
-                                         offroad::test::coords(q) + "}");
+            feats.emplace_back(
+                tags, "{\"type\":\"LineString\",\"coordinates\":" + offroad::test::coords(q) + "}");
         }
         for (const auto& b : buildings) {
-            const std::vector<std::array<double, 2>> q{w(b[0], b[1]), w(b[2], b[1]),
-                                                       w(b[2], b[3]), w(b[0], b[3]),
-                                                       w(b[0], b[1])};
+            const std::vector<std::array<double, 2>> q{w(b[0], b[1]), w(b[2], b[1]), w(b[2], b[3]),
+                                                       w(b[0], b[3]), w(b[0], b[1])};
             feats.emplace_back(R"({"building":"yes"})", "{\"type\":\"Polygon\",\"coordinates\":[" +
                                                             offroad::test::coords(q) + "]}");
         }
@@ -74,7 +73,8 @@ struct SynthMap {
         raster = std::make_unique<offroad::geo::GeoRaster>(dir.file("base.tif"));
         builder = std::make_unique<offroad::map::MapBuilder>(*raster, 1.0);
         offroad::common::Diagnostics d;
-        if (!feats.empty()) builder->add_layer({dir.file("f.geojson"), std::nullopt, std::nullopt}, d);
+        if (!feats.empty())
+            builder->add_layer({dir.file("f.geojson"), std::nullopt, std::nullopt}, d);
         builder->build();
     }
     /// Paints cells of class c in [x0, x1) x [y0, y1) (metres = cells). Test only, before any
@@ -82,7 +82,8 @@ struct SynthMap {
     void paint(int x0, int y0, int x1, int y1, CellClass c) {
         auto& m = const_cast<offroad::map::IntermediateMap&>(builder->map());
         for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) m.mutable_cells()[m.index(x, y)] = static_cast<std::uint8_t>(c);
+            for (int x = x0; x < x1; ++x)
+                m.mutable_cells()[m.index(x, y)] = static_cast<std::uint8_t>(c);
     }
     Pose pose(double x, double y) const {
         return {builder->frame().grid().grid_to_planning(x, y), std::nullopt};
@@ -164,9 +165,9 @@ TEST(TimeObjective, FastRoadDetourIsTakenForTimeNotForLength) {
 TEST(TimeObjective, UniformMapGivesTheSameRouteForBothObjectives) {
     SynthMap t({}, {{150, 150, 200, 260}, {240, 100, 260, 230}, {90, 220, 130, 240}});
     Planner planner(*t.builder);
-    for (const auto& [a, b] : std::vector<std::pair<Pose, Pose>>{
-             {t.pose(50.5, 200.5), t.pose(350.5, 180.5)},
-             {t.pose(120.5, 300.5), t.pose(300.5, 60.5)}}) {
+    for (const auto& [a, b] :
+         std::vector<std::pair<Pose, Pose>>{{t.pose(50.5, 200.5), t.pose(350.5, 180.5)},
+                                            {t.pose(120.5, 300.5), t.pose(300.5, 60.5)}}) {
         const auto by_time = planner.plan(a, b, global_params(Objective::time));
         const auto by_length = planner.plan(a, b, global_params(Objective::length));
         ASSERT_TRUE(by_time.ok()) << by_time.error;
@@ -222,10 +223,9 @@ struct RandomCostGrid {
         spec.cell_size_m = 0.5;
         map = offroad::map::IntermediateMap(spec);
         std::mt19937 rng(seed);
-        const std::array<CellClass, 7> classes{CellClass::free,  CellClass::forest,
-                                               CellClass::scrub, CellClass::wetland,
-                                               CellClass::grass, CellClass::trail,
-                                               CellClass::obstacle};
+        const std::array<CellClass, 7> classes{
+            CellClass::free,  CellClass::forest, CellClass::scrub,   CellClass::wetland,
+            CellClass::grass, CellClass::trail,  CellClass::obstacle};
         std::discrete_distribution<int> pick({30, 15, 10, 8, 10, 5, 22});
         std::vector<std::uint8_t> blocked(static_cast<std::size_t>(w) * h);
         for (int y = 0; y < h; ++y) {
@@ -257,7 +257,8 @@ struct RandomCostGrid {
                 for (int dx = -1; dx <= 1; ++dx) {
                     const Cell n{c.x + dx, c.y + dy};
                     if ((dx == 0 && dy == 0) || grid.blocked(n.x, n.y)) continue;
-                    if (dx != 0 && dy != 0 && (grid.blocked(c.x + dx, c.y) || grid.blocked(c.x, c.y + dy)))
+                    if (dx != 0 && dy != 0 &&
+                        (grid.blocked(c.x + dx, c.y) || grid.blocked(c.x, c.y + dy)))
                         continue;
                     const double nd = d + offroad::search::step_cost(map, cost, c, n);
                     auto& slot = dist[static_cast<std::size_t>(n.y * w + n.x)];
@@ -374,13 +375,14 @@ TEST(TimeObjectiveCostSearch, DeterministicAndBoundedByMaxCost) {
         EXPECT_EQ(offroad::search::cost_search(g.grid, field, cost, s, t, ws1, tight).status,
                   offroad::search::SearchStatus::no_path);
         tight.max_cost_cells = 1.01 * r1.cost;
-        EXPECT_EQ(offroad::search::cost_search(g.grid, field, cost, s, t, ws1, tight).cost, r1.cost);
+        EXPECT_EQ(offroad::search::cost_search(g.grid, field, cost, s, t, ws1, tight).cost,
+                  r1.cost);
     }
     Cell blocked{0, 0};
     while (g.grid.free(blocked.x, blocked.y)) ++blocked.x;
-    EXPECT_EQ(offroad::search::cost_search(g.grid, field, cost, blocked, random_free(g, rng), ws1)
-                  .status,
-              offroad::search::SearchStatus::start_blocked);
+    EXPECT_EQ(
+        offroad::search::cost_search(g.grid, field, cost, blocked, random_free(g, rng), ws1).status,
+        offroad::search::SearchStatus::start_blocked);
     EXPECT_THROW(offroad::search::CostField(offroad::search::OccupancyGrid(3, 3), g.map),
                  std::invalid_argument);
 }

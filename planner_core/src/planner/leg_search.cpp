@@ -182,8 +182,8 @@ Leg LegSearcher::search(const Cell& a, const Cell& b) {
     } else {  // the bound is on the cost; eb is driven from the comfort grid to b
         const std::vector<Cell> back(eb.rbegin(), eb.rend());
         const auto& m = pricing_.field->map();
-        ends_cost = search::path_cost(m, *pricing_.cost, ea) +
-                    search::path_cost(m, *pricing_.cost, back);
+        ends_cost =
+            search::path_cost(m, *pricing_.cost, ea) + search::path_cost(m, *pricing_.cost, back);
         l.max_cost_cells = (1.0 + comfort_detour_) * out.cost - ends_cost + 1e-9;
     }
     if (l.max_cost_cells < 0.0) return out;
@@ -228,7 +228,7 @@ std::vector<XY> LegSearcher::polyline(const Leg& l, const XY& from, const XY& to
     auto plain = pull(l.plain_path, grid_, from, to);
     if (!uniform())
         return polyline_cost(comfy) <= (1.0 + comfort_detour_) * polyline_cost(plain) ? comfy
-                                                                                        : plain;
+                                                                                      : plain;
     return route::polyline_length(comfy) <= (1.0 + comfort_detour_) * route::polyline_length(plain)
                ? comfy
                : plain;

@@ -272,8 +272,8 @@ struct Try {
     common::Stopwatch clock;  ///< started with the try (after a second try's own preparation)
     const double deadline_s;  ///< the try's time limit, seconds on clock
     LegSearcher legs;
-    const XY sg;          ///< start, grid coordinates
-    const XY gg;          ///< goal, grid coordinates
+    const XY sg;  ///< start, grid coordinates
+    const XY gg;  ///< goal, grid coordinates
     const Cell sc;
     const Cell gc;
     Pieces best;  ///< the cheapest candidate route so far
@@ -391,7 +391,8 @@ bool route_via_trails(Try& t) {
     trails::TrailQuery q;
     q.step_cost = network_step_cost(t);
     if (t.q.cost.objective() == terrain::Objective::time)
-        q.wavefront_per_cell = t.builder.map().cell_size_m() * t.q.cost.per_m(map::CellClass::trail);
+        q.wavefront_per_cell =
+            t.builder.map().cell_size_m() * t.q.cost.per_m(map::CellClass::trail);
     const std::vector<Leg> start_legs = candidate_legs(t, ss, true, q);
     const std::vector<Leg> goal_legs = candidate_legs(t, gs, false, q);
     t.res.times.add(time_key(TimeKey::legs), sw.elapsed_s());
@@ -609,8 +610,8 @@ PlanResult finish(Try& t) {
     t.res.status = PlanStatus::ok;
     t.close();
     t.res.metrics = route::measure(t.res.route, t.builder.map());
-    t.res.report = terrain::report_route(t.res.route, t.builder.map(), t.builder.terrain(),
-                                         t.p.profile);
+    t.res.report =
+        terrain::report_route(t.res.route, t.builder.map(), t.builder.terrain(), t.p.profile);
     return t.res;
 }
 
@@ -633,10 +634,12 @@ bool uniform_on_map(const terrain::TravelCost& cost, const map::ClassCounts& cou
 /// needed (the caller sets pricing.field).
 QueryCost make_query_cost(const PlannerParams& p, const map::MapBuilder& builder,
                           const map::ClassCounts& counts) {
-    QueryCost qc{terrain::TravelCost(p.profile, p.objective, builder.terrain(),
-                                     p.offroad_cost_factor),
-                 {}, 1.0, builder.max_slope_deg(),
-                 counts[static_cast<std::size_t>(map::CellClass::steep)] > 0};
+    QueryCost qc{
+        terrain::TravelCost(p.profile, p.objective, builder.terrain(), p.offroad_cost_factor),
+        {},
+        1.0,
+        builder.max_slope_deg(),
+        counts[static_cast<std::size_t>(map::CellClass::steep)] > 0};
     const double cell_m = builder.map().cell_size_m();
     if (p.objective == terrain::Objective::length)
         qc.pricing.per_cell = std::max(1.0, p.offroad_cost_factor);
@@ -647,7 +650,8 @@ QueryCost make_query_cost(const PlannerParams& p, const map::MapBuilder& builder
         double least = std::numeric_limits<double>::infinity();
         for (int i = 0; i < map::kCellClassCount; ++i) {
             const auto c = static_cast<map::CellClass>(i);
-            if (map::is_traversable(c)) least = std::min(least, qc.cost.per_m(search::leg_class(c)));
+            if (map::is_traversable(c))
+                least = std::min(least, qc.cost.per_m(search::leg_class(c)));
         }
         qc.lb_per_cell = cell_m * least;
         qc.pricing.cost = &qc.cost;  // re-pointed by the caller once qc is in place
@@ -754,7 +758,8 @@ PlanResult Planner::plan_with(Cache& c, const Pose& start, const Pose& goal, con
         qc.pricing.cost = &qc.cost;
         if (!c.field) {
             common::Stopwatch sw;
-            c.field = std::make_unique<search::CostField>(*c.grid, builder_.map(), kFieldBlockCells);
+            c.field =
+                std::make_unique<search::CostField>(*c.grid, builder_.map(), kFieldBlockCells);
             res.times.add(time_key(TimeKey::cost_field, c.ground), sw.elapsed_s());
         }
         qc.pricing.field = c.field.get();

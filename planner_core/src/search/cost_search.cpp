@@ -68,7 +68,7 @@ struct Pricing {
 
 /// The coarse heuristic H of cost_search.hpp, computed lazily into the workspace.
 class Coarse {
-public:
+  public:
     Coarse(const CostField& field, const PerM& per, detail::CostSpace& s)
         : f_(field), per_(per), s_(s) {}
 
@@ -111,7 +111,7 @@ public:
         return s_.exhausted ? kInf : s_.settled_to;
     }
 
-private:
+  private:
     std::size_t count() const {
         return static_cast<std::size_t>(f_.blocks_x()) * static_cast<std::size_t>(f_.blocks_y());
     }
@@ -173,9 +173,8 @@ float round_down(double h) {
 }
 
 /// The A* loop of cost_search (start != goal, both free).
-void run_search(const OccupancyGrid& grid, const Pricing& pr, Coarse& coarse, Cell start,
-                Cell goal, detail::CostSpace& s, const SearchLimits& limits,
-                CostSearchResult& result) {
+void run_search(const OccupancyGrid& grid, const Pricing& pr, Coarse& coarse, Cell start, Cell goal,
+                detail::CostSpace& s, const SearchLimits& limits, CostSearchResult& result) {
     using detail::kLegalMoves;
     constexpr int kDx[9] = {-1, 0, 1, -1, 0, 1, -1, 0, 1};
     constexpr int kDy[9] = {-1, -1, -1, 0, 0, 0, 1, 1, 1};
@@ -273,8 +272,7 @@ CostField::CostField(const OccupancyGrid& grid, const map::IntermediateMap& map,
     for (const auto m : masks_) all_ |= m;
 }
 
-double step_cost(const map::IntermediateMap& map, const terrain::TravelCost& cost, Cell a,
-                 Cell b) {
+double step_cost(const map::IntermediateMap& map, const terrain::TravelCost& cost, Cell a, Cell b) {
     const Pricing pr(map, cost);
     const bool diag = a.x != b.x && a.y != b.y;
     const double len = diag ? pr.cell_m * std::numbers::sqrt2 : pr.cell_m;

@@ -92,7 +92,7 @@ inline constexpr int direction_code(int dx, int dy) {
 /// whose cost plus the segment cost is the cell's cost (the parent qualifies; any other cell that
 /// does also ends an optimal path).
 class DenseStore {
-public:
+  public:
     void begin(int width, int height) {
         const std::size_t size = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
         width_ = width;
@@ -160,7 +160,7 @@ public:
         return state_.capacity() * sizeof(std::uint16_t) + cost_.capacity() * sizeof(std::uint64_t);
     }
 
-private:
+  private:
     static constexpr std::uint32_t kStampLimit = 1U << 11;
     static constexpr std::uint16_t kTagMask = 0xFFE0;
     static constexpr std::uint16_t kClosed = 0x10;
@@ -182,7 +182,7 @@ private:
 /// into the cell; parents are found back along the direction as in DenseStore). Entries are never
 /// removed during a search.
 class HashStore {
-public:
+  public:
     void begin(int width, int height) {
         constexpr std::size_t kInitial = std::size_t{1} << 12;
         width_ = width;
@@ -248,7 +248,7 @@ public:
     }
     std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
 
-private:
+  private:
     struct Slot {
         std::uint32_t cell = kNone;  ///< kNone: empty
         std::int32_t orth = 0;
@@ -365,7 +365,7 @@ inline void heap_make(std::vector<OpenEntry>& heap) {
 /// (the successors of the entry just popped from here) comes before all older ones, so only the
 /// batch itself needs sorting. Runs of equal f (open ground, corridors) then cost no heap work.
 class TieFront {
-public:
+  public:
     void clear() {
         front_.clear();
         have_last_ = false;
@@ -391,7 +391,7 @@ public:
     }
     std::size_t memory_bytes() const { return front_.capacity() * sizeof(OpenEntry); }
 
-private:
+  private:
     std::vector<OpenEntry> front_;
     std::uint64_t last_f_ = 0;
     bool have_last_ = false;
@@ -399,7 +399,7 @@ private:
 
 /// JPS open list: a binary heap on `before` behind a TieFront.
 class OpenList {
-public:
+  public:
     void clear() {
         heap_.clear();
         front_.clear();
@@ -420,7 +420,7 @@ public:
         return heap_.capacity() * sizeof(OpenEntry) + front_.memory_bytes();
     }
 
-private:
+  private:
     std::vector<OpenEntry> heap_;
     TieFront front_;
 };
@@ -432,7 +432,7 @@ private:
 /// the step cost. configure() sizes the ring for that span, so it never wraps, and each heap
 /// holds only the entries of one narrow f band.
 class BucketQueue {
-public:
+  public:
     /// Ring for open f values spanning at most span_cells, in buckets of width 1 / per_cell.
     void configure(double span_cells, double per_cell) {
         const auto needed = static_cast<std::size_t>(span_cells * per_cell) + 3;
@@ -516,7 +516,7 @@ public:
                front_.memory_bytes();
     }
 
-private:
+  private:
     static constexpr std::size_t kKeptCapacity = 256;
 
     /// The first occupied bucket at or after ring position i (there is one: queued_ > 0).
@@ -543,7 +543,7 @@ private:
 
 /// Checks the time limit and the cancel flag every `period` calls of tick().
 class LimitGuard {
-public:
+  public:
     LimitGuard(const SearchLimits& limits, std::uint32_t period)
         : limits_(limits), period_(period) {}
     /// False when the search must stop; status() then says why.
@@ -570,7 +570,7 @@ public:
     SearchStatus status() const { return status_; }
     double seconds() const { return clock_.elapsed_s(); }
 
-private:
+  private:
     const SearchLimits& limits_;
     std::uint32_t period_;
     std::uint32_t count_ = 0;
@@ -587,7 +587,7 @@ namespace offroad::search::detail {
 /// 70 % full) of 24-byte slots — cost so far, parent cell, the cell's elevation and heuristic
 /// (computed once per cell).
 class CostStore {
-public:
+  public:
     struct Slot {
         std::uint32_t cell = kNone;  ///< kNone: empty
         std::uint32_t parent = kNone;
@@ -627,7 +627,7 @@ public:
     }
     std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
 
-private:
+  private:
     std::size_t slot(std::uint32_t cell) const {
         return static_cast<std::size_t>((cell * 0x9E3779B97F4A7C15ULL) >> shift_);
     }

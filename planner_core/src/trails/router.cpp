@@ -375,8 +375,8 @@ TrailPath WavefrontRouter::route(const TrailQuery& q) const {
     for (std::size_t i = 1; i < out.points.size(); ++i)
         out.length_cells += std::hypot(out.points[i].x - out.points[i - 1].x,
                                        out.points[i].y - out.points[i - 1].y);
-    out.total_cells = q.start_cost_cells[out.start_choice] + out.length_cells * q.wavefront_per_cell +
-                      q.goal_cost_cells[out.goal_choice];
+    out.total_cells = q.start_cost_cells[out.start_choice] +
+                      out.length_cells * q.wavefront_per_cell + q.goal_cost_cells[out.goal_choice];
     return out;
 }
 

@@ -44,7 +44,7 @@ constexpr map::CellClass leg_class(map::CellClass c) {
 /// that are free in the grid. Built once per grid (one pass over it); immutable. Valid for the
 /// grid it was built from and for any grid whose free cells are a subset (a comfort grid).
 class CostField {
-public:
+  public:
     /// Throws std::invalid_argument when map and grid differ in size or block_cells < 2.
     CostField(const OccupancyGrid& grid, const map::IntermediateMap& map, int block_cells = 16);
 
@@ -61,7 +61,7 @@ public:
     std::uint16_t all_classes() const { return all_; }
     std::size_t memory_bytes() const { return masks_.size() * sizeof(std::uint16_t); }
 
-private:
+  private:
     const map::IntermediateMap* map_;
     int block_ = 16;
     int bx_ = 0;
