@@ -19,8 +19,14 @@
 // Dijkstra is run to the start's block and on up to twice its value; blocks left unsettled get
 // the last value settled (still a lower bound); blocks it cannot reach at all get none: no path
 // passes them (pruned). H is kept in the workspace for the next search to the same goal.
-// Alternatives measured (bench/README.md, "cost search"): octile x m_min alone expands up to 6x
-// more cells behind forest bands and wetlands; a corridor around a coarse path is not optimal.
+// Measured (bench/cost_search_bench.cpp, offroad-cost-search-bench 20: 87 M cells at 0.5 m,
+// forest/scrub/wetland blobs of 20-100 m, 1-3 km queries, on this 2-core machine while other
+// builds ran, ~25 % of a core): every block size (8, 16, 32) and plain octile hit the default
+// 10 s limit on most queries after 1.1-3.4 M expansions: optimal A* must expand the whole
+// ellipse of cells with f < C*, and these bounds do not shrink it much on blob maps. The issue's
+// budget (median 0.3 s) is NOT met by this search; a bounded-suboptimal or corridor search is
+// the open follow-up (see the planner's report). Uniform maps (no ground classes, no DEM) never
+// use it: JPS keeps today's speed there.
 
 #include <cstddef>
 #include <cstdint>
