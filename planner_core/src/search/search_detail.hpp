@@ -647,9 +647,27 @@ class CostStore {
     int shift_ = 64 - 12;
 };
 
+/// corridor_cost_search's cell state: dense slots for the blocks of the corridor only (block_slot
+/// gives a block's first slot, -1 outside the corridor), and the per-block class costs m and M
+/// of the coarse graph (kept while the field and the per-class costs are the same).
+struct CorridorSpace {
+    std::vector<std::int32_t> block_slot;  ///< per block of the field
+    std::vector<std::uint32_t> blocks;     ///< the corridor's blocks (to reset block_slot)
+    std::vector<CostStore::Slot> cells;    ///< block_cells^2 slots per corridor block
+    std::size_t memory_bytes() const {
+        return block_slot.capacity() * sizeof(std::int32_t) +
+               blocks.capacity() * sizeof(std::uint32_t) + cells.capacity() * sizeof(CostStore::Slot);
+    }
+};
+
 /// cost_search's memory: the cell table, the open heap and the coarse heuristic of the last goal
 /// (H per block, kept while the field, the goal's block and the per-class costs are the same).
 struct CostSpace {
+    CorridorSpace corridor;
+    std::vector<double> block_m;      ///< per block: least per-metre cost of its free classes
+    std::vector<double> block_big_m;  ///< per block: least block_m over it and its 8 neighbours
+    const void* m_field = nullptr;    ///< the CostField block_m was computed on
+    std::array<double, 16> m_per_m{};
     CostStore store;
     std::vector<OpenEntry> heap;
     std::vector<double> coarse_h;            ///< H per block; infinity: not reached
@@ -661,7 +679,8 @@ struct CostSpace {
     double settled_to = 0.0;  ///< H of blocks not settled is at least this
     bool exhausted = false;   ///< the coarse Dijkstra ran out of blocks: unsettled = unreachable
     std::size_t memory_bytes() const {
-        return store.memory_bytes() + heap.capacity() * sizeof(OpenEntry) +
+        return corridor.memory_bytes() + (block_m.capacity() + block_big_m.capacity()) * sizeof(double) +
+               store.memory_bytes() + heap.capacity() * sizeof(OpenEntry) +
                coarse_h.capacity() * sizeof(double) + coarse_state.capacity() +
                coarse_open.capacity() * sizeof(std::pair<double, std::uint32_t>);
     }

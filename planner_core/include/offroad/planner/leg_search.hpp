@@ -30,14 +30,17 @@ struct SearchBudget {
 };
 
 /// How off-road legs are priced. Uniform (no field): the searcher's JPS/A* (shortest = cheapest)
-/// and a leg costs per_cell x its length in cells. Otherwise (field and cost set): cost_search on
-/// the cost field, and string pulling takes only shortcuts that are not costlier.
+/// and a leg costs per_cell x its length in cells. Otherwise (field and cost set):
+/// corridor_cost_search on the cost field with `corridor` (exact: the optimal cost_search, too
+/// slow at planning size), and string pulling takes only shortcuts that are not costlier.
 struct LegPricing {
     /// Cost of one cell of length (uniform): the length objective's offroad factor, the time
     /// objective's cell x per_m(free).
     double per_cell = 1.0;
     const terrain::TravelCost* cost = nullptr;  ///< the query's cost (non-uniform)
     const search::CostField* field = nullptr;   ///< non-null: non-uniform, cost_search
+    bool exact = false;                         ///< cost_search instead of the corridor search
+    search::CorridorOptions corridor = {};      ///< corridor_cost_search's options
 };
 
 /// An off-road search result and whether its path keeps the comfort clearance.
@@ -76,6 +79,9 @@ class LegSearcher {
     std::vector<geo::XY> polyline(const Leg& leg, const geo::XY& from, const geo::XY& to) const;
     /// Expansions of every search so far.
     std::size_t expanded() const { return expanded_; }
+    /// Non-uniform searches whose corridors held no path, so that JPS's shortest path was taken
+    /// (CostSearchResult::shortest_fallback).
+    std::size_t shortest_fallbacks() const { return fallbacks_; }
     /// Cells an escape from an end to the comfort grid may go (0 without a comfort grid).
     int escape_radius() const { return escape_radius_; }
 
@@ -98,6 +104,7 @@ class LegSearcher {
     LegPricing pricing_;
     int escape_radius_ = 0;
     std::size_t expanded_ = 0;
+    std::size_t fallbacks_ = 0;
 };
 
 /// The cell containing grid point g.

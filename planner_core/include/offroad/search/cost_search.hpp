@@ -80,6 +80,22 @@ class CostField {
 /// path's cost in TravelCost units (seconds for the time objective).
 struct CostSearchResult : SearchResult {
     double cost = 0.0;
+    /// corridor_cost_search: the corridor's radius in blocks of the search that found the path
+    /// (0: exact search, or the fallback).
+    int corridor_radius_blocks = 0;
+    /// corridor_cost_search: no corridor held a path, so the path (if any) is JPS's shortest one,
+    /// priced by step_cost: valid, not the cheapest.
+    bool shortest_fallback = false;
+};
+
+/// How corridor_cost_search bounds its work (see there).
+struct CorridorOptions {
+    int radius_blocks = 2;  ///< blocks (max-norm) round the coarse path; doubled once on failure
+    /// The heuristic's inflation (>= 1): the path costs at most epsilon x the corridor's optimum.
+    double epsilon = 1.0;
+    /// The coarse Dijkstra stops once every block with H <= (1 + coarse_margin) x H(start's
+    /// block) is settled (blocks beyond get the last value: still a lower bound).
+    double coarse_margin = 0.25;
 };
 
 /// Cost of the 8-connected step from cell a to its neighbour b: half the step's length on each
@@ -104,5 +120,29 @@ double segment_cost(const map::IntermediateMap& map, const terrain::TravelCost& 
 CostSearchResult cost_search(const OccupancyGrid& grid, const CostField& field,
                              const terrain::TravelCost& cost, Cell start, Cell goal,
                              SearchWorkspace& workspace, const SearchLimits& limits = {});
+
+/// Coarse-to-fine search of a cheap path, for planning-size maps where cost_search is too slow:
+/// (1) the coarse Dijkstra of cost_search's heuristic, from the goal, bounded by
+/// options.coarse_margin; descending its H from the start's block gives the coarse optimal block
+/// path; (2) A* like cost_search's (same heuristic times options.epsilon, closed cells reopened)
+/// on the cells of the corridor only: the blocks within radius_blocks (max-norm) of the coarse
+/// path; (3) when the corridor holds no path (a gap the blocks do not see), once more with twice
+/// the radius, then JPS's shortest path priced by step_cost (shortest_fallback set).
+/// Bound: a path found in a corridor costs at most epsilon x the cheapest path inside that
+/// corridor; against the cheapest path anywhere there is no proven bound (it may leave the
+/// corridor) — bench/cost_search_bench.cpp measures the ratio. Deterministic; statuses and
+/// limits as cost_search (max_cost_cells bounds the cost, also of the fallback's path).
+CostSearchResult corridor_cost_search(const OccupancyGrid& grid, const CostField& field,
+                                      const terrain::TravelCost& cost, Cell start, Cell goal,
+                                      SearchWorkspace& workspace, const SearchLimits& limits = {},
+                                      const CorridorOptions& options = {});
+
+/// The blocks (index by x block + by x blocks_x) of corridor_cost_search's corridor of the given
+/// radius for start and goal, in the order they were added; empty when the coarse graph does not
+/// connect them (or start/goal are not free). For tests and diagnostics.
+std::vector<std::uint32_t> cost_corridor(const OccupancyGrid& grid, const CostField& field,
+                                         const terrain::TravelCost& cost, Cell start, Cell goal,
+                                         int radius_blocks, SearchWorkspace& workspace,
+                                         double coarse_margin = 0.25);
 
 }  // namespace offroad::search
