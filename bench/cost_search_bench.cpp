@@ -121,11 +121,12 @@ int compare_blocks(const Setup& st, double limit_s) {
             if (c >= 0.0 && reference[i] >= 0.0 && std::abs(reference[i] - c) > 1e-6 * c)
                 ++mismatches;
         }
-        std::printf("%s exact block %-8s field %.2f s: median %.3f s, p95 %.3f s, max %.3f s; "
-                    "expanded median %.0f, p95 %.0f; workspace %.0f MB\n",
-                    st.dem ? "dem" : "flat", block > kH ? "octile" : std::to_string(block).c_str(),
-                    field_s, pct(secs, 0.5), pct(secs, 0.95), pct(secs, 1.0), pct(exps, 0.5),
-                    pct(exps, 0.95), ws.memory_bytes() / 1e6);
+        std::printf(
+            "%s exact block %-8s field %.2f s: median %.3f s, p95 %.3f s, max %.3f s; "
+            "expanded median %.0f, p95 %.0f; workspace %.0f MB\n",
+            st.dem ? "dem" : "flat", block > kH ? "octile" : std::to_string(block).c_str(), field_s,
+            pct(secs, 0.5), pct(secs, 0.95), pct(secs, 1.0), pct(exps, 0.5), pct(exps, 0.95),
+            ws.memory_bytes() / 1e6);
     }
     return mismatches;
 }
@@ -196,7 +197,7 @@ int main(int argc, char** argv) {
         int radius;
         double eps;
     };
-    for (const Mode mode : {Mode{2, 1.0}, Mode{2, 1.1}, Mode{2, 1.2}, Mode{1, 1.0}, Mode{4, 1.0}}) {
+    for (const Mode mode : {Mode{4, 1.0}, Mode{2, 1.0}, Mode{8, 1.0}}) {
         offroad::search::CorridorOptions opt;
         opt.radius_blocks = mode.radius;
         opt.epsilon = mode.eps;
@@ -224,13 +225,14 @@ int main(int argc, char** argv) {
             if (exact[i] > 0.0) ratios.push_back(r.cost / exact[i]);
             if (exact[i] > 0.0 && r.cost < exact[i] * (1.0 - 1e-9)) ++bad;
         }
-        std::printf("%s corridor R %d eps %.1f: median %.3f s, p95 %.3f s, max %.3f s; expanded "
-                    "median %.0f, p95 %.0f; not found %d, fallbacks %d; cost / exact on %zu: "
-                    "median %.4f, max %.4f; workspace %.0f MB\n",
-                    dem ? "dem" : "flat", mode.radius, mode.eps, pct(secs, 0.5), pct(secs, 0.95),
-                    pct(secs, 1.0), pct(exps, 0.5), pct(exps, 0.95), failed, fallbacks,
-                    ratios.size(), ratios.empty() ? 0.0 : pct(ratios, 0.5),
-                    ratios.empty() ? 0.0 : pct(ratios, 1.0), ws.memory_bytes() / 1e6);
+        std::printf(
+            "%s corridor R %d eps %.1f: median %.3f s, p95 %.3f s, max %.3f s; expanded "
+            "median %.0f, p95 %.0f; not found %d, fallbacks %d; cost / exact on %zu: "
+            "median %.4f, max %.4f; workspace %.0f MB\n",
+            dem ? "dem" : "flat", mode.radius, mode.eps, pct(secs, 0.5), pct(secs, 0.95),
+            pct(secs, 1.0), pct(exps, 0.5), pct(exps, 0.95), failed, fallbacks, ratios.size(),
+            ratios.empty() ? 0.0 : pct(ratios, 0.5), ratios.empty() ? 0.0 : pct(ratios, 1.0),
+            ws.memory_bytes() / 1e6);
     }
     std::printf("errors (block costs differing, corridor below the optimum): %d\n", bad);
     return bad == 0 ? 0 : 1;

@@ -238,8 +238,10 @@ struct RandomCostGrid {
         grid = offroad::search::OccupancyGrid::from_cells(blocked, w, h);
     }
 
-    /// Plain Dijkstra with the same step costs (8-connected, no corner cutting).
-    double dijkstra(const TravelCost& cost, Cell s, Cell g) const {
+    /// Plain Dijkstra with the same step costs (8-connected, no corner cutting), on the cells
+    /// with allowed[y * w + x] != 0 only when `allowed` is given.
+    double dijkstra(const TravelCost& cost, Cell s, Cell g,
+                    const std::vector<char>* allowed = nullptr) const {
         const int w = map.width();
         std::vector<double> dist(static_cast<std::size_t>(w) * map.height(),
                                  std::numeric_limits<double>::infinity());
@@ -257,6 +259,8 @@ struct RandomCostGrid {
                 for (int dx = -1; dx <= 1; ++dx) {
                     const Cell n{c.x + dx, c.y + dy};
                     if ((dx == 0 && dy == 0) || grid.blocked(n.x, n.y)) continue;
+                    if (allowed && (*allowed)[static_cast<std::size_t>(n.y * w + n.x)] == 0)
+                        continue;
                     if (dx != 0 && dy != 0 &&
                         (grid.blocked(c.x + dx, c.y) || grid.blocked(c.x, c.y + dy)))
                         continue;
@@ -384,6 +388,180 @@ TEST(TimeObjectiveCostSearch, DeterministicAndBoundedByMaxCost) {
         offroad::search::cost_search(g.grid, field, cost, blocked, random_free(g, rng), ws1).status,
         offroad::search::SearchStatus::start_blocked);
     EXPECT_THROW(offroad::search::CostField(offroad::search::OccupancyGrid(3, 3), g.map),
+                 std::invalid_argument);
+}
+
+// --- corridor_cost_search ------------------------------------------------------------------------
+
+/// Asserts that path is a legal 8-connected path from s to t on grid (free cells, no corner
+/// cutting).
+void expect_valid_path(const offroad::search::OccupancyGrid& grid, const std::vector<Cell>& path,
+                       Cell s, Cell t) {
+    ASSERT_FALSE(path.empty());
+    ASSERT_EQ(path.front(), s);
+    ASSERT_EQ(path.back(), t);
+    for (std::size_t i = 1; i < path.size(); ++i) {
+        const int dx = path[i].x - path[i - 1].x;
+        const int dy = path[i].y - path[i - 1].y;
+        ASSERT_TRUE(std::abs(dx) <= 1 && std::abs(dy) <= 1 && (dx != 0 || dy != 0)) << i;
+        ASSERT_TRUE(grid.free(path[i].x, path[i].y)) << i;
+        if (dx != 0 && dy != 0) {
+            ASSERT_TRUE(grid.free(path[i - 1].x + dx, path[i - 1].y) &&
+                        grid.free(path[i - 1].x, path[i - 1].y + dy))
+                << i;
+        }
+    }
+}
+
+/// The cells of a corridor's blocks as a mask.
+std::vector<char> corridor_mask(const RandomCostGrid& g, const offroad::search::CostField& field,
+                                const std::vector<std::uint32_t>& blocks) {
+    const int w = g.map.width();
+    std::vector<char> mask(static_cast<std::size_t>(w) * g.map.height(), 0);
+    const int b = field.block_cells();
+    for (const auto k : blocks) {
+        const int bx = static_cast<int>(k % static_cast<std::uint32_t>(field.blocks_x()));
+        const int by = static_cast<int>(k / static_cast<std::uint32_t>(field.blocks_x()));
+        for (int y = by * b; y < std::min(g.map.height(), (by + 1) * b); ++y)
+            for (int x = bx * b; x < std::min(w, (bx + 1) * b); ++x)
+                mask[static_cast<std::size_t>(y * w + x)] = 1;
+    }
+    return mask;
+}
+
+// On random cost grids: a valid path, priced right, never below the optimum; within epsilon of
+// the cheapest path inside the corridor that found it (a Dijkstra on the corridor's cells);
+// equal to the optimum when the corridor covers the grid and epsilon is 1; JPS's path (and a
+// no_path exactly when Dijkstra finds none) when no corridor held one.
+TEST(CorridorCostSearch, ValidAndWithinEpsilonOfTheCorridorOptimum) {
+    offroad::search::SearchWorkspace ws;
+    int in_corridor = 0;
+    int fallbacks = 0;
+    int worse = 0;
+    for (unsigned seed = 1; seed <= 40; ++seed) {
+        const int w = 60 + static_cast<int>(seed % 4) * 9;
+        const int h = 50 + static_cast<int>(seed % 3) * 11;
+        const RandomCostGrid g(w, h, seed);
+        const auto dem = random_dem(w, h, seed);
+        const TravelCost cost(offroad::terrain::default_profile(), Objective::time,
+                              seed % 2 == 0 ? &dem : nullptr);
+        const offroad::search::CostField field(g.grid, g.map, 4 + static_cast<int>(seed % 2) * 4);
+        std::mt19937 rng(seed * 104729U);
+        for (int q = 0; q < 5; ++q) {
+            const Cell s = random_free(g, rng);
+            const Cell t = random_free(g, rng);
+            const double want = g.dijkstra(cost, s, t);
+            for (const auto& [radius, eps] : {std::pair{1, 1.0}, std::pair{2, 1.2},
+                                              std::pair{1000, 1.0}, std::pair{1000, 1.3}}) {
+                offroad::search::CorridorOptions opt;
+                opt.radius_blocks = radius;
+                opt.epsilon = eps;
+                const auto r =
+                    offroad::search::corridor_cost_search(g.grid, field, cost, s, t, ws, {}, opt);
+                const std::string where = "seed " + std::to_string(seed) + " query " +
+                                          std::to_string(q) + " radius " + std::to_string(radius);
+                if (!std::isfinite(want)) {
+                    EXPECT_EQ(r.status, offroad::search::SearchStatus::no_path) << where;
+                    continue;
+                }
+                ASSERT_EQ(r.status, offroad::search::SearchStatus::found) << where;
+                expect_valid_path(g.grid, r.path, s, t);
+                EXPECT_NEAR(offroad::search::path_cost(g.map, cost, r.path), r.cost, 1e-9 * want);
+                EXPECT_GE(r.cost, want * (1.0 - 1e-9)) << where;
+                worse += r.cost > want * (1.0 + 1e-9) ? 1 : 0;
+                if (r.shortest_fallback) {
+                    ++fallbacks;
+                    EXPECT_EQ(r.corridor_radius_blocks, 0);
+                    continue;
+                }
+                ++in_corridor;
+                EXPECT_TRUE(r.corridor_radius_blocks == radius ||
+                            r.corridor_radius_blocks == 2 * radius)
+                    << where;
+                const auto blocks = offroad::search::cost_corridor(g.grid, field, cost, s, t,
+                                                                   r.corridor_radius_blocks, ws);
+                const auto mask = corridor_mask(g, field, blocks);
+                const double best_inside = g.dijkstra(cost, s, t, &mask);
+                EXPECT_LE(r.cost, eps * best_inside * (1.0 + 1e-9)) << where;
+                if (radius == 1000 && eps == 1.0) {
+                    EXPECT_NEAR(r.cost, want, 1e-9 * want) << where;
+                }
+            }
+        }
+    }
+    EXPECT_GT(in_corridor, 300);
+    EXPECT_GT(worse, 0);  // epsilon and narrow corridors do cost something on these grids
+    std::printf("corridor: %d in a corridor, %d fallbacks, %d costlier than the optimum\n",
+                in_corridor, fallbacks, worse);
+}
+
+/// Open ground with a one-cell wall across at x = 100 (every block keeps free cells, so the
+/// coarse graph does not see it) and a 4-cell gap at rows gap_y..gap_y+3.
+RandomCostGrid walled_grid(int gap_y) {
+    RandomCostGrid g(200, 120, 1);
+    std::vector<std::uint8_t> blocked(200 * 120, 0);
+    for (int y = 0; y < 120; ++y) {
+        for (int x = 0; x < 200; ++x) {
+            const bool wall = x == 100 && (y < gap_y || y >= gap_y + 4);
+            g.map.mutable_cells()[g.map.index(x, y)] =
+                static_cast<std::uint8_t>(wall ? CellClass::obstacle : CellClass::free);
+            blocked[static_cast<std::size_t>(y * 200 + x)] = wall ? 1 : 0;
+        }
+    }
+    g.grid = offroad::search::OccupancyGrid::from_cells(blocked, 200, 120);
+    return g;
+}
+
+// A gap the coarse graph does not see: the corridor (radius 2 blocks of 8 cells round the
+// straight coarse path along rows 56-63) misses it; a gap 3-4 blocks off is found by the retry
+// with twice the radius, one 7 blocks off only by the fallback to JPS's shortest path.
+TEST(CorridorCostSearch, RetriesWiderThenFallsBackWhenTheCorridorIsCut) {
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    const Cell s{20, 60};
+    const Cell t{180, 60};
+    offroad::search::CorridorOptions opt;
+    opt.radius_blocks = 2;
+    offroad::search::SearchWorkspace ws;
+    for (const int gap_y : {30, 2, 58}) {
+        const RandomCostGrid g = walled_grid(gap_y);
+        const offroad::search::CostField field(g.grid, g.map, 8);
+        const auto r =
+            offroad::search::corridor_cost_search(g.grid, field, cost, s, t, ws, {}, opt);
+        ASSERT_EQ(r.status, offroad::search::SearchStatus::found) << gap_y;
+        expect_valid_path(g.grid, r.path, s, t);
+        const double want = g.dijkstra(cost, s, t);
+        EXPECT_GE(r.cost, want * (1.0 - 1e-9));
+        EXPECT_NEAR(offroad::search::path_cost(g.map, cost, r.path), r.cost, 1e-9 * want);
+        const bool through_gap = std::any_of(r.path.begin(), r.path.end(), [&](const Cell& c) {
+            return c.x == 100 && c.y >= gap_y && c.y < gap_y + 4;
+        });
+        EXPECT_TRUE(through_gap) << gap_y;
+        if (gap_y == 58) {  // in the corridor: no retry, optimal (uniform ground, epsilon 1)
+            EXPECT_FALSE(r.shortest_fallback);
+            EXPECT_EQ(r.corridor_radius_blocks, 2);
+            EXPECT_NEAR(r.cost, want, 1e-9 * want);
+        } else if (gap_y == 30) {  // blocks 3-4: inside radius 4 only
+            EXPECT_FALSE(r.shortest_fallback);
+            EXPECT_EQ(r.corridor_radius_blocks, 4);
+            EXPECT_NEAR(r.cost, want, 1e-9 * want);
+        } else {  // block 0: outside both corridors
+            EXPECT_TRUE(r.shortest_fallback);
+            EXPECT_EQ(r.corridor_radius_blocks, 0);
+        }
+        // The exact search agrees with Dijkstra whatever the corridor did.
+        EXPECT_NEAR(offroad::search::cost_search(g.grid, field, cost, s, t, ws).cost, want,
+                    1e-9 * want);
+    }
+    // A cost bound below the fallback's cost: no_path, not a costlier path.
+    const RandomCostGrid g = walled_grid(2);
+    const offroad::search::CostField field(g.grid, g.map, 8);
+    offroad::search::SearchLimits tight;
+    tight.max_cost_cells = 0.5 * g.dijkstra(cost, s, t);
+    EXPECT_EQ(
+        offroad::search::corridor_cost_search(g.grid, field, cost, s, t, ws, tight, opt).status,
+        offroad::search::SearchStatus::no_path);
+    opt.epsilon = 0.9;
+    EXPECT_THROW(offroad::search::corridor_cost_search(g.grid, field, cost, s, t, ws, {}, opt),
                  std::invalid_argument);
 }
 

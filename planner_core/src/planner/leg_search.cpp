@@ -158,11 +158,10 @@ search::SearchResult LegSearcher::run(const search::OccupancyGrid& g, const Cell
                                          : search::astar(g, a, b, workspace_, l);
         cost = pricing_.per_cell * r.length_cells;
     } else {
-        auto cr = pricing_.exact ? search::cost_search(g, *pricing_.field, *pricing_.cost, a, b,
-                                                       workspace_, l)
-                                 : search::corridor_cost_search(g, *pricing_.field, *pricing_.cost,
-                                                                a, b, workspace_, l,
-                                                                pricing_.corridor);
+        auto cr = pricing_.exact
+                      ? search::cost_search(g, *pricing_.field, *pricing_.cost, a, b, workspace_, l)
+                      : search::corridor_cost_search(g, *pricing_.field, *pricing_.cost, a, b,
+                                                     workspace_, l, pricing_.corridor);
         cost = cr.cost;
         if (cr.shortest_fallback) ++fallbacks_;
         r = std::move(cr);

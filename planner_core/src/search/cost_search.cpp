@@ -133,11 +133,22 @@ class Coarse {
             if (s_.coarse_h[k] <= 0.0) break;
             const int bx = static_cast<int>(k % static_cast<std::uint32_t>(f_.blocks_x()));
             const int by = static_cast<int>(k / static_cast<std::uint32_t>(f_.blocks_x()));
+            // Among the settled neighbours of lower H, the least H + step length x M: the
+            // coarse steps all cost one block side, so without the length the path would
+            // wander diagonally within the many equal-H ones.
             std::uint32_t best = k;
+            double best_key = kInf;
+            const double side_m = f_.block_cells() * f_.map().cell_size_m();
             for (int y = std::max(0, by - 1); y <= std::min(f_.blocks_y() - 1, by + 1); ++y) {
                 for (int x = std::max(0, bx - 1); x <= std::min(f_.blocks_x() - 1, bx + 1); ++x) {
                     const std::uint32_t n = index(x, y);
-                    if (s_.coarse_state[n] == 2 && s_.coarse_h[n] < s_.coarse_h[best]) best = n;
+                    if (s_.coarse_state[n] != 2 || !(s_.coarse_h[n] < s_.coarse_h[k])) continue;
+                    const double len = (x != bx && y != by) ? std::numbers::sqrt2 : 1.0;
+                    const double key = s_.coarse_h[n] + len * side_m * s_.block_big_m[k];
+                    if (key < best_key) {
+                        best_key = key;
+                        best = n;
+                    }
                 }
             }
             if (best == k) break;  // not reached: a settled block has a lower settled neighbour
@@ -211,6 +222,7 @@ struct HashCells {
         return &store.get(cell, fresh);
     }
     const Slot& at(std::uint32_t cell) const { return store.at(cell); }
+    const Slot& at(std::uint32_t cell, int /*y*/) const { return store.at(cell); }
 };
 
 /// Corridor mode's cell state: dense slots of the corridor's blocks; cells outside have none.
@@ -219,12 +231,20 @@ struct CorridorCells {
     int b;
     int blocks_x;
     std::uint32_t w;
+    int shift = -1;  ///< log2(b) when b is a power of two (the planner's 16), else -1
+    CorridorCells(detail::CorridorSpace& space, int block, int bx, std::uint32_t width)
+        : c(space), b(block), blocks_x(bx), w(width) {
+        if (std::has_single_bit(static_cast<unsigned>(b))) shift = std::countr_zero(unsigned(b));
+    }
     Slot* get(std::uint32_t cell, int x, int y, bool& fresh) {
+        const int qx = shift >= 0 ? x >> shift : x / b;
+        const int qy = shift >= 0 ? y >> shift : y / b;
         const std::int32_t k =
-            c.block_slot[static_cast<std::size_t>(y / b) * static_cast<std::size_t>(blocks_x) +
-                         static_cast<std::size_t>(x / b)];
+            c.block_slot[static_cast<std::size_t>(qy) * static_cast<std::size_t>(blocks_x) +
+                         static_cast<std::size_t>(qx)];
         if (k < 0) return nullptr;
-        Slot& s = c.cells[static_cast<std::size_t>(k) + static_cast<std::size_t>((y % b) * b + x % b)];
+        const int local = (y - qy * b) * b + (x - qx * b);
+        Slot& s = c.cells[static_cast<std::size_t>(k) + static_cast<std::size_t>(local)];
         fresh = s.cell == detail::kNone;
         if (fresh) s.cell = cell;
         return &s;
@@ -234,13 +254,17 @@ struct CorridorCells {
         return *const_cast<CorridorCells*>(this)->get(cell, static_cast<int>(cell % w),
                                                       static_cast<int>(cell / w), fresh);
     }
+    const Slot& at(std::uint32_t cell, int y) const {
+        bool fresh = false;
+        return *const_cast<CorridorCells*>(this)->get(
+            cell, static_cast<int>(cell - static_cast<std::uint32_t>(y) * w), y, fresh);
+    }
 };
 
 /// Marks the blocks within `radius` of the coarse path (nodes only) as the corridor and gives
 /// each its slots.
 void build_corridor(const Coarse& coarse, const CostField& f,
-                    const std::vector<std::uint32_t>& path, int radius,
-                    detail::CorridorSpace& c) {
+                    const std::vector<std::uint32_t>& path, int radius, detail::CorridorSpace& c) {
     const std::size_t count =
         static_cast<std::size_t>(f.blocks_x()) * static_cast<std::size_t>(f.blocks_y());
     if (c.block_slot.size() != count) {
@@ -319,7 +343,7 @@ void run_search(const OccupancyGrid& grid, const Pricing& pr, const Coarse& coar
     detail::heap_push(heap, detail::open_entry(epsilon * s0->h, 0.0, start_cell, start.y));
     while (!heap.empty()) {
         const detail::OpenEntry top = detail::heap_pop(heap);
-        const auto& cur = cells.at(top.cell);
+        const auto& cur = cells.at(top.cell, static_cast<int>(top.y));
         const double g = cur.g;
         if (std::bit_cast<double>(top.g) != g) continue;  // stale: reached more cheaply since
         const float z = cur.elevation;
@@ -506,8 +530,8 @@ CostSearchResult corridor_cost_search(const OccupancyGrid& grid, const CostField
         l.time_limit_s = std::max(0.0, limits.time_limit_s - clock.elapsed_s());
         result = CostSearchResult{};
         run_search(grid, pr, coarse,
-                   CorridorCells{s.corridor, field.block_cells(), field.blocks_x(),
-                                 static_cast<std::uint32_t>(grid.width())},
+                   CorridorCells(s.corridor, field.block_cells(), field.blocks_x(),
+                                 static_cast<std::uint32_t>(grid.width())),
                    start, goal, s.heap, l, options.epsilon, result);
         expanded += result.expanded;
         result.expanded = expanded;
@@ -528,8 +552,7 @@ std::vector<std::uint32_t> cost_corridor(const OccupancyGrid& grid, const CostFi
                                          double coarse_margin) {
     check_sizes(grid, field, "cost_corridor");
     CostSearchResult trivial;
-    if (detail::trivial_result(grid, start, goal, trivial) &&
-        trivial.status != SearchStatus::found)
+    if (detail::trivial_result(grid, start, goal, trivial) && trivial.status != SearchStatus::found)
         return {};
     auto& s = workspace.impl().cost;
     const PerM per = leg_costs(cost);

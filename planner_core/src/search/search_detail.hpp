@@ -656,7 +656,8 @@ struct CorridorSpace {
     std::vector<CostStore::Slot> cells;    ///< block_cells^2 slots per corridor block
     std::size_t memory_bytes() const {
         return block_slot.capacity() * sizeof(std::int32_t) +
-               blocks.capacity() * sizeof(std::uint32_t) + cells.capacity() * sizeof(CostStore::Slot);
+               blocks.capacity() * sizeof(std::uint32_t) +
+               cells.capacity() * sizeof(CostStore::Slot);
     }
 };
 
@@ -679,7 +680,8 @@ struct CostSpace {
     double settled_to = 0.0;  ///< H of blocks not settled is at least this
     bool exhausted = false;   ///< the coarse Dijkstra ran out of blocks: unsettled = unreachable
     std::size_t memory_bytes() const {
-        return corridor.memory_bytes() + (block_m.capacity() + block_big_m.capacity()) * sizeof(double) +
+        return corridor.memory_bytes() +
+               (block_m.capacity() + block_big_m.capacity()) * sizeof(double) +
                store.memory_bytes() + heap.capacity() * sizeof(OpenEntry) +
                coarse_h.capacity() * sizeof(double) + coarse_state.capacity() +
                coarse_open.capacity() * sizeof(std::pair<double, std::uint32_t>);

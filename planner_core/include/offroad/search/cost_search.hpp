@@ -90,7 +90,7 @@ struct CostSearchResult : SearchResult {
 
 /// How corridor_cost_search bounds its work (see there).
 struct CorridorOptions {
-    int radius_blocks = 2;  ///< blocks (max-norm) round the coarse path; doubled once on failure
+    int radius_blocks = 4;  ///< blocks (max-norm) round the coarse path; doubled once on failure
     /// The heuristic's inflation (>= 1): the path costs at most epsilon x the corridor's optimum.
     double epsilon = 1.0;
     /// The coarse Dijkstra stops once every block with H <= (1 + coarse_margin) x H(start's
