@@ -9,6 +9,7 @@
 // --all-blocks adds the old comparison of the exact search's block sizes (8, 16, 32, octile),
 // which must agree on every cost (exit 1 if not).
 //   offroad-cost-search-bench [QUERIES] [--dem] [--exact-s S] [--all-blocks]
+// (BENCH_DEBUG=1 in the environment prints every corridor query: radius, fallback, expansions.)
 
 #include <algorithm>
 #include <cmath>

@@ -23,10 +23,14 @@
 // forest/scrub/wetland blobs of 20-100 m, 1-3 km queries, on this 2-core machine while other
 // builds ran, ~25 % of a core): every block size (8, 16, 32) and plain octile hit the default
 // 10 s limit on most queries after 1.1-3.4 M expansions: optimal A* must expand the whole
-// ellipse of cells with f < C*, and these bounds do not shrink it much on blob maps. The issue's
-// budget (median 0.3 s) is NOT met by this search; a bounded-suboptimal or corridor search is
-// the open follow-up (see the planner's report). Uniform maps (no ground classes, no DEM) never
-// use it: JPS keeps today's speed there.
+// ellipse of cells with f < C*, and these bounds do not shrink it much on blob maps. Hence
+// corridor_cost_search (below), the planner's default. Measured the same way (that map is 48 %
+// blocked after inflation, a near-percolating maze; 20 queries; exact finished 9 within 10 s):
+// radius 4: median 0.41 s, p95 0.93 s, no fallback, cost / exact median 1.145, max 1.35;
+// radius 8: median 0.57 s, p95 1.21 s, ratio median 1.010, max 1.29; radius 2: 8 of 20 fell
+// back to JPS. epsilon 1.2 made it slower (median 5.8 s: the inflated, inconsistent bound dives
+// into dead ends and reopens), so epsilon stays 1. Uniform maps (no ground classes, no DEM) never
+// use either: JPS keeps today's speed there.
 
 #include <cstddef>
 #include <cstdint>
@@ -137,7 +141,7 @@ CostSearchResult corridor_cost_search(const OccupancyGrid& grid, const CostField
                                       SearchWorkspace& workspace, const SearchLimits& limits = {},
                                       const CorridorOptions& options = {});
 
-/// The blocks (index by x block + by x blocks_x) of corridor_cost_search's corridor of the given
+/// The blocks (index bx + by x blocks_x) of corridor_cost_search's corridor of the given
 /// radius for start and goal, in the order they were added; empty when the coarse graph does not
 /// connect them (or start/goal are not free). For tests and diagnostics.
 std::vector<std::uint32_t> cost_corridor(const OccupancyGrid& grid, const CostField& field,
