@@ -19,8 +19,18 @@
 // Dijkstra is run to the start's block and on up to twice its value; blocks left unsettled get
 // the last value settled (still a lower bound); blocks it cannot reach at all get none: no path
 // passes them (pruned). H is kept in the workspace for the next search to the same goal.
-// Alternatives measured (bench/README.md, "cost search"): octile x m_min alone expands up to 6x
-// more cells behind forest bands and wetlands; a corridor around a coarse path is not optimal.
+// Measured (bench/cost_search_bench.cpp, offroad-cost-search-bench 20: 87 M cells at 0.5 m,
+// forest/scrub/wetland blobs of 20-100 m, 1-3 km queries, on this 2-core machine while other
+// builds ran, ~25 % of a core): every block size (8, 16, 32) and plain octile hit the default
+// 10 s limit on most queries after 1.1-3.4 M expansions: optimal A* must expand the whole
+// ellipse of cells with f < C*, and these bounds do not shrink it much on blob maps. Hence
+// corridor_cost_search (below), the planner's default. Measured the same way (that map is 48 %
+// blocked after inflation, a near-percolating maze; 20 queries; exact finished 9 within 10 s):
+// radius 4: median 0.41 s, p95 0.93 s, no fallback, cost / exact median 1.145, max 1.35;
+// radius 8: median 0.57 s, p95 1.21 s, ratio median 1.010, max 1.29; radius 2: 8 of 20 fell
+// back to JPS. epsilon 1.2 made it slower (median 5.8 s: the inflated, inconsistent bound dives
+// into dead ends and reopens), so epsilon stays 1. Uniform maps (no ground classes, no DEM) never
+// use either: JPS keeps today's speed there.
 
 #include <cstddef>
 #include <cstdint>
@@ -44,7 +54,7 @@ constexpr map::CellClass leg_class(map::CellClass c) {
 /// that are free in the grid. Built once per grid (one pass over it); immutable. Valid for the
 /// grid it was built from and for any grid whose free cells are a subset (a comfort grid).
 class CostField {
-public:
+  public:
     /// Throws std::invalid_argument when map and grid differ in size or block_cells < 2.
     CostField(const OccupancyGrid& grid, const map::IntermediateMap& map, int block_cells = 16);
 
@@ -61,7 +71,7 @@ public:
     std::uint16_t all_classes() const { return all_; }
     std::size_t memory_bytes() const { return masks_.size() * sizeof(std::uint16_t); }
 
-private:
+  private:
     const map::IntermediateMap* map_;
     int block_ = 16;
     int bx_ = 0;
@@ -74,6 +84,22 @@ private:
 /// path's cost in TravelCost units (seconds for the time objective).
 struct CostSearchResult : SearchResult {
     double cost = 0.0;
+    /// corridor_cost_search: the corridor's radius in blocks of the search that found the path
+    /// (0: exact search, or the fallback).
+    int corridor_radius_blocks = 0;
+    /// corridor_cost_search: no corridor held a path, so the path (if any) is JPS's shortest one,
+    /// priced by step_cost: valid, not the cheapest.
+    bool shortest_fallback = false;
+};
+
+/// How corridor_cost_search bounds its work (see there).
+struct CorridorOptions {
+    int radius_blocks = 4;  ///< blocks (max-norm) round the coarse path; doubled once on failure
+    /// The heuristic's inflation (>= 1): the path costs at most epsilon x the corridor's optimum.
+    double epsilon = 1.0;
+    /// The coarse Dijkstra stops once every block with H <= (1 + coarse_margin) x H(start's
+    /// block) is settled (blocks beyond get the last value: still a lower bound).
+    double coarse_margin = 0.25;
 };
 
 /// Cost of the 8-connected step from cell a to its neighbour b: half the step's length on each
@@ -98,5 +124,29 @@ double segment_cost(const map::IntermediateMap& map, const terrain::TravelCost& 
 CostSearchResult cost_search(const OccupancyGrid& grid, const CostField& field,
                              const terrain::TravelCost& cost, Cell start, Cell goal,
                              SearchWorkspace& workspace, const SearchLimits& limits = {});
+
+/// Coarse-to-fine search of a cheap path, for planning-size maps where cost_search is too slow:
+/// (1) the coarse Dijkstra of cost_search's heuristic, from the goal, bounded by
+/// options.coarse_margin; descending its H from the start's block gives the coarse optimal block
+/// path; (2) A* like cost_search's (same heuristic times options.epsilon, closed cells reopened)
+/// on the cells of the corridor only: the blocks within radius_blocks (max-norm) of the coarse
+/// path; (3) when the corridor holds no path (a gap the blocks do not see), once more with twice
+/// the radius, then JPS's shortest path priced by step_cost (shortest_fallback set).
+/// Bound: a path found in a corridor costs at most epsilon x the cheapest path inside that
+/// corridor; against the cheapest path anywhere there is no proven bound (it may leave the
+/// corridor) — bench/cost_search_bench.cpp measures the ratio. Deterministic; statuses and
+/// limits as cost_search (max_cost_cells bounds the cost, also of the fallback's path).
+CostSearchResult corridor_cost_search(const OccupancyGrid& grid, const CostField& field,
+                                      const terrain::TravelCost& cost, Cell start, Cell goal,
+                                      SearchWorkspace& workspace, const SearchLimits& limits = {},
+                                      const CorridorOptions& options = {});
+
+/// The blocks (index bx + by x blocks_x) of corridor_cost_search's corridor of the given
+/// radius for start and goal, in the order they were added; empty when the coarse graph does not
+/// connect them (or start/goal are not free). For tests and diagnostics.
+std::vector<std::uint32_t> cost_corridor(const OccupancyGrid& grid, const CostField& field,
+                                         const terrain::TravelCost& cost, Cell start, Cell goal,
+                                         int radius_blocks, SearchWorkspace& workspace,
+                                         double coarse_margin = 0.25);
 
 }  // namespace offroad::search
