@@ -50,6 +50,7 @@ add_library(planner_core STATIC
   src/hybrid/footprint_checker.cpp
   src/hybrid/heuristic.cpp
   src/hybrid/analytic_expansion.cpp
+  src/hybrid/cost_model.cpp
   src/terrain/terrain.cpp
   src/terrain/landcover.cpp
   src/terrain/profile.cpp

@@ -4,14 +4,20 @@
 #include <cmath>
 #include <limits>
 
+#include "offroad/hybrid/cost_model.hpp"
+
 namespace offroad::hybrid {
 
 using kinematics::Pose2;
 
 Heuristic::Heuristic(const local::LocalGrid& grid, double clearance_m, const Pose2& goal,
-                     double rho_m, bool reverse)
+                     double rho_m, bool reverse, const CostModel* cost)
     : grid_(grid), goal_(goal), rho_m_(rho_m), reverse_(reverse) {
-    holo_ = HolonomicField(grid, clearance_m, cell_of(goal.x_m, goal.y_m));
+    if (cost != nullptr) {
+        costed_ = true;
+        curve_factor_ = cost->min_per_m();
+    }
+    holo_ = HolonomicField(grid, clearance_m, cell_of(goal.x_m, goal.y_m), cost);
 }
 
 int Heuristic::cell_of(double x_m, double y_m) const {
@@ -28,7 +34,7 @@ double Heuristic::operator()(const Pose2& p) {
     if (!std::isfinite(holo)) return holo;
     const double nonholo = reverse_ ? kinematics::reeds_shepp_length(p, goal_, rho_m_)
                                     : kinematics::dubins_length(p, goal_, rho_m_);
-    return std::max(holo, nonholo);
+    return std::max(holo, costed_ ? nonholo * curve_factor_ : nonholo);
 }
 
 }  // namespace offroad::hybrid

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "offroad/collision/checker.hpp"
+#include "offroad/hybrid/cost_model.hpp"
 
 namespace offroad::hybrid {
 
@@ -11,8 +12,9 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 }
 
-HolonomicField::HolonomicField(const local::LocalGrid& grid, double clearance_m, int goal_cell)
-    : grid_(&grid), clearance_m_(clearance_m) {
+HolonomicField::HolonomicField(const local::LocalGrid& grid, double clearance_m, int goal_cell,
+                               const CostModel* cost)
+    : grid_(&grid), clearance_m_(clearance_m), cost_(cost) {
     const std::size_t n =
         static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
     dist_.assign(n, kInf);
@@ -24,7 +26,8 @@ HolonomicField::HolonomicField(const local::LocalGrid& grid, double clearance_m,
 }
 
 bool HolonomicField::free(std::size_t k) const {
-    return collision::clears(static_cast<double>(grid_->distance_m[k]), clearance_m_);
+    return collision::clears(static_cast<double>(grid_->distance_m[k]), clearance_m_) &&
+           (cost_ == nullptr || std::isfinite(cost_->per_m(k)));
 }
 
 float HolonomicField::at(int cell) {
@@ -36,6 +39,9 @@ float HolonomicField::at(int cell) {
     const int h = grid_->height;
     const float straight = static_cast<float>(grid_->cell_m);
     const float diagonal = static_cast<float>(grid_->cell_m * std::sqrt(2.0));
+    const auto weight = [&](std::size_t k) {
+        return cost_->per_m_table()[static_cast<std::size_t>(grid_->class_of(k))];
+    };
     while (!open_.empty() && done_[target] == 0) {
         const auto [d, c] = open_.top();
         open_.pop();
@@ -55,7 +61,9 @@ float HolonomicField::at(int cell) {
                 const std::size_t k = static_cast<std::size_t>(nj) * static_cast<std::size_t>(w) +
                                       static_cast<std::size_t>(ni);
                 if (done_[k] != 0 || !free(k)) continue;
-                const float nd = d + ((di != 0 && dj != 0) ? diagonal : straight);
+                const float step = (di != 0 && dj != 0) ? diagonal : straight;
+                const float nd =
+                    cost_ == nullptr ? d + step : d + step * 0.5f * (weight(ck) + weight(k));
                 if (nd < dist_[k]) {
                     dist_[k] = nd;
                     open_.push({nd, static_cast<int>(k)});

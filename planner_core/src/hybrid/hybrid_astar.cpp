@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "offroad/hybrid/analytic_expansion.hpp"
+#include "offroad/hybrid/cost_model.hpp"
 #include "offroad/hybrid/footprint_checker.hpp"
 #include "offroad/hybrid/heuristic.hpp"
 #include "offroad/hybrid/motion_table.hpp"
@@ -131,6 +132,16 @@ class Search {
 
   private:
     HybridResult finish(HybridStatus st, std::string msg);
+    /// With a cost model: the best complete path when there is one (found), else finish(st).
+    HybridResult stop(HybridStatus st, std::string msg);
+    /// With a cost model: the shot from node (-1 = the start) at `pose`, whose state has cost g
+    /// and priority f. Its cost is computed first and the collision check is made only when the
+    /// shot would end the search or be the best complete path so far (in open ground most
+    /// shots are clear but too dear). Returns true when it ends the search (then r_ holds the
+    /// path); a clear shot that does not is kept as the best complete path when it is.
+    bool costed_shot(int node, double g, double f, const Pose2& pose);
+    /// Cost of the shot c by the search's rule (penalties x travel cost / length).
+    double shot_cost(const AnalyticExpansion& shots, const Curve& c) const;
     HybridResult search(const FootprintChecker& checker, AnalyticExpansion& shots,
                         const Resolution& res);
     HybridResult loop(const Parts& parts);
@@ -151,17 +162,61 @@ class Search {
     std::unordered_map<std::uint64_t, int> index_;
     std::priority_queue<OpenEntry, std::vector<OpenEntry>, WorseEntry> open_;
     std::uint32_t seq_ = 0;
+    // --- travel cost (cm_ non-null only when the request's cost is not uniform on the grid) ---
+    std::optional<CostModel> model_;
+    const CostModel* cm_ = nullptr;
+    const AnalyticExpansion* shots_ = nullptr;
+    bool have_best_ = false;  ///< a complete path is known
+    double best_cost_ = std::numeric_limits<double>::infinity();
+    int best_node_ = -1;  ///< its last search node (-1: the start)
+    std::optional<Curve> best_tail_;
+    std::size_t best_since_ = 0;  ///< expansions when the first complete path was found
 };
 
 HybridResult Search::finish(HybridStatus st, std::string msg) {
     r_.status = st;
     r_.message = std::move(msg);
     r_.seconds = elapsed();
+    r_.cost_aware = cm_ != nullptr;
     if (st != HybridStatus::found) {
         r_.path.clear();
         r_.length_m = 0.0;
+    } else if (cm_ != nullptr) {
+        r_.travel_cost = cm_->path_cost(r_.path);
     }
     return std::move(r_);
+}
+
+HybridResult Search::stop(HybridStatus st, std::string msg) {
+    if (!have_best_ || st == HybridStatus::cancelled) return finish(st, std::move(msg));
+    reconstruct(best_node_, best_tail_ ? &*best_tail_ : nullptr);
+    return finish(HybridStatus::found, "");
+}
+
+double Search::shot_cost(const AnalyticExpansion& shots, const Curve& c) const {
+    const double len = c.length_m();
+    if (!(len > 0.0)) return 0.0;
+    return shots.cost(c) * cm_->curve_cost(c) / len;
+}
+
+bool Search::costed_shot(int node, double g, double f, const Pose2& pose) {
+    const Curve c = shots_->shortest(pose);
+    const double total = g + shot_cost(*shots_, c);
+    if (!std::isfinite(total)) return false;
+    const bool ends = total <= (1.0 + params_.cost_tolerance) * f;
+    if ((!ends && total >= best_cost_) || !shots_->clear(c)) return false;
+    if (ends) {
+        reconstruct(node, &c);
+        return true;
+    }
+    if (total < best_cost_) {
+        if (!have_best_) best_since_ = r_.expansions;
+        have_best_ = true;
+        best_cost_ = total;
+        best_node_ = node;
+        best_tail_ = c;
+    }
+    return false;
 }
 
 bool Search::limits_hit() {
@@ -231,6 +286,10 @@ HybridResult Search::run() {
             "hybrid A* needs a minimum turning radius > 0 (this vehicle turns on the spot)");
     const Resolution res = resolve(params_, grid_.cell_m, rho);
     step_m_ = res.step_m;
+    if (req_.travel_cost != nullptr) {
+        model_.emplace(grid_, *req_.travel_cost);
+        if (!model_->uniform()) cm_ = &*model_;
+    }
 
     const FootprintChecker checker(grid_, clearance);
     if (!checker.point_free(req_.start.x_m, req_.start.y_m))
@@ -250,7 +309,12 @@ HybridResult Search::run() {
     // The analytic shot from the start first: in open terrain it often succeeds, and then the
     // Dijkstra heuristic (the dominant cost on a large open slice) is not needed at all.
     ++r_.analytic_shots;
-    if (const std::optional<Curve> c = shots.shoot(req_.start)) {
+    shots_ = &shots;
+    if (cm_ != nullptr) {
+        // With a cost model the shot competes with the search: f of the start is h0, which the
+        // search computes; a clear shot is kept as a complete path here.
+        costed_shot(-1, 0.0, 0.0, req_.start);
+    } else if (const std::optional<Curve> c = shots.shoot(req_.start)) {
         reconstruct(-1, &*c);
         return finish(HybridStatus::found, "");
     }
@@ -260,11 +324,13 @@ HybridResult Search::run() {
 HybridResult Search::search(const FootprintChecker& checker, AnalyticExpansion& shots,
                             const Resolution& res) {
     const double rho = req_.vehicle.min_turning_radius_m();
-    Heuristic heuristic(grid_, checker.clearance_m(), req_.goal, rho, req_.vehicle.reverse);
+    Heuristic heuristic(grid_, checker.clearance_m(), req_.goal, rho, req_.vehicle.reverse, cm_);
     const double h0 = heuristic(req_.start);
     if (!std::isfinite(h0))
-        return finish(HybridStatus::no_path,
-                      "start and goal are not connected through cells with the clearance");
+        return stop(HybridStatus::no_path,
+                    "start and goal are not connected through cells with the clearance");
+    if (have_best_ && best_cost_ <= (1.0 + params_.cost_tolerance) * h0)
+        return stop(HybridStatus::found, "");  // the start's shot is cheap enough
     const MotionTable table(params_, rho, res.step_m, req_.vehicle.reverse, checker.clearance_m());
     const StateKey key(grid_, res, params_.heading_bins);
     const Parts parts{table, heuristic, shots, checker, key};
@@ -273,7 +339,8 @@ HybridResult Search::search(const FootprintChecker& checker, AnalyticExpansion& 
     nodes_.push_back({req_.start, 0.0, h0, -1, 0.0, 0, false});
     index_.emplace(key(req_.start), 0);
     open_.push({h0, h0, 0.0, seq_++, 0});
-    shots.schedule(h0);  // just tried from the start
+    // Just tried from the start; the schedule reads metres (h / min_per_m with a cost model).
+    shots.schedule(cm_ != nullptr ? h0 / cm_->min_per_m() : h0);
     return loop(parts);
 }
 
@@ -285,11 +352,14 @@ HybridResult Search::loop(const Parts& parts) {
         if (cur_ref.closed || top.g != cur_ref.g) continue;  // stale entry
         cur_ref.closed = true;
         const Node cur = cur_ref;  // copy: nodes_ may grow below
+        if (have_best_ && (top.f * (1.0 + params_.cost_tolerance) >= best_cost_ ||
+                           r_.expansions - best_since_ >= params_.cost_extra_expansions))
+            return stop(HybridStatus::found, "");
         ++r_.expansions;
         if (r_.expansions % params_.limit_check_every == 0 && limits_hit())
-            return finish(r_.status, r_.message);
+            return stop(r_.status, r_.message);
         if (r_.expansions > params_.max_expansions)
-            return finish(
+            return stop(
                 HybridStatus::limit,
                 "expansion limit of " + std::to_string(params_.max_expansions) + " reached");
         if (same_pose(cur.pose, req_.goal)) {
@@ -298,16 +368,19 @@ HybridResult Search::loop(const Parts& parts) {
         }
         if (parts.shots.due()) {
             ++r_.analytic_shots;
-            if (const std::optional<Curve> c = parts.shots.shoot(cur.pose)) {
+            if (cm_ != nullptr) {
+                if (costed_shot(top.node, cur.g, top.f, cur.pose))
+                    return finish(HybridStatus::found, "");
+            } else if (const std::optional<Curve> c = parts.shots.shoot(cur.pose)) {
                 reconstruct(top.node, &*c);
                 return finish(HybridStatus::found, "");
             }
-            parts.shots.schedule(cur.h);
+            parts.shots.schedule(cm_ != nullptr ? cur.h / cm_->min_per_m() : cur.h);
         }
         expand(parts, cur, top.node);
     }
-    return finish(HybridStatus::no_path,
-                  "every reachable state was expanded without reaching the goal");
+    return stop(HybridStatus::no_path,
+                "every reachable state was expanded without reaching the goal");
 }
 
 void Search::expand(const Parts& parts, const Node& cur, int cur_id) {
@@ -321,7 +394,14 @@ void Search::expand(const Parts& parts, const Node& cur, int cur_id) {
         if (k == kNoKey || k == cur_key) continue;
         const double d =
             parts.table.uses_proximity() ? parts.checker.distance_m(end.x_m, end.y_m) : 0.0;
-        const double g = cur.g + parts.table.cost(prim, cur.kappa, cur.dir, d);
+        double step_cost = parts.table.cost(prim, cur.kappa, cur.dir, d);
+        if (cm_ != nullptr) {
+            // Penalties keep their weight relative to the ground: x travel cost per metre.
+            const double s = prim.dir * parts.table.step_m();
+            step_cost *= cm_->arc_cost(cur.pose, prim.kappa, s) / parts.table.step_m();
+            if (!std::isfinite(step_cost)) continue;
+        }
+        const double g = cur.g + step_cost;
         const auto it = index_.find(k);
         if (it != index_.end()) {
             const Node& old = nodes_[static_cast<std::size_t>(it->second)];

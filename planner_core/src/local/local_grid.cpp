@@ -28,14 +28,24 @@ float LocalGrid::distance_at(double x_m, double y_m) const {
     if (!contains(x_m, y_m)) return 0.0f;
     const int i = static_cast<int>(x_m / cell_m);
     const int j = static_cast<int>(y_m / cell_m);
-    return distance_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)];
+    return distance_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(i)];
 }
 
 bool LocalGrid::blocked_at(double x_m, double y_m) const {
     if (!contains(x_m, y_m)) return true;
     const int i = static_cast<int>(x_m / cell_m);
     const int j = static_cast<int>(y_m / cell_m);
-    return blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)] != 0;
+    return blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+                   static_cast<std::size_t>(i)] != 0;
+}
+
+map::CellClass LocalGrid::class_at(double x_m, double y_m) const {
+    if (!contains(x_m, y_m)) return map::CellClass::outside;
+    const int i = static_cast<int>(x_m / cell_m);
+    const int j = static_cast<int>(y_m / cell_m);
+    return class_of(static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+                    static_cast<std::size_t>(i));
 }
 
 float LocalGrid::distance_interpolated(double x_m, double y_m, float* ddx, float* ddy) const {
@@ -49,16 +59,19 @@ float LocalGrid::distance_interpolated(double x_m, double y_m, float* ddx, float
     const double tx = fx - i0;
     const double ty = fy - j0;
     auto at = [&](int i, int j) {
-        return static_cast<double>(distance_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
-                                              static_cast<std::size_t>(i)]);
+        return static_cast<double>(
+            distance_m[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+                       static_cast<std::size_t>(i)]);
     };
     const double d00 = at(i0, j0);
     const double d10 = at(i1, j0);
     const double d01 = at(i0, j1);
     const double d11 = at(i1, j1);
     const double d = (1 - ty) * ((1 - tx) * d00 + tx * d10) + ty * ((1 - tx) * d01 + tx * d11);
-    if (ddx != nullptr) *ddx = static_cast<float>(((1 - ty) * (d10 - d00) + ty * (d11 - d01)) / cell_m);
-    if (ddy != nullptr) *ddy = static_cast<float>(((1 - tx) * (d01 - d00) + tx * (d11 - d10)) / cell_m);
+    if (ddx != nullptr)
+        *ddx = static_cast<float>(((1 - ty) * (d10 - d00) + ty * (d11 - d01)) / cell_m);
+    if (ddy != nullptr)
+        *ddy = static_cast<float>(((1 - tx) * (d01 - d00) + tx * (d11 - d10)) / cell_m);
     if (!contains(x_m, y_m)) return 0.0f;
     return static_cast<float>(d);
 }
@@ -70,11 +83,13 @@ void finish(LocalGrid& g, bool border_is_obstacle, search::CellDistance rule) {
     if (border_is_obstacle) {
         for (int i = 0; i < g.width; ++i) {
             g.blocked[static_cast<std::size_t>(i)] = 1;
-            g.blocked[static_cast<std::size_t>(g.height - 1) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(i)] = 1;
+            g.blocked[static_cast<std::size_t>(g.height - 1) * static_cast<std::size_t>(g.width) +
+                      static_cast<std::size_t>(i)] = 1;
         }
         for (int j = 0; j < g.height; ++j) {
             g.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width)] = 1;
-            g.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(g.width - 1)] = 1;
+            g.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) +
+                      static_cast<std::size_t>(g.width - 1)] = 1;
         }
     }
     // Ground rule (collision/ground_rule.hpp): the distance from the cell's nearest point to the
@@ -101,13 +116,15 @@ void finish(LocalGrid& g, bool border_is_obstacle, search::CellDistance rule) {
     const auto sq = search::squared_edt(*source, g.width, g.height);
     g.distance_m.resize(sq.size());
     for (std::size_t k = 0; k < sq.size(); ++k)
-        g.distance_m[k] = std::isinf(sq[k]) ? 1e9f : static_cast<float>(std::sqrt(sq[k]) * g.cell_m);
+        g.distance_m[k] =
+            std::isinf(sq[k]) ? 1e9f : static_cast<float>(std::sqrt(sq[k]) * g.cell_m);
 }
 
 }  // namespace
 
-LocalGrid cut_local_grid(const map::IntermediateMap& map, const XY& origin_m, double axis_rad, double length_m,
-                         double width_m, bool border_is_obstacle, search::CellDistance rule) {
+LocalGrid cut_local_grid(const map::IntermediateMap& map, const XY& origin_m, double axis_rad,
+                         double length_m, double width_m, bool border_is_obstacle,
+                         search::CellDistance rule) {
     LocalGrid g;
     g.cell_m = map.cell_size_m();
     g.origin_m = origin_m;
@@ -115,9 +132,10 @@ LocalGrid cut_local_grid(const map::IntermediateMap& map, const XY& origin_m, do
     g.width = std::max(1, static_cast<int>(std::ceil(length_m / g.cell_m)));
     g.height = std::max(1, static_cast<int>(std::ceil(width_m / g.cell_m)));
     if (static_cast<double>(g.width) * g.height > 2896.0 * 2896.0)
-        throw common::InputError("local grid of " + std::to_string(g.width) + " x " + std::to_string(g.height) +
-                                 " cells is too large");
+        throw common::InputError("local grid of " + std::to_string(g.width) + " x " +
+                                 std::to_string(g.height) + " cells is too large");
     g.blocked.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 1);
+    g.cls.assign(g.blocked.size(), static_cast<std::uint8_t>(map::CellClass::outside));
     const auto& spec = map.grid();
     const double c = std::cos(axis_rad);
     const double s = std::sin(axis_rad);
@@ -131,20 +149,24 @@ LocalGrid cut_local_grid(const map::IntermediateMap& map, const XY& origin_m, do
             const int cu = static_cast<int>(std::floor(u.x));
             const int cv = static_cast<int>(std::floor(u.y));
             if (!map.contains(cu, cv)) continue;
-            g.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(i)] =
-                map.traversable(cu, cv) ? 0 : 1;
+            const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) +
+                                  static_cast<std::size_t>(i);
+            const map::CellClass cls = map.at(cu, cv);
+            g.cls[k] = static_cast<std::uint8_t>(cls);
+            g.blocked[k] = map::is_traversable(cls) ? 0 : 1;
         }
     }
     finish(g, border_is_obstacle, rule);
     return g;
 }
 
-LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double min_y_m, double max_x_m,
-                        double max_y_m, double pad_m, bool border_is_obstacle,
+LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double min_y_m,
+                        double max_x_m, double max_y_m, double pad_m, bool border_is_obstacle,
                         search::CellDistance rule) {
     // Snap the box to the map's cells so that local cells coincide with map cells (no resampling).
     const auto& spec = map.grid();
-    const XY a = spec.planning_to_grid(min_x_m - pad_m, max_y_m + pad_m);  // top-left in grid coords
+    const XY a =
+        spec.planning_to_grid(min_x_m - pad_m, max_y_m + pad_m);  // top-left in grid coords
     const XY b = spec.planning_to_grid(max_x_m + pad_m, min_y_m - pad_m);
     const int c0 = static_cast<int>(std::floor(a.x));
     const int r0 = static_cast<int>(std::floor(a.y));
@@ -152,8 +174,8 @@ LocalGrid cut_local_box(const map::IntermediateMap& map, double min_x_m, double 
     const int r1 = static_cast<int>(std::ceil(b.y));
     // Local frame: axis east, y north; local (0,0) = south-west corner of cell (c0, r1 - 1).
     const XY origin = spec.grid_to_planning(c0, r1);
-    return cut_local_grid(map, origin, 0.0, (c1 - c0) * spec.cell_size_m, (r1 - r0) * spec.cell_size_m,
-                          border_is_obstacle, rule);
+    return cut_local_grid(map, origin, 0.0, (c1 - c0) * spec.cell_size_m,
+                          (r1 - r0) * spec.cell_size_m, border_is_obstacle, rule);
 }
 
 }  // namespace offroad::local

@@ -17,12 +17,17 @@ namespace offroad::hybrid {
 /// octile excess (up to about 8 %) plus half a cell diagonal at each end, so h is admissible only
 /// up to that excess on open ground (the search does not rely on strict admissibility: it keeps
 /// the first path that an analytic shot completes).
+/// With a CostModel (a non-uniform travel cost) h is in the model's unit: max(the holonomic
+/// field's cheapest cell path by per-cell costs, curve length x CostModel::min_per_m()); the curve
+/// term stays a lower bound (no metre costs less than min_per_m), the holonomic term is the same
+/// cell-path approximation as for lengths (and ignores the grade, which only raises costs).
 /// Cost: the holonomic field is settled lazily (only as far from the goal as asked); O(cells)
 /// memory from construction on.
 class Heuristic {
   public:
+    /// `cost` (may be null: lengths) is not owned and must outlive the heuristic.
     Heuristic(const local::LocalGrid& grid, double clearance_m, const kinematics::Pose2& goal,
-              double rho_m, bool reverse);
+              double rho_m, bool reverse, const CostModel* cost = nullptr);
 
     /// h(p), metres (see the class comment).
     double operator()(const kinematics::Pose2& p);
@@ -36,6 +41,8 @@ class Heuristic {
     kinematics::Pose2 goal_;
     double rho_m_;
     bool reverse_;
+    double curve_factor_ = 1.0;  ///< CostModel::min_per_m() with a cost model
+    bool costed_ = false;
     HolonomicField holo_;
 };
 

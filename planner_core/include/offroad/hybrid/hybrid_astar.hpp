@@ -15,6 +15,7 @@
 #include "offroad/kinematics/curves.hpp"
 #include "offroad/kinematics/vehicle.hpp"
 #include "offroad/local/local_grid.hpp"
+#include "offroad/terrain/travel_cost.hpp"
 
 namespace offroad::hybrid {
 
@@ -34,6 +35,10 @@ struct HybridRequest {
     /// obstacles (distance_at), e.g. what the path being replaced kept. Only used together with
     /// HybridParams::proximity_m; values <= the clearance mean none.
     double berth_m = 0.0;
+    /// [nullptr = length] the objective (not owned). Used only where it is not uniform on the
+    /// grid (CostModel::uniform(): a grade applies or the slice's traversable classes differ in
+    /// cost per metre); otherwise the search is the length search, bit for bit.
+    const terrain::TravelCost* travel_cost = nullptr;
 };
 
 enum class HybridStatus { found, start_blocked, goal_blocked, no_path, limit, cancelled };
@@ -46,7 +51,12 @@ struct HybridResult {
     /// from the start exactly to the goal exactly (position and heading, headings wrapped to
     /// (-pi, pi]); every cusp is a point; curvature / reverse of the piece ending at each point.
     std::vector<kinematics::PathPoint> path;
-    double length_m = 0.0;       ///< arc length of the path (reverse pieces counted positive)
+    double length_m = 0.0;  ///< arc length of the path (reverse pieces counted positive)
+    /// Whether the search minimised the travel cost (request.travel_cost set and not uniform on
+    /// the grid); false = the length search.
+    bool cost_aware = false;
+    /// With cost_aware: the path's travel cost (CostModel::path_cost, no penalties), else 0.
+    double travel_cost = 0.0;
     std::size_t expansions = 0;  ///< states taken off the open list
     std::size_t analytic_shots = 0;
     double seconds = 0.0;
@@ -64,6 +74,16 @@ struct HybridResult {
 ///   O(cells) memory); built only when the first shot from the start fails.
 /// - The search ends only with an analytic Dubins / Reeds–Shepp curve that is collision free (or a
 ///   state equal to the goal), so the path ends exactly at the goal pose.
+/// - Travel cost (request.travel_cost not uniform on the grid, see CostModel): a primitive costs
+///   its length cost above (penalties included) x its travel cost / its length, i.e. the
+///   penalties keep their weight relative to driving on the ground they are on; the heuristic is
+///   CostModel's (curve length x min_per_m, holonomic Dijkstra by per-cell costs). A clear shot
+///   from a state is a complete path of cost g + shot cost (its penalty cost x its travel cost /
+///   its length); it ends the search when within (1 + cost_tolerance) of that state's f, else
+///   it is kept and the search goes on until no open state's f x (1 + cost_tolerance) is below
+///   the best complete path, the open list empties, cost_extra_expansions expansions have passed
+///   since the first complete path, or a limit is hit: then the best complete path is returned
+///   (found).
 /// Status: start_blocked / goal_blocked when that pose is outside the grid or not clear; no_path
 /// when the vehicle cannot turn (rho_min <= 0, message says so: turn-on-the-spot vehicles are the
 /// caller's business), when start and goal are not connected in the clearance map, or when the

@@ -61,6 +61,15 @@ struct HybridParams {
     /// more shots far from the goal. > 0.
     double analytic_expansion_ratio = 2.0;
 
+    // --- travel cost (HybridRequest::travel_cost, non-uniform only) ---
+    /// [0.05] a complete path is returned once no open state could beat it by more than this
+    /// fraction (bounded sub-optimality). 0..0.5: lower = cheaper paths, more expansions. >= 0.
+    double cost_tolerance = 0.05;
+    /// [20000] after the first complete path (the start's shot counts), at most this many more
+    /// expansions look for a cheaper one (max_expansions still applies). 0..1e5: lower = faster
+    /// searches that may keep a dearer path (e.g. straight through a slow band).
+    std::size_t cost_extra_expansions = 20000;
+
     // --- caps ---
     /// [200000] expansions before giving up with HybridStatus::limit. 1e3..1e7.
     std::size_t max_expansions = 200000;

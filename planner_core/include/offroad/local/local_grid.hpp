@@ -23,6 +23,11 @@ struct LocalGrid {
     geo::XY origin_m;
     double axis_rad = 0.0;
     std::vector<std::uint8_t> blocked;  ///< 1 = not traversable (or outside the map)
+    /// The map's cell class (map::CellClass code, 1 byte) of each cell, for travel costs;
+    /// CellClass::outside beyond the map. Empty = every cell is open ground (CellClass::free):
+    /// grids built by hand. blocked (not this) says what is traversable: the border ring of
+    /// border_is_obstacle keeps its class here.
+    std::vector<std::uint8_t> cls;
     /// Distance to the nearest blocked cell, by the grid's rule: with CellDistance::cell_squares
     /// (planning) from the nearest point of the cell to the nearest point of a blocked cell, so a
     /// lower bound for every point of the cell; with CellDistance::centres centre to centre.
@@ -44,17 +49,26 @@ struct LocalGrid {
     float distance_interpolated(double x_m, double y_m, float* ddx = nullptr,
                                 float* ddy = nullptr) const;
     bool blocked_at(double x_m, double y_m) const;
-    std::size_t memory_bytes() const { return blocked.size() + distance_m.size() * sizeof(float); }
+    /// The class of cell k (j * width + i): cls[k], or CellClass::free when cls is empty.
+    map::CellClass class_of(std::size_t k) const {
+        return cls.empty() ? map::CellClass::free : static_cast<map::CellClass>(cls[k]);
+    }
+    /// The class of the cell at a local point; CellClass::outside outside the grid.
+    map::CellClass class_at(double x_m, double y_m) const;
+    std::size_t memory_bytes() const {
+        return blocked.size() + cls.size() + distance_m.size() * sizeof(float);
+    }
 };
 
 /// Cuts an oriented rectangle out of the map: corner `origin_m`, sides length_m along axis_rad
 /// and width_m to its left, cells of the map's cell size, nearest-neighbour resampling of the
-/// cell classes (non-traversable = blocked; outside the map = blocked), then the exact distance
-/// field (search::squared_edt) in metres by `rule` (see LocalGrid::distance_m). A rotated grid
-/// resamples by cell centre and so does not keep the ground rule; the planner cuts only
-/// axis-aligned boxes (cut_local_box), whose cells are the map's own.
-/// With border_is_obstacle, the outermost ring of cells counts as blocked too, so distances near
-/// the edge never overstate the clearance to obstacles beyond it (searches stay conservative).
+/// cell classes (kept in LocalGrid::cls; not map::is_traversable = blocked, so obstacles and
+/// steep ground block and the ground classes 8..14 do not; outside the map = blocked), then the
+/// exact distance field (search::squared_edt) in metres by `rule` (see LocalGrid::distance_m). A
+/// rotated grid resamples by cell centre and so does not keep the ground rule; the planner cuts
+/// only axis-aligned boxes (cut_local_box), whose cells are the map's own. With border_is_obstacle,
+/// the outermost ring of cells counts as blocked too, so distances near the edge never overstate
+/// the clearance to obstacles beyond it (searches stay conservative).
 LocalGrid cut_local_grid(const map::IntermediateMap& map, const geo::XY& origin_m, double axis_rad,
                          double length_m, double width_m, bool border_is_obstacle = false,
                          search::CellDistance rule = search::CellDistance::cell_squares);

@@ -33,7 +33,9 @@ struct DrivableParams {
     /// (planner::app_default_params()).
     bool smooth = false;
     /// [nullptr = length] what the Hybrid A* searches minimise (ground speed and grade under the
-    /// time objective). Set by the planner for each query. Not owned.
+    /// time objective). Set by the planner for each query. Not owned. A slice where it is uniform
+    /// (hybrid::CostModel: no grade, every traversable class present costs the same per metre) is
+    /// searched by length exactly as without it.
     const terrain::TravelCost* travel_cost = nullptr;
     /// [nullptr] the planner's grid at its comfort clearance: straight chunks clear in it are not
     /// smoothed (nothing to gain). Not owned.
@@ -55,7 +57,10 @@ struct DrivableParams {
     int max_extensions = 5;  ///< [5] extensions of one piece before giving up
     /// [2] at extension levels below this, a Hybrid A* path longer than the shortest curve between
     /// the piece's end poses by more than max(detour_min_m, detour_fraction x the piece's length)
-    /// counts as a failure (the piece is extended). 0 = take any path. 0..max_extensions.
+    /// counts as a failure (the piece is extended). 0 = take any path. 0..max_extensions. When the
+    /// search minimised a non-uniform travel_cost, costs are compared instead: the path's travel
+    /// cost against the curve's (on the slice's ground, obstacles ignored) plus that allowance x
+    /// the curve's mean cost per metre, so a longer but faster path is kept.
     int detour_levels = 2;
     double detour_min_m = 2.0;     ///< [2 m] see detour_levels (1..10 m)
     double detour_fraction = 0.2;  ///< [0.2] see detour_levels (0.05..1)

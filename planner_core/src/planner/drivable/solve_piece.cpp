@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "offroad/hybrid/cost_model.hpp"
 #include "offroad/kinematics/corners.hpp"
 
 namespace offroad::planner::drivable {
@@ -88,7 +89,32 @@ hybrid::HybridRequest request_in(const local::LocalGrid& lg, const PieceEnds& e,
     req.goal = {l2.x, l2.y, wrap_angle(lg.to_local_heading(e.h2))};
     req.vehicle = s.params.vehicle;
     req.clearance_m = s.clearance_m;
+    req.travel_cost = s.params.travel_cost;
     return req;
+}
+
+/// Whether a found path is refused as a detour (see DrivableParams::detour_levels): longer than
+/// the shortest curve between the ends by more than the allowance; when the search minimised a
+/// non-uniform travel cost, costlier than that curve (costed on the slice's ground, obstacles
+/// ignored: CostModel::curve_cost_ignoring_obstacles) by more than the allowance x the curve's
+/// mean cost per metre, so a longer path over faster ground is kept.
+bool is_detour(const hybrid::HybridResult& hr, const hybrid::HybridRequest& req, const Piece& pc,
+               const PieceSearch& s, const PieceEnds& e) {
+    const DrivableParams& p = s.params;
+    const double allowance_m = std::max(p.detour_min_m, p.detour_fraction * (pc.r.b - pc.r.a));
+    if (!hr.cost_aware) {
+        const double shortest =
+            shortest_curve_m(p.vehicle, s.rho_m, {e.q1.x, e.q1.y, e.h1}, {e.q2.x, e.q2.y, e.h2});
+        return hr.length_m > shortest + allowance_m;
+    }
+    const kinematics::Curve curve =
+        p.vehicle.reverse ? kinematics::reeds_shepp_shortest(req.start, req.goal, s.rho_m)
+                          : kinematics::dubins_shortest(req.start, req.goal, s.rho_m);
+    const double len = curve.length_m();
+    if (!curve.valid || !(len > 0.0)) return false;
+    const double curve_cost =
+        hybrid::CostModel(*req.grid, *req.travel_cost).curve_cost_ignoring_obstacles(curve);
+    return hr.travel_cost > curve_cost + curve_cost / len * allowance_m;
 }
 
 /// The search parameters of a piece's try: short searches first (a piece whose ends sit in a
@@ -166,13 +192,8 @@ PieceOutcome try_slice(Piece& pc, const PieceSearch& s, const PieceEnds& e, int 
     // A path far longer than the shortest curve between the ends (a loop round an obstacle the
     // piece is too short to swing wide of) is refused on the first tries: the extended piece
     // usually has a much shorter one. Later tries take any path.
-    if (pc.level < p.detour_levels) {
-        const double shortest =
-            shortest_curve_m(p.vehicle, s.rho_m, {e.q1.x, e.q1.y, e.h1}, {e.q2.x, e.q2.y, e.h2});
-        if (hr.length_m >
-            shortest + std::max(p.detour_min_m, p.detour_fraction * (pc.r.b - pc.r.a)))
-            return {PieceFailure::detour, "detour"};
-    }
+    if (pc.level < p.detour_levels && is_detour(hr, req, pc, s, e))
+        return {PieceFailure::detour, "detour"};
     take_path(pc, hr, lg, e);
     if (!s.grid.samples_free(pc.pts)) {
         if (trace_enabled()) trace_blocked(pc.pts, s.grid, lg);
