@@ -15,6 +15,7 @@
 #include "offroad/local/local_grid.hpp"
 #include "offroad/map/intermediate_map.hpp"
 #include "offroad/planner/drivable.hpp"
+#include "offroad/planner/drivable/chunk_smoothing.hpp"
 #include "offroad/planner/drivable/solve_piece.hpp"
 #include "offroad/search/occupancy.hpp"
 #include "offroad/terrain/profile.hpp"
@@ -433,4 +434,47 @@ TEST(HybridCost, DrivableRouteWithUniformCostIsTodays) {
             EXPECT_EQ(a.points_m[i].y, b.points_m[i].y);
         }
     }
+}
+
+// Smoothing under a non-uniform travel cost: a bent 1 m trail (30 km/h) through open ground
+// (20 km/h); the smoother straightens the bend off the trail, which is shorter but slower, so the
+// chunk is refused with the cost and accepted without it.
+TEST(HybridCost, SmoothingIsRefusedWhenItMakesTheChunkDearer) {
+    IntermediateMap m = open_map(60.0, 40.0);
+    const std::vector<XY> chunk{{5, 20}, {20, 20}, {30, 23}, {40, 20}, {55, 20}};
+    const auto& gs = m.grid();
+    for (int row = 0; row < gs.height; ++row)
+        for (int col = 0; col < gs.width; ++col) {
+            const XY q = gs.grid_to_planning(col + 0.5, row + 0.5);
+            for (std::size_t k = 1; k < chunk.size(); ++k) {
+                const XY a = chunk[k - 1], b = chunk[k];
+                const double t =
+                    std::clamp(((q.x - a.x) * (b.x - a.x) + (q.y - a.y) * (b.y - a.y)) /
+                                   ((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y)),
+                               0.0, 1.0);
+                if (std::hypot(q.x - a.x - t * (b.x - a.x), q.y - a.y - t * (b.y - a.y)) < 0.5)
+                    m.mutable_cells()[m.index(col, row)] = code(CellClass::trail);
+            }
+        }
+    const auto grid = offroad::search::OccupancyGrid::from_map(m, 1.2);
+    const offroad::collision::GridChecker checker(grid, m.grid());
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    const double rho = offroad::kinematics::Vehicle{}.min_turning_radius_m();
+    const auto clear = [](const dv::SmoothedChunk& sc) { return sc.clear; };
+    const auto rule = offroad::search::CellDistance::cell_squares;
+    dv::ChunkSmoother plain(m, checker, rho, 1.2, {}, rule);
+    dv::ChunkSmoother costed(m, checker, rho, 1.2, {}, rule, &cost);
+    const auto sc = dv::smooth_chunk(m, chunk, rho, 1.2, {}, rule, &cost);
+    ASSERT_TRUE(sc.costed);
+    EXPECT_GT(sc.cost_after, sc.cost_before);
+    EXPECT_TRUE(plain.smooth(chunk, clear, "test").has_value());
+    EXPECT_FALSE(costed.smooth(chunk, clear, "test").has_value());
+    EXPECT_EQ(costed.rejected(), 1);
+    // On open ground only (uniform), the cost changes nothing.
+    const IntermediateMap open = open_map(60.0, 40.0);
+    const auto og = offroad::search::OccupancyGrid::from_map(open, 1.2);
+    const offroad::collision::GridChecker oc(og, open.grid());
+    EXPECT_FALSE(dv::smooth_chunk(open, chunk, rho, 1.2, {}, rule, &cost).costed);
+    dv::ChunkSmoother open_costed(open, oc, rho, 1.2, {}, rule, &cost);
+    EXPECT_TRUE(open_costed.smooth(chunk, clear, "test").has_value());
 }

@@ -89,6 +89,23 @@ double CostModel::path_cost(const std::vector<kinematics::PathPoint>& path) cons
     return total;
 }
 
+double CostModel::polyline_cost(const std::vector<geo::XY>& pts) const {
+    double total = 0.0;
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+        const geo::XY a = pts[k - 1];
+        const geo::XY b = pts[k];
+        const double len = std::hypot(b.x - a.x, b.y - a.y);
+        const int n = std::max(1, static_cast<int>(std::ceil(len / (0.5 * grid_.cell_m) - 1e-9)));
+        for (int i = 0; i < n; ++i) {
+            const double t0 = static_cast<double>(i) / n;
+            const double t1 = static_cast<double>(i + 1) / n;
+            total += chord_cost(a.x + t0 * (b.x - a.x), a.y + t0 * (b.y - a.y),
+                                a.x + t1 * (b.x - a.x), a.y + t1 * (b.y - a.y));
+        }
+    }
+    return total;
+}
+
 CostModel::CurveSums CostModel::curve_sums(const kinematics::Curve& c) const {
     CurveSums sums;
     bool first = true;

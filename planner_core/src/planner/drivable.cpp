@@ -147,7 +147,7 @@ void presmooth_path(Tagged& t, const StageInputs& st, DrivableResult& res) {
     std::optional<collision::GridChecker> comfort;
     if (st.p.comfort_grid != nullptr) comfort.emplace(*st.p.comfort_grid, st.map.grid());
     drivable::ChunkSmoother smoother(st.map, st.grid, st.rho, st.clearance, st.p.smoother,
-                                     st.p.local_rule);
+                                     st.p.local_rule, st.p.travel_cost);
     Tagged u = drivable::presmooth(t, smoother, comfort ? &*comfort : nullptr, st.p.smooth_chunk_m);
     if (u.pts.size() >= 2) t = std::move(u);
     res.stats.smoothed_stretches += smoother.smoothed();
@@ -192,7 +192,8 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     // Steps 3-6: assembly, with the optional smoothing of the stretches between the pieces kept
     // only when the route keeps the curvature bound (else assembled again without it).
     sw.restart();
-    drivable::ChunkSmoother post(map, checker, rho, clearance, p.smoother, p.local_rule);
+    drivable::ChunkSmoother post(map, checker, rho, clearance, p.smoother, p.local_rule,
+                                 p.travel_cost);
     bool smoothed = false;
     res.route = drivable::assemble_checked(t, fillets, pieces, p.smooth ? &post : nullptr,
                                            p.smooth_chunk_m, rho, smoothed);

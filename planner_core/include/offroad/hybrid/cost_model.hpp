@@ -47,6 +47,9 @@ class CostModel {
     /// Cost of a dense path (consecutive points joined by chords, each costed by step at its
     /// midpoint's class; arcs between the points are not re-sampled).
     double path_cost(const std::vector<kinematics::PathPoint>& path) const;
+    /// Cost of a polyline (local metres), each segment cut into chords at most half a cell long;
+    /// +infinity when a chord's midpoint is on a blocked class or outside the grid.
+    double polyline_cost(const std::vector<geo::XY>& points_m) const;
     /// Cost of a curve sampled every half cell (chords as path_cost); +infinity when a chord's
     /// midpoint is on a blocked class or outside the grid.
     double curve_cost(const kinematics::Curve& c) const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "offroad/hybrid/cost_model.hpp"
 #include "offroad/local/local_grid.hpp"
 #include "offroad/smoothing/voronoi_field.hpp"
 
@@ -14,7 +15,7 @@ using route::SegmentKind;
 
 SmoothedChunk smooth_chunk(const map::IntermediateMap& map, const std::vector<XY>& chunk,
                            double rho, double clearance, const smoothing::SmootherParams& prm,
-                           search::CellDistance rule) {
+                           search::CellDistance rule, const terrain::TravelCost* cost) {
     const Box b = bounds(chunk);
     const auto lg =
         local::cut_local_box(map, b.x0, b.y0, b.x1, b.y1, prm.d_max_m + 2.0, true, rule);
@@ -29,13 +30,23 @@ SmoothedChunk smooth_chunk(const map::IntermediateMap& map, const std::vector<XY
     out.points_m.front() = chunk.front();
     out.points_m.back() = chunk.back();
     out.clear = collision::LocalChecker(lg, clearance).polyline_free(out.result.points_m);
+    if (cost != nullptr) {
+        const hybrid::CostModel model(lg, *cost);
+        if (!model.uniform()) {
+            out.costed = true;
+            out.cost_before = model.polyline_cost(in.points_m);
+            out.cost_after = model.polyline_cost(out.result.points_m);
+        }
+    }
     return out;
 }
 
 std::optional<std::vector<XY>> ChunkSmoother::smooth(const std::vector<XY>& chunk,
                                                      const Accept& accept, const char* label) {
-    SmoothedChunk sc = smooth_chunk(map_, chunk, rho_m_, clearance_m_, prm_, rule_);
-    const bool ok = accept(sc) && grid_.samples_free(sc.points_m);
+    SmoothedChunk sc = smooth_chunk(map_, chunk, rho_m_, clearance_m_, prm_, rule_, cost_);
+    // Under a non-uniform travel cost the smoothed chunk must not be dearer than the chunk.
+    const bool ok = accept(sc) && (!sc.costed || sc.cost_after <= sc.cost_before) &&
+                    grid_.samples_free(sc.points_m);
     if (trace_enabled()) {
         const auto& sr = sc.result;
         double len = 0.0;

@@ -15,6 +15,7 @@
 #include "offroad/planner/drivable/tagged.hpp"
 #include "offroad/search/occupancy.hpp"
 #include "offroad/smoothing/smoother.hpp"
+#include "offroad/terrain/travel_cost.hpp"
 
 namespace offroad::planner::drivable {
 
@@ -22,15 +23,20 @@ namespace offroad::planner::drivable {
 /// d_max_m + 2 m, border as obstacle): the smoother's result, its points back in planning metres
 /// (ends exactly the chunk's), and whether they are clear by the clearance in that grid
 /// (collision::LocalChecker::polyline_free).
+/// With a travel cost that is not uniform on that grid (hybrid::CostModel), `costed` is set and
+/// the chunk's and the smoothed points' travel costs are given (hybrid::CostModel::polyline_cost).
 struct SmoothedChunk {
     smoothing::SmoothResult result;
     std::vector<geo::XY> points_m;
     bool clear = false;
+    bool costed = false;
+    double cost_before = 0.0;
+    double cost_after = 0.0;
 };
 
 SmoothedChunk smooth_chunk(const map::IntermediateMap& map, const std::vector<geo::XY>& chunk,
                            double rho_m, double clearance_m, const smoothing::SmootherParams& prm,
-                           search::CellDistance rule);
+                           search::CellDistance rule, const terrain::TravelCost* cost = nullptr);
 
 /// Smooths chunks with fixed ends and end headings (kappa_max 1 / rho_m) and counts what it did.
 class ChunkSmoother {
@@ -40,17 +46,20 @@ class ChunkSmoother {
 
     ChunkSmoother(const map::IntermediateMap& map, const collision::GridChecker& grid, double rho_m,
                   double clearance_m, const smoothing::SmootherParams& prm,
-                  search::CellDistance rule)
+                  search::CellDistance rule, const terrain::TravelCost* cost = nullptr)
         : map_(map),
           grid_(grid),
           rho_m_(rho_m),
           clearance_m_(clearance_m),
           prm_(prm),
-          rule_(rule) {}
+          rule_(rule),
+          cost_(cost) {}
 
-    /// The chunk smoothed (planning metres, ends the chunk's) when `accept` takes the result and
-    /// every point sampled along it is free in the clearance grid (GridChecker::samples_free);
-    /// else nullopt. Counts the chunk as smoothed or rejected. `label` names the caller in traces.
+    /// The chunk smoothed (planning metres, ends the chunk's) when `accept` takes the result,
+    /// (with a travel cost, `cost`, not uniform on the chunk's grid) it is not dearer than the
+    /// chunk, and every point sampled along it is free in the clearance grid
+    /// (GridChecker::samples_free); else nullopt. Counts the chunk as smoothed or rejected. `label`
+    /// names the caller in traces.
     std::optional<std::vector<geo::XY>> smooth(const std::vector<geo::XY>& chunk,
                                                const Accept& accept, const char* label);
 
@@ -67,6 +76,7 @@ class ChunkSmoother {
     double clearance_m_;
     smoothing::SmootherParams prm_;
     search::CellDistance rule_;
+    const terrain::TravelCost* cost_;  ///< not owned; null = length
     int smoothed_ = 0;
     int rejected_ = 0;
 };
