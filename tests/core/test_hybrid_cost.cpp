@@ -313,25 +313,22 @@ TEST(HybridCost, SteepWallIsNeverCrossed) {
     EXPECT_EQ(r.status, HybridStatus::no_path);
 }
 
-// TODO(wt-terrain): enable once Terrain::from_elevation samples elevations (branch wt-terrain,
-// commit "Terrain::from_elevation works"; today's stub has no elevation, so no grade applies).
-// A ridge across the straight line between two poses at its foot: 8 m high, the straight line
-// climbs and descends it at 20 % grade; round its low end (a saddle at 0 m, 20 m off the line)
-// the grade is 0. The time search goes round; the length search goes straight.
-TEST(HybridCost, DISABLED_PrefersTheLowerGradeLine) {
+// A cone hill 6 m high and 15 m in radius centred on the straight line between two poses: the
+// straight line climbs and descends it at 40 % (car4x4: critical grade 36 %, so the slowest
+// factors), round its foot the ground is level. The time search goes round (lower grades); the
+// length search goes straight over it.
+TEST(HybridCost, PrefersTheLowerGradeLine) {
     const IntermediateMap m = open_map(80.0, 60.0);
     const LocalGrid g = whole(m);
-    // 1 m pixels over the map: elevation 8 m on x = 40 falling at 20 % to both sides, for
-    // y >= 14 m; 0 below y = 10 m (the saddle), linear between.
-    const int w = 80, h = 60;
+    const int w = 80, h = 60;  // 1 m pixels over the map
     std::vector<float> z(static_cast<std::size_t>(w * h));
+    const auto hill = [](double x, double y) {
+        return 6.0 * std::max(0.0, 1.0 - std::hypot(x - 40.0, y - 30.0) / 15.0);
+    };
     for (int r = 0; r < h; ++r)
-        for (int c = 0; c < w; ++c) {
-            const double x = c + 0.5, y = h - (r + 0.5);
-            const double ridge = std::max(0.0, 8.0 - 0.2 * std::abs(x - 40.0));
-            const double fade = std::clamp((y - 10.0) / 4.0, 0.0, 1.0);
-            z[static_cast<std::size_t>(r * w + c)] = static_cast<float>(ridge * fade);
-        }
+        for (int c = 0; c < w; ++c)
+            z[static_cast<std::size_t>(r * w + c)] =
+                static_cast<float>(hill(c + 0.5, h - (r + 0.5)));
     const auto terrain =
         offroad::terrain::Terrain::from_elevation(std::move(z), w, h, 0.0, 60.0, 1.0);
     ASSERT_TRUE(terrain.elevation_m({40.0, 30.0}).has_value());
@@ -341,12 +338,13 @@ TEST(HybridCost, DISABLED_PrefersTheLowerGradeLine) {
     const HybridResult by_cost =
         offroad::hybrid::hybrid_astar(request(g, {10, 30, 0}, {70, 30, 0}, &cost), params());
     ASSERT_EQ(by_cost.status, HybridStatus::found) << by_cost.message;
-    EXPECT_TRUE(by_cost.cost_aware);
+    EXPECT_TRUE(by_cost.cost_aware);  // even ground, but the grade makes it non-uniform
     EXPECT_LT(max_offset(by_length, 30.0), 0.5);
-    double lowest = 1e9;
-    for (const auto& p : by_cost.path)
-        if (std::abs(p.x_m - 40.0) < 1.0) lowest = std::min(lowest, p.y_m);
-    EXPECT_LT(lowest, 14.0);  // crosses the ridge's line where it is low
+    double top = 0.0;
+    for (const auto& p : by_cost.path) top = std::max(top, hill(p.x_m, p.y_m));
+    std::printf("[ cost ] hill: length %.1f m cost %.2f s (%zu exp), highest point %.2f m\n",
+                by_cost.length_m, by_cost.travel_cost, by_cost.expansions, top);
+    EXPECT_LT(top, 3.0);  // skirts the hill below half its 6 m height
     const offroad::hybrid::CostModel model(g, cost);
     EXPECT_LT(by_cost.travel_cost, model.path_cost(by_length.path));
 }
