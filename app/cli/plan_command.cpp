@@ -227,6 +227,7 @@ route::RouteInfo route_info(const planner::PlannerParams& params, const route::E
     info.length_by_ground_m = r.report.length_by_ground_m;
     if (m.terrain) {
         info.elevation_m = [terrain = m.terrain](geo::XY p) { return terrain->elevation_m(p); };
+        info.densify_step_m = 1.0;  // elevations every metre: the ETA can be recomputed from the file
     }
     info.generator = "offroad-plan " OFFROAD_VERSION;
     return info;

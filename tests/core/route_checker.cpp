@@ -846,7 +846,8 @@ double VectorRouteChecker::Impl::eta_of(const OGRLineString& line) const {
     std::vector<std::optional<double>> z;
     for (const double d : st) {
         const LinePoint p = walk.at(d);
-        z.push_back(dem ? dem->elevation_m(p.x, p.y) : p.z);
+        // The route's own elevations (the exported Z) when it has them, else the DEM's.
+        z.push_back(p.z ? p.z : (dem ? dem->elevation_m(p.x, p.y) : std::nullopt));
     }
     const std::size_t steps = st.size() - 1;
     std::vector<double> mx(steps);

@@ -173,8 +173,8 @@ class VectorRouteChecker {
     /// The ETA (seconds) recomputed from the route file: the route resampled every 1 m (plus
     /// the final partial step) in the checker's CRS; each step's class is the grid's byte under
     /// the step's midpoint, its speed the profile's for that class x the grade factor of the
-    /// step, with the grade from the DEM (set_dem / set_slope_limit) or else from the route's
-    /// Z coordinates (none: level). nullopt when the file has no route or no ETA check is set.
+    /// step, with the grade from the route's Z coordinates (the
+    /// exported elevations), or else from the DEM (set_dem / set_slope_limit), else level. nullopt when the file has no route or no ETA check is set.
     std::optional<double> recompute_eta_s(const std::string& geojson_path) const;
     /// The route's own eta_s property (the role=route feature's); nullopt when it has none.
     std::optional<double> route_eta_s(const std::string& geojson_path) const;

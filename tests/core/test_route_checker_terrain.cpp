@@ -255,10 +255,12 @@ TEST_F(EtaCheck, GradeComesFromTheRouteZOrTheDem) {
     EXPECT_NEAR(recompute(flat2d), 60.0 / (30.0 / 3.6), 1e-6);  // 2-D and no DEM: level
     checker_->set_dem(dem());
     EXPECT_NEAR(recompute(flat2d), up, 0.01);  // the DEM gives the grade of the same route
-    // The route's Z is ignored when a DEM is given: a route with a wrong Z gets the DEM's grade.
-    const std::string wrong_z = write_route_3d(
+    // The route's own Z wins over the DEM (the ETA is recomputed from the exported route): a
+    // level Z gives the level time although the DEM under it climbs.
+    const std::string level_z = write_route_3d(
         dir_.file("wz.geojson"), {{kE, kN + 100.0, 0.0}, {kE + 60.0, kN + 100.0, 0.0}}, "");
-    EXPECT_NEAR(recompute(wrong_z), up, 0.01);
+    EXPECT_NEAR(recompute(level_z), 60.0 / (30.0 / 3.6), 1e-6);
+    EXPECT_NEAR(recompute(up3d), up, 1e-6);  // and a climbing Z its climb, DEM or not
 }
 
 TEST(RouteCheckTerrainInputs, BadFilesAreErrorsNamingThem) {

@@ -738,3 +738,35 @@ TEST_F(RouteExport, LengthByGroundAndReportMetricsAreProperties) {
 }
 
 }  // namespace
+
+TEST_F(RouteExport, DensifiedElevationsEveryStepKeepTheVertices) {
+    const Route route = three_segments();
+    RouteInfo ri = info();
+    ri.elevation_m = plane_sampler();
+    ri.densify_step_m = 1.0;
+    const std::string path = dir_.file("dense.geojson");
+    offroad::route::write_geojson(route, frame_, ri, path);
+    const DatasetPtr ds = open_vector(path, "GeoJSON");
+    ASSERT_TRUE(ds);
+    OGRLayer* layer = ds->GetLayer(0);
+    layer->ResetReading();
+    const OGRFeatureUniquePtr first(layer->GetNextFeature());
+    ASSERT_TRUE(first);
+    const auto* line = first->GetGeometryRef()->toLineString();
+    const auto polyline_m = route.polyline_m();
+    const double length_m = offroad::route::polyline_length(polyline_m);
+    // At least one point per metre, every original vertex among them, in order.
+    EXPECT_GE(line->getNumPoints(), static_cast<int>(std::floor(length_m)));
+    std::size_t next_vertex = 0;
+    for (int i = 0; i < line->getNumPoints() && next_vertex < polyline_m.size(); ++i) {
+        OGRPoint pt;
+        line->getPoint(i, &pt);
+        const auto p_m = frame_.wgs84_to_planning(pt.getX(), pt.getY());
+        ASSERT_TRUE(p_m);
+        EXPECT_NEAR(line->getZ(i), *ri.elevation_m(*p_m), 6e-4) << "point " << i;
+        const XY& v = polyline_m[next_vertex];
+        if (std::hypot(p_m->x - v.x, p_m->y - v.y) < 1e-3) ++next_vertex;
+    }
+    EXPECT_EQ(next_vertex, polyline_m.size());
+    // Without densify_step_m the vertices are written as they are (the tests above).
+}

@@ -262,9 +262,36 @@ std::vector<std::vector<double>> segment_elevations(const Route& route,
     return out;
 }
 
-/// Checks the route and transforms it; nothing is written before this succeeds.
-LonLatRoute checked_lonlat(const Route& route, const geo::PlanningFrame& frame,
+/// The route with every edge split into ceil(length / step_m) equal parts (vertices kept), so
+/// that elevations written with it follow the terrain between the route's own vertices.
+Route densified(const Route& route, double step_m) {
+    Route out = route;
+    for (Segment& seg : out.segments) {
+        std::vector<XY> pts;
+        for (std::size_t i = 0; i < seg.points_m.size(); ++i) {
+            if (i > 0) {
+                const XY a = seg.points_m[i - 1];
+                const XY b = seg.points_m[i];
+                const double len = std::hypot(b.x - a.x, b.y - a.y);
+                const auto parts = static_cast<int>(std::ceil(len / step_m - 1e-9));
+                for (int k = 1; k < parts; ++k) {
+                    const double t = static_cast<double>(k) / parts;
+                    pts.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+                }
+            }
+            pts.push_back(seg.points_m[i]);
+        }
+        seg.points_m = std::move(pts);
+    }
+    return out;
+}
+
+/// Checks the route and transforms it; nothing is written before this succeeds. With an
+/// elevation sampler and densify_step_m > 0 the route is first densified.
+LonLatRoute checked_lonlat(const Route& given, const geo::PlanningFrame& frame,
                            const RouteInfo& info) {
+    const bool densify = info.elevation_m && info.densify_step_m > 0.0;
+    const Route route = densify ? densified(given, info.densify_step_m) : given;
     const std::vector<XY> polyline_m = route.polyline_m();
     if (polyline_m.empty()) fail("route has no points");
     LonLatRoute out;

@@ -81,6 +81,11 @@ struct RouteInfo {
     /// along the route between the nearest known points (the nearest known one beyond the
     /// first/last). Unset, or unknown everywhere: 2-D output.
     std::function<std::optional<double>(geo::XY planning_m)> elevation_m;
+    /// [0 = off] with an elevation sampler, write the route densified: every edge split into
+    /// equal parts of at most this many metres (vertices kept), so the written elevations follow
+    /// the terrain between the route's vertices and an ETA recomputed from the file's points
+    /// matches the planner's (offroad-plan and the app use 1 m, the report's step).
+    double densify_step_m = 0.0;
     std::string generator = "offroad-planner";
     /// ISO 8601 UTC creation time; empty = now.
     std::string created_utc;
