@@ -58,6 +58,7 @@ struct PlanOptions {
     bool smooth = defaults().drivable_params.smooth;
     bool presmooth = defaults().drivable_params.presmooth;
     std::string objective = std::string(terrain::to_string(defaults().objective));
+    bool grade_in_search = defaults().grade_in_searches;
     std::string out;
     std::string gpx;
     bool json = false;
@@ -227,7 +228,8 @@ route::RouteInfo route_info(const planner::PlannerParams& params, const route::E
     info.length_by_ground_m = r.report.length_by_ground_m;
     if (m.terrain) {
         info.elevation_m = [terrain = m.terrain](geo::XY p) { return terrain->elevation_m(p); };
-        info.densify_step_m = 1.0;  // elevations every metre: the ETA can be recomputed from the file
+        info.densify_step_m =
+            1.0;  // elevations every metre: the ETA can be recomputed from the file
     }
     info.generator = "offroad-plan " OFFROAD_VERSION;
     return info;
@@ -290,6 +292,7 @@ planner::PlannerParams to_params(const PlanOptions& o) {
         params.objective = terrain::Objective::length;
     else
         throw InputError("--objective " + o.objective + ": expected time or length");
+    params.grade_in_searches = o.grade_in_search;
     return params;
 }
 
@@ -503,6 +506,9 @@ void register_plan_command(CLI::App& app, int& exit_code) {
     sub->add_option("--comfort-detour", opt->comfort_detour,
                     "Length the comfort clearance may add, as a fraction of the shortest route" +
                         dflt(opt->comfort_detour));
+    sub->add_flag("--grade-in-search", opt->grade_in_search,
+                  "With --dem and the time objective, let the grade steer the searches too "
+                  "(slower; default: ground speed steers them, the grade is in the ETA)");
     sub->add_option("--objective", opt->objective,
                     "What the route minimises: time (travel time by the --profile's speeds and "
                     "grade function) or length (trail metres + --offroad-cost x off-road metres) "

@@ -634,12 +634,13 @@ bool uniform_on_map(const terrain::TravelCost& cost, const map::ClassCounts& cou
 /// needed (the caller sets pricing.field).
 QueryCost make_query_cost(const PlannerParams& p, const map::MapBuilder& builder,
                           const map::ClassCounts& counts) {
-    QueryCost qc{
-        terrain::TravelCost(p.profile, p.objective, builder.terrain(), p.offroad_cost_factor),
-        {},
-        1.0,
-        builder.max_slope_deg(),
-        counts[static_cast<std::size_t>(map::CellClass::steep)] > 0};
+    QueryCost qc{terrain::TravelCost(p.profile, p.objective,
+                                     p.grade_in_searches ? builder.terrain() : nullptr,
+                                     p.offroad_cost_factor),
+                 {},
+                 1.0,
+                 builder.max_slope_deg(),
+                 counts[static_cast<std::size_t>(map::CellClass::steep)] > 0};
     const double cell_m = builder.map().cell_size_m();
     if (p.objective == terrain::Objective::length)
         qc.pricing.per_cell = std::max(1.0, p.offroad_cost_factor);
