@@ -149,4 +149,13 @@ DatasetPtr warp_to_frame(const SourceRaster& src, const geo::PlanningFrame& fram
     return out;
 }
 
+std::string percent(double share) {
+    char buf[32];
+    if (share > 0.0 && share < 0.001)
+        std::snprintf(buf, sizeof buf, "< 0.1 %%");
+    else
+        std::snprintf(buf, sizeof buf, "%.1f %%", 100.0 * share);
+    return buf;
+}
+
 }  // namespace offroad::terrain::detail

@@ -79,4 +79,7 @@ DatasetPtr warp_to_frame(const SourceRaster& src, const geo::PlanningFrame& fram
 /// The WKT2 text of a CRS.
 std::string to_wkt(const OGRSpatialReference& crs);
 
+/// A share as the warnings print it: "12.3 %", "< 0.1 %" for a small non-zero share.
+std::string percent(double share);
+
 }  // namespace offroad::terrain::detail

@@ -135,14 +135,7 @@ std::vector<std::int32_t> read_codes(GDALDatasetH ds) {
     return codes;
 }
 
-std::string percent(double share) {
-    char buf[32];
-    if (share > 0.0 && share < 0.001)
-        std::snprintf(buf, sizeof buf, "< 0.1 %%");
-    else
-        std::snprintf(buf, sizeof buf, "%.1f %%", 100.0 * share);
-    return buf;
-}
+using detail::percent;
 
 /// Warnings about the pixels inside the grid's extent: codes present but not mapped (with
 /// their shares), and no data (partial cover).

@@ -161,14 +161,7 @@ Cover measure_cover(const Terrain::Data& d, const SourceRaster& src,
     return cover;
 }
 
-std::string percent(double share) {
-    char buf[32];
-    if (share > 0.0 && share < 0.001)
-        std::snprintf(buf, sizeof buf, "< 0.1 %%");
-    else
-        std::snprintf(buf, sizeof buf, "%.1f %%", 100.0 * share);
-    return buf;
-}
+using detail::percent;
 
 /// Errors and warnings about the cover: no elevation at all, an extent covering less than
 /// 99.9 % of the map (an error unless allow_partial), no-data cells inside the DEM's extent.
