@@ -3,7 +3,9 @@
 // the default cell size follows the clearance, and a hand-made map with a building corner inside
 // a coarse cell next to the straight path is planned around it, checked against the vectors.
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -18,6 +20,7 @@
 #include "offroad/planner/cell_size.hpp"
 #include "offroad/planner/planner.hpp"
 #include "offroad/route/export.hpp"
+#include "offroad/terrain/terrain.hpp"
 #include "route_checker.hpp"
 #include "test_support.hpp"
 
@@ -230,6 +233,94 @@ TEST(GroundRule, CheckPathMeasuresTheTrueGeometry) {
     // The cells alone: to the building's cells (row 83 ends at v 84) the 85.0 path is 1.0 m.
     EXPECT_NEAR(offroad::collision::distance_to_blocked_m(builder.map(), {100.0, 85.0}, 5.0), 1.0,
                 1e-9);
+}
+
+}  // namespace
+
+namespace {
+
+// A river (v 90..110 m, every u) crossed by a track bridge along u = 100 m, 4.6 m wide: its true
+// deck edges are at u 97.7 and 102.3 m, while the 1 m cells painted by centre make the deck
+// u 98..102. Paths along the bridge at u = 100 + offset are judged against the river minus the
+// true deck: 1.1 m off-centre keeps 1.2 m from the water (although 0.9 m from its cells), 1.2 m
+// off-centre keeps only 1.1 m, and a path beside the bridge is in the water.
+TEST(GroundRule, CheckPathMeasuresTheRiverMinusTheTrueBridgeDeck) {
+    offroad::test::TempDir dir("ground-check-bridge");
+    const std::string raster_path = dir.file("base.tif");
+    offroad::test::write_geotiff(raster_path, {});
+    const std::string layer = dir.file("features.geojson");
+    const std::string bridge_line =
+        R"({"type":"LineString","coordinates":)" +
+        offroad::test::coords({{X0 + 100.0, Y0 - 70.0}, {X0 + 100.0, Y0 - 130.0}}) + "}";
+    offroad::test::write_text(
+        layer,
+        offroad::test::feature_collection(
+            {{R"({"natural":"water"})", world_ring({{0, 90}, {200, 90}, {200, 110}, {0, 110}})},
+             {R"({"highway":"track","bridge":"yes","width":"4.6"})", bridge_line}}));
+    const offroad::geo::GeoRaster raster(raster_path);
+    offroad::map::MapBuilder builder(raster, 1.0);
+    offroad::common::Diagnostics d;
+    builder.add_layer({layer, std::nullopt, std::nullopt}, d);
+    builder.build();
+    // The cells: the deck is columns 98..101; columns 97 and 102 are water.
+    ASSERT_EQ(builder.map().at(98, 100), offroad::map::CellClass::trail);
+    ASSERT_EQ(builder.map().at(101, 100), offroad::map::CellClass::trail);
+    ASSERT_EQ(builder.map().at(97, 100), offroad::map::CellClass::water);
+    ASSERT_EQ(builder.map().at(102, 100), offroad::map::CellClass::water);
+    const auto ground = offroad::search::OccupancyGrid::from_map(builder.map(), 1.2);
+    const auto& g = builder.frame().grid();
+    const struct {
+        double offset;
+        bool ok;
+    } cases[] = {{0.0, true},    {1.1, true},  {-1.1, true}, {1.2, false},
+                 {-1.25, false}, {1.5, false}, {3.0, false}};
+    for (const auto& c : cases) {
+        const std::vector<XY> path{g.grid_to_planning(100.0 + c.offset, 75.0),
+                                   g.grid_to_planning(100.0 + c.offset, 125.0)};
+        const auto r = offroad::collision::check_path(path, builder, ground, 1.2);
+        EXPECT_EQ(r.ok, c.ok) << "offset " << c.offset;
+        EXPECT_GT(r.measured, 0) << "offset " << c.offset;
+        if (!r.ok) {
+            const XY w = g.planning_to_grid(r.worst_m.x, r.worst_m.y);
+            EXPECT_GT(w.y, 88.0) << "offset " << c.offset;
+            EXPECT_LT(w.y, 112.0) << "offset " << c.offset;
+        }
+    }
+}
+
+// Steep ground is the slope sampled at cell centres: its clearance is measured to the centre of
+// a steep cell, other blocked cells to their squares. On a 30 degree ramp (u 80..120 m) limited
+// to 20 degrees, a point 1.3 m west of the first steep cell's centre is 1.3 m from it.
+TEST(GroundRule, SteepCellsAreMeasuredToTheirSamplePoint) {
+    offroad::test::TempDir dir("ground-check-steep");
+    const std::string raster_path = dir.file("base.tif");
+    offroad::test::write_geotiff(raster_path, {});
+    const offroad::geo::GeoRaster raster(raster_path);
+    offroad::map::MapBuilder builder(raster, 1.0);
+    constexpr int n = 120;
+    std::vector<float> z(static_cast<std::size_t>(n) * n);
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c)
+            z[static_cast<std::size_t>(r) * n + c] = static_cast<float>(
+                std::tan(M_PI / 6.0) * std::clamp(-19.0 + 2.0 * c - 80.0, 0.0, 40.0));
+    builder.set_terrain(
+        std::make_shared<const offroad::terrain::Terrain>(offroad::terrain::Terrain::from_elevation(
+            std::move(z), n, n, X0 - 20.0, Y0 + 20.0, 2.0)),
+        20.0);
+    builder.build();
+    const auto& m = builder.map();
+    const int row = 100;
+    int first = -1;
+    for (int x = 0; x < m.width() && first < 0; ++x)
+        if (m.at(x, row) == offroad::map::CellClass::steep) first = x;
+    ASSERT_GT(first, 60);
+    ASSERT_LT(first, 100);
+    for (int y = row - 3; y <= row + 3; ++y)  // a straight edge: the same column nearby
+        ASSERT_EQ(m.at(first, y), offroad::map::CellClass::steep);
+    for (int x = first - 5; x < first; ++x) ASSERT_TRUE(offroad::map::is_traversable(m.at(x, row)));
+    const XY p{first + 0.5 - 1.3, row + 0.5};
+    EXPECT_NEAR(offroad::collision::distance_to_blocked_m(m, p, 5.0), 1.3, 1e-9);
+    EXPECT_NEAR(offroad::collision::distance_to_blocked_m(m, p, 5.0, true), 1.3, 1e-9);
 }
 
 }  // namespace

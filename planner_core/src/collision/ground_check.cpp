@@ -4,6 +4,17 @@
 #include <cmath>
 #include <limits>
 
+// Boost.Geometry's buffer and overlay code trips GCC 12's -Wmaybe-uninitialized (false positives).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/box.hpp>
+#include <boost/geometry/geometries/linestring.hpp>
+#include <boost/geometry/geometries/multi_polygon.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#pragma GCC diagnostic pop
+
 #include "offroad/collision/ground_rule.hpp"
 #include "offroad/map/intermediate_map.hpp"
 #include "offroad/map/map_builder.hpp"
@@ -56,6 +67,102 @@ double feature_distance(const map::MapFeature& f, const XY& p, double cell_m) {
     return std::max(0.0, best);
 }
 
+namespace bg = boost::geometry;
+using BPoint = bg::model::d2::point_xy<double>;
+using BPolygon = bg::model::polygon<BPoint>;
+using BMulti = bg::model::multi_polygon<BPolygon>;
+using BLine = bg::model::linestring<BPoint>;
+using BBox = bg::model::box<BPoint>;
+
+/// Points per full circle of the buffered lines and points; the buffer distance is divided by
+/// cos(pi / n) so the polygon contains the true round buffer (distances never read long).
+constexpr int kCirclePoints = 72;
+
+/// Whether `carver` (a bridge or a passable area) clears cells of blocker class `blocker` (the
+/// paint order of map::MapBuilder: bridges carve water, passable areas obstacles, water, trees).
+bool carves(const map::MapFeature& carver, map::FeatureClass blocker) {
+    if (carver.bridge) return blocker == map::FeatureClass::water;
+    return blocker == map::FeatureClass::obstacle || blocker == map::FeatureClass::water ||
+           blocker == map::FeatureClass::tree;
+}
+
+/// The true area of feature f (grid coordinates) that may lie in box b: its polygons clipped to
+/// b (not for a bridge: a bridge is its line only), its points and the segments that reach b
+/// buffered by half its width, as possibly overlapping polygons.
+std::vector<BPolygon> area_near(const map::MapFeature& f, const BBox& b, double cell_m) {
+    std::vector<BPolygon> out;
+    const double half = f.width_m / 2.0 / cell_m;
+    if (half > 0.0) {
+        const bg::strategy::buffer::distance_symmetric<double> dist(half /
+                                                                    std::cos(M_PI / kCirclePoints));
+        const bg::strategy::buffer::side_straight side;
+        const bg::strategy::buffer::join_round join(kCirclePoints);
+        const bg::strategy::buffer::end_round end(kCirclePoints);
+        const bg::strategy::buffer::point_circle circle(kCirclePoints);
+        const auto reaches = [&](const XY& a, const XY& c) {
+            return std::max(a.x, c.x) + half >= b.min_corner().x() &&
+                   std::min(a.x, c.x) - half <= b.max_corner().x() &&
+                   std::max(a.y, c.y) + half >= b.min_corner().y() &&
+                   std::min(a.y, c.y) - half <= b.max_corner().y();
+        };
+        const auto add = [&](const auto& geometry) {
+            BMulti piece;
+            bg::buffer(geometry, piece, dist, side, join, end, circle);
+            for (auto& poly : piece) out.push_back(std::move(poly));
+        };
+        for (const auto& q : f.points)
+            if (reaches(q, q)) add(BPoint(q.x, q.y));
+        for (const auto& line : f.lines)
+            for (std::size_t i = 0; i + 1 < line.size(); ++i)
+                if (reaches(line[i], line[i + 1]))
+                    add(BLine{{line[i].x, line[i].y}, {line[i + 1].x, line[i + 1].y}});
+    }
+    if (f.bridge) return out;
+    for (const auto& poly : f.polygons) {
+        if (poly.empty()) continue;
+        BPolygon bp;
+        for (const auto& q : poly.front()) bg::append(bp.outer(), BPoint(q.x, q.y));
+        bp.inners().resize(poly.size() - 1);
+        for (std::size_t k = 1; k < poly.size(); ++k)
+            for (const auto& q : poly[k]) bg::append(bp.inners()[k - 1], BPoint(q.x, q.y));
+        bg::correct(bp);
+        BMulti clipped;
+        bg::intersection(bp, b, clipped);
+        for (auto& piece : clipped) out.push_back(std::move(piece));
+    }
+    return out;
+}
+
+/// Distance in cells from p to what blocker leaves uncovered by the carvers that clear its class
+/// (its true area minus theirs), looked for within `reach` cells (>= reach when nothing is that
+/// close). A geometry Boost.Geometry cannot process counts as touching p (distance 0).
+double carved_distance(const XY& p, const map::MapFeature& blocker,
+                       const std::vector<const map::MapFeature*>& carvers, double reach,
+                       double cell_m) {
+    try {
+        const BBox box{{p.x - reach, p.y - reach}, {p.x + reach, p.y + reach}};
+        std::vector<BPolygon> rest = area_near(blocker, box, cell_m);
+        for (const auto* c : carvers) {
+            if (rest.empty()) break;
+            if (!carves(*c, blocker.cls) || !near(c->bounds, p, reach + 1.0)) continue;
+            for (const auto& deck : area_near(*c, box, cell_m)) {
+                std::vector<BPolygon> next;
+                for (const auto& piece : rest) {
+                    BMulti left;
+                    bg::difference(piece, deck, left);
+                    for (auto& l : left) next.push_back(std::move(l));
+                }
+                rest = std::move(next);
+            }
+        }
+        double best = reach;
+        for (const auto& piece : rest) best = std::min(best, bg::distance(BPoint(p.x, p.y), piece));
+        return best;
+    } catch (const std::exception&) {
+        return 0.0;
+    }
+}
+
 }  // namespace
 
 double distance_to_blocked_m(const map::IntermediateMap& m, const XY& p, double limit_m,
@@ -73,8 +180,12 @@ double distance_to_blocked_m(const map::IntermediateMap& m, const XY& p, double 
             const map::CellClass c = m.contains(x, y) ? m.at(x, y) : map::CellClass::outside;
             const bool geometry_free = c == map::CellClass::outside || c == map::CellClass::steep;
             if (only_outside ? !geometry_free : map::is_traversable(c)) continue;
-            const double ex = std::max({0.0, x - p.x, p.x - (x + 1)});
-            const double d2 = ex * ex + ey * ey;
+            // Steep ground is a sampled field (the slope at each cell centre), not a feature with
+            // an edge somewhere in the cell: its clearance is measured to the sample point.
+            const bool sample = c == map::CellClass::steep;
+            const double ex = sample ? x + 0.5 - p.x : std::max({0.0, x - p.x, p.x - (x + 1)});
+            const double eyc = sample ? y + 0.5 - p.y : ey;
+            const double d2 = ex * ex + eyc * eyc;
             if (d2 < best2) {
                 best2 = d2;
                 found = true;
@@ -105,16 +216,22 @@ GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builde
     }
     for (const auto& [id, f] : builder.user_areas())
         (f.cls == map::FeatureClass::passable ? carvers : blockers).push_back(&f);
+    const auto carved = [&](const map::MapFeature& blocker, const XY& g) {
+        for (const auto* c : carvers)
+            if (carves(*c, blocker.cls) && near(c->bounds, g, pad)) return true;
+        return false;
+    };
     const auto on_ground = [&](const XY& g) {
         if (distance_to_blocked_m(m, g, limit) >= need) return true;
         if (builder.landcover() != nullptr) return false;  // its blocked cells have no geometry
-        for (const auto* f : carvers)
-            if (near(f->bounds, g, pad))
-                return false;  // the cells decide where features are carved
         if (distance_to_blocked_m(m, g, limit, true) < need) return false;
-        for (const auto* f : blockers)
-            if (near(f->bounds, g, pad) && feature_distance(*f, g, cell) * cell < need)
-                return false;
+        for (const auto* f : blockers) {
+            if (!near(f->bounds, g, pad)) continue;
+            // Near a bridge or a passable area: the blocker's true area minus the carvers'.
+            const double d = carved(*f, g) ? carved_distance(g, *f, carvers, need / cell, cell)
+                                           : feature_distance(*f, g, cell);
+            if (d * cell < need) return false;
+        }
         return true;
     };
     const auto visit = [&](const XY& q) {

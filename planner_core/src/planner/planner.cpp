@@ -7,6 +7,7 @@
 #include "offroad/search/cost_search.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -478,19 +479,21 @@ bool connected_without_steep(const Try& t) {
         seen[i >> 6] |= std::uint64_t{1} << (i & 63);
         return !was;
     };
-    std::vector<Cell> stack{t.sc};
+    // Breadth first: the queue holds the fill's front only (a depth-first stack grew to hundreds
+    // of MB on an 85 M-cell map).
+    std::deque<Cell> queue{t.sc};
     visit(t.sc.x, t.sc.y);
     std::size_t count = 0;
-    while (!stack.empty() && ++count < 40'000'000) {
-        const Cell c = stack.back();
-        stack.pop_back();
+    while (!queue.empty() && ++count < 40'000'000) {
+        const Cell c = queue.front();
+        queue.pop_front();
         if (c == t.gc) return true;
         for (int dy = -1; dy <= 1; ++dy) {
             for (int dx = -1; dx <= 1; ++dx) {
                 const int x = c.x + dx;
                 const int y = c.y + dy;
                 if (!m.contains(x, y) || !passable_without_steep(t, x, y, reach)) continue;
-                if (visit(x, y)) stack.push_back({x, y});
+                if (visit(x, y)) queue.push_back({x, y});
             }
         }
     }

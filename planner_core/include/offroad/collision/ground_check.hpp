@@ -20,8 +20,9 @@ class OccupancyGrid;
 namespace offroad::collision {
 
 /// Distance in metres from a point (grid coordinates) to the nearest point of a non-traversable
-/// cell (only_outside: of a cell no feature geometry explains — outside the map or the raster's
-/// data, or steep) or of the area beyond the
+/// cell — its square; for a steep cell its centre, where the slope was sampled — (only_outside:
+/// of a cell no feature geometry explains — outside the map or the raster's data, or steep) or of
+/// the area beyond the
 /// grid, searched up to limit_m (returns a value >= limit_m when nothing is that close).
 /// nearest, when given and something is that close: that cell's class (outside beyond the grid).
 double distance_to_blocked_m(const map::IntermediateMap& m, const geo::XY& point_grid,
@@ -38,11 +39,12 @@ struct GroundCheck {
 /// Whether every point of the polyline (planning metres), sampled at most sample_step_m(cell)
 /// apart (vertices included), keeps at least clearance_m - kCheckTolerance_m from obstacles:
 /// points in cells that `ground_grid` (the ground rule's clearance grid at clearance_m) has free
-/// pass at once; the others are measured to the blocked cells' squares, and when that is too
-/// close, to the true geometry of the blocking features (polygons, buffered lines and points,
-/// restricted areas) and to the cells outside the map and the steep cells — unless a carving
-/// feature (a bridge, a passable area) is near or the builder has land cover (whose blocked
-/// cells have no geometry), whose true edges the map does not hold: then the cells decide.
+/// pass at once; the others are measured to the blocked cells' squares (steep cells: to their
+/// centres), and when that is too close, to the true geometry of the blocking features (polygons,
+/// buffered lines and points, restricted areas; near a carving feature — a bridge over water, a
+/// passable area — what the carver's true area leaves of the blocker's), to the squares of the
+/// cells outside the map and to the centres of the steep cells; with land cover (whose blocked
+/// cells have no geometry) the cells decide.
 /// Between samples a checked path keeps clearance_m - kCheckTolerance_m - kSampleTolerance_m.
 GroundCheck check_path(const std::vector<geo::XY>& points_m, const map::MapBuilder& builder,
                        const search::OccupancyGrid& ground_grid, double clearance_m);

@@ -20,14 +20,16 @@
 //    centre (roomy, as fast as before), and keeps that route only when collision::check_path
 //    finds every sampled point at least clearance - kCheckTolerance_m from the true geometry of
 //    the blocking features (exact distances to polygons, buffered lines and points, restricted
-//    areas, and to the cells outside the map; near a bridge or passable area the cells decide);
-//    else it plans again with rules 2-3 in every stage.
+//    areas; near a bridge or passable area to the blocker's true area minus the carver's true
+//    area, by Boost.Geometry; to the cells outside the map; to the centres of steep cells, the
+//    points where the slope was sampled); else it plans again with rules 2-3 in every stage.
 //
 // Guarantee: every route point keeps at least clearance - 0.09 m (kCheckTolerance_m +
 // kSampleTolerance_m; the bound is 0.1 m) from the true geometry of every blocking feature,
-// at any cell size. Exceptions: features that carve passable cells out of blocking ones (bridges,
-// drawn passable areas) are painted by cell centre, so their true edges are held to within half a
-// cell diagonal.
+// at any cell size. Exceptions: on the second try's grids (rules 2-3), features that carve
+// passable cells out of blocking ones (bridges, drawn passable areas) are painted by cell centre,
+// so their true edges are held to within half a cell diagonal; steep ground has no edge (it is a
+// slope sampled at cell centres), so its clearance is kept from those samples.
 //
 // Cost: a route that the first try cannot place is planned by rules 2-3, which keep up to one
 // cell (plus the cell the feature's edge falls in) of extra berth, so a gap of true width W is
