@@ -36,87 +36,139 @@
 <context>
     <name>offroad::gui::LayersDock</name>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="46" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="64" />
         <source>Layer</source>
         <translation>Ebene</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="46" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="64" />
         <source>Features</source>
         <translation>Objekte</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="46" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="64" />
         <source>Class</source>
         <translation>Klasse</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="55" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="73" />
         <source>Vector layers: classified by their tags, or forced to a class</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="58" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="76" />
         <source>&amp;Add layer…</source>
         <translation>Ebene &amp;hinzufügen…</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="59" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="77" />
         <source>&amp;Remove</source>
         <translation>&amp;Entfernen</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="60" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="78" />
         <source>Remove the selected layer from the map</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="73" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="91" />
         <source>Legend (show/hide)</source>
         <translation>Legende (ein/aus)</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="86" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="104" />
         <source>Intermediate map</source>
         <translation>Zwischenkarte</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="88" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="106" />
         <source>Show the class &amp;overlay</source>
         <translation>Klassen-&amp;Overlay zeigen</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="90" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="108" />
         <source>The planning grid's cell classes as a semi-transparent overlay</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="95" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="113" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="175" />
         <source>Opacity:</source>
         <translation>Deckkraft:</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="99" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="117" />
         <source>Opacity of the class overlay</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="126" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="154" />
+        <source>Ground classes of the class overlay (from land cover and ground-cover tags); steep: steeper than the vehicle's slope limit, blocked</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="160" />
+        <source>Terrain (elevation)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="162" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="206" />
+        <source>No DEM: File ▸ Add Elevation, or drop one on the map</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="180" />
+        <source>Opacity of the layer</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="185" />
+        <source>Show the &amp;hillshade</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="186" />
+        <source>Shaded relief of the DEM (GDAL hillshade, light from the north-west)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="188" />
+        <source>Show ground over the &amp;slope limit</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="189" />
+        <source>DEM pixels steeper than the vehicle's slope limit (Vehicle &amp; planner dock)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="200" />
+        <source>DEM %1: %2 × %3 pixels of %4 m</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="207" />
+        <source>Land cover %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="226" />
         <source>%1 (!)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="127" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="227" />
         <source>; %1 unclassified</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="131" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="231" />
         <source>Auto (tags)</source>
         <translation>Automatisch (Tags)</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="136" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="236" />
         <source>Class of this layer's features: auto-classified by tags, or forced</source>
         <translation type="unfinished" />
     </message>
@@ -124,524 +176,584 @@
 <context>
     <name>offroad::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="75" />
-        <location filename="../widgets/gui/main_window.cpp" line="360" />
-        <location filename="../widgets/gui/main_window.cpp" line="538" />
+        <location filename="../widgets/gui/main_window.cpp" line="53" />
+        <location filename="../widgets/gui/main_window.cpp" line="487" />
+        <location filename="../widgets/gui/main_window.cpp" line="724" />
         <source>offroad-planner</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="100" />
+        <location filename="../widgets/gui/main_window.cpp" line="80" />
         <source>Loading %1…</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="104" />
+        <location filename="../widgets/gui/main_window.cpp" line="84" />
         <source>Planning: %1…</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="110" />
+        <location filename="../widgets/gui/main_window.cpp" line="90" />
         <source>Route planned: %1 m in %2 s</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="120" />
+        <location filename="../widgets/gui/main_window.cpp" line="99" />
+        <source>Elevation: %1 (%2 × %3 pixels of %4 m)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="104" />
+        <source>Map rebuilt</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="119" />
         <source>%1 %2%</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="151" />
+        <location filename="../widgets/gui/main_window.cpp" line="133" />
+        <source>Open a map with File ▸ Open Map (Ctrl+O), or drop a raster and its layers on the window</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="157" />
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="152" />
+        <location filename="../widgets/gui/main_window.cpp" line="158" />
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="156" />
+        <location filename="../widgets/gui/main_window.cpp" line="163" />
         <source>Vehicle &amp; planner</source>
         <translation>Fahrzeug &amp; Planer</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="158" />
+        <location filename="../widgets/gui/main_window.cpp" line="165" />
         <source>Route</source>
         <translation>Route</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="183" />
-        <source>&amp;File</source>
-        <translation>&amp;Datei</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="184" />
-        <source>&amp;Open Map…</source>
-        <translation>Karte ö&amp;ffnen…</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="185" />
-        <source>Open map (raster or project)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="186" />
-        <location filename="../widgets/gui/main_window.cpp" line="197" />
-        <source>Projects (*.offroad)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="189" />
-        <source>&amp;Add Layer…</source>
-        <translation>Ebene &amp;hinzufügen…</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="189" />
-        <source>Ctrl+L</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="190" />
-        <source>Add vector layers</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="193" />
-        <source>Open &amp;Demo Map</source>
-        <translation>&amp;Demokarte öffnen</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="194" />
-        <source>&amp;Recent Files</source>
-        <translation>&amp;Zuletzt geöffnet</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="196" />
-        <source>&amp;Save Project…</source>
-        <translation>Projekt &amp;speichern…</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="197" />
-        <source>Save project</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="201" />
-        <source>Export Route as &amp;GeoJSON…</source>
-        <translation>Route als &amp;GeoJSON exportieren…</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="201" />
-        <source>Ctrl+E</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="202" />
-        <location filename="../widgets/gui/main_window.cpp" line="206" />
-        <source>Export route</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="202" />
-        <location filename="../widgets/gui/main_window.cpp" line="210" />
-        <source>GeoJSON (*.geojson)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="205" />
-        <source>Export Route as G&amp;PX…</source>
-        <translation>Route als G&amp;PX exportieren…</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="205" />
-        <source>Ctrl+Shift+E</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="206" />
-        <source>GPX (*.gpx)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="209" />
-        <source>E&amp;xport Areas…</source>
-        <translation>Flächen e&amp;xportieren…</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="210" />
-        <source>Export drawn areas</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="213" />
-        <source>&amp;Import Areas…</source>
-        <translation>Flächen &amp;importieren…</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/main_window.cpp" line="214" />
-        <source>Import areas</source>
+        <location filename="../widgets/gui/main_window.cpp" line="179" />
+        <source>Elevation profile</source>
         <translation type="unfinished" />
     </message>
     <message>
         <location filename="../widgets/gui/main_window.cpp" line="218" />
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="219" />
+        <source>&amp;Open Map…</source>
+        <translation>Karte ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="220" />
+        <source>Open map (raster or project)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="221" />
+        <location filename="../widgets/gui/main_window.cpp" line="244" />
+        <source>Projects (*.offroad)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="225" />
+        <source>&amp;Add Layer…</source>
+        <translation>Ebene &amp;hinzufügen…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="225" />
+        <source>Ctrl+L</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="226" />
+        <source>Add vector layers</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="229" />
+        <source>Add &amp;Elevation (DEM)…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="230" />
+        <source>Add elevation (DEM)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="233" />
+        <source>Add Land &amp;Cover…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="234" />
+        <source>Add land cover (ESA WorldCover codes)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="238" />
+        <source>Open &amp;Demo Map</source>
+        <translation>&amp;Demokarte öffnen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="239" />
+        <source>&amp;Recent Files</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="242" />
+        <source>&amp;Save Project…</source>
+        <translation>Projekt &amp;speichern…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="244" />
+        <source>Save project</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="249" />
+        <source>Export Route as &amp;GeoJSON…</source>
+        <translation>Route als &amp;GeoJSON exportieren…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="249" />
+        <source>Ctrl+E</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="251" />
+        <location filename="../widgets/gui/main_window.cpp" line="256" />
+        <source>Export route</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="251" />
+        <location filename="../widgets/gui/main_window.cpp" line="261" />
+        <source>GeoJSON (*.geojson)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="255" />
+        <source>Export Route as G&amp;PX…</source>
+        <translation>Route als G&amp;PX exportieren…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="255" />
+        <source>Ctrl+Shift+E</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="256" />
+        <source>GPX (*.gpx)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="259" />
+        <source>E&amp;xport Areas…</source>
+        <translation>Flächen e&amp;xportieren…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="261" />
+        <source>Export drawn areas</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="264" />
+        <source>&amp;Import Areas…</source>
+        <translation>Flächen &amp;importieren…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="265" />
+        <source>Import areas</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="269" />
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="220" />
+        <location filename="../widgets/gui/main_window.cpp" line="273" />
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="221" />
+        <location filename="../widgets/gui/main_window.cpp" line="274" />
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="224" />
+        <location filename="../widgets/gui/main_window.cpp" line="277" />
         <source>&amp;Redo</source>
         <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="236" />
+        <location filename="../widgets/gui/main_window.cpp" line="290" />
         <source>&amp;Delete Selected Vertex or Area	Del</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="239" />
+        <location filename="../widgets/gui/main_window.cpp" line="296" />
         <source>&amp;Close Polygon	Enter</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="243" />
+        <location filename="../widgets/gui/main_window.cpp" line="301" />
         <source>Clear &amp;Start and Goal</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="244" />
+        <location filename="../widgets/gui/main_window.cpp" line="302" />
         <source>Clear start and goal</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="250" />
+        <location filename="../widgets/gui/main_window.cpp" line="310" />
         <source>&amp;Tools</source>
         <translation>&amp;Werkzeuge</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="251" />
+        <location filename="../widgets/gui/main_window.cpp" line="311" />
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="264" />
+        <location filename="../widgets/gui/main_window.cpp" line="325" />
         <source>&amp;Navigate</source>
         <translation>&amp;Navigieren</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="264" />
+        <location filename="../widgets/gui/main_window.cpp" line="325" />
         <source>N</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="264" />
+        <location filename="../widgets/gui/main_window.cpp" line="326" />
         <source>Pan and zoom the map</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="265" />
+        <location filename="../widgets/gui/main_window.cpp" line="327" />
         <source>&amp;Edit Areas</source>
         <translation>Flächen &amp;bearbeiten</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="265" />
+        <location filename="../widgets/gui/main_window.cpp" line="327" />
         <source>E</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="266" />
+        <location filename="../widgets/gui/main_window.cpp" line="328" />
         <source>Select a polygon, drag its vertices, insert from mid-edge handles, Delete removes</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="267" />
+        <location filename="../widgets/gui/main_window.cpp" line="329" />
         <source>&amp;Keep-out Area</source>
         <translation>&amp;Sperrfläche</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="267" />
+        <location filename="../widgets/gui/main_window.cpp" line="329" />
         <source>K</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="268" />
+        <location filename="../widgets/gui/main_window.cpp" line="330" />
         <source>Draw a restricted polygon: click vertices, double-click or Enter closes</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="269" />
+        <location filename="../widgets/gui/main_window.cpp" line="331" />
         <source>&amp;Passable Area</source>
         <translation>&amp;Befahrbare Fläche</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="269" />
+        <location filename="../widgets/gui/main_window.cpp" line="331" />
         <source>P</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="270" />
+        <location filename="../widgets/gui/main_window.cpp" line="332" />
         <source>Draw a passable polygon: click vertices, double-click or Enter closes</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="271" />
+        <location filename="../widgets/gui/main_window.cpp" line="333" />
         <source>&amp;Start</source>
         <translation>&amp;Start</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="271" />
+        <location filename="../widgets/gui/main_window.cpp" line="333" />
         <source>S</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="272" />
+        <location filename="../widgets/gui/main_window.cpp" line="334" />
         <source>Press at the start and drag towards its heading</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="273" />
+        <location filename="../widgets/gui/main_window.cpp" line="335" />
         <source>&amp;Goal</source>
         <translation>&amp;Ziel</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="273" />
+        <location filename="../widgets/gui/main_window.cpp" line="335" />
         <source>G</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="274" />
+        <location filename="../widgets/gui/main_window.cpp" line="336" />
         <source>Press at the goal and drag towards its heading</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="277" />
+        <location filename="../widgets/gui/main_window.cpp" line="342" />
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="278" />
+        <location filename="../widgets/gui/main_window.cpp" line="344" />
         <source>&amp;Plan Route</source>
         <translation>Route &amp;planen</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="279" />
+        <location filename="../widgets/gui/main_window.cpp" line="345" />
         <source>Plan a route from the start to the goal (F5)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="280" />
+        <location filename="../widgets/gui/main_window.cpp" line="346" />
         <source>&amp;Cancel Planning</source>
         <translation>Planung &amp;abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="282" />
+        <location filename="../widgets/gui/main_window.cpp" line="349" />
         <source>&amp;Re-plan When a Pose Moves</source>
         <translation>&amp;Neu planen, wenn sich eine Pose ändert</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="296" />
+        <location filename="../widgets/gui/main_window.cpp" line="367" />
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="297" />
+        <location filename="../widgets/gui/main_window.cpp" line="368" />
         <source>&amp;Fit Map</source>
         <translation>Karte &amp;einpassen</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="297" />
+        <location filename="../widgets/gui/main_window.cpp" line="368" />
         <source>Ctrl+0</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="298" />
+        <location filename="../widgets/gui/main_window.cpp" line="370" />
         <source>Zoom &amp;In</source>
         <translation>Ver&amp;größern</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="301" />
+        <location filename="../widgets/gui/main_window.cpp" line="373" />
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="304" />
+        <location filename="../widgets/gui/main_window.cpp" line="376" />
         <source>&amp;Class Overlay</source>
         <translation>&amp;Klassen-Overlay</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="304" />
+        <location filename="../widgets/gui/main_window.cpp" line="377" />
         <source>Ctrl+M</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="316" />
+        <location filename="../widgets/gui/main_window.cpp" line="392" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="317" />
+        <location filename="../widgets/gui/main_window.cpp" line="394" />
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Tastenkürzel</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="319" />
+        <location filename="../widgets/gui/main_window.cpp" line="396" />
         <source>Keyboard shortcuts</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="320" />
+        <location filename="../widgets/gui/main_window.cpp" line="397" />
         <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;Ctrl+O / Ctrl+L&lt;/td&gt;&lt;td&gt;open map / add layer&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;N E K P S G&lt;/td&gt;&lt;td&gt;navigate, edit areas, keep-out, passable, start, goal&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;click, double-click / Enter&lt;/td&gt;&lt;td&gt;add vertex, close polygon&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Backspace / Esc&lt;/td&gt;&lt;td&gt;remove last vertex / cancel polygon&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Del&lt;/td&gt;&lt;td&gt;delete selected vertex or area&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;press-drag&lt;/td&gt;&lt;td&gt;place start/goal and set its bearing&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;F5 / Shift+F5, Esc&lt;/td&gt;&lt;td&gt;plan / cancel planning&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+Z / Ctrl+Shift+Z&lt;/td&gt;&lt;td&gt;undo / redo&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Ctrl+E / Ctrl+Shift+E&lt;/td&gt;&lt;td&gt;export GeoJSON / GPX&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;arrows, +/-, Ctrl+0&lt;/td&gt;&lt;td&gt;pan, zoom, fit&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="332" />
+        <location filename="../widgets/gui/main_window.cpp" line="411" />
         <source>&amp;About</source>
         <translation>Ü&amp;ber</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="333" />
+        <location filename="../widgets/gui/main_window.cpp" line="412" />
         <source>About offroad-planner</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="334" />
+        <location filename="../widgets/gui/main_window.cpp" line="413" />
         <source>offroad-planner %1
 Offline route planning for off-road vehicles.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="348" />
+        <location filename="../widgets/gui/main_window.cpp" line="429" />
         <source>Cursor latitude, longitude (WGS 84, decimal degrees)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="349" />
+        <location filename="../widgets/gui/main_window.cpp" line="430" />
         <source>Cursor position in degrees, minutes, seconds</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="350" />
+        <location filename="../widgets/gui/main_window.cpp" line="432" />
         <source>Grid cell (column, row) under the cursor and its class</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="351" />
+        <location filename="../widgets/gui/main_window.cpp" line="433" />
         <source>Map scale at 96 dpi</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="395" />
+        <location filename="../widgets/gui/main_window.cpp" line="540" />
         <source>%1: no such file</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="404" />
-        <source>%1: not a raster, vector layer or project</source>
+        <location filename="../widgets/gui/main_window.cpp" line="557" />
+        <source>%1: not a raster, DEM, vector layer or project</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="429" />
-        <location filename="../widgets/gui/main_window.cpp" line="535" />
+        <location filename="../widgets/gui/main_window.cpp" line="588" />
+        <location filename="../widgets/gui/main_window.cpp" line="721" />
         <source>offroad-planner — %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="434" />
+        <location filename="../widgets/gui/main_window.cpp" line="593" />
+        <source>Open a map (raster) before adding elevation</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="596" />
+        <source>Loading elevation %1…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="602" />
+        <source>Open a map (raster) before adding land cover</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="605" />
+        <source>Loading land cover %1…</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/main_window.cpp" line="622" />
         <source>Open a map (raster) before adding layers</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="443" />
+        <location filename="../widgets/gui/main_window.cpp" line="631" />
         <source>The demo map is missing (%1)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="476" />
-        <source>Map loaded: %1 (%2 layers, %3 × %4 cells of %5 m)</source>
+        <location filename="../widgets/gui/main_window.cpp" line="673" />
+        <source>Map loaded: %1 (%2 layers, %3 × %4 cells; %5)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="507" />
+        <location filename="../widgets/gui/main_window.cpp" line="692" />
         <source>Demo start and goal</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="552" />
+        <location filename="../widgets/gui/main_window.cpp" line="738" />
         <source>Wrote %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="562" />
+        <location filename="../widgets/gui/main_window.cpp" line="748" />
         <source>Wrote %1 areas to %2</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="573" />
+        <location filename="../widgets/gui/main_window.cpp" line="759" />
         <source>Imported %1 areas from %2</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="580" />
+        <location filename="../widgets/gui/main_window.cpp" line="766" />
         <source>Nothing to save: open a map first</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="610" />
+        <location filename="../widgets/gui/main_window.cpp" line="770" />
         <source>%1: cannot be written</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="614" />
+        <location filename="../widgets/gui/main_window.cpp" line="774" />
         <source>Saved %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="621" />
+        <location filename="../widgets/gui/main_window.cpp" line="783" />
         <source>%1: cannot be read</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="628" />
+        <location filename="../widgets/gui/main_window.cpp" line="784" />
         <source>%1: not an offroad-planner project</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="651" />
+        <location filename="../widgets/gui/main_window.cpp" line="809" />
         <source>Open project</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="708" />
+        <location filename="../widgets/gui/main_window.cpp" line="860" />
         <source>Cancelling…</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="731" />
+        <location filename="../widgets/gui/main_window.cpp" line="884" />
         <source>cell %1, %2: %3</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="732" />
+        <location filename="../widgets/gui/main_window.cpp" line="886" />
         <source>cell %1, %2</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="738" />
+        <location filename="../widgets/gui/main_window.cpp" line="893" />
         <source>1:%1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/main_window.cpp" line="791" />
+        <location filename="../widgets/gui/main_window.cpp" line="948" />
         <source>Quit and discard the unfinished polygon?</source>
         <translation type="unfinished" />
     </message>
@@ -715,339 +827,577 @@ Offline route planning for off-road vehicles.</source>
     </message>
 </context>
 <context>
+    <name>offroad::gui::ProfilePlot</name>
+    <message>
+        <location filename="../widgets/gui/profile_plot.cpp" line="47" />
+        <location filename="../widgets/gui/profile_plot.cpp" line="104" />
+        <location filename="../widgets/gui/profile_plot.cpp" line="117" />
+        <source>No route yet</source>
+        <translation type="unfinished">Noch keine Route</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/profile_plot.cpp" line="50" />
+        <source>Move the mouse over the profile: the elevation and grade there, and a marker at that point of the route on the map. Line colour: grade below 8 % green, below 15 % yellow, steeper red.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/profile_plot.cpp" line="67" />
+        <source>Distance (m)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/profile_plot.cpp" line="70" />
+        <source>Elevation (m)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/profile_plot.cpp" line="118" />
+        <source>No elevation along the route: add a DEM (File ▸ Add Elevation)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/profile_plot.cpp" line="132" />
+        <source>%1 m of route, climb %2 m, descent %3 m: hover for elevation and grade</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/profile_plot.cpp" line="197" />
+        <source>%1 m: elevation %2 m, grade %3 %</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="29" />
-        <location filename="../widgets/gui/route_dock.cpp" line="33" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="32" />
+        <location filename="../widgets/gui/route_dock.cpp" line="36" />
         <source>Trail</source>
         <translation>Weg</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="30" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="33" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="200" />
         <source>Road</source>
         <translation>Straße</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="31" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="34" />
         <source>Obstacle (building)</source>
         <translation>Hindernis (Gebäude)</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="32" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="35" />
         <source>Water</source>
         <translation>Wasser</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="33" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="36" />
         <source>Tree</source>
         <translation>Baum</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="34" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="37" />
         <source>Restricted (keep-out)</source>
         <translation>Gesperrt</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/layers_dock.cpp" line="35" />
+        <location filename="../widgets/gui/layers_dock.cpp" line="38" />
         <source>Passable</source>
         <translation>Befahrbar</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/planner_settings.cpp" line="44" />
-        <source>Wheelbase must be positive metres</source>
+        <location filename="../widgets/gui/layers_dock.cpp" line="39" />
+        <source>Ground cover</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/planner_settings.cpp" line="46" />
-        <source>Maximum steering angle must be in (0, 89) degrees</source>
+        <location filename="../widgets/gui/layers_dock.cpp" line="45" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="204" />
+        <source>Open ground</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/planner_settings.cpp" line="47" />
-        <source>Minimum radius must be zero or more metres</source>
+        <location filename="../widgets/gui/layers_dock.cpp" line="46" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="216" />
+        <source>Forest</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/planner_settings.cpp" line="48" />
-        <source>Vehicle width must be positive metres</source>
+        <location filename="../widgets/gui/layers_dock.cpp" line="47" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="210" />
+        <source>Scrub</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/planner_settings.cpp" line="49" />
-        <source>Margin must be zero or more metres</source>
+        <location filename="../widgets/gui/layers_dock.cpp" line="48" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="206" />
+        <source>Grass, crop</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/planner_settings.cpp" line="51" />
-        <source>Clearance must be zero or more metres</source>
+        <location filename="../widgets/gui/layers_dock.cpp" line="49" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="218" />
+        <source>Wetland</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/planner_settings.cpp" line="52" />
-        <source>Off-road cost must be 1 or more</source>
+        <location filename="../widgets/gui/layers_dock.cpp" line="50" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="212" />
+        <source>Sand, scree</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="51" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="214" />
+        <source>Bare rock</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="52" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="208" />
+        <source>Built-up</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/layers_dock.cpp" line="53" />
+        <source>Too steep</source>
         <translation type="unfinished" />
     </message>
     <message>
         <location filename="../widgets/gui/planner_settings.cpp" line="53" />
-        <source>Time limit must be positive seconds</source>
+        <source>Wheelbase must be positive metres</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/planner_settings.cpp" line="54" />
-        <source>Cell size must be positive metres</source>
+        <location filename="../widgets/gui/planner_settings.cpp" line="55" />
+        <source>Maximum steering angle must be in (0, 89) degrees</source>
         <translation type="unfinished" />
     </message>
     <message>
         <location filename="../widgets/gui/planner_settings.cpp" line="56" />
+        <source>Minimum radius must be zero or more metres</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="57" />
+        <source>Vehicle width must be positive metres</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="58" />
+        <source>Margin must be zero or more metres</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="60" />
+        <source>Clearance must be zero or more metres</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="62" />
+        <source>Comfort clearance must be zero or more metres</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="64" />
+        <source>Comfort detour must be zero or more per cent</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="65" />
+        <source>Off-road cost must be 1 or more</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="66" />
+        <source>Time limit must be positive seconds</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="68" />
+        <source>Cell size must be positive metres</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="70" />
         <source>Smoothing weights must be zero or more</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="34" />
+        <location filename="../widgets/gui/planner_settings.cpp" line="72" />
+        <source>Slope limit must be in (0, 90) degrees</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="75" />
+        <source>Speeds must be zero (impassable) or more km/h</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/planner_settings.cpp" line="77" />
+        <source>At least one ground class needs a speed above 0 km/h</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="38" />
         <source>Off-road grid</source>
         <translation>Gelände (Raster)</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="35" />
+        <location filename="../widgets/gui/route_dock.cpp" line="40" />
         <source>Hybrid A*</source>
         <translation>Hybrid A*</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="36" />
+        <location filename="../widgets/gui/route_dock.cpp" line="42" />
         <source>Smoothed</source>
         <translation>Geglättet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="69" />
+        <source>%1 h %2 min %3 s</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="73" />
+        <source>%1 min %2 s</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="74" />
+        <source>%1 s</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="202" />
+        <source>Trail, track</source>
+        <translation type="unfinished" />
     </message>
 </context>
 <context>
     <name>offroad::gui::RouteDock</name>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="54" />
+        <location filename="../widgets/gui/route_dock.cpp" line="80" />
         <source>&amp;Plan (F5)</source>
         <translation>&amp;Planen (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="56" />
+        <location filename="../widgets/gui/route_dock.cpp" line="82" />
         <source>Plan a route from the start to the goal on a worker thread</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="57" />
+        <location filename="../widgets/gui/route_dock.cpp" line="83" />
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="59" />
+        <location filename="../widgets/gui/route_dock.cpp" line="85" />
         <source>Stop the running plan (Shift+F5)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="70" />
-        <location filename="../widgets/gui/route_dock.cpp" line="113" />
+        <location filename="../widgets/gui/route_dock.cpp" line="96" />
+        <location filename="../widgets/gui/route_dock.cpp" line="139" />
         <source>idle</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="73" />
+        <location filename="../widgets/gui/route_dock.cpp" line="99" />
         <source>No route yet</source>
         <translation>Noch keine Route</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="90" />
+        <location filename="../widgets/gui/route_dock.cpp" line="116" />
         <source>Start and goal (lon, lat °, bearing ° from north)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="92" />
+        <location filename="../widgets/gui/route_dock.cpp" line="118" />
         <source>Start:</source>
         <translation>Start:</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="93" />
+        <location filename="../widgets/gui/route_dock.cpp" line="119" />
         <source>Goal:</source>
         <translation>Ziel:</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="105" />
+        <location filename="../widgets/gui/route_dock.cpp" line="131" />
         <source>starting…</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="106" />
+        <location filename="../widgets/gui/route_dock.cpp" line="132" />
         <source>Planning…</source>
         <translation>Plane…</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="118" />
+        <location filename="../widgets/gui/route_dock.cpp" line="144" />
         <source>Route out of date: the areas or poses changed (F5 to re-plan)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="139" />
+        <location filename="../widgets/gui/route_dock.cpp" line="178" />
         <source>%1 (%2 of %3)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="163" />
+        <location filename="../widgets/gui/route_dock.cpp" line="202" />
         <source>Longitude, degrees east (WGS 84)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="164" />
+        <location filename="../widgets/gui/route_dock.cpp" line="203" />
         <source>Latitude, degrees north (WGS 84)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="165" />
+        <location filename="../widgets/gui/route_dock.cpp" line="205" />
         <source>Compass bearing, degrees clockwise from north; '—' = any heading</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="179" />
+        <location filename="../widgets/gui/route_dock.cpp" line="212" />
+        <source>Not placed yet: use the %1 tool (%2) or type a position and press Enter</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="213" />
+        <source>Start</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="213" />
+        <source>Goal</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="227" />
         <source>That position cannot be projected to the map's planning frame</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="229" />
-        <source>Length</source>
-        <translation>Länge</translation>
+        <location filename="../widgets/gui/route_dock.cpp" line="260" />
+        <source>&lt;i&gt;not placed&lt;/i&gt;</source>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="229" />
-        <location filename="../widgets/gui/route_dock.cpp" line="236" />
+        <location filename="../widgets/gui/route_dock.cpp" line="281" />
+        <source>ETA</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="282" />
+        <source>%1 (%2 profile)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="284" />
+        <location filename="../widgets/gui/route_dock.cpp" line="293" />
+        <source>Climb</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="284" />
+        <location filename="../widgets/gui/route_dock.cpp" line="285" />
+        <location filename="../widgets/gui/route_dock.cpp" line="299" />
+        <location filename="../widgets/gui/route_dock.cpp" line="319" />
+        <location filename="../widgets/gui/route_dock.cpp" line="327" />
         <source>%1 m</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="244" />
-        <location filename="../widgets/gui/route_dock.cpp" line="263" />
+        <location filename="../widgets/gui/route_dock.cpp" line="285" />
+        <source>Descent</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="286" />
+        <source>Max grade</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="286" />
+        <source>%1 %</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="287" />
+        <source>Max terrain slope</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="287" />
+        <source>%1° (limit %2°)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="293" />
+        <source>— (no DEM)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="297" />
+        <source>On %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="319" />
+        <source>Length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="335" />
+        <location filename="../widgets/gui/route_dock.cpp" line="361" />
         <source>Time %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="244" />
-        <location filename="../widgets/gui/route_dock.cpp" line="263" />
-        <location filename="../widgets/gui/route_dock.cpp" line="264" />
+        <location filename="../widgets/gui/route_dock.cpp" line="335" />
+        <location filename="../widgets/gui/route_dock.cpp" line="361" />
+        <location filename="../widgets/gui/route_dock.cpp" line="362" />
         <source>%1 s</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="250" />
+        <location filename="../widgets/gui/route_dock.cpp" line="342" />
         <source>Max curvature</source>
         <translation>Max. Krümmung</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="252" />
+        <location filename="../widgets/gui/route_dock.cpp" line="344" />
         <source>%1 1/m (vehicle limit %2 1/m%3)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="255" />
+        <location filename="../widgets/gui/route_dock.cpp" line="347" />
         <source>, EXCEEDED</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="256" />
+        <location filename="../widgets/gui/route_dock.cpp" line="348" />
         <source>%1 1/m (vehicle turns on the spot)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="258" />
+        <location filename="../widgets/gui/route_dock.cpp" line="350" />
         <source>Min clearance</source>
         <translation>Min. Abstand</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="258" />
+        <location filename="../widgets/gui/route_dock.cpp" line="350" />
         <source>%1 m (required %2 m)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="259" />
+        <location filename="../widgets/gui/route_dock.cpp" line="353" />
         <source>CSD</source>
         <translation>CSD</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="259" />
+        <location filename="../widgets/gui/route_dock.cpp" line="353" />
         <source>%1 1/m</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="261" />
+        <location filename="../widgets/gui/route_dock.cpp" line="354" />
+        <source>Stops to reverse</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="356" />
         <source>Hybrid A* pieces</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="261" />
+        <location filename="../widgets/gui/route_dock.cpp" line="356" />
         <source>%1 of %2 solved, %3 fillets</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="264" />
+        <location filename="../widgets/gui/route_dock.cpp" line="362" />
         <source>Wall time</source>
         <translation>Gesamtzeit</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/route_dock.cpp" line="265" />
-        <source>Route %1 m, %2 segments</source>
+        <location filename="../widgets/gui/route_dock.cpp" line="363" />
+        <source>Route %1 m, %2 segments, ETA %3%4</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/route_dock.cpp" line="368" />
+        <source>, climb %1 m</source>
         <translation type="unfinished" />
     </message>
 </context>
 <context>
     <name>offroad::gui::SceneOverlay</name>
     <message>
-        <location filename="../widgets/gui/scene_overlay.cpp" line="214" />
+        <location filename="../widgets/gui/scene_overlay.cpp" line="231" />
         <source>Start</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/scene_overlay.cpp" line="214" />
+        <location filename="../widgets/gui/scene_overlay.cpp" line="231" />
         <source>Goal</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/scene_overlay.cpp" line="319" />
+        <source>Point of the elevation profile under the mouse</source>
         <translation type="unfinished" />
     </message>
 </context>
 <context>
     <name>offroad::gui::Session</name>
     <message>
-        <location filename="../widgets/gui/session.cpp" line="102" />
-        <source>Open a map (raster) before adding layers</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/session.cpp" line="208" />
-        <source>No map: open a map first (File ▸ Open Map)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/session.cpp" line="209" />
-        <source>No start pose: place it with the Start tool</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/session.cpp" line="210" />
-        <source>No goal pose: place it with the Goal tool</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/session.cpp" line="212" />
-        <source>Already planning</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/session.cpp" line="278" />
+        <location filename="../widgets/gui/session.cpp" line="197" />
         <source>layer is empty</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/session.cpp" line="280" />
-        <source>no feature inside the map</source>
+        <location filename="../widgets/gui/session.cpp" line="202" />
+        <source>none of its %1 features is on the map</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/session.cpp" line="281" />
-        <source>no feature matched a class rule: set a class</source>
+        <location filename="../widgets/gui/session.cpp" line="204" />
+        <source>none of its %1 features matched a class rule: set a class</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/session.cpp" line="428" />
+        <location filename="../widgets/gui/session.cpp" line="241" />
+        <source>Open a map (raster) before adding layers</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/session.cpp" line="288" />
+        <source>Open a map (raster) before adding elevation or land cover</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/session.cpp" line="429" />
+        <source>No map: open a map first (File ▸ Open Map)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/session.cpp" line="431" />
+        <source>No start pose: place it with the Start tool</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/session.cpp" line="433" />
+        <source>No goal pose: place it with the Goal tool</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/session.cpp" line="437" />
+        <source>Already planning</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/session.cpp" line="782" />
         <source>Area not applied: %1</source>
         <translation type="unfinished" />
     </message>
@@ -1055,287 +1405,387 @@ Offline route planning for off-road vehicles.</source>
 <context>
     <name>offroad::gui::VehicleDock</name>
     <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="44" />
-        <source>Vehicle</source>
-        <translation>Fahrzeug</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="47" />
-        <source>Bicycle / Ackermann</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="48" />
-        <source>Differential drive</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="49" />
-        <source>Skid-steer</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="50" />
-        <source>How the vehicle steers (--vehicle bicycle|diff|skid)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="51" />
-        <source>&amp;Model:</source>
-        <translation>&amp;Modell:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="52" />
-        <source>Bicycle model: distance between the axles (--wheelbase)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <location filename="../widgets/gui/vehicle_dock.cpp" line="53" />
-        <source>&amp;Wheelbase:</source>
-        <translation>&amp;Radstand:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="54" />
-        <source>Bicycle model: maximum steering angle (--max-steer)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="55" />
-        <source>Max &amp;steering:</source>
-        <translation>Max. &amp;Lenkwinkel:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="57" />
-        <source>Differential/skid: minimum turning radius, 0 = turns on the spot (--min-radius)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="58" />
-        <source>Min &amp;radius:</source>
-        <translation>Min. &amp;Radius:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="59" />
-        <source>Vehicle body width (--width)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="60" />
-        <source>W&amp;idth:</source>
-        <translation>B&amp;reite:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="61" />
-        <source>Safety margin on each side (--margin)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="62" />
-        <source>M&amp;argin:</source>
-        <translation>Sicherheits&amp;abstand:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="63" />
-        <source>May drive backwards</source>
-        <translation>Darf rückwärts fahren</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="64" />
-        <source>Reeds-Shepp manoeuvres with reversing (--reverse)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="68" />
-        <source>Minimum turning radius of this vehicle: wheelbase / tan(max steering) for a bicycle</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="69" />
-        <source>Turning radius:</source>
-        <translation>Wendekreisradius:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="72" />
-        <source>Planner</source>
-        <translation>Planer</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="74" />
-        <source>Automatic (width/2 + margin)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="75" />
-        <source>Clearance from every obstacle; automatic = half the width plus the margin</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="76" />
-        <source>Required distance from any blocked cell (--clearance)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="77" />
-        <source>&amp;Clearance:</source>
-        <translation>&amp;Freiraum:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="79" />
-        <source>Use the trail network</source>
-        <translation>Wegenetz benutzen</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="80" />
-        <source>Off: purely off-road routes (--no-trails)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="83" />
-        <source>Graph</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="84" />
-        <source>Wavefront</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="85" />
-        <source>Routing along trails: vector graph or the paper's wavefront (--trail-method)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="86" />
-        <source>&amp;Trail method:</source>
-        <translation>&amp;Wegmethode:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="88" />
-        <source>JPS</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="89" />
-        <source>A*</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="90" />
-        <source>Grid search for the off-road legs (--search)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="91" />
-        <source>S&amp;earch:</source>
-        <translation>S&amp;uche:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="92" />
-        <source>Cost of one off-road metre relative to one trail metre (--offroad-cost)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="93" />
-        <source>&amp;Off-road cost:</source>
-        <translation>&amp;Geländekosten:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="94" />
-        <source>Time limit of one plan (--time-limit)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="95" />
-        <source>Time &amp;limit:</source>
-        <translation>Zeit&amp;limit:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="96" />
-        <source>Raster resolution</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="97" />
-        <source>Grid cell side: the raster's ground resolution, or a value (--cell-size); changing it rebuilds the map</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="98" />
-        <source>Grid cell side in metres (--cell-size); rebuilds the map</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="99" />
-        <source>Cell si&amp;ze:</source>
-        <translation>Zell&amp;größe:</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="103" />
-        <source>Drivable route</source>
-        <translation>Befahrbare Route</translation>
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="105" />
-        <source>Hybrid A* at tight corners</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="106" />
-        <source>Make the route kinematically feasible: corner detection, Hybrid A*, fillets (--drivable)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="108" />
-        <source>Smooth the rest</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="109" />
-        <source>Voronoi-field smoother between the Hybrid A* pieces</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="111" />
-        <source>λo: weight of the obstacle (Voronoi field) term</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="112" />
-        <source>Obstacle weight λo:</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="113" />
-        <source>λk: weight of the curvature penalty</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="114" />
-        <source>Curvature weight λk:</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="115" />
-        <source>λs: weight of the smoothness term</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="116" />
-        <source>Smoothness weight λs:</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="119" />
         <source>Reset to defaults</source>
         <translation>Standardwerte</translation>
     </message>
     <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="204" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="66" />
+        <source>Vehicle</source>
+        <translation>Fahrzeug</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="69" />
+        <source>Bicycle / Ackermann</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="70" />
+        <source>Differential drive</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="72" />
+        <source>Skid-steer</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="73" />
+        <source>How the vehicle steers (--vehicle bicycle|diff|skid)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="74" />
+        <source>&amp;Model:</source>
+        <translation>&amp;Modell:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="76" />
+        <source>Bicycle model: distance between the axles (--wheelbase)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="77" />
+        <source>&amp;Wheelbase:</source>
+        <translation>&amp;Radstand:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="78" />
+        <source>Bicycle model: maximum steering angle (--max-steer)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="79" />
+        <source>Max &amp;steering:</source>
+        <translation>Max. &amp;Lenkwinkel:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="82" />
+        <source>Differential/skid: minimum turning radius, 0 = turns on the spot (--min-radius)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="83" />
+        <source>Min &amp;radius:</source>
+        <translation>Min. &amp;Radius:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="84" />
+        <source>Vehicle body width (--width)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="85" />
+        <source>W&amp;idth:</source>
+        <translation>B&amp;reite:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="86" />
+        <source>Safety margin on each side (--margin)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="87" />
+        <source>M&amp;argin:</source>
+        <translation>Sicherheits&amp;abstand:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="88" />
+        <source>May drive backwards</source>
+        <translation>Darf rückwärts fahren</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="89" />
+        <source>Reeds-Shepp manoeuvres with reversing (--reverse)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="94" />
+        <source>Minimum turning radius of this vehicle: wheelbase / tan(max steering) for a bicycle</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="95" />
+        <source>Turning radius:</source>
+        <translation>Wendekreisradius:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="100" />
+        <source>Planner</source>
+        <translation>Planer</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="102" />
+        <source>Automatic (width/2 + margin)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="104" />
+        <source>Clearance from every obstacle; automatic = half the width plus the margin</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="106" />
+        <source>Required distance from any blocked cell (--clearance)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="107" />
+        <source>&amp;Clearance:</source>
+        <translation>&amp;Freiraum:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="111" />
+        <source>Preferred distance from obstacles, kept where it makes the route at most the comfort detour longer; 0 or not more than the clearance: off (--comfort-clearance)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="114" />
+        <source>Off</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="115" />
+        <source>C&amp;omfort clearance:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="118" />
+        <source>Length the comfort clearance may add to the shortest route, in per cent (--comfort-detour, as a fraction)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="121" />
+        <source>Comfort &amp;detour:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="122" />
+        <source>Use the trail network</source>
+        <translation>Wegenetz benutzen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="124" />
+        <source>Off: purely off-road routes (--no-trails)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="127" />
+        <source>Graph</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="128" />
+        <source>Wavefront</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="130" />
+        <source>Routing along trails: vector graph or the paper's wavefront (--trail-method)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="131" />
+        <source>&amp;Trail method:</source>
+        <translation>&amp;Wegmethode:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="133" />
+        <source>JPS</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="134" />
+        <source>A*</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="136" />
+        <source>Grid search for the off-road legs (--search)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="137" />
+        <source>S&amp;earch:</source>
+        <translation>S&amp;uche:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="140" />
+        <source>Cost of one off-road metre relative to one trail metre (--offroad-cost)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="141" />
+        <source>&amp;Off-road cost:</source>
+        <translation>&amp;Geländekosten:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="142" />
+        <source>Time limit of one plan (--time-limit)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="145" />
+        <source>Time &amp;limit:</source>
+        <translation>Zeit&amp;limit:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="146" />
+        <source>Raster resolution</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="149" />
+        <source>Grid cell side: automatic is the raster's ground resolution kept within [clearance / 8, clearance / 2], or a value (--cell-size); changing it rebuilds the map</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="152" />
+        <source>Grid cell side in metres (--cell-size); rebuilds the map</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="154" />
+        <source>Cell si&amp;ze:</source>
+        <translation>Zell&amp;größe:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="160" />
+        <source>Drivable route</source>
+        <translation>Befahrbare Route</translation>
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="162" />
+        <source>Hybrid A* at tight corners</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="165" />
+        <source>Make the route kinematically feasible: corner detection, Hybrid A*, fillets (--drivable)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="168" />
+        <source>Smooth the rest</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="169" />
+        <source>Voronoi-field smoother between the Hybrid A* pieces</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="172" />
+        <source>λo: weight of the obstacle (Voronoi field) term</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="173" />
+        <source>Obstacle weight λo:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="174" />
+        <source>λk: weight of the curvature penalty</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="175" />
+        <source>Curvature weight λk:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="176" />
+        <source>λs: weight of the smoothness term</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="177" />
+        <source>Smoothness weight λs:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="226" />
+        <source>Ground and slope (vehicle profile)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="233" />
+        <source>Built-in profiles: speeds per ground class and slope limit (--profile); choosing one replaces the fields below</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="240" />
+        <source>&amp;Preset:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="243" />
+        <source>Fastest (time)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="244" />
+        <source>Shortest (length)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="246" />
+        <source>What the planner minimises: travel time by the speeds below and the grade, or length (--objective)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="248" />
+        <source>O&amp;bjective:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="250" />
+        <source>Ground steeper than this is blocked (--max-slope); changing it rebuilds the map and plans again</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="253" />
+        <source>Slope &amp;limit:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="256" />
+        <source>Ground</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="256" />
+        <source>Speed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="262" />
+        <source>Speed on level ground per class, km/h; 0 = impassable</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="270" />
+        <source>Speed on %1, km/h (0 = impassable)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="271" />
+        <source>impassable</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="404" />
+        <source>(modified)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="407" />
         <source>%1 m (max curvature %2 1/m)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/vehicle_dock.cpp" line="205" />
+        <location filename="../widgets/gui/vehicle_dock.cpp" line="408" />
         <source>0 m (turns on the spot)</source>
         <translation type="unfinished" />
     </message>
@@ -1343,12 +1793,17 @@ Offline route planning for off-road vehicles.</source>
 <context>
     <name>Files</name>
     <message>
-        <location filename="../widgets/gui/files.cpp" line="46" />
+        <location filename="../widgets/gui/files.cpp" line="61" />
+        <source>Elevation (*.tif *.tiff *.hgt *.vrt *.img *.asc *.dem);;All files (*)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/gui/files.cpp" line="65" />
         <source>Rasters (*.tif *.tiff *.vrt *.img *.jp2 *.png *.jpg);;All files (*)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/gui/files.cpp" line="49" />
+        <location filename="../widgets/gui/files.cpp" line="68" />
         <source>Vector files (*.geojson *.json *.gpkg *.shp *.kml *.gpx *.osm *.pbf *.fgb);;All files (*)</source>
         <translation type="unfinished" />
     </message>

@@ -5,7 +5,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 LUPDATE=${LUPDATE:-/usr/lib/qt6/bin/lupdate}
+previous=$(mktemp)
+trap 'rm -f "$previous"' EXIT
 for ts in translations/offroad-planner_*.ts; do
+  cp "$ts" "$previous"
   "$LUPDATE" -silent widgets/gui app/gui -ts "$ts" -no-obsolete
-  python3 translations/fix_contexts.py "$ts"
+  python3 translations/fix_contexts.py "$ts" --previous "$previous"
 done
