@@ -9,11 +9,11 @@
 #               of its recomputation from the written grid, the profile and the DEM)
 #   objective   the same pairs with trails and --objective length: median ETA of time vs length
 #   andorra     a 4 km x 4 km Andorra window (tools/terrain/make_andorra_window.sh), 0.5 m cells,
-#               default car profile (max slope 20), 50 pairs connected on its grid (of 400 sampled),
+#               default car profile (max slope 20), 50 pairs connected on its grid (of 2000 sampled),
 #               trails; the same checks (obstacles:
 #               OSM buildings and water polygons), reported per pair
 #   landcover   Swellendam as above plus --landcover from offroad-landcover-synth (ESA codes),
-#               the same pairs, trails
+#               the same pairs, trails, --objective time and length
 # Usage: [OFFROAD_SHARED_DATA=DIR] [N=100] bench/terrain_bench.sh [BUILD_DIR] [WORK_DIR] [PART...]
 #   (Release build with tests: offroad-plan, offroad-bench, offroad-route-check,
 #   offroad-landcover-synth; PART: swellendam objective andorra landcover, all by default)
@@ -113,11 +113,11 @@ for part in "${PARTS[@]}"; do
       AD_MAP=(--raster "$A/base.tif" --features "$A"/osm_{lines,multipolygons,points}.geojson
               --dem "$A/dem.tif" --cell-size 0.5 --allow-empty-layers)
       info_grid ad "${AD_MAP[@]}"
-      # Most of the window is steeper than 20 deg: of 8 x 50 sampled pairs, the first 50 that are
-      # connected on the written grid (offroad-route-check connected), so the run tests routing,
-      # not sampling luck.
+      # Most of the window is steeper than 20 deg: of 2000 sampled pairs (~4 % connected), the
+      # first 50 that are connected on the written grid (offroad-route-check connected), so the
+      # run tests routing, not sampling luck.
       if [ ! -f "$W/ad.pairs.csv" ]; then
-        "$BENCH" pairs "${AD_MAP[@]}" --count 400 --min-distance 1000 --clearance 1.2 --seed 1 \
+        "$BENCH" pairs "${AD_MAP[@]}" --count 2000 --min-distance 1000 --clearance 1.2 --seed 1 \
           --drivable-radius 4.33 --out "$W/ad.sampled.csv"
         "$CHECK" connected --grid "$W/ad.grid.tif" --clearance 1.2 --pairs "$W/ad.sampled.csv" \
           --out "$W/ad.sampled.conn.csv" > /dev/null
@@ -135,6 +135,8 @@ for part in "${PARTS[@]}"; do
         LC_MAP=("${SW_MAP[@]}" --landcover "$W/sw.landcover.tif")
         info_grid swlc "${LC_MAP[@]}"
         run sw.landcover "$W/sw.pairs.csv" "$W/swlc.grid.tif" car4x4 "${SW_CHECK[@]}" -- "${LC_MAP[@]}"
+        run sw.landcover.length "$W/sw.pairs.csv" "$W/swlc.grid.tif" car4x4 "${SW_CHECK[@]}" -- \
+          "${LC_MAP[@]}" --objective length
       else
         echo "$SYNTH is missing: land-cover part skipped"
       fi;;

@@ -5,7 +5,7 @@ For each run PREFIX.jsonl (offroad-plan batch lines), PREFIX.report.csv (offroad
 --report), PREFIX.conn.csv (offroad-route-check connected) and PREFIX.check: routes found, exit-3
 reasons by kind, misses (connected on the grid but not routed), route checks, steepest terrain
 under a route, ETA agreement, query median/p95, preparation time, peak RSS; then time vs length
-objective and the per-pair table of the Andorra run. Exits 1 when a file is missing."""
+objective (without and with land cover) and the per-pair table of the Andorra run. Exits 1 when a file is missing."""
 import csv
 import json
 import os
@@ -95,20 +95,20 @@ def summarise(work, label, prefix):
     return rows
 
 
-def objective(runs):
-    if "sw.trails" not in runs or "sw.length" not in runs:
+def objective(runs, time_label, length_label, what):
+    if time_label not in runs or length_label not in runs:
         return
-    t = {r["index"]: r for r in runs["sw.trails"] if r["ok"]}
-    n = {r["index"]: r for r in runs["sw.length"] if r["ok"]}
+    t = {r["index"]: r for r in runs[time_label] if r["ok"]}
+    n = {r["index"]: r for r in runs[length_label] if r["ok"]}
     both = sorted(set(t) & set(n))
     if not both:
-        print("objective: no pair routed by both")
+        print(f"objective ({what}): no pair routed by both")
         return
     mt = med([t[i]["eta_s"] for i in both])
     ml = med([n[i]["eta_s"] for i in both])
     ratios = [t[i]["eta_s"] / n[i]["eta_s"] for i in both if n[i]["eta_s"] > 0]
     slower = sum(1 for r in ratios if r > 1.0 + 1e-9)
-    print(f"objective (Swellendam, trails, {len(both)} pairs routed by both): median ETA time "
+    print(f"objective ({what}, {len(both)} pairs routed by both): median ETA time "
           f"{mt:.0f} s, length {ml:.0f} s, ratio {mt / ml:.3f} (needs <= 0.97); per-pair ratio "
           f"median {med(ratios):.3f}, {slower} pairs slower by time; median length time "
           f"{med([t[i]['length_m'] for i in both]):.0f} m, length {med([n[i]['length_m'] for i in both]):.0f} m")
@@ -137,7 +137,8 @@ def main():
         except (OSError, ValueError, KeyError) as e:
             print(f"{label}: cannot summarise ({e})")
             status = 1
-    objective(runs)
+    objective(runs, "sw.trails", "sw.length", "Swellendam, trails")
+    objective(runs, "sw.landcover", "sw.landcover.length", "Swellendam, trails, land cover")
     if "ad.trails" in runs:
         per_pair("ad.trails", os.path.join(work, "ad.trails"))
     return status
