@@ -393,20 +393,31 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
     }
     // A blocking line or point takes every cell its buffer may touch (the ground rule of
     // collision/ground_rule.hpp): cells whose centres are within the half-width plus half a cell
-    // diagonal. Surfaces and carving features (bridges, passable areas) go by cell centre.
-    const double radius = f.width_m / 2.0 / map_.cell_size_m() + (outline_cover ? M_SQRT1_2 : 0.0);
-    for (const auto& p : f.points) {
-        fill_capsule(p, p, radius, w, sink);
-        if (outline_cover) fill_supercover(p, p, w, sink);
-    }
-    for (const auto& line : f.lines) {
-        for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-            fill_capsule(line[i], line[i + 1], radius, w, sink);
-            if (outline_cover) fill_supercover(line[i], line[i + 1], w, sink);
+    // diagonal. Carving features (bridges, passable areas) take only cells wholly inside them
+    // (centres within the half-width minus half a cell diagonal; polygon cells by centre, less
+    // every cell the outline touches), so a carved passage is never wider on the grid than on
+    // the ground. Surfaces (trails, roads, ground) go by cell centre.
+    const bool carving = stage == kBridge || stage == kPassable;
+    const double radius = f.width_m / 2.0 / map_.cell_size_m() + (outline_cover ? M_SQRT1_2 : 0.0) -
+                          (carving ? M_SQRT1_2 : 0.0);
+    if (!carving || radius > 0.0) {
+        for (const auto& p : f.points) {
+            fill_capsule(p, p, radius, w, sink);
+            if (outline_cover) fill_supercover(p, p, w, sink);
+        }
+        for (const auto& line : f.lines) {
+            for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+                fill_capsule(line[i], line[i + 1], radius, w, sink);
+                if (outline_cover) fill_supercover(line[i], line[i + 1], w, sink);
+            }
         }
     }
     if (stage == kBridge) return;  // a bridge is its line only, never an area
     for (const auto& poly : f.polygons) {
+        if (carving) {
+            fill_polygon_inside(poly, w, sink);
+            continue;
+        }
         fill_polygon(poly, w, sink);
         if (!outline_cover) continue;
         for (const auto& ring : poly)

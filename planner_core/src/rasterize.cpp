@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace offroad::map {
 
@@ -89,14 +91,15 @@ void fill_polygon(const std::vector<std::vector<XY>>& rings, const CellWindow& w
             const int dir = b.y > a.y ? 1 : -1;
             const XY& lo = a.y < b.y ? a : b;
             const XY& hi = a.y < b.y ? b : a;
-            edges.push_back({lo.y, hi.y, lo.x, (hi.x - lo.x) / (hi.y - lo.y), dir,
-                             static_cast<int>(k)});
+            edges.push_back(
+                {lo.y, hi.y, lo.x, (hi.x - lo.x) / (hi.y - lo.y), dir, static_cast<int>(k)});
             vmin_all = std::min(vmin_all, lo.y);
             vmax_all = std::max(vmax_all, hi.y);
         }
     }
     if (edges.empty()) return;
-    std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.vmin < y.vmin; });
+    std::sort(edges.begin(), edges.end(),
+              [](const Edge& x, const Edge& y) { return x.vmin < y.vmin; });
     // Rows whose centre lies in [vmin_all, vmax_all).
     const int r_begin = std::max(window.r0, static_cast<int>(std::ceil(vmin_all - 0.5)));
     const int r_end = std::min(window.r1, static_cast<int>(std::ceil(vmax_all - 0.5)));
@@ -136,7 +139,8 @@ void fill_polygon(const std::vector<std::vector<XY>>& rings, const CellWindow& w
                 in_span = true;
             } else if (!inside && in_span) {
                 // Centres c+0.5 in [lo, hi): begin = ceil(lo-0.5), end = ceil(hi-0.5).
-                const int b = static_cast<int>(std::max<double>(std::ceil(span_lo - 0.5), window.c0));
+                const int b =
+                    static_cast<int>(std::max<double>(std::ceil(span_lo - 0.5), window.c0));
                 const int e = static_cast<int>(std::min<double>(std::ceil(x.u - 0.5), window.c1));
                 if (b < e) sink(r, b, e);
                 in_span = false;
@@ -172,7 +176,8 @@ void fill_capsule(XY a, XY b, double radius, const CellWindow& window, const Spa
         disk(a);
         disk(b);
         if (len2 > 0.0) {
-            // Rectangle part: 0 <= (u-a.x)dx + (y-a.y)dy <= len2 and |(u-a.x)dy - (y-a.y)dx| <= r*len.
+            // Rectangle part: 0 <= (u-a.x)dx + (y-a.y)dy <= len2 and |(u-a.x)dy - (y-a.y)dx| <=
+            // r*len.
             double ilo = -kInf;
             double ihi = kInf;
             auto constrain = [&](double k, double m, double cmin, double cmax) {
@@ -231,6 +236,29 @@ void fill_supercover(XY a, XY b, const CellWindow& window, const SpanSink& sink)
         const int ce = std::min(window.c1, static_cast<int>(std::floor(u_hi + kEps)) + 1);
         if (cb < ce) sink(r, cb, ce);
     }
+}
+
+void fill_polygon_inside(const std::vector<std::vector<XY>>& rings, const CellWindow& window,
+                         const SpanSink& sink) {
+    if (window.empty()) return;
+    // The cells the outline touches, sorted by (row, column).
+    std::vector<std::pair<int, int>> outline;
+    for (const auto& ring : rings)
+        for (std::size_t i = 0; i < ring.size(); ++i)
+            fill_supercover(ring[i], ring[(i + 1) % ring.size()], window, [&](int r, int b, int e) {
+                for (int c = b; c < e; ++c) outline.emplace_back(r, c);
+            });
+    std::sort(outline.begin(), outline.end());
+    outline.erase(std::unique(outline.begin(), outline.end()), outline.end());
+    fill_polygon(rings, window, [&](int r, int b, int e) {
+        auto it = std::lower_bound(outline.begin(), outline.end(), std::pair{r, b});
+        int c = b;
+        for (; it != outline.end() && it->first == r && it->second < e; ++it) {
+            if (c < it->second) sink(r, c, it->second);
+            c = it->second + 1;
+        }
+        if (c < e) sink(r, c, e);
+    });
 }
 
 }  // namespace offroad::map

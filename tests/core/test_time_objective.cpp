@@ -622,14 +622,16 @@ std::shared_ptr<const offroad::terrain::Terrain> random_hills(unsigned seed) {
 }
 
 // Property: on random hills (MapBuilder::set_terrain paints the cells steeper than 20 degrees
-// steep), every route (time objective: cost_search with the grade) has no sample every 0.25 m on
-// a steep cell or within the clearance of one.
+// steep), every route (time objective: cost_search with the grade) keeps its samples every 0.25 m
+// farther than the clearance from every steep cell's slope sample (its centre: the ground rule's
+// measure for steep ground), and the terrain under every sample is at most 20 + 1 degrees.
 TEST(TimeObjectiveSlope, RandomHillsRoutesKeepClearOfSteepGround) {
     int routed = 0;
     int steep_maps = 0;
     for (unsigned seed = 1; seed <= 8; ++seed) {
         SynthMap t({});
-        t.builder->set_terrain(random_hills(seed), 20.0);
+        const auto hills = random_hills(seed);
+        t.builder->set_terrain(hills, 20.0);
         const auto& m = t.builder->map();
         steep_maps += m.count_classes()[static_cast<std::size_t>(CellClass::steep)] > 500 ? 1 : 0;
         Planner planner(*t.builder);
@@ -644,14 +646,16 @@ TEST(TimeObjectiveSlope, RandomHillsRoutesKeepClearOfSteepGround) {
             const double c = p.clearance_m - 0.05;
             const int reach = static_cast<int>(std::ceil(c)) + 1;
             for (const XY& s : t.samples(r.route)) {
+                const auto slope = hills->slope_deg(m.grid().grid_to_planning(s.x, s.y));
+                ASSERT_TRUE(slope.has_value());
+                ASSERT_LE(*slope, 21.0)
+                    << "seed " << seed << " query " << q << " at " << s.x << ", " << s.y;
                 const int sx = static_cast<int>(std::floor(s.x));
                 const int sy = static_cast<int>(std::floor(s.y));
                 for (int y = std::max(0, sy - reach); y <= std::min(399, sy + reach); ++y) {
                     for (int x = std::max(0, sx - reach); x <= std::min(399, sx + reach); ++x) {
                         if (m.at(x, y) != CellClass::steep) continue;
-                        const double dx = std::max({x - s.x, 0.0, s.x - (x + 1)});
-                        const double dy = std::max({y - s.y, 0.0, s.y - (y + 1)});
-                        ASSERT_GT(std::hypot(dx, dy), c)
+                        ASSERT_GT(std::hypot(x + 0.5 - s.x, y + 0.5 - s.y), c)
                             << "seed " << seed << " query " << q << " at " << s.x << ", " << s.y;
                     }
                 }

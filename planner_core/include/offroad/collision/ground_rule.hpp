@@ -26,10 +26,10 @@
 //
 // Guarantee: every route point keeps at least clearance - 0.09 m (kCheckTolerance_m +
 // kSampleTolerance_m; the bound is 0.1 m) from the true geometry of every blocking feature,
-// at any cell size. Exceptions: on the second try's grids (rules 2-3), features that carve
-// passable cells out of blocking ones (bridges, drawn passable areas) are painted by cell centre,
-// so their true edges are held to within half a cell diagonal; steep ground has no edge (it is a
-// slope sampled at cell centres), so its clearance is kept from those samples.
+// at any cell size. Features that carve passable cells out of blocking ones (bridges, drawn
+// passable areas) carve only cells wholly inside them (map::MapBuilder), so rules 2-3 keep the
+// clearance from their true edges too. Exception: steep ground has no edge (it is a slope sampled
+// at cell centres), so its clearance is kept from those samples.
 //
 // Cost: a route that the first try cannot place is planned by rules 2-3, which keep up to one
 // cell (plus the cell the feature's edge falls in) of extra berth, so a gap of true width W is

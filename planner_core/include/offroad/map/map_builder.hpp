@@ -71,10 +71,11 @@ using UserAreaId = std::uint64_t;
 ///     open < grass < built < scrub < forest < loose < rock < wetland (the later wins where they
 ///     overlap, whatever the load order);
 ///  4. road, then trail surfaces (over free, ground, and for trails road cells), tree, water,
-///     obstacle, bridges (trail/road over water);
+///     obstacle, bridges (trail/road over water; only cells wholly inside the deck);
 ///  5. steep (set_terrain): every traversable cell — trail and road included — whose
 ///     Terrain::slope_deg at the centre exceeds max_slope_deg (unknown slope: the cell stays);
-///  6. passable areas (clear obstacle/water/tree/steep to free), restricted areas (block, win);
+///  6. passable areas (clear obstacle/water/tree/steep to free in the cells wholly inside them),
+///     restricted areas (block, win);
 ///  7. the trail-centreline bits.
 /// Each cell's value depends only on the inputs and the cell, so rebuilding any window gives the
 /// same bytes as a full rebuild there.

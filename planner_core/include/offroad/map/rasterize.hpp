@@ -34,6 +34,11 @@ using SpanSink = std::function<void(int row, int c_begin, int c_end)>;
 void fill_polygon(const std::vector<std::vector<geo::XY>>& rings, const CellWindow& window,
                   const SpanSink& sink);
 
+/// Cells wholly inside the polygon: those of fill_polygon that no ring's supercover touches
+/// (conservative: a cell inside but touching the outline is left out).
+void fill_polygon_inside(const std::vector<std::vector<geo::XY>>& rings, const CellWindow& window,
+                         const SpanSink& sink);
+
 /// Cells whose centres lie within `radius` (grid units) of segment a-b (a disk when a == b).
 void fill_capsule(geo::XY a, geo::XY b, double radius, const CellWindow& window,
                   const SpanSink& sink);
