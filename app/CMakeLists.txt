@@ -13,8 +13,12 @@ target_compile_options(offroad-plan PRIVATE ${OFFROAD_WARNINGS})
 target_compile_definitions(offroad-plan PRIVATE OFFROAD_VERSION="${PROJECT_VERSION}")
 install(TARGETS offroad-plan RUNTIME DESTINATION bin)
 
-add_executable(offroad-bench bench/main.cpp cli/map_options.cpp)
-target_link_libraries(offroad-bench PRIVATE planner_core CLI11::CLI11)
+add_executable(offroad-bench bench/main.cpp bench/table_options.cpp bench/methods.cpp
+  bench/ompl_peers.cpp bench/table.cpp bench/report.cpp cli/map_options.cpp)
+target_link_libraries(offroad-bench PRIVATE planner_core CLI11::CLI11 nlohmann_json::nlohmann_json
+  PkgConfig::OMPL)
+target_compile_definitions(offroad-bench PRIVATE OFFROAD_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  OFFROAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(offroad-bench PRIVATE ${OFFROAD_WARNINGS})
 install(TARGETS offroad-bench RUNTIME DESTINATION bin)
 

@@ -39,3 +39,13 @@ target_compile_options(offroad-route-check PRIVATE ${OFFROAD_WARNINGS})
 if(TARGET offroad_widgets)
   add_subdirectory(gui)
 endif()
+
+# offroad-bench table's quick mode (CI): the harness runs every method on the demo map and writes
+# its table (tests/bench_table_quick.py checks the outputs, not the numbers).
+if(Python3_FOUND)
+  add_test(NAME bench_table_quick
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_table_quick.py
+                   $<TARGET_FILE:offroad-bench> $<TARGET_FILE:offroad-route-check>
+                   ${OFFROAD_DEMO_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bench_table_quick)
+  set_tests_properties(bench_table_quick PROPERTIES TIMEOUT 120)
+endif()

@@ -13,6 +13,7 @@ PACKAGES=(
   qt6-svg-dev qt6-positioning-dev qt6-charts-dev libgl-dev
   xvfb xauth
   python3 universal-ctags  # tools/check_function_size.py (a ctest test)
+  python3-matplotlib  # bench/table_plots.py (offroad-bench table plots)
 )
 
 SUDO=""

@@ -1,5 +1,6 @@
 // offroad-bench: benchmark helpers. `pairs` samples seeded random start/goal pairs in free space
-// on a map (CSV in the format of `offroad-plan plan --pairs`).
+// on a map (CSV in the format of `offroad-plan plan --pairs`); `table` runs the paper's Table 2
+// against the peers (table.hpp), each method in a child `run-method` (hidden, methods.hpp).
 
 #include <cstdio>
 #include <fstream>
@@ -8,6 +9,8 @@
 #include <CLI/CLI.hpp>
 
 #include "../cli/map_options.hpp"
+#include "methods.hpp"
+#include "table.hpp"
 #include "offroad/common/error.hpp"
 #include "offroad/planner/defaults.hpp"
 #include "offroad/planner/pair_sampler.hpp"
@@ -37,8 +40,32 @@ int main(int argc, char** argv) {
         "Only bearings a forward-only vehicle with this turning radius can leave / arrive "
         "along (metres; default 0 = any bearing)");
     pairs->add_option("--out", out, "CSV file (default: stdout)");
+    offroad::bench::TableOptions table_options;
+    CLI::App* table = app.add_subcommand(
+        "table", "The paper's Table 2 and its peers on one map, each method in its own process");
+    table_options.add_to(*table);
+    offroad::bench::TableOptions child_options;
+    CLI::App* child = app.add_subcommand("run-method", "One method of `table` (internal)");
+    child->group("");  // hidden
+    child_options.add_to(*child);
+    child->add_option("--method", child_options.method, "The method")->required();
+    int status = 0;
+    table->callback([&] {
+        table_options.apply_quick(*table);
+        // The children get this subcommand's arguments as given, the --quick defaults explicit.
+        std::vector<std::string> args(argv + 2, argv + argc);
+        for (const auto& [name, value] :
+             {std::pair{"--count", std::to_string(table_options.count)},
+              std::pair{"--time-limit-s", offroad::planner::format_default(table_options.time_limit_s)},
+              std::pair{"--min-distance",
+                        offroad::planner::format_default(table_options.min_distance_m)}})
+            if (table->count(name) == 0) args.insert(args.end(), {name, value});
+        status = offroad::bench::run_table(table_options, args);
+    });
+    child->callback([&] { status = offroad::bench::run_method(child_options); });
     try {
         app.parse(argc, argv);
+        if (!pairs->parsed()) return status;
         const auto loaded = offroad::cli::load_map(map);
         const auto& builder = *loaded.builder;
         const auto grid = offroad::search::OccupancyGrid::from_map(builder.map(), clearance_m);
@@ -70,5 +97,8 @@ int main(int argc, char** argv) {
     } catch (const offroad::common::InputError& e) {
         std::cerr << "offroad-bench: error: " << e.what() << "\n";
         return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "offroad-bench: internal error: " << e.what() << "\n";
+        return 1;
     }
 }

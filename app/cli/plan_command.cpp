@@ -57,6 +57,9 @@ struct PlanOptions {
     bool global_only = false;
     bool smooth = defaults().drivable_params.smooth;
     bool presmooth = defaults().drivable_params.presmooth;
+    double w_obstacle = defaults().drivable_params.smoother.w_obstacle;
+    double w_curvature = defaults().drivable_params.smoother.w_curvature;
+    double w_smooth = defaults().drivable_params.smoother.w_smooth;
     std::string objective = std::string(terrain::to_string(defaults().objective));
     bool grade_in_search = defaults().grade_in_searches;
     std::string out;
@@ -225,6 +228,13 @@ route::RouteInfo route_info(const planner::PlannerParams& params, const route::E
                  {"max_slope_deg", planner::format_default(m.profile.max_slope_deg)},
                  {"dem", m.terrain ? m.terrain->source() : std::string()},
                  {"landcover", m.landcover ? m.landcover->source() : std::string()}});
+    const auto& dp = params.drivable_params;
+    add_missing(info.parameters,
+                {{"smooth", dp.smooth ? "true" : "false"},
+                 {"presmooth", dp.presmooth ? "true" : "false"},
+                 {"w_obstacle", planner::format_default(dp.smoother.w_obstacle)},
+                 {"w_curvature", planner::format_default(dp.smoother.w_curvature)},
+                 {"w_smooth", planner::format_default(dp.smoother.w_smooth)}});
     info.length_by_ground_m = r.report.length_by_ground_m;
     if (m.terrain) {
         info.elevation_m = [terrain = m.terrain](geo::XY p) { return terrain->elevation_m(p); };
@@ -233,6 +243,20 @@ route::RouteInfo route_info(const planner::PlannerParams& params, const route::E
     }
     info.generator = "offroad-plan " OFFROAD_VERSION;
     return info;
+}
+
+/// The smoother's weights λo, λk, λs of --w-obstacle, --w-curvature, --w-smooth (each finite and
+/// zero or more; throws InputError naming the first bad one).
+void set_smoother_weights(const PlanOptions& o, smoothing::SmootherParams& smoother) {
+    for (const auto& [name, value] : {std::pair{"--w-obstacle", o.w_obstacle},
+                                      std::pair{"--w-curvature", o.w_curvature},
+                                      std::pair{"--w-smooth", o.w_smooth}})
+        if (!(value >= 0.0 && std::isfinite(value)))
+            throw InputError(std::string(name) + " " + planner::format_default(value) +
+                             ": expected a finite weight of zero or more");
+    smoother.w_obstacle = o.w_obstacle;
+    smoother.w_curvature = o.w_curvature;
+    smoother.w_smooth = o.w_smooth;
 }
 
 /// The planner's parameters for these options; throws InputError naming the first bad option.
@@ -265,6 +289,7 @@ planner::PlannerParams to_params(const PlanOptions& o) {
     params.time_limit_s = o.time_limit_s;
     params.drivable_params.smooth = o.smooth;
     params.drivable_params.presmooth = o.presmooth;
+    set_smoother_weights(o, params.drivable_params.smoother);
     params.offroad_cost_factor = o.offroad_cost;
     params.comfort_clearance_m = o.comfort_m;
     params.comfort_detour = o.comfort_detour;
@@ -490,6 +515,15 @@ void register_plan_command(CLI::App& app, int& exit_code) {
                  : ""));
     sub->add_flag("--presmooth", opt->presmooth,
                   "Voronoi-field smoothing of the off-road stretches before corner detection");
+    sub->add_option("--w-obstacle", opt->w_obstacle,
+                    "Smoothing weight of the Voronoi-field obstacle term (lambda_o, paper 0.3)" +
+                        dflt(opt->w_obstacle));
+    sub->add_option("--w-curvature", opt->w_curvature,
+                    "Smoothing weight of the curvature penalty (lambda_k, paper 0.4)" +
+                        dflt(opt->w_curvature));
+    sub->add_option("--w-smooth", opt->w_smooth,
+                    "Smoothing weight of the smoothness term (lambda_s, paper 0.3)" +
+                        dflt(opt->w_smooth));
     sub->add_option(
         "--time-limit", opt->time_limit_s,
         "Seconds shared by one query's searches and drivable stage, building the grids not "
