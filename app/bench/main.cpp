@@ -10,11 +10,11 @@
 
 #include "../cli/map_options.hpp"
 #include "methods.hpp"
-#include "table.hpp"
 #include "offroad/common/error.hpp"
 #include "offroad/planner/defaults.hpp"
 #include "offroad/planner/pair_sampler.hpp"
 #include "offroad/search/occupancy.hpp"
+#include "table.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"offroad-bench: benchmark helpers for offroad-planner"};
@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
         std::vector<std::string> args(argv + 2, argv + argc);
         for (const auto& [name, value] :
              {std::pair{"--count", std::to_string(table_options.count)},
-              std::pair{"--time-limit-s", offroad::planner::format_default(table_options.time_limit_s)},
+              std::pair{"--time-limit-s",
+                        offroad::planner::format_default(table_options.time_limit_s)},
               std::pair{"--min-distance",
                         offroad::planner::format_default(table_options.min_distance_m)}})
             if (table->count(name) == 0) args.insert(args.end(), {name, value});

@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -82,9 +83,10 @@ class Proposed final : public Method {
         common::Stopwatch sw;
         auto r = planner_.plan({p.start_m, p.start.bearing_deg}, {p.goal_m, p.goal.bearing_deg},
                                params_);
-        return {r.ok(), sw.elapsed_s(), -1.0,
-                r.ok() ? std::string("ok") : std::string(planner::to_string(r.status)) + ": " + r.error,
-                std::move(r.route)};
+        return {
+            r.ok(), sw.elapsed_s(), -1.0,
+            r.ok() ? std::string("ok") : std::string(planner::to_string(r.status)) + ": " + r.error,
+            std::move(r.route)};
     }
 
   private:
@@ -114,14 +116,19 @@ class GridSearch final : public OnGrid {
         search::SearchLimits limits;
         limits.time_limit_s = c_.o.time_limit_s;
         common::Stopwatch sw;
-        const auto r = jps_ ? search::jps(grid_, cell_of(p.start_m), cell_of(p.goal_m), ws_, limits)
-                            : search::astar(grid_, cell_of(p.start_m), cell_of(p.goal_m), ws_, limits);
-        Outcome out{r.status == search::SearchStatus::found, sw.elapsed_s(), -1.0,
-                    std::string(search::to_string(r.status)), {}};
+        const auto r =
+            jps_ ? search::jps(grid_, cell_of(p.start_m), cell_of(p.goal_m), ws_, limits)
+                 : search::astar(grid_, cell_of(p.start_m), cell_of(p.goal_m), ws_, limits);
+        Outcome out{r.status == search::SearchStatus::found,
+                    sw.elapsed_s(),
+                    -1.0,
+                    std::string(search::to_string(r.status)),
+                    {}};
         if (!out.found) return out;
         std::vector<geo::XY> pts;
         pts.reserve(r.path.size());
-        for (const auto& cell : r.path) pts.push_back(c_.spec().grid_to_planning(cell.x + 0.5, cell.y + 0.5));
+        for (const auto& cell : r.path)
+            pts.push_back(c_.spec().grid_to_planning(cell.x + 0.5, cell.y + 0.5));
         if (pts.size() == 1) pts.push_back(pts.front());
         out.route = single_segment(std::move(pts), route::SegmentKind::offroad);
         return out;
@@ -138,9 +145,15 @@ class Ompl final : public OnGrid {
     Ompl(const Context& c, OmplPlanner planner, bool dubins)
         : OnGrid(c), planner_(planner), dubins_(dubins) {}
     Outcome query(const BenchPair& p) override {
-        OmplQuery q{&grid_,          &c_.spec(),         p.start_m,          p.goal_m,
-                    p.start_heading_rad, p.goal_heading_rad, c_.o.time_limit_s,
-                    dubins_ ? c_.vehicle.min_turning_radius_m() : 0.0, planner_};
+        OmplQuery q{&grid_,
+                    &c_.spec(),
+                    p.start_m,
+                    p.goal_m,
+                    p.start_heading_rad,
+                    p.goal_heading_rad,
+                    c_.o.time_limit_s,
+                    dubins_ ? c_.vehicle.min_turning_radius_m() : 0.0,
+                    planner_};
         const OmplOutcome r = dubins_ ? ompl_plan_guarded(q) : ompl_plan(q);
         Outcome out{r.found, r.time_s, r.first_solution_s, r.status, {}};
         if (r.found && r.points_m.size() >= 2)
@@ -156,40 +169,71 @@ class Ompl final : public OnGrid {
 };
 
 /// Our Hybrid A* over the whole map at once (no corridor, no slices), the time limit per query.
+/// A map over the LocalGrid cap (2896 x 2896 cells) gets, per query, the pair's bounding box
+/// grown by 150 m (else 20 m) instead, cut inside the query's time; a pair whose box is still
+/// over the cap fails.
 class HybridWhole final : public Method {
   public:
     using Method::Method;
     void prepare() override {
         const auto& s = c_.spec();
-        grid_ = local::cut_local_box(c_.map(), s.origin_x, s.origin_y - s.height * s.cell_size_m,
+        try {
+            whole_ =
+                local::cut_local_box(c_.map(), s.origin_x, s.origin_y - s.height * s.cell_size_m,
                                      s.origin_x + s.width * s.cell_size_m, s.origin_y, 0.0, true);
+            has_whole_ = true;
+        } catch (const InputError&) {
+            has_whole_ = false;  // over the cap: per-query boxes
+        }
     }
     Outcome query(const BenchPair& p) override {
+        common::Stopwatch sw;
+        local::LocalGrid box;
+        if (!has_whole_ && !cut_box(p, box))
+            return {false, sw.elapsed_s(), -1.0, "pair box over the LocalGrid cap", {}};
+        const local::LocalGrid& grid = has_whole_ ? whole_ : box;
         hybrid::HybridRequest req;
-        req.grid = &grid_;
-        const auto a = grid_.to_local(p.start_m);
-        const auto b = grid_.to_local(p.goal_m);
-        req.start = {a.x, a.y, grid_.to_local_heading(p.start_heading_rad)};
-        req.goal = {b.x, b.y, grid_.to_local_heading(p.goal_heading_rad)};
+        req.grid = &grid;
+        const auto a = grid.to_local(p.start_m);
+        const auto b = grid.to_local(p.goal_m);
+        req.start = {a.x, a.y, grid.to_local_heading(p.start_heading_rad)};
+        req.goal = {b.x, b.y, grid.to_local_heading(p.goal_heading_rad)};
         req.vehicle = c_.vehicle;
         req.clearance_m = c_.o.clearance_m;
         hybrid::HybridParams hp;
-        hp.time_limit_s = c_.o.time_limit_s;
+        hp.time_limit_s = std::max(0.01, c_.o.time_limit_s - sw.elapsed_s());
         hp.max_expansions = 100'000'000;  // the time limit decides
-        common::Stopwatch sw;
         const auto r = hybrid::hybrid_astar(req, hp);
-        Outcome out{r.status == hybrid::HybridStatus::found, sw.elapsed_s(), -1.0,
-                    std::string(hybrid::to_string(r.status)) + (r.message.empty() ? "" : ": " + r.message),
+        Outcome out{r.status == hybrid::HybridStatus::found,
+                    sw.elapsed_s(),
+                    -1.0,
+                    std::string(hybrid::to_string(r.status)) +
+                        (r.message.empty() ? "" : ": " + r.message) +
+                        (has_whole_ ? "" : " (pair box)"),
                     {}};
         if (!out.found) return out;
         std::vector<geo::XY> pts;
-        for (const auto& q : r.path) pts.push_back(grid_.to_planning({q.x_m, q.y_m}));
+        for (const auto& q : r.path) pts.push_back(grid.to_planning({q.x_m, q.y_m}));
         out.route = single_segment(std::move(pts), route::SegmentKind::hybrid_astar);
         return out;
     }
 
   private:
-    local::LocalGrid grid_;
+    bool cut_box(const BenchPair& p, local::LocalGrid& box) const {
+        for (const double pad_m : {150.0, 20.0}) {
+            try {
+                box = local::cut_local_box(c_.map(), std::min(p.start_m.x, p.goal_m.x),
+                                           std::min(p.start_m.y, p.goal_m.y),
+                                           std::max(p.start_m.x, p.goal_m.x),
+                                           std::max(p.start_m.y, p.goal_m.y), pad_m, true);
+                return true;
+            } catch (const InputError&) {
+            }
+        }
+        return false;
+    }
+    local::LocalGrid whole_;
+    bool has_whole_ = false;
 };
 
 /// The straight segment: found when it keeps the clearance on the grid.
@@ -221,6 +265,16 @@ std::unique_ptr<Method> make_method(const std::string& name, const Context& c) {
     throw InputError("--method " + name + ": unknown method");
 }
 
+/// This process's peak resident set since its exec (VmHWM of /proc/self/status; getrusage's
+/// ru_maxrss would include the parent's RSS at the fork), MB.
+double vm_hwm_mb() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.starts_with("VmHWM:")) return std::stod(line.substr(6)) / 1024.0;
+    return std::nan("");
+}
+
 double max_rss_mb(int who) {
     rusage u{};
     getrusage(who, &u);
@@ -228,8 +282,8 @@ double max_rss_mb(int who) {
 }
 
 /// The JSON line of one query (metrics measured on the map) and its GeoJSON when found.
-nlohmann::ordered_json record(const Context& c, std::size_t i, const BenchPair& p,
-                              const Outcome& r, const std::filesystem::path& dir) {
+nlohmann::ordered_json record(const Context& c, std::size_t i, const BenchPair& p, const Outcome& r,
+                              const std::filesystem::path& dir) {
     nlohmann::ordered_json j;
     j["index"] = i;
     j["found"] = r.found;
@@ -250,7 +304,9 @@ nlohmann::ordered_json record(const Context& c, std::size_t i, const BenchPair& 
     info.parameters = {{"method", c.o.method},
                        {"clearance_m", planner::format_default(c.o.clearance_m)},
                        {"time_limit_s", planner::format_default(c.o.time_limit_s)}};
-    info.metrics = {{"plan_time_s", r.time_s}, {"csd", metrics.csd}, {"mod_m", metrics.mod_m},
+    info.metrics = {{"plan_time_s", r.time_s},
+                    {"csd", metrics.csd},
+                    {"mod_m", metrics.mod_m},
                     {"max_abs_curvature", metrics.max_abs_curvature}};
     info.generator = "offroad-bench table";
     char name[48];
@@ -286,7 +342,7 @@ int run_method(const TableOptions& opts) {
     s["pairs"] = pairs.size();
     s["map_build_s"] = m.times.total_s();
     s["prep_s"] = prep_s;
-    s["peak_rss_mb"] = max_rss_mb(RUSAGE_SELF);
+    s["peak_rss_mb"] = vm_hwm_mb();
     s["children_peak_rss_mb"] = max_rss_mb(RUSAGE_CHILDREN);
     s["cells"] = c.spec().cell_count();
     s["cell_size_m"] = c.spec().cell_size_m;

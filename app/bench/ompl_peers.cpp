@@ -117,8 +117,7 @@ OmplOutcome ompl_plan(const OmplQuery& q) {
     out.found = ss.haveExactSolutionPath();
     if (!out.found) return out;
     og::PathGeometric path = ss.getSolutionPath();
-    if (dubins)
-        path.interpolate(static_cast<unsigned>(std::ceil(path.length() / 0.25)) + 2);
+    if (dubins) path.interpolate(static_cast<unsigned>(std::ceil(path.length() / 0.25)) + 2);
     for (const auto* s : path.getStates()) out.points_m.push_back(position(s, dubins));
     return out;
 }
@@ -184,7 +183,10 @@ OmplOutcome ompl_plan_guarded(const OmplQuery& q) {
     int wstatus = 0;
     waitpid(pid, &wstatus, 0);
     if (WIFSIGNALED(wstatus))
-        return {false, sw.elapsed_s(), -1, {},
+        return {false,
+                sw.elapsed_s(),
+                -1,
+                {},
                 "abort (signal " + std::to_string(WTERMSIG(wstatus)) + ")"};
     if (text.empty()) return {false, sw.elapsed_s(), -1, {}, "no result from the child"};
     return deserialise(text);

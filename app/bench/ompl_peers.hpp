@@ -28,9 +28,9 @@ struct OmplQuery {
 };
 
 struct OmplOutcome {
-    bool found = false;            ///< an exact solution (approximate ones are failures)
-    double time_s = 0.0;           ///< wall time of the whole query (the anytime budget)
-    double first_solution_s = -1;  ///< when the first exact solution appeared; -1: none
+    bool found = false;             ///< an exact solution (approximate ones are failures)
+    double time_s = 0.0;            ///< wall time of the whole query (the anytime budget)
+    double first_solution_s = -1;   ///< when the first exact solution appeared; -1: none
     std::vector<geo::XY> points_m;  ///< the solution (Dubins: interpolated every ~0.25 m)
     std::string status;             ///< OMPL's status, or "abort (signal N)"
 };

@@ -97,7 +97,8 @@ Stats stats_of(const MethodRun& run, const std::vector<double>& jps_len, double 
     s.mean_s = mean(times);
     s.p95_s = quantile(times, 0.95);
     s.prep_s = num(run.summary, "prep_s");
-    s.peak_rss_mb = std::max(num(run.summary, "peak_rss_mb"), num(run.summary, "children_peak_rss_mb"));
+    s.peak_rss_mb =
+        std::max(num(run.summary, "peak_rss_mb"), num(run.summary, "children_peak_rss_mb"));
     s.length_m = mean(len);
     s.ratio_jps = mean(rj);
     s.ratio_straight = mean(rs);
@@ -123,16 +124,26 @@ std::string pct(double v) {
 
 Json stats_json(const MethodRun& r, const Stats& s) {
     const auto n = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
-    return {{"method", r.name},       {"exit_code", r.exit_code},
-            {"wall_s", r.wall_s},     {"pairs", s.n},
-            {"found", s.found},       {"success_rate", s.n ? double(s.found) / double(s.n) : 0.0},
-            {"time_median_s", n(s.median_s)}, {"time_mean_s", n(s.mean_s)},
-            {"time_p95_s", n(s.p95_s)},       {"prep_s", n(s.prep_s)},
-            {"peak_rss_mb", n(s.peak_rss_mb)}, {"length_mean_m", n(s.length_m)},
-            {"length_ratio_jps", n(s.ratio_jps)}, {"length_ratio_straight", n(s.ratio_straight)},
-            {"csd_mean", n(s.csd)},           {"mod_mean_m", n(s.mod_m)},
-            {"max_abs_curvature", n(s.max_kappa)}, {"kappa_within_limit", n(s.kappa_ok)},
-            {"check_pass", n(s.check_pass)},  {"aborts", s.aborts}};
+    return {{"method", r.name},
+            {"exit_code", r.exit_code},
+            {"wall_s", r.wall_s},
+            {"pairs", s.n},
+            {"found", s.found},
+            {"success_rate", s.n ? double(s.found) / double(s.n) : 0.0},
+            {"time_median_s", n(s.median_s)},
+            {"time_mean_s", n(s.mean_s)},
+            {"time_p95_s", n(s.p95_s)},
+            {"prep_s", n(s.prep_s)},
+            {"peak_rss_mb", n(s.peak_rss_mb)},
+            {"length_mean_m", n(s.length_m)},
+            {"length_ratio_jps", n(s.ratio_jps)},
+            {"length_ratio_straight", n(s.ratio_straight)},
+            {"csd_mean", n(s.csd)},
+            {"mod_mean_m", n(s.mod_m)},
+            {"max_abs_curvature", n(s.max_kappa)},
+            {"kappa_within_limit", n(s.kappa_ok)},
+            {"check_pass", n(s.check_pass)},
+            {"aborts", s.aborts}};
 }
 
 void write_queries_csv(const fs::path& path, const std::vector<MethodRun>& runs) {
@@ -148,10 +159,10 @@ void write_queries_csv(const fs::path& path, const std::vector<MethodRun>& runs)
             std::replace(status.begin(), status.end(), ',', ';');
             std::replace(status.begin(), status.end(), '\n', ' ');
             f << r.name << ',' << i << ',' << (q["found"].get<bool>() ? 1 : 0) << ','
-              << num(q, "time_s") << ',' << num(q, "first_solution_s") << ','
-              << num(q, "length_m") << ',' << num(q, "straight_m") << ',' << num(q, "csd") << ','
-              << num(q, "mod_m") << ',' << num(q, "max_abs_curvature") << ','
-              << (c == r.check.end() ? "" : c->second) << ',' << status << "\n";
+              << num(q, "time_s") << ',' << num(q, "first_solution_s") << ',' << num(q, "length_m")
+              << ',' << num(q, "straight_m") << ',' << num(q, "csd") << ',' << num(q, "mod_m")
+              << ',' << num(q, "max_abs_curvature") << ',' << (c == r.check.end() ? "" : c->second)
+              << ',' << status << "\n";
         }
 }
 

@@ -19,8 +19,8 @@ struct MethodRun {
     std::string name;
     int exit_code = -1;  ///< the child's exit status (-1: killed by a signal)
     double wall_s = 0.0;
-    nlohmann::json summary;                ///< summary.json (null when missing)
-    std::vector<nlohmann::json> queries;   ///< queries.jsonl lines
+    nlohmann::json summary;                    ///< summary.json (null when missing)
+    std::vector<nlohmann::json> queries;       ///< queries.jsonl lines
     std::map<std::size_t, std::string> check;  ///< index -> route check problem ("none" = pass)
     bool checked = false;
 };

@@ -51,9 +51,9 @@ void write_pairs(const TableOptions& o, double rho_min_m) {
     const auto pairs =
         planner::sample_pairs(grid, frame.grid(), o.count, o.min_distance_m, o.seed, rho_min_m);
     if (pairs.size() < o.count)
-        throw InputError("only " + std::to_string(pairs.size()) + " of " +
-                         std::to_string(o.count) + " pairs >= " +
-                         planner::format_default(o.min_distance_m) + " m apart could be sampled");
+        throw InputError("only " + std::to_string(pairs.size()) + " of " + std::to_string(o.count) +
+                         " pairs >= " + planner::format_default(o.min_distance_m) +
+                         " m apart could be sampled");
     char line[160];
     for (const auto& p : pairs) {
         const auto s = frame.planning_to_wgs84(p.start_m.x, p.start_m.y);

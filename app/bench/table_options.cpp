@@ -13,9 +13,16 @@ namespace offroad::bench {
 using common::InputError;
 
 const std::vector<std::string>& all_methods() {
-    static const std::vector<std::string> names{
-        "proposed", "proposed-no-trails", "proposed+smooth", "jps",          "astar",
-        "rrtstar",  "informed_rrtstar",   "dubins_rrtstar",  "hybrid_astar_whole", "straight"};
+    static const std::vector<std::string> names{"proposed",
+                                                "proposed-no-trails",
+                                                "proposed+smooth",
+                                                "jps",
+                                                "astar",
+                                                "rrtstar",
+                                                "informed_rrtstar",
+                                                "dubins_rrtstar",
+                                                "hybrid_astar_whole",
+                                                "straight"};
     return names;
 }
 
@@ -96,11 +103,13 @@ BenchPair to_pair(const std::vector<std::string>& f, const geo::PlanningFrame& f
     const double dy = g->y - s->y;
     const double towards = std::atan2(dy, dx);  // no bearing: face the other end
     p.start_heading_rad =
-        p.start.bearing_deg ? frame.bearing_to_heading(s->x, s->y, *p.start.bearing_deg).value_or(towards)
-                            : towards;
+        p.start.bearing_deg
+            ? frame.bearing_to_heading(s->x, s->y, *p.start.bearing_deg).value_or(towards)
+            : towards;
     p.goal_heading_rad =
-        p.goal.bearing_deg ? frame.bearing_to_heading(g->x, g->y, *p.goal.bearing_deg).value_or(towards)
-                           : towards;
+        p.goal.bearing_deg
+            ? frame.bearing_to_heading(g->x, g->y, *p.goal.bearing_deg).value_or(towards)
+            : towards;
     return p;
 }
 
@@ -114,8 +123,9 @@ std::vector<BenchPair> read_bench_pairs(const std::string& path, const geo::Plan
     std::getline(in, line);
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
     if (line != "start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing")
-        throw InputError(path + ": header must be start_lon,start_lat,start_bearing,goal_lon,"
-                                "goal_lat,goal_bearing");
+        throw InputError(path +
+                         ": header must be start_lon,start_lat,start_bearing,goal_lon,"
+                         "goal_lat,goal_bearing");
     std::vector<BenchPair> pairs;
     int number = 1;
     while (pairs.size() < max_rows && std::getline(in, line)) {

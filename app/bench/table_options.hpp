@@ -21,18 +21,18 @@ const std::vector<std::string>& all_methods();
 struct TableOptions {
     std::string map_name;  ///< --map NAME: the table's title and the results' label
     cli::MapOptions map;
-    std::string pairs;                 ///< --pairs CSV (else sampled: --count, --seed)
-    std::size_t count = 100;           ///< --count N (also caps the rows of --pairs)
-    std::uint64_t seed = 1;            ///< --seed S
-    double min_distance_m = 1000.0;    ///< --min-distance M
-    std::string methods = "all";       ///< --methods LIST (comma separated) or all
-    std::string out;                   ///< --out DIR
-    double time_limit_s = 10.0;        ///< --time-limit-s: per query, every method
-    double clearance_m = 1.2;          ///< --clearance M (default: the vehicle's)
-    bool quick = false;                ///< --quick: 10 pairs, 0.3 s limit, 300 m apart
-    std::string check;                 ///< --check "CMD": route checker prefix (see table.hpp)
-    std::string paper_map = "map1";    ///< --paper-map map1|map2: the paper's rows shown
-    std::string method;                ///< run-method only: the one method to run
+    std::string pairs;               ///< --pairs CSV (else sampled: --count, --seed)
+    std::size_t count = 100;         ///< --count N (also caps the rows of --pairs)
+    std::uint64_t seed = 1;          ///< --seed S
+    double min_distance_m = 1000.0;  ///< --min-distance M
+    std::string methods = "all";     ///< --methods LIST (comma separated) or all
+    std::string out;                 ///< --out DIR
+    double time_limit_s = 10.0;      ///< --time-limit-s: per query, every method
+    double clearance_m = 1.2;        ///< --clearance M (default: the vehicle's)
+    bool quick = false;              ///< --quick: 10 pairs, 0.3 s limit, 300 m apart
+    std::string check;               ///< --check "CMD": route checker prefix (see table.hpp)
+    std::string paper_map = "map1";  ///< --paper-map map1|map2: the paper's rows shown
+    std::string method;              ///< run-method only: the one method to run
 
     /// Registers every option on `app` (both subcommands).
     void add_to(CLI::App& app);

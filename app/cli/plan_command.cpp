@@ -229,12 +229,11 @@ route::RouteInfo route_info(const planner::PlannerParams& params, const route::E
                  {"dem", m.terrain ? m.terrain->source() : std::string()},
                  {"landcover", m.landcover ? m.landcover->source() : std::string()}});
     const auto& dp = params.drivable_params;
-    add_missing(info.parameters,
-                {{"smooth", dp.smooth ? "true" : "false"},
-                 {"presmooth", dp.presmooth ? "true" : "false"},
-                 {"w_obstacle", planner::format_default(dp.smoother.w_obstacle)},
-                 {"w_curvature", planner::format_default(dp.smoother.w_curvature)},
-                 {"w_smooth", planner::format_default(dp.smoother.w_smooth)}});
+    add_missing(info.parameters, {{"smooth", dp.smooth ? "true" : "false"},
+                                  {"presmooth", dp.presmooth ? "true" : "false"},
+                                  {"w_obstacle", planner::format_default(dp.smoother.w_obstacle)},
+                                  {"w_curvature", planner::format_default(dp.smoother.w_curvature)},
+                                  {"w_smooth", planner::format_default(dp.smoother.w_smooth)}});
     info.length_by_ground_m = r.report.length_by_ground_m;
     if (m.terrain) {
         info.elevation_m = [terrain = m.terrain](geo::XY p) { return terrain->elevation_m(p); };
@@ -248,9 +247,9 @@ route::RouteInfo route_info(const planner::PlannerParams& params, const route::E
 /// The smoother's weights λo, λk, λs of --w-obstacle, --w-curvature, --w-smooth (each finite and
 /// zero or more; throws InputError naming the first bad one).
 void set_smoother_weights(const PlanOptions& o, smoothing::SmootherParams& smoother) {
-    for (const auto& [name, value] : {std::pair{"--w-obstacle", o.w_obstacle},
-                                      std::pair{"--w-curvature", o.w_curvature},
-                                      std::pair{"--w-smooth", o.w_smooth}})
+    for (const auto& [name, value] :
+         {std::pair{"--w-obstacle", o.w_obstacle}, std::pair{"--w-curvature", o.w_curvature},
+          std::pair{"--w-smooth", o.w_smooth}})
         if (!(value >= 0.0 && std::isfinite(value)))
             throw InputError(std::string(name) + " " + planner::format_default(value) +
                              ": expected a finite weight of zero or more");
@@ -518,12 +517,12 @@ void register_plan_command(CLI::App& app, int& exit_code) {
     sub->add_option("--w-obstacle", opt->w_obstacle,
                     "Smoothing weight of the Voronoi-field obstacle term (lambda_o, paper 0.3)" +
                         dflt(opt->w_obstacle));
-    sub->add_option("--w-curvature", opt->w_curvature,
-                    "Smoothing weight of the curvature penalty (lambda_k, paper 0.4)" +
-                        dflt(opt->w_curvature));
-    sub->add_option("--w-smooth", opt->w_smooth,
-                    "Smoothing weight of the smoothness term (lambda_s, paper 0.3)" +
-                        dflt(opt->w_smooth));
+    sub->add_option(
+        "--w-curvature", opt->w_curvature,
+        "Smoothing weight of the curvature penalty (lambda_k, paper 0.4)" + dflt(opt->w_curvature));
+    sub->add_option(
+        "--w-smooth", opt->w_smooth,
+        "Smoothing weight of the smoothness term (lambda_s, paper 0.3)" + dflt(opt->w_smooth));
     sub->add_option(
         "--time-limit", opt->time_limit_s,
         "Seconds shared by one query's searches and drivable stage, building the grids not "

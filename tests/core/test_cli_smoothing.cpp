@@ -21,10 +21,17 @@ using offroad::test::TempDir;
 const std::filesystem::path kDemo(OFFROAD_DEMO_DIR);
 
 std::string demo_args() {
-    std::string a = "--raster " + (kDemo / "base.tif").string() + " --features";
-    for (const char* f : {"trails", "roads", "rivers", "water", "buildings", "trees"})
-        a += " " + (kDemo / (std::string(f) + ".geojson")).string();
-    return a + " --layer restricted=" + (kDemo / "restricted.geojson").string();
+    // Appended piece by piece (GCC 12's -Wrestrict misreads "literal" + std::string here).
+    std::string a = "--raster ";
+    a += (kDemo / "base.tif").string();
+    a += " --features";
+    for (const char* f : {"trails", "roads", "rivers", "water", "buildings", "trees"}) {
+        a += ' ';
+        a += (kDemo / (std::string(f) + ".geojson")).string();
+    }
+    a += " --layer restricted=";
+    a += (kDemo / "restricted.geojson").string();
+    return a;
 }
 
 /// --start/--goal of the demo's first pair (lon,lat,bearing each).
@@ -96,8 +103,8 @@ TEST_F(CliSmoothing, WeightsReachTheSmoother) {
 }
 
 TEST_F(CliSmoothing, BadWeightsExitTwoWithOneLine) {
-    for (const std::string bad : {"--w-obstacle -1", "--w-curvature -0.5", "--w-smooth nan",
-                                  "--w-smooth inf"}) {
+    for (const std::string bad :
+         {"--w-obstacle -1", "--w-curvature -0.5", "--w-smooth nan", "--w-smooth inf"}) {
         const auto r = plan("--smooth " + bad);
         EXPECT_EQ(r.exit_code, 2) << bad;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -108,8 +115,8 @@ TEST_F(CliSmoothing, BadWeightsExitTwoWithOneLine) {
 
 TEST_F(CliSmoothing, HelpNamesTheWeightsAndTheirDefaults) {
     const auto r = offroad::test::run_command(std::string(OFFROAD_PLAN_EXE) + " plan --help");
-    for (const char* s : {"--w-obstacle", "--w-curvature", "--w-smooth", "(default 0.3)",
-                          "(default 0.4)"})
+    for (const char* s :
+         {"--w-obstacle", "--w-curvature", "--w-smooth", "(default 0.3)", "(default 0.4)"})
         EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 
