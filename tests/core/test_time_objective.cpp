@@ -565,6 +565,187 @@ TEST(CorridorCostSearch, RetriesWiderThenFallsBackWhenTheCorridorIsCut) {
                  std::invalid_argument);
 }
 
+// --- guided_cost_search -------------------------------------------------------------------------
+
+/// A w x h map (0.5 m cells) whose cell classes come from cls(x, y); blocked where not traversable.
+template <class F>
+RandomCostGrid painted_grid(int w, int h, F cls) {
+    RandomCostGrid g(w, h, 1);
+    std::vector<std::uint8_t> blocked(static_cast<std::size_t>(w) * h, 0);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const CellClass c = cls(x, y);
+            g.map.mutable_cells()[g.map.index(x, y)] = static_cast<std::uint8_t>(c);
+            blocked[static_cast<std::size_t>(y * w + x)] = offroad::map::is_traversable(c) ? 0 : 1;
+        }
+    }
+    g.grid = offroad::search::OccupancyGrid::from_cells(blocked, w, h);
+    return g;
+}
+
+// The block adjacency joins blocks only where free cells touch by a legal step: a wall of blocked
+// cells along a block border separates them (and the guided search says no_path at once when
+// that cuts start from goal), a wall inside a block does not (the blocks' cells touch).
+TEST(GuidedCostSearch, BlockAdjacencyDoesNotJoinBlocksSeparatedByAWall) {
+    const auto wall_at = [](int wall_x) {
+        return painted_grid(48, 24, [wall_x](int x, int) {
+            return x == wall_x ? CellClass::obstacle : CellClass::free;
+        });
+    };
+    const RandomCostGrid border = wall_at(16);  // first column of block 2 (blocks of 8)
+    const offroad::search::CostField f(border.grid, border.map, 8);
+    for (int by = 0; by < f.blocks_y(); ++by) {
+        for (const int dy : {-1, 0, 1}) {
+            EXPECT_FALSE(f.joined(1, by, 1, dy)) << by << " " << dy;
+            EXPECT_FALSE(f.joined(2, by + dy, -1, -dy)) << by << " " << dy;  // symmetric
+        }
+        EXPECT_TRUE(f.joined(2, by, 1, 0));  // x = 17..23 touches block 3
+        EXPECT_TRUE(f.joined(0, by, 1, 0));
+    }
+    EXPECT_TRUE(f.joined(1, 0, 0, 1));
+    EXPECT_TRUE(f.joined(1, 0, -1, 1));
+    EXPECT_FALSE(f.joined(0, 0, 0, -1));  // off the grid
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    offroad::search::SearchWorkspace ws;
+    EXPECT_TRUE(
+        offroad::search::guided_block_path(border.grid, f, cost, {2, 10}, {40, 10}, ws).empty());
+    const auto r = offroad::search::guided_cost_search(border.grid, f, cost, {2, 10}, {40, 10}, ws);
+    EXPECT_EQ(r.status, offroad::search::SearchStatus::no_path);
+    EXPECT_EQ(r.expanded, 0U);  // decided on the block graph
+
+    const RandomCostGrid inside = wall_at(12);  // inside block 1: blocks 1 and 2 still touch
+    const offroad::search::CostField g(inside.grid, inside.map, 8);
+    EXPECT_TRUE(g.joined(1, 1, 1, 0));
+    EXPECT_TRUE(g.joined(1, 1, 1, 1));
+    EXPECT_EQ(
+        offroad::search::guided_cost_search(inside.grid, g, cost, {2, 10}, {40, 10}, ws).status,
+        offroad::search::SearchStatus::no_path);  // the fine search finds the wall
+}
+
+// The coarse cost-to-go prices blocks by their ground: the coarse path and the search go round a
+// slow wetland block where that is cheaper (and the found path is within 2 % of Dijkstra's).
+TEST(GuidedCostSearch, GoesRoundASlowBlockWhereThatIsCheaper) {
+    // 160 x 96 cells; wetland (4 km/h vs 20 on open ground) on x 48..111, y 24..71.
+    const auto wet = [](int x, int y) { return x >= 48 && x < 112 && y >= 24 && y < 72; };
+    const RandomCostGrid g = painted_grid(
+        160, 96, [&](int x, int y) { return wet(x, y) ? CellClass::wetland : CellClass::free; });
+    const offroad::search::CostField field(g.grid, g.map, 8);
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    offroad::search::SearchWorkspace ws;
+    const Cell s{10, 48};
+    const Cell t{150, 48};
+    const auto blocks = offroad::search::guided_block_path(g.grid, field, cost, s, t, ws);
+    ASSERT_FALSE(blocks.empty());
+    for (const auto k : blocks) {
+        const int bx = static_cast<int>(k % static_cast<std::uint32_t>(field.blocks_x()));
+        const int by = static_cast<int>(k / static_cast<std::uint32_t>(field.blocks_x()));
+        EXPECT_FALSE(wet(bx * 8 + 4, by * 8 + 4)) << bx << " " << by;
+    }
+    const auto r = offroad::search::guided_cost_search(g.grid, field, cost, s, t, ws);
+    ASSERT_EQ(r.status, offroad::search::SearchStatus::found);
+    expect_valid_path(g.grid, r.path, s, t);
+    EXPECT_EQ(std::count_if(r.path.begin(), r.path.end(), [&](Cell c) { return wet(c.x, c.y); }),
+              0);
+    const double want = g.dijkstra(cost, s, t);
+    EXPECT_GE(r.cost, want * (1.0 - 1e-9));
+    EXPECT_LE(r.cost, want * 1.02);
+    EXPECT_EQ(r.stage, 0);
+}
+
+// On random cost grids (with and without grade): a legal path, priced exactly by path_cost, never
+// below the optimum, no_path exactly when Dijkstra finds none; the same result from a fresh and
+// from a reused workspace.
+TEST(GuidedCostSearch, ValidPricedByPathCostAndDeterministic) {
+    offroad::search::SearchWorkspace ws;
+    offroad::search::SearchWorkspace fresh_ws;
+    int found = 0;
+    double worst = 1.0;
+    for (unsigned seed = 1; seed <= 30; ++seed) {
+        const int w = 60 + static_cast<int>(seed % 4) * 9;
+        const int h = 50 + static_cast<int>(seed % 3) * 11;
+        const RandomCostGrid g(w, h, seed);
+        const auto dem = random_dem(w, h, seed);
+        const TravelCost cost(offroad::terrain::default_profile(), Objective::time,
+                              seed % 2 == 0 ? &dem : nullptr);
+        const offroad::search::CostField field(g.grid, g.map, 4 + static_cast<int>(seed % 2) * 4);
+        std::mt19937 rng(seed * 7877U);
+        for (int q = 0; q < 5; ++q) {
+            const Cell s = random_free(g, rng);
+            const Cell t = random_free(g, rng);
+            const double want = g.dijkstra(cost, s, t);
+            const auto r = offroad::search::guided_cost_search(g.grid, field, cost, s, t, ws);
+            const auto r2 =
+                offroad::search::guided_cost_search(g.grid, field, cost, s, t, fresh_ws);
+            offroad::search::SearchWorkspace once;
+            const auto r3 = offroad::search::guided_cost_search(g.grid, field, cost, s, t, once);
+            const std::string where =
+                "seed " + std::to_string(seed) + " query " + std::to_string(q);
+            EXPECT_EQ(r.path, r2.path) << where;
+            EXPECT_EQ(r.path, r3.path) << where;
+            EXPECT_EQ(r.cost, r3.cost) << where;
+            if (!std::isfinite(want)) {
+                EXPECT_EQ(r.status, offroad::search::SearchStatus::no_path) << where;
+                continue;
+            }
+            ASSERT_EQ(r.status, offroad::search::SearchStatus::found) << where;
+            ++found;
+            expect_valid_path(g.grid, r.path, s, t);
+            EXPECT_NEAR(offroad::search::path_cost(g.map, cost, r.path), r.cost, 1e-9 * want)
+                << where;
+            EXPECT_GE(r.cost, want * (1.0 - 1e-9)) << where;
+            if (want > 0.0) worst = std::max(worst, r.cost / want);
+        }
+    }
+    EXPECT_GT(found, 100);
+    std::printf("guided: %d paths, worst cost / optimum %.3f\n", found, worst);
+    offroad::search::GuidedOptions bad;
+    bad.blend = 1.5;
+    const RandomCostGrid g(40, 40, 3);
+    const offroad::search::CostField field(g.grid, g.map, 4);
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    EXPECT_THROW(
+        offroad::search::guided_cost_search(g.grid, field, cost, {0, 0}, {1, 1}, ws, {}, bad),
+        std::invalid_argument);
+}
+
+// A one-cell gap the coarse graph misses: a wall inside block column 12 (blocks of 8) leaves
+// every block with free cells on both sides, so the coarse path runs straight along row 60 and
+// neither guided corridor (radius 2, 4) holds the gap at row 2; corridor_cost_search (stage 2)
+// finds it with its radius 8, or JPS (stage 3) when that is narrowed to radius 2 (4).
+TEST(GuidedCostSearch, FallsBackThroughAOneCellGapTheCoarseGraphMisses) {
+    const RandomCostGrid g = painted_grid(200, 120, [](int x, int y) {
+        return x == 100 && y != 2 ? CellClass::obstacle : CellClass::free;
+    });
+    const offroad::search::CostField field(g.grid, g.map, 8);
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    offroad::search::SearchWorkspace ws;
+    const Cell s{20, 60};
+    const Cell t{180, 60};
+    const double want = g.dijkstra(cost, s, t);
+    for (const int fallback_radius : {4, 2}) {
+        offroad::search::GuidedOptions opt;
+        opt.fallback.radius_blocks = fallback_radius;
+        const auto r = offroad::search::guided_cost_search(g.grid, field, cost, s, t, ws, {}, opt);
+        ASSERT_EQ(r.status, offroad::search::SearchStatus::found) << fallback_radius;
+        expect_valid_path(g.grid, r.path, s, t);
+        EXPECT_TRUE(std::any_of(r.path.begin(), r.path.end(),
+                                [](const Cell& c) { return c.x == 100 && c.y == 2; }));
+        EXPECT_NEAR(offroad::search::path_cost(g.map, cost, r.path), r.cost, 1e-9 * want);
+        EXPECT_GE(r.cost, want * (1.0 - 1e-9));
+        EXPECT_EQ(r.stage, fallback_radius == 4 ? 2 : 3);
+        EXPECT_EQ(r.shortest_fallback, fallback_radius == 2);
+    }
+    offroad::search::GuidedOptions opt;  // the gap near the coarse path: stage 0
+    const RandomCostGrid near = painted_grid(200, 120, [](int x, int y) {
+        return x == 100 && y != 66 ? CellClass::obstacle : CellClass::free;
+    });
+    const offroad::search::CostField near_field(near.grid, near.map, 8);
+    const auto r =
+        offroad::search::guided_cost_search(near.grid, near_field, cost, s, t, ws, {}, opt);
+    ASSERT_EQ(r.status, offroad::search::SearchStatus::found);
+    EXPECT_EQ(r.stage, 0);
+}
+
 // String pulling under a non-uniform cost: a path that skirts a forest block is not pulled
 // through it (the shortcut would cost more), while plain string pulling does cut through.
 TEST(TimeObjectiveCostSearch, CostAwareStringPullingNeverRaisesTheCost) {

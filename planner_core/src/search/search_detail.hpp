@@ -661,10 +661,35 @@ struct CorridorSpace {
     }
 };
 
+/// guided_cost_search's coarse graph state: representative per-metre cost per block (kept while
+/// the field, the per-class costs and the blend are the same) and the Dijkstra from the last
+/// goal (kept while also the goal cell is the same).
+struct GuideSpace {
+    std::vector<double> rep;  ///< per block; infinity: no free cell (not a node)
+    const void* rep_field = nullptr;
+    std::array<double, 16> rep_per_m{};
+    double rep_blend = -1.0;
+    std::vector<double> h;            ///< cost-to-go per block; infinity: not reached
+    std::vector<std::uint8_t> state;  ///< 0 unseen, 1 open, 2 settled
+    std::vector<std::pair<double, std::uint32_t>> open;
+    const void* field = nullptr;  ///< the CostField h was computed on
+    std::uint32_t goal_cell_x = kNone;
+    std::uint32_t goal_cell_y = kNone;
+    std::array<double, 16> per_m{};
+    double blend = -1.0;
+    double settled_to = 0.0;  ///< h of blocks not settled is at least this
+    bool exhausted = false;   ///< the Dijkstra ran out of blocks: unsettled = unreachable
+    std::size_t memory_bytes() const {
+        return (rep.capacity() + h.capacity()) * sizeof(double) + state.capacity() +
+               open.capacity() * sizeof(std::pair<double, std::uint32_t>);
+    }
+};
+
 /// cost_search's memory: the cell table, the open heap and the coarse heuristic of the last goal
 /// (H per block, kept while the field, the goal's block and the per-class costs are the same).
 struct CostSpace {
     CorridorSpace corridor;
+    GuideSpace guide;                 ///< guided_cost_search's coarse graph
     std::vector<double> block_m;      ///< per block: least per-metre cost of its free classes
     std::vector<double> block_big_m;  ///< per block: least block_m over it and its 8 neighbours
     const void* m_field = nullptr;    ///< the CostField block_m was computed on
@@ -680,7 +705,7 @@ struct CostSpace {
     double settled_to = 0.0;  ///< H of blocks not settled is at least this
     bool exhausted = false;   ///< the coarse Dijkstra ran out of blocks: unsettled = unreachable
     std::size_t memory_bytes() const {
-        return corridor.memory_bytes() +
+        return corridor.memory_bytes() + guide.memory_bytes() +
                (block_m.capacity() + block_big_m.capacity()) * sizeof(double) +
                store.memory_bytes() + heap.capacity() * sizeof(OpenEntry) +
                coarse_h.capacity() * sizeof(double) + coarse_state.capacity() +

@@ -49,12 +49,23 @@ constexpr map::CellClass leg_class(map::CellClass c) {
     return (c == map::CellClass::trail || c == map::CellClass::road) ? map::CellClass::free : c;
 }
 
-/// Per-block summary of a clearance grid and its map for cost_search's heuristic: for each block
-/// of block_cells x block_cells cells, the set of cell classes (bit per CellClass) of its cells
-/// that are free in the grid. Built once per grid (one pass over it); immutable. Valid for the
-/// grid it was built from and for any grid whose free cells are a subset (a comfort grid).
+/// Per-block summary of a clearance grid and its map for the cost searches' coarse graphs: for
+/// each block of block_cells x block_cells cells, the set of cell classes (bit per CellClass) of
+/// its cells that are free in the grid (cost_search's admissible bound), the share of its free
+/// cells on each leg class (guided_cost_search's representative cost) and which neighbouring
+/// blocks its free cells touch by a legal step (guided_cost_search's block adjacency): 12 bytes a
+/// block. Built once per grid (one pass over it); immutable. Valid for the grid it was built from
+/// and, for cost_search's bound (not the adjacency), any grid whose free cells are a subset.
 class CostField {
   public:
+    /// Leg classes counted per block: open ground (free, trail, road) and the 8 ground classes.
+    static constexpr int kLegSlots = 9;
+    /// The slot of a cell class (-1: a blocked class).
+    static constexpr int leg_slot(map::CellClass c) {
+        const int v = static_cast<int>(leg_class(c));
+        return v == 0 ? 0 : (v >= 8 ? v - 7 : -1);
+    }
+
     /// Throws std::invalid_argument when map and grid differ in size or block_cells < 2.
     CostField(const OccupancyGrid& grid, const map::IntermediateMap& map, int block_cells = 16);
 
@@ -63,20 +74,40 @@ class CostField {
     int blocks_x() const { return bx_; }
     int blocks_y() const { return by_; }
     /// Bit c set when a cell of class c in block (bx, by) is free in the grid.
-    std::uint16_t classes(int bx, int by) const {
-        return masks_[static_cast<std::size_t>(by) * static_cast<std::size_t>(bx_) +
-                      static_cast<std::size_t>(bx)];
+    std::uint16_t classes(int bx, int by) const { return masks_[at(bx, by)]; }
+    /// The share of block (bx, by)'s cells that are free and of leg slot `slot`, in 1/255 of
+    /// the block's area (rounded up: a class present has at least 1).
+    std::uint8_t share(int bx, int by, int slot) const {
+        return shares_[at(bx, by) * kLegSlots + static_cast<std::size_t>(slot)];
     }
+    /// Whether free cells of block (bx, by) and of its neighbour (bx + dx, by + dy) (dx, dy in
+    /// -1..1, not both 0) are joined by a legal 8-connected step (no corner cutting). Every
+    /// grid path between cells of the two blocks that crosses their common border or corner
+    /// directly takes such a step, so the block graph connects every pair of blocks the grid
+    /// connects (the converse may fail: a block's free cells need not be connected inside it).
+    bool joined(int bx, int by, int dx, int dy) const;
     /// The union of every block's classes: the classes of the grid's free cells.
     std::uint16_t all_classes() const { return all_; }
-    std::size_t memory_bytes() const { return masks_.size() * sizeof(std::uint16_t); }
+    std::size_t memory_bytes() const {
+        return masks_.size() * sizeof(std::uint16_t) + shares_.size() + links_.size();
+    }
 
   private:
+    std::size_t at(int bx, int by) const {
+        return static_cast<std::size_t>(by) * static_cast<std::size_t>(bx_) +
+               static_cast<std::size_t>(bx);
+    }
+    void build_links(const OccupancyGrid& grid);
+
     const map::IntermediateMap* map_;
     int block_ = 16;
     int bx_ = 0;
     int by_ = 0;
     std::vector<std::uint16_t> masks_;
+    std::vector<std::uint8_t> shares_;  ///< kLegSlots per block
+    /// Per block: bit 0 joined east, 1 south, 2 south-east, 3 south-west (the other four are the
+    /// neighbours' bits).
+    std::vector<std::uint8_t> links_;
     std::uint16_t all_ = 0;
 };
 
@@ -90,6 +121,9 @@ struct CostSearchResult : SearchResult {
     /// corridor_cost_search: no corridor held a path, so the path (if any) is JPS's shortest one,
     /// priced by step_cost: valid, not the cheapest.
     bool shortest_fallback = false;
+    /// guided_cost_search: which stage found the path (or gave up last): 0 the guided search in
+    /// the narrow corridor, 1 in the wider one, 2 corridor_cost_search (3: its JPS fallback).
+    int stage = 0;
 };
 
 /// How corridor_cost_search bounds its work (see there).
@@ -140,6 +174,53 @@ CostSearchResult corridor_cost_search(const OccupancyGrid& grid, const CostField
                                       const terrain::TravelCost& cost, Cell start, Cell goal,
                                       SearchWorkspace& workspace, const SearchLimits& limits = {},
                                       const CorridorOptions& options = {});
+
+/// How guided_cost_search bounds its work (see there).
+struct GuidedOptions {
+    int radius_blocks = 2;  ///< blocks (max-norm) round the coarse path; doubled once on failure
+    /// The coarse Dijkstra stops once every block with H <= (1 + coarse_margin) x H(start's
+    /// block) is settled (blocks beyond get the last value settled).
+    double coarse_margin = 0.25;
+    /// Weight of the coarse cost-to-go in the heuristic (> 0); below 1 the search expands more
+    /// and follows the coarse estimate less blindly.
+    double heuristic_weight = 1.0;
+    /// A block's representative per-metre cost: its cheapest free class's plus blend x (the
+    /// area-weighted mean over its free cells' classes minus that), blend in [0, 1].
+    double blend = 1.0;
+    CorridorOptions fallback = {};  ///< stage 2: corridor_cost_search's options
+};
+
+/// Hierarchical search of a cheap path for planning-size maps (the planner's default for
+/// non-uniform legs): (1) a Dijkstra from the goal on the graph of the CostField's blocks — a
+/// block is a node when it has free cells, two 8-neighbouring blocks are joined when their free
+/// cells touch by a legal step (CostField::joined), a coarse step costs the distance between the
+/// block centres times the mean of the two blocks' representative per-metre costs
+/// (GuidedOptions::blend) — gives a cost-to-go H per block and, descending it, the coarse path;
+/// (2) A* on the cells of the blocks within radius_blocks of the coarse path, heuristic
+/// max(octile x cell x m_min, heuristic_weight x H interpolated bilinearly between the centres
+/// of the cell's block and of those joined to it), closed cells not reopened; (3) when that
+/// corridor holds no path, once more with twice the radius; (4) then corridor_cost_search with
+/// options.fallback (its own wider retry and JPS fallback). The coarse graph connects every
+/// pair of blocks that the grid connects, so a start whose block it cannot join to the goal's
+/// is no_path at once.
+/// Guaranteed: a found path is a legal 8-connected path of cells free in the grid, its cost is
+/// exactly path_cost of its cells, the result is deterministic, and no_path is only returned when
+/// no path exists or every stage's path would exceed limits.max_cost_cells (pruned on the
+/// admissible octile bound, never on H). Not guaranteed: optimality — H is an estimate, not a
+/// bound, and cells are not reopened; bench/cost_search_bench.cpp measures the loss against the
+/// exact optimum.
+CostSearchResult guided_cost_search(const OccupancyGrid& grid, const CostField& field,
+                                    const terrain::TravelCost& cost, Cell start, Cell goal,
+                                    SearchWorkspace& workspace, const SearchLimits& limits = {},
+                                    const GuidedOptions& options = {});
+
+/// guided_cost_search's coarse block path from start's block to goal's (indices bx + by x
+/// blocks_x); empty when the block graph does not join them (or start/goal are not free). For
+/// tests and diagnostics.
+std::vector<std::uint32_t> guided_block_path(const OccupancyGrid& grid, const CostField& field,
+                                             const terrain::TravelCost& cost, Cell start, Cell goal,
+                                             SearchWorkspace& workspace,
+                                             const GuidedOptions& options = {});
 
 /// The blocks (index bx + by x blocks_x) of corridor_cost_search's corridor of the given
 /// radius for start and goal, in the order they were added; empty when the coarse graph does not
