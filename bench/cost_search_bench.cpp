@@ -5,7 +5,8 @@
 // First the exact cost_search (block 16) with a time limit of --exact-s seconds (0: skipped) as
 // the reference; then corridor_cost_search for several radii and epsilons: median and p95 query
 // time and expansions, fallbacks to the shortest path, and the cost ratio to the exact optimum on
-// the queries the exact search finished (exit 1 when a ratio is below 1 - 1e-9: a bug).
+// the queries the exact search finished (exit 1 when a ratio is below 1 - 1e-9: a bug); last
+// guided_cost_search (the planner's default) the same way, with the stage counts.
 // --all-blocks adds the old comparison of the exact search's block sizes (8, 16, 32, octile),
 // which must agree on every cost (exit 1 if not).
 //   offroad-cost-search-bench [QUERIES] [--dem] [--exact-s S] [--all-blocks]
@@ -234,6 +235,36 @@ int main(int argc, char** argv) {
             pct(secs, 1.0), pct(exps, 0.5), pct(exps, 0.95), failed, fallbacks, ratios.size(),
             ratios.empty() ? 0.0 : pct(ratios, 0.5), ratios.empty() ? 0.0 : pct(ratios, 1.0),
             ws.memory_bytes() / 1e6);
+    }
+    {  // the planner's default: guided_cost_search
+        offroad::search::SearchWorkspace ws;
+        std::vector<double> secs;
+        std::vector<double> exps;
+        std::vector<double> ratios;
+        int stages[4] = {0, 0, 0, 0};
+        int failed = 0;
+        for (std::size_t i = 0; i < pairs.size(); ++i) {
+            sw.restart();
+            const auto r = offroad::search::guided_cost_search(g, field, cost, pairs[i].first,
+                                                               pairs[i].second, ws);
+            secs.push_back(sw.elapsed_s());
+            exps.push_back(static_cast<double>(r.expanded));
+            ++stages[std::clamp(r.stage, 0, 3)];
+            if (r.status != offroad::search::SearchStatus::found) {
+                ++failed;
+                continue;
+            }
+            if (exact[i] > 0.0) ratios.push_back(r.cost / exact[i]);
+            if (exact[i] > 0.0 && r.cost < exact[i] * (1.0 - 1e-9)) ++bad;
+        }
+        std::printf(
+            "%s guided: median %.3f s, p95 %.3f s, max %.3f s; expanded median %.0f, p95 %.0f; "
+            "not found %d, stages %d/%d/%d/%d; cost / exact on %zu: median %.4f, max %.4f; "
+            "workspace %.0f MB, field %.1f MB\n",
+            dem ? "dem" : "flat", pct(secs, 0.5), pct(secs, 0.95), pct(secs, 1.0), pct(exps, 0.5),
+            pct(exps, 0.95), failed, stages[0], stages[1], stages[2], stages[3], ratios.size(),
+            ratios.empty() ? 0.0 : pct(ratios, 0.5), ratios.empty() ? 0.0 : pct(ratios, 1.0),
+            ws.memory_bytes() / 1e6, field.memory_bytes() / 1e6);
     }
     std::printf("errors (block costs differing, corridor below the optimum): %d\n", bad);
     return bad == 0 ? 0 : 1;

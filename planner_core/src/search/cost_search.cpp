@@ -841,6 +841,22 @@ double segment_cost(const map::IntermediateMap& map, const terrain::TravelCost& 
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     const int n = std::max(1, static_cast<int>(std::ceil(len / 0.5)));
     const auto& spec = map.grid();
+    if (cost.objective() != terrain::Objective::time || cost.terrain() == nullptr) {
+        // No grade: every step costs its class's per-metre cost times the (equal) step length.
+        const PerM per = leg_costs(cost);
+        double per_sum = 0.0;
+        geo::XY p = a;
+        for (int i = 1; i <= n; ++i) {
+            const double t = static_cast<double>(i) / n;
+            const geo::XY q{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+            const int cx = static_cast<int>(std::floor(0.5 * (p.x + q.x)));
+            const int cy = static_cast<int>(std::floor(0.5 * (p.y + q.y)));
+            if (!map.contains(cx, cy)) return kInf;
+            per_sum += per[map.cells()[map.index(cx, cy)]];
+            p = q;
+        }
+        return per_sum * (len / n) * spec.cell_size_m;
+    }
     double sum = 0.0;
     geo::XY p = a;
     for (int i = 1; i <= n; ++i) {
