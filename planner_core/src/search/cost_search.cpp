@@ -890,6 +890,42 @@ CostSearchResult cost_search(const OccupancyGrid& grid, const CostField& field,
     return result;
 }
 
+namespace {
+
+/// The corridor attempts of corridor_cost_search and guided_cost_search: A* with `heur` in the
+/// corridor of `radius` blocks round `blocks`, then of twice that. On a path (or a time limit,
+/// or cancellation) result is that search's, with its stage (0, 1), radius and elapsed time;
+/// otherwise its status is no_path. Returns the expansions of all attempts.
+template <class Graph, class Heuristic>
+std::size_t search_corridors(const OccupancyGrid& grid, const CostField& field, const Pricing& pr,
+                             const Graph& graph, const Heuristic& heur,
+                             const std::vector<std::uint32_t>& blocks, int radius, Cell start,
+                             Cell goal, detail::CostSpace& s, const SearchLimits& limits,
+                             const common::Stopwatch& clock, CostSearchResult& result) {
+    std::size_t expanded = 0;
+    for (int attempt = 0; attempt < 2; ++attempt, radius *= 2) {
+        build_corridor(graph, field, blocks, radius, s.corridor);
+        SearchLimits l = limits;
+        l.time_limit_s = std::max(0.0, limits.time_limit_s - clock.elapsed_s());
+        result = CostSearchResult{};
+        run_search(grid, pr, heur,
+                   CorridorCells(s.corridor, field.block_cells(), field.blocks_x(),
+                                 static_cast<std::uint32_t>(grid.width())),
+                   start, goal, s.heap, l, result);
+        expanded += result.expanded;
+        result.expanded = expanded;
+        result.stage = attempt;
+        if (result.status != SearchStatus::no_path) {
+            result.corridor_radius_blocks = radius;
+            result.seconds = clock.elapsed_s();
+            break;
+        }
+    }
+    return expanded;
+}
+
+}  // namespace
+
 CostSearchResult corridor_cost_search(const OccupancyGrid& grid, const CostField& field,
                                       const terrain::TravelCost& cost, Cell start, Cell goal,
                                       SearchWorkspace& workspace, const SearchLimits& limits,
@@ -909,25 +945,11 @@ CostSearchResult corridor_cost_search(const OccupancyGrid& grid, const CostField
     if (!coarse.reaches(start)) return result;  // no_path: the fine graph is a subgraph
     const auto blocks = coarse.path(start);
     const BoundHeuristic heur{coarse, goal, mask_min(0xFFFF, pr.per) * pr.cell_m, options.epsilon};
-    std::size_t expanded = 0;
-    int radius = options.radius_blocks;
-    for (int attempt = 0; attempt < 2; ++attempt, radius *= 2) {
-        build_corridor(coarse, field, blocks, radius, s.corridor);
-        SearchLimits l = limits;
-        l.time_limit_s = std::max(0.0, limits.time_limit_s - clock.elapsed_s());
-        result = CostSearchResult{};
-        run_search(grid, pr, heur,
-                   CorridorCells(s.corridor, field.block_cells(), field.blocks_x(),
-                                 static_cast<std::uint32_t>(grid.width())),
-                   start, goal, s.heap, l, result);
-        expanded += result.expanded;
-        result.expanded = expanded;
-        if (result.status != SearchStatus::no_path) {
-            result.corridor_radius_blocks = radius;
-            result.seconds = clock.elapsed_s();
-            return result;
-        }
-    }
+    const std::size_t expanded =
+        search_corridors(grid, field, pr, coarse, heur, blocks, options.radius_blocks, start, goal,
+                         s, limits, clock, result);
+    if (result.status != SearchStatus::no_path) return result;
+    result.expanded = expanded;
     shortest_fallback(grid, pr, start, goal, workspace, limits, clock.elapsed_s(), result);
     result.seconds = clock.elapsed_s();
     return result;
@@ -981,29 +1003,15 @@ CostSearchResult guided_cost_search(const OccupancyGrid& grid, const CostField& 
     const auto blocks = guide.path(start, goal);
     const GuidedHeuristic heur{guide, goal, mask_min(0xFFFF, pr.per) * pr.cell_m,
                                options.heuristic_weight};
-    std::size_t expanded = 0;
-    int radius = options.radius_blocks;
-    for (int attempt = 0; attempt < 2; ++attempt, radius *= 2) {
-        build_corridor(guide, field, blocks, radius, s.corridor);
-        SearchLimits l = limits;
-        l.time_limit_s = std::max(0.0, limits.time_limit_s - clock.elapsed_s());
-        result = CostSearchResult{};
-        run_search(grid, pr, heur,
-                   CorridorCells(s.corridor, field.block_cells(), field.blocks_x(),
-                                 static_cast<std::uint32_t>(grid.width())),
-                   start, goal, s.heap, l, result);
-        expanded += result.expanded;
-        result.expanded = expanded;
-        result.stage = attempt;
-        if (result.status != SearchStatus::no_path) {
-            result.corridor_radius_blocks = radius;
-            if (result.status == SearchStatus::found) {
-                result.cost = straighten(grid, pr, result.path);
-                result.length_cells = octile_length(result.path);
-            }
-            result.seconds = clock.elapsed_s();
-            return result;
+    const std::size_t expanded =
+        search_corridors(grid, field, pr, guide, heur, blocks, options.radius_blocks, start, goal,
+                         s, limits, clock, result);
+    if (result.status != SearchStatus::no_path) {
+        if (result.status == SearchStatus::found) {
+            result.cost = straighten(grid, pr, result.path);
+            result.length_cells = octile_length(result.path);
         }
+        return result;
     }
     SearchLimits l = limits;
     l.time_limit_s = std::max(0.0, limits.time_limit_s - clock.elapsed_s());

@@ -130,7 +130,8 @@ struct CostSearchResult : SearchResult {
     /// priced by step_cost: valid, not the cheapest.
     bool shortest_fallback = false;
     /// guided_cost_search: which stage found the path (or gave up last): 0 the guided search in
-    /// the narrow corridor, 1 in the wider one, 2 corridor_cost_search (3: its JPS fallback).
+    /// the narrow corridor, 1 in the wider one, 2 corridor_cost_search (3: its JPS fallback);
+    /// corridor_cost_search: its corridor attempt (0, 1) that ended the search.
     int stage = 0;
 };
 
