@@ -38,19 +38,42 @@ std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points,
         for (std::size_t k = 1; k < points.size(); ++k)
             prefix[k] = prefix[k - 1] + cost(points[k - 1], points[k]);
     }
+    const auto takes = [&](std::size_t i, std::size_t j) {
+        return line_of_sight(grid, points[i], points[j]) &&
+               (!cost || not_costlier(cost(points[i], points[j]), prefix[j] - prefix[i]));
+    };
     std::vector<geo::XY> out{points.front()};
     std::size_t i = 0;
     while (i + 1 < points.size()) {
-        // The next point is always reachable (the input path is collision-free); probe further
-        // points and keep the farthest one in sight (and, with a cost, not costlier).
-        // Probed from the farthest down: the first that passes is the farthest that does.
+        // The next point is always reachable (the input path is collision-free).
         std::size_t best = i + 1;
         const std::size_t limit = std::min(points.size() - 1, i + max_lookahead);
-        for (std::size_t j = limit; j >= i + 2; --j) {
-            if (!line_of_sight(grid, points[i], points[j])) continue;
-            if (cost && !not_costlier(cost(points[i], points[j]), prefix[j] - prefix[i])) continue;
-            best = j;
-            break;
+        if (!cost) {
+            // Probed from the farthest down: the first in sight is the farthest in sight.
+            for (std::size_t j = limit; j >= i + 2; --j) {
+                if (!line_of_sight(grid, points[i], points[j])) continue;
+                best = j;
+                break;
+            }
+        } else {
+            // With a cost most far shortcuts are costlier, and probing them all costs O(n^2)
+            // segment walks: gallop ahead while the shortcut is taken (1, 2, 4, ... points more),
+            // then bisect between the last taken and the first refused.
+            std::size_t step = 1;
+            std::size_t bad = limit + 1;
+            while (best < limit) {
+                const std::size_t j = std::min(limit, best + step);
+                if (!takes(i, j)) {
+                    bad = j;
+                    break;
+                }
+                best = j;
+                step *= 2;
+            }
+            while (bad - best > 1) {
+                const std::size_t mid = best + (bad - best) / 2;
+                (takes(i, mid) ? best : bad) = mid;
+            }
         }
         out.push_back(points[best]);
         i = best;

@@ -26,7 +26,9 @@ std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points,
                                    const search::OccupancyGrid& grid,
                                    std::size_t max_lookahead = 4096);
 /// The same, taking a shortcut only when it is clear and, by `cost`, not costlier than the
-/// stretch of the path it replaces: the result never costs more than the input.
+/// stretch of the path it replaces: the result never costs more than the input. The shortcut from
+/// each kept point is found by galloping (1, 2, 4, ... points ahead while taken) and bisection, so
+/// it is a far one that is taken, not always the farthest (O(n log n) segment walks, not O(n^2)).
 std::vector<geo::XY> shortcut_path(const std::vector<geo::XY>& points,
                                    const search::OccupancyGrid& grid, const SegmentCost& cost,
                                    std::size_t max_lookahead = 4096);
