@@ -108,8 +108,9 @@ for part in "${PARTS[@]}"; do
       [ -f "$A/base.tif" ] || tools/terrain/make_andorra_window.sh "$A" > "$W/andorra.make.log"
       # The checker's obstacles: OSM buildings and water polygons (streams and cliffs are not
       # checked here: their OSM bridges and widths are in other_tags, which it does not read).
-      ogr2ogr -overwrite -where "building IS NOT NULL" "$A/chk_buildings.geojson" "$A/osm_multipolygons.geojson"
-      ogr2ogr -overwrite -where "natural = 'water'" "$A/chk_water.geojson" "$A/osm_multipolygons.geojson"
+      rm -f "$A/chk_buildings.geojson" "$A/chk_water.geojson"  # GeoJSON cannot be overwritten in place
+      ogr2ogr -where "building IS NOT NULL" "$A/chk_buildings.geojson" "$A/osm_multipolygons.geojson"
+      ogr2ogr -where "natural = 'water'" "$A/chk_water.geojson" "$A/osm_multipolygons.geojson"
       AD_MAP=(--raster "$A/base.tif" --features "$A"/osm_{lines,multipolygons,points}.geojson
               --dem "$A/dem.tif" --cell-size 0.5 --allow-empty-layers)
       info_grid ad "${AD_MAP[@]}"
