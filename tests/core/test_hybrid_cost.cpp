@@ -1,12 +1,15 @@
 // Hybrid A* and the drivable stage under a travel cost (terrain::TravelCost): local grids keep the
 // cell classes, a slow band is avoided when going round is cheaper and crossed when it is narrow,
 // a uniform or absent cost gives today's length search point for point, steep cells block like
-// obstacles, and the detour refusal compares costs.
+// obstacles, the detour refusal compares costs, and a corner in noisy ground cover is solved when
+// the query's time is used up.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "offroad/common/stats.hpp"
@@ -17,6 +20,7 @@
 #include "offroad/planner/drivable.hpp"
 #include "offroad/planner/drivable/chunk_smoothing.hpp"
 #include "offroad/planner/drivable/solve_piece.hpp"
+#include "offroad/route/metrics.hpp"
 #include "offroad/search/occupancy.hpp"
 #include "offroad/terrain/profile.hpp"
 #include "offroad/terrain/terrain.hpp"
@@ -475,4 +479,59 @@ TEST(HybridCost, SmoothingIsRefusedWhenItMakesTheChunkDearer) {
     EXPECT_FALSE(dv::smooth_chunk(open, chunk, rho, 1.2, {}, rule, &cost).costed);
     dv::ChunkSmoother open_costed(open, oc, rho, 1.2, {}, rule, &cost);
     EXPECT_TRUE(open_costed.smooth(chunk, clear, "test").has_value());
+}
+
+// The planner hands the drivable stage what is left of the query's time limit, nothing when the
+// leg searches used it up (Swellendam with land cover: direct legs of 10-28 s against a 10 s
+// limit left every corner failing at once with "time limit of the drivable stage reached"). A
+// corner in noisy ground cover (forest, scrub, grass, open at random per 2.5 m pixel, as the
+// synthetic land cover is) with time_limit_s = 0: the stage still solves it within its floor
+// (min_time_limit_s); without the floor it fails the corner without searching.
+TEST(HybridCost, CornerInNoisyGroundIsSolvedWhenTheQueryTimeIsUsedUp) {
+    IntermediateMap m = open_map(70.0, 70.0);
+    std::mt19937 rng(11);  // the engine's sequence is fixed by the standard
+    const CellClass mix[] = {CellClass::forest, CellClass::scrub, CellClass::grass,
+                             CellClass::free};
+    for (double y = 0.0; y < 70.0; y += 2.5)
+        for (double x = 0.0; x < 70.0; x += 2.5) paint(m, x, y, x + 2.5, y + 2.5, mix[rng() % 4]);
+    const auto grid =
+        offroad::search::OccupancyGrid::from_map(m, offroad::kinematics::Vehicle{}.clearance_m());
+    offroad::route::Route global;
+    offroad::route::Segment seg;
+    seg.kind = offroad::route::SegmentKind::offroad;
+    seg.points_m = {{10, 20}, {45, 20}, {20, 35}, {20, 60}};  // a hairpin: a Hybrid A* piece
+    global.segments.push_back(seg);
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    offroad::planner::DrivableParams p;
+    p.travel_cost = &cost;
+    p.time_limit_s = 0.0;  // what Planner::plan passes when the global stage used up the limit
+    const auto late = offroad::planner::make_drivable(global, m, grid, 0.0, std::nullopt, p);
+    ASSERT_TRUE(late.ok) << late.error;
+    EXPECT_GE(late.stats.hybrid_pieces, 1);
+    EXPECT_EQ(late.stats.pieces, late.stats.hybrid_pieces);  // solved at the first try
+    const auto pts = late.route.polyline_m();
+    ASSERT_GE(pts.size(), 2u);
+    EXPECT_EQ(pts.front().x, 10.0);
+    EXPECT_EQ(pts.front().y, 20.0);
+    EXPECT_EQ(pts.back().x, 20.0);
+    EXPECT_EQ(pts.back().y, 60.0);
+    const offroad::collision::GridChecker checker(grid, m.grid());
+    EXPECT_TRUE(checker.samples_free(pts));
+    double kmax = 0.0;
+    for (const double k : offroad::route::route_curvatures(late.route))
+        kmax = std::max(kmax, std::abs(k));
+    EXPECT_LE(kmax, 1.15 / p.vehicle.min_turning_radius_m());
+    // The same with time to spare: the floor changes nothing but the budget.
+    p.time_limit_s = 60.0;
+    const auto early = offroad::planner::make_drivable(global, m, grid, 0.0, std::nullopt, p);
+    ASSERT_TRUE(early.ok) << early.error;
+    EXPECT_EQ(early.route.polyline_m().size(), pts.size());
+    EXPECT_EQ(early.route.length_m(), late.route.length_m());
+    // No floor: the piece fails at once, as every corner of those pairs did.
+    p.time_limit_s = 0.0;
+    p.min_time_limit_s = 0.0;
+    const auto none = offroad::planner::make_drivable(global, m, grid, 0.0, std::nullopt, p);
+    EXPECT_FALSE(none.ok);
+    EXPECT_NE(none.error.find("time limit of the drivable stage reached"), std::string::npos)
+        << none.error;
 }

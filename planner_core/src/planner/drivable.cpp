@@ -154,11 +154,19 @@ void presmooth_path(Tagged& t, const StageInputs& st, DrivableResult& res) {
     res.stats.smoothing_rejected += smoother.rejected();
 }
 
+/// params with the stage's budget raised to its floor: max(time_limit_s, min_time_limit_s).
+DrivableParams with_budget_floor(const DrivableParams& params) {
+    DrivableParams p = params;
+    p.time_limit_s = std::max(params.time_limit_s, params.min_time_limit_s);
+    return p;
+}
+
 }  // namespace
 
 DrivableResult make_drivable(const route::Route& global, const map::IntermediateMap& map,
                              const search::OccupancyGrid& grid, std::optional<double> start_heading,
-                             std::optional<double> goal_heading, const DrivableParams& p) {
+                             std::optional<double> goal_heading, const DrivableParams& params) {
+    const DrivableParams p = with_budget_floor(params);
     DrivableResult res;
     const double rho = p.vehicle.min_turning_radius_m();
     const double clearance = p.clearance_m >= 0.0 ? p.clearance_m : p.vehicle.clearance_m();

@@ -76,8 +76,14 @@ struct DrivableParams {
     /// expansion caps above normally end a search first); no search starts once it is used up.
     /// Planner::plan overrides it with what is left of the query's time limit when the stage
     /// starts (half of that for a trail route, whose fallback is the direct route), so the 4 s
-    /// default only holds for direct calls of make_drivable.
+    /// default only holds for direct calls of make_drivable. The stage uses at least
+    /// min_time_limit_s.
     double time_limit_s = 4.0;
+    /// [2 s] the stage's budget is max(time_limit_s, this): a global route found when the query's
+    /// time limit is (nearly) used up — its leg searches ran long — still gets its corners solved,
+    /// the expansion caps bounding the searches, instead of failing every piece at once with
+    /// "time limit of the drivable stage reached". 0 = no floor. 0..10 s.
+    double min_time_limit_s = 2.0;
     /// [2 s] wall-clock cap of one Hybrid A* search (hybrid.time_limit_s of each search is
     /// min(this, what is left of time_limit_s)); a search stopped by it fails the piece's try
     /// like the expansion cap. 0.5..10 s: lower = a hard piece is extended sooner; results
