@@ -149,7 +149,8 @@ std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& res
 ///   trail routing and string pulling are not limited;
 /// - the drivable stage gets what is left when it starts (DrivableParams::time_limit_s, whose own
 ///   default is replaced): a trail route half of it (the rest is for its fallback, the direct
-///   route), the direct route all of it; the fallback gets all that is then left. Within it,
+///   route), the direct route all of it; the fallback gets all that is then left; each at least
+///   DrivableParams::min_time_limit_s (so a route found late is still made drivable). Within it,
 ///   every Hybrid A* search is also capped by the drivable stage's per-search cap, and the
 ///   smoothing and assembly are not limited;
 /// - the ground check is not limited; a second try gets time_limit_s less everything since plan
