@@ -182,7 +182,8 @@ TEST(HybridCostLocalGrid, KeepsClassesSteepBlocksGroundCoverIsFree) {
     EXPECT_EQ(bare.class_at(0.2, 0.2), CellClass::free);
 }
 
-// Uniform when no grade applies and the slice's traversable classes cost the same per metre.
+// Uniform when no grade applies and the slice's traversable classes cost the same per metre
+// (network cells as open ground for the corner search, at their speed for the true cost).
 TEST(HybridCostModel, UniformOnlyWhereTheSlicesGroundCostsTheSame) {
     const TravelCost slow(slow_forest(), Objective::time, nullptr);
     const TravelCost even(even_ground(), Objective::time, nullptr);
@@ -198,8 +199,15 @@ TEST(HybridCostModel, UniformOnlyWhereTheSlicesGroundCostsTheSame) {
     EXPECT_TRUE(offroad::hybrid::cost_applies(gf, &slow));
     EXPECT_FALSE(offroad::hybrid::cost_applies(gf, &even));
     EXPECT_FALSE(offroad::hybrid::cost_applies(gf, &length));  // off-road all costs the factor
-    EXPECT_TRUE(offroad::hybrid::cost_applies(gt, &length));   // trail 1, off-road 1.5
-    EXPECT_TRUE(offroad::hybrid::cost_applies(gt, &slow));
+    // The corner search prices trail and road cells as open ground (NetworkPricing::as_open):
+    // a trail across open ground leaves the slice uniform, searched by length as before...
+    EXPECT_FALSE(offroad::hybrid::cost_applies(gt, &length));
+    EXPECT_FALSE(offroad::hybrid::cost_applies(gt, &slow));
+    // ...while the true cost (at_speed, the default) sees the trail: 1 vs 1.5, 30 vs 20 km/h.
+    EXPECT_FALSE(offroad::hybrid::CostModel(gt, length).uniform());
+    EXPECT_FALSE(offroad::hybrid::CostModel(gt, slow).uniform());
+    EXPECT_TRUE(
+        offroad::hybrid::CostModel(gt, slow, offroad::hybrid::NetworkPricing::as_open).uniform());
     EXPECT_FALSE(offroad::hybrid::cost_applies(gf, nullptr));
     const offroad::hybrid::CostModel model(gf, slow);
     EXPECT_DOUBLE_EQ(model.min_per_m(), 3.6 / 20.0);

@@ -31,14 +31,15 @@ unsigned classes_present(const local::LocalGrid& grid) {
 
 }  // namespace
 
-CostModel::CostModel(const local::LocalGrid& grid, const terrain::TravelCost& cost)
-    : grid_(grid), cost_(cost) {
+CostModel::CostModel(const local::LocalGrid& grid, const terrain::TravelCost& cost,
+                     NetworkPricing network)
+    : grid_(grid), cost_(cost), network_as_open_(network == NetworkPricing::as_open) {
     const unsigned mask = classes_present(grid);
     double least = kInf;
     double first = -1.0;
     for (int c = 0; c < map::kCellClassCount; ++c) {
         const auto cc = static_cast<map::CellClass>(c);
-        const double p = map::is_traversable(cc) ? cost.per_m(cc) : kInf;
+        const double p = map::is_traversable(cc) ? cost.per_m(priced_class(cc)) : kInf;
         per_m_[static_cast<std::size_t>(c)] = p;
         per_m_f_[static_cast<std::size_t>(c)] = static_cast<float>(p);
         if ((mask & (1u << static_cast<unsigned>(c))) == 0 || !map::is_traversable(cc)) continue;
@@ -59,7 +60,7 @@ CostModel::CostModel(const local::LocalGrid& grid, const terrain::TravelCost& co
 double CostModel::chord_cost(double ax, double ay, double bx, double by) const {
     const map::CellClass c = grid_.class_at(0.5 * (ax + bx), 0.5 * (ay + by));
     if (!map::is_traversable(c) || !std::isfinite(per_m_[static_cast<std::size_t>(c)])) return kInf;
-    return cost_.step(c, grid_.to_planning({ax, ay}), grid_.to_planning({bx, by}));
+    return cost_.step(priced_class(c), grid_.to_planning({ax, ay}), grid_.to_planning({bx, by}));
 }
 
 double CostModel::arc_cost(const Pose2& from, double kappa, double s_m) const {
@@ -144,7 +145,7 @@ double CostModel::curve_cost_ignoring_obstacles(const kinematics::Curve& c) cons
 }
 
 bool cost_applies(const local::LocalGrid& grid, const terrain::TravelCost* cost) {
-    return cost != nullptr && !CostModel(grid, *cost).uniform();
+    return cost != nullptr && !CostModel(grid, *cost, NetworkPricing::as_open).uniform();
 }
 
 }  // namespace offroad::hybrid

@@ -287,7 +287,7 @@ HybridResult Search::run() {
     const Resolution res = resolve(params_, grid_.cell_m, rho);
     step_m_ = res.step_m;
     if (req_.travel_cost != nullptr) {
-        model_.emplace(grid_, *req_.travel_cost);
+        model_.emplace(grid_, *req_.travel_cost, NetworkPricing::as_open);
         if (!model_->uniform()) cm_ = &*model_;
     }
 

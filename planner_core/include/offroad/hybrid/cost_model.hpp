@@ -9,9 +9,19 @@
 
 #include "offroad/kinematics/curves.hpp"
 #include "offroad/local/local_grid.hpp"
+#include "offroad/search/cost_search.hpp"
 #include "offroad/terrain/travel_cost.hpp"
 
 namespace offroad::hybrid {
+
+/// How a CostModel prices trail and road cells.
+enum class NetworkPricing {
+    at_speed,  ///< at their own speed (the true cost: the smoother's refusals, reports)
+    /// as open ground (search::leg_class, as the off-road legs price them): the corner search,
+    /// which shapes corners while following the network is the trail stage's work; a slice of
+    /// open ground crossed by a trail stays uniform (today's length search, as fast as before)
+    as_open,
+};
 
 /// Travel cost on a local grid. Costs are in TravelCost's unit (seconds for the time objective,
 /// metres for the length objective).
@@ -27,7 +37,8 @@ namespace offroad::hybrid {
 class CostModel {
   public:
     /// `cost` is not owned and must outlive the model; so must `grid`.
-    CostModel(const local::LocalGrid& grid, const terrain::TravelCost& cost);
+    CostModel(const local::LocalGrid& grid, const terrain::TravelCost& cost,
+              NetworkPricing network = NetworkPricing::at_speed);
 
     bool uniform() const { return uniform_; }
     const terrain::TravelCost& travel_cost() const { return cost_; }
@@ -60,6 +71,9 @@ class CostModel {
     double curve_cost_ignoring_obstacles(const kinematics::Curve& c) const;
 
   private:
+    map::CellClass priced_class(map::CellClass c) const {
+        return network_as_open_ ? search::leg_class(c) : c;
+    }
     double chord_cost(double ax, double ay, double bx, double by) const;
     /// Sum of the finite chord costs of c, their arc length and the arc length of the others.
     struct CurveSums {
@@ -75,10 +89,11 @@ class CostModel {
     std::array<float, map::kCellClassCount> per_m_f_{};
     double min_per_m_ = 1.0;
     bool uniform_ = true;
+    bool network_as_open_ = false;
 };
 
 /// Whether a search on `grid` with `cost` (may be null) must use the cost model: cost is set and
-/// not uniform on the grid (CostModel::uniform()).
+/// not uniform on the grid as the search prices it (NetworkPricing::as_open).
 bool cost_applies(const local::LocalGrid& grid, const terrain::TravelCost* cost);
 
 }  // namespace offroad::hybrid

@@ -113,7 +113,8 @@ bool is_detour(const hybrid::HybridResult& hr, const hybrid::HybridRequest& req,
     const double len = curve.length_m();
     if (!curve.valid || !(len > 0.0)) return false;
     const double curve_cost =
-        hybrid::CostModel(*req.grid, *req.travel_cost).curve_cost_ignoring_obstacles(curve);
+        hybrid::CostModel(*req.grid, *req.travel_cost, hybrid::NetworkPricing::as_open)
+            .curve_cost_ignoring_obstacles(curve);
     return hr.travel_cost > curve_cost + curve_cost / len * allowance_m;
 }
 
