@@ -407,6 +407,35 @@ TEST(DrivableSolvePiece, ShortRunsTakeTheirNeighboursDirection) {
     EXPECT_TRUE(alone[0]);  // the whole path: kept
 }
 
+// A 3 cm overshoot of the end that backs onto it (demo pair 15 with --reverse: relabelled by
+// merge_short_runs, it left a 178 degree turn-back inside a forward run, |kappa| 5.9 /m) and a
+// 2 cm back-off at the start are cut off; a 1 m reverse run and a one-run path stay.
+TEST(DrivableSolvePiece, ShortTurnBacksAtTheEndsAreCutOff) {
+    const auto xs = [](const std::vector<XY>& v) {
+        std::vector<double> out;
+        for (const XY& p : v) out.push_back(p.x);
+        return out;
+    };
+    std::vector<XY> pts{{0, 0}, {1, 0}, {2, 0}, {2.03, 0}, {2.0, 0}};
+    std::vector<bool> rev{false, false, false, true, false};
+    dv::drop_short_end_runs(pts, rev);
+    EXPECT_EQ(xs(pts), (std::vector<double>{0, 1, 2, 2.0}));
+    EXPECT_EQ(rev, (std::vector<bool>{false, false, false, false}));
+    std::vector<XY> q{{0, 0}, {-0.02, 0}, {1, 0}, {2, 0}};
+    std::vector<bool> first{true, false, false, false};
+    dv::drop_short_end_runs(q, first);
+    EXPECT_EQ(xs(q), (std::vector<double>{0, 1, 2}));
+    EXPECT_EQ(first, (std::vector<bool>{false, false, false}));
+    std::vector<XY> real{{0, 0}, {1, 0}, {2, 0}, {1, 0}};
+    std::vector<bool> back{false, false, true, false};
+    dv::drop_short_end_runs(real, back);
+    EXPECT_EQ(real.size(), 4U);  // a 1 m reverse run is a manoeuvre
+    std::vector<XY> one{{0, 0}, {0.01, 0}, {0.02, 0}};
+    std::vector<bool> alone{true, true, false};
+    dv::drop_short_end_runs(one, alone);
+    EXPECT_EQ(one.size(), 3U);
+}
+
 TEST(DrivableSolvePiece, ExtensionDoublesAndStaysOnThePath) {
     dv::Piece pc = dv::piece_of(10, 20);
     dv::extend_piece(pc, false, 4.0, 100.0);

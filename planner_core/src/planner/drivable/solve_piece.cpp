@@ -64,6 +64,31 @@ void merge_short_runs(const std::vector<XY>& pts, std::vector<bool>& rev) {
     }
 }
 
+void drop_short_end_runs(std::vector<XY>& pts, std::vector<bool>& rev) {
+    const std::size_t n = pts.size();
+    if (n < 3) return;
+    // The last run: segments k .. n-2 in one direction, after a run in the other.
+    std::size_t k = n - 2;
+    while (k > 0 && rev[k - 1] == rev[n - 2]) --k;
+    double len = 0.0;
+    for (std::size_t q = k; q + 1 < n; ++q) len += dist_m(pts[q], pts[q + 1]);
+    if (k > 0 && len < 0.05) {
+        pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(k), pts.end() - 1);
+        rev.erase(rev.begin() + static_cast<std::ptrdiff_t>(k), rev.end() - 1);
+        rev.back() = false;  // the last point leaves nowhere: forwards, as take_path marks it
+    }
+    // The first run: segments 0 .. e-1 in one direction, before a run in the other.
+    std::size_t e = 1;
+    while (e + 1 < pts.size() && rev[e] == rev[0]) ++e;
+    if (e + 1 >= pts.size()) return;  // one run
+    len = 0.0;
+    for (std::size_t q = 0; q < e; ++q) len += dist_m(pts[q], pts[q + 1]);
+    if (len < 0.05) {
+        pts.erase(pts.begin() + 1, pts.begin() + static_cast<std::ptrdiff_t>(e) + 1);
+        rev.erase(rev.begin(), rev.begin() + static_cast<std::ptrdiff_t>(e));
+    }
+}
+
 void extend_piece(Piece& pc, bool refused_detour, double extension_m, double total_m) {
     ++pc.level;
     if (!refused_detour) ++pc.infeasible;
@@ -162,6 +187,7 @@ void take_path(Piece& pc, const hybrid::HybridResult& hr, const local::LocalGrid
         pc.pts.push_back(lg.to_planning({pp.x_m, pp.y_m}));
         pc.rev.push_back(k + 1 < hr.path.size() ? hr.path[k + 1].reverse : false);
     }
+    drop_short_end_runs(pc.pts, pc.rev);
     merge_short_runs(pc.pts, pc.rev);
     pc.pts.front() = e.q1;
     pc.pts.back() = e.q2;

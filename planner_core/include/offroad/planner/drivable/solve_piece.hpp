@@ -73,6 +73,13 @@ hybrid::HybridResult search_with_berth(const hybrid::HybridRequest& req,
 /// rev[i] is the direction of the segment pts[i] -> pts[i+1]; both have the same size.
 void merge_short_runs(const std::vector<geo::XY>& pts, std::vector<bool>& rev);
 
+/// A first or last run shorter than 5 cm that turns back (the path overshoots its end and backs
+/// onto it, or backs off its start first) is cut off with its points: the neighbouring run then
+/// ends on the end point itself (or starts on the start point). Relabelling such a run
+/// (merge_short_runs) would keep a turn-back of up to 5 cm inside one direction. A path that is
+/// one run is kept.
+void drop_short_end_runs(std::vector<geo::XY>& pts, std::vector<bool>& rev);
+
 /// Solves pc (Hybrid A* between the poses at its ends, ends.pose_at): in a slice of
 /// max(slice_offset_cells cells, slice_min_offset_m) to each side, regrown by slice_growth up to
 /// max_regrowths times when the search exhausts it or its path is not clear in the grid (not
