@@ -1,6 +1,7 @@
 # planner_core: the planning library (no Qt). Geo I/O, intermediate map, searches, export.
 add_library(planner_core STATIC
   src/stats.cpp
+  src/memory_budget.cpp
   src/gdal_env.cpp
   src/raster.cpp
   src/frame.cpp

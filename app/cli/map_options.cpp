@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "offroad/common/error.hpp"
+#include "offroad/common/memory_budget.hpp"
 
 namespace offroad::cli {
 
@@ -72,6 +73,9 @@ void MapOptions::add_to(CLI::App& app) {
     app.add_option("--cell-size", cell_size_m,
                    "Grid cell side in metres (default: the raster's ground resolution, kept within "
                    "[clearance / 8, clearance / 2])");
+    app.add_option("--max-memory", max_memory_mb,
+                   "Memory budget in MB: a planning grid estimated to need more is refused before "
+                   "it is allocated (default: half the machine's RAM)");
     app.add_flag("--allow-empty-layers", allow_empty_layers,
                  "Warn instead of failing when a vector file puts no feature on the map");
     add_terrain_options(app, *this);
@@ -135,6 +139,11 @@ LoadedMap load_map(const MapOptions& options) {
     LoadedMap loaded;
     if (options.cell_size_m && !(*options.cell_size_m > 0.0))
         throw InputError("--cell-size must be a positive number of metres");
+    if (options.cell_size_m && *options.cell_size_m < 0.01)
+        throw InputError("--cell-size " + std::to_string(*options.cell_size_m) +
+                         " m is below the 0.01 m minimum");
+    if (options.max_memory_mb && !(*options.max_memory_mb > 0.0))
+        throw InputError("--max-memory must be a positive number of MB");
     loaded.profile = resolve_profile(options);
     if (options.dem.empty() && options.allow_partial_dem)
         throw InputError("--allow-partial-dem needs --dem FILE");
@@ -149,6 +158,12 @@ LoadedMap load_map(const MapOptions& options) {
     loaded.cell =
         planner::choose_cell_size(*loaded.raster, options.cell_size_m, options.clearance_m);
     if (!loaded.cell.warning.empty()) loaded.diagnostics.warn(loaded.cell.warning);
+    {
+        const auto g = geo::PlanningFrame::for_raster(*loaded.raster, loaded.cell.cell_m).grid();
+        common::check_memory_budget(
+            g.width, g.height, g.cell_size_m,
+            options.max_memory_mb.value_or(common::default_memory_budget_mb()));
+    }
     loaded.builder = std::make_unique<map::MapBuilder>(*loaded.raster, loaded.cell.cell_m);
     loaded.times.add("frame", sw.elapsed_s());
     load_terrain(options, loaded);

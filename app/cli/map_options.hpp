@@ -38,6 +38,9 @@ struct MapOptions {
     std::string landcover;                ///< --landcover FILE: categorical raster
     std::string landcover_map = "esa-worldcover";  ///< --landcover-map CODE=CLASS,...|preset
     std::string profile = "car4x4";                ///< --profile FILE.json|PRESET
+    /// --max-memory MB: the planning grid's estimated footprint must fit (default: half the
+    /// machine's physical memory, common::default_memory_budget_mb).
+    std::optional<double> max_memory_mb;
 
     void add_to(CLI::App& app);
 };

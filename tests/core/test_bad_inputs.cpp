@@ -8,10 +8,14 @@
 
 #include <sys/wait.h>
 
+#include <cpl_string.h>
+#include <gdal.h>
 #include <gtest/gtest.h>
+#include <ogr_srs_api.h>
 
 #include "offroad/common/diagnostics.hpp"
 #include "offroad/common/error.hpp"
+#include "offroad/geo/gdal_env.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "offroad/planner/defaults.hpp"
@@ -170,6 +174,41 @@ TEST_F(BadInputs, BadArguments) {
     expect_one_line_error(info("--cell-size abc"), "cell-size");
     expect_one_line_error("info", "raster");
     expect_one_line_error("frobnicate", "frobnicate");
+}
+
+// A raster header that claims 200 000 x 200 000 px (a 7 MB sparse GeoTIFF) at 0.5 m cells: the
+// grid's estimate (160 G cells) is refused against the budget before anything that size is
+// allocated, in about a second; an explicit --max-memory refuses the 200 x 200 test map at 0.01 m
+// and accepts it at 1 m; bad budgets and cells below 1 cm are refused.
+TEST_F(BadInputs, MemoryBudgetRefusesHugeGridsBeforeAllocating) {
+    const std::string huge = dir.file("huge.tif");
+    {
+        offroad::geo::ensure_gdal();
+        GDALDriverH drv = GDALGetDriverByName("GTiff");
+        char** opts = nullptr;
+        opts = CSLSetNameValue(opts, "SPARSE_OK", "YES");
+        opts = CSLSetNameValue(opts, "TILED", "YES");
+        GDALDatasetH ds = GDALCreate(drv, huge.c_str(), 200000, 200000, 1, GDT_Byte, opts);
+        CSLDestroy(opts);
+        ASSERT_NE(ds, nullptr);
+        double gt[6] = {400000.0, 0.5, 0.0, 6300000.0, 0.0, -0.5};
+        GDALSetGeoTransform(ds, gt);
+        OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+        OSRImportFromEPSG(srs, 32734);
+        GDALSetSpatialRef(ds, srs);
+        OSRDestroySpatialReference(srs);
+        GDALClose(ds);
+    }
+    expect_one_line_error("info --raster " + huge + " --cell-size 0.5",
+                          "the planning grid of 200000 x 200000 cells of 0.50 m needs about");
+    expect_one_line_error("plan --raster " + huge + " --start 20.5,-34.0 --goal 20.6,-34.0",
+                          "over the memory budget of");
+    expect_one_line_error(info("--cell-size 0.01 --max-memory 200"),
+                          "the planning grid of 20000 x 20000 cells of 0.01 m");
+    const CliResult fits = run_cli(info("--cell-size 1 --max-memory 200"));
+    EXPECT_EQ(fits.exit_code, 0) << fits.out;
+    expect_one_line_error(info("--max-memory 0"), "--max-memory must be a positive number of MB");
+    expect_one_line_error(info("--cell-size 0.005"), "is below the 0.01 m minimum");
 }
 
 TEST_F(BadInputs, GoodInputSucceedsWithJson) {
