@@ -188,8 +188,27 @@ struct LayerReader {
         return g;
     }
 
-    /// Records whether a polygonal g is valid (OGC) in vf and clips g to the clip area when it
-    /// crosses its edge; false when g lies wholly outside or nothing of it is left.
+    /// The polygons of g (a polygon, a multipolygon, or the polygons of a collection, as
+    /// MakeValid may return one with the lines a bow-tie's crossing leaves); null when none.
+    static std::unique_ptr<OGRGeometry> polygonal_part(const OGRGeometry& g) {
+        const auto type = wkbFlatten(g.getGeometryType());
+        if (type == wkbPolygon || type == wkbMultiPolygon)
+            return std::unique_ptr<OGRGeometry>(g.clone());
+        if (type != wkbGeometryCollection) return nullptr;
+        auto multi = std::make_unique<OGRMultiPolygon>();
+        for (const OGRGeometry* part : *g.toGeometryCollection()) {
+            const auto pt = wkbFlatten(part->getGeometryType());
+            if (pt == wkbPolygon) multi->addGeometry(part);
+            if (pt == wkbMultiPolygon)
+                for (const OGRPolygon* poly : *part->toMultiPolygon()) multi->addGeometry(poly);
+        }
+        if (multi->IsEmpty()) return nullptr;
+        return multi;
+    }
+
+    /// Records whether a polygonal g is valid (OGC) in vf — repairing it with OGR's MakeValid
+    /// when that gives polygons — and clips g to the clip area when it crosses its edge; false
+    /// when g lies wholly outside or nothing of it is left.
     bool clip_to_area(std::unique_ptr<OGRGeometry>& g, VectorFeature& vf) const {
         OGREnvelope env;
         g->getEnvelope(&env);
@@ -200,6 +219,21 @@ struct LayerReader {
         if (polygonal) {
             vf.valid_ogc = g->IsValid() != 0;
             take_gdal_error();  // IsValid reports details as errors; they are not fatal here
+            if (!vf.valid_ogc) {
+                // Repaired by OGR's MakeValid (GEOS) when it gives a valid polygonal result;
+                // else kept as it is and filled by the winding-number rule.
+                std::unique_ptr<OGRGeometry> fixed(g->MakeValid());
+                take_gdal_error();
+                if (fixed && !fixed->IsEmpty() && fixed->IsValid()) {
+                    std::unique_ptr<OGRGeometry> areas(polygonal_part(*fixed));
+                    if (areas && !areas->IsEmpty()) {
+                        g = std::move(areas);
+                        vf.valid_ogc = true;
+                        vf.repaired = true;
+                    }
+                }
+                take_gdal_error();
+            }
         }
         if (!clip.env.Contains(env)) {
             std::unique_ptr<OGRGeometry> clipped(vf.valid_ogc ? g->Intersection(&clip.box)
@@ -252,7 +286,11 @@ struct LayerReader {
                 skip(vf.fid, "has degenerate geometry (too few points)");
                 continue;
             }
-            if (!vf.valid_ogc)
+            if (vf.repaired)
+                diagnostics.warn(path + ": feature " + std::to_string(vf.fid) +
+                                 " has an invalid polygon (self-intersecting?); repaired with "
+                                 "OGR's MakeValid");
+            else if (!vf.valid_ogc)
                 diagnostics.warn(path + ": feature " + std::to_string(vf.fid) +
                                  " has an invalid polygon (self-intersecting?); filled by the "
                                  "winding-number rule");

@@ -125,11 +125,22 @@ TEST_F(BadInputs, GeoJsonWithInvalidGeometry) {
         b.add_layer({data("invalid_geometry.geojson"), std::nullopt, std::nullopt}, d);
     EXPECT_EQ(report.file.features_skipped, 2);
     EXPECT_GE(d.warnings.size(), 2u);
-    // A self-intersecting polygon is used (winding rule) with a warning; the CLI succeeds.
+    // A self-intersecting polygon (a bow-tie) is repaired with OGR's MakeValid, with a warning
+    // naming the feature; the CLI succeeds and the repaired triangles block their cells.
     const CliResult ok = run_cli(info("--features " + data("bowtie.geojson")));
     EXPECT_EQ(ok.exit_code, 0) << ok.out;
     EXPECT_NE(ok.out.find("warning: "), std::string::npos) << ok.out;
-    EXPECT_NE(ok.out.find("winding-number rule"), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("feature 0 has an invalid polygon (self-intersecting?); repaired with "
+                          "OGR's MakeValid"),
+              std::string::npos)
+        << ok.out;
+    MapBuilder bow(r, 1.0);
+    Diagnostics bd;
+    bow.add_layer({data("bowtie.geojson"), std::nullopt, std::nullopt}, bd);
+    bow.build();
+    EXPECT_EQ(bow.map().at(20, 12), offroad::map::CellClass::obstacle);  // the upper triangle
+    EXPECT_EQ(bow.map().at(20, 28), offroad::map::CellClass::obstacle);  // the lower one
+    EXPECT_EQ(bow.map().at(12, 20), offroad::map::CellClass::free);      // beside the crossing
 }
 
 TEST_F(BadInputs, UnparseableGeoJson) {

@@ -1,6 +1,6 @@
 #pragma once
-// Reading vector feature files with OGR (GeoJSON, GeoPackage, Shapefile, KML, GPX, ...), reprojected
-// into the planning CRS and clipped to the grid's extent.
+// Reading vector feature files with OGR (GeoJSON, GeoPackage, Shapefile, KML, GPX, ...),
+// reprojected into the planning CRS and clipped to the grid's extent.
 
 #include <map>
 #include <string>
@@ -12,19 +12,20 @@
 namespace offroad::geo {
 
 using Tags = std::map<std::string, std::string>;
-using Line = std::vector<XY>;          ///< polyline, planning CRS metres
-using Ring = std::vector<XY>;          ///< closed ring (first == last not required)
+using Line = std::vector<XY>;            ///< polyline, planning CRS metres
+using Ring = std::vector<XY>;            ///< closed ring (first == last not required)
 using PolygonRings = std::vector<Ring>;  ///< outer ring first, then holes
 
 /// One vector feature in planning coordinates with its attributes as OSM-style string tags.
 struct VectorFeature {
-    std::string source;     ///< "file.geojson" or "file.gpkg:layer"
-    long long fid = -1;     ///< feature id in its layer (for messages)
-    Tags tags;              ///< non-empty attribute values ("", "None" and nulls dropped)
+    std::string source;  ///< "file.geojson" or "file.gpkg:layer"
+    long long fid = -1;  ///< feature id in its layer (for messages)
+    Tags tags;           ///< non-empty attribute values ("", "None" and nulls dropped)
     std::vector<XY> points;
     std::vector<Line> lines;
     std::vector<PolygonRings> polygons;
     bool valid_ogc = true;  ///< false when OGR reports the geometry invalid (e.g. self-crossing)
+    bool repaired = false;  ///< invalid as read, repaired by OGR's MakeValid (now valid)
 };
 
 /// Per-file reading summary.
