@@ -21,17 +21,7 @@ using offroad::test::TempDir;
 const std::filesystem::path kDemo(OFFROAD_DEMO_DIR);
 
 std::string demo_args() {
-    // Appended piece by piece (GCC 12's -Wrestrict misreads "literal" + std::string here).
-    std::string a = "--raster ";
-    a += (kDemo / "base.tif").string();
-    a += " --features";
-    for (const char* f : {"trails", "roads", "rivers", "water", "buildings", "trees"}) {
-        a += ' ';
-        a += (kDemo / (std::string(f) + ".geojson")).string();
-    }
-    a += " --layer restricted=";
-    a += (kDemo / "restricted.geojson").string();
-    return a;
+    return offroad::test::demo_map_args(kDemo.string());
 }
 
 /// --start/--goal of the demo's first pair (lon,lat,bearing each).

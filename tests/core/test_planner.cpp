@@ -49,16 +49,7 @@ Cli run_plan(const std::string& args, const std::string& dir) {
 const std::filesystem::path kDemo(OFFROAD_DEMO_DIR);
 
 std::string demo_map_args() {
-    std::string a = "--raster ";
-    a += (kDemo / "base.tif").string();
-    a += " --features";
-    for (const char* f : {"trails", "roads", "rivers", "water", "buildings", "trees"}) {
-        a += ' ';
-        a += (kDemo / (std::string(f) + ".geojson")).string();
-    }
-    a += " --layer restricted=";
-    a += (kDemo / "restricted.geojson").string();
-    return a;
+    return offroad::test::demo_map_args(kDemo.string());
 }
 
 std::unique_ptr<offroad::test::VectorRouteChecker> demo_checker() {

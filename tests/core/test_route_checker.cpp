@@ -67,18 +67,7 @@ std::string write_route(const std::string& path, const std::vector<P>& pts) {
 
 /// UTM 34S to lon/lat.
 P lonlat(const P& utm) {
-    OGRSpatialReference from;
-    OGRSpatialReference to;
-    from.importFromEPSG(32734);
-    to.importFromEPSG(4326);
-    from.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    to.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    const std::unique_ptr<OGRCoordinateTransformation> ct(
-        OGRCreateCoordinateTransformation(&from, &to));
-    double x = utm[0];
-    double y = utm[1];
-    EXPECT_TRUE(ct && ct->Transform(1, &x, &y));
-    return {x, y};
+    return offroad::test::utm34s_to_lonlat(utm);
 }
 
 /// Silences GDAL's error printing for the scope (the errors are what the tests provoke).

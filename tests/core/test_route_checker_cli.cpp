@@ -28,19 +28,9 @@ std::string line_geometry(const std::vector<P>& pts) {
     return "{\"type\":\"LineString\",\"coordinates\":" + coords(pts) + "}";
 }
 
+/// UTM 34S to lon/lat.
 P lonlat(const P& utm) {
-    OGRSpatialReference from;
-    OGRSpatialReference to;
-    from.importFromEPSG(32734);
-    to.importFromEPSG(4326);
-    from.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    to.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    const std::unique_ptr<OGRCoordinateTransformation> ct(
-        OGRCreateCoordinateTransformation(&from, &to));
-    double x = utm[0];
-    double y = utm[1];
-    EXPECT_TRUE(ct && ct->Transform(1, &x, &y));
-    return {x, y};
+    return offroad::test::utm34s_to_lonlat(utm);
 }
 
 /// A building at E 455090..455110, N 6233940..6233960 (UTM 34S); three pairs, of which pair 0

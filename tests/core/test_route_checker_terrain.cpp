@@ -58,18 +58,7 @@ float escarpment(double x, double /*y*/) {
 
 /// UTM 34S to lon/lat.
 P lonlat(const P& utm) {
-    OGRSpatialReference from;
-    OGRSpatialReference to;
-    from.importFromEPSG(32734);
-    to.importFromEPSG(4326);
-    from.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    to.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    const std::unique_ptr<OGRCoordinateTransformation> ct(
-        OGRCreateCoordinateTransformation(&from, &to));
-    double x = utm[0];
-    double y = utm[1];
-    EXPECT_TRUE(ct && ct->Transform(1, &x, &y));
-    return {x, y};
+    return offroad::test::utm34s_to_lonlat(utm);
 }
 
 /// A route file in UTM 34S (role=route with the given extra properties, one segment).

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iterator>
 
 #include <sys/wait.h>
@@ -57,7 +58,8 @@ void write_geotiff(const std::string& path, const RasterSpec& spec) {
     }
     std::vector<unsigned char> row(static_cast<std::size_t>(spec.width));
     for (int r = 0; r < spec.height; ++r) {
-        for (int c = 0; c < spec.width; ++c) row[static_cast<std::size_t>(c)] = static_cast<unsigned char>((c * 7 + r * 3) % 251);
+        for (int c = 0; c < spec.width; ++c)
+            row[static_cast<std::size_t>(c)] = static_cast<unsigned char>((c * 7 + r * 3) % 251);
         if (ds->GetRasterBand(1)->RasterIO(GF_Write, 0, r, spec.width, 1, row.data(), spec.width, 1,
                                            GDT_Byte, 0, 0, nullptr) != CE_None)
             throw std::runtime_error("cannot write " + path);
@@ -122,7 +124,8 @@ CommandResult run_command(const std::string& command, const std::string& err_fil
     FILE* pipe = ::popen(cmd.c_str(), "r");
     if (pipe == nullptr) return res;
     std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), static_cast<int>(buf.size()), pipe) != nullptr) res.out += buf.data();
+    while (std::fgets(buf.data(), static_cast<int>(buf.size()), pipe) != nullptr)
+        res.out += buf.data();
     const int status = ::pclose(pipe);
     res.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     if (!err_file.empty()) {
@@ -139,13 +142,46 @@ std::string shared_data(const std::string& relative) {
 }
 
 std::pair<double, double> end_headings_rad(const std::vector<geo::XY>& pts, double min_m) {
-    const auto far = [&](const geo::XY& a, const geo::XY& b) { return std::hypot(b.x - a.x, b.y - a.y) >= min_m; };
+    const auto far = [&](const geo::XY& a, const geo::XY& b) {
+        return std::hypot(b.x - a.x, b.y - a.y) >= min_m;
+    };
     std::size_t a = 1;
     while (a + 1 < pts.size() && !far(pts[0], pts[a])) ++a;
     std::size_t b = pts.size() - 2;
     while (b > 0 && !far(pts[b], pts.back())) --b;
     return {std::atan2(pts[a].y - pts[0].y, pts[a].x - pts[0].x),
             std::atan2(pts.back().y - pts[b].y, pts.back().x - pts[b].x)};
+}
+
+std::string demo_map_args(const std::string& demo_dir) {
+    const std::filesystem::path demo(demo_dir);
+    // Appended piece by piece (GCC 12's -Wrestrict misreads "literal" + std::string here).
+    std::string a = "--raster ";
+    a += (demo / "base.tif").string();
+    a += " --features";
+    for (const char* f : {"trails", "roads", "rivers", "water", "buildings", "trees"}) {
+        a += ' ';
+        a += (demo / (std::string(f) + ".geojson")).string();
+    }
+    a += " --layer restricted=";
+    a += (demo / "restricted.geojson").string();
+    return a;
+}
+
+std::array<double, 2> utm34s_to_lonlat(const std::array<double, 2>& utm) {
+    OGRSpatialReference from;
+    OGRSpatialReference to;
+    from.importFromEPSG(32734);
+    to.importFromEPSG(4326);
+    from.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    to.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    const std::unique_ptr<OGRCoordinateTransformation> ct(
+        OGRCreateCoordinateTransformation(&from, &to));
+    double x = utm[0];
+    double y = utm[1];
+    if (!ct || !ct->Transform(1, &x, &y))
+        throw std::runtime_error("utm34s_to_lonlat: the transformation failed");
+    return {x, y};
 }
 
 }  // namespace offroad::test

@@ -14,7 +14,7 @@ namespace offroad::test {
 
 /// A fresh, empty directory under the system temp dir, removed when the object dies.
 class TempDir {
-public:
+  public:
     explicit TempDir(const std::string& name);
     ~TempDir();
     TempDir(const TempDir&) = delete;
@@ -22,7 +22,7 @@ public:
     const std::filesystem::path& path() const { return path_; }
     std::string file(const std::string& name) const { return (path_ / name).string(); }
 
-private:
+  private:
     std::filesystem::path path_;
 };
 
@@ -30,7 +30,7 @@ private:
 struct RasterSpec {
     int width = 200;
     int height = 200;
-    std::optional<int> epsg = 32734;              ///< nullopt: no CRS written
+    std::optional<int> epsg = 32734;  ///< nullopt: no CRS written
     std::optional<std::array<double, 6>> geotransform =
         std::array<double, 6>{455000.0, 1.0, 0.0, 6234000.0, 0.0, -1.0};  ///< nullopt: none
     /// When set, an alpha band is written that is 0 (no data) for pixel columns < this value.
@@ -72,9 +72,16 @@ CommandResult run_command(const std::string& command, const std::string& err_fil
 /// ../shared/data/<relative> if present, else "".
 std::string shared_data(const std::string& relative);
 
+/// A UTM 34S (EPSG:32734) point as lon/lat degrees; throws std::runtime_error when PROJ fails.
+std::array<double, 2> utm34s_to_lonlat(const std::array<double, 2>& utm);
+
+/// offroad-plan's map options for the demo map in `demo_dir` (offroad-mapgen's output): its raster,
+/// the trails, roads, rivers, water, buildings and trees layers and the restricted areas.
+std::string demo_map_args(const std::string& demo_dir);
+
 }  // namespace offroad::test
 
 /// Skips the current test with a message when ../shared/data/<rel> is missing.
-#define OFFROAD_REQUIRE_SHARED(var, rel)                                          \
-    const std::string var = ::offroad::test::shared_data(rel);                    \
+#define OFFROAD_REQUIRE_SHARED(var, rel)                       \
+    const std::string var = ::offroad::test::shared_data(rel); \
     if (var.empty()) GTEST_SKIP() << "../shared/data/" << (rel) << " is absent; skipped"

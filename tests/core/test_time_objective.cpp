@@ -301,6 +301,29 @@ offroad::terrain::Terrain random_dem(int w, int h, unsigned seed) {
     return offroad::terrain::Terrain::from_elevation(std::move(z), pw, ph, -2.0, 2.0, 1.0);
 }
 
+/// For seeds 1..seeds: a random cost grid (60-87 x 50-72 cells), flat (odd seeds) or with
+/// random_dem's grade (even seeds), its CostField (blocks of 4 or 8), and `queries` random pairs
+/// of free cells from an rng seeded seed x rng_factor; calls
+/// fn(seed, query, grid, cost, field, start, goal, Dijkstra's optimum).
+template <class Fn>
+void for_random_cost_queries(unsigned seeds, unsigned rng_factor, int queries, Fn&& fn) {
+    for (unsigned seed = 1; seed <= seeds; ++seed) {
+        const int w = 60 + static_cast<int>(seed % 4) * 9;
+        const int h = 50 + static_cast<int>(seed % 3) * 11;
+        const RandomCostGrid g(w, h, seed);
+        const auto dem = random_dem(w, h, seed);
+        const TravelCost cost(offroad::terrain::default_profile(), Objective::time,
+                              seed % 2 == 0 ? &dem : nullptr);
+        const offroad::search::CostField field(g.grid, g.map, 4 + static_cast<int>(seed % 2) * 4);
+        std::mt19937 rng(seed * rng_factor);
+        for (int q = 0; q < queries; ++q) {
+            const Cell s = random_free(g, rng);
+            const Cell t = random_free(g, rng);
+            fn(seed, q, g, cost, field, s, t, g.dijkstra(cost, s, t));
+        }
+    }
+}
+
 TEST(TimeObjectiveCostSearch, EqualsPlainDijkstraOnRandomCostGrids) {
     offroad::search::SearchWorkspace ws;
     int found = 0;
@@ -438,19 +461,10 @@ TEST(CorridorCostSearch, ValidAndWithinEpsilonOfTheCorridorOptimum) {
     int in_corridor = 0;
     int fallbacks = 0;
     int worse = 0;
-    for (unsigned seed = 1; seed <= 40; ++seed) {
-        const int w = 60 + static_cast<int>(seed % 4) * 9;
-        const int h = 50 + static_cast<int>(seed % 3) * 11;
-        const RandomCostGrid g(w, h, seed);
-        const auto dem = random_dem(w, h, seed);
-        const TravelCost cost(offroad::terrain::default_profile(), Objective::time,
-                              seed % 2 == 0 ? &dem : nullptr);
-        const offroad::search::CostField field(g.grid, g.map, 4 + static_cast<int>(seed % 2) * 4);
-        std::mt19937 rng(seed * 104729U);
-        for (int q = 0; q < 5; ++q) {
-            const Cell s = random_free(g, rng);
-            const Cell t = random_free(g, rng);
-            const double want = g.dijkstra(cost, s, t);
+    for_random_cost_queries(
+        40, 104729U, 5,
+        [&](unsigned seed, int q, const RandomCostGrid& g, const TravelCost& cost,
+            const offroad::search::CostField& field, Cell s, Cell t, double want) {
             for (const auto& [radius, eps] : {std::pair{1, 1.0}, std::pair{2, 1.2},
                                               std::pair{1000, 1.0}, std::pair{1000, 1.3}}) {
                 offroad::search::CorridorOptions opt;
@@ -487,8 +501,7 @@ TEST(CorridorCostSearch, ValidAndWithinEpsilonOfTheCorridorOptimum) {
                     EXPECT_NEAR(r.cost, want, 1e-9 * want) << where;
                 }
             }
-        }
-    }
+        });
     EXPECT_GT(in_corridor, 300);
     EXPECT_GT(worse, 0);  // epsilon and narrow corridors do cost something on these grids
     std::printf("corridor: %d in a corridor, %d fallbacks, %d costlier than the optimum\n",
@@ -660,19 +673,10 @@ TEST(GuidedCostSearch, ValidPricedByPathCostAndDeterministic) {
     offroad::search::SearchWorkspace fresh_ws;
     int found = 0;
     double worst = 1.0;
-    for (unsigned seed = 1; seed <= 30; ++seed) {
-        const int w = 60 + static_cast<int>(seed % 4) * 9;
-        const int h = 50 + static_cast<int>(seed % 3) * 11;
-        const RandomCostGrid g(w, h, seed);
-        const auto dem = random_dem(w, h, seed);
-        const TravelCost cost(offroad::terrain::default_profile(), Objective::time,
-                              seed % 2 == 0 ? &dem : nullptr);
-        const offroad::search::CostField field(g.grid, g.map, 4 + static_cast<int>(seed % 2) * 4);
-        std::mt19937 rng(seed * 7877U);
-        for (int q = 0; q < 5; ++q) {
-            const Cell s = random_free(g, rng);
-            const Cell t = random_free(g, rng);
-            const double want = g.dijkstra(cost, s, t);
+    for_random_cost_queries(
+        30, 7877U, 5,
+        [&](unsigned seed, int q, const RandomCostGrid& g, const TravelCost& cost,
+            const offroad::search::CostField& field, Cell s, Cell t, double want) {
             const auto r = offroad::search::guided_cost_search(g.grid, field, cost, s, t, ws);
             const auto r2 =
                 offroad::search::guided_cost_search(g.grid, field, cost, s, t, fresh_ws);
@@ -685,7 +689,7 @@ TEST(GuidedCostSearch, ValidPricedByPathCostAndDeterministic) {
             EXPECT_EQ(r.cost, r3.cost) << where;
             if (!std::isfinite(want)) {
                 EXPECT_EQ(r.status, offroad::search::SearchStatus::no_path) << where;
-                continue;
+                return;
             }
             ASSERT_EQ(r.status, offroad::search::SearchStatus::found) << where;
             ++found;
@@ -694,8 +698,7 @@ TEST(GuidedCostSearch, ValidPricedByPathCostAndDeterministic) {
                 << where;
             EXPECT_GE(r.cost, want * (1.0 - 1e-9)) << where;
             if (want > 0.0) worst = std::max(worst, r.cost / want);
-        }
-    }
+        });
     EXPECT_GT(found, 100);
     std::printf("guided: %d paths, worst cost / optimum %.3f\n", found, worst);
     offroad::search::GuidedOptions bad;

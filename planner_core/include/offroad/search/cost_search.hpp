@@ -24,21 +24,22 @@
 // builds ran, ~25 % of a core): every block size (8, 16, 32) and plain octile hit the default
 // 10 s limit on most queries after 1.1-3.4 M expansions: optimal A* must expand the whole
 // ellipse of cells with f < C*, and these bounds do not shrink it much on blob maps. Hence
-// corridor_cost_search (below), the planner's default. Measured the same way (that map is 48 %
-// blocked after inflation, a near-percolating maze; 20 queries; exact finished 9 within 10 s):
-// radius 4: median 0.41 s, p95 0.93 s, no fallback, cost / exact median 1.145, max 1.35;
-// radius 8: median 0.57 s, p95 1.21 s, ratio median 1.010, max 1.29; radius 2: 8 of 20 fell
-// back to JPS. epsilon 1.2 made it slower (median 5.8 s: the inflated, inconsistent bound dives
-// into dead ends and reopens), so epsilon stays 1. Uniform maps (no ground classes, no DEM) never
-// use either: JPS keeps today's speed there.
-// guided_cost_search (below, the planner's default since): on Swellendam (85 M cells at 0.5 m,
-// DEM, synthetic land cover, 100 pairs, /work/wt/data/lcrun.sh, machine load ~5 on 2 cores):
-// whole query median 0.54 s, p95 1.95 s (corridor_cost_search: 2.0 s, 10 s), expansions median
-// 0.22 M (2.2 M), 97 routed (91; none lost), ETA / corridor's median 0.946, max 1.25 (10 pairs
-// above 1.01: the legs price trail and road cells as open ground, so paths of equal search cost
-// differ in how much road they happen to follow). On the bench's near-percolating maze (48 %
-// blocked) the narrow corridor rarely holds a path (blocks are joined whose free cells are not
-// connected inside): 20 queries, stages 0/13/7/0, median 0.48 s, p95 2.2 s.
+// corridor_cost_search (below), the planner's default until guided_cost_search. Measured the same
+// way (that map is 48 % blocked after inflation, a near-percolating maze; 20 queries; exact
+// finished 9 within 10 s): radius 4: median 0.41 s, p95 0.93 s, no fallback, cost / exact
+// median 1.145, max 1.35; radius 8: median 0.57 s, p95 1.21 s, ratio median 1.010, max 1.29; radius
+// 2: 8 of 20 fell back to JPS. epsilon 1.2 made it slower (median 5.8 s: the inflated, inconsistent
+// bound dives into dead ends and reopens), so epsilon stays 1. Uniform maps (no ground classes, no
+// DEM) never use either: JPS keeps today's speed there. guided_cost_search (below, the planner's
+// default since): on Swellendam (85 M cells at 0.5 m, DEM, synthetic land cover, 100 pairs:
+// bench/terrain_bench.sh's landcover part, machine load ~5 on 2 cores): whole query median 0.54 s,
+// p95 1.95 s (corridor_cost_search: 2.0 s, 10 s; with the galloping string pulling of
+// planner/shortcut.cpp and a quiet machine since: 0.19 s, 0.45 s), expansions median 0.22 M (2.2
+// M), 97 routed (91; none lost), ETA / corridor's median 0.946, max 1.25 (10 pairs above 1.01: the
+// legs price trail and road cells as open ground, so paths of equal search cost differ in how much
+// road they happen to follow). On the bench's near-percolating maze (48 % blocked) the narrow
+// corridor rarely holds a path (blocks are joined whose free cells are not connected inside): 20
+// queries, stages 0/13/7/0, median 0.48 s, p95 2.2 s.
 
 #include <cstddef>
 #include <cstdint>
