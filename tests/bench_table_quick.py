@@ -35,8 +35,9 @@ def main():
                         d("trees.geojson") + ":3", "--obstacles", d("restricted.geojson"),
                         "--bridges", d("trails.geojson"), "--bridges", d("roads.geojson"),
                         "--map", d("base.tif")])
-    r = subprocess.run([bench, "table", "--map", "demo", "--quick", "--out", work, "--check",
-                        checker] + map_args, capture_output=True, text=True)
+    # Two method processes at a time: the results must still come back in table order.
+    r = subprocess.run([bench, "table", "--map", "demo", "--quick", "--jobs", "2", "--out", work,
+                        "--check", checker] + map_args, capture_output=True, text=True)
     print(r.stdout + r.stderr)
     if r.returncode != 0:
         fail("offroad-bench table exited %d" % r.returncode)
@@ -69,11 +70,12 @@ def main():
             if row["check"] == "":
                 fail("%s pair %s: found but not checked" % (row["method"], row["index"]))
     table = open(os.path.join(work, "table.md")).read()
-    for text in ["| proposed |", "| dubins_rrtstar |", "paper: Proposed", "Machine:"]:
+    for text in ["| proposed |", "| dubins_rrtstar |", "paper: Proposed", "Machine:",
+                 "2 method processes ran at once"]:
         if text not in table:
             fail("table.md lacks " + text)
     # Bad options: exit 2, one line.
-    for bad in [["--methods", "proposed,bogus"], ["--paper-map", "map3"]]:
+    for bad in [["--methods", "proposed,bogus"], ["--paper-map", "map3"], ["--jobs", "0"]]:
         r = subprocess.run([bench, "table", "--map", "demo", "--out", work + ".bad"] + map_args +
                            bad, capture_output=True, text=True)
         if r.returncode != 2 or r.stderr.count("\n") != 1 or bad[1] not in r.stderr:

@@ -234,6 +234,8 @@ nlohmann::ordered_json machine_description() {
     m["build_type"] = OFFROAD_BUILD_TYPE;
     m["ompl"] = std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
                 "." + std::to_string(OMPL_PATCH_VERSION);
+    std::ifstream load("/proc/loadavg");  // 1, 5 and 15 min load when the table was written
+    if (std::getline(load, line)) m["loadavg_at_end"] = line.substr(0, line.find(" ", 15));
     return m;
 }
 
@@ -249,7 +251,10 @@ void write_markdown(const TableOptions& o, const std::vector<MethodRun>& runs,
       << fmt(num(s0, "cells") / 1e6) << " M cells" << (o.quick ? " (quick mode)" : "") << ". "
       << "Machine: " << machine.value("cpu", std::string("?")) << ", " << machine["cores"]
       << " cores, " << fmt(machine.value("ram_gb", 0.0)) << " GB RAM, " << OFFROAD_BUILD_TYPE
-      << " build, OMPL " << machine.value("ompl", std::string()) << ".\n\n";
+      << " build, OMPL " << machine.value("ompl", std::string()) << ". "
+      << (o.jobs > 1 ? std::to_string(o.jobs) +
+                           " method processes ran at once (--jobs), the OMPL peers last.\n\n"
+                     : std::string("One method process at a time.\n\n"));
     const MethodRun* proposed = find_run(runs, "proposed");
     const Stats* ps = nullptr;
     for (std::size_t i = 0; i < runs.size(); ++i)

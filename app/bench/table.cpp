@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "offroad/common/error.hpp"
 #include "offroad/common/stats.hpp"
@@ -66,9 +67,9 @@ void write_pairs(const TableOptions& o, double rho_min_m) {
 }
 
 /// fork + exec of this executable's `run-method` for one method, stdout and stderr to
-/// OUT/METHOD/log.txt; returns the exit status (-1 when killed by a signal).
-int run_child(const TableOptions& o, const std::vector<std::string>& args,
-              const std::string& method) {
+/// OUT/METHOD/log.txt; returns the child's pid.
+pid_t start_child(const TableOptions& o, const std::vector<std::string>& args,
+                  const std::string& method) {
     const fs::path dir = fs::path(o.out) / method;
     fs::create_directories(dir);
     std::vector<std::string> argv{"offroad-bench", "run-method"};
@@ -91,9 +92,20 @@ int run_child(const TableOptions& o, const std::vector<std::string>& args,
         execv("/proc/self/exe", cargv.data());
         _exit(127);
     }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return pid;
+}
+
+/// The order the methods are started in: the OMPL peers, which use their whole time limit
+/// whatever the load, after the timed ones, so that with --jobs N the timed methods run first.
+std::vector<std::size_t> start_order(const std::vector<std::string>& methods) {
+    const auto fixed_time = [](const std::string& m) {
+        return m == "rrtstar" || m == "informed_rrtstar" || m == "dubins_rrtstar";
+    };
+    std::vector<std::size_t> order;
+    for (int pass = 0; pass < 2; ++pass)
+        for (std::size_t i = 0; i < methods.size(); ++i)
+            if (fixed_time(methods[i]) == (pass == 1)) order.push_back(i);
+    return order;
 }
 
 /// Runs the --check command on one method's routes; false when it could not run at all.
@@ -126,23 +138,41 @@ int run_table(const TableOptions& o, const std::vector<std::string>& child_args)
     if (!(o.time_limit_s > 0.0)) throw InputError("--time-limit-s must be positive seconds");
     if (!(o.clearance_m >= 0.0)) throw InputError("--clearance must be zero or more metres");
     if (o.count == 0) throw InputError("--count must be at least 1");
+    if (o.jobs == 0) throw InputError("--jobs 0: must be at least 1");
     std::error_code ec;
     fs::create_directories(o.out, ec);
     if (ec) throw InputError(o.out + ": cannot create directory (" + ec.message() + ")");
     const double rho = planner::default_params().drivable_params.vehicle.min_turning_radius_m();
     write_pairs(o, rho);
-    std::vector<MethodRun> runs;
+    struct Running {
+        std::size_t index;
+        common::Stopwatch clock;
+    };
+    std::map<pid_t, Running> running;
+    std::vector<MethodRun> runs(methods.size());
     int status = 0;
-    for (const auto& method : methods) {
-        std::cout << "offroad-bench table: " << method << " ..." << std::flush;
-        common::Stopwatch sw;
-        const int rc = run_child(o, child_args, method);
-        const double wall = sw.elapsed_s();
+    const auto order = start_order(methods);
+    for (std::size_t next = 0; next < order.size() || !running.empty();) {
+        if (next < order.size() && running.size() < o.jobs) {
+            const auto& method = methods[order[next]];
+            std::cout << "offroad-bench table: " << method << " started\n" << std::flush;
+            running.emplace(start_child(o, child_args, method), Running{order[next++], {}});
+            continue;
+        }
+        int wstatus = 0;
+        const pid_t pid = waitpid(-1, &wstatus, 0);
+        const auto it = running.find(pid);
+        if (it == running.end()) continue;  // not a method child (none are expected)
+        const auto& method = methods[it->second.index];
+        const double wall = it->second.clock.elapsed_s();
+        const int rc = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
         const bool checked = rc == 0 && !o.check.empty() && run_check(o, method);
         if (rc != 0) status = 1;
-        runs.push_back(read_method_run(o.out, method, rc, wall, checked));
-        std::cout << " " << (rc == 0 ? "done" : "FAILED (exit " + std::to_string(rc) + ")")
-                  << " in " << planner::format_default(wall) << " s\n";
+        runs[it->second.index] = read_method_run(o.out, method, rc, wall, checked);
+        std::cout << "offroad-bench table: " << method << " "
+                  << (rc == 0 ? "done" : "FAILED (exit " + std::to_string(rc) + ")") << " in "
+                  << planner::format_default(wall) << " s\n";
+        running.erase(it);
     }
     write_report(o, runs, rho);
     std::cout << "offroad-bench table: wrote " << (fs::path(o.out) / "table.md").string() << "\n";

@@ -48,6 +48,10 @@ void TableOptions::add_to(CLI::App& app) {
                    "Route checker command prefix; run as CMD --dir DIR/METHOD --pairs "
                    "DIR/pairs.csv --report DIR/METHOD/check.csv (e.g. offroad-route-check with "
                    "the map's obstacle options)");
+    app.add_option("--jobs", jobs,
+                   "Method processes run at the same time (1). The OMPL peers (fixed time per "
+                   "query) are started last, so with N <= cores the timed methods run first, "
+                   "each on a core of its own");
     app.add_option("--paper-map", paper_map,
                    "Which of the paper's maps' rows to show beside ours: map1 or map2 (map1)");
 }

@@ -33,6 +33,7 @@ struct TableOptions {
     std::string check;               ///< --check "CMD": route checker prefix (see table.hpp)
     std::string paper_map = "map1";  ///< --paper-map map1|map2: the paper's rows shown
     std::string method;              ///< run-method only: the one method to run
+    unsigned jobs = 1;               ///< --jobs N: method processes run at once
 
     /// Registers every option on `app` (both subcommands).
     void add_to(CLI::App& app);
