@@ -6,17 +6,21 @@
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QDir>
+#include <QDateTime>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
+#include <QJsonArray>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -26,6 +30,7 @@
 #include <QUndoView>
 #include <QUrl>
 
+#include "gui/autosave.hpp"
 #include "gui/commands.hpp"
 #include "gui/files.hpp"
 #include "gui/layers_dock.hpp"
@@ -59,6 +64,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     canvas_->setMinimumSize(400, 300);
     setCentralWidget(canvas_);
     overlay_ = new SceneOverlay(*canvas_, *session_, this);
+    autosave_ = new Autosave(*session_, this);
+    connect(autosave_, &Autosave::writeFailed, this, &MainWindow::showError);
 
     const MessageFn msg = [this](const QString& m) { showInfo(m); };
     const ConfirmFn ask = [this](const QString& q) { return confirm(q); };
@@ -585,6 +592,7 @@ void MainWindow::openMap(const QString& raster_path, const QList<LayerSpec>& lay
     overlay_->clearAll();
     profile_plot_->clear();
     session_->openMap(raster_path, layers, terrain);
+    new_document_ = true;
     setWindowTitle(tr("offroad-planner — %1").arg(QFileInfo(raster_path).fileName()));
 }
 
@@ -695,7 +703,11 @@ void MainWindow::onMapLoaded() {
             session_->undoStack()->push(m);
         }
     }
-    applyPendingProject();
+    const bool recovered = applyPendingProject();
+    if (new_document_) {  // what is on screen now is the document as opened (or never saved)
+        new_document_ = false;
+        autosave_->setBaseline(recovered ? std::nullopt : projectJson(*session_));
+    }
     if (plan_when_loaded_) {
         plan_when_loaded_ = false;
         plan();
@@ -705,6 +717,7 @@ void MainWindow::onMapLoaded() {
 void MainWindow::onMapFailed(const QString& error) {
     demo_poses_pending_ = false;
     pending_project_.reset();
+    new_document_ = false;
     plan_when_loaded_ = false;
     showError(error);
     // The canvas may show a raster the session could not load: go back to the session's map.
@@ -770,22 +783,23 @@ bool MainWindow::saveProject(const QString& path) {
         showError(tr("%1: cannot be written").arg(path));
         return false;
     }
+    autosave_->setBaseline(*project);
     addRecent(path);
     showInfo(tr("Saved %1").arg(path));
     return true;
 }
 
-void MainWindow::openProject(const QString& path) {
+void MainWindow::openProject(const QString& path, bool recovered) {
     ProjectReadError error = ProjectReadError::none;
-    const auto project = readProject(path, &error);
+    QString message;
+    const auto project = readProject(path, &error, &message);
     if (!project) {
-        showError(error == ProjectReadError::unreadable
-                      ? tr("%1: cannot be read").arg(path)
-                      : tr("%1: not an offroad-planner project").arg(path));
+        showError(message);
         return;
     }
     pending_project_ = project->json;
-    addRecent(path);
+    pending_recovered_ = recovered;
+    if (!recovered) addRecent(path);
     if (!project->profile_error.isEmpty()) showError(project->profile_error);
     if (project->profile || project->objective) {
         PlannerSettings s = session_->settings();
@@ -799,23 +813,86 @@ void MainWindow::openProject(const QString& path) {
     openMap(project->raster, project->layers, project->terrain);
 }
 
-void MainWindow::applyPendingProject() {
-    if (!pending_project_) return;
+bool MainWindow::applyPendingProject() {
+    if (!pending_project_) return false;
     const QJsonObject o = *pending_project_;
+    const bool recovered = pending_recovered_;
     pending_project_.reset();
+    pending_recovered_ = false;
     const auto* frame = session_->frame();
-    if (!frame) return;
+    if (!frame) return recovered;
     ProjectEdits edits = projectEdits(o, *frame);
-    auto* m = new QUndoCommand(tr("Open project"));
+    auto* m = new QUndoCommand(recovered ? tr("Restore unsaved edits") : tr("Open project"));
     for (UserArea& a : edits.areas) new AddAreaCommand(*session_, std::move(a), m);
     if (edits.start) new SetPoseCommand(*session_, PoseRole::start, edits.start, m);
     if (edits.goal) new SetPoseCommand(*session_, PoseRole::goal, edits.goal, m);
     if (m->childCount() > 0) {
         session_->undoStack()->push(m);
-        session_->undoStack()->setClean();
+        if (!recovered) session_->undoStack()->setClean();  // a restore was never saved
     } else {
         delete m;
     }
+    return recovered;
+}
+
+bool MainWindow::offerRecovery() {
+    if (!autosave_->hasRecovery()) return false;
+    const QString path = autosave_->path();
+    QString message;
+    const auto project = readProject(path, nullptr, &message);
+    if (!project) {
+        const QString aside = autosave_->moveRecoveryAside();
+        showError(aside.isEmpty() ? tr("%1 (and it cannot be moved aside)").arg(message)
+                                  : tr("%1; moved to %2").arg(message, aside));
+        return false;
+    }
+    switch (askRecovery(path, project->json)) {
+        case RecoveryAnswer::restore:
+            autosave_->adoptRecovery();
+            openProject(path, true);
+            showInfo(tr("Restoring the unsaved edits from %1…").arg(path));
+            return true;
+        case RecoveryAnswer::discard:
+            autosave_->discardRecovery();
+            showInfo(tr("Discarded the unsaved edits of the last session"));
+            return false;
+        case RecoveryAnswer::keep:
+            break;
+    }
+    showInfo(tr("Kept the recovery file %1 for the next start").arg(path));
+    return false;
+}
+
+MainWindow::RecoveryAnswer MainWindow::askRecovery(const QString& recovery_path,
+                                                   const QJsonObject& project) {
+    const QString env = qEnvironmentVariable("OFFROAD_RECOVERY").trimmed().toLower();
+    if (env == "restore") return RecoveryAnswer::restore;
+    if (env == "discard") return RecoveryAnswer::discard;
+    if (env == "keep") return RecoveryAnswer::keep;
+    if (!env.isEmpty()) {
+        showError(tr("OFFROAD_RECOVERY=%1: expected restore, discard or keep; the recovery file "
+                     "is kept")
+                      .arg(env));
+        return RecoveryAnswer::keep;
+    }
+    if (QGuiApplication::platformName() == "offscreen") return RecoveryAnswer::keep;
+    QMessageBox box(QMessageBox::Question, tr("offroad-planner"),
+                    tr("offroad-planner did not exit cleanly. Restore the unsaved edits of %1 "
+                       "(%2 areas, autosaved %3)?")
+                        .arg(QFileInfo(project["raster"].toString()).fileName())
+                        .arg(project["areas"].toArray().size())
+                        .arg(QDateTime::fromString(project["autosaved_utc"].toString(),
+                                                   Qt::ISODate)
+                                 .toLocalTime()
+                                 .toString()),
+                    QMessageBox::NoButton, this);
+    box.setInformativeText(recovery_path);
+    QPushButton* restore = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
+    box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    box.setDefaultButton(restore);
+    box.exec();
+    afterDialog();
+    return box.clickedButton() == restore ? RecoveryAnswer::restore : RecoveryAnswer::discard;
 }
 
 void MainWindow::addRecent(const QString& path) {

@@ -27,6 +27,7 @@ class MapCanvas;
 
 namespace offroad::gui {
 
+class Autosave;
 class LayersDock;
 class ProfilePlot;
 class RouteDock;
@@ -48,6 +49,7 @@ class MainWindow : public QMainWindow {
     VehicleDock& vehicleDock() { return *vehicle_dock_; }
     LayersDock& layersDock() { return *layers_dock_; }
     ProfilePlot& profilePlot() { return *profile_plot_; }
+    Autosave& autosave() { return *autosave_; }
     /// The last one-line error shown (Route dock and status bar); empty if none since the last
     /// success.
     QString lastError() const { return last_error_; }
@@ -82,6 +84,12 @@ class MainWindow : public QMainWindow {
     bool exportAreas(const QString& path);
     bool importAreas(const QString& path);
     bool saveProject(const QString& path);
+    /// On start: when the previous run left a recovery file (Autosave), asks Restore / Discard —
+    /// $OFFROAD_RECOVERY=restore|discard|keep answers without asking; unset on the offscreen
+    /// platform it is kept. Restoring reopens its map, applies its areas and poses and leaves
+    /// the document modified; a file that cannot be read is moved aside with one line. True when
+    /// a restore started (the map loads; mapLoaded follows).
+    bool offerRecovery();
 
     /// Calls then(true) once the map, any plan and the canvas tiles are done, or then(false)
     /// after timeout_ms.
@@ -123,8 +131,12 @@ class MainWindow : public QMainWindow {
     void showInfo(const QString& message);
     void addRecent(const QString& path);
     void rebuildRecentMenu();
-    void openProject(const QString& path);
-    void applyPendingProject();
+    void openProject(const QString& path, bool recovered = false);
+    /// Applies a pending project's areas and poses; true when they came from a recovery file.
+    bool applyPendingProject();
+    /// The Restore / Discard answer for a recovery file (env var, or the question box).
+    enum class RecoveryAnswer { restore, discard, keep };
+    RecoveryAnswer askRecovery(const QString& recovery_path, const QJsonObject& project);
     bool confirm(const QString& question);
     // File dialogs starting in the last directory used; the window gets the focus back after.
     QString askOpenFile(const QString& caption, const QString& filter);
@@ -139,6 +151,7 @@ class MainWindow : public QMainWindow {
     VehicleDock* vehicle_dock_ = nullptr;
     RouteDock* route_dock_ = nullptr;
     ProfilePlot* profile_plot_ = nullptr;
+    Autosave* autosave_ = nullptr;
     std::unique_ptr<PolygonTool> keep_out_tool_;
     std::unique_ptr<PolygonTool> passable_tool_;
     std::unique_ptr<PoseTool> start_tool_;
@@ -157,6 +170,8 @@ class MainWindow : public QMainWindow {
     bool demo_poses_pending_ = false;
     QString demo_dir_;
     std::optional<QJsonObject> pending_project_;
+    bool pending_recovered_ = false;  ///< pending_project_ is a recovery file
+    bool new_document_ = false;       ///< the loading map opens a document (autosave baseline)
 };
 
 }  // namespace offroad::gui

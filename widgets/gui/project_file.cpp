@@ -1,5 +1,7 @@
 #include "gui/project_file.hpp"
 
+#include <cmath>
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -42,12 +44,14 @@ std::optional<QJsonObject> projectJson(const Session& session) {
     if (!frame) return std::nullopt;
     QJsonObject o;
     o["format"] = "offroad-planner-project";
-    o["version"] = 1;
-    o["raster"] = session.rasterPath();
+    o["version"] = kProjectVersion;
+    // Absolute paths: a file opened relative to the working directory reopens from anywhere.
+    const auto absolute = [](const QString& p) { return QFileInfo(p).absoluteFilePath(); };
+    o["raster"] = absolute(session.rasterPath());
     QJsonArray layers;
     for (const auto& l : session.layers()) {
         QJsonObject lo;
-        lo["path"] = l.path;
+        lo["path"] = absolute(l.path);
         lo["class"] = l.forced_class
                           ? QString::fromStdString(std::string(map::to_string(*l.forced_class)))
                           : "auto";
@@ -55,8 +59,8 @@ std::optional<QJsonObject> projectJson(const Session& session) {
     }
     o["layers"] = layers;
     const TerrainFiles files = session.terrainFiles();
-    if (!files.dem.isEmpty()) o["dem"] = files.dem;
-    if (!files.landcover.isEmpty()) o["landcover"] = files.landcover;
+    if (!files.dem.isEmpty()) o["dem"] = absolute(files.dem);
+    if (!files.landcover.isEmpty()) o["landcover"] = absolute(files.landcover);
     o["profile"] =
         QJsonDocument::fromJson(profileJson(session.settings().profile).toUtf8()).object();
     o["objective"] = QString::fromUtf8(terrain::to_string(session.settings().objective));
@@ -78,24 +82,48 @@ std::optional<QJsonObject> projectJson(const Session& session) {
 }
 
 bool writeProject(const QJsonObject& project, const QString& path) {
+    const QByteArray bytes = QJsonDocument(project).toJson();
     QSaveFile f(path);
-    return f.open(QIODevice::WriteOnly) && f.write(QJsonDocument(project).toJson()) >= 0 &&
-           f.commit();
+    // Unbuffered, so a short write (a full disk, a file size limit) shows here, where QSaveFile
+    // would otherwise commit the part that was written.
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) return false;
+    if (f.write(bytes) != bytes.size()) {
+        f.cancelWriting();  // the temporary file goes, the old file stays
+        return false;
+    }
+    return f.commit();
 }
 
-std::optional<ProjectFile> readProject(const QString& path, ProjectReadError* error) {
-    const auto fail = [error](ProjectReadError e) -> std::optional<ProjectFile> {
+std::optional<ProjectFile> readProject(const QString& path, ProjectReadError* error,
+                                       QString* message) {
+    const auto fail = [&](ProjectReadError e, const QString& why) -> std::optional<ProjectFile> {
         if (error) *error = e;
+        if (message) *message = path + ": " + why;
         return std::nullopt;
     };
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return fail(ProjectReadError::unreadable);
+    if (!f.open(QIODevice::ReadOnly)) return fail(ProjectReadError::unreadable, "cannot be read");
     QJsonParseError perr;
     const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &perr);
     const QJsonObject o = doc.object();
     if (perr.error != QJsonParseError::NoError ||
         o["format"].toString() != "offroad-planner-project")
-        return fail(ProjectReadError::not_a_project);
+        return fail(ProjectReadError::not_a_project, "not an offroad-planner project");
+    // No "version": a version 1 file. Anything else must be a whole number >= 1.
+    const QJsonValue ver = o["version"];
+    const double version = ver.isUndefined() ? 1.0 : ver.toDouble(-1.0);
+    if (version < 1.0 || version != std::floor(version))
+        return fail(ProjectReadError::not_a_project,
+                    QStringLiteral("\"version\" %1 is not a project format version")
+                        .arg(ver.isDouble() ? QString::number(ver.toDouble())
+                                            : QStringLiteral("(not a number)")));
+    if (version > kProjectVersion)
+        return fail(ProjectReadError::newer_version,
+                    QStringLiteral("project format version %1 is newer than this "
+                                   "offroad-planner reads (version %2); open it with a newer "
+                                   "offroad-planner")
+                        .arg(QString::number(version, 'f', 0))
+                        .arg(kProjectVersion));
     const QDir base = QFileInfo(path).absoluteDir();
     auto resolve = [&](const QString& p) {
         return QDir::isAbsolutePath(p) ? p : base.absoluteFilePath(p);
@@ -118,6 +146,7 @@ std::optional<ProjectFile> readProject(const QString& path, ProjectReadError* er
     if (o["objective"] == "length") out.objective = terrain::Objective::length;
     out.json = o;
     if (error) *error = ProjectReadError::none;
+    if (message) message->clear();
     return out;
 }
 

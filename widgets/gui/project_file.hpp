@@ -17,12 +17,17 @@
 
 namespace offroad::gui {
 
-/// The project of a session with a map: format, version, raster, layers (path and class or
-/// "auto"), "dem" and "landcover" (paths, when set), "profile" (terrain::to_json's object) and
-/// "objective" ("time"/"length"), areas (class and ring in lon/lat) and the poses that are set;
-/// nullopt without a map.
+/// The project format version written now. Version 1 is today's format (no change yet); files
+/// without "version" are read as version 1, a higher version than this is refused.
+inline constexpr int kProjectVersion = 1;
+
+/// The project of a session with a map: format, version (kProjectVersion), raster (absolute path),
+/// layers (path and class or "auto"), "dem" and "landcover" (paths, when set), "profile"
+/// (terrain::to_json's object) and "objective" ("time"/"length"), areas (class and ring in lon/lat)
+/// and the poses that are set; nullopt without a map.
 std::optional<QJsonObject> projectJson(const Session& session);
-/// Writes a project atomically (QSaveFile); false when the file cannot be written.
+/// Writes a project atomically (QSaveFile): the old file is replaced only once every byte is
+/// written and synced; false (old file untouched) when it cannot be written completely.
 bool writeProject(const QJsonObject& project, const QString& path);
 
 /// A project file as read: its raster and layers (relative paths resolved against the file's
@@ -36,9 +41,12 @@ struct ProjectFile {
     QString profile_error;  ///< one line when its profile does not parse (the project still opens)
     QJsonObject json;
 };
-enum class ProjectReadError { none, unreadable, not_a_project };
-/// Reads a project; nullopt and *error (unreadable file, or not JSON of the project format).
-std::optional<ProjectFile> readProject(const QString& path, ProjectReadError* error = nullptr);
+enum class ProjectReadError { none, unreadable, not_a_project, newer_version };
+/// Reads a project; nullopt and *error (unreadable file, not JSON of the project format, or a
+/// "version" above kProjectVersion) and *message, one line naming the file (and, for a newer
+/// version, both versions).
+std::optional<ProjectFile> readProject(const QString& path, ProjectReadError* error = nullptr,
+                                       QString* message = nullptr);
 
 /// The areas (rings of at least 3 points that project onto the frame) and poses of a project.
 struct ProjectEdits {
