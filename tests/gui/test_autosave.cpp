@@ -284,6 +284,25 @@ class TestAutosave : public QObject {
         QVERIFY(!w.session().loading() && !w.session().hasMap());
     }
 
+    void restoreWithoutItsMapKeepsTheFile() {
+        ScopedEnv dir("OFFROAD_RECOVERY_DIR", tmp_.filePath("nomap").toUtf8());
+        ScopedEnv answer("OFFROAD_RECOVERY", "restore");
+        QVERIFY(QDir().mkpath(tmp_.filePath("nomap")));
+        const QString path = QDir(tmp_.filePath("nomap")).absoluteFilePath("recovery.offroad");
+        const QByteArray text = R"({"format": "offroad-planner-project", "version": 1,
+            "raster": "/nonexistent/unmounted/base.tif", "layers": []})";
+        QVERIFY(writeText(path, text));
+        {
+            gui::MainWindow w;
+            QVERIFY(!w.offerRecovery());
+            QVERIFY2(
+                w.lastError().contains("kept for the next start") && w.lastError().contains(path),
+                qPrintable(w.lastError()));
+            QVERIFY(w.autosave().hasRecovery());
+        }
+        QCOMPARE(readAll(path), text);  // neither removed by the exit nor rewritten
+    }
+
     void fixtureOfTodaysFormatLoads() {
         if (!QDir(demoDir()).exists("base.tif")) QSKIP("demo map not built");
         // The fixture names the demo map as demo/...: a temporary copy next to a link to it.

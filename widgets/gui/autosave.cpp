@@ -42,6 +42,10 @@ void Autosave::adoptRecovery() {
     held_ = false;
 }
 
+void Autosave::holdRecovery() {
+    held_ = active_ && QFileInfo::exists(path_);
+}
+
 void Autosave::discardRecovery() {
     if (!held_) return;
     QFile::remove(path_);

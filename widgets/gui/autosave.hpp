@@ -40,6 +40,9 @@ class Autosave : public QObject {
     bool hasRecovery() const { return active_ && held_; }
     /// The held file becomes this instance's own (restored: it is rewritten with the state).
     void adoptRecovery();
+    /// The restore failed (its map did not load): the file is held again, kept for the next
+    /// start.
+    void holdRecovery();
     /// The user declined the held file: removed.
     void discardRecovery();
     /// A held file that cannot be read: renamed to path + ".corrupt-<UTC time>"; the new path

@@ -716,10 +716,13 @@ void MainWindow::onMapLoaded() {
 
 void MainWindow::onMapFailed(const QString& error) {
     demo_poses_pending_ = false;
+    const bool recovery_failed = pending_project_ && pending_recovered_;
     pending_project_.reset();
+    pending_recovered_ = false;
     new_document_ = false;
     plan_when_loaded_ = false;
-    showError(error);
+    if (recovery_failed) keepRecovery(error);
+    else showError(error);
     // The canvas may show a raster the session could not load: go back to the session's map.
     if (canvas_->rasterPath() != session_->rasterPath()) {
         if (session_->hasMap()) {
@@ -811,6 +814,17 @@ void MainWindow::openProject(const QString& path, bool recovered) {
         }
     }
     openMap(project->raster, project->layers, project->terrain);
+    if (recovered && !session_->loading()) {  // its raster did not open
+        pending_project_.reset();
+        pending_recovered_ = false;
+        keepRecovery(lastError());
+    }
+}
+
+void MainWindow::keepRecovery(const QString& error) {
+    autosave_->holdRecovery();
+    showError(tr("%1; the recovery file %2 is kept for the next start")
+                  .arg(error.section('\n', 0, 0), autosave_->path()));
 }
 
 bool MainWindow::applyPendingProject() {
@@ -850,6 +864,7 @@ bool MainWindow::offerRecovery() {
         case RecoveryAnswer::restore:
             autosave_->adoptRecovery();
             openProject(path, true);
+            if (!session_->loading()) return false;  // keepRecovery said why
             showInfo(tr("Restoring the unsaved edits from %1…").arg(path));
             return true;
         case RecoveryAnswer::discard:

@@ -87,8 +87,9 @@ class MainWindow : public QMainWindow {
     /// On start: when the previous run left a recovery file (Autosave), asks Restore / Discard —
     /// $OFFROAD_RECOVERY=restore|discard|keep answers without asking; unset on the offscreen
     /// platform it is kept. Restoring reopens its map, applies its areas and poses and leaves
-    /// the document modified; a file that cannot be read is moved aside with one line. True when
-    /// a restore started (the map loads; mapLoaded follows).
+    /// the document modified; a file that cannot be read is moved aside with one line, one whose
+    /// map does not open is kept for the next start. True when the restored map is loading
+    /// (mapLoaded or mapFailed follows).
     bool offerRecovery();
 
     /// Calls then(true) once the map, any plan and the canvas tiles are done, or then(false)
@@ -132,6 +133,8 @@ class MainWindow : public QMainWindow {
     void addRecent(const QString& path);
     void rebuildRecentMenu();
     void openProject(const QString& path, bool recovered = false);
+    /// A restore whose map did not load: the recovery file is held for the next start, one line.
+    void keepRecovery(const QString& error);
     /// Applies a pending project's areas and poses; true when they came from a recovery file.
     bool applyPendingProject();
     /// The Restore / Discard answer for a recovery file (env var, or the question box).
