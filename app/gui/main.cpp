@@ -97,9 +97,9 @@ int main(int argc, char** argv) {
     // A recovery file of a run that did not exit cleanly: restored, it is the document and the
     // map arguments are not opened.
     if (window.offerRecovery()) {
-        std::fprintf(stderr, "offroad-planner: restoring the unsaved edits of the last session%s\n",
-                     parser.isSet(demo) || !files.isEmpty() ? " (the map arguments are not opened)"
-                                                            : "");
+        std::fprintf(
+            stderr, "offroad-planner: restoring the unsaved edits of the last session%s\n",
+            parser.isSet(demo) || !files.isEmpty() ? " (the map arguments are not opened)" : "");
     } else if (parser.isSet(demo)) {
         if (!window.openDemo()) return fail(window.lastError());
     } else if (!files.isEmpty()) {

@@ -721,8 +721,10 @@ void MainWindow::onMapFailed(const QString& error) {
     pending_recovered_ = false;
     new_document_ = false;
     plan_when_loaded_ = false;
-    if (recovery_failed) keepRecovery(error);
-    else showError(error);
+    if (recovery_failed)
+        keepRecovery(error);
+    else
+        showError(error);
     // The canvas may show a raster the session could not load: go back to the session's map.
     if (canvas_->rasterPath() != session_->rasterPath()) {
         if (session_->hasMap()) {
@@ -896,8 +898,7 @@ MainWindow::RecoveryAnswer MainWindow::askRecovery(const QString& recovery_path,
                        "(%2 areas, autosaved %3)?")
                         .arg(QFileInfo(project["raster"].toString()).fileName())
                         .arg(project["areas"].toArray().size())
-                        .arg(QDateTime::fromString(project["autosaved_utc"].toString(),
-                                                   Qt::ISODate)
+                        .arg(QDateTime::fromString(project["autosaved_utc"].toString(), Qt::ISODate)
                                  .toLocalTime()
                                  .toString()),
                     QMessageBox::NoButton, this);
