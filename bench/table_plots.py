@@ -27,14 +27,17 @@ def main():
         results = json.load(f)
     title = "%s, %d pairs" % (results["map"], results["pairs"])
 
-    fig, ax = plt.subplots(figsize=(7, 5))
-    for m in results["methods"]:
+    fig, ax = plt.subplots(figsize=(8, 5))
+    markers = "os^vD<>pPX*h"
+    for i, m in enumerate(results["methods"]):
         t, mem = m.get("time_mean_s"), m.get("peak_rss_mb")
         if t is None or mem is None:
             continue
-        ax.scatter(t, mem / 1024.0, s=40)
-        ax.annotate("%s (%.0f %%)" % (m["method"], 100 * m["success_rate"]), (t, mem / 1024.0),
-                    fontsize=8, xytext=(4, 4), textcoords="offset points")
+        # A legend, not labels beside the points: several methods share a point (the OMPL
+        # planners all sit at the time limit).
+        ax.scatter(t, mem / 1024.0, s=50, marker=markers[i % len(markers)], alpha=0.8,
+                   label="%s (%.0f %% found)" % (m["method"], 100 * m["success_rate"]))
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.set_xscale("log")
     ax.set_xlabel("mean query time (s)")
     ax.set_ylabel("peak RSS (GB)")
