@@ -2,6 +2,7 @@
 add_library(planner_core STATIC
   src/stats.cpp
   src/memory_budget.cpp
+  src/input_file.cpp
   src/gdal_env.cpp
   src/raster.cpp
   src/frame.cpp

@@ -48,4 +48,11 @@ if(Python3_FOUND)
                    $<TARGET_FILE:offroad-bench> $<TARGET_FILE:offroad-route-check>
                    ${OFFROAD_DEMO_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bench_table_quick)
   set_tests_properties(bench_table_quick PROPERTIES TIMEOUT 120)
+  # Issue 13's bad-input corpus: every class of hostile file in tests/data/bad/ gives its exit
+  # code and one line within 10 s and 1 GB (tests/bad_input_corpus.py).
+  add_test(NAME bad_input_corpus
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_corpus.py
+                   $<TARGET_FILE:offroad-plan> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad
+                   ${OFFROAD_DEMO_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_input_corpus)
+  set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 600)
 endif()

@@ -12,6 +12,7 @@
 #include <map>
 
 #include "offroad/common/error.hpp"
+#include "offroad/common/input_file.hpp"
 #include "offroad/common/stats.hpp"
 #include "offroad/planner/defaults.hpp"
 #include "offroad/planner/pair_sampler.hpp"
@@ -33,6 +34,8 @@ void write_pairs(const TableOptions& o, double rho_min_m) {
     if (!file) throw InputError(out.string() + ": cannot be written");
     file << "start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing\n";
     if (!o.pairs.empty()) {
+        if (const auto problem = common::input_file_problem(o.pairs))
+            throw InputError(o.pairs + ": pairs file " + *problem);
         std::ifstream in(o.pairs);
         if (!in) throw InputError(o.pairs + ": pairs file cannot be opened");
         std::string line;

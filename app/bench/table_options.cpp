@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "offroad/common/error.hpp"
+#include "offroad/common/input_file.hpp"
 #include "offroad/planner/defaults.hpp"
 
 namespace offroad::bench {
@@ -121,6 +122,8 @@ BenchPair to_pair(const std::vector<std::string>& f, const geo::PlanningFrame& f
 
 std::vector<BenchPair> read_bench_pairs(const std::string& path, const geo::PlanningFrame& frame,
                                         std::size_t max_rows) {
+    if (const auto problem = common::input_file_problem(path))
+        throw InputError(path + ": pairs file " + *problem);
     std::ifstream in(path);
     if (!in) throw InputError(path + ": pairs file cannot be opened");
     std::string line;

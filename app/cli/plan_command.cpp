@@ -14,6 +14,7 @@
 
 #include "map_options.hpp"
 #include "offroad/common/error.hpp"
+#include "offroad/common/input_file.hpp"
 #include "offroad/planner/defaults.hpp"
 #include "offroad/planner/planner.hpp"
 #include "offroad/route/export.hpp"
@@ -97,6 +98,8 @@ struct PairRow {
 };
 
 std::vector<PairRow> read_pairs(const std::string& path) {
+    if (const auto problem = common::input_file_problem(path))
+        throw InputError(path + ": pairs file " + *problem);
     std::ifstream in(path);
     if (!in) throw InputError(path + ": pairs file cannot be opened");
     std::string line;
@@ -133,10 +136,41 @@ std::vector<PairRow> read_pairs(const std::string& path) {
     return rows;
 }
 
-planner::Pose to_pose(const geo::PlanningFrame& frame, const route::Endpoint& e, const char* what) {
+/// The pose of an endpoint; throws InputError (exit 2) when it does not project or lies outside
+/// the raster's extent, naming the pose and the extent in lon/lat.
+planner::Pose to_pose(const geo::PlanningFrame& frame, const route::Endpoint& e,
+                      const std::string& what) {
+    char pose[96];
+    std::snprintf(pose, sizeof pose, "%s %.7f,%.7f", what.c_str(), e.lon_deg, e.lat_deg);
     const auto p = frame.wgs84_to_planning(e.lon_deg, e.lat_deg);
-    if (!p) throw InputError(std::string(what) + " cannot be projected to the planning CRS");
+    if (!p) throw InputError(std::string(pose) + " cannot be projected to the planning CRS");
+    const geo::GridSpec& g = frame.grid();
+    const geo::XY uv = g.planning_to_grid(p->x, p->y);
+    if (!(uv.x >= 0.0 && uv.y >= 0.0 && uv.x < g.width && uv.y < g.height)) {
+        const auto nw = frame.planning_to_wgs84(g.origin_x, g.origin_y);
+        const auto se = frame.planning_to_wgs84(g.origin_x + g.width * g.cell_size_m,
+                                                g.origin_y - g.height * g.cell_size_m);
+        char extent[160] = "";
+        if (nw && se)
+            std::snprintf(extent, sizeof extent, " (the map spans lon %.5f..%.5f, lat %.5f..%.5f)",
+                          std::min(nw->x, se->x), std::max(nw->x, se->x), std::min(nw->y, se->y),
+                          std::max(nw->y, se->y));
+        throw InputError(std::string(pose) + " is outside the map" + extent);
+    }
     return {*p, e.bearing_deg};
+}
+
+/// Every row's start and goal as poses: the whole input is checked before anything is planned.
+std::vector<std::pair<planner::Pose, planner::Pose>> to_poses(const geo::PlanningFrame& frame,
+                                                              const std::vector<PairRow>& rows,
+                                                              bool batch) {
+    std::vector<std::pair<planner::Pose, planner::Pose>> poses;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const std::string pair = batch ? " of pair " + std::to_string(i + 1) : "";
+        poses.emplace_back(to_pose(frame, rows[i].start, "start" + pair),
+                           to_pose(frame, rows[i].goal, "goal" + pair));
+    }
+    return poses;
 }
 
 /// The route report's figures (PlanResult::report) as JSON members of j.
@@ -440,11 +474,10 @@ int run_plan(const PlanOptions& o) {
     const double map_build_s = m.times.total_s();
     planner::Planner planner(*m.builder);
     const auto& frame = m.builder->frame();
+    const auto poses = to_poses(frame, rows, batch);
     int failures = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-        const auto start = to_pose(frame, rows[i].start, "start");
-        const auto goal = to_pose(frame, rows[i].goal, "goal");
-        const planner::PlanResult r = planner.plan(start, goal, params);
+        const planner::PlanResult r = planner.plan(poses[i].first, poses[i].second, params);
         if (!r.ok()) ++failures;
         const auto info = route_info(params, rows[i].start, rows[i].goal, r, m);
         if (batch) {

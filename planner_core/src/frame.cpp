@@ -9,6 +9,7 @@
 #include <ogr_spatialref.h>
 
 #include "offroad/common/error.hpp"
+#include "offroad/common/memory_budget.hpp"
 #include "offroad/geo/gdal_env.hpp"
 
 namespace offroad::geo {
@@ -157,10 +158,14 @@ void fit_grid_to_outline(const std::vector<XY>& outline, double cell_m, GridSpec
     }
     const double cols = std::ceil((maxx - minx) / cell_m - 1e-9);
     const double rows = std::ceil((maxy - miny) / cell_m - 1e-9);
-    if (cols * rows > 2.0e9)
-        throw InputError("grid of " + std::to_string(static_cast<long long>(cols)) + " x " +
-                         std::to_string(static_cast<long long>(rows)) +
-                         " cells is too large: use a larger --cell-size");
+    if (cols * rows > 2.0e9) {
+        char buf[240];
+        std::snprintf(buf, sizeof buf,
+                      "the planning grid of %.0f x %.0f cells of %.2f m is over the limit of "
+                      "2e9 cells a grid may have (about %.0f GB): use a larger --cell-size",
+                      cols, rows, cell_m, cols * rows * common::kPlanningBytesPerCell / 1e9);
+        throw InputError(buf);
+    }
     grid.origin_x = minx;
     grid.origin_y = maxy;
     grid.width = static_cast<int>(cols);

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <mutex>
 #include <string>
+#include <utility>
 
 #include <cpl_conv.h>
 #include <cpl_error.h>
@@ -37,10 +38,27 @@ void ensure_gdal() {
 std::string take_gdal_error() {
     std::string message;
     message.swap(last_error);
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+        message.pop_back();
     for (char& ch : message)
         if (ch == '\n') ch = ' ';
     return message;
+}
+
+std::string probe_raster_pixels(void* dataset) {
+    const auto ds = static_cast<GDALDatasetH>(dataset);
+    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+    if (band == nullptr) return "no raster band";
+    const int w = GDALGetRasterXSize(ds);
+    const int h = GDALGetRasterYSize(ds);
+    take_gdal_error();
+    double value = 0.0;
+    for (const auto& [x, y] : {std::pair{0, 0}, std::pair{w - 1, h - 1}})
+        if (GDALRasterIO(band, GF_Read, x, y, 1, 1, &value, 1, 1, GDT_Float64, 0, 0) != CE_None) {
+            const std::string why = take_gdal_error();
+            return why.empty() ? "read failed" : why;
+        }
+    return "";
 }
 
 }  // namespace offroad::geo

@@ -7,6 +7,7 @@
 #include <gdal_priv.h>
 
 #include "offroad/common/error.hpp"
+#include "offroad/common/input_file.hpp"
 #include "offroad/geo/gdal_env.hpp"
 
 namespace offroad::geo {
@@ -46,34 +47,42 @@ bool ValidityMask::is_valid(double px, double py) const {
                  static_cast<std::size_t>(ix)] != 0;
 }
 
-void GeoRaster::Closer::operator()(GDALDataset* ds) const { GDALClose(ds); }
+void GeoRaster::Closer::operator()(GDALDataset* ds) const {
+    GDALClose(ds);
+}
 
 GeoRaster::GeoRaster(const std::string& path) : path_(path) {
     ensure_gdal();
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec))
-        throw InputError(path + ": raster file does not exist");
-    if (std::filesystem::is_directory(path, ec))
-        throw InputError(path + ": is a directory, not a raster file");
+    if (const auto problem = common::input_file_problem(path)) {
+        if (*problem == "does not exist") throw InputError(path + ": raster file does not exist");
+        throw InputError(path + ": " + *problem + ", not a raster file");
+    }
     take_gdal_error();
     dataset_.reset(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
     if (!dataset_) {
         const std::string why = take_gdal_error();
-        throw InputError(path + ": cannot be read as a raster" + (why.empty() ? "" : " (" + why + ")"));
+        throw InputError(path + ": cannot be read as a raster" +
+                         (why.empty() ? "" : " (" + why + ")"));
     }
     width_ = dataset_->GetRasterXSize();
     height_ = dataset_->GetRasterYSize();
     bands_ = dataset_->GetRasterCount();
     if (width_ <= 0 || height_ <= 0 || bands_ <= 0)
         throw InputError(path + ": raster has no pixels or no bands");
+    if (const std::string why = probe_raster_pixels(GDALDataset::ToHandle(dataset_.get()));
+        !why.empty())
+        throw InputError(path +
+                         ": raster pixels cannot be read, the file is truncated or corrupt (" +
+                         why + ")");
 
     std::array<double, 6> gt{};
     const bool has_gt = dataset_->GetGeoTransform(gt.data()) == CE_None;
     const OGRSpatialReference* srs = dataset_->GetSpatialRef();
     if (!has_gt || srs == nullptr || srs->IsEmpty()) {
-        throw InputError(path + ": raster has no georeferencing (" +
-                         std::string(!has_gt ? "no geotransform" : "no coordinate reference system") +
-                         "); a GeoTIFF with a CRS is required");
+        throw InputError(
+            path + ": raster has no georeferencing (" +
+            std::string(!has_gt ? "no geotransform" : "no coordinate reference system") +
+            "); a GeoTIFF with a CRS is required");
     }
     if (!(std::isfinite(gt[1]) && std::isfinite(gt[5])) || gt[1] * gt[5] - gt[2] * gt[4] == 0.0)
         throw InputError(path + ": raster geotransform is degenerate");
@@ -89,7 +98,9 @@ GeoRaster::~GeoRaster() = default;
 GeoRaster::GeoRaster(GeoRaster&&) noexcept = default;
 GeoRaster& GeoRaster::operator=(GeoRaster&&) noexcept = default;
 
-std::string GeoRaster::crs_name() const { return describe_crs(crs_); }
+std::string GeoRaster::crs_name() const {
+    return describe_crs(crs_);
+}
 
 ValidityMask GeoRaster::read_validity_mask(int max_side) const {
     ValidityMask mask;

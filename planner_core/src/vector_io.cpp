@@ -1,13 +1,19 @@
 #include "offroad/geo/vector_io.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include <gdal_priv.h>
 #include <ogr_geometry.h>
 #include <ogrsf_frmts.h>
 
 #include "offroad/common/error.hpp"
+#include "offroad/common/input_file.hpp"
 #include "offroad/geo/gdal_env.hpp"
 
 namespace offroad::geo {
@@ -109,10 +115,69 @@ namespace {
 
 using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
 
+/// Where a coordinate of a layer's CRS can be at all. Geographic: longitude within +-360 and
+/// latitude within +-90.5 degrees, lat_is_x saying which data axis is the latitude. Projected:
+/// |x|, |y| within bound (kMaxProjectedCoordinateM in the CRS's units).
+struct CoordBounds {
+    bool geographic = true;
+    bool lat_is_x = false;
+    double bound = 360.0;
+};
+
+CoordBounds coord_bounds(const OGRSpatialReference* srs) {
+    if (srs == nullptr || srs->IsEmpty()) return {};  // read as WGS 84 lon/lat
+    if (srs->IsGeographic()) {
+        // The data's first axis is the CRS's axis mapping[0]; the CRS's first axis is the
+        // latitude when EPSG says so (EPSG:4326), the longitude otherwise (OGC:CRS84).
+        const std::vector<int>& mapping = srs->GetDataAxisToSRSAxisMapping();
+        const bool first_is_lat = srs->EPSGTreatsAsLatLong() != 0;
+        const int data_x_axis = mapping.empty() ? 1 : std::abs(mapping[0]);
+        return {true, (data_x_axis == 1) == first_is_lat, 360.0};
+    }
+    const double metres_per_unit = srs->GetLinearUnits();
+    return {false, false,
+            kMaxProjectedCoordinateM / (metres_per_unit > 0.0 ? metres_per_unit : 1.0)};
+}
+
+/// Scans a geometry's vertices as read: their count and the first that is not a finite number
+/// or lies where nothing on Earth can be (outside CoordBounds).
+class VertexScan : public OGRDefaultConstGeometryVisitor {
+  public:
+    explicit VertexScan(CoordBounds bounds) : bounds_(bounds) {}
+    using OGRDefaultConstGeometryVisitor::visit;
+    void visit(const OGRPoint* p) override {
+        ++count;
+        if (bad) return;
+        const double x = p->getX();
+        const double y = p->getY();
+        if (!std::isfinite(x) || !std::isfinite(y) || (p->Is3D() && !std::isfinite(p->getZ()))) {
+            bad = "a coordinate that is not a finite number";
+        } else if (bounds_.geographic ? std::abs(bounds_.lat_is_x ? y : x) > 360.0 ||
+                                            std::abs(bounds_.lat_is_x ? x : y) > 90.5
+                                      : std::max(std::abs(x), std::abs(y)) > bounds_.bound) {
+            bad = bounds_.geographic ? "a coordinate that is no longitude/latitude"
+                                     : "a coordinate more than 40 000 km from its CRS's origin";
+        }
+        if (bad) {
+            char at[80];
+            std::snprintf(at, sizeof at, " (%.6g, %.6g)", x, y);
+            bad->append(at);
+        }
+    }
+    std::size_t count = 0;
+    std::optional<std::string> bad;  ///< what is wrong with the first bad vertex
+
+  private:
+    CoordBounds bounds_;
+};
+
 /// Opens path as a read-only vector dataset; throws InputError when it is missing or unreadable.
 DatasetPtr open_vector_dataset(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw InputError(path + ": vector file does not exist");
+    // A directory may be a vector dataset (a folder of Shapefiles): GDAL decides.
+    if (const auto problem = common::input_file_problem(path, true)) {
+        if (*problem == "does not exist") throw InputError(path + ": vector file does not exist");
+        throw InputError(path + ": " + *problem + ", not a vector file");
+    }
     take_gdal_error();
     DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
     if (!ds) {
@@ -153,6 +218,7 @@ struct LayerReader {
     const ClipArea& clip;
     common::Diagnostics& diagnostics;
     VectorFileSummary& sum;
+    CoordBounds bounds{};  ///< of the layer being read
 
     /// Transform from the layer's CRS (WGS 84 lon/lat, with a warning, when it has none).
     std::unique_ptr<CoordTransform> transform_of(OGRLayer& layer) const {
@@ -171,8 +237,22 @@ struct LayerReader {
         diagnostics.warn(path + ": feature " + std::to_string(fid) + " " + why + "; skipped");
     }
 
+    /// Throws InputError (the whole file is refused) when the feature has more than
+    /// kMaxFeatureVertices vertices, or a vertex that is NaN/Inf or nowhere on Earth.
+    void check_vertices(long long fid, const OGRGeometry& geom) const {
+        VertexScan scan(bounds);
+        geom.accept(&scan);
+        const std::string feature = path + ": feature " + std::to_string(fid);
+        if (scan.count > kMaxFeatureVertices)
+            throw InputError(feature + " has " + std::to_string(scan.count) +
+                             " vertices, more than the limit of " +
+                             std::to_string(kMaxFeatureVertices) +
+                             " per feature (simplify it, e.g. ogr2ogr -simplify)");
+        if (scan.bad) throw InputError(feature + " has " + *scan.bad);
+    }
+
     /// The feature's geometry reprojected into the planning CRS, or null (skipped) when it has
-    /// none or cannot be reprojected.
+    /// none or cannot be reprojected; check_vertices first.
     std::unique_ptr<OGRGeometry> planning_geometry(OGRFeature& feature,
                                                    const CoordTransform& ct) const {
         const OGRGeometry* geom = feature.GetGeometryRef();
@@ -180,8 +260,10 @@ struct LayerReader {
             skip(feature.GetFID(), "has no readable geometry");
             return nullptr;
         }
+        check_vertices(feature.GetFID(), *geom);
         std::unique_ptr<OGRGeometry> g(geom->clone());
         if (!ct.transform(*g)) {
+            take_gdal_error();  // the reason is the skip's; it must not fail the next read
             skip(feature.GetFID(), "cannot be reprojected to the planning CRS");
             return nullptr;
         }
@@ -260,8 +342,9 @@ struct LayerReader {
     }
 
     /// Appends the layer's features that reach the clip area to out, tagged with source.
-    void read(OGRLayer& layer, const std::string& source, std::vector<VectorFeature>& out) const {
+    void read(OGRLayer& layer, const std::string& source, std::vector<VectorFeature>& out) {
         const std::unique_ptr<CoordTransform> ct = transform_of(layer);
+        bounds = coord_bounds(layer.GetSpatialRef());
         const OGRFeatureDefn* defn = layer.GetLayerDefn();
         const int other_tags_index = defn->GetFieldIndex("other_tags");
         layer.ResetReading();
@@ -317,7 +400,7 @@ std::vector<VectorFeature> read_vector_file(const std::string& path, const Plann
 
     ClipArea clip;
     make_clip_area(frame, clip_margin_m, clip);
-    const LayerReader reader{path, frame, clip, diagnostics, sum};
+    LayerReader reader{path, frame, clip, diagnostics, sum};
     const std::string file_name = std::filesystem::path(path).filename().string();
     std::vector<VectorFeature> out;
     for (OGRLayer* layer : ds->GetLayers()) {

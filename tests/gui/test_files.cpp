@@ -206,6 +206,22 @@ class TestFiles : public QObject {
         // A missing file.
         w.openFiles({tmp.filePath("missing.tif")});
         QVERIFY(w.lastError().contains("missing.tif"));
+        // A map whose grid needs more memory than the budget: refused with one line naming the
+        // grid and the budget, before it is built.
+        qputenv("OFFROAD_MAX_MEMORY_MB", "20");
+        QVERIFY(w.openDemo());  // the load runs on the worker; its error arrives when idle
+        QVERIFY(waitFor(
+            [&] {
+                return w.session().waitIdle(10) && !w.lastError().isEmpty() &&
+                       !w.lastError().contains("missing.tif");
+            },
+            30000));
+        qunsetenv("OFFROAD_MAX_MEMORY_MB");
+        QVERIFY2(w.lastError().contains("over the memory budget of 20 MB"),
+                 qPrintable(w.lastError()));
+        QVERIFY(w.lastError().contains("base.tif"));
+        QVERIFY(!w.lastError().contains('\n'));
+        QVERIFY(!w.session().hasMap());
         // The window is still usable: the demo map opens and plans.
         QVERIFY(w.openDemo());
         QVERIFY(waitFor([&] { return w.session().hasMap() && w.session().waitIdle(10); }, 60000));

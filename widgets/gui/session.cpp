@@ -14,6 +14,7 @@
 #include "map/background_jobs.hpp"
 #include "map/terrain_layers.hpp"
 #include "offroad/common/error.hpp"
+#include "offroad/common/memory_budget.hpp"
 #include "offroad/common/stats.hpp"
 #include "offroad/geo/gdal_env.hpp"
 #include "offroad/geo/raster.hpp"
@@ -500,11 +501,23 @@ void Session::LoadJob::addTerrain(const TerrainFiles& wanted, double max_slope_d
     }
 }
 
+double memoryBudgetMb() {
+    bool ok = false;
+    const double mb = qEnvironmentVariable("OFFROAD_MAX_MEMORY_MB").toDouble(&ok);
+    return ok && mb > 0.0 ? mb : common::default_memory_budget_mb();
+}
+
 void Session::LoadJob::load(const PendingLoad& what, std::optional<double> cell_m,
                             double clearance_m, double max_slope_deg) {
     try {
         raster = std::make_unique<geo::GeoRaster>(what.raster.toStdString());
         cell = planner::choose_cell_size(*raster, cell_m, clearance_m);
+        try {  // refused before anything of the grid's size is allocated
+            const auto g = geo::PlanningFrame::for_raster(*raster, cell.cell_m).grid();
+            common::check_memory_budget(g.width, g.height, g.cell_size_m, memoryBudgetMb());
+        } catch (const common::InputError& e) {
+            throw common::InputError(what.raster.toStdString() + ": " + e.what());
+        }
         builder = std::make_unique<map::MapBuilder>(*raster, cell.cell_m);
         common::Diagnostics diag;
         for (const auto& spec : what.layers) {

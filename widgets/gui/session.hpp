@@ -35,6 +35,11 @@ class BackgroundJobs;
 
 namespace offroad::gui {
 
+/// The memory budget of a map's planning grid in MB: $OFFROAD_MAX_MEMORY_MB when it is a positive
+/// number, else half the machine's RAM (common::default_memory_budget_mb, as the CLI's
+/// --max-memory). A map whose grid would need more is refused when it is opened.
+double memoryBudgetMb();
+
 /// A vector layer of the map: a file, auto-classified by tags unless a class is forced.
 struct LayerSpec {
     QString path;

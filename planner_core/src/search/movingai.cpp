@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "offroad/common/error.hpp"
+#include "offroad/common/input_file.hpp"
 
 namespace offroad::search {
 
@@ -21,13 +22,10 @@ using common::InputError;
 
 /// Reads a text file line by line, tracking line numbers and stripping CR and trailing blanks.
 class LineReader {
-public:
+  public:
     LineReader(const std::string& path, const char* what) : path_(path) {
-        std::error_code ec;
-        if (!std::filesystem::exists(path, ec))
-            throw InputError(path + ": " + what + " does not exist");
-        if (std::filesystem::is_directory(path, ec))
-            throw InputError(path + ": " + what + " is a directory");
+        if (const auto problem = common::input_file_problem(path))
+            throw InputError(path + ": " + what + " " + *problem);
         in_.open(path, std::ios::binary);
         if (!in_) throw InputError(path + ": cannot open " + what);
     }
@@ -54,7 +52,7 @@ public:
         return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
     }
 
-private:
+  private:
     std::string path_;
     std::ifstream in_;
     std::string buffer_;

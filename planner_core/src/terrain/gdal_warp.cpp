@@ -9,6 +9,7 @@
 #include <gdal_utils.h>
 
 #include "offroad/common/error.hpp"
+#include "offroad/common/input_file.hpp"
 #include "offroad/geo/gdal_env.hpp"
 
 namespace offroad::terrain::detail {
@@ -47,6 +48,8 @@ DatasetPtr band_one(const SourceRaster& s) {
 SourceRaster open_source(const std::string& path, const std::string& what) {
     geo::ensure_gdal();
     geo::take_gdal_error();
+    if (const auto problem = common::input_file_problem(path))
+        throw InputError(path + ": the " + what + " " + *problem);
     SourceRaster s;
     s.path = path;
     s.what = what;
@@ -59,6 +62,10 @@ SourceRaster open_source(const std::string& path, const std::string& what) {
     }
     const GDALDatasetH h = handle(s.ds);
     if (GDALGetRasterCount(h) < 1) throw InputError(path + ": the " + what + " has no raster band");
+    if (const std::string why = geo::probe_raster_pixels(h); !why.empty())
+        throw InputError(path + ": the " + what +
+                         "'s pixels cannot be read, the file is truncated or corrupt (" + why +
+                         ")");
     const OGRSpatialReferenceH srs = GDALGetSpatialRef(h);
     if (srs == nullptr || OGRSpatialReference::FromHandle(srs)->IsEmpty())
         throw InputError(path + ": the " + what + " has no coordinate reference system");

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "offroad/common/error.hpp"
+#include "offroad/common/input_file.hpp"
 #include "offroad/terrain/profile.hpp"
 
 namespace offroad::terrain {
@@ -194,6 +195,8 @@ VehicleProfile load_profile(const std::string& path) {
     const fs::file_status status = fs::status(path, ec);
     if (!fs::exists(status)) throw InputError(path + ": no such file");
     if (fs::is_directory(status)) throw InputError(path + ": is a directory, not a profile file");
+    if (const auto problem = common::input_file_problem(path))
+        throw InputError(path + ": " + *problem + ", not a profile file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot be read (" + std::strerror(errno) + ")");
     std::ostringstream text;

@@ -2,6 +2,7 @@
 // Reading vector feature files with OGR (GeoJSON, GeoPackage, Shapefile, KML, GPX, ...),
 // reprojected into the planning CRS and clipped to the grid's extent.
 
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -15,6 +16,14 @@ using Tags = std::map<std::string, std::string>;
 using Line = std::vector<XY>;            ///< polyline, planning CRS metres
 using Ring = std::vector<XY>;            ///< closed ring (first == last not required)
 using PolygonRings = std::vector<Ring>;  ///< outer ring first, then holes
+
+/// Most vertices one feature may have; a file with a larger one is refused (InputError). OSM's
+/// largest ways have 2000 nodes and a national park's outline some 10^4 vertices; a million-vertex
+/// polygon costs seconds and hundreds of MB per pass of the rasteriser.
+inline constexpr std::size_t kMaxFeatureVertices = 250000;
+/// A projected coordinate farther than this from its CRS's origin is nowhere on Earth (the
+/// equator is 40 075 km long): such a file is refused.
+inline constexpr double kMaxProjectedCoordinateM = 4.0e7;
 
 /// One vector feature in planning coordinates with its attributes as OSM-style string tags.
 struct VectorFeature {
@@ -40,7 +49,10 @@ struct VectorFileSummary {
 /// Reads every layer of a vector file. Features are reprojected from their layer CRS (WGS 84 when
 /// the layer has none, with a warning) into the frame's CRS and clipped to the grid extent grown by
 /// clip_margin_m (so buffered lines just outside still count). Throws common::InputError when the
-/// file is missing or unreadable; unusable single features become warnings.
+/// file is missing, unreadable or not a regular file, or when a feature has more than
+/// kMaxFeatureVertices vertices or a coordinate that is NaN/Inf or nowhere on Earth (a geographic
+/// CRS: beyond +-360 / +-90.5 degrees; a projected one: kMaxProjectedCoordinateM); other unusable
+/// single features (no geometry, not reprojectable, degenerate) become warnings.
 std::vector<VectorFeature> read_vector_file(const std::string& path, const PlanningFrame& frame,
                                             double clip_margin_m, common::Diagnostics& diagnostics,
                                             VectorFileSummary* summary = nullptr);
