@@ -14,7 +14,7 @@ target_compile_definitions(offroad-plan PRIVATE OFFROAD_VERSION="${PROJECT_VERSI
 install(TARGETS offroad-plan RUNTIME DESTINATION bin)
 
 add_executable(offroad-bench bench/main.cpp bench/table_options.cpp bench/methods.cpp
-  bench/ompl_peers.cpp bench/table.cpp bench/report.cpp cli/map_options.cpp)
+  bench/ompl_peers.cpp bench/table.cpp bench/report.cpp bench/soak.cpp cli/map_options.cpp)
 target_link_libraries(offroad-bench PRIVATE planner_core CLI11::CLI11 nlohmann_json::nlohmann_json
   PkgConfig::OMPL)
 target_compile_definitions(offroad-bench PRIVATE OFFROAD_BUILD_TYPE="${CMAKE_BUILD_TYPE}"

@@ -1,6 +1,7 @@
 // offroad-bench: benchmark helpers. `pairs` samples seeded random start/goal pairs in free space
 // on a map (CSV in the format of `offroad-plan plan --pairs`); `table` runs the paper's Table 2
-// against the peers (table.hpp), each method in a child `run-method` (hidden, methods.hpp).
+// against the peers (table.hpp), each method in a child `run-method` (hidden, methods.hpp);
+// `soak` plans many mixed queries in one process and checks RSS, threads and results (soak.hpp).
 
 #include <cstdio>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "offroad/planner/defaults.hpp"
 #include "offroad/planner/pair_sampler.hpp"
 #include "offroad/search/occupancy.hpp"
+#include "soak.hpp"
 #include "table.hpp"
 
 int main(int argc, char** argv) {
@@ -64,6 +66,14 @@ int main(int argc, char** argv) {
         status = offroad::bench::run_table(table_options, args);
     });
     child->callback([&] { status = offroad::bench::run_method(child_options); });
+    offroad::bench::SoakOptions soak_options;
+    CLI::App* soak = app.add_subcommand(
+        "soak", "Many random queries with mixed options in one process: RSS, threads, results");
+    soak_options.add_to(*soak);
+    soak->callback([&] {
+        status =
+            offroad::bench::run_soak(soak_options, std::vector<std::string>(argv + 2, argv + argc));
+    });
     try {
         app.parse(argc, argv);
         if (!pairs->parsed()) return status;

@@ -7,11 +7,13 @@
 #include "offroad/search/cost_search.hpp"
 
 #include <algorithm>
-#include <deque>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <exception>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -45,25 +47,112 @@ std::string_view to_string(PlanStatus s) {
     return "?";
 }
 
+namespace {
+
+/// One cached grid of a cache's rule at one clearance, with its cost_search block field once a
+/// query needed it. Immutable once made (the field is set once, under the planner's lock).
+struct GridEntry {
+    double clearance_m = -1.0;
+    std::shared_ptr<const search::OccupancyGrid> grid;
+    std::shared_ptr<const search::CostField> field;
+    std::uint64_t used = 0;  ///< the cache's tick when last handed out (least recently used goes)
+};
+
+/// One cached trail network, checked against the grid at clearance_m, with its wavefront raster
+/// (of one downsampling factor) once a query needed it.
+struct NetworkEntry {
+    double clearance_m = -1.0;
+    trails::NetworkParams params;
+    std::shared_ptr<const search::OccupancyGrid> grid;  ///< the one it was built on, kept alive
+    std::shared_ptr<const trails::TrailNetwork> network;
+    int downsample = 0;
+    std::shared_ptr<const trails::WavefrontRouter> wavefront;
+    std::uint64_t used = 0;
+};
+
+bool same_network(const trails::NetworkParams& a, const trails::NetworkParams& b) {
+    return a.include_roads == b.include_roads && a.point_spacing_m == b.point_spacing_m &&
+           a.junction_snap_m == b.junction_snap_m;
+}
+
+/// Drops the least recently used entries beyond `keep` (queries still holding them keep theirs).
+template <class Entry>
+void evict(std::vector<Entry>& entries, std::size_t keep) {
+    while (entries.size() > keep) {
+        const auto oldest =
+            std::min_element(entries.begin(), entries.end(),
+                             [](const Entry& x, const Entry& y) { return x.used < y.used; });
+        entries.erase(oldest);
+    }
+}
+
+}  // namespace
+
+/// The structures of one clearance rule: grids and networks of the builder's revision, and the
+/// search workspaces not leased to a running try. Guarded by Planner::mutex_.
 struct Planner::Cache {
     /// How the grids of this cache measure clearance: centres (the first try) or cell squares
     /// (the ground rule, the retry).
     search::CellDistance rule = search::CellDistance::cell_squares;
     bool ground = false;  ///< the ground rule's cache: its one-off timings are "ground_..."
-    std::uint64_t grid_revision = UINT64_MAX;
-    double clearance_m = -1.0;
-    std::unique_ptr<search::OccupancyGrid> grid;
-    double comfort_m = -1.0;
-    std::unique_ptr<search::OccupancyGrid> comfort;  ///< at comfort_clearance_m, when enabled
-    bool network_fresh = false;
-    trails::NetworkParams network_params;
-    std::unique_ptr<trails::TrailNetwork> network;
-    int downsample = 0;
-    std::unique_ptr<trails::WavefrontRouter> wavefront;
-    /// Block summary of `grid` for cost_search (built when a query's cost is not uniform).
-    std::unique_ptr<search::CostField> field;
-    search::SearchWorkspace workspace;
+    std::uint64_t revision = UINT64_MAX;
+    std::uint64_t tick = 0;
+    std::vector<GridEntry> grids;
+    std::vector<NetworkEntry> networks;
+    std::vector<std::unique_ptr<search::SearchWorkspace>> idle;  ///< returned by finished tries
+
+    GridEntry* find_grid(double clearance_m) {
+        for (auto& e : grids)
+            if (e.clearance_m == clearance_m) return &e;
+        return nullptr;
+    }
+    NetworkEntry* find_network(double clearance_m, const trails::NetworkParams& p) {
+        for (auto& e : networks)
+            if (e.clearance_m == clearance_m && same_network(e.params, p)) return &e;
+        return nullptr;
+    }
 };
+
+/// What one try plans on: shared, read-only structures, kept alive for the try by these
+/// pointers whatever the cache evicts meanwhile.
+struct Planner::Prepared {
+    std::shared_ptr<const search::OccupancyGrid> grid;
+    std::shared_ptr<const search::OccupancyGrid> comfort;  ///< null: comfort clearance off
+    std::shared_ptr<const search::CostField> field;        ///< null: the query's cost is uniform
+    std::shared_ptr<const trails::TrailNetwork> network;   ///< null: without trails
+    std::shared_ptr<const trails::WavefrontRouter> wavefront;
+    map::ClassCounts classes{};  ///< the map's cells per class
+};
+
+namespace {
+
+/// A search workspace leased from a cache's pool for one try and returned when it ends.
+class WorkspaceLease {
+  public:
+    WorkspaceLease(std::mutex& mutex, std::vector<std::unique_ptr<search::SearchWorkspace>>& pool)
+        : mutex_(mutex), pool_(pool) {
+        const std::lock_guard lock(mutex_);
+        if (!pool_.empty()) {
+            ws_ = std::move(pool_.back());
+            pool_.pop_back();
+        }
+        if (!ws_) ws_ = std::make_unique<search::SearchWorkspace>();
+    }
+    ~WorkspaceLease() {
+        const std::lock_guard lock(mutex_);
+        pool_.push_back(std::move(ws_));
+    }
+    WorkspaceLease(const WorkspaceLease&) = delete;
+    WorkspaceLease& operator=(const WorkspaceLease&) = delete;
+    search::SearchWorkspace& get() { return *ws_; }
+
+  private:
+    std::mutex& mutex_;
+    std::vector<std::unique_ptr<search::SearchWorkspace>>& pool_;
+    std::unique_ptr<search::SearchWorkspace> ws_;
+};
+
+}  // namespace
 
 Planner::Planner(const map::MapBuilder& builder)
     : builder_(builder), first_(std::make_unique<Cache>()), ground_(std::make_unique<Cache>()) {
@@ -74,67 +163,23 @@ Planner::~Planner() = default;
 
 void Planner::prepare(const PlannerParams& p, common::StageTimes* times,
                       const std::atomic<bool>* cancel) {
-    prepare_cache(*first_, p, times, cancel, false);
-    prepare_cache(*ground_, p, times, cancel, true);  // its clearance grid checks every route
-}
-
-void Planner::prepare_cache(Cache& c, const PlannerParams& p, common::StageTimes* times,
-                            const std::atomic<bool>* cancel, bool grid_only) {
-    common::Stopwatch sw;
-    const auto took = [&](TimeKey what) {
-        if (times != nullptr) times->add(time_key(what, c.ground), sw.elapsed_s());
-        sw.restart();
-    };
-    if (!c.grid || c.grid_revision != builder_.revision() || c.clearance_m != p.clearance_m) {
-        c.grid = std::make_unique<search::OccupancyGrid>(
-            search::OccupancyGrid::from_map(builder_.map(), p.clearance_m, cancel, c.rule));
-        c.grid_revision = builder_.revision();
-        c.clearance_m = p.clearance_m;
-        c.network.reset();
-        c.wavefront.reset();
-        c.field.reset();
-        took(TimeKey::clearance_grid);
-        c.comfort.reset();
-    }
-    if (grid_only) return;
-    if (p.comfort_clearance_m > p.clearance_m) {
-        if (!c.comfort || c.comfort_m != p.comfort_clearance_m) {
-            c.comfort = std::make_unique<search::OccupancyGrid>(search::OccupancyGrid::from_map(
-                builder_.map(), p.comfort_clearance_m, cancel, c.rule));
-            c.comfort_m = p.comfort_clearance_m;
-            took(TimeKey::comfort_grid);
-        }
-    } else {
-        c.comfort.reset();
-    }
-    if (!p.use_trails) return;
-    const bool same_net = c.network && c.network_params.include_roads == p.network.include_roads &&
-                          c.network_params.point_spacing_m == p.network.point_spacing_m &&
-                          c.network_params.junction_snap_m == p.network.junction_snap_m;
-    if (!same_net) {
-        c.network = std::make_unique<trails::TrailNetwork>(builder_, *c.grid, p.network);
-        c.network_params = p.network;
-        c.wavefront.reset();
-        took(TimeKey::trail_network);
-    }
-    if (p.trail_method == trails::TrailMethod::wavefront &&
-        (!c.wavefront || c.downsample != p.wavefront_downsample)) {
-        c.wavefront =
-            std::make_unique<trails::WavefrontRouter>(*c.network, *c.grid, p.wavefront_downsample);
-        c.downsample = p.wavefront_downsample;
-        took(TimeKey::wavefront_raster);
-    }
+    acquire(*first_, p, times, cancel, false);
+    acquire(*ground_, p, times, cancel, true);  // its clearance grid checks every route
 }
 
 std::size_t Planner::memory_bytes() const {
+    const std::lock_guard lock(mutex_);
     std::size_t b = 0;
     for (const Cache* c : {first_.get(), ground_.get()}) {
-        b += c->workspace.memory_bytes();
-        if (c->grid) b += c->grid->memory_bytes();
-        if (c->comfort) b += c->comfort->memory_bytes();
-        if (c->network) b += c->network->memory_bytes();
-        if (c->wavefront) b += c->wavefront->memory_bytes();
-        if (c->field) b += c->field->memory_bytes();
+        for (const auto& ws : c->idle) b += ws->memory_bytes();
+        for (const auto& e : c->grids) {
+            b += e.grid->memory_bytes();
+            if (e.field) b += e.field->memory_bytes();
+        }
+        for (const auto& e : c->networks) {
+            b += e.network->memory_bytes();
+            if (e.wavefront) b += e.wavefront->memory_bytes();
+        }
     }
     return b;
 }
@@ -696,37 +741,126 @@ std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& r) 
             {"hybrid_astar_length_m", r.drivable.hybrid_length_m}};
 }
 
+Planner::Prepared Planner::acquire(Cache& c, const PlannerParams& p, common::StageTimes* times,
+                                   const std::atomic<bool>* cancel, bool grid_only) {
+    const std::lock_guard lock(mutex_);
+    common::Stopwatch sw;
+    const auto took = [&](TimeKey what) {
+        if (times != nullptr) times->add(time_key(what, c.ground), sw.elapsed_s());
+        sw.restart();
+    };
+    if (c.revision != builder_.revision()) {  // a changed map: nothing cached still holds
+        c.grids.clear();
+        c.networks.clear();
+        c.revision = builder_.revision();
+    }
+    if (classes_revision_ != builder_.revision()) {
+        classes_ = builder_.map().count_classes();
+        classes_revision_ = builder_.revision();
+    }
+    Prepared out;
+    out.classes = classes_;
+    // Finds or builds the grid at this clearance; its entry is copied out before the next build.
+    const auto grid_at = [&](double clearance_m, TimeKey key) {
+        if (GridEntry* e = c.find_grid(clearance_m)) {
+            e->used = ++c.tick;
+            return *e;
+        }
+        GridEntry e{clearance_m,
+                    std::make_shared<const search::OccupancyGrid>(search::OccupancyGrid::from_map(
+                        builder_.map(), clearance_m, cancel, c.rule)),
+                    nullptr, ++c.tick};
+        took(key);
+        c.grids.push_back(e);
+        return e;
+    };
+    const GridEntry main = grid_at(p.clearance_m, TimeKey::clearance_grid);
+    out.grid = main.grid;
+    if (!grid_only) {
+        if (p.comfort_clearance_m > p.clearance_m)
+            out.comfort = grid_at(p.comfort_clearance_m, TimeKey::comfort_grid).grid;
+        if (make_query_cost(p, builder_, classes_).pricing.cost != nullptr) {  // not uniform
+            GridEntry* e = c.find_grid(p.clearance_m);
+            if (!e->field) {
+                e->field = std::make_shared<const search::CostField>(*e->grid, builder_.map(),
+                                                                     kFieldBlockCells);
+                took(TimeKey::cost_field);
+            }
+            out.field = e->field;
+        }
+        if (p.use_trails) {
+            NetworkEntry* n = c.find_network(p.clearance_m, p.network);
+            if (n == nullptr) {
+                c.networks.push_back(
+                    {p.clearance_m, p.network, main.grid,
+                     std::make_shared<const trails::TrailNetwork>(builder_, *main.grid, p.network),
+                     0, nullptr, 0});
+                took(TimeKey::trail_network);
+                n = &c.networks.back();
+            }
+            n->used = ++c.tick;
+            if (p.trail_method == trails::TrailMethod::wavefront &&
+                (!n->wavefront || n->downsample != p.wavefront_downsample)) {
+                n->wavefront = std::make_shared<const trails::WavefrontRouter>(
+                    *n->network, *n->grid, p.wavefront_downsample);
+                n->downsample = p.wavefront_downsample;
+                took(TimeKey::wavefront_raster);
+            }
+            out.network = n->network;
+            if (p.trail_method == trails::TrailMethod::wavefront) out.wavefront = n->wavefront;
+        }
+    }
+    evict(c.grids, kCachedGrids);
+    evict(c.networks, kCachedNetworks);
+    return out;
+}
+
 PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParams& p,
                          const std::atomic<bool>* cancel, const ProgressFn& progress) {
     common::Stopwatch total;
     PlanResult res;
+    const auto cancelled = [] {
+        PlanResult r;
+        r.status = PlanStatus::cancelled;
+        r.error = "planning was cancelled";
+        return r;
+    };
     if (progress) progress(to_string(PlanStage::prepare));
+    Prepared first_prep;
+    Prepared ground_prep;
     try {
-        prepare(p, &res.times, cancel);
+        first_prep = acquire(*first_, p, &res.times, cancel, false);
+        ground_prep = acquire(*ground_, p, &res.times, cancel, true);
     } catch (const common::Cancelled&) {
-        res.status = PlanStatus::cancelled;
-        res.error = "planning was cancelled";
-        return res;
+        return cancelled();
     }
     // First try on the centre-to-centre grids; the route is kept when it keeps the clearance on
     // the ground (collision::check_path: exact distances to the features' true geometry), else
     // the query is planned again with the ground rule in every stage.
     const common::StageTimes& one_off = res.times;  // the grids and networks built just now
-    PlanResult first = plan_with(*first_, start, goal, p, p.time_limit_s, cancel, progress, false);
+    PlanResult first =
+        plan_with(*first_, first_prep, start, goal, p, p.time_limit_s, cancel, progress, false);
     for (const auto& [stage, sec] : one_off.stages()) first.times.add(stage, sec);
     if (!first.ok()) return first;
     common::Stopwatch sw;
     const auto check =
-        collision::check_path(first.route.polyline_m(), builder_, *ground_->grid, p.clearance_m);
+        collision::check_path(first.route.polyline_m(), builder_, *ground_prep.grid, p.clearance_m);
     first.times.add(time_key(TimeKey::ground_check), sw.elapsed_s());
     if (check.ok) {
         first.times.add(time_key(TimeKey::total), sw.elapsed_s());
         return first;
     }
     if (progress) progress(to_string(PlanStage::ground_replan));
+    const double left_s = std::max(0.0, p.time_limit_s - total.elapsed_s());
+    common::StageTimes retry_prep;  // the ground rule's comfort grid and networks, when new
+    try {
+        ground_prep = acquire(*ground_, p, &retry_prep, cancel, false);
+    } catch (const common::Cancelled&) {
+        return cancelled();
+    }
     PlanResult again =
-        plan_with(*ground_, start, goal, p, std::max(0.0, p.time_limit_s - total.elapsed_s()),
-                  cancel, progress, true);
+        plan_with(*ground_, ground_prep, start, goal, p, left_s, cancel, progress, true);
+    for (const auto& [stage, sec] : retry_prep.stages()) again.times.add(stage, sec);
     again.times.add(time_key(TimeKey::first_try),
                     first.times.get(time_key(TimeKey::total)) + sw.elapsed_s());
     again.times.add(time_key(TimeKey::total),
@@ -740,40 +874,24 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
 
 // One try, as its list of stages: the ends, the route via trails, the direct route, the drivable
 // stage.
-PlanResult Planner::plan_with(Cache& c, const Pose& start, const Pose& goal, const PlannerParams& p,
-                              double time_limit_s, const std::atomic<bool>* cancel,
-                              const ProgressFn& progress, bool retry) {
+PlanResult Planner::plan_with(Cache& c, const Prepared& prep, const Pose& start, const Pose& goal,
+                              const PlannerParams& p, double time_limit_s,
+                              const std::atomic<bool>* cancel, const ProgressFn& progress,
+                              bool retry) {
     PlanResult res;
-    if (retry) {  // the ground rule's comfort grid and networks, when not built yet
-        try {
-            prepare_cache(c, p, &res.times, cancel, false);
-        } catch (const common::Cancelled&) {
-            res.status = PlanStatus::cancelled;
-            res.error = "planning was cancelled";
-            return res;
-        }
-    }
-    if (classes_revision_ != builder_.revision()) {
-        classes_ = builder_.map().count_classes();
-        classes_revision_ = builder_.revision();
-    }
-    QueryCost qc = make_query_cost(p, builder_, classes_);
-    if (qc.pricing.cost != nullptr) {  // not uniform: cost_search on the cache's field
+    QueryCost qc = make_query_cost(p, builder_, prep.classes);
+    if (qc.pricing.cost != nullptr) {  // not uniform: cost_search on the grid's field
         qc.pricing.cost = &qc.cost;
-        if (!c.field) {
-            common::Stopwatch sw;
-            c.field =
-                std::make_unique<search::CostField>(*c.grid, builder_.map(), kFieldBlockCells);
-            res.times.add(time_key(TimeKey::cost_field, c.ground), sw.elapsed_s());
-        }
-        qc.pricing.field = c.field.get();
+        qc.pricing.field = prep.field.get();
     }
-    const TryGrids grids{*c.grid, c.comfort.get(), c.network.get(), c.wavefront.get(), c.rule};
-    Try t(builder_, grids, c.workspace, p, start, goal, time_limit_s, cancel, progress, retry, qc,
-          res);
+    const TryGrids grids{*prep.grid, prep.comfort.get(), prep.network.get(), prep.wavefront.get(),
+                         c.rule};
+    WorkspaceLease workspace(mutex_, c.idle);
+    Try t(builder_, grids, workspace.get(), p, start, goal, time_limit_s, cancel, progress, retry,
+          qc, res);
     if (t.cancelled()) return t.fail_cancelled();
     if (auto blocked = blocked_end(t)) return *blocked;
-    if (p.use_trails && c.network && c.network->usable_count() > 0 && !route_via_trails(t))
+    if (p.use_trails && prep.network && prep.network->usable_count() > 0 && !route_via_trails(t))
         return t.fail_cancelled();
     if (t.cancelled()) return t.fail_cancelled();
     consider_direct(t);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -135,7 +136,22 @@ std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& res
 /// from every blocked cell's square on the ground; else the query is planned again on grids of
 /// the ground rule (collision/ground_rule.hpp) in every stage, whose routes keep it by
 /// construction. Either way the route keeps the clearance within collision::kSampleTolerance_m
-/// of the true obstacle geometry. Not thread-safe: one Planner per thread.
+/// of the true obstacle geometry.
+///
+/// Threads: plan, prepare and memory_bytes may be called from several threads at once on one
+/// Planner (and several Planners may share one MapBuilder). Shared read-only by all calls: the
+/// MapBuilder (its IntermediateMap, frame, Terrain and LandCover) and the prepared structures —
+/// clearance and comfort grids (search::OccupancyGrid), their cost_search block fields
+/// (search::CostField), trail networks (trails::TrailNetwork) and wavefront rasters — which are
+/// built once under the Planner's lock (builds and cache look-ups are serialised; the searches
+/// are not) and never changed after, held by shared_ptr so a query keeps its own alive while
+/// another evicts them. Per call: the result, the query's travel cost, the searches' state, the
+/// drivable stage's local grids, and a search workspace leased from a pool for the call (never
+/// used by two calls at once). The caches keep the structures of the last few parameter sets
+/// (kCachedGrids grids and kCachedNetworks networks per rule, least recently used evicted), so
+/// queries that alternate between a few clearances do not rebuild and do not grow the cache.
+/// The MapBuilder must not be changed while any call runs; after a change (a new revision) the
+/// next call drops every cached structure of the old revision.
 ///
 /// One try is its list of stages: the ends (a blocked start or goal ends it), the route via
 /// trails (snap, legs, trail_routing; with use_trails and a usable network), the direct route
@@ -181,20 +197,30 @@ class Planner {
     void prepare(const PlannerParams& params, common::StageTimes* times = nullptr,
                  const std::atomic<bool>* cancel = nullptr);
     /// Bytes of the cached structures of both tries (clearance and comfort grids, trail networks,
-    /// wavefront rasters, search workspaces).
+    /// wavefront rasters, block fields, idle search workspaces).
     std::size_t memory_bytes() const;
+
+    /// How many grids (clearance and comfort, per rule) and trail networks (per rule) the caches
+    /// keep; beyond that the least recently used is dropped.
+    static constexpr std::size_t kCachedGrids = 6;
+    static constexpr std::size_t kCachedNetworks = 3;
 
   private:
     struct Cache;
-    void prepare_cache(Cache& c, const PlannerParams& params, common::StageTimes* times,
-                       const std::atomic<bool>* cancel, bool grid_only);
-    /// One try on one cache's grids, time_limit_s from its start; retry: the ground rule's second
-    /// try (it prepares the cache first; its failures say that the grid cannot prove what the
-    /// first try found).
-    PlanResult plan_with(Cache& c, const Pose& start, const Pose& goal, const PlannerParams& params,
-                         double time_limit_s, const std::atomic<bool>* cancel,
-                         const ProgressFn& progress, bool retry);
+    struct Prepared;
+    /// The structures one try with these params plans on (grid_only: the clearance grid alone),
+    /// from the cache or built now; takes mutex_.
+    Prepared acquire(Cache& c, const PlannerParams& params, common::StageTimes* times,
+                     const std::atomic<bool>* cancel, bool grid_only);
+    /// One try on prep's structures (of cache c's rule; its workspace is leased from c),
+    /// time_limit_s from its start; retry: the ground rule's second try (its failures say that
+    /// the grid cannot prove what the first try found).
+    PlanResult plan_with(Cache& c, const Prepared& prep, const Pose& start, const Pose& goal,
+                         const PlannerParams& params, double time_limit_s,
+                         const std::atomic<bool>* cancel, const ProgressFn& progress, bool retry);
     const map::MapBuilder& builder_;
+    /// Guards everything below and every Cache: look-ups, builds, the workspace pools.
+    mutable std::mutex mutex_;
     /// Cells per class of the builder's map at classes_revision_: which ground the map has (is
     /// off-road cost uniform?) and whether it has steep cells.
     map::ClassCounts classes_{};
