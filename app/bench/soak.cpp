@@ -1,6 +1,7 @@
 #include "soak.hpp"
 
 #include <fcntl.h>
+#include <malloc.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -41,6 +42,9 @@ void SoakOptions::add_to(CLI::App& app) {
     app.add_option("--max-growth", max_growth,
                    "Allowed RSS growth from query 1000 to the end, a fraction (default 0.10)");
     app.add_option("--out", out, "JSON report (default soak.json)");
+    app.add_flag("--default-malloc", default_malloc,
+                 "Keep glibc's dynamic mmap/trim thresholds (RSS then ratchets up with the largest "
+                 "queries; see bench/README.md)");
     app.add_option("--one", one, "Plan only query I and print its line (internal)")->group("");
 }
 
@@ -197,11 +201,28 @@ std::pair<int, std::string> run_child(const std::vector<std::string>& args) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+/// Bytes malloc has handed out and not had back (heap chunks in use + mmapped chunks), MB: the
+/// live heap, whatever the allocator keeps resident besides.
+double heap_live_mb() {
+    const struct mallinfo2 mi = mallinfo2();
+    return static_cast<double>(mi.uordblks + mi.hblkhd) / 1048576.0;
+}
+
+/// Fixed glibc thresholds: blocks >= 1 MiB are mmapped (so returned when freed) and a free heap
+/// top over 1 MiB is trimmed. glibc's default raises both thresholds after every larger free
+/// (up to 32 / 64 MiB), so after a big query later big blocks come from the heap and freed ones
+/// stay resident: RSS ratchets up with the largest query seen, with a flat live heap.
+void fix_malloc_thresholds() {
+    mallopt(M_MMAP_THRESHOLD, 1 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 20);
+}
+
 /// One RSS reading.
 struct Checkpoint {
     std::size_t after = 0;  ///< queries done
     double rss_mb = 0.0;
-    double cache_mb = 0.0;  ///< Planner::memory_bytes
+    double heap_live_mb = 0.0;  ///< mallinfo2: in use
+    double cache_mb = 0.0;      ///< Planner::memory_bytes
     double elapsed_s = 0.0;
 };
 
@@ -226,12 +247,14 @@ Run run_queries(const map::MapBuilder& builder, const std::vector<Query>& qs,
     {
         planner::Planner planner(builder);
         const auto read = [&](std::size_t after) {
-            run.checkpoints.push_back({after, proc_status_mb("VmRSS"),
+            run.checkpoints.push_back({after, proc_status_mb("VmRSS"), heap_live_mb(),
                                        static_cast<double>(planner.memory_bytes()) / 1048576.0,
                                        clock.elapsed_s()});
-            std::fprintf(stderr, "soak: %zu queries, RSS %.1f MB, caches %.1f MB, %.0f s\n", after,
-                         run.checkpoints.back().rss_mb, run.checkpoints.back().cache_mb,
-                         run.checkpoints.back().elapsed_s);
+            const auto& c = run.checkpoints.back();
+            std::fprintf(
+                stderr,
+                "soak: %zu queries, RSS %.1f MB, live heap %.1f MB, caches %.1f MB, %.0f s\n",
+                after, c.rss_mb, c.heap_live_mb, c.cache_mb, c.elapsed_s);
         };
         for (std::size_t i = 0; i < qs.size(); ++i) {
             common::Stopwatch sw;
@@ -287,6 +310,7 @@ nlohmann::ordered_json report(const Run& run, const SoakOptions& o, std::size_t 
     j["queries"] = run.lines.size();
     j["seed"] = o.seed;
     j["min_distance_m"] = o.min_distance_m;
+    j["malloc_thresholds"] = o.default_malloc ? "glibc default (dynamic)" : "fixed 1 MiB";
     j["rss_after_map_mb"] = load_rss_mb;
     j["rss_after_warmup_mb"] = rss_after(run, o.warmup);
     j["rss_after_1000_mb"] = rss_after(run, 1000);
@@ -295,6 +319,7 @@ nlohmann::ordered_json report(const Run& run, const SoakOptions& o, std::size_t 
     for (const auto& c : run.checkpoints)
         j["checkpoints"].push_back({{"after", c.after},
                                     {"rss_mb", c.rss_mb},
+                                    {"heap_live_mb", c.heap_live_mb},
                                     {"planner_caches_mb", c.cache_mb},
                                     {"elapsed_s", c.elapsed_s}});
     j["threads"] = {{"before", run.threads_before},
@@ -322,6 +347,7 @@ nlohmann::ordered_json report(const Run& run, const SoakOptions& o, std::size_t 
 int run_soak(const SoakOptions& o, const std::vector<std::string>& args) {
     if (o.queries == 0) throw InputError("--queries must be at least 1");
     if (!(o.max_growth >= 0.0)) throw InputError("--max-growth must be a fraction of zero or more");
+    if (!o.default_malloc) fix_malloc_thresholds();
     const auto loaded = cli::load_map(o.map);
     const auto queries = make_queries(*loaded.builder, o);
     if (o.one) {

@@ -26,6 +26,7 @@ struct SoakOptions {
     std::size_t compare = 0;         ///< --compare N: the first N again, one process each
     double max_growth = 0.10;        ///< --max-growth F: allowed RSS growth from 1000 to the end
     std::string out = "soak.json";   ///< --out FILE
+    bool default_malloc = false;     ///< --default-malloc: glibc's dynamic thresholds kept
     std::optional<std::size_t> one;  ///< hidden --one I: plan only query I, print its line
 
     void add_to(CLI::App& app);
