@@ -12,6 +12,7 @@ endif()
 option(OFFROAD_BUILD_TESTS "Build the test suite" ON)
 option(OFFROAD_BUILD_GUI "Build the Qt6 desktop application" ON)
 option(OFFROAD_WERROR "Treat warnings as errors" OFF)
+option(OFFROAD_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
 
 set(OFFROAD_WARNINGS -Wall -Wextra -Wpedantic)
 if(OFFROAD_WERROR)
@@ -44,6 +45,10 @@ add_subdirectory(resources)
 if(OFFROAD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(OFFROAD_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 add_subdirectory(packaging)

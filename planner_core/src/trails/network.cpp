@@ -90,7 +90,9 @@ std::vector<SegValue> segment_boxes(const Lines& src) {
 void split_at_intersections(const Lines& src, const std::vector<SegValue>& seg_values,
                             const SegTree& seg_tree, std::vector<std::vector<SplitPoint>>& splits) {
     for (const auto& [box, id] : seg_values) {
-        const auto [l, s] = id;
+        // Not a structured binding: clang 14 (the fuzz preset) cannot capture one in a lambda.
+        const std::uint32_t l = id.first;
+        const std::uint32_t s = id.second;
         const BSegment seg(bp(src[l][s]), bp(src[l][s + 1]));
         seg_tree.query(bgi::intersects(box),
                        boost::make_function_output_iterator([&](const SegValue& o) {
