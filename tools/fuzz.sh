@@ -4,7 +4,8 @@
 # build/fuzz/corpus/TARGET/ (not committed); a crash, leak or sanitizer report is stored as
 # fuzz/crashes/TARGET/crash-* (commit it with its regression test) and makes the script exit 1.
 # Usage: tools/fuzz.sh [SECONDS] [TARGET...]   (targets: fuzz_profile fuzz_movingai fuzz_vector
-# fuzz_raster; default all). Needs clang and libclang-rt-14-dev (tools/setup-deps.sh).
+# fuzz_raster; default all). Needs clang-14 and libclang-rt-14-dev (Debian 12: apt-get install
+# clang-14 libclang-rt-14-dev; not in tools/setup-deps.sh, which CI runs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-60}; shift || true
