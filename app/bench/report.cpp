@@ -292,16 +292,17 @@ void write_markdown(const TableOptions& o, const std::vector<MethodRun>& runs,
         f << " |\n";
     }
     const auto& pp = paper_rows(o.paper_map).back().v;
-    const auto ratio_line = [&](const char* name, double time, double mem_gb) {
+    const auto ratio_line = [&](const char* name, const char* paper, double time, double mem_gb) {
         const MethodRun* r = find_run(runs, name);
         for (std::size_t i = 0; r && i < runs.size(); ++i)
             if (&runs[i] == r)
-                f << "| ours " << name << " / paper proposed | " << fmt(stats[i].mean_s / time)
+                f << "| ours " << name << " / " << paper << " | " << fmt(stats[i].mean_s / time)
                   << " (time) | " << fmt(stats[i].peak_rss_mb / 1024.0 / mem_gb) << " (memory) |\n";
     };
     f << "\n| ratio | time mean | memory |\n|---|---|---|\n";
-    ratio_line("proposed", pp[4], pp[5]);
-    ratio_line("proposed-no-trails", pp[0], pp[1]);
+    // With trails against the paper's run with roads; without against its run without.
+    ratio_line("proposed", "paper proposed, roads", pp[4], pp[5]);
+    ratio_line("proposed-no-trails", "paper proposed, no roads", pp[0], pp[1]);
 }
 
 }  // namespace
