@@ -158,14 +158,8 @@ LoadedMap load_map(const MapOptions& options) {
     loaded.cell =
         planner::choose_cell_size(*loaded.raster, options.cell_size_m, options.clearance_m);
     if (!loaded.cell.warning.empty()) loaded.diagnostics.warn(loaded.cell.warning);
-    try {  // the grid's size, then its memory, before anything of that size is allocated
-        const auto g = geo::PlanningFrame::for_raster(*loaded.raster, loaded.cell.cell_m).grid();
-        common::check_memory_budget(
-            g.width, g.height, g.cell_size_m,
-            options.max_memory_mb.value_or(common::default_memory_budget_mb()));
-    } catch (const InputError& e) {
-        throw InputError(options.raster + ": " + e.what());
-    }
+    planner::check_grid_budget(*loaded.raster, loaded.cell.cell_m,
+                               options.max_memory_mb.value_or(common::default_memory_budget_mb()));
     loaded.builder = std::make_unique<map::MapBuilder>(*loaded.raster, loaded.cell.cell_m);
     loaded.times.add("frame", sw.elapsed_s());
     load_terrain(options, loaded);

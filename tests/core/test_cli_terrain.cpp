@@ -44,18 +44,9 @@ int lines(const std::string& s) {
 
 /// lon,lat of a UTM 34S point, as the CLI takes it.
 std::string lonlat(double e, double n) {
-    OGRSpatialReference from;
-    OGRSpatialReference to;
-    from.importFromEPSG(32734);
-    to.importFromEPSG(4326);
-    from.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    to.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    std::unique_ptr<OGRCoordinateTransformation> ct(OGRCreateCoordinateTransformation(&from, &to));
-    double x = e;
-    double y = n;
-    EXPECT_TRUE(ct && ct->Transform(1, &x, &y));
+    const auto ll = offroad::test::utm34s_to_lonlat({e, n});
     char text[64];
-    std::snprintf(text, sizeof text, "%.8f,%.8f", x, y);
+    std::snprintf(text, sizeof text, "%.8f,%.8f", ll[0], ll[1]);
     return text;
 }
 

@@ -512,12 +512,7 @@ void Session::LoadJob::load(const PendingLoad& what, std::optional<double> cell_
     try {
         raster = std::make_unique<geo::GeoRaster>(what.raster.toStdString());
         cell = planner::choose_cell_size(*raster, cell_m, clearance_m);
-        try {  // refused before anything of the grid's size is allocated
-            const auto g = geo::PlanningFrame::for_raster(*raster, cell.cell_m).grid();
-            common::check_memory_budget(g.width, g.height, g.cell_size_m, memoryBudgetMb());
-        } catch (const common::InputError& e) {
-            throw common::InputError(what.raster.toStdString() + ": " + e.what());
-        }
+        planner::check_grid_budget(*raster, cell.cell_m, memoryBudgetMb());
         builder = std::make_unique<map::MapBuilder>(*raster, cell.cell_m);
         common::Diagnostics diag;
         for (const auto& spec : what.layers) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "offroad/common/error.hpp"
+#include "offroad/common/memory_budget.hpp"
 #include "offroad/geo/frame.hpp"
 #include "offroad/geo/raster.hpp"
 
@@ -73,6 +75,15 @@ CellSizeChoice choose_cell_size(const geo::GeoRaster& raster, std::optional<doub
                                 double clearance_m) {
     const auto frame = geo::PlanningFrame::for_raster(raster, std::nullopt);
     return choose_cell_size(frame.grid().cell_size_m, user_cell_m, clearance_m);
+}
+
+void check_grid_budget(const geo::GeoRaster& raster, double cell_m, double budget_mb) {
+    try {
+        const auto g = geo::PlanningFrame::for_raster(raster, cell_m).grid();
+        common::check_memory_budget(g.width, g.height, g.cell_size_m, budget_mb);
+    } catch (const common::InputError& e) {
+        throw common::InputError(raster.path() + ": " + e.what());
+    }
 }
 
 }  // namespace offroad::planner

@@ -41,4 +41,9 @@ CellSizeChoice choose_cell_size(double raster_m, std::optional<double> user_cell
 CellSizeChoice choose_cell_size(const geo::GeoRaster& raster, std::optional<double> user_cell_m,
                                 double clearance_m);
 
+/// Refuses (common::InputError "RASTER: ...") a planning grid of cell_m cells over the raster
+/// that is over the grid-size limit or needs more than budget_mb (common::check_memory_budget),
+/// before anything of its size is allocated. The CLI and the desktop app call it.
+void check_grid_budget(const geo::GeoRaster& raster, double cell_m, double budget_mb);
+
 }  // namespace offroad::planner
