@@ -8,7 +8,9 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
+#include "offroad/collision/ground_rule.hpp"
 #include "offroad/hybrid/analytic_expansion.hpp"
 #include "offroad/hybrid/footprint_checker.hpp"
 #include "offroad/hybrid/heuristic.hpp"
@@ -28,7 +30,7 @@ constexpr double kRho = 4.330127018922194;  // the default bicycle: 2.5 m / tan(
 /// w x h cells of cell_m; cells whose centre is in one of the blocked rectangles (metres) are
 /// blocked; distances centre to centre (exact), 1e9 where nothing is blocked.
 local::LocalGrid grid_with(int w, int h, double cell_m,
-                           std::initializer_list<std::array<double, 4>> blocked = {}) {
+                           const std::vector<std::array<double, 4>>& blocked = {}) {
     local::LocalGrid g;
     g.width = w;
     g.height = h;
@@ -159,6 +161,60 @@ TEST(HybridFootprint, PrimitiveAndCurveChecksRefuseObstaclesAndExactClearance) {
     EXPECT_FALSE(at.curve_free(beside, 6.0));  // but not 6 m
     kinematics::Curve invalid;
     EXPECT_FALSE(at.curve_free(invalid, 0.0));
+}
+
+TEST(HybridFootprint, SkippedSamplesGiveTheAnswerOfCheckingEverySample) {
+    // The checks skip the samples a checked sample's distance proves free. On a 0.2 m grid with
+    // random obstacles (the border not blocked, so curves also leave and re-enter the grid) they
+    // must answer exactly as checking every sample collision::sample_step_m apart does.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<std::array<double, 4>> rects;
+    for (int k = 0; k < 40; ++k) {
+        const double x = 60.0 * u(rng), y = 50.0 * u(rng);
+        const double w = 0.2 + 4.0 * u(rng), h = 0.2 + 4.0 * u(rng);
+        rects.push_back({x, y, x + w, y + h});
+    }
+    const auto g = grid_with(300, 250, 0.2, rects);
+    const double clearance = 1.2;
+    const hybrid::FootprintChecker checker(g, clearance);
+    const double step = collision::sample_step_m(g.cell_m);
+    const auto pose = [&] { return Pose2{60.0 * u(rng), 50.0 * u(rng), 2.0 * kPi * u(rng) - kPi}; };
+    int free_prims = 0, blocked_prims = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const Pose2 from = pose();
+        const double kappa = (2.0 * u(rng) - 1.0) / kRho;
+        const double s = 16.0 * u(rng) - 8.0;
+        const int n = std::max(1, static_cast<int>(std::ceil(std::abs(s) / step - 1e-9)));
+        bool every = true;
+        for (int i = 1; i <= n && every; ++i) {
+            const Pose2 q = kinematics::advance(from, kappa, s * i / n);
+            every = checker.point_free(q.x_m, q.y_m);
+        }
+        Pose2 end;
+        const bool fast = checker.primitive_free(from, kappa, s, end);
+        ASSERT_EQ(fast, every) << "primitive " << k << " from (" << from.x_m << ", " << from.y_m
+                               << ", " << from.theta_rad << ") kappa " << kappa << " s " << s;
+        (every ? free_prims : blocked_prims) += 1;
+    }
+    int free_curves = 0, blocked_curves = 0;
+    for (int k = 0; k < 4000; ++k) {
+        const Pose2 a = pose(), b = pose();
+        const auto c = k % 2 == 0 ? kinematics::dubins_shortest(a, b, kRho)
+                                  : kinematics::reeds_shepp_shortest(a, b, kRho);
+        const double berth = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 1.5 : 2.5);
+        const bool every = c.visit(step, [&](const kinematics::PathPoint& p) {
+            return checker.point_free(p.x_m, p.y_m) &&
+                   (berth <= 0.0 || checker.distance_m(p.x_m, p.y_m) >= berth);
+        });
+        ASSERT_EQ(checker.curve_free(c, berth), every) << "curve " << k << " " << c.word();
+        (every ? free_curves : blocked_curves) += 1;
+    }
+    // Both answers occur often enough for the comparison to mean something.
+    EXPECT_GT(free_prims, 2000);
+    EXPECT_GT(blocked_prims, 2000);
+    EXPECT_GT(free_curves, 200);
+    EXPECT_GT(blocked_curves, 200);
 }
 
 TEST(HybridAnalytic, ChoosesByTheSearchPenaltiesAndRefusesBlockedShots) {

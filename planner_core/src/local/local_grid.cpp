@@ -98,19 +98,27 @@ void finish(LocalGrid& g, bool border_is_obstacle, search::CellDistance rule) {
     std::vector<std::uint8_t> dilated;
     const std::vector<std::uint8_t>* source = &g.blocked;
     if (rule == search::CellDistance::cell_squares) {
+        // The 3 x 3 dilation, separably: along the rows, then along the columns.
+        const auto w = static_cast<std::size_t>(g.width);
+        const auto h = static_cast<std::size_t>(g.height);
+        std::vector<std::uint8_t> rows(g.blocked.size(), 0);
+        for (std::size_t j = 0; j < h; ++j) {
+            const std::uint8_t* b = g.blocked.data() + j * w;
+            std::uint8_t* r = rows.data() + j * w;
+            for (std::size_t i = 0; i < w; ++i)
+                r[i] = static_cast<std::uint8_t>((b[i] != 0) || (i > 0 && b[i - 1] != 0) ||
+                                                 (i + 1 < w && b[i + 1] != 0));
+        }
         dilated.assign(g.blocked.size(), 0);
-        const auto at = [&](int i, int j) {
-            return g.blocked[static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) +
-                             static_cast<std::size_t>(i)] != 0;
-        };
-        for (int j = 0; j < g.height; ++j)
-            for (int i = 0; i < g.width; ++i) {
-                if (!at(i, j)) continue;
-                for (int dj = std::max(0, j - 1); dj <= std::min(g.height - 1, j + 1); ++dj)
-                    for (int di = std::max(0, i - 1); di <= std::min(g.width - 1, i + 1); ++di)
-                        dilated[static_cast<std::size_t>(dj) * static_cast<std::size_t>(g.width) +
-                                static_cast<std::size_t>(di)] = 1;
-            }
+        for (std::size_t j = 0; j < h; ++j) {
+            const std::uint8_t* up = j > 0 ? rows.data() + (j - 1) * w : nullptr;
+            const std::uint8_t* mid = rows.data() + j * w;
+            const std::uint8_t* down = j + 1 < h ? rows.data() + (j + 1) * w : nullptr;
+            std::uint8_t* d = dilated.data() + j * w;
+            for (std::size_t i = 0; i < w; ++i)
+                d[i] = static_cast<std::uint8_t>(mid[i] | (up != nullptr ? up[i] : 0) |
+                                                 (down != nullptr ? down[i] : 0));
+        }
         source = &dilated;
     }
     const auto sq = search::squared_edt(*source, g.width, g.height);
@@ -139,21 +147,24 @@ LocalGrid cut_local_grid(const map::IntermediateMap& map, const XY& origin_m, do
     const auto& spec = map.grid();
     const double c = std::cos(axis_rad);
     const double s = std::sin(axis_rad);
+    const double inv_cell = 1.0 / spec.cell_size_m;
+    const auto cells = map.cells();
+    const auto mw = static_cast<std::size_t>(spec.width);
     for (int j = 0; j < g.height; ++j) {
+        // The centre of local cell (i, j) in map cell units: row_u + i * (c, -s) cells.
+        const double ly = (j + 0.5) * g.cell_m;
+        const double row_x = origin_m.x - s * ly - spec.origin_x;
+        const double row_y = spec.origin_y - (origin_m.y + c * ly);
+        const std::size_t row = static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width);
         for (int i = 0; i < g.width; ++i) {
             const double lx = (i + 0.5) * g.cell_m;
-            const double ly = (j + 0.5) * g.cell_m;
-            const double px = origin_m.x + c * lx - s * ly;
-            const double py = origin_m.y + s * lx + c * ly;
-            const XY u = spec.planning_to_grid(px, py);
-            const int cu = static_cast<int>(std::floor(u.x));
-            const int cv = static_cast<int>(std::floor(u.y));
-            if (!map.contains(cu, cv)) continue;
-            const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(g.width) +
-                                  static_cast<std::size_t>(i);
-            const map::CellClass cls = map.at(cu, cv);
-            g.cls[k] = static_cast<std::uint8_t>(cls);
-            g.blocked[k] = map::is_traversable(cls) ? 0 : 1;
+            const double ux = (row_x + c * lx) * inv_cell;
+            const double uy = (row_y - s * lx) * inv_cell;
+            if (!(ux >= 0.0 && uy >= 0.0 && ux < spec.width && uy < spec.height)) continue;
+            const std::uint8_t code =
+                cells[static_cast<std::size_t>(uy) * mw + static_cast<std::size_t>(ux)];
+            g.cls[row + static_cast<std::size_t>(i)] = code;
+            g.blocked[row + static_cast<std::size_t>(i)] = map::is_traversable(code) ? 0 : 1;
         }
     }
     finish(g, border_is_obstacle, rule);

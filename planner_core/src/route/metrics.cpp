@@ -55,6 +55,38 @@ std::vector<double> route_curvatures(const Route& route, double step_m) {
     return k;
 }
 
+namespace {
+
+/// min(MOD, cap_m) of route points spacing_m apart: windows of about 4 caps of route (at least
+/// 20 m), each with an exact (centre-to-centre) distance field padded by the cap, so every blocked
+/// cell within the cap of a point is in the point's window.
+double capped_mod_m(const std::vector<XY>& dense, double spacing_m, const map::IntermediateMap& map,
+                    double cap_m) {
+    double mod = cap_m;
+    const double window_m = std::max(20.0, 4.0 * cap_m);
+    const std::size_t chunk = static_cast<std::size_t>(window_m / spacing_m) + 1;
+    for (std::size_t s = 0; s < dense.size(); s += chunk) {
+        const std::size_t e = std::min(dense.size(), s + chunk);
+        double x0 = dense[s].x, x1 = x0, y0 = dense[s].y, y1 = y0;
+        for (std::size_t i = s; i < e; ++i) {
+            x0 = std::min(x0, dense[i].x);
+            x1 = std::max(x1, dense[i].x);
+            y0 = std::min(y0, dense[i].y);
+            y1 = std::max(y1, dense[i].y);
+        }
+        // MOD is a measure, not a check: centre-to-centre distances (within a cell of the truth).
+        const auto g = local::cut_local_box(map, x0, y0, x1, y1, cap_m + map.cell_size_m(), false,
+                                            search::CellDistance::centres);
+        for (std::size_t i = s; i < e; ++i) {
+            const XY l = g.to_local(dense[i]);
+            mod = std::min(mod, static_cast<double>(g.distance_at(l.x, l.y)));
+        }
+    }
+    return mod;
+}
+
+}  // namespace
+
 RouteMetrics measure(const Route& route, const map::IntermediateMap& map, double step_m,
                      double mod_cap_m) {
     RouteMetrics m;
@@ -72,28 +104,15 @@ RouteMetrics measure(const Route& route, const map::IntermediateMap& map, double
         }
         m.csd = std::sqrt(var / static_cast<double>(k.size()));
     }
-    // MOD: windows of up to 200 m of route, each with an exact distance field.
-    m.mod_m = mod_cap_m;
-    const auto dense = resample(route.polyline_m(), std::min(step_m, map.cell_size_m()));
-    const std::size_t chunk =
-        static_cast<std::size_t>(200.0 / std::min(step_m, map.cell_size_m())) + 1;
-    for (std::size_t s = 0; s < dense.size(); s += chunk) {
-        const std::size_t e = std::min(dense.size(), s + chunk);
-        double x0 = dense[s].x, x1 = x0, y0 = dense[s].y, y1 = y0;
-        for (std::size_t i = s; i < e; ++i) {
-            x0 = std::min(x0, dense[i].x);
-            x1 = std::max(x1, dense[i].x);
-            y0 = std::min(y0, dense[i].y);
-            y1 = std::max(y1, dense[i].y);
-        }
-        // MOD is a measure, not a check: centre-to-centre distances (within a cell of the truth).
-        const auto g = local::cut_local_box(map, x0, y0, x1, y1, mod_cap_m + map.cell_size_m(), false,
-                                            search::CellDistance::centres);
-        for (std::size_t i = s; i < e; ++i) {
-            const XY l = g.to_local(dense[i]);
-            m.mod_m = std::min(m.mod_m, static_cast<double>(g.distance_at(l.x, l.y)));
-        }
-    }
+    const double spacing_m = std::min(step_m, map.cell_size_m());
+    const auto dense = resample(route.polyline_m(), spacing_m);
+    // MOD: first with a short cap (small windows: cheap), and only when no blocked cell is that
+    // close to the route, again with the full cap. Either pass gives min(MOD, its cap) exactly.
+    constexpr double kFirstCap_m = 3.0;
+    m.mod_m =
+        kFirstCap_m < mod_cap_m ? capped_mod_m(dense, spacing_m, map, kFirstCap_m) : mod_cap_m;
+    if (m.mod_m >= std::min(kFirstCap_m, mod_cap_m))
+        m.mod_m = capped_mod_m(dense, spacing_m, map, mod_cap_m);
     return m;
 }
 

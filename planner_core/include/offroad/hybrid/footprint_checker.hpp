@@ -13,7 +13,9 @@ namespace offroad::hybrid {
 /// distance > clearance + 1e-4 m; outside the grid is blocked). Curves are checked at points
 /// collision::sample_step_m(cell) = min(0.1 cell, 0.1 m) apart in arc length (the ground rule,
 /// collision/ground_rule.hpp: between two clear samples the curve keeps the clearance within
-/// collision::kSampleTolerance_m).
+/// collision::kSampleTolerance_m). Samples that the distance of a checked one proves free (the
+/// local grid's distances are exact, so they change by at most the distance moved plus a cell
+/// diagonal) are skipped, which gives the same answers.
 class FootprintChecker {
   public:
     FootprintChecker(const local::LocalGrid& grid, double clearance_m)
@@ -36,6 +38,12 @@ class FootprintChecker {
     double clearance_m() const { return checker_.clearance_m(); }
 
   private:
+    /// Metres of path after the point (x, y), whose stored distance is d_m, along which every
+    /// point is inside the grid with a stored distance certainly above threshold_m (0 when
+    /// none): the samples in it are skipped, so the sampled checks give the answer of checking
+    /// every sample, faster.
+    double free_run_m(double x_m, double y_m, double d_m, double threshold_m) const;
+
     collision::LocalChecker checker_;
 };
 

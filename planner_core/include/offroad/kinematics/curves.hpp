@@ -79,6 +79,13 @@ struct Curve {
     /// invalid). No allocation: used for collision checks.
     template <class Visit>
     bool visit(double step_m, Visit&& visit_point) const;
+
+    /// As visit(), but visit_point returns a double: negative stops the walk (visit_skipping then
+    /// returns false); r >= 0 lets the points within r metres of arc after this one go unvisited
+    /// (the last point, `goal`, is always visited). A collision check whose distance field
+    /// proves the next r metres clear uses it to skip samples without changing its answer.
+    template <class Visit>
+    bool visit_skipping(double step_m, Visit&& visit_point) const;
 };
 
 /// Shortest forward-only Dubins curve (words LSL, RSR, LSR, RSL, RLR, LRL; Shkel & Lumelsky),
@@ -98,6 +105,11 @@ double reeds_shepp_length(const Pose2& a, const Pose2& b, double rho_m);
 
 template <class Visit>
 bool Curve::visit(double step_m, Visit&& visit_point) const {
+    return visit_skipping(step_m, [&](const PathPoint& p) { return visit_point(p) ? 0.0 : -1.0; });
+}
+
+template <class Visit>
+bool Curve::visit_skipping(double step_m, Visit&& visit_point) const {
     if (!(step_m > 0.0)) throw std::invalid_argument("Curve::sample: step_m must be > 0");
     if (!valid) return false;
     int first = -1;
@@ -110,12 +122,14 @@ bool Curve::visit(double step_m, Visit&& visit_point) const {
     }
     if (first < 0) {
         const PathPoint g{goal.x_m, goal.y_m, wrap_angle(goal.theta_rad), 0.0, false};
-        return visit_point(g);
+        return visit_point(g) >= 0.0;
     }
+    double skip_m = 0.0;  // arc length after the last visited point that needs no visit
     {
         const CurveSegment& s0 = segments[static_cast<std::size_t>(first)];
         const PathPoint p0{start.x_m, start.y_m, wrap_angle(start.theta_rad), curvature_of(s0), s0.length_m < 0.0};
-        if (!visit_point(p0)) return false;
+        skip_m = visit_point(p0);
+        if (skip_m < 0.0) return false;
     }
     Pose2 seg_start = start;
     for (int k = first; k <= last; ++k) {
@@ -125,16 +139,21 @@ bool Curve::visit(double step_m, Visit&& visit_point) const {
         const bool rev = seg.length_m < 0.0;
         const double n_real = std::ceil(std::abs(seg.length_m) / step_m - 1e-9);
         const int n = n_real < 1.0 ? 1 : static_cast<int>(n_real);
+        const double spacing_m = std::abs(seg.length_m) / n;
         const Pose2 seg_end = advance(seg_start, kappa, seg.length_m);
         for (int i = 1; i <= n; ++i) {
+            const bool final_point = i == n && k == last;
+            skip_m -= spacing_m;
+            if (skip_m >= 0.0 && !final_point) continue;
             PathPoint pt;
-            if (i == n && k == last) {
+            if (final_point) {
                 pt = {goal.x_m, goal.y_m, wrap_angle(goal.theta_rad), kappa, rev};
             } else {
                 const Pose2 q = i == n ? seg_end : advance(seg_start, kappa, seg.length_m * i / n);
                 pt = {q.x_m, q.y_m, wrap_angle(q.theta_rad), kappa, rev};
             }
-            if (!visit_point(pt)) return false;
+            skip_m = visit_point(pt);
+            if (skip_m < 0.0) return false;
         }
         seg_start = seg_end;
     }
