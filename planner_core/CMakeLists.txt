@@ -45,6 +45,7 @@ add_library(planner_core STATIC
   src/smoothing/smoother.cpp
   src/route/route.cpp
   src/route/export.cpp
+  src/route/pairs_csv.cpp
   src/route/metrics.cpp
   src/kinematics/curves.cpp
   src/hybrid/hybrid_astar.cpp

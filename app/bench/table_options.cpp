@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "offroad/common/error.hpp"
-#include "offroad/common/input_file.hpp"
 #include "offroad/planner/defaults.hpp"
+#include "offroad/route/pairs_csv.hpp"
 
 namespace offroad::bench {
 
@@ -84,21 +83,11 @@ void TableOptions::apply_quick(const CLI::App& app) {
 
 namespace {
 
-double field(const std::string& text, const std::string& where) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || !std::isfinite(v))
-        throw InputError(where + ": '" + text + "' is not a number");
-    return v;
-}
-
-BenchPair to_pair(const std::vector<std::string>& f, const geo::PlanningFrame& frame,
+BenchPair to_pair(const route::PairRow& row, const geo::PlanningFrame& frame,
                   const std::string& where) {
     BenchPair p;
-    p.start = {field(f[0], where), field(f[1], where), std::nullopt};
-    p.goal = {field(f[3], where), field(f[4], where), std::nullopt};
-    if (!f[2].empty()) p.start.bearing_deg = field(f[2], where);
-    if (!f[5].empty()) p.goal.bearing_deg = field(f[5], where);
+    p.start = row.start;
+    p.goal = row.goal;
     const auto s = frame.wgs84_to_planning(p.start.lon_deg, p.start.lat_deg);
     const auto g = frame.wgs84_to_planning(p.goal.lon_deg, p.goal.lat_deg);
     if (!s || !g) throw InputError(where + ": a point cannot be projected to the planning CRS");
@@ -122,32 +111,10 @@ BenchPair to_pair(const std::vector<std::string>& f, const geo::PlanningFrame& f
 
 std::vector<BenchPair> read_bench_pairs(const std::string& path, const geo::PlanningFrame& frame,
                                         std::size_t max_rows) {
-    if (const auto problem = common::input_file_problem(path))
-        throw InputError(path + ": pairs file " + *problem);
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": pairs file cannot be opened");
-    std::string line;
-    std::getline(in, line);
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    if (line != "start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing")
-        throw InputError(path +
-                         ": header must be start_lon,start_lat,start_bearing,goal_lon,"
-                         "goal_lat,goal_bearing");
+    const auto rows = route::read_pairs_file(path);
     std::vector<BenchPair> pairs;
-    int number = 1;
-    while (pairs.size() < max_rows && std::getline(in, line)) {
-        ++number;
-        while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-        if (line.empty()) continue;
-        std::vector<std::string> f;
-        std::stringstream ss(line);
-        std::string item;
-        while (std::getline(ss, item, ',')) f.push_back(item);
-        if (line.back() == ',') f.emplace_back();
-        const std::string where = path + ": line " + std::to_string(number);
-        if (f.size() != 6) throw InputError(where + ": expected 6 fields");
-        pairs.push_back(to_pair(f, frame, where));
-    }
+    for (std::size_t i = 0; i < rows.size() && pairs.size() < max_rows; ++i)
+        pairs.push_back(to_pair(rows[i], frame, path + ": row " + std::to_string(i + 1)));
     if (pairs.empty()) throw InputError(path + ": no pairs");
     return pairs;
 }

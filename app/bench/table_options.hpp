@@ -55,7 +55,8 @@ struct BenchPair {
 };
 
 /// Reads a pairs CSV (the header of `offroad-bench pairs`), at most max_rows rows, projected
-/// into `frame`; throws InputError naming the file and line.
+/// into `frame` (route::read_pairs_file); throws InputError naming the file and the line, or
+/// the data row whose point does not project.
 std::vector<BenchPair> read_bench_pairs(const std::string& path, const geo::PlanningFrame& frame,
                                         std::size_t max_rows);
 

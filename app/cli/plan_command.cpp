@@ -4,24 +4,24 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "map_options.hpp"
 #include "offroad/common/error.hpp"
-#include "offroad/common/input_file.hpp"
 #include "offroad/planner/defaults.hpp"
 #include "offroad/planner/planner.hpp"
 #include "offroad/route/export.hpp"
+#include "offroad/route/pairs_csv.hpp"
 
 namespace offroad::cli {
 
 using common::InputError;
+using route::PairRow;
+using route::parse_endpoint;
 
 namespace {
 
@@ -67,74 +67,6 @@ struct PlanOptions {
     std::string gpx;
     bool json = false;
 };
-
-route::Endpoint parse_endpoint(const std::string& text, const char* what) {
-    std::vector<double> v;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        if (item.empty() && v.size() == 2) break;  // "lon,lat," = no bearing
-        char* end = nullptr;
-        const double d = std::strtod(item.c_str(), &end);
-        if (end == item.c_str() || *end != '\0' || !std::isfinite(d))
-            throw InputError(std::string("--") + what + " " + text +
-                             ": expected LON,LAT[,BEARING] in degrees");
-        v.push_back(d);
-    }
-    if (v.size() < 2 || v.size() > 3)
-        throw InputError(std::string("--") + what + " " + text +
-                         ": expected LON,LAT[,BEARING] in degrees");
-    if (std::abs(v[0]) > 180.0 || std::abs(v[1]) > 90.0)
-        throw InputError(std::string("--") + what + " " + text +
-                         ": longitude or latitude out of range");
-    route::Endpoint e{v[0], v[1], std::nullopt};
-    if (v.size() == 3) e.bearing_deg = std::fmod(std::fmod(v[2], 360.0) + 360.0, 360.0);
-    return e;
-}
-
-struct PairRow {
-    route::Endpoint start;
-    route::Endpoint goal;
-};
-
-std::vector<PairRow> read_pairs(const std::string& path) {
-    if (const auto problem = common::input_file_problem(path))
-        throw InputError(path + ": pairs file " + *problem);
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": pairs file cannot be opened");
-    std::string line;
-    auto strip = [](std::string& s) {
-        while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) s.pop_back();
-    };
-    if (!std::getline(in, line)) throw InputError(path + ": pairs file is empty");
-    strip(line);
-    if (line != "start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing")
-        throw InputError(
-            path +
-            ": header must be start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing");
-    std::vector<PairRow> rows;
-    int number = 1;
-    while (std::getline(in, line)) {
-        ++number;
-        strip(line);
-        if (line.empty()) continue;
-        std::vector<std::string> f;
-        std::stringstream ss(line);
-        std::string item;
-        while (std::getline(ss, item, ',')) f.push_back(item);
-        if (line.back() == ',') f.emplace_back();
-        if (f.size() != 6)
-            throw InputError(path + ": line " + std::to_string(number) + ": expected 6 fields");
-        try {
-            rows.push_back(
-                {parse_endpoint(f[0] + "," + f[1] + (f[2].empty() ? "" : "," + f[2]), "start"),
-                 parse_endpoint(f[3] + "," + f[4] + (f[5].empty() ? "" : "," + f[5]), "goal")});
-        } catch (const InputError& e) {
-            throw InputError(path + ": line " + std::to_string(number) + ": " + e.what());
-        }
-    }
-    return rows;
-}
 
 /// The pose of an endpoint; throws InputError (exit 2) when it does not project or lies outside
 /// the raster's extent, naming the pose and the extent in lon/lat.
@@ -364,7 +296,7 @@ std::vector<PairRow> input_rows(const PlanOptions& o) {
         throw InputError("--start and --goal are both required");
     std::vector<PairRow> rows;
     if (batch) {
-        rows = read_pairs(o.pairs);
+        rows = route::read_pairs_file(o.pairs);
         if (!o.out_dir.empty()) {
             std::error_code ec;
             std::filesystem::create_directories(o.out_dir, ec);
