@@ -23,6 +23,7 @@ for exe in "$BENCH" "$GEN" "$CHECK"; do
 done
 DATA=${OFFROAD_SHARED_DATA:-../shared/data}
 OUT=bench/results/$M
+PAIRS=()  # sampled by offroad-bench table unless a map sets --pairs
 C=(--clearance 1.2 --tolerance 0.5 --max-curvature 0.2656)  # 1.15 / rho_min 4.33 m
 mkdir -p "$W"
 case $M in
@@ -46,8 +47,22 @@ case $M in
     ogr2ogr -overwrite -where "natural = 'water'" "$A/chk_water.geojson" "$A/osm_multipolygons.geojson"
     MAP=(--raster "$A/base.tif" --features "$A"/osm_{lines,multipolygons,points}.geojson
          --dem "$A/dem.tif" --cell-size 0.5 --allow-empty-layers)
+    # Most of the window is steeper than 20 deg (about 4 % of sampled pairs are connected): the
+    # table's pairs are the first 100 of 5000 sampled (seed 1) that are connected on the written
+    # grid at the clearance (offroad-route-check connected), so the table measures routing.
+    if [ ! -f "$A/table_pairs.csv" ]; then
+      "$B/app/offroad-plan" info "${MAP[@]}" --write-grid "$A/grid.tif" > /dev/null
+      "$BENCH" pairs "${MAP[@]}" --count 5000 --min-distance 1000 --clearance 1.2 --seed 1 \
+        --drivable-radius 4.33 --out "$A/sampled.csv"
+      "$CHECK" connected --grid "$A/grid.tif" --clearance 1.2 --pairs "$A/sampled.csv" \
+        --out "$A/sampled.conn.csv" > /dev/null
+      awk -F, 'NR == FNR { if (FNR > 1 && $2 == 1) keep[$1 + 2] = 1; next }
+               FNR == 1 || (FNR in keep && n++ < 100)' "$A/sampled.conn.csv" "$A/sampled.csv" \
+        > "$A/table_pairs.csv"
+    fi
+    PAIRS=(--pairs "$A/table_pairs.csv")
     CHK="$CHECK ${C[*]} --epsg 32631 --obstacles $A/chk_buildings.geojson --obstacles $A/chk_water.geojson --map $A/base.tif --dem $A/dem.tif --max-slope 20"
     PAPER=map2;;
   *) echo "table_bench: unknown map $M (swellendam, map1, map2, andorra)" >&2; exit 2;;
 esac
-exec "$BENCH" table --map "$M" "${MAP[@]}" --paper-map "$PAPER" --out "$OUT" --check "$CHK" "$@"
+exec "$BENCH" table --map "$M" "${MAP[@]}" "${PAIRS[@]}" --paper-map "$PAPER" --out "$OUT" --check "$CHK" "$@"

@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the libFuzzer targets: a per-process scratch file for readers that take a
-// path, GDAL's in-memory files for those that go through GDAL, and the rule every target keeps:
+// path, GDAL's in-memory files for those that go through GDAL, a small map's planning frame,
+// and the rule every target keeps:
 // bad input may only end in common::InputError (any other exception, a crash or a sanitizer
 // report is a finding).
 
@@ -12,6 +13,14 @@
 #include <string>
 
 #include <cpl_vsi.h>
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include <memory>
+
+#include "offroad/geo/frame.hpp"
+#include "offroad/geo/gdal_env.hpp"
+#include "offroad/geo/raster.hpp"
 
 namespace offroad::fuzz {
 
@@ -41,5 +50,24 @@ class MemFile {
   private:
     std::string path_;
 };
+
+/// The planning frame of a 200 x 200 px GeoTIFF at 1 m near Swellendam (UTM 34S), made once in
+/// /vsimem: the map the vector, route and project targets place their input on.
+inline const geo::PlanningFrame& utm34s_frame() {
+    static const std::unique_ptr<geo::PlanningFrame> f = [] {
+        geo::ensure_gdal();
+        GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
+        GDALDataset* ds = gtiff->Create("/vsimem/fuzz_frame.tif", 200, 200, 1, GDT_Byte, nullptr);
+        double gt[6] = {364000.0, 1.0, 0.0, 6238000.0, 0.0, -1.0};
+        ds->SetGeoTransform(gt);
+        OGRSpatialReference srs;
+        srs.importFromEPSG(32734);
+        ds->SetSpatialRef(&srs);
+        GDALClose(ds);
+        const geo::GeoRaster raster("/vsimem/fuzz_frame.tif");
+        return std::make_unique<geo::PlanningFrame>(geo::PlanningFrame::for_raster(raster, 1.0));
+    }();
+    return *f;
+}
 
 }  // namespace offroad::fuzz

@@ -4,13 +4,14 @@
 # build/fuzz/corpus/TARGET/ (not committed); a crash, leak or sanitizer report is stored as
 # fuzz/crashes/TARGET/crash-* (commit it with its regression test) and makes the script exit 1.
 # Usage: tools/fuzz.sh [SECONDS] [TARGET...]   (targets: fuzz_profile fuzz_movingai fuzz_vector
-# fuzz_raster; default all). Needs clang-14 and libclang-rt-14-dev (Debian 12: apt-get install
-# clang-14 libclang-rt-14-dev; not in tools/setup-deps.sh, which CI runs).
+# fuzz_raster fuzz_pairs fuzz_route fuzz_project; default all). Installs what it needs first
+# (tools/setup-deps.sh --fuzz: the project's packages and clang-14, libclang-rt-14-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-60}; shift || true
 TARGETS=("$@")
-[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(fuzz_profile fuzz_movingai fuzz_vector fuzz_raster)
+[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(fuzz_profile fuzz_movingai fuzz_vector fuzz_raster fuzz_pairs fuzz_route fuzz_project)
+bash tools/setup-deps.sh --fuzz
 cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz -j "${JOBS:-$(nproc)}"
 seeds() {  # the committed inputs of each target's format
@@ -19,6 +20,9 @@ seeds() {  # the committed inputs of each target's format
     fuzz_movingai) ls tests/data/movingai/* tests/data/bad/movingai_* ;;
     fuzz_vector) ls tests/data/*.geojson tests/data/bad/vector_*.geojson ;;
     fuzz_raster) ls tests/data/bad/raster_*.tif tests/data/bad/dem_*.tif ;;
+    fuzz_pairs) ls tests/data/bad/pairs_*.csv bench/results/*/pairs.csv ;;
+    fuzz_route) ;;  # bytes drive a FuzzedDataProvider: no file format to seed from
+    fuzz_project) ls tests/data/projects/*.offroad ;;
   esac
 }
 status=0

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every build and test dependency of offroad-planner from Debian packages.
 # Idempotent: packages already present are left alone. Uses sudo when not root.
+# --fuzz also installs clang 14 and its runtime (libFuzzer, sanitizers) for tools/fuzz.sh.
 set -euo pipefail
 
 PACKAGES=(
@@ -15,6 +16,7 @@ PACKAGES=(
   python3 universal-ctags  # tools/check_function_size.py (a ctest test)
   python3-matplotlib  # bench/table_plots.py (offroad-bench table plots)
 )
+if [ "${1:-}" = "--fuzz" ]; then PACKAGES+=(clang-14 libclang-rt-14-dev); fi
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then
