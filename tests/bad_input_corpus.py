@@ -21,6 +21,10 @@ import time
 TIME_LIMIT_S = 10.0   # CPU seconds (user + system): what the case costs, whatever the load
 HANG_LIMIT_S = 60.0   # wall seconds: a case still running then hangs (a FIFO read would block)
 RSS_LIMIT_KB = 1024 * 1024
+# Under a sanitizer build (the asan test preset sets OFFROAD_SANITIZER) the CPU and RSS limits,
+# which are Release figures, do not apply: ASan's checks cost CPU and its shadow memory RSS. The
+# exit code, the one line and the hang limit do; a sanitizer report fails the case (more lines).
+SANITIZED = bool(os.environ.get("OFFROAD_SANITIZER"))
 
 
 def run(cmd, as_user=None):
@@ -169,7 +173,8 @@ def main():
         else:
             ok = (code == want_code and len(lines) == 1 and lines[0].startswith(prefix) and
                   re.search(pattern, lines[0]) is not None)
-        ok = ok and secs <= TIME_LIMIT_S and wall < HANG_LIMIT_S and kb <= RSS_LIMIT_KB
+        within = SANITIZED or (secs <= TIME_LIMIT_S and kb <= RSS_LIMIT_KB)
+        ok = ok and within and wall < HANG_LIMIT_S
         print("%-4s %-42s exit %3d  %5.2f s CPU  %5.2f s  %5.0f MB  %s" %
               ("ok" if ok else "FAIL", name, code, secs, wall, kb / 1024.0, err.strip()[:160]))
         if not ok:
