@@ -617,7 +617,9 @@ TEST(GuidedCostSearch, BlockAdjacencyDoesNotJoinBlocksSeparatedByAWall) {
     }
     EXPECT_TRUE(f.joined(1, 0, 0, 1));
     EXPECT_TRUE(f.joined(1, 0, -1, 1));
-    EXPECT_FALSE(f.joined(0, 0, 0, -1));  // off the grid
+    EXPECT_FALSE(f.joined(0, 0, 0, -1));   // off the grid
+    EXPECT_FALSE(f.joined(2, -1, -1, 1));  // a block off the grid (read out of bounds before)
+    EXPECT_FALSE(f.joined(f.blocks_x(), 0, -1, 0));
     const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
     offroad::search::SearchWorkspace ws;
     EXPECT_TRUE(

@@ -812,7 +812,8 @@ void CostField::build_links(const OccupancyGrid& grid) {
 bool CostField::joined(int bx, int by, int dx, int dy) const {
     const int nx = bx + dx;
     const int ny = by + dy;
-    if (nx < 0 || ny < 0 || nx >= bx_ || ny >= by_ || (dx == 0 && dy == 0)) return false;
+    const auto inside = [this](int x, int y) { return x >= 0 && y >= 0 && x < bx_ && y < by_; };
+    if (!inside(bx, by) || !inside(nx, ny) || (dx == 0 && dy == 0)) return false;
     if (dy < 0 || (dy == 0 && dx < 0)) return joined(nx, ny, -dx, -dy);  // the neighbour's bit
     // Now dy == 1, or dy == 0 and dx == 1.
     const unsigned bit = dy == 0 ? 1U : (dx == 0 ? 2U : (dx > 0 ? 4U : 8U));

@@ -94,6 +94,7 @@ class CostField {
     /// grid path between cells of the two blocks that crosses their common border or corner
     /// directly takes such a step, so the block graph connects every pair of blocks the grid
     /// connects (the converse may fail: a block's free cells need not be connected inside it).
+    /// False when either block is off the grid.
     bool joined(int bx, int by, int dx, int dy) const;
     /// The union of every block's classes: the classes of the grid's free cells.
     std::uint16_t all_classes() const { return all_; }
