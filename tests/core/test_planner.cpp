@@ -296,7 +296,8 @@ TEST(PlannerDemo, BlockedAndUnreachablePosesExitThreeWithTheReason) {
         GDALDataset::Open((kDemo / "water.geojson").c_str(), GDAL_OF_VECTOR));
     ASSERT_TRUE(b && w);
     OGRPoint building;
-    b->GetLayer(0)->GetFeature(0)->GetGeometryRef()->Centroid(&building);
+    const std::unique_ptr<OGRFeature> first_building(b->GetLayer(0)->GetFeature(0));
+    first_building->GetGeometryRef()->Centroid(&building);
     OGRPoint island;
     OGRPoint lake_water;
     bool have_island = false;
