@@ -151,7 +151,7 @@ LocalGrid cut_local_grid(const map::IntermediateMap& map, const XY& origin_m, do
     const auto cells = map.cells();
     const auto mw = static_cast<std::size_t>(spec.width);
     for (int j = 0; j < g.height; ++j) {
-        // The centre of local cell (i, j) in map cell units: row_u + i * (c, -s) cells.
+        // The centre of local cell (i, j) in map cell units: (row_x + c lx, row_y - s lx) / cell.
         const double ly = (j + 0.5) * g.cell_m;
         const double row_x = origin_m.x - s * ly - spec.origin_x;
         const double row_y = spec.origin_y - (origin_m.y + c * ly);

@@ -109,9 +109,8 @@ RouteMetrics measure(const Route& route, const map::IntermediateMap& map, double
     // MOD: first with a short cap (small windows: cheap), and only when no blocked cell is that
     // close to the route, again with the full cap. Either pass gives min(MOD, its cap) exactly.
     constexpr double kFirstCap_m = 3.0;
-    m.mod_m =
-        kFirstCap_m < mod_cap_m ? capped_mod_m(dense, spacing_m, map, kFirstCap_m) : mod_cap_m;
-    if (m.mod_m >= std::min(kFirstCap_m, mod_cap_m))
+    m.mod_m = capped_mod_m(dense, spacing_m, map, std::min(kFirstCap_m, mod_cap_m));
+    if (mod_cap_m > kFirstCap_m && m.mod_m >= kFirstCap_m)
         m.mod_m = capped_mod_m(dense, spacing_m, map, mod_cap_m);
     return m;
 }
