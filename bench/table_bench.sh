@@ -43,8 +43,10 @@ case $M in
   andorra)
     A=$W/andorra
     [ -f "$A/base.tif" ] || tools/terrain/make_andorra_window.sh "$A" > "$W/andorra.make.log"
-    ogr2ogr -overwrite -where "building IS NOT NULL" "$A/chk_buildings.geojson" "$A/osm_multipolygons.geojson"
-    ogr2ogr -overwrite -where "natural = 'water'" "$A/chk_water.geojson" "$A/osm_multipolygons.geojson"
+    # The GeoJSON driver cannot overwrite a layer in place: remove the files first.
+    rm -f "$A/chk_buildings.geojson" "$A/chk_water.geojson"
+    ogr2ogr -where "building IS NOT NULL" "$A/chk_buildings.geojson" "$A/osm_multipolygons.geojson"
+    ogr2ogr -where "natural = 'water'" "$A/chk_water.geojson" "$A/osm_multipolygons.geojson"
     MAP=(--raster "$A/base.tif" --features "$A"/osm_{lines,multipolygons,points}.geojson
          --dem "$A/dem.tif" --cell-size 0.5 --allow-empty-layers)
     # Most of the window is steeper than 20 deg (about 4 % of sampled pairs are connected): the

@@ -71,11 +71,12 @@ def main():
                 fail("%s pair %s: found but not checked" % (row["method"], row["index"]))
     table = open(os.path.join(work, "table.md")).read()
     for text in ["| proposed |", "| dubins_rrtstar |", "paper: Proposed", "Machine:",
-                 "2 method processes ran at once"]:
+                 "2 method processes ran at once", "peers' clearance grid: cell squares"]:
         if text not in table:
             fail("table.md lacks " + text)
     # Bad options: exit 2, one line.
-    for bad in [["--methods", "proposed,bogus"], ["--paper-map", "map3"], ["--jobs", "0"]]:
+    for bad in [["--methods", "proposed,bogus"], ["--paper-map", "map3"], ["--jobs", "0"],
+                ["--peer-grid", "corners"]]:
         r = subprocess.run([bench, "table", "--map", "demo", "--out", work + ".bad"] + map_args +
                            bad, capture_output=True, text=True)
         if r.returncode != 2 or r.stderr.count("\n") != 1 or bad[1] not in r.stderr:

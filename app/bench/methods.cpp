@@ -94,11 +94,14 @@ class Proposed final : public Method {
     planner::PlannerParams params_;
 };
 
-/// Shared by the methods on the clearance grid.
+/// Shared by the methods on the clearance grid (measured by --peer-grid).
 class OnGrid : public Method {
   public:
     using Method::Method;
-    void prepare() override { grid_ = search::OccupancyGrid::from_map(c_.map(), c_.o.clearance_m); }
+    void prepare() override {
+        grid_ =
+            search::OccupancyGrid::from_map(c_.map(), c_.o.clearance_m, nullptr, c_.o.peer_rule());
+    }
 
   protected:
     search::Cell cell_of(const geo::XY& p) const {
@@ -171,16 +174,16 @@ class Ompl final : public OnGrid {
 /// Our Hybrid A* over the whole map at once (no corridor, no slices), the time limit per query.
 /// A map over the LocalGrid cap (2896 x 2896 cells) gets, per query, the pair's bounding box
 /// grown by 150 m (else 20 m) instead, cut inside the query's time; a pair whose box is still
-/// over the cap fails.
+/// over the cap fails. Its grid measures clearance by --peer-grid.
 class HybridWhole final : public Method {
   public:
     using Method::Method;
     void prepare() override {
         const auto& s = c_.spec();
         try {
-            whole_ =
-                local::cut_local_box(c_.map(), s.origin_x, s.origin_y - s.height * s.cell_size_m,
-                                     s.origin_x + s.width * s.cell_size_m, s.origin_y, 0.0, true);
+            whole_ = local::cut_local_box(
+                c_.map(), s.origin_x, s.origin_y - s.height * s.cell_size_m,
+                s.origin_x + s.width * s.cell_size_m, s.origin_y, 0.0, true, c_.o.peer_rule());
             has_whole_ = true;
         } catch (const InputError&) {
             has_whole_ = false;  // over the cap: per-query boxes
@@ -222,10 +225,10 @@ class HybridWhole final : public Method {
     bool cut_box(const BenchPair& p, local::LocalGrid& box) const {
         for (const double pad_m : {150.0, 20.0}) {
             try {
-                box = local::cut_local_box(c_.map(), std::min(p.start_m.x, p.goal_m.x),
-                                           std::min(p.start_m.y, p.goal_m.y),
-                                           std::max(p.start_m.x, p.goal_m.x),
-                                           std::max(p.start_m.y, p.goal_m.y), pad_m, true);
+                box = local::cut_local_box(
+                    c_.map(), std::min(p.start_m.x, p.goal_m.x), std::min(p.start_m.y, p.goal_m.y),
+                    std::max(p.start_m.x, p.goal_m.x), std::max(p.start_m.y, p.goal_m.y), pad_m,
+                    true, c_.o.peer_rule());
                 return true;
             } catch (const InputError&) {
             }

@@ -248,7 +248,9 @@ void write_markdown(const TableOptions& o, const std::vector<MethodRun>& runs,
     const auto& s0 = runs.front().summary;
     f << stats.front().n << " pairs, clearance " << fmt(o.clearance_m) << " m, time limit "
       << fmt(o.time_limit_s) << " s per query, cell " << fmt(num(s0, "cell_size_m")) << " m, "
-      << fmt(num(s0, "cells") / 1e6) << " M cells" << (o.quick ? " (quick mode)" : "") << ". "
+      << fmt(num(s0, "cells") / 1e6) << " M cells" << (o.quick ? " (quick mode)" : "")
+      << ", peers' clearance grid: "
+      << (o.peer_rule() == search::CellDistance::centres ? "cell centres" : "cell squares") << ". "
       << "Machine: " << machine.value("cpu", std::string("?")) << ", " << machine["cores"]
       << " cores, " << fmt(machine.value("ram_gb", 0.0)) << " GB RAM, " << OFFROAD_BUILD_TYPE
       << " build, OMPL " << machine.value("ompl", std::string()) << ". "

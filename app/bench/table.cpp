@@ -138,6 +138,7 @@ int run_table(const TableOptions& o, const std::vector<std::string>& child_args)
     const auto methods = o.method_list();
     if (o.paper_map != "map1" && o.paper_map != "map2")
         throw InputError("--paper-map " + o.paper_map + ": expected map1 or map2");
+    o.peer_rule();  // refuses an unknown --peer-grid before any child starts
     if (!(o.time_limit_s > 0.0)) throw InputError("--time-limit-s must be positive seconds");
     if (!(o.clearance_m >= 0.0)) throw InputError("--clearance must be zero or more metres");
     if (o.count == 0) throw InputError("--count must be at least 1");

@@ -54,6 +54,17 @@ void TableOptions::add_to(CLI::App& app) {
                    "each on a core of its own");
     app.add_option("--paper-map", paper_map,
                    "Which of the paper's maps' rows to show beside ours: map1 or map2 (map1)");
+    app.add_option("--peer-grid", peer_grid,
+                   "How the peers' clearance grid measures distance to obstacles: cell-squares "
+                   "(every point of a free cell keeps the clearance: the planner's guaranteed "
+                   "rule) or centres (centre to centre: the planner's first try, whose routes it "
+                   "then checks against the vectors) (default cell-squares)");
+}
+
+search::CellDistance TableOptions::peer_rule() const {
+    if (peer_grid == "cell-squares") return search::CellDistance::cell_squares;
+    if (peer_grid == "centres") return search::CellDistance::centres;
+    throw InputError("--peer-grid " + peer_grid + ": expected cell-squares or centres");
 }
 
 std::vector<std::string> TableOptions::method_list() const {

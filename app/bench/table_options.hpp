@@ -11,6 +11,7 @@
 #include "../cli/map_options.hpp"
 #include "offroad/geo/frame.hpp"
 #include "offroad/route/route.hpp"
+#include "offroad/search/occupancy.hpp"
 
 namespace offroad::bench {
 
@@ -34,12 +35,18 @@ struct TableOptions {
     std::string paper_map = "map1";  ///< --paper-map map1|map2: the paper's rows shown
     std::string method;              ///< run-method only: the one method to run
     unsigned jobs = 1;               ///< --jobs N: method processes run at once
+    /// --peer-grid cell-squares|centres: how the clearance grid of the peers (grid, OMPL,
+    /// whole-map Hybrid A*, straight) measures obstacle distance (see peer_rule()); the planner's
+    /// rules and the sampled pairs stay.
+    std::string peer_grid = "cell-squares";
 
     /// Registers every option on `app` (both subcommands).
     void add_to(CLI::App& app);
     /// The methods of --methods (all_methods() order kept); throws InputError naming an unknown
     /// one.
     std::vector<std::string> method_list() const;
+    /// The rule of --peer-grid; throws InputError naming an unknown value.
+    search::CellDistance peer_rule() const;
     /// --quick's defaults applied where the option was not given.
     void apply_quick(const CLI::App& app);
 };
