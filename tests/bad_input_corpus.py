@@ -126,6 +126,8 @@ def main():
         ("raster is text", info_raster(b("raster_text.tif")), 2, r"raster_text\.tif: cannot be read as a raster"),
         ("raster without georeferencing", info_raster(b("raster_no_georeferencing.tif")), 2, r"raster_no_georeferencing\.tif: raster has no georeferencing"),
         ("raster header claims 200000 x 200000 px", info_raster(b("raster_huge_header.tif")), 2, r"raster_huge_header\.tif: raster pixels cannot be read, the file is truncated or corrupt"),
+        ("raster strip claims 20 GB (found by fuzz_raster)", info_raster(b("raster_huge_block.tif")), 2, r"raster_huge_block\.tif: raster pixels cannot be read, the file is truncated or corrupt \(band 1: a block of 318967104 x 64 pixels would take \d+ MB, over the 256 MB one block may take: the header is corrupt\)"),
+        ("DEM strip claims 20 GB", info_layer(os.path.join(demo, "trails.geojson")) + ["--dem", b("raster_huge_block.tif")], 2, r"raster_huge_block\.tif: the DEM's pixels cannot be read, the file is truncated or corrupt \(band 1: a block of"),
         ("raster 200000 x 200000 px, sparse", info_raster(w("sparse_huge.tif")), 2, r"sparse_huge\.tif: the planning grid of 200000 x 200000 cells of 0\.50 m needs about \d+ MB, over the memory budget of \d+ MB"),
         ("raster 2e6 x 2e6 px, sparse", info_raster(w("sparse_giant.tif")), 2, r"sparse_giant\.tif: the planning grid of 2000000 x 2000000 cells of 0\.50 m needs about \d+ MB, over the memory budget"),
         ("raster is a directory", info_raster(w("folder.tif")), 2, r"folder\.tif: is a directory, not a raster file"),

@@ -45,10 +45,46 @@ std::string take_gdal_error() {
     return message;
 }
 
+namespace {
+
+/// "" when one block of `band` fits in kMaxRasterBlockBytes, else why not (`what` names the band).
+std::string block_problem(GDALRasterBandH band, const std::string& what) {
+    int bx = 0;
+    int by = 0;
+    GDALGetBlockSize(band, &bx, &by);
+    const double bytes = static_cast<double>(bx) * static_cast<double>(by) *
+                         GDALGetDataTypeSizeBytes(GDALGetRasterDataType(band));
+    if (bx > 0 && by > 0 && bytes <= static_cast<double>(kMaxRasterBlockBytes)) return "";
+    return what + ": a block of " + std::to_string(bx) + " x " + std::to_string(by) +
+           " pixels would take " + std::to_string(static_cast<long long>(bytes / 1048576.0)) +
+           " MB, over the " + std::to_string(kMaxRasterBlockBytes / 1048576) +
+           " MB one block may take: the header is corrupt";
+}
+
+}  // namespace
+
+std::string raster_block_problem(void* dataset) {
+    const auto ds = static_cast<GDALDatasetH>(dataset);
+    for (int b = 1; b <= GDALGetRasterCount(ds); ++b) {
+        GDALRasterBandH band = GDALGetRasterBand(ds, b);
+        const std::string name = "band " + std::to_string(b);
+        if (auto why = block_problem(band, name); !why.empty()) return why;
+        if (auto why = block_problem(GDALGetMaskBand(band), name + " mask"); !why.empty())
+            return why;
+        for (int o = 0; o < GDALGetOverviewCount(band); ++o)
+            if (auto why = block_problem(GDALGetOverview(band, o),
+                                         name + " overview " + std::to_string(o + 1));
+                !why.empty())
+                return why;
+    }
+    return "";
+}
+
 std::string probe_raster_pixels(void* dataset) {
     const auto ds = static_cast<GDALDatasetH>(dataset);
     GDALRasterBandH band = GDALGetRasterBand(ds, 1);
     if (band == nullptr) return "no raster band";
+    if (std::string why = raster_block_problem(dataset); !why.empty()) return why;
     const int w = GDALGetRasterXSize(ds);
     const int h = GDALGetRasterYSize(ds);
     take_gdal_error();

@@ -1,13 +1,14 @@
 // Route geometry helpers and GeoJSON / GPX export: read back with OGR, raw text checks, atomicity.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <functional>
-#include <optional>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -53,7 +54,7 @@ struct XmlDeleter {
 
 // A frame over the default synthetic raster: 200 x 200 m in EPSG:32734 at (455000, 6234000).
 class RouteExport : public ::testing::Test {
-protected:
+  protected:
     RouteExport() : dir_("route-export"), frame_(make_frame(dir_)) {}
 
     static PlanningFrame make_frame(const TempDir& dir) {
@@ -68,15 +69,19 @@ protected:
         const double x0 = 455000.0;
         const double y0 = 6234000.0;
         Route route;
-        route.segments.push_back(
-            {SegmentKind::trail, {{x0 + 10.1234567, y0 - 20.7654321}, {x0 + 30.5, y0 - 25.25},
-                                  {x0 + 50.0, y0 - 40.0}}});
+        route.segments.push_back({SegmentKind::trail,
+                                  {{x0 + 10.1234567, y0 - 20.7654321},
+                                   {x0 + 30.5, y0 - 25.25},
+                                   {x0 + 50.0, y0 - 40.0}}});
         route.segments.push_back({SegmentKind::offroad,
-                                  {{x0 + 50.0, y0 - 40.0}, {x0 + 60.0, y0 - 70.0},
-                                   {x0 + 90.3, y0 - 80.1}, {x0 + 120.0, y0 - 100.0}}});
-        route.segments.push_back(
-            {SegmentKind::smoothed, {{x0 + 120.0, y0 - 100.0}, {x0 + 150.0, y0 - 130.0},
-                                     {x0 + 180.9876543, y0 - 170.1234567}}});
+                                  {{x0 + 50.0, y0 - 40.0},
+                                   {x0 + 60.0, y0 - 70.0},
+                                   {x0 + 90.3, y0 - 80.1},
+                                   {x0 + 120.0, y0 - 100.0}}});
+        route.segments.push_back({SegmentKind::smoothed,
+                                  {{x0 + 120.0, y0 - 100.0},
+                                   {x0 + 150.0, y0 - 130.0},
+                                   {x0 + 180.9876543, y0 - 170.1234567}}});
         return route;
     }
 
@@ -139,7 +144,8 @@ std::vector<std::string> coordinate_numbers(const std::string& text) {
             const char c = text[pos];
             if (c == '[') ++depth;
             if (c == ']') --depth;
-            if ((c >= '0' && c <= '9') || c == '.' || c == '-' || c == 'e' || c == 'E' || c == '+') {
+            if ((c >= '0' && c <= '9') || c == '.' || c == '-' || c == 'e' || c == 'E' ||
+                c == '+') {
                 number += c;
             } else {
                 if (!number.empty()) out.push_back(number);
@@ -165,7 +171,7 @@ TEST_F(RouteExport, RouteGeometryHelpers) {
     EXPECT_EQ(offroad::route::to_string(SegmentKind::smoothed), "smoothed");
 
     Route route;
-    route.segments.push_back({SegmentKind::smoothed, {{0, 0}, {3, 4}}});        // 5 m
+    route.segments.push_back({SegmentKind::smoothed, {{0, 0}, {3, 4}}});         // 5 m
     route.segments.push_back({SegmentKind::trail, {{3, 4}, {3, 14}, {6, 18}}});  // 15 m
     route.segments.push_back({SegmentKind::smoothed, {{6, 18}, {6, 20}}});       // 2 m
     EXPECT_DOUBLE_EQ(route.segments[1].length_m(), 15.0);
@@ -211,7 +217,8 @@ TEST_F(RouteExport, GeoJsonReadsBackWithOgr) {
     for (const Segment& s : route.segments) sum_m += s.length_m();
     EXPECT_NEAR(first->GetFieldAsDouble("length_m"), sum_m, 1e-6);
     EXPECT_NEAR(first->GetFieldAsDouble("plan_time_s"), 0.25, 1e-12);
-    EXPECT_GE(first->GetFieldIndex("created"), 0);  // OGR reads it as a DateTime; text checked below
+    EXPECT_GE(first->GetFieldIndex("created"),
+              0);  // OGR reads it as a DateTime; text checked below
     EXPECT_STREQ(first->GetFieldAsString("generator"), "offroad-planner");
     const OGRGeometry* geometry = first->GetGeometryRef();
     ASSERT_NE(geometry, nullptr);
@@ -331,7 +338,8 @@ TEST_F(RouteExport, CoordinatesNearWholeDegreesAreKept) {
     ASSERT_TRUE(base);
     Route route;
     std::vector<XY> pts;
-    for (int i = 0; i < 7; ++i) pts.push_back({base->x + 0.5 * i, base->y - 0.05 * i});  // just south of -34
+    for (int i = 0; i < 7; ++i)
+        pts.push_back({base->x + 0.5 * i, base->y - 0.05 * i});  // just south of -34
     route.segments.push_back({SegmentKind::hybrid_astar, pts});
     const std::string path = dir_.file("near.geojson");
     offroad::route::write_geojson(route, frame_, info(), path);
@@ -339,12 +347,14 @@ TEST_F(RouteExport, CoordinatesNearWholeDegreesAreKept) {
     ASSERT_TRUE(ds);
     const OGRLineString* line = nullptr;
     for (auto& f : *ds->GetLayer(0))
-        if (std::string(f->GetFieldAsString("role")) == "route") line = f->GetGeometryRef()->toLineString()->clone();
+        if (std::string(f->GetFieldAsString("role")) == "route")
+            line = f->GetGeometryRef()->toLineString()->clone();
     ASSERT_NE(line, nullptr);
     const std::unique_ptr<const OGRLineString> owned(line);
     ASSERT_EQ(line->getNumPoints(), 7);
     for (int i = 0; i < 7; ++i) {
-        const auto ll = frame_.planning_to_wgs84(pts[static_cast<std::size_t>(i)].x, pts[static_cast<std::size_t>(i)].y);
+        const auto ll = frame_.planning_to_wgs84(pts[static_cast<std::size_t>(i)].x,
+                                                 pts[static_cast<std::size_t>(i)].y);
         EXPECT_NEAR(line->getY(i), ll->y, 2e-8) << "point " << i;  // ~2 mm
         EXPECT_NEAR(line->getX(i), ll->x, 2e-8) << "point " << i;
     }
@@ -507,9 +517,9 @@ TEST_F(RouteExport, EmptyRouteIsAnInputError) {
 TEST_F(RouteExport, MetricNameClashIsAnInputError) {
     RouteInfo ri = info();
     ri.metrics.emplace_back("length_m", 1.0);
-    EXPECT_THROW(offroad::route::write_geojson(three_segments(), frame_, ri,
-                                               dir_.file("route.geojson")),
-                 InputError);
+    EXPECT_THROW(
+        offroad::route::write_geojson(three_segments(), frame_, ri, dir_.file("route.geojson")),
+        InputError);
     EXPECT_TRUE(other_files().empty());
 }
 
@@ -769,4 +779,59 @@ TEST_F(RouteExport, DensifiedElevationsEveryStepKeepTheVertices) {
     }
     EXPECT_EQ(next_vertex, polyline_m.size());
     // Without densify_step_m the vertices are written as they are (the tests above).
+}
+
+// Found by fuzz_route (a 62-byte input ran for minutes): a route of 400 km densified at 0.5 m
+// would be 800 000 points; the step widens so that at most kMaxDensifiedPoints are added, evenly,
+// and the route's own vertices stay.
+TEST_F(RouteExport, DensifyingALongRouteAddsAtMostTheCapOfPoints) {
+    const double x0 = 455000.0;
+    const double y0 = 6234000.0;
+    Route route;
+    route.segments.push_back({SegmentKind::offroad, {{x0, y0}, {x0 + 200000.0, y0}}});
+    route.segments.push_back(
+        {SegmentKind::offroad, {{x0 + 200000.0, y0}, {x0 + 200000.0, y0 - 100000.0}, {x0, y0}}});
+    RouteInfo ri = info();
+    ri.elevation_m = plane_sampler();
+    ri.densify_step_m = 0.5;
+    const std::string path = dir_.file("long.geojson");
+    offroad::route::write_geojson(route, frame_, ri, path);
+    const DatasetPtr ds = open_vector(path, "GeoJSON");
+    ASSERT_TRUE(ds);
+    OGRLayer* layer = ds->GetLayer(0);
+    layer->ResetReading();
+    const OGRFeatureUniquePtr first(layer->GetNextFeature());
+    ASSERT_TRUE(first);
+    const auto* line = first->GetGeometryRef()->toLineString();
+    const double length_m = 200000.0 + 100000.0 + std::hypot(200000.0, 100000.0);
+    const auto cap = static_cast<int>(offroad::route::kMaxDensifiedPoints);
+    EXPECT_LE(line->getNumPoints(), cap + 5);
+    EXPECT_GE(line->getNumPoints(), cap - 5);
+    // Evenly: no gap between consecutive written points over the widened step (plus rounding).
+    const double step_m = length_m / cap;
+    double widest_m = 0.0;
+    for (int i = 0; i < line->getNumPoints(); i += 997) {  // a sample of the gaps
+        if (i + 1 >= line->getNumPoints()) break;
+        OGRPoint a;
+        OGRPoint b;
+        line->getPoint(i, &a);
+        line->getPoint(i + 1, &b);
+        const auto pa = frame_.wgs84_to_planning(a.getX(), a.getY());
+        const auto pb = frame_.wgs84_to_planning(b.getX(), b.getY());
+        ASSERT_TRUE(pa && pb);
+        widest_m = std::max(widest_m, std::hypot(pb->x - pa->x, pb->y - pa->y));
+    }
+    EXPECT_LE(widest_m, step_m * 1.01);
+    EXPECT_GT(widest_m, step_m * 0.5);
+    // The corners are among the points.
+    for (const XY v : {XY{x0 + 200000.0, y0}, XY{x0 + 200000.0, y0 - 100000.0}}) {
+        bool seen = false;
+        for (int i = 0; i < line->getNumPoints() && !seen; ++i) {
+            OGRPoint pt;
+            line->getPoint(i, &pt);
+            const auto p_m = frame_.wgs84_to_planning(pt.getX(), pt.getY());
+            seen = p_m && std::hypot(p_m->x - v.x, p_m->y - v.y) < 1e-3;
+        }
+        EXPECT_TRUE(seen) << v.x << ", " << v.y;
+    }
 }

@@ -66,6 +66,10 @@ std::shared_ptr<RasterSource> RasterSource::open(const QString& path, QString* e
     const int h = ds->GetRasterYSize();
     const int n = ds->GetRasterCount();
     if (w <= 0 || h <= 0 || n <= 0) return fail(QStringLiteral("raster has no pixels or no bands"));
+    // GDAL reads whole blocks: a header claiming gigabyte blocks is refused before any tile.
+    if (const std::string why = geo::raster_block_problem(GDALDataset::ToHandle(ds.get()));
+        !why.empty())
+        return fail(QString::fromStdString(why));
 
     std::shared_ptr<RasterSource> src(new RasterSource());
     src->path_ = path;

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -262,9 +263,21 @@ std::vector<std::vector<double>> segment_elevations(const Route& route,
     return out;
 }
 
-/// The route with every edge split into ceil(length / step_m) equal parts (vertices kept), so
-/// that elevations written with it follow the terrain between the route's own vertices.
+/// The route with every edge split into ceil(length / step) equal parts (vertices kept), so
+/// that elevations written with it follow the terrain between the route's own vertices; step is
+/// step_m, or wider where that would add more than kMaxDensifiedPoints points.
 Route densified(const Route& route, double step_m) {
+    double length_m = 0.0;  // of the finite edges
+    for (const Segment& seg : route.segments)
+        for (std::size_t i = 1; i < seg.points_m.size(); ++i)
+            if (const double len = std::hypot(seg.points_m[i].x - seg.points_m[i - 1].x,
+                                              seg.points_m[i].y - seg.points_m[i - 1].y);
+                std::isfinite(len))
+                length_m += len;
+    if (std::isfinite(length_m))
+        step_m = std::max(step_m, length_m / static_cast<double>(kMaxDensifiedPoints));
+    else
+        return route;  // edges near the largest double: the checks after densifying refuse it
     Route out = route;
     for (Segment& seg : out.segments) {
         std::vector<XY> pts;
@@ -273,7 +286,9 @@ Route densified(const Route& route, double step_m) {
                 const XY a = seg.points_m[i - 1];
                 const XY b = seg.points_m[i];
                 const double len = std::hypot(b.x - a.x, b.y - a.y);
-                const auto parts = static_cast<int>(std::ceil(len / step_m - 1e-9));
+                // A non-finite edge is left whole (the checks after densifying refuse it).
+                const auto parts =
+                    std::isfinite(len) ? static_cast<int>(std::ceil(len / step_m - 1e-9)) : 1;
                 for (int k = 1; k < parts; ++k) {
                     const double t = static_cast<double>(k) / parts;
                     pts.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});

@@ -2,6 +2,7 @@
 // Route: the planner's result as ordered segments tagged by how they were made, in planning
 // coordinates (metres), plus what is exported with it.
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -62,6 +63,9 @@ struct Endpoint {
     std::optional<double> bearing_deg;
 };
 
+/// The most points RouteInfo::densify_step_m adds to a written route (see there).
+inline constexpr std::size_t kMaxDensifiedPoints = 200000;
+
 /// What is written beside the geometry.
 struct RouteInfo {
     Endpoint start;
@@ -84,7 +88,9 @@ struct RouteInfo {
     /// [0 = off] with an elevation sampler, write the route densified: every edge split into
     /// equal parts of at most this many metres (vertices kept), so the written elevations follow
     /// the terrain between the route's vertices and an ETA recomputed from the file's points
-    /// matches the planner's (offroad-plan and the app use 1 m, the report's step).
+    /// matches the planner's (offroad-plan and the app use 1 m, the report's step). At most
+    /// kMaxDensifiedPoints points are added: a route longer than that many steps (200 km at
+    /// 1 m) is densified at its length / kMaxDensifiedPoints instead.
     double densify_step_m = 0.0;
     std::string generator = "offroad-planner";
     /// ISO 8601 UTC creation time; empty = now.
