@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -104,12 +105,21 @@ OmplOutcome ompl_plan(const OmplQuery& q) {
     OmplOutcome out;
     common::Stopwatch sw;
     ss.setup();
+    // RRT* hands its path to the problem definition only when solve() returns, so the first
+    // solution is seen through the intermediate-solution callback (called on every improvement,
+    // the first included): solve stops there, records the time, then improves for the rest.
+    bool first = false;
+    ss.getProblemDefinition()->setIntermediateSolutionCallback(
+        [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost&) {
+            if (!first) out.first_solution_s = sw.elapsed_s();
+            first = true;
+        });
     auto status = ss.solve(ob::plannerOrTerminationCondition(
         ob::timedPlannerTerminationCondition(q.time_limit_s),
-        ob::exactSolnPlannerTerminationCondition(ss.getProblemDefinition())));
+        ob::PlannerTerminationCondition([&first] { return first; })));
     if (ss.haveExactSolutionPath()) {
-        out.first_solution_s = sw.elapsed_s();
-        const double left = q.time_limit_s - out.first_solution_s;
+        if (out.first_solution_s < 0.0) out.first_solution_s = sw.elapsed_s();
+        const double left = q.time_limit_s - sw.elapsed_s();
         if (left > 0.0) status = ss.solve(left);
     }
     out.time_s = sw.elapsed_s();

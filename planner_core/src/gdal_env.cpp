@@ -48,16 +48,18 @@ std::string take_gdal_error() {
 namespace {
 
 /// "" when one block of `band` fits in kMaxRasterBlockBytes, else why not (`what` names the band).
-std::string block_problem(GDALRasterBandH band, const std::string& what) {
+/// With pixel interleaving one block holds every band's pixels: `bands` of them.
+std::string block_problem(GDALRasterBandH band, const std::string& what, int bands = 1) {
     int bx = 0;
     int by = 0;
     GDALGetBlockSize(band, &bx, &by);
     const double bytes = static_cast<double>(bx) * static_cast<double>(by) *
-                         GDALGetDataTypeSizeBytes(GDALGetRasterDataType(band));
+                         GDALGetDataTypeSizeBytes(GDALGetRasterDataType(band)) * bands;
     if (bx > 0 && by > 0 && bytes <= static_cast<double>(kMaxRasterBlockBytes)) return "";
-    return what + ": a block of " + std::to_string(bx) + " x " + std::to_string(by) +
-           " pixels would take " + std::to_string(static_cast<long long>(bytes / 1048576.0)) +
-           " MB, over the " + std::to_string(kMaxRasterBlockBytes / 1048576) +
+    return what + ": a block of " + std::to_string(bx) + " x " + std::to_string(by) + " pixels" +
+           (bands > 1 ? " x " + std::to_string(bands) + " bands" : "") + " would take " +
+           std::to_string(static_cast<long long>(bytes / 1048576.0)) + " MB, over the " +
+           std::to_string(kMaxRasterBlockBytes / 1048576) +
            " MB one block may take: the header is corrupt";
 }
 
@@ -65,7 +67,13 @@ std::string block_problem(GDALRasterBandH band, const std::string& what) {
 
 std::string raster_block_problem(void* dataset) {
     const auto ds = static_cast<GDALDatasetH>(dataset);
-    for (int b = 1; b <= GDALGetRasterCount(ds); ++b) {
+    const int count = GDALGetRasterCount(ds);
+    const char* interleave = GDALGetMetadataItem(ds, "INTERLEAVE", "IMAGE_STRUCTURE");
+    if (count > 1 && interleave != nullptr && std::string(interleave) == "PIXEL")
+        if (auto why = block_problem(GDALGetRasterBand(ds, 1), "band 1 (pixel interleaved)", count);
+            !why.empty())
+            return why;
+    for (int b = 1; b <= count; ++b) {
         GDALRasterBandH band = GDALGetRasterBand(ds, b);
         const std::string name = "band " + std::to_string(b);
         if (auto why = block_problem(band, name); !why.empty()) return why;

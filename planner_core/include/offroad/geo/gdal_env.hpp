@@ -18,7 +18,8 @@ std::string take_gdal_error();
 inline constexpr long long kMaxRasterBlockBytes = 256LL * 1024 * 1024;
 
 /// "" when every band of a raster dataset (a GDALDatasetH), its mask and its overviews have
-/// blocks within kMaxRasterBlockBytes, else which one does not and its size.
+/// blocks within kMaxRasterBlockBytes (pixel interleaved: band 1's block times the band count,
+/// since one block holds them all), else which one does not and its size.
 std::string raster_block_problem(void* dataset);
 
 /// Checks the block sizes (raster_block_problem), then reads band 1's first and last pixel of a

@@ -64,7 +64,7 @@ struct Endpoint {
 };
 
 /// The most points RouteInfo::densify_step_m adds to a written route (see there).
-inline constexpr std::size_t kMaxDensifiedPoints = 200000;
+inline constexpr std::size_t kMaxDensifiedPoints = 50000;
 
 /// What is written beside the geometry.
 struct RouteInfo {
@@ -89,7 +89,7 @@ struct RouteInfo {
     /// equal parts of at most this many metres (vertices kept), so the written elevations follow
     /// the terrain between the route's vertices and an ETA recomputed from the file's points
     /// matches the planner's (offroad-plan and the app use 1 m, the report's step). At most
-    /// kMaxDensifiedPoints points are added: a route longer than that many steps (200 km at
+    /// kMaxDensifiedPoints points are added: a route longer than that many steps (50 km at
     /// 1 m) is densified at its length / kMaxDensifiedPoints instead.
     double densify_step_m = 0.0;
     std::string generator = "offroad-planner";
