@@ -5,6 +5,16 @@ include(GoogleTest)
 set(OFFROAD_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party data (../shared/data); tests that need it skip when it is absent")
 
+# Sanitizer builds run the tests several times slower (ASan + UBSan about 2-5x, TSan 5-15x): every
+# time limit below, and the GUI tests', is multiplied by this factor there.
+set(OFFROAD_TEST_TIMEOUT_SCALE 1)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=thread")
+  set(OFFROAD_TEST_TIMEOUT_SCALE 6)
+elseif(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+  set(OFFROAD_TEST_TIMEOUT_SCALE 4)
+endif()
+math(EXPR CORE_TEST_TIMEOUT_S "600 * ${OFFROAD_TEST_TIMEOUT_SCALE}")
+
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(planner_core_tests ${CORE_TEST_SOURCES})
 target_link_libraries(planner_core_tests PRIVATE planner_core GTest::gtest_main)
@@ -20,7 +30,7 @@ target_compile_definitions(planner_core_tests PRIVATE
   OFFROAD_ROUTE_CHECK_EXE="$<TARGET_FILE:offroad-route-check>"
   OFFROAD_DEMO_DIR="${OFFROAD_DEMO_DIR}")
 add_dependencies(planner_core_tests offroad-plan offroad-mapgen offroad-route-check demo-map)
-gtest_discover_tests(planner_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(planner_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${CORE_TEST_TIMEOUT_S})
 
 # The generator's own structural checker (pure Python) on the demo map.
 find_package(Python3 COMPONENTS Interpreter)
@@ -47,12 +57,13 @@ if(Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_table_quick.py
                    $<TARGET_FILE:offroad-bench> $<TARGET_FILE:offroad-route-check>
                    ${OFFROAD_DEMO_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bench_table_quick)
-  set_tests_properties(bench_table_quick PROPERTIES TIMEOUT 120)
+  math(EXPR BENCH_QUICK_TIMEOUT_S "120 * ${OFFROAD_TEST_TIMEOUT_SCALE}")
+  set_tests_properties(bench_table_quick PROPERTIES TIMEOUT ${BENCH_QUICK_TIMEOUT_S})
   # Issue 13's bad-input corpus: every class of hostile file in tests/data/bad/ gives its exit
   # code and one line within 10 s and 1 GB (tests/bad_input_corpus.py).
   add_test(NAME bad_input_corpus
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_corpus.py
                    $<TARGET_FILE:offroad-plan> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad
                    ${OFFROAD_DEMO_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_input_corpus)
-  set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 600)
+  set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT ${CORE_TEST_TIMEOUT_S})
 endif()

@@ -4,11 +4,10 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test)  # imported targets are directory
 file(GLOB GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 file(GLOB GUI_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.hpp)
-# ThreadSanitizer (the tsan preset) runs the tests 5-15 times slower: a longer time limit there.
-set(GUI_TEST_TIMEOUT_S 600)
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=thread")
-  set(GUI_TEST_TIMEOUT_S 3600)
-endif()
+# 600 s each, times tests/CMakeLists.txt's OFFROAD_TEST_TIMEOUT_SCALE under a sanitizer; Qt
+# Test's own limit per test function (QTEST_FUNCTION_TIMEOUT, 300 s by default) scales with it.
+math(EXPR GUI_TEST_TIMEOUT_S "600 * ${OFFROAD_TEST_TIMEOUT_SCALE}")
+math(EXPR GUI_FUNCTION_TIMEOUT_MS "300000 * ${OFFROAD_TEST_TIMEOUT_SCALE}")
 foreach(src ${GUI_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   set(target gui_${name})
@@ -28,5 +27,5 @@ foreach(src ${GUI_TEST_SOURCES})
   add_dependencies(${target} demo-map)
   add_test(NAME ${target} COMMAND ${target})
   set_tests_properties(${target} PROPERTIES TIMEOUT ${GUI_TEST_TIMEOUT_S}
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OFFROAD_GUI_TEST=1")
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;OFFROAD_GUI_TEST=1;QTEST_FUNCTION_TIMEOUT=${GUI_FUNCTION_TIMEOUT_MS}")
 endforeach()
