@@ -6,6 +6,7 @@
 // per route segment.
 #include <fuzzer/FuzzedDataProvider.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -123,12 +124,30 @@ void check_gpx(const std::string& path, const route::Route& r) {
         finding("the GPX track has not one segment per route segment");
 }
 
+/// The harness keeps a densified route under kHarnessPoints points by widening the step: the
+/// export re-reads what it wrote through OGR, whose GPX reader grows a line one point at a time
+/// (a realloc per point), which is quadratic under ASan: a route at the product's cap of 50 000
+/// points took over two minutes there. The cap itself is tested by
+/// RouteExport.DensifyingALongRouteAddsAtMostTheCapOfPoints.
+constexpr double kHarnessPoints = 5000.0;
+
+void bound_densifying(const route::Route& r, route::RouteInfo& info) {
+    if (!(info.densify_step_m > 0.0)) return;
+    double length_m = 0.0;
+    for (const auto& seg : r.segments)
+        for (std::size_t i = 1; i < seg.points_m.size(); ++i)
+            length_m += std::hypot(seg.points_m[i].x - seg.points_m[i - 1].x,
+                                   seg.points_m[i].y - seg.points_m[i - 1].y);
+    info.densify_step_m = std::max(info.densify_step_m, length_m / kHarnessPoints);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     FuzzedDataProvider in(data, size);
     const route::Route r = make_route(in);
-    const route::RouteInfo info = make_info(in);
+    route::RouteInfo info = make_info(in);
+    bound_densifying(r, info);
     const std::string base = "/tmp/offroad-fuzz-" + std::to_string(::getpid()) + "-route";
     const bool densified = info.elevation_m && info.densify_step_m > 0.0;
     try {

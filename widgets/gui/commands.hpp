@@ -16,7 +16,6 @@ public:
     AddAreaCommand(Session& session, UserArea area, QUndoCommand* parent = nullptr);
     void redo() override;
     void undo() override;
-    AreaId id() const { return id_; }
 
 private:
     Session& session_;
