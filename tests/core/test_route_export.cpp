@@ -747,6 +747,17 @@ TEST_F(RouteExport, LengthByGroundAndReportMetricsAreProperties) {
     }
 }
 
+/// The route LineString of a written GeoJSON route (its first feature's geometry), or null.
+std::unique_ptr<OGRLineString> route_line(GDALDataset& ds) {
+    OGRLayer* layer = ds.GetLayer(0);
+    if (layer == nullptr) return nullptr;
+    layer->ResetReading();
+    const OGRFeatureUniquePtr first(layer->GetNextFeature());
+    const OGRGeometry* g = first ? first->GetGeometryRef() : nullptr;
+    if (g == nullptr || wkbFlatten(g->getGeometryType()) != wkbLineString) return nullptr;
+    return std::unique_ptr<OGRLineString>(g->toLineString()->clone());
+}
+
 }  // namespace
 
 TEST_F(RouteExport, DensifiedElevationsEveryStepKeepTheVertices) {
@@ -758,11 +769,8 @@ TEST_F(RouteExport, DensifiedElevationsEveryStepKeepTheVertices) {
     offroad::route::write_geojson(route, frame_, ri, path);
     const DatasetPtr ds = open_vector(path, "GeoJSON");
     ASSERT_TRUE(ds);
-    OGRLayer* layer = ds->GetLayer(0);
-    layer->ResetReading();
-    const OGRFeatureUniquePtr first(layer->GetNextFeature());
-    ASSERT_TRUE(first);
-    const auto* line = first->GetGeometryRef()->toLineString();
+    const auto line = route_line(*ds);
+    ASSERT_TRUE(line);
     const auto polyline_m = route.polyline_m();
     const double length_m = offroad::route::polyline_length(polyline_m);
     // At least one point per metre, every original vertex among them, in order.
@@ -781,9 +789,9 @@ TEST_F(RouteExport, DensifiedElevationsEveryStepKeepTheVertices) {
     // Without densify_step_m the vertices are written as they are (the tests above).
 }
 
-// Found by fuzz_route (a 62-byte input ran for minutes): a route of 400 km densified at 0.5 m
-// would be 800 000 points; the step widens so that at most kMaxDensifiedPoints are added, evenly,
-// and the route's own vertices stay.
+// Found by fuzz_route (a 62-byte input ran for minutes): a route of 524 km densified at 0.5 m
+// would be over a million points; the step widens so that at most kMaxDensifiedPoints are added,
+// evenly, and the route's own vertices stay.
 TEST_F(RouteExport, DensifyingALongRouteAddsAtMostTheCapOfPoints) {
     const double x0 = 455000.0;
     const double y0 = 6234000.0;
@@ -798,11 +806,8 @@ TEST_F(RouteExport, DensifyingALongRouteAddsAtMostTheCapOfPoints) {
     offroad::route::write_geojson(route, frame_, ri, path);
     const DatasetPtr ds = open_vector(path, "GeoJSON");
     ASSERT_TRUE(ds);
-    OGRLayer* layer = ds->GetLayer(0);
-    layer->ResetReading();
-    const OGRFeatureUniquePtr first(layer->GetNextFeature());
-    ASSERT_TRUE(first);
-    const auto* line = first->GetGeometryRef()->toLineString();
+    const auto line = route_line(*ds);
+    ASSERT_TRUE(line);
     const double length_m = 200000.0 + 100000.0 + std::hypot(200000.0, 100000.0);
     const auto cap = static_cast<int>(offroad::route::kMaxDensifiedPoints);
     EXPECT_LE(line->getNumPoints(), cap + 5);
