@@ -8,12 +8,18 @@
 // a child draws a keep-out area in the demo window, is SIGKILLed 2 s later, and a new window
 // restores the area from the recovery file.
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <QApplication>
 #include <QDateTime>
@@ -23,7 +29,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
+#include <QProcessEnvironment>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -89,6 +95,81 @@ class FileSizeLimit {
     rlimit old_{};
     void (*old_handler_)(int) = SIG_DFL;
     bool ok_ = false;
+};
+
+/// A child process with its stdout on a pipe, started with posix_spawn rather than QProcess: on
+/// Linux, Qt 6.4's QProcess forks through glibc's clone() with CLONE_VM, and ThreadSanitizer's
+/// clone interceptor then runs its after-fork code in the child on the parent's own memory. That
+/// marks this process "after a multi-threaded fork" (it dies at its next thread) and blinds TSan
+/// to its locks (false races), so the test could not run under tools/tsan.sh. Killed and reaped
+/// on destruction if it still runs.
+class SpawnedChild {
+  public:
+    SpawnedChild(const QString& program, const QProcessEnvironment& env) {
+        int fds[2];
+        if (pipe2(fds, O_CLOEXEC) != 0) return;
+        out_ = fds[0];
+        fcntl(out_, F_SETFL, fcntl(out_, F_GETFL) | O_NONBLOCK);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+        std::vector<std::string> env_text;
+        for (const QString& kv : env.toStringList()) env_text.push_back(kv.toStdString());
+        std::vector<char*> envp;
+        for (auto& kv : env_text) envp.push_back(kv.data());
+        envp.push_back(nullptr);
+        std::string path = program.toStdString();
+        char* argv[] = {path.data(), nullptr};
+        started_ = posix_spawn(&pid_, path.c_str(), &actions, nullptr, argv, envp.data()) == 0;
+        posix_spawn_file_actions_destroy(&actions);
+        close(fds[1]);
+    }
+    ~SpawnedChild() {
+        if (running()) {
+            ::kill(pid_, SIGKILL);
+            waitpid(pid_, &status_, 0);
+        }
+        if (out_ >= 0) close(out_);
+    }
+    SpawnedChild(const SpawnedChild&) = delete;
+    SpawnedChild& operator=(const SpawnedChild&) = delete;
+
+    bool started() const { return started_; }
+    /// Reaps the child if it has ended; true while it runs.
+    bool running() {
+        if (!started_ || reaped_) return false;
+        reaped_ = waitpid(pid_, &status_, WNOHANG) == pid_;
+        return !reaped_;
+    }
+    /// The next complete line of its stdout (without the newline), if one has arrived.
+    std::optional<QByteArray> readLine() {
+        char buf[4096];
+        for (ssize_t n; out_ >= 0 && (n = read(out_, buf, sizeof buf)) > 0;)
+            pending_.append(buf, n);
+        const qsizetype end = pending_.indexOf('\n');
+        if (end < 0) return std::nullopt;
+        QByteArray line = pending_.left(end).trimmed();
+        pending_.remove(0, end + 1);
+        return line;
+    }
+    void kill() {
+        if (running()) ::kill(pid_, SIGKILL);
+    }
+    /// Waits up to timeout_ms for the child to end; true if it ended by SIGKILL.
+    bool killedWithin(int timeout_ms) {
+        QElapsedTimer t;
+        t.start();
+        while (running() && t.elapsed() < timeout_ms) QTest::qWait(20);
+        return reaped_ && WIFSIGNALED(status_) && WTERMSIG(status_) == SIGKILL;
+    }
+
+  private:
+    pid_t pid_ = -1;
+    int out_ = -1;
+    int status_ = 0;
+    bool started_ = false;
+    bool reaped_ = false;
+    QByteArray pending_;
 };
 
 /// A keep-out square of 80 scene pixels drawn with the keep-out tool (the editing tests' path):
@@ -436,23 +517,20 @@ class TestAutosave : public QObject {
     void killedAppRestoresTheArea() {
         if (!QDir(demoDir()).exists("base.tif")) QSKIP("demo map not built");
         const QString rec_dir = tmp_.filePath("kill");
-        QProcess child;
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.insert(kChildEnv, "1");
         env.insert("OFFROAD_RECOVERY_DIR", rec_dir);
         env.insert("QT_QPA_PLATFORM", "offscreen");
-        child.setProcessEnvironment(env);
-        child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        child.start(QCoreApplication::applicationFilePath(), {});
-        QVERIFY(child.waitForStarted(10000));
+        SpawnedChild child(QCoreApplication::applicationFilePath(), env);
+        QVERIFY(child.started());
         QByteArray line;
         QVERIFY(waitFor(
             [&] {
-                while (child.canReadLine()) {
-                    line = child.readLine().trimmed();
+                while (const auto l = child.readLine()) {
+                    line = *l;
                     if (line.startsWith("drawn ") || line.startsWith("failed")) return true;
                 }
-                return child.state() == QProcess::NotRunning;
+                return !child.running();
             },
             120000));
         QVERIFY2(line.startsWith("drawn "), line.constData());
@@ -466,8 +544,7 @@ class TestAutosave : public QObject {
         QVERIFY2(wait_ms > 0, "the child's line came more than 2 s after the draw");
         QTest::qWait(int(wait_ms));
         child.kill();  // SIGKILL: no destructor, no clean exit
-        QVERIFY(child.waitForFinished(10000));
-        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+        QVERIFY2(child.killedWithin(10000), "the child did not end by SIGKILL");
         const QString path = QDir(rec_dir).absoluteFilePath("recovery.offroad");
         QVERIFY2(QFile::exists(path), "the killed child left no recovery file");
 
