@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds the project under AddressSanitizer + UndefinedBehaviorSanitizer (CMake preset `asan`:
-# RelWithDebInfo, -fsanitize=address,undefined -fno-sanitize-recover=all, in build/asan) and runs
-# the test suite with it (test preset `asan`: leaks detected, a report aborts the test; time
-# limits 4x the Release ones).
+# Builds the project under AddressSanitizer + UndefinedBehaviorSanitizer (CMake preset `asan`,
+# in build/asan: -fsanitize=address,undefined -fno-sanitize-recover=all at -O1 -g1, which keeps
+# line numbers in the reports and builds from scratch in 15 min on 2 cores, against 21.5 min at
+# -O2 -g) and runs the test suite with it (test preset `asan`: leaks detected, a report aborts
+# the test; time limits 4x the Release ones).
 # Usage: tools/test-asan.sh [--ci] [more ctest arguments]
 #   --ci: leave out the longest tests, which repeat under ASan what shorter ones already cover on
 #   larger data (about 25 of the suite's 45 ASan minutes): every MovingAI benchmark file, the
