@@ -1,21 +1,26 @@
-# Executables: offroad-plan (CLI); later offroad-planner (GUI) and offroad-bench.
+# Executables: offroad-plan (CLI), offroad-bench (benchmarks) and offroad-planner (GUI).
 find_package(CLI11 CONFIG REQUIRED)
+
+# The map options (--raster, --features, --dem, ...) and the map loading both command-line tools
+# share, compiled once.
+add_library(offroad_map_options STATIC cli/map_options.cpp)
+target_link_libraries(offroad_map_options PUBLIC planner_core CLI11::CLI11)
+target_compile_options(offroad_map_options PRIVATE ${OFFROAD_WARNINGS})
 
 add_executable(offroad-plan
   cli/main.cpp
-  cli/map_options.cpp
   cli/info_command.cpp
   cli/plan_command.cpp
   cli/grid_command.cpp
 )
-target_link_libraries(offroad-plan PRIVATE planner_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(offroad-plan PRIVATE offroad_map_options nlohmann_json::nlohmann_json)
 target_compile_options(offroad-plan PRIVATE ${OFFROAD_WARNINGS})
 target_compile_definitions(offroad-plan PRIVATE OFFROAD_VERSION="${PROJECT_VERSION}")
 install(TARGETS offroad-plan RUNTIME DESTINATION bin)
 
 add_executable(offroad-bench bench/main.cpp bench/table_options.cpp bench/methods.cpp
-  bench/ompl_peers.cpp bench/table.cpp bench/report.cpp bench/soak.cpp cli/map_options.cpp)
-target_link_libraries(offroad-bench PRIVATE planner_core CLI11::CLI11 nlohmann_json::nlohmann_json
+  bench/ompl_peers.cpp bench/table.cpp bench/report.cpp bench/soak.cpp)
+target_link_libraries(offroad-bench PRIVATE offroad_map_options nlohmann_json::nlohmann_json
   PkgConfig::OMPL)
 target_compile_definitions(offroad-bench PRIVATE OFFROAD_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   OFFROAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
