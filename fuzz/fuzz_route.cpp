@@ -133,12 +133,7 @@ constexpr double kHarnessPoints = 5000.0;
 
 void bound_densifying(const route::Route& r, route::RouteInfo& info) {
     if (!(info.densify_step_m > 0.0)) return;
-    double length_m = 0.0;
-    for (const auto& seg : r.segments)
-        for (std::size_t i = 1; i < seg.points_m.size(); ++i)
-            length_m += std::hypot(seg.points_m[i].x - seg.points_m[i - 1].x,
-                                   seg.points_m[i].y - seg.points_m[i - 1].y);
-    info.densify_step_m = std::max(info.densify_step_m, length_m / kHarnessPoints);
+    info.densify_step_m = std::max(info.densify_step_m, r.length_m() / kHarnessPoints);
 }
 
 }  // namespace

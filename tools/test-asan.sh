@@ -7,8 +7,8 @@
 # Usage: tools/test-asan.sh [--ci] [more ctest arguments]
 #   --ci: leave out the longest tests, which repeat under ASan what shorter ones already cover on
 #   larger data (22 of the suite's 32 test minutes, summed, measured at -O2 -g; 16 min of wall
-#   time on 2 cores for the whole suite): every MovingAI benchmark file, the
-#   hundred demo and Swellendam pairs, and the Swellendam clearance sweep. tools/test.sh (and so
+#   time on 2 cores for the whole suite): every MovingAI benchmark file, the hundred demo and
+#   Swellendam pairs, and the Swellendam clearance sweep. tools/test.sh (and so
 #   .ci/run) runs this mode after the Release suite; without --ci the whole suite runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
