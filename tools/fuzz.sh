@@ -1,19 +1,19 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (CMake preset `fuzz`: clang 14, ASan + UBSan) and runs each for
-# SECONDS (default 60), seeded from tests/data. New inputs the fuzzer keeps go to
+# SECONDS (default 60), seeded from tests/data and fuzz/seeds (only the targets named are built). New inputs the fuzzer keeps go to
 # build/fuzz/corpus/TARGET/ (not committed); a crash, leak or sanitizer report is stored as
 # fuzz/crashes/TARGET/crash-* (commit it with its regression test) and makes the script exit 1.
 # Usage: tools/fuzz.sh [SECONDS] [TARGET...]   (targets: fuzz_profile fuzz_movingai fuzz_vector
-# fuzz_raster fuzz_pairs fuzz_route fuzz_project; default all). Installs what it needs first
+# fuzz_raster fuzz_pairs fuzz_route fuzz_dem fuzz_landcover fuzz_project; default all). Installs what it needs first
 # (tools/setup-deps.sh --fuzz: the project's packages and clang-14, libclang-rt-14-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-60}; shift || true
 TARGETS=("$@")
-[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(fuzz_profile fuzz_movingai fuzz_vector fuzz_raster fuzz_pairs fuzz_route fuzz_project)
+[ ${#TARGETS[@]} -gt 0 ] || TARGETS=(fuzz_profile fuzz_movingai fuzz_vector fuzz_raster fuzz_pairs fuzz_route fuzz_dem fuzz_landcover fuzz_project)
 bash tools/setup-deps.sh --fuzz
 cmake --preset fuzz > /dev/null
-cmake --build --preset fuzz -j "${JOBS:-$(nproc)}"
+cmake --build --preset fuzz -j "${JOBS:-$(nproc)}" --target "${TARGETS[@]}"
 seeds() {  # the committed inputs of each target's format
   case $1 in
     fuzz_profile) ls fuzz/seeds/profile_*.json tests/data/bad/profile_*.json ;;
@@ -22,6 +22,8 @@ seeds() {  # the committed inputs of each target's format
     fuzz_raster) ls tests/data/bad/raster_*.tif tests/data/bad/dem_*.tif ;;
     fuzz_pairs) ls tests/data/bad/pairs_*.csv bench/results/*/pairs.csv ;;
     fuzz_route) ;;  # bytes drive a FuzzedDataProvider: no file format to seed from
+    # FuzzedDataProvider inputs that decode to well-formed rasters (fuzz/seeds/make_terrain_seeds.py)
+    fuzz_dem|fuzz_landcover) ls fuzz/seeds/terrain_*.bin ;;
     fuzz_project) ls tests/data/projects/*.offroad ;;
   esac
 }

@@ -90,18 +90,23 @@ std::string raster_block_problem(void* dataset) {
 
 std::string probe_raster_pixels(void* dataset) {
     const auto ds = static_cast<GDALDatasetH>(dataset);
-    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
-    if (band == nullptr) return "no raster band";
+    const int count = GDALGetRasterCount(ds);
+    if (count < 1) return "no raster band";
     if (std::string why = raster_block_problem(dataset); !why.empty()) return why;
     const int w = GDALGetRasterXSize(ds);
     const int h = GDALGetRasterYSize(ds);
     take_gdal_error();
     double value = 0.0;
-    for (const auto& [x, y] : {std::pair{0, 0}, std::pair{w - 1, h - 1}})
-        if (GDALRasterIO(band, GF_Read, x, y, 1, 1, &value, 1, 1, GDT_Float64, 0, 0) != CE_None) {
-            const std::string why = take_gdal_error();
-            return why.empty() ? "read failed" : why;
-        }
+    // Every band: a band-interleaved file cut short loses its last bands' blocks first.
+    for (int b = 1; b <= count; ++b) {
+        GDALRasterBandH band = GDALGetRasterBand(ds, b);
+        for (const auto& [x, y] : {std::pair{0, 0}, std::pair{w - 1, h - 1}})
+            if (GDALRasterIO(band, GF_Read, x, y, 1, 1, &value, 1, 1, GDT_Float64, 0, 0) !=
+                CE_None) {
+                const std::string why = take_gdal_error();
+                return "band " + std::to_string(b) + ": " + (why.empty() ? "read failed" : why);
+            }
+    }
     return "";
 }
 

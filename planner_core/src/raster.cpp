@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include <gdal_priv.h>
 
@@ -104,27 +106,44 @@ std::string GeoRaster::crs_name() const {
 
 ValidityMask GeoRaster::read_validity_mask(int max_side) const {
     ValidityMask mask;
-    GDALRasterBand* band = dataset_->GetRasterBand(1);
-    const int flags = band->GetMaskFlags();
-    if ((flags & GMF_ALL_VALID) != 0) return mask;
-    GDALRasterBand* mask_band = band->GetMaskBand();
+    // An alpha band, wherever it is, is the coverage (GDAL's own masks see one only as the last
+    // of 2 or 4 bands). Else the value bands: a pixel has data when any of them has data there,
+    // by its mask (one per-dataset mask stands for all; a band without one makes all valid).
+    std::vector<GDALRasterBand*> sources;
+    for (int b = 1; b <= bands_ && sources.empty(); ++b)
+        if (dataset_->GetRasterBand(b)->GetColorInterpretation() == GCI_AlphaBand)
+            sources.push_back(dataset_->GetRasterBand(b));
+    const bool alpha = !sources.empty();
+    if (!alpha) {
+        for (int b = 1; b <= bands_; ++b) sources.push_back(dataset_->GetRasterBand(b));
+        if ((sources.front()->GetMaskFlags() & GMF_PER_DATASET) != 0) sources.resize(1);
+        for (GDALRasterBand* band : sources)
+            if ((band->GetMaskFlags() & GMF_ALL_VALID) != 0) return mask;
+    }
     const int step = std::max(1, (std::max(width_, height_) + max_side - 1) / max_side);
     mask.width = (width_ + step - 1) / step;
     mask.height = (height_ + step - 1) / step;
     mask.scale_x = static_cast<double>(width_) / mask.width;
     mask.scale_y = static_cast<double>(height_) / mask.height;
-    mask.valid.resize(static_cast<std::size_t>(mask.width) * static_cast<std::size_t>(mask.height));
+    const std::size_t n = static_cast<std::size_t>(mask.width) * static_cast<std::size_t>(mask.height);
+    mask.valid.assign(n, 0);
+    // Read as 16 bits: a UInt16 alpha band's coverage runs to 65535, masks and Byte alpha to 255.
+    std::vector<std::uint16_t> band_mask(n);
     GDALRasterIOExtraArg extra;
     INIT_RASTERIO_EXTRA_ARG(extra);
     extra.eResampleAlg = GRIORA_NearestNeighbour;
-    if (mask_band->RasterIO(GF_Read, 0, 0, width_, height_, mask.valid.data(), mask.width,
-                            mask.height, GDT_Byte, 0, 0, &extra) != CE_None) {
-        throw InputError(path_ + ": cannot read the raster's validity mask (" + take_gdal_error() +
-                         ")");
+    for (GDALRasterBand* band : sources) {
+        GDALRasterBand* read = alpha ? band : band->GetMaskBand();
+        if (read->RasterIO(GF_Read, 0, 0, width_, height_, band_mask.data(), mask.width,
+                           mask.height, GDT_UInt16, 0, 0, &extra) != CE_None)
+            throw InputError(path_ + ": cannot read the raster's validity mask (band " +
+                             std::to_string(band->GetBand()) + ": " + take_gdal_error() + ")");
+        // Alpha is coverage: a pixel holds data when it is at least half covered (nodata masks
+        // are 0/255 and behave the same).
+        const unsigned half = alpha && read->GetRasterDataType() == GDT_UInt16 ? 32768U : 128U;
+        for (std::size_t i = 0; i < n; ++i)
+            if (band_mask[i] >= half) mask.valid[i] = 1;
     }
-    // Alpha is coverage: a pixel holds data when it is at least half covered (nodata masks are
-    // 0/255 and behave the same).
-    for (auto& v : mask.valid) v = v >= 128 ? 1 : 0;
     if (std::all_of(mask.valid.begin(), mask.valid.end(), [](unsigned char v) { return v != 0; }))
         mask.valid.clear();
     return mask;

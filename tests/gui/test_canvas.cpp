@@ -29,6 +29,7 @@
 #include "map/canvas_tool.hpp"
 #include "map/feature_layer.hpp"
 #include "map/map_canvas.hpp"
+#include "map/raster_source.hpp"
 #include "map/scale_bar.hpp"
 #include "offroad/common/diagnostics.hpp"
 #include "offroad/geo/gdal_env.hpp"
@@ -200,6 +201,7 @@ class TestCanvas : public QObject {
     void classOverlayColoursBuildingCell();
     void scaleBarAndMetresPerPixel();
     void greyPaletteAndNodataRasters();
+    void bandLayoutsBeyondBandOne();
     void backgroundJobsRunOffTheGuiThreadInOrder();
     void backgroundJobsDropClearedJobsAndGoneReceivers();
 
@@ -873,6 +875,66 @@ void TestCanvas::greyPaletteAndNodataRasters() {
     QVERIFY(near(fit.pixelColor(left.toPoint()), 250, 140, 20, 2));
     QVERIFY(near(fit.pixelColor(right.toPoint()), background.red(), background.green(),
                  background.blue(), 2));
+}
+
+// Rasters whose first band is not what band-1 code assumed (issue 24): an alpha band in front of
+// three bands of no stated colour, and RGB whose no-data differs by band.
+void TestCanvas::bandLayoutsBeyondBandOne() {
+    offroad::geo::ensure_gdal();
+    QTemporaryDir tmp;
+    const int w = 64, h = 64;
+    // Band 1 alpha (transparent in the left half), bands 2-4 undefined: 200, 100, 50.
+    const QString argb = tmp.filePath("argb.tif");
+    QVERIFY(writeTiff(argb, w, h, 4, GDT_Byte, [&](GDALDataset& ds) {
+        const std::array<int, 4> value{0, 200, 100, 50};
+        for (int b = 1; b <= 4; ++b) {
+            std::vector<unsigned char> v(std::size_t(w) * h);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x)
+                    v[std::size_t(y) * w + x] =
+                        std::uint8_t(b == 1 ? (x < w / 2 ? 0 : 255) : value[std::size_t(b - 1)]);
+            ds.GetRasterBand(b)->SetColorInterpretation(b == 1 ? GCI_AlphaBand : GCI_Undefined);
+            io_ok &= (ds.GetRasterBand(b)->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_Byte,
+                                                    0, 0) == CE_None);
+        }
+    }));
+    // RGB, no data 0 in each band: red 0 in the top half (green and blue are not), all three 0
+    // in the bottom-right quarter.
+    const QString nodata = tmp.filePath("nodata.tif");
+    QVERIFY(writeTiff(nodata, w, h, 3, GDT_Byte, [&](GDALDataset& ds) {
+        for (int b = 1; b <= 3; ++b) {
+            std::vector<unsigned char> v(std::size_t(w) * h);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const bool none = y >= h / 2 && x >= w / 2;
+                    const bool red_none = b == 1 && y < h / 2;
+                    v[std::size_t(y) * w + x] = std::uint8_t(none || red_none ? 0 : 90);
+                }
+            ds.GetRasterBand(b)->SetColorInterpretation(GDALColorInterp(GCI_RedBand + b - 1));
+            ds.GetRasterBand(b)->SetNoDataValue(0);
+            io_ok &= (ds.GetRasterBand(b)->RasterIO(GF_Write, 0, 0, w, h, v.data(), w, h, GDT_Byte,
+                                                    0, 0) == CE_None);
+        }
+    }));
+    QVERIFY(io_ok);
+    QString error;
+    const auto a = offroad::mapview::RasterSource::open(argb, &error);
+    QVERIFY2(a, qPrintable(error));
+    QCOMPARE(a->layout().alpha_band, 1);
+    QCOMPARE(a->layout().colour_bands, (std::array<int, 3>{2, 3, 4}));
+    const QImage at = a->readTile({0, 0, 0}).convertToFormat(QImage::Format_ARGB32);
+    QVERIFY(!at.isNull());
+    QCOMPARE(qAlpha(at.pixel(10, 10)), 0);
+    QCOMPARE(at.pixel(50, 10), qRgba(200, 100, 50, 255));
+
+    const auto n = offroad::mapview::RasterSource::open(nodata, &error);
+    QVERIFY2(n, qPrintable(error));
+    QVERIFY(n->layout().use_mask);
+    const QImage nt = n->readTile({0, 0, 0}).convertToFormat(QImage::Format_ARGB32);
+    QVERIFY(!nt.isNull());
+    QCOMPARE(nt.pixel(10, 10), qRgba(0, 90, 90, 255));   // red has no data, green and blue have
+    QCOMPARE(nt.pixel(10, 50), qRgba(90, 90, 90, 255));  // all three have data
+    QCOMPARE(qAlpha(nt.pixel(50, 50)), 0);               // none has
 }
 
 void TestCanvas::backgroundJobsRunOffTheGuiThreadInOrder() {

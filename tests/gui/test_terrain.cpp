@@ -7,6 +7,7 @@
 // DEM files told from map rasters, a DEM dropped on the window, a bad DEM refused in one line.
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -29,6 +30,7 @@
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include "gui/autosave.hpp"
 #include "gui/files.hpp"
 #include "gui/layers_dock.hpp"
 #include "gui/main_window.hpp"
@@ -93,6 +95,34 @@ bool writeBadRaster(const QString& path) {
     return ds != nullptr;
 }
 
+/// A WGS 84 GeoTIFF over the demo map (1e-4 degree pixels, 20.4946..20.5056, -33.9963..-34.0063)
+/// of `bands` bands of `type`, pixel (c, r) of band b holding value(b, c, r); band
+/// interpretations as given.
+bool writeBands(const QString& path, int bands, GDALDataType type,
+                const std::vector<GDALColorInterp>& interp,
+                const std::function<double(int, int, int)>& value) {
+    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+    std::unique_ptr<GDALDataset, GdalClose> ds(
+        drv->Create(path.toUtf8().constData(), 110, 100, bands, type, nullptr));
+    if (!ds) return false;
+    double gt[6] = {20.4946, 1e-4, 0, -33.9963, 0, -1e-4};
+    ds->SetGeoTransform(gt);
+    OGRSpatialReference wgs84;
+    wgs84.importFromEPSG(4326);
+    ds->SetSpatialRef(&wgs84);
+    for (int b = 1; b <= bands; ++b) {
+        if (std::size_t(b) <= interp.size())
+            ds->GetRasterBand(b)->SetColorInterpretation(interp[std::size_t(b - 1)]);
+        std::vector<double> v(110 * 100);
+        for (int r = 0; r < 100; ++r)
+            for (int c = 0; c < 110; ++c) v[std::size_t(r * 110 + c)] = value(b, c, r);
+        if (ds->GetRasterBand(b)->RasterIO(GF_Write, 0, 0, 110, 100, v.data(), 110, 100, GDT_Float64,
+                                           0, 0, nullptr) != CE_None)
+            return false;
+    }
+    return true;
+}
+
 /// Cells of a class in the class overlay's copy, on every 4th row and column.
 int overlayCells(const mapview::MapCanvas& canvas, map::CellClass cls) {
     const auto* item = dynamic_cast<const mapview::ClassOverlayItem*>(canvas.classOverlayItem());
@@ -137,6 +167,82 @@ class TestTerrain : public QObject {
         QCOMPARE(gui::fileKind(bad), gui::FileKind::raster);
         QVERIFY(!gui::isDemRaster(bad));
         QCOMPARE(gui::fileKind(tmp_.filePath("N42E001.hgt")), gui::FileKind::dem);
+        // Band layouts: a DEM with an alpha band after it is a DEM (Terrain::load reads it); a
+        // 3-band Float32 image, a palette and a band after an alpha band are not.
+        const QString with_alpha = tmp_.filePath("dem_alpha.tif");
+        QVERIFY(writeBands(with_alpha, 2, GDT_Float32, {GCI_GrayIndex, GCI_AlphaBand},
+                           [](int b, int, int) { return b == 1 ? 300.0 : 255.0; }));
+        QVERIFY(gui::isDemRaster(with_alpha));
+        const QString three = tmp_.filePath("three_float.tif");
+        QVERIFY(writeBands(three, 3, GDT_Float32, {}, [](int, int, int) { return 300.0; }));
+        QVERIFY(!gui::isDemRaster(three));
+        const QString alpha_first = tmp_.filePath("alpha_first.tif");
+        QVERIFY(writeBands(alpha_first, 2, GDT_Float32, {GCI_AlphaBand, GCI_GrayIndex},
+                           [](int, int, int) { return 300.0; }));
+        QVERIFY(!gui::isDemRaster(alpha_first));
+        const QString palette = tmp_.filePath("palette_u16.tif");
+        QVERIFY(writeBands(palette, 1, GDT_UInt16, {GCI_PaletteIndex}, [](int, int, int) { return 3.0; }));
+        QVERIFY(!gui::isDemRaster(palette));
+    }
+
+    // A colour image as land cover or elevation (issue 24: it crashed the app): File ▸ Add Land
+    // Cover and Add Elevation show one line naming the file, and nothing changes: the previous
+    // DEM and land cover stay, the map is not rebuilt, the document is not modified; the app
+    // goes on working (a good land cover is added after).
+    void multiBandLandCoverAndDemAreRefusedByBothMenusAndNothingChanges() {
+        OFFROAD_OPEN_DEMO_WINDOW(w);
+        QVERIFY(makeDem(*w));
+        w->addDem(dem_);
+        QVERIFY(settle(*w));
+        const auto terrain = w->session().terrain();
+        QVERIFY2(terrain, qPrintable(w->lastError()));
+        const QString good_lc = tmp_.filePath("lc_grass.tif");
+        QVERIFY(writeBands(good_lc, 1, GDT_Byte, {}, [](int, int, int) { return 30.0; }));  // grassland
+        w->addLandcover(good_lc);
+        QVERIFY(settle(*w));
+        QCOMPARE(w->session().terrainFiles().landcover, good_lc);
+        w->autosave().setBaseline(gui::projectJson(w->session()));
+        QVERIFY(!w->autosave().modified());
+        const std::uint64_t revision = w->session().builder()->revision();
+
+        const QString rgb_byte = tmp_.filePath("lc_rgb_byte.tif");
+        QVERIFY(writeBands(rgb_byte, 3, GDT_Byte, {GCI_RedBand, GCI_GreenBand, GCI_BlueBand},
+                           [](int b, int, int) { return 10.0 * b; }));
+        const QString rgb_float = tmp_.filePath("rgb_float.tif");
+        QVERIFY(writeBands(rgb_float, 3, GDT_Float32, {}, [](int b, int, int) { return 100.0 * b; }));
+        struct Case {
+            const char* action;
+            QString file;
+            const char* says;
+        };
+        const std::vector<Case> cases{
+            {"actionAddLandcover", rgb_byte, "the land cover has 3 bands"},
+            {"actionAddLandcover", rgb_float, "the land cover has 3 bands"},
+            {"actionAddDem", rgb_float, "the DEM has 3 bands"}};
+        for (const Case& c : cases) {
+            auto answered = guitest::answerFileDialog({}, c.file);
+            w->action(c.action)->trigger();
+            QVERIFY(*answered);
+            QVERIFY(settle(*w));
+            QVERIFY2(w->lastError().contains(c.file) && w->lastError().contains(c.says),
+                     qPrintable(w->lastError()));
+            QVERIFY(!w->lastError().contains('\n'));
+            QVERIFY(w->session().hasMap());
+            QCOMPARE(w->session().terrainFiles().dem, dem_);
+            QCOMPARE(w->session().terrainFiles().landcover, good_lc);
+            QCOMPARE(w->session().terrain(), terrain);
+            QVERIFY(w->canvas().hillshadeItem());
+            QCOMPARE(w->session().builder()->revision(), revision);
+            QVERIFY(!w->autosave().modified());
+        }
+        // Still working: another land cover is read and the map rebuilt with it.
+        const QString forest = tmp_.filePath("lc_forest.tif");
+        QVERIFY(writeBands(forest, 1, GDT_Byte, {}, [](int, int, int) { return 10.0; }));
+        w->addLandcover(forest);
+        QVERIFY(settle(*w));
+        QCOMPARE(w->session().terrainFiles().landcover, forest);
+        QVERIFY(w->session().builder()->revision() > revision);
+        QVERIFY(w->autosave().modified());
     }
 
     void demAddedByTheMenuShowsAHillshadeItsToggleHides() {
@@ -370,6 +476,43 @@ class TestTerrain : public QObject {
         QVERIFY(w->session().hasMap());
         QCOMPARE(w->session().terrainFiles().dem, dem_);
         QVERIFY(w->canvas().hillshadeItem());
+    }
+
+    // A DEM with an alpha band (its second band): the hillshade and the slope overlay cover only
+    // where the alpha says there is data (the west half of the DEM's columns has alpha 0).
+    void demWithAnAlphaBandShadesAndMarksOnlyWhereItHasData() {
+        OFFROAD_OPEN_DEMO_WINDOW(w);
+        const QString path = tmp_.filePath("ramp_alpha.tif");
+        // 1 m per column eastwards over ~9 m pixels: about 6°; alpha 0 for columns < 55.
+        QVERIFY(writeBands(path, 2, GDT_Float32, {GCI_GrayIndex, GCI_AlphaBand},
+                           [](int b, int c, int) { return b == 2 ? (c < 55 ? 0.0 : 255.0) : 100.0 + c; }));
+        QVERIFY(gui::isDemRaster(path));
+        w->addDem(path);
+        QVERIFY(settle(*w));
+        const auto t = w->session().terrain();
+        QVERIFY2(t, qPrintable(w->lastError()));
+        QVERIFY2(t->coverage() > 0.2 && t->coverage() < 0.8, qPrintable(QString::number(t->coverage())));
+        const QImage shade = w->session().hillshade();
+        QVERIFY(!shade.isNull());
+        // Opaque pixels only in the east: the west quarter is transparent, the east quarter not.
+        int west_opaque = 0, east_opaque = 0;
+        for (int y = 0; y < shade.height(); ++y) {
+            for (int x = 0; x < shade.width() / 4; ++x) west_opaque += qAlpha(shade.pixel(x, y)) > 0;
+            for (int x = shade.width() * 3 / 4; x < shade.width(); ++x)
+                east_opaque += qAlpha(shade.pixel(x, y)) > 0;
+        }
+        QCOMPARE(west_opaque, 0);
+        QVERIFY(east_opaque > shade.height() * shade.width() / 8);
+        // Slope over 3° everywhere there is data: the overlay marks about the covered share.
+        setSlopeLimit(*w, 3.0);
+        QVERIFY(settle(*w));
+        const int pixels = t->width() * t->height();
+        const int marked = w->canvas().slopeMarkedPixels();
+        QVERIFY2(marked > pixels / 5 && marked < pixels * 4 / 5, qPrintable(QString::number(marked)));
+        int known = 0;
+        for (const float v : t->slope_raster()) known += std::isnan(v) ? 0 : 1;
+        QVERIFY2(std::abs(marked - known) <= pixels / 50,
+                 qPrintable(QStringLiteral("%1 marked, %2 with a slope").arg(marked).arg(known)));
     }
 
   private:

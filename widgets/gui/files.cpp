@@ -49,7 +49,14 @@ bool isDemRaster(const QString& path) {
     CPLPushErrorHandler(CPLQuietErrorHandler);
     std::unique_ptr<GDALDataset> ds(GDALDataset::Open(path.toUtf8().constData(), GDAL_OF_RASTER | GDAL_OF_READONLY));
     CPLPopErrorHandler();
-    if (!ds || ds->GetRasterCount() != 1) return false;
+    if (!ds) return false;
+    // One band of values, perhaps with an alpha band after it (terrain::Terrain::load's rule).
+    const int n = ds->GetRasterCount();
+    const bool one_band =
+        n == 1 || (n == 2 && ds->GetRasterBand(2)->GetColorInterpretation() == GCI_AlphaBand);
+    if (!one_band || ds->GetRasterBand(1)->GetColorInterpretation() == GCI_AlphaBand ||
+        ds->GetRasterBand(1)->GetColorInterpretation() == GCI_PaletteIndex)
+        return false;
     const GDALDataType t = ds->GetRasterBand(1)->GetRasterDataType();
     const bool numeric = t == GDT_Int16 || t == GDT_UInt16 || t == GDT_Int32 || t == GDT_UInt32 ||
                          t == GDT_Float32 || t == GDT_Float64;

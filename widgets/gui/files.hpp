@@ -12,8 +12,10 @@ namespace offroad::gui {
 
 enum class FileKind { raster, dem, vector, project, unknown };
 /// By extension (and, for .json, by a look at the content). A raster is a DEM when it is an SRTM
-/// .hgt file, or has a single band whose type is not 8-bit (Int16, UInt16, Int32, UInt32,
-/// Float32, Float64) and a CRS (isDemRaster); any other raster is a map. A categorical (byte)
+/// .hgt file, or has one band of values (perhaps with an alpha band after it, as
+/// terrain::Terrain::load accepts) that is no palette, whose type is not 8-bit (Int16, UInt16,
+/// Int32, UInt32, Float32, Float64), and a CRS (isDemRaster); any other raster is a map (a
+/// colour or multi-band image among them, which Terrain::load refuses). A categorical (byte)
 /// land-cover raster cannot be told from a grey map raster: it is added only by File ▸ Add Land
 /// Cover.
 FileKind fileKind(const QString& path);

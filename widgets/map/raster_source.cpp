@@ -38,8 +38,12 @@ GDALDataset* open_dataset(const QString& path) {
     return GDALDataset::Open(p.constData(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR);
 }
 
+/// Whether every band has an overview (then tiles are read from them, else the cache builds some).
 bool band_has_overviews(GDALDataset* ds) {
-    return ds && ds->GetRasterCount() > 0 && ds->GetRasterBand(1)->GetOverviewCount() > 0;
+    if (!ds || ds->GetRasterCount() < 1) return false;
+    for (int b = 1; b <= ds->GetRasterCount(); ++b)
+        if (ds->GetRasterBand(b)->GetOverviewCount() < 1) return false;
+    return true;
 }
 
 std::uint8_t scale_value(double v, double lo, double hi) {
@@ -92,15 +96,21 @@ std::shared_ptr<RasterSource> RasterSource::open(const QString& path, QString* e
             default: break;
         }
     }
+    std::vector<int> value_bands;  // the bands that are not alpha, in order
+    for (int i = 1; i <= n; ++i)
+        if (i != a && ds->GetRasterBand(i)->GetColorInterpretation() != GCI_AlphaBand)
+            value_bands.push_back(i);
+    if (value_bands.empty()) value_bands.push_back(1);  // only alpha bands: show band 1 as grey
     if (r && g && b) {
         lay.kind = BandLayout::Kind::rgb;
         lay.colour_bands = {r, g, b};
-    } else if (n >= 3 && !pal && !grey) {
+    } else if (value_bands.size() >= 3 && !pal && !grey) {
         lay.kind = BandLayout::Kind::rgb;
-        lay.colour_bands = {1, 2, 3};
-        if (n >= 4 && !a) a = 4;
+        lay.colour_bands = {value_bands[0], value_bands[1], value_bands[2]};
+        // Four bands of no stated meaning: the fourth is taken as alpha (RGBA without the tag).
+        if (value_bands.size() >= 4 && !a) a = value_bands[3];
     } else {
-        const int band = pal ? pal : (grey ? grey : 1);
+        const int band = pal ? pal : (grey ? grey : value_bands[0]);
         lay.colour_bands = {band, band, band};
         const GDALColorTable* table = ds->GetRasterBand(band)->GetColorTable();
         if (pal && table && table->GetPaletteInterpretation() == GPI_RGB) {
@@ -116,10 +126,17 @@ std::shared_ptr<RasterSource> RasterSource::open(const QString& path, QString* e
         }
     }
     lay.alpha_band = a;
-    GDALRasterBand* first = ds->GetRasterBand(lay.colour_bands[0]);
     if (!a) {
-        const int flags = first->GetMaskFlags();
-        lay.use_mask = (flags & GMF_ALL_VALID) == 0;
+        // A pixel has data where any colour band has (per-band nodata values differ by band).
+        for (const int band : lay.colour_bands)
+            if (std::find(lay.mask_bands.begin(), lay.mask_bands.end(), band) == lay.mask_bands.end())
+                lay.mask_bands.push_back(band);
+        const int first_flags = ds->GetRasterBand(lay.mask_bands[0])->GetMaskFlags();
+        if ((first_flags & GMF_PER_DATASET) != 0) lay.mask_bands.resize(1);
+        lay.use_mask = std::none_of(lay.mask_bands.begin(), lay.mask_bands.end(), [&](int band) {
+            return (ds->GetRasterBand(band)->GetMaskFlags() & GMF_ALL_VALID) != 0;
+        });
+        if (!lay.use_mask) lay.mask_bands.clear();
     }
     lay.byte_data = true;
     for (int i = 0; i < 3; ++i) {
@@ -263,14 +280,24 @@ QImage RasterSource::readTile(const TileKey& key) const {
     if (ok && lay.alpha_band) {
         ok = read_byte_band(lay.alpha_band, bits + 3, 4, bpl);
     } else if (ok && lay.use_mask) {
-        std::vector<std::uint8_t> m(npx);
-        GDALRasterBand* mask = ds->GetRasterBand(lay.colour_bands[0])->GetMaskBand();
-        ok = mask && mask->RasterIO(GF_Read, win.x(), win.y(), win.width(), win.height(), m.data(),
-                                    bw, bh, GDT_Byte, 0, 0, &extra) == CE_None;
+        std::vector<std::uint8_t> m(npx, 0);
+        std::vector<std::uint8_t> one(npx);
+        for (const int band : lay.mask_bands) {
+            GDALRasterBand* mask = ds->GetRasterBand(band)->GetMaskBand();
+            ok = ok && mask &&
+                 mask->RasterIO(GF_Read, win.x(), win.y(), win.width(), win.height(), one.data(),
+                                bw, bh, GDT_Byte, 0, 0, &extra) == CE_None;
+            for (std::size_t i = 0; ok && i < npx; ++i) m[i] = std::max(m[i], one[i]);
+        }
+        // RGB leaves alpha at 0 (the fill): the mask is its alpha; grey and palette keep the
+        // palette's alpha where the mask has data.
+        const bool rgb = lay.kind == BandLayout::Kind::rgb;
         for (int y = 0; ok && y < bh; ++y) {
             uchar* row = img.scanLine(y);
-            for (int x = 0; x < bw; ++x)
-                row[4 * x + 3] = std::min(row[4 * x + 3], m[std::size_t(y) * bw + x]);
+            for (int x = 0; x < bw; ++x) {
+                const std::uint8_t mv = m[std::size_t(y) * bw + x];
+                row[4 * x + 3] = rgb ? mv : std::min(row[4 * x + 3], mv);
+            }
         }
     } else if (ok && lay.kind == BandLayout::Kind::rgb) {
         for (int y = 0; y < bh; ++y) {

@@ -25,9 +25,12 @@ inline constexpr int kTileSize = 256;
 struct BandLayout {
     enum class Kind { grey, palette, rgb };
     Kind kind = Kind::grey;
-    std::array<int, 3> colour_bands{1, 1, 1};  ///< r, g, b (grey/palette: band 1 thrice)
+    std::array<int, 3> colour_bands{1, 1, 1};  ///< r, g, b (grey/palette: one band thrice)
     int alpha_band = 0;                        ///< 0 = none
-    bool use_mask = false;   ///< no alpha band, but band 1 has a nodata value / mask
+    /// No alpha band, but the colour bands have nodata values / masks: a pixel is drawn where
+    /// any of mask_bands has data (one band when its mask is per-dataset).
+    bool use_mask = false;
+    std::vector<int> mask_bands;
     bool byte_data = true;   ///< colour bands are 8-bit: no value scaling
     std::array<double, 3> min{0, 0, 0};  ///< value scaling of non-byte bands
     std::array<double, 3> max{255, 255, 255};

@@ -33,14 +33,18 @@ std::optional<geo::XY> SourceRaster::crs_to_pixel(geo::XY p) const {
 
 namespace {
 
-/// Band 1 alone as a VRT (so the warper reads no other band).
-DatasetPtr band_one(const SourceRaster& s) {
-    const StringList words({"-of", "VRT", "-b", "1"});
-    GDALTranslateOptions* opts = GDALTranslateOptionsNew(words.get(), nullptr);
-    DatasetPtr one(GDALTranslate("", handle(s.ds), opts, nullptr));
-    GDALTranslateOptionsFree(opts);
-    if (!one) throw InputError(s.path + ": cannot read band 1 of the " + s.what);
-    return one;
+/// Why the raster's bands are not one band of values (plus, at most, one alpha band after it),
+/// or "" when they are.
+std::string band_layout_problem(GDALDatasetH h, const std::string& what) {
+    const int n = GDALGetRasterCount(h);
+    if (n == 1) return "";
+    if (n == 2 && GDALGetRasterColorInterpretation(GDALGetRasterBand(h, 2)) == GCI_AlphaBand &&
+        GDALGetRasterColorInterpretation(GDALGetRasterBand(h, 1)) != GCI_AlphaBand)
+        return "";
+    const std::string kind = what == "DEM" ? "elevations" : "class codes";
+    return "the " + what + " has " + std::to_string(n) + " bands; it must be one band of " + kind +
+           " (an alpha band after it may mark where there is data), not a colour or multi-band " +
+           "image (gdal_translate -b N extracts band N)";
 }
 
 }  // namespace
@@ -62,6 +66,8 @@ SourceRaster open_source(const std::string& path, const std::string& what) {
     }
     const GDALDatasetH h = handle(s.ds);
     if (GDALGetRasterCount(h) < 1) throw InputError(path + ": the " + what + " has no raster band");
+    if (const std::string why = band_layout_problem(h, what); !why.empty())
+        throw InputError(path + ": " + why);
     if (const std::string why = geo::probe_raster_pixels(h); !why.empty())
         throw InputError(path + ": the " + what +
                          "'s pixels cannot be read, the file is truncated or corrupt (" + why +
@@ -76,7 +82,6 @@ SourceRaster open_source(const std::string& path, const std::string& what) {
     s.width = GDALGetRasterXSize(h);
     s.height = GDALGetRasterYSize(h);
     s.type = GDALGetRasterDataType(GDALGetRasterBand(h, 1));
-    if (GDALGetRasterCount(h) > 1) s.ds = band_one(s);
     return s;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Private helpers of the terrain module: open a georeferenced raster (band 1) and warp it with
+// Private helpers of the terrain module: open a georeferenced one-band raster and warp it with
 // GDALWarp onto a north-up grid in the planning CRS covering a PlanningFrame's grid.
 
 #include <array>
@@ -39,8 +39,8 @@ class StringList {
     char** list_ = nullptr;
 };
 
-/// A raster input as opened: band 1 only (a VRT of it when the file has more bands), its CRS
-/// (traditional GIS axis order) and pixel -> CRS affine.
+/// A raster input as opened: one band of values (and perhaps an alpha band after it, which the
+/// warp takes as the source's mask), its CRS (traditional GIS axis order) and pixel -> CRS affine.
 struct SourceRaster {
     std::string path;
     std::string what;  ///< "DEM", "land cover": how errors name it
@@ -55,7 +55,8 @@ struct SourceRaster {
 };
 
 /// Opens path as a raster with a CRS and a geotransform. Throws common::InputError naming the
-/// file: unreadable, no band, no CRS, no geotransform.
+/// file: unreadable, no band, more than one band of values (a colour or multi-band image: the
+/// only second band allowed is an alpha band), pixels that do not read, no CRS, no geotransform.
 SourceRaster open_source(const std::string& path, const std::string& what);
 
 /// The source's pixel size in planning metres at the map centre (the smaller of its two
@@ -70,7 +71,7 @@ struct WarpSpec {
     std::string dst_nodata;
 };
 
-/// GDALWarp of band 1 to a MEM dataset in the planning CRS: extent = the frame's grid plus
+/// GDALWarp of the band (its alpha band, if any, as the source mask) to a one-band MEM dataset in the planning CRS: extent = the frame's grid plus
 /// margin_px pixels of res_m on every side, snapped to whole pixels from its north-west corner,
 /// pixel res_m. Throws common::InputError naming the file when the warp fails.
 DatasetPtr warp_to_frame(const SourceRaster& src, const geo::PlanningFrame& frame, double res_m,

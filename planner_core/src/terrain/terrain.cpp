@@ -190,6 +190,9 @@ Terrain::Terrain(std::shared_ptr<const Data> data) : data_(std::move(data)) {}
 Terrain Terrain::load(const std::string& path, const geo::PlanningFrame& frame,
                       const DemOptions& options, common::Diagnostics& diagnostics) {
     const SourceRaster src = detail::open_source(path, "DEM");
+    if (src.type == GDT_Unknown || GDALDataTypeIsComplex(src.type) != 0)
+        throw common::InputError(path + ": the DEM's band is " + GDALGetDataTypeName(src.type) +
+                                 ", not elevations (real or integer numbers)");
     const double res_m = detail::source_resolution_m(src, frame);
     const DatasetPtr warped =
         detail::warp_to_frame(src, frame, res_m, {"bilinear", "Float32", "nan"}, 2);

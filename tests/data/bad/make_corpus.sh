@@ -40,6 +40,30 @@ printf 'this is not a raster\n' > raster_text.tif
 gdal_create -q -of GTiff -outsize 32 32 -bands 1 -ot Float32 -burn 100 "$T/dem_nocrs.tif"
 cp "$T/dem_nocrs.tif" dem_no_crs.tif
 head -c 400 "$T/good.tif" > dem_truncated.tif
+# Colour images over the demo map where one band of class codes or elevations belongs (issue 24:
+# the band-1 VRT crashed the planner on these), compressed to stay small.
+DEMO_UL="-a_ullr 20.49 -33.99 20.51 -34.01"
+gdal_create -q -of GTiff -outsize 32 32 -bands 3 -ot Byte -burn 10 -burn 20 -burn 30 -a_srs EPSG:4326 $DEMO_UL -co COMPRESS=DEFLATE landcover_rgb_byte.tif
+gdal_create -q -of GTiff -outsize 32 32 -bands 3 -ot Float32 -burn 100 -a_srs EPSG:4326 $DEMO_UL -co COMPRESS=DEFLATE landcover_rgb_float32.tif
+gdal_create -q -of GTiff -outsize 32 32 -bands 3 -ot Float32 -burn 250 -a_srs EPSG:4326 $DEMO_UL -co COMPRESS=DEFLATE dem_rgb_float32.tif
+# A band-interleaved 3-band GeoTIFF (one strip per band) cut inside band 3's strip: band 1's
+# first and last pixel still read.
+gdal_create -q -of GTiff -outsize 64 64 -bands 3 -ot Byte -burn 7 -a_srs EPSG:32734 $UL -co INTERLEAVE=BAND -co BLOCKYSIZE=64 "$T/planar.tif"
+python3 - "$T/planar.tif" raster_band3_truncated.tif <<'PY'
+import struct, sys
+data = open(sys.argv[1], 'rb').read()
+assert data[:4] == b'II*\x00'
+ifd = struct.unpack_from('<I', data, 4)[0]
+n = struct.unpack_from('<H', data, ifd)[0]
+offsets = None
+for i in range(n):
+    tag, typ, count, value = struct.unpack_from('<HHII', data, ifd + 2 + 12 * i)
+    if tag == 273:  # StripOffsets: one strip per band
+        assert count == 3 and typ == 4
+        offsets = struct.unpack_from('<3I', data, value)
+assert offsets is not None and offsets[2] > offsets[1] > offsets[0] > ifd
+open(sys.argv[2], 'wb').write(data[:offsets[2] + 64 * 64 // 2])
+PY
 
 # --- vector files (GeoJSON; OGR's reader tolerates NaN / Infinity tokens)
 poly() {  # poly FILE X1 Y1 : a building polygon with one given vertex, the rest on the demo map

@@ -22,10 +22,11 @@ inline constexpr long long kMaxRasterBlockBytes = 256LL * 1024 * 1024;
 /// since one block holds them all), else which one does not and its size.
 std::string raster_block_problem(void* dataset);
 
-/// Checks the block sizes (raster_block_problem), then reads band 1's first and last pixel of a
-/// raster dataset (a GDALDatasetH): "" when both read, else the reason (GDAL's, or "read failed"
-/// when it gives none). A file cut short after its header opens but fails here, before anything
-/// trusts its pixels.
+/// Checks the block sizes (raster_block_problem), then reads the first and last pixel of every
+/// band of a raster dataset (a GDALDatasetH): "" when all read, else the band and the reason
+/// (GDAL's, or "read failed" when it gives none). A file cut short after its header opens but
+/// fails here, before anything trusts its pixels (in a band-interleaved file the last bands are
+/// cut first).
 std::string probe_raster_pixels(void* dataset);
 
 }  // namespace offroad::geo

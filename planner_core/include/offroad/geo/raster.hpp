@@ -62,7 +62,9 @@ public:
     bool is_geographic() const { return crs_.IsGeographic() != 0; }
 
     /// Reads the dataset's validity mask (alpha or nodata), decimated so that neither side
-    /// exceeds max_side. Returns an empty mask when GDAL reports all pixels valid.
+    /// exceeds max_side: a pixel has data when any band that is not an alpha band has data there
+    /// (by its GDAL mask: the alpha band, a per-dataset mask, or its own no-data value). Returns
+    /// an empty mask when every pixel has data.
     ValidityMask read_validity_mask(int max_side = 8192) const;
 
     GDALDataset* dataset() const { return dataset_.get(); }

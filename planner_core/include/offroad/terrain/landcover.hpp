@@ -34,10 +34,13 @@ const LandcoverMapping& esa_worldcover();
 /// A categorical raster in the planning CRS. Immutable; safe to share read-only.
 class LandCover {
 public:
-    /// Opens the raster, warps band 1 to the planning CRS over the grid's extent at about its own
-    /// resolution (nearest neighbour). Throws common::InputError naming the file (unreadable, no
-    /// CRS, not categorical: non-integer band). Warnings (codes not in the mapping, partial cover)
-    /// go to diagnostics.
+    /// Opens a raster of one band of integer class codes (Byte to Int64, signed or not, with or
+    /// without a colour table; an alpha band after it marks where there is data, as does a
+    /// no-data value) and warps it to the planning CRS over the grid's extent at about its own
+    /// resolution (nearest neighbour). Throws common::InputError naming the file: unreadable,
+    /// several bands of values (a colour or multi-band image), a non-integer band, a block over
+    /// geo::kMaxRasterBlockBytes, no CRS. Warnings (codes not in the mapping, with their shares;
+    /// partial cover) go to diagnostics.
     static LandCover load(const std::string& path, const geo::PlanningFrame& frame,
                           const LandcoverMapping& mapping, common::Diagnostics& diagnostics);
     /// Codes on a north-up grid in planning metres (tests): like Terrain::from_elevation.

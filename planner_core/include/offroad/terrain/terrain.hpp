@@ -31,11 +31,15 @@ struct DemOptions {
 /// Immutable after construction; safe to share read-only between threads.
 class Terrain {
 public:
-    /// Opens any GDAL raster with a CRS (GeoTIFF, SRTM .hgt, VRT), warps band 1 to the frame's
-    /// planning CRS over the grid's extent (plus a margin of 2 DEM pixels) at about the DEM's own
-    /// resolution (bilinear resampling), and computes the slope. Throws common::InputError naming
-    /// the file: unreadable, no CRS, not covering the map (unless options.allow_partial). Warnings
-    /// (no-data cells inside the map, partial cover) go to diagnostics.
+    /// Opens any GDAL raster with a CRS (GeoTIFF, SRTM .hgt, VRT) holding one band of
+    /// elevations (of any real or integer type; an alpha band after it marks where there is
+    /// data, as does a no-data value), warps it to the frame's planning CRS over the grid's
+    /// extent (plus a margin of 2 DEM pixels) at about the DEM's own resolution (bilinear
+    /// resampling), and computes the slope. Throws common::InputError naming the file:
+    /// unreadable, several bands of values (a colour or multi-band image), complex values, a
+    /// block over geo::kMaxRasterBlockBytes, no CRS, not covering the map (unless
+    /// options.allow_partial). Warnings (no-data cells inside the map, partial cover) go to
+    /// diagnostics.
     static Terrain load(const std::string& path, const geo::PlanningFrame& frame,
                         const DemOptions& options, common::Diagnostics& diagnostics);
 
