@@ -5,11 +5,13 @@
 // (fuzz::utm34s_frame), and its pixel values; the file is written to /vsimem/ with GDAL and may
 // then be cut short or have a byte changed. fuzz/seeds/make_terrain_seeds.py writes inputs in
 // this encoding (the order of the Consume calls below is that format: change both together).
+// OFFROAD_FUZZ_DUMP=FILE writes each raster made to FILE as well (to triage a finding).
 
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -38,7 +40,7 @@ inline constexpr std::array<GDALColorInterp, 7> kFuzzInterps{
 class FuzzedRaster {
   public:
     FuzzedRaster(FuzzedDataProvider& in, const std::string& name) : path_("/vsimem/" + name) {
-        ensure_gdal();
+        geo::ensure_gdal();
         const int bands = in.ConsumeIntegralInRange(1, 4);
         const GDALDataType type = kFuzzTypes[in.ConsumeIntegralInRange<std::size_t>(0, 11)];
         const int width = in.ConsumeIntegralInRange(1, 48);
@@ -75,7 +77,7 @@ class FuzzedRaster {
         GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
         GDALDataset* ds = gtiff->Create(tmp.c_str(), width, height, bands, type, opts.List());
         if (ds == nullptr) {
-            take_gdal_error();
+            geo::take_gdal_error();
             return;
         }
         // The fuzz frame is 200 m x 200 m from (364000, 6238000) in UTM 34S; about there in
@@ -123,19 +125,19 @@ class FuzzedRaster {
                 if (raw_values) {
                     for (std::size_t i = 0; i < raw.size(); ++i)
                         raw[i] = pixels[(i + static_cast<std::size_t>(b) * 7) % pixels.size()];
-                    band->RasterIO(GF_Write, 0, 0, width, height, raw.data(), width, height,
-                                   type, 0, 0, nullptr);
+                    (void)band->RasterIO(GF_Write, 0, 0, width, height, raw.data(), width,
+                                         height, type, 0, 0, nullptr);
                 } else {
                     std::vector<double> v(count);
                     for (std::size_t i = 0; i < count; ++i)
                         v[i] = pixels[(i + static_cast<std::size_t>(b) * 7) % pixels.size()];
-                    band->RasterIO(GF_Write, 0, 0, width, height, v.data(), width, height,
-                                   GDT_Float64, 0, 0, nullptr);
+                    (void)band->RasterIO(GF_Write, 0, 0, width, height, v.data(), width,
+                                         height, GDT_Float64, 0, 0, nullptr);
                 }
             }
         }
         GDALClose(ds);
-        take_gdal_error();
+        geo::take_gdal_error();
         // Copy the file's bytes, damaged as chosen, to the path the loaders open.
         vsi_l_offset length = 0;
         GByte* bytes = VSIGetMemFileBuffer(tmp.c_str(), &length, FALSE);
@@ -148,6 +150,12 @@ class FuzzedRaster {
         VSIFWriteL(file.data(), 1, file.size(), out);
         VSIFCloseL(out);
         written_ = true;
+        // Triage: OFFROAD_FUZZ_DUMP=FILE keeps a copy of the raster to look at with gdalinfo.
+        if (const char* dump = std::getenv("OFFROAD_FUZZ_DUMP"); dump != nullptr)
+            if (VSILFILE* d = VSIFOpenL(dump, "wb"); d != nullptr) {
+                VSIFWriteL(file.data(), 1, file.size(), d);
+                VSIFCloseL(d);
+            }
     }
     ~FuzzedRaster() { VSIUnlink(path_.c_str()); }
     FuzzedRaster(const FuzzedRaster&) = delete;

@@ -68,7 +68,7 @@ def main():
     esa = [10, 20, 30, 40, 50, 60, 80, 90, 95, 100, 7]     # with an unmapped code
     seeds = {
         "dem_one_band": raster(True, 1, "Float32", ["grey"], ramp),
-        "dem_alpha": raster(True, 2, "Float32", ["grey", "alpha"], ramp, nodata=3),
+        "dem_alpha": raster(True, 2, "Float32", ["grey", "alpha"], [200] * 7),  # flat
         "dem_int16_wgs84_tiled": raster(False, 1, "Int16", ["grey"], ramp, crs=1, layout=1,
                                         compress=1),
         "dem_colour_image": raster(True, 3, "Float32", ["red", "green", "blue"], ramp),

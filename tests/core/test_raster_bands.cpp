@@ -165,9 +165,10 @@ TEST(RasterBands, TwoValueBandsOrABandAfterAnAlphaAreRefusedToo) {
 TEST(RasterBands, LandCoverWithAnAlphaBandHasNoDataWhereTheAlphaIsZero) {
     const Map m;
     const std::string path = m.dir.file("codes_alpha.tif");
-    // Alpha 0 south of y = 6233900 (the map's southern half).
+    // Alpha 0 south of y = 6233900 (the map's southern half), 200 (more than half covered)
+    // north of it.
     const auto value = [](int band, double x, double y) {
-        if (band == 2) return y < 6233900.0 ? 0.0 : 255.0;
+        if (band == 2) return y < 6233900.0 ? 0.0 : 200.0;
         return codes(band, x, y);
     };
     write_bands(path, 2, GDT_Byte, {value, {GCI_GrayIndex, GCI_AlphaBand}, {}, false, {}});
@@ -221,8 +222,10 @@ TEST(RasterBands, SignedLandCoverCodesMapAndUnmappedOnesAreCounted) {
 TEST(RasterBands, DemWithAnAlphaBandIsUnknownGroundWhereTheAlphaIsZero) {
     const Map m;
     const std::string path = m.dir.file("dem_alpha.tif");
+    // Alpha 0 east of x = 455150, 100 (less than half covered: no data) in a strip west of
+    // x = 455030, 200 (more than half: data) elsewhere.
     const auto value = [](int band, double x, double /*y*/) {
-        if (band == 2) return x > 455150.0 ? 0.0 : 255.0;
+        if (band == 2) return x > 455150.0 ? 0.0 : x < 455030.0 ? 100.0 : 200.0;
         return 100.0 + 0.1 * (x - 455000.0);  // 5.71° everywhere
     };
     write_bands(path, 2, GDT_Float32, {value, {GCI_GrayIndex, GCI_AlphaBand}, {}, false, {}});
@@ -234,8 +237,9 @@ TEST(RasterBands, DemWithAnAlphaBandIsUnknownGroundWhereTheAlphaIsZero) {
     EXPECT_NEAR(*t.elevation_m({455050.0, 6233900.0}), 105.0, 0.01);
     EXPECT_NEAR(*t.slope_deg({455050.0, 6233900.0}), 5.71, 0.01);
     EXPECT_FALSE(t.elevation_m({455190.0, 6233900.0}).has_value());
-    EXPECT_LT(t.coverage(), 0.85);
-    EXPECT_GT(t.coverage(), 0.65);
+    EXPECT_FALSE(t.elevation_m({455010.0, 6233900.0}).has_value());
+    EXPECT_LT(t.coverage(), 0.70);
+    EXPECT_GT(t.coverage(), 0.50);
     ASSERT_FALSE(diag.warnings.empty());
     EXPECT_NE(diag.warnings.back().find("has no data at"), std::string::npos)
         << diag.warnings.back();

@@ -82,6 +82,7 @@ SourceRaster open_source(const std::string& path, const std::string& what) {
     s.width = GDALGetRasterXSize(h);
     s.height = GDALGetRasterYSize(h);
     s.type = GDALGetRasterDataType(GDALGetRasterBand(h, 1));
+    s.alpha = GDALGetRasterCount(h) == 2;  // band_layout_problem: then band 2 is alpha
     return s;
 }
 
@@ -146,8 +147,17 @@ std::vector<std::string> warp_words(const geo::PlanningFrame& frame, double res_
 
 DatasetPtr warp_to_frame(const SourceRaster& src, const geo::PlanningFrame& frame, double res_m,
                          const WarpSpec& spec, int margin_px) {
-    const StringList words(warp_words(frame, res_m, spec, margin_px));
-    GDALWarpAppOptions* opts = GDALWarpAppOptionsNew(words.get(), nullptr);
+    // With a source alpha band the warper blends partly covered pixels with the destination's
+    // fill weighted by its coverage: a NaN fill (the DEM's no-data) would turn every such pixel
+    // into NaN, so it warps with a finite fill and a destination alpha band, and the coverage
+    // is then cut at one half below (less is no data).
+    constexpr const char* kFiniteFill = "-3.4028234663852886e+38";
+    WarpSpec warp = spec;
+    if (src.alpha && std::isnan(std::stod(spec.dst_nodata))) warp.dst_nodata = kFiniteFill;
+    std::vector<std::string> words = warp_words(frame, res_m, warp, margin_px);
+    if (src.alpha) words.emplace_back("-dstalpha");
+    const StringList list(words);
+    GDALWarpAppOptions* opts = GDALWarpAppOptionsNew(list.get(), nullptr);
     if (opts == nullptr)
         throw InputError(src.path + ": bad warp options (" + geo::take_gdal_error() + ")");
     GDALDatasetH in = handle(src.ds);
@@ -158,6 +168,31 @@ DatasetPtr warp_to_frame(const SourceRaster& src, const geo::PlanningFrame& fram
     if (!out)
         throw InputError(src.path + ": warping the " + src.what + " to " + frame.crs_name() +
                          " failed (" + geo::take_gdal_error() + ")");
+    if (src.alpha) {
+        const GDALDatasetH h = handle(out);
+        const int w = GDALGetRasterXSize(h);
+        const int ht = GDALGetRasterYSize(h);
+        const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(ht);
+        std::vector<double> values(n);
+        std::vector<double> cover(n);
+        GDALRasterBandH band = GDALGetRasterBand(h, 1);
+        GDALRasterBandH alpha = GDALGetRasterBand(h, GDALGetRasterCount(h));
+        if (GDALRasterIO(band, GF_Read, 0, 0, w, ht, values.data(), w, ht, GDT_Float64, 0, 0) !=
+                CE_None ||
+            GDALRasterIO(alpha, GF_Read, 0, 0, w, ht, cover.data(), w, ht, GDT_Float64, 0, 0) !=
+                CE_None)
+            throw InputError(src.path + ": reading the warped " + src.what + " failed (" +
+                             geo::take_gdal_error() + ")");
+        const double nodata = std::stod(spec.dst_nodata);
+        const double fill = std::stod(warp.dst_nodata);
+        for (std::size_t i = 0; i < n; ++i)  // the warper's alpha runs to 255
+            if (!(cover[i] >= 127.5) || values[i] == fill) values[i] = nodata;
+        if (GDALRasterIO(band, GF_Write, 0, 0, w, ht, values.data(), w, ht, GDT_Float64, 0, 0) !=
+            CE_None)
+            throw InputError(src.path + ": writing the warped " + src.what + " failed (" +
+                             geo::take_gdal_error() + ")");
+        GDALSetRasterNoDataValue(band, nodata);
+    }
     return out;
 }
 

@@ -49,6 +49,7 @@ struct SourceRaster {
     std::array<double, 6> gt{};
     int width = 0, height = 0;
     GDALDataType type = GDT_Unknown;  ///< band 1's data type
+    bool alpha = false;               ///< band 2 is an alpha band (the data's coverage)
 
     /// Continuous pixel coordinates of a point in the raster's CRS (nullopt: singular affine).
     std::optional<geo::XY> crs_to_pixel(geo::XY p) const;
@@ -71,7 +72,8 @@ struct WarpSpec {
     std::string dst_nodata;
 };
 
-/// GDALWarp of the band (its alpha band, if any, as the source mask) to a one-band MEM dataset in the planning CRS: extent = the frame's grid plus
+/// GDALWarp of the band (its alpha band, if any, as the source mask: a pixel at least half
+/// covered is data, the rest is dst_nodata) to a MEM dataset whose band 1 is the warped band in the planning CRS: extent = the frame's grid plus
 /// margin_px pixels of res_m on every side, snapped to whole pixels from its north-west corner,
 /// pixel res_m. Throws common::InputError naming the file when the warp fails.
 DatasetPtr warp_to_frame(const SourceRaster& src, const geo::PlanningFrame& frame, double res_m,
