@@ -150,6 +150,7 @@ def main():
         ("land cover of 3 Byte bands (a colour image; crashed, issue 24)", info_layer(os.path.join(demo, "trails.geojson")) + ["--landcover", b("landcover_rgb_byte.tif")], 2, r"landcover_rgb_byte\.tif: the land cover has 3 bands; it must be one band of class codes"),
         ("land cover of 3 Float32 bands (crashed, issue 24)", info_layer(os.path.join(demo, "trails.geojson")) + ["--landcover", b("landcover_rgb_float32.tif")], 2, r"landcover_rgb_float32\.tif: the land cover has 3 bands; it must be one band of class codes"),
         ("DEM of 3 Float32 bands (crashed, issue 24)", info_layer(os.path.join(demo, "trails.geojson")) + ["--dem", b("dem_rgb_float32.tif")], 2, r"dem_rgb_float32\.tif: the DEM has 3 bands; it must be one band of elevations"),
+        ("DEM of Float64 values beyond Float32's range (found by fuzz_dem)", info_layer(os.path.join(demo, "trails.geojson")) + ["--dem", b("dem_float64_huge.tif")], 2, r"dem_float64_huge\.tif does not cover the map \(no elevation at any map cell\)"),
         ("raster cut short in band 3 of 3", info_raster(b("raster_band3_truncated.tif")), 2, r"raster_band3_truncated\.tif: raster pixels cannot be read, the file is truncated or corrupt \(band 3: "),
         ("DEM is a FIFO", info_layer(os.path.join(demo, "trails.geojson")) + ["--dem", w("fifo.tif")], 2, r"fifo\.tif: the DEM is not a regular file"),
         ("profile truncated", plan_on("--profile", b("profile_truncated.json"), *a_to_b), 2, r"profile_truncated\.json: "),

@@ -3,6 +3,7 @@
 // band-interleaved file cut short in its last band through the pixel probe, and map rasters whose
 // first band is alpha or whose no-data differs by band through GeoRaster::read_validity_mask.
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -345,6 +346,44 @@ TEST(RasterBands, ValidityMaskWithNoDataPerBandIsValidWhereAnyBandHasData) {
     EXPECT_TRUE(mask.is_valid(35.5, 20.5));   // all three have data
     EXPECT_FALSE(mask.is_valid(25.5, 35.5));  // none has
     EXPECT_FALSE(mask.is_valid(35.5, 35.5));
+}
+
+}  // namespace
+
+namespace {
+
+// fuzz_dem finding: a Float64 DEM with values beyond Float32's range (+-1e306) warped to
+// Float32 became +-infinity, and the bilinear elevation between them NaN (inf - inf). Values
+// that are not finite are no data now.
+TEST(RasterBands, DemValuesBeyondFloat32AreNoDataNotNaN) {
+    const Map m;
+    const std::string path = m.dir.file("huge.tif");
+    // West of x = 455100 alternating +-1e306, east of it 100 m.
+    const auto value = [](int, double x, double y) {
+        if (x >= kWestHalf) return 100.0;
+        return (static_cast<int>((x - 454800.0) / 10.0) + static_cast<int>(y / 10.0)) % 2 == 0
+                   ? 1e306
+                   : -1e306;
+    };
+    write_bands(path, 1, GDT_Float64, {value, {}, {}, false, {}});
+    Diagnostics diag;
+    DemOptions options;
+    options.allow_partial = true;
+    const Terrain t = Terrain::load(path, *m.frame, options, diag);
+    for (double x = 455000.5; x < 455200.0; x += 3.0)
+        for (double y = 6233800.5; y < 6234000.0; y += 3.0) {
+            const auto z = t.elevation_m({x, y});
+            const auto s = t.slope_deg({x, y});
+            if (z) {
+                EXPECT_TRUE(std::isfinite(*z)) << x << " " << y;
+            }
+            if (s) {
+                EXPECT_TRUE(*s >= 0.0 && *s <= 90.0) << x << " " << y;
+            }
+        }
+    EXPECT_FALSE(t.elevation_m({455050.0, 6233900.0}).has_value());
+    ASSERT_TRUE(t.elevation_m({455160.0, 6233900.0}).has_value());
+    EXPECT_NEAR(*t.elevation_m({455160.0, 6233900.0}), 100.0, 1e-6);
 }
 
 }  // namespace

@@ -39,7 +39,8 @@ using detail::StringList;
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-/// Band 1 of a dataset as floats, its no-data value (if any) turned into NaN.
+/// Band 1 of a dataset as floats, its no-data value (if any) and every value that is not finite
+/// (infinities: also what a Float64 value beyond Float32's range becomes) turned into NaN.
 std::vector<float> read_band_nan(GDALDatasetH ds) {
     GDALRasterBandH band = GDALGetRasterBand(ds, 1);
     const int w = GDALGetRasterXSize(ds);
@@ -49,11 +50,10 @@ std::vector<float> read_band_nan(GDALDatasetH ds) {
         throw std::runtime_error("reading a raster band failed: " + geo::take_gdal_error());
     int has_nodata = 0;
     const double nodata = GDALGetRasterNoDataValue(band, &has_nodata);
-    if (has_nodata != 0 && !std::isnan(nodata)) {
-        const auto nd = static_cast<float>(nodata);
-        for (float& v : values)
-            if (v == nd) v = kNaN;
-    }
+    const bool drop = has_nodata != 0 && !std::isnan(nodata);
+    const auto nd = static_cast<float>(nodata);
+    for (float& v : values)
+        if (!std::isfinite(v) || (drop && v == nd)) v = kNaN;
     return values;
 }
 

@@ -46,6 +46,9 @@ DEMO_UL="-a_ullr 20.49 -33.99 20.51 -34.01"
 gdal_create -q -of GTiff -outsize 32 32 -bands 3 -ot Byte -burn 10 -burn 20 -burn 30 -a_srs EPSG:4326 $DEMO_UL -co COMPRESS=DEFLATE landcover_rgb_byte.tif
 gdal_create -q -of GTiff -outsize 32 32 -bands 3 -ot Float32 -burn 100 -a_srs EPSG:4326 $DEMO_UL -co COMPRESS=DEFLATE landcover_rgb_float32.tif
 gdal_create -q -of GTiff -outsize 32 32 -bands 3 -ot Float32 -burn 250 -a_srs EPSG:4326 $DEMO_UL -co COMPRESS=DEFLATE dem_rgb_float32.tif
+# Float64 elevations beyond Float32's range over the demo map: warped to Float32 they were
+# infinities (and their bilinear mean NaN) before non-finite values became no data (fuzz_dem).
+gdal_create -q -of GTiff -outsize 32 32 -bands 1 -ot Float64 -burn 1e306 -a_srs EPSG:4326 $DEMO_UL -co COMPRESS=DEFLATE dem_float64_huge.tif
 # A band-interleaved 3-band GeoTIFF (one strip per band) cut inside band 3's strip: band 1's
 # first and last pixel still read.
 gdal_create -q -of GTiff -outsize 64 64 -bands 3 -ot Byte -burn 7 -a_srs EPSG:32734 $UL -co INTERLEAVE=BAND -co BLOCKYSIZE=64 "$T/planar.tif"
