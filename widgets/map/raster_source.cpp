@@ -206,6 +206,51 @@ void RasterSource::release(Handle handle, const QString& read_path) const {
     if (read_path == read_path_ && free_handles_.size() < 8) free_handles_.push_back(std::move(handle));
 }
 
+namespace {
+
+/// Sets the alpha of a decoded tile (bw x bh pixels of window win): the alpha band's values, else
+/// the mask bands' (a pixel is drawn where any has data; grey and palette keep their palette's
+/// alpha there), else opaque for RGB. False when a read fails.
+bool apply_alpha(GDALDataset& ds, const BandLayout& lay, const QRect& win,
+                 GDALRasterIOExtraArg& extra, QImage& img) {
+    const int bw = img.width();
+    const int bh = img.height();
+    const std::size_t npx = std::size_t(bw) * std::size_t(bh);
+    if (lay.alpha_band) {
+        return ds.GetRasterBand(lay.alpha_band)
+                   ->RasterIO(GF_Read, win.x(), win.y(), win.width(), win.height(), img.bits() + 3,
+                              bw, bh, GDT_Byte, 4, int(img.bytesPerLine()), &extra) == CE_None;
+    }
+    const bool rgb = lay.kind == BandLayout::Kind::rgb;
+    if (lay.use_mask) {
+        std::vector<std::uint8_t> m(npx, 0);
+        std::vector<std::uint8_t> one(npx);
+        for (const int band : lay.mask_bands) {
+            GDALRasterBand* mask = ds.GetRasterBand(band)->GetMaskBand();
+            if (!mask || mask->RasterIO(GF_Read, win.x(), win.y(), win.width(), win.height(),
+                                        one.data(), bw, bh, GDT_Byte, 0, 0, &extra) != CE_None)
+                return false;
+            for (std::size_t i = 0; i < npx; ++i) m[i] = std::max(m[i], one[i]);
+        }
+        // RGB leaves alpha at 0 (the fill): the mask is its alpha.
+        for (int y = 0; y < bh; ++y) {
+            uchar* row = img.scanLine(y);
+            for (int x = 0; x < bw; ++x) {
+                const std::uint8_t mv = m[std::size_t(y) * bw + x];
+                row[4 * x + 3] = rgb ? mv : std::min(row[4 * x + 3], mv);
+            }
+        }
+    } else if (rgb) {
+        for (int y = 0; y < bh; ++y) {
+            uchar* row = img.scanLine(y);
+            for (int x = 0; x < bw; ++x) row[4 * x + 3] = 255;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
 QImage RasterSource::readTile(const TileKey& key) const {
     const QRect win = tileRect(key);
     if (win.isEmpty()) return {};
@@ -277,34 +322,7 @@ QImage RasterSource::readTile(const TileKey& key) const {
         }
     }
     // Alpha: the alpha band, else the mask (nodata), else opaque (palette alpha kept).
-    if (ok && lay.alpha_band) {
-        ok = read_byte_band(lay.alpha_band, bits + 3, 4, bpl);
-    } else if (ok && lay.use_mask) {
-        std::vector<std::uint8_t> m(npx, 0);
-        std::vector<std::uint8_t> one(npx);
-        for (const int band : lay.mask_bands) {
-            GDALRasterBand* mask = ds->GetRasterBand(band)->GetMaskBand();
-            ok = ok && mask &&
-                 mask->RasterIO(GF_Read, win.x(), win.y(), win.width(), win.height(), one.data(),
-                                bw, bh, GDT_Byte, 0, 0, &extra) == CE_None;
-            for (std::size_t i = 0; ok && i < npx; ++i) m[i] = std::max(m[i], one[i]);
-        }
-        // RGB leaves alpha at 0 (the fill): the mask is its alpha; grey and palette keep the
-        // palette's alpha where the mask has data.
-        const bool rgb = lay.kind == BandLayout::Kind::rgb;
-        for (int y = 0; ok && y < bh; ++y) {
-            uchar* row = img.scanLine(y);
-            for (int x = 0; x < bw; ++x) {
-                const std::uint8_t mv = m[std::size_t(y) * bw + x];
-                row[4 * x + 3] = rgb ? mv : std::min(row[4 * x + 3], mv);
-            }
-        }
-    } else if (ok && lay.kind == BandLayout::Kind::rgb) {
-        for (int y = 0; y < bh; ++y) {
-            uchar* row = img.scanLine(y);
-            for (int x = 0; x < bw; ++x) row[4 * x + 3] = 255;
-        }
-    }
+    if (ok) ok = apply_alpha(*ds, lay, win, extra, img);
     release(std::move(ds), read_path);
     if (!ok) return {};
     return img.convertToFormat(QImage::Format_ARGB32_Premultiplied);
