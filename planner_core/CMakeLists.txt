@@ -29,6 +29,7 @@ add_library(planner_core STATIC
   src/planner/pair_sampler.cpp
   src/planner/cell_size.cpp
   src/collision/ground_check.cpp
+  src/collision/passages.cpp
   src/collision/checker.cpp
   src/kinematics/vehicle.cpp
   src/kinematics/corners.cpp

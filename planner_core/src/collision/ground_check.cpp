@@ -165,6 +165,76 @@ double carved_distance(const XY& p, const map::MapFeature& blocker,
 
 }  // namespace
 
+struct BlockingArea::Impl {
+    const map::MapBuilder* builder = nullptr;
+    bool cells_only = false;  ///< land cover: the blocked cells' squares decide
+    std::vector<BPolygon> area;
+};
+
+BlockingArea::BlockingArea(const map::MapBuilder& builder, const XY& min_g, const XY& max_g,
+                           double reach_cells)
+    : impl_(std::make_unique<Impl>()) {
+    impl_->builder = &builder;
+    impl_->cells_only = builder.landcover() != nullptr;
+    if (impl_->cells_only) return;
+    const double cell = builder.map().cell_size_m();
+    const BBox box{{min_g.x - reach_cells, min_g.y - reach_cells},
+                   {max_g.x + reach_cells, max_g.y + reach_cells}};
+    const XY mid{0.5 * (min_g.x + max_g.x), 0.5 * (min_g.y + max_g.y)};
+    // Half the box's diagonal: every point of the box is within it of mid.
+    const double half = 0.5 * std::hypot(max_g.x - min_g.x, max_g.y - min_g.y) + reach_cells;
+    std::vector<const map::MapFeature*> blockers;
+    std::vector<const map::MapFeature*> carvers;
+    const auto touches = [&](const map::MapFeature& f) { return near(f.bounds, mid, half + 1.0); };
+    for (const auto& f : builder.features()) {
+        if (!touches(f)) continue;
+        if (blocking(f.cls))
+            blockers.push_back(&f);
+        else if (f.bridge)
+            carvers.push_back(&f);
+    }
+    for (const auto& [id, f] : builder.user_areas())
+        if (touches(f)) (f.cls == map::FeatureClass::passable ? carvers : blockers).push_back(&f);
+    try {
+        for (const auto* b : blockers) {
+            std::vector<BPolygon> rest = area_near(*b, box, cell);
+            for (const auto* c : carvers) {
+                if (rest.empty()) break;
+                if (!carves(*c, b->cls)) continue;
+                for (const auto& deck : area_near(*c, box, cell)) {
+                    std::vector<BPolygon> next;
+                    for (const auto& piece : rest) {
+                        BMulti left;
+                        bg::difference(piece, deck, left);
+                        for (auto& l : left) next.push_back(std::move(l));
+                    }
+                    rest = std::move(next);
+                }
+            }
+            for (auto& piece : rest) impl_->area.push_back(std::move(piece));
+        }
+    } catch (const std::exception&) {
+        impl_->cells_only = true;  // a geometry Boost.Geometry cannot process: the cells decide
+    }
+}
+
+BlockingArea::~BlockingArea() = default;
+BlockingArea::BlockingArea(BlockingArea&&) noexcept = default;
+BlockingArea& BlockingArea::operator=(BlockingArea&&) noexcept = default;
+
+double BlockingArea::distance_m(const XY& p, double limit_m) const {
+    const auto& m = impl_->builder->map();
+    if (impl_->cells_only) return distance_to_blocked_m(m, p, limit_m);
+    double best = distance_to_blocked_m(m, p, limit_m, true);  // outside the map, steep cells
+    const double cell = m.cell_size_m();
+    const BPoint q(p.x, p.y);
+    for (const auto& piece : impl_->area) {
+        if (best <= 0.0) break;
+        best = std::min(best, bg::distance(q, piece) * cell);
+    }
+    return best;
+}
+
 double distance_to_blocked_m(const map::IntermediateMap& m, const XY& p, double limit_m,
                              bool only_outside, map::CellClass* nearest) {
     const double s = m.cell_size_m();

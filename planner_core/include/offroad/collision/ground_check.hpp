@@ -4,6 +4,7 @@
 // centre-to-centre grid is accepted only when it keeps the clearance on the ground
 // (collision/ground_rule.hpp).
 
+#include <memory>
 #include <vector>
 
 #include "offroad/geo/frame.hpp"
@@ -28,6 +29,33 @@ namespace offroad::collision {
 double distance_to_blocked_m(const map::IntermediateMap& m, const geo::XY& point_grid,
                              double limit_m, bool only_outside = false,
                              map::CellClass* nearest = nullptr);
+
+/// The true geometry of what blocks near a box of the map (grid coordinates), for exact
+/// clearances of many points in it: every blocking feature's area there (polygons, buffered lines
+/// and points, restricted areas) less what the carvers that clear its class take of it (a bridge
+/// over water, a passable area), as Boost.Geometry polygons made once; the cells outside the map
+/// and the centres of steep cells. With land cover (whose blocked cells have no geometry) the
+/// blocked cells' squares stand for all of it. Immutable; distance_m may be called concurrently.
+class BlockingArea {
+  public:
+    /// The geometry that may lie within reach_cells of the box [min_g, max_g].
+    BlockingArea(const map::MapBuilder& builder, const geo::XY& min_g, const geo::XY& max_g,
+                 double reach_cells);
+    ~BlockingArea();
+    BlockingArea(BlockingArea&&) noexcept;
+    BlockingArea& operator=(BlockingArea&&) noexcept;
+    BlockingArea(const BlockingArea&) = delete;
+    BlockingArea& operator=(const BlockingArea&) = delete;
+
+    /// Exact distance in metres from p (grid coordinates, within reach_cells of the box) to the
+    /// blocking geometry, or a value >= limit_m when nothing is that close (limit_m should not
+    /// exceed the reach). 0 inside it.
+    double distance_m(const geo::XY& p, double limit_m) const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 /// Result of check_path.
 struct GroundCheck {
