@@ -132,11 +132,29 @@ std::string format_duration(double seconds) {
     return text;
 }
 
-nlohmann::ordered_json result_json(const planner::PlanResult& r, double map_build_s) {
+/// The passage that made a query unreachable (PlanResult::narrowest_passage), or null.
+nlohmann::ordered_json passage_json(const planner::PlanResult& r,
+                                    const geo::PlanningFrame& frame) {
+    if (!r.narrowest_passage) return nullptr;
+    const auto& p = *r.narrowest_passage;
+    nlohmann::ordered_json j;
+    j["kind"] = p.kind;
+    if (const auto ll = frame.planning_to_wgs84(p.position_m.x, p.position_m.y)) {
+        j["lon"] = ll->x;
+        j["lat"] = ll->y;
+    }
+    j["width_m"] = p.width_m;
+    j["need_m"] = p.need_m;
+    return j;
+}
+
+nlohmann::ordered_json result_json(const planner::PlanResult& r, const geo::PlanningFrame& frame,
+                                   double map_build_s) {
     nlohmann::ordered_json j;
     j["ok"] = r.ok();
     j["status"] = std::string(planner::to_string(r.status));
     j["error"] = r.ok() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.error);
+    j["narrowest_passage"] = passage_json(r, frame);
     j["length_m"] = r.ok() ? r.route.length_m() : 0.0;
     nlohmann::ordered_json by_kind = nlohmann::ordered_json::object();
     for (const auto& [kind, m] : r.route.length_by_kind_m())
@@ -367,7 +385,7 @@ void report_batch_pair(const PlanOptions& o, const LoadedMap& m, std::size_t i,
         route::write_geojson(r.route, m.builder->frame(), info,
                              (std::filesystem::path(o.out_dir) / name).string());
     }
-    auto j = result_json(r, i == 0 ? map_build_s : 0.0);
+    auto j = result_json(r, m.builder->frame(), i == 0 ? map_build_s : 0.0);
     nlohmann::ordered_json line;
     line["index"] = i;
     for (auto& [k, v] : j.items()) line[k] = v;
@@ -383,7 +401,7 @@ void report_single(const PlanOptions& o, const LoadedMap& m, const planner::Plan
         if (!o.out.empty()) route::write_geojson(r.route, frame, info, o.out);
         if (!o.gpx.empty()) route::write_gpx(r.route, frame, info, o.gpx);
     }
-    auto j = result_json(r, map_build_s);
+    auto j = result_json(r, frame, map_build_s);
     j["peak_rss_mb"] = common::peak_rss_mb();
     j["cell_size_m"] = m.builder->map().cell_size_m();
     if (o.json) {

@@ -331,6 +331,17 @@ void RouteDock::refreshResult() {
     const auto& r = o->result;
     if (!r.ok()) {
         showError(QString::fromStdString(r.error));
+        if (r.narrowest_passage) {
+            const auto& np = *r.narrowest_passage;
+            QString where;
+            if (const auto* frame = session_.frame())
+                if (const auto ll = frame->planning_to_wgs84(np.position_m.x, np.position_m.y))
+                    where = tr(" at %1, %2").arg(ll->x, 0, 'f', 6).arg(ll->y, 0, 'f', 6);
+            row(tr("Narrowest passage"), tr("%1%2: %3 m wide (the vehicle needs %4 m)")
+                                             .arg(QString::fromStdString(np.kind), where)
+                                             .arg(np.width_m, 0, 'f', 2)
+                                             .arg(np.need_m, 0, 'f', 2));
+        }
         for (const auto& [stage, s] : r.times.stages())
             row(tr("Time %1").arg(QString::fromStdString(stage)), tr("%1 s").arg(s, 0, 'f', 3));
         return;

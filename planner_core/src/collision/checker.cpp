@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "offroad/collision/ground_rule.hpp"
+#include "offroad/collision/passages.hpp"
 #include "offroad/map/rasterize.hpp"
 
 namespace offroad::collision {
@@ -11,7 +12,26 @@ using geo::XY;
 
 bool GridChecker::point_free(const XY& p_m) const {
     const XY q = spec_.planning_to_grid(p_m.x, p_m.y);
-    return grid_.free(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y)));
+    if (grid_.free(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y))))
+        return true;
+    return passages_ != nullptr && passages_->covers(q);
+}
+
+bool GridChecker::segment_free_cells(const XY& a_cells, const XY& b_cells) const {
+    if (collision::segment_free_cells(grid_, a_cells, b_cells)) return true;
+    if (passages_ == nullptr || !passages_->any_opened()) return false;
+    // Through a passage: every point sampled sample_step_m apart in a free cell or a tube.
+    const double step = sample_step_m(spec_.cell_size_m) / spec_.cell_size_m;
+    const double len = std::hypot(b_cells.x - a_cells.x, b_cells.y - a_cells.y);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int k = 0; k <= n; ++k) {
+        const double t = static_cast<double>(k) / n;
+        const XY q{a_cells.x + t * (b_cells.x - a_cells.x), a_cells.y + t * (b_cells.y - a_cells.y)};
+        if (!grid_.free(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y))) &&
+            !passages_->covers(q))
+            return false;
+    }
+    return true;
 }
 
 bool segment_free_cells(const search::OccupancyGrid& grid, const XY& a_cells, const XY& b_cells) {

@@ -261,7 +261,10 @@ void gap_candidates(const map::MapBuilder& builder, double clearance_cells,
     if (lines.empty()) return;
     const bgi::rtree<Value, bgi::quadratic<16>> tree(segs);
     const double narrow = 2.0 * clearance_cells + 3.0;  // wider gaps the grid proves itself
-    for (const auto& [line, own] : lines) {
+    for (const EndLine& end_line : lines) {
+        // Not a structured binding: clang 14 (the fuzz preset) cannot capture one in a lambda.
+        const std::vector<XY>* line = end_line.line;
+        const Owner own = end_line.owner;
         if (line->size() < 2) continue;
         for (const bool at_back : {false, true}) {
             const XY e = at_back ? line->back() : line->front();
@@ -475,8 +478,33 @@ void measure_candidate(const map::MapBuilder& builder, const search::OccupancyGr
     const double step = 0.1;
     const double need = clearance_m - kCheckTolerance_m;
     const double limit = clearance_m + 1.0;
-    for (const Run& run : blocked_runs(w, grid, 2.0 * clearance_m / cell + 4.0)) {
+    // From a run's free end outwards along the axis: the first point whose cell and the eight
+    // around it are free, so that the vehicle leaving the passage there has room to turn
+    // (within 3 m, and while the axis stays free; else the run's own end).
+    const auto roomy = [&](double from, double dir) {
+        const auto free_at = [&](double a) {
+            const Cell k = cell_at(w.at(a));
+            return grid.free(k.x, k.y);
+        };
+        const auto room_at = [&](double a) {
+            const Cell k = cell_at(w.at(a));
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    if (grid.blocked(k.x + dx, k.y + dy)) return false;
+            return true;
+        };
+        const double reach = 3.0 / cell;
+        for (double a = from; std::abs(a - from) <= reach && a >= 0.0 && a <= total;
+             a += dir * step) {
+            if (!free_at(a)) break;
+            if (room_at(a)) return a;
+        }
+        return from;
+    };
+    for (Run run : blocked_runs(w, grid, 2.0 * clearance_m / cell + 4.0)) {
         if ((run.free_b - run.free_a) * cell > kMaxRun_m) continue;
+        run.free_a = roomy(run.free_a, -1.0);
+        run.free_b = roomy(run.free_b, 1.0);
         // The entry and exit points: the middles of the axis's chords through the end cells.
         const Cell ca = cell_at(w.at(run.free_a));
         const Cell cb = cell_at(w.at(run.free_b));
@@ -737,10 +765,12 @@ std::optional<Join> join_of(const Passage& p, const Cell& c, double length) {
 
 }  // namespace
 
-std::optional<std::vector<XY>> PassageSet::polyline_through(const std::vector<Cell>& path,
-                                                            const XY& from, const XY& to) const {
+std::optional<std::vector<XY>> PassageSet::polyline_through(
+    const std::vector<Cell>& path, const XY& from, const XY& to,
+    std::vector<std::pair<std::size_t, std::size_t>>* axis_runs) const {
     if (path.empty()) return std::nullopt;
     std::vector<XY> out{from};
+    std::vector<std::pair<std::size_t, std::size_t>> runs;  // indices into out
     bool first_part = true;
     // The turning points of path[a..b]; `from` stands for the path's first cell, `to` for its last.
     const auto emit_part = [&](std::size_t a, std::size_t b, bool last) {
@@ -777,6 +807,7 @@ std::optional<std::vector<XY>> PassageSet::polyline_through(const std::vector<Ce
         if (!in || !outj) return std::nullopt;
         emit_part(start, i - 1, false);
         if (in->via) out.push_back(*in->via);
+        const std::size_t run_first = out.size();
         out.push_back(in->point);
         if (in->s <= outj->s) {
             for (std::size_t k = 0; k < p.axis.size(); ++k)
@@ -786,15 +817,24 @@ std::optional<std::vector<XY>> PassageSet::polyline_through(const std::vector<Ce
                 if (s_at[k] < in->s && s_at[k] > outj->s) out.push_back(p.axis[k]);
         }
         out.push_back(outj->point);
+        runs.emplace_back(run_first, out.size() - 1);
         if (outj->via) out.push_back(*outj->via);
         start = j + 1;
         i = j + 1;
     }
     emit_part(start, path.size() - 1, true);
     out.push_back(to);
+    // Exact repeats dropped (an end cell's centre next to itself), the runs' indices remapped.
     std::vector<XY> clean;
-    for (const auto& q : out)
-        if (clean.empty() || dist(clean.back(), q) > 1e-12) clean.push_back(q);
+    std::vector<std::size_t> index(out.size());
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        if (clean.empty() || dist(clean.back(), out[k]) > 1e-12) clean.push_back(out[k]);
+        index[k] = clean.size() - 1;
+    }
+    if (axis_runs != nullptr) {
+        axis_runs->clear();
+        for (const auto& [a, b] : runs) axis_runs->emplace_back(index[a], index[b]);
+    }
     return clean;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "offroad/collision/checker.hpp"
+#include "offroad/collision/ground_rule.hpp"
 #include "offroad/common/stats.hpp"
 #include "offroad/planner/drivable/assembly.hpp"
 #include "offroad/planner/drivable/chunk_smoothing.hpp"
@@ -34,7 +35,65 @@ struct StageInputs {
     const DrivableParams& p;
     double rho;
     double clearance;
+    /// The stretches of the path in cells the grid blocks (narrow passages): sorted, disjoint.
+    const std::vector<drivable::Range>& fixed;
 };
+
+/// The stretches of t whose points (sampled every 5 mm where a segment touches a blocked cell)
+/// lie in cells the grid blocks —
+/// the path's way through narrow passages — each from its last free sample before to its first
+/// free sample after (moved off a vertex, so that a piece ending there takes the passage's
+/// heading), runs less than 4 cells + 2 m apart joined, sorted and disjoint.
+std::vector<drivable::Range> fixed_ranges(const Tagged& t, const search::OccupancyGrid& grid,
+                                          const geo::GridSpec& spec) {
+    std::vector<drivable::Range> out;
+    const auto blocked = [&](double a) {
+        const XY q = t.point_at(a);
+        const XY g = spec.planning_to_grid(q.x, q.y);
+        return grid.blocked(static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y)));
+    };
+    const auto off_vertex = [&](double a, double dir) {
+        for (const double s : t.s)
+            if (std::abs(s - a) < 1e-6) return a + dir * 1e-4;
+        return a;
+    };
+    double run_start = -1.0;  // the last free sample before a blocked run, when in one
+    double last_free = 0.0;
+    for (std::size_t i = 0; i + 1 < t.pts.size(); ++i) {
+        const double len = t.s[i + 1] - t.s[i];
+        // A segment whose cells are all free needs no samples but its ends; one that touches a
+        // blocked cell is sampled every 5 mm, so that a cell corner it clips is not missed.
+        const XY a = spec.planning_to_grid(t.pts[i].x, t.pts[i].y);
+        const XY b = spec.planning_to_grid(t.pts[i + 1].x, t.pts[i + 1].y);
+        const bool all_free = collision::segment_free_cells(grid, a, b);
+        const int n =
+            all_free ? 1 : std::max(1, static_cast<int>(std::ceil(len / 0.005)));
+        for (int k = i == 0 ? 0 : 1; k <= n; ++k) {
+            const double a = t.s[i] + len * k / n;
+            if (blocked(a)) {
+                if (run_start < 0.0) run_start = last_free;
+            } else {
+                if (run_start >= 0.0) {
+                    out.push_back({off_vertex(run_start, 1.0), off_vertex(a, -1.0)});
+                    run_start = -1.0;
+                }
+                last_free = a;
+            }
+        }
+    }
+    if (run_start >= 0.0) out.push_back({off_vertex(run_start, 1.0), t.length()});
+    // Runs a few cells apart are one passage (the grid frees cells in the middle of a deck):
+    // no piece in between.
+    const double join = 4.0 * spec.cell_size_m + 2.0;
+    std::vector<drivable::Range> merged;
+    for (const auto& r : out) {
+        if (!merged.empty() && r.a - merged.back().b < join)
+            merged.back().b = r.b;
+        else
+            merged.push_back(r);
+    }
+    return merged;
+}
 
 /// The error of a piece that cannot be solved or extended any more.
 std::string corner_error(const Tagged& t, const Piece& pc, const std::string& why) {
@@ -53,8 +112,11 @@ std::vector<Fillet> fit_pieces(const Tagged& t, const drivable::EndPoses& ends,
     std::vector<Fillet> fillets;
     for (int fit = 0;; ++fit) {
         fillets = drivable::make_fillets(t, st.rho, st.grid, pieces);
+        drivable::clamp_to_fixed(pieces, st.fixed);
         drivable::split_long(pieces, t, st.p.max_piece_m);
-        if (fit == 5 || !drivable::size_pieces(pieces, ends, st.p.vehicle, st.rho)) break;
+        const bool grew = drivable::size_pieces(pieces, ends, st.p.vehicle, st.rho);
+        drivable::clamp_to_fixed(pieces, st.fixed);
+        if (fit == 5 || !grew) break;
         drivable::merge_pieces(pieces);
     }
     return fillets;
@@ -87,7 +149,7 @@ Round solve_round(const Tagged& t, const drivable::PieceSearch& search, std::vec
                                total);
         ++res.stats.extensions;
     }
-    return any_failed ? Round::extended : Round::solved;
+    return any_failed ? Round::extended : Round::solved;  // the caller clamps extended pieces
 }
 
 /// Steps 1-2: the pieces of t (merged), fitted and solved by Hybrid A* on dynamic slices (paper
@@ -114,6 +176,7 @@ bool place_pieces(const Tagged& t, const drivable::EndPoses& ends, const StageIn
         res.stats.hybrid_s = hybrid_s;
         if (round == Round::failed) return false;
         if (round == Round::solved) break;
+        drivable::clamp_to_fixed(pieces, st.fixed);  // extended into a passage: cut at its ends
         drivable::merge_pieces(pieces);
     }
     res.stats.fillets = static_cast<int>(fillets.size());
@@ -184,8 +247,16 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
         res.error = "route has fewer than two distinct points";
         return res;
     }
-    const collision::GridChecker checker(grid, map.grid());
-    const StageInputs st{map, checker, p, rho, clearance};
+    const collision::GridChecker checker(grid, map.grid(), p.passages);
+    const std::vector<drivable::Range> fixed = fixed_ranges(t, grid, map.grid());
+    if (drivable::trace_enabled())
+        for (const auto& f : fixed) {
+            const XY a = t.point_at(f.a);
+            const XY b = t.point_at(f.b);
+            std::fprintf(stderr, "drivable: fixed [%.2f, %.2f] m (%.2f, %.2f) -> (%.2f, %.2f)\n",
+                         f.a, f.b, a.x, a.y, b.x, b.y);
+        }
+    const StageInputs st{map, checker, p, rho, clearance, fixed};
     common::Stopwatch sw;
     if (p.presmooth) {
         presmooth_path(t, st, res);
@@ -194,6 +265,7 @@ DrivableResult make_drivable(const route::Route& global, const map::Intermediate
     const drivable::EndPoses ends{t, start_heading, goal_heading};
     std::vector<Piece> pieces =
         drivable::detect_pieces(t, rho, start_heading, goal_heading, p.heading_tolerance_rad);
+    drivable::clamp_to_fixed(pieces, fixed);
     std::vector<Fillet> fillets;
     if (!place_pieces(t, ends, st, pieces, fillets, res)) return res;
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "offroad/collision/passages.hpp"
 #include "offroad/planner/shortcut.hpp"
 #include "offroad/route/route.hpp"
 
@@ -33,22 +34,6 @@ namespace {
 
 double octile_step(const Cell& a, const Cell& b) {
     return (a.x != b.x && a.y != b.y) ? std::numbers::sqrt2 : 1.0;
-}
-
-/// Cell path -> polyline of its turning points (cell centres), grid coordinates.
-std::vector<XY> corners(const std::vector<Cell>& path) {
-    std::vector<XY> out;
-    for (std::size_t i = 0; i < path.size(); ++i) {
-        if (i > 0 && i + 1 < path.size()) {
-            const int dx0 = path[i].x - path[i - 1].x;
-            const int dy0 = path[i].y - path[i - 1].y;
-            const int dx1 = path[i + 1].x - path[i].x;
-            const int dy1 = path[i + 1].y - path[i].y;
-            if (dx0 == dx1 && dy0 == dy1) continue;
-        }
-        out.push_back({path[i].x + 0.5, path[i].y + 0.5});
-    }
-    return out;
 }
 
 }  // namespace
@@ -114,8 +99,15 @@ std::vector<Cell> escape_path(const search::OccupancyGrid& grid,
     return {};
 }
 
-std::vector<XY> leg_polyline(const std::vector<Cell>& path, const XY& from, const XY& to) {
-    std::vector<XY> c = corners(path);
+std::vector<XY> leg_polyline(const std::vector<Cell>& path, const XY& from, const XY& to,
+                             const collision::PassageSet* passages) {
+    if (passages != nullptr && passages->any_opened()) {
+        auto through = passages->polyline_through(path, from, to);
+        if (!through)
+            throw std::logic_error("leg_polyline: a path through a passage that is not end to end");
+        return std::move(*through);
+    }
+    std::vector<XY> c = collision::turning_points(path);
     std::vector<XY> out{from};
     for (std::size_t i = 1; i + 1 < c.size(); ++i) out.push_back(c[i]);
     out.push_back(to);
@@ -124,9 +116,12 @@ std::vector<XY> leg_polyline(const std::vector<Cell>& path, const XY& from, cons
 
 LegSearcher::LegSearcher(const search::OccupancyGrid& grid, const search::OccupancyGrid* comfort,
                          double cell_size_m, search::SearchWorkspace& workspace,
-                         const PlannerParams& p, SearchBudget budget, LegPricing pricing)
-    : grid_(grid),
+                         const PlannerParams& p, SearchBudget budget, LegPricing pricing,
+                         const collision::PassageSet* passages)
+    : grid_(passages != nullptr ? passages->search_grid() : grid),
+      pull_(grid),
       comfort_(comfort),
+      passages_(passages),
       workspace_(workspace),
       method_(p.search),
       comfort_detour_(p.comfort_detour),
@@ -142,6 +137,8 @@ LegSearcher::LegSearcher(const search::OccupancyGrid& grid, const search::Occupa
         throw std::invalid_argument("LegSearcher: cell size must be positive");
     if (comfort && (comfort->width() != grid.width() || comfort->height() != grid.height()))
         throw std::invalid_argument("LegSearcher: the comfort grid differs in size from the grid");
+    if (passages != nullptr && &passages->grid() != &grid)
+        throw std::invalid_argument("LegSearcher: the passages are of another grid");
     // Escapes search this many cells round an end: twice the band between the two clearances,
     // in cells, plus 4.
     if (comfort)
@@ -176,6 +173,18 @@ Leg LegSearcher::search(const Cell& a, const Cell& b) {
     Leg out;
     out.r = run(grid_, a, b, budget_.limits(), out.cost);
     out.optimum_cells = out.r.length_cells;
+    // A path must go through every passage it enters end to end (it does on the search grid;
+    // this keeps a polyline through blocked cells from ever being made).
+    const auto through = [this](const std::vector<Cell>& path) {
+        if (passages_ == nullptr || !passages_->any_opened() || path.empty()) return true;
+        const XY c0{path.front().x + 0.5, path.front().y + 0.5};
+        const XY c1{path.back().x + 0.5, path.back().y + 0.5};
+        return passages_->polyline_through(path, c0, c1).has_value();
+    };
+    if (out.r.status == SearchStatus::found && !through(out.r.path)) {
+        out.r.status = SearchStatus::no_path;
+        out.r.path.clear();
+    }
     if (out.r.status != SearchStatus::found || !comfort_) return out;
     const auto ea = escape_path(grid_, *comfort_, a, escape_radius_);
     const auto eb = escape_path(grid_, *comfort_, b, escape_radius_);
@@ -199,6 +208,7 @@ Leg LegSearcher::search(const Cell& a, const Cell& b) {
     std::vector<Cell> path = ea;
     path.insert(path.end(), rc.path.begin() + 1, rc.path.end());
     for (auto it = eb.rbegin() + 1; it != eb.rend(); ++it) path.push_back(*it);
+    if (!through(path)) return out;
     out.plain_path = std::move(out.r.path);
     out.r.path = std::move(path);
     out.r.length_cells = rc.length_cells + ends;
@@ -216,22 +226,50 @@ double LegSearcher::polyline_cost(const std::vector<XY>& pts) const {
 
 std::vector<XY> LegSearcher::pull(const std::vector<Cell>& path, const search::OccupancyGrid& g,
                                   const XY& from, const XY& to) const {
-    auto pts = leg_polyline(path, from, to);
+    std::vector<std::pair<std::size_t, std::size_t>> axes;
+    std::vector<XY> pts;
+    if (passages_ != nullptr && passages_->any_opened()) {
+        auto through = passages_->polyline_through(path, from, to, &axes);
+        if (!through)
+            throw std::logic_error("LegSearcher: a path through a passage that is not end to end");
+        pts = std::move(*through);
+    } else {
+        pts = leg_polyline(path, from, to);
+    }
     if (!shortcut_) return pts;
     SegmentCost cost;
     if (!uniform())
         cost = [this](const XY& a, const XY& b) {
             return search::segment_cost(pricing_.field->map(), *pricing_.cost, a, b);
         };
-    auto out = shortcut_path(pts, g, cost);
-    if (tighten_passes_ > 0) out = tighten_path(std::move(out), g, cost, tighten_passes_);
+    const auto pull_part = [&](std::vector<XY> part) {
+        auto out = shortcut_path(part, g, cost);
+        if (tighten_passes_ > 0) out = tighten_path(std::move(out), g, cost, tighten_passes_);
+        return out;
+    };
+    // The stretches between passages are pulled on their own; an axis is kept as it is, so the
+    // route leaves a passage along it as far as its end (where there is room to turn).
+    std::vector<XY> out;
+    std::size_t start = 0;
+    const auto append = [&out](const std::vector<XY>& part) {
+        for (const auto& q : part)
+            if (out.empty() || q.x != out.back().x || q.y != out.back().y) out.push_back(q);
+    };
+    for (const auto& [a, b] : axes) {
+        append(pull_part({pts.begin() + static_cast<std::ptrdiff_t>(start),
+                          pts.begin() + static_cast<std::ptrdiff_t>(a) + 1}));
+        append({pts.begin() + static_cast<std::ptrdiff_t>(a),
+                pts.begin() + static_cast<std::ptrdiff_t>(b) + 1});
+        start = b;
+    }
+    append(pull_part({pts.begin() + static_cast<std::ptrdiff_t>(start), pts.end()}));
     return out;
 }
 
 std::vector<XY> LegSearcher::polyline(const Leg& l, const XY& from, const XY& to) const {
-    if (!l.comfort) return pull(l.r.path, grid_, from, to);
+    if (!l.comfort) return pull(l.r.path, pull_, from, to);
     auto comfy = pull(l.r.path, *comfort_, from, to);
-    auto plain = pull(l.plain_path, grid_, from, to);
+    auto plain = pull(l.plain_path, pull_, from, to);
     if (!uniform())
         return polyline_cost(comfy) <= (1.0 + comfort_detour_) * polyline_cost(plain) ? comfy
                                                                                       : plain;

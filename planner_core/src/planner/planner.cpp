@@ -1,6 +1,7 @@
 #include "offroad/planner/planner.hpp"
 
 #include "offroad/collision/ground_check.hpp"
+#include "offroad/collision/passages.hpp"
 #include "offroad/common/error.hpp"
 #include "offroad/planner/leg_search.hpp"
 #include "offroad/planner/stages.hpp"
@@ -54,6 +55,10 @@ namespace {
 struct GridEntry {
     double clearance_m = -1.0;
     std::shared_ptr<const search::OccupancyGrid> grid;
+    /// The grid's narrow passages and its search grid (the clearance grid of a query; not comfort
+    /// grids), once a query needed them.
+    std::shared_ptr<const collision::PassageSet> passages;
+    /// cost_search's block summary of the search grid (passages' chains open).
     std::shared_ptr<const search::CostField> field;
     std::uint64_t used = 0;  ///< the cache's tick when last handed out (least recently used goes)
 };
@@ -117,6 +122,7 @@ struct Planner::Cache {
 /// pointers whatever the cache evicts meanwhile.
 struct Planner::Prepared {
     std::shared_ptr<const search::OccupancyGrid> grid;
+    std::shared_ptr<const collision::PassageSet> passages;  ///< of grid
     std::shared_ptr<const search::OccupancyGrid> comfort;  ///< null: comfort clearance off
     std::shared_ptr<const search::CostField> field;        ///< null: the query's cost is uniform
     std::shared_ptr<const trails::TrailNetwork> network;   ///< null: without trails
@@ -174,6 +180,7 @@ std::size_t Planner::memory_bytes() const {
         for (const auto& ws : c->idle) b += ws->memory_bytes();
         for (const auto& e : c->grids) {
             b += e.grid->memory_bytes();
+            if (e.passages) b += e.passages->memory_bytes();
             if (e.field) b += e.field->memory_bytes();
         }
         for (const auto& e : c->networks) {
@@ -262,6 +269,7 @@ using Pieces = std::vector<Piece>;
 /// The grids and networks of the cache one try plans on. Not owned.
 struct TryGrids {
     const search::OccupancyGrid& grid;
+    const collision::PassageSet& passages;  ///< of grid: its search grid and narrow passages
     const search::OccupancyGrid* comfort;  ///< nullptr: comfort clearance off
     const trails::TrailNetwork* network;   ///< nullptr: without trails
     const trails::WavefrontRouter* wavefront;
@@ -299,7 +307,7 @@ struct Try {
           res(res),
           deadline_s(time_limit_s),
           legs(grids.grid, grids.comfort, builder.frame().grid().cell_size_m, workspace, params,
-               SearchBudget{&clock, time_limit_s, cancel}, qc.pricing),
+               SearchBudget{&clock, time_limit_s, cancel}, qc.pricing, &grids.passages),
           sg(builder.frame().grid().planning_to_grid(start.position_m.x, start.position_m.y)),
           gg(builder.frame().grid().planning_to_grid(goal.position_m.x, goal.position_m.y)),
           sc(cell_of(sg)),
@@ -545,6 +553,65 @@ bool connected_without_steep(const Try& t) {
     return false;
 }
 
+/// The cells reachable from `from` in the search grid (4-connected, as 8-connected moves without
+/// corner cutting), as a bit set; gives up after 40 M cells (what it reached so far).
+std::vector<std::uint64_t> reachable(const search::OccupancyGrid& g, const Cell& from) {
+    const auto w = static_cast<std::size_t>(g.width());
+    std::vector<std::uint64_t> seen((g.cell_count() + 63) / 64, 0);
+    const auto visit = [&](int x, int y) {
+        const std::size_t i = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
+        const bool was = ((seen[i >> 6] >> (i & 63)) & 1U) != 0;
+        seen[i >> 6] |= std::uint64_t{1} << (i & 63);
+        return !was;
+    };
+    if (g.blocked(from.x, from.y)) return seen;
+    std::deque<Cell> queue{from};
+    visit(from.x, from.y);
+    std::size_t count = 0;
+    while (!queue.empty() && ++count < 40'000'000) {
+        const Cell c = queue.front();
+        queue.pop_front();
+        for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+            const int x = c.x + dx;
+            const int y = c.y + dy;
+            if (g.free(x, y) && visit(x, y)) queue.push_back({x, y});
+        }
+    }
+    return seen;
+}
+
+/// The widest passage the vehicle does not fit through whose two ends lie one in the start's
+/// part of the search grid and one in the goal's; nullopt when none does.
+std::optional<NarrowPassage> blocking_passage(const Try& t) {
+    const auto& set = t.grids.passages;
+    const collision::Passage* best = nullptr;
+    for (const auto& p : set.passages())
+        if (!p.passable && (best == nullptr || p.min_clearance_m > best->min_clearance_m))
+            best = &p;
+    if (best == nullptr) return std::nullopt;  // no narrow passage at all: no fill needed
+    const auto& g = set.search_grid();
+    const auto from_start = reachable(g, t.sc);
+    const auto from_goal = reachable(g, t.gc);
+    const auto in = [&](const std::vector<std::uint64_t>& bits, const Cell& c) {
+        if (!g.contains(c.x, c.y)) return false;
+        const std::size_t i = static_cast<std::size_t>(c.y) * static_cast<std::size_t>(g.width()) +
+                              static_cast<std::size_t>(c.x);
+        return ((bits[i >> 6] >> (i & 63)) & 1U) != 0;
+    };
+    best = nullptr;
+    for (const auto& p : set.passages()) {
+        if (p.passable) continue;
+        const bool joins = (in(from_start, p.end_a) && in(from_goal, p.end_b)) ||
+                           (in(from_start, p.end_b) && in(from_goal, p.end_a));
+        if (joins && (best == nullptr || p.min_clearance_m > best->min_clearance_m)) best = &p;
+    }
+    if (best == nullptr) return std::nullopt;
+    const auto& spec = t.builder.frame().grid();
+    return NarrowPassage{std::string(collision::to_string(best->kind)),
+                         spec.grid_to_planning(best->narrowest.x, best->narrowest.y),
+                         best->width_m(), 2.0 * t.p.clearance_m};
+}
+
 /// The try's failure when no candidate route was found: cancelled, time limit or unreachable.
 PlanResult no_route(Try& t) {
     if (t.worst == SearchStatus::cancelled) return t.fail_cancelled();
@@ -563,6 +630,15 @@ PlanResult no_route(Try& t) {
                           where(frame, t.start.position_m) + ")");
     std::string why = "goal " + where(frame, t.goal.position_m) + " is unreachable from start " +
                       where(frame, t.start.position_m) + buf;
+    if (auto narrow = blocking_passage(t)) {
+        char w[96];
+        std::snprintf(w, sizeof w, ", %.1f m wide; the vehicle needs %.1f m", narrow->width_m,
+                      narrow->need_m);
+        why += ": the only connections cross the " + narrow->kind + " at " +
+               where(frame, narrow->position_m) + w;
+        t.res.narrowest_passage = std::move(narrow);
+        return t.fail(PlanStatus::unreachable, why);
+    }
     // A passage the vehicle may fit through on the ground but this grid cannot prove free
     // (the ground rule's cost) is reported as such: the first try found a path there.
     if (t.retry) {
@@ -580,6 +656,7 @@ DrivableParams drivable_params(const Try& t) {
     dp.hybrid.cancel = t.cancel;
     dp.clearance_m = t.p.clearance_m;  // the clearance grid's, so every check agrees
     dp.comfort_grid = t.grids.comfort;
+    dp.passages = &t.grids.passages;
     dp.local_rule = t.grids.rule;
     dp.travel_cost = &t.q.cost;
     if (t.grids.comfort && dp.hybrid.proximity_m <= 0.0)
@@ -769,7 +846,7 @@ Planner::Prepared Planner::acquire(Cache& c, const PlannerParams& p, common::Sta
         GridEntry e{clearance_m,
                     std::make_shared<const search::OccupancyGrid>(search::OccupancyGrid::from_map(
                         builder_.map(), clearance_m, cancel, c.rule)),
-                    nullptr, ++c.tick};
+                    nullptr, nullptr, ++c.tick};
         took(key);
         c.grids.push_back(e);
         return e;
@@ -777,13 +854,22 @@ Planner::Prepared Planner::acquire(Cache& c, const PlannerParams& p, common::Sta
     const GridEntry main = grid_at(p.clearance_m, TimeKey::clearance_grid);
     out.grid = main.grid;
     if (!grid_only) {
+        {
+            GridEntry* e = c.find_grid(p.clearance_m);
+            if (!e->passages) {
+                e->passages =
+                    collision::PassageSet::find(builder_, e->grid, p.clearance_m, cancel);
+                took(TimeKey::passages);
+            }
+            out.passages = e->passages;
+        }
         if (p.comfort_clearance_m > p.clearance_m)
             out.comfort = grid_at(p.comfort_clearance_m, TimeKey::comfort_grid).grid;
         if (make_query_cost(p, builder_, classes_).pricing.cost != nullptr) {  // not uniform
             GridEntry* e = c.find_grid(p.clearance_m);
             if (!e->field) {
-                e->field = std::make_shared<const search::CostField>(*e->grid, builder_.map(),
-                                                                     kFieldBlockCells);
+                e->field = std::make_shared<const search::CostField>(
+                    e->passages->search_grid(), builder_.map(), kFieldBlockCells);
                 took(TimeKey::cost_field);
             }
             out.field = e->field;
@@ -791,10 +877,10 @@ Planner::Prepared Planner::acquire(Cache& c, const PlannerParams& p, common::Sta
         if (p.use_trails) {
             NetworkEntry* n = c.find_network(p.clearance_m, p.network);
             if (n == nullptr) {
-                c.networks.push_back(
-                    {p.clearance_m, p.network, main.grid,
-                     std::make_shared<const trails::TrailNetwork>(builder_, *main.grid, p.network),
-                     0, nullptr, 0});
+                c.networks.push_back({p.clearance_m, p.network, main.grid,
+                                      std::make_shared<const trails::TrailNetwork>(
+                                          builder_, *main.grid, p.network, out.passages.get()),
+                                      0, nullptr, 0});
                 took(TimeKey::trail_network);
                 n = &c.networks.back();
             }
@@ -884,8 +970,8 @@ PlanResult Planner::plan_with(Cache& c, const Prepared& prep, const Pose& start,
         qc.pricing.cost = &qc.cost;
         qc.pricing.field = prep.field.get();
     }
-    const TryGrids grids{*prep.grid, prep.comfort.get(), prep.network.get(), prep.wavefront.get(),
-                         c.rule};
+    const TryGrids grids{*prep.grid,           *prep.passages,        prep.comfort.get(),
+                         prep.network.get(),   prep.wavefront.get(), c.rule};
     WorkspaceLease workspace(mutex_, c.idle);
     Try t(builder_, grids, workspace.get(), p, start, goal, time_limit_s, cancel, progress, retry,
           qc, res);

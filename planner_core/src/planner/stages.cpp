@@ -44,6 +44,8 @@ std::string_view to_string(TimeKey k) {
             return "wavefront_raster";
         case TimeKey::cost_field:
             return "cost_field";
+        case TimeKey::passages:
+            return "passages";
         case TimeKey::snap:
             return "snap";
         case TimeKey::legs:
@@ -71,7 +73,7 @@ std::string_view to_string(TimeKey k) {
 bool is_one_off(TimeKey k) {
     return k == TimeKey::clearance_grid || k == TimeKey::comfort_grid ||
            k == TimeKey::trail_network || k == TimeKey::wavefront_raster ||
-           k == TimeKey::cost_field;
+           k == TimeKey::cost_field || k == TimeKey::passages;
 }
 
 std::string time_key(TimeKey k, bool ground) {

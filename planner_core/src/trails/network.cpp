@@ -12,6 +12,8 @@
 #include <boost/geometry/index/rtree.hpp>
 #include <boost/iterator/function_output_iterator.hpp>
 
+#include "offroad/collision/ground_rule.hpp"
+#include "offroad/collision/passages.hpp"
 #include "offroad/map/rasterize.hpp"
 
 namespace offroad::trails {
@@ -209,23 +211,32 @@ NodedLines densify_and_merge(const Lines& src, std::vector<std::vector<SplitPoin
     return out;
 }
 
-/// 1 for each node whose cell is free in the clearance grid, else 0.
+/// Whether grid point p keeps the clearance: its cell is free, or it is in a passage's tube.
+bool point_clear(const XY& p, const search::OccupancyGrid& grid,
+                 const collision::PassageSet* passages) {
+    if (grid.free(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))))
+        return true;
+    return passages != nullptr && passages->covers(p);
+}
+
+/// 1 for each node that keeps the clearance (point_clear), else 0.
 std::vector<std::uint8_t> usable_nodes(const std::vector<XY>& nodes,
-                                       const search::OccupancyGrid& grid) {
+                                       const search::OccupancyGrid& grid,
+                                       const collision::PassageSet* passages) {
     std::vector<std::uint8_t> usable(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i)
-        usable[i] = grid.free(static_cast<int>(std::floor(nodes[i].x)),
-                              static_cast<int>(std::floor(nodes[i].y)))
-                        ? 1
-                        : 0;
+        usable[i] = point_clear(nodes[i], grid, passages) ? 1 : 0;
     return usable;
 }
 
 /// Both directions of every step along a line between usable nodes whose supercover cells are
-/// all free (each node pair once), sorted by (from, to).
+/// all free, or whose points sampled sample_step_m apart all keep the clearance (point_clear),
+/// each node pair once, sorted by (from, to).
 std::vector<HalfEdge> clear_half_edges(const NodedLines& noded,
                                        const std::vector<std::uint8_t>& usable,
-                                       const search::OccupancyGrid& grid) {
+                                       const search::OccupancyGrid& grid, double cell_m,
+                                       const collision::PassageSet* passages) {
+    const double step = collision::sample_step_m(cell_m) / cell_m;
     const auto& nodes = noded.nodes;
     const map::CellWindow all{0, 0, grid.width(), grid.height()};
     std::unordered_set<std::uint64_t> seen;
@@ -242,6 +253,18 @@ std::vector<HalfEdge> clear_half_edges(const NodedLines& noded,
             map::fill_supercover(nodes[a], nodes[b], all, [&](int r, int c0, int c1) {
                 for (int c = c0; c < c1 && clear; ++c) clear = grid.free(c, r);
             });
+            if (!clear && passages != nullptr && passages->any_opened()) {
+                const XY& pa = nodes[a];
+                const XY& pb = nodes[b];
+                const int n = std::max(
+                    1, static_cast<int>(std::ceil(std::hypot(pb.x - pa.x, pb.y - pa.y) / step)));
+                clear = true;
+                for (int k = 0; k <= n && clear; ++k) {
+                    const double t = static_cast<double>(k) / n;
+                    clear = point_clear({pa.x + t * (pb.x - pa.x), pa.y + t * (pb.y - pa.y)}, grid,
+                                        passages);
+                }
+            }
             if (!clear) continue;
             const float len =
                 static_cast<float>(std::hypot(nodes[b].x - nodes[a].x, nodes[b].y - nodes[a].y));
@@ -268,7 +291,7 @@ TrailNetwork::TrailNetwork(TrailNetwork&&) noexcept = default;
 TrailNetwork& TrailNetwork::operator=(TrailNetwork&&) noexcept = default;
 
 TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::OccupancyGrid& grid,
-                           const NetworkParams& params)
+                           const NetworkParams& params, const collision::PassageSet* passages)
     : cell_size_m_(builder.map().cell_size_m()), index_(std::make_unique<Index>()) {
     // 1. Source polylines in grid coordinates.
     Lines src = source_lines(builder, params);
@@ -287,8 +310,9 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
     NodedLines noded = densify_and_merge(src, splits, spacing);
 
     // 4. Usable nodes and collision-free steps, stored as CSR adjacency.
-    usable_ = usable_nodes(noded.nodes, grid);
-    const std::vector<HalfEdge> half = clear_half_edges(noded, usable_, grid);
+    usable_ = usable_nodes(noded.nodes, grid, passages);
+    const std::vector<HalfEdge> half =
+        clear_half_edges(noded, usable_, grid, cell_size_m_, passages);
     nodes_ = std::move(noded.nodes);
     lines_ = std::move(noded.lines);
     offsets_.assign(nodes_.size() + 1, 0);
@@ -297,15 +321,20 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
     edges_.reserve(half.size());
     for (const auto& h : half) edges_.push_back(h.second);
 
-    // 5. Spatial indexes over what is usable.
+    // 5. Spatial indexes over what is usable; snapping only to nodes in free cells.
+    const auto snappable = [&](std::uint32_t i) {
+        return usable_[i] != 0 && grid.free(static_cast<int>(std::floor(nodes_[i].x)),
+                                            static_cast<int>(std::floor(nodes_[i].y)));
+    };
     std::vector<std::pair<BPoint, std::uint32_t>> pv;
     for (std::uint32_t i = 0; i < nodes_.size(); ++i)
-        if (usable_[i]) pv.push_back({bp(nodes_[i]), i});
+        if (snappable(i)) pv.push_back({bp(nodes_[i]), i});
     index_->nodes = decltype(index_->nodes)(pv);
     std::vector<std::pair<BSegment, std::pair<std::uint32_t, std::uint32_t>>> sv;
     for (std::uint32_t i = 0; i < nodes_.size(); ++i)
         for (const Edge& e : neighbours(i))
-            if (i < e.to) sv.push_back({BSegment(bp(nodes_[i]), bp(nodes_[e.to])), {i, e.to}});
+            if (i < e.to && snappable(i) && snappable(e.to))
+                sv.push_back({BSegment(bp(nodes_[i]), bp(nodes_[e.to])), {i, e.to}});
     index_->steps = decltype(index_->steps)(sv);
 }
 

@@ -27,6 +27,8 @@
 
 namespace offroad::collision {
 
+class PassageSet;
+
 /// Float rounding allowance of the threshold rule (metres): see clears().
 inline constexpr double kDistanceEpsilon_m = 1e-4;
 
@@ -46,30 +48,36 @@ bool segment_free_cells(const search::OccupancyGrid& grid, const geo::XY& a_cell
                         const geo::XY& b_cells);
 
 /// Clearance checks on the planner's occupancy grid (whose free cells keep its clearance), with
-/// points in planning metres unless the name says cells.
+/// points in planning metres unless the name says cells. With the grid's narrow passages
+/// (collision/passages.hpp), a point in a blocked cell also passes when it lies in a passage's
+/// tube (where it keeps the clearance on the true geometry), and a segment whose cells are not
+/// all free passes when every point sampled along it sample_step_m(cell) apart does.
 class GridChecker {
   public:
-    GridChecker(const search::OccupancyGrid& grid, const geo::GridSpec& spec)
-        : grid_(grid), spec_(spec) {}
+    GridChecker(const search::OccupancyGrid& grid, const geo::GridSpec& spec,
+                const PassageSet* passages = nullptr)
+        : grid_(grid), spec_(spec), passages_(passages) {}
 
-    /// Whether the cell containing the point (planning metres) is free.
+    /// Whether the cell containing the point (planning metres) is free (or the point is in a
+    /// passage's tube).
     bool point_free(const geo::XY& p_m) const;
-    /// Whether every cell the closed segment a-b touches (supercover) is free. Grid coordinates.
-    bool segment_free_cells(const geo::XY& a_cells, const geo::XY& b_cells) const {
-        return collision::segment_free_cells(grid_, a_cells, b_cells);
-    }
-    /// Every cell every segment touches is free (exact).
+    /// Whether every cell the closed segment a-b touches (supercover) is free, or else (with
+    /// passages) every point sampled along it passes point_free. Grid coordinates.
+    bool segment_free_cells(const geo::XY& a_cells, const geo::XY& b_cells) const;
+    /// Every segment passes segment_free_cells.
     bool polyline_free(std::span<const geo::XY> pts_m) const;
     /// Every point sampled along the polyline sample_step_m(cell) apart (both ends of each
-    /// segment included) lies in a free cell.
+    /// segment included) passes point_free.
     bool samples_free(std::span<const geo::XY> pts_m) const;
 
     const search::OccupancyGrid& grid() const { return grid_; }
     const geo::GridSpec& spec() const { return spec_; }
+    const PassageSet* passages() const { return passages_; }
 
   private:
     const search::OccupancyGrid& grid_;
     const geo::GridSpec& spec_;
+    const PassageSet* passages_;
 };
 
 /// Clearance checks on a local grid (slice or smoothing region) at a given clearance, points in

@@ -49,9 +49,11 @@ std::string_view to_string(PassageKind k);
 struct Passage {
     PassageKind kind = PassageKind::bridge;
     /// The way through, from the entry point (inside end_a, a free cell) to the exit point
-    /// (inside end_b): the stretch of the candidate axis between the last free cell before the
-    /// grid blocks it and the first free cell after (blocked stretches a few cells apart are one
-    /// passage), in pieces of at most 0.5 m. Its other cells are the chain.
+    /// (inside end_b): the stretch of the candidate axis from where the grid blocks it back to
+    /// the first cell whose eight neighbours are free too (within 3 m along a free axis: room to
+    /// turn on leaving; else the last free cell) and on to the same on the other side (blocked
+    /// stretches a few cells apart are one passage), in pieces of at most 0.5 m. Its other cells
+    /// are the chain.
     std::vector<geo::XY> axis;
     search::Cell end_a;
     search::Cell end_b;
@@ -118,9 +120,11 @@ class PassageSet {
     /// the axis's end point in it; a cell next to an end: that end's centre, then its point; an
     /// entry: its point). nullopt when a stretch is not entered and left that way (not a
     /// search_grid() path).
-    std::optional<std::vector<geo::XY>> polyline_through(const std::vector<search::Cell>& path,
-                                                         const geo::XY& from,
-                                                         const geo::XY& to) const;
+    /// axis_runs (optional): the index ranges [first, last] of the polyline's points that are a
+    /// passage's axis (to be kept as they are by string pulling).
+    std::optional<std::vector<geo::XY>> polyline_through(
+        const std::vector<search::Cell>& path, const geo::XY& from, const geo::XY& to,
+        std::vector<std::pair<std::size_t, std::size_t>>* axis_runs = nullptr) const;
     double cell_size_m() const { return cell_m_; }
     double clearance_m() const { return clearance_m_; }
     std::size_t memory_bytes() const;

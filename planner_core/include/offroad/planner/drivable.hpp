@@ -18,6 +18,10 @@
 #include "offroad/smoothing/smoother.hpp"
 #include "offroad/terrain/travel_cost.hpp"
 
+namespace offroad::collision {
+class PassageSet;
+}
+
 namespace offroad::planner {
 
 /// Parameters of the drivable stage. Defaults in brackets.
@@ -40,6 +44,11 @@ struct DrivableParams {
     /// [nullptr] the planner's grid at its comfort clearance: straight chunks clear in it are not
     /// smoothed (nothing to gain). Not owned.
     const search::OccupancyGrid* comfort_grid = nullptr;
+    /// [nullptr] the clearance grid's narrow passages (collision/passages.hpp): the stage's grid
+    /// checks accept a passage's tube. Not owned. Whether or not given, the stretches of the route
+    /// in cells the grid blocks (through a passage) are fixed: no Hybrid A* piece and no
+    /// smoothing there, the pieces next to one end or start on its axis.
+    const collision::PassageSet* passages = nullptr;
     /// [cell_squares] how the local grids (slices, smoothing regions) measure obstacle distance:
     /// the ground rule, or centre to centre when the grid passed in is the optimistic one (the
     /// planner's first try, whose result is checked on the ground afterwards).

@@ -15,6 +15,10 @@
 #include "offroad/search/grid_search.hpp"
 #include "offroad/search/occupancy.hpp"
 
+namespace offroad::collision {
+class PassageSet;
+}
+
 namespace offroad::planner {
 
 /// The time one try's searches share: every search gets what is left of deadline_s on clock
@@ -61,15 +65,21 @@ struct Leg {
 class LegSearcher {
   public:
     /// grid: at params.clearance_m; comfort: at params.comfort_clearance_m, or nullptr (off);
-    /// cell_size_m: their cells' side. Throws std::invalid_argument when the grids differ in size,
-    /// the cell size is not positive or the budget has no clock.
+    /// cell_size_m: their cells' side; passages: grid's narrow passages, or nullptr (none): the
+    /// searches then run on its search grid (a non-uniform pricing's field must be of that grid),
+    /// the polylines take a passage's axis where a path goes through it, and string pulling stays
+    /// on `grid` (so the axis is kept as it is). Throws std::invalid_argument when the grids differ
+    /// in size, the cell size is not positive, the budget has no clock or the passages are of
+    /// another grid.
     LegSearcher(const search::OccupancyGrid& grid, const search::OccupancyGrid* comfort,
                 double cell_size_m, search::SearchWorkspace& workspace, const PlannerParams& params,
-                SearchBudget budget, LegPricing pricing = {});
+                SearchBudget budget, LegPricing pricing = {},
+                const collision::PassageSet* passages = nullptr);
 
-    /// The cheapest path from a to b on the grid (uniform: the shortest); then, with a comfort
-    /// grid, a path at the comfort clearance (escaping from a's and b's obstacle vicinity on the
-    /// grid), taken when it costs at most comfort_detour more.
+    /// The cheapest path from a to b on the (search) grid (uniform: the shortest); then, with a
+    /// comfort grid, a path at the comfort clearance (escaping from a's and b's obstacle vicinity
+    /// on the grid), taken when it costs at most comfort_detour more. A path through a passage
+    /// that does not go through it end to end (PassageSet::polyline_through) is not found.
     Leg search(const search::Cell& a, const search::Cell& b);
     /// The leg as a polyline from exactly `from` to exactly `to` (grid coordinates, inside the
     /// path's first and last cells): its turning points, string-pulled and tightened when
@@ -93,8 +103,10 @@ class LegSearcher {
     std::vector<geo::XY> pull(const std::vector<search::Cell>& path, const search::OccupancyGrid& g,
                               const geo::XY& from, const geo::XY& to) const;
 
-    const search::OccupancyGrid& grid_;
+    const search::OccupancyGrid& grid_;  ///< the searches' (the passages' search grid)
+    const search::OccupancyGrid& pull_;  ///< string pulling's: the clearance grid
     const search::OccupancyGrid* comfort_;
+    const collision::PassageSet* passages_;
     search::SearchWorkspace& workspace_;
     SearchMethod method_;
     double comfort_detour_;
@@ -118,8 +130,11 @@ std::vector<search::Cell> escape_path(const search::OccupancyGrid& grid,
                                       const search::OccupancyGrid& target, const search::Cell& from,
                                       int radius);
 /// A cell path as a polyline from exactly `from` (inside the path's first cell) to exactly `to`
-/// (inside its last cell) through the path's turning points (cell centres).
+/// (inside its last cell) through the path's turning points (cell centres); with passages, a
+/// stretch through one is its axis (PassageSet::polyline_through; throws std::logic_error for a
+/// path that does not go through it end to end, which LegSearcher::search never returns).
 std::vector<geo::XY> leg_polyline(const std::vector<search::Cell>& path, const geo::XY& from,
-                                  const geo::XY& to);
+                                  const geo::XY& to,
+                                  const collision::PassageSet* passages = nullptr);
 
 }  // namespace offroad::planner

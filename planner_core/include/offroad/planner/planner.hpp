@@ -98,6 +98,15 @@ struct Pose {
 enum class PlanStatus { ok, start_blocked, goal_blocked, unreachable, time_limit, cancelled };
 std::string_view to_string(PlanStatus s);
 
+/// A narrow passage (collision/passages.hpp) the vehicle does not fit through that would join
+/// the start's and the goal's parts of the map: why a query is unreachable.
+struct NarrowPassage {
+    std::string kind;     ///< "bridge", "gap", "passable area"
+    geo::XY position_m;   ///< its narrowest place, planning metres
+    double width_m = 0;   ///< its free width there on the true geometry (2 x the clearance there)
+    double need_m = 0;    ///< what the vehicle needs: 2 x the clearance
+};
+
 struct PlanResult {
     PlanStatus status = PlanStatus::unreachable;
     std::string error;  ///< one line, when not ok
@@ -115,6 +124,10 @@ struct PlanResult {
     /// The first try (centre-to-centre grids) came closer than the clearance on the ground, so the
     /// query was planned again with the ground rule in every stage.
     bool ground_replanned = false;
+    /// Unreachable because the only connections between the start's and the goal's parts of the
+    /// map cross narrow passages the vehicle does not fit through: the widest of them (the error
+    /// names it too).
+    std::optional<NarrowPassage> narrowest_passage;
     route::RouteMetrics metrics;  ///< CSD, MOD, max |curvature| of the final route
     /// ETA, metres per ground class, climb/descent, grade and slope of the final route
     /// (terrain::report_route with the query's profile and the map's terrain).

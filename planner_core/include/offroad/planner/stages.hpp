@@ -25,7 +25,8 @@ std::optional<PlanStage> parse_plan_stage(std::string_view name);
 
 /// The keys of PlanResult::times (seconds; a key recorded twice accumulates):
 /// - clearance_grid, comfort_grid, trail_network, wavefront_raster, cost_field (cost_search's
-///   block summary, for a query whose off-road cost is not uniform): one-off builds of the
+///   block summary, for a query whose off-road cost is not uniform), passages (the narrow
+///   passages of the clearance grid and its search grid, collision/passages.hpp): one-off builds of the
 ///   planner's caches, present only when this query built them; those of the ground rule's cache
 ///   (built for every route's ground check, and for a second try) carry the prefix "ground_"
 ///   (time_key(k, true)). There is no "prepare" key: the prepare stage is these builds.
@@ -43,6 +44,7 @@ enum class TimeKey {
     trail_network,
     wavefront_raster,
     cost_field,
+    passages,
     snap,
     legs,
     trail_routing,
@@ -54,10 +56,10 @@ enum class TimeKey {
     first_try,
     total,
 };
-inline constexpr int kTimeKeyCount = 15;
+inline constexpr int kTimeKeyCount = 16;
 
 std::string_view to_string(TimeKey k);
-/// True for the one-off builds (clearance_grid .. cost_field).
+/// True for the one-off builds (clearance_grid .. passages).
 bool is_one_off(TimeKey k);
 /// The key as stored in PlanResult::times: to_string(k), prefixed "ground_" when ground is true
 /// (the ground rule's cache); throws std::invalid_argument for ground with a key that is not a

@@ -13,6 +13,10 @@
 #include "offroad/map/map_builder.hpp"
 #include "offroad/search/occupancy.hpp"
 
+namespace offroad::collision {
+class PassageSet;
+}
+
 namespace offroad::trails {
 
 /// How the network is made. Defaults in brackets; tuning ranges in the comments.
@@ -29,12 +33,17 @@ struct Edge {
     float length_cells;
 };
 
-/// The noded, densified network. A node is usable when its cell is free in the clearance grid;
-/// an edge exists when both ends are usable and every cell the step touches is free.
+/// The noded, densified network. A node is usable when its cell is free in the clearance grid
+/// or it lies in a narrow passage's tube (collision::PassageSet::covers: a bridge deck the grid
+/// cannot prove); an edge exists when both ends are usable and every cell the step touches is
+/// free, or every point sampled along it (sample_step_m) is in a free cell or a tube. Snapping
+/// (nodes_covered_by, boundary_crossings' nodes, nearest_usable) uses only usable nodes in free
+/// cells, so a leg never ends inside a passage.
 class TrailNetwork {
 public:
     TrailNetwork(const map::MapBuilder& builder, const search::OccupancyGrid& grid,
-                 const NetworkParams& params = {});
+                 const NetworkParams& params = {},
+                 const collision::PassageSet* passages = nullptr);
     ~TrailNetwork();
     TrailNetwork(TrailNetwork&&) noexcept;
     TrailNetwork& operator=(TrailNetwork&&) noexcept;

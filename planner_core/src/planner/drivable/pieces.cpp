@@ -53,6 +53,43 @@ std::vector<Piece> detect_pieces(const Tagged& t, double rho, std::optional<doub
     return pieces;
 }
 
+bool clamp_to_fixed(std::vector<Piece>& pieces, const std::vector<Range>& fixed) {
+    if (fixed.empty()) return false;
+    bool changed = false;
+    std::vector<Piece> out;
+    for (auto& pc : pieces) {
+        std::vector<Range> parts{pc.r};
+        for (const Range& f : fixed) {
+            std::vector<Range> next;
+            for (const Range& r : parts) {
+                if (r.b <= f.a || r.a >= f.b) {
+                    next.push_back(r);
+                    continue;
+                }
+                if (r.a < f.a) next.push_back({r.a, f.a});
+                if (r.b > f.b) next.push_back({f.b, r.b});
+            }
+            parts = std::move(next);
+        }
+        if (parts.size() == 1 && parts.front().a == pc.r.a && parts.front().b == pc.r.b) {
+            out.push_back(std::move(pc));
+            continue;
+        }
+        changed = true;
+        for (const Range& r : parts) {
+            if (r.b - r.a < 1e-3) continue;
+            Piece part = piece_of(r.a, r.b);
+            part.level = pc.level;
+            part.infeasible = pc.infeasible;
+            part.sized = pc.sized;
+            out.push_back(std::move(part));
+        }
+    }
+    std::sort(out.begin(), out.end(), [](const Piece& x, const Piece& y) { return x.r.a < y.r.a; });
+    pieces = std::move(out);
+    return changed;
+}
+
 void merge_pieces(std::vector<Piece>& pieces) {
     std::sort(pieces.begin(), pieces.end(),
               [](const Piece& x, const Piece& y) { return x.r.a < y.r.a; });

@@ -160,8 +160,10 @@ void trace_search(const Piece& pc, const PieceEnds& e, double total, const local
                   const hybrid::HybridResult& hr) {
     std::fprintf(stderr,
                  "drivable: piece [%.1f, %.1f] m of %.1f (level %d) at (%.1f, "
-                 "%.1f)->(%.1f, %.1f) slice %dx%d: %s len %.1f %zu exp %.3f s %s\n",
-                 pc.r.a, pc.r.b, total, pc.level, e.q1.x, e.q1.y, e.q2.x, e.q2.y, lg.width,
+                 "%.1f, %.0f deg)->(%.1f, %.1f, %.0f deg) slice %dx%d: %s len %.1f %zu exp %.3f "
+                 "s %s\n",
+                 pc.r.a, pc.r.b, total, pc.level, e.q1.x, e.q1.y, e.h1 * 180.0 / M_PI, e.q2.x,
+                 e.q2.y, e.h2 * 180.0 / M_PI, lg.width,
                  lg.height, std::string(hybrid::to_string(hr.status)).c_str(), hr.length_m,
                  hr.expansions, hr.seconds, hr.message.c_str());
 }

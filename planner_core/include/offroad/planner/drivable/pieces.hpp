@@ -55,6 +55,13 @@ std::vector<Piece> detect_pieces(const Tagged& t, double rho_m,
                                  std::optional<double> goal_heading_rad,
                                  double heading_tolerance_rad);
 
+/// Takes the fixed ranges (sorted, disjoint: the stretches of the path through narrow passages,
+/// drivable only as they are) out of every piece: a piece over one is cut to the part before it
+/// and the part after it, a piece inside one is dropped (as are parts shorter than 1 mm). The
+/// parts keep the piece's level and counts, unsolved; the pieces end up sorted. Returns whether
+/// any piece changed.
+bool clamp_to_fixed(std::vector<Piece>& pieces, const std::vector<Range>& fixed);
+
 /// Sorts the pieces by start and merges overlapping or touching ones (within 1e-9 m); a merged
 /// piece keeps the larger level and infeasible counts and is unsolved and unsized (a piece is
 /// solved after merging only if it is one solved piece unchanged).

@@ -1,0 +1,242 @@
+// Narrow passages end to end (issue 25): the planner routes over a 3 m track bridge of a 10 m
+// river and through gaps in a wall at the default cell size, at 0.5 m and at 1 m, with and
+// without trails, smoothing on and off, every route checked against the original vectors by the
+// independent checker (tests/core/route_checker.hpp); too-narrow bridges and gaps are refused.
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "offroad/common/diagnostics.hpp"
+#include "offroad/geo/raster.hpp"
+#include "offroad/map/map_builder.hpp"
+#include "offroad/planner/cell_size.hpp"
+#include "offroad/planner/planner.hpp"
+#include "offroad/route/export.hpp"
+#include "route_checker.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using offroad::geo::XY;
+
+// The synthetic raster: 200 x 200 px of 1 m in UTM 34S; world (x, y) = (X0 + u, Y0 - v).
+constexpr double X0 = 455000.0;
+constexpr double Y0 = 6234000.0;
+constexpr double kKmax = 0.2656;  // 1.15 / rho_min of the default vehicle (4.33 m)
+
+std::string world_line(const std::vector<XY>& uv) {
+    std::vector<std::array<double, 2>> pts;
+    for (const auto& p : uv) pts.push_back({X0 + p.x, Y0 - p.y});
+    return R"({"type":"LineString","coordinates":)" + offroad::test::coords(pts) + "}";
+}
+
+/// A map of the 200 m raster with its features: the obstacles (one file, checked as such) and
+/// the tracks (another, their bridges cut out of the waterways by the checker).
+struct Scene {
+    offroad::test::TempDir dir{"narrow"};
+    std::string raster_path;
+    std::string features;  ///< obstacles
+    std::string tracks;    ///< empty when none
+    Scene(const std::vector<std::pair<std::string, std::string>>& obstacles,
+          const std::vector<std::pair<std::string, std::string>>& ways = {}) {
+        raster_path = dir.file("base.tif");
+        offroad::test::write_geotiff(raster_path, {});
+        features = dir.file("obstacles.geojson");
+        offroad::test::write_text(features, offroad::test::feature_collection(obstacles));
+        if (!ways.empty()) {
+            tracks = dir.file("tracks.geojson");
+            offroad::test::write_text(tracks, offroad::test::feature_collection(ways));
+        }
+    }
+    void add_layers(offroad::map::MapBuilder& builder) const {
+        offroad::common::Diagnostics d;
+        builder.add_layer({features, std::nullopt, std::nullopt}, d);
+        if (!tracks.empty()) builder.add_layer({tracks, std::nullopt, std::nullopt}, d);
+    }
+};
+
+struct Leg {
+    XY start_uv;
+    XY goal_uv;
+    double start_bearing;
+    double goal_bearing;
+};
+
+/// Plans a <-> b on the scene at cell_m with and without trails, smoothing on and off; every
+/// route must be found and pass the checker (clearance 1.2 m within 0.1 m, the vehicle's
+/// curvature, ends within 1 m). Returns how many plans ran.
+int plan_and_check(const Scene& sc, double cell_m, const Leg& leg,
+                   const offroad::test::VectorRouteChecker& checker, const std::string& what) {
+    const offroad::geo::GeoRaster raster(sc.raster_path);
+    offroad::map::MapBuilder builder(raster, cell_m);
+    sc.add_layers(builder);
+    builder.build();
+    offroad::planner::Planner planner(builder);
+    const auto& frame = builder.frame();
+    const auto at = [&](const XY& uv) {
+        return frame.grid().grid_to_planning(uv.x / cell_m, uv.y / cell_m);
+    };
+    const XY sm = at(leg.start_uv);
+    const XY gm = at(leg.goal_uv);
+    const auto s = frame.planning_to_wgs84(sm.x, sm.y);
+    const auto g = frame.planning_to_wgs84(gm.x, gm.y);
+    EXPECT_TRUE(s && g);
+    if (!s || !g) return 0;
+    int runs = 0;
+    for (const bool trails : {true, false}) {
+        for (const bool smooth : {false, true}) {
+            offroad::planner::PlannerParams p;
+            p.use_trails = trails;
+            p.drivable_params.smooth = smooth;
+            const std::string label = what + " cell " + std::to_string(cell_m) +
+                                      (trails ? " trails" : " no-trails") +
+                                      (smooth ? " smooth" : "");
+            const auto r = planner.plan({sm, leg.start_bearing}, {gm, leg.goal_bearing}, p);
+            ++runs;
+            EXPECT_TRUE(r.ok()) << label << ": " << r.error;
+            if (!r.ok()) continue;
+            offroad::route::RouteInfo info;
+            info.start = {s->x, s->y, leg.start_bearing};
+            info.goal = {g->x, g->y, leg.goal_bearing};
+            const std::string path = sc.dir.file("route.geojson");
+            offroad::route::write_geojson(r.route, frame, info, path);
+            EXPECT_EQ(checker.check(path, 1.2, 0.1, s->x, s->y, g->x, g->y, 1.0, kKmax), "")
+                << label;
+            EXPECT_LT(r.route.length_m(), 1.5 * std::hypot(leg.goal_uv.x - leg.start_uv.x,
+                                                           leg.goal_uv.y - leg.start_uv.y) +
+                                              30.0)
+                << label << ": a detour";
+        }
+    }
+    return runs;
+}
+
+/// A river (waterway=river: 10 m) along v = 100 across the whole map, crossed at u = 100 by a
+/// track bridge of width W, 24 m long, with the track on both banks.
+Scene river_scene(double bridge_width_m, double angle_deg = 0.0) {
+    const double a = angle_deg * M_PI / 180.0;
+    const XY b0{100.0 - 12.0 * std::sin(a), 100.0 - 12.0 * std::cos(a)};
+    const XY b1{100.0 + 12.0 * std::sin(a), 100.0 + 12.0 * std::cos(a)};
+    char w[32];
+    std::snprintf(w, sizeof w, "%g", bridge_width_m);
+    return Scene({{R"({"waterway":"river"})", world_line({{-150, 100}, {350, 100}})}},
+                 {{std::string(R"({"highway":"track","bridge":"yes","width":")") + w + R"("})",
+                   world_line({b0, b1})},
+                  {R"({"highway":"track"})", world_line({{100, 20}, b0})},
+                  {R"({"highway":"track"})", world_line({b1, {100, 180}})}});
+}
+
+offroad::test::VectorRouteChecker river_checker(const Scene& sc) {
+    return offroad::test::VectorRouteChecker({{sc.features, 0.0, true}}, {sc.tracks}, 32734,
+                                             sc.raster_path);
+}
+
+TEST(NarrowPassages, A3mTrackBridgeIsCrossedAtTheDefaultCellSizeAt05mAnd1m) {
+    const Scene sc = river_scene(3.0);
+    const auto checker = river_checker(sc);
+    const double default_cell =
+        offroad::planner::choose_cell_size(1.0, std::nullopt, 1.2).cell_m;  // 1 m raster: 0.6 m
+    EXPECT_DOUBLE_EQ(default_cell, 0.6);
+    for (const double cell : {default_cell, 0.5, 1.0}) {
+        // Off the track on both banks, bearings along it and across it.
+        plan_and_check(sc, cell, {{80.0, 40.0}, {120.0, 160.0}, 180.0, 180.0}, checker, "bridge");
+        plan_and_check(sc, cell, {{60.0, 60.0}, {150.0, 150.0}, 90.0, 90.0}, checker, "bridge");
+    }
+}
+
+TEST(NarrowPassages, AnObliqueBridgeIsCrossedToo) {
+    for (const double angle : {25.0, 40.0}) {
+        const Scene sc = river_scene(3.0, angle);
+        const auto checker = river_checker(sc);
+        plan_and_check(sc, 0.6, {{80.0, 40.0}, {120.0, 160.0}, 180.0, 180.0}, checker,
+                       "angle " + std::to_string(angle));
+    }
+}
+
+TEST(NarrowPassages, A2point3mBridgeIsRefusedWithItsWidthAndTheNeed) {
+    const Scene sc = river_scene(2.3);
+    const offroad::geo::GeoRaster raster(sc.raster_path);
+    offroad::map::MapBuilder builder(raster, 0.6);
+    sc.add_layers(builder);
+    builder.build();
+    offroad::planner::Planner planner(builder);
+    const auto& g = builder.frame().grid();
+    for (const bool trails : {true, false}) {
+        offroad::planner::PlannerParams p;
+        p.use_trails = trails;
+        const auto r = planner.plan({g.grid_to_planning(80.0 / 0.6, 40.0 / 0.6), 180.0},
+                                    {g.grid_to_planning(120.0 / 0.6, 160.0 / 0.6), 180.0}, p);
+        ASSERT_FALSE(r.ok());
+        EXPECT_EQ(r.status, offroad::planner::PlanStatus::unreachable) << r.error;
+        EXPECT_NE(r.error.find("the only connections cross the bridge at ("), std::string::npos)
+            << r.error;
+        EXPECT_NE(r.error.find("2.3 m wide; the vehicle needs 2.4 m"), std::string::npos)
+            << r.error;
+        ASSERT_TRUE(r.narrowest_passage.has_value());
+        EXPECT_NEAR(r.narrowest_passage->width_m, 2.3, 0.06);
+        EXPECT_NEAR(r.narrowest_passage->need_m, 2.4, 1e-9);
+    }
+}
+
+TEST(NarrowPassages, ABridgeWiderThanItsClassByItsWidthTagIsCarvedAsWide) {
+    // A track (class default 3 m) tagged width=5: the deck is 5 m; a 4.9 m wide vehicle
+    // clearance... the planner's 2.4 m car has room to spare and needs no passage at 0.6 m.
+    const Scene sc = river_scene(5.0);
+    const auto checker = river_checker(sc);
+    plan_and_check(sc, 0.6, {{80.0, 40.0}, {120.0, 160.0}, 180.0, 180.0}, checker, "5 m deck");
+}
+
+/// A wall (barrier=wall, 0.5 m) along v = 100 across the map with a gap of free width G centred
+/// on u = 100, the wall turned by A degrees about (100, 100).
+Scene wall_scene(double gap_m, double angle_deg) {
+    const double a = angle_deg * M_PI / 180.0;
+    const auto at = [&](double s) { return XY{100.0 + s * std::cos(a), 100.0 + s * std::sin(a)}; };
+    const double half_end = gap_m / 2.0 + 0.25;
+    return Scene({{R"({"barrier":"wall"})", world_line({at(-300.0), at(-half_end)})},
+                  {R"({"barrier":"wall"})", world_line({at(half_end), at(300.0)})}});
+}
+
+TEST(NarrowPassages, GapsInAWallOf25And3And4mAreDrivenThroughAtSeveralAngles) {
+    for (const double gap : {2.5, 3.0, 4.0}) {
+        for (const double angle : {0.0, 30.0, 60.0}) {
+            const Scene sc = wall_scene(gap, angle);
+            const offroad::test::VectorRouteChecker checker({{sc.features, 0.25, false}}, {},
+                                                            32734, sc.raster_path);
+            const double a = angle * M_PI / 180.0;
+            // 40 m to either side of the wall through the gap, bearing across the wall.
+            const XY n{-std::sin(a), std::cos(a)};
+            const XY from{100.0 - 40.0 * n.x, 100.0 - 40.0 * n.y};
+            const XY to{100.0 + 40.0 * n.x, 100.0 + 40.0 * n.y};
+            // Compass bearing of +n in the raster's frame (v grows southwards).
+            const double bearing = std::fmod(std::atan2(n.x, -n.y) * 180.0 / M_PI + 360.0, 360.0);
+            plan_and_check(sc, 0.6, {from, to, bearing, bearing}, checker,
+                           "gap " + std::to_string(gap) + " angle " + std::to_string(angle));
+        }
+    }
+}
+
+TEST(NarrowPassages, AGapOf2point3mIsRefusedWithItsWidth) {
+    const Scene sc = wall_scene(2.3, 0.0);
+    const offroad::geo::GeoRaster raster(sc.raster_path);
+    offroad::map::MapBuilder builder(raster, 0.6);
+    sc.add_layers(builder);
+    builder.build();
+    offroad::planner::Planner planner(builder);
+    const auto& g = builder.frame().grid();
+    offroad::planner::PlannerParams p;
+    p.use_trails = false;
+    const auto r = planner.plan({g.grid_to_planning(100.0 / 0.6, 60.0 / 0.6), 180.0},
+                                {g.grid_to_planning(100.0 / 0.6, 140.0 / 0.6), 180.0}, p);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error.find("the only connections cross the gap at ("), std::string::npos)
+        << r.error;
+    EXPECT_NE(r.error.find("2.3 m wide; the vehicle needs 2.4 m"), std::string::npos) << r.error;
+}
+
+}  // namespace
