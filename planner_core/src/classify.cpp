@@ -90,6 +90,8 @@ std::optional<Classification> classify_by_tags(const geo::Tags& tags, const Clas
     Classification out;
     std::optional<double> own_width;
     if (const auto* w = tag(tags, "width")) own_width = parse_width_m(*w);
+    if (!own_width)
+        if (const auto* w = tag(tags, "est_width")) own_width = parse_width_m(*w);
 
     if (tag(tags, "building") != nullptr && !tag_is(tags, "building", {"no"})) {
         out = {FeatureClass::obstacle, widths.obstacle_line_m, false};
@@ -123,7 +125,10 @@ std::optional<Classification> classify_by_tags(const geo::Tags& tags, const Clas
     } else {
         return std::nullopt;
     }
-    if (own_width) out.width_m = *own_width;
+    if (own_width) {
+        out.width_m = *own_width;
+        out.width_tagged = true;
+    }
     return out;
 }
 
@@ -134,11 +139,17 @@ Classification classify_forced(const geo::Tags& tags, FeatureClass cls,
     if (const auto by_tags = classify_by_tags(tags, widths); by_tags && by_tags->cls == cls)
         out = *by_tags;
     else if (const auto* w = tag(tags, "width"))
-        if (auto wm = parse_width_m(*w)) out.width_m = *wm;
+        if (auto wm = parse_width_m(*w)) {
+            out.width_m = *wm;
+            out.width_tagged = true;
+        }
     if (cls == FeatureClass::ground) out.ground = ground_by_tags(tags).value_or(GroundClass::open);
     if (cls == FeatureClass::trail || cls == FeatureClass::road)
         if (const auto* b = tag(tags, "bridge"); b != nullptr && *b != "no") out.bridge = true;
-    if (layer_width_m) out.width_m = *layer_width_m;
+    if (layer_width_m) {
+        out.width_m = *layer_width_m;
+        out.width_tagged = true;
+    }
     return out;
 }
 

@@ -217,6 +217,7 @@ MapFeature MapBuilder::make_feature(const Classification& c, const geo::VectorFe
     f.cls = c.cls;
     f.width_m = c.width_m;
     f.bridge = c.bridge;
+    f.width_tagged = c.width_tagged;
     f.ground = c.ground;
     if (c.cls != FeatureClass::ground) {  // ground cover is painted from its polygons only
         for (const auto& p : vf.points) f.points.push_back(to_grid(p));
@@ -249,6 +250,15 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
     const auto raw =
         geo::read_vector_file(input.path, frame_, kClipMarginM, diagnostics, &report.file);
     for (const auto& vf : raw) {
+        // A bridge's deck outline (man_made=bridge): the width of the bridges it holds.
+        if (const auto it = vf.tags.find("man_made");
+            it != vf.tags.end() && it->second == "bridge" && !input.forced_class)
+            for (const auto& poly : vf.polygons)
+                if (!poly.empty() && poly.front().size() >= 3) {
+                    std::vector<XY> ring;
+                    for (const auto& p : poly.front()) ring.push_back(to_grid(p));
+                    bridge_outlines_.push_back(std::move(ring));
+                }
         std::optional<Classification> c;
         if (input.forced_class)
             c = classify_forced(vf.tags, *input.forced_class, input.width_m, widths_);
@@ -287,12 +297,89 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
     if (report.ground_without_area > 0)
         diagnostics.warn(input.path + ": " + std::to_string(report.ground_without_area) +
                          " ground-cover lines or points ignored (ground is painted from polygons)");
+    const CellWindow widened = resolve_bridge_widths();
     if (built_) {
-        CellWindow changed;
+        CellWindow changed = widened;
         for (const auto& f : features_) changed = changed.unite(f.bounds);
         rebuild_window(changed);
     }
     return report;
+}
+
+namespace {
+
+/// The chord of `ring` through p along direction n (unit): its length, when p is inside.
+std::optional<double> chord_through(const std::vector<XY>& ring, const XY& p, const XY& n) {
+    if (winding_number(ring, p) == 0) return std::nullopt;
+    double ahead = std::numeric_limits<double>::infinity();
+    double behind = -ahead;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        const XY& a = ring[i];
+        const XY& b = ring[(i + 1) % ring.size()];
+        // p + t n = a + u (b - a): solve for t, u.
+        const double ex = b.x - a.x;
+        const double ey = b.y - a.y;
+        const double det = n.x * (-ey) - n.y * (-ex);
+        if (std::abs(det) < 1e-12) continue;
+        const double rx = a.x - p.x;
+        const double ry = a.y - p.y;
+        const double t = (rx * (-ey) - ry * (-ex)) / det;
+        const double u = (n.x * ry - n.y * rx) / det;
+        if (u < 0.0 || u > 1.0) continue;
+        if (t >= 0.0) ahead = std::min(ahead, t);
+        if (t <= 0.0) behind = std::max(behind, t);
+    }
+    if (!std::isfinite(ahead) || !std::isfinite(behind)) return std::nullopt;
+    return ahead - behind;
+}
+
+}  // namespace
+
+CellWindow MapBuilder::resolve_bridge_widths() {
+    CellWindow changed;
+    if (bridge_outlines_.empty()) return changed;
+    const double cell = frame_.grid().cell_size_m;
+    for (std::size_t k = 0; k < features_.size(); ++k) {
+        MapFeature& f = features_[k];
+        if (!f.bridge || f.width_tagged || f.lines.empty()) continue;
+        // The middle of the longest line and its direction there.
+        const auto& line = *std::max_element(
+            f.lines.begin(), f.lines.end(),
+            [](const auto& a, const auto& b) { return a.size() < b.size(); });
+        if (line.size() < 2) continue;
+        double total = 0.0;
+        for (std::size_t i = 1; i < line.size(); ++i)
+            total += std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
+        double s = 0.0;
+        XY mid = line.front();
+        XY dir{1.0, 0.0};
+        for (std::size_t i = 1; i < line.size(); ++i) {
+            const double len = std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
+            if (s + len >= total / 2.0 && len > 0.0) {
+                const double t = (total / 2.0 - s) / len;
+                mid = {line[i - 1].x + t * (line[i].x - line[i - 1].x),
+                       line[i - 1].y + t * (line[i].y - line[i - 1].y)};
+                dir = {(line[i].x - line[i - 1].x) / len, (line[i].y - line[i - 1].y) / len};
+                break;
+            }
+            s += len;
+        }
+        for (const auto& ring : bridge_outlines_) {
+            const auto chord = chord_through(ring, mid, {-dir.y, dir.x});
+            if (!chord) continue;
+            const double width = *chord * cell;
+            if (std::abs(width - f.width_m) > 1e-9) {
+                changed = changed.unite(f.bounds);
+                index_->tree.remove({to_box(f.bounds), k});
+                f.width_m = width;
+                f.bounds = bounds_of(f);
+                index_->tree.insert({to_box(f.bounds), k});
+                changed = changed.unite(f.bounds);
+            }
+            break;
+        }
+    }
+    return changed;
 }
 
 std::array<int, kFeatureClassCount> MapBuilder::feature_counts() const {

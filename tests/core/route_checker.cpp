@@ -83,12 +83,15 @@ std::optional<double> width_tag_m(const std::string& value) {
     return w;
 }
 
-/// Full deck width of a bridge feature: its width tag, else the highway's class width.
-double deck_width_m(OGRFeature& f, const std::string& label) {
-    if (const std::string w = tag(f, "width"); !w.empty()) {
-        if (const auto m = width_tag_m(w)) return *m;
-        fail(label + ": bridge width '" + w + "' is not a length in metres");
-    }
+/// Full deck width of a bridge feature: its width tag, else its est_width tag, else `outline`
+/// (the deck outline's chord across it, when given), else the highway's class width.
+double deck_width_m(OGRFeature& f, const std::string& label, std::optional<double> outline) {
+    for (const char* key : {"width", "est_width"})
+        if (const std::string w = tag(f, key); !w.empty()) {
+            if (const auto m = width_tag_m(w)) return *m;
+            fail(label + ": bridge " + key + " '" + w + "' is not a length in metres");
+        }
+    if (outline) return *outline;
     const std::string h = tag(f, "highway");
     if (h.empty()) fail(label + ": bridge without a width tag or a highway tag to take one from");
     const bool trail =
@@ -437,6 +440,7 @@ struct VectorRouteChecker::Impl {
     mutable OGRSpatialReference wgs84;
     std::vector<Obstacle> obstacles;
     std::unique_ptr<OGRGeometry> bridge_decks;  ///< union of the bridge decks (UTM), or null
+    std::vector<std::unique_ptr<OGRGeometry>> deck_outlines;  ///< man_made=bridge polygons (UTM)
     std::unique_ptr<OGRGeometry> map_area;      ///< the map raster's footprint (UTM), or null
     std::string map_path;
 
@@ -465,6 +469,10 @@ struct VectorRouteChecker::Impl {
         return p;
     }
 
+    void add_outlines(const std::string& path);
+    /// The chord across the deck outline around the middle of `line` (UTM): the deck's width
+    /// there, when an outline holds that middle.
+    std::optional<double> outline_width(const OGRGeometry& line) const;
     void add_bridges(const std::string& path);
     void add_source(const ObstacleSource& src);
     void set_map(const std::string& raster_path);
@@ -504,6 +512,52 @@ struct VectorRouteChecker::Impl {
                              std::optional<double> eta_s) const;
 };
 
+void VectorRouteChecker::Impl::add_outlines(const std::string& path) {
+    for_each_feature(path, [&](OGRFeature& f, const std::string& where) {
+        if (tag(f, "man_made") != "bridge") return;
+        auto g = feature_utm(f, path + where);
+        if (areal(*g)) deck_outlines.push_back(std::move(g));
+    });
+}
+
+std::optional<double> VectorRouteChecker::Impl::outline_width(const OGRGeometry& g) const {
+    if (deck_outlines.empty() || wkbFlatten(g.getGeometryType()) != wkbLineString)
+        return std::nullopt;
+    const auto* line = g.toLineString();
+    const double len = line->get_Length();
+    if (!(len > 0.0)) return std::nullopt;
+    // The middle and the direction there, by GEOS's own measures along the line.
+    OGRPoint mid;
+    line->Value(len / 2.0, &mid);
+    OGRPoint a;
+    OGRPoint b;
+    line->Value(std::max(0.0, len / 2.0 - 0.05), &a);
+    line->Value(std::min(len, len / 2.0 + 0.05), &b);
+    const double dx = b.getX() - a.getX();
+    const double dy = b.getY() - a.getY();
+    const double d = std::hypot(dx, dy);
+    if (!(d > 0.0)) return std::nullopt;
+    OGRLineString across;
+    across.addPoint(mid.getX() - dy / d * 500.0, mid.getY() + dx / d * 500.0);
+    across.addPoint(mid.getX() + dy / d * 500.0, mid.getY() - dx / d * 500.0);
+    for (const auto& outline : deck_outlines) {
+        if (!outline->Contains(&mid)) continue;
+        std::unique_ptr<OGRGeometry> cut(outline->Intersection(&across));
+        if (!cut) continue;
+        // The piece of the cut through the middle (a concave outline may cut it several times).
+        const auto piece_length = [&](const OGRGeometry& piece) -> std::optional<double> {
+            if (wkbFlatten(piece.getGeometryType()) != wkbLineString) return std::nullopt;
+            if (piece.Distance(&mid) > 1e-6) return std::nullopt;
+            return piece.toLineString()->get_Length();
+        };
+        if (const auto w = piece_length(*cut)) return w;
+        if (const auto* many = dynamic_cast<const OGRGeometryCollection*>(cut.get()))
+            for (int i = 0; i < many->getNumGeometries(); ++i)
+                if (const auto w = piece_length(*many->getGeometryRef(i))) return w;
+    }
+    return std::nullopt;
+}
+
 void VectorRouteChecker::Impl::add_bridges(const std::string& path) {
     for_each_feature(path, [&](OGRFeature& f, const std::string& where) {
         const std::string label = path + where;
@@ -511,7 +565,8 @@ void VectorRouteChecker::Impl::add_bridges(const std::string& path) {
         if (b.empty() || b == "no") return;
         const auto g = feature_utm(f, label);
         if (areal(*g)) return;  // the planner carves bridges with their lines and points only
-        std::unique_ptr<OGRGeometry> deck(g->Buffer(deck_width_m(f, label) / 2.0, 16));
+        std::unique_ptr<OGRGeometry> deck(
+            g->Buffer(deck_width_m(f, label, outline_width(*g)) / 2.0, 16));
         bridge_decks = bridge_decks ? std::unique_ptr<OGRGeometry>(bridge_decks->Union(deck.get()))
                                     : std::move(deck);
     });
@@ -586,6 +641,7 @@ VectorRouteChecker::VectorRouteChecker(const std::vector<ObstacleSource>& source
     impl_->epsg = utm_epsg;
     impl_->wgs84.importFromEPSG(4326);
     impl_->wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    for (const auto& path : bridge_files) impl_->add_outlines(path);
     for (const auto& path : bridge_files) impl_->add_bridges(path);
     for (const auto& src : sources) impl_->add_source(src);
     if (!map_raster.empty()) impl_->set_map(map_raster);

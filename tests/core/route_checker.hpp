@@ -112,9 +112,10 @@ class VectorRouteChecker {
   public:
     /// utm_epsg: the metric CRS for the checks (e.g. 32734). bridge_files: features tagged
     /// bridge=* (other than "no") cut their deck out of waterway lines: the line buffered by half
-    /// its width (the `width` tag in metres, else 3 m for highway=track|path|footway|bridleway|
-    /// cycleway and 6 m for other highways, as the planner's map builder paints bridges; polygon
-    /// parts carve nothing). map_raster: when given, routes must stay on that raster's footprint
+    /// its width (the `width` tag in metres, else the `est_width` tag, else — when a
+    /// man_made=bridge polygon of these files holds the line's middle — that outline's chord
+    /// across the line there, else 3 m for highway=track|path|footway|bridleway|cycleway and 6 m
+    /// for other highways, as the README says bridges are painted; polygon parts carve nothing). map_raster: when given, routes must stay on that raster's footprint
     /// (its georeferenced rectangle; no-data areas inside it are not checked) and keep the
     /// clearance from its edge, as the planner treats the outside of the map as blocked.
     VectorRouteChecker(const std::vector<ObstacleSource>& sources,

@@ -185,11 +185,81 @@ TEST(NarrowPassages, A2point3mBridgeIsRefusedWithItsWidthAndTheNeed) {
 }
 
 TEST(NarrowPassages, ABridgeWiderThanItsClassByItsWidthTagIsCarvedAsWide) {
-    // A track (class default 3 m) tagged width=5: the deck is 5 m; a 4.9 m wide vehicle
-    // clearance... the planner's 2.4 m car has room to spare and needs no passage at 0.6 m.
+    // A track (class default 3 m) tagged width=5: its deck is carved 5 m wide (a cell whose
+    // centre is 1.9 m off the line, over the river, is trail; for a 3 m deck it is water), and
+    // the car crosses it, checked against the vectors with the 5 m deck.
     const Scene sc = river_scene(5.0);
+    const offroad::geo::GeoRaster raster(sc.raster_path);
+    for (const auto& [scene, expect] :
+         {std::pair{&sc, offroad::map::CellClass::trail}, {nullptr, offroad::map::CellClass::water}}) {
+        const Scene narrow = river_scene(3.0);
+        const Scene& use = scene != nullptr ? *scene : narrow;
+        offroad::map::MapBuilder builder(raster, 0.6);
+        use.add_layers(builder);
+        builder.build();
+        const XY g = builder.frame().grid().planning_to_grid(X0 + 101.9, Y0 - 100.0);
+        EXPECT_EQ(builder.map().at(static_cast<int>(g.x), static_cast<int>(g.y)), expect);
+    }
     const auto checker = river_checker(sc);
     plan_and_check(sc, 0.6, {{80.0, 40.0}, {120.0, 160.0}, 180.0, 180.0}, checker, "5 m deck");
+}
+
+std::string world_ring(const std::vector<XY>& uv) {
+    std::vector<std::array<double, 2>> pts;
+    for (const auto& p : uv) pts.push_back({X0 + p.x, Y0 - p.y});
+    pts.push_back(pts.front());
+    return R"({"type":"Polygon","coordinates":[)" + offroad::test::coords(pts) + "]}";
+}
+
+/// The river, a track bridge across it at u = 100 tagged `tags` (JSON members after highway and
+/// bridge), and (when outline_m > 0) a man_made=bridge polygon of that width round it.
+Scene bridge_with(const std::string& tags, double outline_m) {
+    std::vector<std::pair<std::string, std::string>> ways{
+        {R"({"highway":"track","bridge":"yes")" + tags + "}", world_line({{100, 88}, {100, 112}})},
+        {R"({"highway":"track"})", world_line({{100, 20}, {100, 88}})},
+        {R"({"highway":"track"})", world_line({{100, 112}, {100, 180}})}};
+    if (outline_m > 0.0) {
+        const double h = outline_m / 2.0;
+        ways.push_back({R"({"man_made":"bridge"})",
+                        world_ring({{100 - h, 89}, {100 + h, 89}, {100 + h, 111}, {100 - h, 111}})});
+    }
+    return Scene({{R"({"waterway":"river"})", world_line({{-150, 100}, {350, 100}})}}, ways);
+}
+
+/// The deck width the map builder gave the scene's bridge.
+double deck_width(const Scene& sc) {
+    const offroad::geo::GeoRaster raster(sc.raster_path);
+    offroad::map::MapBuilder builder(raster, 0.6);
+    sc.add_layers(builder);
+    for (const auto& f : builder.features())
+        if (f.bridge) return f.width_m;
+    return -1.0;
+}
+
+TEST(NarrowPassages, ADeckIsItsWidthTagElseEstWidthElseItsOutlineElseTheClassDefault) {
+    EXPECT_NEAR(deck_width(bridge_with("", 0.0)), 3.0, 1e-9);  // highway=track: 3 m
+    EXPECT_NEAR(deck_width(bridge_with(R"(,"est_width":"4")", 0.0)), 4.0, 1e-9);
+    EXPECT_NEAR(deck_width(bridge_with("", 4.4)), 4.4, 1e-6);  // the outline's chord
+    EXPECT_NEAR(deck_width(bridge_with(R"(,"est_width":"3.5")", 4.4)), 3.5, 1e-9);
+    EXPECT_NEAR(deck_width(bridge_with(R"(,"width":"5","est_width":"3.5")", 4.4)), 5.0, 1e-9);
+    // The checker reads the same rule in its own code: 1.9 m off the line, over the river, is on
+    // a 4.4 m deck (0.3 m from the water left) but in the water of a 3 m one.
+    const XY off_axis{101.9, 100.0};
+    const auto ll = offroad::test::utm34s_to_lonlat({X0 + off_axis.x, Y0 - off_axis.y});
+    for (const double outline : {4.4, 0.0}) {
+        const Scene sc = bridge_with("", outline);
+        const auto checker = river_checker(sc);
+        const double d = checker.distance_to_obstacles(ll[0], ll[1]);
+        if (outline > 0.0) {
+            EXPECT_NEAR(d, 0.3, 0.05) << "outline " << outline;
+        } else {
+            EXPECT_EQ(d, 0.0) << "no outline";
+        }
+    }
+    // And the planner crosses the outline's deck, checked with it.
+    const Scene sc = bridge_with("", 4.4);
+    plan_and_check(sc, 0.6, {{80.0, 40.0}, {120.0, 160.0}, 180.0, 180.0}, river_checker(sc),
+                   "4.4 m outline");
 }
 
 /// A wall (barrier=wall, 0.5 m) along v = 100 across the map with a gap of free width G centred

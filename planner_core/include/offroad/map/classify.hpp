@@ -35,6 +35,9 @@ struct Classification {
     double width_m = 0.0;  ///< buffer width for lines and points (full width, not radius)
     bool bridge = false;   ///< trail/road that stays passable over water
     GroundClass ground = GroundClass::open;  ///< cls == ground: which cover
+    /// width_m is the feature's own `width` (else `est_width`) tag or the layer's width, not the
+    /// class default (a bridge without one takes its deck outline's width: map::MapBuilder).
+    bool width_tagged = false;
 };
 
 /// Classifies by OSM tags (first rule that matches wins, in this order):
@@ -60,8 +63,9 @@ struct Classification {
 ///  landuse=residential|industrial|commercial -> ground built
 /// Ground features (FeatureClass::ground, Classification::ground says which cover) are
 /// traversable; only their polygons are painted (MapBuilder ignores ground lines and points).
-/// A `width` tag (metres, "3", "3.5 m") overrides the width; `bridge=*` other than "no" on a
-/// trail or road marks a bridge. Returns nullopt when no rule matches (feature ignored).
+/// A `width` tag (metres, "3", "3.5 m"), else an `est_width` tag, overrides the width;
+/// `bridge=*` other than "no" on a trail or road marks a bridge (without either tag its deck is
+/// its `man_made=bridge` outline's width where the map has one: map::MapBuilder). Returns nullopt when no rule matches (feature ignored).
 std::optional<Classification> classify_by_tags(const geo::Tags& tags,
                                                const ClassWidths& widths = {});
 

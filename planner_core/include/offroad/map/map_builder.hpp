@@ -49,6 +49,9 @@ struct MapFeature {
     FeatureClass cls = FeatureClass::obstacle;
     double width_m = 0.0;
     bool bridge = false;
+    /// width_m came from the feature's tags or its layer (Classification::width_tagged); a bridge
+    /// without one takes its deck outline's width when the map has one (MapBuilder::add_layer).
+    bool width_tagged = false;
     GroundClass ground = GroundClass::open;  ///< cls == ground: which cover
     std::vector<geo::XY> points;
     std::vector<std::vector<geo::XY>> lines;
@@ -150,6 +153,9 @@ class MapBuilder {
     void paint_trail_lines(const CellWindow& window, const std::vector<std::size_t>& hits);
     void paint_feature(const MapFeature& f, const CellWindow& window, int stage);
     MapFeature make_feature(const Classification& c, const geo::VectorFeature& vf) const;
+    /// Gives every bridge without a width tag the width of the man_made=bridge outline around
+    /// its line's middle (the chord across it there); returns the cells whose paint changed.
+    CellWindow resolve_bridge_widths();
     CellWindow bounds_of(const MapFeature& f) const;
     geo::XY to_grid(const geo::XY& p) const;
 
@@ -160,6 +166,8 @@ class MapBuilder {
     struct PixelLattice;
     std::unique_ptr<PixelLattice> lattice_;  ///< grid -> raster pixel, only when mask_ is used
     std::vector<MapFeature> features_;
+    /// Outer rings (grid coordinates) of man_made=bridge polygons: deck outlines.
+    std::vector<std::vector<geo::XY>> bridge_outlines_;
     struct Index;
     std::unique_ptr<Index> index_;
     std::map<UserAreaId, MapFeature> user_areas_;
