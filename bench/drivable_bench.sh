@@ -5,8 +5,10 @@
 # offroad-mapgen map1 and map2 (0.2 m cells); every route checked against the original vectors
 # (clearance 1.2 m within 0.5 m, |curvature| <= 1.15 / 4.33 at 1 m, ends within 1 m, on the map
 # raster keeping the clearance from its edge).
-# Usage: [OFFROAD_SHARED_DATA=DIR] bench/drivable_bench.sh [BUILD_DIR] [WORK_DIR] [MAP...]  (Release build with tests;
-#   MAP: swellendam, map2, map1 — all three by default)
+# Usage: [OFFROAD_SHARED_DATA=DIR] [COUNT=N] bench/drivable_bench.sh [BUILD_DIR] [WORK_DIR] [MAP...]
+#   (Release build with tests; MAP: swellendam, map2, map1 — the three by default — or bridges:
+#   offroad-mapgen's map2 with seed 7 at 0.6 m pixels, planned at the default 0.6 m cells, where
+#   its 3 m trail bridges need passages; COUNT: pairs per map, default 100)
 # Exit status: 0 when every planner run ended normally (exit 0, or 3 = some pair has no route,
 # which is a counted result) and every vector check passed; 1 otherwise (a planner crash or
 # error, a failed or missing check). The summary is printed in every case.
@@ -35,7 +37,7 @@ run_map() {  # name, checker options (until --), map options...
   local check=()
   while [ "$1" != "--" ]; do check+=("$1"); shift; done
   shift
-  "$BENCH" pairs "$@" --count 100 --min-distance 1000 --clearance 1.2 --seed 1 --drivable-radius 4.33 \
+  "$BENCH" pairs "$@" --count "${COUNT:-100}" --min-distance 1000 --clearance 1.2 --seed 1 --drivable-radius 4.33 \
     --out "$W/$name.dpairs.csv"
   for mode in trails no-trails; do
     o=(); [ $mode = no-trails ] && o=(--no-trails)
@@ -71,15 +73,18 @@ for m in "${MAPS[@]}"; do
       else
         echo "$S is absent: Swellendam part skipped"
       fi;;
-    map1|map2)
-      [ -f "$W/$m/base.tif" ] || "$GEN" --preset "$m" --out "$W/$m" --quiet
+    map1|map2|bridges)
+      # bridges: map2's layout at 0.6 m pixels (seed 7), so planned at the default 0.6 m cells,
+      # where its 3 m trail bridges are narrow passages (issue 25's stand-in for its hold-out map).
+      gen=(--preset "$m"); [ "$m" = bridges ] && gen=(--preset map2 --seed 7 --pixel-size 0.6)
+      [ -f "$W/$m/base.tif" ] || "$GEN" "${gen[@]}" --out "$W/$m" --quiet
       D=$W/$m
       run_map "$m" --obstacles "$D/buildings.geojson" --obstacles "$D/water.geojson" --waterways "$D/rivers.geojson" \
         --obstacles "$D/trees.geojson:3" --obstacles "$D/restricted.geojson" --bridges "$D/trails.geojson" \
         --bridges "$D/roads.geojson" --map "$D/base.tif" -- \
         --raster "$D/base.tif" --features "$D"/{trails,roads,rivers,water,buildings,trees}.geojson \
         --layer "restricted=$D/restricted.geojson";;
-    *) echo "drivable_bench: unknown map $m (swellendam, map2, map1)" >&2; exit 2;;
+    *) echo "drivable_bench: unknown map $m (swellendam, map2, map1, bridges)" >&2; exit 2;;
   esac
 done
 [ ${#args[@]} -gt 0 ] || { echo "drivable_bench: nothing was run" >&2; exit 2; }

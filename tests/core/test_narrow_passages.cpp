@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "offroad/common/diagnostics.hpp"
 #include "offroad/geo/raster.hpp"
@@ -260,6 +261,44 @@ TEST(NarrowPassages, ADeckIsItsWidthTagElseEstWidthElseItsOutlineElseTheClassDef
     const Scene sc = bridge_with("", 4.4);
     plan_and_check(sc, 0.6, {{80.0, 40.0}, {120.0, 160.0}, 180.0, 180.0}, river_checker(sc),
                    "4.4 m outline");
+}
+
+TEST(NarrowPassages, TheCliNamesTheTooNarrowBridgeInItsLineAndItsJson) {
+    const Scene sc = river_scene(2.3);
+    const auto s = offroad::test::utm34s_to_lonlat({X0 + 80.0, Y0 - 40.0});
+    const auto g = offroad::test::utm34s_to_lonlat({X0 + 120.0, Y0 - 160.0});
+    char poses[160];
+    std::snprintf(poses, sizeof poses, " --start %.7f,%.7f,180 --goal %.7f,%.7f,180", s[0], s[1],
+                  g[0], g[1]);
+    const std::string base = std::string(OFFROAD_PLAN_EXE) + " plan --raster " + sc.raster_path +
+                             " --features " + sc.features + " " + sc.tracks + poses;
+    const auto text = offroad::test::run_command(base, sc.dir.file("err.txt"));
+    EXPECT_EQ(text.exit_code, 3) << text.out << text.err;
+    EXPECT_NE(text.err.find("the only connections cross the bridge at ("), std::string::npos)
+        << text.err;
+    EXPECT_NE(text.err.find("2.3 m wide; the vehicle needs 2.4 m"), std::string::npos) << text.err;
+    const auto json = offroad::test::run_command(base + " --json", sc.dir.file("err2.txt"));
+    EXPECT_EQ(json.exit_code, 3);
+    const auto j = nlohmann::json::parse(json.out, nullptr, false);
+    ASSERT_FALSE(j.is_discarded()) << json.out;
+    ASSERT_TRUE(j["narrowest_passage"].is_object()) << json.out;
+    const auto& np = j["narrowest_passage"];
+    EXPECT_EQ(np["kind"], "bridge");
+    EXPECT_NEAR(np["width_m"].get<double>(), 2.3, 0.06);
+    EXPECT_NEAR(np["need_m"].get<double>(), 2.4, 1e-9);
+    // Its place: on the bridge, within a few metres of the river's middle at u = 100.
+    const auto mid = offroad::test::utm34s_to_lonlat({X0 + 100.0, Y0 - 100.0});
+    EXPECT_NEAR(np["lon"].get<double>(), mid[0], 8e-5);
+    EXPECT_NEAR(np["lat"].get<double>(), mid[1], 8e-5);
+    // A route that is found has none.
+    const Scene ok = river_scene(3.0);
+    const auto found = offroad::test::run_command(
+        std::string(OFFROAD_PLAN_EXE) + " plan --raster " + ok.raster_path + " --features " +
+            ok.features + " " + ok.tracks + poses + " --json",
+        ok.dir.file("err3.txt"));
+    EXPECT_EQ(found.exit_code, 0) << found.err;
+    const auto jf = nlohmann::json::parse(found.out, nullptr, false);
+    EXPECT_TRUE(jf["narrowest_passage"].is_null()) << found.out;
 }
 
 /// A wall (barrier=wall, 0.5 m) along v = 100 across the map with a gap of free width G centred

@@ -19,13 +19,18 @@
 #include <QTest>
 #include <QThread>
 #include <QTimer>
+#include <QTemporaryDir>
 #include <QUndoStack>
+
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
 
 #include "gui/commands.hpp"
 #include "gui/route_dock.hpp"
 #include "gui/scene_overlay.hpp"
 #include "gui/vehicle_dock.hpp"
 #include "map/map_canvas.hpp"
+#include "offroad/geo/gdal_env.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "support/gui_support.hpp"
 
@@ -167,6 +172,78 @@ class TestPlanning : public QObject {
         QVERIFY(!w->plan());
         QVERIFY(w->lastError().contains("goal", Qt::CaseInsensitive));
         QVERIFY(!s.planning());
+    }
+
+    // A river crossed only by a 2.3 m track bridge (the car needs 2.4 m): the plan fails and the
+    // Route dock names the bridge, its width and the need (issue 25).
+    void aTooNarrowBridgeIsNamedInTheRouteDock() {
+        geo::ensure_gdal();
+        QTemporaryDir tmp;
+        // 200 x 200 m at 1 m in UTM 34S, west 455000, north 6234000.
+        const QString raster = tmp.filePath("base.tif");
+        {
+            GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+            std::unique_ptr<GDALDataset> ds(
+                drv->Create(raster.toUtf8().constData(), 200, 200, 1, GDT_Byte, nullptr));
+            QVERIFY(ds);
+            double gt[6] = {455000.0, 1.0, 0.0, 6234000.0, 0.0, -1.0};
+            ds->SetGeoTransform(gt);
+            OGRSpatialReference utm;
+            utm.importFromEPSG(32734);
+            ds->SetSpatialRef(&utm);
+        }
+        const auto line = [](double u0, double v0, double u1, double v1) {
+            return QStringLiteral("{\"type\":\"LineString\",\"coordinates\":[[%1,%2],[%3,%4]]}")
+                .arg(455000.0 + u0, 0, 'f', 3)
+                .arg(6234000.0 - v0, 0, 'f', 3)
+                .arg(455000.0 + u1, 0, 'f', 3)
+                .arg(6234000.0 - v1, 0, 'f', 3);
+        };
+        const auto collection = [](const QStringList& features) {
+            return QStringLiteral("{\"type\":\"FeatureCollection\",\"crs\":{\"type\":\"name\","
+                                  "\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::32734\"}},"
+                                  "\"features\":[%1]}")
+                .arg(features.join(','));
+        };
+        const auto feature = [](const QString& props, const QString& geom) {
+            return QStringLiteral("{\"type\":\"Feature\",\"properties\":%1,\"geometry\":%2}")
+                .arg(props, geom);
+        };
+        const QString water = tmp.filePath("water.geojson");
+        const QString tracks = tmp.filePath("tracks.geojson");
+        const auto write = [](const QString& path, const QString& text) {
+            QFile f(path);
+            return f.open(QIODevice::WriteOnly) && f.write(text.toUtf8()) == text.toUtf8().size();
+        };
+        QVERIFY(write(water, collection({feature("{\"waterway\":\"river\"}",
+                                                 line(-150, 100, 350, 100))})));
+        QVERIFY(write(tracks,
+                      collection({feature("{\"highway\":\"track\",\"bridge\":\"yes\","
+                                          "\"width\":\"2.3\"}",
+                                          line(100, 88, 100, 112)),
+                                  feature("{\"highway\":\"track\"}", line(100, 20, 100, 88)),
+                                  feature("{\"highway\":\"track\"}", line(100, 112, 100, 180))})));
+        gui::MainWindow w;
+        w.show();
+        w.openMap(raster, {{water, std::nullopt}, {tracks, std::nullopt}});
+        QVERIFY(waitFor([&] { return w.session().hasMap() && w.session().waitIdle(10); }, 60000));
+        auto& s = w.session();
+        const auto& g = s.frame()->grid();
+        s.setPose(gui::PoseRole::start,
+                  planner::Pose{g.grid_to_planning(80.0 / g.cell_size_m, 40.0 / g.cell_size_m), 180.0});
+        s.setPose(gui::PoseRole::goal, planner::Pose{g.grid_to_planning(120.0 / g.cell_size_m,
+                                                                        160.0 / g.cell_size_m),
+                                                     180.0});
+        QVERIFY(w.plan());
+        QVERIFY(s.waitIdle(120000));
+        QVERIFY(waitFor([&] { return s.lastOutcome().has_value(); }, 10000));
+        QCOMPARE(s.lastOutcome()->result.status, planner::PlanStatus::unreachable);
+        const QString row = w.routeDock().figure(QStringLiteral("Narrowest passage"));
+        QVERIFY2(row.startsWith("bridge at ") &&
+                     row.endsWith(": 2.30 m wide (the vehicle needs 2.40 m)"),
+                 qPrintable(row));
+        QVERIFY2(w.routeDock().statusText().contains("2.3 m wide; the vehicle needs 2.4 m"),
+                 qPrintable(w.routeDock().statusText()));
     }
 
     void timeLimitErrorShowsAndTheWindowStaysUsable() {
