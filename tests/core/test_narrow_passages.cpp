@@ -31,6 +31,13 @@ constexpr double X0 = 455000.0;
 constexpr double Y0 = 6234000.0;
 constexpr double kKmax = 0.2656;  // 1.15 / rho_min of the default vehicle (4.33 m)
 
+std::string world_ring_uv(const std::vector<XY>& uv) {
+    std::vector<std::array<double, 2>> pts;
+    for (const auto& p : uv) pts.push_back({X0 + p.x, Y0 - p.y});
+    pts.push_back(pts.front());
+    return R"({"type":"Polygon","coordinates":[)" + offroad::test::coords(pts) + "]}";
+}
+
 std::string world_line(const std::vector<XY>& uv) {
     std::vector<std::array<double, 2>> pts;
     for (const auto& p : uv) pts.push_back({X0 + p.x, Y0 - p.y});
@@ -44,6 +51,7 @@ struct Scene {
     std::string raster_path;
     std::string features;  ///< obstacles
     std::string tracks;    ///< empty when none
+    std::string extra;     ///< another layer (not an obstacle), when set
     Scene(const std::vector<std::pair<std::string, std::string>>& obstacles,
           const std::vector<std::pair<std::string, std::string>>& ways = {}) {
         raster_path = dir.file("base.tif");
@@ -59,6 +67,7 @@ struct Scene {
         offroad::common::Diagnostics d;
         builder.add_layer({features, std::nullopt, std::nullopt}, d);
         if (!tracks.empty()) builder.add_layer({tracks, std::nullopt, std::nullopt}, d);
+        if (!extra.empty()) builder.add_layer({extra, std::nullopt, std::nullopt}, d);
     }
 };
 
@@ -151,6 +160,19 @@ TEST(NarrowPassages, A3mTrackBridgeIsCrossedAtTheDefaultCellSizeAt05mAnd1m) {
     }
 }
 
+TEST(NarrowPassages, ABridgeIsCrossedWhenGroundClassesMakeTheSearchCostAware) {
+    // Forest (slower than open ground) over the west half: off-road legs are priced per class
+    // (the guided cost search on the passages' search grid, its block field built from it).
+    Scene sc = river_scene(3.0);
+    offroad::test::write_text(
+        sc.dir.file("forest.geojson"),
+        offroad::test::feature_collection(
+            {{R"({"landuse":"forest"})", world_ring_uv({{0, 0}, {100, 0}, {100, 200}, {0, 200}})}}));
+    sc.extra = sc.dir.file("forest.geojson");
+    const auto checker = river_checker(sc);
+    plan_and_check(sc, 0.6, {{60.0, 60.0}, {150.0, 150.0}, 90.0, 90.0}, checker, "forest");
+}
+
 TEST(NarrowPassages, AnObliqueBridgeIsCrossedToo) {
     for (const double angle : {25.0, 40.0}) {
         const Scene sc = river_scene(3.0, angle);
@@ -205,13 +227,6 @@ TEST(NarrowPassages, ABridgeWiderThanItsClassByItsWidthTagIsCarvedAsWide) {
     plan_and_check(sc, 0.6, {{80.0, 40.0}, {120.0, 160.0}, 180.0, 180.0}, checker, "5 m deck");
 }
 
-std::string world_ring(const std::vector<XY>& uv) {
-    std::vector<std::array<double, 2>> pts;
-    for (const auto& p : uv) pts.push_back({X0 + p.x, Y0 - p.y});
-    pts.push_back(pts.front());
-    return R"({"type":"Polygon","coordinates":[)" + offroad::test::coords(pts) + "]}";
-}
-
 /// The river, a track bridge across it at u = 100 tagged `tags` (JSON members after highway and
 /// bridge), and (when outline_m > 0) a man_made=bridge polygon of that width round it.
 Scene bridge_with(const std::string& tags, double outline_m) {
@@ -222,7 +237,7 @@ Scene bridge_with(const std::string& tags, double outline_m) {
     if (outline_m > 0.0) {
         const double h = outline_m / 2.0;
         ways.push_back({R"({"man_made":"bridge"})",
-                        world_ring({{100 - h, 89}, {100 + h, 89}, {100 + h, 111}, {100 - h, 111}})});
+                        world_ring_uv({{100 - h, 89}, {100 + h, 89}, {100 + h, 111}, {100 - h, 111}})});
     }
     return Scene({{R"({"waterway":"river"})", world_line({{-150, 100}, {350, 100}})}}, ways);
 }
