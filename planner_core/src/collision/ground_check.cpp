@@ -133,6 +133,27 @@ std::vector<BPolygon> area_near(const map::MapFeature& f, const BBox& b, double 
     return out;
 }
 
+/// Takes from `rest` (pieces of a blocker of class cls, clipped to box) the true area of every
+/// carver that clears that class and that `use` takes.
+template <class Use>
+void subtract_decks(std::vector<BPolygon>& rest, map::FeatureClass cls,
+                    const std::vector<const map::MapFeature*>& carvers, const BBox& box,
+                    double cell_m, const Use& use) {
+    for (const auto* c : carvers) {
+        if (rest.empty()) return;
+        if (!carves(*c, cls) || !use(*c)) continue;
+        for (const auto& deck : area_near(*c, box, cell_m)) {
+            std::vector<BPolygon> next;
+            for (const auto& piece : rest) {
+                BMulti left;
+                bg::difference(piece, deck, left);
+                for (auto& l : left) next.push_back(std::move(l));
+            }
+            rest = std::move(next);
+        }
+    }
+}
+
 /// Distance in cells from p to what blocker leaves uncovered by the carvers that clear its class
 /// (its true area minus theirs), looked for within `reach` cells (>= reach when nothing is that
 /// close). A geometry Boost.Geometry cannot process counts as touching p (distance 0).
@@ -142,19 +163,8 @@ double carved_distance(const XY& p, const map::MapFeature& blocker,
     try {
         const BBox box{{p.x - reach, p.y - reach}, {p.x + reach, p.y + reach}};
         std::vector<BPolygon> rest = area_near(blocker, box, cell_m);
-        for (const auto* c : carvers) {
-            if (rest.empty()) break;
-            if (!carves(*c, blocker.cls) || !near(c->bounds, p, reach + 1.0)) continue;
-            for (const auto& deck : area_near(*c, box, cell_m)) {
-                std::vector<BPolygon> next;
-                for (const auto& piece : rest) {
-                    BMulti left;
-                    bg::difference(piece, deck, left);
-                    for (auto& l : left) next.push_back(std::move(l));
-                }
-                rest = std::move(next);
-            }
-        }
+        subtract_decks(rest, blocker.cls, carvers, box, cell_m,
+                       [&](const map::MapFeature& c) { return near(c.bounds, p, reach + 1.0); });
         double best = reach;
         for (const auto& piece : rest) best = std::min(best, bg::distance(BPoint(p.x, p.y), piece));
         return best;
@@ -198,19 +208,8 @@ BlockingArea::BlockingArea(const map::MapBuilder& builder, const XY& min_g, cons
     try {
         for (const auto* b : blockers) {
             std::vector<BPolygon> rest = area_near(*b, box, cell);
-            for (const auto* c : carvers) {
-                if (rest.empty()) break;
-                if (!carves(*c, b->cls)) continue;
-                for (const auto& deck : area_near(*c, box, cell)) {
-                    std::vector<BPolygon> next;
-                    for (const auto& piece : rest) {
-                        BMulti left;
-                        bg::difference(piece, deck, left);
-                        for (auto& l : left) next.push_back(std::move(l));
-                    }
-                    rest = std::move(next);
-                }
-            }
+            subtract_decks(rest, b->cls, carvers, box, cell,
+                           [](const map::MapFeature&) { return true; });
             for (auto& piece : rest) impl_->area.push_back(std::move(piece));
         }
     } catch (const std::exception&) {
