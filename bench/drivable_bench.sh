@@ -3,7 +3,7 @@
 # random bearings a forward-only car can leave / arrive along (--drivable-radius 4.33), default
 # vehicle, with trails and without, on the Swellendam orthophoto (0.5 m cells) and on
 # offroad-mapgen map1 and map2 (0.2 m cells); every route checked against the original vectors
-# (clearance 1.2 m within 0.5 m, |curvature| <= 1.15 / 4.33 at 1 m, ends within 1 m, on the map
+# (strict: clearance 1.2 m within 0.1 m, |curvature| <= 1.15 / 4.33 at 1 m, ends within 1 m, on the map
 # raster keeping the clearance from its edge).
 # Usage: [OFFROAD_SHARED_DATA=DIR] [COUNT=N] bench/drivable_bench.sh [BUILD_DIR] [WORK_DIR] [MAP...]
 #   (Release build with tests; MAP: swellendam, map2, map1 — the three by default — or bridges:
@@ -52,7 +52,7 @@ run_map() {  # name, checker options (until --), map options...
     args+=("$name $mode" "$W/drv.$name.$mode.jsonl")
     echo -n "$name $mode vector check: "
     rc=0
-    "$CHECK" --dir "$W/drv.$name.$mode" --pairs "$W/$name.dpairs.csv" --clearance 1.2 --tolerance 0.5 \
+    "$CHECK" --dir "$W/drv.$name.$mode" --pairs "$W/$name.dpairs.csv" --clearance 1.2 --tolerance 0.1 \
       --max-curvature $KMAX "${check[@]}" > "$W/drv.$name.$mode.check" 2>&1 || rc=$?
     tail -1 "$W/drv.$name.$mode.check"
     if [ $rc -ne 0 ]; then
