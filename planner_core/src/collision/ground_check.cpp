@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <utility>
 
 // Boost.Geometry's buffer and overlay code trips GCC 12's -Wmaybe-uninitialized (false positives).
 #pragma GCC diagnostic push
@@ -154,25 +156,6 @@ void subtract_decks(std::vector<BPolygon>& rest, map::FeatureClass cls,
     }
 }
 
-/// Distance in cells from p to what blocker leaves uncovered by the carvers that clear its class
-/// (its true area minus theirs), looked for within `reach` cells (>= reach when nothing is that
-/// close). A geometry Boost.Geometry cannot process counts as touching p (distance 0).
-double carved_distance(const XY& p, const map::MapFeature& blocker,
-                       const std::vector<const map::MapFeature*>& carvers, double reach,
-                       double cell_m) {
-    try {
-        const BBox box{{p.x - reach, p.y - reach}, {p.x + reach, p.y + reach}};
-        std::vector<BPolygon> rest = area_near(blocker, box, cell_m);
-        subtract_decks(rest, blocker.cls, carvers, box, cell_m,
-                       [&](const map::MapFeature& c) { return near(c.bounds, p, reach + 1.0); });
-        double best = reach;
-        for (const auto& piece : rest) best = std::min(best, bg::distance(BPoint(p.x, p.y), piece));
-        return best;
-    } catch (const std::exception&) {
-        return 0.0;
-    }
-}
-
 }  // namespace
 
 struct BlockingArea::Impl {
@@ -290,18 +273,37 @@ GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builde
             if (carves(*c, blocker.cls) && near(c->bounds, g, pad)) return true;
         return false;
     };
+    // Near a bridge or a passable area the blockers' true areas less the carvers' are made once
+    // per tile of 16 m (a route over a long deck measures thousands of points there).
+    const double tile = std::max(1.0, 16.0 / cell);
+    std::map<std::pair<long, long>, BlockingArea> tiles;
+    const auto carved_area = [&](const XY& g) -> const BlockingArea& {
+        const std::pair<long, long> k{static_cast<long>(std::floor(g.x / tile)),
+                                      static_cast<long>(std::floor(g.y / tile))};
+        auto it = tiles.find(k);
+        if (it == tiles.end()) {
+            const XY lo{k.first * tile, k.second * tile};
+            it = tiles
+                     .emplace(k, BlockingArea(builder, lo, {lo.x + tile, lo.y + tile},
+                                              limit / cell + 2.0))
+                     .first;
+        }
+        return it->second;
+    };
     const auto on_ground = [&](const XY& g) {
         if (distance_to_blocked_m(m, g, limit) >= need) return true;
         if (builder.landcover() != nullptr) return false;  // its blocked cells have no geometry
         if (distance_to_blocked_m(m, g, limit, true) < need) return false;
+        bool any_carved = false;
         for (const auto* f : blockers) {
             if (!near(f->bounds, g, pad)) continue;
-            // Near a bridge or a passable area: the blocker's true area minus the carvers'.
-            const double d = carved(*f, g) ? carved_distance(g, *f, carvers, need / cell, cell)
-                                           : feature_distance(*f, g, cell);
-            if (d * cell < need) return false;
+            if (carved(*f, g)) {
+                any_carved = true;
+                break;
+            }
+            if (feature_distance(*f, g, cell) * cell < need) return false;
         }
-        return true;
+        return !any_carved || carved_area(g).distance_m(g, limit) >= need;
     };
     const auto visit = [&](const XY& q) {
         const XY g = spec.planning_to_grid(q.x, q.y);
