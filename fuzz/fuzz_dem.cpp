@@ -23,8 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         common::Diagnostics diagnostics;
         terrain::DemOptions options;
         options.allow_partial = allow_partial;
-        const auto t = terrain::Terrain::load(file.path(), fuzz::utm34s_frame(), options,
-                                              diagnostics);
+        const auto t =
+            terrain::Terrain::load(file.path(), fuzz::utm34s_frame(), options, diagnostics);
         const auto& g = fuzz::utm34s_frame().grid();
         for (int r = 0; r < g.height; r += 10)
             for (int c = 0; c < g.width; c += 10) {

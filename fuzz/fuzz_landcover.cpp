@@ -21,15 +21,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool esa = in.ConsumeBool();
     const fuzz::FuzzedRaster file(in, "landcover.tif");
     if (file.path().empty()) return 0;
-    static const terrain::LandcoverMapping custom =
-        terrain::parse_landcover_map("esa-worldcover,-5=rock,0=open,1=water,2=obstacle,"
-                                     "255=wetland,40000=built,-32768=loose");
+    static const terrain::LandcoverMapping custom = terrain::parse_landcover_map(
+        "esa-worldcover,-5=rock,0=open,1=water,2=obstacle,"
+        "255=wetland,40000=built,-32768=loose");
     static const geo::GeoRaster frame_raster("/vsimem/fuzz_frame.tif");
     try {
         common::Diagnostics diagnostics;
-        auto lc = std::make_shared<const terrain::LandCover>(terrain::LandCover::load(
-            file.path(), fuzz::utm34s_frame(), esa ? terrain::esa_worldcover() : custom,
-            diagnostics));
+        auto lc = std::make_shared<const terrain::LandCover>(
+            terrain::LandCover::load(file.path(), fuzz::utm34s_frame(),
+                                     esa ? terrain::esa_worldcover() : custom, diagnostics));
         map::MapBuilder builder(frame_raster, 1.0);
         builder.set_landcover(lc);
         builder.build();

@@ -28,8 +28,8 @@ namespace offroad::fuzz {
 
 /// The data types a band may have, in the order the provider indexes them.
 inline constexpr std::array<GDALDataType, 12> kFuzzTypes{
-    GDT_Byte,  GDT_UInt16, GDT_Int16,  GDT_UInt32, GDT_Int32,  GDT_Float32,
-    GDT_Float64, GDT_Int64, GDT_UInt64, GDT_CInt16, GDT_CFloat32, GDT_CFloat64};
+    GDT_Byte,    GDT_UInt16, GDT_Int16,  GDT_UInt32, GDT_Int32,    GDT_Float32,
+    GDT_Float64, GDT_Int64,  GDT_UInt64, GDT_CInt16, GDT_CFloat32, GDT_CFloat64};
 inline constexpr std::array<GDALColorInterp, 7> kFuzzInterps{
     GCI_Undefined, GCI_GrayIndex, GCI_PaletteIndex, GCI_RedBand,
     GCI_GreenBand, GCI_BlueBand,  GCI_AlphaBand};
@@ -93,7 +93,7 @@ class FuzzedRaster {
         if (crs == 1) {
             constexpr double kDegPerM = 1.0 / 111000.0;
             const auto ll = utm34s_frame().planning_to_wgs84(gt[0], gt[3]);
-            gt = {ll ? ll->x : 20.5, gt[1] * kDegPerM, gt[2] * kDegPerM,
+            gt = {ll ? ll->x : 20.5,  gt[1] * kDegPerM, gt[2] * kDegPerM,
                   ll ? ll->y : -34.0, gt[4] * kDegPerM, gt[5] * kDegPerM};
             srs.importFromEPSG(4326);
         } else if (crs == 0) {
@@ -102,7 +102,8 @@ class FuzzedRaster {
         ds->SetGeoTransform(gt.data());
         if (crs != 2) ds->SetSpatialRef(&srs);
         const int size = GDALGetDataTypeSizeBytes(type);
-        const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+        const std::size_t count =
+            static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
         for (int b = 1; b <= bands; ++b) {
             GDALRasterBand* band = ds->GetRasterBand(b);
             band->SetColorInterpretation(interp[static_cast<std::size_t>(b - 1)]);
@@ -125,14 +126,14 @@ class FuzzedRaster {
                 if (raw_values) {
                     for (std::size_t i = 0; i < raw.size(); ++i)
                         raw[i] = pixels[(i + static_cast<std::size_t>(b) * 7) % pixels.size()];
-                    (void)band->RasterIO(GF_Write, 0, 0, width, height, raw.data(), width,
-                                         height, type, 0, 0, nullptr);
+                    (void)band->RasterIO(GF_Write, 0, 0, width, height, raw.data(), width, height,
+                                         type, 0, 0, nullptr);
                 } else {
                     std::vector<double> v(count);
                     for (std::size_t i = 0; i < count; ++i)
                         v[i] = pixels[(i + static_cast<std::size_t>(b) * 7) % pixels.size()];
-                    (void)band->RasterIO(GF_Write, 0, 0, width, height, v.data(), width,
-                                         height, GDT_Float64, 0, 0, nullptr);
+                    (void)band->RasterIO(GF_Write, 0, 0, width, height, v.data(), width, height,
+                                         GDT_Float64, 0, 0, nullptr);
                 }
             }
         }

@@ -133,8 +133,7 @@ std::string format_duration(double seconds) {
 }
 
 /// The passage that made a query unreachable (PlanResult::narrowest_passage), or null.
-nlohmann::ordered_json passage_json(const planner::PlanResult& r,
-                                    const geo::PlanningFrame& frame) {
+nlohmann::ordered_json passage_json(const planner::PlanResult& r, const geo::PlanningFrame& frame) {
     if (!r.narrowest_passage) return nullptr;
     const auto& p = *r.narrowest_passage;
     nlohmann::ordered_json j;

@@ -343,9 +343,9 @@ CellWindow MapBuilder::resolve_bridge_widths() {
         MapFeature& f = features_[k];
         if (!f.bridge || f.width_tagged || f.lines.empty()) continue;
         // The middle of the longest line and its direction there.
-        const auto& line = *std::max_element(
-            f.lines.begin(), f.lines.end(),
-            [](const auto& a, const auto& b) { return a.size() < b.size(); });
+        const auto& line =
+            *std::max_element(f.lines.begin(), f.lines.end(),
+                              [](const auto& a, const auto& b) { return a.size() < b.size(); });
         if (line.size() < 2) continue;
         double total = 0.0;
         for (std::size_t i = 1; i < line.size(); ++i)

@@ -125,7 +125,8 @@ ValidityMask GeoRaster::read_validity_mask(int max_side) const {
     mask.height = (height_ + step - 1) / step;
     mask.scale_x = static_cast<double>(width_) / mask.width;
     mask.scale_y = static_cast<double>(height_) / mask.height;
-    const std::size_t n = static_cast<std::size_t>(mask.width) * static_cast<std::size_t>(mask.height);
+    const std::size_t n =
+        static_cast<std::size_t>(mask.width) * static_cast<std::size_t>(mask.height);
     mask.valid.assign(n, 0);
     // Read as 16 bits: a UInt16 alpha band's coverage runs to 65535, masks and Byte alpha to 255.
     std::vector<std::uint16_t> band_mask(n);

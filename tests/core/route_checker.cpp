@@ -441,7 +441,7 @@ struct VectorRouteChecker::Impl {
     std::vector<Obstacle> obstacles;
     std::unique_ptr<OGRGeometry> bridge_decks;  ///< union of the bridge decks (UTM), or null
     std::vector<std::unique_ptr<OGRGeometry>> deck_outlines;  ///< man_made=bridge polygons (UTM)
-    std::unique_ptr<OGRGeometry> map_area;      ///< the map raster's footprint (UTM), or null
+    std::unique_ptr<OGRGeometry> map_area;  ///< the map raster's footprint (UTM), or null
     std::string map_path;
 
     /// The geometry in UTM (lon/lat WGS 84 when it has no CRS); null when it cannot be

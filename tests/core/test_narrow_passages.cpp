@@ -164,10 +164,10 @@ TEST(NarrowPassages, ABridgeIsCrossedWhenGroundClassesMakeTheSearchCostAware) {
     // Forest (slower than open ground) over the west half: off-road legs are priced per class
     // (the guided cost search on the passages' search grid, its block field built from it).
     Scene sc = river_scene(3.0);
-    offroad::test::write_text(
-        sc.dir.file("forest.geojson"),
-        offroad::test::feature_collection(
-            {{R"({"landuse":"forest"})", world_ring_uv({{0, 0}, {100, 0}, {100, 200}, {0, 200}})}}));
+    offroad::test::write_text(sc.dir.file("forest.geojson"),
+                              offroad::test::feature_collection(
+                                  {{R"({"landuse":"forest"})",
+                                    world_ring_uv({{0, 0}, {100, 0}, {100, 200}, {0, 200}})}}));
     sc.extra = sc.dir.file("forest.geojson");
     const auto checker = river_checker(sc);
     plan_and_check(sc, 0.6, {{60.0, 60.0}, {150.0, 150.0}, 90.0, 90.0}, checker, "forest");
@@ -213,8 +213,8 @@ TEST(NarrowPassages, ABridgeWiderThanItsClassByItsWidthTagIsCarvedAsWide) {
     // the car crosses it, checked against the vectors with the 5 m deck.
     const Scene sc = river_scene(5.0);
     const offroad::geo::GeoRaster raster(sc.raster_path);
-    for (const auto& [scene, expect] :
-         {std::pair{&sc, offroad::map::CellClass::trail}, {nullptr, offroad::map::CellClass::water}}) {
+    for (const auto& [scene, expect] : {std::pair{&sc, offroad::map::CellClass::trail},
+                                        {nullptr, offroad::map::CellClass::water}}) {
         const Scene narrow = river_scene(3.0);
         const Scene& use = scene != nullptr ? *scene : narrow;
         offroad::map::MapBuilder builder(raster, 0.6);
@@ -236,8 +236,9 @@ Scene bridge_with(const std::string& tags, double outline_m) {
         {R"({"highway":"track"})", world_line({{100, 112}, {100, 180}})}};
     if (outline_m > 0.0) {
         const double h = outline_m / 2.0;
-        ways.push_back({R"({"man_made":"bridge"})",
-                        world_ring_uv({{100 - h, 89}, {100 + h, 89}, {100 + h, 111}, {100 - h, 111}})});
+        ways.push_back(
+            {R"({"man_made":"bridge"})",
+             world_ring_uv({{100 - h, 89}, {100 + h, 89}, {100 + h, 111}, {100 - h, 111}})});
     }
     return Scene({{R"({"waterway":"river"})", world_line({{-150, 100}, {350, 100}})}}, ways);
 }
@@ -330,8 +331,8 @@ TEST(NarrowPassages, GapsInAWallOf25And3And4mAreDrivenThroughAtSeveralAngles) {
     for (const double gap : {2.5, 3.0, 4.0}) {
         for (const double angle : {0.0, 30.0, 60.0}) {
             const Scene sc = wall_scene(gap, angle);
-            const offroad::test::VectorRouteChecker checker({{sc.features, 0.25, false}}, {},
-                                                            32734, sc.raster_path);
+            const offroad::test::VectorRouteChecker checker({{sc.features, 0.25, false}}, {}, 32734,
+                                                            sc.raster_path);
             const double a = angle * M_PI / 180.0;
             // 40 m to either side of the wall through the gap, bearing across the wall.
             const XY n{-std::sin(a), std::cos(a)};

@@ -75,7 +75,8 @@ struct Map {
 
 /// A river of 10 m (v 95..105) crossed at u = 100 by a track bridge of width W at angle A (deg
 /// from the v axis), 40 m long.
-std::vector<std::pair<std::string, std::string>> river_and_bridge(double width_m, double angle_deg) {
+std::vector<std::pair<std::string, std::string>> river_and_bridge(double width_m,
+                                                                  double angle_deg) {
     const double a = angle_deg * M_PI / 180.0;
     const XY p0{100.0 - 20.0 * std::sin(a), 100.0 - 20.0 * std::cos(a)};
     const XY p1{100.0 + 20.0 * std::sin(a), 100.0 + 20.0 * std::cos(a)};
@@ -132,8 +133,8 @@ std::string picture(const PassageSet& set) {
 
 /// Every point of the polyline (grid coordinates), every 5 cm, keeps clearance - 0.09 m from
 /// the true geometry (BlockingArea) and lies in a free cell of `base` or a passage's tube.
-void expect_clear_on_the_ground(const Map& m, const PassageSet& set,
-                                const std::vector<XY>& pts, const std::string& what) {
+void expect_clear_on_the_ground(const Map& m, const PassageSet& set, const std::vector<XY>& pts,
+                                const std::string& what) {
     const double cell = m.builder->map().cell_size_m();
     XY lo{1e18, 1e18}, hi{-1e18, -1e18};
     for (const auto& p : pts) {
@@ -189,8 +190,8 @@ TEST(Passages, A3mTrackBridgeOverA10mRiverIsOpenedAndCrossedAtAnyAngleAndCellSiz
                 const auto r = offroad::search::jps(set->search_grid(), north, south);
                 ASSERT_EQ(r.status, offroad::search::SearchStatus::found)
                     << w2 << describe(*set) << picture(*set);
-                const auto pts = set->polyline_through(r.path, m.grid(100.0, 80.0),
-                                                       m.grid(100.0, 120.0));
+                const auto pts =
+                    set->polyline_through(r.path, m.grid(100.0, 80.0), m.grid(100.0, 120.0));
                 ASSERT_TRUE(pts.has_value()) << w2;
                 expect_clear_on_the_ground(m, *set, *pts, w2);
             }
@@ -217,9 +218,7 @@ TEST(Passages, A2point3mBridgeIsFoundNarrowAndNotOpened) {
 /// buffered ends) centred on u = 100, the wall turned by A degrees about (100, 100).
 std::vector<std::pair<std::string, std::string>> wall_with_gap(double gap_m, double angle_deg) {
     const double a = angle_deg * M_PI / 180.0;
-    const auto at = [&](double s) {
-        return XY{100.0 + s * std::cos(a), 100.0 + s * std::sin(a)};
-    };
+    const auto at = [&](double s) { return XY{100.0 + s * std::cos(a), 100.0 + s * std::sin(a)}; };
     const double half_end = gap_m / 2.0 + 0.25;  // line ends: the buffer's half width further
     // Beyond the map at both ends (clipped 100 m outside it): the gap is the only way through.
     return {{R"({"barrier":"wall"})", line({at(-300.0), at(-half_end)})},

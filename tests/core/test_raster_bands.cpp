@@ -46,10 +46,10 @@ constexpr int kSide = 60;  ///< pixels per side of the test rasters
 /// centre; colour interpretations, no-data values and a colour table per band as given.
 struct BandSpec {
     std::function<double(int band, double x, double y)> value;
-    std::vector<GDALColorInterp> interp;         ///< empty: GDAL's default
-    std::vector<std::optional<double>> nodata;   ///< per band
-    bool colour_table = false;                   ///< band 1 gets a colour table (palette)
-    std::vector<std::string> options;            ///< creation options (INTERLEAVE, ...)
+    std::vector<GDALColorInterp> interp;        ///< empty: GDAL's default
+    std::vector<std::optional<double>> nodata;  ///< per band
+    bool colour_table = false;                  ///< band 1 gets a colour table (palette)
+    std::vector<std::string> options;           ///< creation options (INTERLEAVE, ...)
 };
 
 void write_bands(const std::string& path, int bands, GDALDataType type, const BandSpec& spec) {
@@ -85,8 +85,8 @@ void write_bands(const std::string& path, int bands, GDALDataType type, const Ba
             for (int c = 0; c < kSide; ++c)
                 v[static_cast<std::size_t>(r * kSide + c)] =
                     spec.value(b, 454800.0 + (c + 0.5) * 10.0, 6234200.0 - (r + 0.5) * 10.0);
-        ASSERT_EQ(band->RasterIO(GF_Write, 0, 0, kSide, kSide, v.data(), kSide, kSide,
-                                 GDT_Float64, 0, 0, nullptr),
+        ASSERT_EQ(band->RasterIO(GF_Write, 0, 0, kSide, kSide, v.data(), kSide, kSide, GDT_Float64,
+                                 0, 0, nullptr),
                   CE_None);
     }
 }
@@ -154,11 +154,13 @@ TEST(RasterBands, TwoValueBandsOrABandAfterAnAlphaAreRefusedToo) {
     Diagnostics diag;
     for (const auto& path : {two, alpha_first}) {
         DemOptions options;
-        EXPECT_NE(error_of([&] { Terrain::load(path, *m.frame, options, diag); })
-                      .find("the DEM has 2 bands"),
+        EXPECT_NE(error_of([&] {
+                      Terrain::load(path, *m.frame, options, diag);
+                  }).find("the DEM has 2 bands"),
                   std::string::npos);
-        EXPECT_NE(error_of([&] { LandCover::load(path, *m.frame, esa_worldcover(), diag); })
-                      .find("the land cover has 2 bands"),
+        EXPECT_NE(error_of([&] {
+                      LandCover::load(path, *m.frame, esa_worldcover(), diag);
+                  }).find("the land cover has 2 bands"),
                   std::string::npos);
     }
 }
@@ -253,8 +255,7 @@ TEST(RasterBands, ComplexDemIsRefusedAndAnIntegerDemIsRead) {
     Diagnostics diag;
     DemOptions options;
     const std::string why = error_of([&] { Terrain::load(complex, *m.frame, options, diag); });
-    EXPECT_NE(why.find(complex + ": the DEM's band is CFloat32, not elevations"),
-              std::string::npos)
+    EXPECT_NE(why.find(complex + ": the DEM's band is CFloat32, not elevations"), std::string::npos)
         << why;
     const std::string ints = m.dir.file("int16_dem.tif");
     write_bands(ints, 1, GDT_Int16, {[](int, double, double) { return 812.0; }, {}, {}, false, {}});
@@ -298,9 +299,9 @@ TEST(RasterBands, AFileCutShortInItsLastBandIsRefusedByThePixelProbe) {
         EXPECT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Read, kSide - 1, kSide - 1, 1, 1, &v, 1, 1,
                                                  GDT_Byte, 0, 0, nullptr),
                   CE_None);
-        EXPECT_EQ(offroad::geo::probe_raster_pixels(GDALDataset::ToHandle(ds.get()))
-                      .rfind("band 3: ", 0),
-                  0U);
+        EXPECT_EQ(
+            offroad::geo::probe_raster_pixels(GDALDataset::ToHandle(ds.get())).rfind("band 3: ", 0),
+            0U);
     }
     const std::string why = error_of([&] { GeoRaster raster(cut); });
     EXPECT_NE(why.find(cut + ": raster pixels cannot be read, the file is truncated or corrupt "

@@ -16,10 +16,10 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
 #include <QTimer>
-#include <QTemporaryDir>
 #include <QUndoStack>
 
 #include <gdal_priv.h>
@@ -200,9 +200,10 @@ class TestPlanning : public QObject {
                 .arg(6234000.0 - v1, 0, 'f', 3);
         };
         const auto collection = [](const QStringList& features) {
-            return QStringLiteral("{\"type\":\"FeatureCollection\",\"crs\":{\"type\":\"name\","
-                                  "\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::32734\"}},"
-                                  "\"features\":[%1]}")
+            return QStringLiteral(
+                       "{\"type\":\"FeatureCollection\",\"crs\":{\"type\":\"name\","
+                       "\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::32734\"}},"
+                       "\"features\":[%1]}")
                 .arg(features.join(','));
         };
         const auto feature = [](const QString& props, const QString& geom) {
@@ -215,8 +216,8 @@ class TestPlanning : public QObject {
             QFile f(path);
             return f.open(QIODevice::WriteOnly) && f.write(text.toUtf8()) == text.toUtf8().size();
         };
-        QVERIFY(write(water, collection({feature("{\"waterway\":\"river\"}",
-                                                 line(-150, 100, 350, 100))})));
+        QVERIFY(write(
+            water, collection({feature("{\"waterway\":\"river\"}", line(-150, 100, 350, 100))})));
         QVERIFY(write(tracks,
                       collection({feature("{\"highway\":\"track\",\"bridge\":\"yes\","
                                           "\"width\":\"2.3\"}",
@@ -229,11 +230,12 @@ class TestPlanning : public QObject {
         QVERIFY(waitFor([&] { return w.session().hasMap() && w.session().waitIdle(10); }, 60000));
         auto& s = w.session();
         const auto& g = s.frame()->grid();
-        s.setPose(gui::PoseRole::start,
-                  planner::Pose{g.grid_to_planning(80.0 / g.cell_size_m, 40.0 / g.cell_size_m), 180.0});
-        s.setPose(gui::PoseRole::goal, planner::Pose{g.grid_to_planning(120.0 / g.cell_size_m,
-                                                                        160.0 / g.cell_size_m),
-                                                     180.0});
+        s.setPose(
+            gui::PoseRole::start,
+            planner::Pose{g.grid_to_planning(80.0 / g.cell_size_m, 40.0 / g.cell_size_m), 180.0});
+        s.setPose(
+            gui::PoseRole::goal,
+            planner::Pose{g.grid_to_planning(120.0 / g.cell_size_m, 160.0 / g.cell_size_m), 180.0});
         QVERIFY(w.plan());
         QVERIFY(s.waitIdle(120000));
         QVERIFY(waitFor([&] { return s.lastOutcome().has_value(); }, 10000));

@@ -116,8 +116,8 @@ bool writeBands(const QString& path, int bands, GDALDataType type,
         std::vector<double> v(110 * 100);
         for (int r = 0; r < 100; ++r)
             for (int c = 0; c < 110; ++c) v[std::size_t(r * 110 + c)] = value(b, c, r);
-        if (ds->GetRasterBand(b)->RasterIO(GF_Write, 0, 0, 110, 100, v.data(), 110, 100, GDT_Float64,
-                                           0, 0, nullptr) != CE_None)
+        if (ds->GetRasterBand(b)->RasterIO(GF_Write, 0, 0, 110, 100, v.data(), 110, 100,
+                                           GDT_Float64, 0, 0, nullptr) != CE_None)
             return false;
     }
     return true;
@@ -181,7 +181,8 @@ class TestTerrain : public QObject {
                            [](int, int, int) { return 300.0; }));
         QVERIFY(!gui::isDemRaster(alpha_first));
         const QString palette = tmp_.filePath("palette_u16.tif");
-        QVERIFY(writeBands(palette, 1, GDT_UInt16, {GCI_PaletteIndex}, [](int, int, int) { return 3.0; }));
+        QVERIFY(writeBands(palette, 1, GDT_UInt16, {GCI_PaletteIndex},
+                           [](int, int, int) { return 3.0; }));
         QVERIFY(!gui::isDemRaster(palette));
     }
 
@@ -197,7 +198,8 @@ class TestTerrain : public QObject {
         const auto terrain = w->session().terrain();
         QVERIFY2(terrain, qPrintable(w->lastError()));
         const QString good_lc = tmp_.filePath("lc_grass.tif");
-        QVERIFY(writeBands(good_lc, 1, GDT_Byte, {}, [](int, int, int) { return 30.0; }));  // grassland
+        QVERIFY(
+            writeBands(good_lc, 1, GDT_Byte, {}, [](int, int, int) { return 30.0; }));  // grassland
         w->addLandcover(good_lc);
         QVERIFY(settle(*w));
         QCOMPARE(w->session().terrainFiles().landcover, good_lc);
@@ -209,7 +211,8 @@ class TestTerrain : public QObject {
         QVERIFY(writeBands(rgb_byte, 3, GDT_Byte, {GCI_RedBand, GCI_GreenBand, GCI_BlueBand},
                            [](int b, int, int) { return 10.0 * b; }));
         const QString rgb_float = tmp_.filePath("rgb_float.tif");
-        QVERIFY(writeBands(rgb_float, 3, GDT_Float32, {}, [](int b, int, int) { return 100.0 * b; }));
+        QVERIFY(
+            writeBands(rgb_float, 3, GDT_Float32, {}, [](int b, int, int) { return 100.0 * b; }));
         struct Case {
             const char* action;
             QString file;
@@ -484,20 +487,23 @@ class TestTerrain : public QObject {
         OFFROAD_OPEN_DEMO_WINDOW(w);
         const QString path = tmp_.filePath("ramp_alpha.tif");
         // 1 m per column eastwards over ~9 m pixels: about 6°; alpha 0 for columns < 55.
-        QVERIFY(writeBands(path, 2, GDT_Float32, {GCI_GrayIndex, GCI_AlphaBand},
-                           [](int b, int c, int) { return b == 2 ? (c < 55 ? 0.0 : 255.0) : 100.0 + c; }));
+        QVERIFY(writeBands(
+            path, 2, GDT_Float32, {GCI_GrayIndex, GCI_AlphaBand},
+            [](int b, int c, int) { return b == 2 ? (c < 55 ? 0.0 : 255.0) : 100.0 + c; }));
         QVERIFY(gui::isDemRaster(path));
         w->addDem(path);
         QVERIFY(settle(*w));
         const auto t = w->session().terrain();
         QVERIFY2(t, qPrintable(w->lastError()));
-        QVERIFY2(t->coverage() > 0.2 && t->coverage() < 0.8, qPrintable(QString::number(t->coverage())));
+        QVERIFY2(t->coverage() > 0.2 && t->coverage() < 0.8,
+                 qPrintable(QString::number(t->coverage())));
         const QImage shade = w->session().hillshade();
         QVERIFY(!shade.isNull());
         // Opaque pixels only in the east: the west quarter is transparent, the east quarter not.
         int west_opaque = 0, east_opaque = 0;
         for (int y = 0; y < shade.height(); ++y) {
-            for (int x = 0; x < shade.width() / 4; ++x) west_opaque += qAlpha(shade.pixel(x, y)) > 0;
+            for (int x = 0; x < shade.width() / 4; ++x)
+                west_opaque += qAlpha(shade.pixel(x, y)) > 0;
             for (int x = shade.width() * 3 / 4; x < shade.width(); ++x)
                 east_opaque += qAlpha(shade.pixel(x, y)) > 0;
         }
@@ -508,7 +514,8 @@ class TestTerrain : public QObject {
         QVERIFY(settle(*w));
         const int pixels = t->width() * t->height();
         const int marked = w->canvas().slopeMarkedPixels();
-        QVERIFY2(marked > pixels / 5 && marked < pixels * 4 / 5, qPrintable(QString::number(marked)));
+        QVERIFY2(marked > pixels / 5 && marked < pixels * 4 / 5,
+                 qPrintable(QString::number(marked)));
         int known = 0;
         for (const float v : t->slope_raster()) known += std::isnan(v) ? 0 : 1;
         QVERIFY2(std::abs(marked - known) <= pixels / 50,

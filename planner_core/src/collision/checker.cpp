@@ -26,7 +26,8 @@ bool GridChecker::segment_free_cells(const XY& a_cells, const XY& b_cells) const
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
     for (int k = 0; k <= n; ++k) {
         const double t = static_cast<double>(k) / n;
-        const XY q{a_cells.x + t * (b_cells.x - a_cells.x), a_cells.y + t * (b_cells.y - a_cells.y)};
+        const XY q{a_cells.x + t * (b_cells.x - a_cells.x),
+                   a_cells.y + t * (b_cells.y - a_cells.y)};
         if (!grid_.free(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y))) &&
             !passages_->covers(q))
             return false;

@@ -237,7 +237,8 @@ void gap_candidates(const map::MapBuilder& builder, double clearance_cells,
     std::size_t next_id = 0;
     const auto add_feature = [&](const map::MapFeature& f) {
         const double half = f.width_m / 2.0 / cell;
-        for (const auto& p : f.points) segs.push_back({{{p.x, p.y}, {p.x, p.y}}, {next_id++, half}});
+        for (const auto& p : f.points)
+            segs.push_back({{{p.x, p.y}, {p.x, p.y}}, {next_id++, half}});
         for (const auto& l : f.lines) {
             const Owner o{next_id++, half};
             if (f.cls == map::FeatureClass::obstacle) lines.push_back({&l, o});
@@ -273,26 +274,25 @@ void gap_candidates(const map::MapBuilder& builder, double clearance_cells,
             double best = std::numeric_limits<double>::infinity();
             XY q{};
             double half_q = 0.0;
-            tree.query(bgi::intersects(around),
-                       boost::make_function_output_iterator([&](const Value& v) {
-                           if (v.second.id == own.id) return;  // the end's own line
-                           const XY a{bg::get<0, 0>(v.first), bg::get<0, 1>(v.first)};
-                           const XY b{bg::get<1, 0>(v.first), bg::get<1, 1>(v.first)};
-                           const double dx = b.x - a.x;
-                           const double dy = b.y - a.y;
-                           const double l2 = dx * dx + dy * dy;
-                           const double t =
-                               l2 > 0.0 ? std::clamp(((e.x - a.x) * dx + (e.y - a.y) * dy) / l2,
-                                                     0.0, 1.0)
-                                        : 0.0;
-                           const XY c{a.x + t * dx, a.y + t * dy};
-                           const double free = dist(e, c) - own.half - v.second.half;
-                           if (free < best) {
-                               best = free;
-                               q = c;
-                               half_q = v.second.half;
-                           }
-                       }));
+            tree.query(
+                bgi::intersects(around), boost::make_function_output_iterator([&](const Value& v) {
+                    if (v.second.id == own.id) return;  // the end's own line
+                    const XY a{bg::get<0, 0>(v.first), bg::get<0, 1>(v.first)};
+                    const XY b{bg::get<1, 0>(v.first), bg::get<1, 1>(v.first)};
+                    const double dx = b.x - a.x;
+                    const double dy = b.y - a.y;
+                    const double l2 = dx * dx + dy * dy;
+                    const double t =
+                        l2 > 0.0 ? std::clamp(((e.x - a.x) * dx + (e.y - a.y) * dy) / l2, 0.0, 1.0)
+                                 : 0.0;
+                    const XY c{a.x + t * dx, a.y + t * dy};
+                    const double free = dist(e, c) - own.half - v.second.half;
+                    if (free < best) {
+                        best = free;
+                        q = c;
+                        half_q = v.second.half;
+                    }
+                }));
             if (!(best > 0.0) || best > narrow) continue;
             const double d = dist(e, q);
             if (d <= 1e-9) continue;
@@ -302,9 +302,9 @@ void gap_candidates(const map::MapBuilder& builder, double clearance_cells,
             const XY mid = lerp(from, to, 0.5);
             const XY n{-u.y, u.x};
             const double len = clearance_cells + std::max(own.half, half_q) + 3.0;
-            out.push_back({PassageKind::gap,
-                           {{mid.x - n.x * len, mid.y - n.y * len},
-                            {mid.x + n.x * len, mid.y + n.y * len}}});
+            out.push_back(
+                {PassageKind::gap,
+                 {{mid.x - n.x * len, mid.y - n.y * len}, {mid.x + n.x * len, mid.y + n.y * len}}});
         }
     }
 }
@@ -368,8 +368,8 @@ std::vector<XY> fine_axis(const Walker& w, double a, double b, double max_piece)
     const std::vector<XY> coarse = w.between(a, b);
     std::vector<XY> out{coarse.front()};
     for (std::size_t i = 0; i + 1 < coarse.size(); ++i) {
-        const int k = std::max(1, static_cast<int>(std::ceil(dist(coarse[i], coarse[i + 1]) /
-                                                             max_piece)));
+        const int k =
+            std::max(1, static_cast<int>(std::ceil(dist(coarse[i], coarse[i + 1]) / max_piece)));
         for (int j = 1; j <= k; ++j) out.push_back(lerp(coarse[i], coarse[i + 1], double(j) / k));
     }
     return out;
@@ -391,8 +391,8 @@ double segment_lower_bound(const BlockingArea& area, const XY& a, const XY& b, d
     double lb = d_prev;
     while (t < len) {
         const double margin = d_prev - need;
-        const double step = std::clamp(margin > 0.0 ? 0.5 * margin : kFineStep_m, kFineStep_m,
-                                       kCoarseStep_m);
+        const double step =
+            std::clamp(margin > 0.0 ? 0.5 * margin : kFineStep_m, kFineStep_m, kCoarseStep_m);
         const double t_next = std::min(len, t + step);
         const XY q = len > 0.0 ? lerp(a, b, t_next / len) : b;
         const double d = area.distance_m(q, limit);
@@ -409,12 +409,12 @@ double segment_lower_bound(const BlockingArea& area, const XY& a, const XY& b, d
 
 /// The least clearance within `radius_m` of axis point `at` along segment a-b, sampled every
 /// 2 cm (refines the adaptive sampling where the passage is narrowest).
-void refine_least(const BlockingArea& area, const XY& a, const XY& b, const XY& at,
-                  double radius_m, double cell, double limit, double& best, XY& where) {
+void refine_least(const BlockingArea& area, const XY& a, const XY& b, const XY& at, double radius_m,
+                  double cell, double limit, double& best, XY& where) {
     const double len = dist(a, b) * cell;
     if (!(len > 0.0)) return;
-    const double t0 = ((at.x - a.x) * (b.x - a.x) + (at.y - a.y) * (b.y - a.y)) /
-                      (dist(a, b) * dist(a, b)) * len;
+    const double t0 =
+        ((at.x - a.x) * (b.x - a.x) + (at.y - a.y) * (b.y - a.y)) / (dist(a, b) * dist(a, b)) * len;
     for (double t = std::max(0.0, t0 - radius_m); t <= std::min(len, t0 + radius_m);
          t += kFineStep_m) {
         const XY q = lerp(a, b, t / len);
@@ -617,10 +617,9 @@ std::optional<Passage::Entry> PassageSet::entry_of(const PassageSet& set, const 
     return Passage::Entry{f, s, point};
 }
 
-std::shared_ptr<const PassageSet> PassageSet::find(const map::MapBuilder& builder,
-                                                   std::shared_ptr<const search::OccupancyGrid> grid,
-                                                   double clearance_m,
-                                                   const std::atomic<bool>* cancel) {
+std::shared_ptr<const PassageSet> PassageSet::find(
+    const map::MapBuilder& builder, std::shared_ptr<const search::OccupancyGrid> grid,
+    double clearance_m, const std::atomic<bool>* cancel) {
     auto set = std::make_shared<PassageSet>();
     set->grid_ = std::move(grid);
     set->cell_m_ = builder.map().cell_size_m();
@@ -694,8 +693,8 @@ std::shared_ptr<const PassageSet> PassageSet::find(const map::MapBuilder& builde
                     if (dx == 0 && dy == 0) continue;
                     if (search->blocked(f.x, f.y) || set->chain_of(f.x, f.y) >= 0) continue;
                     if (next_to_end(f)) continue;
-                    const bool legal = dx == 0 || dy == 0 ||
-                                       (search->free(k.x, f.y) && search->free(f.x, k.y));
+                    const bool legal =
+                        dx == 0 || dy == 0 || (search->free(k.x, f.y) && search->free(f.x, k.y));
                     if (!legal || !judged.insert(key(f.x, f.y)).second) continue;
                     if (auto e = entry_of(*set, p, f)) {
                         p.entries.push_back(*e);
@@ -758,8 +757,7 @@ std::optional<Join> join_of(const Passage& p, const Cell& c, double length) {
         return std::max(std::abs(c.x - e.x), std::abs(c.y - e.y)) <= 1;
     };
     if (next_to(p.end_a)) return Join{XY{p.end_a.x + 0.5, p.end_a.y + 0.5}, p.axis.front(), 0.0};
-    if (next_to(p.end_b))
-        return Join{XY{p.end_b.x + 0.5, p.end_b.y + 0.5}, p.axis.back(), length};
+    if (next_to(p.end_b)) return Join{XY{p.end_b.x + 0.5, p.end_b.y + 0.5}, p.axis.back(), length};
     return std::nullopt;
 }
 

@@ -66,8 +66,7 @@ std::vector<drivable::Range> fixed_ranges(const Tagged& t, const search::Occupan
         const XY a = spec.planning_to_grid(t.pts[i].x, t.pts[i].y);
         const XY b = spec.planning_to_grid(t.pts[i + 1].x, t.pts[i + 1].y);
         const bool all_free = collision::segment_free_cells(grid, a, b);
-        const int n =
-            all_free ? 1 : std::max(1, static_cast<int>(std::ceil(len / 0.005)));
+        const int n = all_free ? 1 : std::max(1, static_cast<int>(std::ceil(len / 0.005)));
         for (int k = i == 0 ? 0 : 1; k <= n; ++k) {
             const double a = t.s[i] + len * k / n;
             if (blocked(a)) {

@@ -123,9 +123,9 @@ struct Planner::Cache {
 struct Planner::Prepared {
     std::shared_ptr<const search::OccupancyGrid> grid;
     std::shared_ptr<const collision::PassageSet> passages;  ///< of grid
-    std::shared_ptr<const search::OccupancyGrid> comfort;  ///< null: comfort clearance off
-    std::shared_ptr<const search::CostField> field;        ///< null: the query's cost is uniform
-    std::shared_ptr<const trails::TrailNetwork> network;   ///< null: without trails
+    std::shared_ptr<const search::OccupancyGrid> comfort;   ///< null: comfort clearance off
+    std::shared_ptr<const search::CostField> field;         ///< null: the query's cost is uniform
+    std::shared_ptr<const trails::TrailNetwork> network;    ///< null: without trails
     std::shared_ptr<const trails::WavefrontRouter> wavefront;
     map::ClassCounts classes{};  ///< the map's cells per class
 };
@@ -270,8 +270,8 @@ using Pieces = std::vector<Piece>;
 struct TryGrids {
     const search::OccupancyGrid& grid;
     const collision::PassageSet& passages;  ///< of grid: its search grid and narrow passages
-    const search::OccupancyGrid* comfort;  ///< nullptr: comfort clearance off
-    const trails::TrailNetwork* network;   ///< nullptr: without trails
+    const search::OccupancyGrid* comfort;   ///< nullptr: comfort clearance off
+    const trails::TrailNetwork* network;    ///< nullptr: without trails
     const trails::WavefrontRouter* wavefront;
     search::CellDistance rule;
 };
@@ -857,8 +857,7 @@ Planner::Prepared Planner::acquire(Cache& c, const PlannerParams& p, common::Sta
         {
             GridEntry* e = c.find_grid(p.clearance_m);
             if (!e->passages) {
-                e->passages =
-                    collision::PassageSet::find(builder_, e->grid, p.clearance_m, cancel);
+                e->passages = collision::PassageSet::find(builder_, e->grid, p.clearance_m, cancel);
                 took(TimeKey::passages);
             }
             out.passages = e->passages;
@@ -970,8 +969,8 @@ PlanResult Planner::plan_with(Cache& c, const Prepared& prep, const Pose& start,
         qc.pricing.cost = &qc.cost;
         qc.pricing.field = prep.field.get();
     }
-    const TryGrids grids{*prep.grid,           *prep.passages,        prep.comfort.get(),
-                         prep.network.get(),   prep.wavefront.get(), c.rule};
+    const TryGrids grids{*prep.grid,         *prep.passages,       prep.comfort.get(),
+                         prep.network.get(), prep.wavefront.get(), c.rule};
     WorkspaceLease workspace(mutex_, c.idle);
     Try t(builder_, grids, workspace.get(), p, start, goal, time_limit_s, cancel, progress, retry,
           qc, res);

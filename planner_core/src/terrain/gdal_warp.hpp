@@ -73,9 +73,10 @@ struct WarpSpec {
 };
 
 /// GDALWarp of the band (its alpha band, if any, as the source mask: a pixel at least half
-/// covered is data, the rest is dst_nodata) to a MEM dataset whose band 1 is the warped band in the planning CRS: extent = the frame's grid plus
-/// margin_px pixels of res_m on every side, snapped to whole pixels from its north-west corner,
-/// pixel res_m. Throws common::InputError naming the file when the warp fails.
+/// covered is data, the rest is dst_nodata) to a MEM dataset whose band 1 is the warped band in the
+/// planning CRS: extent = the frame's grid plus margin_px pixels of res_m on every side, snapped to
+/// whole pixels from its north-west corner, pixel res_m. Throws common::InputError naming the file
+/// when the warp fails.
 DatasetPtr warp_to_frame(const SourceRaster& src, const geo::PlanningFrame& frame, double res_m,
                          const WarpSpec& spec, int margin_px);
 

@@ -181,8 +181,8 @@ LandCover LandCover::load(const std::string& path, const geo::PlanningFrame& fra
                           const LandcoverMapping& mapping, common::Diagnostics& diagnostics) {
     const detail::SourceRaster src = detail::open_source(path, "land cover");
     if (GDALDataTypeIsInteger(src.type) == 0 || GDALDataTypeIsComplex(src.type) != 0)
-        throw common::InputError(path + ": the land cover's band is " + GDALGetDataTypeName(src.type) +
-                                 ", not integer class codes");
+        throw common::InputError(path + ": the land cover's band is " +
+                                 GDALGetDataTypeName(src.type) + ", not integer class codes");
     const double res_m = detail::source_resolution_m(src, frame);
     const detail::DatasetPtr warped =
         detail::warp_to_frame(src, frame, res_m, {"near", "Int32", std::to_string(kNoData)}, 1);

@@ -65,7 +65,8 @@ struct Classification {
 /// traversable; only their polygons are painted (MapBuilder ignores ground lines and points).
 /// A `width` tag (metres, "3", "3.5 m"), else an `est_width` tag, overrides the width;
 /// `bridge=*` other than "no" on a trail or road marks a bridge (without either tag its deck is
-/// its `man_made=bridge` outline's width where the map has one: map::MapBuilder). Returns nullopt when no rule matches (feature ignored).
+/// its `man_made=bridge` outline's width where the map has one: map::MapBuilder). Returns nullopt
+/// when no rule matches (feature ignored).
 std::optional<Classification> classify_by_tags(const geo::Tags& tags,
                                                const ClassWidths& widths = {});
 

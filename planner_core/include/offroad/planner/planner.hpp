@@ -101,10 +101,10 @@ std::string_view to_string(PlanStatus s);
 /// A narrow passage (collision/passages.hpp) the vehicle does not fit through that would join
 /// the start's and the goal's parts of the map: why a query is unreachable.
 struct NarrowPassage {
-    std::string kind;     ///< "bridge", "gap", "passable area"
-    geo::XY position_m;   ///< its narrowest place, planning metres
-    double width_m = 0;   ///< its free width there on the true geometry (2 x the clearance there)
-    double need_m = 0;    ///< what the vehicle needs: 2 x the clearance
+    std::string kind;    ///< "bridge", "gap", "passable area"
+    geo::XY position_m;  ///< its narrowest place, planning metres
+    double width_m = 0;  ///< its free width there on the true geometry (2 x the clearance there)
+    double need_m = 0;   ///< what the vehicle needs: 2 x the clearance
 };
 
 struct PlanResult {

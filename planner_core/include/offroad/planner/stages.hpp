@@ -26,9 +26,9 @@ std::optional<PlanStage> parse_plan_stage(std::string_view name);
 /// The keys of PlanResult::times (seconds; a key recorded twice accumulates):
 /// - clearance_grid, comfort_grid, trail_network, wavefront_raster, cost_field (cost_search's
 ///   block summary, for a query whose off-road cost is not uniform), passages (the narrow
-///   passages of the clearance grid and its search grid, collision/passages.hpp): one-off builds of the
-///   planner's caches, present only when this query built them; those of the ground rule's cache
-///   (built for every route's ground check, and for a second try) carry the prefix "ground_"
+///   passages of the clearance grid and its search grid, collision/passages.hpp): one-off builds of
+///   the planner's caches, present only when this query built them; those of the ground rule's
+///   cache (built for every route's ground check, and for a second try) carry the prefix "ground_"
 ///   (time_key(k, true)). There is no "prepare" key: the prepare stage is these builds.
 /// - snap, legs, trail_routing: with trails (trail_routing also when no leg was found);
 /// - direct: the purely off-road search, when run (the drivable stage's fallback adds to it);

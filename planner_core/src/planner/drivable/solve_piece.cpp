@@ -163,9 +163,9 @@ void trace_search(const Piece& pc, const PieceEnds& e, double total, const local
                  "%.1f, %.0f deg)->(%.1f, %.1f, %.0f deg) slice %dx%d: %s len %.1f %zu exp %.3f "
                  "s %s\n",
                  pc.r.a, pc.r.b, total, pc.level, e.q1.x, e.q1.y, e.h1 * 180.0 / M_PI, e.q2.x,
-                 e.q2.y, e.h2 * 180.0 / M_PI, lg.width,
-                 lg.height, std::string(hybrid::to_string(hr.status)).c_str(), hr.length_m,
-                 hr.expansions, hr.seconds, hr.message.c_str());
+                 e.q2.y, e.h2 * 180.0 / M_PI, lg.width, lg.height,
+                 std::string(hybrid::to_string(hr.status)).c_str(), hr.length_m, hr.expansions,
+                 hr.seconds, hr.message.c_str());
 }
 
 void trace_blocked(const std::vector<XY>& pts, const collision::GridChecker& grid,
