@@ -10,6 +10,7 @@ formats) must be accepted silently, so the checks cannot refuse everything.
 
 Usage: bad_input_corpus.py OFFROAD_PLAN BAD_DIR DEMO_DIR WORK_DIR"""
 import json
+import gzip
 import os
 import re
 import shutil
@@ -107,6 +108,9 @@ def main():
                    check=True)
     subprocess.run(["ogr2ogr", "-f", "GeoJSON", "-t_srs", "EPSG:32734", w("trails_utm.geojson"),
                     trails], check=True)
+    # A gzip-compressed copy of the demo trails (read through /vsigzip/).
+    with open(trails, "rb") as src, gzip.open(w("trails.geojson.gz"), "wb") as dst:
+        dst.write(src.read())
     raster = os.path.join(demo, "base.tif")
     layers = ["--features"] + [os.path.join(demo, n + ".geojson")
                                for n in ["trails", "roads", "water", "buildings"]]
@@ -119,6 +123,8 @@ def main():
     cases = [
         ("control: GeoPackage in EPSG:4326", info_layer(w("trails_4326.gpkg")), 0, None),
         ("control: GeoJSON in UTM 34S", info_layer(w("trails_utm.geojson")), 0, None),
+        ("control: gzip-compressed GeoJSON", info_layer(w("trails.geojson.gz")), 0, None),
+        ("vector bzip2-compressed", info_layer(b("vector_bzip2.osm.bz2")), 2, r"vector_bzip2\.osm\.bz2: bzip2-compressed files cannot be read; decompress it first"),
         ("raster missing", info_raster(w("nope.tif")), 2, r"nope\.tif: raster file does not exist"),
         ("raster empty", info_raster(b("raster_empty.tif")), 2, r"raster_empty\.tif: cannot be read as a raster"),
         ("raster truncated", info_raster(b("raster_truncated.tif")), 2, r"raster_truncated\.tif: raster pixels cannot be read, the file is truncated or corrupt"),

@@ -1,11 +1,13 @@
 #include "offroad/geo/vector_io.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <gdal_priv.h>
@@ -171,15 +173,29 @@ class VertexScan : public OGRDefaultConstGeometryVisitor {
     CoordBounds bounds_;
 };
 
+bool ends_with_ci(const std::string& s, std::string_view tail) {
+    if (s.size() < tail.size()) return false;
+    for (std::size_t i = 0; i < tail.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(s[s.size() - tail.size() + i])) != tail[i])
+            return false;
+    return true;
+}
+
 /// Opens path as a read-only vector dataset; throws InputError when it is missing or unreadable.
+/// A gzip-compressed file (.gz: krems.osm.gz, roads.geojson.gz) is read through GDAL's
+/// /vsigzip/; bzip2 (.bz2) is no GDAL virtual file system and is refused with what to do.
 DatasetPtr open_vector_dataset(const std::string& path) {
     // A directory may be a vector dataset (a folder of Shapefiles): GDAL decides.
     if (const auto problem = common::input_file_problem(path, true)) {
         if (*problem == "does not exist") throw InputError(path + ": vector file does not exist");
         throw InputError(path + ": " + *problem + ", not a vector file");
     }
+    if (ends_with_ci(path, ".bz2"))
+        throw InputError(path + ": bzip2-compressed files cannot be read; decompress it first "
+                                "(bunzip2 -k) and give the file it makes");
+    const std::string open_path = ends_with_ci(path, ".gz") ? "/vsigzip/" + path : path;
     take_gdal_error();
-    DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
+    DatasetPtr ds(GDALDataset::Open(open_path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
     if (!ds) {
         const std::string why = take_gdal_error();
         throw InputError(path + ": cannot be read as a vector file" +

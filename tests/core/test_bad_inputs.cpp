@@ -306,3 +306,44 @@ TEST(CliHelp, PlanAndInfoHelpPrintTheLibraryDefaults) {
 }
 
 }  // namespace
+
+namespace {
+
+// Files as they come (issue 26 point 7): a gzip-compressed OSM or GeoJSON file is read through
+// /vsigzip/ (the same features as the plain file), a bzip2 one is refused with what to do.
+TEST_F(BadInputs, GzipVectorFilesAreReadAndBzip2OnesRefusedWithWhatToDo) {
+    const std::string plain = dir.file("trails.geojson");
+    offroad::test::write_text(
+        plain, offroad::test::feature_collection(
+                   {{R"({"highway":"track"})",
+                     R"({"type":"LineString","coordinates":[[455010,6233990],[455190,6233810]]})"},
+                    {R"({"building":"yes"})",
+                     R"({"type":"Polygon","coordinates":[[[455050,6233950],[455060,6233950],)"
+                     R"([455060,6233940],[455050,6233940],[455050,6233950]]]})"}}));
+    ASSERT_EQ(offroad::test::run_command("gzip -k -f " + plain).exit_code, 0);
+    // Refused by its name: its content is never read (so no bzip2 tool is needed here).
+    offroad::test::write_text(plain + ".bz2", "BZh9 not read\n");
+    const GeoRaster r(raster);
+    std::array<int, 2> classified{};
+    int k = 0;
+    for (const std::string& path : {plain, plain + ".gz"}) {
+        MapBuilder b(r, std::nullopt);
+        Diagnostics d;
+        const auto report = b.add_layer({path, std::nullopt, std::nullopt}, d);
+        classified[static_cast<std::size_t>(k++)] = report.classified();
+        EXPECT_EQ(report.file.features_read, 2) << path;
+    }
+    EXPECT_EQ(classified[0], 2);
+    EXPECT_EQ(classified[1], classified[0]);
+    const CliResult gz = run_cli(info("--features " + plain + ".gz"));
+    EXPECT_EQ(gz.exit_code, 0) << gz.out;
+    expect_one_line_error(info("--features " + plain + ".bz2"),
+                          "trails.geojson.bz2: bzip2-compressed files cannot be read; "
+                          "decompress it first");
+    // A .gz that is not gzip data: refused like any unreadable file, naming it.
+    offroad::test::write_text(dir.file("fake.geojson.gz"), "not gzip at all\n");
+    expect_one_line_error(info("--features " + dir.file("fake.geojson.gz")),
+                          "fake.geojson.gz: cannot be read as a vector file");
+}
+
+}  // namespace

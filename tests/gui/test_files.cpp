@@ -18,6 +18,7 @@
 
 #include <QTableWidget>
 
+#include "gui/files.hpp"
 #include "gui/layers_dock.hpp"
 #include "gui/route_dock.hpp"
 #include "map/map_canvas.hpp"
@@ -49,6 +50,17 @@ class TestFiles : public QObject {
     void initTestCase() {
         isolateSettings();
         GDALAllRegister();
+    }
+
+    // Compressed OSM and GeoJSON files are vector layers (read through /vsigzip/; a .bz2 one gets
+    // its one-line refusal when added), other compressed files are not.
+    void compressedVectorFilesAreToldByTheirInnerSuffix() {
+        QCOMPARE(gui::fileKind("/data/krems.osm.gz"), gui::FileKind::vector);
+        QCOMPARE(gui::fileKind("/data/roads.geojson.gz"), gui::FileKind::vector);
+        QCOMPARE(gui::fileKind("/data/ROADS.GEOJSON.GZ"), gui::FileKind::vector);
+        QCOMPARE(gui::fileKind("/data/extract.osm.bz2"), gui::FileKind::vector);
+        QCOMPARE(gui::fileKind("/data/notes.txt.gz"), gui::FileKind::unknown);
+        QCOMPARE(gui::fileKind("/data/archive.gz"), gui::FileKind::unknown);
     }
 
     void routeExportsReadBackWithOgr() {

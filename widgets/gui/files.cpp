@@ -31,6 +31,11 @@ FileKind fileKind(const QString& path) {
     if (ext == "hgt") return FileKind::dem;
     if (raster.contains(ext)) return isDemRaster(path) ? FileKind::dem : FileKind::raster;
     if (vector.contains(ext)) return FileKind::vector;
+    // Compressed vector files (krems.osm.gz is read through /vsigzip/; .bz2 gets its message).
+    if (ext == "gz" || ext == "bz2") {
+        const QString inner = QFileInfo(QFileInfo(path).completeBaseName()).suffix().toLower();
+        if (vector.contains(inner) || inner == "json") return FileKind::vector;
+    }
     if (ext == "offroad") return FileKind::project;
     if (ext == "json") {
         QFile f(path);
@@ -72,7 +77,8 @@ QString rasterFileFilter() {
     return tr("Rasters (*.tif *.tiff *.vrt *.img *.jp2 *.png *.jpg);;All files (*)");
 }
 QString vectorFileFilter() {
-    return tr("Vector files (*.geojson *.json *.gpkg *.shp *.kml *.gpx *.osm *.pbf *.fgb);;All files (*)");
+    return tr("Vector files (*.geojson *.json *.gpkg *.shp *.kml *.gpx *.osm *.pbf *.fgb *.osm.gz "
+              "*.geojson.gz);;All files (*)");
 }
 
 route::RouteInfo routeInfo(const Session& session, const PlanOutcome& o) {

@@ -82,6 +82,9 @@ noise 2048 2 > vector_random_bytes.geojson
 # Declares UTM 34S but holds lon/lat: every feature lands near the CRS origin, off the map.
 printf '{"type":"FeatureCollection","crs":{"type":"name","properties":{"name":"urn:ogc:def:crs:EPSG::32734"}},"features":[{"type":"Feature","properties":{"highway":"track"},"geometry":{"type":"LineString","coordinates":[[20.50,-33.99],[20.51,-34.00]]}}]}\n' > vector_wrong_crs.geojson
 
+# A bzip2 name (no GDAL virtual file system reads bzip2: refused by its name with what to do).
+printf 'BZh91AY&SY' > vector_bzip2.osm.bz2
+
 # --- profile, pairs, MovingAI
 printf '{"name": "broken", "speed_kmh": {"open": 20' > profile_truncated.json
 printf '{"name": "nan", "speed_kmh": {"open": NaN, "trail": 30}}\n' > profile_nan.json

@@ -48,8 +48,10 @@ struct VectorFileSummary {
 
 /// Reads every layer of a vector file. Features are reprojected from their layer CRS (WGS 84 when
 /// the layer has none, with a warning) into the frame's CRS and clipped to the grid extent grown by
-/// clip_margin_m (so buffered lines just outside still count). Throws common::InputError when the
-/// file is missing, unreadable or not a regular file, or when a feature has more than
+/// clip_margin_m (so buffered lines just outside still count). A file ending in .gz (krems.osm.gz,
+/// layer.geojson.gz) is read decompressed through GDAL's /vsigzip/. Throws common::InputError
+/// when the file is missing, unreadable, bzip2-compressed (.bz2: no GDAL virtual file system; the
+/// message says to decompress it) or not a regular file, or when a feature has more than
 /// kMaxFeatureVertices vertices or a coordinate that is NaN/Inf or nowhere on Earth (a geographic
 /// CRS: beyond +-360 / +-90.5 degrees; a projected one: kMaxProjectedCoordinateM); other unusable
 /// single features (no geometry, not reprojectable, degenerate) become warnings.
