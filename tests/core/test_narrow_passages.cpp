@@ -10,6 +10,13 @@
 #include <utility>
 #include <vector>
 
+// Boost.Geometry's overlay code trips GCC 12's -Wmaybe-uninitialized (false positives).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#pragma GCC diagnostic pop
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -342,6 +349,84 @@ TEST(NarrowPassages, GapsInAWallOf25And3And4mAreDrivenThroughAtSeveralAngles) {
             const double bearing = std::fmod(std::atan2(n.x, -n.y) * 180.0 / M_PI + 360.0, 360.0);
             plan_and_check(sc, 0.6, {from, to, bearing, bearing}, checker,
                            "gap " + std::to_string(gap) + " angle " + std::to_string(angle));
+        }
+    }
+}
+
+// A wall of buildings (u 90..110, the map's whole height) with a drawn passable area through it:
+// a 3 m strip (the vehicle needs 2.4 m) along the u axis, turned by A degrees: the planner drives
+// through it at the default cell size, checked against the buildings less the strip; a 2.3 m
+// strip is named as the too-narrow passable area.
+TEST(NarrowPassages, ADrawnPassableStripThroughABuildingIsDrivenThrough) {
+    for (const double width : {3.0, 2.3}) {
+        for (const double angle : {0.0, 20.0}) {
+            const Scene sc({{R"({"building":"yes"})",
+                             world_ring_uv({{90, -20}, {110, -20}, {110, 220}, {90, 220}})}});
+            const double a = angle * M_PI / 180.0;
+            const XY axis{std::cos(a), std::sin(a)};
+            const XY normal{-axis.y, axis.x};
+            std::vector<XY> strip;
+            const double h = width / 2.0;
+            for (const auto& [s, t] : {std::pair{-14.0, -h}, {14.0, -h}, {14.0, h}, {-14.0, h}})
+                strip.push_back(
+                    {100.0 + s * axis.x + t * normal.x, 100.0 + s * axis.y + t * normal.y});
+            const offroad::geo::GeoRaster raster(sc.raster_path);
+            offroad::map::MapBuilder builder(raster, 0.6);
+            sc.add_layers(builder);
+            builder.build();
+            offroad::geo::Ring ring_m;
+            for (const XY& p : strip) ring_m.push_back({X0 + p.x, Y0 - p.y});
+            builder.add_user_area(offroad::map::FeatureClass::passable, {ring_m});
+            offroad::planner::Planner planner(builder);
+            const auto& g = builder.frame().grid();
+            const XY sm =
+                g.grid_to_planning((100.0 - 40.0 * axis.x) / 0.6, (100.0 - 40.0 * axis.y) / 0.6);
+            const XY gm =
+                g.grid_to_planning((100.0 + 40.0 * axis.x) / 0.6, (100.0 + 40.0 * axis.y) / 0.6);
+            const double bearing = std::fmod(90.0 + angle + 360.0, 360.0);  // along +axis (u east)
+            for (const bool smooth : {false, true}) {
+                offroad::planner::PlannerParams p;
+                p.use_trails = false;
+                p.drivable_params.smooth = smooth;
+                const auto r = planner.plan({sm, bearing}, {gm, bearing}, p);
+                if (width < 2.32) {  // too narrow for the car: named, not driven
+                    EXPECT_FALSE(r.ok());
+                    EXPECT_NE(r.error.find("the only connections cross the passable area at ("),
+                              std::string::npos)
+                        << r.error;
+                    continue;
+                }
+                ASSERT_TRUE(r.ok()) << "angle " << angle << ": " << r.error;
+                // Every point 5 cm apart keeps >= 1.1 m from the buildings less the strip, measured
+                // here with Boost.Geometry on the true polygons.
+                namespace bgx = boost::geometry;
+                using P = bgx::model::d2::point_xy<double>;
+                using Poly = bgx::model::polygon<P>;
+                Poly wall;
+                for (const XY& q :
+                     std::vector<XY>{{90, -20}, {110, -20}, {110, 220}, {90, 220}, {90, -20}})
+                    bgx::append(wall.outer(), P(X0 + q.x, Y0 - q.y));
+                Poly hole;
+                for (const XY& q : strip) bgx::append(hole.outer(), P(X0 + q.x, Y0 - q.y));
+                bgx::append(hole.outer(), P(X0 + strip.front().x, Y0 - strip.front().y));
+                bgx::correct(wall);
+                bgx::correct(hole);
+                bgx::model::multi_polygon<Poly> rest;
+                bgx::difference(wall, hole, rest);
+                double least = 1e9;
+                const auto pts = r.route.polyline_m();
+                for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+                    const double len = std::hypot(pts[i + 1].x - pts[i].x, pts[i + 1].y - pts[i].y);
+                    const int n = std::max(1, static_cast<int>(std::ceil(len / 0.05)));
+                    for (int k = 0; k <= n; ++k) {
+                        const P q(pts[i].x + (pts[i + 1].x - pts[i].x) * k / n,
+                                  pts[i].y + (pts[i + 1].y - pts[i].y) * k / n);
+                        least = std::min(least, static_cast<double>(bgx::distance(q, rest)));
+                    }
+                }
+                EXPECT_GE(least, 1.1) << "angle " << angle << (smooth ? " smooth" : "");
+                EXPECT_LT(r.route.length_m(), 95.0) << "angle " << angle;
+            }
         }
     }
 }
