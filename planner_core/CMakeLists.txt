@@ -9,6 +9,7 @@ add_library(planner_core STATIC
   src/vector_io.cpp
   src/classes.cpp
   src/classify.cpp
+  src/tag_rules.cpp
   src/rasterize.cpp
   src/intermediate_map.cpp
   src/map_builder.cpp

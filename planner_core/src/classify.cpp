@@ -1,5 +1,7 @@
 #include "offroad/map/classify.hpp"
 
+#include "offroad/map/tag_rules.hpp"
+
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -13,30 +15,10 @@ const std::string* tag(const geo::Tags& tags, const char* key) {
     return it == tags.end() ? nullptr : &it->second;
 }
 
-bool tag_is(const geo::Tags& tags, const char* key, std::initializer_list<const char*> values) {
-    const std::string* v = tag(tags, key);
-    if (v == nullptr) return false;
-    for (const char* candidate : values)
-        if (*v == candidate) return true;
-    return false;
-}
-
-/// The ground rules (after every blocking and network rule), first match wins.
-/// Wetland comes first: a wetland=* qualifier marks wet ground whatever the vegetation on it
-/// (a wet meadow, a swamp forest), and it is the slowest and riskiest cover.
+/// The first ground rule of the table the tags match (whatever other rule they match too).
 std::optional<GroundClass> ground_by_tags(const geo::Tags& tags) {
-    if (tag_is(tags, "natural", {"wetland"}) || tag(tags, "wetland") != nullptr)
-        return GroundClass::wetland;
-    if (tag_is(tags, "landuse", {"forest"}) || tag_is(tags, "natural", {"wood"}))
-        return GroundClass::forest;
-    if (tag_is(tags, "natural", {"scrub", "heath"})) return GroundClass::scrub;
-    if (tag_is(tags, "landuse", {"meadow", "grass", "farmland", "farmyard"}) ||
-        tag_is(tags, "natural", {"grassland"}))
-        return GroundClass::grass;
-    if (tag_is(tags, "natural", {"sand", "beach", "scree", "shingle"})) return GroundClass::loose;
-    if (tag_is(tags, "natural", {"bare_rock", "rock"})) return GroundClass::rock;
-    if (tag_is(tags, "landuse", {"residential", "industrial", "commercial"}))
-        return GroundClass::built;
+    for (const auto& r : tag_rules())
+        if (r.cls == FeatureClass::ground && r.match(tags)) return r.ground;
     return std::nullopt;
 }
 
@@ -87,44 +69,20 @@ std::optional<double> parse_width_m(const std::string& value) {
 }
 
 std::optional<Classification> classify_by_tags(const geo::Tags& tags, const ClassWidths& widths) {
+    const TagRule* rule = match_tag_rule(tags);
+    if (rule == nullptr) return std::nullopt;
     Classification out;
+    out.cls = rule->cls;
+    out.width_m = rule->width != nullptr ? widths.*(rule->width) : widths.default_for(rule->cls);
+    out.bridge = rule->bridges && is_bridge(tags);
+    out.ground = rule->ground;
+    if (rule->cls == FeatureClass::tree)
+        if (const auto* d = tag(tags, "diameter_crown"))
+            if (auto dm = parse_width_m(*d)) out.width_m = *dm;
     std::optional<double> own_width;
     if (const auto* w = tag(tags, "width")) own_width = parse_width_m(*w);
     if (!own_width)
         if (const auto* w = tag(tags, "est_width")) own_width = parse_width_m(*w);
-
-    if (tag(tags, "building") != nullptr && !tag_is(tags, "building", {"no"})) {
-        out = {FeatureClass::obstacle, widths.obstacle_line_m, false};
-    } else if (tag_is(tags, "barrier", {"wall", "fence"})) {
-        out = {FeatureClass::obstacle, widths.barrier_m, false};
-    } else if (tag_is(tags, "boundary", {"protected_area"}) || tag_is(tags, "access", {"no"})) {
-        out = {FeatureClass::restricted, widths.restricted_line_m, false};
-    } else if (tag(tags, "highway") != nullptr) {
-        const bool trail =
-            tag_is(tags, "highway", {"track", "path", "footway", "bridleway", "cycleway"});
-        out = trail ? Classification{FeatureClass::trail, widths.trail_m, is_bridge(tags)}
-                    : Classification{FeatureClass::road, widths.road_m, is_bridge(tags)};
-    } else if (tag_is(tags, "waterway", {"river"})) {
-        out = {FeatureClass::water, widths.river_m, false};
-    } else if (tag_is(tags, "waterway", {"stream", "canal", "ditch", "drain"})) {
-        out = {FeatureClass::water, widths.stream_m, false};
-    } else if (tag_is(tags, "waterway", {"riverbank", "dock"}) ||
-               tag_is(tags, "natural", {"water"}) ||
-               tag_is(tags, "landuse", {"reservoir", "basin"}) || tag(tags, "water") != nullptr) {
-        out = {FeatureClass::water, widths.water_line_m, false};
-    } else if (tag_is(tags, "natural", {"tree"})) {
-        out = {FeatureClass::tree, widths.tree_crown_m, false};
-        if (const auto* d = tag(tags, "diameter_crown"))
-            if (auto dm = parse_width_m(*d)) out.width_m = *dm;
-    } else if (tag_is(tags, "natural", {"cliff"})) {
-        out = {FeatureClass::obstacle, widths.cliff_m, false};
-    } else if (tag_is(tags, "barrier", {"hedge"})) {
-        out = {FeatureClass::obstacle, widths.hedge_m, false};
-    } else if (const auto g = ground_by_tags(tags)) {
-        out = {FeatureClass::ground, widths.default_for(FeatureClass::ground), false, *g};
-    } else {
-        return std::nullopt;
-    }
     if (own_width) {
         out.width_m = *own_width;
         out.width_tagged = true;

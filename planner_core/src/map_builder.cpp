@@ -12,6 +12,7 @@
 #include <boost/iterator/function_output_iterator.hpp>
 
 #include "offroad/common/error.hpp"
+#include "offroad/map/tag_rules.hpp"
 #include "offroad/terrain/sampling.hpp"
 
 namespace offroad::map {
@@ -76,48 +77,9 @@ enum Stage : int {
     kRestricted,
 };
 
+/// The paint stage of a feature class: its place in tag_rules.hpp's effects table.
 int stage_of(FeatureClass c) {
-    switch (c) {
-        case FeatureClass::road:
-            return kRoadSurface;
-        case FeatureClass::trail:
-            return kTrailSurface;
-        case FeatureClass::tree:
-            return kTree;
-        case FeatureClass::water:
-            return kWater;
-        case FeatureClass::obstacle:
-            return kObstacle;
-        case FeatureClass::passable:
-            return kPassable;
-        case FeatureClass::restricted:
-            return kRestricted;
-        case FeatureClass::ground:
-            return kGround;
-    }
-    return kObstacle;
-}
-
-CellClass cell_class_of(FeatureClass c) {
-    switch (c) {
-        case FeatureClass::trail:
-            return CellClass::trail;
-        case FeatureClass::road:
-            return CellClass::road;
-        case FeatureClass::obstacle:
-            return CellClass::obstacle;
-        case FeatureClass::water:
-            return CellClass::water;
-        case FeatureClass::tree:
-            return CellClass::tree;
-        case FeatureClass::restricted:
-            return CellClass::restricted;
-        case FeatureClass::passable:
-            return CellClass::free;
-        case FeatureClass::ground:
-            return CellClass::free;  // the feature's GroundClass decides
-    }
-    return CellClass::obstacle;
+    return effect_of(c).stage;
 }
 
 bool is_user_area(FeatureClass c) {
@@ -435,7 +397,8 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
         };
     };
     SpanSink sink;
-    bool outline_cover = false;  // blocking features also take every cell their outline touches
+    // Blocking features (tag_rules.hpp's effects table) also take every cell their outline touches.
+    const bool outline_cover = effect_of(f.cls).blocks && stage != kBridge;
     switch (stage) {
         case kGround: {
             const std::uint8_t cover = code(ground_cell(f.ground));
@@ -470,11 +433,10 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
             });
             break;
         default: {  // tree, water, obstacle, restricted
-            const std::uint8_t target = code(cell_class_of(f.cls));
+            const std::uint8_t target = code(painted_cell(f.cls));
             sink = apply([target](std::uint8_t& v) {
                 if (v != code(CellClass::outside)) v = target;
             });
-            outline_cover = true;
             break;
         }
     }

@@ -21,6 +21,7 @@
 #include "offroad/map/intermediate_map.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "offroad/map/rasterize.hpp"
+#include "offroad/map/tag_rules.hpp"
 #include "offroad/search/occupancy.hpp"
 
 namespace offroad::collision {
@@ -39,8 +40,7 @@ double segment_distance(const XY& p, const XY& a, const XY& b) {
 }
 
 bool blocking(map::FeatureClass c) {
-    return c == map::FeatureClass::obstacle || c == map::FeatureClass::water ||
-           c == map::FeatureClass::tree || c == map::FeatureClass::restricted;
+    return map::effect_of(c).blocks;
 }
 
 /// Whether cell window w, grown by `pad` cells, contains point p (grid coordinates).
@@ -80,12 +80,11 @@ using BBox = bg::model::box<BPoint>;
 /// cos(pi / n) so the polygon contains the true round buffer (distances never read long).
 constexpr int kCirclePoints = 72;
 
-/// Whether `carver` (a bridge or a passable area) clears cells of blocker class `blocker` (the
-/// paint order of map::MapBuilder: bridges carve water, passable areas obstacles, water, trees).
+/// Whether `carver` (a bridge or a passable area) clears cells of blocker class `blocker`
+/// (map::carves, the rule map::MapBuilder paints by: bridges carve water, passable areas
+/// obstacles, water, trees).
 bool carves(const map::MapFeature& carver, map::FeatureClass blocker) {
-    if (carver.bridge) return blocker == map::FeatureClass::water;
-    return blocker == map::FeatureClass::obstacle || blocker == map::FeatureClass::water ||
-           blocker == map::FeatureClass::tree;
+    return map::carves(carver.cls, carver.bridge, blocker);
 }
 
 /// The true area of feature f (grid coordinates) that may lie in box b: its polygons clipped to

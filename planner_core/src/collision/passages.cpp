@@ -17,6 +17,7 @@
 #include "offroad/common/error.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "offroad/map/rasterize.hpp"
+#include "offroad/map/tag_rules.hpp"
 
 namespace offroad::collision {
 
@@ -210,10 +211,9 @@ void bridge_candidates(const map::MapBuilder& builder, double ext, std::vector<C
     }
 }
 
-/// Whether features of this class block the vehicle (map::MapBuilder's blocking classes).
+/// Whether features of this class block the vehicle (map::effect_of, the map builder's table).
 bool blocking(map::FeatureClass c) {
-    return c == map::FeatureClass::obstacle || c == map::FeatureClass::water ||
-           c == map::FeatureClass::tree || c == map::FeatureClass::restricted;
+    return map::effect_of(c).blocks;
 }
 
 /// Gap axes: at each end of a blocking line, the nearest other blocking geometry (lines, polygon
