@@ -10,6 +10,8 @@ add_library(planner_core STATIC
   src/classes.cpp
   src/classify.cpp
   src/tag_rules.cpp
+  src/access.cpp
+  src/way_grade.cpp
   src/rasterize.cpp
   src/intermediate_map.cpp
   src/map_builder.cpp

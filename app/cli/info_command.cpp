@@ -105,6 +105,8 @@ nlohmann::ordered_json layers_json(const LoadedMap& m) {
         lj["features_inside"] = l.file.features_inside;
         lj["features_skipped"] = l.file.features_skipped;
         lj["unclassified"] = l.unclassified;
+        lj["closed_ways"] = l.closed_ways;
+        lj["steep_pieces"] = l.steep_pieces;
         nlohmann::ordered_json per;
         for (int i = 0; i < map::kFeatureClassCount; ++i)
             if (l.features[static_cast<std::size_t>(i)] > 0)
@@ -148,6 +150,8 @@ nlohmann::ordered_json info_json(const InfoOptions& opt, const LoadedMap& m, con
             feature_counts[static_cast<std::size_t>(i)];
     j["features"] = fc;
     j["layers"] = layers_json(m);
+    j["ways"] = {{"closed", m.builder->closed_way_count()},
+                 {"steep_pieces", m.builder->steep_piece_count()}};
     terrain_json(j, m, f);
     nlohmann::ordered_json times;
     for (const auto& [stage, s] : m.times.stages()) times[stage] = s;
@@ -199,6 +203,10 @@ void print_info(const InfoOptions& opt, const LoadedMap& m, const InfoFigures& f
                     l.file.features_read, l.file.features_inside, l.unclassified);
     }
     print_classes(m, f);
+    std::printf("ways      %s: %d closed to it (highway type or access), %d steep pieces "
+                "(grade along the way over %.0f deg)\n",
+                m.profile.name.c_str(), builder.closed_way_count(), builder.steep_piece_count(),
+                builder.max_slope_deg());
     print_terrain(m, f);
     std::printf("trail centreline cells: %zu\n", f.trail_line_cells);
     std::printf("times (s)");

@@ -161,6 +161,7 @@ LoadedMap load_map(const MapOptions& options) {
     planner::check_grid_budget(*loaded.raster, loaded.cell.cell_m,
                                options.max_memory_mb.value_or(common::default_memory_budget_mb()));
     loaded.builder = std::make_unique<map::MapBuilder>(*loaded.raster, loaded.cell.cell_m);
+    loaded.builder->set_vehicle_access(loaded.profile.access);
     loaded.times.add("frame", sw.elapsed_s());
     load_terrain(options, loaded);
     sw.restart();

@@ -75,6 +75,7 @@ std::optional<Classification> classify_by_tags(const geo::Tags& tags, const Clas
     out.cls = rule->cls;
     out.width_m = rule->width != nullptr ? widths.*(rule->width) : widths.default_for(rule->cls);
     out.bridge = rule->bridges && is_bridge(tags);
+    if (rule->bridges) out.way = way_access_of(tags);
     out.ground = rule->ground;
     if (rule->cls == FeatureClass::tree)
         if (const auto* d = tag(tags, "diameter_crown"))
@@ -92,7 +93,9 @@ std::optional<Classification> classify_by_tags(const geo::Tags& tags, const Clas
 
 Classification classify_forced(const geo::Tags& tags, FeatureClass cls,
                                std::optional<double> layer_width_m, const ClassWidths& widths) {
-    Classification out{cls, widths.default_for(cls), false};
+    Classification out;
+    out.cls = cls;
+    out.width_m = widths.default_for(cls);
     // A forced layer still knows its rivers from its streams when it carries OSM tags.
     if (const auto by_tags = classify_by_tags(tags, widths); by_tags && by_tags->cls == cls)
         out = *by_tags;
@@ -102,8 +105,13 @@ Classification classify_forced(const geo::Tags& tags, FeatureClass cls,
             out.width_tagged = true;
         }
     if (cls == FeatureClass::ground) out.ground = ground_by_tags(tags).value_or(GroundClass::open);
-    if (cls == FeatureClass::trail || cls == FeatureClass::road)
+    if (cls == FeatureClass::trail || cls == FeatureClass::road) {
         if (const auto* b = tag(tags, "bridge"); b != nullptr && *b != "no") out.bridge = true;
+        // The layer says these are trails (or roads): the vehicle's closed highway types do
+        // not apply to them, their access tags do.
+        out.way = way_access_of(tags);
+        out.way.highway.clear();
+    }
     if (layer_width_m) {
         out.width_m = *layer_width_m;
         out.width_tagged = true;

@@ -13,6 +13,7 @@
 
 #include "offroad/common/error.hpp"
 #include "offroad/map/tag_rules.hpp"
+#include "offroad/map/way_grade.hpp"
 #include "offroad/terrain/sampling.hpp"
 
 namespace offroad::map {
@@ -165,7 +166,10 @@ CellWindow MapBuilder::bounds_of(const MapFeature& f) const {
     for (const auto& poly : f.polygons)
         for (const auto& ring : poly)
             for (const auto& p : ring) add(p);
-    const double pad = f.width_m / 2.0 / frame_.grid().cell_size_m + 2.0;
+    const bool way = f.cls == FeatureClass::trail || f.cls == FeatureClass::road;
+    // A way's bounds hold its shoulder too: the cells whose steep paint it decides.
+    const double pad =
+        (f.width_m / 2.0 + (way ? widths_.way_shoulder_m : 0.0)) / frame_.grid().cell_size_m + 2.0;
     const auto& g = frame_.grid();
     const CellWindow w{static_cast<int>(std::clamp(std::floor(minu - pad), -1.0, g.width + 1.0)),
                        static_cast<int>(std::clamp(std::floor(minv - pad), -1.0, g.height + 1.0)),
@@ -181,6 +185,7 @@ MapFeature MapBuilder::make_feature(const Classification& c, const geo::VectorFe
     f.bridge = c.bridge;
     f.width_tagged = c.width_tagged;
     f.ground = c.ground;
+    f.way = c.way;
     if (c.cls != FeatureClass::ground) {  // ground cover is painted from its polygons only
         for (const auto& p : vf.points) f.points.push_back(to_grid(p));
         for (const auto& line : vf.lines) {
@@ -208,6 +213,7 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
     LayerReport report;
     report.path = input.path;
     report.forced_class = input.forced_class;
+    const std::size_t first_new = features_.size();
     constexpr double kClipMarginM = 100.0;
     const auto raw =
         geo::read_vector_file(input.path, frame_, kClipMarginM, diagnostics, &report.file);
@@ -259,6 +265,12 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
     if (report.ground_without_area > 0)
         diagnostics.warn(input.path + ": " + std::to_string(report.ground_without_area) +
                          " ground-cover lines or points ignored (ground is painted from polygons)");
+    update_closed();
+    update_steep_pieces(first_new);
+    for (std::size_t i = first_new; i < features_.size(); ++i) {
+        if (features_[i].closed) ++report.closed_ways;
+        report.steep_pieces += static_cast<int>(features_[i].steep_pieces.size());
+    }
     const CellWindow widened = resolve_bridge_widths();
     if (built_) {
         CellWindow changed = widened;
@@ -489,18 +501,111 @@ void MapBuilder::paint_landcover(const CellWindow& w) {
     }
 }
 
-void MapBuilder::paint_steep(const CellWindow& w) {
-    if (!terrain_) return;
+void MapBuilder::paint_steep(const CellWindow& w, const std::vector<std::size_t>& hits) {
+    if (!terrain_ || w.empty()) return;
+    // The open ways' bands (half width + shoulder): engineered ground the slope does not close.
+    const int ww = w.c1 - w.c0;
+    std::vector<std::uint8_t> band(static_cast<std::size_t>(ww) * (w.r1 - w.r0), 0);
+    const auto band_sink = [&](std::uint8_t value) -> SpanSink {
+        return [&band, &w, ww, value](int r, int b, int e) {
+            std::fill(band.begin() + static_cast<std::ptrdiff_t>(r - w.r0) * ww + (b - w.c0),
+                      band.begin() + static_cast<std::ptrdiff_t>(r - w.r0) * ww + (e - w.c0),
+                      value);
+        };
+    };
+    const double cell = map_.cell_size_m();
+    const auto fill_lines = [&](const MapFeature& f, const std::vector<std::vector<XY>>& lines,
+                                const SpanSink& sink) {
+        const double radius = (f.width_m / 2.0 + widths_.way_shoulder_m) / cell;
+        const CellWindow fw = w.intersect(f.bounds);
+        for (const auto& line : lines) {
+            if (line.size() == 1) fill_capsule(line[0], line[0], radius, fw, sink);
+            for (std::size_t i = 0; i + 1 < line.size(); ++i)
+                fill_capsule(line[i], line[i + 1], radius, fw, sink);
+        }
+    };
+    const auto is_way = [](const MapFeature& f) {
+        return (f.cls == FeatureClass::trail || f.cls == FeatureClass::road) && !f.closed;
+    };
+    for (const std::size_t i : hits)
+        if (is_way(features_[i])) fill_lines(features_[i], features_[i].lines, band_sink(1));
+    // A way's steep pieces are not engineered ground: the slope decides there, and the piece's
+    // own cells are closed whatever the slope sampled at their centres says.
+    for (const std::size_t i : hits)
+        if (is_way(features_[i])) fill_lines(features_[i], features_[i].steep_pieces, band_sink(2));
+
     terrain::SlopeSampler sampler(*terrain_, map_.grid());
     auto cells = map_.mutable_cells();
     for (int r = w.r0; r < w.r1; ++r) {
         sampler.set_row(r);
         std::uint8_t* row = cells.data() + map_.index(0, r);
+        const std::uint8_t* brow = band.data() + static_cast<std::size_t>(r - w.r0) * ww - w.c0;
         // Unknown slope is never over the limit: such cells stay as they are.
-        sampler.cells_over(w.c0, w.c1, max_slope_deg_, [row](int c) {
-            if (is_traversable(row[c])) row[c] = code(CellClass::steep);
+        sampler.cells_over(w.c0, w.c1, max_slope_deg_, [row, brow](int c) {
+            if (brow[c] != 1 && is_traversable(row[c])) row[c] = code(CellClass::steep);
         });
+        for (int c = w.c0; c < w.c1; ++c)
+            if (brow[c] == 2 && is_traversable(row[c])) row[c] = code(CellClass::steep);
     }
+}
+
+bool MapBuilder::update_closed() {
+    bool changed = false;
+    for (auto& f : features_) {
+        const bool way = f.cls == FeatureClass::trail || f.cls == FeatureClass::road;
+        const bool closed = way && !open_for(f.way, vehicle_access_);
+        changed = changed || closed != f.closed;
+        f.closed = closed;
+    }
+    return changed;
+}
+
+void MapBuilder::update_steep_pieces(std::size_t first) {
+    for (std::size_t i = first; i < features_.size(); ++i) {
+        auto& f = features_[i];
+        f.steep_pieces.clear();
+        if (!terrain_ || (f.cls != FeatureClass::trail && f.cls != FeatureClass::road)) continue;
+        if (f.bridge) {
+            // A bridge's grade is its end nodes', not the valley's below it.
+            for (const auto& line : f.lines) {
+                if (line.size() < 2) continue;
+                const auto& g = frame_.grid();
+                const XY a = g.grid_to_planning(line.front().x, line.front().y);
+                const XY b = g.grid_to_planning(line.back().x, line.back().y);
+                const auto za = terrain_->elevation_m(a);
+                const auto zb = terrain_->elevation_m(b);
+                double len = 0.0;
+                for (std::size_t k = 0; k + 1 < line.size(); ++k)
+                    len += std::hypot(line[k + 1].x - line[k].x, line[k + 1].y - line[k].y);
+                len *= g.cell_size_m;
+                if (za && zb && len > 0.0 &&
+                    std::abs(*zb - *za) / len > std::tan(max_slope_deg_ * M_PI / 180.0))
+                    f.steep_pieces.push_back(line);
+            }
+            continue;
+        }
+        for (const auto& line : f.lines) {
+            auto pieces = steep_pieces(line, frame_.grid(), *terrain_, max_slope_deg_);
+            for (auto& p : pieces) f.steep_pieces.push_back(std::move(p));
+        }
+    }
+}
+
+int MapBuilder::closed_way_count() const {
+    return static_cast<int>(std::count_if(features_.begin(), features_.end(),
+                                          [](const MapFeature& f) { return f.closed; }));
+}
+
+int MapBuilder::steep_piece_count() const {
+    int n = 0;
+    for (const auto& f : features_)
+        if (!f.closed) n += static_cast<int>(f.steep_pieces.size());
+    return n;
+}
+
+void MapBuilder::set_vehicle_access(VehicleAccess access) {
+    vehicle_access_ = std::move(access);
+    if (update_closed()) rebuild_all();
 }
 
 void MapBuilder::paint_features(const CellWindow& w, const std::vector<std::size_t>& hits) {
@@ -510,10 +615,11 @@ void MapBuilder::paint_features(const CellWindow& w, const std::vector<std::size
                 paint_feature(features_[i], w, kGround);
     for (int stage = kRoadSurface; stage <= kObstacle; ++stage)
         for (const std::size_t i : hits)
-            if (stage_of(features_[i].cls) == stage) paint_feature(features_[i], w, stage);
+            if (stage_of(features_[i].cls) == stage && !features_[i].closed)
+                paint_feature(features_[i], w, stage);
     for (const std::size_t i : hits) {
         const auto& f = features_[i];
-        if (f.bridge && (f.cls == FeatureClass::trail || f.cls == FeatureClass::road))
+        if (f.bridge && !f.closed && (f.cls == FeatureClass::trail || f.cls == FeatureClass::road))
             paint_feature(f, w, kBridge);
     }
 }
@@ -532,7 +638,7 @@ void MapBuilder::paint_trail_lines(const CellWindow& w, const std::vector<std::s
     };
     for (const std::size_t i : hits) {
         const auto& f = features_[i];
-        if (f.cls != FeatureClass::trail) continue;
+        if (f.cls != FeatureClass::trail || f.closed) continue;
         const CellWindow fw = w.intersect(f.bounds);
         for (const auto& line : f.lines)
             for (std::size_t k = 0; k + 1 < line.size(); ++k)
@@ -553,7 +659,7 @@ void MapBuilder::rebuild_window(const CellWindow& window) {
                            [&](const IndexEntry& e) { hits.push_back(e.second); }));
     std::sort(hits.begin(), hits.end());  // load order within a stage
     paint_features(w, hits);
-    paint_steep(w);
+    paint_steep(w, hits);
     for (const int stage : {kPassable, kRestricted})
         for (const auto& [id, f] : user_areas_)
             if (stage_of(f.cls) == stage) paint_feature(f, w, stage);
@@ -568,7 +674,10 @@ UserAreaId MapBuilder::add_user_area(FeatureClass kind, const std::vector<geo::R
         throw InputError("a user area polygon needs at least 3 vertices");
     geo::VectorFeature vf;
     vf.polygons.push_back(rings_m);
-    MapFeature f = make_feature({kind, widths_.default_for(kind), false}, vf);
+    Classification c;
+    c.cls = kind;
+    c.width_m = widths_.default_for(kind);
+    MapFeature f = make_feature(c, vf);
     const UserAreaId id = next_id_++;
     const CellWindow bounds = f.bounds;
     user_areas_.emplace(id, std::move(f));
@@ -615,6 +724,7 @@ void MapBuilder::set_terrain(TerrainPtr terrain, double max_slope_deg) {
     check_max_slope(max_slope_deg);
     terrain_ = std::move(terrain);
     max_slope_deg_ = max_slope_deg;
+    update_steep_pieces();
     rebuild_all();
 }
 
@@ -622,7 +732,9 @@ void MapBuilder::set_max_slope(double max_slope_deg) {
     check_max_slope(max_slope_deg);
     if (max_slope_deg == max_slope_deg_) return;
     max_slope_deg_ = max_slope_deg;
-    if (terrain_) rebuild_all();
+    if (!terrain_) return;
+    update_steep_pieces();
+    rebuild_all();
 }
 
 void MapBuilder::set_landcover(LandCoverPtr landcover) {

@@ -45,7 +45,8 @@ bool wall_or_fence(const geo::Tags& t) {
     return tag_is(t, "barrier", {"wall", "fence"});
 }
 bool keep_out(const geo::Tags& t) {
-    return tag_is(t, "boundary", {"protected_area"}) || tag_is(t, "access", {"no"});
+    return tag_is(t, "boundary", {"protected_area"}) ||
+           (tag_is(t, "access", {"no"}) && tag(t, "highway") == nullptr);
 }
 bool trail_way(const geo::Tags& t) {
     return tag_is(t, "highway", {"track", "path", "footway", "bridleway", "cycleway"});
@@ -103,8 +104,8 @@ const std::array<TagRule, 18> kRules{{
     {"`building=*` (not `no`)", building, FeatureClass::obstacle, &ClassWidths::obstacle_line_m,
      "lines, points"},
     {"`barrier=wall\\|fence`", wall_or_fence, FeatureClass::obstacle, &ClassWidths::barrier_m, ""},
-    {"`boundary=protected_area`, `access=no`", keep_out, FeatureClass::restricted,
-     &ClassWidths::restricted_line_m, ""},
+    {"`boundary=protected_area`, `access=no` (not on a `highway`)", keep_out,
+     FeatureClass::restricted, &ClassWidths::restricted_line_m, ""},
     {"`highway=track\\|path\\|footway\\|bridleway\\|cycleway`", trail_way, FeatureClass::trail,
      &ClassWidths::trail_m, "surface", GroundClass::open, true},
     {"other `highway=*`", road_way, FeatureClass::road, &ClassWidths::road_m, "surface",

@@ -235,8 +235,10 @@ TEST(Classify, FirstRuleWins) {
     // barrier beats restricted and highway.
     expect_class({{"barrier", "fence"}, {"access", "no"}}, FeatureClass::obstacle, 0.5);
     expect_class({{"barrier", "wall"}, {"highway", "track"}}, FeatureClass::obstacle, 0.5);
-    // restricted beats highway and water.
-    expect_class({{"access", "no"}, {"highway", "track"}}, FeatureClass::restricted, 1.0);
+    // restricted beats highway and water; access=no on a highway is the way's access (issue 26:
+    // it closes the way for the vehicles it names, it is no wall).
+    expect_class({{"access", "no"}, {"highway", "track"}}, FeatureClass::trail, 3.0);
+    EXPECT_EQ(classify_by_tags({{"access", "no"}, {"highway", "track"}})->way.motor_access, "no");
     expect_class({{"boundary", "protected_area"}, {"highway", "primary"}},
                  FeatureClass::restricted, 1.0);
     expect_class({{"access", "no"}, {"waterway", "river"}}, FeatureClass::restricted, 1.0);
@@ -291,8 +293,8 @@ TEST(Classify, BridgeOnTrailAndRoad) {
 TEST(Classify, BridgeOnlyForTrailsAndRoads) {
     expect_class({{"waterway", "river"}, {"bridge", "yes"}}, FeatureClass::water, 10.0, false);
     expect_class({{"building", "yes"}, {"bridge", "yes"}}, FeatureClass::obstacle, 1.0, false);
-    expect_class({{"access", "no"}, {"highway", "track"}, {"bridge", "yes"}},
-                 FeatureClass::restricted, 1.0, false);
+    expect_class({{"access", "no"}, {"highway", "track"}, {"bridge", "yes"}}, FeatureClass::trail,
+                 3.0, true);
     EXPECT_FALSE(classify_by_tags({{"bridge", "yes"}}).has_value());
 }
 

@@ -410,7 +410,14 @@ TEST(GroundCover, SteepCellsAreTheTraversableCellsOverTheLimit) {
         const auto& m = hilly.map();
         const auto& g = m.grid();
         std::array<std::size_t, offroad::map::kCellClassCount> became{};
+        // Within a way's band (half its width + the 1 m shoulder, one cell either side for the
+        // cells it may touch) the way's grade along it decides, not the slope (issue 26): below.
+        const auto in_band = [&](int r) {
+            const double v = (r + 0.5) * cell;
+            return std::abs(v - 50.5) <= 1.5 + 1.0 + cell || std::abs(v - 120.5) <= 3.0 + 1.0 + cell;
+        };
         for (int r = 0; r < m.height(); ++r) {
+            if (in_band(r)) continue;
             for (int c = 0; c < m.width(); ++c) {
                 const auto s = dem->slope_deg(g.grid_to_planning(c + 0.5, r + 0.5));
                 const bool over = s && *s > 20.0 && a.traversable(c, r);
@@ -418,10 +425,22 @@ TEST(GroundCover, SteepCellsAreTheTraversableCellsOverTheLimit) {
                 if (over) ++became[static_cast<std::size_t>(a.at(c, r))];
             }
         }
-        // The band covers the trail, the road, scrub and open ground; the building stays.
-        for (const CellClass c :
-             {CellClass::trail, CellClass::road, CellClass::scrub, CellClass::free})
+        // The band covers scrub and open ground; the building stays.
+        for (const CellClass c : {CellClass::scrub, CellClass::free})
             EXPECT_GT(became[static_cast<std::size_t>(c)], 0u) << to_string(c);
+        // The track and the road climb the ramp (30 degrees along them): steep on it, and where
+        // the 20 m grade window reaches onto it; flat before and after.
+        for (const double v : {50.5, 120.5}) {
+            for (double u = 0.5; u < 200.0; u += 1.0) {
+                const XY q = g.planning_to_grid(X0 + u, Y0 - v);
+                const CellClass k = m.at(static_cast<int>(q.x), static_cast<int>(q.y));
+                if (u > 82.0 && u < 118.0) {
+                    EXPECT_EQ(k, CellClass::steep) << u << "," << v;
+                } else if (u < 65.0 || u > 135.0) {
+                    EXPECT_EQ(k, v < 100.0 ? CellClass::trail : CellClass::road) << u << "," << v;
+                }
+            }
+        }
         const XY steep_trail = g.planning_to_grid(X0 + 100.5, Y0 - 50.5);
         EXPECT_EQ(m.at(static_cast<int>(steep_trail.x), static_cast<int>(steep_trail.y)),
                   CellClass::steep);

@@ -289,7 +289,7 @@ TEST(MapBuilder, BridgeKeepsTrailPassableOverWater) {
         {{R"({"highway":"track"})", line({{50.2, 10}, {50.2, 90}})},
          {R"({"highway":"track","bridge":"yes"})", line({{50.2, 90}, {50.2, 110}})},
          {R"({"highway":"track"})", line({{50.2, 110}, {50.2, 190}})},
-         {R"({"highway":"path"})", line({{150.2, 10}, {150.2, 190}})}});
+         {R"({"highway":"track"})", line({{150.2, 10}, {150.2, 190}})}});
     const GeoRaster raster(fx.raster_path);
     MapBuilder b(raster, 1.0);
     Diagnostics d;

@@ -75,10 +75,17 @@ TEST(Mapgen, DemoMapBuildsWithEveryClass) {
     for (const auto cls : {CellClass::free, CellClass::trail, CellClass::road, CellClass::obstacle,
                            CellClass::water, CellClass::tree, CellClass::restricted})
         EXPECT_GT(counts[static_cast<int>(cls)], 1000u) << offroad::map::to_string(cls);
-    // Every bridge keeps its middle passable although it crosses a river.
+    // Every bridge keeps its middle passable although it crosses a river — but the footbridges
+    // (highway=path, 1.5 m), which car4x4 (the builder's default vehicle access) does not drive.
     int bridges = 0;
+    int footbridges = 0;
     for (const auto& f : b.features()) {
         if (!f.bridge || f.lines.empty()) continue;
+        if (f.closed) {
+            EXPECT_EQ(f.way.highway, "path");
+            ++footbridges;
+            continue;
+        }
         const auto& line = f.lines.front();
         const auto& mid = line[line.size() / 2];
         const int c = static_cast<int>(mid.x);
@@ -89,6 +96,7 @@ TEST(Mapgen, DemoMapBuildsWithEveryClass) {
         ++bridges;
     }
     EXPECT_GE(bridges, 2);
+    EXPECT_GE(footbridges, 1);
 }
 
 }  // namespace

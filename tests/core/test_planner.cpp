@@ -179,7 +179,11 @@ TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
         if (mode == "--no-trails") {
             EXPECT_EQ(with_trails, 0);
         } else {
-            EXPECT_GT(with_trails, 20) << mode << ": trails should help on many demo pairs";
+            // Since issue 26 car4x4 does not drive the demo's 19 paths (highway=path, 1.5 m) of
+            // its 59 trails: the wavefront method, which follows the network only where its
+            // coarse (8x) grid sees it, then uses trails on 17 pairs (was > 20); the others > 20.
+            EXPECT_GT(with_trails, mode == "--trail-method wavefront" ? 15 : 20)
+                << mode << ": trails should help on many demo pairs";
         }
     }
 }

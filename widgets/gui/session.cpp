@@ -165,7 +165,7 @@ struct Session::LoadJob {
     /// Worker: reads the raster and layers and builds the map and its planner; on failure sets
     /// error and leaves nothing built.
     void load(const PendingLoad& what, std::optional<double> cell_m, double clearance_m,
-              double max_slope_deg);
+              double max_slope_deg, const map::VehicleAccess& access);
     /// Worker: gives the builder the load's DEM and land cover (before it is built).
     void addTerrain(const TerrainFiles& wanted, double max_slope_deg);
 };
@@ -175,6 +175,7 @@ struct Session::LoadJob {
 struct Session::TerrainJob {
     PendingTerrain what;
     double max_slope_deg = 20.0;
+    map::VehicleAccess access;  ///< the profile's rules for mapped ways
     TerrainRead dem;
     TerrainRead landcover;
     std::vector<std::uint8_t> cells;
@@ -413,7 +414,9 @@ void Session::setSettings(const PlannerSettings& s) {
     if (!reload && !s.cell_size_m && state_)
         reload = planner::choose_cell_size(state_->cell.raster_m, std::nullopt, s.clearance_m())
                      .cell_m != state_->cell.cell_m;
-    const bool slope_changed = s.profile.max_slope_deg != settings_.profile.max_slope_deg;
+    // The slope limit and the vehicle's mapped-way rules are the map's: it is repainted.
+    const bool slope_changed = s.profile.max_slope_deg != settings_.profile.max_slope_deg ||
+                               !(s.profile.access == settings_.profile.access);
     settings_ = s;
     emit settingsChanged();
     if (reload && state_)
@@ -508,12 +511,14 @@ double memoryBudgetMb() {
 }
 
 void Session::LoadJob::load(const PendingLoad& what, std::optional<double> cell_m,
-                            double clearance_m, double max_slope_deg) {
+                            double clearance_m, double max_slope_deg,
+                            const map::VehicleAccess& access) {
     try {
         raster = std::make_unique<geo::GeoRaster>(what.raster.toStdString());
         cell = planner::choose_cell_size(*raster, cell_m, clearance_m);
         planner::check_grid_budget(*raster, cell.cell_m, memoryBudgetMb());
         builder = std::make_unique<map::MapBuilder>(*raster, cell.cell_m);
+        builder->set_vehicle_access(access);
         common::Diagnostics diag;
         for (const auto& spec : what.layers) {
             const map::LayerInput in{spec.path.toStdString(), spec.forced_class, std::nullopt};
@@ -547,7 +552,8 @@ void Session::TerrainJob::run(map::MapBuilder& builder) {
     if (what.landcover_changed && !what.files.landcover.isEmpty())
         landcover = readLandcover(what.files.landcover, builder.frame());
     error = !dem.error.isEmpty() ? dem.error : landcover.error;
-    if (!error.isEmpty()) return;  // the builder stays as it was
+    if (!error.isEmpty()) return;        // the builder stays as it was
+    builder.set_vehicle_access(access);  // rebuilds only when a way opens or closes
     if (what.dem_changed)
         builder.set_terrain(dem.terrain, max_slope_deg);
     else if (what.slope_changed)
@@ -642,10 +648,11 @@ void Session::startLoadJob(const PendingLoad& load) {
     const std::optional<double> cell = settings_.cell_size_m;
     const double clearance = settings_.clearance_m();
     const double max_slope = settings_.profile.max_slope_deg;
+    const map::VehicleAccess access = settings_.profile.access;
     auto job = std::make_shared<LoadJob>();
-    worker_->run(
-        [job, load, cell, clearance, max_slope] { job->load(load, cell, clearance, max_slope); },
-        [this, job, load] { finishLoadJob(*job, load); });
+    worker_->run([job, load, cell, clearance, max_slope,
+                  access] { job->load(load, cell, clearance, max_slope, access); },
+                 [this, job, load] { finishLoadJob(*job, load); });
 }
 
 void Session::finishLoadJob(LoadJob& job, const PendingLoad& load) {
@@ -704,6 +711,7 @@ void Session::startTerrainJob(const PendingTerrain& what) {
     auto job = std::make_shared<TerrainJob>();
     job->what = what;
     job->max_slope_deg = settings_.profile.max_slope_deg;
+    job->access = settings_.profile.access;
     map::MapBuilder* builder = state_->builder.get();
     worker_->run([job, builder] { job->run(*builder); }, [this, job] { finishTerrainJob(*job); });
 }

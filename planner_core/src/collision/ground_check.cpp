@@ -182,7 +182,7 @@ BlockingArea::BlockingArea(const map::MapBuilder& builder, const XY& min_g, cons
         if (!touches(f)) continue;
         if (blocking(f.cls))
             blockers.push_back(&f);
-        else if (f.bridge)
+        else if (f.bridge && !f.closed)  // a bridge closed to the vehicle carves nothing
             carvers.push_back(&f);
     }
     for (const auto& [id, f] : builder.user_areas())
@@ -262,7 +262,7 @@ GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builde
     for (const auto& f : builder.features()) {
         if (blocking(f.cls))
             blockers.push_back(&f);
-        else if (f.bridge)
+        else if (f.bridge && !f.closed)  // a bridge closed to the vehicle carves nothing
             carvers.push_back(&f);
     }
     for (const auto& [id, f] : builder.user_areas())

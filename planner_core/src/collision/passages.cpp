@@ -126,6 +126,7 @@ class LineEnds {
     explicit LineEnds(const map::MapBuilder& builder) {
         for (const auto& f : builder.features()) {
             if (f.cls != map::FeatureClass::trail && f.cls != map::FeatureClass::road) continue;
+            if (f.closed) continue;
             for (const auto& l : f.lines) {
                 if (l.size() < 2) continue;
                 lines_.push_back({&l, f.bridge});
@@ -199,7 +200,7 @@ void extend_end(std::vector<XY>& axis, const LineEnds& ends, double ext,
 void bridge_candidates(const map::MapBuilder& builder, double ext, std::vector<Candidate>& out) {
     const LineEnds ends(builder);
     for (const auto& f : builder.features()) {
-        if (!f.bridge) continue;
+        if (!f.bridge || f.closed) continue;  // a closed bridge is painted as nothing
         for (const auto& line : f.lines) {
             if (line.size() < 2) continue;
             std::vector<XY> axis(line.rbegin(), line.rend());

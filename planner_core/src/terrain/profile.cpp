@@ -66,10 +66,19 @@ std::vector<std::string_view> preset_names() {
 VehicleProfile preset(std::string_view name) {
     // km/h; reasoning and sources of the numbers in docs/PROFILE.md ("Presets").
     //                                  open forest scrub grass wetland loose rock built trail road
+    // Mapped ways (map::VehicleAccess): car4x4 keeps the defaults (no path, footway, bridleway,
+    // cycleway, steps, pedestrian); a tracked vehicle and an ATV may take paths and bridleways.
     if (name == "car4x4") return make_preset("car4x4", {20, 6, 10, 20, 4, 12, 8, 15, 30, 50}, 20.0);
-    if (name == "tracked")
-        return make_preset("tracked", {20, 8, 12, 20, 8, 15, 10, 12, 25, 40}, 30.0);
-    if (name == "atv") return make_preset("atv", {25, 10, 12, 25, 6, 15, 10, 15, 35, 45}, 25.0);
+    if (name == "tracked") {
+        auto p = make_preset("tracked", {20, 8, 12, 20, 8, 15, 10, 12, 25, 40}, 30.0);
+        p.access.closed_highways = {"footway", "cycleway", "steps", "pedestrian"};
+        return p;
+    }
+    if (name == "atv") {
+        auto p = make_preset("atv", {25, 10, 12, 25, 6, 15, 10, 15, 35, 45}, 25.0);
+        p.access.closed_highways = {"footway", "steps", "pedestrian"};
+        return p;
+    }
     throw common::InputError("profile \"" + std::string(name) +
                              "\": unknown preset (car4x4, tracked, atv)");
 }
@@ -85,7 +94,7 @@ bool operator==(const GradeSpeed& a, const GradeSpeed& b) {
 }
 bool operator==(const VehicleProfile& a, const VehicleProfile& b) {
     return a.name == b.name && a.speed_kmh == b.speed_kmh && a.max_slope_deg == b.max_slope_deg &&
-           a.grade == b.grade;
+           a.grade == b.grade && a.access == b.access;
 }
 
 }  // namespace offroad::terrain

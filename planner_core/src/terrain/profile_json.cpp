@@ -1,4 +1,5 @@
 // Profile JSON reading and writing (schema: docs/PROFILE.md).
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -126,6 +127,22 @@ void read_grade(const Json& j, const Where& where, GradeSpeed& g) {
         g.min_factor = number_in(j.at("min_factor"), where.at("min_factor"), 0.05, 1.0);
 }
 
+/// A list of non-empty strings, each once (closed_highways, access_values).
+std::vector<std::string> string_list(const Json& j, const Where& where) {
+    if (!j.is_array()) where.fail(std::string("must be a list of strings, not ") + j.type_name());
+    std::vector<std::string> out;
+    for (const auto& v : j) {
+        if (!v.is_string())
+            where.fail(std::string("must be a list of strings, not of ") + v.type_name());
+        const auto s = v.get<std::string>();
+        if (s.empty()) where.fail("an empty string is not a tag value");
+        if (std::find(out.begin(), out.end(), s) != out.end())
+            where.fail("\"" + s + "\" is given twice");
+        out.push_back(s);
+    }
+    return out;
+}
+
 /// Parses JSON text; a key given twice in one object is an error (nlohmann would keep the last).
 Json parse_json(std::string_view text, std::string_view what) {
     struct Frame {
@@ -167,7 +184,9 @@ VehicleProfile parse_profile(std::string_view json_text, std::string_view what) 
     const Json j = parse_json(json_text, what);
     const Where top{what, ""};
     require_object(j, Where{what, "profile"});
-    check_keys(j, top, {"name", "base", "speed_kmh", "max_slope_deg", "grade"});
+    check_keys(j, top,
+               {"name", "base", "speed_kmh", "max_slope_deg", "grade", "closed_highways",
+                "access_values"});
 
     std::string base = "car4x4";
     if (j.contains("base")) base = string_of(j.at("base"), top.at("base"));
@@ -185,6 +204,10 @@ VehicleProfile parse_profile(std::string_view json_text, std::string_view what) 
     if (j.contains("max_slope_deg"))
         p.max_slope_deg = number_in(j.at("max_slope_deg"), top.at("max_slope_deg"), 1.0, 60.0);
     if (j.contains("grade")) read_grade(j.at("grade"), top.at("grade"), p.grade);
+    if (j.contains("closed_highways"))
+        p.access.closed_highways = string_list(j.at("closed_highways"), top.at("closed_highways"));
+    if (j.contains("access_values"))
+        p.access.access_values = string_list(j.at("access_values"), top.at("access_values"));
     if (!(p.max_speed_kmh() > 0.0)) top.at("speed_kmh").fail("every class is impassable (0 km/h)");
     return p;
 }
@@ -215,6 +238,8 @@ std::string to_json(const VehicleProfile& profile) {
     j["grade"] = {{"critical_grade_pct", profile.grade.critical_grade_pct},
                   {"downhill_weight", profile.grade.downhill_weight},
                   {"min_factor", profile.grade.min_factor}};
+    j["closed_highways"] = profile.access.closed_highways;
+    j["access_values"] = profile.access.access_values;
     return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 

@@ -61,13 +61,14 @@ double param_on(const XY& a, const XY& b, const XY& p) {
     return len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
 }
 
-/// The trail (and, with include_roads, road) polylines of at least two points, grid coordinates.
+/// The trail (and, with include_roads, road) polylines of at least two points, grid coordinates;
+/// ways closed to the vehicle (map::MapFeature::closed) left out.
 Lines source_lines(const map::MapBuilder& builder, const NetworkParams& params) {
     Lines src;
     for (const auto& f : builder.features()) {
         const bool take = f.cls == map::FeatureClass::trail ||
                           (params.include_roads && f.cls == map::FeatureClass::road);
-        if (!take) continue;
+        if (!take || f.closed) continue;  // closed to the vehicle: not in its network
         for (const auto& line : f.lines)
             if (line.size() >= 2) src.push_back(line);
     }

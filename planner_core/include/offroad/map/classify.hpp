@@ -5,6 +5,7 @@
 #include <string>
 
 #include "offroad/geo/vector_io.hpp"
+#include "offroad/map/access.hpp"
 #include "offroad/map/classes.hpp"
 
 namespace offroad::map {
@@ -24,6 +25,9 @@ struct ClassWidths {
     double passable_line_m = 1.0;
     double cliff_m = 1.0;  ///< natural=cliff (its line is the cliff edge)
     double hedge_m = 1.0;  ///< barrier=hedge
+    /// A mapped way's engineered shoulder: steep ground is not painted within half the way's
+    /// width plus this of its line (the vehicle's body may overhang a cut or a fill; 0..3 m).
+    double way_shoulder_m = 1.0;
 
     /// Default width for a class when nothing more specific is known.
     double default_for(FeatureClass c) const;
@@ -38,13 +42,18 @@ struct Classification {
     /// width_m is the feature's own `width` (else `est_width`) tag or the layer's width, not the
     /// class default (a bridge without one takes its deck outline's width: map::MapBuilder).
     bool width_tagged = false;
+    /// cls == trail or road: its highway type and access tags (who may drive it: access.hpp).
+    WayAccess way;
 };
 
-/// Classifies by OSM tags (first rule that matches wins, in this order):
+/// Classifies by OSM tags (first rule that matches wins, in this order: the table of
+/// tag_rules.hpp):
 ///  building=*                               -> obstacle
 ///  barrier=wall|fence                       -> obstacle, 0.5 m
-///  boundary=protected_area or access=no     -> restricted (so a forest tagged access=no is
-///                                              restricted, not forest)
+///  boundary=protected_area, or access=no on a feature that is not a highway -> restricted (so
+///                                              a forest tagged access=no is restricted, not
+///                                              forest; a highway tagged access=no is a way closed
+///                                              to the vehicles it names: access.hpp)
 ///  highway=track|path|footway|bridleway|cycleway -> trail; other highway=* -> road
 ///  waterway=river -> water 10 m; waterway=stream|canal|ditch|drain -> water 3 m;
 ///  waterway=riverbank|dock                  -> water
@@ -73,7 +82,9 @@ std::optional<Classification> classify_by_tags(const geo::Tags& tags,
 /// Classification for a layer given a class explicitly: the class is forced; width is the layer
 /// width when given, else the feature's `width` tag, else the class default. A forced ground
 /// layer (`--layer ground=FILE`) takes the cover from the tags (the ground rules above, whatever
-/// other rule the tags also match), open ground when none of them matches.
+/// other rule the tags also match), open ground when none of them matches. A forced trail or road
+/// layer keeps its features' access tags but not their highway type (the layer says they are
+/// trails: the vehicle's closed highway types do not apply).
 Classification classify_forced(const geo::Tags& tags, FeatureClass cls,
                                std::optional<double> layer_width_m, const ClassWidths& widths = {});
 

@@ -15,6 +15,7 @@
 #include "offroad/geo/frame.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/geo/vector_io.hpp"
+#include "offroad/map/access.hpp"
 #include "offroad/map/classes.hpp"
 #include "offroad/map/classify.hpp"
 #include "offroad/map/intermediate_map.hpp"
@@ -39,6 +40,8 @@ struct LayerReport {
     std::array<int, kGroundClassCount> ground{};     ///< ground features inside, per GroundClass
     int unclassified = 0;                            ///< features no tag rule matched (ignored)
     int ground_without_area = 0;  ///< ground-cover lines/points (ignored: no polygon)
+    int closed_ways = 0;          ///< trails and roads closed to the vehicle (MapFeature::closed)
+    int steep_pieces = 0;         ///< pieces of ways steeper along the way than the limit
     geo::VectorFileSummary file;
 
     int classified() const;
@@ -53,6 +56,14 @@ struct MapFeature {
     /// without one takes its deck outline's width when the map has one (MapBuilder::add_layer).
     bool width_tagged = false;
     GroundClass ground = GroundClass::open;  ///< cls == ground: which cover
+    WayAccess way;                           ///< trail or road: its highway type and access tags
+    /// Trail or road the vehicle may not drive (map::open_for against MapBuilder's
+    /// vehicle_access): not painted, not in the trail network, carves nothing.
+    bool closed = false;
+    /// Trail or road: the pieces (grid coordinates) whose sustained grade along the way exceeds
+    /// the slope limit (way_grade.hpp; empty without terrain): painted steep. A bridge's grade
+    /// is its end nodes' (the whole bridge is one piece when that exceeds the limit).
+    std::vector<std::vector<geo::XY>> steep_pieces;
     std::vector<geo::XY> points;
     std::vector<std::vector<geo::XY>> lines;
     std::vector<std::vector<std::vector<geo::XY>>> polygons;  ///< rings: outer first, then holes
@@ -74,9 +85,14 @@ using UserAreaId = std::uint64_t;
 ///     open < grass < built < scrub < forest < loose < rock < wetland (the later wins where they
 ///     overlap, whatever the load order);
 ///  4. road, then trail surfaces (over free, ground, and for trails road cells), tree, water,
-///     obstacle, bridges (trail/road over water; only cells wholly inside the deck);
-///  5. steep (set_terrain): every traversable cell — trail and road included — whose
-///     Terrain::slope_deg at the centre exceeds max_slope_deg (unknown slope: the cell stays);
+///     obstacle, bridges (trail/road over water; only cells wholly inside the deck); ways closed
+///     to the vehicle (MapFeature::closed) are not painted;
+///  5. steep (set_terrain): every traversable cell whose Terrain::slope_deg at the centre
+///     exceeds max_slope_deg (unknown slope: the cell stays), except cells within half its width
+///     plus ClassWidths::way_shoulder_m of an open trail or road line (a mapped way is
+///     engineered: the hillside slope under it does not close it); then the steep pieces of the
+///     ways (sustained grade along the way over the limit) take their traversable cells within
+///     the same distance;
 ///  6. passable areas (clear obstacle/water/tree/steep to free in the cells wholly inside them),
 ///     restricted areas (block, win);
 ///  7. the trail-centreline bits.
@@ -101,6 +117,13 @@ class MapBuilder {
     /// revision and, when built, rebuilds every cell (last_update_window() is then empty, as
     /// after build). Throws common::InputError for a limit outside [0, 90] degrees.
     void set_terrain(TerrainPtr terrain, double max_slope_deg);
+    /// The vehicle's rules for mapped ways (VehicleProfile::access): ways it may not drive are
+    /// closed (MapFeature::closed). Rebuilds every cell when built and a way opens or closes.
+    void set_vehicle_access(VehicleAccess access);
+    const VehicleAccess& vehicle_access() const { return vehicle_access_; }
+    /// Trails and roads closed to the vehicle; steep pieces of open ones (way_grade.hpp).
+    int closed_way_count() const;
+    int steep_piece_count() const;
     /// Changes only the slope limit (rebuilds as set_terrain when built, a terrain is set and the
     /// limit differs). Throws common::InputError for a limit outside [0, 90] degrees.
     void set_max_slope(double max_slope_deg);
@@ -149,7 +172,11 @@ class MapBuilder {
     void paint_base(const CellWindow& window);
     void paint_landcover(const CellWindow& window);
     void paint_features(const CellWindow& window, const std::vector<std::size_t>& hits);
-    void paint_steep(const CellWindow& window);
+    void paint_steep(const CellWindow& window, const std::vector<std::size_t>& hits);
+    /// Recomputes MapFeature::closed from vehicle_access_; true when any changed.
+    bool update_closed();
+    /// Recomputes MapFeature::steep_pieces of features_[first..] from the terrain and the limit.
+    void update_steep_pieces(std::size_t first = 0);
     void paint_trail_lines(const CellWindow& window, const std::vector<std::size_t>& hits);
     void paint_feature(const MapFeature& f, const CellWindow& window, int stage);
     MapFeature make_feature(const Classification& c, const geo::VectorFeature& vf) const;
@@ -176,6 +203,7 @@ class MapBuilder {
     TerrainPtr terrain_;
     LandCoverPtr landcover_;
     double max_slope_deg_ = 20.0;
+    VehicleAccess vehicle_access_;
     bool built_ = false;
     CellWindow last_update_;
     std::uint64_t revision_ = 0;

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "offroad/map/access.hpp"
 #include "offroad/map/classes.hpp"
 
 namespace offroad::terrain {
@@ -30,6 +31,9 @@ struct VehicleProfile {
     std::array<double, map::kCellClassCount> speed_kmh{};
     double max_slope_deg = 20.0;  ///< [20] ground steeper than this is blocked
     GradeSpeed grade;
+    /// Which mapped ways it may drive: highway types closed to it, access values it may use
+    /// (map/access.hpp; defaults car4x4's).
+    map::VehicleAccess access;
 
     double speed_kmh_of(map::CellClass c) const { return speed_kmh[static_cast<std::size_t>(c)]; }
     /// The grade function above at grade g (rise / run, signed).
@@ -49,7 +53,8 @@ const VehicleProfile& default_profile();
 
 /// Reads a profile JSON file (schema in docs/PROFILE.md): {"name", "base" (a preset the rest
 /// modifies, default car4x4), "speed_kmh": {CLASS: km/h, ...}, "max_slope_deg",
-/// "grade": {"critical_grade_pct", "downhill_weight", "min_factor"}}. Throws common::InputError
+/// "grade": {"critical_grade_pct", "downhill_weight", "min_factor"}, "closed_highways": [highway
+/// values], "access_values": [access values]}. Throws common::InputError
 /// "FILE: KEY: problem" naming the file and the key for a missing file, bad JSON, an unknown key,
 /// a wrong type or a value out of range.
 VehicleProfile load_profile(const std::string& path);

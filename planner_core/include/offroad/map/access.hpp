@@ -1,0 +1,50 @@
+#pragma once
+// Which mapped ways (trails and roads) a vehicle may drive: the way's highway type and OSM access
+// tags (WayAccess) against the vehicle's rules (VehicleAccess, part of terrain::VehicleProfile).
+// GraphHopper's car and 4WD access parsers are the model (issue 26 points 4 and 6).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "offroad/geo/vector_io.hpp"
+
+namespace offroad::map {
+
+/// The tags of one way that decide who may drive it.
+struct WayAccess {
+    std::string highway;  ///< the highway=* value ("track", "footway", ...); empty: not a highway
+    /// The most specific access value for a motor car: motorcar, else motor_vehicle, else
+    /// vehicle, else access (OSM's order of precedence); empty when none is tagged.
+    std::string motor_access;
+    /// motor_access came from motorcar or motor_vehicle (an explicit word for motor vehicles).
+    bool motor_explicit = false;
+    bool agricultural = false;  ///< agricultural=yes|designated|permissive
+    bool forestry = false;      ///< forestry=yes|designated|permissive
+};
+
+/// The WayAccess of a feature's tags.
+WayAccess way_access_of(const geo::Tags& tags);
+
+/// A vehicle's rules for mapped ways. Defaults: car4x4's.
+struct VehicleAccess {
+    /// Highway types the vehicle does not drive unless a motorcar or motor_vehicle tag allows it
+    /// (a value in access_values other than the agricultural/forestry words).
+    std::vector<std::string> closed_highways = {"path",     "footway", "bridleway",
+                                                "cycleway", "steps",   "pedestrian"};
+    /// The access values the vehicle may use. "agricultural" and "forestry" here also open ways
+    /// tagged agricultural=yes or forestry=yes whatever their motor access says (an operator's
+    /// vehicle on farm and forest tracks).
+    std::vector<std::string> access_values = {"yes",         "designated",  "permissive",
+                                              "destination", "discouraged", "agricultural",
+                                              "forestry"};
+};
+
+/// Whether a vehicle with these rules may drive the way: its highway type is not closed (or a
+/// motorcar/motor_vehicle value it may use opens it), and its motor access is untagged or a value
+/// it may use, or (with "agricultural"/"forestry" in access_values) the way is tagged for that.
+bool open_for(const WayAccess& way, const VehicleAccess& vehicle);
+
+bool operator==(const VehicleAccess& a, const VehicleAccess& b);
+
+}  // namespace offroad::map
