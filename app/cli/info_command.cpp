@@ -203,10 +203,11 @@ void print_info(const InfoOptions& opt, const LoadedMap& m, const InfoFigures& f
                     l.file.features_read, l.file.features_inside, l.unclassified);
     }
     print_classes(m, f);
-    std::printf("ways      %s: %d closed to it (highway type or access), %d steep pieces "
-                "(grade along the way over %.0f deg)\n",
-                m.profile.name.c_str(), builder.closed_way_count(), builder.steep_piece_count(),
-                builder.max_slope_deg());
+    std::printf(
+        "ways      %s: %d closed to it (highway type or access), %d steep pieces "
+        "(grade along the way over %.0f deg)\n",
+        m.profile.name.c_str(), builder.closed_way_count(), builder.steep_piece_count(),
+        builder.max_slope_deg());
     print_terrain(m, f);
     std::printf("trail centreline cells: %zu\n", f.trail_line_cells);
     std::printf("times (s)");

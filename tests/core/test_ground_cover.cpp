@@ -414,7 +414,8 @@ TEST(GroundCover, SteepCellsAreTheTraversableCellsOverTheLimit) {
         // cells it may touch) the way's grade along it decides, not the slope (issue 26): below.
         const auto in_band = [&](int r) {
             const double v = (r + 0.5) * cell;
-            return std::abs(v - 50.5) <= 1.5 + 1.0 + cell || std::abs(v - 120.5) <= 3.0 + 1.0 + cell;
+            return std::abs(v - 50.5) <= 1.5 + 1.0 + cell ||
+                   std::abs(v - 120.5) <= 3.0 + 1.0 + cell;
         };
         for (int r = 0; r < m.height(); ++r) {
             if (in_band(r)) continue;
