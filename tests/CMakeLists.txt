@@ -45,6 +45,25 @@ add_executable(offroad-route-check route_check_main.cpp core/route_checker.cpp)
 target_link_libraries(offroad-route-check PRIVATE planner_core)
 target_compile_options(offroad-route-check PRIVATE ${OFFROAD_WARNINGS})
 
+# Issue 26: windows of the raw Krems OSM extract (../shared/data/krems/krems.osm.gz) planned as a
+# user would and judged by an independent check on the true geometry (tests/osm_window_check.py,
+# GDAL/GEOS through Debian's python3-gdal: the system python3, whatever python CMake found).
+find_program(OFFROAD_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(OFFROAD_SYSTEM_PYTHON3)
+  math(EXPR OSM_WINDOW_TIMEOUT_S "300 * ${OFFROAD_TEST_TIMEOUT_SCALE}")
+  foreach(window "station;15.636;48.409" "east;15.655;48.40")
+    list(GET window 0 name)
+    list(GET window 1 lon)
+    list(GET window 2 lat)
+    add_test(NAME osm_window_krems_${name}
+             COMMAND ${OFFROAD_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/osm_window_check.py
+                     $<TARGET_FILE:offroad-plan> ${OFFROAD_SHARED_DATA}/krems/krems.osm.gz
+                     ${lon} ${lat} 1000 ${CMAKE_CURRENT_BINARY_DIR}/osm_window_krems_${name} 20 26)
+    set_tests_properties(osm_window_krems_${name} PROPERTIES TIMEOUT ${OSM_WINDOW_TIMEOUT_S}
+                         SKIP_REGULAR_EXPRESSION "SKIP:")
+  endforeach()
+endif()
+
 # Qt Test suite of the desktop app.
 if(TARGET offroad_widgets)
   add_subdirectory(gui)

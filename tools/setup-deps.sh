@@ -6,7 +6,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
-  libgdal-dev gdal-bin
+  libgdal-dev gdal-bin python3-gdal  # python3-gdal: tests/osm_window_check.py
   libeigen3-dev libboost-dev libnanoflann-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev  # named by ompl.pc
   libgtest-dev libgmock-dev nlohmann-json3-dev libcli11-dev

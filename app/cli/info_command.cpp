@@ -5,6 +5,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -95,6 +96,42 @@ void print_terrain(const LoadedMap& m, const InfoFigures& f) {
                 100.0 * share(m, f, map::CellClass::steep));
 }
 
+/// What the tag rules did, summed over the layers: features per rule and the levels.
+struct RuleFigures {
+    std::vector<int> rules = std::vector<int>(map::tag_rules().size(), 0);
+    int off_ground = 0, way_decks = 0, way_tunnels = 0, crossing_nodes = 0, crossings = 0;
+};
+RuleFigures rule_figures(const LoadedMap& m) {
+    RuleFigures r;
+    for (const auto& l : m.layers) {
+        for (std::size_t i = 0; i < r.rules.size() && i < l.rules.size(); ++i)
+            r.rules[i] += l.rules[i];
+        r.off_ground += l.off_ground;
+        r.way_decks += l.way_decks;
+        r.way_tunnels += l.way_tunnels;
+        r.crossing_nodes += l.level_crossing_nodes;
+        r.crossings += l.level_crossings;
+    }
+    return r;
+}
+
+nlohmann::ordered_json rules_json(const LoadedMap& m) {
+    const RuleFigures r = rule_figures(m);
+    nlohmann::ordered_json rules = nlohmann::ordered_json::array();
+    const auto table = map::tag_rules();
+    for (std::size_t i = 0; i < table.size(); ++i)
+        rules.push_back({{"tags", std::string(table[i].tags)},
+                         {"class", std::string(map::to_string(table[i].cls))},
+                         {"features", r.rules[i]}});
+    return {{"rules", rules},
+            {"levels",
+             {{"off_ground", r.off_ground},
+              {"way_decks", r.way_decks},
+              {"way_tunnels", r.way_tunnels},
+              {"level_crossing_nodes", r.crossing_nodes},
+              {"level_crossings", r.crossings}}}};
+}
+
 nlohmann::ordered_json layers_json(const LoadedMap& m) {
     nlohmann::ordered_json layers = nlohmann::ordered_json::array();
     for (const auto& l : m.layers) {
@@ -150,8 +187,13 @@ nlohmann::ordered_json info_json(const InfoOptions& opt, const LoadedMap& m, con
             feature_counts[static_cast<std::size_t>(i)];
     j["features"] = fc;
     j["layers"] = layers_json(m);
+    const nlohmann::ordered_json rj = rules_json(m);
+    j["rules"] = rj.at("rules");
+    j["levels"] = rj.at("levels");
     j["ways"] = {{"closed", m.builder->closed_way_count()},
-                 {"steep_pieces", m.builder->steep_piece_count()}};
+                 {"steep_pieces", m.builder->steep_piece_count()},
+                 {"barrier_nodes", m.builder->barrier_counts().first},
+                 {"barriers_closed", m.builder->barrier_counts().second}};
     terrain_json(j, m, f);
     nlohmann::ordered_json times;
     for (const auto& [stage, s] : m.times.stages()) times[stage] = s;
@@ -162,6 +204,20 @@ nlohmann::ordered_json info_json(const InfoOptions& opt, const LoadedMap& m, con
     j["warnings"] = m.diagnostics.warnings;
     if (!opt.write_grid.empty()) j["grid_file"] = opt.write_grid;
     return j;
+}
+
+/// The text report's lines of what each tag rule did.
+void print_rules(const LoadedMap& m) {
+    const RuleFigures r = rule_figures(m);
+    const auto table = map::tag_rules();
+    for (std::size_t i = 0; i < table.size(); ++i)
+        if (r.rules[i] > 0)
+            std::printf("rule      %s: %d\n", std::string(table[i].tags).c_str(), r.rules[i]);
+    std::printf(
+        "levels    %d water/rail/motorway features on bridges or underground (not on the "
+        "map), %d way decks (%d in tunnels or building passages), %d level crossings "
+        "made at %d railway=level_crossing nodes\n",
+        r.off_ground, r.way_decks, r.way_tunnels, r.crossings, r.crossing_nodes);
 }
 
 /// The text report's class table: features and cells per class.
@@ -203,6 +259,10 @@ void print_info(const InfoOptions& opt, const LoadedMap& m, const InfoFigures& f
                     l.file.features_read, l.file.features_inside, l.unclassified);
     }
     print_classes(m, f);
+    print_rules(m);
+    const auto [barriers, closing] = builder.barrier_counts();
+    std::printf("barriers  %d barrier nodes on trails and roads, %d of them closed to %s\n",
+                barriers, closing, m.profile.name.c_str());
     std::printf(
         "ways      %s: %d closed to it (highway type or access), %d steep pieces "
         "(grade along the way over %.0f deg)\n",

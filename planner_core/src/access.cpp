@@ -51,6 +51,19 @@ bool open_for(const WayAccess& way, const VehicleAccess& vehicle) {
     return contains(vehicle.access_values, way.motor_access) || tagged_for_work;
 }
 
+bool closes(const BarrierNode& barrier, const VehicleAccess& vehicle) {
+    static const std::vector<std::string> kClosing = {
+        "bollard", "cycle_barrier",      "block",
+        "chain",   "jersey_barrier",     "kissing_gate",
+        "stile",   "turnstile",          "full-height_turnstile",
+        "log",     "motorcycle_barrier", "bar"};
+    const WayAccess& a = barrier.access;
+    if (contains(kClosing, barrier.kind))
+        return !(a.motor_explicit && contains(vehicle.access_values, a.motor_access));
+    if (barrier.locked) return true;
+    return !a.motor_access.empty() && !contains(vehicle.access_values, a.motor_access);
+}
+
 bool operator==(const VehicleAccess& a, const VehicleAccess& b) {
     return a.closed_highways == b.closed_highways && a.access_values == b.access_values;
 }

@@ -12,6 +12,7 @@ std::string_view to_string(FeatureClass c) {
         case FeatureClass::restricted: return "restricted";
         case FeatureClass::passable: return "passable";
         case FeatureClass::ground: return "ground";
+        case FeatureClass::rail_motorway: return "rail_motorway";
     }
     return "?";
 }

@@ -27,6 +27,11 @@ bool is_bridge(const geo::Tags& tags) {
     return v != nullptr && *v != "no";
 }
 
+bool is_tunnel(const geo::Tags& tags) {
+    const std::string* v = tag(tags, "tunnel");
+    return v != nullptr && *v != "no";
+}
+
 }  // namespace
 
 double ClassWidths::default_for(FeatureClass c) const {
@@ -47,6 +52,8 @@ double ClassWidths::default_for(FeatureClass c) const {
             return passable_line_m;
         case FeatureClass::ground:
             return 1.0;  // unused: only ground polygons are painted
+        case FeatureClass::rail_motorway:
+            return railway_m;
     }
     return 1.0;
 }
@@ -72,10 +79,17 @@ std::optional<Classification> classify_by_tags(const geo::Tags& tags, const Clas
     const TagRule* rule = match_tag_rule(tags);
     if (rule == nullptr) return std::nullopt;
     Classification out;
+    out.rule = static_cast<int>(rule - tag_rules().data());
     out.cls = rule->cls;
     out.width_m = rule->width != nullptr ? widths.*(rule->width) : widths.default_for(rule->cls);
-    out.bridge = rule->bridges && is_bridge(tags);
-    if (rule->bridges) out.way = way_access_of(tags);
+    if (rule->levels) {
+        out.bridge = is_bridge(tags);
+        out.tunnel = is_tunnel(tags);
+    }
+    if (rule->cls == FeatureClass::trail || rule->cls == FeatureClass::road) {
+        out.way = way_access_of(tags);
+        out.bridge = out.bridge || out.tunnel;  // a way's tunnel is a deck like a bridge's
+    }
     out.ground = rule->ground;
     if (rule->cls == FeatureClass::tree)
         if (const auto* d = tag(tags, "diameter_crown"))
@@ -106,7 +120,8 @@ Classification classify_forced(const geo::Tags& tags, FeatureClass cls,
         }
     if (cls == FeatureClass::ground) out.ground = ground_by_tags(tags).value_or(GroundClass::open);
     if (cls == FeatureClass::trail || cls == FeatureClass::road) {
-        if (const auto* b = tag(tags, "bridge"); b != nullptr && *b != "no") out.bridge = true;
+        if (is_bridge(tags)) out.bridge = true;
+        if (is_tunnel(tags)) out.tunnel = out.bridge = true;
         // The layer says these are trails (or roads): the vehicle's closed highway types do
         // not apply to them, their access tags do.
         out.way = way_access_of(tags);

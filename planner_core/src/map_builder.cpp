@@ -73,6 +73,7 @@ enum Stage : int {
     kTree,
     kWater,
     kObstacle,
+    kRailMotorway,
     kBridge,
     kPassable,
     kRestricted,
@@ -82,6 +83,10 @@ enum Stage : int {
 int stage_of(FeatureClass c) {
     return effect_of(c).stage;
 }
+
+/// What the rail and motorway stage paints: a code no cell class has, so that the bridge and
+/// tunnel decks that follow carve these cells and no building's; then obstacle (finish_rails).
+constexpr std::uint8_t kRailCode = 0xF0;
 
 bool is_user_area(FeatureClass c) {
     return c == FeatureClass::restricted || c == FeatureClass::passable;
@@ -186,6 +191,7 @@ MapFeature MapBuilder::make_feature(const Classification& c, const geo::VectorFe
     f.width_tagged = c.width_tagged;
     f.ground = c.ground;
     f.way = c.way;
+    f.tunnel = c.tunnel;
     if (c.cls != FeatureClass::ground) {  // ground cover is painted from its polygons only
         for (const auto& p : vf.points) f.points.push_back(to_grid(p));
         for (const auto& line : vf.lines) {
@@ -227,6 +233,24 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
                     for (const auto& p : poly.front()) ring.push_back(to_grid(p));
                     bridge_outlines_.push_back(std::move(ring));
                 }
+        if (const auto it = vf.tags.find("railway");
+            it != vf.tags.end() && it->second == "level_crossing" && !input.forced_class) {
+            ++report.level_crossing_nodes;
+            for (const auto& p : vf.points) crossing_points_.push_back(to_grid(p));
+            continue;
+        }
+        if (const auto it = vf.tags.find("barrier"); it != vf.tags.end() && !vf.points.empty() &&
+                                                     vf.lines.empty() && vf.polygons.empty() &&
+                                                     !input.forced_class) {
+            BarrierNode node;
+            node.kind = it->second;
+            node.access = way_access_of(vf.tags);
+            node.access.highway.clear();
+            const auto locked = vf.tags.find("locked");
+            node.locked = locked != vf.tags.end() && locked->second == "yes";
+            for (const auto& p : vf.points) barrier_points_.emplace_back(to_grid(p), node);
+            continue;
+        }
         std::optional<Classification> c;
         if (input.forced_class)
             c = classify_forced(vf.tags, *input.forced_class, input.width_m, widths_);
@@ -244,6 +268,12 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
         if (f.bounds.empty()) continue;
         ++report.features[static_cast<std::size_t>(c->cls)];
         if (c->cls == FeatureClass::ground) ++report.ground[static_cast<std::size_t>(c->ground)];
+        if (c->rule >= 0) ++report.rules[static_cast<std::size_t>(c->rule)];
+        if (!on_ground(c->cls, c->bridge, c->tunnel)) ++report.off_ground;
+        if ((c->cls == FeatureClass::trail || c->cls == FeatureClass::road) && c->bridge) {
+            ++report.way_decks;
+            if (c->tunnel) ++report.way_tunnels;
+        }
         if (is_user_area(f.cls)) {
             const UserAreaId id = next_id_++;
             user_areas_.emplace(id, std::move(f));
@@ -272,6 +302,13 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
         report.steep_pieces += static_cast<int>(features_[i].steep_pieces.size());
     }
     const CellWindow widened = resolve_bridge_widths();
+    report.level_crossings = add_level_crossings();
+    {
+        const std::size_t before = features_.size();
+        report.barrier_nodes = add_barrier_nodes();
+        for (std::size_t i = before; i < features_.size(); ++i)
+            if (!features_[i].closed) ++report.barriers_closed;
+    }
     if (built_) {
         CellWindow changed = widened;
         for (const auto& f : features_) changed = changed.unite(f.bounds);
@@ -429,14 +466,22 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
                 if (is_offroad_ground(v) || v == code(CellClass::road)) v = code(CellClass::trail);
             });
             break;
-        case kBridge: {
+        case kBridge: {  // bridge, tunnel and level-crossing decks: map::carves
             const std::uint8_t surface =
                 f.cls == FeatureClass::trail ? code(CellClass::trail) : code(CellClass::road);
-            sink = apply([surface](std::uint8_t& v) {
-                if (v == code(CellClass::water)) v = surface;
+            const bool tunnel = f.tunnel;
+            sink = apply([surface, tunnel](std::uint8_t& v) {
+                if (v == code(CellClass::water) || v == kRailCode ||
+                    (tunnel && v == code(CellClass::obstacle)))
+                    v = surface;
             });
             break;
         }
+        case kRailMotorway:
+            sink = apply([](std::uint8_t& v) {
+                if (v != code(CellClass::outside)) v = kRailCode;
+            });
+            break;
         case kPassable:
             sink = apply([](std::uint8_t& v) {
                 if (v == code(CellClass::obstacle) || v == code(CellClass::water) ||
@@ -553,7 +598,8 @@ bool MapBuilder::update_closed() {
     bool changed = false;
     for (auto& f : features_) {
         const bool way = f.cls == FeatureClass::trail || f.cls == FeatureClass::road;
-        const bool closed = way && !open_for(f.way, vehicle_access_);
+        const bool closed = f.barrier_node ? !closes(*f.barrier_node, vehicle_access_)
+                                           : way && !open_for(f.way, vehicle_access_);
         changed = changed || closed != f.closed;
         f.closed = closed;
     }
@@ -592,8 +638,20 @@ void MapBuilder::update_steep_pieces(std::size_t first) {
 }
 
 int MapBuilder::closed_way_count() const {
-    return static_cast<int>(std::count_if(features_.begin(), features_.end(),
-                                          [](const MapFeature& f) { return f.closed; }));
+    return static_cast<int>(std::count_if(
+        features_.begin(), features_.end(),
+        [](const MapFeature& f) { return f.closed && !f.barrier_node && !f.level_crossing; }));
+}
+
+std::pair<int, int> MapBuilder::barrier_counts() const {
+    int on_ways = 0;
+    int closing = 0;
+    for (const auto& f : features_) {
+        if (!f.barrier_node) continue;
+        ++on_ways;
+        if (!f.closed) ++closing;
+    }
+    return {on_ways, closing};
 }
 
 int MapBuilder::steep_piece_count() const {
@@ -613,15 +671,142 @@ void MapBuilder::paint_features(const CellWindow& w, const std::vector<std::size
         for (const std::size_t i : hits)
             if (features_[i].cls == FeatureClass::ground && features_[i].ground == g)
                 paint_feature(features_[i], w, kGround);
-    for (int stage = kRoadSurface; stage <= kObstacle; ++stage)
-        for (const std::size_t i : hits)
-            if (stage_of(features_[i].cls) == stage && !features_[i].closed)
-                paint_feature(features_[i], w, stage);
+    for (int stage = kRoadSurface; stage <= kRailMotorway; ++stage)
+        for (const std::size_t i : hits) {
+            const auto& f = features_[i];
+            if (stage_of(f.cls) == stage && !f.closed && on_ground(f.cls, f.bridge, f.tunnel))
+                paint_feature(f, w, stage);
+        }
     for (const std::size_t i : hits) {
         const auto& f = features_[i];
         if (f.bridge && !f.closed && (f.cls == FeatureClass::trail || f.cls == FeatureClass::road))
             paint_feature(f, w, kBridge);
     }
+    // The rails and motorways no deck crossed are obstacle cells.
+    auto cells = map_.mutable_cells();
+    for (int r = w.r0; r < w.r1; ++r) {
+        std::uint8_t* row = cells.data() + map_.index(0, r);
+        for (int c = w.c0; c < w.c1; ++c)
+            if (row[c] == kRailCode) row[c] = code(CellClass::obstacle);
+    }
+}
+
+int MapBuilder::add_barrier_nodes() {
+    std::vector<MapFeature> made;
+    std::vector<std::pair<XY, BarrierNode>> left;
+    const double tol = 0.05 / frame_.grid().cell_size_m;  // as add_level_crossings
+    for (auto& [p, node] : barrier_points_) {
+        const int c = static_cast<int>(std::floor(p.x));
+        const int r = static_cast<int>(std::floor(p.y));
+        double width = 0.0;
+        index_->tree.query(bgi::intersects(to_box(CellWindow{c, r, c + 1, r + 1})),
+                           boost::make_function_output_iterator([&](const IndexEntry& e) {
+                               const MapFeature& f = features_[e.second];
+                               if ((f.cls != FeatureClass::trail && f.cls != FeatureClass::road) ||
+                                   f.level_crossing)
+                                   return;
+                               for (const auto& line : f.lines)
+                                   for (const auto& q : line)
+                                       if (std::hypot(q.x - p.x, q.y - p.y) < tol)
+                                           width = std::max(width, f.width_m);
+                           }));
+        if (!(width > 0.0)) {
+            left.emplace_back(p, node);  // a later layer's way may hold it
+            continue;
+        }
+        MapFeature f;
+        f.cls = FeatureClass::obstacle;
+        f.width_m = width + 1.0;  // across the way and its edges
+        f.points.push_back(p);
+        f.barrier_node = node;
+        f.closed = !closes(node, vehicle_access_);
+        f.bounds = bounds_of(f);
+        made.push_back(std::move(f));
+    }
+    barrier_points_ = std::move(left);
+    for (auto& f : made) {
+        index_->tree.insert({to_box(f.bounds), features_.size()});
+        features_.push_back(std::move(f));
+    }
+    return static_cast<int>(made.size());
+}
+
+int MapBuilder::add_level_crossings() {
+    int made = 0;
+    // A deck of this many metres each side of the node along the way: across a double track or
+    // a motorway-wide crossing at 45 degrees (it carves only rail and motorway cells).
+    constexpr double kReachM = 10.0;
+    const double reach = kReachM / frame_.grid().cell_size_m;
+    std::vector<MapFeature> decks;
+    for (std::size_t n = 0; n < crossing_points_.size(); ++n) {
+        const XY& p = crossing_points_[n];
+        std::vector<std::size_t> near;
+        index_->tree.query(
+            bgi::intersects(to_box(CellWindow{
+                static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)),
+                static_cast<int>(std::floor(p.x)) + 1, static_cast<int>(std::floor(p.y)) + 1})),
+            boost::make_function_output_iterator(
+                [&](const IndexEntry& e) { near.push_back(e.second); }));
+        for (const std::size_t k : near) {
+            const MapFeature& f = features_[k];
+            if ((f.cls != FeatureClass::trail && f.cls != FeatureClass::road) || f.level_crossing)
+                continue;
+            if (std::find(crossings_made_.begin(), crossings_made_.end(), std::make_pair(n, k)) !=
+                crossings_made_.end())
+                continue;
+            for (const auto& line : f.lines) {
+                // The node is one of the way's vertices (OSM: a shared node; GDAL's OSM driver
+                // stores the ways' nodes to 1e-7 degrees, about a centimetre: within 5 cm).
+                std::size_t at = line.size();
+                const double tol = 0.05 / frame_.grid().cell_size_m;
+                for (std::size_t i = 0; i < line.size(); ++i)
+                    if (std::hypot(line[i].x - p.x, line[i].y - p.y) < tol) at = i;
+                if (at == line.size()) continue;
+                // The line from `reach` before the node to `reach` after it.
+                std::vector<XY> back{line[at]};
+                double left = reach;
+                for (std::size_t i = at; i > 0 && left > 0.0; --i) {
+                    const XY& a = line[i];
+                    const XY& b = line[i - 1];
+                    const double len = std::hypot(b.x - a.x, b.y - a.y);
+                    const double t = len > left ? left / len : 1.0;
+                    back.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+                    left -= len;
+                }
+                std::vector<XY> piece(back.rbegin(), back.rend());
+                left = reach;
+                for (std::size_t i = at; i + 1 < line.size() && left > 0.0; ++i) {
+                    const XY& a = line[i];
+                    const XY& b = line[i + 1];
+                    const double len = std::hypot(b.x - a.x, b.y - a.y);
+                    const double t = len > left ? left / len : 1.0;
+                    piece.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+                    left -= len;
+                }
+                if (piece.size() < 2) continue;
+                MapFeature deck;
+                deck.cls = f.cls;
+                deck.width_m = f.width_m;
+                deck.width_tagged = f.width_tagged;
+                deck.bridge = true;
+                deck.level_crossing = true;
+                deck.way = f.way;
+                deck.closed = f.closed;
+                deck.lines.push_back(std::move(piece));
+                deck.bounds = bounds_of(deck);
+                decks.push_back(std::move(deck));
+                crossings_made_.emplace_back(n, k);
+                ++made;
+                break;
+            }
+        }
+    }
+    for (auto& d : decks) {
+        index_->tree.insert({to_box(d.bounds), features_.size()});
+        features_.push_back(std::move(d));
+    }
+    if (!decks.empty()) update_steep_pieces(features_.size() - decks.size());
+    return made;
 }
 
 void MapBuilder::paint_trail_lines(const CellWindow& w, const std::vector<std::size_t>& hits) {
@@ -638,7 +823,7 @@ void MapBuilder::paint_trail_lines(const CellWindow& w, const std::vector<std::s
     };
     for (const std::size_t i : hits) {
         const auto& f = features_[i];
-        if (f.cls != FeatureClass::trail || f.closed) continue;
+        if (f.cls != FeatureClass::trail || f.closed || f.level_crossing) continue;
         const CellWindow fw = w.intersect(f.bounds);
         for (const auto& line : f.lines)
             for (std::size_t k = 0; k + 1 < line.size(); ++k)

@@ -25,16 +25,23 @@ bool tag_is(const geo::Tags& tags, const char* key, std::initializer_list<const 
 
 constexpr std::array<ClassEffect, kFeatureClassCount> kEffects{{
     {FeatureClass::trail, false, false, 2,
-     "trail cells (not blocking), the trail network; over water when tagged bridge"},
+     "trail cells (not blocking), the trail network; on a bridge, in a tunnel or at a level "
+     "crossing a deck that carves water, rails and motorways (a tunnel's also buildings)"},
     {FeatureClass::road, false, false, 1,
-     "road cells (not blocking), the network; over water when tagged bridge"},
+     "road cells (not blocking), the network; a deck like a trail's on a bridge, in a tunnel or "
+     "at a level crossing"},
     {FeatureClass::obstacle, true, false, 5, "blocks"},
-    {FeatureClass::water, true, false, 4, "blocks (a bridge's deck carves it)"},
+    {FeatureClass::water, true, false, 4,
+     "blocks (a bridge's deck carves it); not painted in a culvert or tunnel"},
     {FeatureClass::tree, true, false, 3, "blocks"},
-    {FeatureClass::restricted, true, false, 8, "blocks, painted last (wins over everything)"},
-    {FeatureClass::passable, false, true, 7,
+    {FeatureClass::restricted, true, false, 9, "blocks, painted last (wins over everything)"},
+    {FeatureClass::passable, false, true, 8,
      "clears obstacle, water, tree and steep cells wholly inside it"},
     {FeatureClass::ground, false, false, 0, "ground of its cover (the profile's speed)"},
+    {FeatureClass::rail_motorway, true, false, 6,
+     "blocks as obstacle cells, crossed only by a bridge or tunnel deck or at a "
+     "`railway=level_crossing` node it shares with a highway; not painted on a bridge or in a "
+     "tunnel"},
 }};
 
 // The rules, in the order they are tried.
@@ -47,6 +54,19 @@ bool wall_or_fence(const geo::Tags& t) {
 bool keep_out(const geo::Tags& t) {
     return tag_is(t, "boundary", {"protected_area"}) ||
            (tag_is(t, "access", {"no"}) && tag(t, "highway") == nullptr);
+}
+bool railway(const geo::Tags& t) {
+    return tag_is(t, "railway", {"rail", "light_rail", "narrow_gauge", "subway"});
+}
+bool motorway(const geo::Tags& t) {
+    return tag_is(t, "highway", {"motorway"});
+}
+bool motorway_link(const geo::Tags& t) {
+    return tag_is(t, "highway", {"motorway_link"}) ||
+           (tag_is(t, "highway", {"trunk_link"}) && tag_is(t, "motorroad", {"yes"}));
+}
+bool motorroad(const geo::Tags& t) {
+    return tag_is(t, "highway", {"trunk"}) && tag_is(t, "motorroad", {"yes"});
 }
 bool trail_way(const geo::Tags& t) {
     return tag_is(t, "highway", {"track", "path", "footway", "bridleway", "cycleway"});
@@ -100,21 +120,31 @@ bool built(const geo::Tags& t) {
 
 constexpr std::string_view kPolygons = "— (polygons only)";
 
-const std::array<TagRule, 18> kRules{{
+const std::array<TagRule, 22> kRules{{
     {"`building=*` (not `no`)", building, FeatureClass::obstacle, &ClassWidths::obstacle_line_m,
      "lines, points"},
     {"`barrier=wall\\|fence`", wall_or_fence, FeatureClass::obstacle, &ClassWidths::barrier_m, ""},
+    {"`railway=rail\\|light_rail\\|narrow_gauge\\|subway`", railway, FeatureClass::rail_motorway,
+     &ClassWidths::railway_m, "", GroundClass::open, true},
+    {"`highway=motorway`", motorway, FeatureClass::rail_motorway, &ClassWidths::motorway_m,
+     "carriageway", GroundClass::open, true},
+    {"`highway=motorway_link`, `highway=trunk_link` + `motorroad=yes`", motorway_link,
+     FeatureClass::rail_motorway, &ClassWidths::motorway_link_m, "", GroundClass::open, true},
+    {"`highway=trunk` + `motorroad=yes`", motorroad, FeatureClass::rail_motorway,
+     &ClassWidths::motorroad_m, "carriageway", GroundClass::open, true},
     {"`boundary=protected_area`, `access=no` (not on a `highway`)", keep_out,
      FeatureClass::restricted, &ClassWidths::restricted_line_m, ""},
     {"`highway=track\\|path\\|footway\\|bridleway\\|cycleway`", trail_way, FeatureClass::trail,
      &ClassWidths::trail_m, "surface", GroundClass::open, true},
     {"other `highway=*`", road_way, FeatureClass::road, &ClassWidths::road_m, "surface",
      GroundClass::open, true},
-    {"`waterway=river`", river, FeatureClass::water, &ClassWidths::river_m, ""},
+    {"`waterway=river`", river, FeatureClass::water, &ClassWidths::river_m, "", GroundClass::open,
+     true},
     {"`waterway=stream\\|canal\\|ditch\\|drain`", stream, FeatureClass::water,
-     &ClassWidths::stream_m, ""},
+     &ClassWidths::stream_m, "", GroundClass::open, true},
     {"`waterway=riverbank\\|dock`, `natural=water`, `landuse=reservoir\\|basin`, `water=*`",
-     water_area, FeatureClass::water, &ClassWidths::water_line_m, "lines, points"},
+     water_area, FeatureClass::water, &ClassWidths::water_line_m, "lines, points",
+     GroundClass::open, true},
     {"`natural=tree`", tree, FeatureClass::tree, &ClassWidths::tree_crown_m,
      "crown (`diameter_crown` wins)"},
     {"`natural=cliff`", cliff, FeatureClass::obstacle, &ClassWidths::cliff_m, ""},
@@ -163,16 +193,26 @@ CellClass painted_cell(FeatureClass c, GroundClass ground) {
             return CellClass::free;
         case FeatureClass::ground:
             return ground_cell(ground);
+        case FeatureClass::rail_motorway:
+            return CellClass::obstacle;
     }
     return CellClass::obstacle;
 }
 
-bool carves(FeatureClass carver_cls, bool carver_is_bridge, FeatureClass blocker) {
-    if (carver_is_bridge && (carver_cls == FeatureClass::trail || carver_cls == FeatureClass::road))
-        return blocker == FeatureClass::water;
+bool carves(FeatureClass carver_cls, bool carver_is_bridge, bool carver_is_tunnel,
+            FeatureClass blocker) {
+    if ((carver_is_bridge || carver_is_tunnel) &&
+        (carver_cls == FeatureClass::trail || carver_cls == FeatureClass::road))
+        return blocker == FeatureClass::water || blocker == FeatureClass::rail_motorway ||
+               (carver_is_tunnel && blocker == FeatureClass::obstacle);
     if (!effect_of(carver_cls).carves) return false;
     return blocker == FeatureClass::obstacle || blocker == FeatureClass::water ||
            blocker == FeatureClass::tree;
+}
+
+bool on_ground(FeatureClass cls, bool bridge, bool tunnel) {
+    const bool above_or_below = bridge || tunnel;
+    return !(above_or_below && (cls == FeatureClass::water || cls == FeatureClass::rail_motorway));
 }
 
 std::span<const TagRule> tag_rules() {

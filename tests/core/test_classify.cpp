@@ -83,10 +83,17 @@ TEST(Classify, HighwayTrailValues) {
 
 TEST(Classify, OtherHighwayValuesAreRoads) {
     for (const char* v : {"residential", "trunk", "service", "primary", "unclassified",
-                          "motorway", "tertiary", "steps", "Track", "track "}) {
+                          "tertiary", "steps", "Track", "track "}) {
         SCOPED_TRACE(v);
         expect_class({{"highway", v}}, FeatureClass::road, 6.0);
     }
+    // Limited-access roads are barriers to crossing (issue 26), not roads.
+    expect_class({{"highway", "motorway"}}, FeatureClass::rail_motorway, 10.0);
+    expect_class({{"highway", "motorway_link"}}, FeatureClass::rail_motorway, 5.0);
+    expect_class({{"highway", "trunk"}, {"motorroad", "yes"}}, FeatureClass::rail_motorway, 8.0);
+    expect_class({{"railway", "rail"}}, FeatureClass::rail_motorway, 3.0);
+    expect_class({{"railway", "rail"}, {"bridge", "yes"}}, FeatureClass::rail_motorway, 3.0, true);
+    EXPECT_TRUE(classify_by_tags({{"railway", "subway"}, {"tunnel", "yes"}})->tunnel);
 }
 
 TEST(Classify, HighwayUsesConfiguredWidths) {
@@ -291,7 +298,12 @@ TEST(Classify, BridgeOnTrailAndRoad) {
 }
 
 TEST(Classify, BridgeOnlyForTrailsAndRoads) {
-    expect_class({{"waterway", "river"}, {"bridge", "yes"}}, FeatureClass::water, 10.0, false);
+    // Water reads levels (an aqueduct is above the ground, a culvert below: map::on_ground), but
+    // is no deck.
+    expect_class({{"waterway", "river"}, {"bridge", "aqueduct"}}, FeatureClass::water, 10.0,
+                 true);
+    EXPECT_TRUE(classify_by_tags({{"waterway", "stream"}, {"tunnel", "culvert"}})->tunnel);
+    EXPECT_TRUE(classify_by_tags({{"highway", "service"}, {"tunnel", "building_passage"}})->bridge);
     expect_class({{"building", "yes"}, {"bridge", "yes"}}, FeatureClass::obstacle, 1.0, false);
     expect_class({{"access", "no"}, {"highway", "track"}, {"bridge", "yes"}}, FeatureClass::trail,
                  3.0, true);

@@ -1,5 +1,5 @@
-// Mapped ways and their vehicles (issue 26 points 4 and 6), on the hand-written OSM files of
-// tests/data/osm/ (make_osm.py): which highway types and access tags a profile drives
+// Mapped ways, their vehicles and their levels (issue 26 points 2, 3, 4, 6), on the hand-written
+// OSM files of tests/data/osm/ (make_osm.py): which highway types and access tags a profile drives
 // (map/access.hpp), and the slope under a mapped way (map/way_grade.hpp): a road across a
 // hillside steeper than the limit is driven, a path the car may not take is not, a track
 // straight up the hillside is closed, a bridge over a gorge keeps its end nodes' grade.
@@ -19,8 +19,10 @@
 #include "offroad/map/map_builder.hpp"
 #include "offroad/map/way_grade.hpp"
 #include "offroad/planner/planner.hpp"
+#include "offroad/search/occupancy.hpp"
 #include "offroad/terrain/profile.hpp"
 #include "offroad/terrain/terrain.hpp"
+#include "offroad/trails/network.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -327,6 +329,199 @@ TEST(MappedWays, ABridgeOverAGorgeTakesItsEndNodesGradeATrackThroughTheGorgeIsCl
     if (through.ok()) {
         EXPECT_GT(off_line(through, 100.0, 150.0, 250.0), 50.0);  // only by way of the bridge
     }
+}
+
+}  // namespace
+
+// --- levels, railways, motorways (issue 26 points 2 and 3) -----------------------------------
+
+namespace {
+
+using offroad::geo::XY;
+
+/// The builder of an OSM file over the 400 m raster, default vehicle, no DEM.
+std::unique_ptr<MapBuilder> build_osm(const Base& base, const std::string& file,
+                                      offroad::map::LayerReport* report = nullptr) {
+    auto b = std::make_unique<MapBuilder>(*base.raster, kCell);
+    offroad::common::Diagnostics d;
+    const auto rep = b->add_layer({osm(file), std::nullopt, std::nullopt}, d);
+    if (report != nullptr) *report = rep;
+    b->build();
+    return b;
+}
+
+/// Plans from (u, v0) to (u1, v1), both heading south (bearing 180).
+offroad::planner::PlanResult plan_south(const MapBuilder& b, double u0, double v0, double u1,
+                                        double v1) {
+    offroad::planner::Planner planner(b);
+    return planner.plan({{X0 + u0, Y0 - v0}, 180.0}, {{X0 + u1, Y0 - v1}, 180.0}, {});
+}
+
+/// The route's points as local (u, v) metres.
+std::vector<XY> local_points(const offroad::planner::PlanResult& r) {
+    std::vector<XY> out;
+    for (const auto& p : r.route.polyline_m()) out.push_back({p.x - X0, Y0 - p.y});
+    return out;
+}
+
+int rule_count(const offroad::map::LayerReport& rep, std::string_view starts) {
+    const auto rules = offroad::map::tag_rules();
+    for (std::size_t i = 0; i < rules.size(); ++i)
+        if (rules[i].tags.substr(0, starts.size()) == starts) return rep.rules[i];
+    ADD_FAILURE() << "no rule " << starts;
+    return -1;
+}
+
+TEST(OsmLevels, RailsAreCrossedAtTheLevelCrossingNotWhereATrackMeetsThemWithoutOne) {
+    const Base base;
+    offroad::map::LayerReport rep;
+    const auto b = build_osm(base, "rail_crossings.osm", &rep);
+    EXPECT_EQ(rule_count(rep, "`railway=rail"), 1);
+    EXPECT_EQ(rep.level_crossing_nodes, 1);
+    EXPECT_EQ(rep.level_crossings, 1);
+    EXPECT_EQ(at(*b, 100.0, 200.0), CellClass::trail);     // the level crossing's deck
+    EXPECT_EQ(at(*b, 300.0, 200.0), CellClass::obstacle);  // the rails, track or not
+    EXPECT_EQ(at(*b, 200.0, 200.0), CellClass::obstacle);
+    EXPECT_EQ(at(*b, 200.0, 202.5), CellClass::free);  // 3 m of rails and ballast
+    const auto r = plan_south(*b, 300.0, 60.0, 300.0, 340.0);
+    ASSERT_TRUE(r.ok()) << r.error;
+    // Judged on the true geometry: the route keeps 1.1 m + 1.5 m from the rails' line except
+    // within 10 m of the level crossing, and it does cross them there.
+    bool crossed = false;
+    for (const auto& p : local_points(r)) {
+        if (std::abs(p.x - 100.0) <= 10.0) {
+            crossed = crossed || std::abs(p.y - 200.0) < 0.5;
+            continue;
+        }
+        EXPECT_GE(std::abs(p.y - 200.0), 2.6) << p.x << "," << p.y;
+    }
+    EXPECT_TRUE(crossed);
+    // By way of the crossing 200 m west: at least 2 x hypot(200, 140) m (straight: 280 m).
+    EXPECT_GT(r.route.length_m(), 2.0 * std::hypot(200.0, 140.0));
+}
+
+TEST(OsmLevels, AMotorwayIsCrossedUnderItsBridgeNotAtGrade) {
+    const Base base;
+    offroad::map::LayerReport rep;
+    const auto b = build_osm(base, "motorway_underpass.osm", &rep);
+    EXPECT_EQ(rule_count(rep, "`highway=motorway`"), 6);
+    EXPECT_EQ(rep.off_ground, 2);  // the two bridge pieces
+    EXPECT_EQ(at(*b, 50.0, 195.0), CellClass::obstacle);
+    EXPECT_EQ(at(*b, 50.0, 205.0), CellClass::obstacle);
+    EXPECT_EQ(at(*b, 200.0, 200.0), CellClass::obstacle);  // 10 m carriageways 10 m apart
+    EXPECT_EQ(at(*b, 200.0, 211.5), CellClass::free);
+    EXPECT_EQ(at(*b, 350.0, 195.0), CellClass::trail);  // the underpass
+    const auto r = plan_south(*b, 50.0, 60.0, 50.0, 340.0);
+    ASSERT_TRUE(r.ok()) << r.error;
+    // Off the bridge, 1.1 m + 5 m (half a carriageway) from each carriageway's line.
+    bool under = false;
+    for (const auto& p : local_points(r)) {
+        if (p.x > 340.0 && p.x < 360.0) {
+            under = under || std::abs(p.y - 200.0) < 0.5;
+            continue;
+        }
+        EXPECT_GE(std::min(std::abs(p.y - 195.0), std::abs(p.y - 205.0)), 6.1) << p.x << "," << p.y;
+    }
+    EXPECT_TRUE(under);
+}
+
+TEST(OsmLevels, ACulvertDoesNotBlockABuildingPassageIsDrivenABridgeIsNoJunction) {
+    const Base base;
+    offroad::map::LayerReport rep;
+    const auto b = build_osm(base, "culvert_passage_levels.osm", &rep);
+    EXPECT_EQ(rep.off_ground, 1);   // the culvert
+    EXPECT_EQ(rep.way_decks, 2);    // the passage and the track bridge
+    EXPECT_EQ(rep.way_tunnels, 1);  // the passage
+    EXPECT_EQ(at(*b, 100.0, 100.0), CellClass::water);
+    EXPECT_EQ(at(*b, 200.0, 100.0), CellClass::trail);  // over the culvert
+    EXPECT_EQ(at(*b, 190.0, 100.0), CellClass::free);   // the culvert is underground
+    EXPECT_EQ(at(*b, 200.0, 275.0), CellClass::road);   // the passage through the building
+    EXPECT_EQ(at(*b, 170.0, 275.0), CellClass::obstacle);
+    const auto over = plan_south(*b, 200.0, 40.0, 200.0, 170.0);
+    ASSERT_TRUE(over.ok()) << over.error;
+    EXPECT_LT(over.route.length_m(), 135.0);  // straight over the culvert
+    const auto through = plan_south(*b, 200.0, 232.0, 200.0, 328.0);
+    ASSERT_TRUE(through.ok()) << through.error;
+    for (const auto& p : local_points(through))
+        if (p.y > 245.0 && p.y < 305.0) {
+            EXPECT_LT(std::abs(p.x - 200.0), 0.6) << p.y;
+        }
+
+    // The trail network: the track at u = 100 crosses the road at grade (a junction); the track
+    // on the bridge at u = 300 passes over it (none).
+    const auto grid = offroad::search::OccupancyGrid::from_map(b->map(), 1.2);
+    offroad::trails::NetworkParams np;
+    np.include_roads = true;
+    const offroad::trails::TrailNetwork net(*b, grid, np);
+    const auto junctions_near = [&](double u, double v) {
+        int n = 0;
+        for (std::uint32_t i = 0; i < net.node_count(); ++i) {
+            const XY q = net.node(i);
+            if (std::hypot(q.x * kCell - u, q.y * kCell - v) < 3.0 && net.neighbours(i).size() >= 3)
+                ++n;
+        }
+        return n;
+    };
+    EXPECT_GE(junctions_near(100.0, 200.0), 1);
+    EXPECT_EQ(junctions_near(300.0, 200.0), 0);
+}
+
+}  // namespace
+
+// --- barrier nodes (issue 26 point 6) ---------------------------------------------------------
+
+namespace {
+
+TEST(OsmBarriers, ABollardClosesATrackAGateDoesNot) {
+    using offroad::map::BarrierNode;
+    using offroad::map::closes;
+    const VehicleAccess car;
+    const auto node = [](const char* kind, offroad::geo::Tags tags = {}) {
+        BarrierNode b;
+        b.kind = kind;
+        b.access = way_access_of(tags);
+        const auto l = tags.find("locked");
+        b.locked = l != tags.end() && l->second == "yes";
+        return b;
+    };
+    for (const char* k :
+         {"bollard", "cycle_barrier", "block", "chain", "jersey_barrier", "kissing_gate", "stile"})
+        EXPECT_TRUE(closes(node(k), car)) << k;
+    for (const char* k : {"gate", "lift_gate", "swing_gate", "cattle_grid", "entrance"})
+        EXPECT_FALSE(closes(node(k), car)) << k;
+    EXPECT_TRUE(closes(node("gate", {{"locked", "yes"}}), car));
+    EXPECT_TRUE(closes(node("lift_gate", {{"access", "private"}}), car));
+    EXPECT_TRUE(closes(node("gate", {{"motor_vehicle", "no"}}), car));
+    EXPECT_FALSE(closes(node("gate", {{"access", "agricultural"}}), car));
+    EXPECT_FALSE(closes(node("bollard", {{"motor_vehicle", "yes"}}), car));
+    EXPECT_TRUE(closes(node("bollard", {{"access", "yes"}}), car));  // not a word for cars
+
+    const Base base;
+    offroad::map::LayerReport rep;
+    const auto b = build_osm(base, "barriers.osm", &rep);
+    EXPECT_EQ(rep.barrier_nodes, 4);
+    EXPECT_EQ(rep.barriers_closed, 2);
+    EXPECT_EQ(b->barrier_counts(), std::make_pair(4, 2));
+    EXPECT_EQ(at(*b, 200.0, 100.0), CellClass::obstacle);  // the bollard
+    EXPECT_EQ(at(*b, 200.0, 200.0), CellClass::obstacle);  // the locked gate
+    EXPECT_EQ(at(*b, 200.0, 300.0), CellClass::trail);     // the open gate
+    EXPECT_EQ(at(*b, 200.0, 380.0), CellClass::trail);     // a bollard cars may pass
+    EXPECT_EQ(at(*b, 190.0, 100.0), CellClass::trail);
+
+    offroad::planner::Planner planner(*b);
+    const auto along = [&](double v, double bearing) {
+        return planner.plan({{X0 + 30.0, Y0 - v}, bearing}, {{X0 + 370.0, Y0 - v}, bearing}, {});
+    };
+    const auto gate = along(300.0, 90.0);
+    ASSERT_TRUE(gate.ok()) << gate.error;
+    EXPECT_LT(gate.route.length_m(), 345.0);  // straight through the open gate
+    // Heading west at both ends: out of the lane's west end, round its fences, in at its east end
+    // (the lane is too narrow to turn in).
+    const auto bollard = along(100.0, 270.0);
+    ASSERT_TRUE(bollard.ok()) << bollard.error;
+    EXPECT_GT(bollard.route.length_m(), 380.0);  // out of the lane and round its fences
+    for (const auto& p : local_points(bollard))
+        EXPECT_GT(std::hypot(p.x - 200.0, p.y - 100.0), 3.0) << p.x << "," << p.y;
 }
 
 }  // namespace

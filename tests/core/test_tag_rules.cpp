@@ -50,7 +50,7 @@ TEST(TagRules, EveryRuleHasARowAndEveryClassAnEffectInOrder) {
 TEST(TagRules, BlockingAndCarvingClasses) {
     using offroad::map::effect_of;
     for (const auto c : {FeatureClass::obstacle, FeatureClass::water, FeatureClass::tree,
-                         FeatureClass::restricted})
+                         FeatureClass::restricted, FeatureClass::rail_motorway})
         EXPECT_TRUE(effect_of(c).blocks) << offroad::map::to_string(c);
     for (const auto c :
          {FeatureClass::trail, FeatureClass::road, FeatureClass::passable, FeatureClass::ground})
@@ -62,24 +62,53 @@ TEST(TagRules, BlockingAndCarvingClasses) {
         }
     }
     using offroad::map::carves;
-    EXPECT_TRUE(carves(FeatureClass::trail, true, FeatureClass::water));
-    EXPECT_FALSE(carves(FeatureClass::trail, true, FeatureClass::obstacle));
-    EXPECT_FALSE(carves(FeatureClass::road, false, FeatureClass::water));  // not a bridge
+    // carves(carver class, bridge, tunnel, blocker class)
+    EXPECT_TRUE(carves(FeatureClass::trail, true, false, FeatureClass::water));
+    EXPECT_TRUE(carves(FeatureClass::trail, true, false, FeatureClass::rail_motorway));
+    EXPECT_FALSE(carves(FeatureClass::trail, true, false, FeatureClass::obstacle));
+    EXPECT_TRUE(carves(FeatureClass::road, true, true, FeatureClass::obstacle));  // a passage
+    EXPECT_FALSE(carves(FeatureClass::road, true, true, FeatureClass::restricted));
+    EXPECT_FALSE(carves(FeatureClass::road, false, false, FeatureClass::water));  // not a bridge
+    EXPECT_FALSE(carves(FeatureClass::road, false, false, FeatureClass::rail_motorway));
     for (const auto c : {FeatureClass::obstacle, FeatureClass::water, FeatureClass::tree})
-        EXPECT_TRUE(carves(FeatureClass::passable, false, c));
-    EXPECT_FALSE(carves(FeatureClass::passable, false, FeatureClass::restricted));
-    EXPECT_FALSE(carves(FeatureClass::obstacle, false, FeatureClass::water));
+        EXPECT_TRUE(carves(FeatureClass::passable, false, false, c));
+    EXPECT_FALSE(carves(FeatureClass::passable, false, false, FeatureClass::restricted));
+    EXPECT_FALSE(carves(FeatureClass::obstacle, false, false, FeatureClass::water));
+    // Off the ground: water and rails on bridges or underground; never a way, a building.
+    using offroad::map::on_ground;
+    EXPECT_FALSE(on_ground(FeatureClass::water, false, true));  // a culvert
+    EXPECT_FALSE(on_ground(FeatureClass::rail_motorway, true, false));
+    EXPECT_FALSE(on_ground(FeatureClass::rail_motorway, false, true));
+    EXPECT_TRUE(on_ground(FeatureClass::rail_motorway, false, false));
+    EXPECT_TRUE(on_ground(FeatureClass::trail, true, false));
+    EXPECT_TRUE(on_ground(FeatureClass::obstacle, true, true));
 }
 
 TEST(TagRules, EachRuleIsTheFirstMatchForItsOwnExample) {
     // One example per rule, in the table's order: each must be classified by its own row.
     const std::vector<offroad::geo::Tags> examples = {
-        {{"building", "yes"}},   {{"barrier", "fence"}},     {{"access", "no"}},
-        {{"highway", "track"}},  {{"highway", "primary"}},   {{"waterway", "river"}},
-        {{"waterway", "ditch"}}, {{"natural", "water"}},     {{"natural", "tree"}},
-        {{"natural", "cliff"}},  {{"barrier", "hedge"}},     {{"wetland", "marsh"}},
-        {{"natural", "wood"}},   {{"natural", "heath"}},     {{"landuse", "farmland"}},
-        {{"natural", "scree"}},  {{"natural", "bare_rock"}}, {{"landuse", "industrial"}},
+        {{"building", "yes"}},
+        {{"barrier", "fence"}},
+        {{"railway", "rail"}},
+        {{"highway", "motorway"}},
+        {{"highway", "trunk_link"}, {"motorroad", "yes"}},
+        {{"highway", "trunk"}, {"motorroad", "yes"}},
+        {{"access", "no"}},
+        {{"highway", "track"}},
+        {{"highway", "primary"}},
+        {{"waterway", "river"}},
+        {{"waterway", "ditch"}},
+        {{"natural", "water"}},
+        {{"natural", "tree"}},
+        {{"natural", "cliff"}},
+        {{"barrier", "hedge"}},
+        {{"wetland", "marsh"}},
+        {{"natural", "wood"}},
+        {{"natural", "heath"}},
+        {{"landuse", "farmland"}},
+        {{"natural", "scree"}},
+        {{"natural", "bare_rock"}},
+        {{"landuse", "industrial"}},
     };
     const auto rules = offroad::map::tag_rules();
     ASSERT_EQ(examples.size(), rules.size());
@@ -91,6 +120,13 @@ TEST(TagRules, EachRuleIsTheFirstMatchForItsOwnExample) {
     }
     EXPECT_EQ(offroad::map::match_tag_rule({{"building", "no"}}), nullptr);
     EXPECT_EQ(offroad::map::match_tag_rule({{"amenity", "bench"}}), nullptr);
+    // Railways that are no longer railways, and a trunk road that is not a motorroad.
+    for (const char* v :
+         {"abandoned", "disused", "razed", "dismantled", "crossing", "level_crossing", "platform"})
+        EXPECT_EQ(offroad::map::match_tag_rule({{"railway", v}}), nullptr) << v;
+    EXPECT_EQ(offroad::map::classify_by_tags({{"highway", "trunk"}})->cls, FeatureClass::road);
+    EXPECT_EQ(offroad::map::classify_by_tags({{"highway", "trunk"}, {"motorroad", "no"}})->cls,
+              FeatureClass::road);
 }
 
 }  // namespace

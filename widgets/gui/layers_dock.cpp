@@ -37,6 +37,7 @@ QString className(map::FeatureClass c) {
         case map::FeatureClass::restricted: return QObject::tr("Restricted (keep-out)");
         case map::FeatureClass::passable: return QObject::tr("Passable");
         case map::FeatureClass::ground: return QObject::tr("Ground cover");
+        case map::FeatureClass::rail_motorway: return QObject::tr("Railway or motorway");
     }
     return {};
 }

@@ -342,6 +342,9 @@ void MapCanvas::setFeatures(const map::MapBuilder& builder) {
         items[std::size_t(i)] = std::make_unique<FeatureLayerItem>(classColour(cls), width);
     }
     for (const auto& f : builder.features()) {
+        // Ways closed to the vehicle, level-crossing decks (on their ways' lines) and water or
+        // rails off the ground are not on its map: not drawn.
+        if (f.closed || f.level_crossing || !map::on_ground(f.cls, f.bridge, f.tunnel)) continue;
         FeatureLayerItem& item = *items[std::size_t(f.cls)];
         for (const auto& line : f.lines) item.addLine(to_polygon(line));
         for (const auto& poly : f.polygons) {
@@ -648,6 +651,8 @@ QColor MapCanvas::classColour(map::FeatureClass cls) {
             return QColor(40, 200, 200);
         case map::FeatureClass::ground:
             return from(map::CellClass::grass);
+        case map::FeatureClass::rail_motorway:
+            return QColor(120, 40, 140);  // railways and motorways: purple lines
     }
     return QColor(0, 0, 0);
 }

@@ -39,8 +39,10 @@ double segment_distance(const XY& p, const XY& a, const XY& b) {
     return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
 }
 
-bool blocking(map::FeatureClass c) {
-    return map::effect_of(c).blocks;
+/// Whether the feature blocks on the ground (its class blocks and it is not on a bridge or
+/// underground: map::on_ground).
+bool blocking(const map::MapFeature& f) {
+    return map::effect_of(f.cls).blocks && !f.closed && map::on_ground(f.cls, f.bridge, f.tunnel);
 }
 
 /// Whether cell window w, grown by `pad` cells, contains point p (grid coordinates).
@@ -84,7 +86,7 @@ constexpr int kCirclePoints = 72;
 /// (map::carves, the rule map::MapBuilder paints by: bridges carve water, passable areas
 /// obstacles, water, trees).
 bool carves(const map::MapFeature& carver, map::FeatureClass blocker) {
-    return map::carves(carver.cls, carver.bridge, blocker);
+    return map::carves(carver.cls, carver.bridge, carver.tunnel, blocker);
 }
 
 /// The true area of feature f (grid coordinates) that may lie in box b: its polygons clipped to
@@ -180,7 +182,7 @@ BlockingArea::BlockingArea(const map::MapBuilder& builder, const XY& min_g, cons
     const auto touches = [&](const map::MapFeature& f) { return near(f.bounds, mid, half + 1.0); };
     for (const auto& f : builder.features()) {
         if (!touches(f)) continue;
-        if (blocking(f.cls))
+        if (blocking(f))
             blockers.push_back(&f);
         else if (f.bridge && !f.closed)  // a bridge closed to the vehicle carves nothing
             carvers.push_back(&f);
@@ -260,7 +262,7 @@ GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builde
     std::vector<const map::MapFeature*> blockers;
     std::vector<const map::MapFeature*> carvers;
     for (const auto& f : builder.features()) {
-        if (blocking(f.cls))
+        if (blocking(f))
             blockers.push_back(&f);
         else if (f.bridge && !f.closed)  // a bridge closed to the vehicle carves nothing
             carvers.push_back(&f);

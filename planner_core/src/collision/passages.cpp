@@ -126,7 +126,7 @@ class LineEnds {
     explicit LineEnds(const map::MapBuilder& builder) {
         for (const auto& f : builder.features()) {
             if (f.cls != map::FeatureClass::trail && f.cls != map::FeatureClass::road) continue;
-            if (f.closed) continue;
+            if (f.closed || f.level_crossing) continue;
             for (const auto& l : f.lines) {
                 if (l.size() < 2) continue;
                 lines_.push_back({&l, f.bridge});
@@ -212,9 +212,10 @@ void bridge_candidates(const map::MapBuilder& builder, double ext, std::vector<C
     }
 }
 
-/// Whether features of this class block the vehicle (map::effect_of, the map builder's table).
-bool blocking(map::FeatureClass c) {
-    return map::effect_of(c).blocks;
+/// Whether the feature blocks the vehicle (map::effect_of, the map builder's table) on the
+/// ground (map::on_ground: not water or rails on a bridge or underground).
+bool blocking(const map::MapFeature& f) {
+    return map::effect_of(f.cls).blocks && !f.closed && map::on_ground(f.cls, f.bridge, f.tunnel);
 }
 
 /// Gap axes: at each end of a blocking line, the nearest other blocking geometry (lines, polygon
@@ -257,9 +258,9 @@ void gap_candidates(const map::MapBuilder& builder, double clearance_cells,
             }
     };
     for (const auto& f : builder.features())
-        if (blocking(f.cls)) add_feature(f);
+        if (blocking(f)) add_feature(f);
     for (const auto& [id, f] : builder.user_areas())
-        if (blocking(f.cls)) add_feature(f);
+        if (blocking(f)) add_feature(f);
     if (lines.empty()) return;
     const bgi::rtree<Value, bgi::quadratic<16>> tree(segs);
     const double narrow = 2.0 * clearance_cells + 3.0;  // wider gaps the grid proves itself

@@ -62,17 +62,30 @@ double param_on(const XY& a, const XY& b, const XY& p) {
 }
 
 /// The trail (and, with include_roads, road) polylines of at least two points, grid coordinates;
-/// ways closed to the vehicle (map::MapFeature::closed) left out.
-Lines source_lines(const map::MapBuilder& builder, const NetworkParams& params) {
+/// ways closed to the vehicle (map::MapFeature::closed) left out. levelled: per line, whether it
+/// is on a bridge or in a tunnel (it joins other lines only at shared vertices).
+Lines source_lines(const map::MapBuilder& builder, const NetworkParams& params,
+                   std::vector<bool>& levelled) {
     Lines src;
     for (const auto& f : builder.features()) {
         const bool take = f.cls == map::FeatureClass::trail ||
                           (params.include_roads && f.cls == map::FeatureClass::road);
-        if (!take || f.closed) continue;  // closed to the vehicle: not in its network
+        // Closed to the vehicle: not in its network; a level crossing's deck lies on its line.
+        if (!take || f.closed || f.level_crossing) continue;
         for (const auto& line : f.lines)
-            if (line.size() >= 2) src.push_back(line);
+            if (line.size() >= 2) {
+                src.push_back(line);
+                levelled.push_back(f.bridge);
+            }
     }
     return src;
+}
+
+/// Whether p is one of the line's vertices (a shared OSM node), within 1e-6 cells.
+bool is_vertex(const std::vector<XY>& line, const XY& p) {
+    return std::any_of(line.begin(), line.end(), [&p](const XY& v) {
+        return std::abs(v.x - p.x) < 1e-6 && std::abs(v.y - p.y) < 1e-6;
+    });
 }
 
 /// The bounding box of every segment, tagged with its (line, segment) index.
@@ -89,9 +102,12 @@ std::vector<SegValue> segment_boxes(const Lines& src) {
 }
 
 /// Adds a split point to both lines wherever two segments intersect (Boost.Geometry segment
-/// intersections; each pair once, neighbouring segments of one line skipped).
-void split_at_intersections(const Lines& src, const std::vector<SegValue>& seg_values,
-                            const SegTree& seg_tree, std::vector<std::vector<SplitPoint>>& splits) {
+/// intersections; each pair once, neighbouring segments of one line skipped) — but where one of
+/// them is on a bridge or in a tunnel (levelled), only at a vertex both share: a bridge passes
+/// over the road below without a junction.
+void split_at_intersections(const Lines& src, const std::vector<bool>& levelled,
+                            const std::vector<SegValue>& seg_values, const SegTree& seg_tree,
+                            std::vector<std::vector<SplitPoint>>& splits) {
     for (const auto& [box, id] : seg_values) {
         // Not a structured binding: clang 14 (the fuzz preset) cannot capture one in a lambda.
         const std::uint32_t l = id.first;
@@ -107,6 +123,9 @@ void split_at_intersections(const Lines& src, const std::vector<SegValue>& seg_v
                            bg::intersection(seg, other, hits);
                            for (const auto& h : hits) {
                                const XY p{h.x(), h.y()};
+                               if ((levelled[l] || levelled[m]) &&
+                                   !(is_vertex(src[l], p) && is_vertex(src[m], p)))
+                                   continue;
                                splits[l].push_back({s, param_on(src[l][s], src[l][s + 1], p), p});
                                splits[m].push_back({t, param_on(src[m][t], src[m][t + 1], p), p});
                            }
@@ -115,9 +134,11 @@ void split_at_intersections(const Lines& src, const std::vector<SegValue>& seg_v
 }
 
 /// Moves every line end that stops within snap cells of another line onto its nearest point
-/// there and splits that line at it. The R-tree holds the segments as they were before snapping.
-void snap_line_ends(Lines& src, const SegTree& seg_tree, double snap,
-                    std::vector<std::vector<SplitPoint>>& splits) {
+/// there and splits that line at it — not onto a bridge or tunnel line (levelled), which a line
+/// ending under or over it does not reach. The R-tree holds the segments as they were before
+/// snapping.
+void snap_line_ends(Lines& src, const std::vector<bool>& levelled, const SegTree& seg_tree,
+                    double snap, std::vector<std::vector<SplitPoint>>& splits) {
     for (std::uint32_t l = 0; l < src.size(); ++l) {
         for (const bool at_end : {false, true}) {
             XY& end = at_end ? src[l].back() : src[l].front();
@@ -130,7 +151,7 @@ void snap_line_ends(Lines& src, const SegTree& seg_tree, double snap,
             seg_tree.query(bgi::intersects(around),
                            boost::make_function_output_iterator([&](const SegValue& o) {
                                const auto [m, t] = o.second;
-                               if (m == l) return;
+                               if (m == l || levelled[m]) return;
                                const XY& a = src[m][t];
                                const XY& b = src[m][t + 1];
                                const double u = param_on(a, b, end);
@@ -295,7 +316,8 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
                            const NetworkParams& params, const collision::PassageSet* passages)
     : cell_size_m_(builder.map().cell_size_m()), index_(std::make_unique<Index>()) {
     // 1. Source polylines in grid coordinates.
-    Lines src = source_lines(builder, params);
+    std::vector<bool> levelled;
+    Lines src = source_lines(builder, params, levelled);
     const double snap = params.junction_snap_m / cell_size_m_;
     const double spacing = std::max(params.point_spacing_m / cell_size_m_, 0.25);
 
@@ -304,8 +326,8 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
     const std::vector<SegValue> seg_values = segment_boxes(src);
     const SegTree seg_tree(seg_values);
     std::vector<std::vector<SplitPoint>> splits(src.size());
-    split_at_intersections(src, seg_values, seg_tree, splits);
-    if (snap > 0.0) snap_line_ends(src, seg_tree, snap, splits);
+    split_at_intersections(src, levelled, seg_values, seg_tree, splits);
+    if (snap > 0.0) snap_line_ends(src, levelled, seg_tree, snap, splits);
 
     // 3. Densify each noded line and merge coincident points into nodes.
     NodedLines noded = densify_and_merge(src, splits, spacing);

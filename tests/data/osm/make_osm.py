@@ -94,3 +94,63 @@ s.way([(150, 200), (250, 200)], {'highway': 'track', 'bridge': 'yes', 'layer': '
 s.way([(250, 200), (380, 200)], {'highway': 'track'})
 s.way([(20, 100), (200, 100), (380, 100)], {'highway': 'track'})
 s.write()
+
+# Rails along v = 200 across the map: a track crosses them at a shared railway=level_crossing
+# node at u = 100; another track crosses them at u = 300 without one (at grade: no crossing).
+s = Scene('rail_crossings.osm', 'rails along v = 200: a level crossing at u = 100, a track over the rails without one at u = 300')
+s.node(100, 200, {'railway': 'level_crossing'})
+s.way([(-50, 200), (100, 200), (450, 200)], {'railway': 'rail'})
+s.way([(100, 20), (100, 200), (100, 380)], {'highway': 'track'})
+s.way([(300, 20), (300, 380)], {'highway': 'track'})
+s.way([(100, 20), (300, 20)], {'highway': 'track'})
+s.way([(100, 380), (300, 380)], {'highway': 'track'})
+s.write()
+
+# A motorway (two carriageways, v = 195 and 205) across the map: a track crosses it at grade at
+# u = 50 (no shared node); 300 m east it passes on a bridge over another track at u = 350.
+s = Scene('motorway_underpass.osm', 'a motorway along v = 200: crossed at grade at u = 50 (not a crossing), on a bridge over a track at u = 350')
+for v, d in ((195, 1), (205, -1)):
+    pts = [(-50, v), (340, v), (360, v), (450, v)]
+    if d < 0:
+        pts = pts[::-1]
+    s.way(pts[:2] if d > 0 else pts[:2], {'highway': 'motorway', 'oneway': 'yes'})
+    s.way(pts[1:3], {'highway': 'motorway', 'oneway': 'yes', 'bridge': 'yes', 'layer': '1'})
+    s.way(pts[2:], {'highway': 'motorway', 'oneway': 'yes'})
+s.way([(50, 20), (50, 380)], {'highway': 'track'})
+s.way([(350, 20), (350, 380)], {'highway': 'track'})
+s.way([(50, 20), (350, 20)], {'highway': 'track'})
+s.way([(50, 380), (350, 380)], {'highway': 'track'})
+s.write()
+
+# A stream along v = 100 piped under a track in a culvert (u = 170..230); a building across
+# u = 150..250, v = 250..300 with a service road through its passage at u = 200; a track on a
+# bridge over a road (no shared node) at (200, 200).
+s = Scene('culvert_passage_levels.osm', 'a culverted stream, a building passage and a track bridge over a road')
+s.way([(-50, 100), (170, 100)], {'waterway': 'stream'})
+s.way([(170, 100), (230, 100)], {'waterway': 'stream', 'tunnel': 'culvert'})
+s.way([(230, 100), (450, 100)], {'waterway': 'stream'})
+s.way([(200, 20), (200, 180)], {'highway': 'track'})
+s.way([(150, 250), (250, 250), (250, 300), (150, 300), (150, 250)], {'building': 'yes'})
+s.way([(200, 230), (200, 250)], {'highway': 'service', 'width': '4'})
+s.way([(200, 250), (200, 300)], {'highway': 'service', 'width': '4', 'tunnel': 'building_passage'})
+s.way([(200, 300), (200, 330)], {'highway': 'service', 'width': '4'})
+s.way([(20, 200), (380, 200)], {'highway': 'unclassified'})
+s.way([(300, 120), (300, 190)], {'highway': 'track'})
+s.way([(300, 190), (300, 210)], {'highway': 'track', 'bridge': 'yes', 'layer': '1'})
+s.way([(300, 210), (300, 280)], {'highway': 'track'})
+s.way([(100, 120), (100, 280)], {'highway': 'track'})  # at grade over the road: a junction
+s.write()
+
+# Three fenced lanes (fences 4 m either side of a track): a bollard on the track at u = 200 in
+# the lane at v = 100, a locked gate in the lane at v = 200, an open gate in the lane at v = 300;
+# a bollard with motor_vehicle=yes on a track at v = 380.
+s = Scene('barriers.osm', 'fenced lanes with a bollard (v = 100), a locked gate (v = 200), an open gate (v = 300)')
+for v, tags in ((100, {'barrier': 'bollard'}), (200, {'barrier': 'gate', 'locked': 'yes'}),
+                (300, {'barrier': 'gate'})):
+    s.node(200, v, tags)
+    s.way([(20, v), (200, v), (380, v)], {'highway': 'track'})
+    s.way([(20, v - 4), (380, v - 4)], {'barrier': 'fence'})
+    s.way([(20, v + 4), (380, v + 4)], {'barrier': 'fence'})
+s.node(200, 380, {'barrier': 'bollard', 'motor_vehicle': 'yes'})
+s.way([(20, 380), (200, 380), (380, 380)], {'highway': 'track'})
+s.write()

@@ -47,4 +47,19 @@ bool open_for(const WayAccess& way, const VehicleAccess& vehicle);
 
 bool operator==(const VehicleAccess& a, const VehicleAccess& b);
 
+/// A barrier node on a way (barrier=* on a node the way shares): its kind, its own access tags
+/// and locked=yes.
+struct BarrierNode {
+    std::string kind;  ///< the barrier=* value
+    WayAccess access;  ///< the node's access tags (highway left empty)
+    bool locked = false;
+};
+
+/// Whether the barrier closes the way to the vehicle: bollard, cycle_barrier, block, chain,
+/// jersey_barrier, kissing_gate, stile, turnstile, full-height_turnstile, log, motorcycle_barrier
+/// and bar close it unless the node's motorcar/motor_vehicle tag is a value the vehicle may use;
+/// gate, lift_gate, swing_gate, cattle_grid and any other kind leave it open unless locked=yes or
+/// the node's motor access is a value the vehicle may not use.
+bool closes(const BarrierNode& barrier, const VehicleAccess& vehicle);
+
 }  // namespace offroad::map

@@ -20,8 +20,11 @@ enum class FeatureClass : std::uint8_t {
     restricted,  ///< user keep-out: blocked, overrides everything
     passable,    ///< user-passable: clears obstacle/water/tree/steep under it
     ground,      ///< ground cover (forest, scrub, grass, wetland, ...): traversable at its speed
+    /// railways at grade and limited-access roads (motorways): blocked, painted as obstacle
+    /// cells, crossed only on bridges, in tunnels and at level crossings (tag_rules.hpp)
+    rail_motorway,
 };
-inline constexpr int kFeatureClassCount = 8;
+inline constexpr int kFeatureClassCount = 9;
 
 /// Ground cover of a traversable off-road cell: what the vehicle profile gives a speed for.
 /// `open` is ground no data classifies (and cells of unknown cover): the off-road default.

@@ -25,6 +25,11 @@ struct ClassWidths {
     double passable_line_m = 1.0;
     double cliff_m = 1.0;  ///< natural=cliff (its line is the cliff edge)
     double hedge_m = 1.0;  ///< barrier=hedge
+    /// railway=rail|light_rail|narrow_gauge|subway: one track's sleepers and ballast shoulders
+    double railway_m = 3.0;
+    double motorway_m = 10.0;      ///< highway=motorway: one carriageway (two lanes, shoulder)
+    double motorway_link_m = 5.0;  ///< highway=motorway_link, trunk_link + motorroad=yes
+    double motorroad_m = 8.0;      ///< highway=trunk + motorroad=yes
     /// A mapped way's engineered shoulder: steep ground is not painted within half the way's
     /// width plus this of its line (the vehicle's body may overhang a cut or a fill; 0..3 m).
     double way_shoulder_m = 1.0;
@@ -44,6 +49,12 @@ struct Classification {
     bool width_tagged = false;
     /// cls == trail or road: its highway type and access tags (who may drive it: access.hpp).
     WayAccess way;
+    /// tunnel=* (not `no`) on a rule that reads levels: a trail or road in a tunnel or a
+    /// building passage (carves water, rails, motorways and buildings under its deck, like a
+    /// bridge: `bridge` is set too); water or a railway/motorway underground (not painted).
+    bool tunnel = false;
+    /// The index of the tag rule that matched (tag_rules()); -1 for a forced class without one.
+    int rule = -1;
 };
 
 /// Classifies by OSM tags (first rule that matches wins, in this order: the table of

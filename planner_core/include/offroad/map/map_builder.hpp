@@ -19,6 +19,7 @@
 #include "offroad/map/classes.hpp"
 #include "offroad/map/classify.hpp"
 #include "offroad/map/intermediate_map.hpp"
+#include "offroad/map/tag_rules.hpp"
 #include "offroad/terrain/landcover.hpp"
 #include "offroad/terrain/terrain.hpp"
 
@@ -42,6 +43,15 @@ struct LayerReport {
     int ground_without_area = 0;  ///< ground-cover lines/points (ignored: no polygon)
     int closed_ways = 0;          ///< trails and roads closed to the vehicle (MapFeature::closed)
     int steep_pieces = 0;         ///< pieces of ways steeper along the way than the limit
+    /// Features per tag rule (tag_rules() order; forced layers count under no rule).
+    std::vector<int> rules = std::vector<int>(tag_rules().size(), 0);
+    int off_ground = 0;   ///< water, railways, motorways on bridges or underground (not painted)
+    int way_decks = 0;    ///< trails and roads on bridges or in tunnels (decks that carve)
+    int way_tunnels = 0;  ///< of which in tunnels or building passages
+    int level_crossing_nodes = 0;  ///< railway=level_crossing points read
+    int level_crossings = 0;       ///< crossing decks made (a node on a trail or road line)
+    int barrier_nodes = 0;         ///< barrier=* points on a trail or road line (shared node)
+    int barriers_closed = 0;       ///< of which close the way to the vehicle (map::closes)
     geo::VectorFileSummary file;
 
     int classified() const;
@@ -58,8 +68,20 @@ struct MapFeature {
     GroundClass ground = GroundClass::open;  ///< cls == ground: which cover
     WayAccess way;                           ///< trail or road: its highway type and access tags
     /// Trail or road the vehicle may not drive (map::open_for against MapBuilder's
-    /// vehicle_access): not painted, not in the trail network, carves nothing.
+    /// vehicle_access): not painted, not in the trail network, carves nothing. A barrier node
+    /// that does not close its way to the vehicle: not painted, blocks nothing.
     bool closed = false;
+    /// In a tunnel or a building passage (tunnel=*): for a trail or road a deck like a bridge
+    /// (bridge is set too) that also carves buildings; water, railways and motorways in a tunnel
+    /// are not on the ground (map::on_ground).
+    bool tunnel = false;
+    /// A level crossing's deck: the piece of a trail or road line around a railway=level_crossing
+    /// node it shares, a bridge over the rails (carves them). Not a line of the network.
+    bool level_crossing = false;
+    /// A barrier node on a way (barrier=* on a node a trail or road shares): an obstacle disc
+    /// across the way (its width + 1 m) where it closes the way to the vehicle (map::closes),
+    /// else `closed` (not painted, blocks nothing).
+    std::optional<BarrierNode> barrier_node;
     /// Trail or road: the pieces (grid coordinates) whose sustained grade along the way exceeds
     /// the slope limit (way_grade.hpp; empty without terrain): painted steep. A bridge's grade
     /// is its end nodes' (the whole bridge is one piece when that exceeds the limit).
@@ -124,6 +146,8 @@ class MapBuilder {
     /// Trails and roads closed to the vehicle; steep pieces of open ones (way_grade.hpp).
     int closed_way_count() const;
     int steep_piece_count() const;
+    /// Barrier nodes on trails and roads, and how many of them close the way to the vehicle.
+    std::pair<int, int> barrier_counts() const;
     /// Changes only the slope limit (rebuilds as set_terrain when built, a terrain is set and the
     /// limit differs). Throws common::InputError for a limit outside [0, 90] degrees.
     void set_max_slope(double max_slope_deg);
@@ -177,6 +201,12 @@ class MapBuilder {
     bool update_closed();
     /// Recomputes MapFeature::steep_pieces of features_[first..] from the terrain and the limit.
     void update_steep_pieces(std::size_t first = 0);
+    /// Makes the level-crossing decks of crossing_points_ on the trail and road lines not yet
+    /// crossed there; returns how many it made.
+    int add_level_crossings();
+    /// Makes the obstacle features of barrier_points_ that lie on a trail or road line; returns
+    /// how many it made.
+    int add_barrier_nodes();
     void paint_trail_lines(const CellWindow& window, const std::vector<std::size_t>& hits);
     void paint_feature(const MapFeature& f, const CellWindow& window, int stage);
     MapFeature make_feature(const Classification& c, const geo::VectorFeature& vf) const;
@@ -203,6 +233,11 @@ class MapBuilder {
     TerrainPtr terrain_;
     LandCoverPtr landcover_;
     double max_slope_deg_ = 20.0;
+    /// railway=level_crossing nodes (grid coordinates) and the (node, feature) decks made.
+    std::vector<geo::XY> crossing_points_;
+    std::vector<std::pair<std::size_t, std::size_t>> crossings_made_;
+    /// barrier=* points not yet on a way (grid coordinates).
+    std::vector<std::pair<geo::XY, BarrierNode>> barrier_points_;
     VehicleAccess vehicle_access_;
     bool built_ = false;
     CellWindow last_update_;

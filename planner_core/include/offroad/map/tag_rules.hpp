@@ -26,7 +26,7 @@ struct ClassEffect {
     /// ground check measures the clearance from its true geometry.
     bool blocks;
     /// Carves (a passable area): clears cells of the blocking classes under it, only those wholly
-    /// inside it. Bridges (trail or road features tagged bridge=*) carve water: bridge_carves.
+    /// inside it. Bridge and tunnel decks of trails and roads carve too: carves().
     bool carves;
     /// Paint order among the features (lower first; restricted last wins).
     int stage;
@@ -38,9 +38,15 @@ std::span<const ClassEffect> class_effects();
 const ClassEffect& effect_of(FeatureClass c);
 /// The cell class a feature of class c paints (ground features: their cover's class).
 CellClass painted_cell(FeatureClass c, GroundClass ground = GroundClass::open);
-/// Whether a carver clears cells of a blocker's class: a bridge carves water; a passable area
-/// obstacle, water and tree (and steep ground, which has no feature).
-bool carves(FeatureClass carver_cls, bool carver_is_bridge, FeatureClass blocker);
+/// Whether a carver clears cells of a blocker's class: a bridge deck (a trail or road on a
+/// bridge, at a level crossing or in a tunnel) carves water and railways/motorways, a tunnel's
+/// (and a building passage's) also obstacles; a passable area obstacle, water and tree (and
+/// steep ground, which has no feature).
+bool carves(FeatureClass carver_cls, bool carver_is_bridge, bool carver_is_tunnel,
+            FeatureClass blocker);
+/// Whether a feature of class cls with these levels is on the ground: water and
+/// railways/motorways on bridges or in tunnels are not (not painted, blocking nothing).
+bool on_ground(FeatureClass cls, bool bridge, bool tunnel);
 
 /// One tag rule: the features whose tags match become `cls` with the default width `width`.
 struct TagRule {
@@ -50,8 +56,11 @@ struct TagRule {
     double ClassWidths::*width;   ///< the default width (a ClassWidths member)
     std::string_view width_text;  ///< the README's width column ("0.5 m", "— (polygons)")
     GroundClass ground = GroundClass::open;  ///< cls == ground: the cover
-    /// Trail or road: bridge=* (not "no") marks a bridge.
-    bool bridges = false;
+    /// The rule reads levels: bridge=* and tunnel=* (not "no"). A trail or road on a bridge or in
+    /// a tunnel is a deck (it carves what lies under it: carves()); water and railways/motorways
+    /// on a bridge or underground (culverts, tunnels) are not on the ground: not painted, they
+    /// block nothing.
+    bool levels = false;
 };
 
 /// The tag rules in the order they are tried (the first that matches wins).
