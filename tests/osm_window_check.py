@@ -9,13 +9,14 @@ the planner's grid or code.
 The check's rules (README: the tag table, "OpenStreetMap's levels, rails and barriers", the
 profile's mapped ways): blockers are buildings, walls, fences, hedges, cliffs, trees (6 m crowns),
 keep-out areas, water (rivers 10 m, streams 3 m, water areas) not in a culvert or on a bridge,
-railways at grade (3 m) and motorways (10 m; links 5 m), each buffered by half its width; closing
-barrier nodes on car ways (a 2 m disc). Decks — car ways (not path, footway, bridleway, cycleway,
-steps, pedestrian) on a bridge or in a tunnel, and 10 m of a car way each side of a
-railway=level_crossing node it shares — let the vehicle's centre through water, rails and
-motorways (tunnels also buildings) within half the deck's width (`width`, else `est_width`, else
-3 m for tracks, 6 m for roads) less the clearance. The vehicle's centre must keep the clearance
-(1.2 m, less the ground rule's 0.1 m) from every blocker off the decks.
+railways at grade (3 m) and motorways (10 m; links 5 m), each buffered by half its width, and
+closing barrier nodes on car ways (a disc of the way's width + 1 m). Decks are car ways (not path,
+footway, bridleway, cycleway, steps, pedestrian) on a bridge, in a tunnel or tagged ford=yes, and
+10 m of a car way each side of a railway=level_crossing or ford=yes node it shares: they let the
+vehicle's centre through water, rails and motorways (tunnels also through buildings) within half
+the deck's width (`width`, else `est_width`, else 3 m for tracks, 6 m for roads) less the
+clearance. The vehicle's centre must keep the clearance (1.2 m, less the ground rule's 0.1 m)
+from every blocker off the decks.
 
 Free space = window less the buffered blockers, with the deck corridors added back over the
 blockers they carve; two points are connected when they lie in the same polygon of it. Random
@@ -157,7 +158,7 @@ def main():
             polygon = layer_name == 'multipolygons'
             hw = tags.get('highway')
             if layer_name == 'points':
-                if tags.get('railway') == 'level_crossing':
+                if tags.get('railway') == 'level_crossing' or tags.get('ford') == 'yes':
                     crossing_nodes.append(g)
                 elif tags.get('barrier') in CLOSING_BARRIERS and not (
                         tags.get('motor_vehicle') in ('yes', 'designated') or
@@ -191,7 +192,7 @@ def main():
                 if not polygon and car_may_drive(tags):
                     w = width_of(tags, 3.0 if hw in ('track',) or hw in CAR_CLOSED else 6.0)
                     car_ways.append((g, w))
-                    if yes(tags, 'bridge') or yes(tags, 'tunnel'):
+                    if yes(tags, 'bridge') or yes(tags, 'tunnel') or tags.get('ford') == 'yes':
                         corridor = w / 2.0 - CLEARANCE + TOLERANCE
                         if corridor > 0:
                             decks.append((g.Buffer(corridor, 4), yes(tags, 'tunnel')))

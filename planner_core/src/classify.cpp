@@ -88,7 +88,8 @@ std::optional<Classification> classify_by_tags(const geo::Tags& tags, const Clas
     }
     if (rule->cls == FeatureClass::trail || rule->cls == FeatureClass::road) {
         out.way = way_access_of(tags);
-        out.bridge = out.bridge || out.tunnel;  // a way's tunnel is a deck like a bridge's
+        out.ford = tag(tags, "ford") != nullptr && *tag(tags, "ford") == "yes";
+        out.bridge = out.bridge || out.tunnel || out.ford;  // decks like a bridge's
     }
     out.ground = rule->ground;
     if (rule->cls == FeatureClass::tree)

@@ -192,6 +192,7 @@ MapFeature MapBuilder::make_feature(const Classification& c, const geo::VectorFe
     f.ground = c.ground;
     f.way = c.way;
     f.tunnel = c.tunnel;
+    f.ford = c.ford;
     if (c.cls != FeatureClass::ground) {  // ground cover is painted from its polygons only
         for (const auto& p : vf.points) f.points.push_back(to_grid(p));
         for (const auto& line : vf.lines) {
@@ -236,7 +237,13 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
         if (const auto it = vf.tags.find("railway");
             it != vf.tags.end() && it->second == "level_crossing" && !input.forced_class) {
             ++report.level_crossing_nodes;
-            for (const auto& p : vf.points) crossing_points_.push_back(to_grid(p));
+            for (const auto& p : vf.points) crossing_points_.emplace_back(to_grid(p), false);
+            continue;
+        }
+        if (const auto it = vf.tags.find("ford"); it != vf.tags.end() && it->second == "yes" &&
+                                                  !vf.points.empty() && !input.forced_class) {
+            ++report.fords;
+            for (const auto& p : vf.points) crossing_points_.emplace_back(to_grid(p), true);
             continue;
         }
         if (const auto it = vf.tags.find("barrier"); it != vf.tags.end() && !vf.points.empty() &&
@@ -269,6 +276,7 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
         ++report.features[static_cast<std::size_t>(c->cls)];
         if (c->cls == FeatureClass::ground) ++report.ground[static_cast<std::size_t>(c->ground)];
         if (c->rule >= 0) ++report.rules[static_cast<std::size_t>(c->rule)];
+        if (c->ford) ++report.fords;
         if (!on_ground(c->cls, c->bridge, c->tunnel)) ++report.off_ground;
         if ((c->cls == FeatureClass::trail || c->cls == FeatureClass::road) && c->bridge) {
             ++report.way_decks;
@@ -599,7 +607,8 @@ bool MapBuilder::update_closed() {
     for (auto& f : features_) {
         const bool way = f.cls == FeatureClass::trail || f.cls == FeatureClass::road;
         const bool closed = f.barrier_node ? !closes(*f.barrier_node, vehicle_access_)
-                                           : way && !open_for(f.way, vehicle_access_);
+                                           : way && (!open_for(f.way, vehicle_access_) ||
+                                                     (f.ford && !(vehicle_access_.ford_kmh > 0.0)));
         changed = changed || closed != f.closed;
         f.closed = closed;
     }
@@ -739,7 +748,7 @@ int MapBuilder::add_level_crossings() {
     const double reach = kReachM / frame_.grid().cell_size_m;
     std::vector<MapFeature> decks;
     for (std::size_t n = 0; n < crossing_points_.size(); ++n) {
-        const XY& p = crossing_points_[n];
+        const auto& [p, ford] = crossing_points_[n];
         std::vector<std::size_t> near;
         index_->tree.query(
             bgi::intersects(to_box(CellWindow{
@@ -790,8 +799,9 @@ int MapBuilder::add_level_crossings() {
                 deck.width_tagged = f.width_tagged;
                 deck.bridge = true;
                 deck.level_crossing = true;
+                deck.ford = ford;
                 deck.way = f.way;
-                deck.closed = f.closed;
+                deck.closed = f.closed || (ford && !(vehicle_access_.ford_kmh > 0.0));
                 deck.lines.push_back(std::move(piece));
                 deck.bounds = bounds_of(deck);
                 decks.push_back(std::move(deck));

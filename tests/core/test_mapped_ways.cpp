@@ -525,3 +525,40 @@ TEST(OsmBarriers, ABollardClosesATrackAGateDoesNot) {
 }
 
 }  // namespace
+
+// --- fords (issue 26 point 5, partly) ---------------------------------------------------------
+
+namespace {
+
+TEST(OsmFords, AFordIsCrossedWhereTheProfileFordsAndRefusedAtZero) {
+    const Base base;
+    const auto build = [&](double ford_kmh) {
+        auto b = std::make_unique<MapBuilder>(*base.raster, kCell);
+        VehicleAccess access;
+        access.ford_kmh = ford_kmh;
+        b->set_vehicle_access(access);
+        offroad::common::Diagnostics d;
+        const auto rep = b->add_layer({osm("ford.osm"), std::nullopt, std::nullopt}, d);
+        EXPECT_EQ(rep.fords, 1);
+        b->build();
+        return b;
+    };
+    const auto fords = build(5.0);
+    EXPECT_EQ(at(*fords, 100.0, 200.0), CellClass::trail);  // the ford's deck
+    EXPECT_EQ(at(*fords, 300.0, 200.0), CellClass::water);  // no ford there
+    const auto r = plan_south(*fords, 300.0, 60.0, 300.0, 340.0);
+    ASSERT_TRUE(r.ok()) << r.error;
+    for (const auto& p : local_points(r))
+        if (std::abs(p.x - 100.0) > 10.0) {
+            EXPECT_GE(std::abs(p.y - 200.0), 5.0 + 1.1) << p.x << "," << p.y;
+        }
+    const auto dry = build(0.0);
+    EXPECT_EQ(at(*dry, 100.0, 200.0), CellClass::water);
+    EXPECT_FALSE(plan_south(*dry, 300.0, 60.0, 300.0, 340.0).ok());
+    // Set on a built map it repaints.
+    VehicleAccess wet;
+    dry->set_vehicle_access(wet);
+    EXPECT_EQ(at(*dry, 100.0, 200.0), CellClass::trail);
+}
+
+}  // namespace

@@ -185,8 +185,8 @@ VehicleProfile parse_profile(std::string_view json_text, std::string_view what) 
     const Where top{what, ""};
     require_object(j, Where{what, "profile"});
     check_keys(j, top,
-               {"name", "base", "speed_kmh", "max_slope_deg", "grade", "closed_highways",
-                "access_values"});
+               {"name", "base", "speed_kmh", "max_slope_deg", "grade", "ford_kmh",
+                "closed_highways", "access_values"});
 
     std::string base = "car4x4";
     if (j.contains("base")) base = string_of(j.at("base"), top.at("base"));
@@ -204,6 +204,8 @@ VehicleProfile parse_profile(std::string_view json_text, std::string_view what) 
     if (j.contains("max_slope_deg"))
         p.max_slope_deg = number_in(j.at("max_slope_deg"), top.at("max_slope_deg"), 1.0, 60.0);
     if (j.contains("grade")) read_grade(j.at("grade"), top.at("grade"), p.grade);
+    if (j.contains("ford_kmh"))
+        p.access.ford_kmh = number_in(j.at("ford_kmh"), top.at("ford_kmh"), 0.0, 50.0);
     if (j.contains("closed_highways"))
         p.access.closed_highways = string_list(j.at("closed_highways"), top.at("closed_highways"));
     if (j.contains("access_values"))
@@ -238,6 +240,7 @@ std::string to_json(const VehicleProfile& profile) {
     j["grade"] = {{"critical_grade_pct", profile.grade.critical_grade_pct},
                   {"downhill_weight", profile.grade.downhill_weight},
                   {"min_factor", profile.grade.min_factor}};
+    j["ford_kmh"] = profile.access.ford_kmh;
     j["closed_highways"] = profile.access.closed_highways;
     j["access_values"] = profile.access.access_values;
     return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";

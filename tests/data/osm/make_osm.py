@@ -154,3 +154,12 @@ for v, tags in ((100, {'barrier': 'bollard'}), (200, {'barrier': 'gate', 'locked
 s.node(200, 380, {'barrier': 'bollard', 'motor_vehicle': 'yes'})
 s.way([(20, 380), (200, 380), (380, 380)], {'highway': 'track'})
 s.write()
+
+# A river (10 m) along v = 200: a track fords it at a ford=yes node at u = 100, another track
+# crosses it at u = 300 without one (no crossing).
+s = Scene('ford.osm', 'a river along v = 200: a ford node on a track at u = 100, a track without one at u = 300')
+s.node(100, 200, {'ford': 'yes'})
+s.way([(-50, 200), (100, 200), (450, 200)], {'waterway': 'river'})
+s.way([(100, 20), (100, 200), (100, 380)], {'highway': 'track'})
+s.way([(300, 20), (300, 380)], {'highway': 'track'})
+s.write()

@@ -38,6 +38,10 @@ struct VehicleAccess {
     std::vector<std::string> access_values = {"yes",         "designated",  "permissive",
                                               "destination", "discouraged", "agricultural",
                                               "forestry"};
+    /// Speed through a ford (ford=yes on a way, or on a node a way shares where it meets
+    /// water), km/h; 0 = the vehicle does not ford. Fords are crossed at the way's speed on the
+    /// map: this value decides only whether they are crossed (issue 26 point 5, partly).
+    double ford_kmh = 5.0;
 };
 
 /// Whether a vehicle with these rules may drive the way: its highway type is not closed (or a

@@ -19,7 +19,7 @@ using ClassCounts = std::array<std::size_t, kCellClassCount>;
 
 /// One bit per cell, row-major; used for the trail centreline layer.
 class BitLayer {
-public:
+  public:
     BitLayer() = default;
     explicit BitLayer(std::size_t bits) : words_((bits + 63) / 64, 0) {}
     bool test(std::size_t i) const { return ((words_[i >> 6] >> (i & 63)) & 1U) != 0; }
@@ -29,13 +29,13 @@ public:
     std::size_t memory_bytes() const { return words_.size() * sizeof(std::uint64_t); }
     bool operator==(const BitLayer&) const = default;
 
-private:
+  private:
     std::vector<std::uint64_t> words_;
 };
 
 /// The intermediate map. Cell (c, r) is at index r * width + c; row 0 is north.
 class IntermediateMap {
-public:
+  public:
     IntermediateMap() = default;
     explicit IntermediateMap(const geo::GridSpec& grid);
 
@@ -45,7 +45,9 @@ public:
     double cell_size_m() const { return grid_.cell_size_m; }
     CellWindow full_window() const { return {0, 0, grid_.width, grid_.height}; }
 
-    bool contains(int c, int r) const { return c >= 0 && r >= 0 && c < grid_.width && r < grid_.height; }
+    bool contains(int c, int r) const {
+        return c >= 0 && r >= 0 && c < grid_.width && r < grid_.height;
+    }
     std::size_t index(int c, int r) const {
         return static_cast<std::size_t>(r) * static_cast<std::size_t>(grid_.width) +
                static_cast<std::size_t>(c);
@@ -63,7 +65,7 @@ public:
     ClassCounts count_classes() const;
     std::size_t memory_bytes() const { return cells_.size() + trail_lines_.memory_bytes(); }
 
-private:
+  private:
     geo::GridSpec grid_;
     std::vector<std::uint8_t> cells_;
     BitLayer trail_lines_;

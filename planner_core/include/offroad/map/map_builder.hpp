@@ -49,6 +49,7 @@ struct LayerReport {
     int way_decks = 0;    ///< trails and roads on bridges or in tunnels (decks that carve)
     int way_tunnels = 0;  ///< of which in tunnels or building passages
     int level_crossing_nodes = 0;  ///< railway=level_crossing points read
+    int fords = 0;                 ///< ford=yes ways and nodes read
     int level_crossings = 0;       ///< crossing decks made (a node on a trail or road line)
     int barrier_nodes = 0;         ///< barrier=* points on a trail or road line (shared node)
     int barriers_closed = 0;       ///< of which close the way to the vehicle (map::closes)
@@ -78,6 +79,9 @@ struct MapFeature {
     /// A level crossing's deck: the piece of a trail or road line around a railway=level_crossing
     /// node it shares, a bridge over the rails (carves them). Not a line of the network.
     bool level_crossing = false;
+    /// A ford: a trail or road tagged ford=yes, or the deck of a ford=yes node (level_crossing is
+    /// set: a node's deck); `closed` when the vehicle does not ford (ford_kmh 0).
+    bool ford = false;
     /// A barrier node on a way (barrier=* on a node a trail or road shares): an obstacle disc
     /// across the way (its width + 1 m) where it closes the way to the vehicle (map::closes),
     /// else `closed` (not painted, blocks nothing).
@@ -233,8 +237,9 @@ class MapBuilder {
     TerrainPtr terrain_;
     LandCoverPtr landcover_;
     double max_slope_deg_ = 20.0;
-    /// railway=level_crossing nodes (grid coordinates) and the (node, feature) decks made.
-    std::vector<geo::XY> crossing_points_;
+    /// railway=level_crossing and ford=yes nodes (grid coordinates; true: a ford) and the
+    /// (node, feature) decks made.
+    std::vector<std::pair<geo::XY, bool>> crossing_points_;
     std::vector<std::pair<std::size_t, std::size_t>> crossings_made_;
     /// barrier=* points not yet on a way (grid coordinates).
     std::vector<std::pair<geo::XY, BarrierNode>> barrier_points_;
