@@ -216,6 +216,33 @@ MapFeature MapBuilder::make_feature(const Classification& c, const geo::VectorFe
     return f;
 }
 
+bool MapBuilder::take_way_node(const geo::VectorFeature& vf, LayerReport& report) {
+    if (vf.points.empty() || !vf.lines.empty() || !vf.polygons.empty()) return false;
+    if (const auto it = vf.tags.find("railway");
+        it != vf.tags.end() && it->second == "level_crossing") {
+        ++report.level_crossing_nodes;
+        for (const auto& p : vf.points) crossing_points_.emplace_back(to_grid(p), false);
+        return true;
+    }
+    if (const auto it = vf.tags.find("ford"); it != vf.tags.end() && it->second == "yes") {
+        ++report.fords;
+        for (const auto& p : vf.points) crossing_points_.emplace_back(to_grid(p), true);
+        return true;
+    }
+    const auto it = vf.tags.find("barrier");
+    if (it == vf.tags.end() || it->second == "wall" || it->second == "fence" ||
+        it->second == "hedge")
+        return false;  // no barrier node (those are obstacles by the tag rules)
+    BarrierNode node;
+    node.kind = it->second;
+    node.access = way_access_of(vf.tags);
+    node.access.highway.clear();
+    const auto locked = vf.tags.find("locked");
+    node.locked = locked != vf.tags.end() && locked->second == "yes";
+    for (const auto& p : vf.points) barrier_points_.emplace_back(to_grid(p), node);
+    return true;
+}
+
 LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& diagnostics) {
     LayerReport report;
     report.path = input.path;
@@ -234,30 +261,7 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
                     for (const auto& p : poly.front()) ring.push_back(to_grid(p));
                     bridge_outlines_.push_back(std::move(ring));
                 }
-        if (const auto it = vf.tags.find("railway");
-            it != vf.tags.end() && it->second == "level_crossing" && !input.forced_class) {
-            ++report.level_crossing_nodes;
-            for (const auto& p : vf.points) crossing_points_.emplace_back(to_grid(p), false);
-            continue;
-        }
-        if (const auto it = vf.tags.find("ford"); it != vf.tags.end() && it->second == "yes" &&
-                                                  !vf.points.empty() && !input.forced_class) {
-            ++report.fords;
-            for (const auto& p : vf.points) crossing_points_.emplace_back(to_grid(p), true);
-            continue;
-        }
-        if (const auto it = vf.tags.find("barrier"); it != vf.tags.end() && !vf.points.empty() &&
-                                                     vf.lines.empty() && vf.polygons.empty() &&
-                                                     !input.forced_class) {
-            BarrierNode node;
-            node.kind = it->second;
-            node.access = way_access_of(vf.tags);
-            node.access.highway.clear();
-            const auto locked = vf.tags.find("locked");
-            node.locked = locked != vf.tags.end() && locked->second == "yes";
-            for (const auto& p : vf.points) barrier_points_.emplace_back(to_grid(p), node);
-            continue;
-        }
+        if (!input.forced_class && take_way_node(vf, report)) continue;
         std::optional<Classification> c;
         if (input.forced_class)
             c = classify_forced(vf.tags, *input.forced_class, input.width_m, widths_);

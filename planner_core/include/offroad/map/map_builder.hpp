@@ -208,6 +208,10 @@ class MapBuilder {
     /// Makes the level-crossing decks of crossing_points_ on the trail and road lines not yet
     /// crossed there; returns how many it made.
     int add_level_crossings();
+    /// A point feature that marks a node of the ways (railway=level_crossing, ford=yes,
+    /// barrier=* other than wall, fence, hedge): kept for add_level_crossings / add_barrier_nodes
+    /// and counted in the report; true when it was one.
+    bool take_way_node(const geo::VectorFeature& vf, LayerReport& report);
     /// Makes the obstacle features of barrier_points_ that lie on a trail or road line; returns
     /// how many it made.
     int add_barrier_nodes();
