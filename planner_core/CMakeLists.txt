@@ -12,6 +12,7 @@ add_library(planner_core STATIC
   src/tag_rules.cpp
   src/access.cpp
   src/way_grade.cpp
+  src/crossings.cpp
   src/rasterize.cpp
   src/intermediate_map.cpp
   src/map_builder.cpp

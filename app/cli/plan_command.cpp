@@ -12,6 +12,7 @@
 
 #include "map_options.hpp"
 #include "offroad/common/error.hpp"
+#include "offroad/map/crossings.hpp"
 #include "offroad/planner/defaults.hpp"
 #include "offroad/planner/planner.hpp"
 #include "offroad/route/export.hpp"
@@ -147,8 +148,27 @@ nlohmann::ordered_json passage_json(const planner::PlanResult& r, const geo::Pla
     return j;
 }
 
-nlohmann::ordered_json result_json(const planner::PlanResult& r, const geo::PlanningFrame& frame,
+/// The crossings the route uses (map::route_crossings): kind, lon, lat, metres from the start.
+nlohmann::ordered_json crossings_json(const planner::PlanResult& r,
+                                      const map::MapBuilder& builder) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    if (!r.ok()) return out;
+    for (const auto& c : map::route_crossings(builder, r.route.polyline_m())) {
+        nlohmann::ordered_json j;
+        j["kind"] = c.kind;
+        if (const auto ll = builder.frame().planning_to_wgs84(c.position_m.x, c.position_m.y)) {
+            j["lon"] = ll->x;
+            j["lat"] = ll->y;
+        }
+        j["along_m"] = c.along_m;
+        out.push_back(j);
+    }
+    return out;
+}
+
+nlohmann::ordered_json result_json(const planner::PlanResult& r, const map::MapBuilder& builder,
                                    double map_build_s) {
+    const geo::PlanningFrame& frame = builder.frame();
     nlohmann::ordered_json j;
     j["ok"] = r.ok();
     j["status"] = std::string(planner::to_string(r.status));
@@ -179,6 +199,7 @@ nlohmann::ordered_json result_json(const planner::PlanResult& r, const geo::Plan
                          {"fillets", r.drivable.fillets},
                          {"slice_cells", r.drivable.slice_cells}};
     j["segments"] = r.route.segments.size();
+    j["crossings"] = crossings_json(r, builder);
     report_json(j, r.report);
     return j;
 }
@@ -384,7 +405,7 @@ void report_batch_pair(const PlanOptions& o, const LoadedMap& m, std::size_t i,
         route::write_geojson(r.route, m.builder->frame(), info,
                              (std::filesystem::path(o.out_dir) / name).string());
     }
-    auto j = result_json(r, m.builder->frame(), i == 0 ? map_build_s : 0.0);
+    auto j = result_json(r, *m.builder, i == 0 ? map_build_s : 0.0);
     nlohmann::ordered_json line;
     line["index"] = i;
     for (auto& [k, v] : j.items()) line[k] = v;
@@ -400,7 +421,7 @@ void report_single(const PlanOptions& o, const LoadedMap& m, const planner::Plan
         if (!o.out.empty()) route::write_geojson(r.route, frame, info, o.out);
         if (!o.gpx.empty()) route::write_gpx(r.route, frame, info, o.gpx);
     }
-    auto j = result_json(r, frame, map_build_s);
+    auto j = result_json(r, *m.builder, map_build_s);
     j["peak_rss_mb"] = common::peak_rss_mb();
     j["cell_size_m"] = m.builder->map().cell_size_m();
     if (o.json) {

@@ -16,6 +16,7 @@
 #include "offroad/common/error.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/access.hpp"
+#include "offroad/map/crossings.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "offroad/map/way_grade.hpp"
 #include "offroad/planner/planner.hpp"
@@ -396,6 +397,12 @@ TEST(OsmLevels, RailsAreCrossedAtTheLevelCrossingNotWhereATrackMeetsThemWithoutO
         EXPECT_GE(std::abs(p.y - 200.0), 2.6) << p.x << "," << p.y;
     }
     EXPECT_TRUE(crossed);
+    // The route's crossings: the level crossing, once.
+    const auto used = offroad::map::route_crossings(*b, r.route.polyline_m());
+    ASSERT_EQ(used.size(), 1u);
+    EXPECT_EQ(used[0].kind, "level_crossing");
+    EXPECT_NEAR(used[0].position_m.x - X0, 100.0, 0.1);
+    EXPECT_NEAR(Y0 - used[0].position_m.y, 200.0, 0.1);
     // By way of the crossing 200 m west: at least 2 x hypot(200, 140) m (straight: 280 m).
     EXPECT_GT(r.route.length_m(), 2.0 * std::hypot(200.0, 140.0));
 }
@@ -442,6 +449,10 @@ TEST(OsmLevels, ACulvertDoesNotBlockABuildingPassageIsDrivenABridgeIsNoJunction)
     EXPECT_LT(over.route.length_m(), 135.0);  // straight over the culvert
     const auto through = plan_south(*b, 200.0, 232.0, 200.0, 328.0);
     ASSERT_TRUE(through.ok()) << through.error;
+    const auto passage = offroad::map::route_crossings(*b, through.route.polyline_m());
+    ASSERT_EQ(passage.size(), 1u);
+    EXPECT_EQ(passage[0].kind, "tunnel");  // the building passage
+    EXPECT_TRUE(offroad::map::route_crossings(*b, over.route.polyline_m()).empty());
     for (const auto& p : local_points(through))
         if (p.y > 245.0 && p.y < 305.0) {
             EXPECT_LT(std::abs(p.x - 200.0), 0.6) << p.y;
@@ -515,6 +526,10 @@ TEST(OsmBarriers, ABollardClosesATrackAGateDoesNot) {
     const auto gate = along(300.0, 90.0);
     ASSERT_TRUE(gate.ok()) << gate.error;
     EXPECT_LT(gate.route.length_m(), 345.0);  // straight through the open gate
+    const auto passed = offroad::map::route_crossings(*b, gate.route.polyline_m());
+    ASSERT_EQ(passed.size(), 1u);
+    EXPECT_EQ(passed[0].kind, "gate");
+    EXPECT_NEAR(passed[0].along_m, 170.0, 3.0);
     // Heading west at both ends: out of the lane's west end, round its fences, in at its east end
     // (the lane is too narrow to turn in).
     const auto bollard = along(100.0, 270.0);
@@ -552,6 +567,9 @@ TEST(OsmFords, AFordIsCrossedWhereTheProfileFordsAndRefusedAtZero) {
         if (std::abs(p.x - 100.0) > 10.0) {
             EXPECT_GE(std::abs(p.y - 200.0), 5.0 + 1.1) << p.x << "," << p.y;
         }
+    const auto used = offroad::map::route_crossings(*fords, r.route.polyline_m());
+    ASSERT_EQ(used.size(), 1u);
+    EXPECT_EQ(used[0].kind, "ford");
     const auto dry = build(0.0);
     EXPECT_EQ(at(*dry, 100.0, 200.0), CellClass::water);
     EXPECT_FALSE(plan_south(*dry, 300.0, 60.0, 300.0, 340.0).ok());

@@ -169,7 +169,8 @@ TEST(PlannerDemo, EveryPairRoutedAndCheckedAgainstTheVectors) {
         const DemoBatch batch = check_demo_drivable(
             mode, "plan-demo", [&](const nlohmann::json& j, const std::string&) {
                 for (const char* key :
-                     {"length_m", "length_by_kind_m", "times_s", "expanded", "peak_rss_mb"})
+                     {"length_m", "length_by_kind_m", "times_s", "expanded", "peak_rss_mb",
+                      "crossings"})
                     EXPECT_TRUE(j.contains(key)) << key;
                 with_trails += j.at("used_trails").get<bool>() ? 1 : 0;
             });
