@@ -1,5 +1,7 @@
 #include "offroad/map/crossings.hpp"
 
+#include "offroad/map/rasterize.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,24 +11,6 @@ namespace offroad::map {
 namespace {
 
 using geo::XY;
-
-/// The middle (by length) of a polyline.
-XY middle(const std::vector<XY>& line) {
-    double total = 0.0;
-    for (std::size_t i = 1; i < line.size(); ++i)
-        total += std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
-    double s = 0.0;
-    for (std::size_t i = 1; i < line.size(); ++i) {
-        const double len = std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
-        if (s + len >= total / 2.0 && len > 0.0) {
-            const double t = (total / 2.0 - s) / len;
-            return {line[i - 1].x + t * (line[i].x - line[i - 1].x),
-                    line[i - 1].y + t * (line[i].y - line[i - 1].y)};
-        }
-        s += len;
-    }
-    return line.front();
-}
 
 std::string kind_of(const MapFeature& f) {
     if (f.barrier_node) return f.barrier_node->kind;
@@ -62,7 +46,7 @@ std::vector<RouteCrossing> route_crossings(const MapBuilder& builder,
         XY at;
         if (deck) {
             if (f.lines.empty() || f.lines.front().size() < 2) continue;
-            const XY g = middle(f.lines.front());
+            const XY g = line_middle(f.lines.front()).at;
             at = grid.grid_to_planning(g.x, g.y);
         } else {
             if (f.points.empty()) continue;

@@ -370,23 +370,7 @@ CellWindow MapBuilder::resolve_bridge_widths() {
             *std::max_element(f.lines.begin(), f.lines.end(),
                               [](const auto& a, const auto& b) { return a.size() < b.size(); });
         if (line.size() < 2) continue;
-        double total = 0.0;
-        for (std::size_t i = 1; i < line.size(); ++i)
-            total += std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
-        double s = 0.0;
-        XY mid = line.front();
-        XY dir{1.0, 0.0};
-        for (std::size_t i = 1; i < line.size(); ++i) {
-            const double len = std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
-            if (s + len >= total / 2.0 && len > 0.0) {
-                const double t = (total / 2.0 - s) / len;
-                mid = {line[i - 1].x + t * (line[i].x - line[i - 1].x),
-                       line[i - 1].y + t * (line[i].y - line[i - 1].y)};
-                dir = {(line[i].x - line[i - 1].x) / len, (line[i].y - line[i - 1].y) / len};
-                break;
-            }
-            s += len;
-        }
+        const auto [mid, dir] = line_middle(line);
         for (const auto& ring : bridge_outlines_) {
             const auto chord = chord_through(ring, mid, {-dir.y, dir.x});
             if (!chord) continue;

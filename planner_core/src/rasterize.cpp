@@ -33,6 +33,24 @@ double signed_area(const std::vector<XY>& ring) {
     return 0.5 * a;
 }
 
+LineMiddle line_middle(const std::vector<XY>& line) {
+    double total = 0.0;
+    for (std::size_t i = 1; i < line.size(); ++i)
+        total += std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
+    double s = 0.0;
+    for (std::size_t i = 1; i < line.size(); ++i) {
+        const double len = std::hypot(line[i].x - line[i - 1].x, line[i].y - line[i - 1].y);
+        if (s + len >= total / 2.0 && len > 0.0) {
+            const double t = (total / 2.0 - s) / len;
+            return {{line[i - 1].x + t * (line[i].x - line[i - 1].x),
+                     line[i - 1].y + t * (line[i].y - line[i - 1].y)},
+                    {(line[i].x - line[i - 1].x) / len, (line[i].y - line[i - 1].y) / len}};
+        }
+        s += len;
+    }
+    return {line.empty() ? XY{} : line.front(), {1.0, 0.0}};
+}
+
 int winding_number(const std::vector<XY>& ring, XY p) {
     int wn = 0;
     const std::size_t n = ring.size();

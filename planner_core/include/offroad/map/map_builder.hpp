@@ -111,8 +111,12 @@ using UserAreaId = std::uint64_t;
 ///     open < grass < built < scrub < forest < loose < rock < wetland (the later wins where they
 ///     overlap, whatever the load order);
 ///  4. road, then trail surfaces (over free, ground, and for trails road cells), tree, water,
-///     obstacle, bridges (trail/road over water; only cells wholly inside the deck); ways closed
-///     to the vehicle (MapFeature::closed) are not painted;
+///     obstacle (barrier nodes that close their way among them), railways and motorways, then
+///     the decks — trails and roads on bridges, in tunnels, at level crossings and fords — which
+///     repaint the water, rail and motorway cells wholly inside them (tunnels also obstacle
+///     cells); the rail and motorway cells left become obstacle. Not painted: ways closed to
+///     the vehicle and open barrier nodes (MapFeature::closed), water, rails and motorways on a
+///     bridge or underground (map::on_ground);
 ///  5. steep (set_terrain): every traversable cell whose Terrain::slope_deg at the centre
 ///     exceeds max_slope_deg (unknown slope: the cell stays), except cells within half its width
 ///     plus ClassWidths::way_shoulder_m of an open trail or road line (a mapped way is

@@ -52,4 +52,12 @@ int winding_number(const std::vector<geo::XY>& ring, geo::XY p);
 /// Signed area of a ring (positive when counter-clockwise in a y-up frame).
 double signed_area(const std::vector<geo::XY>& ring);
 
+/// The point halfway along a polyline (by length) and the unit direction of the segment it lies
+/// on ({1, 0} and the first point for a line of no length).
+struct LineMiddle {
+    geo::XY at;
+    geo::XY dir;
+};
+LineMiddle line_middle(const std::vector<geo::XY>& line);
+
 }  // namespace offroad::map
