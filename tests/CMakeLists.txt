@@ -62,6 +62,31 @@ if(OFFROAD_SYSTEM_PYTHON3)
     set_tests_properties(osm_window_krems_${name} PROPERTIES TIMEOUT ${OSM_WINDOW_TIMEOUT_S}
                          SKIP_REGULAR_EXPRESSION "SKIP:")
   endforeach()
+  # Mountains: Andorra's extract with its SRTM tile (the terrain rules: pairs on the car ways,
+  # ways engineered, their sustained grade, no route over ground steeper than the limit).
+  set(ANDORRA ${OFFROAD_SHARED_DATA}/andorra)
+  foreach(window "ordino;1.533;42.553" "santjulia;1.49;42.465" "canillo;1.60;42.567")
+    list(GET window 0 name)
+    list(GET window 1 lon)
+    list(GET window 2 lat)
+    add_test(NAME osm_window_andorra_${name}
+             COMMAND ${OFFROAD_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/osm_window_check.py
+                     $<TARGET_FILE:offroad-plan> ${ANDORRA}/andorra.osm.pbf ${lon} ${lat} 1200
+                     ${CMAKE_CURRENT_BINARY_DIR}/osm_window_andorra_${name} 20 26
+                     --dem ${ANDORRA}/N42E001.hgt)
+    set_tests_properties(osm_window_andorra_${name} PROPERTIES TIMEOUT ${OSM_WINDOW_TIMEOUT_S}
+                         SKIP_REGULAR_EXPRESSION "SKIP:")
+  endforeach()
+  # The check's negative: a planner allowed 45 degrees crosses the steep hillsides, which the
+  # check (at car4x4's 20) must report.
+  add_test(NAME osm_window_andorra_check_rejects_steep_routes
+           COMMAND ${OFFROAD_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/osm_window_check.py
+                   $<TARGET_FILE:offroad-plan> ${ANDORRA}/andorra.osm.pbf 1.60 42.567 1200
+                   ${CMAKE_CURRENT_BINARY_DIR}/osm_window_andorra_negative 20 26
+                   --dem ${ANDORRA}/N42E001.hgt --plan-arg --max-slope --plan-arg 45)
+  set_tests_properties(osm_window_andorra_check_rejects_steep_routes PROPERTIES
+                       TIMEOUT ${OSM_WINDOW_TIMEOUT_S} SKIP_REGULAR_EXPRESSION "SKIP:"
+                       PASS_REGULAR_EXPRESSION "FAIL: pair [0-9]+: off the ways on ground of")
 endif()
 
 # Qt Test suite of the desktop app.

@@ -4,7 +4,11 @@ user would (offroad-plan --features FILE.osm[.gz], defaults, car4x4), judged by 
 check on the true geometry — this file's own reading of the README's rules, with GDAL/GEOS, not
 the planner's grid or code.
 
-  osm_window_check.py OFFROAD_PLAN OSM_FILE LON LAT SIZE_M WORK_DIR [PAIRS] [SEED]
+  osm_window_check.py OFFROAD_PLAN OSM_FILE LON LAT SIZE_M WORK_DIR [PAIRS] [SEED] [--dem DEM]
+                      [--plan-arg ARG ...]
+
+--plan-arg passes ARG on to offroad-plan (the negative tests: a planner told to ignore a rule must
+fail the check).
 
 The check's rules (README: the tag table, "OpenStreetMap's levels, rails and barriers", the
 profile's mapped ways): blockers are buildings, walls, fences, hedges, cliffs, trees (6 m crowns),
@@ -23,7 +27,27 @@ blockers they carve; two points are connected when they lie in the same polygon 
 pairs in free space (seeded) are planned; every connected pair must be found and every route
 must keep the clearance from the blockers off the decks. Exit 0 when all hold, 1 otherwise; prints
 a summary and one line per failure. Skips (exit 0, "SKIP" printed) when OSM_FILE is absent.
+
+With --dem (mountains: the planner gets the DEM too, car4x4's 20 degree limit), the pairs are on
+the car ways and the check adds the README's terrain rules, computed here with GDAL (the DEM
+warped to the window's UTM zone at its own resolution — the shorter of its pixel's sides, 68 m
+for a 3 arc-second tile at 42.5 N — bilinear; Horn slope by gdal.DEMProcessing, sampled
+bilinearly): a way is engineered, so the ground under it is not steep; its sustained grade along
+the way (the rise over two DEM pixels, at least 20 m, centred on each point; the whole way when
+it is shorter, and nothing on a way shorter than 20 m) closes that way where it is over the
+limit, except where another way's band covers it (a steep way does not close the road it joins).
+Grades within 2 degrees of the limit are too close to call between two resamplings of a 90 m
+DEM: those pieces are left out of the connectivity (not claimed) and of the route checks. Two
+pair points are connected when they lie in the same part of the car ways' corridors (half the
+way's width less 0.8 m: where the vehicle's centre keeps the clearance from the steep hillside
+beside the way's band of half its width + 1 m) less the blockers and the closed pieces. Every
+route must also keep off ground steeper than the limit + SLOPE_TOLERANCE (the two resamplings'
+difference) wherever it is more than 1 m beyond a way's band, and drive at most 50 m along ways
+closed to a car (path, footway, bridleway, cycleway, steps, pedestrian: within 2 m of one and
+more than 2 m from every car way). Skips when the DEM is absent.
 """
+import array
+import bisect
 import json
 import math
 import os
@@ -38,6 +62,10 @@ ogr.UseExceptions()
 
 CLEARANCE = 1.2
 TOLERANCE = 0.1
+MAX_SLOPE_DEG = 20.0  # car4x4's default
+UNSURE_DEG = 2.0
+SLOPE_TOLERANCE_DEG = 2.0
+FOOTPATH_LIMIT_M = 50.0
 CAR_CLOSED = {'path', 'footway', 'bridleway', 'cycleway', 'steps', 'pedestrian'}
 CLOSING_BARRIERS = {'bollard', 'cycle_barrier', 'block', 'chain', 'jersey_barrier',
                     'kissing_gate', 'stile', 'turnstile', 'full-height_turnstile', 'log',
@@ -97,13 +125,242 @@ def car_may_drive(tags):
     return motor in ok_values or work
 
 
+class Raster:
+    """A single-band float raster read whole, sampled bilinearly at UTM points (NaN outside)."""
+
+    def __init__(self, path):
+        ds = gdal.Open(path)
+        gt = ds.GetGeoTransform()
+        self.x0, self.px, self.y0, self.py = gt[0], gt[1], gt[3], gt[5]
+        self.w, self.h = ds.RasterXSize, ds.RasterYSize
+        band = ds.GetRasterBand(1)
+        nodata = band.GetNoDataValue()
+        raw = band.ReadRaster(buf_type=gdal.GDT_Float32)
+        self.v = array.array('f')
+        self.v.frombytes(raw)
+        if nodata is not None:
+            for i, z in enumerate(self.v):
+                if z == nodata:
+                    self.v[i] = math.nan
+
+    def at(self, x, y):
+        u = (x - self.x0) / self.px - 0.5
+        v = (y - self.y0) / self.py - 0.5
+        c, r = int(math.floor(u)), int(math.floor(v))
+        if c < 0 or r < 0 or c + 1 >= self.w or r + 1 >= self.h:
+            return math.nan
+        fu, fv = u - c, v - r
+        a, b = self.v[r * self.w + c], self.v[r * self.w + c + 1]
+        d, e = self.v[(r + 1) * self.w + c], self.v[(r + 1) * self.w + c + 1]
+        return (a * (1 - fu) + b * fu) * (1 - fv) + (d * (1 - fu) + e * fu) * fv
+
+
+def points_along(line, step):
+    """(distance, x, y) every `step` metres along a line string (and at its end)."""
+    out = []
+    n = line.GetPointCount()
+    s = 0.0
+    for i in range(n - 1):
+        ax, ay = line.GetX(i), line.GetY(i)
+        bx, by = line.GetX(i + 1), line.GetY(i + 1)
+        seg = math.hypot(bx - ax, by - ay)
+        k = 0
+        while k * step < seg:
+            t = k * step / seg
+            out.append((s + k * step, ax + t * (bx - ax), ay + t * (by - ay)))
+            k += 1
+        s += seg
+    if n:
+        out.append((s, line.GetX(n - 1), line.GetY(n - 1)))
+    return out
+
+
+def line_strings(g):
+    """The line strings of a geometry, as copies (OGR's child references die with their parent)."""
+    if g.GetGeometryType() in (ogr.wkbLineString, ogr.wkbLineString25D):
+        return [g.Clone()]
+    return [g.GetGeometryRef(i).Clone() for i in range(g.GetGeometryCount())
+            if g.GetGeometryRef(i).GetGeometryType() in (ogr.wkbLineString, ogr.wkbLineString25D)]
+
+
+def grade_pieces(line, dem, window_m):
+    """The pieces (as buffers' centre lines: lists of points) of a way whose sustained grade is
+    over the limit, and those within UNSURE_DEG of it: (closed, unsure) lists of (x, y) lists."""
+    pts = points_along(line, 10.0)
+    if len(pts) < 2 or pts[-1][0] < 20.0:  # shorter than 20 m: too short to sustain a grade
+        return [], []
+    total = pts[-1][0]
+    half = min(max(20.0, window_m), total) / 2.0
+
+    dist = [p[0] for p in pts]
+
+    def z_at(s):
+        # Interpolate between the samples around s, clamped to the line.
+        s = max(0.0, min(total, s))
+        k = max(0, min(bisect.bisect_right(dist, s) - 1, len(pts) - 2))
+        (s0, x0, y0), (s1, x1, y1) = pts[k], pts[k + 1]
+        t = 0.0 if s1 <= s0 else (s - s0) / (s1 - s0)
+        return dem.at(x0 + t * (x1 - x0), y0 + t * (y1 - y0))
+
+    hi = math.tan(math.radians(MAX_SLOPE_DEG + UNSURE_DEG))
+    lo = math.tan(math.radians(MAX_SLOPE_DEG - UNSURE_DEG))
+    closed, unsure = [], []
+    for s, x, y in pts:
+        a = max(0.0, min(s - half, total - 2 * half))
+        b = a + 2 * half
+        za, zb = z_at(a), z_at(b)
+        if math.isnan(za) or math.isnan(zb) or b <= a:
+            continue
+        g = abs(zb - za) / (b - a)
+        if g > lo:
+            piece = [(px, py) for ps, px, py in pts if a - 10.0 <= ps <= b + 10.0]
+            (closed if g > hi else unsure).append(piece)
+    return closed, unsure
+
+
+def pieces_area(pieces, radius):
+    geoms = []
+    for piece in pieces:
+        if len(piece) < 2:
+            continue
+        g = ogr.Geometry(ogr.wkbLineString)
+        for x, y in piece:
+            g.AddPoint_2D(x, y)
+        geoms.append(g.Buffer(radius, 4))
+    return geoms
+
+
+def terrain_rules(dem_path, utm, window, work, car_ways, closed_ways, free):
+    """The --dem rules (module docstring): the car ways' corridors and their parts, a sampler of
+    pair points on the car ways, and the route check (slope, closed pieces, footpaths)."""
+    x0, y0, x1, y1 = window
+    dem_utm = os.path.join(work, 'dem_utm.tif')
+    slope_tif = os.path.join(work, 'slope.tif')
+    # The DEM's own resolution: the shorter of its pixel's sides in metres.
+    src = gdal.Open(dem_path)
+    gt = src.GetGeoTransform()
+    lat = src.RasterYSize * gt[5] / 2.0 + gt[3]
+    res = min(abs(gt[1]) * 111320.0 * math.cos(math.radians(lat)), abs(gt[5]) * 110574.0) \
+        if src.GetSpatialRef().IsGeographic() else min(abs(gt[1]), abs(gt[5]))
+    src = None
+    gdal.Warp(dem_utm, dem_path, dstSRS=utm.ExportToWkt(), xRes=res, yRes=res,
+              outputBounds=(x0 - 600, y0 - 600, x1 + 600, y1 + 600), resampleAlg='bilinear',
+              outputType=gdal.GDT_Float32)
+    gdal.DEMProcessing(slope_tif, dem_utm, 'slope')
+    dem, slope = Raster(dem_utm), Raster(slope_tif)
+    corridors, bands, closed, unsure, lines = [], [], [], [], []
+    near = ogr.CreateGeometryFromWkt(
+        f'POLYGON(({x0 - 300} {y0 - 300},{x1 + 300} {y0 - 300},{x1 + 300} {y1 + 300},'
+        f'{x0 - 300} {y1 + 300},{x0 - 300} {y0 - 300}))')
+    for g, w in car_ways:
+        # Grades are measured on the whole way (not its clip), as it is mapped.
+        c, u = [], []
+        for ls in line_strings(g):
+            if ls.GetPointCount() >= 2:
+                ci, ui = grade_pieces(ls, dem, 2.0 * res)
+                c += ci
+                u += ui
+        own_closed = pieces_area(c, w / 2.0)
+        own_unsure = pieces_area(u, w / 2.0 + 2.0)
+        closed += own_closed
+        unsure += own_unsure
+        for ls in line_strings(g.Intersection(near)):
+            if ls.GetPointCount() < 2:
+                continue
+            corridor = ls.Buffer(max(0.3, w / 2.0 - 0.8), 4)
+            band = ls.Buffer(w / 2.0 + 2.0, 4)
+            for a in own_closed + own_unsure:  # a steep piece closes its own way, no other
+                corridor = corridor.Difference(a)
+            for a in own_closed:
+                band = band.Difference(a)
+            corridors.append(corridor)
+            bands.append(band)
+            lines.append(ls)
+
+    def union(geoms):
+        m = ogr.Geometry(ogr.wkbMultiPolygon)
+        for g in geoms:
+            g = g.MakeValid() if not g.IsValid() else g
+            for k in range(g.GetGeometryCount()) if g.GetGeometryType() == ogr.wkbMultiPolygon else [None]:
+                part = g if k is None else g.GetGeometryRef(k)
+                if part.GetGeometryType() == ogr.wkbPolygon:
+                    m.AddGeometry(part)
+        return m.UnionCascaded() if m.GetGeometryCount() else ogr.Geometry(ogr.wkbPolygon)
+
+    closed_area, unsure_area = union(closed), union(unsure)
+    road = union(corridors).Intersection(free)
+    parts = [road.GetGeometryRef(i).Clone() for i in range(road.GetGeometryCount())] \
+        if road.GetGeometryType() == ogr.wkbMultiPolygon else [road]
+    exempt = union(bands).Union(unsure_area)
+    # The closed pieces no other way's band covers: the route check's closed ground.
+    closed_area = closed_area.Difference(union(bands))
+    car_zone = union([ls.Buffer(2.0, 4) for ls in lines])
+    foot_zone = union([ls.Buffer(2.0, 4) for g in closed_ways for ls in line_strings(g)])
+    foot_zone = foot_zone.Difference(car_zone)
+    lengths = [ls.Length() for ls in lines]
+    total = sum(lengths)
+    print(f'terrain: {len(lines)} car-way lines ({total / 1000:.1f} km), {len(closed)} pieces over '
+          f'{MAX_SLOPE_DEG:g} deg along the way, {len(unsure)} within {UNSURE_DEG:g} deg of it, '
+          f'{len(parts)} corridor parts')
+
+    def sample(rng):
+        d = rng.uniform(0.0, total)
+        for ls, n in zip(lines, lengths):
+            if d <= n:
+                p = ls.Value(d)
+                q = ogr.Geometry(ogr.wkbPoint)
+                q.AddPoint_2D(p.GetX(), p.GetY())
+                return q
+            d -= n
+        return None
+
+    def check(i, route):
+        out = []
+        on_closed = route.Intersection(closed_area)
+        if on_closed is not None and not on_closed.IsEmpty() and on_closed.Length() > 5.0:
+            out.append(f'pair {i}: {on_closed.Length():.0f} m on way pieces steeper than '
+                       f'{MAX_SLOPE_DEG:g} deg along the way')
+        off = route.Difference(exempt)
+        worst = 0.0
+        for ls in line_strings(off) if off is not None and not off.IsEmpty() else []:
+            for _, x, y in points_along(ls, 5.0):
+                v = slope.at(x, y)
+                if not math.isnan(v):
+                    worst = max(worst, v)
+        if worst > MAX_SLOPE_DEG + SLOPE_TOLERANCE_DEG:
+            out.append(f'pair {i}: off the ways on ground of {worst:.1f} deg (limit '
+                       f'{MAX_SLOPE_DEG:g} + {SLOPE_TOLERANCE_DEG:g})')
+        foot = route.Intersection(foot_zone)
+        foot_m = 0.0 if foot is None or foot.IsEmpty() else foot.Length()
+        if foot_m > FOOTPATH_LIMIT_M:
+            out.append(f'pair {i}: {foot_m:.0f} m along ways closed to a car')
+        print(f'pair {i}: steepest off-way ground {worst:.1f} deg, {foot_m:.0f} m near footpaths')
+        return out
+
+    return {'parts': parts, 'sample': sample, 'check': check}
+
+
 def main():
-    exe, osm, lon, lat, size, work = sys.argv[1:7]
-    pairs_n = int(sys.argv[7]) if len(sys.argv) > 7 else 20
-    seed = int(sys.argv[8]) if len(sys.argv) > 8 else 26
+    args = sys.argv[1:]
+    dem_path = None
+    plan_args = []  # --plan-arg A: passed on to offroad-plan (the negative tests)
+    while '--plan-arg' in args:
+        k = args.index('--plan-arg')
+        plan_args.append(args[k + 1])
+        del args[k:k + 2]
+    if '--dem' in args:
+        k = args.index('--dem')
+        dem_path = args[k + 1]
+        del args[k:k + 2]
+    exe, osm, lon, lat, size, work = args[0:6]
+    pairs_n = int(args[6]) if len(args) > 6 else 20
+    seed = int(args[7]) if len(args) > 7 else 26
     lon, lat, size = float(lon), float(lat), float(size)
     if not os.path.exists(osm):
         print(f'SKIP: {osm} is absent')
+        return 0
+    if dem_path is not None and not os.path.exists(dem_path):
+        print(f'SKIP: {dem_path} is absent')
         return 0
     os.makedirs(work, exist_ok=True)
     wgs = osr.SpatialReference()
@@ -136,6 +393,7 @@ def main():
     decks = []  # (corridor for the centre, tunnel?)
     deck_areas = []  # the decks themselves (half width), for the route check
     car_ways = []  # (geometry, width) of the ways a car drives
+    closed_ways = []  # ways closed to a car by their highway type (footpaths and the like)
     crossing_nodes, barrier_nodes = [], []
 
     def take(geom):
@@ -189,6 +447,8 @@ def main():
                              g.Buffer(CLEARANCE - TOLERANCE, 4))
                 continue
             if hw is not None:
+                if not polygon and hw in CAR_CLOSED and not car_may_drive(tags):
+                    closed_ways.append(g)
                 if not polygon and car_may_drive(tags):
                     w = width_of(tags, 3.0 if hw in ('track',) or hw in CAR_CLOSED else 6.0)
                     car_ways.append((g, w))
@@ -253,11 +513,27 @@ def main():
     parts = [free.GetGeometryRef(i) for i in range(free.GetGeometryCount())] \
         if free.GetGeometryType() == ogr.wkbMultiPolygon else [free]
 
-    # Pairs: random points of free space at least 150 m apart and 3 m inside it.
+    terrain = None
+    if dem_path is not None:
+        terrain = terrain_rules(dem_path, utm, (x0, y0, x1, y1), work, car_ways, closed_ways, free)
+
+    # Pairs: random points of free space at least 150 m apart and 3 m inside it (with a DEM: on
+    # the car ways, connected when in the same part of their corridors).
     rng = random.Random(seed)
     pairs = []
     tries = 0
-    while len(pairs) < pairs_n and tries < 200000:
+    while terrain is not None and len(pairs) < pairs_n and tries < 200000:
+        tries += 1
+        pts = [terrain['sample'](rng) for _ in range(2)]
+        if pts[0] is None or pts[1] is None or pts[0].Distance(pts[1]) < 150.0:
+            continue
+        ok = all(any(part.Contains(p) and part.Boundary().Distance(p) >= 1.0 for part in parts)
+                 for p in pts)
+        where = [next((i for i, part in enumerate(terrain['parts']) if part.Contains(p)), None)
+                 for p in pts]
+        if ok and where[0] is not None and where[1] is not None:
+            pairs.append((pts[0], pts[1], where[0] == where[1]))
+    while terrain is None and len(pairs) < pairs_n and tries < 200000:
         tries += 1
         pts = []
         for _ in range(2):
@@ -283,7 +559,7 @@ def main():
             out.write(f'{alon:.8f},{alat:.8f},,{blon:.8f},{blat:.8f},\n')
     routes = os.path.join(work, 'routes')
     cmd = [exe, 'plan', '--raster', base, '--features', osm, '--pairs', csv, '--out-dir', routes,
-           '--json']
+           '--json'] + (['--dem', dem_path] if dem_path else []) + plan_args
     run = subprocess.run(cmd, capture_output=True, text=True)
     if run.returncode not in (0, 3):
         print(f'FAIL: offroad-plan exited {run.returncode}: {run.stderr.strip()[:500]}')
@@ -327,6 +603,8 @@ def main():
                 blon, blat, _ = to_wgs.TransformPoint(c.GetX(), c.GetY())
                 failures.append(f'pair {i}: {bad.Length():.1f} m of the route closer than '
                                 f'{CLEARANCE - TOLERANCE:.1f} m to {what} near ({blon:.5f}, {blat:.5f})')
+        if terrain is not None:
+            failures += terrain['check'](i, line)
         if not conn:
             print(f'note: pair {i} found (and kept the clearance) although the check does not connect it')
     print(f'{os.path.basename(osm)} window ({lon}, {lat}) {size:.0f} m: {len(pairs)} pairs, '

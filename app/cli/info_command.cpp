@@ -333,7 +333,7 @@ void register_info_command(CLI::App& app, int& exit_code) {
         "Write the intermediate map as a class-code GeoTIFF (grid CRS, colour table; the byte "
         "is the cell class: 0 free, 1 trail, 2 road, 3 obstacle, 4 water, 5 tree, 6 "
         "restricted, 7 outside, 8..14 forest, scrub, grass, wetland, loose, rock, "
-        "built, 15 steep)");
+        "built, 15 steep, 16 ford, 17 barrier: rails and motorways)");
     sub->callback([opt, &exit_code] { exit_code = run_info(*opt); });
 }
 

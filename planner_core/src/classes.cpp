@@ -35,6 +35,8 @@ std::string_view to_string(CellClass c) {
         case CellClass::rock: return "rock";
         case CellClass::built: return "built";
         case CellClass::steep: return "steep";
+        case CellClass::ford: return "ford";
+        case CellClass::barrier: return "barrier";
     }
     return "?";
 }
@@ -98,6 +100,8 @@ Rgba cell_colour(CellClass c) {
         case CellClass::rock: return {150, 140, 130, 120};
         case CellClass::built: return {200, 150, 150, 100};
         case CellClass::steep: return {250, 60, 160, 200};
+        case CellClass::ford: return {0, 200, 220, 255};
+        case CellClass::barrier: return {120, 40, 140, 255};
     }
     return {0, 0, 0, 0};
 }

@@ -84,9 +84,9 @@ int stage_of(FeatureClass c) {
     return effect_of(c).stage;
 }
 
-/// What the rail and motorway stage paints: a code no cell class has, so that the bridge and
-/// tunnel decks that follow carve these cells and no building's; then obstacle (finish_rails).
-constexpr std::uint8_t kRailCode = 0xF0;
+/// What the rail and motorway stage paints: barrier cells, which the bridge, tunnel and
+/// level-crossing decks that follow carve (and no building's cells).
+constexpr std::uint8_t kRailCode = code(CellClass::barrier);
 
 bool is_user_area(FeatureClass c) {
     return c == FeatureClass::restricted || c == FeatureClass::passable;
@@ -462,9 +462,10 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
                 if (is_offroad_ground(v) || v == code(CellClass::road)) v = code(CellClass::trail);
             });
             break;
-        case kBridge: {  // bridge, tunnel and level-crossing decks: map::carves
-            const std::uint8_t surface =
-                f.cls == FeatureClass::trail ? code(CellClass::trail) : code(CellClass::road);
+        case kBridge: {  // bridge, tunnel, level-crossing and ford decks: map::carves
+            const std::uint8_t surface = f.ford                         ? code(CellClass::ford)
+                                         : f.cls == FeatureClass::trail ? code(CellClass::trail)
+                                                                        : code(CellClass::road);
             const bool tunnel = f.tunnel;
             sink = apply([surface, tunnel](std::uint8_t& v) {
                 if (v == code(CellClass::water) || v == kRailCode ||
@@ -481,7 +482,7 @@ void MapBuilder::paint_feature(const MapFeature& f, const CellWindow& window, in
         case kPassable:
             sink = apply([](std::uint8_t& v) {
                 if (v == code(CellClass::obstacle) || v == code(CellClass::water) ||
-                    v == code(CellClass::tree) || v == code(CellClass::steep))
+                    v == code(CellClass::tree) || v == code(CellClass::steep) || v == kRailCode)
                     v = code(CellClass::free);
             });
             break;
@@ -568,12 +569,17 @@ void MapBuilder::paint_steep(const CellWindow& w, const std::vector<std::size_t>
     const auto is_way = [](const MapFeature& f) {
         return (f.cls == FeatureClass::trail || f.cls == FeatureClass::road) && !f.closed;
     };
-    for (const std::size_t i : hits)
-        if (is_way(features_[i])) fill_lines(features_[i], features_[i].lines, band_sink(1));
     // A way's steep pieces are not engineered ground: the slope decides there, and the piece's
-    // own cells are closed whatever the slope sampled at their centres says.
+    // own cells are closed whatever the slope sampled at their centres says — except where the
+    // band of another way's gentle stretch (or of its own next to the piece) covers them: a steep
+    // way does not close the road it joins or crosses.
     for (const std::size_t i : hits)
         if (is_way(features_[i])) fill_lines(features_[i], features_[i].steep_pieces, band_sink(2));
+    for (const std::size_t i : hits) {
+        const MapFeature& f = features_[i];
+        if (is_way(f))
+            fill_lines(f, f.steep_pieces.empty() ? f.lines : f.gentle_pieces, band_sink(1));
+    }
 
     terrain::SlopeSampler sampler(*terrain_, map_.grid());
     auto cells = map_.mutable_cells();
@@ -607,6 +613,7 @@ void MapBuilder::update_steep_pieces(std::size_t first) {
     for (std::size_t i = first; i < features_.size(); ++i) {
         auto& f = features_[i];
         f.steep_pieces.clear();
+        f.gentle_pieces.clear();
         if (!terrain_ || (f.cls != FeatureClass::trail && f.cls != FeatureClass::road)) continue;
         if (f.bridge) {
             // A bridge's grade is its end nodes', not the valley's below it.
@@ -628,9 +635,11 @@ void MapBuilder::update_steep_pieces(std::size_t first) {
             continue;
         }
         for (const auto& line : f.lines) {
-            auto pieces = steep_pieces(line, frame_.grid(), *terrain_, max_slope_deg_);
-            for (auto& p : pieces) f.steep_pieces.push_back(std::move(p));
+            auto split = split_by_grade(line, frame_.grid(), *terrain_, max_slope_deg_);
+            for (auto& p : split.steep) f.steep_pieces.push_back(std::move(p));
+            for (auto& p : split.gentle) f.gentle_pieces.push_back(std::move(p));
         }
+        if (f.steep_pieces.empty()) f.gentle_pieces.clear();  // then the lines themselves
     }
 }
 
@@ -678,13 +687,6 @@ void MapBuilder::paint_features(const CellWindow& w, const std::vector<std::size
         const auto& f = features_[i];
         if (f.bridge && !f.closed && (f.cls == FeatureClass::trail || f.cls == FeatureClass::road))
             paint_feature(f, w, kBridge);
-    }
-    // The rails and motorways no deck crossed are obstacle cells.
-    auto cells = map_.mutable_cells();
-    for (int r = w.r0; r < w.r1; ++r) {
-        std::uint8_t* row = cells.data() + map_.index(0, r);
-        for (int c = w.c0; c < w.c1; ++c)
-            if (row[c] == kRailCode) row[c] = code(CellClass::obstacle);
     }
 }
 

@@ -92,19 +92,26 @@ std::vector<GradeSample> sustained_grades(const std::vector<XY>& line, const geo
     return out;
 }
 
-std::vector<std::vector<XY>> steep_pieces(const std::vector<XY>& line, const geo::GridSpec& grid,
-                                          const terrain::Terrain& dem, double max_slope_deg,
-                                          const WayGradeParams& params) {
-    std::vector<std::vector<XY>> out;
-    const auto grades = sustained_grades(line, grid, dem, params);
-    if (grades.empty()) return out;
-    const double limit = std::tan(max_slope_deg * std::numbers::pi / 180.0);
+GradeSplit split_by_grade(const std::vector<XY>& line, const geo::GridSpec& grid,
+                          const terrain::Terrain& dem, double max_slope_deg,
+                          const WayGradeParams& params) {
+    GradeSplit split;
+    if (line.size() < 2) return split;
     const Measured m = measure(line, grid);
     const double total = m.s.back();
+    // Too short to sustain a grade: a junction's connector on a hillside measures the hillside.
+    const auto grades = total >= params.min_window_m ? sustained_grades(line, grid, dem, params)
+                                                     : std::vector<GradeSample>{};
+    const double limit = std::tan(max_slope_deg * std::numbers::pi / 180.0);
     const double window = window_m(total, dem, params);
     std::optional<std::pair<double, double>> open;
+    double gentle_from = 0.0;  // arc length where the current gentle stretch began
     const auto flush = [&] {
-        if (open) out.push_back(piece(m, line, open->first, open->second));
+        if (!open) return;
+        if (open->first > gentle_from)
+            split.gentle.push_back(piece(m, line, gentle_from, open->first));
+        split.steep.push_back(piece(m, line, open->first, open->second));
+        gentle_from = open->second;
         open.reset();
     };
     for (const auto& g : grades) {
@@ -119,7 +126,17 @@ std::vector<std::vector<XY>> steep_pieces(const std::vector<XY>& line, const geo
         }
     }
     flush();
-    return out;
+    if (split.steep.empty())
+        split.gentle.push_back(line);
+    else if (gentle_from < total)
+        split.gentle.push_back(piece(m, line, gentle_from, total));
+    return split;
+}
+
+std::vector<std::vector<XY>> steep_pieces(const std::vector<XY>& line, const geo::GridSpec& grid,
+                                          const terrain::Terrain& dem, double max_slope_deg,
+                                          const WayGradeParams& params) {
+    return split_by_grade(line, grid, dem, max_slope_deg, params).steep;
 }
 
 }  // namespace offroad::map

@@ -217,13 +217,14 @@ ByteGrid read_byte_grid(const std::string& path) {
 }
 
 /// The checker's own words for the class bytes of a written grid (planner: map::CellClass).
-constexpr std::array<const char*, 16> kClassNames{
-    "free",   "trail", "road",  "obstacle", "water", "tree", "restricted", "outside",
-    "forest", "scrub", "grass", "wetland",  "loose", "rock", "built",      "steep"};
+constexpr std::array<const char*, kGridClasses> kClassNames{
+    "free",  "trail", "road",    "obstacle", "water", "tree",  "restricted", "outside", "forest",
+    "scrub", "grass", "wetland", "loose",    "rock",  "built", "steep",      "ford",    "barrier"};
 
-/// Whether a vehicle may drive on a cell of this class byte: free, trail, road, ground 8..14.
+/// Whether a vehicle may drive on a cell of this class byte: free, trail, road, ground 8..14,
+/// ford (16).
 constexpr bool drivable_class(std::uint8_t code) {
-    return code <= 2 || (code >= 8 && code <= 14);
+    return code <= 2 || (code >= 8 && code <= 14) || code == 16;
 }
 
 /// A point on a line at some distance along it (Z interpolated when the line has one).
@@ -415,10 +416,11 @@ const std::string& CheckerDem::path() const {
 
 EtaProfile EtaProfile::from_spec(const std::string& spec) {
     const terrain::VehicleProfile p = library_profile(spec);
-    static_assert(std::tuple_size_v<decltype(p.speed_kmh)> == 16);
+    static_assert(std::tuple_size_v<decltype(p.speed_kmh)> == kGridClasses);
     EtaProfile out;
     out.name = p.name;
     std::copy(p.speed_kmh.begin(), p.speed_kmh.end(), out.speed_kmh.begin());
+    out.speed_kmh[16] = p.access.ford_kmh;  // a ford's cells: the profile's ford speed
     out.max_slope_deg = p.max_slope_deg;
     out.critical_grade_pct = p.grade.critical_grade_pct;
     out.downhill_weight = p.grade.downhill_weight;
@@ -920,7 +922,7 @@ double VectorRouteChecker::Impl::eta_of(const OGRLineString& line) const {
     for (std::size_t i = 0; i < steps; ++i) {
         const double len = st[i + 1] - st[i];
         const std::uint8_t code = eta->grid.at(mx[i], my[i]).value_or(7);  // outside the grid
-        double v = code < 16 ? eta->profile.speed_kmh[code] : 0.0;
+        double v = code < kGridClasses ? eta->profile.speed_kmh[code] : 0.0;
         if (!(v > 0.0)) v = 1.0;  // impassable ground counts at 1 km/h
         const double factor = z[i] && z[i + 1] && len > 1e-9
                                   ? eta->profile.grade_factor((*z[i + 1] - *z[i]) / len)
@@ -1048,8 +1050,8 @@ double VectorRouteChecker::max_curvature_of(const OGRGeometry& g, double step_m)
 
 struct GridConnectivity::Impl {
     ByteGrid grid;
-    std::array<bool, 16> passable{};   ///< per class byte: traversable (by the profile)
-    std::vector<std::uint8_t> usable;  ///< 1: traversable and clear of every blocked cell
+    std::array<bool, kGridClasses> passable{};  ///< per class byte: traversable (by the profile)
+    std::vector<std::uint8_t> usable;           ///< 1: traversable and clear of every blocked cell
     std::size_t usable_count = 0;
     struct Run {
         int c0, c1;  ///< columns, inclusive
@@ -1077,7 +1079,7 @@ void GridConnectivity::Impl::mark_usable(double radius_cells) {
     const int h = grid.grid.height;
     const auto open = [&](int r, int c) {
         const std::uint8_t code = grid.cells[index(r, c)];
-        return code < 16 && passable[code];
+        return code < kGridClasses && passable[code];
     };
     usable.assign(grid.cells.size(), 0);
     for (int r = 0; r < h; ++r)
@@ -1170,7 +1172,7 @@ std::pair<std::optional<std::size_t>, std::string> GridConnectivity::Impl::end_r
     if (const auto run = run_of(r, c)) return {run, ""};
     const std::uint8_t code = grid.cells[index(r, c)];
     if (code >= 16 || !passable[code]) {
-        const std::string name = code < 16 ? kClassNames[code] : std::to_string(code);
+        const std::string name = code < kGridClasses ? kClassNames[code] : std::to_string(code);
         return {std::nullopt, std::string(what) + " cell is not usable (class " + name + ")"};
     }
     return {std::nullopt, std::string(what) + " is within the clearance of a blocked cell"};

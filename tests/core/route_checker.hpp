@@ -17,6 +17,9 @@ class OGRGeometry;
 
 namespace offroad::test {
 
+/// Class bytes of a written grid the checker knows (free 0 ... steep 15, ford 16, barrier 17).
+inline constexpr int kGridClasses = 18;
+
 /// One obstacle source: polygons are used as they are; lines and points are buffered by
 /// buffer_m (half the physical width). A line or point whose buffer comes out as 0 m (or less)
 /// is an error, not an obstacle that vanishes: give the file a buffer (FILE:BUFFER_M in the CLI).
@@ -83,7 +86,7 @@ class CheckerDem {
 /// (|g| / g_c)^2) downhill.
 struct EtaProfile {
     std::string name;
-    std::array<double, 16> speed_kmh{};
+    std::array<double, kGridClasses> speed_kmh{};
     double max_slope_deg = 20.0;
     double critical_grade_pct = 0.0;
     double downhill_weight = 0.5;

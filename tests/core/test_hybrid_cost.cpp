@@ -156,10 +156,10 @@ IntermediateMap band_map(double band_m) {
 
 }  // namespace
 
-// The local grid keeps every cell's class; steep (15) blocks like an obstacle, the ground
-// classes 8..14 are free, and the class layer costs one byte per cell.
+// The local grid keeps every cell's class; steep (15) and barrier (17) block like an obstacle,
+// the ground classes 8..14 and ford (16) are free, and the class layer costs one byte per cell.
 TEST(HybridCostLocalGrid, KeepsClassesSteepBlocksGroundCoverIsFree) {
-    IntermediateMap m = open_map(16.0, 4.0, 0.5);
+    IntermediateMap m = open_map(static_cast<double>(offroad::map::kCellClassCount), 4.0, 0.5);
     for (int c = 0; c < offroad::map::kCellClassCount; ++c)
         paint(m, c, 0.0, c + 1.0, 4.0, static_cast<CellClass>(c));
     const LocalGrid g = whole(m);
@@ -169,7 +169,7 @@ TEST(HybridCostLocalGrid, KeepsClassesSteepBlocksGroundCoverIsFree) {
         const double x = c + 0.5;
         const double y = 2.0;  // inside the border ring
         EXPECT_EQ(g.class_at(x, y), static_cast<CellClass>(c)) << c;
-        const bool blocked = !(c == 0 || c == 1 || c == 2 || (c >= 8 && c <= 14));
+        const bool blocked = !(c == 0 || c == 1 || c == 2 || (c >= 8 && c <= 14) || c == 16);
         EXPECT_EQ(g.blocked_at(x, y), blocked) << "class " << c;
     }
     EXPECT_TRUE(g.blocked_at(15.5, 2.0));  // steep

@@ -22,7 +22,9 @@
 #include "offroad/planner/planner.hpp"
 #include "offroad/search/occupancy.hpp"
 #include "offroad/terrain/profile.hpp"
+#include "offroad/terrain/route_report.hpp"
 #include "offroad/terrain/terrain.hpp"
+#include "offroad/terrain/travel_cost.hpp"
 #include "offroad/trails/network.hpp"
 #include "test_support.hpp"
 
@@ -278,6 +280,12 @@ TEST(MappedWays, ARoadAcrossAHillsideSteeperThanTheLimitIsDrivenAPathIsNot) {
     EXPECT_EQ(at(*car, 200.0, 200.0), CellClass::steep);  // the path: not the car's
     EXPECT_EQ(at(*car, 320.0, 300.0), CellClass::steep);  // the track up the slope: too steep
     EXPECT_EQ(car->steep_piece_count(), 1);
+    // The steep track does not close the road it crosses, nor does the 15 m connector (too
+    // short to sustain a grade) make the ground up the slope steep.
+    EXPECT_EQ(at(*car, 320.0, 100.0), CellClass::trail);  // the track's surface on the road
+    EXPECT_EQ(at(*car, 322.5, 100.0), CellClass::road);
+    EXPECT_EQ(at(*car, 320.0, 110.0), CellClass::steep);  // the track's piece beside the road
+    EXPECT_EQ(at(*car, 100.0, 110.0), CellClass::road);
 
     const auto plan = [&](const MapBuilder& b, const offroad::terrain::VehicleProfile& profile,
                           double v) {
@@ -291,6 +299,15 @@ TEST(MappedWays, ARoadAcrossAHillsideSteeperThanTheLimitIsDrivenAPathIsNot) {
     const auto road = plan(*car, car_profile, 100.0);
     ASSERT_TRUE(road.ok()) << road.error;
     EXPECT_LT(off_line(road, 100.0), 2.0);  // on the road all the way
+    {                                       // ...and across the steep track at u = 320
+        offroad::planner::Planner planner(*car);
+        offroad::planner::PlannerParams p;
+        p.profile = car_profile;
+        const auto across =
+            planner.plan({{X0 + 40.0, Y0 - 100.0}, 90.0}, {{X0 + 350.0, Y0 - 100.0}, 90.0}, p);
+        ASSERT_TRUE(across.ok()) << across.error;
+        EXPECT_LT(off_line(across, 100.0), 2.0);
+    }
     const auto path = plan(*car, car_profile, 200.0);
     EXPECT_FALSE(path.ok());
 
@@ -380,9 +397,9 @@ TEST(OsmLevels, RailsAreCrossedAtTheLevelCrossingNotWhereATrackMeetsThemWithoutO
     EXPECT_EQ(rule_count(rep, "`railway=rail"), 1);
     EXPECT_EQ(rep.level_crossing_nodes, 1);
     EXPECT_EQ(rep.level_crossings, 1);
-    EXPECT_EQ(at(*b, 100.0, 200.0), CellClass::trail);     // the level crossing's deck
-    EXPECT_EQ(at(*b, 300.0, 200.0), CellClass::obstacle);  // the rails, track or not
-    EXPECT_EQ(at(*b, 200.0, 200.0), CellClass::obstacle);
+    EXPECT_EQ(at(*b, 100.0, 200.0), CellClass::trail);    // the level crossing's deck
+    EXPECT_EQ(at(*b, 300.0, 200.0), CellClass::barrier);  // the rails, track or not
+    EXPECT_EQ(at(*b, 200.0, 200.0), CellClass::barrier);
     EXPECT_EQ(at(*b, 200.0, 202.5), CellClass::free);  // 3 m of rails and ballast
     const auto r = plan_south(*b, 300.0, 60.0, 300.0, 340.0);
     ASSERT_TRUE(r.ok()) << r.error;
@@ -413,9 +430,9 @@ TEST(OsmLevels, AMotorwayIsCrossedUnderItsBridgeNotAtGrade) {
     const auto b = build_osm(base, "motorway_underpass.osm", &rep);
     EXPECT_EQ(rule_count(rep, "`highway=motorway`"), 6);
     EXPECT_EQ(rep.off_ground, 2);  // the two bridge pieces
-    EXPECT_EQ(at(*b, 50.0, 195.0), CellClass::obstacle);
-    EXPECT_EQ(at(*b, 50.0, 205.0), CellClass::obstacle);
-    EXPECT_EQ(at(*b, 200.0, 200.0), CellClass::obstacle);  // 10 m carriageways 10 m apart
+    EXPECT_EQ(at(*b, 50.0, 195.0), CellClass::barrier);
+    EXPECT_EQ(at(*b, 50.0, 205.0), CellClass::barrier);
+    EXPECT_EQ(at(*b, 200.0, 200.0), CellClass::barrier);  // 10 m carriageways 10 m apart
     EXPECT_EQ(at(*b, 200.0, 211.5), CellClass::free);
     EXPECT_EQ(at(*b, 350.0, 195.0), CellClass::trail);  // the underpass
     const auto r = plan_south(*b, 50.0, 60.0, 50.0, 340.0);
@@ -541,7 +558,7 @@ TEST(OsmBarriers, ABollardClosesATrackAGateDoesNot) {
 
 }  // namespace
 
-// --- fords (issue 26 point 5, partly) ---------------------------------------------------------
+// --- fords (issue 26 point 5) ---------------------------------------------------------------
 
 namespace {
 
@@ -559,7 +576,8 @@ TEST(OsmFords, AFordIsCrossedWhereTheProfileFordsAndRefusedAtZero) {
         return b;
     };
     const auto fords = build(5.0);
-    EXPECT_EQ(at(*fords, 100.0, 200.0), CellClass::trail);  // the ford's deck
+    EXPECT_EQ(at(*fords, 100.0, 200.0), CellClass::ford);   // the ford's deck through the river
+    EXPECT_EQ(at(*fords, 100.0, 190.0), CellClass::trail);  // the track beside it
     EXPECT_EQ(at(*fords, 300.0, 200.0), CellClass::water);  // no ford there
     const auto r = plan_south(*fords, 300.0, 60.0, 300.0, 340.0);
     ASSERT_TRUE(r.ok()) << r.error;
@@ -570,13 +588,39 @@ TEST(OsmFords, AFordIsCrossedWhereTheProfileFordsAndRefusedAtZero) {
     const auto used = offroad::map::route_crossings(*fords, r.route.polyline_m());
     ASSERT_EQ(used.size(), 1u);
     EXPECT_EQ(used[0].kind, "ford");
+    // At the ford's speed: the route has about the river's 10 m on ford cells, and those
+    // metres take 3.6 / ford_kmh s each (the report's ETA at 5 and at 50 km/h differs by that).
+    auto slow = offroad::terrain::default_profile();
+    auto fast = slow;
+    fast.access.ford_kmh = 50.0;
+    const auto rs = offroad::terrain::report_route(r.route, fords->map(), nullptr, slow);
+    const auto rf = offroad::terrain::report_route(r.route, fords->map(), nullptr, fast);
+    double ford_m = 0.0;
+    for (const auto& [name, m] : rs.length_by_ground_m)
+        if (name == "ford") ford_m = m;
+    EXPECT_GT(ford_m, 8.0);
+    EXPECT_LT(ford_m, 14.0);
+    EXPECT_NEAR(rs.eta_s - rf.eta_s, ford_m * (3.6 / 5.0 - 3.6 / 50.0), 0.05 * ford_m);
+    // The searches price a ford cell the same way (the time objective's seconds per metre; the
+    // length objective counts it as a way's metre, like a trail's).
+    using offroad::terrain::Objective;
+    using offroad::terrain::TravelCost;
+    EXPECT_DOUBLE_EQ(TravelCost(slow, Objective::time, nullptr).per_m(CellClass::ford), 3.6 / 5.0);
+    EXPECT_DOUBLE_EQ(TravelCost(fast, Objective::time, nullptr).per_m(CellClass::ford), 3.6 / 50.0);
+    EXPECT_DOUBLE_EQ(TravelCost(slow, Objective::length, nullptr, 3.0).per_m(CellClass::ford), 1.0);
+    // A ford the profile gives a speed for does not make open ground non-uniform.
+    EXPECT_TRUE(TravelCost(slow, Objective::length, nullptr, 3.0).uniform_offroad());
     const auto dry = build(0.0);
     EXPECT_EQ(at(*dry, 100.0, 200.0), CellClass::water);
     EXPECT_FALSE(plan_south(*dry, 300.0, 60.0, 300.0, 340.0).ok());
+    auto no_ford = slow;
+    no_ford.access.ford_kmh = 0.0;
+    EXPECT_FALSE(
+        std::isfinite(TravelCost(no_ford, Objective::time, nullptr).per_m(CellClass::ford)));
     // Set on a built map it repaints.
     VehicleAccess wet;
     dry->set_vehicle_access(wet);
-    EXPECT_EQ(at(*dry, 100.0, 200.0), CellClass::trail);
+    EXPECT_EQ(at(*dry, 100.0, 200.0), CellClass::ford);
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ using offroad::terrain::VehicleProfile;
 namespace terrain = offroad::terrain;
 
 constexpr CellClass kBlocked[] = {CellClass::obstacle,   CellClass::water,   CellClass::tree,
-                                  CellClass::restricted, CellClass::outside, CellClass::steep};
+                                  CellClass::restricted, CellClass::outside, CellClass::steep,
+                                  CellClass::barrier};
 
 /// The InputError message of parse_profile(text, "p.json"); "" when it does not throw.
 std::string parse_error(const std::string& text) {
@@ -232,6 +233,12 @@ TEST(Profile, BlockedClassesAreNotKeys) {
         expect_error(R"({"speed_kmh": {")" + word + R"(": 5}})",
                      "speed_kmh." + word + ": not allowed", {"impassable"});
     }
+    // A ford's speed is ford_kmh, not a speed_kmh key; ford_kmh sets what speed_kmh_of reports.
+    expect_error(R"({"speed_kmh": {"ford": 5}})", "speed_kmh.ford: not allowed", {"ford_kmh"});
+    const VehicleProfile p = terrain::parse_profile(R"({"ford_kmh": 3})", "p.json");
+    EXPECT_EQ(p.speed_kmh_of(CellClass::ford), 3.0);
+    EXPECT_EQ(terrain::parse_profile(terrain::to_json(p), "again").speed_kmh_of(CellClass::ford),
+              3.0);
 }
 
 TEST(Profile, WrongTypes) {

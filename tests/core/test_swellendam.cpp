@@ -61,9 +61,9 @@ TEST(Swellendam, Wgs84AndUtmCopiesGiveTheSameClassCounts) {
         const double x = static_cast<double>(a[static_cast<std::size_t>(i)]);
         const double y = static_cast<double>(b[static_cast<std::size_t>(i)]);
         const auto name = offroad::map::to_string(cls);
-        if (cls == CellClass::tree || cls == CellClass::steep ||
-            (cls != CellClass::free && offroad::map::ground_of(cls))) {
-            EXPECT_EQ(x + y, 0.0) << name;  // no tree, ground-cover layer or DEM here
+        if (cls == CellClass::tree || cls == CellClass::steep || cls == CellClass::ford ||
+            cls == CellClass::barrier || (cls != CellClass::free && offroad::map::ground_of(cls))) {
+            EXPECT_EQ(x + y, 0.0) << name;  // no tree, ground-cover layer, DEM, ford or rails here
             continue;
         }
         if (cls == CellClass::steep || (cls != CellClass::free && offroad::map::ground_of(cls))) {

@@ -52,6 +52,8 @@ QString groundName(map::CellClass c) {
         case map::CellClass::rock: return QObject::tr("Bare rock");
         case map::CellClass::built: return QObject::tr("Built-up");
         case map::CellClass::steep: return QObject::tr("Too steep");
+        case map::CellClass::ford: return QObject::tr("Ford");
+        case map::CellClass::barrier: return QObject::tr("Railway, motorway");
         default: return QString::fromStdString(std::string(map::to_string(c)));
     }
 }
@@ -129,7 +131,7 @@ LayersDock::LayersDock(Session& session, mapview::MapCanvas& canvas, QWidget* pa
 }
 
 QWidget* LayersDock::buildGroundLegend() {
-    // The classes the overlay shows for ground (cell_colour), two per line.
+    // The classes the overlay shows for ground, fords and barriers (cell_colour), two per line.
     auto* w = new QWidget;
     auto* grid = new QGridLayout(w);
     grid->setContentsMargins(0, 0, 0, 0);
@@ -137,7 +139,8 @@ QWidget* LayersDock::buildGroundLegend() {
                                       map::CellClass::scrub,   map::CellClass::grass,
                                       map::CellClass::wetland, map::CellClass::loose,
                                       map::CellClass::rock,    map::CellClass::built,
-                                      map::CellClass::steep};
+                                      map::CellClass::steep,   map::CellClass::ford,
+                                      map::CellClass::barrier};
     int i = 0;
     for (const map::CellClass c : classes) {
         const map::Rgba rgba = map::cell_colour(c);

@@ -1,5 +1,6 @@
 #include "gui/planner_settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <numbers>
@@ -73,7 +74,9 @@ QString PlannerSettings::validate() const {
     for (const double v : profile.speed_kmh)
         if (!(v >= 0.0 && std::isfinite(v)))
             return QObject::tr("Speeds must be zero (impassable) or more km/h");
-    if (!(profile.max_speed_kmh() > 0.0))
+    // The ground and way classes (speed_kmh; a ford's speed alone goes nowhere).
+    if (std::none_of(profile.speed_kmh.begin(), profile.speed_kmh.end(),
+                     [](double v) { return v > 0.0; }))
         return QObject::tr("At least one ground class needs a speed above 0 km/h");
     return {};
 }

@@ -24,16 +24,17 @@ constexpr int kOverlayTile = 256;       // output pixels per tile side
 constexpr double kBuildBudgetMs = 8.0;  // tile building per paint
 
 /// Which class wins when several cells share one output pixel (higher rank wins): the blocking
-/// classes first (restricted, obstacle, water, tree, steep), then the thin network lines (trail,
-/// road), the map's edge (outside), then the ground classes from the slowest to the fastest
-/// (wetland, rock, loose, forest, scrub, built, grass) and open ground last.
+/// classes first (restricted, obstacle, barrier, water, tree, steep), then the thin network lines
+/// (ford, trail, road), the map's edge (outside), then the ground classes from the slowest to the
+/// fastest (wetland, rock, loose, forest, scrub, built, grass) and open ground last.
 constexpr std::array<int, map::kCellClassCount> kRank = [] {
     using map::CellClass;
     constexpr std::array<CellClass, map::kCellClassCount> order{
-        CellClass::free,    CellClass::grass, CellClass::built,    CellClass::scrub,
-        CellClass::forest,  CellClass::loose, CellClass::rock,     CellClass::wetland,
-        CellClass::outside, CellClass::road,  CellClass::trail,    CellClass::steep,
-        CellClass::tree,    CellClass::water, CellClass::obstacle, CellClass::restricted};
+        CellClass::free,     CellClass::grass,     CellClass::built, CellClass::scrub,
+        CellClass::forest,   CellClass::loose,     CellClass::rock,  CellClass::wetland,
+        CellClass::outside,  CellClass::road,      CellClass::trail, CellClass::ford,
+        CellClass::steep,    CellClass::tree,      CellClass::water, CellClass::barrier,
+        CellClass::obstacle, CellClass::restricted};
     std::array<int, map::kCellClassCount> rank{};
     for (int i = 0; i < map::kCellClassCount; ++i)
         rank[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])] = i;

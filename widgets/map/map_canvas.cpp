@@ -652,7 +652,7 @@ QColor MapCanvas::classColour(map::FeatureClass cls) {
         case map::FeatureClass::ground:
             return from(map::CellClass::grass);
         case map::FeatureClass::rail_motorway:
-            return QColor(120, 40, 140);  // railways and motorways: purple lines
+            return from(map::CellClass::barrier);  // railways and motorways: purple lines
     }
     return QColor(0, 0, 0);
 }

@@ -225,6 +225,9 @@ std::string what_blocks(map::CellClass c, double max_slope_deg) {
             return "a tree";
         case map::CellClass::restricted:
             return "a restricted (keep-out) area";
+        case map::CellClass::barrier:
+            return "a railway or motorway (crossed only on bridges, in tunnels and at level "
+                   "crossings)";
         case map::CellClass::outside:
             return "no map data (outside the raster)";
         default:
@@ -406,7 +409,7 @@ std::vector<Leg> candidate_legs(Try& t, const trails::SnapResult& snap, bool at_
 }
 
 /// The time objective's cost of a network step: its length at the speed of its kind (the class of
-/// the cell under its midpoint: road, else trail), with the grade along it when there is a
+/// the cell under its midpoint: road or ford, else trail), with the grade along it when there is a
 /// terrain. The length objective keeps plain length (no step cost).
 trails::NetworkStepCost network_step_cost(const Try& t) {
     if (t.q.cost.objective() != terrain::Objective::time) return {};
@@ -419,8 +422,10 @@ trails::NetworkStepCost network_step_cost(const Try& t) {
         const XY& pb = network.node(b);
         const int cx = static_cast<int>(std::floor(0.5 * (pa.x + pb.x)));
         const int cy = static_cast<int>(std::floor(0.5 * (pa.y + pb.y)));
-        const bool road = m.contains(cx, cy) && m.at(cx, cy) == map::CellClass::road;
-        const auto kind = road ? map::CellClass::road : map::CellClass::trail;
+        const map::CellClass under = m.contains(cx, cy) ? m.at(cx, cy) : map::CellClass::trail;
+        const auto kind = under == map::CellClass::road || under == map::CellClass::ford
+                              ? under
+                              : map::CellClass::trail;
         if (cost->terrain() == nullptr) return length_cells * cell_m * cost->per_m(kind);
         const auto& g = m.grid();
         return cost->step(kind, g.grid_to_planning(pa.x, pa.y), g.grid_to_planning(pb.x, pb.y));

@@ -30,7 +30,7 @@ PerM leg_costs(const terrain::TravelCost& cost) {
     return per;
 }
 
-double mask_min(std::uint16_t mask, const PerM& per) {
+double mask_min(std::uint32_t mask, const PerM& per) {
     double m = kInf;
     for (unsigned b = mask; b != 0; b &= b - 1)
         m = std::min(m, per[static_cast<std::size_t>(std::countr_zero(b))]);
@@ -763,13 +763,13 @@ CostField::CostField(const OccupancyGrid& grid, const map::IntermediateMap& map,
     const auto cells = map.cells();
     for (int y = 0; y < grid.height(); ++y) {
         const std::size_t row0 = static_cast<std::size_t>(y / block_) * bx_;
-        std::uint16_t* row = masks_.data() + row0;
+        std::uint32_t* row = masks_.data() + row0;
         std::uint32_t* cnt = counts.data() + row0 * kLegSlots;
         const std::uint8_t* cls = cells.data() + map.index(0, y);
         for (int x = 0; x < grid.width(); ++x) {
             if (!grid.free(x, y)) continue;
-            const int c = cls[x] & 15;
-            row[x / block_] |= static_cast<std::uint16_t>(1U << c);
+            const int c = cls[x] < map::kCellClassCount ? cls[x] : 7;  // unknown bytes: outside
+            row[x / block_] |= 1U << c;
             if (slot[static_cast<std::size_t>(c)] >= 0)
                 ++cnt[static_cast<std::size_t>(x / block_) * kLegSlots +
                       static_cast<std::size_t>(slot[static_cast<std::size_t>(c)])];

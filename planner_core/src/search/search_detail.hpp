@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "offroad/common/stats.hpp"
+#include "offroad/map/classes.hpp"
 #include "offroad/search/grid_search.hpp"
 
 namespace offroad::search::detail {
@@ -667,7 +668,7 @@ struct CorridorSpace {
 struct GuideSpace {
     std::vector<double> rep;  ///< per block; infinity: no free cell (not a node)
     const void* rep_field = nullptr;
-    std::array<double, 16> rep_per_m{};
+    std::array<double, map::kCellClassCount> rep_per_m{};
     double rep_blend = -1.0;
     std::vector<double> h;            ///< cost-to-go per block; infinity: not reached
     std::vector<std::uint8_t> state;  ///< 0 unseen, 1 open, 2 settled
@@ -675,7 +676,7 @@ struct GuideSpace {
     const void* field = nullptr;  ///< the CostField h was computed on
     std::uint32_t goal_cell_x = kNone;
     std::uint32_t goal_cell_y = kNone;
-    std::array<double, 16> per_m{};
+    std::array<double, map::kCellClassCount> per_m{};
     double blend = -1.0;
     double settled_to = 0.0;  ///< h of blocks not settled is at least this
     bool exhausted = false;   ///< the Dijkstra ran out of blocks: unsettled = unreachable
@@ -693,7 +694,7 @@ struct CostSpace {
     std::vector<double> block_m;      ///< per block: least per-metre cost of its free classes
     std::vector<double> block_big_m;  ///< per block: least block_m over it and its 8 neighbours
     const void* m_field = nullptr;    ///< the CostField block_m was computed on
-    std::array<double, 16> m_per_m{};
+    std::array<double, map::kCellClassCount> m_per_m{};
     CostStore store;
     std::vector<OpenEntry> heap;
     std::vector<double> coarse_h;            ///< H per block; infinity: not reached
@@ -701,7 +702,7 @@ struct CostSpace {
     std::vector<std::pair<double, std::uint32_t>> coarse_open;
     const void* field = nullptr;  ///< the CostField H was computed on
     std::uint32_t goal_block = kNone;
-    std::array<double, 16> per_m{};
+    std::array<double, map::kCellClassCount> per_m{};
     double settled_to = 0.0;  ///< H of blocks not settled is at least this
     bool exhausted = false;   ///< the coarse Dijkstra ran out of blocks: unsettled = unreachable
     std::size_t memory_bytes() const {

@@ -55,7 +55,7 @@ double VehicleProfile::max_speed_kmh() const {
     double best = 0.0;
     for (int i = 0; i < map::kCellClassCount; ++i)
         if (map::is_traversable(static_cast<CellClass>(i)))
-            best = std::max(best, speed_kmh[static_cast<std::size_t>(i)]);
+            best = std::max(best, speed_kmh_of(static_cast<CellClass>(i)));
     return best;
 }
 

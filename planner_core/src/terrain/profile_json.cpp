@@ -92,6 +92,9 @@ void check_keys(const Json& j, const Where& where, const std::vector<std::string
 CellClass speed_class(const std::string& key, const Where& where) {
     if (key == "open") return CellClass::free;
     const auto c = map::cell_class_from_string(key);
+    if (c == CellClass::ford)
+        where.fail("not allowed: the speed through a ford is the profile's ford_kmh (allowed: " +
+                   std::string(kSpeedKeyList) + ")");
     if (c && map::is_traversable(*c)) return *c;
     if (c)
         where.fail("not allowed: " + key +
@@ -210,7 +213,9 @@ VehicleProfile parse_profile(std::string_view json_text, std::string_view what) 
         p.access.closed_highways = string_list(j.at("closed_highways"), top.at("closed_highways"));
     if (j.contains("access_values"))
         p.access.access_values = string_list(j.at("access_values"), top.at("access_values"));
-    if (!(p.max_speed_kmh() > 0.0)) top.at("speed_kmh").fail("every class is impassable (0 km/h)");
+    bool any = false;  // a ford alone goes nowhere: some ground or way class needs a speed
+    for (const CellClass c : kSpeedClasses) any = any || p.speed_kmh_of(c) > 0.0;
+    if (!any) top.at("speed_kmh").fail("every class is impassable (0 km/h)");
     return p;
 }
 

@@ -10,10 +10,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool is_network(map::CellClass c) {
-    return c == map::CellClass::trail || c == map::CellClass::road;
-}
-
 /// Cost of one level metre of class c: infinity for blocked classes and for classes the profile
 /// gives 0 km/h (impassable for this vehicle whatever the objective).
 double cost_per_m(map::CellClass c, const VehicleProfile& profile, Objective objective,
@@ -21,7 +17,8 @@ double cost_per_m(map::CellClass c, const VehicleProfile& profile, Objective obj
     if (!map::is_traversable(c)) return kInf;
     const double v_kmh = profile.speed_kmh_of(c);
     if (!(v_kmh > 0.0)) return kInf;
-    if (objective == Objective::length) return is_network(c) ? 1.0 : std::max(1.0, offroad_factor);
+    if (objective == Objective::length)
+        return map::is_network(c) ? 1.0 : std::max(1.0, offroad_factor);
     return 3.6 / v_kmh;  // seconds per metre
 }
 
@@ -41,7 +38,7 @@ TravelCost::TravelCost(const VehicleProfile& profile, Objective objective, const
         const double cost = cost_per_m(c, profile, objective, offroad_factor);
         per_m_[static_cast<std::size_t>(i)] = cost;
         min_per_m_ = std::min(min_per_m_, cost);
-        if (!map::is_traversable(c) || is_network(c)) continue;
+        if (!map::is_traversable(c) || map::is_network(c)) continue;
         if (!std::isfinite(cost)) {
             uniform_offroad_ = false;  // an off-road class this vehicle cannot enter
         } else if (offroad_cost < 0.0) {

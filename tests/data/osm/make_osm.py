@@ -79,11 +79,13 @@ for i, tags in enumerate(rows):
 s.write()
 
 # A hillside rising 30 degrees southwards (the test's DEM): a road and a path along the contours,
-# a track straight up the slope.
-s = Scene('hillside.osm', 'on a 30 degree hillside rising to the south: road and path along it, a track up it')
-s.way([(40, 100), (200, 100), (360, 100)], {'highway': 'unclassified'})
+# a track straight up the slope (crossing the road at u = 320 without a shared node), and a 15 m
+# connector up the slope from the road at u = 100 (too short to sustain a grade).
+s = Scene('hillside.osm', 'on a 30 degree hillside rising to the south: road and path along it, a track up it, a 15 m connector')
+s.way([(40, 100), (100, 100), (200, 100), (360, 100)], {'highway': 'unclassified'})
 s.way([(40, 200), (200, 200), (360, 200)], {'highway': 'path'})
 s.way([(320, 40), (320, 200), (320, 360)], {'highway': 'track'})
+s.way([(100, 100), (100, 115)], {'highway': 'service'})
 s.write()
 
 # A gorge along v (the test's DEM: 40 m deep at u = 200, 50 m wide each side): a track crosses it

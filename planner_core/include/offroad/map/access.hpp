@@ -39,8 +39,8 @@ struct VehicleAccess {
                                               "destination", "discouraged", "agricultural",
                                               "forestry"};
     /// Speed through a ford (ford=yes on a way, or on a node a way shares where it meets
-    /// water), km/h; 0 = the vehicle does not ford. Fords are crossed at the way's speed on the
-    /// map: this value decides only whether they are crossed (issue 26 point 5, partly).
+    /// water), km/h: the speed of the ford cells (CellClass::ford, the water the ford's deck
+    /// carves); 0 = the vehicle does not ford (the ford stays water).
     double ford_kmh = 5.0;
 };
 

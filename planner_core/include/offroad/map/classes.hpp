@@ -33,9 +33,10 @@ inline constexpr int kGroundClassCount = 8;
 
 /// Class of a grid cell; stored as one byte per cell. Class and ground share the byte as one
 /// enumeration: a traversable off-road cell is `free` (open ground) or one of the ground classes
-/// 8..14; a trail or road cell is driven at its trail/road speed whatever lies under it, and a
+/// 8..14; a trail, road or ford cell is driven at its own speed whatever lies under it, and a
 /// blocked cell has no ground, so no cell needs both. `steep`: ground steeper than the vehicle's
-/// slope limit (blocked like an obstacle).
+/// slope limit (blocked like an obstacle). 18 classes: the cost search's per-block class sets
+/// are 32-bit masks, so up to 32 fit.
 enum class CellClass : std::uint8_t {
     free = 0,  ///< open ground (GroundClass::open)
     trail = 1,
@@ -53,8 +54,14 @@ enum class CellClass : std::uint8_t {
     rock = 13,   ///< bare rock
     built = 14,  ///< residential, industrial, commercial land
     steep = 15,  ///< steeper than the slope limit: blocked
+    /// a ford's deck through water (ford=yes on a way, or 10 m of a way each side of a ford=yes
+    /// node): driven at the profile's ford speed (VehicleAccess::ford_kmh), part of the network
+    ford = 16,
+    /// a railway at grade or a limited-access road (motorway) no deck crosses: blocked
+    barrier = 17,
 };
-inline constexpr int kCellClassCount = 16;
+inline constexpr int kCellClassCount = 18;
+static_assert(kCellClassCount <= 32, "the cost search's per-block class masks are 32-bit");
 
 std::string_view to_string(FeatureClass c);
 std::string_view to_string(CellClass c);
@@ -79,10 +86,16 @@ constexpr std::optional<GroundClass> ground_of(CellClass c) {
     return std::nullopt;
 }
 
+/// Whether a cell of this class is part of the mapped network (trail, road, ford): priced as a
+/// way (the length objective's 1 per metre), not as off-road ground.
+constexpr bool is_network(CellClass c) {
+    return c == CellClass::trail || c == CellClass::road || c == CellClass::ford;
+}
+
 /// Whether a vehicle may enter a cell of this class.
 constexpr bool is_traversable(CellClass c) {
     return c == CellClass::free || c == CellClass::trail || c == CellClass::road ||
-           ground_of(c).has_value();
+           c == CellClass::ford || ground_of(c).has_value();
 }
 constexpr bool is_traversable(std::uint8_t code) {
     return is_traversable(static_cast<CellClass>(code));

@@ -53,8 +53,8 @@ struct Classification {
     /// building passage (carves water, rails, motorways and buildings under its deck, like a
     /// bridge: `bridge` is set too); water or a railway/motorway underground (not painted).
     bool tunnel = false;
-    /// ford=yes on a trail or road: a deck through water (bridge is set too) where the vehicle
-    /// fords (VehicleAccess::ford_kmh > 0).
+    /// ford=yes on a trail or road: a deck through water (bridge is set too; its cells are
+    /// CellClass::ford) where the vehicle fords (VehicleAccess::ford_kmh > 0).
     bool ford = false;
     /// The index of the tag rule that matched (tag_rules()); -1 for a forced class without one.
     int rule = -1;

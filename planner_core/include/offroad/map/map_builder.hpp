@@ -87,9 +87,13 @@ struct MapFeature {
     /// else `closed` (not painted, blocks nothing).
     std::optional<BarrierNode> barrier_node;
     /// Trail or road: the pieces (grid coordinates) whose sustained grade along the way exceeds
-    /// the slope limit (way_grade.hpp; empty without terrain): painted steep. A bridge's grade
-    /// is its end nodes' (the whole bridge is one piece when that exceeds the limit).
+    /// the slope limit (way_grade.hpp; empty without terrain): painted steep where no gentle
+    /// way's band covers them. A bridge's grade is its end nodes' (the whole bridge is one piece
+    /// when that exceeds the limit).
     std::vector<std::vector<geo::XY>> steep_pieces;
+    /// With steep pieces: the rest of the lines (split_by_grade's gentle pieces), whose band is
+    /// engineered ground; empty when there are none (then the lines are).
+    std::vector<std::vector<geo::XY>> gentle_pieces;
     std::vector<geo::XY> points;
     std::vector<std::vector<geo::XY>> lines;
     std::vector<std::vector<std::vector<geo::XY>>> polygons;  ///< rings: outer first, then holes

@@ -29,8 +29,21 @@ std::vector<GradeSample> sustained_grades(const std::vector<geo::XY>& line,
                                           const geo::GridSpec& grid, const terrain::Terrain& dem,
                                           const WayGradeParams& params = {});
 
-/// The pieces of the line (grid coordinates) where the sustained grade exceeds tan(limit): the
-/// window around every sample over the limit, merged where they overlap. Empty when none is.
+/// A way's line cut by its sustained grade: the steep pieces (where it exceeds tan(limit): the
+/// window around every sample over the limit, merged where they overlap) and the gentle pieces
+/// between them (the whole line when nothing is steep), in order along the line, grid
+/// coordinates. A line shorter than min_window_m has no steep piece (too short to sustain a
+/// grade: measured over so little, a junction's connector on a hillside gives the hillside's
+/// slope).
+struct GradeSplit {
+    std::vector<std::vector<geo::XY>> steep;
+    std::vector<std::vector<geo::XY>> gentle;
+};
+GradeSplit split_by_grade(const std::vector<geo::XY>& line, const geo::GridSpec& grid,
+                          const terrain::Terrain& dem, double max_slope_deg,
+                          const WayGradeParams& params = {});
+
+/// split_by_grade's steep pieces. Empty when none is.
 std::vector<std::vector<geo::XY>> steep_pieces(const std::vector<geo::XY>& line,
                                                const geo::GridSpec& grid,
                                                const terrain::Terrain& dem, double max_slope_deg,

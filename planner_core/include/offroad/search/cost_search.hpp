@@ -62,17 +62,20 @@ constexpr map::CellClass leg_class(map::CellClass c) {
 /// each block of block_cells x block_cells cells, the set of cell classes (bit per CellClass) of
 /// its cells that are free in the grid (cost_search's admissible bound), the share of its free
 /// cells on each leg class (guided_cost_search's representative cost) and which neighbouring
-/// blocks its free cells touch by a legal step (guided_cost_search's block adjacency): 12 bytes a
+/// blocks its free cells touch by a legal step (guided_cost_search's block adjacency): 14 bytes a
 /// block. Built once per grid (one pass over it); immutable. Valid for the grid it was built from
 /// and, for cost_search's bound (not the adjacency), any grid whose free cells are a subset.
 class CostField {
   public:
-    /// Leg classes counted per block: open ground (free, trail, road) and the 8 ground classes.
+    /// Leg classes counted per block: open ground (free, trail, road), the 7 other ground
+    /// classes and ford.
     static constexpr int kLegSlots = 9;
     /// The slot of a cell class (-1: a blocked class).
     static constexpr int leg_slot(map::CellClass c) {
-        const int v = static_cast<int>(leg_class(c));
-        return v == 0 ? 0 : (v >= 8 ? v - 7 : -1);
+        const map::CellClass l = leg_class(c);
+        if (l == map::CellClass::ford) return 8;
+        const int v = static_cast<int>(l);
+        return v == 0 ? 0 : (v >= 8 && v <= 14 ? v - 7 : -1);
     }
 
     /// Throws std::invalid_argument when map and grid differ in size or block_cells < 2.
@@ -83,7 +86,7 @@ class CostField {
     int blocks_x() const { return bx_; }
     int blocks_y() const { return by_; }
     /// Bit c set when a cell of class c in block (bx, by) is free in the grid.
-    std::uint16_t classes(int bx, int by) const { return masks_[at(bx, by)]; }
+    std::uint32_t classes(int bx, int by) const { return masks_[at(bx, by)]; }
     /// The share of block (bx, by)'s cells that are free and of leg slot `slot`, in 1/255 of
     /// the block's area (rounded up: a class present has at least 1).
     std::uint8_t share(int bx, int by, int slot) const {
@@ -97,9 +100,9 @@ class CostField {
     /// False when either block is off the grid.
     bool joined(int bx, int by, int dx, int dy) const;
     /// The union of every block's classes: the classes of the grid's free cells.
-    std::uint16_t all_classes() const { return all_; }
+    std::uint32_t all_classes() const { return all_; }
     std::size_t memory_bytes() const {
-        return masks_.size() * sizeof(std::uint16_t) + shares_.size() + links_.size();
+        return masks_.size() * sizeof(std::uint32_t) + shares_.size() + links_.size();
     }
 
   private:
@@ -113,12 +116,12 @@ class CostField {
     int block_ = 16;
     int bx_ = 0;
     int by_ = 0;
-    std::vector<std::uint16_t> masks_;
+    std::vector<std::uint32_t> masks_;
     std::vector<std::uint8_t> shares_;  ///< kLegSlots per block
     /// Per block: bit 0 joined east, 1 south, 2 south-east, 3 south-west (the other four are the
     /// neighbours' bits).
     std::vector<std::uint8_t> links_;
-    std::uint16_t all_ = 0;
+    std::uint32_t all_ = 0;
 };
 
 /// Outcome of cost_search: SearchResult (path, its octile length in cells, expansions) and the

@@ -25,7 +25,8 @@ struct GradeSpeed {
 
 /// Speeds in km/h per cell class (0 = impassable; blocked classes are always 0): the ground
 /// classes (free = open ground, forest, ...) and the two network kinds, trail (highway=track,
-/// path, footway, bridleway, cycleway) and road (other highway=*).
+/// path, footway, bridleway, cycleway) and road (other highway=*). The ford class's speed is
+/// access.ford_kmh (speed_kmh_of reads it; speed_kmh's ford entry is unused and kept 0).
 struct VehicleProfile {
     std::string name = "car4x4";
     std::array<double, map::kCellClassCount> speed_kmh{};
@@ -35,7 +36,9 @@ struct VehicleProfile {
     /// (map/access.hpp; defaults car4x4's).
     map::VehicleAccess access;
 
-    double speed_kmh_of(map::CellClass c) const { return speed_kmh[static_cast<std::size_t>(c)]; }
+    double speed_kmh_of(map::CellClass c) const {
+        return c == map::CellClass::ford ? access.ford_kmh : speed_kmh[static_cast<std::size_t>(c)];
+    }
     /// The grade function above at grade g (rise / run, signed).
     double grade_factor(double grade) const;
     /// g_c as a ratio (critical_grade_pct / 100, or tan(max_slope_deg) when that is 0).
