@@ -3,6 +3,7 @@
 #include "offroad/search/cost_search.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -73,8 +74,8 @@ class Coarse {
   public:
     Coarse(const CostField& field, const PerM& per, detail::CostSpace& s)
         : f_(field), per_(per), s_(s) {
-        if (s_.m_field == &f_ && s_.m_per_m == per_ && s_.block_m.size() == count()) return;
-        s_.m_field = &f_;
+        if (s_.m_field == f_.serial() && s_.m_per_m == per_ && s_.block_m.size() == count()) return;
+        s_.m_field = f_.serial();
         s_.m_per_m = per_;
         s_.block_m.resize(count());
         s_.block_big_m.resize(count());
@@ -96,10 +97,10 @@ class Coarse {
     void begin(Cell goal) {
         const int b = f_.block_cells();
         const std::uint32_t gb = index(goal.x / b, goal.y / b);
-        if (s_.field == &f_ && s_.goal_block == gb && s_.per_m == per_ &&
+        if (s_.field == f_.serial() && s_.goal_block == gb && s_.per_m == per_ &&
             s_.coarse_h.size() == count())
             return;
-        s_.field = &f_;
+        s_.field = f_.serial();
         s_.goal_block = gb;
         s_.per_m = per_;
         s_.coarse_h.assign(count(), kInf);
@@ -219,10 +220,10 @@ class Guide {
   public:
     Guide(const CostField& field, const PerM& per, double blend, detail::GuideSpace& s)
         : f_(field), s_(s), side_m_(field.block_cells() * field.map().cell_size_m()) {
-        if (s_.rep_field == &f_ && s_.rep_per_m == per && s_.rep_blend == blend &&
+        if (s_.rep_field == f_.serial() && s_.rep_per_m == per && s_.rep_blend == blend &&
             s_.rep.size() == count())
             return;
-        s_.rep_field = &f_;
+        s_.rep_field = f_.serial();
         s_.rep_per_m = per;
         s_.rep_blend = blend;
         s_.rep.assign(count(), kInf);
@@ -239,10 +240,10 @@ class Guide {
     void begin(Cell goal) {
         const auto gx = static_cast<std::uint32_t>(goal.x);
         const auto gy = static_cast<std::uint32_t>(goal.y);
-        if (s_.field == &f_ && s_.goal_cell_x == gx && s_.goal_cell_y == gy &&
+        if (s_.field == f_.serial() && s_.goal_cell_x == gx && s_.goal_cell_y == gy &&
             s_.per_m == s_.rep_per_m && s_.blend == s_.rep_blend && s_.h.size() == count())
             return;
-        s_.field = &f_;
+        s_.field = f_.serial();
         s_.goal_cell_x = gx;
         s_.goal_cell_y = gy;
         s_.per_m = s_.rep_per_m;
@@ -747,8 +748,13 @@ void check_sizes(const OccupancyGrid& grid, const CostField& field, const char* 
 
 }  // namespace
 
+namespace {
+/// CostField::serial's source: 1, 2, ... in construction order, process-wide.
+std::atomic<std::uint64_t> g_next_field_serial{1};
+}  // namespace
+
 CostField::CostField(const OccupancyGrid& grid, const map::IntermediateMap& map, int block_cells)
-    : map_(&map), block_(block_cells) {
+    : map_(&map), block_(block_cells), serial_(g_next_field_serial.fetch_add(1)) {
     if (map.width() != grid.width() || map.height() != grid.height())
         throw std::invalid_argument("CostField: the map and the grid differ in size");
     if (block_cells < 2) throw std::invalid_argument("CostField: blocks of at least 2 cells");

@@ -666,14 +666,14 @@ struct CorridorSpace {
 /// the field, the per-class costs and the blend are the same) and the Dijkstra from the last
 /// goal (kept while also the goal cell is the same).
 struct GuideSpace {
-    std::vector<double> rep;  ///< per block; infinity: no free cell (not a node)
-    const void* rep_field = nullptr;
+    std::vector<double> rep;      ///< per block; infinity: no free cell (not a node)
+    std::uint64_t rep_field = 0;  ///< CostField::serial() rep was computed on (0: none)
     std::array<double, map::kCellClassCount> rep_per_m{};
     double rep_blend = -1.0;
     std::vector<double> h;            ///< cost-to-go per block; infinity: not reached
     std::vector<std::uint8_t> state;  ///< 0 unseen, 1 open, 2 settled
     std::vector<std::pair<double, std::uint32_t>> open;
-    const void* field = nullptr;  ///< the CostField h was computed on
+    std::uint64_t field = 0;  ///< CostField::serial() h was computed on (0: none)
     std::uint32_t goal_cell_x = kNone;
     std::uint32_t goal_cell_y = kNone;
     std::array<double, map::kCellClassCount> per_m{};
@@ -693,14 +693,14 @@ struct CostSpace {
     GuideSpace guide;                 ///< guided_cost_search's coarse graph
     std::vector<double> block_m;      ///< per block: least per-metre cost of its free classes
     std::vector<double> block_big_m;  ///< per block: least block_m over it and its 8 neighbours
-    const void* m_field = nullptr;    ///< the CostField block_m was computed on
+    std::uint64_t m_field = 0;        ///< CostField::serial() block_m was computed on (0: none)
     std::array<double, map::kCellClassCount> m_per_m{};
     CostStore store;
     std::vector<OpenEntry> heap;
     std::vector<double> coarse_h;            ///< H per block; infinity: not reached
     std::vector<std::uint8_t> coarse_state;  ///< 0 unseen, 1 open, 2 settled
     std::vector<std::pair<double, std::uint32_t>> coarse_open;
-    const void* field = nullptr;  ///< the CostField H was computed on
+    std::uint64_t field = 0;  ///< CostField::serial() H was computed on (0: none)
     std::uint32_t goal_block = kNone;
     std::array<double, map::kCellClassCount> per_m{};
     double settled_to = 0.0;  ///< H of blocks not settled is at least this

@@ -82,6 +82,10 @@ class CostField {
     CostField(const OccupancyGrid& grid, const map::IntermediateMap& map, int block_cells = 16);
 
     const map::IntermediateMap& map() const { return *map_; }
+    /// A number no other CostField of this process has (1, 2, ... in construction order): what
+    /// a SearchWorkspace keys its memos of this field by, so a field built after an edit never
+    /// meets the memo of an older one, even at the same address.
+    std::uint64_t serial() const { return serial_; }
     int block_cells() const { return block_; }
     int blocks_x() const { return bx_; }
     int blocks_y() const { return by_; }
@@ -122,6 +126,7 @@ class CostField {
     /// neighbours' bits).
     std::vector<std::uint8_t> links_;
     std::uint32_t all_ = 0;
+    std::uint64_t serial_ = 0;
 };
 
 /// Outcome of cost_search: SearchResult (path, its octile length in cells, expansions) and the
