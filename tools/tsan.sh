@@ -6,7 +6,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # OFFROAD_SHARED_DATA=dir: where ../shared/data is (else the cached or default value).
-cmake --preset tsan -DOFFROAD_WERROR=ON -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+# ccache when the machine has it (it is not among the dependencies tools/setup-deps.sh installs).
+launcher=""
+command -v ccache >/dev/null && launcher=ccache
+cmake --preset tsan -DOFFROAD_WERROR=ON -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" \
     ${OFFROAD_SHARED_DATA:+-DOFFROAD_SHARED_DATA="$OFFROAD_SHARED_DATA"} >/dev/null
 cmake --build --preset tsan -j "${JOBS:-2}"
 log=build/tsan/tsan-ctest.log

@@ -711,6 +711,60 @@ TEST(GuidedCostSearch, ValidPricedByPathCostAndDeterministic) {
     EXPECT_THROW(
         offroad::search::guided_cost_search(g.grid, field, cost, {0, 0}, {1, 1}, ws, {}, bad),
         std::invalid_argument);
+    offroad::search::GuidedOptions narrow;
+    narrow.straighten_window_steps = 3;
+    EXPECT_THROW(
+        offroad::search::guided_cost_search(g.grid, field, cost, {0, 0}, {1, 1}, ws, {}, narrow),
+        std::invalid_argument);
+}
+
+// The straightening window is a knob (GuidedOptions::straighten_window_steps): any window gives a
+// valid path priced exactly; over many queries the long window leaves fewer turns in all.
+TEST(GuidedCostSearch, StraighteningWindowIsAKnobThatKeepsPathsValidAndExactlyPriced) {
+    // Open ground with scattered 10 x 10 forest patches: the guided path staircases across the
+    // open stretches, where straightening has room to work.
+    const RandomCostGrid g = painted_grid(200, 200, [](int x, int y) {
+        return (x / 10) % 4 == 1 && (y / 10) % 3 == 1 ? CellClass::forest : CellClass::free;
+    });
+    const offroad::search::CostField field(g.grid, g.map, 8);
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    std::mt19937 rng(99);
+    int compared = 0;
+    std::array<int, 2> total_turns{};
+    for (int q = 0; q < 20; ++q) {
+        const Cell s = random_free(g, rng);
+        const Cell t = random_free(g, rng);
+        const auto turns = [](const std::vector<Cell>& p) {
+            int n = 0;
+            for (std::size_t i = 2; i < p.size(); ++i)
+                n += (p[i].x - p[i - 1].x != p[i - 1].x - p[i - 2].x ||
+                      p[i].y - p[i - 1].y != p[i - 1].y - p[i - 2].y)
+                         ? 1
+                         : 0;
+            return n;
+        };
+        std::array<int, 2> n_turns{};
+        for (const std::size_t window : {std::size_t{4}, std::size_t{1024}}) {
+            offroad::search::SearchWorkspace ws;
+            offroad::search::GuidedOptions o;
+            o.straighten_window_steps = window;
+            const auto r =
+                offroad::search::guided_cost_search(g.grid, field, cost, s, t, ws, {}, o);
+            if (r.status != offroad::search::SearchStatus::found) continue;
+            expect_valid_path(g.grid, r.path, s, t);
+            EXPECT_NEAR(offroad::search::path_cost(g.map, cost, r.path), r.cost, 1e-9 * r.cost);
+            n_turns[window == 4 ? 0 : 1] = turns(r.path);
+            if (window == 1024) {
+                total_turns[0] += n_turns[0];
+                total_turns[1] += n_turns[1];
+                ++compared;
+            }
+        }
+    }
+    EXPECT_GT(compared, 10);
+    EXPECT_LT(total_turns[1], total_turns[0]);
+    std::printf("straightening window 4: %d turns, 1024: %d turns (%d queries)\n", total_turns[0],
+                total_turns[1], compared);
 }
 
 // A one-cell gap the coarse graph misses: a wall inside block column 12 (blocks of 8) leaves

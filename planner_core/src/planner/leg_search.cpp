@@ -155,12 +155,11 @@ search::SearchResult LegSearcher::run(const search::OccupancyGrid& g, const Cell
                                          : search::astar(g, a, b, workspace_, l);
         cost = pricing_.per_cell * r.length_cells;
     } else {
-        search::GuidedOptions guided;
-        guided.fallback = pricing_.corridor;  // when no guided corridor holds a path
         auto cr = pricing_.exact
-                      ? search::cost_search(g, *pricing_.field, *pricing_.cost, a, b, workspace_, l)
+                      ? search::cost_search(g, *pricing_.field, *pricing_.cost, a, b, workspace_, l,
+                                            pricing_.options.exact)
                       : search::guided_cost_search(g, *pricing_.field, *pricing_.cost, a, b,
-                                                   workspace_, l, guided);
+                                                   workspace_, l, pricing_.options.guided);
         cost = cr.cost;
         if (cr.shortest_fallback) ++fallbacks_;
         r = std::move(cr);

@@ -22,8 +22,9 @@
 namespace offroad::planner {
 
 namespace {
-/// Side of cost_search's heuristic blocks, cells (cost_search.hpp; measured in bench/README.md).
-constexpr int kFieldBlockCells = 16;
+/// Side of the cost searches' blocks, cells: CostSearchOptions' default (cost_search.hpp;
+/// measured in bench/README.md), what LegPricing's options assume of the cached fields.
+constexpr int kFieldBlockCells = search::CostSearchOptions{}.block_cells;
 }  // namespace
 
 using geo::XY;

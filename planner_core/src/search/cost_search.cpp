@@ -31,6 +31,9 @@ PerM leg_costs(const terrain::TravelCost& cost) {
     return per;
 }
 
+/// Every cell class's bit: mask_min(kAllClasses, per) is the least per-metre cost of any class.
+constexpr std::uint32_t kAllClasses = (std::uint32_t{1} << map::kCellClassCount) - 1;
+
 double mask_min(std::uint32_t mask, const PerM& per) {
     double m = kInf;
     for (unsigned b = mask; b != 0; b &= b - 1)
@@ -61,11 +64,10 @@ struct Pricing {
           cell_m(m.cell_size_m()) {}
 
     double per_at(std::uint32_t cell) const { return per[map.cells()[cell]]; }
-    /// Step of length len_m from a cell (class cost pa, elevation za) to one of (pb, zb).
+    /// Step of length len_m from a cell (class cost pa, elevation za) to one of (pb, zb): the
+    /// TravelCost's step pricer.
     double step(double len_m, double pa, double pb, float za, float zb) const {
-        const double base = 0.5 * len_m * (pa + pb);
-        if (terrain == nullptr || std::isnan(za) || std::isnan(zb)) return base;
-        return base / cost.profile().grade_factor((static_cast<double>(zb) - za) / len_m);
+        return cost.step_between(pa, pb, len_m, za, zb);
     }
 };
 
@@ -676,10 +678,12 @@ bool append_canonical(const OccupancyGrid& grid, Cell a, Cell b, std::vector<Cel
 }
 
 /// Fewer turns for the string pulling downstream: a path that follows a smooth heuristic is a
-/// staircase of single turns. Greedily replaces stretches of up to 256 steps by the canonical
-/// octile path between their ends (same length when the stretch is monotone) wherever that is
-/// legal and not costlier (relative slack 1e-12, summation order). Returns the new path's cost.
-double straighten(const OccupancyGrid& grid, const Pricing& pr, std::vector<Cell>& path) {
+/// staircase of single turns. Greedily replaces stretches of up to window_steps steps (halved
+/// down to 4) by the canonical octile path between their ends (same length when the stretch is
+/// monotone) wherever that is legal and not costlier (relative slack 1e-12, summation order).
+/// Returns the new path's cost.
+double straighten(const OccupancyGrid& grid, const Pricing& pr, std::vector<Cell>& path,
+                  std::size_t window_steps) {
     const auto step_of = [&pr](Cell a, Cell b) {
         const double len = (a.x != b.x && a.y != b.y) ? pr.cell_m * std::numbers::sqrt2 : pr.cell_m;
         return pr.step(len, pr.per[pr.map.cells()[pr.map.index(a.x, a.y)]],
@@ -695,7 +699,7 @@ double straighten(const OccupancyGrid& grid, const Pricing& pr, std::vector<Cell
     for (std::size_t i = 0; i + 1 < path.size();) {
         std::size_t next = i + 1;
         double piece = prefix[i + 1] - prefix[i];
-        for (std::size_t win = 256; win >= 4; win /= 2) {
+        for (std::size_t win = window_steps; win >= 4; win /= 2) {
             const std::size_t j = std::min(path.size() - 1, i + win);
             if (j <= i + 2) continue;
             const std::size_t mark = out.size();
@@ -882,7 +886,8 @@ double segment_cost(const map::IntermediateMap& map, const terrain::TravelCost& 
 
 CostSearchResult cost_search(const OccupancyGrid& grid, const CostField& field,
                              const terrain::TravelCost& cost, Cell start, Cell goal,
-                             SearchWorkspace& workspace, const SearchLimits& limits) {
+                             SearchWorkspace& workspace, const SearchLimits& limits,
+                             const ExactOptions& options) {
     CostSearchResult result;
     check_sizes(grid, field, "cost_search");
     if (detail::trivial_result(grid, start, goal, result)) return result;
@@ -890,9 +895,9 @@ CostSearchResult cost_search(const OccupancyGrid& grid, const CostField& field,
     const Pricing pr(field.map(), cost);
     Coarse coarse(field, pr.per, s);
     coarse.begin(goal);
-    coarse.run_for(start, 2.0);
+    coarse.run_for(start, 1.0 + options.coarse_margin);
     s.store.begin();
-    const BoundHeuristic heur{coarse, goal, mask_min(0xFFFF, pr.per) * pr.cell_m, 1.0};
+    const BoundHeuristic heur{coarse, goal, mask_min(kAllClasses, pr.per) * pr.cell_m, 1.0};
     run_search(grid, pr, heur, HashCells{s.store}, start, goal, s.heap, limits, result);
     return result;
 }
@@ -951,7 +956,8 @@ CostSearchResult corridor_cost_search(const OccupancyGrid& grid, const CostField
     coarse.run_for(start, 1.0 + options.coarse_margin);
     if (!coarse.reaches(start)) return result;  // no_path: the fine graph is a subgraph
     const auto blocks = coarse.path(start);
-    const BoundHeuristic heur{coarse, goal, mask_min(0xFFFF, pr.per) * pr.cell_m, options.epsilon};
+    const BoundHeuristic heur{coarse, goal, mask_min(kAllClasses, pr.per) * pr.cell_m,
+                              options.epsilon};
     const std::size_t expanded =
         search_corridors(grid, field, pr, coarse, heur, blocks, options.radius_blocks, start, goal,
                          s, limits, clock, result);
@@ -984,10 +990,10 @@ namespace {
 
 void check_guided(const GuidedOptions& o) {
     if (o.radius_blocks < 1 || !(o.heuristic_weight > 0.0) || !(o.blend >= 0.0 && o.blend <= 1.0) ||
-        !(o.coarse_margin >= 0.0))
+        !(o.coarse_margin >= 0.0) || o.straighten_window_steps < 4)
         throw std::invalid_argument(
-            "guided_cost_search: radius_blocks >= 1, heuristic_weight > 0, blend in [0, 1] and "
-            "coarse_margin >= 0");
+            "guided_cost_search: radius_blocks >= 1, heuristic_weight > 0, blend in [0, 1], "
+            "coarse_margin >= 0 and straighten_window_steps >= 4");
 }
 
 }  // namespace
@@ -1008,14 +1014,14 @@ CostSearchResult guided_cost_search(const OccupancyGrid& grid, const CostField& 
     guide.run_for(start, 1.0 + options.coarse_margin);
     if (!guide.reaches(start)) return result;  // no_path: the block graph joins what the grid does
     const auto blocks = guide.path(start, goal);
-    const GuidedHeuristic heur{guide, goal, mask_min(0xFFFF, pr.per) * pr.cell_m,
+    const GuidedHeuristic heur{guide, goal, mask_min(kAllClasses, pr.per) * pr.cell_m,
                                options.heuristic_weight};
     const std::size_t expanded =
         search_corridors(grid, field, pr, guide, heur, blocks, options.radius_blocks, start, goal,
                          s, limits, clock, result);
     if (result.status != SearchStatus::no_path) {
         if (result.status == SearchStatus::found) {
-            result.cost = straighten(grid, pr, result.path);
+            result.cost = straighten(grid, pr, result.path, options.straighten_window_steps);
             result.length_cells = octile_length(result.path);
         }
         return result;

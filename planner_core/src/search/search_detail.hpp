@@ -177,25 +177,87 @@ class DenseStore {
     std::uint16_t tag_ = 0;
 };
 
-/// Open-addressing hash table (linear probing, Fibonacci hashing, at most 70 % full) keyed by
-/// cell index, for large grids: memory follows the touched cells (12 bytes per slot: the cell,
-/// the exact cost with up to 2^27 - 1 diagonal steps, a closed flag and the direction of the move
-/// into the cell; parents are found back along the direction as in DenseStore). Entries are never
-/// removed during a search.
-class HashStore {
+/// The one open-addressing table of the searches' per-cell state, keyed by cell index: linear
+/// probing, Fibonacci hashing, at most 70 % full (doubling when an insertion would pass that),
+/// entries never removed during a search. Slot is the user's record; it has a std::uint32_t
+/// `cell` member that is kNone in an empty (default-constructed) slot. HashStore and CostStore
+/// are this table with their own slots.
+template <class Slot>
+class CellTable {
   public:
-    void begin(int width, int height) {
-        constexpr std::size_t kInitial = std::size_t{1} << 12;
-        width_ = width;
-        height_ = height;
-        if (slots_.empty() ||
-            (slots_.size() > (std::size_t{1} << 20) && size_ * 8 < slots_.size())) {
-            slots_.assign(kInitial, Slot{});  // first use, or the last search was much larger
-            shift_ = 64 - 12;
+    static constexpr int kInitialBits = 12;  ///< 4096 slots at first and after a shrink
+
+    /// Empties the table for a new search; back to the initial size when `shrink` (the last
+    /// search was much larger than usual).
+    void clear(bool shrink) {
+        if (slots_.empty() || shrink) {
+            slots_.assign(std::size_t{1} << kInitialBits, Slot{});
+            shift_ = 64 - kInitialBits;
         } else if (size_ != 0) {
             std::fill(slots_.begin(), slots_.end(), Slot{});
         }
         size_ = 0;
+    }
+    std::size_t size() const { return size_; }              ///< cells in the table
+    std::size_t capacity() const { return slots_.size(); }  ///< slots
+    /// The cell's slot, or null when the cell is not in the table.
+    const Slot* find(std::uint32_t cell) const {
+        for (std::size_t i = slot(cell);; i = (i + 1) & (slots_.size() - 1)) {
+            if (slots_[i].cell == cell) return &slots_[i];
+            if (slots_[i].cell == kNone) return nullptr;
+        }
+    }
+    Slot* find(std::uint32_t cell) {
+        return const_cast<Slot*>(static_cast<const CellTable*>(this)->find(cell));
+    }
+    /// The cell's slot, added (a default slot with `cell` set) when absent; `fresh` says whether
+    /// it was.
+    Slot& get(std::uint32_t cell, bool& fresh) {
+        if (10 * (size_ + 1) > 7 * slots_.size()) grow();
+        std::size_t i = slot(cell);
+        while (slots_[i].cell != cell && slots_[i].cell != kNone) i = (i + 1) & (slots_.size() - 1);
+        fresh = slots_[i].cell == kNone;
+        if (fresh) {
+            slots_[i].cell = cell;
+            ++size_;
+        }
+        return slots_[i];
+    }
+    std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
+
+  private:
+    std::size_t slot(std::uint32_t cell) const {
+        return static_cast<std::size_t>((cell * 0x9E3779B97F4A7C15ULL) >> shift_);
+    }
+    void grow() {
+        std::vector<Slot> old(slots_.size() * 2);
+        old.swap(slots_);
+        --shift_;
+        for (const Slot& s : old) {
+            if (s.cell == kNone) continue;
+            std::size_t i = slot(s.cell);
+            while (slots_[i].cell != kNone) i = (i + 1) & (slots_.size() - 1);
+            slots_[i] = s;
+        }
+    }
+
+    std::vector<Slot> slots_;
+    std::size_t size_ = 0;
+    int shift_ = 64 - kInitialBits;
+};
+
+/// The search state in a CellTable keyed by cell index, for large grids: memory follows the touched
+/// cells (12 bytes per slot: the cell, the exact cost with up to 2^27 - 1 diagonal steps, a closed
+/// flag and the direction of the move into the cell; parents are found back along the direction as
+/// in DenseStore). Entries are never removed during a search.
+class HashStore {
+  public:
+    void begin(int width, int height) {
+        width_ = width;
+        height_ = height;
+        // Shrink when the last search filled a large table to under 1/8.
+        table_.clear(table_.capacity() > (std::size_t{1} << 20) &&
+                     table_.size() * 8 < table_.capacity());
     }
     bool close(std::uint32_t cell, int /*x*/, int /*y*/, Cost& g) {
         Slot& s = *lookup(cell);
@@ -206,20 +268,11 @@ class HashStore {
     }
     bool improve(std::uint32_t cell, int /*x*/, int /*y*/, Cost g, double g_key,
                  std::uint32_t /*parent*/, int dir) {
-        if ((size_ + 1) * 10 > slots_.size() * 7) grow();
-        for (std::size_t i = slot(cell);; i = (i + 1) & (slots_.size() - 1)) {
-            Slot& s = slots_[i];
-            if (s.cell == cell) {
-                if ((s.packed & kClosed) != 0 || cost(s).key() <= g_key) return false;
-                s = make(cell, g, dir);
-                return true;
-            }
-            if (s.cell == kNone) {
-                s = make(cell, g, dir);
-                ++size_;
-                return true;
-            }
-        }
+        bool fresh = false;
+        Slot& s = table_.get(cell, fresh);
+        if (!fresh && ((s.packed & kClosed) != 0 || cost(s).key() <= g_key)) return false;
+        s = make(cell, g, dir);
+        return true;
     }
     int direction(std::uint32_t cell, int /*x*/, int /*y*/) const {
         return static_cast<int>(lookup(cell)->packed & 15U);
@@ -238,8 +291,8 @@ class HashStore {
             const int py = y - k * dy;
             if (px < 0 || py < 0 || px >= width_ || py >= height_) break;
             const Slot* p =
-                find(static_cast<std::uint32_t>(py) * static_cast<std::uint32_t>(width_) +
-                     static_cast<std::uint32_t>(px));
+                table_.find(static_cast<std::uint32_t>(py) * static_cast<std::uint32_t>(width_) +
+                            static_cast<std::uint32_t>(px));
             if (p != nullptr && cost(*p) + back == g) {
                 out = {px, py};
                 return true;
@@ -247,7 +300,7 @@ class HashStore {
         }
         throw std::logic_error("search: broken parent chain");
     }
-    std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
+    std::size_t memory_bytes() const { return table_.memory_bytes(); }
 
   private:
     struct Slot {
@@ -263,39 +316,17 @@ class HashStore {
                 (static_cast<std::uint32_t>(g.diag) << 5) | static_cast<std::uint32_t>(dir)};
     }
     static Cost cost(const Slot& s) { return {s.orth, static_cast<std::int32_t>(s.packed >> 5)}; }
-    std::size_t slot(std::uint32_t cell) const {
-        return static_cast<std::size_t>((cell * 0x9E3779B97F4A7C15ULL) >> shift_);
-    }
-    const Slot* find(std::uint32_t cell) const {
-        for (std::size_t i = slot(cell);; i = (i + 1) & (slots_.size() - 1)) {
-            if (slots_[i].cell == cell) return &slots_[i];
-            if (slots_[i].cell == kNone) return nullptr;
-        }
-    }
     /// The slot of a cell that is in the table (throws when it is not: a bug).
     const Slot* lookup(std::uint32_t cell) const {
-        const Slot* s = find(cell);
+        const Slot* s = table_.find(cell);
         if (s == nullptr) throw std::logic_error("search: cell not in the table");
         return s;
     }
     Slot* lookup(std::uint32_t cell) {
         return const_cast<Slot*>(static_cast<const HashStore*>(this)->lookup(cell));
     }
-    void grow() {
-        std::vector<Slot> old(slots_.size() * 2);
-        old.swap(slots_);
-        --shift_;
-        for (const Slot& s : old) {
-            if (s.cell == kNone) continue;
-            std::size_t i = slot(s.cell);
-            while (slots_[i].cell != kNone) i = (i + 1) & (slots_.size() - 1);
-            slots_[i] = s;
-        }
-    }
 
-    std::vector<Slot> slots_;
-    std::size_t size_ = 0;
-    int shift_ = 64 - 12;
+    CellTable<Slot> table_;
     int width_ = 0;
     int height_ = 0;
 };
@@ -584,9 +615,8 @@ class LimitGuard {
 
 namespace offroad::search::detail {
 
-/// cost_search's per-cell state of the touched cells only: an open-addressing table (at most
-/// 70 % full) of 24-byte slots — cost so far, parent cell, the cell's elevation and heuristic
-/// (computed once per cell).
+/// cost_search's per-cell state of the touched cells only: a CellTable of 24-byte slots — cost so
+/// far, parent cell, the cell's elevation and heuristic (computed once per cell).
 class CostStore {
   public:
     struct Slot {
@@ -598,54 +628,20 @@ class CostStore {
     };
     static_assert(sizeof(Slot) == 24);
 
-    void begin() {
-        if (slots_.empty() || slots_.size() > (std::size_t{1} << 16)) {
-            slots_.assign(std::size_t{1} << 12, Slot{});
-            shift_ = 64 - 12;
-        } else {
-            std::fill(slots_.begin(), slots_.end(), Slot{});
-        }
-        size_ = 0;
-    }
+    /// Empties the table; back to the initial size when the last search used over 2^16 slots.
+    void begin() { table_.clear(table_.capacity() > (std::size_t{1} << 16)); }
     /// The cell's slot; `fresh` says whether it was just added (its g is then infinity).
-    Slot& get(std::uint32_t cell, bool& fresh) {
-        if (10 * (size_ + 1) > 7 * slots_.size()) grow();
-        std::size_t i = slot(cell);
-        while (slots_[i].cell != cell && slots_[i].cell != kNone) i = (i + 1) & (slots_.size() - 1);
-        fresh = slots_[i].cell == kNone;
-        if (fresh) {
-            slots_[i].cell = cell;
-            ++size_;
-        }
-        return slots_[i];
-    }
+    Slot& get(std::uint32_t cell, bool& fresh) { return table_.get(cell, fresh); }
     /// The slot of a cell in the table (throws when it is not: a bug).
     const Slot& at(std::uint32_t cell) const {
-        for (std::size_t i = slot(cell);; i = (i + 1) & (slots_.size() - 1)) {
-            if (slots_[i].cell == cell) return slots_[i];
-            if (slots_[i].cell == kNone) throw std::logic_error("cost_search: cell not in table");
-        }
+        const Slot* s = table_.find(cell);
+        if (s == nullptr) throw std::logic_error("cost_search: cell not in table");
+        return *s;
     }
-    std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
+    std::size_t memory_bytes() const { return table_.memory_bytes(); }
 
   private:
-    std::size_t slot(std::uint32_t cell) const {
-        return static_cast<std::size_t>((cell * 0x9E3779B97F4A7C15ULL) >> shift_);
-    }
-    void grow() {
-        std::vector<Slot> old(slots_.size() * 2);
-        old.swap(slots_);
-        --shift_;
-        for (const Slot& s : old) {
-            if (s.cell == kNone) continue;
-            std::size_t i = slot(s.cell);
-            while (slots_[i].cell != kNone) i = (i + 1) & (slots_.size() - 1);
-            slots_[i] = s;
-        }
-    }
-    std::vector<Slot> slots_;
-    std::size_t size_ = 0;
-    int shift_ = 64 - 12;
+    CellTable<Slot> table_;
 };
 
 /// corridor_cost_search's cell state: dense slots for the blocks of the corridor only (block_slot

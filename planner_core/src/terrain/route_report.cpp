@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+
+#include "offroad/terrain/travel_cost.hpp"
 
 namespace offroad::terrain {
 
@@ -65,6 +68,7 @@ std::vector<double> sample_distances(double length_m, double step_m) {
 /// Adds the step from sample a to sample b (b's grade_pct is set here) to the report.
 struct StepAccumulator {
     const VehicleProfile& profile;
+    const TravelCost& pricer;  ///< the time objective's step pricer (with the report's terrain)
     RouteReport& report;
     std::array<double, map::kCellClassCount> by_class_m{};
     std::array<bool, map::kCellClassCount> seen{};
@@ -83,7 +87,10 @@ struct StepAccumulator {
         report.max_grade_pct = std::max(report.max_grade_pct, std::abs(b.grade_pct));
         double v_kmh = profile.speed_kmh_of(mid_class);
         if (!(v_kmh > 0.0)) v_kmh = 1.0;  // impassable: counted at 1 km/h
-        report.eta_s += len / (v_kmh / 3.6 * profile.grade_factor(grade));
+        const double per = 3.6 / v_kmh;   // s/m on level ground
+        constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+        report.eta_s += pricer.step_between(per, per, len, a.elevation_m.value_or(kUnknown),
+                                            b.elevation_m.value_or(kUnknown));
         const auto k = static_cast<std::size_t>(mid_class);
         by_class_m[k] += len;
         seen[k] = true;
@@ -127,7 +134,8 @@ RouteReport report_route(const route::Route& route, const map::IntermediateMap& 
     report.samples.reserve(distances.size());
 
     PolylineWalker walker(polyline);
-    StepAccumulator steps{profile, report, {}, {}};
+    const TravelCost pricer(profile, Objective::time, terrain);
+    StepAccumulator steps{profile, pricer, report, {}, {}};
     for (std::size_t k = 0; k < distances.size(); ++k) {
         CellClass mid_class = CellClass::free;
         if (k > 0) {

@@ -60,11 +60,20 @@ double TravelCost::step(map::CellClass c, geo::XY a_m, geo::XY b_m) const {
     const double len = std::hypot(b_m.x - a_m.x, b_m.y - a_m.y);
     if (!(len > 0.0)) return 0.0;
     if (objective_ != Objective::time || terrain_ == nullptr) return per * len;
+    constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
     const auto za = terrain_->elevation_m(a_m);
     const auto zb = terrain_->elevation_m(b_m);
-    if (!za || !zb) return per * len;  // unknown ground: no grade
-    const double grade = (*zb - *za) / len;
-    return per * len / profile_.grade_factor(grade);
+    return step_between(per, per, len, za ? *za : kUnknown, zb ? *zb : kUnknown);
+}
+
+double TravelCost::step_between(double per_a_per_m, double per_b_per_m, double len_m, double za_m,
+                                double zb_m) const {
+    // Half the length on each end: with equal ends exactly per x len (scaling by 2 is exact).
+    const double base = 0.5 * len_m * (per_a_per_m + per_b_per_m);
+    if (objective_ != Objective::time || terrain_ == nullptr || std::isnan(za_m) ||
+        std::isnan(zb_m))
+        return base;
+    return base / profile_.grade_factor((zb_m - za_m) / len_m);
 }
 
 }  // namespace offroad::terrain

@@ -35,9 +35,9 @@ struct SearchBudget {
 
 /// How off-road legs are priced. Uniform (no field): the searcher's JPS/A* (shortest = cheapest)
 /// and a leg costs per_cell x its length in cells. Otherwise (field and cost set):
-/// guided_cost_search on the cost field, whose last fallback is corridor_cost_search with
-/// `corridor` (exact: the optimal cost_search, too slow at planning size), and string pulling
-/// takes only shortcuts that are not costlier.
+/// guided_cost_search on the cost field with `options.guided`, whose last fallback is
+/// corridor_cost_search (exact: the optimal cost_search with `options.exact`, too slow at
+/// planning size), and string pulling takes only shortcuts that are not costlier.
 struct LegPricing {
     /// Cost of one cell of length (uniform): the length objective's offroad factor, the time
     /// objective's cell x per_m(free).
@@ -45,7 +45,7 @@ struct LegPricing {
     const terrain::TravelCost* cost = nullptr;  ///< the query's cost (non-uniform)
     const search::CostField* field = nullptr;   ///< non-null: non-uniform, the cost searches
     bool exact = false;                         ///< cost_search instead of the guided search
-    search::CorridorOptions corridor = {};      ///< the guided search's corridor fallback
+    search::CostSearchOptions options = {};     ///< the cost searches' knobs
 };
 
 /// An off-road search result and whether its path keeps the comfort clearance.

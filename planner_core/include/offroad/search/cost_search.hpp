@@ -168,6 +168,13 @@ double path_cost(const map::IntermediateMap& map, const terrain::TravelCost& cos
 double segment_cost(const map::IntermediateMap& map, const terrain::TravelCost& cost,
                     const geo::XY& a, const geo::XY& b);
 
+/// How cost_search bounds its coarse heuristic's work (see there).
+struct ExactOptions {
+    /// [1.0] 0..10: the coarse Dijkstra settles every block with H <= (1 + coarse_margin) x
+    /// H(start's block) before the A* starts (blocks beyond get the last value: a lower bound).
+    double coarse_margin = 1.0;
+};
+
 /// A* from start to goal on grid's free cells (8-connected, no corner cutting) minimising
 /// step_cost, with the heuristic above from `field` (built from this grid or one whose free cells
 /// include this grid's). Optimal (admissible heuristic, closed cells reopened) and deterministic
@@ -176,7 +183,8 @@ double segment_cost(const map::IntermediateMap& map, const terrain::TravelCost& 
 /// The workspace keeps its tables and the last goal's coarse heuristic for the next call.
 CostSearchResult cost_search(const OccupancyGrid& grid, const CostField& field,
                              const terrain::TravelCost& cost, Cell start, Cell goal,
-                             SearchWorkspace& workspace, const SearchLimits& limits = {});
+                             SearchWorkspace& workspace, const SearchLimits& limits = {},
+                             const ExactOptions& options = {});
 
 /// Coarse-to-fine search of a cheap path, for planning-size maps where cost_search is too slow:
 /// (1) the coarse Dijkstra of cost_search's heuristic, from the goal, bounded by
@@ -206,7 +214,22 @@ struct GuidedOptions {
     /// A block's representative per-metre cost: its cheapest free class's plus blend x (the
     /// area-weighted mean over its free cells' classes minus that), blend in [0, 1].
     double blend = 1.0;
+    /// [256] 4..4096: straightening replaces stretches of the found path of up to this many
+    /// steps (halved down to 4 where a stretch does not take it) by the canonical octile path
+    /// between their ends, where that is legal and not costlier (fewer turns for string pulling).
+    std::size_t straighten_window_steps = 256;
     CorridorOptions fallback = {};  ///< stage 2: corridor_cost_search's options
+};
+
+/// Every knob of the cost searches in one place, each with its default: the block size of the
+/// CostField the planner builds and the options of the three searches (guided.fallback is the
+/// corridor search's). LegPricing carries one; the planner runs guided_cost_search with it.
+struct CostSearchOptions {
+    /// [16] 2..64: the side of a CostField block in cells (the coarse graphs' node; the planner
+    /// builds its fields at this default, cached with the clearance grid).
+    int block_cells = 16;
+    ExactOptions exact;    ///< cost_search (LegPricing::exact)
+    GuidedOptions guided;  ///< guided_cost_search, the default for legs
 };
 
 /// Hierarchical search of a cheap path for planning-size maps (the planner's default for

@@ -34,6 +34,15 @@ class TravelCost {
     /// per_m(c) x |ab| / grade_factor((z_b - z_a) / |ab|), |ab| the horizontal length; no grade
     /// where a or b has no elevation. 0 for a zero-length step, infinity on an impassable class.
     double step(map::CellClass c, geo::XY a_m, geo::XY b_m) const;
+    /// The one step pricer, which step(), the grid searches (their cells' costs and centre
+    /// elevations), straightening, segment_cost, Hybrid A*'s cost model (through step()) and the
+    /// route report use: a straight step of horizontal length len_m from ground costing
+    /// per_a_per_m (elevation za_m; NaN: unknown) to ground costing per_b_per_m (zb_m) costs half
+    /// the length at each end's per-metre cost, divided by the profile's grade factor of the rise
+    /// (zb_m - za_m) / len_m under the time objective with a terrain (no factor otherwise or when
+    /// an elevation is NaN). Per-metre costs as per_m's (infinity: impassable), metres.
+    double step_between(double per_a_per_m, double per_b_per_m, double len_m, double za_m,
+                        double zb_m) const;
     /// A lower bound of the cost of one metre anywhere (for admissible heuristics).
     double min_per_m() const { return min_per_m_; }
     /// Whether every traversable off-road class costs the same per metre and no grade applies:
