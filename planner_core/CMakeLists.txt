@@ -22,6 +22,10 @@ add_library(planner_core STATIC
   src/search/astar.cpp
   src/search/jps.cpp
   src/search/cost_search.cpp
+  src/search/cost_field.cpp
+  src/search/cost_pricing.cpp
+  src/search/cost_straighten.cpp
+  src/search/block_graphs.cpp
   src/search/movingai.cpp
   src/trails/network.cpp
   src/trails/snap.cpp

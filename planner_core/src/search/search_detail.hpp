@@ -658,6 +658,20 @@ struct CorridorSpace {
     }
 };
 
+/// The state of one lazily settled block Dijkstra (block_graphs.hpp's BlockDijkstra): the
+/// cost-to-go per block, each block's state and the open heap.
+struct BlockDijkstraState {
+    std::vector<double> h;            ///< cost-to-go per block; infinity: not reached
+    std::vector<std::uint8_t> state;  ///< 0 unseen, 1 open, 2 settled
+    std::vector<std::pair<double, std::uint32_t>> open;
+    double settled_to = 0.0;  ///< h of blocks not settled is at least this
+    bool exhausted = false;   ///< the Dijkstra ran out of blocks: unsettled = unreachable
+    std::size_t memory_bytes() const {
+        return h.capacity() * sizeof(double) + state.capacity() +
+               open.capacity() * sizeof(std::pair<double, std::uint32_t>);
+    }
+};
+
 /// guided_cost_search's coarse graph state: representative per-metre cost per block (kept while
 /// the field, the per-class costs and the blend are the same) and the Dijkstra from the last
 /// goal (kept while also the goal cell is the same).
@@ -666,19 +680,14 @@ struct GuideSpace {
     std::uint64_t rep_field = 0;  ///< CostField::serial() rep was computed on (0: none)
     std::array<double, map::kCellClassCount> rep_per_m{};
     double rep_blend = -1.0;
-    std::vector<double> h;            ///< cost-to-go per block; infinity: not reached
-    std::vector<std::uint8_t> state;  ///< 0 unseen, 1 open, 2 settled
-    std::vector<std::pair<double, std::uint32_t>> open;
-    std::uint64_t field = 0;  ///< CostField::serial() h was computed on (0: none)
+    BlockDijkstraState dijkstra;  ///< from the goal below
+    std::uint64_t field = 0;      ///< CostField::serial() the Dijkstra ran on (0: none)
     std::uint32_t goal_cell_x = kNone;
     std::uint32_t goal_cell_y = kNone;
     std::array<double, map::kCellClassCount> per_m{};
     double blend = -1.0;
-    double settled_to = 0.0;  ///< h of blocks not settled is at least this
-    bool exhausted = false;   ///< the Dijkstra ran out of blocks: unsettled = unreachable
     std::size_t memory_bytes() const {
-        return (rep.capacity() + h.capacity()) * sizeof(double) + state.capacity() +
-               open.capacity() * sizeof(std::pair<double, std::uint32_t>);
+        return rep.capacity() * sizeof(double) + dijkstra.memory_bytes();
     }
 };
 
@@ -693,20 +702,14 @@ struct CostSpace {
     std::array<double, map::kCellClassCount> m_per_m{};
     CostStore store;
     std::vector<OpenEntry> heap;
-    std::vector<double> coarse_h;            ///< H per block; infinity: not reached
-    std::vector<std::uint8_t> coarse_state;  ///< 0 unseen, 1 open, 2 settled
-    std::vector<std::pair<double, std::uint32_t>> coarse_open;
-    std::uint64_t field = 0;  ///< CostField::serial() H was computed on (0: none)
+    BlockDijkstraState coarse;  ///< the coarse heuristic H's Dijkstra from the goal's blocks
+    std::uint64_t field = 0;    ///< CostField::serial() H was computed on (0: none)
     std::uint32_t goal_block = kNone;
     std::array<double, map::kCellClassCount> per_m{};
-    double settled_to = 0.0;  ///< H of blocks not settled is at least this
-    bool exhausted = false;   ///< the coarse Dijkstra ran out of blocks: unsettled = unreachable
     std::size_t memory_bytes() const {
         return corridor.memory_bytes() + guide.memory_bytes() +
                (block_m.capacity() + block_big_m.capacity()) * sizeof(double) +
-               store.memory_bytes() + heap.capacity() * sizeof(OpenEntry) +
-               coarse_h.capacity() * sizeof(double) + coarse_state.capacity() +
-               coarse_open.capacity() * sizeof(std::pair<double, std::uint32_t>);
+               store.memory_bytes() + heap.capacity() * sizeof(OpenEntry) + coarse.memory_bytes();
     }
 };
 

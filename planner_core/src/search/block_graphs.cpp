@@ -1,0 +1,195 @@
+// The cost searches' block graphs: the coarse bound's and the guide's costs, seeds and paths.
+
+#include "block_graphs.hpp"
+
+namespace offroad::search::detail {
+
+Coarse::Coarse(const CostField& field, const PerM& per, CostSpace& s)
+    : BlockIndex{field},
+      per_(per),
+      s_(s),
+      side_m_(field.block_cells() * field.map().cell_size_m()),
+      dijkstra_(*this, s.coarse) {
+    if (s_.m_field == f.serial() && s_.m_per_m == per_ && s_.block_m.size() == count()) return;
+    s_.m_field = f.serial();
+    s_.m_per_m = per_;
+    s_.block_m.resize(count());
+    s_.block_big_m.resize(count());
+    for (int y = 0; y < f.blocks_y(); ++y)
+        for (int x = 0; x < f.blocks_x(); ++x)
+            s_.block_m[index(x, y)] = mask_min(f.classes(x, y), per_);
+    for (int y = 0; y < f.blocks_y(); ++y) {
+        for (int x = 0; x < f.blocks_x(); ++x) {
+            double best = kInf;
+            for (int v = std::max(0, y - 1); v <= std::min(f.blocks_y() - 1, y + 1); ++v)
+                for (int u = std::max(0, x - 1); u <= std::min(f.blocks_x() - 1, x + 1); ++u)
+                    best = std::min(best, s_.block_m[index(u, v)]);
+            s_.block_big_m[index(x, y)] = best;
+        }
+    }
+}
+
+void Coarse::begin(Cell goal) {
+    const int b = f.block_cells();
+    const std::uint32_t gb = index(goal.x / b, goal.y / b);
+    if (s_.field == f.serial() && s_.goal_block == gb && s_.per_m == per_ &&
+        s_.coarse.h.size() == count())
+        return;
+    s_.field = f.serial();
+    s_.goal_block = gb;
+    s_.per_m = per_;
+    dijkstra_.reset(count());
+    const int gx = goal.x / b;
+    const int gy = goal.y / b;
+    for (int y = std::max(0, gy - 1); y <= std::min(f.blocks_y() - 1, gy + 1); ++y)
+        for (int x = std::max(0, gx - 1); x <= std::min(f.blocks_x() - 1, gx + 1); ++x)
+            if (node(index(x, y))) dijkstra_.push(index(x, y), 0.0);
+}
+
+std::vector<std::uint32_t> Coarse::path(Cell start) const {
+    std::vector<std::uint32_t> out{block_of(start)};
+    for (;;) {
+        const std::uint32_t k = out.back();
+        if (dijkstra_.h(k) <= 0.0) break;
+        const int x0 = bx(k);
+        const int y0 = by(k);
+        // Among the settled neighbours of lower H, the least H + step length x M: the coarse
+        // steps all cost one block side, so without the length the path would wander
+        // diagonally within the many equal-H ones.
+        std::uint32_t best = k;
+        double best_key = kInf;
+        for (int y = std::max(0, y0 - 1); y <= std::min(f.blocks_y() - 1, y0 + 1); ++y) {
+            for (int x = std::max(0, x0 - 1); x <= std::min(f.blocks_x() - 1, x0 + 1); ++x) {
+                const std::uint32_t n = index(x, y);
+                if (!dijkstra_.settled(n) || !(dijkstra_.h(n) < dijkstra_.h(k))) continue;
+                const double len = (x != x0 && y != y0) ? std::numbers::sqrt2 : 1.0;
+                const double key = dijkstra_.h(n) + len * side_m_ * s_.block_big_m[k];
+                if (key < best_key) {
+                    best_key = key;
+                    best = n;
+                }
+            }
+        }
+        if (best == k) break;  // not reached: a settled block has a lower settled neighbour
+        out.push_back(best);
+    }
+    return out;
+}
+
+Guide::Guide(const CostField& field, const PerM& per, double blend, GuideSpace& s)
+    : BlockIndex{field},
+      s_(s),
+      side_m_(field.block_cells() * field.map().cell_size_m()),
+      dijkstra_(*this, s.dijkstra) {
+    if (s_.rep_field == f.serial() && s_.rep_per_m == per && s_.rep_blend == blend &&
+        s_.rep.size() == count())
+        return;
+    s_.rep_field = f.serial();
+    s_.rep_per_m = per;
+    s_.rep_blend = blend;
+    s_.rep.assign(count(), kInf);
+    std::array<double, CostField::kLegSlots> slot_m{};
+    slot_m[0] = per[0];
+    for (int k = 1; k < CostField::kLegSlots; ++k)
+        slot_m[static_cast<std::size_t>(k)] = per[static_cast<std::size_t>(k + 7)];
+    for (int y = 0; y < f.blocks_y(); ++y)
+        for (int x = 0; x < f.blocks_x(); ++x) s_.rep[index(x, y)] = rep_of(x, y, slot_m, blend);
+}
+
+double Guide::rep_of(int x, int y, const std::array<double, CostField::kLegSlots>& slot_m,
+                     double blend) const {
+    double lo = kInf;
+    double sum = 0.0;
+    double weight = 0.0;
+    for (int k = 0; k < CostField::kLegSlots; ++k) {
+        const double share = f.share(x, y, k);
+        const double m = slot_m[static_cast<std::size_t>(k)];
+        if (share <= 0.0 || !std::isfinite(m)) continue;
+        lo = std::min(lo, m);
+        sum += share * m;
+        weight += share;
+    }
+    return weight > 0.0 ? lo + blend * (sum / weight - lo) : kInf;
+}
+
+void Guide::begin(Cell goal) {
+    const auto gx = static_cast<std::uint32_t>(goal.x);
+    const auto gy = static_cast<std::uint32_t>(goal.y);
+    if (s_.field == f.serial() && s_.goal_cell_x == gx && s_.goal_cell_y == gy &&
+        s_.per_m == s_.rep_per_m && s_.blend == s_.rep_blend && s_.dijkstra.h.size() == count())
+        return;
+    s_.field = f.serial();
+    s_.goal_cell_x = gx;
+    s_.goal_cell_y = gy;
+    s_.per_m = s_.rep_per_m;
+    s_.blend = s_.rep_blend;
+    dijkstra_.reset(count());
+    const int b = f.block_cells();
+    const std::uint32_t k = index(goal.x / b, goal.y / b);
+    const double cx = (goal.x / b + 0.5) * b;
+    const double cy = (goal.y / b + 0.5) * b;
+    const double d_m = std::hypot(goal.x + 0.5 - cx, goal.y + 0.5 - cy) * f.map().cell_size_m();
+    if (node(k)) dijkstra_.push(k, d_m * s_.rep[k]);
+}
+
+std::vector<std::uint32_t> Guide::path(Cell start, Cell goal) const {
+    const std::uint32_t gb = block_of(goal);
+    std::vector<std::uint32_t> out{block_of(start)};
+    while (out.back() != gb) {
+        const std::uint32_t k = out.back();
+        const int x0 = bx(k);
+        const int y0 = by(k);
+        std::uint32_t best = k;
+        double best_key = kInf;
+        for (int dy = -1; dy <= 1; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+                if (!f.joined(x0, y0, dx, dy)) continue;
+                const std::uint32_t n = index(x0 + dx, y0 + dy);
+                if (!dijkstra_.settled(n) || !(dijkstra_.h(n) < dijkstra_.h(k))) continue;
+                const double key = dijkstra_.h(n) + step(k, n, dx != 0 && dy != 0);
+                if (key < best_key) {
+                    best_key = key;
+                    best = n;
+                }
+            }
+        }
+        if (best == k) break;  // not reached: every settled block but the goal's has a parent
+        out.push_back(best);
+    }
+    return out;
+}
+
+double Guide::h(int x, int y) const {
+    const int b = f.block_cells();
+    const int ox = x / b;
+    const int oy = y / b;
+    const double own = dijkstra_.value(index(ox, oy));
+    if (!std::isfinite(own)) return kInf;
+    // Position in block-centre coordinates: block (i, j)'s centre is at (i, j).
+    const double px = (x + 0.5) / b - 0.5;
+    const double py = (y + 0.5) / b - 0.5;
+    const int i0 = static_cast<int>(std::floor(px));
+    const int j0 = static_cast<int>(std::floor(py));
+    const double tx = px - i0;
+    const double ty = py - j0;
+    double sum = 0.0;
+    double wsum = 0.0;
+    for (int dj = 0; dj <= 1; ++dj) {
+        for (int di = 0; di <= 1; ++di) {
+            const int i = i0 + di;
+            const int j = j0 + dj;
+            const double w = (di != 0 ? tx : 1.0 - tx) * (dj != 0 ? ty : 1.0 - ty);
+            double v = own;
+            if (i != ox || j != oy) {
+                if (!f.joined(ox, oy, i - ox, j - oy)) continue;
+                v = dijkstra_.value(index(i, j));
+                if (!std::isfinite(v)) continue;
+            }
+            sum += w * v;
+            wsum += w;
+        }
+    }
+    return wsum > 0.0 ? sum / wsum : own;
+}
+
+}  // namespace offroad::search::detail

@@ -1,0 +1,192 @@
+// The cost searches' two graphs of CostField blocks — the coarse bound of cost_search and the
+// guide of guided_cost_search (cost_search.hpp says what each is) — and the one lazily settled
+// block Dijkstra both run (internal to planner_core's cost searches).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <numbers>
+#include <vector>
+
+#include "cost_pricing.hpp"
+#include "search_detail.hpp"
+
+namespace offroad::search::detail {
+
+/// A Dijkstra from the goal over a graph of blocks, settled on demand, in a workspace's state.
+/// Graph gives node(k) (a block with free cells: a node) and for_each_edge(k, fn(n, cost)): the
+/// neighbours n that settling k relaxes and the cost of the step from n to k.
+template <class Graph>
+class BlockDijkstra {
+  public:
+    BlockDijkstra(const Graph& graph, BlockDijkstraState& s) : g_(graph), s_(s) {}
+
+    /// Forgets every block (count of them): nothing reached, nothing open.
+    void reset(std::size_t count) {
+        s_.h.assign(count, kInf);
+        s_.state.assign(count, 0);
+        s_.open.clear();
+        s_.settled_to = 0.0;
+        s_.exhausted = false;
+    }
+    /// Opens block k at cost-to-go h when that is lower than what it has.
+    void push(std::uint32_t k, double h) {
+        if (!(h < s_.h[k])) return;
+        s_.h[k] = h;
+        s_.state[k] = 1;
+        s_.open.emplace_back(h, k);
+        std::push_heap(s_.open.begin(), s_.open.end(), std::greater<>{});
+    }
+    /// Settles the cheapest open block and relaxes its edges; false when none is left.
+    bool settle_one() {
+        while (!s_.open.empty()) {
+            std::pop_heap(s_.open.begin(), s_.open.end(), std::greater<>{});
+            const auto [h, k] = s_.open.back();
+            s_.open.pop_back();
+            if (s_.state[k] == 2 || h > s_.h[k]) continue;
+            s_.state[k] = 2;
+            s_.settled_to = h;
+            g_.for_each_edge(k, [&](std::uint32_t n, double cost) {
+                if (s_.state[n] != 2 && g_.node(n)) push(n, h + cost);
+            });
+            return true;
+        }
+        s_.exhausted = true;
+        return false;
+    }
+    /// Settles block `start`, then every block with cost-to-go up to `factor` times its value.
+    void run_for(std::uint32_t start, double factor) {
+        while (s_.state[start] != 2 && settle_one()) {
+        }
+        const double bound = factor * s_.h[start];
+        while (!s_.open.empty() && s_.open.front().first <= bound && settle_one()) {
+        }
+    }
+    bool settled(std::uint32_t k) const { return s_.state[k] == 2; }
+    /// The settled cost-to-go of k (only meaningful when settled).
+    double h(std::uint32_t k) const { return s_.h[k]; }
+    /// Settled: its cost-to-go; else the last value settled (unknown but at least that), or
+    /// infinity when the Dijkstra is exhausted (unreachable).
+    double value(std::uint32_t k) const {
+        if (s_.state[k] == 2) return s_.h[k];
+        return s_.exhausted ? kInf : s_.settled_to;
+    }
+
+  private:
+    const Graph& g_;
+    BlockDijkstraState& s_;
+};
+
+/// Row-major block index helpers of a field.
+struct BlockIndex {
+    const CostField& f;
+    std::uint32_t index(int bx, int by) const {
+        return static_cast<std::uint32_t>(by) * static_cast<std::uint32_t>(f.blocks_x()) +
+               static_cast<std::uint32_t>(bx);
+    }
+    std::uint32_t block_of(Cell c) const {
+        return index(c.x / f.block_cells(), c.y / f.block_cells());
+    }
+    int bx(std::uint32_t k) const {
+        return static_cast<int>(k % static_cast<std::uint32_t>(f.blocks_x()));
+    }
+    int by(std::uint32_t k) const {
+        return static_cast<int>(k / static_cast<std::uint32_t>(f.blocks_x()));
+    }
+    std::size_t count() const {
+        return static_cast<std::size_t>(f.blocks_x()) * static_cast<std::size_t>(f.blocks_y());
+    }
+};
+
+/// cost_search's coarse heuristic H (cost_search.hpp): a block's m (least per-metre cost of its
+/// free classes) and M (least m over it and its 8 neighbours), the step from block n to an
+/// 8-neighbour at B x cell x M(n), and the Dijkstra from the goal's blocks, in the workspace.
+class Coarse : public BlockIndex {
+  public:
+    Coarse(const CostField& field, const PerM& per, CostSpace& s);
+    Coarse(const Coarse&) = delete;  // its Dijkstra refers to it
+    Coarse& operator=(const Coarse&) = delete;
+
+    /// Starts (or keeps, when field, goal block and costs are the same) the Dijkstra to goal.
+    void begin(Cell goal);
+    /// Settles the start's block, then every block with H up to `factor` times its value.
+    void run_for(Cell start, double factor) { dijkstra_.run_for(block_of(start), factor); }
+    /// Whether the coarse graph connects the (settled) start's block with the goal.
+    bool reaches(Cell start) const { return dijkstra_.settled(block_of(start)); }
+    /// The coarse optimal block path from the start's block (settled) to a block of H 0, by
+    /// steps to the 8-neighbour of least settled H (H falls strictly along it).
+    std::vector<std::uint32_t> path(Cell start) const;
+    /// A lower bound of the cost from any cell of the cell's block to the goal.
+    double h(int x, int y) const {
+        return dijkstra_.value(index(x / f.block_cells(), y / f.block_cells()));
+    }
+    bool node(std::uint32_t k) const { return std::isfinite(s_.block_m[k]); }
+    /// The Dijkstra's edges: every 8-neighbour n of k (k too: settled, so skipped), at
+    /// side x M(n) (the step from n towards the goal).
+    template <class Fn>
+    void for_each_edge(std::uint32_t k, Fn&& fn) const {
+        const int x0 = bx(k);
+        const int y0 = by(k);
+        for (int y = std::max(0, y0 - 1); y <= std::min(f.blocks_y() - 1, y0 + 1); ++y)
+            for (int x = std::max(0, x0 - 1); x <= std::min(f.blocks_x() - 1, x0 + 1); ++x)
+                fn(index(x, y), side_m_ * s_.block_big_m[index(x, y)]);
+    }
+
+  private:
+    const PerM& per_;
+    CostSpace& s_;
+    double side_m_;
+    BlockDijkstra<Coarse> dijkstra_;
+};
+
+/// guided_cost_search's coarse graph (cost_search.hpp): representative costs, adjacency by
+/// CostField::joined, the Dijkstra from the goal into the workspace, its interpolated H.
+class Guide : public BlockIndex {
+  public:
+    Guide(const CostField& field, const PerM& per, double blend, GuideSpace& s);
+    Guide(const Guide&) = delete;  // its Dijkstra refers to it
+    Guide& operator=(const Guide&) = delete;
+
+    /// Starts (or keeps, when field, goal cell and costs are the same) the Dijkstra to goal.
+    void begin(Cell goal);
+    /// Settles the start's block, then every block with H up to `factor` times its value.
+    void run_for(Cell start, double factor) { dijkstra_.run_for(block_of(start), factor); }
+    bool reaches(Cell start) const { return dijkstra_.settled(block_of(start)); }
+    /// The coarse path from the start's block (settled) to the goal's, by Dijkstra's parents:
+    /// the joined settled neighbour n of least H(n) + step(n) (the one that set H; H falls
+    /// strictly along it).
+    std::vector<std::uint32_t> path(Cell start, Cell goal) const;
+    /// The heuristic at a cell: H interpolated bilinearly between the centres of the cell's
+    /// block and of the neighbouring blocks joined to it (those unreached left out); infinity
+    /// when the cell's block cannot reach the goal.
+    double h(int x, int y) const;
+    bool node(std::uint32_t k) const { return std::isfinite(s_.rep[k]); }
+    /// The Dijkstra's edges: the blocks n joined to k, at the step from n to k.
+    template <class Fn>
+    void for_each_edge(std::uint32_t k, Fn&& fn) const {
+        const int x0 = bx(k);
+        const int y0 = by(k);
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+                if (f.joined(x0, y0, dx, dy)) {
+                    const std::uint32_t n = index(x0 + dx, y0 + dy);
+                    fn(n, step(n, k, dx != 0 && dy != 0));
+                }
+    }
+
+  private:
+    double rep_of(int x, int y, const std::array<double, CostField::kLegSlots>& slot_m,
+                  double blend) const;
+    double step(std::uint32_t a, std::uint32_t b, bool diag) const {
+        return (diag ? std::numbers::sqrt2 : 1.0) * side_m_ * 0.5 * (s_.rep[a] + s_.rep[b]);
+    }
+
+    GuideSpace& s_;
+    double side_m_;
+    BlockDijkstra<Guide> dijkstra_;
+};
+
+}  // namespace offroad::search::detail
