@@ -31,6 +31,7 @@ add_library(planner_core STATIC
   src/trails/snap.cpp
   src/trails/router.cpp
   src/planner/planner.cpp
+  src/planner/prepared_map.cpp
   src/planner/leg_search.cpp
   src/planner/stages.cpp
   src/planner/defaults.cpp

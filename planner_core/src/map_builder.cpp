@@ -409,6 +409,8 @@ void MapBuilder::build(common::StageTimes* times) {
     built_ = true;
     rebuild_window(map_.full_window());
     last_update_ = {};
+    update_log_.clear();
+    log_base_ = revision_;
     if (times != nullptr) times->add("rasterise", sw.elapsed_s());
 }
 
@@ -835,6 +837,11 @@ void MapBuilder::rebuild_window(const CellWindow& window) {
     const CellWindow w = window.intersect(map_.full_window());
     if (w.empty() || !built_) return;
     ++revision_;
+    update_log_.emplace_back(revision_, w);
+    if (update_log_.size() > kUpdateLogSize) {  // the oldest window is forgotten
+        log_base_ = update_log_.front().first;
+        update_log_.erase(update_log_.begin());
+    }
     paint_base(w);
     paint_landcover(w);
 
@@ -900,9 +907,20 @@ bool MapBuilder::remove_user_area(UserAreaId id) {
 
 void MapBuilder::rebuild_all() {
     ++revision_;
-    if (!built_) return;
-    rebuild_window(map_.full_window());
-    last_update_ = {};
+    if (built_) {
+        rebuild_window(map_.full_window());
+        last_update_ = {};
+    }
+    update_log_.clear();
+    log_base_ = revision_;
+}
+
+std::optional<CellWindow> MapBuilder::changed_since(std::uint64_t generation) const {
+    if (generation > revision_ || generation < log_base_) return std::nullopt;
+    CellWindow changed;
+    for (const auto& [rev, w] : update_log_)
+        if (rev > generation) changed = changed.unite(w);
+    return changed;
 }
 
 void MapBuilder::set_terrain(TerrainPtr terrain, double max_slope_deg) {

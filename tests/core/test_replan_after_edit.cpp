@@ -110,6 +110,13 @@ PlannerParams params() {
     return p;
 }
 
+/// Whether a plan recorded stage time `key`.
+bool timed(const PlanResult& r, const std::string& key) {
+    for (const auto& [k, s] : r.times.stages())
+        if (k == key) return true;
+    return false;
+}
+
 TEST(ReplanAfterEdit, SamePlannerEqualsAFreshOneAfterEveryEdit) {
     ForestMap m;
     Planner planner(*m.builder);
@@ -126,14 +133,26 @@ TEST(ReplanAfterEdit, SamePlannerEqualsAFreshOneAfterEveryEdit) {
         const auto id =
             m.builder->add_user_area(FeatureClass::restricted, m.wall(146.0, gap_y(rng), gap));
         for (int k = 0; k < 2; ++k) {
-            const Outcome again = outcome(planner.plan(start, goal, params()));
+            const PlanResult r = planner.plan(start, goal, params());
+            if (round > 0 && k == 0) {  // after an edit: the window update, not a full build
+                EXPECT_TRUE(timed(r, "grid_update")) << "round " << round;
+                EXPECT_TRUE(timed(r, "cost_field_update")) << "round " << round;
+                EXPECT_FALSE(timed(r, "clearance_grid")) << "round " << round;
+                EXPECT_FALSE(timed(r, "cost_field")) << "round " << round;
+            }
+            if (k == 1) {
+                EXPECT_FALSE(timed(r, "grid_update"));  // nothing new to build
+            }
+            const Outcome again = outcome(r);
             const Outcome fresh = outcome(Planner(*m.builder).plan(start, goal, params()));
             ASSERT_EQ(again, fresh) << "round " << round << " with the wall, plan " << k << ": "
                                     << again.error << " / " << fresh.error;
             (again.status == offroad::planner::PlanStatus::ok ? found : refused) += 1;
         }
         ASSERT_TRUE(m.builder->remove_user_area(id));
-        const Outcome again = outcome(planner.plan(start, goal, params()));
+        const PlanResult r = planner.plan(start, goal, params());
+        EXPECT_TRUE(timed(r, "grid_update")) << "round " << round;
+        const Outcome again = outcome(r);
         const Outcome fresh = outcome(Planner(*m.builder).plan(start, goal, params()));
         ASSERT_EQ(again, fresh) << "round " << round << " without the wall: " << again.error
                                 << " / " << fresh.error;
@@ -174,6 +193,44 @@ TEST(ReplanAfterEdit, ThreadsPlanningBetweenEditsEqualAFreshPlanner) {
                                      << " / " << fresh.error;
         }
     }
+}
+
+TEST(ReplanAfterEdit, TheBuildersUpdateLogGivesTheCellsEditedSinceAGeneration) {
+    ForestMap m;
+    auto& b = *m.builder;
+    const auto full = b.map().full_window();
+    const auto same = [](const offroad::map::CellWindow& x, const offroad::map::CellWindow& y) {
+        return x.c0 == y.c0 && x.r0 == y.r0 && x.c1 == y.c1 && x.r1 == y.r1;
+    };
+    const std::uint64_t g0 = b.revision();
+    ASSERT_TRUE(b.changed_since(g0).has_value());
+    EXPECT_TRUE(b.changed_since(g0)->empty());
+    EXPECT_FALSE(b.changed_since(g0 - 1).has_value());  // before the build: every cell
+    EXPECT_FALSE(b.changed_since(g0 + 1).has_value());  // a generation still to come
+    const auto id = b.add_user_area(FeatureClass::restricted, m.wall(100.0, 50.0, 0.0));
+    const auto w1 = b.last_update_window().intersect(full);
+    const std::uint64_t g1 = b.revision();
+    ASSERT_TRUE(b.changed_since(g0).has_value());
+    EXPECT_TRUE(same(*b.changed_since(g0), w1));
+    ASSERT_TRUE(b.remove_user_area(id));
+    const auto w2 = b.last_update_window().intersect(full);
+    b.add_user_area(FeatureClass::passable, m.wall(200.0, 50.0, 0.0));
+    const auto w3 = b.last_update_window().intersect(full);
+    EXPECT_TRUE(same(*b.changed_since(g0), w1.unite(w2).unite(w3)));
+    EXPECT_TRUE(same(*b.changed_since(g1), w2.unite(w3)));
+    EXPECT_FALSE(same(w1, w3));
+    // A build changes every cell: nothing before it is a window.
+    b.build();
+    EXPECT_FALSE(b.changed_since(g1).has_value());
+    EXPECT_TRUE(b.changed_since(b.revision())->empty());
+    // The log keeps the last kUpdateLogSize windows.
+    const std::uint64_t g2 = b.revision();
+    for (std::size_t i = 0; i < offroad::map::MapBuilder::kUpdateLogSize; ++i)
+        b.add_user_area(FeatureClass::restricted, m.wall(10.0 + i, 50.0, 0.0));
+    EXPECT_TRUE(b.changed_since(g2).has_value());
+    b.add_user_area(FeatureClass::restricted, m.wall(250.0, 50.0, 0.0));
+    EXPECT_FALSE(b.changed_since(g2).has_value());
+    EXPECT_TRUE(b.changed_since(g2 + 1).has_value());
 }
 
 }  // namespace

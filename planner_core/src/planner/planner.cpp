@@ -49,123 +49,10 @@ std::string_view to_string(PlanStatus s) {
     return "?";
 }
 
-namespace {
-
-/// One cached grid of a cache's rule at one clearance, with its cost_search block field once a
-/// query needed it. Immutable once made (the field is set once, under the planner's lock).
-struct GridEntry {
-    double clearance_m = -1.0;
-    std::shared_ptr<const search::OccupancyGrid> grid;
-    /// The grid's narrow passages and its search grid (the clearance grid of a query; not comfort
-    /// grids), once a query needed them.
-    std::shared_ptr<const collision::PassageSet> passages;
-    /// cost_search's block summary of the search grid (passages' chains open).
-    std::shared_ptr<const search::CostField> field;
-    std::uint64_t used = 0;  ///< the cache's tick when last handed out (least recently used goes)
-};
-
-/// One cached trail network, checked against the grid at clearance_m, with its wavefront raster
-/// (of one downsampling factor) once a query needed it.
-struct NetworkEntry {
-    double clearance_m = -1.0;
-    trails::NetworkParams params;
-    std::shared_ptr<const search::OccupancyGrid> grid;  ///< the one it was built on, kept alive
-    std::shared_ptr<const trails::TrailNetwork> network;
-    int downsample = 0;
-    std::shared_ptr<const trails::WavefrontRouter> wavefront;
-    std::uint64_t used = 0;
-};
-
-bool same_network(const trails::NetworkParams& a, const trails::NetworkParams& b) {
-    return a.include_roads == b.include_roads && a.point_spacing_m == b.point_spacing_m &&
-           a.junction_snap_m == b.junction_snap_m;
-}
-
-/// Drops the least recently used entries beyond `keep` (queries still holding them keep theirs).
-template <class Entry>
-void evict(std::vector<Entry>& entries, std::size_t keep) {
-    while (entries.size() > keep) {
-        const auto oldest =
-            std::min_element(entries.begin(), entries.end(),
-                             [](const Entry& x, const Entry& y) { return x.used < y.used; });
-        entries.erase(oldest);
-    }
-}
-
-}  // namespace
-
-/// The structures of one clearance rule: grids and networks of the builder's revision, and the
-/// search workspaces not leased to a running try. Guarded by Planner::mutex_.
-struct Planner::Cache {
-    /// How the grids of this cache measure clearance: centres (the first try) or cell squares
-    /// (the ground rule, the retry).
-    search::CellDistance rule = search::CellDistance::cell_squares;
-    bool ground = false;  ///< the ground rule's cache: its one-off timings are "ground_..."
-    std::uint64_t revision = UINT64_MAX;
-    std::uint64_t tick = 0;
-    std::vector<GridEntry> grids;
-    std::vector<NetworkEntry> networks;
-    std::vector<std::unique_ptr<search::SearchWorkspace>> idle;  ///< returned by finished tries
-
-    GridEntry* find_grid(double clearance_m) {
-        for (auto& e : grids)
-            if (e.clearance_m == clearance_m) return &e;
-        return nullptr;
-    }
-    NetworkEntry* find_network(double clearance_m, const trails::NetworkParams& p) {
-        for (auto& e : networks)
-            if (e.clearance_m == clearance_m && same_network(e.params, p)) return &e;
-        return nullptr;
-    }
-};
-
-/// What one try plans on: shared, read-only structures, kept alive for the try by these
-/// pointers whatever the cache evicts meanwhile.
-struct Planner::Prepared {
-    std::shared_ptr<const search::OccupancyGrid> grid;
-    std::shared_ptr<const collision::PassageSet> passages;  ///< of grid
-    std::shared_ptr<const search::OccupancyGrid> comfort;   ///< null: comfort clearance off
-    std::shared_ptr<const search::CostField> field;         ///< null: the query's cost is uniform
-    std::shared_ptr<const trails::TrailNetwork> network;    ///< null: without trails
-    std::shared_ptr<const trails::WavefrontRouter> wavefront;
-    map::ClassCounts classes{};  ///< the map's cells per class
-};
-
-namespace {
-
-/// A search workspace leased from a cache's pool for one try and returned when it ends.
-class WorkspaceLease {
-  public:
-    WorkspaceLease(std::mutex& mutex, std::vector<std::unique_ptr<search::SearchWorkspace>>& pool)
-        : mutex_(mutex), pool_(pool) {
-        const std::lock_guard lock(mutex_);
-        if (!pool_.empty()) {
-            ws_ = std::move(pool_.back());
-            pool_.pop_back();
-        }
-        if (!ws_) ws_ = std::make_unique<search::SearchWorkspace>();
-    }
-    ~WorkspaceLease() {
-        const std::lock_guard lock(mutex_);
-        pool_.push_back(std::move(ws_));
-    }
-    WorkspaceLease(const WorkspaceLease&) = delete;
-    WorkspaceLease& operator=(const WorkspaceLease&) = delete;
-    search::SearchWorkspace& get() { return *ws_; }
-
-  private:
-    std::mutex& mutex_;
-    std::vector<std::unique_ptr<search::SearchWorkspace>>& pool_;
-    std::unique_ptr<search::SearchWorkspace> ws_;
-};
-
-}  // namespace
-
 Planner::Planner(const map::MapBuilder& builder)
-    : builder_(builder), first_(std::make_unique<Cache>()), ground_(std::make_unique<Cache>()) {
-    first_->rule = search::CellDistance::centres;
-    ground_->ground = true;
-}
+    : builder_(builder),
+      first_(std::make_unique<PreparedMap>(builder, search::CellDistance::centres, false)),
+      ground_(std::make_unique<PreparedMap>(builder, search::CellDistance::cell_squares, true)) {}
 Planner::~Planner() = default;
 
 void Planner::prepare(const PlannerParams& p, common::StageTimes* times,
@@ -175,21 +62,7 @@ void Planner::prepare(const PlannerParams& p, common::StageTimes* times,
 }
 
 std::size_t Planner::memory_bytes() const {
-    const std::lock_guard lock(mutex_);
-    std::size_t b = 0;
-    for (const Cache* c : {first_.get(), ground_.get()}) {
-        for (const auto& ws : c->idle) b += ws->memory_bytes();
-        for (const auto& e : c->grids) {
-            b += e.grid->memory_bytes();
-            if (e.passages) b += e.passages->memory_bytes();
-            if (e.field) b += e.field->memory_bytes();
-        }
-        for (const auto& e : c->networks) {
-            b += e.network->memory_bytes();
-            if (e.wavefront) b += e.wavefront->memory_bytes();
-        }
-    }
-    return b;
+    return first_->memory_bytes() + ground_->memory_bytes();
 }
 
 namespace {
@@ -824,86 +697,28 @@ std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& r) 
             {"hybrid_astar_length_m", r.drivable.hybrid_length_m}};
 }
 
-Planner::Prepared Planner::acquire(Cache& c, const PlannerParams& p, common::StageTimes* times,
-                                   const std::atomic<bool>* cancel, bool grid_only) {
+map::ClassCounts Planner::classes() const {
     const std::lock_guard lock(mutex_);
-    common::Stopwatch sw;
-    const auto took = [&](TimeKey what) {
-        if (times != nullptr) times->add(time_key(what, c.ground), sw.elapsed_s());
-        sw.restart();
-    };
-    if (c.revision != builder_.revision()) {  // a changed map: nothing cached still holds
-        c.grids.clear();
-        c.networks.clear();
-        c.revision = builder_.revision();
-    }
     if (classes_revision_ != builder_.revision()) {
         classes_ = builder_.map().count_classes();
         classes_revision_ = builder_.revision();
     }
-    Prepared out;
-    out.classes = classes_;
-    // Finds or builds the grid at this clearance; its entry is copied out before the next build.
-    const auto grid_at = [&](double clearance_m, TimeKey key) {
-        if (GridEntry* e = c.find_grid(clearance_m)) {
-            e->used = ++c.tick;
-            return *e;
-        }
-        GridEntry e{clearance_m,
-                    std::make_shared<const search::OccupancyGrid>(search::OccupancyGrid::from_map(
-                        builder_.map(), clearance_m, cancel, c.rule)),
-                    nullptr, nullptr, ++c.tick};
-        took(key);
-        c.grids.push_back(e);
-        return e;
-    };
-    const GridEntry main = grid_at(p.clearance_m, TimeKey::clearance_grid);
-    out.grid = main.grid;
-    if (!grid_only) {
-        {
-            GridEntry* e = c.find_grid(p.clearance_m);
-            if (!e->passages) {
-                e->passages = collision::PassageSet::find(builder_, e->grid, p.clearance_m, cancel);
-                took(TimeKey::passages);
-            }
-            out.passages = e->passages;
-        }
-        if (p.comfort_clearance_m > p.clearance_m)
-            out.comfort = grid_at(p.comfort_clearance_m, TimeKey::comfort_grid).grid;
-        if (make_query_cost(p, builder_, classes_).pricing.cost != nullptr) {  // not uniform
-            GridEntry* e = c.find_grid(p.clearance_m);
-            if (!e->field) {
-                e->field = std::make_shared<const search::CostField>(
-                    e->passages->search_grid(), builder_.map(), kFieldBlockCells);
-                took(TimeKey::cost_field);
-            }
-            out.field = e->field;
-        }
-        if (p.use_trails) {
-            NetworkEntry* n = c.find_network(p.clearance_m, p.network);
-            if (n == nullptr) {
-                c.networks.push_back({p.clearance_m, p.network, main.grid,
-                                      std::make_shared<const trails::TrailNetwork>(
-                                          builder_, *main.grid, p.network, out.passages.get()),
-                                      0, nullptr, 0});
-                took(TimeKey::trail_network);
-                n = &c.networks.back();
-            }
-            n->used = ++c.tick;
-            if (p.trail_method == trails::TrailMethod::wavefront &&
-                (!n->wavefront || n->downsample != p.wavefront_downsample)) {
-                n->wavefront = std::make_shared<const trails::WavefrontRouter>(
-                    *n->network, *n->grid, p.wavefront_downsample);
-                n->downsample = p.wavefront_downsample;
-                took(TimeKey::wavefront_raster);
-            }
-            out.network = n->network;
-            if (p.trail_method == trails::TrailMethod::wavefront) out.wavefront = n->wavefront;
-        }
-    }
-    evict(c.grids, kCachedGrids);
-    evict(c.networks, kCachedNetworks);
-    return out;
+    return classes_;
+}
+
+PreparedTry Planner::acquire(PreparedMap& m, const PlannerParams& p, common::StageTimes* times,
+                             const std::atomic<bool>* cancel, bool grid_only) {
+    PrepareRequest r;
+    r.clearance_m = p.clearance_m;
+    r.comfort_clearance_m = p.comfort_clearance_m;
+    r.grid_only = grid_only;
+    r.cost_field = make_query_cost(p, builder_, classes()).pricing.cost != nullptr;  // not uniform
+    r.field_block_cells = kFieldBlockCells;
+    r.trails = p.use_trails;
+    r.network = p.network;
+    if (p.trail_method == trails::TrailMethod::wavefront)
+        r.wavefront_downsample = p.wavefront_downsample;
+    return m.acquire(r, times, cancel);
 }
 
 PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParams& p,
@@ -917,8 +732,8 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
         return r;
     };
     if (progress) progress(to_string(PlanStage::prepare));
-    Prepared first_prep;
-    Prepared ground_prep;
+    PreparedTry first_prep;
+    PreparedTry ground_prep;
     try {
         first_prep = acquire(*first_, p, &res.times, cancel, false);
         ground_prep = acquire(*ground_, p, &res.times, cancel, true);
@@ -965,19 +780,19 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
 
 // One try, as its list of stages: the ends, the route via trails, the direct route, the drivable
 // stage.
-PlanResult Planner::plan_with(Cache& c, const Prepared& prep, const Pose& start, const Pose& goal,
-                              const PlannerParams& p, double time_limit_s,
+PlanResult Planner::plan_with(PreparedMap& m, const PreparedTry& prep, const Pose& start,
+                              const Pose& goal, const PlannerParams& p, double time_limit_s,
                               const std::atomic<bool>* cancel, const ProgressFn& progress,
                               bool retry) {
     PlanResult res;
-    QueryCost qc = make_query_cost(p, builder_, prep.classes);
+    QueryCost qc = make_query_cost(p, builder_, classes());
     if (qc.pricing.cost != nullptr) {  // not uniform: cost_search on the grid's field
         qc.pricing.cost = &qc.cost;
         qc.pricing.field = prep.field.get();
     }
     const TryGrids grids{*prep.grid,         *prep.passages,       prep.comfort.get(),
-                         prep.network.get(), prep.wavefront.get(), c.rule};
-    WorkspaceLease workspace(mutex_, c.idle);
+                         prep.network.get(), prep.wavefront.get(), m.rule()};
+    PreparedMap::Lease workspace(m, prep.generation);
     Try t(builder_, grids, workspace.get(), p, start, goal, time_limit_s, cancel, progress, retry,
           qc, res);
     if (t.cancelled()) return t.fail_cancelled();

@@ -46,6 +46,10 @@ std::string_view to_string(TimeKey k) {
             return "cost_field";
         case TimeKey::passages:
             return "passages";
+        case TimeKey::grid_update:
+            return "grid_update";
+        case TimeKey::cost_field_update:
+            return "cost_field_update";
         case TimeKey::snap:
             return "snap";
         case TimeKey::legs:
@@ -73,7 +77,8 @@ std::string_view to_string(TimeKey k) {
 bool is_one_off(TimeKey k) {
     return k == TimeKey::clearance_grid || k == TimeKey::comfort_grid ||
            k == TimeKey::trail_network || k == TimeKey::wavefront_raster ||
-           k == TimeKey::cost_field || k == TimeKey::passages;
+           k == TimeKey::cost_field || k == TimeKey::passages || k == TimeKey::grid_update ||
+           k == TimeKey::cost_field_update;
 }
 
 std::string time_key(TimeKey k, bool ground) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -98,30 +99,33 @@ OccupancyGrid OccupancyGrid::from_cells(std::span<const std::uint8_t> blocked, i
     return g;
 }
 
-OccupancyGrid OccupancyGrid::from_map(const map::IntermediateMap& m, double clearance_m,
-                                      const std::atomic<bool>* cancel, CellDistance rule) {
-    if (!(clearance_m >= 0.0))
-        throw std::invalid_argument("OccupancyGrid::from_map: clearance_m must be >= 0");
-    OccupancyGrid g(m.width(), m.height());
+namespace {
+
+/// The inflated rows of the map's cells [x0, x0 + w) x [y0, y0 + h) (cells beyond the region
+/// count as blocked, as cells beyond the map do), each passed to write(y - y0, row).
+void inflate_region(const map::IntermediateMap& m, double clearance_m,
+                    const std::atomic<bool>* cancel, CellDistance rule, int x0, int y0, int w,
+                    int h, const InflatedRowWriter& write) {
     const auto cells = m.cells();
-    const int width = m.width();
-    const int height = m.height();
-    const auto w = static_cast<std::size_t>(width);
+    const auto mw = static_cast<std::size_t>(m.width());
+    const auto n = static_cast<std::size_t>(w);
     InflateParams params;
-    params.width = width;
-    params.height = height;
+    params.width = w;
+    params.height = h;
     params.radius_cells = clearance_m / m.cell_size_m();
     params.border_is_obstacle = true;
-    // Raw row y (1 = not traversable); rows outside the map are all blocked.
+    // Raw row y of the region (1 = not traversable); rows outside the map are all blocked.
     const auto raw_row = [&](int y, std::span<std::uint8_t> out) {
-        if (y < 0 || y >= height) {
+        const int gy = y0 + y;
+        if (gy < 0 || gy >= m.height()) {
             std::fill(out.begin(), out.end(), std::uint8_t{1});
             return;
         }
-        const std::uint8_t* src = cells.data() + static_cast<std::size_t>(y) * w;
-        for (std::size_t x = 0; x < w; ++x) out[x] = map::is_traversable(src[x]) ? 0 : 1;
+        const std::uint8_t* src =
+            cells.data() + static_cast<std::size_t>(gy) * mw + static_cast<std::size_t>(x0);
+        for (std::size_t x = 0; x < n; ++x) out[x] = map::is_traversable(src[x]) ? 0 : 1;
     };
-    std::vector<std::uint8_t> rows(3 * w);
+    std::vector<std::uint8_t> rows(3 * n);
     const auto read = [&](int y, std::span<std::uint8_t> out) {
         if ((y & 63) == 0 && cancel != nullptr && cancel->load(std::memory_order_relaxed))
             throw common::Cancelled();
@@ -131,23 +135,77 @@ OccupancyGrid OccupancyGrid::from_map(const map::IntermediateMap& m, double clea
         }
         // Square-to-square distance: the blocked set dilated by one cell in the 8 directions
         // (cells beyond the border count as blocked, as in the inflation itself).
-        const std::span<std::uint8_t> up(rows.data(), w), mid(rows.data() + w, w),
-            down(rows.data() + 2 * w, w);
+        const std::span<std::uint8_t> up(rows.data(), n), mid(rows.data() + n, n),
+            down(rows.data() + 2 * n, n);
         raw_row(y - 1, up);
         raw_row(y, mid);
         raw_row(y + 1, down);
-        for (std::size_t x = 0; x < w; ++x) mid[x] = static_cast<std::uint8_t>(up[x] | mid[x] | down[x]);
-        for (std::size_t x = 0; x < w; ++x) {
+        for (std::size_t x = 0; x < n; ++x)
+            mid[x] = static_cast<std::uint8_t>(up[x] | mid[x] | down[x]);
+        for (std::size_t x = 0; x < n; ++x) {
             const bool left = x == 0 || mid[x - 1] != 0;
-            const bool right = x + 1 == w || mid[x + 1] != 0;
+            const bool right = x + 1 == n || mid[x + 1] != 0;
             out[x] = static_cast<std::uint8_t>(left || right || mid[x] != 0 ? 1 : 0);
         }
     };
-    inflate_obstacles(params, read, [&](int y, std::span<const std::uint8_t> inflated) {
-        g.set_row(y, inflated.data());
-    });
+    inflate_obstacles(params, read, write);
+}
+
+}  // namespace
+
+OccupancyGrid OccupancyGrid::from_map(const map::IntermediateMap& m, double clearance_m,
+                                      const std::atomic<bool>* cancel, CellDistance rule) {
+    if (!(clearance_m >= 0.0))
+        throw std::invalid_argument("OccupancyGrid::from_map: clearance_m must be >= 0");
+    OccupancyGrid g(m.width(), m.height());
+    inflate_region(
+        m, clearance_m, cancel, rule, 0, 0, m.width(), m.height(),
+        [&](int y, std::span<const std::uint8_t> inflated) { g.set_row(y, inflated.data()); });
     g.rebuild_columns();
     return g;
+}
+
+OccupancyGrid OccupancyGrid::updated(const OccupancyGrid& old, const map::IntermediateMap& m,
+                                     int c0, int r0, int c1, int r1, double clearance_m,
+                                     const std::atomic<bool>* cancel, CellDistance rule) {
+    if (!(clearance_m >= 0.0))
+        throw std::invalid_argument("OccupancyGrid::updated: clearance_m must be >= 0");
+    if (old.width() != m.width() || old.height() != m.height())
+        throw std::invalid_argument("OccupancyGrid::updated: the grid and the map differ in size");
+    OccupancyGrid g = old;
+    c0 = std::max(c0, 0);
+    r0 = std::max(r0, 0);
+    c1 = std::min(c1, m.width());
+    r1 = std::min(r1, m.height());
+    if (c0 >= c1 || r0 >= r1) return g;
+    // Cells within `margin` of the window may change (the clearance, plus the square rule's one
+    // cell, plus slack); they depend on cells within `margin` of them, and the region's own
+    // border (taken as blocked) is then farther than the clearance from every one of them.
+    const int margin = static_cast<int>(std::floor(clearance_m / m.cell_size_m())) + 3;
+    const int ox0 = std::max(0, c0 - margin), oy0 = std::max(0, r0 - margin);
+    const int ox1 = std::min(m.width(), c1 + margin), oy1 = std::min(m.height(), r1 + margin);
+    const int ix0 = std::max(0, ox0 - margin), iy0 = std::max(0, oy0 - margin);
+    const int ix1 = std::min(m.width(), ox1 + margin), iy1 = std::min(m.height(), oy1 + margin);
+    inflate_region(m, clearance_m, cancel, rule, ix0, iy0, ix1 - ix0, iy1 - iy0,
+                   [&](int y, std::span<const std::uint8_t> inflated) {
+                       const int gy = iy0 + y;
+                       if (gy < oy0 || gy >= oy1) return;
+                       g.set_row_span(gy, ox0, inflated.data() + (ox0 - ix0), ox1 - ox0);
+                   });
+    g.rebuild_columns(static_cast<std::size_t>(oy0) / 64, (static_cast<std::size_t>(oy1) + 63) / 64,
+                      static_cast<std::size_t>(ox0) / 64,
+                      (static_cast<std::size_t>(ox1) + 63) / 64);
+    return g;
+}
+
+void OccupancyGrid::set_row_span(int y, int x0, const std::uint8_t* blocked, int n) {
+    std::uint64_t* dst = row_ptr(y);
+    for (int i = 0; i < n; ++i) {
+        const int x = x0 + i;
+        const std::uint64_t bit = std::uint64_t{1} << (x & 63);
+        std::uint64_t& word = dst[static_cast<std::size_t>(x) >> 6];
+        word = blocked[i] != 0 ? (word | bit) : (word & ~bit);
+    }
 }
 
 void OccupancyGrid::set_row(int y, const std::uint8_t* blocked_row) {
@@ -163,11 +221,12 @@ void OccupancyGrid::set_row(int y, const std::uint8_t* blocked_row) {
     }
 }
 
-void OccupancyGrid::rebuild_columns() {
+void OccupancyGrid::rebuild_columns(std::size_t by0, std::size_t by1, std::size_t bx0,
+                                    std::size_t bx1) {
     std::array<std::uint64_t, 64> block{};
-    for (std::size_t by = 0; by < words_per_column_; ++by) {
+    for (std::size_t by = by0; by < std::min(by1, words_per_column_); ++by) {
         const std::size_t y0 = by * 64;
-        for (std::size_t bx = 0; bx < words_per_row_; ++bx) {
+        for (std::size_t bx = bx0; bx < std::min(bx1, words_per_row_); ++bx) {
             for (std::size_t i = 0; i < 64; ++i) {
                 const std::size_t y = y0 + i;
                 block[i] = y < static_cast<std::size_t>(height_) ? row_ptr(static_cast<int>(y))[bx]

@@ -185,6 +185,13 @@ class MapBuilder {
     bool remove_user_area(UserAreaId id);
     /// The cells recomputed by the last add/remove (empty after a full build).
     const CellWindow& last_update_window() const { return last_update_; }
+    /// The update log: the cells that may differ between the map at revision `generation` and
+    /// now — the union of the windows the user-area edits since then recomputed (empty: none
+    /// changed) — or nullopt when something else changed cells since (a build, a layer, the
+    /// terrain, land cover or vehicle access: every cell), or the log no longer reaches back
+    /// that far (it keeps the last kUpdateLogSize windows).
+    std::optional<CellWindow> changed_since(std::uint64_t generation) const;
+    static constexpr std::size_t kUpdateLogSize = 64;
 
     const IntermediateMap& map() const { return map_; }
     const geo::PlanningFrame& frame() const { return frame_; }
@@ -259,6 +266,10 @@ class MapBuilder {
     bool built_ = false;
     CellWindow last_update_;
     std::uint64_t revision_ = 0;
+    /// (revision after, window) of each rebuild_window since log_base_, oldest first.
+    std::vector<std::pair<std::uint64_t, CellWindow>> update_log_;
+    /// The revision from which update_log_ is complete (set by every whole-map change).
+    std::uint64_t log_base_ = 0;
 };
 
 }  // namespace offroad::map

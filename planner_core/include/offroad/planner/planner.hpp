@@ -19,6 +19,7 @@
 #include "offroad/geo/frame.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "offroad/planner/drivable.hpp"
+#include "offroad/planner/prepared_map.hpp"
 #include "offroad/route/metrics.hpp"
 #include "offroad/route/route.hpp"
 #include "offroad/search/grid_search.hpp"
@@ -155,16 +156,18 @@ std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& res
 /// Planner (and several Planners may share one MapBuilder). Shared read-only by all calls: the
 /// MapBuilder (its IntermediateMap, frame, Terrain and LandCover) and the prepared structures —
 /// clearance and comfort grids (search::OccupancyGrid), their cost_search block fields
-/// (search::CostField), trail networks (trails::TrailNetwork) and wavefront rasters — which are
-/// built once under the Planner's lock (builds and cache look-ups are serialised; the searches
-/// are not) and never changed after, held by shared_ptr so a query keeps its own alive while
-/// another evicts them. Per call: the result, the query's travel cost, the searches' state, the
-/// drivable stage's local grids, and a search workspace leased from a pool for the call (never
-/// used by two calls at once). The caches keep the structures of the last few parameter sets
-/// (kCachedGrids grids and kCachedNetworks networks per rule, least recently used evicted), so
-/// queries that alternate between a few clearances do not rebuild and do not grow the cache.
-/// The MapBuilder must not be changed while any call runs; after a change (a new revision) the
-/// next call drops every cached structure of the old revision.
+/// (search::CostField), trail networks (trails::TrailNetwork) and wavefront rasters — kept by
+/// two PreparedMaps (prepared_map.hpp: one per clearance rule, keyed by the map's generation and
+/// the inputs each structure depends on), each built once, outside the look-up lock (a call
+/// waits only for a build of what it needs itself), and never changed after, held by shared_ptr
+/// so a query keeps its own alive while another evicts them. Per call: the result, the query's
+/// travel cost, the searches' state, the drivable stage's local grids, and a search workspace
+/// leased from the PreparedMap's pool of the generation (never used by two calls at once). The
+/// caches keep the structures of the last few parameter sets (kCachedGrids grids and
+/// kCachedNetworks networks per rule, least recently used evicted), so queries that alternate
+/// between a few clearances do not rebuild and do not grow the cache. The MapBuilder must not be
+/// changed while any call runs; after a change (a new revision: generation) the next call drops
+/// every cached structure and idle workspace of the old generation.
 ///
 /// One try is its list of stages: the ends (a blocked start or goal ends it), the route via
 /// trails (snap, legs, trail_routing; with use_trails and a usable network), the direct route
@@ -215,31 +218,32 @@ class Planner {
 
     /// How many grids (clearance and comfort, per rule) and trail networks (per rule) the caches
     /// keep; beyond that the least recently used is dropped.
-    static constexpr std::size_t kCachedGrids = 6;
-    static constexpr std::size_t kCachedNetworks = 3;
+    static constexpr std::size_t kCachedGrids = PreparedMap::kCachedGrids;
+    static constexpr std::size_t kCachedNetworks = PreparedMap::kCachedNetworks;
 
   private:
-    struct Cache;
-    struct Prepared;
     /// The structures one try with these params plans on (grid_only: the clearance grid alone),
-    /// from the cache or built now; takes mutex_.
-    Prepared acquire(Cache& c, const PlannerParams& params, common::StageTimes* times,
-                     const std::atomic<bool>* cancel, bool grid_only);
-    /// One try on prep's structures (of cache c's rule; its workspace is leased from c),
-    /// time_limit_s from its start; retry: the ground rule's second try (its failures say that
-    /// the grid cannot prove what the first try found).
-    PlanResult plan_with(Cache& c, const Prepared& prep, const Pose& start, const Pose& goal,
-                         const PlannerParams& params, double time_limit_s,
+    /// from m's cache or built now.
+    PreparedTry acquire(PreparedMap& m, const PlannerParams& params, common::StageTimes* times,
+                        const std::atomic<bool>* cancel, bool grid_only);
+    /// Cells per class of the builder's map at its current generation (counted once per
+    /// generation; takes mutex_): which ground the map has (is off-road cost uniform?) and
+    /// whether it has steep cells.
+    map::ClassCounts classes() const;
+    /// One try on prep's structures (of m's rule; its workspace is leased from m), time_limit_s
+    /// from its start; retry: the ground rule's second try (its failures say that the grid
+    /// cannot prove what the first try found).
+    PlanResult plan_with(PreparedMap& m, const PreparedTry& prep, const Pose& start,
+                         const Pose& goal, const PlannerParams& params, double time_limit_s,
                          const std::atomic<bool>* cancel, const ProgressFn& progress, bool retry);
     const map::MapBuilder& builder_;
-    /// Guards everything below and every Cache: look-ups, builds, the workspace pools.
+    /// Guards classes_ and classes_revision_.
     mutable std::mutex mutex_;
-    /// Cells per class of the builder's map at classes_revision_: which ground the map has (is
-    /// off-road cost uniform?) and whether it has steep cells.
-    map::ClassCounts classes_{};
-    std::uint64_t classes_revision_ = UINT64_MAX;
-    std::unique_ptr<Cache> first_;   ///< centre-to-centre grids: the first try
-    std::unique_ptr<Cache> ground_;  ///< the ground rule's grids: every route's check, the retry
+    mutable map::ClassCounts classes_{};
+    mutable std::uint64_t classes_revision_ = UINT64_MAX;
+    std::unique_ptr<PreparedMap> first_;  ///< centre-to-centre grids: the first try
+    std::unique_ptr<PreparedMap>
+        ground_;  ///< the ground rule's grids: every route's check, the retry
 };
 
 }  // namespace offroad::planner

@@ -63,7 +63,8 @@ constexpr map::CellClass leg_class(map::CellClass c) {
 /// its cells that are free in the grid (cost_search's admissible bound), the share of its free
 /// cells on each leg class (guided_cost_search's representative cost) and which neighbouring
 /// blocks its free cells touch by a legal step (guided_cost_search's block adjacency): 14 bytes a
-/// block. Built once per grid (one pass over it); immutable. Valid for the grid it was built from
+/// block. Built once per grid (one pass over it), or updated from the field before an edit
+/// (updated: the edited blocks only); immutable. Valid for the grid it was built from
 /// and, for cost_search's bound (not the adjacency), any grid whose free cells are a subset.
 class CostField {
   public:
@@ -80,6 +81,14 @@ class CostField {
 
     /// Throws std::invalid_argument when map and grid differ in size or block_cells < 2.
     CostField(const OccupancyGrid& grid, const map::IntermediateMap& map, int block_cells = 16);
+    /// The field CostField(grid, map, old.block_cells()) would give (with a new serial), from
+    /// `old`, the field of old_grid on the map before its cells changed only inside the cell
+    /// window [c0, c1) x [r0, r1): only the blocks that window or a difference between old_grid
+    /// and grid touches are recounted (their links and their neighbours' too). Equal to the full
+    /// build (tests check it on random edits). Throws std::invalid_argument on differing sizes.
+    static CostField updated(const CostField& old, const OccupancyGrid& old_grid,
+                             const OccupancyGrid& grid, const map::IntermediateMap& map, int c0,
+                             int r0, int c1, int r1);
 
     const map::IntermediateMap& map() const { return *map_; }
     /// A number no other CostField of this process has (1, 2, ... in construction order): what
@@ -114,8 +123,19 @@ class CostField {
         return static_cast<std::size_t>(by) * static_cast<std::size_t>(bx_) +
                static_cast<std::size_t>(bx);
     }
-    void build_links(const OccupancyGrid& grid);
+    /// Recounts the classes and shares of blocks [bx0, bx1) x [by0, by1).
+    void fill_blocks(const OccupancyGrid& grid, int bx0, int by0, int bx1, int by1);
+    /// Recomputes the link bits of blocks [bx0, bx1) x [by0, by1).
+    void build_links(const OccupancyGrid& grid, int bx0, int by0, int bx1, int by1);
 
+  public:
+    /// Same blocks, classes, shares and links (the serial and the map aside).
+    bool same_blocks(const CostField& o) const {
+        return block_ == o.block_ && bx_ == o.bx_ && by_ == o.by_ && masks_ == o.masks_ &&
+               shares_ == o.shares_ && links_ == o.links_ && all_ == o.all_;
+    }
+
+  private:
     const map::IntermediateMap* map_;
     int block_ = 16;
     int bx_ = 0;

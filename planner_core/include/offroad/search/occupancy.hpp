@@ -30,7 +30,7 @@ enum class CellDistance {
 /// Both copies are kept in sync by every mutator. A grid has at most 2^32 - 2 cells so that the
 /// searches can key cells by a 32-bit index y * width + x.
 class OccupancyGrid {
-public:
+  public:
     OccupancyGrid() = default;
     /// All cells free. Throws std::length_error when the size is negative or too large.
     OccupancyGrid(int width, int height);
@@ -41,18 +41,27 @@ public:
     /// The planning bitmap of an intermediate map at clearance_m. With CellDistance::cell_squares
     /// (the default, the ground rule of collision/ground_rule.hpp) a cell is free iff it is
     /// traversable (map::is_traversable) and every point of it is farther than clearance_m from
-    /// every point of every non-traversable cell and of every cell outside the map (square-to-square
-    /// distance), so any point anywhere in a free cell keeps the clearance from whatever the blocked
-    /// cells hold. With CellDistance::centres the distance is measured between cell centres (the
-    /// optimistic rule of the planner's first try, whose routes collision::check_path then
-    /// measures on the ground).
-    /// Distances are exact (squared Euclidean, cell size m.cell_size_m()); a distance equal to
-    /// clearance_m (to 1e-9 relative) counts as too close. Memory is the two bitmaps plus
-    /// O(width x stripe) for the distance transform (see distance_transform.hpp).
-    /// cancel: polled every 64 rows; when set, throws common::Cancelled.
+    /// every point of every non-traversable cell and of every cell outside the map
+    /// (square-to-square distance), so any point anywhere in a free cell keeps the clearance from
+    /// whatever the blocked cells hold. With CellDistance::centres the distance is measured between
+    /// cell centres (the optimistic rule of the planner's first try, whose routes
+    /// collision::check_path then measures on the ground). Distances are exact (squared Euclidean,
+    /// cell size m.cell_size_m()); a distance equal to clearance_m (to 1e-9 relative) counts as too
+    /// close. Memory is the two bitmaps plus O(width x stripe) for the distance transform (see
+    /// distance_transform.hpp). cancel: polled every 64 rows; when set, throws common::Cancelled.
     static OccupancyGrid from_map(const map::IntermediateMap& m, double clearance_m,
                                   const std::atomic<bool>* cancel = nullptr,
                                   CellDistance rule = CellDistance::cell_squares);
+    /// The grid from_map(m, clearance_m, cancel, rule) would give, from `old` (that grid of the
+    /// map before its cells changed only inside the window changed, columns [c0, c1) x rows
+    /// [r0, r1)): a copy of old in which only the cells within floor(clearance / cell) + 3 cells
+    /// of the window are recomputed, from the map's cells within twice that. Equal to the full
+    /// build cell for cell (tests check it on random edits). Throws std::invalid_argument when
+    /// old's size is not the map's.
+    static OccupancyGrid updated(const OccupancyGrid& old, const map::IntermediateMap& m, int c0,
+                                 int r0, int c1, int r1, double clearance_m,
+                                 const std::atomic<bool>* cancel = nullptr,
+                                 CellDistance rule = CellDistance::cell_squares);
 
     int width() const { return width_; }
     int height() const { return height_; }
@@ -111,12 +120,16 @@ public:
         return width_ == o.width_ && height_ == o.height_ && rows_ == o.rows_;
     }
 
-private:
+  private:
     /// Writes row y from one byte per cell (nonzero = blocked); the column copy is stale until
     /// rebuild_columns().
     void set_row(int y, const std::uint8_t* blocked_row);
     /// Rebuilds the column-major copy from the rows (64 x 64 bit-block transposes).
-    void rebuild_columns();
+    void rebuild_columns() { rebuild_columns(0, words_per_column_, 0, words_per_row_); }
+    /// The same for the 64 x 64 blocks of row words [by0, by1) and column words [bx0, bx1).
+    void rebuild_columns(std::size_t by0, std::size_t by1, std::size_t bx0, std::size_t bx1);
+    /// Rewrites the cells [x0, x0 + n) of row y from one byte per cell (nonzero = blocked).
+    void set_row_span(int y, int x0, const std::uint8_t* blocked, int n);
     std::uint64_t* row_ptr(int y) {
         return rows_.data() + static_cast<std::size_t>(y + 1) * words_per_row_;
     }

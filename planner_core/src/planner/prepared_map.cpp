@@ -1,0 +1,300 @@
+#include "offroad/planner/prepared_map.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <utility>
+
+#include "offroad/common/error.hpp"
+#include "offroad/planner/stages.hpp"
+
+namespace offroad::planner {
+
+namespace {
+
+/// One structure built on demand: by the first call that needs it, outside the lock; the calls
+/// that need it meanwhile wait for that build.
+template <class T>
+struct Lazy {
+    std::shared_ptr<const T> value;
+    bool building = false;
+};
+
+bool same_network(const trails::NetworkParams& a, const trails::NetworkParams& b) {
+    return a.include_roads == b.include_roads && a.point_spacing_m == b.point_spacing_m &&
+           a.junction_snap_m == b.junction_snap_m;
+}
+
+/// Slot's value, built now by make() with the lock released when it has none (lock held on
+/// entry and on return). While another call builds it, waits, polling cancel every 20 ms
+/// (common::Cancelled when set). A failed build (an exception) leaves the slot empty for the
+/// next call and rethrows.
+template <class T, class Make>
+std::shared_ptr<const T> obtain(std::unique_lock<std::mutex>& lock, std::condition_variable& built,
+                                Lazy<T>& slot, const std::atomic<bool>* cancel, Make&& make) {
+    while (slot.building) {
+        if (cancel != nullptr && cancel->load()) throw common::Cancelled();
+        built.wait_for(lock, std::chrono::milliseconds(20));
+    }
+    if (slot.value) return slot.value;
+    slot.building = true;
+    lock.unlock();
+    std::shared_ptr<const T> v;
+    try {
+        v = make();
+    } catch (...) {
+        lock.lock();
+        slot.building = false;
+        built.notify_all();
+        throw;
+    }
+    lock.lock();
+    slot.value = v;
+    slot.building = false;
+    built.notify_all();
+    return v;
+}
+
+/// Times f() into times under key k (of the ground rule's keys when ground).
+template <class F>
+auto timed(common::StageTimes* times, TimeKey k, bool ground, F&& f) {
+    const common::Stopwatch sw;
+    auto v = f();
+    if (times != nullptr) times->add(time_key(k, ground), sw.elapsed_s());
+    return v;
+}
+
+/// Drops the least recently used entries beyond `keep` (queries still holding them keep theirs).
+template <class Entry>
+void evict_beyond(std::vector<std::shared_ptr<Entry>>& entries, std::size_t keep) {
+    while (entries.size() > keep) {
+        const auto oldest =
+            std::min_element(entries.begin(), entries.end(),
+                             [](const std::shared_ptr<Entry>& x, const std::shared_ptr<Entry>& y) {
+                                 return x->used < y->used;
+                             });
+        entries.erase(oldest);
+    }
+}
+
+}  // namespace
+
+/// The grid of one clearance, its narrow passages and its cost field (of one block size). An
+/// entry made for a generation that only an area edit separates from the previous one keeps the
+/// previous generation's structures (`from`) until its own are made from them (grid_update,
+/// cost_field_update) instead of being built.
+struct PreparedMap::GridEntry {
+    double clearance_m = -1.0;
+    struct Previous {
+        map::CellWindow changed;  ///< the map cells that may differ since
+        std::shared_ptr<const search::OccupancyGrid> grid;
+        std::shared_ptr<const collision::PassageSet> passages;  ///< its search grid, for field
+        std::shared_ptr<const search::CostField> field;
+    } from;
+    Lazy<search::OccupancyGrid> grid;
+    Lazy<collision::PassageSet> passages;  ///< of a query's search grid (not of comfort grids)
+    int field_block_cells = 0;             ///< field's block side (0: none yet)
+    std::shared_ptr<Lazy<search::CostField>> field;  ///< of passages' search grid
+    std::uint64_t used = 0;  ///< the tick when last handed out (least recently used goes)
+};
+
+/// One trail network at one clearance with its wavefront raster (of one downsampling factor).
+struct PreparedMap::NetworkEntry {
+    double clearance_m = -1.0;
+    trails::NetworkParams params;
+    std::shared_ptr<const search::OccupancyGrid> grid;  ///< the one it was built on, kept alive
+    Lazy<trails::TrailNetwork> network;
+    int downsample = 0;
+    std::shared_ptr<Lazy<trails::WavefrontRouter>> wavefront;
+    std::uint64_t used = 0;
+};
+
+PreparedMap::PreparedMap(const map::MapBuilder& builder, search::CellDistance rule, bool ground)
+    : builder_(builder), rule_(rule), ground_(ground) {}
+PreparedMap::~PreparedMap() = default;
+
+void PreparedMap::sync_generation() {
+    const std::uint64_t now = builder_.revision();
+    if (generation_ == now) return;
+    std::optional<map::CellWindow> changed;
+    if (generation_ != UINT64_MAX) changed = builder_.changed_since(generation_);
+    std::vector<std::shared_ptr<GridEntry>> next;
+    if (changed) {  // only area edits since: the next grids and fields are updated from these
+        for (const auto& e : grids_) {
+            if (!e->grid.value) continue;  // never built (or still building): nothing to reuse
+            auto n = std::make_shared<GridEntry>();
+            n->clearance_m = e->clearance_m;
+            n->used = e->used;
+            n->from.changed = *changed;  // e's built structures are all of generation_
+            n->from.grid = e->grid.value;
+            if (e->field && e->field->value && e->passages.value) {
+                n->from.passages = e->passages.value;
+                n->from.field = e->field->value;
+            }
+            next.push_back(std::move(n));
+        }
+    }
+    grids_ = std::move(next);  // builds still running keep their entries until they end
+    networks_.clear();
+    idle_.clear();  // no workspace (nor its memo) outlives its generation
+    generation_ = now;
+}
+
+std::shared_ptr<PreparedMap::GridEntry> PreparedMap::grid_entry(std::unique_lock<std::mutex>& lock,
+                                                                double clearance_m,
+                                                                common::StageTimes* times,
+                                                                const std::atomic<bool>* cancel,
+                                                                bool comfort) {
+    std::shared_ptr<GridEntry> e;
+    for (const auto& g : grids_)
+        if (g->clearance_m == clearance_m) e = g;
+    if (!e) {
+        e = std::make_shared<GridEntry>();
+        e->clearance_m = clearance_m;
+        grids_.push_back(e);
+    }
+    e->used = ++tick_;
+    const auto from = e->from.grid;
+    const map::CellWindow w = e->from.changed;
+    obtain(lock, built_, e->grid, cancel, [&] {
+        if (from)  // the previous generation's grid with the edited window recomputed
+            return timed(times, TimeKey::grid_update, ground_, [&] {
+                return std::make_shared<const search::OccupancyGrid>(search::OccupancyGrid::updated(
+                    *from, builder_.map(), w.c0, w.r0, w.c1, w.r1, clearance_m, cancel, rule_));
+            });
+        return timed(
+            times, comfort ? TimeKey::comfort_grid : TimeKey::clearance_grid, ground_, [&] {
+                return std::make_shared<const search::OccupancyGrid>(
+                    search::OccupancyGrid::from_map(builder_.map(), clearance_m, cancel, rule_));
+            });
+    });
+    e->from.grid.reset();  // made: the old grid is not needed any more
+    return e;
+}
+
+std::shared_ptr<PreparedMap::NetworkEntry> PreparedMap::network_entry(
+    std::unique_lock<std::mutex>& lock, const GridEntry& grid, const PrepareRequest& r,
+    common::StageTimes* times) {
+    std::shared_ptr<NetworkEntry> n;
+    for (const auto& e : networks_)
+        if (e->clearance_m == r.clearance_m && same_network(e->params, r.network)) n = e;
+    if (!n) {
+        n = std::make_shared<NetworkEntry>();
+        n->clearance_m = r.clearance_m;
+        n->params = r.network;
+        n->grid = grid.grid.value;
+        networks_.push_back(n);
+    }
+    n->used = ++tick_;
+    const auto passages = grid.passages.value;
+    obtain(lock, built_, n->network, nullptr, [&] {
+        return timed(times, TimeKey::trail_network, ground_, [&] {
+            return std::make_shared<const trails::TrailNetwork>(builder_, *n->grid, r.network,
+                                                                passages.get());
+        });
+    });
+    if (r.wavefront_downsample > 0) {
+        if (!n->wavefront || n->downsample != r.wavefront_downsample) {
+            n->wavefront = std::make_shared<Lazy<trails::WavefrontRouter>>();
+            n->downsample = r.wavefront_downsample;
+        }
+        const auto slot = n->wavefront;  // kept while built, whatever replaces it meanwhile
+        obtain(lock, built_, *slot, nullptr, [&] {
+            return timed(times, TimeKey::wavefront_raster, ground_, [&] {
+                return std::make_shared<const trails::WavefrontRouter>(*n->network.value, *n->grid,
+                                                                       r.wavefront_downsample);
+            });
+        });
+    }
+    return n;
+}
+
+PreparedTry PreparedMap::acquire(const PrepareRequest& r, common::StageTimes* times,
+                                 const std::atomic<bool>* cancel) {
+    std::unique_lock lock(mutex_);
+    sync_generation();
+    PreparedTry out;
+    out.generation = generation_;
+    const auto main = grid_entry(lock, r.clearance_m, times, cancel, false);
+    out.grid = main->grid.value;
+    if (!r.grid_only) {
+        out.passages = obtain(lock, built_, main->passages, cancel, [&] {
+            return timed(times, TimeKey::passages, ground_, [&] {
+                return collision::PassageSet::find(builder_, out.grid, r.clearance_m, cancel);
+            });
+        });
+        if (r.comfort_clearance_m > r.clearance_m)
+            out.comfort = grid_entry(lock, r.comfort_clearance_m, times, cancel, true)->grid.value;
+        if (r.cost_field) {
+            if (!main->field || main->field_block_cells != r.field_block_cells) {
+                main->field = std::make_shared<Lazy<search::CostField>>();
+                main->field_block_cells = r.field_block_cells;
+            }
+            const auto slot = main->field;
+            const auto passages = out.passages;
+            const GridEntry::Previous from = main->from;
+            const bool update = from.field && from.field->block_cells() == r.field_block_cells;
+            out.field = obtain(lock, built_, *slot, cancel, [&] {
+                if (update)  // the previous field with the edited blocks recounted
+                    return timed(times, TimeKey::cost_field_update, ground_, [&] {
+                        const map::CellWindow& w = from.changed;
+                        return std::make_shared<const search::CostField>(search::CostField::updated(
+                            *from.field, from.passages->search_grid(), passages->search_grid(),
+                            builder_.map(), w.c0, w.r0, w.c1, w.r1));
+                    });
+                return timed(times, TimeKey::cost_field, ground_, [&] {
+                    return std::make_shared<const search::CostField>(
+                        passages->search_grid(), builder_.map(), r.field_block_cells);
+                });
+            });
+            main->from.passages.reset();
+            main->from.field.reset();
+        }
+        if (r.trails) {
+            const auto n = network_entry(lock, *main, r, times);
+            out.network = n->network.value;
+            out.network_grid = n->grid;
+            if (r.wavefront_downsample > 0) out.wavefront = n->wavefront->value;
+        }
+    }
+    evict();
+    return out;
+}
+
+void PreparedMap::evict() {
+    evict_beyond(grids_, kCachedGrids);
+    evict_beyond(networks_, kCachedNetworks);
+}
+
+std::size_t PreparedMap::memory_bytes() const {
+    const std::lock_guard lock(mutex_);
+    std::size_t b = 0;
+    for (const auto& ws : idle_) b += ws->memory_bytes();
+    for (const auto& e : grids_) {
+        if (e->grid.value) b += e->grid.value->memory_bytes();
+        if (e->passages.value) b += e->passages.value->memory_bytes();
+        if (e->field && e->field->value) b += e->field->value->memory_bytes();
+    }
+    for (const auto& e : networks_) {
+        if (e->network.value) b += e->network.value->memory_bytes();
+        if (e->wavefront && e->wavefront->value) b += e->wavefront->value->memory_bytes();
+    }
+    return b;
+}
+
+PreparedMap::Lease::Lease(PreparedMap& owner, std::uint64_t generation)
+    : owner_(owner), generation_(generation) {
+    const std::lock_guard lock(owner_.mutex_);
+    if (generation_ == owner_.generation_ && !owner_.idle_.empty()) {
+        ws_ = std::move(owner_.idle_.back());
+        owner_.idle_.pop_back();
+    }
+    if (!ws_) ws_ = std::make_unique<search::SearchWorkspace>();
+}
+
+PreparedMap::Lease::~Lease() {
+    const std::lock_guard lock(owner_.mutex_);
+    if (generation_ == owner_.generation_) owner_.idle_.push_back(std::move(ws_));
+}
+
+}  // namespace offroad::planner
