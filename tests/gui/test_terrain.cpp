@@ -522,6 +522,171 @@ class TestTerrain : public QObject {
                  qPrintable(QStringLiteral("%1 marked, %2 with a slope").arg(marked).arg(known)));
     }
 
+    void swellendamAreaEditTakesTheWindowUpdateAndEqualsAFreshLoad() {
+        // Issue 27's acceptance in the app: Swellendam with its DEM and a land cover, a plan, a
+        // keep-out area drawn across the route, a plan again: the Route dock's times show the
+        // window update (grid_update, cost_field_update), not a full build, and the route is
+        // the one a fresh load of the saved project plans, bit for bit.
+        const QDir data(QStringLiteral(OFFROAD_SHARED_DATA_DIR) + "/swellendam");
+        if (!data.exists("ortho_3420B_wgs84.tif") || !data.exists("srtm_dem_wgs84.tif"))
+            QSKIP(qPrintable("Swellendam data absent (" + data.absolutePath() + ")"));
+        QTemporaryDir tmp;
+        QVERIFY(tmp.isValid());
+        QList<gui::LayerSpec> layers;
+        for (const char* f : {"trails", "roads", "buildings", "water"})
+            layers.push_back({data.absoluteFilePath(QString(f) + ".geojson"), std::nullopt});
+        gui::MainWindow w;
+        w.resize(1280, 800);
+        w.show();
+        w.openMap(data.absoluteFilePath("ortho_3420B_wgs84.tif"), layers,
+                  {data.absoluteFilePath("srtm_dem_wgs84.tif"), {}});
+        QVERIFY(waitFor([&] { return w.session().hasMap() && w.session().waitIdle(10); }, 180000));
+        auto& s = w.session();
+        // Land cover in stripes of tree cover, shrubland and grassland (ESA codes 10, 20, 30),
+        // 0.002 degrees (~200 m) wide, over the map: the off-road cost is not uniform.
+        const auto& g = s.frame()->grid();
+        const auto nw = s.frame()->planning_to_wgs84(g.origin_x, g.origin_y);
+        const auto se = s.frame()->planning_to_wgs84(g.origin_x + g.width * g.cell_size_m,
+                                                     g.origin_y - g.height * g.cell_size_m);
+        QVERIFY(nw && se);
+        const QString lc = tmp.filePath("landcover.tif");
+        {
+            const double step = 0.0005;
+            const int cols = int(std::ceil((se->x - nw->x) / step)) + 4;
+            const int rows = int(std::ceil((nw->y - se->y) / step)) + 4;
+            GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+            std::unique_ptr<GDALDataset, GdalClose> ds(
+                drv->Create(lc.toUtf8().constData(), cols, rows, 1, GDT_Byte, nullptr));
+            QVERIFY(ds);
+            double gt[6] = {nw->x - 2 * step, step, 0, nw->y + 2 * step, 0, -step};
+            ds->SetGeoTransform(gt);
+            OGRSpatialReference wgs84;
+            wgs84.importFromEPSG(4326);
+            ds->SetSpatialRef(&wgs84);
+            std::vector<std::uint8_t> v(std::size_t(cols) * std::size_t(rows));
+            for (int r = 0; r < rows; ++r)
+                for (int c = 0; c < cols; ++c)
+                    v[std::size_t(r) * std::size_t(cols) + std::size_t(c)] =
+                        std::uint8_t(10 * (1 + (c / 4 + r / 4) % 3));
+            QCOMPARE(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, cols, rows, v.data(), cols,
+                                                    rows, GDT_Byte, 0, 0, nullptr),
+                     CE_None);
+        }
+        w.addLandcover(lc);
+        QVERIFY(settle(w));
+        QCOMPARE(s.terrainFiles().landcover, lc);
+        // Start and goal: free cells some 1.2 km apart across the middle of the map.
+        const auto free_near = [&](double u, double v) -> std::optional<geo::XY> {
+            for (int d = 0; d < 400; d += 4)
+                for (const int dx : {-d, d}) {
+                    const int c = int(u * g.width) + dx, r = int(v * g.height);
+                    if (s.builder()->map().contains(c, r) &&
+                        s.builder()->map().at(c, r) == map::CellClass::grass)
+                        return g.grid_to_planning(c + 0.5, r + 0.5);
+                }
+            return std::nullopt;
+        };
+        const auto a = free_near(0.35, 0.5);
+        QVERIFY(a);
+        const double across = 1200.0 / (g.width * g.cell_size_m);
+        const auto b = free_near(0.35 + across, 0.5);
+        QVERIFY(b);
+        s.setPose(gui::PoseRole::start, planner::Pose{*a, std::nullopt});
+        s.setPose(gui::PoseRole::goal, planner::Pose{*b, std::nullopt});
+        QVERIFY(w.plan());
+        QVERIFY(settle(w));
+        QVERIFY(s.lastOutcome());
+        QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
+        QVERIFY(!w.routeDock().figure(QStringLiteral("Time clearance_grid")).isEmpty());
+        const QStringList first_times{w.routeDock().figure(QStringLiteral("Time clearance_grid")),
+                                      w.routeDock().figure(QStringLiteral("Time cost_field"))};
+        // A 40 m keep-out square on the middle of the route.
+        const auto line = s.lastOutcome()->result.route.polyline_m();
+        const geo::XY mid = line[line.size() / 2];
+        const double h = 20.0;
+        s.insertArea(s.newAreaId(), {map::FeatureClass::restricted,
+                                     {{mid.x - h, mid.y - h},
+                                      {mid.x + h, mid.y - h},
+                                      {mid.x + h, mid.y + h},
+                                      {mid.x - h, mid.y + h}}});
+        QVERIFY(w.plan());
+        QVERIFY(settle(w));
+        const auto edited = s.lastOutcome()->result;
+        QVERIFY2(edited.ok(), edited.error.c_str());
+        // The window update, not a full build: the Route dock's times say so.
+        QVERIFY(!w.routeDock().figure(QStringLiteral("Time grid_update")).isEmpty());
+        QVERIFY(!w.routeDock().figure(QStringLiteral("Time cost_field_update")).isEmpty());
+        QVERIFY(w.routeDock().figure(QStringLiteral("Time clearance_grid")).isEmpty());
+        QVERIFY(w.routeDock().figure(QStringLiteral("Time cost_field")).isEmpty());
+        qInfo(
+            "full build: clearance_grid %s, cost_field %s; after the edit: grid_update %s, "
+            "cost_field_update %s, passages %s, trail_network %s",
+            qPrintable(first_times[0]), qPrintable(first_times[1]),
+            qPrintable(w.routeDock().figure(QStringLiteral("Time grid_update"))),
+            qPrintable(w.routeDock().figure(QStringLiteral("Time cost_field_update"))),
+            qPrintable(w.routeDock().figure(QStringLiteral("Time passages"))),
+            qPrintable(w.routeDock().figure(QStringLiteral("Time trail_network"))));
+        const auto edited_line = edited.route.polyline_m();
+        for (const auto& p : edited_line)
+            QVERIFY(!(std::abs(p.x - mid.x) < h && std::abs(p.y - mid.y) < h));
+        // A fresh planner on the edited map plans the same route, bit for bit.
+        {
+            planner::Planner planner(*s.builder());
+            const auto r = planner.plan(*s.pose(gui::PoseRole::start), *s.pose(gui::PoseRole::goal),
+                                        s.settings().toParams());
+            QVERIFY2(r.ok(), r.error.c_str());
+            const auto l = r.route.polyline_m();
+            QCOMPARE(l.size(), edited_line.size());
+            for (std::size_t i = 0; i < l.size(); ++i)
+                QVERIFY(l[i].x == edited_line[i].x && l[i].y == edited_line[i].y);
+            QCOMPARE(r.report.eta_s, edited.report.eta_s);
+        }
+        // A fresh load of the saved project plans the same route.
+        const QString project = tmp.filePath("edited.offroad");
+        QVERIFY(w.saveProject(project));
+        gui::MainWindow fresh;
+        fresh.resize(1280, 800);
+        fresh.show();
+        fresh.openFiles({project});
+        QVERIFY(waitFor([&] { return fresh.session().hasMap() && fresh.session().waitIdle(10); },
+                        180000));
+        QCOMPARE(fresh.session().terrainFiles().landcover, lc);
+        QCOMPARE(fresh.session().areas().size(), s.areas().size());
+        // The project stores poses in WGS 84 degrees: their round trip moves them by ~1e-10 m.
+        // Within 1 micrometre they are the same; given the edited session's exact poses, the
+        // fresh load's plan must be the same route bit for bit.
+        for (const auto role : {gui::PoseRole::start, gui::PoseRole::goal}) {
+            const auto& p0 = s.pose(role)->position_m;
+            const auto& p1 = fresh.session().pose(role)->position_m;
+            QVERIFY(std::hypot(p1.x - p0.x, p1.y - p0.y) < 1e-6);
+            fresh.session().setPose(role, s.pose(role));
+        }
+        QVERIFY(fresh.plan());
+        QVERIFY(settle(fresh));
+        const auto again = fresh.session().lastOutcome()->result;
+        QVERIFY2(again.ok(), again.error.c_str());
+        QVERIFY(!fresh.routeDock().figure(QStringLiteral("Time clearance_grid")).isEmpty());
+        const auto again_line = again.route.polyline_m();
+        QCOMPARE(again_line.size(), edited_line.size());
+        for (std::size_t i = 0; i < again_line.size(); ++i)
+            QVERIFY2(
+                again_line[i].x == edited_line[i].x && again_line[i].y == edited_line[i].y,
+                qPrintable(
+                    QStringLiteral("point %1 of %2: (%3, %4) after a fresh load, "
+                                   "(%5, %6) after the edit; start (%7, %8) and (%9, %10)")
+                        .arg(i)
+                        .arg(again_line.size())
+                        .arg(again_line[i].x, 0, 'g', 17)
+                        .arg(again_line[i].y, 0, 'g', 17)
+                        .arg(edited_line[i].x, 0, 'g', 17)
+                        .arg(edited_line[i].y, 0, 'g', 17)
+                        .arg(fresh.session().pose(gui::PoseRole::start)->position_m.x, 0, 'g', 17)
+                        .arg(fresh.session().pose(gui::PoseRole::start)->position_m.y, 0, 'g', 17)
+                        .arg(s.pose(gui::PoseRole::start)->position_m.x, 0, 'g', 17)
+                        .arg(s.pose(gui::PoseRole::start)->position_m.y, 0, 'g', 17)));
+        QCOMPARE(again.report.eta_s, edited.report.eta_s);
+    }
+
   private:
     /// The ramp DEM over the demo window's map (written once).
     bool makeDem(gui::MainWindow& w) {
