@@ -248,6 +248,7 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
     report.path = input.path;
     report.forced_class = input.forced_class;
     const std::size_t first_new = features_.size();
+    ++features_serial_;  // (before anything changes: also when reading fails half-way)
     constexpr double kClipMarginM = 100.0;
     const auto raw =
         geo::read_vector_file(input.path, frame_, kClipMarginM, diagnostics, &report.file);
@@ -671,7 +672,10 @@ int MapBuilder::steep_piece_count() const {
 
 void MapBuilder::set_vehicle_access(VehicleAccess access) {
     vehicle_access_ = std::move(access);
-    if (update_closed()) rebuild_all();
+    if (update_closed()) {
+        ++features_serial_;
+        rebuild_all();
+    }
 }
 
 void MapBuilder::paint_features(const CellWindow& w, const std::vector<std::size_t>& hits) {

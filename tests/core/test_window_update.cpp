@@ -1,7 +1,8 @@
 // Window updates after an edit (issue 27 point 2): an occupancy grid and a cost field updated
 // from the previous ones for the edited window only must equal a full rebuild, cell for cell and
 // block for block, on random edits (both clearance rules, several clearances and block sizes,
-// windows on the borders, chains of edits); and bad sizes are refused.
+// windows on the borders, chains of edits); a trail network re-checked on the edited grid with
+// the old one's noded lines equals a network built afresh; and bad sizes are refused.
 
 #include <gtest/gtest.h>
 
@@ -9,13 +10,19 @@
 #include <random>
 #include <stdexcept>
 
+#include "offroad/common/diagnostics.hpp"
+#include "offroad/geo/raster.hpp"
 #include "offroad/map/intermediate_map.hpp"
+#include "offroad/map/map_builder.hpp"
 #include "offroad/search/cost_search.hpp"
 #include "offroad/search/occupancy.hpp"
+#include "offroad/trails/network.hpp"
+#include "test_support.hpp"
 
 namespace {
 
 using offroad::map::CellClass;
+using offroad::map::FeatureClass;
 using offroad::map::IntermediateMap;
 using offroad::search::CellDistance;
 using offroad::search::CostField;
@@ -145,6 +152,94 @@ TEST(WindowUpdate, DifferentSizesAreRefused) {
     const CostField fa(ga, a);
     EXPECT_THROW(CostField::updated(fa, ga, gb, a, 0, 0, 5, 5), std::invalid_argument);
     EXPECT_THROW(CostField::updated(fa, ga, ga, b, 0, 0, 5, 5), std::invalid_argument);
+}
+
+/// Two networks are the same graph: nodes, usable flags, steps and their lengths, and what the
+/// snapping asks of them.
+::testing::AssertionResult same_network(const offroad::trails::TrailNetwork& a,
+                                        const offroad::trails::TrailNetwork& b) {
+    if (a.node_count() != b.node_count() || a.edge_count() != b.edge_count() ||
+        a.lines() != b.lines())
+        return ::testing::AssertionFailure() << "sizes or lines differ";
+    for (std::uint32_t i = 0; i < a.node_count(); ++i) {
+        if (a.node(i).x != b.node(i).x || a.node(i).y != b.node(i).y || a.usable(i) != b.usable(i))
+            return ::testing::AssertionFailure() << "node " << i << " differs";
+        const auto na = a.neighbours(i);
+        const auto nb = b.neighbours(i);
+        if (na.size() != nb.size()) return ::testing::AssertionFailure() << "node " << i;
+        for (std::size_t k = 0; k < na.size(); ++k)
+            if (na[k].to != nb[k].to || na[k].length_cells != nb[k].length_cells)
+                return ::testing::AssertionFailure() << "step of node " << i << " differs";
+    }
+    for (int y = 5; y < 200; y += 10)
+        for (int x = 5; x < 300; x += 10) {
+            const offroad::geo::XY p{x + 0.5, y + 0.5};
+            if (a.nearest_usable(p, 8.0) != b.nearest_usable(p, 8.0))
+                return ::testing::AssertionFailure() << "nearest usable node at " << x << ", " << y;
+            const std::vector<offroad::geo::XY> box{
+                {p.x - 6, p.y - 6}, {p.x + 6, p.y - 6}, {p.x + 6, p.y + 6}, {p.x - 6, p.y + 6}};
+            if (a.nodes_covered_by(box) != b.nodes_covered_by(box) ||
+                a.boundary_crossings(box).size() != b.boundary_crossings(box).size())
+                return ::testing::AssertionFailure() << "the indexes differ at " << x << ", " << y;
+        }
+    return ::testing::AssertionSuccess();
+}
+
+TEST(WindowUpdate, ANetworkReCheckedOnTheEditedGridEqualsOneBuiltAfresh) {
+    offroad::test::TempDir dir("window_update");
+    offroad::test::RasterSpec spec;
+    spec.width = 300;
+    spec.height = 200;
+    offroad::test::write_geotiff(dir.file("base.tif"), spec);
+    const auto w = [](double x, double y) {
+        return std::array<double, 2>{455000.0 + x, 6234000.0 - y};
+    };
+    std::vector<std::pair<std::string, std::string>> ways;
+    for (int k = 0; k < 5; ++k) {  // a grid of tracks: five across, five down, and a diagonal
+        const double v = 20.0 + 40.0 * k;
+        ways.emplace_back(
+            R"({"highway":"track"})",
+            "{\"type\":\"LineString\",\"coordinates\":" +
+                offroad::test::coords({w(2.0, v * 0.66 + 7), w(298.0, v * 0.66 + 11)}) + "}");
+        ways.emplace_back(R"({"highway":"track"})",
+                          "{\"type\":\"LineString\",\"coordinates\":" +
+                              offroad::test::coords({w(v * 1.4 + 3, 2.0), w(v * 1.4 + 9, 198.0)}) +
+                              "}");
+    }
+    ways.emplace_back(R"({"highway":"path"})",
+                      "{\"type\":\"LineString\",\"coordinates\":" +
+                          offroad::test::coords({w(5.0, 5.0), w(295.0, 195.0)}) + "}");
+    offroad::test::write_text(dir.file("t.geojson"), offroad::test::feature_collection(ways));
+    const offroad::geo::GeoRaster raster(dir.file("base.tif"));
+    offroad::map::MapBuilder builder(raster, 1.0);
+    offroad::common::Diagnostics d;
+    builder.add_layer({dir.file("t.geojson"), std::nullopt, std::nullopt}, d);
+    builder.build();
+    const double clearance_m = 1.2;
+    const OccupancyGrid grid0 = OccupancyGrid::from_map(builder.map(), clearance_m);
+    const offroad::trails::TrailNetwork first(builder, grid0);
+    ASSERT_GT(first.usable_count(), 100u);
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> pos(20.0, 280.0);
+    const auto& g = builder.frame().grid();
+    int fewer = 0;
+    for (int round = 0; round < 8; ++round) {
+        const double x = pos(rng), y = pos(rng) * 0.66;
+        builder.add_user_area(
+            FeatureClass::restricted,
+            {{g.grid_to_planning(x, y), g.grid_to_planning(x + 25, y),
+              g.grid_to_planning(x + 25, y + 18), g.grid_to_planning(x, y + 18)}});
+        const OccupancyGrid grid = OccupancyGrid::from_map(builder.map(), clearance_m);
+        const offroad::trails::TrailNetwork fresh(builder, grid);
+        const offroad::trails::TrailNetwork rechecked(first, grid);
+        ASSERT_TRUE(same_network(rechecked, fresh)) << "round " << round;
+        // The comparison can fail: the old lines checked on the old grid are not the new network.
+        if (rechecked.usable_count() < first.usable_count()) {
+            EXPECT_FALSE(same_network(offroad::trails::TrailNetwork(first, grid0), fresh));
+        }
+        if (rechecked.usable_count() < first.usable_count()) ++fewer;
+    }
+    EXPECT_GT(fewer, 0);  // the keep-out areas did close parts of the network
 }
 
 }  // namespace

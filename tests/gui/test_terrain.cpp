@@ -525,8 +525,8 @@ class TestTerrain : public QObject {
     void swellendamAreaEditTakesTheWindowUpdateAndEqualsAFreshLoad() {
         // Issue 27's acceptance in the app: Swellendam with its DEM and a land cover, a plan, a
         // keep-out area drawn across the route, a plan again: the Route dock's times show the
-        // window update (grid_update, cost_field_update), not a full build, and the route is
-        // the one a fresh load of the saved project plans, bit for bit.
+        // window update (grid_update, cost_field_update, trail_network_update), not a full
+        // build, and the route is the one a fresh load of the saved project plans, bit for bit.
         const QDir data(QStringLiteral(OFFROAD_SHARED_DATA_DIR) + "/swellendam");
         if (!data.exists("ortho_3420B_wgs84.tif") || !data.exists("srtm_dem_wgs84.tif"))
             QSKIP(qPrintable("Swellendam data absent (" + data.absolutePath() + ")"));
@@ -538,6 +538,8 @@ class TestTerrain : public QObject {
         gui::MainWindow w;
         w.resize(1280, 800);
         w.show();
+        // The defaults (other slots of this process change the settings they persist).
+        w.session().setSettings(gui::PlannerSettings{});
         w.openMap(data.absoluteFilePath("ortho_3420B_wgs84.tif"), layers,
                   {data.absoluteFilePath("srtm_dem_wgs84.tif"), {}});
         QVERIFY(waitFor([&] { return w.session().hasMap() && w.session().waitIdle(10); }, 180000));
@@ -599,7 +601,8 @@ class TestTerrain : public QObject {
         QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
         QVERIFY(!w.routeDock().figure(QStringLiteral("Time clearance_grid")).isEmpty());
         const QStringList first_times{w.routeDock().figure(QStringLiteral("Time clearance_grid")),
-                                      w.routeDock().figure(QStringLiteral("Time cost_field"))};
+                                      w.routeDock().figure(QStringLiteral("Time cost_field")),
+                                      w.routeDock().figure(QStringLiteral("Time trail_network"))};
         // A 40 m keep-out square on the middle of the route.
         const auto line = s.lastOutcome()->result.route.polyline_m();
         const geo::XY mid = line[line.size() / 2];
@@ -616,16 +619,18 @@ class TestTerrain : public QObject {
         // The window update, not a full build: the Route dock's times say so.
         QVERIFY(!w.routeDock().figure(QStringLiteral("Time grid_update")).isEmpty());
         QVERIFY(!w.routeDock().figure(QStringLiteral("Time cost_field_update")).isEmpty());
+        QVERIFY(!w.routeDock().figure(QStringLiteral("Time trail_network_update")).isEmpty());
         QVERIFY(w.routeDock().figure(QStringLiteral("Time clearance_grid")).isEmpty());
         QVERIFY(w.routeDock().figure(QStringLiteral("Time cost_field")).isEmpty());
+        QVERIFY(w.routeDock().figure(QStringLiteral("Time trail_network")).isEmpty());
         qInfo(
-            "full build: clearance_grid %s, cost_field %s; after the edit: grid_update %s, "
-            "cost_field_update %s, passages %s, trail_network %s",
-            qPrintable(first_times[0]), qPrintable(first_times[1]),
+            "full build: clearance_grid %s, cost_field %s, trail_network %s; after the edit: "
+            "grid_update %s, cost_field_update %s, trail_network_update %s, passages %s",
+            qPrintable(first_times[0]), qPrintable(first_times[1]), qPrintable(first_times[2]),
             qPrintable(w.routeDock().figure(QStringLiteral("Time grid_update"))),
             qPrintable(w.routeDock().figure(QStringLiteral("Time cost_field_update"))),
-            qPrintable(w.routeDock().figure(QStringLiteral("Time passages"))),
-            qPrintable(w.routeDock().figure(QStringLiteral("Time trail_network"))));
+            qPrintable(w.routeDock().figure(QStringLiteral("Time trail_network_update"))),
+            qPrintable(w.routeDock().figure(QStringLiteral("Time passages"))));
         const auto edited_line = edited.route.polyline_m();
         for (const auto& p : edited_line)
             QVERIFY(!(std::abs(p.x - mid.x) < h && std::abs(p.y - mid.y) < h));
@@ -647,6 +652,7 @@ class TestTerrain : public QObject {
         gui::MainWindow fresh;
         fresh.resize(1280, 800);
         fresh.show();
+        fresh.session().setSettings(gui::PlannerSettings{});
         fresh.openFiles({project});
         QVERIFY(waitFor([&] { return fresh.session().hasMap() && fresh.session().waitIdle(10); },
                         180000));

@@ -104,6 +104,9 @@ struct PreparedMap::NetworkEntry {
     trails::NetworkParams params;
     std::shared_ptr<const search::OccupancyGrid> grid;  ///< the one it was built on, kept alive
     Lazy<trails::TrailNetwork> network;
+    /// The previous generation's network (same ways, only the grid changed since): the new one
+    /// reuses its noded lines (trail_network_update) instead of noding them again.
+    std::shared_ptr<const trails::TrailNetwork> from;
     int downsample = 0;
     std::shared_ptr<Lazy<trails::WavefrontRouter>> wavefront;
     std::uint64_t used = 0;
@@ -135,7 +138,21 @@ void PreparedMap::sync_generation() {
         }
     }
     grids_ = std::move(next);  // builds still running keep their entries until they end
-    networks_.clear();
+    std::vector<std::shared_ptr<NetworkEntry>> next_networks;
+    // The same ways (whatever else changed): the networks' noded lines hold.
+    if (generation_ != UINT64_MAX && builder_.features_serial() == features_serial_) {
+        for (const auto& e : networks_) {
+            if (!e->network.value) continue;
+            auto n = std::make_shared<NetworkEntry>();
+            n->clearance_m = e->clearance_m;
+            n->params = e->params;
+            n->from = e->network.value;
+            n->used = e->used;
+            next_networks.push_back(std::move(n));
+        }
+    }
+    networks_ = std::move(next_networks);
+    features_serial_ = builder_.features_serial();
     idle_.clear();  // no workspace (nor its memo) outlives its generation
     generation_ = now;
 }
@@ -182,17 +199,24 @@ std::shared_ptr<PreparedMap::NetworkEntry> PreparedMap::network_entry(
         n = std::make_shared<NetworkEntry>();
         n->clearance_m = r.clearance_m;
         n->params = r.network;
-        n->grid = grid.grid.value;
         networks_.push_back(n);
     }
+    if (!n->grid) n->grid = grid.grid.value;  // (an entry carried over from the last generation)
     n->used = ++tick_;
     const auto passages = grid.passages.value;
+    const auto from = n->from;
     obtain(lock, built_, n->network, nullptr, [&] {
+        if (from)
+            return timed(times, TimeKey::trail_network_update, ground_, [&] {
+                return std::make_shared<const trails::TrailNetwork>(*from, *n->grid,
+                                                                    passages.get());
+            });
         return timed(times, TimeKey::trail_network, ground_, [&] {
             return std::make_shared<const trails::TrailNetwork>(builder_, *n->grid, r.network,
                                                                 passages.get());
         });
     });
+    n->from.reset();
     if (r.wavefront_downsample > 0) {
         if (!n->wavefront || n->downsample != r.wavefront_downsample) {
             n->wavefront = std::make_shared<Lazy<trails::WavefrontRouter>>();

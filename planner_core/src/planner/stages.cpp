@@ -50,6 +50,8 @@ std::string_view to_string(TimeKey k) {
             return "grid_update";
         case TimeKey::cost_field_update:
             return "cost_field_update";
+        case TimeKey::trail_network_update:
+            return "trail_network_update";
         case TimeKey::snap:
             return "snap";
         case TimeKey::legs:
@@ -78,7 +80,7 @@ bool is_one_off(TimeKey k) {
     return k == TimeKey::clearance_grid || k == TimeKey::comfort_grid ||
            k == TimeKey::trail_network || k == TimeKey::wavefront_raster ||
            k == TimeKey::cost_field || k == TimeKey::passages || k == TimeKey::grid_update ||
-           k == TimeKey::cost_field_update;
+           k == TimeKey::cost_field_update || k == TimeKey::trail_network_update;
 }
 
 std::string time_key(TimeKey k, bool ground) {

@@ -254,16 +254,16 @@ std::vector<std::uint8_t> usable_nodes(const std::vector<XY>& nodes,
 /// Both directions of every step along a line between usable nodes whose supercover cells are
 /// all free, or whose points sampled sample_step_m apart all keep the clearance (point_clear),
 /// each node pair once, sorted by (from, to).
-std::vector<HalfEdge> clear_half_edges(const NodedLines& noded,
+std::vector<HalfEdge> clear_half_edges(const std::vector<XY>& nodes,
+                                       const std::vector<std::vector<std::uint32_t>>& lines,
                                        const std::vector<std::uint8_t>& usable,
                                        const search::OccupancyGrid& grid, double cell_m,
                                        const collision::PassageSet* passages) {
     const double step = collision::sample_step_m(cell_m) / cell_m;
-    const auto& nodes = noded.nodes;
     const map::CellWindow all{0, 0, grid.width(), grid.height()};
     std::unordered_set<std::uint64_t> seen;
     std::vector<HalfEdge> half;
-    for (const auto& ids : noded.lines) {
+    for (const auto& ids : lines) {
         for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
             const std::uint32_t a = ids[i];
             const std::uint32_t b = ids[i + 1];
@@ -332,15 +332,29 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
     // 3. Densify each noded line and merge coincident points into nodes.
     NodedLines noded = densify_and_merge(src, splits, spacing);
 
-    // 4. Usable nodes and collision-free steps, stored as CSR adjacency.
-    usable_ = usable_nodes(noded.nodes, grid, passages);
-    const std::vector<HalfEdge> half =
-        clear_half_edges(noded, usable_, grid, cell_size_m_, passages);
     nodes_ = std::move(noded.nodes);
     lines_ = std::move(noded.lines);
+    check(grid, passages);
+}
+
+TrailNetwork::TrailNetwork(const TrailNetwork& geometry, const search::OccupancyGrid& grid,
+                           const collision::PassageSet* passages)
+    : cell_size_m_(geometry.cell_size_m_),
+      nodes_(geometry.nodes_),
+      lines_(geometry.lines_),
+      index_(std::make_unique<Index>()) {
+    check(grid, passages);
+}
+
+void TrailNetwork::check(const search::OccupancyGrid& grid, const collision::PassageSet* passages) {
+    // 4. Usable nodes and collision-free steps, stored as CSR adjacency.
+    usable_ = usable_nodes(nodes_, grid, passages);
+    const std::vector<HalfEdge> half =
+        clear_half_edges(nodes_, lines_, usable_, grid, cell_size_m_, passages);
     offsets_.assign(nodes_.size() + 1, 0);
     for (const auto& h : half) ++offsets_[h.first + 1];
     for (std::size_t i = 0; i < nodes_.size(); ++i) offsets_[i + 1] += offsets_[i];
+    edges_.clear();
     edges_.reserve(half.size());
     for (const auto& h : half) edges_.push_back(h.second);
 

@@ -192,6 +192,10 @@ class MapBuilder {
     /// that far (it keeps the last kUpdateLogSize windows).
     std::optional<CellWindow> changed_since(std::uint64_t generation) const;
     static constexpr std::size_t kUpdateLogSize = 64;
+    /// Changes whenever the classified features or their closed flags change (a layer added,
+    /// the vehicle access opening or closing a way), not with user areas, the terrain or the
+    /// land cover: a trail network's noded lines hold while it stays the same.
+    std::uint64_t features_serial() const { return features_serial_; }
 
     const IntermediateMap& map() const { return map_; }
     const geo::PlanningFrame& frame() const { return frame_; }
@@ -270,6 +274,7 @@ class MapBuilder {
     std::vector<std::pair<std::uint64_t, CellWindow>> update_log_;
     /// The revision from which update_log_ is complete (set by every whole-map change).
     std::uint64_t log_base_ = 0;
+    std::uint64_t features_serial_ = 0;
 };
 
 }  // namespace offroad::map

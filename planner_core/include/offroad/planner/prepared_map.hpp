@@ -55,8 +55,14 @@ struct PreparedTry {
 /// internal lock only to find or reserve an entry; the build itself runs outside it (a call that
 /// needs an entry another call is building waits for that build; calls that need built entries
 /// do not wait). Every entry is of one generation: when the builder's revision has changed, the
-/// next acquire drops every entry and every idle workspace of the old one (so no workspace memo
-/// outlives the generation it was made for). The MapBuilder must not change while a call runs.
+/// next acquire replaces every entry and drops every idle workspace of the old one (so no
+/// workspace memo outlives the generation it was made for). Where only area edits separate the
+/// two generations (MapBuilder::changed_since), the new grids and cost fields are made from the
+/// old ones with only the edited window recomputed (OccupancyGrid::updated, CostField::updated);
+/// while the ways are the same (MapBuilder::features_serial), a new network re-checks the old
+/// one's noded lines on the new grid; passages and wavefront rasters are built again. Old
+/// structures are never changed (copy-on-write): queries holding them keep a consistent set.
+/// The MapBuilder must not change while a call runs.
 class PreparedMap {
   public:
     /// ground: the ground rule's structures (timings under the "ground_..." keys).
@@ -115,6 +121,7 @@ class PreparedMap {
     mutable std::mutex mutex_;       ///< guards everything below
     std::condition_variable built_;  ///< notified whenever a build ends (or fails)
     std::uint64_t generation_ = UINT64_MAX;
+    std::uint64_t features_serial_ = 0;  ///< the builder's features_serial() at generation_
     std::uint64_t tick_ = 0;
     std::vector<std::shared_ptr<GridEntry>> grids_;
     std::vector<std::shared_ptr<NetworkEntry>> networks_;

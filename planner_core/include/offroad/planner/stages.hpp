@@ -29,9 +29,10 @@ std::optional<PlanStage> parse_plan_stage(std::string_view name);
 ///   passages of the clearance grid and its search grid, collision/passages.hpp): one-off builds of
 ///   the planner's caches, present only when this query built them; those of the ground rule's
 ///   cache (built for every route's ground check, and for a second try) carry the prefix "ground_"
-///   (time_key(k, true)). grid_update and cost_field_update: the same for a grid (clearance or
-///   comfort) and a cost field updated from the previous generation's after an area edit
-///   (PreparedMap: only the edited window recomputed) instead of built. There is no "prepare"
+///   (time_key(k, true)). grid_update, cost_field_update and trail_network_update: the same for
+///   a grid (clearance or comfort) and a cost field updated from the previous generation's after
+///   an area edit (PreparedMap: only the edited window recomputed), and a network re-checked on
+///   the new grid with the previous one's noded lines, instead of built. There is no "prepare"
 ///   key: the prepare stage is these builds.
 /// - snap, legs, trail_routing: with trails (trail_routing also when no leg was found);
 /// - direct: the purely off-road search, when run (the drivable stage's fallback adds to it);
@@ -50,6 +51,7 @@ enum class TimeKey {
     passages,
     grid_update,
     cost_field_update,
+    trail_network_update,
     snap,
     legs,
     trail_routing,
@@ -61,10 +63,10 @@ enum class TimeKey {
     first_try,
     total,
 };
-inline constexpr int kTimeKeyCount = 18;
+inline constexpr int kTimeKeyCount = 19;
 
 std::string_view to_string(TimeKey k);
-/// True for the one-off builds (clearance_grid .. cost_field_update).
+/// True for the one-off builds (clearance_grid .. trail_network_update).
 bool is_one_off(TimeKey k);
 /// The key as stored in PlanResult::times: to_string(k), prefixed "ground_" when ground is true
 /// (the ground rule's cache); throws std::invalid_argument for ground with a key that is not a

@@ -40,9 +40,14 @@ struct Edge {
 /// (nodes_covered_by, boundary_crossings' nodes, nearest_usable) uses only usable nodes in free
 /// cells, so a leg never ends inside a passage.
 class TrailNetwork {
-public:
+  public:
     TrailNetwork(const map::MapBuilder& builder, const search::OccupancyGrid& grid,
-                 const NetworkParams& params = {},
+                 const NetworkParams& params = {}, const collision::PassageSet* passages = nullptr);
+    /// The network `geometry`'s noded, densified lines (of the same builder's ways, which have
+    /// not changed since) checked against another grid of the map and its passages: what the
+    /// constructor above gives on that grid, without noding the lines again (after an area
+    /// edit the ways are the same; only the grid changed).
+    TrailNetwork(const TrailNetwork& geometry, const search::OccupancyGrid& grid,
                  const collision::PassageSet* passages = nullptr);
     ~TrailNetwork();
     TrailNetwork(TrailNetwork&&) noexcept;
@@ -74,7 +79,9 @@ public:
     double cell_size_m() const { return cell_size_m_; }
     std::size_t memory_bytes() const;
 
-private:
+  private:
+    /// Steps 4-5: usable nodes, clear steps (CSR) and the spatial indexes on grid.
+    void check(const search::OccupancyGrid& grid, const collision::PassageSet* passages);
     double cell_size_m_ = 1.0;
     std::vector<geo::XY> nodes_;
     std::vector<std::uint8_t> usable_;
