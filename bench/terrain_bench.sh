@@ -11,7 +11,8 @@
 #   andorra     a 4 km x 4 km Andorra window (tools/terrain/make_andorra_window.sh), 0.5 m cells,
 #               default car profile (max slope 20), 50 pairs connected on its grid (of 2000 sampled),
 #               trails; the same checks (obstacles:
-#               OSM buildings and water polygons), reported per pair
+#               OSM buildings and water polygons; the slope not within half the width + 1 m of a
+#               car's mapped road or track, --ways), reported per pair
 #   landcover   Swellendam as above plus --landcover from offroad-landcover-synth (ESA codes),
 #               the same pairs, trails, --objective time and length
 # Usage: [OFFROAD_SHARED_DATA=DIR] [N=100] bench/terrain_bench.sh [BUILD_DIR] [WORK_DIR] [PART...]
@@ -127,7 +128,8 @@ for part in "${PARTS[@]}"; do
           > "$W/ad.pairs.csv"
       fi
       AD_CHECK=(--obstacles "$A/chk_buildings.geojson" --obstacles "$A/chk_water.geojson"
-                --map "$A/base.tif" --epsg 32631 --dem "$A/dem.tif" --max-slope 20)
+                --map "$A/base.tif" --epsg 32631 --dem "$A/dem.tif" --max-slope 20
+                --ways "$A/osm_lines.geojson")  # a mapped road's hillside slope is not its own
       run ad.trails "$W/ad.pairs.csv" "$W/ad.grid.tif" car4x4 "${AD_CHECK[@]}" -- "${AD_MAP[@]}";;
     landcover)
       sw_pairs

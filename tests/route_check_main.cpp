@@ -1,12 +1,14 @@
 // offroad-route-check: the test-only vector route checker as a command, for benchmarks:
 //   offroad-route-check --dir D --pairs P.csv [--clearance M] [--tolerance M] [--epsg N]
 //       [--obstacles F[:BUFFER_M] ...] [--waterways F ...] [--bridges F ...] [--map RASTER]
-//       [--max-curvature K] [--dem DEM [--max-slope DEG [--slope-tolerance DEG]]]
+//       [--max-curvature K] [--dem DEM [--max-slope DEG [--slope-tolerance DEG]] [--ways F ...]]
 //       [--grid GRID.tif --profile FILE.json|PRESET [--eta-tolerance FRACTION]] [--report CSV]
 // Checks D/route_NNN.geojson for every pair NNN of P.csv (the planner writes one per routed
 // pair; a pair without a file was not routed and is counted as such) against the original
 // vector files, the terrain slope under the route (own gdalwarp + gdaldem slope of DEM in
-// EPSG:N, sampled every 1 m; limit DEG + tolerance, default 1) and the route's eta_s
+// EPSG:N, sampled every 1 m; limit DEG + tolerance, default 1; --ways: not within half the width
+// + 1 m of a car's mapped road or track of F, VectorRouteChecker::set_engineered_ways) and the
+// route's eta_s
 // (recomputed from GRID's class bytes, the profile's speeds and the grade from DEM or the
 // route's Z; --max-slope also sets the profile's slope limit, as in offroad-plan; default
 // tolerance 0.02 = 2 %); prints one line per failed route and "N passed,
@@ -53,6 +55,7 @@ struct Options {
     int epsg = 32734;
     std::vector<offroad::test::ObstacleSource> sources;
     std::vector<std::string> bridges;
+    std::vector<std::string> ways;  ///< --ways: mapped ways the slope check leaves out
     std::string map;
     std::string dem;
     std::optional<double> max_slope_deg;
@@ -116,6 +119,8 @@ bool set_option(Options& o, const std::string& k, const std::string& v) {
         o.epsg = epsg_code(v);
     else if (k == "--bridges")
         o.bridges.push_back(v);
+    else if (k == "--ways")
+        o.ways.push_back(v);
     else if (k == "--waterways")
         o.sources.push_back({v, 1.5, true});
     else if (k == "--obstacles")
@@ -220,6 +225,7 @@ std::unique_ptr<offroad::test::VectorRouteChecker> make_checker(const Options& o
         std::make_unique<offroad::test::VectorRouteChecker>(o.sources, o.bridges, o.epsg, o.map);
     if (!o.dem.empty()) checker->set_dem(o.dem);
     if (o.max_slope_deg) checker->set_slope_limit(o.dem, *o.max_slope_deg, o.slope_tolerance_deg);
+    if (!o.ways.empty()) checker->set_engineered_ways(o.ways);
     if (!o.grid.empty()) {
         auto profile = offroad::test::EtaProfile::from_spec(o.profile);
         // As offroad-plan: --max-slope overrides the profile's (and so its default g_c).

@@ -488,6 +488,19 @@ struct VectorRouteChecker::Impl {
                                   double need_m) const;
 
     std::unique_ptr<CheckerDem> dem;
+    /// The corridors of the mapped ways the slope check leaves out (UTM), and its prepared form.
+    std::unique_ptr<OGRGeometry> engineered;
+    OGRPreparedGeometryH engineered_prepared = nullptr;
+    ~Impl() {
+        if (engineered_prepared != nullptr) OGRDestroyPreparedGeometry(engineered_prepared);
+    }
+    bool on_engineered_way(double x, double y) const {
+        if (!engineered) return false;
+        OGRPoint p(x, y);
+        if (engineered_prepared != nullptr)
+            return OGRPreparedGeometryContains(engineered_prepared, OGRGeometry::ToHandle(&p));
+        return engineered->Contains(&p);
+    }
     std::optional<double> max_slope_deg;  ///< the slope check is on
     double slope_tolerance_deg = 1.0;
     /// The ETA check: the written grid, UTM -> its CRS (null when the same), the profile.
@@ -864,10 +877,15 @@ SlopeAlong VectorRouteChecker::Impl::slope_of(const OGRLineString& line) const {
     for (const double d : walk.stations(1.0)) {
         const LinePoint p = walk.at(d);
         ++s.samples;
+        if (on_engineered_way(p.x, p.y)) {
+            ++s.exempt_samples;
+            continue;
+        }
         const auto slope = dem->slope_deg(p.x, p.y);
         if (!slope) {
             ++s.unknown_samples;
-        } else if (*slope > s.max_slope_deg || s.samples - s.unknown_samples == 1) {
+        } else if (*slope > s.max_slope_deg ||
+                   s.samples - s.unknown_samples - s.exempt_samples == 1) {
             s.max_slope_deg = *slope;
             s.distance_m = d;
             worst = p;
@@ -885,7 +903,8 @@ RouteVerdict VectorRouteChecker::Impl::slope_problem(const OGRLineString& line) 
     if (!max_slope_deg) return {};
     const SlopeAlong s = slope_of(line);
     std::ostringstream why;
-    if (s.unknown_samples == s.samples) {
+    if (s.unknown_samples + s.exempt_samples == s.samples) {
+        if (s.exempt_samples > 0) return {};  // wholly on mapped ways
         why << "the DEM " << dem->path() << " has no slope under any of the route's " << s.samples
             << " samples";
         return {RouteProblem::slope, why.str()};
@@ -965,6 +984,43 @@ RouteVerdict VectorRouteChecker::verdict(const std::string& geojson_path, double
     if (auto v = impl_->obstacle_problem(line, clearance_m, need); !v.ok()) return v;
     if (auto v = impl_->slope_problem(line); !v.ok()) return v;
     return impl_->eta_problem(geojson_path, line, route.eta_s);
+}
+
+void VectorRouteChecker::set_engineered_ways(const std::vector<std::string>& files) {
+    static const std::vector<std::string> kNotForCars = {"path",     "footway", "bridleway",
+                                                         "cycleway", "steps",   "pedestrian"};
+    OGRMultiPolygon corridors;
+    for (const auto& path : files)
+        for_each_feature(path, [&](OGRFeature& f, const std::string& where) {
+            const std::string h = tag(f, "highway");
+            if (h.empty() ||
+                std::find(kNotForCars.begin(), kNotForCars.end(), h) != kNotForCars.end())
+                return;
+            const auto g = impl_->feature_utm(f, path + where);
+            if (areal(*g)) return;
+            double width_m = h == "track" ? 3.0 : 6.0;
+            if (const std::string w = tag(f, "width"); !w.empty())
+                if (const auto m = width_tag_m(w)) width_m = *m;
+            std::unique_ptr<OGRGeometry> c(g->Buffer(width_m / 2.0 + 1.0, 8));
+            if (!c) return;
+            if (wkbFlatten(c->getGeometryType()) == wkbPolygon) {
+                corridors.addGeometry(c.get());
+            } else if (const auto* many = dynamic_cast<const OGRGeometryCollection*>(c.get())) {
+                for (int i = 0; i < many->getNumGeometries(); ++i)
+                    if (wkbFlatten(many->getGeometryRef(i)->getGeometryType()) == wkbPolygon)
+                        corridors.addGeometry(many->getGeometryRef(i));
+            }
+        });
+    std::unique_ptr<OGRGeometry> all;
+    if (!corridors.IsEmpty()) all.reset(corridors.UnionCascaded());
+    if (impl_->engineered_prepared != nullptr) {
+        OGRDestroyPreparedGeometry(impl_->engineered_prepared);
+        impl_->engineered_prepared = nullptr;
+    }
+    impl_->engineered = std::move(all);
+    if (impl_->engineered && OGRHasPreparedGeometrySupport())
+        impl_->engineered_prepared =
+            OGRCreatePreparedGeometry(OGRGeometry::ToHandle(impl_->engineered.get()));
 }
 
 void VectorRouteChecker::set_dem(const std::string& dem_path) {

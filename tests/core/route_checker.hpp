@@ -105,6 +105,7 @@ struct SlopeAlong {
     double distance_m = 0.0;      ///< of the steepest sample along the route
     int samples = 0;
     int unknown_samples = 0;  ///< outside the DEM or next to its no-data
+    int exempt_samples = 0;   ///< on a mapped way's corridor (set_engineered_ways): not checked
 };
 
 /// Checks exported routes against the original vectors. Every input problem is an exception
@@ -118,9 +119,10 @@ class VectorRouteChecker {
     /// its width (the `width` tag in metres, else the `est_width` tag, else — when a
     /// man_made=bridge polygon of these files holds the line's middle — that outline's chord
     /// across the line there, else 3 m for highway=track|path|footway|bridleway|cycleway and 6 m
-    /// for other highways, as the README says bridges are painted; polygon parts carve nothing). map_raster: when given, routes must stay on that raster's footprint
-    /// (its georeferenced rectangle; no-data areas inside it are not checked) and keep the
-    /// clearance from its edge, as the planner treats the outside of the map as blocked.
+    /// for other highways, as the README says bridges are painted; polygon parts carve nothing).
+    /// map_raster: when given, routes must stay on that raster's footprint (its georeferenced
+    /// rectangle; no-data areas inside it are not checked) and keep the clearance from its edge, as
+    /// the planner treats the outside of the map as blocked.
     VectorRouteChecker(const std::vector<ObstacleSource>& sources,
                        const std::vector<std::string>& bridge_files, int utm_epsg,
                        const std::string& map_raster = {});
@@ -167,6 +169,12 @@ class VectorRouteChecker {
     /// tolerance_deg. Throws std::runtime_error when the DEM cannot be read.
     void set_slope_limit(const std::string& dem_path, double max_slope_deg,
                          double tolerance_deg = 1.0);
+    /// The README's rule that a mapped way is engineered: route samples within half its width
+    /// + 1 m of a line of these files tagged highway=* other than path, footway, bridleway,
+    /// cycleway, steps and pedestrian (a car's roads and tracks; width: the width tag in metres,
+    /// else 3 m for a track, 6 m for other highways) are left out of the slope check; the
+    /// hillside slope there is not the way's. Throws std::runtime_error for an unreadable file.
+    void set_engineered_ways(const std::vector<std::string>& files);
     /// A DEM for the ETA check's grade only (no slope limit); set_slope_limit sets it too.
     void set_dem(const std::string& dem_path);
     /// Adds the ETA check to verdict (last): the role=route feature's eta_s property must be
@@ -178,7 +186,8 @@ class VectorRouteChecker {
     /// the final partial step) in the checker's CRS; each step's class is the grid's byte under
     /// the step's midpoint, its speed the profile's for that class x the grade factor of the
     /// step, with the grade from the route's Z coordinates (the
-    /// exported elevations), or else from the DEM (set_dem / set_slope_limit), else level. nullopt when the file has no route or no ETA check is set.
+    /// exported elevations), or else from the DEM (set_dem / set_slope_limit), else level. nullopt
+    /// when the file has no route or no ETA check is set.
     std::optional<double> recompute_eta_s(const std::string& geojson_path) const;
     /// The route's own eta_s property (the role=route feature's); nullopt when it has none.
     std::optional<double> route_eta_s(const std::string& geojson_path) const;

@@ -157,6 +157,39 @@ TEST_F(TerrainCheck, RouteAcrossTheEscarpmentIsRejectedAlongTheContourAccepted) 
                    RouteProblem::slope, "terrain slope 26.5");
 }
 
+TEST_F(TerrainCheck, AMappedCarWayOverTheEscarpmentIsLeftOutOfTheSlopeCheckNothingElse) {
+    checker_->set_slope_limit(dem(), 12.0, 1.0);
+    const std::vector<P> on_scarp{{kE + 100.0, kN + 20.0}, {kE + 100.0, kN + 180.0}};
+    const auto way_file = [&](const std::string& name, const std::string& tags,
+                              const std::vector<P>& line) {
+        const std::string path = dir_.file(name + ".geojson");
+        write_text(path,
+                   feature_collection(
+                       {{tags, "{\"type\":\"LineString\",\"coordinates\":" + coords(line) + "}"}}));
+        return path;
+    };
+    // A track along the route: its corridor (1.5 + 1 m each side) is engineered ground.
+    checker_->set_engineered_ways({way_file("track", R"({"highway":"track"})", on_scarp)});
+    EXPECT_TRUE(verdict("on_track", on_scarp).ok());
+    // 4 m beside the track: outside its corridor, the escarpment's slope counts.
+    EXPECT_PROBLEM(verdict("beside", {{kE + 96.0, kN + 20.0}, {kE + 96.0, kN + 180.0}}),
+                   RouteProblem::slope, "exceeds 12 + 1 deg");
+    // Across the escarpment: only the few metres on the track are left out.
+    EXPECT_PROBLEM(verdict("across", {{kE + 20.0, kN + 100.0}, {kE + 180.0, kN + 100.0}}),
+                   RouteProblem::slope, "exceeds 12 + 1 deg");
+    // A width tag widens the corridor: 10 m wide, 6 m each side.
+    checker_->set_engineered_ways(
+        {way_file("wide", R"({"highway":"unclassified","width":"10"})", on_scarp)});
+    EXPECT_TRUE(verdict("beside_wide", {{kE + 96.0, kN + 20.0}, {kE + 96.0, kN + 180.0}}).ok());
+    // A footpath is no car's way: no exemption.
+    checker_->set_engineered_ways({way_file("foot", R"({"highway":"footway"})", on_scarp)});
+    EXPECT_PROBLEM(verdict("on_footway", on_scarp), RouteProblem::slope, "terrain slope 26.5");
+    // Nor is a line without a highway tag.
+    checker_->set_engineered_ways({way_file("river", R"({"waterway":"stream"})", on_scarp)});
+    EXPECT_PROBLEM(verdict("on_stream", on_scarp), RouteProblem::slope, "terrain slope 26.5");
+    EXPECT_THROW(checker_->set_engineered_ways({dir_.file("missing.geojson")}), std::runtime_error);
+}
+
 TEST_F(TerrainCheck, LimitPlusToleranceIsTheBoundary) {
     const std::vector<P> contour{{kE + 40.0, kN + 20.0}, {kE + 40.0, kN + 180.0}};  // 8.53 deg
     checker_->set_slope_limit(dem(), 8.0, 1.0);
