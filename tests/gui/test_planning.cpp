@@ -176,16 +176,19 @@ class TestPlanning : public QObject {
 
     // A river crossed only by a 2.3 m track bridge (the car needs 2.4 m): the plan fails and the
     // Route dock names the bridge, its width and the need (issue 25).
-    void aTooNarrowBridgeIsNamedInTheRouteDock() {
+    /// A 200 x 200 m map at 1 m (UTM 34S, west 455000, north 6234000): a river across it at
+    /// y = 100 m, a track down x = 100 m over it on a bridge bridge_width_m wide, a gate on the
+    /// track node at y = 60 m (where two of its pieces meet); writes base.tif, water.geojson and
+    /// tracks.geojson into tmp.
+    static bool writeBridgeMap(const QTemporaryDir& tmp, double bridge_width_m) {
         geo::ensure_gdal();
-        QTemporaryDir tmp;
         // 200 x 200 m at 1 m in UTM 34S, west 455000, north 6234000.
         const QString raster = tmp.filePath("base.tif");
         {
             GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
             std::unique_ptr<GDALDataset> ds(
                 drv->Create(raster.toUtf8().constData(), 200, 200, 1, GDT_Byte, nullptr));
-            QVERIFY(ds);
+            if (!ds) return false;
             double gt[6] = {455000.0, 1.0, 0.0, 6234000.0, 0.0, -1.0};
             ds->SetGeoTransform(gt);
             OGRSpatialReference utm;
@@ -216,14 +219,64 @@ class TestPlanning : public QObject {
             QFile f(path);
             return f.open(QIODevice::WriteOnly) && f.write(text.toUtf8()) == text.toUtf8().size();
         };
-        QVERIFY(write(
-            water, collection({feature("{\"waterway\":\"river\"}", line(-150, 100, 350, 100))})));
-        QVERIFY(write(tracks,
-                      collection({feature("{\"highway\":\"track\",\"bridge\":\"yes\","
-                                          "\"width\":\"2.3\"}",
-                                          line(100, 88, 100, 112)),
-                                  feature("{\"highway\":\"track\"}", line(100, 20, 100, 88)),
-                                  feature("{\"highway\":\"track\"}", line(100, 112, 100, 180))})));
+        if (!write(water,
+                   collection({feature("{\"waterway\":\"river\"}", line(-150, 100, 350, 100))})))
+            return false;
+        if (!write(tracks, collection({feature(QStringLiteral("{\"highway\":\"track\",\"bridge\":"
+                                                              "\"yes\",\"width\":\"%1\"}")
+                                                   .arg(bridge_width_m),
+                                               line(100, 88, 100, 112)),
+                                       feature("{\"highway\":\"track\"}", line(100, 20, 100, 60)),
+                                       feature("{\"highway\":\"track\"}", line(100, 60, 100, 88)),
+                                       feature("{\"highway\":\"track\"}", line(100, 112, 100, 180)),
+                                       feature("{\"barrier\":\"gate\"}",
+                                               QStringLiteral("{\"type\":\"Point\",\"coordinates\":"
+                                                              "[455100.0,6233940.0]}"))})))
+            return false;
+        return true;
+    }
+
+    void theRouteDockListsTheBridgeAndTheGateTheRouteCrosses() {
+        QTemporaryDir tmp;
+        QVERIFY(writeBridgeMap(tmp, 4.0));
+        gui::MainWindow w;
+        w.show();
+        w.openMap(tmp.filePath("base.tif"), {{tmp.filePath("water.geojson"), std::nullopt},
+                                             {tmp.filePath("tracks.geojson"), std::nullopt}});
+        QVERIFY(waitFor([&] { return w.session().hasMap() && w.session().waitIdle(10); }, 60000));
+        auto& s = w.session();
+        const auto& g = s.frame()->grid();
+        s.setPose(
+            gui::PoseRole::start,
+            planner::Pose{g.grid_to_planning(100.0 / g.cell_size_m, 30.0 / g.cell_size_m), 180.0});
+        s.setPose(
+            gui::PoseRole::goal,
+            planner::Pose{g.grid_to_planning(100.0 / g.cell_size_m, 170.0 / g.cell_size_m), 180.0});
+        QVERIFY(w.plan());
+        QVERIFY(s.waitIdle(120000));
+        QVERIFY(waitFor([&] { return s.lastOutcome().has_value(); }, 10000));
+        QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
+        // Down the track: the gate at 60 m (30 m from the start), then the bridge over the river.
+        const auto& c = s.lastOutcome()->crossings;
+        QCOMPARE(c.size(), std::size_t{2});
+        QCOMPARE(c[0].kind, std::string("gate"));
+        QCOMPARE(c[1].kind, std::string("bridge"));
+        QVERIFY(std::abs(c[0].along_m - 30.0) < 3.0);
+        QVERIFY(std::abs(c[1].along_m - 70.0) < 3.0);
+        QCOMPARE(w.routeDock().figure(QStringLiteral("Crossings")),
+                 QStringLiteral("1 × gate, 1 × bridge"));
+        const QString tip = w.routeDock().figureToolTip(QStringLiteral("Crossings"));
+        QVERIFY2(
+            tip.contains(QStringLiteral("gate at ")) && tip.contains(QStringLiteral("bridge at ")),
+            qPrintable(tip));
+    }
+
+    void aTooNarrowBridgeIsNamedInTheRouteDock() {
+        QTemporaryDir tmp;
+        QVERIFY(writeBridgeMap(tmp, 2.3));
+        const QString raster = tmp.filePath("base.tif");
+        const QString water = tmp.filePath("water.geojson");
+        const QString tracks = tmp.filePath("tracks.geojson");
         gui::MainWindow w;
         w.show();
         w.openMap(raster, {{water, std::nullopt}, {tracks, std::nullopt}});

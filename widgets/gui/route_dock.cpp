@@ -1,5 +1,6 @@
 #include "gui/route_dock.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <QDoubleSpinBox>
@@ -156,6 +157,13 @@ QString RouteDock::figure(const QString& name) const {
     return {};
 }
 
+QString RouteDock::figureToolTip(const QString& name) const {
+    for (int r = 0; r < figures_->rowCount(); ++r)
+        if (figures_->item(r, 0) && figures_->item(r, 0)->text() == name)
+            return figures_->item(r, 1) ? figures_->item(r, 1)->toolTip() : QString();
+    return {};
+}
+
 QString RouteDock::statusText() const {
     return status_->text();
 }
@@ -268,14 +276,48 @@ void RouteDock::refreshPoses() {
     }
 }
 
+int RouteDock::addFigure(const QString& name, const QString& value, const QIcon& icon) {
+    const int r = figures_->rowCount();
+    figures_->insertRow(r);
+    figures_->setItem(r, 0, new QTableWidgetItem(icon, name));
+    figures_->setItem(r, 1, new QTableWidgetItem(value));
+    return r;
+}
+
+void RouteDock::addCrossingsRow(const std::vector<map::RouteCrossing>& crossings) {
+    // "2 bridges, 1 level crossing, 1 gate" in the order first met; each one in the tooltip.
+    std::vector<std::pair<std::string, int>> counts;
+    QStringList where;
+    for (const auto& c : crossings) {
+        auto it = std::find_if(counts.begin(), counts.end(),
+                               [&](const auto& k) { return k.first == c.kind; });
+        if (it == counts.end()) {
+            counts.emplace_back(c.kind, 1);
+        } else {
+            ++it->second;
+        }
+        where << tr("%1 at %2 m").arg(crossingName(c.kind)).arg(c.along_m, 0, 'f', 0);
+    }
+    QStringList parts;
+    for (const auto& [kind, n] : counts) parts << tr("%1 × %2").arg(n).arg(crossingName(kind));
+    const int r =
+        addFigure(tr("Crossings"), parts.isEmpty() ? tr("none") : parts.join(QStringLiteral(", ")));
+    if (!where.isEmpty()) figures_->item(r, 1)->setToolTip(where.join(QLatin1Char('\n')));
+}
+
+QString RouteDock::crossingName(const std::string& kind) {
+    if (kind == "bridge") return tr("bridge");
+    if (kind == "tunnel") return tr("tunnel");
+    if (kind == "level_crossing") return tr("level crossing");
+    if (kind == "ford") return tr("ford");
+    // A barrier node left open: its OSM kind ("gate", "lift_gate", ...), readable.
+    return QString::fromStdString(kind).replace(QLatin1Char('_'), QLatin1Char(' '));
+}
+
 void RouteDock::addReportRows(const terrain::RouteReport& rep,
                               const terrain::VehicleProfile& profile) {
     auto row = [this](const QString& name, const QString& value, const QIcon& icon = {}) {
-        const int r = figures_->rowCount();
-        figures_->insertRow(r);
-        figures_->setItem(r, 0, new QTableWidgetItem(icon, name));
-        figures_->setItem(r, 1, new QTableWidgetItem(value));
-        return r;
+        return addFigure(name, value, icon);
     };
     eta_row_ = row(
         tr("ETA"),
@@ -304,11 +346,7 @@ void RouteDock::refreshResult() {
     eta_row_ = -1;
     figures_->setRowCount(0);
     auto row = [this](const QString& name, const QString& value, const QIcon& icon = {}) {
-        const int r = figures_->rowCount();
-        figures_->insertRow(r);
-        auto* n = new QTableWidgetItem(icon, name);
-        figures_->setItem(r, 0, n);
-        figures_->setItem(r, 1, new QTableWidgetItem(value));
+        return addFigure(name, value, icon);
     };
     const auto& o = session_.lastOutcome();
     // The legend is always there, with each kind's length when there is a route.
@@ -347,6 +385,7 @@ void RouteDock::refreshResult() {
         return;
     }
     addReportRows(r.report, o->settings.profile);
+    addCrossingsRow(o->crossings);
     const double kappa_max = o->settings.vehicle().max_curvature();
     // The metric is measured on the resampled route: allow 1 % for its discretisation.
     const bool over = std::isfinite(kappa_max) && r.metrics.max_abs_curvature > kappa_max * 1.01;

@@ -7,6 +7,7 @@
 
 #include <optional>
 
+#include <QIcon>
 #include <QWidget>
 
 #include "gui/session.hpp"
@@ -34,6 +35,8 @@ class RouteDock : public QWidget {
     QTableWidget* figures() const { return figures_; }
     /// The figure of a row by its name ("ETA", "Climb", ...); empty when absent.
     QString figure(const QString& name) const;
+    /// The tooltip of that row's value (empty when there is none).
+    QString figureToolTip(const QString& name) const;
 
   public slots:
     void showError(const QString& message);
@@ -56,6 +59,13 @@ class RouteDock : public QWidget {
     void refreshPoses();
     void refreshResult();
     void addReportRows(const terrain::RouteReport& report, const terrain::VehicleProfile& profile);
+    /// Appends a row of the figures table; returns its index.
+    int addFigure(const QString& name, const QString& value, const QIcon& icon = {});
+    /// The "Crossings" row: how many of each kind the route passes, each one with its distance
+    /// from the start in the tooltip.
+    void addCrossingsRow(const std::vector<map::RouteCrossing>& crossings);
+    /// A crossing kind (map::RouteCrossing::kind) as the dock shows it.
+    static QString crossingName(const std::string& kind);
     void onProgress(const QString& stage);
 
     Session& session_;

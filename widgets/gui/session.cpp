@@ -131,13 +131,16 @@ struct Session::EditJob {
     map::CellWindow window;
     bool changed_cells = false;
     std::optional<planner::PlanResult> result;
+    std::vector<map::RouteCrossing> crossings;  ///< of result's route
     const QThread* thread = nullptr;
     double wall_s = 0.0;
 
     /// Worker: applies ops to the builder, collecting the changed cell window.
     void applyAreaOps(map::MapBuilder& builder);
-    /// Worker: plans from start to goal (exceptions become an unreachable result).
-    void runPlan(planner::Planner& planner, const std::atomic<bool>* cancel,
+    /// Worker: plans from start to goal (exceptions become an unreachable result) and lists the
+    /// crossings of its route.
+    void runPlan(planner::Planner& planner, const map::MapBuilder& builder,
+                 const std::atomic<bool>* cancel,
                  const std::function<void(std::string_view)>& progress);
 
   private:
@@ -580,10 +583,12 @@ void Session::EditJob::applyAreaOps(map::MapBuilder& builder) {
     }
 }
 
-void Session::EditJob::runPlan(planner::Planner& planner, const std::atomic<bool>* cancel,
+void Session::EditJob::runPlan(planner::Planner& planner, const map::MapBuilder& builder,
+                               const std::atomic<bool>* cancel,
                                const std::function<void(std::string_view)>& progress) {
     try {
         result = planner.plan(start, goal, settings.toParams(), cancel, progress);
+        if (result->ok()) crossings = map::route_crossings(builder, result->route.polyline_m());
     } catch (const std::exception& e) {
         planner::PlanResult r;
         r.status = planner::PlanStatus::unreachable;
@@ -773,7 +778,7 @@ void Session::startEditPlanJob(std::vector<AreaOp> ops, bool do_plan) {
             job->thread = QThread::currentThread();
             job->applyAreaOps(*builder);
             published->store(true, std::memory_order_release);  // the plan only reads the map
-            if (job->do_plan) job->runPlan(*planner, cancel.get(), progress);
+            if (job->do_plan) job->runPlan(*planner, *builder, cancel.get(), progress);
             job->wall_s = sw.elapsed_s();
         },
         [this, job] { finishEditPlanJob(*job); });
@@ -811,6 +816,7 @@ void Session::finishEditPlanJob(EditJob& job) {
             o.settings = job.settings;
             o.start = job.start;
             o.goal = job.goal;
+            o.crossings = std::move(job.crossings);
             o.wall_s = job.wall_s;
             o.thread = job.thread;
             last_outcome_ = std::move(o);

@@ -22,6 +22,7 @@
 #include "gui/planner_settings.hpp"
 #include "offroad/geo/frame.hpp"
 #include "offroad/map/classes.hpp"
+#include "offroad/map/crossings.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "offroad/planner/cell_size.hpp"
 #include "offroad/planner/planner.hpp"
@@ -82,6 +83,9 @@ struct PlanOutcome {
     PlannerSettings settings;  ///< what it was planned with
     planner::Pose start;
     planner::Pose goal;
+    /// The decks (bridges, tunnels, level crossings, fords) and open gates the route passes, in
+    /// order (map::route_crossings, on the worker); empty without a route.
+    std::vector<map::RouteCrossing> crossings;
     double wall_s = 0.0;              ///< wall-clock time of the job
     const QThread* thread = nullptr;  ///< the thread it ran on (tests: never the GUI thread)
 };
