@@ -298,10 +298,15 @@ std::size_t PreparedMap::memory_bytes() const {
         if (e->grid.value) b += e->grid.value->memory_bytes();
         if (e->passages.value) b += e->passages.value->memory_bytes();
         if (e->field && e->field->value) b += e->field->value->memory_bytes();
+        // The previous generation's, kept until this one's are made from them.
+        if (e->from.grid) b += e->from.grid->memory_bytes();
+        if (e->from.passages) b += e->from.passages->memory_bytes();
+        if (e->from.field) b += e->from.field->memory_bytes();
     }
     for (const auto& e : networks_) {
         if (e->network.value) b += e->network.value->memory_bytes();
         if (e->wavefront && e->wavefront->value) b += e->wavefront->value->memory_bytes();
+        if (e->from) b += e->from->memory_bytes();
     }
     return b;
 }

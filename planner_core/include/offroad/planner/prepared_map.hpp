@@ -94,7 +94,8 @@ class PreparedMap {
     };
 
     search::CellDistance rule() const { return rule_; }
-    /// Bytes of the cached structures and the idle workspaces.
+    /// Bytes of the cached structures (with the previous generation's that new ones are still
+    /// to be made from) and the idle workspaces.
     std::size_t memory_bytes() const;
 
     /// How many grids (clearance and comfort) and trail networks are kept; beyond that the least
