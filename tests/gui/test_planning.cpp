@@ -236,25 +236,34 @@ class TestPlanning : public QObject {
         return true;
     }
 
+    /// Opens writeBridgeMap's map in w, puts the start at (start_u, start_v) and the goal at
+    /// (goal_u, goal_v) (metres east and south of its north-west corner), both heading south,
+    /// plans and waits for the outcome; false when any step fails.
+    static bool planOnBridgeMap(gui::MainWindow& w, const QTemporaryDir& tmp, double start_u,
+                                double start_v, double goal_u, double goal_v) {
+        w.show();
+        w.openMap(tmp.filePath("base.tif"), {{tmp.filePath("water.geojson"), std::nullopt},
+                                             {tmp.filePath("tracks.geojson"), std::nullopt}});
+        if (!waitFor([&] { return w.session().hasMap() && w.session().waitIdle(10); }, 60000))
+            return false;
+        auto& s = w.session();
+        const auto& g = s.frame()->grid();
+        s.setPose(gui::PoseRole::start,
+                  planner::Pose{
+                      g.grid_to_planning(start_u / g.cell_size_m, start_v / g.cell_size_m), 180.0});
+        s.setPose(gui::PoseRole::goal,
+                  planner::Pose{g.grid_to_planning(goal_u / g.cell_size_m, goal_v / g.cell_size_m),
+                                180.0});
+        return w.plan() && s.waitIdle(120000) &&
+               waitFor([&] { return s.lastOutcome().has_value(); }, 10000);
+    }
+
     void theRouteDockListsTheBridgeAndTheGateTheRouteCrosses() {
         QTemporaryDir tmp;
         QVERIFY(writeBridgeMap(tmp, 4.0));
         gui::MainWindow w;
-        w.show();
-        w.openMap(tmp.filePath("base.tif"), {{tmp.filePath("water.geojson"), std::nullopt},
-                                             {tmp.filePath("tracks.geojson"), std::nullopt}});
-        QVERIFY(waitFor([&] { return w.session().hasMap() && w.session().waitIdle(10); }, 60000));
-        auto& s = w.session();
-        const auto& g = s.frame()->grid();
-        s.setPose(
-            gui::PoseRole::start,
-            planner::Pose{g.grid_to_planning(100.0 / g.cell_size_m, 30.0 / g.cell_size_m), 180.0});
-        s.setPose(
-            gui::PoseRole::goal,
-            planner::Pose{g.grid_to_planning(100.0 / g.cell_size_m, 170.0 / g.cell_size_m), 180.0});
-        QVERIFY(w.plan());
-        QVERIFY(s.waitIdle(120000));
-        QVERIFY(waitFor([&] { return s.lastOutcome().has_value(); }, 10000));
+        QVERIFY(planOnBridgeMap(w, tmp, 100.0, 30.0, 100.0, 170.0));
+        const auto& s = w.session();
         QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
         // Down the track: the gate at 60 m (30 m from the start), then the bridge over the river.
         const auto& c = s.lastOutcome()->crossings;
@@ -274,24 +283,9 @@ class TestPlanning : public QObject {
     void aTooNarrowBridgeIsNamedInTheRouteDock() {
         QTemporaryDir tmp;
         QVERIFY(writeBridgeMap(tmp, 2.3));
-        const QString raster = tmp.filePath("base.tif");
-        const QString water = tmp.filePath("water.geojson");
-        const QString tracks = tmp.filePath("tracks.geojson");
         gui::MainWindow w;
-        w.show();
-        w.openMap(raster, {{water, std::nullopt}, {tracks, std::nullopt}});
-        QVERIFY(waitFor([&] { return w.session().hasMap() && w.session().waitIdle(10); }, 60000));
-        auto& s = w.session();
-        const auto& g = s.frame()->grid();
-        s.setPose(
-            gui::PoseRole::start,
-            planner::Pose{g.grid_to_planning(80.0 / g.cell_size_m, 40.0 / g.cell_size_m), 180.0});
-        s.setPose(
-            gui::PoseRole::goal,
-            planner::Pose{g.grid_to_planning(120.0 / g.cell_size_m, 160.0 / g.cell_size_m), 180.0});
-        QVERIFY(w.plan());
-        QVERIFY(s.waitIdle(120000));
-        QVERIFY(waitFor([&] { return s.lastOutcome().has_value(); }, 10000));
+        QVERIFY(planOnBridgeMap(w, tmp, 80.0, 40.0, 120.0, 160.0));
+        const auto& s = w.session();
         QCOMPARE(s.lastOutcome()->result.status, planner::PlanStatus::unreachable);
         const QString row = w.routeDock().figure(QStringLiteral("Narrowest passage"));
         QVERIFY2(row.startsWith("bridge at ") &&

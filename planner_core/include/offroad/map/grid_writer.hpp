@@ -1,9 +1,10 @@
 #pragma once
 // Writes the intermediate map as a GeoTIFF of class codes (with colour table and class names) in
 // the grid's CRS, for checking over the orthophoto in a GIS. One byte per cell: class and ground
-// as one enumeration, see classes.hpp (the byte is the CellClass value, 0..15: free, trail, road,
+// as one enumeration, see classes.hpp (the byte is the CellClass value, 0..17: free, trail, road,
 // obstacle, water, tree, restricted, outside, forest, scrub, grass, wetland, loose, rock, built,
-// steep); entry i of the colour table is cell_colour(i) and category name i is to_string(i).
+// steep, ford, barrier); entry i of the colour table is cell_colour(i) and category name i is
+// to_string(i).
 
 #include <string>
 

@@ -143,8 +143,9 @@ std::vector<std::pair<std::string, std::string>> export_parameters(const Planner
                                                                    double cell_size_m);
 std::vector<std::pair<std::string, double>> export_metrics(const PlanResult& result);
 
-/// Plans on one MapBuilder's map. Caches the clearance grids and the trail networks, and rebuilds
-/// them when the map's revision or the parameters that shape them change. Every query is first
+/// Plans on one MapBuilder's map. Caches the clearance grids, cost fields and trail networks, and
+/// rebuilds them when the map's revision or the parameters that shape them change (after an area
+/// edit, updates them for the edited window: PreparedMap). Every query is first
 /// planned on grids that measure clearance between cell centres (the fast, roomy first try);
 /// its route is kept only when collision::check_path finds every point more than the clearance
 /// from every blocked cell's square on the ground; else the query is planned again on grids of
