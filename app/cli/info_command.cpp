@@ -99,8 +99,8 @@ void print_terrain(const LoadedMap& m, const InfoFigures& f) {
 /// What the tag rules did, summed over the layers: features per rule and the levels.
 struct RuleFigures {
     std::vector<int> rules = std::vector<int>(map::tag_rules().size(), 0);
-    int off_ground = 0, way_decks = 0, way_tunnels = 0, crossing_nodes = 0, crossings = 0,
-        fords = 0;
+    int off_ground = 0, way_decks = 0, way_tunnels = 0, underground = 0, crossing_nodes = 0,
+        crossings = 0, fords = 0;
 };
 RuleFigures rule_figures(const LoadedMap& m) {
     RuleFigures r;
@@ -110,6 +110,7 @@ RuleFigures rule_figures(const LoadedMap& m) {
         r.off_ground += l.off_ground;
         r.way_decks += l.way_decks;
         r.way_tunnels += l.way_tunnels;
+        r.underground += l.underground_ways;
         r.crossing_nodes += l.level_crossing_nodes;
         r.crossings += l.level_crossings;
         r.fords += l.fords;
@@ -130,6 +131,7 @@ nlohmann::ordered_json rules_json(const LoadedMap& m) {
              {{"off_ground", r.off_ground},
               {"way_decks", r.way_decks},
               {"way_tunnels", r.way_tunnels},
+              {"underground_ways", r.underground},
               {"level_crossing_nodes", r.crossing_nodes},
               {"level_crossings", r.crossings},
               {"fords", r.fords}}}};
@@ -218,9 +220,11 @@ void print_rules(const LoadedMap& m) {
             std::printf("rule      %s: %d\n", std::string(table[i].tags).c_str(), r.rules[i]);
     std::printf(
         "levels    %d water/rail/motorway features on bridges or underground (not on the "
-        "map), %d way decks (%d in tunnels or building passages), %d level crossings "
-        "made at %d railway=level_crossing nodes, %d fords (ford=yes ways and nodes)\n",
-        r.off_ground, r.way_decks, r.way_tunnels, r.crossings, r.crossing_nodes, r.fords);
+        "map), %d way decks (%d in tunnels or building passages), %d ways underground (in the "
+        "network only), %d level crossings made at %d railway=level_crossing nodes, %d fords "
+        "(ford=yes ways and nodes)\n",
+        r.off_ground, r.way_decks, r.way_tunnels, r.underground, r.crossings, r.crossing_nodes,
+        r.fords);
 }
 
 /// The text report's class table: features and cells per class.

@@ -65,7 +65,8 @@ bool closes(const BarrierNode& barrier, const VehicleAccess& vehicle) {
 }
 
 bool operator==(const VehicleAccess& a, const VehicleAccess& b) {
-    return a.closed_highways == b.closed_highways && a.access_values == b.access_values;
+    return a.closed_highways == b.closed_highways && a.access_values == b.access_values &&
+           a.ford_kmh == b.ford_kmh && a.limited_access_roads == b.limited_access_roads;
 }
 
 }  // namespace offroad::map

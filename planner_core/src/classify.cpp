@@ -32,7 +32,25 @@ bool is_tunnel(const geo::Tags& tags) {
     return v != nullptr && *v != "no";
 }
 
+/// tunnel=building_passage: a way through a building at ground level (a deck that carves it).
+bool is_building_passage(const geo::Tags& tags) {
+    const std::string* v = tag(tags, "tunnel");
+    return v != nullptr && *v == "building_passage";
+}
+
 }  // namespace
+
+int oneway_of(const geo::Tags& tags) {
+    if (const std::string* v = tag(tags, "oneway")) {
+        if (*v == "yes" || *v == "true" || *v == "1") return 1;
+        if (*v == "-1" || *v == "reverse") return -1;
+        return 0;  // no, false, 0, reversible, alternating: both directions
+    }
+    const std::string* h = tag(tags, "highway");
+    if (h != nullptr && (*h == "motorway" || *h == "motorway_link" || *h == "trunk_link")) return 1;
+    const std::string* j = tag(tags, "junction");
+    return j != nullptr && (*j == "roundabout" || *j == "circular") ? 1 : 0;
+}
 
 double ClassWidths::default_for(FeatureClass c) const {
     switch (c) {
@@ -90,6 +108,12 @@ std::optional<Classification> classify_by_tags(const geo::Tags& tags, const Clas
         out.way = way_access_of(tags);
         out.ford = tag(tags, "ford") != nullptr && *tag(tags, "ford") == "yes";
         out.bridge = out.bridge || out.tunnel || out.ford;  // decks like a bridge's
+        out.underground = out.tunnel && !is_building_passage(tags);
+        out.oneway = oneway_of(tags);
+    } else if (rule->cls == FeatureClass::rail_motorway && tag(tags, "highway") != nullptr) {
+        out.limited_access = true;
+        out.way = way_access_of(tags);
+        out.oneway = oneway_of(tags);
     }
     out.ground = rule->ground;
     if (rule->cls == FeatureClass::tree)
@@ -123,6 +147,8 @@ Classification classify_forced(const geo::Tags& tags, FeatureClass cls,
     if (cls == FeatureClass::trail || cls == FeatureClass::road) {
         if (is_bridge(tags)) out.bridge = true;
         if (is_tunnel(tags)) out.tunnel = out.bridge = true;
+        out.underground = out.tunnel && !is_building_passage(tags);
+        out.oneway = oneway_of(tags);
         // The layer says these are trails (or roads): the vehicle's closed highway types do
         // not apply to them, their access tags do.
         out.way = way_access_of(tags);

@@ -38,8 +38,9 @@ std::vector<RouteCrossing> route_crossings(const MapBuilder& builder,
         maxy = std::max(maxy, p.y);
     }
     for (const auto& f : builder.features()) {
-        const bool deck =
-            (f.cls == FeatureClass::trail || f.cls == FeatureClass::road) && f.bridge && !f.closed;
+        // A deck on the surface, or a tunnel's way underground (sealed: in the network).
+        const bool deck = (f.cls == FeatureClass::trail || f.cls == FeatureClass::road) &&
+                          f.bridge && !f.junction && (!f.closed || (f.underground && f.sealed));
         // A barrier node is `closed` when it leaves its way open: a gate the vehicle passes.
         const bool gate = f.barrier_node && f.closed;
         if (!deck && !gate) continue;

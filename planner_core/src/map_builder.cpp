@@ -192,6 +192,9 @@ MapFeature MapBuilder::make_feature(const Classification& c, const geo::VectorFe
     f.ground = c.ground;
     f.way = c.way;
     f.tunnel = c.tunnel;
+    f.underground = c.underground;
+    f.limited_access = c.limited_access;
+    f.oneway = c.oneway;
     f.ford = c.ford;
     if (c.cls != FeatureClass::ground) {  // ground cover is painted from its polygons only
         for (const auto& p : vf.points) f.points.push_back(to_grid(p));
@@ -311,10 +314,17 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
     update_closed();
     update_steep_pieces(first_new);
     for (std::size_t i = first_new; i < features_.size(); ++i) {
-        if (features_[i].closed) ++report.closed_ways;
+        if (features_[i].closed && !features_[i].underground) ++report.closed_ways;
+        if (features_[i].sealed && features_[i].underground) ++report.underground_ways;
         report.steep_pieces += static_cast<int>(features_[i].steep_pieces.size());
     }
     const CellWindow widened = resolve_bridge_widths();
+    for (std::size_t i = first_new; i < features_.size(); ++i) {
+        const MapFeature& f = features_[i];
+        if (f.limited_access && on_ground(f.cls, f.bridge, f.tunnel))
+            for (const auto& line : f.lines)
+                junction_points_.insert(junction_points_.end(), line.begin(), line.end());
+    }
     report.level_crossings = add_level_crossings();
     {
         const std::size_t before = features_.size();
@@ -603,11 +613,18 @@ bool MapBuilder::update_closed() {
     bool changed = false;
     for (auto& f : features_) {
         const bool way = f.cls == FeatureClass::trail || f.cls == FeatureClass::road;
-        const bool closed = f.barrier_node ? !closes(*f.barrier_node, vehicle_access_)
-                                           : way && (!open_for(f.way, vehicle_access_) ||
-                                                     (f.ford && !(vehicle_access_.ford_kmh > 0.0)));
-        changed = changed || closed != f.closed;
+        const bool shut = f.barrier_node ? !closes(*f.barrier_node, vehicle_access_)
+                                         : way && (!open_for(f.way, vehicle_access_) ||
+                                                   (f.ford && !(vehicle_access_.ford_kmh > 0.0)));
+        // Off the surface: an underground way is never painted; it and (for a vehicle that
+        // drives them) a limited-access road are sealed lines of the network.
+        const bool closed = shut || (way && f.underground);
+        const bool sealed = (way && f.underground && !shut) ||
+                            (f.limited_access && vehicle_access_.limited_access_roads &&
+                             open_for(f.way, vehicle_access_));
+        changed = changed || closed != f.closed || sealed != f.sealed;
         f.closed = closed;
+        f.sealed = sealed;
     }
     return changed;
 }
@@ -647,9 +664,10 @@ void MapBuilder::update_steep_pieces(std::size_t first) {
 }
 
 int MapBuilder::closed_way_count() const {
-    return static_cast<int>(std::count_if(
-        features_.begin(), features_.end(),
-        [](const MapFeature& f) { return f.closed && !f.barrier_node && !f.level_crossing; }));
+    return static_cast<int>(
+        std::count_if(features_.begin(), features_.end(), [](const MapFeature& f) {
+            return f.closed && !f.barrier_node && !f.level_crossing && !f.underground;
+        }));
 }
 
 std::pair<int, int> MapBuilder::barrier_counts() const {
@@ -736,76 +754,100 @@ int MapBuilder::add_barrier_nodes() {
     return static_cast<int>(made.size());
 }
 
-int MapBuilder::add_level_crossings() {
-    int made = 0;
+std::optional<MapFeature> MapBuilder::deck_around(const XY& p, const MapFeature& f, bool ford,
+                                                  bool junction) const {
     // A deck of this many metres each side of the node along the way: across a double track or
     // a motorway-wide crossing at 45 degrees (it carves only rail and motorway cells).
     constexpr double kReachM = 10.0;
     const double reach = kReachM / frame_.grid().cell_size_m;
+    for (const auto& line : f.lines) {
+        // The node is one of the way's vertices (OSM: a shared node; GDAL's OSM driver stores
+        // the ways' nodes to 1e-7 degrees, about a centimetre: within 5 cm).
+        std::size_t at = line.size();
+        const double tol = 0.05 / frame_.grid().cell_size_m;
+        for (std::size_t i = 0; i < line.size(); ++i)
+            if (std::hypot(line[i].x - p.x, line[i].y - p.y) < tol) at = i;
+        if (at == line.size()) continue;
+        // The line from `reach` before the node to `reach` after it.
+        std::vector<XY> back{line[at]};
+        double left = reach;
+        for (std::size_t i = at; i > 0 && left > 0.0; --i) {
+            const XY& a = line[i];
+            const XY& b = line[i - 1];
+            const double len = std::hypot(b.x - a.x, b.y - a.y);
+            const double t = len > left ? left / len : 1.0;
+            back.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+            left -= len;
+        }
+        std::vector<XY> piece(back.rbegin(), back.rend());
+        left = reach;
+        for (std::size_t i = at; i + 1 < line.size() && left > 0.0; ++i) {
+            const XY& a = line[i];
+            const XY& b = line[i + 1];
+            const double len = std::hypot(b.x - a.x, b.y - a.y);
+            const double t = len > left ? left / len : 1.0;
+            piece.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+            left -= len;
+        }
+        if (piece.size() < 2) continue;
+        MapFeature deck;
+        deck.cls = f.cls;
+        deck.width_m = f.width_m;
+        deck.width_tagged = f.width_tagged;
+        deck.bridge = true;
+        deck.level_crossing = true;
+        deck.junction = junction;
+        deck.ford = ford;
+        deck.way = f.way;
+        deck.closed = f.closed || (ford && !(vehicle_access_.ford_kmh > 0.0));
+        deck.lines.push_back(std::move(piece));
+        deck.bounds = bounds_of(deck);
+        return deck;
+    }
+    return std::nullopt;
+}
+
+int MapBuilder::add_level_crossings() {
+    int made = 0;
     std::vector<MapFeature> decks;
+    // The trail and road features (not decks) near p, not in `made` with point n.
+    const auto ways_near = [&](const XY& p, std::size_t n,
+                               const std::vector<std::pair<std::size_t, std::size_t>>& done) {
+        std::vector<std::size_t> near;
+        const int c = static_cast<int>(std::floor(p.x));
+        const int r = static_cast<int>(std::floor(p.y));
+        index_->tree.query(
+            bgi::intersects(to_box(CellWindow{c, r, c + 1, r + 1})),
+            boost::make_function_output_iterator([&](const IndexEntry& e) {
+                const MapFeature& f = features_[e.second];
+                if ((f.cls != FeatureClass::trail && f.cls != FeatureClass::road) ||
+                    f.level_crossing || f.underground)
+                    return;
+                if (std::find(done.begin(), done.end(), std::make_pair(n, e.second)) == done.end())
+                    near.push_back(e.second);
+            }));
+        std::sort(near.begin(), near.end());
+        return near;
+    };
     for (std::size_t n = 0; n < crossing_points_.size(); ++n) {
         const auto& [p, ford] = crossing_points_[n];
-        std::vector<std::size_t> near;
-        index_->tree.query(
-            bgi::intersects(to_box(CellWindow{
-                static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)),
-                static_cast<int>(std::floor(p.x)) + 1, static_cast<int>(std::floor(p.y)) + 1})),
-            boost::make_function_output_iterator(
-                [&](const IndexEntry& e) { near.push_back(e.second); }));
-        for (const std::size_t k : near) {
-            const MapFeature& f = features_[k];
-            if ((f.cls != FeatureClass::trail && f.cls != FeatureClass::road) || f.level_crossing)
-                continue;
-            if (std::find(crossings_made_.begin(), crossings_made_.end(), std::make_pair(n, k)) !=
-                crossings_made_.end())
-                continue;
-            for (const auto& line : f.lines) {
-                // The node is one of the way's vertices (OSM: a shared node; GDAL's OSM driver
-                // stores the ways' nodes to 1e-7 degrees, about a centimetre: within 5 cm).
-                std::size_t at = line.size();
-                const double tol = 0.05 / frame_.grid().cell_size_m;
-                for (std::size_t i = 0; i < line.size(); ++i)
-                    if (std::hypot(line[i].x - p.x, line[i].y - p.y) < tol) at = i;
-                if (at == line.size()) continue;
-                // The line from `reach` before the node to `reach` after it.
-                std::vector<XY> back{line[at]};
-                double left = reach;
-                for (std::size_t i = at; i > 0 && left > 0.0; --i) {
-                    const XY& a = line[i];
-                    const XY& b = line[i - 1];
-                    const double len = std::hypot(b.x - a.x, b.y - a.y);
-                    const double t = len > left ? left / len : 1.0;
-                    back.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
-                    left -= len;
-                }
-                std::vector<XY> piece(back.rbegin(), back.rend());
-                left = reach;
-                for (std::size_t i = at; i + 1 < line.size() && left > 0.0; ++i) {
-                    const XY& a = line[i];
-                    const XY& b = line[i + 1];
-                    const double len = std::hypot(b.x - a.x, b.y - a.y);
-                    const double t = len > left ? left / len : 1.0;
-                    piece.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
-                    left -= len;
-                }
-                if (piece.size() < 2) continue;
-                MapFeature deck;
-                deck.cls = f.cls;
-                deck.width_m = f.width_m;
-                deck.width_tagged = f.width_tagged;
-                deck.bridge = true;
-                deck.level_crossing = true;
-                deck.ford = ford;
-                deck.way = f.way;
-                deck.closed = f.closed || (ford && !(vehicle_access_.ford_kmh > 0.0));
-                deck.lines.push_back(std::move(piece));
-                deck.bounds = bounds_of(deck);
-                decks.push_back(std::move(deck));
+        for (const std::size_t k : ways_near(p, n, crossings_made_))
+            if (auto deck = deck_around(p, features_[k], ford, false)) {
+                decks.push_back(std::move(*deck));
                 crossings_made_.emplace_back(n, k);
                 ++made;
-                break;
             }
-        }
+    }
+    // Where a way meets a limited-access road at a node they share (a link's end at a junction),
+    // the way's deck around it carves the road's barrier cells: the way stays continuous, and a
+    // vehicle driving along such roads reaches the link there.
+    for (std::size_t n = 0; n < junction_points_.size(); ++n) {
+        const XY& p = junction_points_[n];
+        for (const std::size_t k : ways_near(p, n, junctions_made_))
+            if (auto deck = deck_around(p, features_[k], false, true)) {
+                decks.push_back(std::move(*deck));
+                junctions_made_.emplace_back(n, k);
+            }
     }
     for (auto& d : decks) {
         index_->tree.insert({to_box(d.bounds), features_.size()});

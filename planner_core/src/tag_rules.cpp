@@ -25,11 +25,14 @@ bool tag_is(const geo::Tags& tags, const char* key, std::initializer_list<const 
 
 constexpr std::array<ClassEffect, kFeatureClassCount> kEffects{{
     {FeatureClass::trail, false, false, 2,
-     "trail cells (not blocking), the trail network; on a bridge, in a tunnel or at a level "
-     "crossing a deck that carves water, rails and motorways (a tunnel's also buildings)"},
+     "trail cells (not blocking), the trail network; on a bridge, at a level crossing or in a "
+     "`tunnel=building_passage` a deck that carves water, rails and motorways (a passage's also "
+     "buildings); in any other tunnel underground: not painted, a sealed line of the network "
+     "that joins the surface only at its end nodes"},
     {FeatureClass::road, false, false, 1,
-     "road cells (not blocking), the network; a deck like a trail's on a bridge, in a tunnel or "
-     "at a level crossing"},
+     "road cells (not blocking), the network; a deck like a trail's on a bridge, at a level "
+     "crossing, in a building passage or where it meets a limited-access road at a shared node; "
+     "underground in a tunnel like a trail"},
     {FeatureClass::obstacle, true, false, 5, "blocks"},
     {FeatureClass::water, true, false, 4,
      "blocks (a bridge's deck carves it); not painted in a culvert or tunnel"},
@@ -39,9 +42,11 @@ constexpr std::array<ClassEffect, kFeatureClassCount> kEffects{{
      "clears obstacle, water, tree and steep cells wholly inside it"},
     {FeatureClass::ground, false, false, 0, "ground of its cover (the profile's speed)"},
     {FeatureClass::rail_motorway, true, false, 6,
-     "blocks as obstacle cells, crossed only by a bridge or tunnel deck or at a "
+     "blocks as barrier cells, crossed only by a bridge or tunnel deck or at a "
      "`railway=level_crossing` node it shares with a highway; not painted on a bridge or in a "
-     "tunnel"},
+     "tunnel. A road of them is driven along by a profile with `limited_access_roads` (none of "
+     "the presets): a sealed line of the network, one way as `oneway` says (implied on "
+     "motorways and links), entered only at nodes shared with ways it drives"},
 }};
 
 // The rules, in the order they are tried.

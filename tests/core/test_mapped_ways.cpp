@@ -16,6 +16,7 @@
 #include "offroad/common/error.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/access.hpp"
+#include "offroad/map/classify.hpp"
 #include "offroad/map/crossings.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "offroad/map/way_grade.hpp"
@@ -181,6 +182,36 @@ TEST(WayAccess, ProfileJsonReadsAndWritesTheLists) {
                 << what;
         }
     }
+}
+
+TEST(WayAccess, ProfileJsonReadsAndWritesLimitedAccessRoads) {
+    using offroad::terrain::parse_profile;
+    EXPECT_FALSE(parse_profile("{}", "d").access.limited_access_roads);
+    for (const char* name : {"car4x4", "tracked", "atv"})
+        EXPECT_FALSE(offroad::terrain::preset(name).access.limited_access_roads) << name;
+    const auto p = parse_profile(R"({"base":"car4x4","limited_access_roads":true})", "p.json");
+    EXPECT_TRUE(p.access.limited_access_roads);
+    EXPECT_FALSE(p.access == VehicleAccess{});
+    EXPECT_EQ(parse_profile(offroad::terrain::to_json(p), "again"), p);
+    try {
+        parse_profile(R"({"limited_access_roads":"yes"})", "bad.json");
+        ADD_FAILURE() << "accepted";
+    } catch (const offroad::common::InputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "bad.json: limited_access_roads: must be true or false, not string");
+    }
+}
+
+TEST(WayAccess, OnewayIsReadWithItsImpliedValues) {
+    using offroad::map::oneway_of;
+    EXPECT_EQ(oneway_of({{"highway", "primary"}}), 0);
+    EXPECT_EQ(oneway_of({{"highway", "primary"}, {"oneway", "yes"}}), 1);
+    EXPECT_EQ(oneway_of({{"highway", "primary"}, {"oneway", "-1"}}), -1);
+    EXPECT_EQ(oneway_of({{"highway", "primary"}, {"oneway", "reversible"}}), 0);
+    EXPECT_EQ(oneway_of({{"highway", "motorway"}}), 1);
+    EXPECT_EQ(oneway_of({{"highway", "motorway_link"}}), 1);
+    EXPECT_EQ(oneway_of({{"highway", "motorway"}, {"oneway", "no"}}), 0);
+    EXPECT_EQ(oneway_of({{"highway", "tertiary"}, {"junction", "roundabout"}}), 1);
 }
 
 // --- on the map ------------------------------------------------------------------------------
@@ -492,6 +523,113 @@ TEST(OsmLevels, ACulvertDoesNotBlockABuildingPassageIsDrivenABridgeIsNoJunction)
     };
     EXPECT_GE(junctions_near(100.0, 200.0), 1);
     EXPECT_EQ(junctions_near(300.0, 200.0), 0);
+}
+
+/// Plans from (u0, v0) to (u1, v1) with both bearings given (degrees clockwise from north).
+offroad::planner::PlanResult plan_bearing(const MapBuilder& b, double u0, double v0, double u1,
+                                          double v1, double bearing_deg) {
+    offroad::planner::Planner planner(b);
+    return planner.plan({{X0 + u0, Y0 - v0}, bearing_deg}, {{X0 + u1, Y0 - v1}, bearing_deg}, {});
+}
+
+TEST(OsmLevels, ARoadTunnelIsDrivenEndToEndAndJoinsTheSurfaceOnlyAtItsPortals) {
+    const Base base;
+    offroad::map::LayerReport rep;
+    const auto b = build_osm(base, "road_tunnel.osm", &rep);
+    EXPECT_EQ(rep.underground_ways, 1);
+    EXPECT_EQ(rep.closed_ways, 0);  // underground is not closed to the vehicle
+    // The surface does not know the tunnel: the building and the field above it stay.
+    EXPECT_EQ(at(*b, 175.0, 200.0), CellClass::obstacle);
+    EXPECT_EQ(at(*b, 250.0, 200.0), CellClass::free);
+    EXPECT_EQ(at(*b, 50.0, 200.0), CellClass::road);
+    EXPECT_EQ(at(*b, 340.0, 200.0), CellClass::road);
+
+    // End to end: straight through under the building.
+    const auto through = plan_bearing(*b, 40.0, 200.0, 360.0, 200.0, 90.0);
+    ASSERT_TRUE(through.ok()) << through.error;
+    bool under_building = false;
+    for (const auto& p : local_points(through))
+        under_building =
+            under_building || (p.x > 155.0 && p.x < 195.0 && std::abs(p.y - 200.0) < 1.0);
+    EXPECT_TRUE(under_building);
+    const auto used = offroad::map::route_crossings(*b, through.route.polyline_m());
+    ASSERT_EQ(used.size(), 1u);
+    EXPECT_EQ(used[0].kind, "tunnel");
+
+    // From the field right above the tunnel, westwards: the tunnel is entered at its east portal
+    // or not at all (never from the field above it, never under the building from the side).
+    const auto above = plan_bearing(*b, 250.0, 200.0, 40.0, 200.0, 270.0);
+    ASSERT_TRUE(above.ok()) << above.error;
+    const auto pts = local_points(above);
+    std::size_t at_portal = pts.size();
+    std::size_t in_building = pts.size();
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (at_portal == pts.size() && pts[i].x > 298.0 && std::abs(pts[i].y - 200.0) < 2.0)
+            at_portal = i;
+        if (in_building == pts.size() && pts[i].x > 150.0 && pts[i].x < 200.0 && pts[i].y > 150.0 &&
+            pts[i].y < 250.0)
+            in_building = i;
+    }
+    if (in_building < pts.size()) {
+        EXPECT_LT(at_portal, in_building)
+            << "entered the tunnel from above at point " << in_building;
+    }
+
+    // The planner's network: the tunnel's inner nodes are no snap target.
+    const auto grid = offroad::search::OccupancyGrid::from_map(b->map(), 1.2);
+    const offroad::trails::TrailNetwork net(*b, grid);
+    const std::uint32_t near_field =
+        net.nearest_usable({250.0 / kCell, 200.0 / kCell}, 30.0 / kCell);
+    EXPECT_EQ(near_field, UINT32_MAX);  // nothing on the surface within 30 m of the field
+    EXPECT_TRUE(net.on_sealed_step({250.0 / kCell, 200.0 / kCell}, 0.1));
+    EXPECT_FALSE(net.on_sealed_step({250.0 / kCell, 203.0 / kCell}, 0.1));
+}
+
+TEST(OsmLevels, AMotorwayIsDrivenOnlyByAProfileThatDrivesThemEnteredAtItsLinksOneWay) {
+    const Base base;
+    const auto b = build_osm(base, "motorway_links.osm");
+    EXPECT_EQ(at(*b, 120.0, 187.0), CellClass::barrier);  // the on-ramp
+    EXPECT_EQ(at(*b, 100.0, 150.0), CellClass::road);     // the road's deck at the junction
+    EXPECT_EQ(at(*b, 100.0, 145.0), CellClass::road);
+    // The default car4x4 does not drive along motorways: the fence cuts the land in two.
+    const auto off_road = plan_south(*b, 100.0, 40.0, 300.0, 40.0);
+    EXPECT_FALSE(off_road.ok());
+    EXPECT_EQ(off_road.status, offroad::planner::PlanStatus::unreachable) << off_road.error;
+
+    VehicleAccess driver;
+    driver.limited_access_roads = true;
+    b->set_vehicle_access(driver);
+    EXPECT_EQ(at(*b, 120.0, 187.0), CellClass::barrier);  // still no crossing at grade
+    const auto r = plan_south(*b, 100.0, 40.0, 300.0, 40.0);
+    ASSERT_TRUE(r.ok()) << r.error;
+    bool on_carriageway = false;
+    for (const auto& p : local_points(r)) {
+        EXPECT_LT(p.y, 197.0) << p.x;  // never onto the westbound carriageway
+        if (p.x > 150.0 && p.x < 250.0) {
+            EXPECT_LT(std::abs(p.y - 195.0), 0.5) << p.x;  // along it, not beside it
+            on_carriageway = true;
+        }
+    }
+    EXPECT_TRUE(on_carriageway);
+    // One way: back west there is no ramp onto the westbound carriageway.
+    const auto back = plan_south(*b, 300.0, 40.0, 100.0, 40.0);
+    EXPECT_FALSE(back.ok());
+    EXPECT_EQ(back.status, offroad::planner::PlanStatus::unreachable) << back.error;
+
+    // The network: a node of the eastbound carriageway has one step out, eastwards.
+    const auto grid = offroad::search::OccupancyGrid::from_map(b->map(), 1.2);
+    const offroad::trails::TrailNetwork net(*b, grid);
+    bool checked = false;
+    for (std::uint32_t i = 0; i < net.node_count(); ++i) {
+        const XY q{net.node(i).x * kCell, net.node(i).y * kCell};
+        if (std::abs(q.y - 195.0) > 0.01 || q.x < 190.0 || q.x > 210.0) continue;
+        EXPECT_TRUE(net.sealed(i));
+        ASSERT_EQ(net.neighbours(i).size(), 1u);
+        EXPECT_GT(net.node(net.neighbours(i)[0].to).x, net.node(i).x);
+        EXPECT_TRUE(net.neighbours(i)[0].sealed);
+        checked = true;
+    }
+    EXPECT_TRUE(checked);
 }
 
 }  // namespace

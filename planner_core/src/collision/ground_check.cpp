@@ -250,7 +250,8 @@ double distance_to_blocked_m(const map::IntermediateMap& m, const XY& p, double 
 }
 
 GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builder,
-                       const search::OccupancyGrid& ground_grid, double clearance_m) {
+                       const search::OccupancyGrid& ground_grid, double clearance_m,
+                       const std::function<bool(const XY&)>& off_surface) {
     GroundCheck out;
     const auto& m = builder.map();
     const auto& spec = m.grid();
@@ -310,6 +311,7 @@ GroundCheck check_path(const std::vector<XY>& pts, const map::MapBuilder& builde
         const XY g = spec.planning_to_grid(q.x, q.y);
         if (ground_grid.free(static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))))
             return;
+        if (off_surface && off_surface(g)) return;
         ++out.measured;
         if (on_ground(g)) return;
         out.ok = false;

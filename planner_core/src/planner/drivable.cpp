@@ -43,7 +43,8 @@ struct StageInputs {
 /// lie in cells the grid blocks —
 /// the path's way through narrow passages — each from its last free sample before to its first
 /// free sample after (moved off a vertex, so that a piece ending there takes the passage's
-/// heading), runs less than 4 cells + 2 m apart joined, sorted and disjoint.
+/// heading), and its sealed stretches (t.sealed), runs less than 4 cells + 2 m apart joined,
+/// sorted and disjoint.
 std::vector<drivable::Range> fixed_ranges(const Tagged& t, const search::OccupancyGrid& grid,
                                           const geo::GridSpec& spec) {
     std::vector<drivable::Range> out;
@@ -81,13 +82,24 @@ std::vector<drivable::Range> fixed_ranges(const Tagged& t, const search::Occupan
         }
     }
     if (run_start >= 0.0) out.push_back({off_vertex(run_start, 1.0), t.length()});
+    // The sealed stretches (route::Segment::sealed: tunnels, motorways), kept as they are too.
+    for (std::size_t i = 0; i + 1 < t.pts.size(); ++i) {
+        if (i >= t.sealed.size() || !t.sealed[i]) continue;
+        const double a = t.s[i];
+        std::size_t j = i;
+        while (j + 1 < t.pts.size() && j < t.sealed.size() && t.sealed[j]) ++j;
+        out.push_back({a + 1e-4, t.s[j] - 1e-4});
+        i = j;
+    }
+    std::sort(out.begin(), out.end(),
+              [](const drivable::Range& x, const drivable::Range& y) { return x.a < y.a; });
     // Runs a few cells apart are one passage (the grid frees cells in the middle of a deck):
     // no piece in between.
     const double join = 4.0 * spec.cell_size_m + 2.0;
     std::vector<drivable::Range> merged;
     for (const auto& r : out) {
         if (!merged.empty() && r.a - merged.back().b < join)
-            merged.back().b = r.b;
+            merged.back().b = std::max(merged.back().b, r.b);
         else
             merged.push_back(r);
     }

@@ -140,6 +140,7 @@ std::string diagnose(const map::IntermediateMap& m, const search::OccupancyGrid&
 struct Piece {
     route::SegmentKind kind;
     std::vector<XY> pts;
+    bool sealed = false;  ///< route::Segment::sealed
 };
 using Pieces = std::vector<Piece>;
 
@@ -241,6 +242,7 @@ struct Try {
         for (const auto& piece : pieces) {
             route::Segment seg;
             seg.kind = piece.kind;
+            seg.sealed = piece.sealed;
             for (const auto& q : piece.pts)
                 seg.points_m.push_back(grid_spec.grid_to_planning(q.x, q.y));
             if (seg.points_m.size() >= 2 && seg.length_m() > 0.0)
@@ -282,18 +284,41 @@ std::vector<Leg> candidate_legs(Try& t, const trails::SnapResult& snap, bool at_
     return legs;
 }
 
+/// The trail path as trail pieces: one per run of surface steps or of sealed steps (tunnels,
+/// motorways), consecutive pieces sharing their join point.
+void append_trail_pieces(const trails::TrailPath& tp, Pieces& out) {
+    if (tp.points.empty()) return;
+    const std::size_t steps = tp.points.size() - 1;
+    const auto sealed = [&](std::size_t k) {
+        return k < tp.sealed_steps.size() && tp.sealed_steps[k] != 0;
+    };
+    std::size_t k = 0;
+    do {
+        Piece piece{route::SegmentKind::trail, {tp.points[k]}, sealed(k)};
+        while (k < steps && sealed(k) == piece.sealed) piece.pts.push_back(tp.points[++k]);
+        if (piece.pts.size() == 1) piece.pts.push_back(tp.points[k]);  // a one-point path
+        out.push_back(std::move(piece));
+    } while (k < steps);
+}
+
 /// The time objective's cost of a network step: its length at the speed of its kind (the class of
 /// the cell under its midpoint: road or ford, else trail), with the grade along it when there is a
-/// terrain. The length objective keeps plain length (no step cost).
+/// terrain. A sealed step (a tunnel, a motorway: not on the surface under it) is priced at its
+/// way's class (road or trail) without grade. The length objective keeps plain length (no step
+/// cost).
 trails::NetworkStepCost network_step_cost(const Try& t) {
     if (t.q.cost.objective() != terrain::Objective::time) return {};
     const auto& network = *t.grids.network;
     const auto& m = t.builder.map();
     const double cell_m = m.cell_size_m();
     const terrain::TravelCost* cost = &t.q.cost;
-    return [&network, &m, cell_m, cost](std::uint32_t a, std::uint32_t b, double length_cells) {
+    return [&network, &m, cell_m, cost](std::uint32_t a, const trails::Edge& step) {
+        const double length_cells = step.length_cells;
+        if (step.sealed)
+            return length_cells * cell_m *
+                   cost->per_m(step.road ? map::CellClass::road : map::CellClass::trail);
         const XY& pa = network.node(a);
-        const XY& pb = network.node(b);
+        const XY& pb = network.node(step.to);
         const int cx = static_cast<int>(std::floor(0.5 * (pa.x + pb.x)));
         const int cy = static_cast<int>(std::floor(0.5 * (pa.y + pb.y)));
         const map::CellClass under = m.contains(cx, cy) ? m.at(cx, cy) : map::CellClass::trail;
@@ -341,9 +366,9 @@ bool route_via_trails(Try& t) {
             // Join exactly at the network points; begin and end exactly at the poses.
             auto leg_s = t.legs.polyline(start_legs[tp.start_choice], t.sg, tp.points.front());
             auto leg_g = t.legs.polyline(goal_legs[tp.goal_choice], tp.points.back(), t.gg);
-            t.best = {{route::SegmentKind::offroad, std::move(leg_s)},
-                      {route::SegmentKind::trail, tp.points},
-                      {route::SegmentKind::offroad, std::move(leg_g)}};
+            t.best = {{route::SegmentKind::offroad, std::move(leg_s)}};
+            append_trail_pieces(tp, t.best);
+            t.best.push_back({route::SegmentKind::offroad, std::move(leg_g)});
             t.best_len = tp.total_cells;
             t.res.used_trails = true;
         }
@@ -749,8 +774,15 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, const PlannerParam
     for (const auto& [stage, sec] : one_off.stages()) first.times.add(stage, sec);
     if (!first.ok()) return first;
     common::Stopwatch sw;
-    const auto check =
-        collision::check_path(first.route.polyline_m(), builder_, *ground_prep.grid, p.clearance_m);
+    // A route's stretches in a tunnel or on a motorway (sealed network steps) are off the
+    // surface: within 0.5 m of such a step (a fillet's offset) a point is not measured.
+    std::function<bool(const XY&)> off_surface;
+    if (const auto* net = first_prep.network.get(); net != nullptr) {
+        const double tol_cells = 0.5 / builder_.map().cell_size_m();
+        off_surface = [net, tol_cells](const XY& g) { return net->on_sealed_step(g, tol_cells); };
+    }
+    const auto check = collision::check_path(first.route.polyline_m(), builder_, *ground_prep.grid,
+                                             p.clearance_m, off_surface);
     first.times.add(time_key(TimeKey::ground_check), sw.elapsed_s());
     if (check.ok) {
         first.times.add(time_key(TimeKey::total), sw.elapsed_s());

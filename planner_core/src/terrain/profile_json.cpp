@@ -189,7 +189,7 @@ VehicleProfile parse_profile(std::string_view json_text, std::string_view what) 
     require_object(j, Where{what, "profile"});
     check_keys(j, top,
                {"name", "base", "speed_kmh", "max_slope_deg", "grade", "ford_kmh",
-                "closed_highways", "access_values"});
+                "closed_highways", "access_values", "limited_access_roads"});
 
     std::string base = "car4x4";
     if (j.contains("base")) base = string_of(j.at("base"), top.at("base"));
@@ -213,6 +213,13 @@ VehicleProfile parse_profile(std::string_view json_text, std::string_view what) 
         p.access.closed_highways = string_list(j.at("closed_highways"), top.at("closed_highways"));
     if (j.contains("access_values"))
         p.access.access_values = string_list(j.at("access_values"), top.at("access_values"));
+    if (j.contains("limited_access_roads")) {
+        const Json& v = j.at("limited_access_roads");
+        if (!v.is_boolean())
+            top.at("limited_access_roads")
+                .fail("must be true or false, not " + std::string(v.type_name()));
+        p.access.limited_access_roads = v.get<bool>();
+    }
     bool any = false;  // a ford alone goes nowhere: some ground or way class needs a speed
     for (const CellClass c : kSpeedClasses) any = any || p.speed_kmh_of(c) > 0.0;
     if (!any) top.at("speed_kmh").fail("every class is impassable (0 km/h)");
@@ -248,6 +255,7 @@ std::string to_json(const VehicleProfile& profile) {
     j["ford_kmh"] = profile.access.ford_kmh;
     j["closed_highways"] = profile.access.closed_highways;
     j["access_values"] = profile.access.access_values;
+    j["limited_access_roads"] = profile.access.limited_access_roads;
     return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 

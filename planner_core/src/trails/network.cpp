@@ -62,20 +62,28 @@ double param_on(const XY& a, const XY& b, const XY& p) {
 }
 
 /// The trail (and, with include_roads, road) polylines of at least two points, grid coordinates;
-/// ways closed to the vehicle (map::MapFeature::closed) left out. levelled: per line, whether it
-/// is on a bridge or in a tunnel (it joins other lines only at shared vertices).
+/// ways closed to the vehicle (map::MapFeature::closed) left out, sealed ways (underground ones
+/// whose grade is within the limit, limited-access roads the vehicle drives) taken. levelled: per
+/// line, whether it is on a bridge, in a tunnel or sealed (it joins other lines only at shared
+/// vertices); kinds: how it is driven.
 Lines source_lines(const map::MapBuilder& builder, const NetworkParams& params,
-                   std::vector<bool>& levelled) {
+                   std::vector<bool>& levelled, std::vector<LineKind>& kinds) {
     Lines src;
     for (const auto& f : builder.features()) {
-        const bool take = f.cls == map::FeatureClass::trail ||
-                          (params.include_roads && f.cls == map::FeatureClass::road);
+        const bool way = f.cls == map::FeatureClass::trail ||
+                         (params.include_roads && f.cls == map::FeatureClass::road);
+        // A tunnel's grade is its end nodes' (steep_pieces): over the limit it is closed.
+        const bool sealed = f.sealed && !f.level_crossing &&
+                            ((way && f.steep_pieces.empty()) ||
+                             (params.include_roads && f.cls == map::FeatureClass::rail_motorway));
         // Closed to the vehicle: not in its network; a level crossing's deck lies on its line.
-        if (!take || f.closed || f.level_crossing) continue;
+        if (!sealed && (!way || f.closed || f.level_crossing)) continue;
+        const LineKind kind{sealed, f.cls != map::FeatureClass::trail, f.oneway};
         for (const auto& line : f.lines)
             if (line.size() >= 2) {
                 src.push_back(line);
-                levelled.push_back(f.bridge);
+                levelled.push_back(f.bridge || sealed);
+                kinds.push_back(kind);
             }
     }
     return src;
@@ -187,16 +195,17 @@ std::vector<XY> noded_line(const std::vector<XY>& line, std::vector<SplitPoint>&
     return pts;
 }
 
-/// The network's nodes and its lines as node-id polylines.
+/// The network's nodes and its lines as node-id polylines, with each line's kind.
 struct NodedLines {
     std::vector<XY> nodes;
     std::vector<std::vector<std::uint32_t>> lines;
+    std::vector<LineKind> kinds;
 };
 
 /// Densifies each noded line to steps of at most spacing cells and merges points that coincide
 /// (to 1e-4 cells) into one node; lines of fewer than two distinct nodes are dropped.
-NodedLines densify_and_merge(const Lines& src, std::vector<std::vector<SplitPoint>>& splits,
-                             double spacing) {
+NodedLines densify_and_merge(const Lines& src, const std::vector<LineKind>& kinds,
+                             std::vector<std::vector<SplitPoint>>& splits, double spacing) {
     NodedLines out;
     std::unordered_map<std::uint64_t, std::uint32_t> node_of;
     auto node_id = [&](const XY& p) {
@@ -228,7 +237,10 @@ NodedLines densify_and_merge(const Lines& src, std::vector<std::vector<SplitPoin
             }
         }
         push(pts.back());
-        if (ids.size() >= 2) out.lines.push_back(std::move(ids));
+        if (ids.size() >= 2) {
+            out.lines.push_back(std::move(ids));
+            out.kinds.push_back(kinds[l]);
+        }
     }
     return out;
 }
@@ -241,59 +253,91 @@ bool point_clear(const XY& p, const search::OccupancyGrid& grid,
     return passages != nullptr && passages->covers(p);
 }
 
-/// 1 for each node that keeps the clearance (point_clear), else 0.
+/// Per node: 1 when it lies on a line that is not sealed (on the surface), else 0.
+std::vector<std::uint8_t> surface_nodes(std::size_t n,
+                                        const std::vector<std::vector<std::uint32_t>>& lines,
+                                        const std::vector<LineKind>& kinds) {
+    std::vector<std::uint8_t> on(n, 0);
+    for (std::size_t l = 0; l < lines.size(); ++l)
+        if (!kinds[l].sealed)
+            for (const std::uint32_t id : lines[l]) on[id] = 1;
+    return on;
+}
+
+/// 1 for each node that keeps the clearance (point_clear) or lies only on sealed lines, else 0.
 std::vector<std::uint8_t> usable_nodes(const std::vector<XY>& nodes,
+                                       const std::vector<std::uint8_t>& on_surface,
                                        const search::OccupancyGrid& grid,
                                        const collision::PassageSet* passages) {
     std::vector<std::uint8_t> usable(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i)
-        usable[i] = point_clear(nodes[i], grid, passages) ? 1 : 0;
+        usable[i] = on_surface[i] == 0 || point_clear(nodes[i], grid, passages) ? 1 : 0;
     return usable;
 }
 
-/// Both directions of every step along a line between usable nodes whose supercover cells are
-/// all free, or whose points sampled sample_step_m apart all keep the clearance (point_clear),
-/// each node pair once, sorted by (from, to).
+/// Whether the surface step a-b keeps the clearance: its supercover cells are all free, or its
+/// points sampled `step` cells apart all keep it (point_clear).
+bool surface_step_clear(const XY& pa, const XY& pb, const search::OccupancyGrid& grid, double step,
+                        const collision::PassageSet* passages) {
+    const map::CellWindow all{0, 0, grid.width(), grid.height()};
+    bool clear = true;
+    map::fill_supercover(pa, pb, all, [&](int r, int c0, int c1) {
+        for (int c = c0; c < c1 && clear; ++c) clear = grid.free(c, r);
+    });
+    if (clear || passages == nullptr || !passages->any_opened()) return clear;
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(std::hypot(pb.x - pa.x, pb.y - pa.y) / step)));
+    for (int k = 0; k <= n; ++k) {
+        const double t = static_cast<double>(k) / n;
+        if (!point_clear({pa.x + t * (pb.x - pa.x), pa.y + t * (pb.y - pa.y)}, grid, passages))
+            return false;
+    }
+    return true;
+}
+
+/// The directed edges of every step along a line between usable nodes — a sealed line's at
+/// once, a surface line's when surface_step_clear —, in the directions the line's oneway allows,
+/// each (from, to) once, sorted by (from, to). steps: the node pairs with an edge.
 std::vector<HalfEdge> clear_half_edges(const std::vector<XY>& nodes,
                                        const std::vector<std::vector<std::uint32_t>>& lines,
+                                       const std::vector<LineKind>& kinds,
                                        const std::vector<std::uint8_t>& usable,
                                        const search::OccupancyGrid& grid, double cell_m,
-                                       const collision::PassageSet* passages) {
+                                       const collision::PassageSet* passages, std::size_t& steps) {
     const double step = collision::sample_step_m(cell_m) / cell_m;
-    const map::CellWindow all{0, 0, grid.width(), grid.height()};
-    std::unordered_set<std::uint64_t> seen;
+    std::unordered_set<std::uint64_t> seen;        // directed (from, to)
+    std::unordered_set<std::uint64_t> seen_steps;  // unordered pairs
     std::vector<HalfEdge> half;
-    for (const auto& ids : lines) {
+    const auto key = [](std::uint32_t a, std::uint32_t b) {
+        return (static_cast<std::uint64_t>(a) << 32) | b;
+    };
+    for (std::size_t l = 0; l < lines.size(); ++l) {
+        const auto& ids = lines[l];
+        const LineKind& kind = kinds[l];
         for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
             const std::uint32_t a = ids[i];
             const std::uint32_t b = ids[i + 1];
             if (!usable[a] || !usable[b]) continue;
-            const std::uint64_t key =
-                (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-            if (!seen.insert(key).second) continue;
-            bool clear = true;
-            map::fill_supercover(nodes[a], nodes[b], all, [&](int r, int c0, int c1) {
-                for (int c = c0; c < c1 && clear; ++c) clear = grid.free(c, r);
-            });
-            if (!clear && passages != nullptr && passages->any_opened()) {
-                const XY& pa = nodes[a];
-                const XY& pb = nodes[b];
-                const int n = std::max(
-                    1, static_cast<int>(std::ceil(std::hypot(pb.x - pa.x, pb.y - pa.y) / step)));
-                clear = true;
-                for (int k = 0; k <= n && clear; ++k) {
-                    const double t = static_cast<double>(k) / n;
-                    clear = point_clear({pa.x + t * (pb.x - pa.x), pa.y + t * (pb.y - pa.y)}, grid,
-                                        passages);
-                }
-            }
-            if (!clear) continue;
+            const bool forward = kind.oneway >= 0 && !seen.count(key(a, b));
+            const bool backward = kind.oneway <= 0 && !seen.count(key(b, a));
+            if (!forward && !backward) continue;
+            if (!kind.sealed && !surface_step_clear(nodes[a], nodes[b], grid, step, passages))
+                continue;
             const float len =
                 static_cast<float>(std::hypot(nodes[b].x - nodes[a].x, nodes[b].y - nodes[a].y));
-            half.push_back({a, {b, len}});
-            half.push_back({b, {a, len}});
+            const bool road = kind.sealed && kind.road;
+            if (forward) {
+                seen.insert(key(a, b));
+                half.push_back({a, {b, len, kind.sealed, road}});
+            }
+            if (backward) {
+                seen.insert(key(b, a));
+                half.push_back({b, {a, len, kind.sealed, road}});
+            }
+            seen_steps.insert(key(std::min(a, b), std::max(a, b)));
         }
     }
+    steps = seen_steps.size();
     std::sort(half.begin(), half.end(), [](const auto& x, const auto& y) {
         return x.first != y.first ? x.first < y.first : x.second.to < y.second.to;
     });
@@ -306,6 +350,7 @@ struct TrailNetwork::Index {
     bgi::rtree<std::pair<BPoint, std::uint32_t>, bgi::quadratic<16>> nodes;
     bgi::rtree<std::pair<BSegment, std::pair<std::uint32_t, std::uint32_t>>, bgi::quadratic<16>>
         steps;
+    bgi::rtree<BSegment, bgi::quadratic<16>> sealed_steps;
 };
 
 TrailNetwork::~TrailNetwork() = default;
@@ -317,7 +362,8 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
     : cell_size_m_(builder.map().cell_size_m()), index_(std::make_unique<Index>()) {
     // 1. Source polylines in grid coordinates.
     std::vector<bool> levelled;
-    Lines src = source_lines(builder, params, levelled);
+    std::vector<LineKind> kinds;
+    Lines src = source_lines(builder, params, levelled, kinds);
     const double snap = params.junction_snap_m / cell_size_m_;
     const double spacing = std::max(params.point_spacing_m / cell_size_m_, 0.25);
 
@@ -330,16 +376,18 @@ TrailNetwork::TrailNetwork(const map::MapBuilder& builder, const search::Occupan
     if (snap > 0.0) snap_line_ends(src, levelled, seg_tree, snap, splits);
 
     // 3. Densify each noded line and merge coincident points into nodes.
-    NodedLines noded = densify_and_merge(src, splits, spacing);
+    NodedLines noded = densify_and_merge(src, kinds, splits, spacing);
 
     nodes_ = std::move(noded.nodes);
     lines_ = std::move(noded.lines);
+    line_kinds_ = std::move(noded.kinds);
     check(grid, passages);
 }
 
 TrailNetwork::TrailNetwork(const TrailNetwork& geometry, const search::OccupancyGrid& grid,
                            const collision::PassageSet* passages)
     : cell_size_m_(geometry.cell_size_m_),
+      line_kinds_(geometry.line_kinds_),
       nodes_(geometry.nodes_),
       lines_(geometry.lines_),
       index_(std::make_unique<Index>()) {
@@ -348,9 +396,10 @@ TrailNetwork::TrailNetwork(const TrailNetwork& geometry, const search::Occupancy
 
 void TrailNetwork::check(const search::OccupancyGrid& grid, const collision::PassageSet* passages) {
     // 4. Usable nodes and collision-free steps, stored as CSR adjacency.
-    usable_ = usable_nodes(nodes_, grid, passages);
-    const std::vector<HalfEdge> half =
-        clear_half_edges(nodes_, lines_, usable_, grid, cell_size_m_, passages);
+    on_lines_ = surface_nodes(nodes_.size(), lines_, line_kinds_);
+    usable_ = usable_nodes(nodes_, on_lines_, grid, passages);
+    const std::vector<HalfEdge> half = clear_half_edges(nodes_, lines_, line_kinds_, usable_, grid,
+                                                        cell_size_m_, passages, step_count_);
     offsets_.assign(nodes_.size() + 1, 0);
     for (const auto& h : half) ++offsets_[h.first + 1];
     for (std::size_t i = 0; i < nodes_.size(); ++i) offsets_[i + 1] += offsets_[i];
@@ -358,21 +407,44 @@ void TrailNetwork::check(const search::OccupancyGrid& grid, const collision::Pas
     edges_.reserve(half.size());
     for (const auto& h : half) edges_.push_back(h.second);
 
-    // 5. Spatial indexes over what is usable; snapping only to nodes in free cells.
+    // 5. Spatial indexes over what is usable on the surface; snapping only to nodes in free
+    // cells (never inside a tunnel or onto a motorway) and to steps on the surface.
     const auto snappable = [&](std::uint32_t i) {
-        return usable_[i] != 0 && grid.free(static_cast<int>(std::floor(nodes_[i].x)),
-                                            static_cast<int>(std::floor(nodes_[i].y)));
+        return usable_[i] != 0 && on_lines_[i] != 0 &&
+               grid.free(static_cast<int>(std::floor(nodes_[i].x)),
+                         static_cast<int>(std::floor(nodes_[i].y)));
     };
     std::vector<std::pair<BPoint, std::uint32_t>> pv;
     for (std::uint32_t i = 0; i < nodes_.size(); ++i)
         if (snappable(i)) pv.push_back({bp(nodes_[i]), i});
     index_->nodes = decltype(index_->nodes)(pv);
+    const auto has_edge = [&](std::uint32_t a, std::uint32_t b) {
+        const auto n = neighbours(a);
+        return std::any_of(n.begin(), n.end(), [b](const Edge& e) { return e.to == b; });
+    };
     std::vector<std::pair<BSegment, std::pair<std::uint32_t, std::uint32_t>>> sv;
     for (std::uint32_t i = 0; i < nodes_.size(); ++i)
         for (const Edge& e : neighbours(i))
-            if (i < e.to && snappable(i) && snappable(e.to))
+            if (!e.sealed && snappable(i) && snappable(e.to) && (i < e.to || !has_edge(e.to, i)))
                 sv.push_back({BSegment(bp(nodes_[i]), bp(nodes_[e.to])), {i, e.to}});
     index_->steps = decltype(index_->steps)(sv);
+    std::vector<BSegment> sealed;
+    for (std::uint32_t i = 0; i < nodes_.size(); ++i)
+        for (const Edge& e : neighbours(i))
+            if (e.sealed) sealed.emplace_back(bp(nodes_[i]), bp(nodes_[e.to]));
+    index_->sealed_steps = decltype(index_->sealed_steps)(sealed);
+}
+
+bool TrailNetwork::on_sealed_step(const XY& p, double tol_cells) const {
+    if (index_->sealed_steps.empty()) return false;
+    const BBox around(BPoint(p.x - tol_cells, p.y - tol_cells),
+                      BPoint(p.x + tol_cells, p.y + tol_cells));
+    bool hit = false;
+    index_->sealed_steps.query(bgi::intersects(around),
+                               boost::make_function_output_iterator([&](const BSegment& s) {
+                                   hit = hit || bg::distance(s, bp(p)) <= tol_cells;
+                               }));
+    return hit;
 }
 
 std::size_t TrailNetwork::usable_count() const {
@@ -429,8 +501,9 @@ std::uint32_t TrailNetwork::nearest_usable(const XY& p, double max_dist_cells) c
 }
 
 std::size_t TrailNetwork::memory_bytes() const {
-    std::size_t bytes = nodes_.size() * sizeof(XY) + usable_.size() + offsets_.size() * 4 +
-                        edges_.size() * sizeof(Edge);
+    std::size_t bytes = nodes_.size() * sizeof(XY) + usable_.size() + on_lines_.size() +
+                        offsets_.size() * 4 + edges_.size() * sizeof(Edge) +
+                        line_kinds_.size() * sizeof(LineKind);
     for (const auto& l : lines_) bytes += l.size() * 4;
     return bytes;
 }

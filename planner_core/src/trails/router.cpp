@@ -101,8 +101,7 @@ TrailPath route_on_graph(const TrailNetwork& network, const TrailQuery& q) {
         network.node_count(), q.start_nodes, q.start_cost_cells, q.goal_nodes, q.goal_cost_cells,
         [&](std::uint32_t u, auto&& relax) {
             if (q.step_cost) {
-                for (const Edge& e : network.neighbours(u))
-                    relax(e.to, q.step_cost(u, e.to, e.length_cells));
+                for (const Edge& e : network.neighbours(u)) relax(e.to, q.step_cost(u, e));
             } else {
                 for (const Edge& e : network.neighbours(u)) relax(e.to, e.length_cells);
             }
@@ -110,6 +109,12 @@ TrailPath route_on_graph(const TrailNetwork& network, const TrailQuery& q) {
         nodes);
     if (!out.found) return out;
     for (const auto v : nodes) out.points.push_back(network.node(v));
+    for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+        const auto n = network.neighbours(nodes[k]);
+        const auto it =
+            std::find_if(n.begin(), n.end(), [&](const Edge& e) { return e.to == nodes[k + 1]; });
+        out.sealed_steps.push_back(it != n.end() && it->sealed ? 1 : 0);
+    }
     // Exact polyline length (the float edge weights summed may differ in the last digits).
     out.length_cells = 0.0;
     for (std::size_t i = 1; i < out.points.size(); ++i)
@@ -190,14 +195,16 @@ WavefrontRouter::WavefrontRouter(const TrailNetwork& network, const search::Occu
     // Trail raster: cells the usable network passes through (free by construction).
     std::unordered_set<std::uint32_t> set;
     const map::CellWindow all{0, 0, grid.width(), grid.height()};
+    // One level, both directions: sealed steps (tunnels, motorways) and nodes only on them are
+    // left out, oneway is not known to the raster.
     for (std::uint32_t i = 0; i < network.node_count(); ++i) {
-        if (!network.usable(i)) continue;
+        if (!network.usable(i) || network.sealed(i)) continue;
         const XY& p = network.node(i);
         set.insert(static_cast<std::uint32_t>(std::floor(p.y)) *
                        static_cast<std::uint32_t>(m.width) +
                    static_cast<std::uint32_t>(std::floor(p.x)));
         for (const Edge& e : network.neighbours(i)) {
-            if (e.to < i) continue;
+            if (e.sealed) continue;
             map::fill_supercover(p, network.node(e.to), all, [&](int r, int c0, int c1) {
                 for (int c = c0; c < c1; ++c)
                     if (grid.free(c, r))

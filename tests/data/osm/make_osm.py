@@ -165,3 +165,26 @@ s.way([(-50, 200), (100, 200), (450, 200)], {'waterway': 'river'})
 s.way([(100, 20), (100, 200), (100, 380)], {'highway': 'track'})
 s.way([(300, 20), (300, 380)], {'highway': 'track'})
 s.write()
+
+# A road tunnel (layer -1) along v = 200 from u = 100 to 300, under a building at
+# u = 150..200, v = 150..250 and an open field east of it; surface roads lead to both portals.
+s = Scene('road_tunnel.osm', 'a road tunnel along v = 200 (u = 100..300) under a building (u = 150..200) and a field')
+s.way([(20, 200), (100, 200)], {'highway': 'unclassified'})
+s.way([(100, 200), (200, 200), (300, 200)], {'highway': 'unclassified', 'tunnel': 'yes', 'layer': '-1'})
+s.way([(300, 200), (380, 200)], {'highway': 'unclassified'})
+s.way([(150, 150), (200, 150), (200, 250), (150, 250), (150, 150)], {'building': 'yes'})
+s.write()
+
+# A motorway (eastbound carriageway v = 195, westbound v = 205) across the map; a road from the
+# north at u = 100 joins the eastbound carriageway by an on-ramp, an off-ramp leaves it for a road
+# north at u = 300; a fence along u = 200 from the north edge into the carriageway cuts the land
+# north of the motorway in two.
+s = Scene('motorway_links.osm', 'a motorway along v = 200 with an on-ramp from a road at u = 100 and an off-ramp to a road at u = 300, a fence between them')
+s.way([(-50, 195), (140, 195), (260, 195), (450, 195)], {'highway': 'motorway'})
+s.way([(450, 205), (-50, 205)], {'highway': 'motorway'})
+s.way([(100, 30), (100, 150)], {'highway': 'unclassified'})
+s.way([(100, 150), (104, 170), (118, 187), (140, 195)], {'highway': 'motorway_link'})
+s.way([(260, 195), (282, 187), (296, 170), (300, 150)], {'highway': 'motorway_link'})
+s.way([(300, 150), (300, 30)], {'highway': 'unclassified'})
+s.way([(200, -10), (200, 192)], {'barrier': 'fence'})
+s.write()

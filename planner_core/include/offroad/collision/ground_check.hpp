@@ -4,6 +4,7 @@
 // centre-to-centre grid is accepted only when it keeps the clearance on the ground
 // (collision/ground_rule.hpp).
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -74,7 +75,11 @@ struct GroundCheck {
 /// cells outside the map and to the centres of the steep cells; with land cover (whose blocked
 /// cells have no geometry) the cells decide.
 /// Between samples a checked path keeps clearance_m - kCheckTolerance_m - kSampleTolerance_m.
+/// off_surface, when given, says which points (grid coordinates) are not on the surface grid —
+/// on a sealed way of the trail network (a road tunnel; a motorway for a vehicle that drives
+/// them: trails::TrailNetwork::on_sealed_step): they pass without a measurement.
 GroundCheck check_path(const std::vector<geo::XY>& points_m, const map::MapBuilder& builder,
-                       const search::OccupancyGrid& ground_grid, double clearance_m);
+                       const search::OccupancyGrid& ground_grid, double clearance_m,
+                       const std::function<bool(const geo::XY&)>& off_surface = {});
 
 }  // namespace offroad::collision

@@ -42,6 +42,13 @@ struct VehicleAccess {
     /// water), km/h: the speed of the ford cells (CellClass::ford, the water the ford's deck
     /// carves); 0 = the vehicle does not ford (the ford stays water).
     double ford_kmh = 5.0;
+    /// [false] The vehicle drives along limited-access roads (`highway=motorway`,
+    /// `motorway_link`, `trunk` and `trunk_link` with `motorroad=yes`): they join its trail
+    /// network as roads off the surface grid, entered and left only where they share a node with
+    /// another way it drives (their links' ends), each direction as `oneway` allows. Their
+    /// carriageways stay barriers to crossing on the grid either way. The off-road presets keep
+    /// false (no driving along them).
+    bool limited_access_roads = false;
 };
 
 /// Whether a vehicle with these rules may drive the way: its highway type is not closed (or a

@@ -56,9 +56,25 @@ struct Classification {
     /// ford=yes on a trail or road: a deck through water (bridge is set too; its cells are
     /// CellClass::ford) where the vehicle fords (VehicleAccess::ford_kmh > 0).
     bool ford = false;
+    /// cls == trail or road in a tunnel other than a building passage (tunnel=yes, culvert, ...):
+    /// off the surface — not painted, carves nothing — and a sealed line of the trail network,
+    /// joined to the surface only at the nodes it shares at its ends (map::MapFeature::sealed).
+    bool underground = false;
+    /// A limited-access road (highway=motorway|motorway_link, trunk|trunk_link + motorroad=yes;
+    /// cls == rail_motorway): `way` holds its highway and access tags, for a profile that drives
+    /// along such roads (VehicleAccess::limited_access_roads).
+    bool limited_access = false;
+    /// Direction of travel a motor vehicle may take along the way's lines: +1 forward only
+    /// (oneway=yes|true|1, implied by highway=motorway|motorway_link|trunk_link and
+    /// junction=roundabout|circular), -1 backward only (oneway=-1|reverse), 0 both (no tag,
+    /// oneway=no|false|0, or another value such as reversible).
+    int oneway = 0;
     /// The index of the tag rule that matched (tag_rules()); -1 for a forced class without one.
     int rule = -1;
 };
+
+/// The oneway direction of a way's tags (Classification::oneway).
+int oneway_of(const geo::Tags& tags);
 
 /// Classifies by OSM tags (first rule that matches wins, in this order: the table of
 /// tag_rules.hpp):

@@ -41,13 +41,16 @@ struct LayerReport {
     std::array<int, kGroundClassCount> ground{};     ///< ground features inside, per GroundClass
     int unclassified = 0;                            ///< features no tag rule matched (ignored)
     int ground_without_area = 0;  ///< ground-cover lines/points (ignored: no polygon)
-    int closed_ways = 0;          ///< trails and roads closed to the vehicle (MapFeature::closed)
-    int steep_pieces = 0;         ///< pieces of ways steeper along the way than the limit
+    int closed_ways = 0;   ///< trails and roads closed to the vehicle (not for an underground way)
+    int steep_pieces = 0;  ///< pieces of ways steeper along the way than the limit
     /// Features per tag rule (tag_rules() order; forced layers count under no rule).
     std::vector<int> rules = std::vector<int>(tag_rules().size(), 0);
     int off_ground = 0;   ///< water, railways, motorways on bridges or underground (not painted)
     int way_decks = 0;    ///< trails and roads on bridges or in tunnels (decks that carve)
     int way_tunnels = 0;  ///< of which in tunnels or building passages
+    /// Trails and roads underground (in a tunnel, not a building passage) the vehicle may drive:
+    /// sealed lines of the network, off the surface (MapFeature::underground)
+    int underground_ways = 0;
     int level_crossing_nodes = 0;  ///< railway=level_crossing points read
     int fords = 0;                 ///< ford=yes ways and nodes read
     int level_crossings = 0;       ///< crossing decks made (a node on a trail or road line)
@@ -76,9 +79,29 @@ struct MapFeature {
     /// (bridge is set too) that also carves buildings; water, railways and motorways in a tunnel
     /// are not on the ground (map::on_ground).
     bool tunnel = false;
+    /// A trail or road in a tunnel other than a building passage (Classification::underground):
+    /// always `closed` on the surface (not painted, carves nothing); `sealed` when the vehicle
+    /// may drive it.
+    bool underground = false;
+    /// A limited-access road (Classification::limited_access): painted as barrier cells; `sealed`
+    /// when the vehicle drives along such roads (VehicleAccess::limited_access_roads).
+    bool limited_access = false;
+    /// Travel direction along the lines (Classification::oneway): +1 forward, -1 backward, 0 both.
+    /// The trail network obeys it.
+    int oneway = 0;
+    /// A line of the trail network off the surface grid (recomputed with `closed`): an
+    /// underground way, or a limited-access road for a vehicle that drives along them. Its steps
+    /// are not checked on the grid, its inner nodes are no snap targets, and it joins other lines
+    /// only at the vertices they share (trails::TrailNetwork); the drivable stage keeps the
+    /// route's stretches on it as they are.
+    bool sealed = false;
     /// A level crossing's deck: the piece of a trail or road line around a railway=level_crossing
     /// node it shares, a bridge over the rails (carves them). Not a line of the network.
     bool level_crossing = false;
+    /// A junction deck (level_crossing is set too): the piece of a trail or road around a node it
+    /// shares with a limited-access road, carving that road's barrier cells. No crossing of the
+    /// route's list (map::route_crossings).
+    bool junction = false;
     /// A ford: a trail or road tagged ford=yes, or the deck of a ford=yes node (level_crossing is
     /// set: a node's deck); `closed` when the vehicle does not ford (ford_kmh 0).
     bool ford = false;
@@ -227,6 +250,11 @@ class MapBuilder {
     /// Makes the level-crossing decks of crossing_points_ on the trail and road lines not yet
     /// crossed there; returns how many it made.
     int add_level_crossings();
+    /// The deck of way f around its vertex p (10 m each side along the line), or nullopt when p
+    /// is none of its vertices: a level crossing's, a ford node's or (junction) where a
+    /// limited-access road ends at f.
+    std::optional<MapFeature> deck_around(const geo::XY& p, const MapFeature& f, bool ford,
+                                          bool junction) const;
     /// A point feature that marks a node of the ways (railway=level_crossing, ford=yes,
     /// barrier=* other than wall, fence, hedge): kept for add_level_crossings / add_barrier_nodes
     /// and counted in the report; true when it was one.
@@ -264,6 +292,10 @@ class MapBuilder {
     /// (node, feature) decks made.
     std::vector<std::pair<geo::XY, bool>> crossing_points_;
     std::vector<std::pair<std::size_t, std::size_t>> crossings_made_;
+    /// The vertices of the limited-access roads on the ground, and the (vertex, way) pairs whose
+    /// junction deck is made (add_level_crossings).
+    std::vector<geo::XY> junction_points_;
+    std::vector<std::pair<std::size_t, std::size_t>> junctions_made_;
     /// barrier=* points not yet on a way (grid coordinates).
     std::vector<std::pair<geo::XY, BarrierNode>> barrier_points_;
     VehicleAccess vehicle_access_;

@@ -46,8 +46,9 @@ struct DrivableParams {
     const search::OccupancyGrid* comfort_grid = nullptr;
     /// [nullptr] the clearance grid's narrow passages (collision/passages.hpp): the stage's grid
     /// checks accept a passage's tube. Not owned. Whether or not given, the stretches of the route
-    /// in cells the grid blocks (through a passage) are fixed: no Hybrid A* piece and no
-    /// smoothing there, the pieces next to one end or start on its axis.
+    /// in cells the grid blocks (through a passage) and its sealed segments (route::Segment::
+    /// sealed: tunnels, motorways) are fixed: no Hybrid A* piece and no smoothing there, the
+    /// pieces next to one end or start on its axis.
     const collision::PassageSet* passages = nullptr;
     /// [cell_squares] how the local grids (slices, smoothing regions) measure obstacle distance:
     /// the ground rule, or centre to centre when the grid passed in is the optimistic one (the

@@ -35,6 +35,10 @@ struct Segment {
     /// Driven backwards (a Reeds–Shepp piece of a vehicle that may reverse). Where the direction
     /// changes between two segments the route has a cusp: the vehicle stops there.
     bool reverse = false;
+    /// Along a way off the surface grid (a road tunnel; a motorway for a vehicle that drives
+    /// them: map::MapFeature::sealed), set on the global route: the drivable stage keeps it as
+    /// it is.
+    bool sealed = false;
 
     double length_m() const;
 };

@@ -27,10 +27,24 @@ struct NetworkParams {
     double junction_snap_m = 0.5;  ///< [0.5] line ends this close to another line join it
 };
 
-/// An undirected edge to a neighbour node, with its length in cells.
+/// A directed step to a neighbour node, with its length in cells.
 struct Edge {
     std::uint32_t to;
     float length_cells;
+    /// The step lies on a sealed line (map::MapFeature::sealed: a road tunnel, or a
+    /// limited-access road for a vehicle that drives them), off the surface grid.
+    bool sealed = false;
+    /// A sealed step's way is a road (priced as road; else as trail). Surface steps take the
+    /// class of the cell under them.
+    bool road = false;
+};
+
+/// How a line of the network is driven: sealed (off the surface grid), its way a road, its
+/// oneway direction (+1 forward, -1 backward, 0 both: map::MapFeature::oneway).
+struct LineKind {
+    bool sealed = false;
+    bool road = false;
+    int oneway = 0;
 };
 
 /// The noded, densified network. A node is usable when its cell is free in the clearance grid
@@ -39,6 +53,11 @@ struct Edge {
 /// free, or every point sampled along it (sample_step_m) is in a free cell or a tube. Snapping
 /// (nodes_covered_by, boundary_crossings' nodes, nearest_usable) uses only usable nodes in free
 /// cells, so a leg never ends inside a passage.
+/// Sealed lines (MapFeature::sealed) are off the surface: their steps are not checked on the
+/// grid, a node only on sealed lines is usable but never a snap target (sealed(i)), so such a
+/// line is entered and left only at a node it shares with a surface line that is usable there.
+/// Every line is driven in the directions its `oneway` allows: a one-way step has one directed
+/// edge (neighbours() lists the steps leaving a node).
 class TrailNetwork {
   public:
     TrailNetwork(const map::MapBuilder& builder, const search::OccupancyGrid& grid,
@@ -59,7 +78,10 @@ class TrailNetwork {
     std::span<const Edge> neighbours(std::uint32_t i) const {
         return {edges_.data() + offsets_[i], edges_.data() + offsets_[i + 1]};
     }
-    std::size_t edge_count() const { return edges_.size() / 2; }
+    /// Steps with an edge in at least one direction.
+    std::size_t edge_count() const { return step_count_; }
+    /// The node lies only on sealed lines (off the surface: inside a tunnel, on a motorway).
+    bool sealed(std::uint32_t i) const { return (on_lines_[i] & kOnSurface) == 0; }
     std::size_t usable_count() const;
     /// Source lines (after noding), as polylines of node ids.
     const std::vector<std::vector<std::uint32_t>>& lines() const { return lines_; }
@@ -73,6 +95,9 @@ class TrailNetwork {
         std::uint32_t node;
     };
     std::vector<Crossing> boundary_crossings(const std::vector<geo::XY>& polygon) const;
+    /// Whether p (grid coordinates) lies within tol_cells of a sealed step (in a tunnel, on a
+    /// motorway: off the surface grid).
+    bool on_sealed_step(const geo::XY& p, double tol_cells) const;
     /// Nearest usable node to p within max_dist_cells, or UINT32_MAX.
     std::uint32_t nearest_usable(const geo::XY& p, double max_dist_cells) const;
 
@@ -82,7 +107,11 @@ class TrailNetwork {
   private:
     /// Steps 4-5: usable nodes, clear steps (CSR) and the spatial indexes on grid.
     void check(const search::OccupancyGrid& grid, const collision::PassageSet* passages);
+    static constexpr std::uint8_t kOnSurface = 1;  ///< on_lines_: on a line that is not sealed
     double cell_size_m_ = 1.0;
+    std::size_t step_count_ = 0;
+    std::vector<LineKind> line_kinds_;    ///< per line of lines_
+    std::vector<std::uint8_t> on_lines_;  ///< per node: kOnSurface when on a surface line
     std::vector<geo::XY> nodes_;
     std::vector<std::uint8_t> usable_;
     std::vector<std::uint32_t> offsets_;  ///< CSR: edges of node i in [offsets_[i], offsets_[i+1])

@@ -16,10 +16,9 @@ namespace offroad::trails {
 
 enum class TrailMethod { graph, wavefront };
 
-/// Cost of driving the network step from node `from` to its neighbour `to` (directional, e.g.
-/// travel time with the grade), given the step's length in cells.
-using NetworkStepCost =
-    std::function<double(std::uint32_t from, std::uint32_t to, double length_cells)>;
+/// Cost of driving the network step `step` (an edge of neighbours(from)) from node `from`
+/// (directional, e.g. travel time with the grade).
+using NetworkStepCost = std::function<double(std::uint32_t from, const Edge& step)>;
 
 /// Candidates on the network with the cost of the off-trail leg to or from each. Costs are in
 /// one unit throughout: cells of length by default, or what step_cost measures (seconds for the
@@ -42,6 +41,10 @@ struct TrailPath {
     double length_cells = 0.0;     ///< trail part only, cells of length
     double total_cells = 0.0;      ///< cost of start leg + trail + goal leg (the query's unit)
     std::vector<geo::XY> points;   ///< grid coordinates, start candidate to goal candidate
+    /// sealed_steps[k]: the step points[k] -> points[k+1] is on a sealed line (Edge::sealed: in
+    /// a tunnel, along a motorway); route_on_graph fills it, the wavefront (no sealed steps)
+    /// leaves it empty.
+    std::vector<std::uint8_t> sealed_steps;
     std::size_t expanded = 0;
 };
 

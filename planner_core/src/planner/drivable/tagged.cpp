@@ -23,13 +23,15 @@ bool trace_enabled() {
     return trace;
 }
 
-void Tagged::push(const XY& p, route::SegmentKind k) {
+void Tagged::push(const XY& p, route::SegmentKind k, bool on_sealed) {
     if (!pts.empty() && dist_m(pts.back(), p) < 1e-9) {
         kind.back() = k;
+        sealed.back() = on_sealed ? 1 : 0;
         return;
     }
     pts.push_back(p);
     kind.push_back(k);
+    sealed.push_back(on_sealed ? 1 : 0);
 }
 
 void Tagged::finish() {
@@ -59,7 +61,8 @@ double Tagged::heading_at(double a) const {
 Tagged tagged_from_route(const route::Route& r) {
     Tagged t;
     for (const auto& seg : r.segments)
-        for (std::size_t i = 0; i < seg.points_m.size(); ++i) t.push(seg.points_m[i], seg.kind);
+        for (std::size_t i = 0; i < seg.points_m.size(); ++i)
+            t.push(seg.points_m[i], seg.kind, seg.sealed);
     t.finish();
     return t;
 }

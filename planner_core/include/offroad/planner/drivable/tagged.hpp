@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "offroad/geo/frame.hpp"
@@ -49,11 +50,13 @@ Box bounds(const Points& pts) {
 struct Tagged {
     std::vector<geo::XY> pts;
     std::vector<route::SegmentKind> kind;  ///< kind[i]: segment pts[i] -> pts[i+1]
+    std::vector<std::uint8_t> sealed;      ///< sealed[i]: that segment is (route::Segment::sealed)
     std::vector<double> s;                 ///< arc length at each point (after finish())
 
-    /// Appends p with the kind of the segment leaving it; a point within 1e-9 m of the last one
-    /// is not added again, it only gives the last point its kind k.
-    void push(const geo::XY& p, route::SegmentKind k);
+    /// Appends p with the kind of the segment leaving it (and whether that segment is sealed); a
+    /// point within 1e-9 m of the last one is not added again, it only gives the last point its
+    /// kind k.
+    void push(const geo::XY& p, route::SegmentKind k, bool on_sealed = false);
     /// Computes the arc lengths s.
     void finish();
     double length() const { return s.empty() ? 0.0 : s.back(); }
