@@ -11,6 +11,7 @@
 
 #include "map_options.hpp"
 #include "offroad/common/error.hpp"
+#include "offroad/map/crossings.hpp"
 #include "offroad/map/grid_writer.hpp"
 #include "offroad/planner/defaults.hpp"
 
@@ -307,7 +308,8 @@ int run_info(const InfoOptions& opt) {
     m.times.add("count", sw.elapsed_s());
     if (!opt.write_grid.empty()) {
         sw.restart();
-        map::write_grid_geotiff(builder.map(), builder.frame(), opt.write_grid);
+        const auto structures = map::map_structures(builder);
+        map::write_grid_geotiff(builder.map(), builder.frame(), opt.write_grid, &structures);
         m.times.add("write_grid", sw.elapsed_s());
     }
     f.total_s = m.times.total_s();

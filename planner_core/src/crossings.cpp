@@ -22,6 +22,94 @@ std::string kind_of(const MapFeature& f) {
 
 }  // namespace
 
+std::string_view to_string(StructureKind k) {
+    switch (k) {
+        case StructureKind::none:
+            return "none";
+        case StructureKind::bridge:
+            return "bridge";
+        case StructureKind::tunnel:
+            return "tunnel";
+        case StructureKind::level_crossing:
+            return "level_crossing";
+        case StructureKind::ford:
+            return "ford";
+        case StructureKind::gate:
+            return "gate";
+        case StructureKind::barrier:
+            return "barrier_node";
+    }
+    return "none";
+}
+
+Rgba structure_colour(StructureKind k) {
+    switch (k) {
+        case StructureKind::none:
+            return {0, 0, 0, 0};
+        case StructureKind::bridge:
+            return {255, 220, 0, 255};
+        case StructureKind::tunnel:
+            return {90, 60, 30, 200};
+        case StructureKind::level_crossing:
+            return {255, 255, 255, 255};
+        case StructureKind::ford:
+            return {0, 255, 255, 255};
+        case StructureKind::gate:
+            return {0, 200, 0, 255};
+        case StructureKind::barrier:
+            return {255, 0, 255, 255};
+    }
+    return {0, 0, 0, 0};
+}
+
+std::vector<MapStructure> map_structures(const MapBuilder& builder) {
+    std::vector<MapStructure> out;
+    for (const auto& f : builder.features()) {
+        MapStructure s;
+        s.width_m = f.width_m;
+        if (f.barrier_node) {
+            // `closed` on a barrier node: it leaves its way open (nothing painted).
+            s.kind = f.closed ? StructureKind::gate : StructureKind::barrier;
+            s.points = f.points;
+        } else {
+            const bool way = f.cls == FeatureClass::trail || f.cls == FeatureClass::road;
+            const bool open_deck = way && f.bridge && !f.closed && !f.junction;
+            const bool underground = way && f.underground && f.sealed;
+            if (!open_deck && !underground) continue;
+            if (f.ford)
+                s.kind = StructureKind::ford;
+            else if (f.level_crossing)
+                s.kind = StructureKind::level_crossing;
+            else if (f.tunnel)
+                s.kind = StructureKind::tunnel;
+            else
+                s.kind = StructureKind::bridge;
+            s.lines = f.lines;
+        }
+        out.push_back(std::move(s));
+    }
+    return out;
+}
+
+void paint_structures(const std::vector<MapStructure>& structures, const CellWindow& w,
+                      double cell_size_m, std::span<std::uint8_t> out) {
+    std::fill(out.begin(), out.end(), std::uint8_t{0});
+    const int ww = w.c1 - w.c0;
+    for (int k = 1; k < kStructureKindCount; ++k)
+        for (const auto& s : structures) {
+            if (static_cast<int>(s.kind) != k) continue;
+            const double radius = std::max(0.5, s.width_m / 2.0 / cell_size_m);
+            const SpanSink sink = [&](int r, int c0, int c1) {
+                std::uint8_t* row = out.data() + static_cast<std::size_t>(r - w.r0) * ww - w.c0;
+                for (int c = c0; c < c1; ++c) row[c] = static_cast<std::uint8_t>(k);
+            };
+            for (const auto& p : s.points) fill_capsule(p, p, radius, w, sink);
+            for (const auto& line : s.lines)
+                for (std::size_t i = 0; i + 1 < line.size(); ++i)
+                    fill_capsule(line[i], line[i + 1], radius, w, sink);
+        }
+}
+
 std::vector<RouteCrossing> route_crossings(const MapBuilder& builder,
                                            const std::vector<XY>& polyline_m) {
     std::vector<RouteCrossing> out;
@@ -76,6 +164,25 @@ std::vector<RouteCrossing> route_crossings(const MapBuilder& builder,
             }
             s += std::sqrt(len2);
         }
+        // A route over a tunnel does not use it: in it, the route passes both portals too.
+        const auto near_route = [&](const XY& g) {
+            const XY q = grid.grid_to_planning(g.x, g.y);
+            for (std::size_t i = 0; i + 1 < polyline_m.size(); ++i) {
+                const XY& a = polyline_m[i];
+                const XY& b = polyline_m[i + 1];
+                const double dx = b.x - a.x;
+                const double dy = b.y - a.y;
+                const double len2 = dx * dx + dy * dy;
+                const double t =
+                    len2 > 0.0 ? std::clamp(((q.x - a.x) * dx + (q.y - a.y) * dy) / len2, 0.0, 1.0)
+                               : 0.0;
+                if (std::hypot(a.x + t * dx - q.x, a.y + t * dy - q.y) <= reach) return true;
+            }
+            return false;
+        };
+        if (f.underground &&
+            !(near_route(f.lines.front().front()) && near_route(f.lines.front().back())))
+            continue;
         if (best <= reach) out.push_back({kind_of(f), at, best_s});
     }
     std::sort(out.begin(), out.end(),

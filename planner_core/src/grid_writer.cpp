@@ -44,8 +44,28 @@ class PamOnThisThread {
 
 }  // namespace
 
+/// Gives a band its category names (entry i: name(i)) and, for band 1 (GeoTIFF keeps a colour
+/// table only there), its colour table (entry i: colour(i)).
+template <class Colour, class Name>
+void label_band(GDALRasterBand* band, int count, Colour colour, Name name, const char* what) {
+    GDALColorTable table;
+    CPLStringList names;
+    for (int i = 0; i < count; ++i) {
+        const Rgba rgba = colour(i);
+        const GDALColorEntry entry{rgba.r, rgba.g, rgba.b, rgba.a};
+        table.SetColorEntry(i, &entry);
+        names.AddString(std::string(name(i)).c_str());
+    }
+    if (band->GetBand() == 1) {
+        band->SetColorTable(&table);
+        band->SetColorInterpretation(GCI_PaletteIndex);
+    }
+    band->SetCategoryNames(names.List());
+    band->SetDescription(what);
+}
+
 void write_grid_geotiff(const IntermediateMap& map, const geo::PlanningFrame& frame,
-                        const std::string& path) {
+                        const std::string& path, const std::vector<MapStructure>* structures) {
     geo::ensure_gdal();
     GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
     if (driver == nullptr) throw InputError(path + ": GDAL has no GTiff driver");
@@ -55,6 +75,7 @@ void write_grid_geotiff(const IntermediateMap& map, const geo::PlanningFrame& fr
     options.SetNameValue("TILED", "YES");
     options.SetNameValue("COMPRESS", "DEFLATE");
     options.SetNameValue("BIGTIFF", "IF_SAFER");
+    options.SetNameValue("INTERLEAVE", "BAND");  // a reader of the class band reads only it
     const auto& g = map.grid();
     {
         const PamOnThisThread pam;  // until the dataset is closed (it writes the side-car then)
@@ -62,33 +83,39 @@ void write_grid_geotiff(const IntermediateMap& map, const geo::PlanningFrame& fr
             void operator()(GDALDataset* ds) const { GDALClose(ds); }
         };
         geo::take_gdal_error();
-        std::unique_ptr<GDALDataset, Closer> ds(
-            driver->Create(tmp.c_str(), g.width, g.height, 1, GDT_Byte, options.List()));
+        std::unique_ptr<GDALDataset, Closer> ds(driver->Create(tmp.c_str(), g.width, g.height,
+                                                               structures != nullptr ? 2 : 1,
+                                                               GDT_Byte, options.List()));
         if (!ds) throw InputError(path + ": cannot be created (" + geo::take_gdal_error() + ")");
         double gt[6] = {g.origin_x, g.cell_size_m, 0.0, g.origin_y, 0.0, -g.cell_size_m};
         ds->SetGeoTransform(gt);
         ds->SetSpatialRef(&frame.crs());
         GDALRasterBand* band = ds->GetRasterBand(1);
-        GDALColorTable table;
-        CPLStringList names;
-        for (int i = 0; i < kCellClassCount; ++i) {
-            const auto c = static_cast<CellClass>(i);
-            const Rgba rgba = cell_colour(c);
-            const GDALColorEntry entry{rgba.r, rgba.g, rgba.b, rgba.a};
-            table.SetColorEntry(i, &entry);
-            names.AddString(std::string(to_string(c)).c_str());
-        }
-        band->SetColorTable(&table);
-        band->SetColorInterpretation(GCI_PaletteIndex);
-        band->SetCategoryNames(names.List());
-        band->SetDescription("cell class");
+        label_band(
+            band, kCellClassCount, [](int i) { return cell_colour(static_cast<CellClass>(i)); },
+            [](int i) { return to_string(static_cast<CellClass>(i)); }, "cell class");
+        GDALRasterBand* sband = structures != nullptr ? ds->GetRasterBand(2) : nullptr;
+        if (sband != nullptr)
+            label_band(
+                sband, kStructureKindCount,
+                [](int i) { return structure_colour(static_cast<StructureKind>(i)); },
+                [](int i) { return to_string(static_cast<StructureKind>(i)); }, "structure");
         const auto cells = map.cells();
         constexpr int kStrip = 256;
+        std::vector<std::uint8_t> codes;
         for (int r = 0; r < g.height; r += kStrip) {
             const int rows = std::min(kStrip, g.height - r);
             auto* data = const_cast<std::uint8_t*>(cells.data() + map.index(0, r));
-            if (band->RasterIO(GF_Write, 0, r, g.width, rows, data, g.width, rows, GDT_Byte, 0, 0,
-                               nullptr) != CE_None) {
+            bool ok = band->RasterIO(GF_Write, 0, r, g.width, rows, data, g.width, rows, GDT_Byte,
+                                     0, 0, nullptr) == CE_None;
+            if (ok && sband != nullptr) {
+                codes.resize(static_cast<std::size_t>(g.width) * rows);
+                paint_structures(*structures, {0, r, g.width, r + rows}, g.cell_size_m, codes);
+                ok = sband->RasterIO(GF_Write, 0, r, g.width, rows, codes.data(), g.width, rows,
+                                     GDT_Byte, 0, 0, nullptr) == CE_None;
+                sband->FlushCache();
+            }
+            if (!ok) {
                 const std::string why = geo::take_gdal_error();
                 ds.reset();
                 std::filesystem::remove(tmp);
@@ -97,10 +124,10 @@ void write_grid_geotiff(const IntermediateMap& map, const geo::PlanningFrame& fr
             band->FlushCache();  // one tile row at a time: keeps the block cache small
         }
         ds->FlushCache();
-        if (!geo::take_gdal_error().empty()) {
+        if (const std::string why = geo::take_gdal_error(); !why.empty()) {
             ds.reset();
             std::filesystem::remove(tmp);
-            throw InputError(path + ": write failed (" + geo::take_gdal_error() + ")");
+            throw InputError(path + ": write failed (" + why + ")");
         }
     }
     // GDAL keeps the category names in a side-car file (PAM, <file>.aux.xml) named after the

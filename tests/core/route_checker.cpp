@@ -206,8 +206,11 @@ ByteGrid read_byte_grid(const std::string& path) {
     g.srs = *srs;
     g.srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
     GDALRasterBand* b = ds->GetRasterBand(1);
-    if (ds->GetRasterCount() != 1 || b->GetRasterDataType() != GDT_Byte)
-        fail(path + ": is not a class grid (one byte band)");
+    // offroad-plan info --write-grid: the class band, and a second band of structures.
+    const int n = ds->GetRasterCount();
+    if (n < 1 || n > 2 || b->GetRasterDataType() != GDT_Byte ||
+        (n == 2 && std::string(ds->GetRasterBand(2)->GetDescription()) != "structure"))
+        fail(path + ": is not a class grid (one byte band, and optionally a structure band)");
     g.cells.resize(static_cast<std::size_t>(g.grid.width) *
                    static_cast<std::size_t>(g.grid.height));
     if (b->RasterIO(GF_Read, 0, 0, g.grid.width, g.grid.height, g.cells.data(), g.grid.width,

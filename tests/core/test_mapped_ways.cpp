@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <cpl_conv.h>
+#include <gdal_priv.h>
 #include <gtest/gtest.h>
 
 #include "offroad/common/diagnostics.hpp"
@@ -18,6 +20,7 @@
 #include "offroad/map/access.hpp"
 #include "offroad/map/classify.hpp"
 #include "offroad/map/crossings.hpp"
+#include "offroad/map/grid_writer.hpp"
 #include "offroad/map/map_builder.hpp"
 #include "offroad/map/way_grade.hpp"
 #include "offroad/planner/planner.hpp"
@@ -585,6 +588,45 @@ TEST(OsmLevels, ARoadTunnelIsDrivenEndToEndAndJoinsTheSurfaceOnlyAtItsPortals) {
     EXPECT_FALSE(net.on_sealed_step({250.0 / kCell, 203.0 / kCell}, 0.1));
 }
 
+TEST(OsmLevels, ARoadTunnelTakesItsEndNodesGradeNotTheHillsAbove) {
+    const Base base;
+    // A hill 60 m high over the tunnel's middle (u = 200), the ground rising 0.05 m per metre
+    // eastwards: the portals are 10 m apart in height over the tunnel's 200 m.
+    const auto hill = dem([](double u, double) {
+        return 0.05 * u + 60.0 * std::max(0.0, 1.0 - std::abs(u - 200.0) / 80.0);
+    });
+    MapBuilder b(*base.raster, kCell);
+    b.set_terrain(hill, 20.0);
+    offroad::common::Diagnostics d;
+    b.add_layer({osm("road_tunnel.osm"), std::nullopt, std::nullopt}, d);
+    b.build();
+    const auto grid = offroad::search::OccupancyGrid::from_map(b.map(), 1.2);
+    const offroad::trails::TrailNetwork net(b, grid);
+    int sealed = 0;
+    for (std::uint32_t i = 0; i < net.node_count(); ++i)
+        for (const auto& e : net.neighbours(i)) {
+            if (!e.sealed) continue;
+            ++sealed;
+            const double dir = net.node(e.to).x > net.node(i).x ? 1.0 : -1.0;
+            EXPECT_NEAR(e.grade, 0.05 * dir, 1e-3);  // the portals', not the hill's
+        }
+    EXPECT_GT(sealed, 100);  // 200 m at 2 m steps, both ways
+    const auto through = plan_bearing(b, 40.0, 200.0, 360.0, 200.0, 90.0);
+    ASSERT_TRUE(through.ok()) << through.error;
+    EXPECT_LT(through.route.length_m(), 340.0);  // through the hill, not round it
+
+    // A tunnel whose portals differ by more than the slope limit allows is closed.
+    const auto cliff = dem([](double u, double) { return u < 200.0 ? 0.0 : 150.0; });
+    MapBuilder steep(*base.raster, kCell);
+    steep.set_terrain(cliff, 20.0);
+    steep.add_layer({osm("road_tunnel.osm"), std::nullopt, std::nullopt}, d);
+    steep.build();
+    const offroad::trails::TrailNetwork closed(
+        steep, offroad::search::OccupancyGrid::from_map(steep.map(), 1.2));
+    for (std::uint32_t i = 0; i < closed.node_count(); ++i)
+        for (const auto& e : closed.neighbours(i)) EXPECT_FALSE(e.sealed);
+}
+
 TEST(OsmLevels, AMotorwayIsDrivenOnlyByAProfileThatDrivesThemEnteredAtItsLinksOneWay) {
     const Base base;
     const auto b = build_osm(base, "motorway_links.osm");
@@ -630,6 +672,76 @@ TEST(OsmLevels, AMotorwayIsDrivenOnlyByAProfileThatDrivesThemEnteredAtItsLinksOn
         checked = true;
     }
     EXPECT_TRUE(checked);
+}
+
+TEST(OsmStructures, TheGridsStructureBandShowsBridgesTunnelsCrossingsFordsAndBarrierNodes) {
+    using offroad::map::StructureKind;
+    const Base base;
+    // One builder per scene; the code at local (u, v) metres of each.
+    const auto codes_of = [&](const std::string& file) {
+        const auto b = build_osm(base, file);
+        const auto s = offroad::map::map_structures(*b);
+        const auto& g = b->map().grid();
+        std::vector<std::uint8_t> codes(static_cast<std::size_t>(g.width) * g.height);
+        offroad::map::paint_structures(s, {0, 0, g.width, g.height}, kCell, codes);
+        return std::make_pair(std::move(codes), g.width);
+    };
+    const auto code_at = [](const std::pair<std::vector<std::uint8_t>, int>& c, double u,
+                            double v) {
+        const int col = static_cast<int>(u / kCell);
+        const int row = static_cast<int>(v / kCell);
+        return static_cast<StructureKind>(c.first[static_cast<std::size_t>(row) * c.second + col]);
+    };
+    const auto levels = codes_of("culvert_passage_levels.osm");
+    EXPECT_EQ(code_at(levels, 300.0, 200.0), StructureKind::bridge);
+    EXPECT_EQ(code_at(levels, 200.0, 275.0), StructureKind::tunnel);  // the building passage
+    EXPECT_EQ(code_at(levels, 100.0, 200.0), StructureKind::none);    // at grade
+    EXPECT_EQ(code_at(levels, 200.0, 100.0), StructureKind::none);    // over a culvert: a track
+    const auto barriers = codes_of("barriers.osm");
+    EXPECT_EQ(code_at(barriers, 200.0, 100.0), StructureKind::barrier);  // bollard
+    EXPECT_EQ(code_at(barriers, 200.0, 200.0), StructureKind::barrier);  // locked gate
+    EXPECT_EQ(code_at(barriers, 200.0, 300.0), StructureKind::gate);
+    EXPECT_EQ(code_at(barriers, 200.0, 380.0), StructureKind::gate);  // bollard, motor_vehicle=yes
+    EXPECT_EQ(code_at(barriers, 100.0, 300.0), StructureKind::none);
+    EXPECT_EQ(code_at(codes_of("rail_crossings.osm"), 100.0, 200.0), StructureKind::level_crossing);
+    EXPECT_EQ(code_at(codes_of("ford.osm"), 100.0, 200.0), StructureKind::ford);
+    const auto tunnel = codes_of("road_tunnel.osm");
+    EXPECT_EQ(code_at(tunnel, 250.0, 200.0), StructureKind::tunnel);  // underground, drawn
+    EXPECT_EQ(code_at(tunnel, 50.0, 200.0), StructureKind::none);
+
+    // --write-grid: band 2 holds the codes, named; band 1 is unchanged.
+    const auto b = build_osm(base, "barriers.osm");
+    const std::string path = base.dir.file("grid.tif");
+    const auto s = offroad::map::map_structures(*b);
+    offroad::map::write_grid_geotiff(b->map(), b->frame(), path, &s);
+    // ensure_gdal turns side-car files off; the names live in one (.aux.xml), read lazily by
+    // GDAL 3.6 on a metadata request.
+    CPLSetThreadLocalConfigOption("GDAL_PAM_ENABLED", "YES");
+    struct Closer {
+        void operator()(GDALDataset* ds) const { GDALClose(ds); }
+    };
+    const std::unique_ptr<GDALDataset, Closer> ds(
+        GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+    ASSERT_TRUE(ds);
+    ASSERT_EQ(ds->GetRasterCount(), 2);
+    ds->GetMetadata();
+    EXPECT_STREQ(ds->GetRasterBand(2)->GetDescription(), "structure");
+    char** names = ds->GetRasterBand(2)->GetCategoryNames();
+    ASSERT_NE(names, nullptr);
+    EXPECT_STREQ(names[5], "gate");
+    const auto read = [&](int band, double u, double v) {
+        std::uint8_t value = 0;
+        EXPECT_EQ(ds->GetRasterBand(band)->RasterIO(GF_Read, static_cast<int>(u / kCell),
+                                                    static_cast<int>(v / kCell), 1, 1, &value, 1, 1,
+                                                    GDT_Byte, 0, 0, nullptr),
+                  CE_None);
+        return value;
+    };
+    EXPECT_EQ(read(2, 200.0, 300.0), static_cast<std::uint8_t>(StructureKind::gate));
+    EXPECT_EQ(read(2, 200.0, 100.0), static_cast<std::uint8_t>(StructureKind::barrier));
+    EXPECT_EQ(read(2, 100.0, 300.0), 0);
+    EXPECT_EQ(read(1, 100.0, 300.0), static_cast<std::uint8_t>(CellClass::trail));
+    CPLSetThreadLocalConfigOption("GDAL_PAM_ENABLED", nullptr);
 }
 
 }  // namespace

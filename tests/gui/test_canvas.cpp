@@ -24,9 +24,11 @@
 #include <QtTest>
 
 #include <gdal_priv.h>
+#include <ogr_spatialref.h>
 
 #include "map/background_jobs.hpp"
 #include "map/canvas_tool.hpp"
+#include "map/class_overlay.hpp"
 #include "map/feature_layer.hpp"
 #include "map/map_canvas.hpp"
 #include "map/raster_source.hpp"
@@ -34,6 +36,7 @@
 #include "offroad/common/diagnostics.hpp"
 #include "offroad/geo/gdal_env.hpp"
 #include "offroad/geo/raster.hpp"
+#include "offroad/map/crossings.hpp"
 #include "offroad/map/map_builder.hpp"
 
 using offroad::mapview::MapCanvas;
@@ -199,6 +202,7 @@ class TestCanvas : public QObject {
     void brokenFileKeepsPreviousRaster();
     void featureLayersPerClassToggle();
     void classOverlayColoursBuildingCell();
+    void classOverlayDrawsBridgesGatesAndBarriers();
     void scaleBarAndMetresPerPixel();
     void greyPaletteAndNodataRasters();
     void bandLayoutsBeyondBandOne();
@@ -599,6 +603,69 @@ void TestCanvas::featureLayersPerClassToggle() {
     canvas.clearFeatures();
     for (int i = 0; i < map::kFeatureClassCount; ++i)
         QVERIFY(!canvas.featureLayerItem(static_cast<map::FeatureClass>(i)));
+}
+
+void TestCanvas::classOverlayDrawsBridgesGatesAndBarriers() {
+    // A grey 400 x 400 m raster of 1 m pixels at the OSM scenes' corner
+    // (tests/data/osm/make_osm.py).
+    const QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString raster = dir.filePath("base.tif");
+    {
+        offroad::geo::ensure_gdal();
+        GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
+        std::unique_ptr<GDALDataset> ds(
+            gtiff->Create(raster.toUtf8().constData(), 400, 400, 1, GDT_Byte, nullptr));
+        QVERIFY(ds);
+        double gt[6] = {455000.0, 1.0, 0.0, 6234000.0, 0.0, -1.0};
+        ds->SetGeoTransform(gt);
+        OGRSpatialReference srs;
+        srs.importFromEPSG(32734);
+        ds->SetSpatialRef(&srs);
+        ds->GetRasterBand(1)->Fill(128);
+    }
+    const QString osm = QStringLiteral(OFFROAD_TEST_DATA_DIR "/osm/");
+    Builder b =
+        makeBuilder(raster, {osm + "culvert_passage_levels.osm", osm + "barriers.osm"}, 0.6);
+    const double cell = b.builder->map().cell_size_m();
+    MapCanvas canvas;
+    canvas.resize(400, 300);
+    canvas.show();
+    QString error;
+    QVERIFY2(canvas.openRaster(raster, &error), qPrintable(error));
+    canvas.setClassOverlay(*b.builder);
+    const auto* overlay =
+        dynamic_cast<const offroad::mapview::ClassOverlayItem*>(canvas.classOverlayItem());
+    QVERIFY(overlay);
+    // Item coordinates are grid cells: (u, v) local metres / cell.
+    const auto has = [&](map::StructureKind k, double u, double v) {
+        const auto* item = overlay->structureItem(k);
+        return item != nullptr && item->path().contains(QPointF(u / cell, v / cell));
+    };
+    QVERIFY(has(map::StructureKind::bridge, 300.0, 200.0));   // the track bridge over the road
+    QVERIFY(has(map::StructureKind::tunnel, 200.0, 275.0));   // the building passage
+    QVERIFY(has(map::StructureKind::barrier, 200.0, 100.0));  // the bollard
+    QVERIFY(has(map::StructureKind::barrier, 200.0, 200.0));  // the locked gate
+    QVERIFY(has(map::StructureKind::gate, 200.0, 300.0));     // the open gate
+    QVERIFY(!has(map::StructureKind::bridge, 100.0, 200.0));  // a junction at grade
+    QVERIFY(!has(map::StructureKind::gate, 200.0, 100.0));
+    QVERIFY(overlay->structureItem(map::StructureKind::level_crossing)->path().isEmpty());
+    // On screen: the open gate in its colour over the track.
+    canvas.setClassOverlayOpacity(1.0);
+    const auto& frame = b.builder->frame();
+    const auto pl = frame.grid().grid_to_planning(200.0 / cell, 300.0 / cell);
+    const auto px = frame.planning_to_pixel(pl.x, pl.y);
+    QVERIFY(px);
+    canvas.zoomBy(8.0 / canvas.transform().m11(), QPointF(200, 150));
+    canvas.centreOn(QPointF(px->x, px->y));
+    QVERIFY(settle(canvas));
+    const auto gate = map::structure_colour(map::StructureKind::gate);
+    const QColor got = centrePixel(canvas);
+    QVERIFY2(near(got, gate.r, gate.g, gate.b, 3),
+             qPrintable(QString("gate %1,%2,%3").arg(got.red()).arg(got.green()).arg(got.blue())));
+    // Hidden with the overlay.
+    canvas.setClassOverlayVisible(false);
+    QVERIFY(!overlay->structureItem(map::StructureKind::gate)->isVisible());
 }
 
 void TestCanvas::classOverlayColoursBuildingCell() {

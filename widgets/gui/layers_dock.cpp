@@ -18,6 +18,7 @@
 #include <QVBoxLayout>
 
 #include "map/map_canvas.hpp"
+#include "offroad/map/crossings.hpp"
 
 namespace offroad::gui {
 
@@ -29,32 +30,53 @@ QIcon swatch(const QColor& c) {
 }
 QString className(map::FeatureClass c) {
     switch (c) {
-        case map::FeatureClass::trail: return QObject::tr("Trail");
-        case map::FeatureClass::road: return QObject::tr("Road");
-        case map::FeatureClass::obstacle: return QObject::tr("Obstacle (building)");
-        case map::FeatureClass::water: return QObject::tr("Water");
-        case map::FeatureClass::tree: return QObject::tr("Tree");
-        case map::FeatureClass::restricted: return QObject::tr("Restricted (keep-out)");
-        case map::FeatureClass::passable: return QObject::tr("Passable");
-        case map::FeatureClass::ground: return QObject::tr("Ground cover");
-        case map::FeatureClass::rail_motorway: return QObject::tr("Railway or motorway");
+        case map::FeatureClass::trail:
+            return QObject::tr("Trail");
+        case map::FeatureClass::road:
+            return QObject::tr("Road");
+        case map::FeatureClass::obstacle:
+            return QObject::tr("Obstacle (building)");
+        case map::FeatureClass::water:
+            return QObject::tr("Water");
+        case map::FeatureClass::tree:
+            return QObject::tr("Tree");
+        case map::FeatureClass::restricted:
+            return QObject::tr("Restricted (keep-out)");
+        case map::FeatureClass::passable:
+            return QObject::tr("Passable");
+        case map::FeatureClass::ground:
+            return QObject::tr("Ground cover");
+        case map::FeatureClass::rail_motorway:
+            return QObject::tr("Railway or motorway");
     }
     return {};
 }
 QString groundName(map::CellClass c) {
     switch (c) {
-        case map::CellClass::free: return QObject::tr("Open ground");
-        case map::CellClass::forest: return QObject::tr("Forest");
-        case map::CellClass::scrub: return QObject::tr("Scrub");
-        case map::CellClass::grass: return QObject::tr("Grass, crop");
-        case map::CellClass::wetland: return QObject::tr("Wetland");
-        case map::CellClass::loose: return QObject::tr("Sand, scree");
-        case map::CellClass::rock: return QObject::tr("Bare rock");
-        case map::CellClass::built: return QObject::tr("Built-up");
-        case map::CellClass::steep: return QObject::tr("Too steep");
-        case map::CellClass::ford: return QObject::tr("Ford");
-        case map::CellClass::barrier: return QObject::tr("Railway, motorway");
-        default: return QString::fromStdString(std::string(map::to_string(c)));
+        case map::CellClass::free:
+            return QObject::tr("Open ground");
+        case map::CellClass::forest:
+            return QObject::tr("Forest");
+        case map::CellClass::scrub:
+            return QObject::tr("Scrub");
+        case map::CellClass::grass:
+            return QObject::tr("Grass, crop");
+        case map::CellClass::wetland:
+            return QObject::tr("Wetland");
+        case map::CellClass::loose:
+            return QObject::tr("Sand, scree");
+        case map::CellClass::rock:
+            return QObject::tr("Bare rock");
+        case map::CellClass::built:
+            return QObject::tr("Built-up");
+        case map::CellClass::steep:
+            return QObject::tr("Too steep");
+        case map::CellClass::ford:
+            return QObject::tr("Ford");
+        case map::CellClass::barrier:
+            return QObject::tr("Railway, motorway");
+        default:
+            return QString::fromStdString(std::string(map::to_string(c)));
     }
 }
 }  // namespace
@@ -98,8 +120,10 @@ LayersDock::LayersDock(Session& session, mapview::MapCanvas& canvas, QWidget* pa
         auto* cb = new QCheckBox(className(cls));
         cb->setIcon(swatch(mapview::MapCanvas::classColour(cls)));
         cb->setChecked(canvas_.classVisible(cls));
-        cb->setObjectName(QStringLiteral("legend_%1").arg(QString::fromStdString(std::string(map::to_string(cls)))));
-        connect(cb, &QCheckBox::toggled, this, [this, cls](bool on) { canvas_.setClassVisible(cls, on); });
+        cb->setObjectName(QStringLiteral("legend_%1")
+                              .arg(QString::fromStdString(std::string(map::to_string(cls)))));
+        connect(cb, &QCheckBox::toggled, this,
+                [this, cls](bool on) { canvas_.setClassVisible(cls, on); });
         ll->addWidget(cb);
     }
     layout->addWidget(legend);
@@ -110,7 +134,8 @@ LayersDock::LayersDock(Session& session, mapview::MapCanvas& canvas, QWidget* pa
     overlay_->setObjectName("classOverlayToggle");
     overlay_->setToolTip(tr("The planning grid's cell classes as a semi-transparent overlay"));
     overlay_->setChecked(canvas_.classOverlayVisible());
-    connect(overlay_, &QCheckBox::toggled, this, [this](bool on) { canvas_.setClassOverlayVisible(on); });
+    connect(overlay_, &QCheckBox::toggled, this,
+            [this](bool on) { canvas_.setClassOverlayVisible(on); });
     ol->addWidget(overlay_);
     auto* oh = new QHBoxLayout;
     oh->addWidget(new QLabel(tr("Opacity:")));
@@ -118,10 +143,12 @@ LayersDock::LayersDock(Session& session, mapview::MapCanvas& canvas, QWidget* pa
     opacity_->setRange(0, 100);
     opacity_->setValue(50);
     opacity_->setToolTip(tr("Opacity of the class overlay"));
-    connect(opacity_, &QSlider::valueChanged, this, [this](int v) { canvas_.setClassOverlayOpacity(v / 100.0); });
+    connect(opacity_, &QSlider::valueChanged, this,
+            [this](int v) { canvas_.setClassOverlayOpacity(v / 100.0); });
     oh->addWidget(opacity_);
     ol->addLayout(oh);
     ol->addWidget(buildGroundLegend());
+    ol->addWidget(buildStructureLegend());
     layout->addWidget(ov);
     layout->addWidget(buildTerrainBox());
 
@@ -135,28 +162,62 @@ QWidget* LayersDock::buildGroundLegend() {
     auto* w = new QWidget;
     auto* grid = new QGridLayout(w);
     grid->setContentsMargins(0, 0, 0, 0);
-    const map::CellClass classes[] = {map::CellClass::free,    map::CellClass::forest,
-                                      map::CellClass::scrub,   map::CellClass::grass,
-                                      map::CellClass::wetland, map::CellClass::loose,
-                                      map::CellClass::rock,    map::CellClass::built,
-                                      map::CellClass::steep,   map::CellClass::ford,
-                                      map::CellClass::barrier};
+    const map::CellClass classes[] = {
+        map::CellClass::free,  map::CellClass::forest,  map::CellClass::scrub,
+        map::CellClass::grass, map::CellClass::wetland, map::CellClass::loose,
+        map::CellClass::rock,  map::CellClass::built,   map::CellClass::steep,
+        map::CellClass::ford,  map::CellClass::barrier};
     int i = 0;
     for (const map::CellClass c : classes) {
         const map::Rgba rgba = map::cell_colour(c);
         auto* l = new QLabel;
         QPixmap pm(14, 14);
-        pm.fill(rgba.a == 0 ? QColor(255, 255, 255) : QColor(rgba.r, rgba.g, rgba.b));  // open: none
+        pm.fill(rgba.a == 0 ? QColor(255, 255, 255)
+                            : QColor(rgba.r, rgba.g, rgba.b));  // open: none
         auto* icon = new QLabel;
         icon->setPixmap(pm);
         l->setText(groundName(c));
-        l->setObjectName(QStringLiteral("groundLegend_%1").arg(QString::fromStdString(std::string(map::to_string(c)))));
+        l->setObjectName(QStringLiteral("groundLegend_%1")
+                             .arg(QString::fromStdString(std::string(map::to_string(c)))));
         grid->addWidget(icon, i / 2, (i % 2) * 2);
         grid->addWidget(l, i / 2, (i % 2) * 2 + 1);
         ++i;
     }
-    w->setToolTip(tr("Ground classes of the class overlay (from land cover and ground-cover tags); steep: "
-                     "steeper than the vehicle's slope limit, blocked"));
+    w->setToolTip(
+        tr("Ground classes of the class overlay (from land cover and ground-cover tags); steep: "
+           "steeper than the vehicle's slope limit, blocked"));
+    return w;
+}
+
+QWidget* LayersDock::buildStructureLegend() {
+    auto* w = new QWidget;
+    auto* grid = new QGridLayout(w);
+    grid->setContentsMargins(0, 0, 0, 0);
+    const std::pair<map::StructureKind, QString> kinds[] = {
+        {map::StructureKind::bridge, tr("Bridge")},
+        {map::StructureKind::tunnel, tr("Tunnel, passage")},
+        {map::StructureKind::level_crossing, tr("Level crossing")},
+        {map::StructureKind::ford, tr("Ford (crossed)")},
+        {map::StructureKind::gate, tr("Gate (open)")},
+        {map::StructureKind::barrier, tr("Barrier (closed)")}};
+    int i = 0;
+    for (const auto& [k, name] : kinds) {
+        const map::Rgba rgba = map::structure_colour(k);
+        QPixmap pm(14, 14);
+        pm.fill(QColor(rgba.r, rgba.g, rgba.b));
+        auto* icon = new QLabel;
+        icon->setPixmap(pm);
+        auto* l = new QLabel(name);
+        l->setObjectName(QStringLiteral("structureLegend_%1")
+                             .arg(QString::fromStdString(std::string(map::to_string(k)))));
+        grid->addWidget(icon, i / 2, (i % 2) * 2);
+        grid->addWidget(l, i / 2, (i % 2) * 2 + 1);
+        ++i;
+    }
+    w->setToolTip(
+        tr("Crossings the class overlay draws over the cells: bridge, tunnel, level-crossing "
+           "and ford decks the vehicle may use, barrier nodes on ways (open gates, closing "
+           "bollards and the like)"));
     return w;
 }
 
@@ -182,16 +243,20 @@ QWidget* LayersDock::buildTerrainBox() {
         opacity->setRange(0, 100);
         opacity->setValue(int(std::lround(value * 100)));
         opacity->setToolTip(tr("Opacity of the layer"));
-        connect(opacity, &QSlider::valueChanged, this, [set_opacity](int v) { set_opacity(v / 100.0); });
+        connect(opacity, &QSlider::valueChanged, this,
+                [set_opacity](int v) { set_opacity(v / 100.0); });
         h->addWidget(opacity);
         tl->addLayout(h);
     };
-    row(hillshade_, hillshade_opacity_, tr("Show the &hillshade"), "hillshadeToggle",
-        tr("Shaded relief of the DEM (GDAL hillshade, light from the north-west)"), canvas_.hillshadeVisible(), 0.8,
-        [this](bool on) { canvas_.setHillshadeVisible(on); }, [this](double o) { canvas_.setHillshadeOpacity(o); });
-    row(slope_, slope_opacity_, tr("Show ground over the &slope limit"), "slopeToggle",
-        tr("DEM pixels steeper than the vehicle's slope limit (Vehicle & planner dock)"), canvas_.slopeOverlayVisible(),
-        0.6, [this](bool on) { canvas_.setSlopeOverlayVisible(on); },
+    row(
+        hillshade_, hillshade_opacity_, tr("Show the &hillshade"), "hillshadeToggle",
+        tr("Shaded relief of the DEM (GDAL hillshade, light from the north-west)"),
+        canvas_.hillshadeVisible(), 0.8, [this](bool on) { canvas_.setHillshadeVisible(on); },
+        [this](double o) { canvas_.setHillshadeOpacity(o); });
+    row(
+        slope_, slope_opacity_, tr("Show ground over the &slope limit"), "slopeToggle",
+        tr("DEM pixels steeper than the vehicle's slope limit (Vehicle & planner dock)"),
+        canvas_.slopeOverlayVisible(), 0.6, [this](bool on) { canvas_.setSlopeOverlayVisible(on); },
         [this](double o) { canvas_.setSlopeOverlayOpacity(o); });
     return box;
 }
@@ -208,14 +273,16 @@ void LayersDock::refresh() {
                      .arg(t->pixel_m(), 0, 'f', 1);
     else
         parts << tr("No DEM: File ▸ Add Elevation, or drop one on the map");
-    if (!files.landcover.isEmpty()) parts << tr("Land cover %1").arg(QFileInfo(files.landcover).fileName());
+    if (!files.landcover.isEmpty())
+        parts << tr("Land cover %1").arg(QFileInfo(files.landcover).fileName());
     terrain_label_->setText(parts.join("\n"));
 
     const auto& status = session_.layerStatus();
     table_->setRowCount(static_cast<int>(status.size()));
     for (int r = 0; r < static_cast<int>(status.size()); ++r) {
         const auto& st = status[static_cast<std::size_t>(r)];
-        auto* name = new QTableWidgetItem(QFileInfo(st.spec.path).completeBaseName());  // suffix in the tip
+        auto* name =
+            new QTableWidgetItem(QFileInfo(st.spec.path).completeBaseName());  // suffix in the tip
         name->setToolTip(st.spec.path + (st.warning.isEmpty() ? QString() : "\n" + st.warning));
         if (!st.warning.isEmpty()) name->setForeground(QColor(200, 100, 0));
         table_->setItem(r, 0, name);
@@ -224,25 +291,33 @@ void LayersDock::refresh() {
         for (int c = 0; c < map::kFeatureClassCount; ++c) {
             total += st.features[static_cast<std::size_t>(c)];
             if (st.features[static_cast<std::size_t>(c)] > 0)
-                parts << QStringLiteral("%1 %2").arg(st.features[static_cast<std::size_t>(c)])
-                             .arg(QString::fromStdString(std::string(map::to_string(static_cast<map::FeatureClass>(c)))));
+                parts << QStringLiteral("%1 %2")
+                             .arg(st.features[static_cast<std::size_t>(c)])
+                             .arg(QString::fromStdString(
+                                 std::string(map::to_string(static_cast<map::FeatureClass>(c)))));
         }
-        auto* count = new QTableWidgetItem(st.warning.isEmpty() ? QString::number(total) : tr("%1 (!)").arg(total));
-        count->setToolTip(parts.join(", ") + (st.unclassified ? tr("; %1 unclassified").arg(st.unclassified) : QString()) +
-                          (st.warning.isEmpty() ? QString() : "\n" + st.warning));
+        auto* count = new QTableWidgetItem(st.warning.isEmpty() ? QString::number(total)
+                                                                : tr("%1 (!)").arg(total));
+        count->setToolTip(
+            parts.join(", ") +
+            (st.unclassified ? tr("; %1 unclassified").arg(st.unclassified) : QString()) +
+            (st.warning.isEmpty() ? QString() : "\n" + st.warning));
         table_->setItem(r, 1, count);
         auto* combo = new QComboBox;
         combo->addItem(tr("Auto (tags)"), -1);
         for (int c = 0; c < map::kFeatureClassCount; ++c)
-            combo->addItem(swatch(mapview::MapCanvas::classColour(static_cast<map::FeatureClass>(c))),
-                           className(static_cast<map::FeatureClass>(c)), c);
-        combo->setCurrentIndex(st.spec.forced_class ? combo->findData(static_cast<int>(*st.spec.forced_class)) : 0);
+            combo->addItem(
+                swatch(mapview::MapCanvas::classColour(static_cast<map::FeatureClass>(c))),
+                className(static_cast<map::FeatureClass>(c)), c);
+        combo->setCurrentIndex(
+            st.spec.forced_class ? combo->findData(static_cast<int>(*st.spec.forced_class)) : 0);
         combo->setToolTip(tr("Class of this layer's features: auto-classified by tags, or forced"));
         connect(combo, &QComboBox::currentIndexChanged, this, [this, r, combo] {
             QList<LayerSpec> layers = session_.layers();
             if (r >= layers.size()) return;
             const int v = combo->currentData().toInt();
-            layers[r].forced_class = v < 0 ? std::nullopt : std::optional(static_cast<map::FeatureClass>(v));
+            layers[r].forced_class =
+                v < 0 ? std::nullopt : std::optional(static_cast<map::FeatureClass>(v));
             session_.setLayers(layers);
         });
         table_->setCellWidget(r, 2, combo);

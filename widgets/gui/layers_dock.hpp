@@ -21,7 +21,7 @@ namespace offroad::gui {
 
 class LayersDock : public QWidget {
     Q_OBJECT
-public:
+  public:
     LayersDock(Session& session, mapview::MapCanvas& canvas, QWidget* parent = nullptr);
     QTableWidget* layerTable() const { return table_; }
     QCheckBox* overlayToggle() const { return overlay_; }
@@ -29,13 +29,15 @@ public:
     QCheckBox* slopeToggle() const { return slope_; }
     QSlider* hillshadeOpacity() const { return hillshade_opacity_; }
 
-signals:
+  signals:
     void addLayerRequested();
 
-private:
+  private:
     void refresh();
     QWidget* buildTerrainBox();
     QWidget* buildGroundLegend();
+    /// The structures the overlay draws over the cells (map::structure_colour), two per line.
+    QWidget* buildStructureLegend();
 
     Session& session_;
     mapview::MapCanvas& canvas_;

@@ -11,6 +11,7 @@
 
 #include <QElapsedTimer>
 #include <QPainter>
+#include <QPainterPathStroker>
 #include <QStyleOptionGraphicsItem>
 #include <QThreadPool>
 
@@ -165,7 +166,45 @@ void ClassOverlayItem::setMap(const map::MapBuilder& builder, std::vector<std::u
     }
     tiles_.clear();
     setTransform(fitGridToScene(builder));
+    setStructures(builder);
     update();
+}
+
+void ClassOverlayItem::setStructures(const map::MapBuilder& builder) {
+    std::array<QPainterPath, map::kStructureKindCount> paths;
+    const double cell = builder.map().cell_size_m();
+    for (const auto& s : map::map_structures(builder)) {
+        const double w = std::max(1.0, s.width_m / cell);  // grid units, at least a cell
+        QPainterPath& out = paths[static_cast<std::size_t>(s.kind)];
+        QPainterPathStroker stroker;
+        stroker.setWidth(w);
+        stroker.setCapStyle(Qt::FlatCap);
+        stroker.setJoinStyle(Qt::RoundJoin);
+        for (const auto& line : s.lines) {
+            if (line.size() < 2) continue;
+            QPainterPath p(QPointF(line[0].x, line[0].y));
+            for (std::size_t i = 1; i < line.size(); ++i) p.lineTo(line[i].x, line[i].y);
+            out.addPath(stroker.createStroke(p));
+        }
+        for (const auto& q : s.points) out.addEllipse(QPointF(q.x, q.y), w / 2.0, w / 2.0);
+    }
+    for (int k = 1; k < map::kStructureKindCount; ++k) {
+        auto& item = structures_[std::size_t(k)];
+        if (item == nullptr) {
+            item = new QGraphicsPathItem(this);  // owned by this item
+            const map::Rgba c = map::structure_colour(static_cast<map::StructureKind>(k));
+            item->setBrush(QColor(c.r, c.g, c.b, c.a));
+            item->setPen(Qt::NoPen);
+            item->setZValue(k);
+        }
+        paths[std::size_t(k)].setFillRule(Qt::WindingFill);
+        item->setPath(paths[std::size_t(k)]);
+    }
+}
+
+const QGraphicsPathItem* ClassOverlayItem::structureItem(map::StructureKind kind) const {
+    const auto k = static_cast<std::size_t>(kind);
+    return k > 0 && k < structures_.size() ? structures_[k] : nullptr;
 }
 
 void ClassOverlayItem::updateWindow(const map::MapBuilder& builder, const map::CellWindow& window) {

@@ -2,15 +2,18 @@
 // ClassOverlayItem: the intermediate map (one class byte per grid cell) drawn as a semi-transparent
 // overlay in lazily built, zoom-dependent tiles; item coordinates are grid (u = column, v = row).
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
 
 #include <QGraphicsItem>
+#include <QGraphicsPathItem>
 #include <QTransform>
 
 #include "map/tile_cache.hpp"
 #include "offroad/geo/frame.hpp"
+#include "offroad/map/crossings.hpp"
 #include "offroad/map/intermediate_map.hpp"
 
 namespace offroad::map {
@@ -23,7 +26,10 @@ class ClassOverlayItem : public QGraphicsItem {
   public:
     explicit ClassOverlayItem(QGraphicsItem* parent = nullptr);
 
-    /// Copies the builder's cells and fits the grid -> scene (raster pixel) transform.
+    /// Copies the builder's cells and fits the grid -> scene (raster pixel) transform; the map's
+    /// structures (map::map_structures: bridges, tunnels, level crossings, fords, gates and
+    /// closing barrier nodes) are drawn over the cells, one child path item per kind, in
+    /// map::structure_colour, each as wide as its way.
     void setMap(const map::MapBuilder& builder);
     /// The same with cells already copied from builder.map() (e.g. on the thread that built it,
     /// so the GUI thread does not copy the whole map): taken over without a copy when their size
@@ -32,6 +38,9 @@ class ClassOverlayItem : public QGraphicsItem {
     void setMap(const map::MapBuilder& builder, std::vector<std::uint8_t>&& cells);
     /// Re-copies the cells of window and drops the tiles touching it.
     void updateWindow(const map::MapBuilder& builder, const map::CellWindow& window);
+    /// The child item drawing one kind of structure (nullptr for none); its path is empty when
+    /// the map has no structure of that kind.
+    const QGraphicsPathItem* structureItem(map::StructureKind kind) const;
     /// Called when a paint could not build every visible tile within its time budget.
     void setRepaintRequest(std::function<void()> request) { repaint_request_ = std::move(request); }
     /// True when the last paint left visible tiles unbuilt.
@@ -50,11 +59,13 @@ class ClassOverlayItem : public QGraphicsItem {
 
   private:
     QImage buildTile(const TileKey& key) const;
+    void setStructures(const map::MapBuilder& builder);
     int levelCount() const;
 
     int width_ = 0;
     int height_ = 0;
     std::vector<std::uint8_t> cells_;
+    std::array<QGraphicsPathItem*, map::kStructureKindCount> structures_{};  ///< children
     TileCache tiles_;
     bool incomplete_ = false;
     std::function<void()> repaint_request_;

@@ -303,9 +303,10 @@ void append_trail_pieces(const trails::TrailPath& tp, Pieces& out) {
 
 /// The time objective's cost of a network step: its length at the speed of its kind (the class of
 /// the cell under its midpoint: road or ford, else trail), with the grade along it when there is a
-/// terrain. A sealed step (a tunnel, a motorway: not on the surface under it) is priced at its
-/// way's class (road or trail) without grade. The length objective keeps plain length (no step
-/// cost).
+/// terrain. A sealed step (a tunnel, a motorway: not the surface under it) is priced at its
+/// way's class (road or trail), a tunnel's or bridge's with its line's end-node grade
+/// (trails::Edge::grade), a motorway's on the ground with the DEM's. The length objective keeps
+/// plain length (no step cost).
 trails::NetworkStepCost network_step_cost(const Try& t) {
     if (t.q.cost.objective() != terrain::Objective::time) return {};
     const auto& network = *t.grids.network;
@@ -314,11 +315,19 @@ trails::NetworkStepCost network_step_cost(const Try& t) {
     const terrain::TravelCost* cost = &t.q.cost;
     return [&network, &m, cell_m, cost](std::uint32_t a, const trails::Edge& step) {
         const double length_cells = step.length_cells;
-        if (step.sealed)
-            return length_cells * cell_m *
-                   cost->per_m(step.road ? map::CellClass::road : map::CellClass::trail);
         const XY& pa = network.node(a);
         const XY& pb = network.node(step.to);
+        const auto& g = m.grid();
+        if (step.sealed) {
+            const auto kind = step.road ? map::CellClass::road : map::CellClass::trail;
+            if (std::isnan(step.grade) && cost->terrain() != nullptr)
+                return cost->step(kind, g.grid_to_planning(pa.x, pa.y),
+                                  g.grid_to_planning(pb.x, pb.y));
+            const double len_m = length_cells * cell_m;
+            const double per = cost->per_m(kind);
+            const double rise_m = std::isnan(step.grade) ? 0.0 : step.grade * len_m;
+            return cost->step_between(per, per, len_m, 0.0, rise_m);
+        }
         const int cx = static_cast<int>(std::floor(0.5 * (pa.x + pb.x)));
         const int cy = static_cast<int>(std::floor(0.5 * (pa.y + pb.y)));
         const map::CellClass under = m.contains(cx, cy) ? m.at(cx, cy) : map::CellClass::trail;
@@ -326,7 +335,6 @@ trails::NetworkStepCost network_step_cost(const Try& t) {
                               ? under
                               : map::CellClass::trail;
         if (cost->terrain() == nullptr) return length_cells * cell_m * cost->per_m(kind);
-        const auto& g = m.grid();
         return cost->step(kind, g.grid_to_planning(pa.x, pa.y), g.grid_to_planning(pb.x, pb.y));
     };
 }

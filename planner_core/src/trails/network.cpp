@@ -15,6 +15,7 @@
 #include "offroad/collision/ground_rule.hpp"
 #include "offroad/collision/passages.hpp"
 #include "offroad/map/rasterize.hpp"
+#include "offroad/terrain/terrain.hpp"
 
 namespace offroad::trails {
 
@@ -61,6 +62,22 @@ double param_on(const XY& a, const XY& b, const XY& p) {
     return len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
 }
 
+/// The grade of a line (grid coordinates) from its end nodes' elevations (0 without a terrain or
+/// where one is unknown).
+float end_node_grade(const map::MapBuilder& builder, const std::vector<XY>& line) {
+    const terrain::Terrain* t = builder.terrain();
+    if (t == nullptr) return 0.0F;
+    const auto& g = builder.frame().grid();
+    double len = 0.0;
+    for (std::size_t k = 0; k + 1 < line.size(); ++k)
+        len += std::hypot(line[k + 1].x - line[k].x, line[k + 1].y - line[k].y);
+    len *= g.cell_size_m;
+    const auto za = t->elevation_m(g.grid_to_planning(line.front().x, line.front().y));
+    const auto zb = t->elevation_m(g.grid_to_planning(line.back().x, line.back().y));
+    if (!za || !zb || !(len > 0.0)) return 0.0F;
+    return static_cast<float>((*zb - *za) / len);
+}
+
 /// The trail (and, with include_roads, road) polylines of at least two points, grid coordinates;
 /// ways closed to the vehicle (map::MapFeature::closed) left out, sealed ways (underground ones
 /// whose grade is within the limit, limited-access roads the vehicle drives) taken. levelled: per
@@ -78,9 +95,14 @@ Lines source_lines(const map::MapBuilder& builder, const NetworkParams& params,
                              (params.include_roads && f.cls == map::FeatureClass::rail_motorway));
         // Closed to the vehicle: not in its network; a level crossing's deck lies on its line.
         if (!sealed && (!way || f.closed || f.level_crossing)) continue;
-        const LineKind kind{sealed, f.cls != map::FeatureClass::trail, f.oneway};
+        // One way only off the surface: on the grid an off-road leg does not know a road's
+        // direction, and a surface road's one-way steps the grid blocks would send a route onto
+        // the grid along the road's cells anyway.
+        LineKind kind{sealed, f.cls != map::FeatureClass::trail, sealed ? f.oneway : 0};
         for (const auto& line : f.lines)
             if (line.size() >= 2) {
+                if (sealed && (f.bridge || f.underground))
+                    kind.grade = end_node_grade(builder, line);
                 src.push_back(line);
                 levelled.push_back(f.bridge || sealed);
                 kinds.push_back(kind);
@@ -328,11 +350,11 @@ std::vector<HalfEdge> clear_half_edges(const std::vector<XY>& nodes,
             const bool road = kind.sealed && kind.road;
             if (forward) {
                 seen.insert(key(a, b));
-                half.push_back({a, {b, len, kind.sealed, road}});
+                half.push_back({a, {b, len, kind.sealed, road, kind.grade}});
             }
             if (backward) {
                 seen.insert(key(b, a));
-                half.push_back({b, {a, len, kind.sealed, road}});
+                half.push_back({b, {a, len, kind.sealed, road, -kind.grade}});
             }
             seen_steps.insert(key(std::min(a, b), std::max(a, b)));
         }

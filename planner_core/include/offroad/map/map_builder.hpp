@@ -87,7 +87,7 @@ struct MapFeature {
     /// when the vehicle drives along such roads (VehicleAccess::limited_access_roads).
     bool limited_access = false;
     /// Travel direction along the lines (Classification::oneway): +1 forward, -1 backward, 0 both.
-    /// The trail network obeys it.
+    /// The trail network obeys it on sealed lines.
     int oneway = 0;
     /// A line of the trail network off the surface grid (recomputed with `closed`): an
     /// underground way, or a limited-access road for a vehicle that drives along them. Its steps

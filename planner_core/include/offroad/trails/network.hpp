@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -37,14 +38,21 @@ struct Edge {
     /// A sealed step's way is a road (priced as road; else as trail). Surface steps take the
     /// class of the cell under them.
     bool road = false;
+    /// A sealed step's grade (rise over run) in its direction when its way is a tunnel or a
+    /// bridge: its line's end nodes' (the DEM above or below is not the way's); NaN: the DEM at
+    /// the step's ends (a motorway on the ground, and every surface step).
+    float grade = std::numeric_limits<float>::quiet_NaN();
 };
 
 /// How a line of the network is driven: sealed (off the surface grid), its way a road, its
-/// oneway direction (+1 forward, -1 backward, 0 both: map::MapFeature::oneway).
+/// oneway direction (+1 forward, -1 backward, 0 both: map::MapFeature::oneway; 0 on the
+/// surface).
 struct LineKind {
     bool sealed = false;
     bool road = false;
     int oneway = 0;
+    /// A sealed tunnel's or bridge's grade along the line (Edge::grade), else NaN.
+    float grade = std::numeric_limits<float>::quiet_NaN();
 };
 
 /// The noded, densified network. A node is usable when its cell is free in the clearance grid
@@ -56,8 +64,9 @@ struct LineKind {
 /// Sealed lines (MapFeature::sealed) are off the surface: their steps are not checked on the
 /// grid, a node only on sealed lines is usable but never a snap target (sealed(i)), so such a
 /// line is entered and left only at a node it shares with a surface line that is usable there.
-/// Every line is driven in the directions its `oneway` allows: a one-way step has one directed
-/// edge (neighbours() lists the steps leaving a node).
+/// A sealed line is driven in the directions its `oneway` allows: a one-way step has one
+/// directed edge (neighbours() lists the steps leaving a node); surface lines both ways (an
+/// off-road leg on their cells does not know the direction either).
 class TrailNetwork {
   public:
     TrailNetwork(const map::MapBuilder& builder, const search::OccupancyGrid& grid,
