@@ -15,15 +15,19 @@ profile's mapped ways): blockers are buildings, walls, fences, hedges, cliffs, t
 keep-out areas, water (rivers 10 m, streams 3 m, water areas) not in a culvert or on a bridge,
 railways at grade (3 m) and motorways (10 m; links 5 m), each buffered by half its width, and
 closing barrier nodes on car ways (a disc of the way's width + 1 m). Decks are car ways (not path,
-footway, bridleway, cycleway, steps, pedestrian) on a bridge, in a tunnel or tagged ford=yes, and
-10 m of a car way each side of a railway=level_crossing or ford=yes node it shares: they let the
-vehicle's centre through water, rails and motorways (tunnels also through buildings) within half
+footway, bridleway, cycleway, steps, pedestrian) on a bridge, in a building passage or tagged
+ford=yes, and 10 m of a car way each side of a railway=level_crossing or ford=yes node it shares,
+or of a node it shares with a motorway on the ground (a junction): they let the vehicle's centre
+through water, rails and motorways (building passages also through buildings) within half
 the deck's width (`width`, else `est_width`, else 3 m for tracks, 6 m for roads) less the
 clearance. The vehicle's centre must keep the clearance (1.2 m, less the ground rule's 0.1 m)
-from every blocker off the decks.
+from every blocker off the decks. A car way in a tunnel other than a building passage is
+underground: no deck, it joins the free space at its two ends, and a route within its half width
+is not judged there (nothing on the surface blocks it).
 
 Free space = window less the buffered blockers, with the deck corridors added back over the
-blockers they carve; two points are connected when they lie in the same polygon of it. Random
+blockers they carve; two points are connected when they lie in the same polygon of it, or in
+two that an underground way's ends join. Random
 pairs in free space (seeded) are planned; every connected pair must be found and every route
 must keep the clearance from the blockers off the decks. Exit 0 when all hold, 1 otherwise; prints
 a summary and one line per failure. Skips (exit 0, "SKIP" printed) when OSM_FILE is absent.
@@ -395,6 +399,8 @@ def main():
     car_ways = []  # (geometry, width) of the ways a car drives
     closed_ways = []  # ways closed to a car by their highway type (footpaths and the like)
     crossing_nodes, barrier_nodes = [], []
+    motorway_lines = []  # limited-access roads on the ground: their nodes make junction decks
+    underground = []  # (line, width) of car ways in a tunnel other than a building passage
 
     def take(geom):
         g = geom.Clone()
@@ -441,6 +447,8 @@ def main():
                 half = 1.5 if railway else (5.0 if hw == 'motorway' else
                                             4.0 if hw == 'trunk' else 2.5)
                 carvable.append(g.Buffer(half + CLEARANCE - TOLERANCE, 4))
+                if not polygon:
+                    motorway_lines.append(g)
                 continue
             if tags.get('boundary') == 'protected_area' or (tags.get('access') == 'no' and hw is None):
                 fixed.append(g.Buffer(0.5 + CLEARANCE - TOLERANCE, 4) if not polygon else
@@ -452,6 +460,9 @@ def main():
                 if not polygon and car_may_drive(tags):
                     w = width_of(tags, 3.0 if hw in ('track',) or hw in CAR_CLOSED else 6.0)
                     car_ways.append((g, w))
+                    if yes(tags, 'tunnel') and tags.get('tunnel') != 'building_passage':
+                        underground.append((g, w))  # off the surface: joins it at its ends
+                        continue
                     if yes(tags, 'bridge') or yes(tags, 'tunnel') or tags.get('ford') == 'yes':
                         corridor = w / 2.0 - CLEARANCE + TOLERANCE
                         if corridor > 0:
@@ -485,6 +496,19 @@ def main():
                 if corridor > 0:
                     decks.append((piece.Buffer(corridor, 4), False))
                 deck_areas.append(piece.Buffer(w / 2.0, 4))
+    # Junctions: where a car way shares a node with a limited-access road, 10 m of it each side
+    # of the node carve the road (the way stays continuous).
+    for m in motorway_lines:
+        for k in range(m.GetPointCount()):
+            node = ogr.Geometry(ogr.wkbPoint)
+            node.AddPoint_2D(m.GetX(k), m.GetY(k))
+            for g, w in car_ways:
+                if g.Distance(node) < 0.05:
+                    piece = g.Intersection(node.Buffer(10.0, 8))
+                    corridor = w / 2.0 - CLEARANCE + TOLERANCE
+                    if corridor > 0:
+                        decks.append((piece.Buffer(corridor, 4), False))
+                    deck_areas.append(piece.Buffer(w / 2.0, 4))
     for node in barrier_nodes:
         for g, w in car_ways:
             if g.Distance(node) < 0.05:
@@ -512,6 +536,22 @@ def main():
     free = inner.Difference(blocked)
     parts = [free.GetGeometryRef(i) for i in range(free.GetGeometryCount())] \
         if free.GetGeometryType() == ogr.wkbMultiPolygon else [free]
+    # An underground way joins the parts its two ends lie in (union-find over the parts).
+    joined = list(range(len(parts)))
+
+    def root(i):
+        while joined[i] != i:
+            joined[i] = joined[joined[i]]
+            i = joined[i]
+        return i
+    for g, _ in underground:
+        ends = []
+        for k in (0, g.GetPointCount() - 1):
+            q = ogr.Geometry(ogr.wkbPoint)
+            q.AddPoint_2D(g.GetX(k), g.GetY(k))
+            ends.append(next((i for i, part in enumerate(parts) if part.Distance(q) < 1.0), None))
+        if ends[0] is not None and ends[1] is not None:
+            joined[root(ends[0])] = root(ends[1])
 
     terrain = None
     if dem_path is not None:
@@ -549,7 +589,7 @@ def main():
                 break
             where.append(k)
         if len(where) == 2:
-            pairs.append((pts[0], pts[1], where[0] == where[1]))
+            pairs.append((pts[0], pts[1], root(where[0]) == root(where[1])))
     csv = os.path.join(work, 'pairs.csv')
     with open(csv, 'w') as out:
         out.write('start_lon,start_lat,start_bearing,goal_lon,goal_lat,goal_bearing\n')
@@ -570,8 +610,14 @@ def main():
     # Decks for the route check: the vehicle may be on a deck's area (its half width).
     deck_zone = union(deck_areas)
     hard = union(fixed)
+    # In a tunnel the route is off the surface: nothing above blocks it there.
+    if underground:
+        below = union([g.Buffer(w / 2.0 + TOLERANCE, 4) for g, w in underground])
+        hard = hard.Difference(below)
     soft = union(carvable).Difference(deck_zone).Union(union(tunnel_carvable).Difference(
         union([a for a, (_, t) in zip(deck_areas, decks) if t]) if decks else ogr.Geometry(ogr.wkbPolygon)))
+    if underground:
+        soft = soft.Difference(below)
     failures = []
     connected = sum(1 for *_, c in pairs if c)
     found = found_connected = 0
