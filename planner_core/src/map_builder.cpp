@@ -314,7 +314,9 @@ LayerReport MapBuilder::add_layer(const LayerInput& input, common::Diagnostics& 
     update_closed();
     update_steep_pieces(first_new);
     for (std::size_t i = first_new; i < features_.size(); ++i) {
-        if (features_[i].closed && !features_[i].underground) ++report.closed_ways;
+        // (an underground way the vehicle may drive is `closed` on the surface only)
+        if (features_[i].closed && !(features_[i].underground && features_[i].sealed))
+            ++report.closed_ways;
         if (features_[i].sealed && features_[i].underground) ++report.underground_ways;
         report.steep_pieces += static_cast<int>(features_[i].steep_pieces.size());
     }
@@ -666,7 +668,7 @@ void MapBuilder::update_steep_pieces(std::size_t first) {
 int MapBuilder::closed_way_count() const {
     return static_cast<int>(
         std::count_if(features_.begin(), features_.end(), [](const MapFeature& f) {
-            return f.closed && !f.barrier_node && !f.level_crossing && !f.underground;
+            return f.closed && !f.barrier_node && !f.level_crossing && !(f.underground && f.sealed);
         }));
 }
 

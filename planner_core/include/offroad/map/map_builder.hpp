@@ -41,7 +41,9 @@ struct LayerReport {
     std::array<int, kGroundClassCount> ground{};     ///< ground features inside, per GroundClass
     int unclassified = 0;                            ///< features no tag rule matched (ignored)
     int ground_without_area = 0;  ///< ground-cover lines/points (ignored: no polygon)
-    int closed_ways = 0;   ///< trails and roads closed to the vehicle (not for an underground way)
+    /// trails and roads closed to the vehicle (MapFeature::closed; not an underground way it may
+    /// drive, which is closed on the surface only)
+    int closed_ways = 0;
     int steep_pieces = 0;  ///< pieces of ways steeper along the way than the limit
     /// Features per tag rule (tag_rules() order; forced layers count under no rule).
     std::vector<int> rules = std::vector<int>(tag_rules().size(), 0);
