@@ -22,6 +22,7 @@ add_library(planner_core STATIC
   src/search/astar.cpp
   src/search/jps.cpp
   src/search/cost_search.cpp
+  src/search/components.cpp
   src/search/cost_field.cpp
   src/search/cost_pricing.cpp
   src/search/cost_straighten.cpp

@@ -637,6 +637,9 @@ TEST(OsmLevels, AMotorwayIsDrivenOnlyByAProfileThatDrivesThemEnteredAtItsLinksOn
     const auto off_road = plan_south(*b, 100.0, 40.0, 300.0, 40.0);
     EXPECT_FALSE(off_road.ok());
     EXPECT_EQ(off_road.status, offroad::planner::PlanStatus::unreachable) << off_road.error;
+    // Known without a search: the ends lie in different parts of the grid and no sealed way
+    // joins them (search::GridComponents).
+    EXPECT_EQ(off_road.expanded, 0u);
 
     VehicleAccess driver;
     driver.limited_access_roads = true;
@@ -657,6 +660,7 @@ TEST(OsmLevels, AMotorwayIsDrivenOnlyByAProfileThatDrivesThemEnteredAtItsLinksOn
     const auto back = plan_south(*b, 300.0, 40.0, 100.0, 40.0);
     EXPECT_FALSE(back.ok());
     EXPECT_EQ(back.status, offroad::planner::PlanStatus::unreachable) << back.error;
+    EXPECT_GT(back.expanded, 0u);  // the ramps join the parts: the searches had to find out
 
     // The network: a node of the eastbound carriageway has one step out, eastwards.
     const auto grid = offroad::search::OccupancyGrid::from_map(b->map(), 1.2);

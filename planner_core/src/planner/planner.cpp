@@ -17,6 +17,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 namespace offroad::planner {
@@ -152,6 +153,7 @@ struct TryGrids {
     const trails::TrailNetwork* network;    ///< nullptr: without trails
     const trails::WavefrontRouter* wavefront;
     search::CellDistance rule;
+    const search::GridComponents* parts = nullptr;  ///< of passages' search grid
 };
 
 /// How one query prices its off-road legs and its network steps.
@@ -251,6 +253,38 @@ struct Try {
         return out;
     }
 };
+
+/// Whether no path can join the try's ends, known without a search: their cells lie in different
+/// parts of the search grid (search::GridComponents) and no sealed way of the network (a tunnel,
+/// a motorway: off the grid) joins those parts. False whenever unsure (an end or a sealed line's
+/// end in no part).
+bool ends_apart(const Try& t) {
+    if (t.grids.parts == nullptr) return false;
+    const search::GridComponents& parts = *t.grids.parts;
+    constexpr std::uint32_t kNone = search::GridComponents::kNone;
+    const std::uint32_t a = parts.part(t.sc.x, t.sc.y);
+    const std::uint32_t b = parts.part(t.gc.x, t.gc.y);
+    if (a == kNone || b == kNone) return false;
+    if (a == b) return false;
+    const trails::TrailNetwork* net = t.p.use_trails ? t.grids.network : nullptr;
+    if (net == nullptr) return true;
+    // Union-find over the grid's parts and the network's groups of sealed steps, joined where a
+    // gate (a surface node where sealed steps begin) lies in a part.
+    std::unordered_map<std::uint64_t, std::uint64_t> up;  // part p: p; group g: 2^32 + g
+    const auto find = [&up](std::uint64_t x) {
+        up.try_emplace(x, x);
+        while (up[x] != x) x = up[x] = up[up[x]];
+        return x;
+    };
+    for (const auto& gate : net->sealed_gates()) {
+        const XY& q = net->node(gate.node);
+        const std::uint32_t p =
+            parts.part(static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y)));
+        if (p == kNone) return false;  // a portal the grid does not hold: unsure
+        up[find(p)] = find((std::uint64_t{1} << 32) + gate.group);
+    }
+    return find(a) != find(b);
+}
 
 /// Why the start or the goal cannot be planned from, as the try's failure; nullopt when both can.
 std::optional<PlanResult> blocked_end(Try& t) {
@@ -831,12 +865,14 @@ PlanResult Planner::plan_with(PreparedMap& m, const PreparedTry& prep, const Pos
         qc.pricing.field = prep.field.get();
     }
     const TryGrids grids{*prep.grid,         *prep.passages,       prep.comfort.get(),
-                         prep.network.get(), prep.wavefront.get(), m.rule()};
+                         prep.network.get(), prep.wavefront.get(), m.rule(),
+                         prep.parts.get()};
     PreparedMap::Lease workspace(m, prep.generation);
     Try t(builder_, grids, workspace.get(), p, start, goal, time_limit_s, cancel, progress, retry,
           qc, res);
     if (t.cancelled()) return t.fail_cancelled();
     if (auto blocked = blocked_end(t)) return *blocked;
+    if (ends_apart(t)) return no_route(t);  // no search can join them: say why at once
     if (p.use_trails && prep.network && prep.network->usable_count() > 0 && !route_via_trails(t))
         return t.fail_cancelled();
     if (t.cancelled()) return t.fail_cancelled();

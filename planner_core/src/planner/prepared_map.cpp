@@ -93,6 +93,7 @@ struct PreparedMap::GridEntry {
     } from;
     Lazy<search::OccupancyGrid> grid;
     Lazy<collision::PassageSet> passages;  ///< of a query's search grid (not of comfort grids)
+    Lazy<search::GridComponents> parts;    ///< of passages' search grid
     int field_block_cells = 0;             ///< field's block side (0: none yet)
     std::shared_ptr<Lazy<search::CostField>> field;  ///< of passages' search grid
     std::uint64_t used = 0;  ///< the tick when last handed out (least recently used goes)
@@ -247,6 +248,14 @@ PreparedTry PreparedMap::acquire(const PrepareRequest& r, common::StageTimes* ti
                 return collision::PassageSet::find(builder_, out.grid, r.clearance_m, cancel);
             });
         });
+        {
+            const auto passages = out.passages;
+            out.parts = obtain(lock, built_, main->parts, cancel, [&] {
+                return timed(times, TimeKey::grid_parts, ground_, [&] {
+                    return std::make_shared<const search::GridComponents>(passages->search_grid());
+                });
+            });
+        }
         if (r.comfort_clearance_m > r.clearance_m)
             out.comfort = grid_entry(lock, r.comfort_clearance_m, times, cancel, true)->grid.value;
         if (r.cost_field) {
@@ -297,6 +306,7 @@ std::size_t PreparedMap::memory_bytes() const {
     for (const auto& e : grids_) {
         if (e->grid.value) b += e->grid.value->memory_bytes();
         if (e->passages.value) b += e->passages.value->memory_bytes();
+        if (e->parts.value) b += e->parts.value->memory_bytes();
         if (e->field && e->field->value) b += e->field->value->memory_bytes();
         // The previous generation's, kept until this one's are made from them.
         if (e->from.grid) b += e->from.grid->memory_bytes();

@@ -52,6 +52,8 @@ std::string_view to_string(TimeKey k) {
             return "cost_field_update";
         case TimeKey::trail_network_update:
             return "trail_network_update";
+        case TimeKey::grid_parts:
+            return "grid_parts";
         case TimeKey::snap:
             return "snap";
         case TimeKey::legs:
@@ -80,7 +82,8 @@ bool is_one_off(TimeKey k) {
     return k == TimeKey::clearance_grid || k == TimeKey::comfort_grid ||
            k == TimeKey::trail_network || k == TimeKey::wavefront_raster ||
            k == TimeKey::cost_field || k == TimeKey::passages || k == TimeKey::grid_update ||
-           k == TimeKey::cost_field_update || k == TimeKey::trail_network_update;
+           k == TimeKey::cost_field_update || k == TimeKey::trail_network_update ||
+           k == TimeKey::grid_parts;
 }
 
 std::string time_key(TimeKey k, bool ground) {

@@ -451,10 +451,25 @@ void TrailNetwork::check(const search::OccupancyGrid& grid, const collision::Pas
                 sv.push_back({BSegment(bp(nodes_[i]), bp(nodes_[e.to])), {i, e.to}});
     index_->steps = decltype(index_->steps)(sv);
     std::vector<BSegment> sealed;
+    std::unordered_map<std::uint32_t, std::uint32_t> up;  // union-find over sealed steps' nodes
+    const auto find = [&up](std::uint32_t x) {
+        up.try_emplace(x, x);
+        while (up[x] != x) x = up[x] = up[up[x]];
+        return x;
+    };
     for (std::uint32_t i = 0; i < nodes_.size(); ++i)
         for (const Edge& e : neighbours(i))
-            if (e.sealed) sealed.emplace_back(bp(nodes_[i]), bp(nodes_[e.to]));
+            if (e.sealed) {
+                sealed.emplace_back(bp(nodes_[i]), bp(nodes_[e.to]));
+                up[find(i)] = find(e.to);
+            }
     index_->sealed_steps = decltype(index_->sealed_steps)(sealed);
+    gates_.clear();
+    std::vector<std::uint32_t> ends;
+    for (const auto& [node, parent] : up)
+        if (on_lines_[node] != 0) ends.push_back(node);
+    std::sort(ends.begin(), ends.end());
+    for (const std::uint32_t n : ends) gates_.push_back({n, find(n)});
 }
 
 bool TrailNetwork::on_sealed_step(const XY& p, double tol_cells) const {

@@ -15,6 +15,7 @@
 #include "offroad/collision/passages.hpp"
 #include "offroad/common/stats.hpp"
 #include "offroad/map/map_builder.hpp"
+#include "offroad/search/components.hpp"
 #include "offroad/search/cost_search.hpp"
 #include "offroad/search/grid_search.hpp"
 #include "offroad/search/occupancy.hpp"
@@ -41,9 +42,11 @@ struct PreparedTry {
     std::uint64_t generation = 0;  ///< the map's generation they were built from
     std::shared_ptr<const search::OccupancyGrid> grid;
     std::shared_ptr<const collision::PassageSet> passages;  ///< of grid
-    std::shared_ptr<const search::OccupancyGrid> comfort;   ///< null: comfort clearance off
-    std::shared_ptr<const search::CostField> field;         ///< null: not requested
-    std::shared_ptr<const trails::TrailNetwork> network;    ///< null: without trails
+    /// The connected parts of passages' search grid (not with grid_only).
+    std::shared_ptr<const search::GridComponents> parts;
+    std::shared_ptr<const search::OccupancyGrid> comfort;  ///< null: comfort clearance off
+    std::shared_ptr<const search::CostField> field;        ///< null: not requested
+    std::shared_ptr<const trails::TrailNetwork> network;   ///< null: without trails
     std::shared_ptr<const trails::WavefrontRouter> wavefront;
     /// The grid network and wavefront were built on (an equal one of grid's clearance; kept
     /// alive with them).

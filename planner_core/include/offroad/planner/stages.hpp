@@ -32,8 +32,10 @@ std::optional<PlanStage> parse_plan_stage(std::string_view name);
 ///   (time_key(k, true)). grid_update, cost_field_update and trail_network_update: the same for
 ///   a grid (clearance or comfort) and a cost field updated from the previous generation's after
 ///   an area edit (PreparedMap: only the edited window recomputed), and a network re-checked on
-///   the new grid with the previous one's noded lines, instead of built. There is no "prepare"
-///   key: the prepare stage is these builds.
+///   the new grid with the previous one's noded lines, instead of built. grid_parts: the
+///   connected parts of the search grid (search::GridComponents), by which a query whose ends no
+///   path joins is answered without a search. There is no "prepare" key: the prepare stage is
+///   these builds.
 /// - snap, legs, trail_routing: with trails (trail_routing also when no leg was found);
 /// - direct: the purely off-road search, when run (the drivable stage's fallback adds to it);
 /// - corner_detection, hybrid_astar, assemble: the drivable stage (DrivableStats' times);
@@ -52,6 +54,7 @@ enum class TimeKey {
     grid_update,
     cost_field_update,
     trail_network_update,
+    grid_parts,
     snap,
     legs,
     trail_routing,
@@ -63,10 +66,10 @@ enum class TimeKey {
     first_try,
     total,
 };
-inline constexpr int kTimeKeyCount = 19;
+inline constexpr int kTimeKeyCount = 20;
 
 std::string_view to_string(TimeKey k);
-/// True for the one-off builds (clearance_grid .. trail_network_update).
+/// True for the one-off builds (clearance_grid .. grid_parts).
 bool is_one_off(TimeKey k);
 /// The key as stored in PlanResult::times: to_string(k), prefixed "ground_" when ground is true
 /// (the ground rule's cache); throws std::invalid_argument for ground with a key that is not a

@@ -94,6 +94,16 @@ class TrailNetwork {
     std::size_t usable_count() const;
     /// Source lines (after noding), as polylines of node ids.
     const std::vector<std::vector<std::uint32_t>>& lines() const { return lines_; }
+    /// How each of lines() is driven.
+    const std::vector<LineKind>& line_kinds() const { return line_kinds_; }
+    /// The surface nodes where sealed steps begin or end (a tunnel's portal, a link's end at a
+    /// road), each with the group of sealed steps it enters (ids equal when the sealed steps
+    /// join, direction ignored): what joins parts of the grid off the grid.
+    struct Gate {
+        std::uint32_t node;
+        std::uint32_t group;
+    };
+    const std::vector<Gate>& sealed_gates() const { return gates_; }
 
     /// Usable nodes covered by a convex polygon (Boost.Geometry R-tree, covered_by).
     std::vector<std::uint32_t> nodes_covered_by(const std::vector<geo::XY>& polygon) const;
@@ -121,6 +131,7 @@ class TrailNetwork {
     std::size_t step_count_ = 0;
     std::vector<LineKind> line_kinds_;    ///< per line of lines_
     std::vector<std::uint8_t> on_lines_;  ///< per node: kOnSurface when on a surface line
+    std::vector<Gate> gates_;
     std::vector<geo::XY> nodes_;
     std::vector<std::uint8_t> usable_;
     std::vector<std::uint32_t> offsets_;  ///< CSR: edges of node i in [offsets_[i], offsets_[i+1])
