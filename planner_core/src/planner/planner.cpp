@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -154,6 +155,8 @@ struct TryGrids {
     const trails::WavefrontRouter* wavefront;
     search::CellDistance rule;
     const search::GridComponents* parts = nullptr;  ///< of passages' search grid
+    /// PreparedTry::steep_free_parts (empty: flood fills instead).
+    std::function<std::shared_ptr<const search::GridComponents>()> steep_free_parts = {};
 };
 
 /// How one query prices its off-road legs and its network steps.
@@ -469,6 +472,16 @@ bool passable_without_steep(const Try& t, int x, int y, int reach) {
 /// Whether the start's and the goal's cells would be connected (8-connected flood fill) if steep
 /// ground were free: then only slope separates them. Gives up (false) after 40 M cells.
 bool connected_without_steep(const Try& t) {
+    // From the precomputed parts of the steep-free grid when the ends are in one (legal steps:
+    // no corner cutting, as the searches).
+    if (t.grids.steep_free_parts) {
+        if (const auto parts = t.grids.steep_free_parts()) {
+            const std::uint32_t a = parts->part(t.sc.x, t.sc.y);
+            const std::uint32_t b = parts->part(t.gc.x, t.gc.y);
+            if (a != search::GridComponents::kNone && b != search::GridComponents::kNone)
+                return a == b;
+        }
+    }
     const auto& m = t.builder.map();
     const int reach = static_cast<int>(std::ceil(t.p.clearance_m / m.cell_size_m())) + 1;
     std::vector<std::uint64_t> seen((m.grid().cell_count() + 63) / 64, 0);
@@ -535,11 +548,21 @@ std::optional<NarrowPassage> blocking_passage(const Try& t) {
         if (!p.passable && (best == nullptr || p.min_clearance_m > best->min_clearance_m))
             best = &p;
     if (best == nullptr) return std::nullopt;  // no narrow passage at all: no fill needed
+    // Which cells the start and the goal reach: the search grid's precomputed parts (the same
+    // 4-connected partition), else two flood fills.
     const auto& g = set.search_grid();
-    const auto from_start = reachable(g, t.sc);
-    const auto from_goal = reachable(g, t.gc);
-    const auto in = [&](const std::vector<std::uint64_t>& bits, const Cell& c) {
+    std::vector<std::uint64_t> from_start;
+    std::vector<std::uint64_t> from_goal;
+    if (t.grids.parts == nullptr) {
+        from_start = reachable(g, t.sc);
+        from_goal = reachable(g, t.gc);
+    }
+    const auto in = [&](const std::vector<std::uint64_t>& bits, const Cell& from, const Cell& c) {
         if (!g.contains(c.x, c.y)) return false;
+        if (t.grids.parts != nullptr) {
+            const std::uint32_t p = t.grids.parts->part(c.x, c.y);
+            return p != search::GridComponents::kNone && p == t.grids.parts->part(from.x, from.y);
+        }
         const std::size_t i = static_cast<std::size_t>(c.y) * static_cast<std::size_t>(g.width()) +
                               static_cast<std::size_t>(c.x);
         return ((bits[i >> 6] >> (i & 63)) & 1U) != 0;
@@ -547,8 +570,8 @@ std::optional<NarrowPassage> blocking_passage(const Try& t) {
     best = nullptr;
     for (const auto& p : set.passages()) {
         if (p.passable) continue;
-        const bool joins = (in(from_start, p.end_a) && in(from_goal, p.end_b)) ||
-                           (in(from_start, p.end_b) && in(from_goal, p.end_a));
+        const bool joins = (in(from_start, t.sc, p.end_a) && in(from_goal, t.gc, p.end_b)) ||
+                           (in(from_start, t.sc, p.end_b) && in(from_goal, t.gc, p.end_a));
         if (joins && (best == nullptr || p.min_clearance_m > best->min_clearance_m)) best = &p;
     }
     if (best == nullptr) return std::nullopt;
@@ -866,7 +889,7 @@ PlanResult Planner::plan_with(PreparedMap& m, const PreparedTry& prep, const Pos
     }
     const TryGrids grids{*prep.grid,         *prep.passages,       prep.comfort.get(),
                          prep.network.get(), prep.wavefront.get(), m.rule(),
-                         prep.parts.get()};
+                         prep.parts.get(),   prep.steep_free_parts};
     PreparedMap::Lease workspace(m, prep.generation);
     Try t(builder_, grids, workspace.get(), p, start, goal, time_limit_s, cancel, progress, retry,
           qc, res);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <mutex>
 #include <optional>
 #include <utility>
 
@@ -55,6 +57,57 @@ std::shared_ptr<const T> obtain(std::unique_lock<std::mutex>& lock, std::conditi
     return v;
 }
 
+/// The grid with steep ground passable (PreparedTry::steep_free_parts): a cell is free when it
+/// is free in grid, steep, or traversable with a steep cell within reach cells (max-norm).
+search::OccupancyGrid steep_free_grid(const search::OccupancyGrid& grid,
+                                      const map::IntermediateMap& m, int reach) {
+    const int w = m.width();
+    const int h = m.height();
+    std::vector<std::uint8_t> blocked(static_cast<std::size_t>(w) * h, 1);
+    // Steep cells within reach: per row, the columns within reach of a steep cell (a running
+    // count), then per column over the rows within reach (counts added and removed row by row).
+    const auto steep_near_in_row = [&](int y, std::vector<std::uint8_t>& out) {
+        const auto steep = [&](int x) { return m.at(x, y) == map::CellClass::steep ? 1 : 0; };
+        int n = 0;  // steep cells in [x - reach, x + reach]
+        for (int x = 0; x < std::min(reach, w); ++x) n += steep(x);
+        for (int x = 0; x < w; ++x) {
+            if (x + reach < w) n += steep(x + reach);
+            out[static_cast<std::size_t>(x)] = n > 0 ? 1 : 0;
+            if (x - reach >= 0) n -= steep(x - reach);
+        }
+    };
+    std::vector<std::vector<std::uint8_t>> rows(static_cast<std::size_t>(2 * reach + 1),
+                                                std::vector<std::uint8_t>(w, 0));
+    std::vector<int> count(static_cast<std::size_t>(w), 0);
+    const auto ring = [&](int y) -> std::vector<std::uint8_t>& {
+        return rows[static_cast<std::size_t>(((y % (2 * reach + 1)) + (2 * reach + 1)) %
+                                             (2 * reach + 1))];
+    };
+    for (int y = 0; y < std::min(reach, h); ++y) {  // rows 0 .. reach - 1 enter first
+        steep_near_in_row(y, ring(y));
+        for (int x = 0; x < w; ++x) count[static_cast<std::size_t>(x)] += ring(y)[x];
+    }
+    for (int y = 0; y < h; ++y) {
+        const int enter = y + reach;
+        if (enter < h) {
+            steep_near_in_row(enter, ring(enter));
+            for (int x = 0; x < w; ++x) count[static_cast<std::size_t>(x)] += ring(enter)[x];
+        }
+        std::uint8_t* row = blocked.data() + static_cast<std::size_t>(y) * w;
+        for (int x = 0; x < w; ++x) {
+            const auto cls = m.at(x, y);
+            const bool near = count[static_cast<std::size_t>(x)] > 0;
+            if (grid.free(x, y) || cls == map::CellClass::steep ||
+                (near && map::is_traversable(cls)))
+                row[x] = 0;
+        }
+        const int leave = y - reach;
+        if (leave >= 0)
+            for (int x = 0; x < w; ++x) count[static_cast<std::size_t>(x)] -= ring(leave)[x];
+    }
+    return search::OccupancyGrid::from_cells(blocked, w, h);
+}
+
 /// Times f() into times under key k (of the ground rule's keys when ground).
 template <class F>
 auto timed(common::StageTimes* times, TimeKey k, bool ground, F&& f) {
@@ -94,7 +147,13 @@ struct PreparedMap::GridEntry {
     Lazy<search::OccupancyGrid> grid;
     Lazy<collision::PassageSet> passages;  ///< of a query's search grid (not of comfort grids)
     Lazy<search::GridComponents> parts;    ///< of passages' search grid
-    int field_block_cells = 0;             ///< field's block side (0: none yet)
+    /// PreparedTry::steep_free_parts of grid, built on first use.
+    struct OnceParts {
+        std::once_flag once;
+        std::shared_ptr<const search::GridComponents> value;
+    };
+    std::shared_ptr<OnceParts> steep_free = std::make_shared<OnceParts>();
+    int field_block_cells = 0;                       ///< field's block side (0: none yet)
     std::shared_ptr<Lazy<search::CostField>> field;  ///< of passages' search grid
     std::uint64_t used = 0;  ///< the tick when last handed out (least recently used goes)
 };
@@ -255,6 +314,19 @@ PreparedTry PreparedMap::acquire(const PrepareRequest& r, common::StageTimes* ti
                     return std::make_shared<const search::GridComponents>(passages->search_grid());
                 });
             });
+        }
+        {
+            const auto once = main->steep_free;
+            const auto grid = out.grid;
+            const map::IntermediateMap* m = &builder_.map();
+            const int reach = static_cast<int>(std::ceil(r.clearance_m / m->cell_size_m())) + 1;
+            out.steep_free_parts = [once, grid, m, reach] {
+                std::call_once(once->once, [&] {
+                    once->value = std::make_shared<const search::GridComponents>(
+                        steep_free_grid(*grid, *m, reach));
+                });
+                return once->value;
+            };
         }
         if (r.comfort_clearance_m > r.clearance_m)
             out.comfort = grid_entry(lock, r.comfort_clearance_m, times, cancel, true)->grid.value;

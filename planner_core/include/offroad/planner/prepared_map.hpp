@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -44,6 +45,11 @@ struct PreparedTry {
     std::shared_ptr<const collision::PassageSet> passages;  ///< of grid
     /// The connected parts of passages' search grid (not with grid_only).
     std::shared_ptr<const search::GridComponents> parts;
+    /// The connected parts of grid with steep ground passable (free, steep, or traversable with
+    /// a steep cell within the clearance + 1 cell: blocked, maybe, only by the steep ground's
+    /// clearance), built on the first call (concurrent calls wait) and kept with the grid: what
+    /// tells "only the slope separates them" without a flood fill. Not with grid_only.
+    std::function<std::shared_ptr<const search::GridComponents>()> steep_free_parts;
     std::shared_ptr<const search::OccupancyGrid> comfort;  ///< null: comfort clearance off
     std::shared_ptr<const search::CostField> field;        ///< null: not requested
     std::shared_ptr<const trails::TrailNetwork> network;   ///< null: without trails
