@@ -1,6 +1,7 @@
 #include "offroad/planner/prepared_map.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -151,6 +152,7 @@ struct PreparedMap::GridEntry {
     struct OnceParts {
         std::once_flag once;
         std::shared_ptr<const search::GridComponents> value;
+        std::atomic<bool> ready{false};  ///< value is set (memory_bytes reads it only then)
     };
     std::shared_ptr<OnceParts> steep_free = std::make_shared<OnceParts>();
     int field_block_cells = 0;                       ///< field's block side (0: none yet)
@@ -324,6 +326,7 @@ PreparedTry PreparedMap::acquire(const PrepareRequest& r, common::StageTimes* ti
                 std::call_once(once->once, [&] {
                     once->value = std::make_shared<const search::GridComponents>(
                         steep_free_grid(*grid, *m, reach));
+                    once->ready.store(true, std::memory_order_release);
                 });
                 return once->value;
             };
@@ -379,6 +382,8 @@ std::size_t PreparedMap::memory_bytes() const {
         if (e->grid.value) b += e->grid.value->memory_bytes();
         if (e->passages.value) b += e->passages.value->memory_bytes();
         if (e->parts.value) b += e->parts.value->memory_bytes();
+        if (e->steep_free->ready.load(std::memory_order_acquire))
+            b += e->steep_free->value->memory_bytes();
         if (e->field && e->field->value) b += e->field->value->memory_bytes();
         // The previous generation's, kept until this one's are made from them.
         if (e->from.grid) b += e->from.grid->memory_bytes();
