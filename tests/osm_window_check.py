@@ -487,8 +487,8 @@ def main():
             elif tags.get('natural') == 'cliff' or tags.get('barrier') == 'hedge':
                 fixed.append(g.Buffer(0.5 + CLEARANCE - TOLERANCE, 4))
 
-    # Level crossings: 10 m of each car way sharing the node, each side.
-    for node in crossing_nodes:
+    def node_decks(node):
+        # 10 m of each car way sharing the node, each side.
         for g, w in car_ways:
             if g.Distance(node) < 0.05:
                 piece = g.Intersection(node.Buffer(10.0, 8))
@@ -496,19 +496,16 @@ def main():
                 if corridor > 0:
                     decks.append((piece.Buffer(corridor, 4), False))
                 deck_areas.append(piece.Buffer(w / 2.0, 4))
-    # Junctions: where a car way shares a node with a limited-access road, 10 m of it each side
-    # of the node carve the road (the way stays continuous).
+
+    for node in crossing_nodes:  # level crossings and ford nodes
+        node_decks(node)
+    # Junctions: where a car way shares a node with a limited-access road, its deck there carves
+    # the road (the way stays continuous).
     for m in motorway_lines:
         for k in range(m.GetPointCount()):
             node = ogr.Geometry(ogr.wkbPoint)
             node.AddPoint_2D(m.GetX(k), m.GetY(k))
-            for g, w in car_ways:
-                if g.Distance(node) < 0.05:
-                    piece = g.Intersection(node.Buffer(10.0, 8))
-                    corridor = w / 2.0 - CLEARANCE + TOLERANCE
-                    if corridor > 0:
-                        decks.append((piece.Buffer(corridor, 4), False))
-                    deck_areas.append(piece.Buffer(w / 2.0, 4))
+            node_decks(node)
     for node in barrier_nodes:
         for g, w in car_ways:
             if g.Distance(node) < 0.05:

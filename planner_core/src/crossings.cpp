@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace offroad::map {
 
@@ -18,6 +19,29 @@ std::string kind_of(const MapFeature& f) {
     if (f.level_crossing) return "level_crossing";
     if (f.tunnel) return "tunnel";
     return "bridge";
+}
+
+/// The distance from q to the polyline and the arc length of its nearest point there.
+std::pair<double, double> nearest_on(const std::vector<XY>& polyline, const XY& q) {
+    double best = std::numeric_limits<double>::infinity();
+    double best_s = 0.0;
+    double s = 0.0;
+    for (std::size_t i = 0; i + 1 < polyline.size(); ++i) {
+        const XY& a = polyline[i];
+        const XY& b = polyline[i + 1];
+        const double dx = b.x - a.x;
+        const double dy = b.y - a.y;
+        const double len2 = dx * dx + dy * dy;
+        const double t =
+            len2 > 0.0 ? std::clamp(((q.x - a.x) * dx + (q.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+        const double d = std::hypot(a.x + t * dx - q.x, a.y + t * dy - q.y);
+        if (d < best) {
+            best = d;
+            best_s = s + t * std::sqrt(len2);
+        }
+        s += std::sqrt(len2);
+    }
+    return {best, best_s};
 }
 
 }  // namespace
@@ -145,40 +169,10 @@ std::vector<RouteCrossing> route_crossings(const MapBuilder& builder,
         if (at.x < minx - reach || at.x > maxx + reach || at.y < miny - reach ||
             at.y > maxy + reach)
             continue;
-        double best = std::numeric_limits<double>::infinity();
-        double best_s = 0.0;
-        double s = 0.0;
-        for (std::size_t i = 0; i + 1 < polyline_m.size(); ++i) {
-            const XY& a = polyline_m[i];
-            const XY& b = polyline_m[i + 1];
-            const double dx = b.x - a.x;
-            const double dy = b.y - a.y;
-            const double len2 = dx * dx + dy * dy;
-            const double t =
-                len2 > 0.0 ? std::clamp(((at.x - a.x) * dx + (at.y - a.y) * dy) / len2, 0.0, 1.0)
-                           : 0.0;
-            const double d = std::hypot(a.x + t * dx - at.x, a.y + t * dy - at.y);
-            if (d < best) {
-                best = d;
-                best_s = s + t * std::sqrt(len2);
-            }
-            s += std::sqrt(len2);
-        }
+        const auto [best, best_s] = nearest_on(polyline_m, at);
         // A route over a tunnel does not use it: in it, the route passes both portals too.
         const auto near_route = [&](const XY& g) {
-            const XY q = grid.grid_to_planning(g.x, g.y);
-            for (std::size_t i = 0; i + 1 < polyline_m.size(); ++i) {
-                const XY& a = polyline_m[i];
-                const XY& b = polyline_m[i + 1];
-                const double dx = b.x - a.x;
-                const double dy = b.y - a.y;
-                const double len2 = dx * dx + dy * dy;
-                const double t =
-                    len2 > 0.0 ? std::clamp(((q.x - a.x) * dx + (q.y - a.y) * dy) / len2, 0.0, 1.0)
-                               : 0.0;
-                if (std::hypot(a.x + t * dx - q.x, a.y + t * dy - q.y) <= reach) return true;
-            }
-            return false;
+            return nearest_on(polyline_m, grid.grid_to_planning(g.x, g.y)).first <= reach;
         };
         if (f.underground &&
             !(near_route(f.lines.front().front()) && near_route(f.lines.front().back())))

@@ -42,8 +42,9 @@ constexpr std::array<ClassEffect, kFeatureClassCount> kEffects{{
      "clears obstacle, water, tree and steep cells wholly inside it"},
     {FeatureClass::ground, false, false, 0, "ground of its cover (the profile's speed)"},
     {FeatureClass::rail_motorway, true, false, 6,
-     "blocks as barrier cells, crossed only by a bridge or tunnel deck or at a "
-     "`railway=level_crossing` node it shares with a highway; not painted on a bridge or in a "
+     "blocks as barrier cells, crossed only over it on a bridge, under it in a tunnel or at a "
+     "`railway=level_crossing` node it shares with a highway (or a junction deck where a way "
+     "shares a node with it); not painted on a bridge or in a "
      "tunnel. A road of them is driven along by a profile with `limited_access_roads` (none of "
      "the presets): a sealed line of the network, one way as `oneway` says (implied on "
      "motorways and links), entered only at nodes shared with ways it drives"},

@@ -1,6 +1,8 @@
 #include "gui/layers_dock.hpp"
 
 #include <cmath>
+#include <string_view>
+#include <vector>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -157,68 +159,72 @@ LayersDock::LayersDock(Session& session, mapview::MapCanvas& canvas, QWidget* pa
     refresh();
 }
 
-QWidget* LayersDock::buildGroundLegend() {
-    // The classes the overlay shows for ground, fords and barriers (cell_colour), two per line.
+namespace {
+
+/// One legend entry: its swatch colour (alpha 0: white, "none"), text and object name.
+struct LegendEntry {
+    map::Rgba rgba;
+    QString text;
+    QString name;
+};
+
+/// A grid of swatches and texts, two entries per line.
+QWidget* legendGrid(const std::vector<LegendEntry>& entries, const QString& tool_tip) {
     auto* w = new QWidget;
     auto* grid = new QGridLayout(w);
     grid->setContentsMargins(0, 0, 0, 0);
-    const map::CellClass classes[] = {
-        map::CellClass::free,  map::CellClass::forest,  map::CellClass::scrub,
-        map::CellClass::grass, map::CellClass::wetland, map::CellClass::loose,
-        map::CellClass::rock,  map::CellClass::built,   map::CellClass::steep,
-        map::CellClass::ford,  map::CellClass::barrier};
     int i = 0;
-    for (const map::CellClass c : classes) {
-        const map::Rgba rgba = map::cell_colour(c);
-        auto* l = new QLabel;
+    for (const auto& e : entries) {
         QPixmap pm(14, 14);
-        pm.fill(rgba.a == 0 ? QColor(255, 255, 255)
-                            : QColor(rgba.r, rgba.g, rgba.b));  // open: none
+        pm.fill(e.rgba.a == 0 ? QColor(255, 255, 255) : QColor(e.rgba.r, e.rgba.g, e.rgba.b));
         auto* icon = new QLabel;
         icon->setPixmap(pm);
-        l->setText(groundName(c));
-        l->setObjectName(QStringLiteral("groundLegend_%1")
-                             .arg(QString::fromStdString(std::string(map::to_string(c)))));
+        auto* l = new QLabel(e.text);
+        l->setObjectName(e.name);
         grid->addWidget(icon, i / 2, (i % 2) * 2);
         grid->addWidget(l, i / 2, (i % 2) * 2 + 1);
         ++i;
     }
-    w->setToolTip(
-        tr("Ground classes of the class overlay (from land cover and ground-cover tags); steep: "
-           "steeper than the vehicle's slope limit, blocked"));
+    w->setToolTip(tool_tip);
     return w;
 }
 
+QString objectSuffix(std::string_view name) {
+    return QString::fromStdString(std::string(name));
+}
+
+}  // namespace
+
+QWidget* LayersDock::buildGroundLegend() {
+    // The classes the overlay shows for ground, fords and barriers (cell_colour).
+    std::vector<LegendEntry> entries;
+    for (const map::CellClass c :
+         {map::CellClass::free, map::CellClass::forest, map::CellClass::scrub,
+          map::CellClass::grass, map::CellClass::wetland, map::CellClass::loose,
+          map::CellClass::rock, map::CellClass::built, map::CellClass::steep, map::CellClass::ford,
+          map::CellClass::barrier})
+        entries.push_back({map::cell_colour(c), groundName(c),
+                           QStringLiteral("groundLegend_%1").arg(objectSuffix(map::to_string(c)))});
+    return legendGrid(entries,
+                      tr("Ground classes of the class overlay (from land cover and ground-cover "
+                         "tags); steep: steeper than the vehicle's slope limit, blocked"));
+}
+
 QWidget* LayersDock::buildStructureLegend() {
-    auto* w = new QWidget;
-    auto* grid = new QGridLayout(w);
-    grid->setContentsMargins(0, 0, 0, 0);
-    const std::pair<map::StructureKind, QString> kinds[] = {
-        {map::StructureKind::bridge, tr("Bridge")},
-        {map::StructureKind::tunnel, tr("Tunnel, passage")},
-        {map::StructureKind::level_crossing, tr("Level crossing")},
-        {map::StructureKind::ford, tr("Ford (crossed)")},
-        {map::StructureKind::gate, tr("Gate (open)")},
-        {map::StructureKind::barrier, tr("Barrier (closed)")}};
-    int i = 0;
-    for (const auto& [k, name] : kinds) {
-        const map::Rgba rgba = map::structure_colour(k);
-        QPixmap pm(14, 14);
-        pm.fill(QColor(rgba.r, rgba.g, rgba.b));
-        auto* icon = new QLabel;
-        icon->setPixmap(pm);
-        auto* l = new QLabel(name);
-        l->setObjectName(QStringLiteral("structureLegend_%1")
-                             .arg(QString::fromStdString(std::string(map::to_string(k)))));
-        grid->addWidget(icon, i / 2, (i % 2) * 2);
-        grid->addWidget(l, i / 2, (i % 2) * 2 + 1);
-        ++i;
-    }
-    w->setToolTip(
-        tr("Crossings the class overlay draws over the cells: bridge, tunnel, level-crossing "
-           "and ford decks the vehicle may use, barrier nodes on ways (open gates, closing "
-           "bollards and the like)"));
-    return w;
+    std::vector<LegendEntry> entries;
+    for (const auto& [k, text] : {std::pair{map::StructureKind::bridge, tr("Bridge")},
+                                  {map::StructureKind::tunnel, tr("Tunnel, passage")},
+                                  {map::StructureKind::level_crossing, tr("Level crossing")},
+                                  {map::StructureKind::ford, tr("Ford (crossed)")},
+                                  {map::StructureKind::gate, tr("Gate (open)")},
+                                  {map::StructureKind::barrier, tr("Barrier (closed)")}})
+        entries.push_back(
+            {map::structure_colour(k), text,
+             QStringLiteral("structureLegend_%1").arg(objectSuffix(map::to_string(k)))});
+    return legendGrid(entries,
+                      tr("Crossings the class overlay draws over the cells: bridge, tunnel, "
+                         "level-crossing and ford decks the vehicle may use, barrier nodes on ways "
+                         "(open gates, closing bollards and the like)"));
 }
 
 QWidget* LayersDock::buildTerrainBox() {

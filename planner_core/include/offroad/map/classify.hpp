@@ -50,8 +50,9 @@ struct Classification {
     /// cls == trail or road: its highway type and access tags (who may drive it: access.hpp).
     WayAccess way;
     /// tunnel=* (not `no`) on a rule that reads levels: a trail or road in a tunnel or a
-    /// building passage (carves water, rails, motorways and buildings under its deck, like a
-    /// bridge: `bridge` is set too); water or a railway/motorway underground (not painted).
+    /// building passage (`bridge` is set too: a building passage is a deck that carves water,
+    /// rails, motorways and the building; any other tunnel's way is `underground`); water or a
+    /// railway/motorway underground (not painted).
     bool tunnel = false;
     /// ford=yes on a trail or road: a deck through water (bridge is set too; its cells are
     /// CellClass::ford) where the vehicle fords (VehicleAccess::ford_kmh > 0).

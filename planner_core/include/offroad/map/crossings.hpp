@@ -59,7 +59,8 @@ std::vector<MapStructure> map_structures(const MapBuilder& builder);
 void paint_structures(const std::vector<MapStructure>& structures, const CellWindow& w,
                       double cell_size_m, std::span<std::uint8_t> out);
 
-/// The decks (open trails and roads on a bridge, in a tunnel, at a level crossing or a ford)
+/// The decks (open trails and roads on a bridge, in a building passage, at a level crossing or a
+/// ford; an underground way only when the route passes both its ends too)
 /// whose middle the route passes within half the deck's width + 0.5 m, and the barrier nodes
 /// that leave their way open to the vehicle that it passes as near, sorted along the route. In
 /// plan view: a route passing under a short bridge near its middle is counted as on it.

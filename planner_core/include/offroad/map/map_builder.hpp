@@ -48,7 +48,7 @@ struct LayerReport {
     /// Features per tag rule (tag_rules() order; forced layers count under no rule).
     std::vector<int> rules = std::vector<int>(tag_rules().size(), 0);
     int off_ground = 0;   ///< water, railways, motorways on bridges or underground (not painted)
-    int way_decks = 0;    ///< trails and roads on bridges or in tunnels (decks that carve)
+    int way_decks = 0;    ///< trails and roads on bridges or in tunnels (underground ones too)
     int way_tunnels = 0;  ///< of which in tunnels or building passages
     /// Trails and roads underground (in a tunnel, not a building passage) the vehicle may drive:
     /// sealed lines of the network, off the surface (MapFeature::underground)
@@ -77,8 +77,9 @@ struct MapFeature {
     /// vehicle_access): not painted, not in the trail network, carves nothing. A barrier node
     /// that does not close its way to the vehicle: not painted, blocks nothing.
     bool closed = false;
-    /// In a tunnel or a building passage (tunnel=*): for a trail or road a deck like a bridge
-    /// (bridge is set too) that also carves buildings; water, railways and motorways in a tunnel
+    /// In a tunnel or a building passage (tunnel=*, bridge is set too for a trail or road): a
+    /// building passage is a deck like a bridge's that also carves the building; any other
+    /// tunnel's way is `underground` (not painted); water, railways and motorways in a tunnel
     /// are not on the ground (map::on_ground).
     bool tunnel = false;
     /// A trail or road in a tunnel other than a building passage (Classification::underground):
@@ -141,11 +142,12 @@ using UserAreaId = std::uint64_t;
 ///     overlap, whatever the load order);
 ///  4. road, then trail surfaces (over free, ground, and for trails road cells), tree, water,
 ///     obstacle (barrier nodes that close their way among them), railways and motorways, then
-///     the decks — trails and roads on bridges, in tunnels, at level crossings and fords — which
-///     repaint the water, rail and motorway cells wholly inside them (tunnels also obstacle
-///     cells); the rail and motorway cells left become obstacle. Not painted: ways closed to
-///     the vehicle and open barrier nodes (MapFeature::closed), water, rails and motorways on a
-///     bridge or underground (map::on_ground);
+///     the decks — trails and roads on bridges, in building passages, at level crossings, fords
+///     and junctions — which repaint the water, rail and motorway cells wholly inside them (a
+///     building passage also obstacle cells); underground ways are not painted; the rail and
+///     motorway cells left become obstacle. Not painted: ways closed to the vehicle and open
+///     barrier nodes (MapFeature::closed), water, rails and motorways on a bridge or underground
+///     (map::on_ground);
 ///  5. steep (set_terrain): every traversable cell whose Terrain::slope_deg at the centre
 ///     exceeds max_slope_deg (unknown slope: the cell stays), except cells within half its width
 ///     plus ClassWidths::way_shoulder_m of an open trail or road line (a mapped way is

@@ -26,7 +26,7 @@ struct ClassEffect {
     /// ground check measures the clearance from its true geometry.
     bool blocks;
     /// Carves (a passable area): clears cells of the blocking classes under it, only those wholly
-    /// inside it. Bridge and tunnel decks of trails and roads carve too: carves().
+    /// inside it. Bridge and building-passage decks of trails and roads carve too: carves().
     bool carves;
     /// Paint order among the features (lower first; restricted last wins).
     int stage;
@@ -39,9 +39,10 @@ const ClassEffect& effect_of(FeatureClass c);
 /// The cell class a feature of class c paints (ground features: their cover's class).
 CellClass painted_cell(FeatureClass c, GroundClass ground = GroundClass::open);
 /// Whether a carver clears cells of a blocker's class: a bridge deck (a trail or road on a
-/// bridge, at a level crossing or in a tunnel) carves water and railways/motorways, a tunnel's
-/// (and a building passage's) also obstacles; a passable area obstacle, water and tree (and
-/// steep ground, which has no feature).
+/// bridge, at a level crossing, a ford or a junction, or in a building passage) carves water and
+/// railways/motorways, a building passage's (carver_is_tunnel) also obstacles — an underground
+/// way is no carver (MapFeature::closed on the surface); a passable area obstacle, water and tree
+/// (and steep ground, which has no feature).
 bool carves(FeatureClass carver_cls, bool carver_is_bridge, bool carver_is_tunnel,
             FeatureClass blocker);
 /// Whether a feature of class cls with these levels is on the ground: water and
@@ -57,7 +58,8 @@ struct TagRule {
     std::string_view width_text;  ///< the README's width column ("0.5 m", "— (polygons)")
     GroundClass ground = GroundClass::open;  ///< cls == ground: the cover
     /// The rule reads levels: bridge=* and tunnel=* (not "no"). A trail or road on a bridge or in
-    /// a tunnel is a deck (it carves what lies under it: carves()); water and railways/motorways
+    /// a building passage is a deck (it carves what lies under it: carves()), in another tunnel
+    /// it is underground (not painted, a sealed network line); water and railways/motorways
     /// on a bridge or underground (culverts, tunnels) are not on the ground: not painted, they
     /// block nothing.
     bool levels = false;
