@@ -7,7 +7,7 @@
 // time and expansions, fallbacks to the shortest path, and the cost ratio to the exact optimum on
 // the queries the exact search finished (exit 1 when a ratio is below 1 - 1e-9: a bug); last
 // guided_cost_search (the planner's default) the same way, with the stage counts.
-// --all-blocks adds the old comparison of the exact search's block sizes (8, 16, 32, octile),
+// --all-blocks adds the old comparison of the exact search's block sizes (8, 16, 32, 64),
 // which must agree on every cost (exit 1 if not).
 //   offroad-cost-search-bench [QUERIES] [--dem] [--exact-s S] [--all-blocks]
 // (BENCH_DEBUG=1 in the environment prints every corridor query: radius, fallback, expansions.)
@@ -105,9 +105,9 @@ int compare_blocks(const Setup& st, double limit_s) {
     offroad::common::Stopwatch sw;
     offroad::search::SearchLimits limits;
     limits.time_limit_s = limit_s;
-    for (const int block : {8, 16, 32, 1 << 20}) {
+    for (const int block : {8, 16, 32, 64}) {
         sw.restart();
-        const offroad::search::CostField field(st.g, st.m, std::min(block, kH));
+        const offroad::search::CostField field(st.g, st.m, block);
         const double field_s = sw.elapsed_s();
         offroad::search::SearchWorkspace ws;
         std::vector<double> secs;
@@ -126,8 +126,8 @@ int compare_blocks(const Setup& st, double limit_s) {
         std::printf(
             "%s exact block %-8s field %.2f s: median %.3f s, p95 %.3f s, max %.3f s; "
             "expanded median %.0f, p95 %.0f; workspace %.0f MB\n",
-            st.dem ? "dem" : "flat", block > kH ? "octile" : std::to_string(block).c_str(), field_s,
-            pct(secs, 0.5), pct(secs, 0.95), pct(secs, 1.0), pct(exps, 0.5), pct(exps, 0.95),
+            st.dem ? "dem" : "flat", std::to_string(block).c_str(), field_s, pct(secs, 0.5),
+            pct(secs, 0.95), pct(secs, 1.0), pct(exps, 0.5), pct(exps, 0.95),
             ws.memory_bytes() / 1e6);
     }
     return mismatches;

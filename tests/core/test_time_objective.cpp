@@ -10,9 +10,11 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <queue>
 #include <random>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,8 +22,10 @@
 #include "offroad/common/diagnostics.hpp"
 #include "offroad/geo/raster.hpp"
 #include "offroad/map/map_builder.hpp"
+#include "offroad/planner/leg_search.hpp"
 #include "offroad/planner/planner.hpp"
 #include "offroad/planner/shortcut.hpp"
+#include "offroad/search/components.hpp"
 #include "offroad/search/cost_search.hpp"
 #include "offroad/search/occupancy.hpp"
 #include "offroad/terrain/profile.hpp"
@@ -767,15 +771,46 @@ TEST(GuidedCostSearch, StraighteningWindowIsAKnobThatKeepsPathsValidAndExactlyPr
                 total_turns[1], compared);
 }
 
-// A one-cell gap the coarse graph misses: a wall inside block column 12 (blocks of 8) leaves
-// every block with free cells on both sides, so the coarse path runs straight along row 60 and
-// neither guided corridor (radius 2, 4) holds the gap at row 2; corridor_cost_search (stage 2)
-// finds it with its radius 8, or JPS (stage 3) when that is narrowed to radius 2 (4).
-TEST(GuidedCostSearch, FallsBackThroughAOneCellGapTheCoarseGraphMisses) {
+// A one-cell gap far from the straight line: a wall inside block column 12 (blocks of 8) leaves
+// every block of that column with free cells on both sides. The region graph splits those blocks
+// into their two sides, joined only in the block of the gap, so the coarse path goes through the
+// gap at row 2 and the narrow corridor (stage 0) holds it.
+TEST(GuidedCostSearch, TheRegionGraphLeadsThroughAOneCellGapFarFromTheStraightLine) {
     const RandomCostGrid g = painted_grid(200, 120, [](int x, int y) {
         return x == 100 && y != 2 ? CellClass::obstacle : CellClass::free;
     });
     const offroad::search::CostField field(g.grid, g.map, 8);
+    EXPECT_EQ(field.regions(12, 0), 1U);  // the gap's block: one region
+    EXPECT_EQ(field.regions(12, 7), 2U);  // the wall's others: two
+    EXPECT_NE(field.region_of(99, 60), field.region_of(101, 60));
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    offroad::search::SearchWorkspace ws;
+    const Cell s{20, 60};
+    const Cell t{180, 60};
+    const double want = g.dijkstra(cost, s, t);
+    const auto r = offroad::search::guided_cost_search(g.grid, field, cost, s, t, ws);
+    ASSERT_EQ(r.status, offroad::search::SearchStatus::found);
+    expect_valid_path(g.grid, r.path, s, t);
+    EXPECT_TRUE(std::any_of(r.path.begin(), r.path.end(),
+                            [](const Cell& c) { return c.x == 100 && c.y == 2; }));
+    EXPECT_NEAR(offroad::search::path_cost(g.map, cost, r.path), r.cost, 1e-9 * want);
+    EXPECT_GE(r.cost, want * (1.0 - 1e-9));
+    EXPECT_LE(r.cost, want * 1.05);
+    EXPECT_EQ(r.stage, 0);
+    EXPECT_FALSE(r.shortest_fallback);
+}
+
+// The fallbacks, where the field's regions join what the searched grid does not: a field built
+// on the open grid (a superset of the walled grid's free cells, as a comfort grid's search uses
+// the clearance grid's field) has one region per block, so the coarse path runs straight along
+// row 60 and neither guided corridor (radius 2, 4) holds the gap at row 2; corridor_cost_search
+// (stage 2) finds it with its radius 8, or JPS (stage 3) when that is narrowed to radius 2 (4).
+TEST(GuidedCostSearch, FallsBackThroughAGapTheFieldOfALargerGridMisses) {
+    const RandomCostGrid g = painted_grid(200, 120, [](int x, int y) {
+        return x == 100 && y != 2 ? CellClass::obstacle : CellClass::free;
+    });
+    const RandomCostGrid open = painted_grid(200, 120, [](int, int) { return CellClass::free; });
+    const offroad::search::CostField field(open.grid, g.map, 8);
     const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
     offroad::search::SearchWorkspace ws;
     const Cell s{20, 60};
@@ -794,15 +829,6 @@ TEST(GuidedCostSearch, FallsBackThroughAOneCellGapTheCoarseGraphMisses) {
         EXPECT_EQ(r.stage, fallback_radius == 4 ? 2 : 3);
         EXPECT_EQ(r.shortest_fallback, fallback_radius == 2);
     }
-    offroad::search::GuidedOptions opt;  // the gap near the coarse path: stage 0
-    const RandomCostGrid near = painted_grid(200, 120, [](int x, int y) {
-        return x == 100 && y != 66 ? CellClass::obstacle : CellClass::free;
-    });
-    const offroad::search::CostField near_field(near.grid, near.map, 8);
-    const auto r =
-        offroad::search::guided_cost_search(near.grid, near_field, cost, s, t, ws, {}, opt);
-    ASSERT_EQ(r.status, offroad::search::SearchStatus::found);
-    EXPECT_EQ(r.stage, 0);
 }
 
 // String pulling under a non-uniform cost: a path that skirts a forest block is not pulled
@@ -907,3 +933,156 @@ TEST(TimeObjectiveSlope, RandomHillsRoutesKeepClearOfSteepGround) {
 }
 
 }  // namespace
+
+// CostField's regions against a brute-force reading of random grids: each block's free cells
+// carry the same region exactly when a 4-connected path inside the block joins them, and two
+// regions are adjacent exactly when a legal step (no corner cutting) joins cells of theirs.
+TEST(CostFieldRegions, MatchABruteForceReadingOfRandomGrids) {
+    for (const unsigned seed : {1U, 2U, 3U}) {
+        std::mt19937 rng(seed);
+        const int w = 61;
+        const int h = 47;
+        std::bernoulli_distribution wall(seed == 3 ? 0.5 : 0.3);
+        std::vector<CellClass> cls(static_cast<std::size_t>(w * h));
+        for (auto& c : cls) c = wall(rng) ? CellClass::obstacle : CellClass::free;
+        const RandomCostGrid g = painted_grid(
+            w, h, [&](int x, int y) { return cls[static_cast<std::size_t>(y * w + x)]; });
+        const int b = 8;
+        const offroad::search::CostField f(g.grid, g.map, b);
+        // Connectivity inside each block by a flood fill of its own.
+        std::vector<int> comp(static_cast<std::size_t>(w * h), -1);
+        int next = 0;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                if (!g.grid.free(x, y) || comp[static_cast<std::size_t>(y * w + x)] >= 0) continue;
+                std::vector<Cell> stack{{x, y}};
+                comp[static_cast<std::size_t>(y * w + x)] = next;
+                while (!stack.empty()) {
+                    const Cell c = stack.back();
+                    stack.pop_back();
+                    for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+                        const int nx = c.x + dx;
+                        const int ny = c.y + dy;
+                        if (!g.grid.free(nx, ny) || nx / b != x / b || ny / b != y / b) continue;
+                        auto& k = comp[static_cast<std::size_t>(ny * w + nx)];
+                        if (k >= 0) continue;
+                        k = next;
+                        stack.push_back({nx, ny});
+                    }
+                }
+                ++next;
+            }
+        }
+        EXPECT_EQ(f.region_count(), static_cast<std::uint32_t>(next)) << seed;
+        std::map<std::uint32_t, int> region_to_comp;
+        std::set<std::pair<std::uint32_t, std::uint32_t>> want;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                if (!g.grid.free(x, y)) continue;
+                const std::uint32_t r = f.region_of(x, y);
+                ASSERT_LT(r, f.region_count());
+                EXPECT_EQ(f.region_block(r),
+                          static_cast<std::uint32_t>((y / b) * f.blocks_x() + x / b));
+                const auto [it, fresh] =
+                    region_to_comp.emplace(r, comp[static_cast<std::size_t>(y * w + x)]);
+                EXPECT_EQ(it->second, comp[static_cast<std::size_t>(y * w + x)]) << x << " " << y;
+                for (int dy = -1; dy <= 1; ++dy) {
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = x + dx;
+                        const int ny = y + dy;
+                        if ((dx == 0 && dy == 0) || !g.grid.free(nx, ny)) continue;
+                        if (dx != 0 && dy != 0 &&
+                            (!g.grid.free(x + dx, y) || !g.grid.free(x, y + dy)))
+                            continue;
+                        if (nx / b == x / b && ny / b == y / b) continue;
+                        want.insert({r, f.region_of(nx, ny)});
+                    }
+                }
+            }
+        }
+        EXPECT_EQ(region_to_comp.size(), static_cast<std::size_t>(next));  // one region a part
+        std::set<std::pair<std::uint32_t, std::uint32_t>> got;
+        for (std::uint32_t r = 0; r < f.region_count(); ++r)
+            for (auto it = f.adjacent_begin(r); it != f.adjacent_end(r); ++it) got.insert({r, *it});
+        EXPECT_EQ(got, want) << seed;
+        EXPECT_GT(want.size(), 20U);
+        // A cell not free in the grid of a block with several regions has none.
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                if (!g.grid.free(x, y) && f.regions(x / b, y / b) != 1) {
+                    EXPECT_EQ(f.region_of(x, y), offroad::search::CostField::kNoRegion);
+                }
+            }
+        }
+    }
+}
+
+// The comfort re-search of a leg under a non-uniform cost: a wall at x = 200 with a one-cell gap
+// on the straight line (open at the required clearance, closed at the comfort clearance) and a
+// wide gap 80 cells aside (open at both). The plain path takes the narrow gap; the comfort path
+// must go round by the wide one, which the corridors round the search grid's coarse path (rows
+// 100 +- 64) do not reach: with the comfort grid's own field it is found, without it not; and
+// when the comfort grid has no gap at all its parts say so before any search.
+TEST(LegSearcherComfort, TheComfortGridsOwnFieldFindsABerthTheSearchGridsCorridorMisses) {
+    const auto paint = [](bool narrow, bool wide) {
+        return painted_grid(400, 200, [=](int x, int y) {
+            const bool gap = (narrow && y == 100) || (wide && y >= 10 && y <= 30);
+            return x == 200 && !gap ? CellClass::obstacle : CellClass::free;
+        });
+    };
+    const RandomCostGrid g = paint(true, true);
+    const RandomCostGrid comfort = paint(false, true);
+    const RandomCostGrid sealed = paint(false, false);
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    const offroad::search::CostField field(g.grid, g.map, 16);
+    const offroad::search::CostField comfort_field(comfort.grid, g.map, 16);
+    const offroad::search::GridComponents comfort_parts(comfort.grid);
+    const offroad::search::GridComponents sealed_parts(sealed.grid);
+    offroad::common::Stopwatch clock;
+    offroad::search::SearchWorkspace ws;
+    offroad::planner::PlannerParams params;
+    params.clearance_m = 1.0;
+    params.comfort_clearance_m = 1.5;
+    params.comfort_detour = 0.5;
+    const offroad::planner::SearchBudget budget{&clock, 10.0, nullptr};
+    offroad::planner::LegPricing pricing;
+    pricing.cost = &cost;
+    pricing.field = &field;
+    const Cell a{100, 100};
+    const Cell b{300, 100};
+    const auto through_wide = [](const std::vector<Cell>& path) {
+        return std::any_of(path.begin(), path.end(),
+                           [](const Cell& c) { return c.x == 200 && c.y >= 10 && c.y <= 30; });
+    };
+    {  // without the comfort grid's field: the corridors miss the wide gap
+        offroad::planner::LegSearcher s(g.grid, &comfort.grid, 0.5, ws, params, budget, pricing);
+        const auto leg = s.search(a, b);
+        ASSERT_TRUE(leg.found());
+        EXPECT_FALSE(leg.comfort);
+        EXPECT_FALSE(through_wide(leg.r.path));
+    }
+    pricing.comfort_field = &comfort_field;
+    pricing.comfort_parts = &comfort_parts;
+    {
+        offroad::planner::LegSearcher s(g.grid, &comfort.grid, 0.5, ws, params, budget, pricing);
+        const auto leg = s.search(a, b);
+        ASSERT_TRUE(leg.found());
+        EXPECT_TRUE(leg.comfort);
+        EXPECT_TRUE(through_wide(leg.r.path));
+        for (const auto& c : leg.r.path)
+            EXPECT_TRUE(comfort.grid.free(c.x, c.y)) << c.x << " " << c.y;
+        EXPECT_LE(leg.cost, 1.5 * offroad::search::path_cost(g.map, cost, leg.plain_path) + 1e-9);
+        EXPECT_FALSE(through_wide(leg.plain_path));
+    }
+    {  // the comfort grid sealed: no comfort search at all (the plain search's expansions only)
+        pricing.comfort_field = nullptr;
+        pricing.comfort_parts = &sealed_parts;
+        offroad::planner::LegSearcher s(g.grid, &sealed.grid, 0.5, ws, params, budget, pricing);
+        const auto leg = s.search(a, b);
+        ASSERT_TRUE(leg.found());
+        EXPECT_FALSE(leg.comfort);
+        offroad::planner::LegSearcher plain(g.grid, nullptr, 0.5, ws, params, budget, pricing);
+        ASSERT_TRUE(plain.search(a, b).found());
+        EXPECT_EQ(s.expanded(), plain.expanded());
+    }
+}

@@ -148,18 +148,21 @@ LegSearcher::LegSearcher(const search::OccupancyGrid& grid, const search::Occupa
 }
 
 search::SearchResult LegSearcher::run(const search::OccupancyGrid& g, const Cell& a, const Cell& b,
-                                      const search::SearchLimits& l, double& cost) {
+                                      const search::SearchLimits& l, double& cost, bool comfort,
+                                      const search::CostField* comfort_field) {
     search::SearchResult r;
     if (uniform()) {
         r = method_ == SearchMethod::jps ? search::jps(g, a, b, workspace_, l)
                                          : search::astar(g, a, b, workspace_, l);
         cost = pricing_.per_cell * r.length_cells;
     } else {
+        const bool own = comfort && comfort_field != nullptr;
+        const search::CostField& field = own ? *comfort_field : *pricing_.field;
         auto cr = pricing_.exact
-                      ? search::cost_search(g, *pricing_.field, *pricing_.cost, a, b, workspace_, l,
+                      ? search::cost_search(g, field, *pricing_.cost, a, b, workspace_, l,
                                             pricing_.options.exact)
-                      : search::guided_cost_search(g, *pricing_.field, *pricing_.cost, a, b,
-                                                   workspace_, l, pricing_.options.guided);
+                      : search::guided_cost_search(g, field, *pricing_.cost, a, b, workspace_, l,
+                                                   guided(!comfort || own));
         cost = cr.cost;
         if (cr.shortest_fallback) ++fallbacks_;
         r = std::move(cr);
@@ -202,7 +205,7 @@ Leg LegSearcher::search(const Cell& a, const Cell& b) {
     }
     if (l.max_cost_cells < 0.0) return out;
     double comfort_cost = 0.0;
-    auto rc = run(*comfort_, ea.back(), eb.back(), l, comfort_cost);
+    auto rc = comfort_search(ea.back(), eb.back(), l, comfort_cost);
     if (rc.status != SearchStatus::found) return out;
     std::vector<Cell> path = ea;
     path.insert(path.end(), rc.path.begin() + 1, rc.path.end());
@@ -214,6 +217,27 @@ Leg LegSearcher::search(const Cell& a, const Cell& b) {
     out.cost = uniform() ? pricing_.per_cell * out.r.length_cells : comfort_cost + ends_cost;
     out.comfort = true;
     return out;
+}
+
+// Under a non-uniform cost: none when the comfort grid's parts say no path joins the ends; then
+// on the search grid's field (whose Dijkstra from this goal the plain search has just made, so
+// only the corridor is searched), and when its corridors miss, on the comfort grid's own field
+// (whose corridor holds a path).
+search::SearchResult LegSearcher::comfort_search(const Cell& a, const Cell& b,
+                                                 const search::SearchLimits& l, double& cost) {
+    if (uniform()) return run(*comfort_, a, b, l, cost, true);
+    if (pricing_.comfort_parts != nullptr &&
+        pricing_.comfort_parts->part(a.x, a.y) != pricing_.comfort_parts->part(b.x, b.y)) {
+        search::SearchResult none;
+        none.status = SearchStatus::no_path;
+        return none;
+    }
+    auto r = run(*comfort_, a, b, l, cost, true);
+    if (r.status != SearchStatus::no_path || pricing_.comfort_field == nullptr) return r;
+    const std::size_t spent = r.expanded;
+    r = run(*comfort_, a, b, l, cost, true, pricing_.comfort_field);
+    r.expanded += spent;
+    return r;
 }
 
 double LegSearcher::polyline_cost(const std::vector<XY>& pts) const {

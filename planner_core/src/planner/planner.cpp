@@ -886,6 +886,8 @@ PlanResult Planner::plan_with(PreparedMap& m, const PreparedTry& prep, const Pos
     if (qc.pricing.cost != nullptr) {  // not uniform: cost_search on the grid's field
         qc.pricing.cost = &qc.cost;
         qc.pricing.field = prep.field.get();
+        qc.pricing.comfort_field = prep.comfort_field.get();
+        qc.pricing.comfort_parts = prep.comfort_parts.get();
     }
     const TryGrids grids{*prep.grid,         *prep.passages,       prep.comfort.get(),
                          prep.network.get(), prep.wavefront.get(), m.rule(),

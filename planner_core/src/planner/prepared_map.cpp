@@ -1,6 +1,7 @@
 #include "offroad/planner/prepared_map.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -142,12 +143,15 @@ struct PreparedMap::GridEntry {
     struct Previous {
         map::CellWindow changed;  ///< the map cells that may differ since
         std::shared_ptr<const search::OccupancyGrid> grid;
-        std::shared_ptr<const collision::PassageSet> passages;  ///< its search grid, for field
-        std::shared_ptr<const search::CostField> field;
+        /// Per field role (FieldRole): the grid the field was built on (the search grid,
+        /// aliasing its PassageSet; or the entry's own grid) and the field.
+        std::array<std::shared_ptr<const search::OccupancyGrid>, 2> field_grid;
+        std::array<std::shared_ptr<const search::CostField>, 2> field;
     } from;
     Lazy<search::OccupancyGrid> grid;
-    Lazy<collision::PassageSet> passages;  ///< of a query's search grid (not of comfort grids)
-    Lazy<search::GridComponents> parts;    ///< of passages' search grid
+    Lazy<collision::PassageSet> passages;    ///< of a query's search grid (not of comfort grids)
+    Lazy<search::GridComponents> parts;      ///< of passages' search grid
+    Lazy<search::GridComponents> own_parts;  ///< of grid itself (as a comfort grid)
     /// PreparedTry::steep_free_parts of grid, built on first use.
     struct OnceParts {
         std::once_flag once;
@@ -155,8 +159,10 @@ struct PreparedMap::GridEntry {
         std::atomic<bool> ready{false};  ///< value is set (memory_bytes reads it only then)
     };
     std::shared_ptr<OnceParts> steep_free = std::make_shared<OnceParts>();
-    int field_block_cells = 0;                       ///< field's block side (0: none yet)
-    std::shared_ptr<Lazy<search::CostField>> field;  ///< of passages' search grid
+    /// The cost fields per role (FieldRole): of passages' search grid (a query's search grid)
+    /// and of the grid itself (as a comfort grid); each with its block side (0: none yet).
+    std::array<int, 2> field_block_cells{0, 0};
+    std::array<std::shared_ptr<Lazy<search::CostField>>, 2> field;
     std::uint64_t used = 0;  ///< the tick when last handed out (least recently used goes)
 };
 
@@ -192,9 +198,14 @@ void PreparedMap::sync_generation() {
             n->used = e->used;
             n->from.changed = *changed;  // e's built structures are all of generation_
             n->from.grid = e->grid.value;
-            if (e->field && e->field->value && e->passages.value) {
-                n->from.passages = e->passages.value;
-                n->from.field = e->field->value;
+            if (e->field[0] && e->field[0]->value && e->passages.value) {
+                n->from.field[0] = e->field[0]->value;
+                n->from.field_grid[0] = std::shared_ptr<const search::OccupancyGrid>(
+                    e->passages.value, &e->passages.value->search_grid());
+            }
+            if (e->field[1] && e->field[1]->value) {
+                n->from.field[1] = e->field[1]->value;
+                n->from.field_grid[1] = e->grid.value;
             }
             next.push_back(std::move(n));
         }
@@ -249,6 +260,35 @@ std::shared_ptr<PreparedMap::GridEntry> PreparedMap::grid_entry(std::unique_lock
     });
     e->from.grid.reset();  // made: the old grid is not needed any more
     return e;
+}
+
+std::shared_ptr<const search::CostField> PreparedMap::field_entry(
+    std::unique_lock<std::mutex>& lock, GridEntry& e, int role,
+    const std::shared_ptr<const search::OccupancyGrid>& grid, int block_cells,
+    common::StageTimes* times, const std::atomic<bool>* cancel) {
+    const auto i = static_cast<std::size_t>(role);
+    if (!e.field[i] || e.field_block_cells[i] != block_cells) {
+        e.field[i] = std::make_shared<Lazy<search::CostField>>();
+        e.field_block_cells[i] = block_cells;
+    }
+    const auto slot = e.field[i];  // kept while built, whatever replaces it meanwhile
+    const auto old_field = e.from.field[i];
+    const auto old_grid = e.from.field_grid[i];
+    const map::CellWindow w = e.from.changed;
+    const bool update = old_field && old_grid && old_field->block_cells() == block_cells;
+    auto out = obtain(lock, built_, *slot, cancel, [&] {
+        if (update)  // the previous field with the edited blocks recounted
+            return timed(times, TimeKey::cost_field_update, ground_, [&] {
+                return std::make_shared<const search::CostField>(search::CostField::updated(
+                    *old_field, *old_grid, *grid, builder_.map(), w.c0, w.r0, w.c1, w.r1));
+            });
+        return timed(times, TimeKey::cost_field, ground_, [&] {
+            return std::make_shared<const search::CostField>(*grid, builder_.map(), block_cells);
+        });
+    });
+    e.from.field_grid[i].reset();
+    e.from.field[i].reset();
+    return out;
 }
 
 std::shared_ptr<PreparedMap::NetworkEntry> PreparedMap::network_entry(
@@ -331,33 +371,25 @@ PreparedTry PreparedMap::acquire(const PrepareRequest& r, common::StageTimes* ti
                 return once->value;
             };
         }
-        if (r.comfort_clearance_m > r.clearance_m)
-            out.comfort = grid_entry(lock, r.comfort_clearance_m, times, cancel, true)->grid.value;
-        if (r.cost_field) {
-            if (!main->field || main->field_block_cells != r.field_block_cells) {
-                main->field = std::make_shared<Lazy<search::CostField>>();
-                main->field_block_cells = r.field_block_cells;
-            }
-            const auto slot = main->field;
-            const auto passages = out.passages;
-            const GridEntry::Previous from = main->from;
-            const bool update = from.field && from.field->block_cells() == r.field_block_cells;
-            out.field = obtain(lock, built_, *slot, cancel, [&] {
-                if (update)  // the previous field with the edited blocks recounted
-                    return timed(times, TimeKey::cost_field_update, ground_, [&] {
-                        const map::CellWindow& w = from.changed;
-                        return std::make_shared<const search::CostField>(search::CostField::updated(
-                            *from.field, from.passages->search_grid(), passages->search_grid(),
-                            builder_.map(), w.c0, w.r0, w.c1, w.r1));
+        if (r.comfort_clearance_m > r.clearance_m) {
+            const auto comfort = grid_entry(lock, r.comfort_clearance_m, times, cancel, true);
+            out.comfort = comfort->grid.value;
+            if (r.cost_field) {
+                out.comfort_field =
+                    field_entry(lock, *comfort, 1, out.comfort, r.field_block_cells, times, cancel);
+                const auto grid = out.comfort;
+                out.comfort_parts = obtain(lock, built_, comfort->own_parts, cancel, [&] {
+                    return timed(times, TimeKey::grid_parts, ground_, [&] {
+                        return std::make_shared<const search::GridComponents>(*grid);
                     });
-                return timed(times, TimeKey::cost_field, ground_, [&] {
-                    return std::make_shared<const search::CostField>(
-                        passages->search_grid(), builder_.map(), r.field_block_cells);
                 });
-            });
-            main->from.passages.reset();
-            main->from.field.reset();
+            }
         }
+        if (r.cost_field)
+            out.field = field_entry(lock, *main, 0,
+                                    std::shared_ptr<const search::OccupancyGrid>(
+                                        out.passages, &out.passages->search_grid()),
+                                    r.field_block_cells, times, cancel);
         if (r.trails) {
             const auto n = network_entry(lock, *main, r, times);
             out.network = n->network.value;
@@ -382,13 +414,19 @@ std::size_t PreparedMap::memory_bytes() const {
         if (e->grid.value) b += e->grid.value->memory_bytes();
         if (e->passages.value) b += e->passages.value->memory_bytes();
         if (e->parts.value) b += e->parts.value->memory_bytes();
+        if (e->own_parts.value) b += e->own_parts.value->memory_bytes();
         if (e->steep_free->ready.load(std::memory_order_acquire))
             b += e->steep_free->value->memory_bytes();
-        if (e->field && e->field->value) b += e->field->value->memory_bytes();
+        for (const auto& f : e->field)
+            if (f && f->value) b += f->value->memory_bytes();
         // The previous generation's, kept until this one's are made from them.
         if (e->from.grid) b += e->from.grid->memory_bytes();
-        if (e->from.passages) b += e->from.passages->memory_bytes();
-        if (e->from.field) b += e->from.field->memory_bytes();
+        // The grids the old fields were built on, when not from.grid (field_grid[0]: its
+        // PassageSet's search grid; the rest of that set is not counted).
+        for (const auto& g : e->from.field_grid)
+            if (g && g != e->from.grid) b += g->memory_bytes();
+        for (const auto& f : e->from.field)
+            if (f) b += f->memory_bytes();
     }
     for (const auto& e : networks_) {
         if (e->network.value) b += e->network.value->memory_bytes();

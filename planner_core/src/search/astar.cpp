@@ -99,7 +99,8 @@ SearchResult run_astar(const OccupancyGrid& grid, Cell start, Cell goal, Store& 
     result.status = SearchStatus::no_path;
     while (!open.empty()) {
         const OpenEntry top = open.pop();
-        if (std::bit_cast<double>(top.f) > limits.max_cost_cells) break;  // no path within the bound
+        if (std::bit_cast<double>(top.f) > limits.max_cost_cells)
+            break;  // no path within the bound
         const int y = static_cast<int>(top.y);
         const int x = static_cast<int>(top.cell - top.y * w);
         Cost g;

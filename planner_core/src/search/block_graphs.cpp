@@ -115,55 +115,66 @@ double Guide::rep_of(int x, int y, const std::array<double, CostField::kLegSlots
 void Guide::begin(Cell goal) {
     const auto gx = static_cast<std::uint32_t>(goal.x);
     const auto gy = static_cast<std::uint32_t>(goal.y);
+    const std::size_t regions = f.region_count();
     if (s_.field == f.serial() && s_.goal_cell_x == gx && s_.goal_cell_y == gy &&
-        s_.per_m == s_.rep_per_m && s_.blend == s_.rep_blend && s_.dijkstra.h.size() == count())
+        s_.per_m == s_.rep_per_m && s_.blend == s_.rep_blend && s_.dijkstra.h.size() == regions)
         return;
     s_.field = f.serial();
     s_.goal_cell_x = gx;
     s_.goal_cell_y = gy;
     s_.per_m = s_.rep_per_m;
     s_.blend = s_.rep_blend;
-    dijkstra_.reset(count());
+    dijkstra_.reset(regions);
     const int b = f.block_cells();
     const std::uint32_t k = index(goal.x / b, goal.y / b);
     const double cx = (goal.x / b + 0.5) * b;
     const double cy = (goal.y / b + 0.5) * b;
     const double d_m = std::hypot(goal.x + 0.5 - cx, goal.y + 0.5 - cy) * f.map().cell_size_m();
-    if (node(k)) dijkstra_.push(k, d_m * s_.rep[k]);
+    const std::uint32_t r = f.region_of(goal.x, goal.y);
+    if (block_node(k) && r != CostField::kNoRegion) dijkstra_.push(r, d_m * s_.rep[k]);
 }
 
 std::vector<std::uint32_t> Guide::path(Cell start, Cell goal) const {
-    const std::uint32_t gb = block_of(goal);
-    std::vector<std::uint32_t> out{block_of(start)};
-    while (out.back() != gb) {
-        const std::uint32_t k = out.back();
-        const int x0 = bx(k);
-        const int y0 = by(k);
-        std::uint32_t best = k;
+    const std::uint32_t gr = f.region_of(goal.x, goal.y);
+    std::uint32_t r = f.region_of(start.x, start.y);
+    std::vector<std::uint32_t> out{f.region_block(r)};
+    while (r != gr) {
+        std::uint32_t best = r;
         double best_key = kInf;
-        for (int dy = -1; dy <= 1; ++dy) {
-            for (int dx = -1; dx <= 1; ++dx) {
-                if (!f.joined(x0, y0, dx, dy)) continue;
-                const std::uint32_t n = index(x0 + dx, y0 + dy);
-                if (!dijkstra_.settled(n) || !(dijkstra_.h(n) < dijkstra_.h(k))) continue;
-                const double key = dijkstra_.h(n) + step(k, n, dx != 0 && dy != 0);
-                if (key < best_key) {
-                    best_key = key;
-                    best = n;
-                }
+        const std::uint8_t* dir = f.adjacent_dirs(r);
+        for (const std::uint32_t* it = f.adjacent_begin(r); it != f.adjacent_end(r); ++it, ++dir) {
+            const std::uint32_t n = *it;
+            if (!dijkstra_.settled(n) || !(dijkstra_.h(n) < dijkstra_.h(r))) continue;
+            const double key = dijkstra_.h(n) + step(r, n, (*dir & 1U) == 0);
+            if (key < best_key) {
+                best_key = key;
+                best = n;
             }
         }
-        if (best == k) break;  // not reached: every settled block but the goal's has a parent
-        out.push_back(best);
+        if (best == r) break;  // not reached: every settled region but the goal's has a parent
+        r = best;
+        out.push_back(f.region_block(r));
     }
     return out;
+}
+
+const std::array<double, 9>& Guide::around(std::uint32_t r) const {
+    if (around_region_ == r) return around_;
+    around_region_ = r;
+    around_.fill(kInf);
+    const std::uint8_t* dir = f.adjacent_dirs(r);
+    for (const std::uint32_t* it = f.adjacent_begin(r); it != f.adjacent_end(r); ++it, ++dir)
+        around_[*dir] = std::min(around_[*dir], dijkstra_.value(*it));
+    return around_;
 }
 
 double Guide::h(int x, int y) const {
     const int b = f.block_cells();
     const int ox = x / b;
     const int oy = y / b;
-    const double own = dijkstra_.value(index(ox, oy));
+    const std::uint32_t own_region = f.region_of(x, y);
+    if (own_region == CostField::kNoRegion) return kInf;
+    const double own = dijkstra_.value(own_region);
     if (!std::isfinite(own)) return kInf;
     // Position in block-centre coordinates: block (i, j)'s centre is at (i, j).
     const double px = (x + 0.5) / b - 0.5;
@@ -181,8 +192,7 @@ double Guide::h(int x, int y) const {
             const double w = (di != 0 ? tx : 1.0 - tx) * (dj != 0 ? ty : 1.0 - ty);
             double v = own;
             if (i != ox || j != oy) {
-                if (!f.joined(ox, oy, i - ox, j - oy)) continue;
-                v = dijkstra_.value(index(i, j));
+                v = around(own_region)[static_cast<std::size_t>((j - oy + 1) * 3 + i - ox + 1)];
                 if (!std::isfinite(v)) continue;
             }
             sum += w * v;

@@ -124,6 +124,7 @@ class Coarse : public BlockIndex {
         return dijkstra_.value(index(x / f.block_cells(), y / f.block_cells()));
     }
     bool node(std::uint32_t k) const { return std::isfinite(s_.block_m[k]); }
+    bool block_node(std::uint32_t k) const { return node(k); }
     /// The Dijkstra's edges: every 8-neighbour n of k (k too: settled, so skipped), at
     /// side x M(n) (the step from n towards the goal).
     template <class Fn>
@@ -142,8 +143,10 @@ class Coarse : public BlockIndex {
     BlockDijkstra<Coarse> dijkstra_;
 };
 
-/// guided_cost_search's coarse graph (cost_search.hpp): representative costs, adjacency by
-/// CostField::joined, the Dijkstra from the goal into the workspace, its interpolated H.
+/// guided_cost_search's coarse graph (cost_search.hpp): its nodes are the field's regions (the
+/// connected parts of the blocks' free cells), joined when adjacent (CostField::adjacent_*), a
+/// region priced at its block's representative cost; the Dijkstra from the goal's region into
+/// the workspace, its interpolated H.
 class Guide : public BlockIndex {
   public:
     Guide(const CostField& field, const PerM& per, double blend, GuideSpace& s);
@@ -152,41 +155,55 @@ class Guide : public BlockIndex {
 
     /// Starts (or keeps, when field, goal cell and costs are the same) the Dijkstra to goal.
     void begin(Cell goal);
-    /// Settles the start's block, then every block with H up to `factor` times its value.
-    void run_for(Cell start, double factor) { dijkstra_.run_for(block_of(start), factor); }
-    bool reaches(Cell start) const { return dijkstra_.settled(block_of(start)); }
-    /// The coarse path from the start's block (settled) to the goal's, by Dijkstra's parents:
-    /// the joined settled neighbour n of least H(n) + step(n) (the one that set H; H falls
-    /// strictly along it).
+    /// Settles the start's region, then every region with H up to `factor` times its value.
+    void run_for(Cell start, double factor) {
+        const std::uint32_t r = f.region_of(start.x, start.y);
+        if (r != CostField::kNoRegion) dijkstra_.run_for(r, factor);
+    }
+    bool reaches(Cell start) const {
+        const std::uint32_t r = f.region_of(start.x, start.y);
+        return r != CostField::kNoRegion && dijkstra_.settled(r);
+    }
+    /// The blocks of the coarse path from the start's region (settled) to the goal's, by
+    /// Dijkstra's parents: the adjacent settled region n of least H(n) + step(n) (the one that
+    /// set H; H falls strictly along it). Its regions form a chain of adjacent regions, so the
+    /// cells of its blocks hold a grid path from start to goal.
     std::vector<std::uint32_t> path(Cell start, Cell goal) const;
-    /// The heuristic at a cell: H interpolated bilinearly between the centres of the cell's
-    /// block and of the neighbouring blocks joined to it (those unreached left out); infinity
-    /// when the cell's block cannot reach the goal.
+    /// The heuristic at a free cell: its region's H interpolated bilinearly with the H of the
+    /// neighbouring blocks' regions adjacent to it (the least of them; blocks with none, or
+    /// unreached, left out); infinity when the cell's region cannot reach the goal.
     double h(int x, int y) const;
-    bool node(std::uint32_t k) const { return std::isfinite(s_.rep[k]); }
-    /// The Dijkstra's edges: the blocks n joined to k, at the step from n to k.
+    /// Every region is a node (it has free cells).
+    bool node(std::uint32_t /*region*/) const { return true; }
+    /// Whether block k has free cells of finite cost (a corridor block).
+    bool block_node(std::uint32_t k) const { return std::isfinite(s_.rep[k]); }
+    /// The Dijkstra's edges: the regions n adjacent to k, at the step from n to k.
     template <class Fn>
     void for_each_edge(std::uint32_t k, Fn&& fn) const {
-        const int x0 = bx(k);
-        const int y0 = by(k);
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-                if (f.joined(x0, y0, dx, dy)) {
-                    const std::uint32_t n = index(x0 + dx, y0 + dy);
-                    fn(n, step(n, k, dx != 0 && dy != 0));
-                }
+        const std::uint8_t* dir = f.adjacent_dirs(k);
+        for (const std::uint32_t* it = f.adjacent_begin(k); it != f.adjacent_end(k); ++it, ++dir)
+            fn(*it, step(*it, k, (*dir & 1U) == 0));  // even codes but the centre's: diagonal
     }
 
   private:
     double rep_of(int x, int y, const std::array<double, CostField::kLegSlots>& slot_m,
                   double blend) const;
     double step(std::uint32_t a, std::uint32_t b, bool diag) const {
-        return (diag ? std::numbers::sqrt2 : 1.0) * side_m_ * 0.5 * (s_.rep[a] + s_.rep[b]);
+        return (diag ? std::numbers::sqrt2 : 1.0) * side_m_ * 0.5 *
+               (s_.rep[f.region_block(a)] + s_.rep[f.region_block(b)]);
     }
+
+    /// The least settled value over the regions adjacent to r in each of the 8 neighbouring
+    /// blocks (kInf: none; index (dy + 1) * 3 + dx + 1), for h.
+    const std::array<double, 9>& around(std::uint32_t r) const;
 
     GuideSpace& s_;
     double side_m_;
     BlockDijkstra<Guide> dijkstra_;
+    /// around's memo of the last region asked (the A* asks for one region's cells in runs; the
+    /// Dijkstra does not move while the A* runs, so the values hold).
+    mutable std::uint32_t around_region_ = CostField::kNoRegion;
+    mutable std::array<double, 9> around_{};
 };
 
 }  // namespace offroad::search::detail

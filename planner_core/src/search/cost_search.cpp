@@ -107,7 +107,7 @@ void build_corridor(const Graph& coarse, const CostField& f, const std::vector<s
             for (int x = std::max(0, bx - radius); x <= std::min(f.blocks_x() - 1, bx + radius);
                  ++x) {
                 const std::uint32_t n = coarse.index(x, y);
-                if (c.block_slot[n] >= 0 || !coarse.node(n)) continue;
+                if (c.block_slot[n] >= 0 || !coarse.block_node(n)) continue;
                 c.block_slot[n] = static_cast<std::int32_t>(c.blocks.size()) * per_block;
                 c.blocks.push_back(n);
             }
@@ -402,10 +402,10 @@ CostSearchResult guided_cost_search(const OccupancyGrid& grid, const CostField& 
     const common::Stopwatch clock;
     auto& s = workspace.impl().cost;
     const Pricing pr(field.map(), cost);
-    Guide guide(field, pr.per, options.blend, s.guide);
+    Guide guide(field, pr.per, options.blend, s.guide_for(field.serial()));
     guide.begin(goal);
     guide.run_for(start, 1.0 + options.coarse_margin);
-    if (!guide.reaches(start)) return result;  // no_path: the block graph joins what the grid does
+    if (!guide.reaches(start)) return result;  // no_path: the region graph joins what the grid does
     const auto blocks = guide.path(start, goal);
     const GuidedHeuristic heur{guide, goal, mask_min(kAllClasses, pr.per) * pr.cell_m,
                                options.heuristic_weight};
@@ -417,6 +417,11 @@ CostSearchResult guided_cost_search(const OccupancyGrid& grid, const CostField& 
             result.cost = straighten(grid, pr, result.path, options.straighten_window_steps);
             result.length_cells = octile_length(result.path);
         }
+        return result;
+    }
+    if (!options.fallback_stages) {
+        result.expanded = expanded;
+        result.seconds = clock.elapsed_s();
         return result;
     }
     SearchLimits l = limits;
@@ -437,7 +442,7 @@ std::vector<std::uint32_t> guided_block_path(const OccupancyGrid& grid, const Co
     if (grid.blocked(start.x, start.y) || grid.blocked(goal.x, goal.y)) return {};
     auto& s = workspace.impl().cost;
     const PerM per = leg_costs(cost);
-    Guide guide(field, per, options.blend, s.guide);
+    Guide guide(field, per, options.blend, s.guide_for(field.serial()));
     guide.begin(goal);
     guide.run_for(start, 1.0 + options.coarse_margin);
     if (!guide.reaches(start)) return {};

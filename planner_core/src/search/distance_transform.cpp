@@ -14,7 +14,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Lower envelope of the parabolas y = (q - p)^2 + f[p] (Felzenszwalb & Huttenlocher 2012,
 /// "Distance Transforms of Sampled Functions", algorithm DT(f)); keeps its buffers between calls.
 class Envelope {
-public:
+  public:
     /// out[q] = min_p (q - p)^2 + f[p] over finite f[p]; +infinity when there is none.
     void transform(std::span<const double> f, std::span<double> out) {
         const std::size_t n = f.size();
@@ -55,7 +55,7 @@ public:
         }
     }
 
-private:
+  private:
     std::vector<std::size_t> vertex_;  // positions of the envelope's parabolas
     std::vector<double> bound_;        // bound_[k]..bound_[k+1]: where parabola k is lowest
 };

@@ -85,7 +85,7 @@ int scan_backward(const std::uint64_t* mid, const std::uint64_t* a, const std::u
 
 /// Jumps from a cell in one direction on one grid towards one goal.
 class Jumper {
-public:
+  public:
     Jumper(const OccupancyGrid& grid, Cell goal) : grid_(grid), goal_(goal) {}
 
     /// Straight jump from (x, y) along (dx, dy), one of them 0: the jump point's coordinate along
@@ -125,7 +125,7 @@ public:
         }
     }
 
-private:
+  private:
     /// Whether (x, y) is blocked, for -1 <= x <= width and 0 <= y < height.
     bool blocked_in_column(int x, int y) const {
         return ((grid_.column_words_unchecked(x)[y >> 6] >> (y & 63)) & 1U) != 0;
@@ -164,7 +164,8 @@ SearchResult run_jps(const OccupancyGrid& grid, Cell start, Cell goal, Store& st
     Dir dirs[8];
     while (!open.empty()) {
         const OpenEntry top = open.pop();
-        if (std::bit_cast<double>(top.f) > limits.max_cost_cells) break;  // no path within the bound
+        if (std::bit_cast<double>(top.f) > limits.max_cost_cells)
+            break;  // no path within the bound
         const int y = static_cast<int>(top.y);
         const int x = static_cast<int>(top.cell - top.y * w);
         Cost g;

@@ -695,7 +695,22 @@ struct GuideSpace {
 /// (H per block, kept while the field, the goal's block and the per-class costs are the same).
 struct CostSpace {
     CorridorSpace corridor;
-    GuideSpace guide;                 ///< guided_cost_search's coarse graph
+    /// guided_cost_search's coarse graphs of the last two fields searched (the planner
+    /// alternates a leg's search on the search grid's field with its comfort re-search on the
+    /// comfort grid's): guide_for picks the one of a field.
+    std::array<GuideSpace, 2> guides;
+    std::uint64_t guide_tick = 0;
+    std::array<std::uint64_t, 2> guide_used{};
+    /// The guide slot of the field with this serial: the one made for it, else the least
+    /// recently used (its memos then fail their keys and are made again).
+    GuideSpace& guide_for(std::uint64_t field_serial) {
+        std::size_t k = guides[0].rep_field == field_serial   ? 0
+                        : guides[1].rep_field == field_serial ? 1
+                        : guide_used[0] <= guide_used[1]      ? 0
+                                                              : 1;
+        guide_used[k] = ++guide_tick;
+        return guides[k];
+    }
     std::vector<double> block_m;      ///< per block: least per-metre cost of its free classes
     std::vector<double> block_big_m;  ///< per block: least block_m over it and its 8 neighbours
     std::uint64_t m_field = 0;        ///< CostField::serial() block_m was computed on (0: none)
@@ -707,7 +722,7 @@ struct CostSpace {
     std::uint32_t goal_block = kNone;
     std::array<double, map::kCellClassCount> per_m{};
     std::size_t memory_bytes() const {
-        return corridor.memory_bytes() + guide.memory_bytes() +
+        return corridor.memory_bytes() + guides[0].memory_bytes() + guides[1].memory_bytes() +
                (block_m.capacity() + block_big_m.capacity()) * sizeof(double) +
                store.memory_bytes() + heap.capacity() * sizeof(OpenEntry) + coarse.memory_bytes();
     }

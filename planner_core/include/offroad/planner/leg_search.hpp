@@ -11,6 +11,7 @@
 #include "offroad/common/stats.hpp"
 #include "offroad/geo/frame.hpp"
 #include "offroad/planner/planner.hpp"
+#include "offroad/search/components.hpp"
 #include "offroad/search/cost_search.hpp"
 #include "offroad/search/grid_search.hpp"
 #include "offroad/search/occupancy.hpp"
@@ -44,8 +45,12 @@ struct LegPricing {
     double per_cell = 1.0;
     const terrain::TravelCost* cost = nullptr;  ///< the query's cost (non-uniform)
     const search::CostField* field = nullptr;   ///< non-null: non-uniform, the cost searches
-    bool exact = false;                         ///< cost_search instead of the guided search
-    search::CostSearchOptions options = {};     ///< the cost searches' knobs
+    /// The comfort grid's field and connected parts for the comfort re-search (see
+    /// LegSearcher::search; null: none).
+    const search::CostField* comfort_field = nullptr;
+    const search::GridComponents* comfort_parts = nullptr;
+    bool exact = false;                      ///< cost_search instead of the guided search
+    search::CostSearchOptions options = {};  ///< the cost searches' knobs
 };
 
 /// An off-road search result and whether its path keeps the comfort clearance.
@@ -97,8 +102,23 @@ class LegSearcher {
     int escape_radius() const { return escape_radius_; }
 
   private:
+    /// One search on g: the search grid on pricing's field, or the comfort grid (comfort) on
+    /// `comfort_field` — the comfort grid's own (a guaranteed corridor), or null: the search
+    /// grid's with the guided search's fallback stages off (its regions may join what the
+    /// comfort grid does not: the fallbacks would search the same ground again for a path the
+    /// bound then mostly refuses).
     search::SearchResult run(const search::OccupancyGrid& g, const search::Cell& a,
-                             const search::Cell& b, const search::SearchLimits& l, double& cost);
+                             const search::Cell& b, const search::SearchLimits& l, double& cost,
+                             bool comfort = false,
+                             const search::CostField* comfort_field = nullptr);
+    /// The comfort re-search from a to b under l (see search).
+    search::SearchResult comfort_search(const search::Cell& a, const search::Cell& b,
+                                        const search::SearchLimits& l, double& cost);
+    search::GuidedOptions guided(bool fallback_stages) const {
+        search::GuidedOptions o = pricing_.options.guided;
+        o.fallback_stages = o.fallback_stages && fallback_stages;
+        return o;
+    }
     bool uniform() const { return pricing_.field == nullptr; }
     double polyline_cost(const std::vector<geo::XY>& pts) const;
     std::vector<geo::XY> pull(const std::vector<search::Cell>& path, const search::OccupancyGrid& g,

@@ -52,7 +52,12 @@ struct PreparedTry {
     std::function<std::shared_ptr<const search::GridComponents>()> steep_free_parts;
     std::shared_ptr<const search::OccupancyGrid> comfort;  ///< null: comfort clearance off
     std::shared_ptr<const search::CostField> field;        ///< null: not requested
-    std::shared_ptr<const trails::TrailNetwork> network;   ///< null: without trails
+    /// The comfort grid's CostField (with field and comfort; null otherwise): its regions are
+    /// the comfort grid's, so a comfort search's coarse path is one that grid holds.
+    std::shared_ptr<const search::CostField> comfort_field;
+    /// The connected parts of the comfort grid (with comfort_field).
+    std::shared_ptr<const search::GridComponents> comfort_parts;
+    std::shared_ptr<const trails::TrailNetwork> network;  ///< null: without trails
     std::shared_ptr<const trails::WavefrontRouter> wavefront;
     /// The grid network and wavefront were built on (an equal one of grid's clearance; kept
     /// alive with them).
@@ -120,6 +125,12 @@ class PreparedMap {
     std::shared_ptr<GridEntry> grid_entry(std::unique_lock<std::mutex>& lock, double clearance_m,
                                           common::StageTimes* times,
                                           const std::atomic<bool>* cancel, bool comfort);
+    /// The CostField of entry e in a role (0: of its passages' search grid `grid`, 1: of its
+    /// own grid `grid`, as a comfort grid): built, or updated from the previous generation's.
+    std::shared_ptr<const search::CostField> field_entry(
+        std::unique_lock<std::mutex>& lock, GridEntry& e, int role,
+        const std::shared_ptr<const search::OccupancyGrid>& grid, int block_cells,
+        common::StageTimes* times, const std::atomic<bool>* cancel);
     std::shared_ptr<NetworkEntry> network_entry(std::unique_lock<std::mutex>& lock,
                                                 const GridEntry& grid, const PrepareRequest& r,
                                                 common::StageTimes* times);

@@ -61,11 +61,14 @@ constexpr map::CellClass leg_class(map::CellClass c) {
 /// Per-block summary of a clearance grid and its map for the cost searches' coarse graphs: for
 /// each block of block_cells x block_cells cells, the set of cell classes (bit per CellClass) of
 /// its cells that are free in the grid (cost_search's admissible bound), the share of its free
-/// cells on each leg class (guided_cost_search's representative cost) and which neighbouring
-/// blocks its free cells touch by a legal step (guided_cost_search's block adjacency): 14 bytes a
-/// block. Built once per grid (one pass over it), or updated from the field before an edit
-/// (updated: the edited blocks only); immutable. Valid for the grid it was built from
-/// and, for cost_search's bound (not the adjacency), any grid whose free cells are a subset.
+/// cells on each leg class (guided_cost_search's representative cost), which neighbouring
+/// blocks its free cells touch by a legal step (joined) and its regions — the connected parts of
+/// its free cells — with their adjacency (guided_cost_search's graph): 14 bytes a block, 8
+/// bytes a region plus 4 a neighbour, and 2 bytes a cell in blocks of more than one region.
+/// Built once per grid (one pass over it), or updated from the field before an edit (updated:
+/// the edited blocks recounted and relabelled, the adjacency found again); immutable. Valid for
+/// the grid it was built from and, for cost_search's bound (not the adjacency nor the regions),
+/// any grid whose free cells are a subset.
 class CostField {
   public:
     /// Leg classes counted per block: open ground (free, trail, road), the 7 other ground
@@ -79,7 +82,8 @@ class CostField {
         return v == 0 ? 0 : (v >= 8 && v <= 14 ? v - 7 : -1);
     }
 
-    /// Throws std::invalid_argument when map and grid differ in size or block_cells < 2.
+    /// Throws std::invalid_argument when map and grid differ in size or block_cells is not in
+    /// 2..64 (a block row of the region labelling is one 64-bit word).
     CostField(const OccupancyGrid& grid, const map::IntermediateMap& map, int block_cells = 16);
     /// The field CostField(grid, map, old.block_cells()) would give (with a new serial), from
     /// `old`, the field of old_grid on the map before its cells changed only inside the cell
@@ -114,8 +118,45 @@ class CostField {
     bool joined(int bx, int by, int dx, int dy) const;
     /// The union of every block's classes: the classes of the grid's free cells.
     std::uint32_t all_classes() const { return all_; }
+
+    /// Regions: the connected parts of each block's free cells (4-connected, which is the same
+    /// as joined by legal 8-connected steps: a diagonal step needs both corner cells free),
+    /// numbered 0 .. region_count() - 1 block by block in row-major block order. Two regions
+    /// of neighbouring blocks (8-neighbours) are adjacent when a legal step joins a cell of one
+    /// to a cell of the other. So a chain of adjacent regions always holds a grid path between
+    /// any cell of its first and any cell of its last region (guided_cost_search's corridor
+    /// relies on it), and the region graph joins exactly the cells the grid joins.
+    std::uint32_t region_count() const { return static_cast<std::uint32_t>(region_block_.size()); }
+    /// The regions of block (bx, by) are first_region .. first_region + regions - 1.
+    std::uint32_t first_region(int bx, int by) const { return region_first_[at(bx, by)]; }
+    std::uint32_t regions(int bx, int by) const {
+        return region_first_[at(bx, by) + 1] - region_first_[at(bx, by)];
+    }
+    /// The region of cell (x, y), a cell free in the grid the field was built from (of another
+    /// cell: kNoRegion, or its block's only region when the block has one).
+    std::uint32_t region_of(int x, int y) const;
+    static constexpr std::uint32_t kNoRegion = 0xFFFFFFFFU;
+    /// The block (index bx + by x blocks_x) of region r.
+    std::uint32_t region_block(std::uint32_t r) const { return region_block_[r]; }
+    /// The regions adjacent to r (each once, ascending).
+    const std::uint32_t* adjacent_begin(std::uint32_t r) const {
+        return adjacent_.data() + adjacent_first_[r];
+    }
+    const std::uint32_t* adjacent_end(std::uint32_t r) const {
+        return adjacent_.data() + adjacent_first_[r + 1];
+    }
+    /// Beside each adjacent region (same order), where its block lies from r's: (dy + 1) x 3 +
+    /// dx + 1 for the block offset (dx, dy).
+    const std::uint8_t* adjacent_dirs(std::uint32_t r) const {
+        return adjacent_dir_.data() + adjacent_first_[r];
+    }
+
     std::size_t memory_bytes() const {
-        return masks_.size() * sizeof(std::uint32_t) + shares_.size() + links_.size();
+        return masks_.size() * sizeof(std::uint32_t) + shares_.size() + links_.size() +
+               (region_first_.size() + label_at_.size() + region_block_.size() +
+                adjacent_first_.size() + adjacent_.size()) *
+                   sizeof(std::uint32_t) +
+               labels_.size() * sizeof(std::uint16_t) + adjacent_dir_.size();
     }
 
   private:
@@ -127,13 +168,18 @@ class CostField {
     void fill_blocks(const OccupancyGrid& grid, int bx0, int by0, int bx1, int by1);
     /// Recomputes the link bits of blocks [bx0, bx1) x [by0, by1).
     void build_links(const OccupancyGrid& grid, int bx0, int by0, int bx1, int by1);
+    /// Labels the regions of every block (keeping the labels of blocks outside [bx0, bx1) x
+    /// [by0, by1) from the field's current ones), then numbers them and finds their adjacency.
+    void build_regions(const OccupancyGrid& grid, int bx0, int by0, int bx1, int by1);
+    /// Finds the regions' adjacency (the labels and numbering made).
+    void build_adjacency(const OccupancyGrid& grid);
+    /// The local region of cell (x, y) in its block (kBlockedLabel: not free).
+    std::uint16_t local_label(int x, int y) const;
+    static constexpr std::uint16_t kBlockedLabel = 0xFFFF;
 
   public:
-    /// Same blocks, classes, shares and links (the serial and the map aside).
-    bool same_blocks(const CostField& o) const {
-        return block_ == o.block_ && bx_ == o.bx_ && by_ == o.by_ && masks_ == o.masks_ &&
-               shares_ == o.shares_ && links_ == o.links_ && all_ == o.all_;
-    }
+    /// Same blocks, classes, shares, links and regions (the serial and the map aside).
+    bool same_blocks(const CostField& o) const;
 
   private:
     const map::IntermediateMap* map_;
@@ -147,6 +193,18 @@ class CostField {
     std::vector<std::uint8_t> links_;
     std::uint32_t all_ = 0;
     std::uint64_t serial_ = 0;
+    /// Per block and one more: the first region of the block (the last entry: the count).
+    std::vector<std::uint32_t> region_first_;
+    /// Per block: the offset of its block_cells^2 local labels in labels_, or kNoLabels when it
+    /// has at most one region (its free cells are all region first_region).
+    std::vector<std::uint32_t> label_at_;
+    std::vector<std::uint16_t> labels_;
+    std::vector<std::uint32_t> region_block_;    ///< per region
+    std::vector<std::uint32_t> adjacent_first_;  ///< per region and one more: into adjacent_
+    std::vector<std::uint32_t> adjacent_;
+    std::vector<std::uint8_t> adjacent_dir_;  ///< beside adjacent_
+    int shift_ = -1;  ///< log2(block_) when block_ is a power of two, else -1
+    static constexpr std::uint32_t kNoLabels = 0xFFFFFFFFU;
 };
 
 /// Outcome of cost_search: SearchResult (path, its octile length in cells, expansions) and the
@@ -239,6 +297,11 @@ struct GuidedOptions {
     /// between their ends, where that is legal and not costlier (fewer turns for string pulling).
     std::size_t straighten_window_steps = 256;
     CorridorOptions fallback = {};  ///< stage 2: corridor_cost_search's options
+    /// [true] false: no stages 2 and 3 — no_path when neither guided corridor holds a path.
+    /// The planner's comfort re-search uses it: it searches a grid with fewer free cells than
+    /// the field's (whose regions may join what that grid does not), and a failed comfort
+    /// search only keeps the path at the required clearance.
+    bool fallback_stages = true;
 };
 
 /// Every knob of the cost searches in one place, each with its default: the block size of the
@@ -253,32 +316,36 @@ struct CostSearchOptions {
 };
 
 /// Hierarchical search of a cheap path for planning-size maps (the planner's default for
-/// non-uniform legs): (1) a Dijkstra from the goal on the graph of the CostField's blocks — a
-/// block is a node when it has free cells, two 8-neighbouring blocks are joined when their free
-/// cells touch by a legal step (CostField::joined), a coarse step costs the distance between the
-/// block centres times the mean of the two blocks' representative per-metre costs
-/// (GuidedOptions::blend) — gives a cost-to-go H per block and, descending it, the coarse path;
-/// (2) A* on the cells of the blocks within radius_blocks of the coarse path, heuristic
-/// max(octile x cell x m_min, heuristic_weight x H interpolated bilinearly between the centres
-/// of the cell's block and of those joined to it), closed cells not reopened; (3) when that
-/// corridor holds no path, once more with twice the radius; (4) then corridor_cost_search with
-/// options.fallback (its own wider retry and JPS fallback). The coarse graph connects every
-/// pair of blocks that the grid connects, so a start whose block it cannot join to the goal's
-/// is no_path at once.
+/// non-uniform legs): (1) a Dijkstra from the goal's region on the graph of the CostField's
+/// regions (the connected parts of each block's free cells; two regions of neighbouring blocks
+/// are joined when a legal step joins their cells), a coarse step costing the distance between
+/// the block centres times the mean of the two blocks' representative per-metre costs
+/// (GuidedOptions::blend), gives a cost-to-go H per region and, descending it, the coarse path;
+/// (2) A* on the cells of the blocks within radius_blocks of the coarse path's blocks,
+/// heuristic max(octile x cell x m_min, heuristic_weight x H interpolated bilinearly between
+/// the centres of the cell's block and of the neighbouring blocks' regions adjacent to the
+/// cell's), closed cells not reopened; (3) when that corridor holds no path, once more with
+/// twice the radius; (4) then corridor_cost_search with options.fallback (its own wider retry
+/// and JPS fallback), unless options.fallback_stages is off. On the grid the field was built
+/// from, the coarse path's regions form a chain of adjacent connected parts, so the corridor
+/// always holds a path and stage 0 finds one (unless limits.max_cost_cells prunes it): the
+/// later stages serve a grid with fewer free cells than the field's (where the regions may join
+/// what that grid does not). The region graph joins exactly the cells the grid joins, so a
+/// start whose region it cannot join to the goal's is no_path at once.
 /// Guaranteed: a found path is a legal 8-connected path of cells free in the grid, its cost is
 /// exactly path_cost of its cells, the result is deterministic, and no_path is only returned when
 /// no path exists or every stage's path would exceed limits.max_cost_cells (pruned on the
-/// admissible octile bound, never on H). Not guaranteed: optimality — H is an estimate, not a
-/// bound, and cells are not reopened; bench/cost_search_bench.cpp measures the loss against the
-/// exact optimum.
+/// admissible octile bound, never on H) — or, with fallback_stages off, when neither corridor
+/// holds one. Not guaranteed: optimality — H is an estimate, not a bound, and cells are not
+/// reopened; bench/cost_search_bench.cpp measures the loss against the exact optimum.
 CostSearchResult guided_cost_search(const OccupancyGrid& grid, const CostField& field,
                                     const terrain::TravelCost& cost, Cell start, Cell goal,
                                     SearchWorkspace& workspace, const SearchLimits& limits = {},
                                     const GuidedOptions& options = {});
 
-/// guided_cost_search's coarse block path from start's block to goal's (indices bx + by x
-/// blocks_x); empty when the block graph does not join them (or start/goal are not free). For
-/// tests and diagnostics.
+/// The blocks of guided_cost_search's coarse path from start's region to goal's (indices bx +
+/// by x blocks_x); empty when the region graph does not join them (or start/goal are not free).
+/// For tests and diagnostics.
 std::vector<std::uint32_t> guided_block_path(const OccupancyGrid& grid, const CostField& field,
                                              const terrain::TravelCost& cost, Cell start, Cell goal,
                                              SearchWorkspace& workspace,
