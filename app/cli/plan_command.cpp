@@ -64,6 +64,7 @@ struct PlanOptions {
     double w_smooth = defaults().drivable_params.smoother.w_smooth;
     std::string objective = std::string(terrain::to_string(defaults().objective));
     bool grade_in_search = defaults().grade_in_searches;
+    bool exact_legs = defaults().exact_legs;
     std::string out;
     std::string gpx;
     bool json = false;
@@ -321,6 +322,7 @@ planner::PlannerParams to_params(const PlanOptions& o) {
     else
         throw InputError("--objective " + o.objective + ": expected time or length");
     params.grade_in_searches = o.grade_in_search;
+    params.exact_legs = o.exact_legs;
     return params;
 }
 
@@ -542,9 +544,13 @@ void register_plan_command(CLI::App& app, int& exit_code) {
     sub->add_option("--comfort-detour", opt->comfort_detour,
                     "Length the comfort clearance may add, as a fraction of the shortest route" +
                         dflt(opt->comfort_detour));
-    sub->add_flag("--grade-in-search", opt->grade_in_search,
-                  "With --dem and the time objective, let the grade steer the searches too "
-                  "(slower; default: ground speed steers them, the grade is in the ETA)");
+    sub->add_flag("--grade-in-search,!--no-grade-in-search", opt->grade_in_search,
+                  "With --dem and the time objective, whether the grade steers the searches "
+                  "(default on; --no-grade-in-search: ground speed alone steers them and the "
+                  "grade is only in the ETA)");
+    sub->add_flag("--exact-legs", opt->exact_legs,
+                  "Search off-road legs under a non-uniform cost exactly (optimal on the grid, "
+                  "far slower: the reference for measuring the default search)");
     sub->add_option("--objective", opt->objective,
                     "What the route minimises: time (travel time by the --profile's speeds and "
                     "grade function) or length (trail metres + --offroad-cost x off-road metres) "

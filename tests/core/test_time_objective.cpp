@@ -660,15 +660,21 @@ TEST(GuidedCostSearch, GoesRoundASlowBlockWhereThatIsCheaper) {
         const int by = static_cast<int>(k / static_cast<std::uint32_t>(field.blocks_x()));
         EXPECT_FALSE(wet(bx * 8 + 4, by * 8 + 4)) << bx << " " << by;
     }
-    const auto r = offroad::search::guided_cost_search(g.grid, field, cost, s, t, ws);
-    ASSERT_EQ(r.status, offroad::search::SearchStatus::found);
-    expect_valid_path(g.grid, r.path, s, t);
-    EXPECT_EQ(std::count_if(r.path.begin(), r.path.end(), [&](Cell c) { return wet(c.x, c.y); }),
-              0);
     const double want = g.dijkstra(cost, s, t);
-    EXPECT_GE(r.cost, want * (1.0 - 1e-9));
-    EXPECT_LE(r.cost, want * 1.02);
-    EXPECT_EQ(r.stage, 0);
+    // At heuristic weight 1 within 2 % of the optimum; at the default weight (1.05: straighter
+    // for the goal, the planner's speed) within 5 % (measured 2.07 %).
+    for (const double weight : {1.0, offroad::search::GuidedOptions{}.heuristic_weight}) {
+        offroad::search::GuidedOptions opt;
+        opt.heuristic_weight = weight;
+        const auto r = offroad::search::guided_cost_search(g.grid, field, cost, s, t, ws, {}, opt);
+        ASSERT_EQ(r.status, offroad::search::SearchStatus::found);
+        expect_valid_path(g.grid, r.path, s, t);
+        EXPECT_EQ(
+            std::count_if(r.path.begin(), r.path.end(), [&](Cell c) { return wet(c.x, c.y); }), 0);
+        EXPECT_GE(r.cost, want * (1.0 - 1e-9));
+        EXPECT_LE(r.cost, want * (weight == 1.0 ? 1.02 : 1.05)) << weight;
+        EXPECT_EQ(r.stage, 0);
+    }
 }
 
 // On random cost grids (with and without grade): a legal path, priced exactly by path_cost, never
@@ -1085,4 +1091,47 @@ TEST(LegSearcherComfort, TheComfortGridsOwnFieldFindsABerthTheSearchGridsCorrido
         ASSERT_TRUE(plain.search(a, b).found());
         EXPECT_EQ(s.expanded(), plain.expanded());
     }
+}
+
+// The guide's coarse steps carry the grade between block centres when the grade steers the
+// search: a 6 m hill (sigma 10 m) astride the straight line between the ends. Priced by ground
+// speed alone the coarse path runs over the hilltop's block; with the grade it goes round, and
+// the guided search's path costs within 5 % of the exact optimum under that grade.
+TEST(GuidedCostSearch, TheGuideGoesRoundAHillWhenTheGradeSteers) {
+    const int w = 240;
+    const int h = 120;
+    const RandomCostGrid g = painted_grid(w, h, [](int, int) { return CellClass::free; });
+    const int pw = w / 2 + 4;
+    const int ph = h / 2 + 4;
+    std::vector<float> z(static_cast<std::size_t>(pw) * ph);
+    for (int r = 0; r < ph; ++r) {
+        for (int c = 0; c < pw; ++c) {
+            const double x = c - 2.0 + 0.5 - 60.0;  // pixel centre from the hilltop, metres
+            const double y = r - 2.0 + 0.5 - 30.0;
+            z[static_cast<std::size_t>(r) * pw + c] =
+                static_cast<float>(6.0 * std::exp(-(x * x + y * y) / (2.0 * 100.0)));
+        }
+    }
+    const auto dem =
+        offroad::terrain::Terrain::from_elevation(std::move(z), pw, ph, -2.0, 2.0, 1.0);
+    const TravelCost flat(offroad::terrain::default_profile(), Objective::time, nullptr);
+    const TravelCost hilly(offroad::terrain::default_profile(), Objective::time, &dem);
+    const offroad::search::CostField field(g.grid, g.map, 8);
+    offroad::search::SearchWorkspace ws;
+    const Cell s{10, 60};
+    const Cell t{230, 60};
+    const std::uint32_t top = static_cast<std::uint32_t>((60 / 8) * field.blocks_x() + 120 / 8);
+    const auto on_top = [&](const std::vector<std::uint32_t>& blocks) {
+        return std::find(blocks.begin(), blocks.end(), top) != blocks.end();
+    };
+    EXPECT_TRUE(on_top(offroad::search::guided_block_path(g.grid, field, flat, s, t, ws)));
+    EXPECT_FALSE(on_top(offroad::search::guided_block_path(g.grid, field, hilly, s, t, ws)));
+    const auto r = offroad::search::guided_cost_search(g.grid, field, hilly, s, t, ws);
+    ASSERT_EQ(r.status, offroad::search::SearchStatus::found);
+    const double want = g.dijkstra(hilly, s, t);
+    EXPECT_GE(r.cost, want * (1.0 - 1e-9));
+    EXPECT_LE(r.cost, want * 1.05);
+    std::vector<Cell> straight;
+    for (int x = s.x; x <= t.x; ++x) straight.push_back({x, 60});
+    EXPECT_LT(r.cost, offroad::search::path_cost(g.map, hilly, straight));
 }

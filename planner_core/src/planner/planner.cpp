@@ -168,6 +168,11 @@ struct QueryCost {
     double lb_per_cell = 1.0;
     double max_slope_deg = 20.0;  ///< the builder's slope limit (messages)
     bool has_steep = false;       ///< the map has steep cells
+    /// The drivable stage's Hybrid A* pieces: the same profile and objective by ground speed
+    /// alone (no terrain). A piece repairs a corner over a few tens of metres, where the grade
+    /// changes little; priced with it, a piece loses the search by length on ground of one speed
+    /// (hybrid::CostModel) and on the Andorra window one route's corners ran out of time.
+    terrain::TravelCost piece_cost;
 };
 
 /// One try of a query on one cache's grids: its inputs, its clock (every search and the drivable
@@ -627,7 +632,7 @@ DrivableParams drivable_params(const Try& t) {
     dp.comfort_grid = t.grids.comfort;
     dp.passages = &t.grids.passages;
     dp.local_rule = t.grids.rule;
-    dp.travel_cost = &t.q.cost;
+    dp.travel_cost = &t.q.piece_cost;
     if (t.grids.comfort && dp.hybrid.proximity_m <= 0.0)
         dp.hybrid.proximity_m = t.p.comfort_clearance_m;
     return dp;
@@ -734,7 +739,8 @@ QueryCost make_query_cost(const PlannerParams& p, const map::MapBuilder& builder
                  {},
                  1.0,
                  builder.max_slope_deg(),
-                 counts[static_cast<std::size_t>(map::CellClass::steep)] > 0};
+                 counts[static_cast<std::size_t>(map::CellClass::steep)] > 0,
+                 terrain::TravelCost(p.profile, p.objective, nullptr, p.offroad_cost_factor)};
     const double cell_m = builder.map().cell_size_m();
     if (p.objective == terrain::Objective::length)
         qc.pricing.per_cell = std::max(1.0, p.offroad_cost_factor);
@@ -750,6 +756,7 @@ QueryCost make_query_cost(const PlannerParams& p, const map::MapBuilder& builder
         }
         qc.lb_per_cell = cell_m * least;
         qc.pricing.cost = &qc.cost;  // re-pointed by the caller once qc is in place
+        qc.pricing.exact = p.exact_legs;
     }
     return qc;
 }

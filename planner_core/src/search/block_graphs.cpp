@@ -76,11 +76,30 @@ std::vector<std::uint32_t> Coarse::path(Cell start) const {
     return out;
 }
 
-Guide::Guide(const CostField& field, const PerM& per, double blend, GuideSpace& s)
+Guide::Guide(const CostField& field, const PerM& per, double blend, GuideSpace& s,
+             const terrain::TravelCost* grade)
     : BlockIndex{field},
       s_(s),
       side_m_(field.block_cells() * field.map().cell_size_m()),
+      grade_(grade != nullptr && grade->objective() == terrain::Objective::time &&
+                     grade->terrain() != nullptr
+                 ? grade
+                 : nullptr),
       dijkstra_(*this, s.dijkstra) {
+    const terrain::Terrain* t = grade_ != nullptr ? grade_->terrain() : nullptr;
+    if (t != nullptr && (s_.z_field != f.serial() || s_.z_terrain != t || s_.z.size() != count())) {
+        s_.z_field = f.serial();
+        s_.z_terrain = t;
+        s_.z.resize(count());
+        const int b = f.block_cells();
+        for (int y = 0; y < f.blocks_y(); ++y) {
+            for (int x = 0; x < f.blocks_x(); ++x) {
+                const int cx = std::min(f.map().width() - 1, x * b + b / 2);
+                const int cy = std::min(f.map().height() - 1, y * b + b / 2);
+                s_.z[index(x, y)] = cell_elevation(t, f.map().grid(), cx, cy);
+            }
+        }
+    }
     if (s_.rep_field == f.serial() && s_.rep_per_m == per && s_.rep_blend == blend &&
         s_.rep.size() == count())
         return;
@@ -94,6 +113,9 @@ Guide::Guide(const CostField& field, const PerM& per, double blend, GuideSpace& 
         slot_m[static_cast<std::size_t>(k)] = per[static_cast<std::size_t>(k + 7)];
     for (int y = 0; y < f.blocks_y(); ++y)
         for (int x = 0; x < f.blocks_x(); ++x) s_.rep[index(x, y)] = rep_of(x, y, slot_m, blend);
+    double lo = kInf;
+    for (const double r : s_.rep) lo = std::min(lo, r);
+    s_.rep_min = std::isfinite(lo) ? lo : 0.0;
 }
 
 double Guide::rep_of(int x, int y, const std::array<double, CostField::kLegSlots>& slot_m,
@@ -112,20 +134,24 @@ double Guide::rep_of(int x, int y, const std::array<double, CostField::kLegSlots
     return weight > 0.0 ? lo + blend * (sum / weight - lo) : kInf;
 }
 
-void Guide::begin(Cell goal) {
+void Guide::begin(Cell goal, Cell start) {
     const auto gx = static_cast<std::uint32_t>(goal.x);
     const auto gy = static_cast<std::uint32_t>(goal.y);
+    const int b = f.block_cells();
     const std::size_t regions = f.region_count();
     if (s_.field == f.serial() && s_.goal_cell_x == gx && s_.goal_cell_y == gy &&
-        s_.per_m == s_.rep_per_m && s_.blend == s_.rep_blend && s_.dijkstra.h.size() == regions)
+        s_.start_bx == start.x / b && s_.start_by == start.y / b && s_.per_m == s_.rep_per_m &&
+        s_.blend == s_.rep_blend && s_.grade == grade_ && s_.dijkstra.h.size() == regions)
         return;
+    s_.grade = grade_;
     s_.field = f.serial();
     s_.goal_cell_x = gx;
     s_.goal_cell_y = gy;
+    s_.start_bx = start.x / b;
+    s_.start_by = start.y / b;
     s_.per_m = s_.rep_per_m;
     s_.blend = s_.rep_blend;
     dijkstra_.reset(regions);
-    const int b = f.block_cells();
     const std::uint32_t k = index(goal.x / b, goal.y / b);
     const double cx = (goal.x / b + 0.5) * b;
     const double cy = (goal.y / b + 0.5) * b;
@@ -164,7 +190,7 @@ const std::array<double, 9>& Guide::around(std::uint32_t r) const {
     around_.fill(kInf);
     const std::uint8_t* dir = f.adjacent_dirs(r);
     for (const std::uint32_t* it = f.adjacent_begin(r); it != f.adjacent_end(r); ++it, ++dir)
-        around_[*dir] = std::min(around_[*dir], dijkstra_.value(*it));
+        around_[*dir] = std::min(around_[*dir], dijkstra_.estimate(*it));
     return around_;
 }
 
@@ -174,7 +200,7 @@ double Guide::h(int x, int y) const {
     const int oy = y / b;
     const std::uint32_t own_region = f.region_of(x, y);
     if (own_region == CostField::kNoRegion) return kInf;
-    const double own = dijkstra_.value(own_region);
+    const double own = dijkstra_.estimate(own_region);
     if (!std::isfinite(own)) return kInf;
     // Position in block-centre coordinates: block (i, j)'s centre is at (i, j).
     const double px = (x + 0.5) / b - 0.5;

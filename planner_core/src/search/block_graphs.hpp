@@ -16,9 +16,11 @@
 
 namespace offroad::search::detail {
 
-/// A Dijkstra from the goal over a graph of blocks, settled on demand, in a workspace's state.
-/// Graph gives node(k) (a block with free cells: a node) and for_each_edge(k, fn(n, cost)): the
-/// neighbours n that settling k relaxes and the cost of the step from n to k.
+/// A Dijkstra (or an A* towards a start) from the goal over a graph of blocks, settled on demand,
+/// in a workspace's state. Graph gives node(k) (a block with free cells: a node),
+/// for_each_edge(k, fn(n, cost)): the neighbours n that settling k relaxes and the cost of the
+/// step from n to k, and toward(k): a consistent lower bound of the cost from the start to k
+/// (0 everywhere: a Dijkstra; its keys are then the cost-to-go itself).
 template <class Graph>
 class BlockDijkstra {
   public:
@@ -37,18 +39,19 @@ class BlockDijkstra {
         if (!(h < s_.h[k])) return;
         s_.h[k] = h;
         s_.state[k] = 1;
-        s_.open.emplace_back(h, k);
+        s_.open.emplace_back(h + g_.toward(k), k);
         std::push_heap(s_.open.begin(), s_.open.end(), std::greater<>{});
     }
-    /// Settles the cheapest open block and relaxes its edges; false when none is left.
+    /// Settles the open block of least key and relaxes its edges; false when none is left.
     bool settle_one() {
         while (!s_.open.empty()) {
             std::pop_heap(s_.open.begin(), s_.open.end(), std::greater<>{});
-            const auto [h, k] = s_.open.back();
+            const auto [key, k] = s_.open.back();
             s_.open.pop_back();
-            if (s_.state[k] == 2 || h > s_.h[k]) continue;
+            const double h = s_.h[k];
+            if (s_.state[k] == 2 || key > h + g_.toward(k)) continue;
             s_.state[k] = 2;
-            s_.settled_to = h;
+            s_.settled_to = key;
             g_.for_each_edge(k, [&](std::uint32_t n, double cost) {
                 if (s_.state[n] != 2 && g_.node(n)) push(n, h + cost);
             });
@@ -57,7 +60,9 @@ class BlockDijkstra {
         s_.exhausted = true;
         return false;
     }
-    /// Settles block `start`, then every block with cost-to-go up to `factor` times its value.
+    /// Settles block `start`, then every block with key up to `factor` times its cost-to-go
+    /// (a Dijkstra: the disc of cost-to-go up to that; an A* towards start: the ellipse of paths
+    /// through the block up to that).
     void run_for(std::uint32_t start, double factor) {
         while (s_.state[start] != 2 && settle_one()) {
         }
@@ -68,11 +73,17 @@ class BlockDijkstra {
     bool settled(std::uint32_t k) const { return s_.state[k] == 2; }
     /// The settled cost-to-go of k (only meaningful when settled).
     double h(std::uint32_t k) const { return s_.h[k]; }
-    /// Settled: its cost-to-go; else the last value settled (unknown but at least that), or
-    /// infinity when the Dijkstra is exhausted (unreachable).
+    /// Settled: its cost-to-go; else a lower bound — the last key settled less toward(k) (for a
+    /// Dijkstra the last value settled) — or infinity when the search is exhausted (unreachable).
     double value(std::uint32_t k) const {
         if (s_.state[k] == 2) return s_.h[k];
-        return s_.exhausted ? kInf : s_.settled_to;
+        return s_.exhausted ? kInf : std::max(0.0, s_.settled_to - g_.toward(k));
+    }
+    /// value, but an open block's tentative cost-to-go (the cost of a path found: an estimate,
+    /// not a bound) where that is higher.
+    double estimate(std::uint32_t k) const {
+        const double v = value(k);
+        return s_.state[k] == 1 ? std::max(v, s_.h[k]) : v;
     }
 
   private:
@@ -125,6 +136,8 @@ class Coarse : public BlockIndex {
     }
     bool node(std::uint32_t k) const { return std::isfinite(s_.block_m[k]); }
     bool block_node(std::uint32_t k) const { return node(k); }
+    /// A Dijkstra (its values are the admissible bound for every start).
+    double toward(std::uint32_t /*k*/) const { return 0.0; }
     /// The Dijkstra's edges: every 8-neighbour n of k (k too: settled, so skipped), at
     /// side x M(n) (the step from n towards the goal).
     template <class Fn>
@@ -149,16 +162,31 @@ class Coarse : public BlockIndex {
 /// the workspace, its interpolated H.
 class Guide : public BlockIndex {
   public:
-    Guide(const CostField& field, const PerM& per, double blend, GuideSpace& s);
+    /// grade: the query's TravelCost when its grade steers the search (time objective with a
+    /// terrain): a coarse step is then priced by it between the two block centres' elevations
+    /// (TravelCost::step_between: slower uphill and steeply down, as the cell steps are), else
+    /// null or a cost without a terrain: by the blocks' costs alone.
+    Guide(const CostField& field, const PerM& per, double blend, GuideSpace& s,
+          const terrain::TravelCost* grade = nullptr);
     Guide(const Guide&) = delete;  // its Dijkstra refers to it
     Guide& operator=(const Guide&) = delete;
 
-    /// Starts (or keeps, when field, goal cell and costs are the same) the Dijkstra to goal.
-    void begin(Cell goal);
-    /// Settles the start's region, then every region with H up to `factor` times its value.
+    /// Starts (or keeps, when field, goal cell, start's block and costs are the same) the A*
+    /// from goal towards start (its lower bound: the distance between the block centres times
+    /// the least representative cost, consistent).
+    void begin(Cell goal, Cell start);
+    /// Settles the start's region, then every region whose key (H plus the bound from start)
+    /// is up to `factor` times its H: the ellipse round the coarse path.
     void run_for(Cell start, double factor) {
         const std::uint32_t r = f.region_of(start.x, start.y);
         if (r != CostField::kNoRegion) dijkstra_.run_for(r, factor);
+    }
+    /// The A*'s lower bound of the cost from the start's block to region k's block.
+    double toward(std::uint32_t k) const {
+        const std::uint32_t b = f.region_block(k);
+        const double dx = bx(b) - s_.start_bx;
+        const double dy = by(b) - s_.start_by;
+        return side_m_ * s_.rep_min * std::sqrt(dx * dx + dy * dy);
     }
     bool reaches(Cell start) const {
         const std::uint32_t r = f.region_of(start.x, start.y);
@@ -188,9 +216,14 @@ class Guide : public BlockIndex {
   private:
     double rep_of(int x, int y, const std::array<double, CostField::kLegSlots>& slot_m,
                   double blend) const;
+    /// The coarse step from region a to region b (8-neighbouring blocks; diagonal or not).
     double step(std::uint32_t a, std::uint32_t b, bool diag) const {
-        return (diag ? std::numbers::sqrt2 : 1.0) * side_m_ * 0.5 *
-               (s_.rep[f.region_block(a)] + s_.rep[f.region_block(b)]);
+        const std::uint32_t ba = f.region_block(a);
+        const std::uint32_t bb = f.region_block(b);
+        const double len = (diag ? std::numbers::sqrt2 : 1.0) * side_m_;
+        if (grade_ != nullptr)
+            return grade_->step_between(s_.rep[ba], s_.rep[bb], len, s_.z[ba], s_.z[bb]);
+        return len * 0.5 * (s_.rep[ba] + s_.rep[bb]);
     }
 
     /// The least settled value over the regions adjacent to r in each of the 8 neighbouring
@@ -199,6 +232,7 @@ class Guide : public BlockIndex {
 
     GuideSpace& s_;
     double side_m_;
+    const terrain::TravelCost* grade_;  ///< null: no grade in the coarse steps
     BlockDijkstra<Guide> dijkstra_;
     /// around's memo of the last region asked (the A* asks for one region's cells in runs; the
     /// Dijkstra does not move while the A* runs, so the values hold).

@@ -402,8 +402,8 @@ CostSearchResult guided_cost_search(const OccupancyGrid& grid, const CostField& 
     const common::Stopwatch clock;
     auto& s = workspace.impl().cost;
     const Pricing pr(field.map(), cost);
-    Guide guide(field, pr.per, options.blend, s.guide_for(field.serial()));
-    guide.begin(goal);
+    Guide guide(field, pr.per, options.blend, s.guide_for(field.serial()), &cost);
+    guide.begin(goal, start);
     guide.run_for(start, 1.0 + options.coarse_margin);
     if (!guide.reaches(start)) return result;  // no_path: the region graph joins what the grid does
     const auto blocks = guide.path(start, goal);
@@ -442,8 +442,8 @@ std::vector<std::uint32_t> guided_block_path(const OccupancyGrid& grid, const Co
     if (grid.blocked(start.x, start.y) || grid.blocked(goal.x, goal.y)) return {};
     auto& s = workspace.impl().cost;
     const PerM per = leg_costs(cost);
-    Guide guide(field, per, options.blend, s.guide_for(field.serial()));
-    guide.begin(goal);
+    Guide guide(field, per, options.blend, s.guide_for(field.serial()), &cost);
+    guide.begin(goal, start);
     guide.run_for(start, 1.0 + options.coarse_margin);
     if (!guide.reaches(start)) return {};
     return guide.path(start, goal);

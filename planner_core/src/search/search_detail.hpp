@@ -17,6 +17,11 @@
 #include "offroad/map/classes.hpp"
 #include "offroad/search/grid_search.hpp"
 
+namespace offroad::terrain {
+class Terrain;
+class TravelCost;
+}  // namespace offroad::terrain
+
 namespace offroad::search::detail {
 
 /// A path cost orth + diag * sqrt(2), kept exact as two integers (costs below 2^31 each).
@@ -664,7 +669,7 @@ struct BlockDijkstraState {
     std::vector<double> h;            ///< cost-to-go per block; infinity: not reached
     std::vector<std::uint8_t> state;  ///< 0 unseen, 1 open, 2 settled
     std::vector<std::pair<double, std::uint32_t>> open;
-    double settled_to = 0.0;  ///< h of blocks not settled is at least this
+    double settled_to = 0.0;  ///< the last key settled (keys of blocks not settled: at least)
     bool exhausted = false;   ///< the Dijkstra ran out of blocks: unsettled = unreachable
     std::size_t memory_bytes() const {
         return h.capacity() * sizeof(double) + state.capacity() +
@@ -680,14 +685,24 @@ struct GuideSpace {
     std::uint64_t rep_field = 0;  ///< CostField::serial() rep was computed on (0: none)
     std::array<double, map::kCellClassCount> rep_per_m{};
     double rep_blend = -1.0;
-    BlockDijkstraState dijkstra;  ///< from the goal below
-    std::uint64_t field = 0;      ///< CostField::serial() the Dijkstra ran on (0: none)
+    BlockDijkstraState dijkstra;  ///< the A* from the goal towards the start below
+    double rep_min = 0.0;         ///< the least finite rep (the A*'s lower bound per metre)
+    /// Per block: the elevation at its centre cell (NaN: unknown), for coarse steps with grade;
+    /// kept while the field and the terrain are the same.
+    std::vector<float> z;
+    std::uint64_t z_field = 0;
+    const terrain::Terrain* z_terrain = nullptr;
+    const terrain::TravelCost* grade = nullptr;  ///< the A*'s grade cost (null: none)
+    std::uint64_t field = 0;                     ///< CostField::serial() the A* ran on (0: none)
     std::uint32_t goal_cell_x = kNone;
     std::uint32_t goal_cell_y = kNone;
+    int start_bx = -1;  ///< the block the A* went towards
+    int start_by = -1;
     std::array<double, map::kCellClassCount> per_m{};
     double blend = -1.0;
     std::size_t memory_bytes() const {
-        return rep.capacity() * sizeof(double) + dijkstra.memory_bytes();
+        return rep.capacity() * sizeof(double) + z.capacity() * sizeof(float) +
+               dijkstra.memory_bytes();
     }
 };
 

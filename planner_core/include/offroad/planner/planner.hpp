@@ -63,14 +63,19 @@ struct PlannerParams {
     /// limit that blocks cells is the MapBuilder's (set_terrain); callers set it from
     /// profile.max_slope_deg.
     terrain::VehicleProfile profile = terrain::default_profile();
-    /// [false] under the time objective with a DEM, whether the grade also steers the searches
-    /// (grid legs by the corridor cost search, Hybrid A* by cost, trail steps by direction).
-    /// false: the searches minimise time by ground speed only (so off-road legs on ground of one
-    /// speed keep JPS) and the grade enters the ETA and the report. Measured on Swellendam with
-    /// its DEM (30 pairs, --max-slope 12, bench/terrain_bench.sh): steering by grade gave a median
-    /// ETA of 489 s against 490 s without (0.2 %) at ~55 x the median query time (1.33 s against
-    /// 0.024 s), so it is off by default (offroad-plan --grade-in-search turns it on).
-    bool grade_in_searches = false;
+    /// [true] under the time objective with a DEM, whether the grade also steers the searches
+    /// (grid legs by the guided cost search — its coarse steps priced by the grade between block
+    /// centres too —, Hybrid A* by cost, trail steps by direction). false: the searches minimise
+    /// time by ground speed only (so off-road legs on ground of one speed keep JPS) and the grade
+    /// enters only the ETA and the report (offroad-plan --no-grade-in-search, for measuring).
+    /// Measured (bench/results/extra/speed_28, --global-only, 40 pairs): on the Andorra window at
+    /// 30 deg the routes' ETA is 7 % lower in median (up to 30 %) than by ground speed; on
+    /// Swellendam with land cover 1 % lower.
+    bool grade_in_searches = true;
+    /// [false] true: off-road legs under a non-uniform cost by the exact cost_search (optimal on
+    /// the grid, admissible coarse bound; far slower) instead of guided_cost_search — the
+    /// reference the guided search is measured against (offroad-plan --exact-legs).
+    bool exact_legs = false;
     /// [10] seconds for the searches and the drivable stage of one query, shared as Planner::plan
     /// describes (the preparation of the grids and networks is not counted).
     double time_limit_s = 10.0;

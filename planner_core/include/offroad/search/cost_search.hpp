@@ -283,12 +283,17 @@ CostSearchResult corridor_cost_search(const OccupancyGrid& grid, const CostField
 /// How guided_cost_search bounds its work (see there).
 struct GuidedOptions {
     int radius_blocks = 2;  ///< blocks (max-norm) round the coarse path; doubled once on failure
-    /// The coarse Dijkstra stops once every block with H <= (1 + coarse_margin) x H(start's
-    /// block) is settled (blocks beyond get the last value settled).
+    /// The coarse A* stops once every region with key (H + the bound from the start) <= (1 +
+    /// coarse_margin) x H(start's region) is settled (an open region's H is its tentative one,
+    /// an unseen region's a lower bound from the last key settled).
     double coarse_margin = 0.25;
-    /// Weight of the coarse cost-to-go in the heuristic (> 0); below 1 the search expands more
-    /// and follows the coarse estimate less blindly.
-    double heuristic_weight = 1.0;
+    /// [1.05] 0.5..2: weight of the coarse cost-to-go in the heuristic (> 0); below 1 the
+    /// search expands more and follows the coarse estimate less blindly, above 1 it goes
+    /// straighter for the goal. Measured (bench/results/extra/speed_28, grade in the search):
+    /// 12 Swellendam pairs with land cover: median query 0.24 s at 1.0, 0.12 s at 1.05; 40 pairs
+    /// of the Andorra window --global-only: 0.20 s and 0.04 s, the ETAs within 0.1 % median and
+    /// 0.7 % worst of weight 1's.
+    double heuristic_weight = 1.05;
     /// A block's representative per-metre cost: its cheapest free class's plus blend x (the
     /// area-weighted mean over its free cells' classes minus that), blend in [0, 1].
     double blend = 1.0;
@@ -316,11 +321,15 @@ struct CostSearchOptions {
 };
 
 /// Hierarchical search of a cheap path for planning-size maps (the planner's default for
-/// non-uniform legs): (1) a Dijkstra from the goal's region on the graph of the CostField's
-/// regions (the connected parts of each block's free cells; two regions of neighbouring blocks
-/// are joined when a legal step joins their cells), a coarse step costing the distance between
-/// the block centres times the mean of the two blocks' representative per-metre costs
-/// (GuidedOptions::blend), gives a cost-to-go H per region and, descending it, the coarse path;
+/// non-uniform legs): (1) an A* from the goal's region towards the start's on the graph of the
+/// CostField's regions (the connected parts of each block's free cells; two regions of
+/// neighbouring blocks are joined when a legal step joins their cells), a coarse step costing the
+/// distance between the block centres times the mean of the two blocks' representative per-metre
+/// costs (GuidedOptions::blend), its bound the distance to the start's block times the least of
+/// those costs (consistent: the cost-to-go of every settled region is its exact coarse
+/// distance), settling the start's region and then every region whose key is up to (1 +
+/// coarse_margin) x the start's cost-to-go (the ellipse round the coarse path, where a Dijkstra
+/// settled the whole disc), gives a cost-to-go H per region and, descending it, the coarse path;
 /// (2) A* on the cells of the blocks within radius_blocks of the coarse path's blocks,
 /// heuristic max(octile x cell x m_min, heuristic_weight x H interpolated bilinearly between
 /// the centres of the cell's block and of the neighbouring blocks' regions adjacent to the
