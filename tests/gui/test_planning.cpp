@@ -112,6 +112,39 @@ class TestPlanning : public QObject {
             QString::number(s.lastOutcome()->result.route.length_m(), 'f', 1)));
     }
 
+    // The map is prepared on the worker once it is loaded (status bar message): the first plan
+    // builds none of the planner's structures, and the Route dock shows its query time apart.
+    void theMapIsPreparedOnLoadAndTheFirstPlanBuildsNothing() {
+        OFFROAD_OPEN_DEMO_WINDOW(w);
+        auto& s = w->session();
+        QVERIFY(s.waitIdle(60000));
+        QVERIFY(!s.preparing());
+        QVERIFY(w->plan());
+        QVERIFY(s.waitIdle(60000));
+        const auto& r = s.lastOutcome()->result;
+        QVERIFY2(r.ok(), r.error.c_str());
+        for (const char* key : {"clearance_grid", "comfort_grid", "trail_network", "passages",
+                                "grid_parts", "cost_field", "wavefront_raster"})
+            QCOMPARE(r.times.get(key), 0.0);
+        QVERIFY(r.times.get("total") > 0.0);
+        QCOMPARE(w->routeDock().figure(tr("Preparation")), tr("none (ready before the query)"));
+        QVERIFY(w->routeDock().figure(tr("Query time")).endsWith(" s"));
+        // A reload of the layers prepares again (once, not cancelled), and the next plan again
+        // builds nothing.
+        QSignalSpy started(&s, &gui::Session::preparationStarted);
+        QSignalSpy finished(&s, &gui::Session::preparationFinished);
+        s.setLayers(s.layers());
+        QVERIFY(s.waitIdle(60000));
+        QCOMPARE(started.count(), 1);
+        QCOMPARE(finished.count(), 1);
+        QCOMPARE(finished.at(0).at(1).toBool(), false);
+        QVERIFY(finished.at(0).at(0).toDouble() > 0.0);
+        QVERIFY(w->plan());
+        QVERIFY(s.waitIdle(60000));
+        QVERIFY(s.lastOutcome()->result.ok());
+        QCOMPARE(s.lastOutcome()->result.times.get("clearance_grid"), 0.0);
+    }
+
     void editDuringPlanRestartsIt() {
         OFFROAD_OPEN_DEMO_WINDOW(w);
         auto& s = w->session();

@@ -599,10 +599,10 @@ class TestTerrain : public QObject {
         QVERIFY(settle(w));
         QVERIFY(s.lastOutcome());
         QVERIFY2(s.lastOutcome()->result.ok(), s.lastOutcome()->result.error.c_str());
-        QVERIFY(!w.routeDock().figure(QStringLiteral("Time clearance_grid")).isEmpty());
-        const QStringList first_times{w.routeDock().figure(QStringLiteral("Time clearance_grid")),
-                                      w.routeDock().figure(QStringLiteral("Time cost_field")),
-                                      w.routeDock().figure(QStringLiteral("Time trail_network"))};
+        // The full build ran when the map loaded (Session::preparing), not in the first plan.
+        QCOMPARE(w.routeDock().figure(QStringLiteral("Preparation")),
+                 QStringLiteral("none (ready before the query)"));
+        QVERIFY(w.routeDock().figure(QStringLiteral("Time clearance_grid")).isEmpty());
         // A 40 m keep-out square on the middle of the route.
         const auto line = s.lastOutcome()->result.route.polyline_m();
         const geo::XY mid = line[line.size() / 2];
@@ -624,9 +624,8 @@ class TestTerrain : public QObject {
         QVERIFY(w.routeDock().figure(QStringLiteral("Time cost_field")).isEmpty());
         QVERIFY(w.routeDock().figure(QStringLiteral("Time trail_network")).isEmpty());
         qInfo(
-            "full build: clearance_grid %s, cost_field %s, trail_network %s; after the edit: "
-            "grid_update %s, cost_field_update %s, trail_network_update %s, passages %s",
-            qPrintable(first_times[0]), qPrintable(first_times[1]), qPrintable(first_times[2]),
+            "after the edit: grid_update %s, cost_field_update %s, trail_network_update %s, "
+            "passages %s",
             qPrintable(w.routeDock().figure(QStringLiteral("Time grid_update"))),
             qPrintable(w.routeDock().figure(QStringLiteral("Time cost_field_update"))),
             qPrintable(w.routeDock().figure(QStringLiteral("Time trail_network_update"))),
@@ -671,7 +670,10 @@ class TestTerrain : public QObject {
         QVERIFY(settle(fresh));
         const auto again = fresh.session().lastOutcome()->result;
         QVERIFY2(again.ok(), again.error.c_str());
-        QVERIFY(!fresh.routeDock().figure(QStringLiteral("Time clearance_grid")).isEmpty());
+        // Built afresh (when the project loaded: the preparation), not updated.
+        QVERIFY(fresh.routeDock().figure(QStringLiteral("Time grid_update")).isEmpty());
+        QCOMPARE(fresh.routeDock().figure(QStringLiteral("Preparation")),
+                 QStringLiteral("none (ready before the query)"));
         const auto again_line = again.route.polyline_m();
         QCOMPARE(again_line.size(), edited_line.size());
         for (std::size_t i = 0; i < again_line.size(); ++i)

@@ -5,8 +5,8 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
-#include <QDir>
 #include <QDateTime>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -87,6 +87,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         showInfo(tr("Loading %1…").arg(QFileInfo(path).fileName()));
     });
     connect(session_, &Session::planError, this, &MainWindow::showError);
+    connect(session_, &Session::preparationStarted, this,
+            [this] { statusBar()->showMessage(tr("Preparing the map for planning…")); });
+    connect(session_, &Session::preparationFinished, this, [this](double s, bool cancelled) {
+        if (!cancelled)
+            statusBar()->showMessage(
+                tr("Map ready for planning (prepared in %1 s)").arg(s, 0, 'f', 1), 8000);
+    });
     connect(session_, &Session::planProgress, this, [this](const QString& stage) {
         statusBar()->showMessage(tr("Planning: %1…").arg(stage));
     });
@@ -100,7 +107,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         }
     });
     connect(session_, &Session::terrainChanged, this, [this] {
-        if (const auto* b = session_->builder()) canvas_->setClassOverlay(*b, session_->takeCellSnapshot());
+        if (const auto* b = session_->builder())
+            canvas_->setClassOverlay(*b, session_->takeCellSnapshot());
         showTerrain();
         const auto t = session_->terrain();
         showInfo(t ? tr("Elevation: %1 (%2 × %3 pixels of %4 m)")
@@ -183,8 +191,8 @@ void MainWindow::buildDocks() {
         s.save(settings);
     });
     profile_plot_ = new ProfilePlot;
-    auto* profile = dock(tr("Elevation profile"), "profileDock", profile_plot_,
-                         Qt::BottomDockWidgetArea);
+    auto* profile =
+        dock(tr("Elevation profile"), "profileDock", profile_plot_, Qt::BottomDockWidgetArea);
     profile->setMinimumHeight(170);
     connect(profile_plot_, &ProfilePlot::hovered, overlay_, &SceneOverlay::setProfileMarker);
     connect(session_, &Session::planFinished, this, [this] {
@@ -237,10 +245,12 @@ void MainWindow::buildFileMenu() {
         const QString p = askOpenFile(tr("Add elevation (DEM)"), demFileFilter());
         if (!p.isEmpty()) addDem(p);
     }));
-    file->addAction(makeAction(tr("Add Land &Cover…"), "actionAddLandcover", QKeySequence(), [this] {
-        const QString p = askOpenFile(tr("Add land cover (ESA WorldCover codes)"), rasterFileFilter());
-        if (!p.isEmpty()) addLandcover(p);
-    }));
+    file->addAction(
+        makeAction(tr("Add Land &Cover…"), "actionAddLandcover", QKeySequence(), [this] {
+            const QString p =
+                askOpenFile(tr("Add land cover (ESA WorldCover codes)"), rasterFileFilter());
+            if (!p.isEmpty()) addLandcover(p);
+        }));
     file->addAction(
         makeAction(tr("Open &Demo Map"), "actionOpenDemo", QKeySequence(), [this] { openDemo(); }));
     recent_menu_ = file->addMenu(tr("&Recent Files"));

@@ -27,6 +27,18 @@ namespace offroad::gui {
 
 namespace {
 
+/// The seconds a query spent building the planner's structures (the one-off keys of its times,
+/// of both rules' caches): zero when the preparation had built them before.
+double preparation_s(const common::StageTimes& times) {
+    double sum = 0.0;
+    for (int k = 0; k < planner::kTimeKeyCount; ++k) {
+        const auto key = static_cast<planner::TimeKey>(k);
+        if (!planner::is_one_off(key)) continue;
+        sum += times.get(planner::time_key(key, false)) + times.get(planner::time_key(key, true));
+    }
+    return sum;
+}
+
 // The progress bar counts the stages of one try (planner::PlanStage prepare .. drivable); a
 // second try's ground_replan and its stages show as the last.
 constexpr int kStageCount = planner::kTryStageCount;
@@ -409,6 +421,10 @@ void RouteDock::refreshResult() {
                                         .arg(r.drivable.fillets));
     for (const auto& [stage, s] : r.times.stages())
         row(tr("Time %1").arg(QString::fromStdString(stage)), tr("%1 s").arg(s, 0, 'f', 3));
+    const double prep = preparation_s(r.times);
+    row(tr("Query time"), tr("%1 s").arg(r.times.get("total"), 0, 'f', 3));
+    row(tr("Preparation"), prep > 0.0 ? tr("%1 s (built for this query)").arg(prep, 0, 'f', 3)
+                                      : tr("none (ready before the query)"));
     row(tr("Wall time"), tr("%1 s").arg(o->wall_s, 0, 'f', 3));
     status_->setText(tr("Route %1 m, %2 segments, ETA %3%4")
                          .arg(r.route.length_m(), 0, 'f', 1)

@@ -224,6 +224,7 @@ Session::Session(QObject* parent)
 
 Session::~Session() {
     if (cancel_) cancel_->store(true);
+    if (prepare_cancel_) prepare_cancel_->store(true);
     worker_->clearAndWait();
 }
 
@@ -259,6 +260,7 @@ void Session::startLoad(const QString& raster_path, const QList<LayerSpec>& laye
     loading_ = true;
     emit mapLoading(raster_path);
     if (plan_running_ && cancel_) cancel_->store(true);
+    if (prepare_running_ && prepare_cancel_) prepare_cancel_->store(true);  // for the old map
     kick();
 }
 
@@ -303,6 +305,7 @@ void Session::requestTerrain(const TerrainFiles& files, bool dem, bool landcover
     p.landcover_changed = p.landcover_changed || landcover;
     p.slope_changed = p.slope_changed || slope;
     pending_terrain_ = p;
+    if (prepare_running_ && prepare_cancel_) prepare_cancel_->store(true);  // for the old ground
     if (plan_running_ && cancel_) {
         cancel_->store(true);  // the map changes under it: plan again once it is rebuilt
         plan_pending_ = true;
@@ -620,8 +623,48 @@ void Session::kick() {
     std::vector<AreaOp> ops = areaDiff();
     const bool do_plan = plan_pending_ && start_ && goal_ && settings_.validate().isEmpty();
     plan_pending_ = false;
-    if (ops.empty() && !do_plan) return;
+    if (ops.empty() && !do_plan) {
+        if (prepare_pending_) startPrepareJob();  // a plan would build the structures itself
+        return;
+    }
     startEditPlanJob(std::move(ops), do_plan);
+}
+
+void Session::startPrepareJob() {
+    prepare_pending_ = false;
+    if (!settings_.validate().isEmpty()) return;  // a plan could not start with them either
+    job_running_ = true;
+    prepare_running_ = true;
+    emit idleChanged(false);
+    prepare_cancel_ = std::make_shared<std::atomic<bool>>(false);
+    struct Outcome {
+        double seconds = 0.0;
+        bool cancelled = false;
+    };
+    auto out = std::make_shared<Outcome>();
+    planner::Planner* planner = state_->planner.get();
+    const planner::PlannerParams params = settings_.toParams();
+    auto cancel = prepare_cancel_;
+    emit preparationStarted();
+    worker_->run(
+        [planner, params, cancel, out] {
+            const common::Stopwatch sw;
+            try {
+                planner->prepare(params, nullptr, cancel.get());
+            } catch (const common::Cancelled&) {
+                out->cancelled = true;
+            } catch (const std::exception&) {
+                out->cancelled = true;  // the plan builds (and reports) it again
+            }
+            out->seconds = sw.elapsed_s();
+        },
+        [this, out] {
+            job_running_ = false;
+            prepare_running_ = false;
+            emit preparationFinished(out->seconds, out->cancelled);
+            kick();
+            if (!job_running_) emit idleChanged(true);
+        });
 }
 
 std::vector<Session::AreaOp> Session::areaDiff() const {
@@ -696,6 +739,7 @@ void Session::finishLoadJob(LoadJob& job, const PendingLoad& load) {
         } else {
             result_stale_ = last_outcome_.has_value();
         }
+        prepare_pending_ = true;
         emit mapLoaded();
         if (load.new_raster) {
             emit areasChanged();
@@ -733,6 +777,7 @@ void Session::finishTerrainJob(TerrainJob& job) {
         }
         if (job.what.landcover_changed) state_->files.landcover = job.what.files.landcover;
         state_->cell_snapshot = std::move(job.cells);
+        prepare_pending_ = true;
         if (last_outcome_) {
             result_stale_ = true;
             // The ground changed under the route: plan it again.

@@ -170,6 +170,12 @@ class Session : public QObject {
     /// Asks the running plan to stop (the planner polls the flag; it ends within milliseconds).
     void cancelPlan();
     bool planning() const { return plan_running_; }
+    /// The planner's structures for the current settings (clearance and comfort grids, cost
+    /// fields, trail network, parts) are being built on the worker: started by itself once a map,
+    /// DEM or land cover is loaded (preparationStarted, then preparationFinished); a plan asked
+    /// for meanwhile starts when it ends, and builds only what it did not; a new map, DEM or land
+    /// cover cancels it.
+    bool preparing() const { return prepare_running_; }
     const std::optional<PlanOutcome>& lastOutcome() const { return last_outcome_; }
     /// True when areas or poses changed after the last plan.
     bool resultStale() const { return result_stale_; }
@@ -202,6 +208,9 @@ class Session : public QObject {
     /// A plan could not start, or failed: one line for the Route dock and the status bar.
     void planError(const QString& message);
     void idleChanged(bool idle);
+    void preparationStarted();
+    /// The preparation ended: its seconds on the worker, and whether it was cancelled.
+    void preparationFinished(double seconds, bool cancelled);
 
   private:
     struct MapState;
@@ -239,6 +248,8 @@ class Session : public QObject {
     void startLoadJob(const PendingLoad& load);
     void finishLoadJob(LoadJob& job, const PendingLoad& load);
     void startEditPlanJob(std::vector<AreaOp> ops, bool do_plan);
+    /// Builds the planner's structures for the current settings on the worker (see preparing).
+    void startPrepareJob();
     void finishEditPlanJob(EditJob& job);
     void markStale();
 
@@ -259,6 +270,9 @@ class Session : public QObject {
     bool plan_running_ = false;
     bool plan_pending_ = false;
     bool result_stale_ = false;
+    bool prepare_pending_ = false;  ///< a map or terrain changed: prepare when nothing else waits
+    bool prepare_running_ = false;
+    std::shared_ptr<std::atomic<bool>> prepare_cancel_;
     std::shared_ptr<std::atomic<bool>> cancel_;
     /// Set (release) by the running job's worker once it will not write the map any more; read
     /// (acquire) by cellClassAt. False while a load or an area edit runs.
