@@ -1,6 +1,7 @@
-// The cost searches' two graphs of CostField blocks — the coarse bound of cost_search and the
-// guide of guided_cost_search (cost_search.hpp says what each is) — and the one lazily settled
-// block Dijkstra both run (internal to planner_core's cost searches).
+// The cost searches' two coarse graphs of a CostField — the blocks of cost_search's bound and the
+// regions of guided_cost_search's guide (cost_search.hpp says what each is) — and the one lazily
+// settled search both run: a Dijkstra for the bound, an A* towards the start for the guide
+// (internal to planner_core's cost searches).
 #pragma once
 
 #include <algorithm>
@@ -158,8 +159,8 @@ class Coarse : public BlockIndex {
 
 /// guided_cost_search's coarse graph (cost_search.hpp): its nodes are the field's regions (the
 /// connected parts of the blocks' free cells), joined when adjacent (CostField::adjacent_*), a
-/// region priced at its block's representative cost; the Dijkstra from the goal's region into
-/// the workspace, its interpolated H.
+/// region priced at its block's representative cost (and the grade between block centres); the
+/// A* from the goal's region towards the start's into the workspace, its interpolated H.
 class Guide : public BlockIndex {
   public:
     /// grade: the query's TravelCost when its grade steers the search (time objective with a
@@ -168,7 +169,7 @@ class Guide : public BlockIndex {
     /// null or a cost without a terrain: by the blocks' costs alone.
     Guide(const CostField& field, const PerM& per, double blend, GuideSpace& s,
           const terrain::TravelCost* grade = nullptr);
-    Guide(const Guide&) = delete;  // its Dijkstra refers to it
+    Guide(const Guide&) = delete;  // its A* refers to it
     Guide& operator=(const Guide&) = delete;
 
     /// Starts (or keeps, when field, goal cell, start's block and costs are the same) the A*
@@ -193,7 +194,7 @@ class Guide : public BlockIndex {
         return r != CostField::kNoRegion && dijkstra_.settled(r);
     }
     /// The blocks of the coarse path from the start's region (settled) to the goal's, by
-    /// Dijkstra's parents: the adjacent settled region n of least H(n) + step(n) (the one that
+    /// A*'s parents: the adjacent settled region n of least H(n) + step(n) (the one that
     /// set H; H falls strictly along it). Its regions form a chain of adjacent regions, so the
     /// cells of its blocks hold a grid path from start to goal.
     std::vector<std::uint32_t> path(Cell start, Cell goal) const;
@@ -205,7 +206,7 @@ class Guide : public BlockIndex {
     bool node(std::uint32_t /*region*/) const { return true; }
     /// Whether block k has free cells of finite cost (a corridor block).
     bool block_node(std::uint32_t k) const { return std::isfinite(s_.rep[k]); }
-    /// The Dijkstra's edges: the regions n adjacent to k, at the step from n to k.
+    /// The A*'s edges: the regions n adjacent to k, at the step from n to k.
     template <class Fn>
     void for_each_edge(std::uint32_t k, Fn&& fn) const {
         const std::uint8_t* dir = f.adjacent_dirs(k);
@@ -235,7 +236,7 @@ class Guide : public BlockIndex {
     const terrain::TravelCost* grade_;  ///< null: no grade in the coarse steps
     BlockDijkstra<Guide> dijkstra_;
     /// around's memo of the last region asked (the A* asks for one region's cells in runs; the
-    /// Dijkstra does not move while the A* runs, so the values hold).
+    /// coarse A* does not move while the fine one runs, so the values hold).
     mutable std::uint32_t around_region_ = CostField::kNoRegion;
     mutable std::array<double, 9> around_{};
 };

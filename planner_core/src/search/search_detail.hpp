@@ -678,8 +678,9 @@ struct BlockDijkstraState {
 };
 
 /// guided_cost_search's coarse graph state: representative per-metre cost per block (kept while
-/// the field, the per-class costs and the blend are the same) and the Dijkstra from the last
-/// goal (kept while also the goal cell is the same).
+/// the field, the per-class costs and the blend are the same), the blocks' centre elevations
+/// (while the field and the terrain are) and the coarse A* from the last goal towards the last
+/// start's block (kept while also those and the grade cost are the same).
 struct GuideSpace {
     std::vector<double> rep;      ///< per block; infinity: no free cell (not a node)
     std::uint64_t rep_field = 0;  ///< CostField::serial() rep was computed on (0: none)
