@@ -143,7 +143,7 @@ struct PreparedMap::GridEntry {
     struct Previous {
         map::CellWindow changed;  ///< the map cells that may differ since
         std::shared_ptr<const search::OccupancyGrid> grid;
-        /// Per field role (FieldRole): the grid the field was built on (the search grid,
+        /// Per field role (field_entry: 0, 1): the grid the field was built on (the search grid,
         /// aliasing its PassageSet; or the entry's own grid) and the field.
         std::array<std::shared_ptr<const search::OccupancyGrid>, 2> field_grid;
         std::array<std::shared_ptr<const search::CostField>, 2> field;
@@ -159,8 +159,8 @@ struct PreparedMap::GridEntry {
         std::atomic<bool> ready{false};  ///< value is set (memory_bytes reads it only then)
     };
     std::shared_ptr<OnceParts> steep_free = std::make_shared<OnceParts>();
-    /// The cost fields per role (FieldRole): of passages' search grid (a query's search grid)
-    /// and of the grid itself (as a comfort grid); each with its block side (0: none yet).
+    /// The cost fields per role (field_entry: 0, 1): of passages' search grid (a query's search
+    /// grid) and of the grid itself (as a comfort grid); each with its block side (0: none yet).
     std::array<int, 2> field_block_cells{0, 0};
     std::array<std::shared_ptr<Lazy<search::CostField>>, 2> field;
     std::uint64_t used = 0;  ///< the tick when last handed out (least recently used goes)
