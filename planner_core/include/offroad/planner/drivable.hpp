@@ -36,8 +36,9 @@ struct DrivableParams {
     /// The planner copies PlannerParams::smooth here; the app's default is on
     /// (planner::app_default_params()).
     bool smooth = false;
-    /// [nullptr = length] what the Hybrid A* searches minimise (ground speed and grade under the
-    /// time objective). Set by the planner for each query. Not owned. A slice where it is uniform
+    /// [nullptr = length] what the Hybrid A* searches minimise (ground speed, and the grade when
+    /// the cost has a terrain). The planner sets its query's cost by ground speed alone (a
+    /// piece repairs a corner over a few tens of metres). Not owned. A slice where it is uniform
     /// (hybrid::CostModel: no grade, every traversable class present costs the same per metre) is
     /// searched by length exactly as without it.
     const terrain::TravelCost* travel_cost = nullptr;

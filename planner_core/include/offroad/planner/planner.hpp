@@ -65,12 +65,13 @@ struct PlannerParams {
     terrain::VehicleProfile profile = terrain::default_profile();
     /// [true] under the time objective with a DEM, whether the grade also steers the searches
     /// (grid legs by the guided cost search — its coarse steps priced by the grade between block
-    /// centres too —, Hybrid A* by cost, trail steps by direction). false: the searches minimise
-    /// time by ground speed only (so off-road legs on ground of one speed keep JPS) and the grade
-    /// enters only the ETA and the report (offroad-plan --no-grade-in-search, for measuring).
-    /// Measured (bench/results/extra/speed_28, --global-only, 40 pairs): on the Andorra window at
-    /// 30 deg the routes' ETA is 7 % lower in median (up to 30 %) than by ground speed; on
-    /// Swellendam with land cover 1 % lower.
+    /// centres too — and trail steps by direction; the drivable stage's Hybrid A* pieces stay by
+    /// ground speed). false: the searches minimise time by ground speed only (so off-road legs on
+    /// ground of one speed keep JPS) and the grade enters only the ETA and the report
+    /// (offroad-plan --no-grade-in-search, for measuring). Measured (bench/results/extra/speed_28,
+    /// 40 pairs): on the Andorra window at 30 deg the --global-only routes' ETA is 8 % lower in
+    /// median per pair (up to 31 %) than by ground speed; on Swellendam with land cover the
+    /// drivable routes' 0.3 % lower.
     bool grade_in_searches = true;
     /// [false] true: off-road legs under a non-uniform cost by the exact cost_search (optimal on
     /// the grid, admissible coarse bound; far slower) instead of guided_cost_search — the
