@@ -661,8 +661,8 @@ TEST(GuidedCostSearch, GoesRoundASlowBlockWhereThatIsCheaper) {
         EXPECT_FALSE(wet(bx * 8 + 4, by * 8 + 4)) << bx << " " << by;
     }
     const double want = g.dijkstra(cost, s, t);
-    // At heuristic weight 1 within 2 % of the optimum; at the default weight (1.05: straighter
-    // for the goal, the planner's speed) within 5 % (measured 2.07 %).
+    // At heuristic weight 1 within 2 % of the optimum (measured 1.6 %); at the default weight
+    // (1.1: straighter for the goal, the planner's speed) within 5 % (measured 2.1 %).
     for (const double weight : {1.0, offroad::search::GuidedOptions{}.heuristic_weight}) {
         offroad::search::GuidedOptions opt;
         opt.heuristic_weight = weight;
@@ -673,6 +673,7 @@ TEST(GuidedCostSearch, GoesRoundASlowBlockWhereThatIsCheaper) {
             std::count_if(r.path.begin(), r.path.end(), [&](Cell c) { return wet(c.x, c.y); }), 0);
         EXPECT_GE(r.cost, want * (1.0 - 1e-9));
         EXPECT_LE(r.cost, want * (weight == 1.0 ? 1.02 : 1.05)) << weight;
+        std::printf("weight %.2f: %.4f of the optimum\n", weight, r.cost / want);
         EXPECT_EQ(r.stage, 0);
     }
 }
@@ -1134,4 +1135,165 @@ TEST(GuidedCostSearch, TheGuideGoesRoundAHillWhenTheGradeSteers) {
     std::vector<Cell> straight;
     for (int x = s.x; x <= t.x; ++x) straight.push_back({x, 60});
     EXPECT_LT(r.cost, offroad::search::path_cost(g.map, hilly, straight));
+}
+
+// A fast track through slow blocks: open ground two cells wide through forest, off the straight
+// line. A block the track crosses is mostly forest (a mean of its classes would hide the track);
+// its crossing rate along the track is open ground's, so the coarse path follows the track and
+// the search finds the route along it, within 3 % of Dijkstra's (straight through the forest
+// costs about 1.6 times as much).
+TEST(GuidedCostSearch, TheGuideFollowsAFastTrackThroughForestBlocks) {
+    const auto track = [](int x, int y) {
+        const bool north_south = (x >= 20 && x < 22) || (x >= 378 && x < 380);
+        return (north_south && y >= 100 && y <= 200) || (y >= 100 && y < 102 && x >= 20 && x < 380);
+    };
+    const RandomCostGrid g = painted_grid(
+        400, 300, [&](int x, int y) { return track(x, y) ? CellClass::free : CellClass::forest; });
+    const int b = offroad::search::CostSearchOptions{}.block_cells;
+    const offroad::search::CostField field(g.grid, g.map, b);
+    const TravelCost cost(offroad::terrain::default_profile(), Objective::time, nullptr);
+    offroad::search::SearchWorkspace ws;
+    const Cell s{20, 200};
+    const Cell t{379, 200};
+    std::vector<Cell> straight;
+    for (int x = s.x; x <= t.x; ++x) straight.push_back({x, 200});
+    const double want = g.dijkstra(cost, s, t);
+    ASSERT_LT(want, 0.7 * offroad::search::path_cost(g.map, cost, straight));  // the track wins
+    const auto blocks = offroad::search::guided_block_path(g.grid, field, cost, s, t, ws);
+    ASSERT_FALSE(blocks.empty());
+    int on_track_row = 0;  // blocks of the coarse path in the track's row of blocks
+    for (const auto k : blocks)
+        on_track_row +=
+            static_cast<int>(k / static_cast<std::uint32_t>(field.blocks_x())) == 100 / b;
+    EXPECT_GE(on_track_row, (378 - 22) / b);  // the coarse path runs along the track's blocks
+    const auto r = offroad::search::guided_cost_search(g.grid, field, cost, s, t, ws);
+    ASSERT_EQ(r.status, offroad::search::SearchStatus::found);
+    expect_valid_path(g.grid, r.path, s, t);
+    EXPECT_GE(r.cost, want * (1.0 - 1e-9));
+    EXPECT_LE(r.cost, want * 1.03);
+}
+
+/// A 2000 x 2000 cell map (0.5 m cells) laid out like a mapped landscape: open ground with
+/// random patches of forest, scrub, grass and wetland (rectangles and discs of 20-300 cells),
+/// random open-ground tracks two cells wide through them and small buildings (blocked).
+RandomCostGrid patchwork_grid(unsigned seed) {
+    constexpr int n = 2000;
+    std::mt19937 rng(seed);
+    std::vector<std::uint8_t> cls(static_cast<std::size_t>(n) * n,
+                                  static_cast<std::uint8_t>(CellClass::free));
+    const auto put = [&](int x, int y, CellClass c) {
+        if (x >= 0 && y >= 0 && x < n && y < n)
+            cls[static_cast<std::size_t>(y) * n + static_cast<std::size_t>(x)] =
+                static_cast<std::uint8_t>(c);
+    };
+    const std::array<CellClass, 4> ground{CellClass::forest, CellClass::scrub, CellClass::grass,
+                                          CellClass::wetland};
+    std::uniform_int_distribution<int> pos(0, n - 1);
+    std::uniform_int_distribution<int> size(20, 300);
+    std::uniform_int_distribution<int> kind(0, 3);
+    for (int i = 0; i < 260; ++i) {
+        const int cx = pos(rng);
+        const int cy = pos(rng);
+        const int a = size(rng);
+        const int b = size(rng);
+        const CellClass c = ground[static_cast<std::size_t>(kind(rng))];
+        const bool disc = i % 2 == 0;
+        for (int y = cy - b / 2; y < cy + b / 2; ++y)
+            for (int x = cx - a / 2; x < cx + a / 2; ++x)
+                if (!disc || std::hypot((x - cx) / (0.5 * a), (y - cy) / (0.5 * b)) <= 1.0)
+                    put(x, y, c);
+    }
+    for (int i = 0; i < 24; ++i) {  // tracks: straight runs between random points
+        const double x0 = pos(rng);
+        const double y0 = pos(rng);
+        const double x1 = pos(rng);
+        const double y1 = pos(rng);
+        const int steps = static_cast<int>(std::hypot(x1 - x0, y1 - y0)) + 1;
+        for (int k = 0; k <= steps; ++k) {
+            const int x = static_cast<int>(x0 + (x1 - x0) * k / steps);
+            const int y = static_cast<int>(y0 + (y1 - y0) * k / steps);
+            for (int d = 0; d < 2; ++d) {
+                put(x + d, y, CellClass::free);
+                put(x, y + d, CellClass::free);
+            }
+        }
+    }
+    std::uniform_int_distribution<int> house(6, 24);
+    for (int i = 0; i < 400; ++i) {
+        const int x0 = pos(rng);
+        const int y0 = pos(rng);
+        const int a = house(rng);
+        const int b = house(rng);
+        for (int y = y0; y < y0 + b; ++y)
+            for (int x = x0; x < x0 + a; ++x) put(x, y, CellClass::obstacle);
+    }
+    return painted_grid(n, n, [&](int x, int y) {
+        return static_cast<CellClass>(
+            cls[static_cast<std::size_t>(y) * n + static_cast<std::size_t>(x)]);
+    });
+}
+
+/// Smooth hills (metres, 1 m pixels) over a w x h cell map at 0.5 m cells: a sum of six random
+/// bumps 60-250 m across and up to 25 m high — grades up to about 25 %, smooth at the scale of a
+/// block, as a DEM is (SRTM's 30 m pixels, interpolated).
+offroad::terrain::Terrain hills_dem(int w, int h, unsigned seed) {
+    const int pw = w / 2 + 4;
+    const int ph = h / 2 + 4;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> px(0.0, pw);
+    std::uniform_real_distribution<double> py(0.0, ph);
+    std::uniform_real_distribution<double> radius(30.0, 125.0);
+    std::uniform_real_distribution<double> height(-25.0, 25.0);
+    std::vector<std::array<double, 4>> bumps(6);
+    for (auto& b : bumps) b = {px(rng), py(rng), radius(rng), height(rng)};
+    std::vector<float> z(static_cast<std::size_t>(pw) * ph);
+    for (int r = 0; r < ph; ++r) {
+        for (int c = 0; c < pw; ++c) {
+            double v = 100.0;
+            for (const auto& [bx, by, rad, top] : bumps)
+                v += top * std::exp(-((c - bx) * (c - bx) + (r - by) * (r - by)) / (rad * rad));
+            z[static_cast<std::size_t>(r) * pw + c] = static_cast<float>(v);
+        }
+    }
+    return offroad::terrain::Terrain::from_elevation(std::move(z), pw, ph, -2.0, 2.0, 1.0);
+}
+
+// The bound of the guided search (issue 28): on 2000 x 2000 cell patchwork maps, flat and with
+// hills_dem's grade, the guided search's cost (default options, the planner's block size) is within
+// 1 % of the exact optimum (cost_search, equal to a plain Dijkstra by the test above) at the median
+// and within 3 % at worst, over pairs 300 to 2000 cells apart.
+TEST(GuidedCostSearch, WithinOnePercentMedianAndThreeWorstOfTheOptimumOnLargeMaps) {
+    std::vector<double> ratios;
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        const RandomCostGrid g = patchwork_grid(seed);
+        const auto dem = hills_dem(2000, 2000, seed);
+        const TravelCost cost(offroad::terrain::default_profile(), Objective::time,
+                              seed % 2 == 0 ? &dem : nullptr);
+        const offroad::search::CostField field(g.grid, g.map,
+                                               offroad::search::CostSearchOptions{}.block_cells);
+        offroad::search::SearchWorkspace ws;
+        std::mt19937 rng(seed * 7919U);
+        int pairs = 0;
+        while (pairs < 4) {
+            const Cell s = random_free(g, rng);
+            const Cell t = random_free(g, rng);
+            if (std::hypot(s.x - t.x, s.y - t.y) < 300.0) continue;
+            const auto exact = offroad::search::cost_search(g.grid, field, cost, s, t, ws);
+            if (exact.status != offroad::search::SearchStatus::found) continue;
+            const auto r = offroad::search::guided_cost_search(g.grid, field, cost, s, t, ws);
+            ASSERT_EQ(r.status, offroad::search::SearchStatus::found);
+            expect_valid_path(g.grid, r.path, s, t);
+            EXPECT_GE(r.cost, exact.cost * (1.0 - 1e-9));
+            ratios.push_back(r.cost / exact.cost);
+            std::printf("seed %u pair %d: guided/exact %.4f (%zu / %zu expansions)\n", seed, pairs,
+                        ratios.back(), r.expanded, exact.expanded);
+            ++pairs;
+        }
+    }
+    std::sort(ratios.begin(), ratios.end());
+    const double median = 0.5 * (ratios[ratios.size() / 2 - 1] + ratios[ratios.size() / 2]);
+    std::printf("guided/exact over %zu pairs: median %.4f, worst %.4f\n", ratios.size(), median,
+                ratios.back());
+    EXPECT_LE(median, 1.01);
+    EXPECT_LE(ratios.back(), 1.03);
 }

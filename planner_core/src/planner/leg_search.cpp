@@ -162,7 +162,7 @@ search::SearchResult LegSearcher::run(const search::OccupancyGrid& g, const Cell
                       ? search::cost_search(g, field, *pricing_.cost, a, b, workspace_, l,
                                             pricing_.options.exact)
                       : search::guided_cost_search(g, field, *pricing_.cost, a, b, workspace_, l,
-                                                   guided(!comfort || own));
+                                                   guided(!comfort || own, comfort && !own));
         cost = cr.cost;
         if (cr.shortest_fallback) ++fallbacks_;
         r = std::move(cr);

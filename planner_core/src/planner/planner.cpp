@@ -27,6 +27,10 @@ namespace {
 /// Side of the cost searches' blocks, cells: CostSearchOptions' default (cost_search.hpp;
 /// measured in bench/README.md), what LegPricing's options assume of the cached fields.
 constexpr int kFieldBlockCells = search::CostSearchOptions{}.block_cells;
+/// The comfort grid's field's: 16 cells. The comfort re-search runs on the search grid's field
+/// first; its own field only serves where that corridor misses, and blocks of 8 would cost
+/// about 65 MB more on Swellendam's 85 M cells.
+constexpr int kComfortFieldBlockCells = 16;
 }  // namespace
 
 using geo::XY;
@@ -811,6 +815,7 @@ PreparedTry Planner::acquire(PreparedMap& m, const PlannerParams& p, common::Sta
     r.grid_only = grid_only;
     r.cost_field = make_query_cost(p, builder_, classes()).pricing.cost != nullptr;  // not uniform
     r.field_block_cells = kFieldBlockCells;
+    r.comfort_field_block_cells = kComfortFieldBlockCells;
     r.trails = p.use_trails;
     r.network = p.network;
     if (p.trail_method == trails::TrailMethod::wavefront)

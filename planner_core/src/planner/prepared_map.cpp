@@ -375,8 +375,8 @@ PreparedTry PreparedMap::acquire(const PrepareRequest& r, common::StageTimes* ti
             const auto comfort = grid_entry(lock, r.comfort_clearance_m, times, cancel, true);
             out.comfort = comfort->grid.value;
             if (r.cost_field) {
-                out.comfort_field =
-                    field_entry(lock, *comfort, 1, out.comfort, r.field_block_cells, times, cancel);
+                out.comfort_field = field_entry(lock, *comfort, 1, out.comfort,
+                                                r.comfort_field_block_cells, times, cancel);
                 const auto grid = out.comfort;
                 out.comfort_parts = obtain(lock, built_, comfort->own_parts, cancel, [&] {
                     return timed(times, TimeKey::grid_parts, ground_, [&] {

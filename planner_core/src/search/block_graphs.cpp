@@ -76,9 +76,11 @@ std::vector<std::uint32_t> Coarse::path(Cell start) const {
     return out;
 }
 
-Guide::Guide(const CostField& field, const PerM& per, double blend, GuideSpace& s,
-             const terrain::TravelCost* grade)
+Guide::Guide(const OccupancyGrid& grid, const CostField& field, const PerM& per, double blend,
+             GuideSpace& s, const terrain::TravelCost* grade)
     : BlockIndex{field},
+      per_(per),
+      grid_(grid),
       s_(s),
       side_m_(field.block_cells() * field.map().cell_size_m()),
       grade_(grade != nullptr && grade->objective() == terrain::Objective::time &&
@@ -100,22 +102,102 @@ Guide::Guide(const CostField& field, const PerM& per, double blend, GuideSpace& 
             }
         }
     }
-    if (s_.rep_field == f.serial() && s_.rep_per_m == per && s_.rep_blend == blend &&
-        s_.rep.size() == count())
+    if (s_.rep_field == f.serial() && s_.rep_grid == &grid && s_.rep_per_m == per &&
+        s_.rep_blend == blend && s_.rep.size() == count())
         return;
     s_.rep_field = f.serial();
+    s_.rep_grid = &grid;
     s_.rep_per_m = per;
     s_.rep_blend = blend;
-    s_.rep.assign(count(), kInf);
+    s_.rep.assign(count(), std::numeric_limits<float>::infinity());
+    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+    s_.rates.assign(count(), {kNaN, kNaN});
     std::array<double, CostField::kLegSlots> slot_m{};
     slot_m[0] = per[0];
     for (int k = 1; k < CostField::kLegSlots; ++k)
         slot_m[static_cast<std::size_t>(k)] = per[static_cast<std::size_t>(k + 7)];
-    for (int y = 0; y < f.blocks_y(); ++y)
-        for (int x = 0; x < f.blocks_x(); ++x) s_.rep[index(x, y)] = rep_of(x, y, slot_m, blend);
     double lo = kInf;
-    for (const double r : s_.rep) lo = std::min(lo, r);
+    for (int y = 0; y < f.blocks_y(); ++y) {
+        for (int x = 0; x < f.blocks_x(); ++x) {
+            s_.rep[index(x, y)] = static_cast<float>(rep_of(x, y, slot_m, blend));
+            lo = std::min(lo, mask_min(f.classes(x, y), per));
+        }
+    }
     s_.rep_min = std::isfinite(lo) ? lo : 0.0;
+}
+
+namespace {
+
+/// The cheapest crossing of a w x h window of per-metre costs `c` (row-major) from its first
+/// column to its last, by steps to the next column (straight or diagonal, a cell's cost times
+/// the step's length in cells), divided by that crossing's length in cells: the per-metre rate
+/// along it (infinity: no crossing).
+double crossing_rate(const std::vector<double>& c, int w, int h, bool by_rows,
+                     std::vector<double>& prev, std::vector<double>& cur,
+                     std::vector<double>& prev_len, std::vector<double>& cur_len) {
+    // by_rows: cross from the first row to the last instead (the window read transposed).
+    const int along = by_rows ? h : w;
+    const int across = by_rows ? w : h;
+    const auto at = [&](int i, int j) {
+        return by_rows ? c[static_cast<std::size_t>(i) * static_cast<std::size_t>(w) +
+                           static_cast<std::size_t>(j)]
+                       : c[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                           static_cast<std::size_t>(i)];
+    };
+    const auto n = static_cast<std::size_t>(across);
+    prev.assign(n, kInf);
+    cur.assign(n, kInf);
+    prev_len.assign(n, 1.0);
+    cur_len.assign(n, 1.0);
+    for (int j = 0; j < across; ++j) prev[static_cast<std::size_t>(j)] = at(0, j);
+    for (int i = 1; i < along; ++i) {
+        for (int j = 0; j < across; ++j) {
+            const double cell = at(i, j);
+            const auto u = static_cast<std::size_t>(j);
+            double best = prev[u] + cell;
+            double len = prev_len[u] + 1.0;
+            for (const std::size_t v : {u - 1, u + 1}) {
+                if (v >= n) continue;  // u - 1 wraps round at j = 0
+                const double d = prev[v] + std::numbers::sqrt2 * cell;
+                if (d < best) {
+                    best = d;
+                    len = prev_len[v] + std::numbers::sqrt2;
+                }
+            }
+            cur[u] = best;
+            cur_len[u] = len;
+        }
+        std::swap(prev, cur);
+        std::swap(prev_len, cur_len);
+    }
+    const auto it = std::min_element(prev.begin(), prev.end());
+    return *it / prev_len[static_cast<std::size_t>(it - prev.begin())];
+}
+
+}  // namespace
+
+const std::array<float, 2>& Guide::rates(std::uint32_t k) const {
+    auto& r = s_.rates[k];
+    if (!std::isnan(r[0])) return r;
+    const int b = f.block_cells();
+    const int x0 = bx(k) * b;
+    const int y0 = by(k) * b;
+    const int w = std::min(b, f.map().width() - x0);
+    const int h = std::min(b, f.map().height() - y0);
+    const auto& cells = f.map().cells();
+    cost_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            cost_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                  static_cast<std::size_t>(x)] =
+                grid_.blocked(x0 + x, y0 + y) ? kInf : per_[cells[f.map().index(x0 + x, y0 + y)]];
+    const double mean = s_.rep[k];
+    double ew = crossing_rate(cost_, w, h, false, prev_, cur_, prev_len_, cur_len_);
+    double ns = crossing_rate(cost_, w, h, true, prev_, cur_, prev_len_, cur_len_);
+    if (!std::isfinite(ew)) ew = mean;
+    if (!std::isfinite(ns)) ns = mean;
+    r = {static_cast<float>(ew), static_cast<float>(ns)};
+    return r;
 }
 
 double Guide::rep_of(int x, int y, const std::array<double, CostField::kLegSlots>& slot_m,
@@ -171,7 +253,7 @@ std::vector<std::uint32_t> Guide::path(Cell start, Cell goal) const {
         for (const std::uint32_t* it = f.adjacent_begin(r); it != f.adjacent_end(r); ++it, ++dir) {
             const std::uint32_t n = *it;
             if (!dijkstra_.settled(n) || !(dijkstra_.h(n) < dijkstra_.h(r))) continue;
-            const double key = dijkstra_.h(n) + step(r, n, (*dir & 1U) == 0);
+            const double key = dijkstra_.h(n) + step(r, n, *dir);
             if (key < best_key) {
                 best_key = key;
                 best = n;

@@ -159,22 +159,25 @@ class Coarse : public BlockIndex {
 
 /// guided_cost_search's coarse graph (cost_search.hpp): its nodes are the field's regions (the
 /// connected parts of the blocks' free cells), joined when adjacent (CostField::adjacent_*), a
-/// region priced at its block's representative cost (and the grade between block centres); the
-/// A* from the goal's region towards the start's into the workspace, its interpolated H.
+/// step between two priced at their blocks' crossing rates along it (rates; and the grade
+/// between the block centres); the A* from the goal's region towards the start's into the
+/// workspace, its interpolated H.
 class Guide : public BlockIndex {
   public:
     /// grade: the query's TravelCost when its grade steers the search (time objective with a
     /// terrain): a coarse step is then priced by it between the two block centres' elevations
     /// (TravelCost::step_between: slower uphill and steeply down, as the cell steps are), else
     /// null or a cost without a terrain: by the blocks' costs alone.
-    Guide(const CostField& field, const PerM& per, double blend, GuideSpace& s,
-          const terrain::TravelCost* grade = nullptr);
+    /// grid: the grid whose free cells the crossing rates are read on (the grid searched, or
+    /// the field's own: GuidedOptions::field_grid).
+    Guide(const OccupancyGrid& grid, const CostField& field, const PerM& per, double blend,
+          GuideSpace& s, const terrain::TravelCost* grade = nullptr);
     Guide(const Guide&) = delete;  // its A* refers to it
     Guide& operator=(const Guide&) = delete;
 
     /// Starts (or keeps, when field, goal cell, start's block and costs are the same) the A*
     /// from goal towards start (its lower bound: the distance between the block centres times
-    /// the least representative cost, consistent).
+    /// the least class cost of any block, which no rate is below: consistent).
     void begin(Cell goal, Cell start);
     /// Settles the start's region, then every region whose key (H plus the bound from start)
     /// is up to `factor` times its H: the ellipse round the coarse path.
@@ -211,26 +214,45 @@ class Guide : public BlockIndex {
     void for_each_edge(std::uint32_t k, Fn&& fn) const {
         const std::uint8_t* dir = f.adjacent_dirs(k);
         for (const std::uint32_t* it = f.adjacent_begin(k); it != f.adjacent_end(k); ++it, ++dir)
-            fn(*it, step(*it, k, (*dir & 1U) == 0));  // even codes but the centre's: diagonal
+            fn(*it, step(*it, k, *dir));
     }
 
   private:
     double rep_of(int x, int y, const std::array<double, CostField::kLegSlots>& slot_m,
                   double blend) const;
-    /// The coarse step from region a to region b (8-neighbouring blocks; diagonal or not).
-    double step(std::uint32_t a, std::uint32_t b, bool diag) const {
+    /// Block k's crossing rates (computed on first use, kept in the workspace): per metre of
+    /// the crossing, the cheapest way across its cells east-west and north-south — a
+    /// column-to-column (row-to-row) dynamic programme over the per-class costs of the grid's
+    /// free cells, straight and diagonal steps, its cost divided by its length; where none,
+    /// rep. A fast strip through a slow block — a track through forest — sets the rate along
+    /// it, which rep (a mean of the block's classes) hides.
+    const std::array<float, 2>& rates(std::uint32_t k) const;
+    /// The coarse step between regions a and b (8-neighbouring blocks; dir: the direction code
+    /// (dy + 1) x 3 + dx + 1 between them, either way: only its axis counts): the length
+    /// between the block centres at the mean of the two blocks' rates along that axis (a
+    /// diagonal step at the lesser of each block's two), or with the grade between the centres.
+    double step(std::uint32_t a, std::uint32_t b, std::uint8_t dir) const {
         const std::uint32_t ba = f.region_block(a);
         const std::uint32_t bb = f.region_block(b);
+        const bool diag = (dir & 1U) == 0;
+        const auto rate = [&](std::uint32_t k) -> double {
+            const auto& r = rates(k);
+            if (diag) return std::min(r[0], r[1]);
+            return (dir == 3 || dir == 5) ? r[0] : r[1];
+        };
         const double len = (diag ? std::numbers::sqrt2 : 1.0) * side_m_;
-        if (grade_ != nullptr)
-            return grade_->step_between(s_.rep[ba], s_.rep[bb], len, s_.z[ba], s_.z[bb]);
-        return len * 0.5 * (s_.rep[ba] + s_.rep[bb]);
+        const double ra = rate(ba);
+        const double rb = rate(bb);
+        if (grade_ != nullptr) return grade_->step_between(ra, rb, len, s_.z[ba], s_.z[bb]);
+        return len * 0.5 * (ra + rb);
     }
 
     /// The least settled value over the regions adjacent to r in each of the 8 neighbouring
     /// blocks (kInf: none; index (dy + 1) * 3 + dx + 1), for h.
     const std::array<double, 9>& around(std::uint32_t r) const;
 
+    const PerM& per_;
+    const OccupancyGrid& grid_;
     GuideSpace& s_;
     double side_m_;
     const terrain::TravelCost* grade_;  ///< null: no grade in the coarse steps
@@ -239,6 +261,7 @@ class Guide : public BlockIndex {
     /// coarse A* does not move while the fine one runs, so the values hold).
     mutable std::uint32_t around_region_ = CostField::kNoRegion;
     mutable std::array<double, 9> around_{};
+    mutable std::vector<double> cost_, prev_, cur_, prev_len_, cur_len_;  ///< rates' scratch
 };
 
 }  // namespace offroad::search::detail

@@ -398,11 +398,15 @@ CostSearchResult guided_cost_search(const OccupancyGrid& grid, const CostField& 
     check_guided(options);
     CostSearchResult result;
     check_sizes(grid, field, "guided_cost_search");
+    if (options.field_grid != nullptr)
+        check_sizes(*options.field_grid, field, "guided_cost_search");
     if (detail::trivial_result(grid, start, goal, result)) return result;
     const common::Stopwatch clock;
     auto& s = workspace.impl().cost;
     const Pricing pr(field.map(), cost);
-    Guide guide(field, pr.per, options.blend, s.guide_for(field.serial()), &cost);
+    const OccupancyGrid& rates_grid = options.field_grid != nullptr ? *options.field_grid : grid;
+    Guide guide(rates_grid, field, pr.per, options.blend, s.guide_for(field.serial(), &rates_grid),
+                &cost);
     guide.begin(goal, start);
     guide.run_for(start, 1.0 + options.coarse_margin);
     if (!guide.reaches(start)) return result;  // no_path: the region graph joins what the grid does
@@ -442,7 +446,9 @@ std::vector<std::uint32_t> guided_block_path(const OccupancyGrid& grid, const Co
     if (grid.blocked(start.x, start.y) || grid.blocked(goal.x, goal.y)) return {};
     auto& s = workspace.impl().cost;
     const PerM per = leg_costs(cost);
-    Guide guide(field, per, options.blend, s.guide_for(field.serial()), &cost);
+    const OccupancyGrid& rates_grid = options.field_grid != nullptr ? *options.field_grid : grid;
+    Guide guide(rates_grid, field, per, options.blend, s.guide_for(field.serial(), &rates_grid),
+                &cost);
     guide.begin(goal, start);
     guide.run_for(start, 1.0 + options.coarse_margin);
     if (!guide.reaches(start)) return {};

@@ -677,17 +677,25 @@ struct BlockDijkstraState {
     }
 };
 
-/// guided_cost_search's coarse graph state: representative per-metre cost per block (kept while
-/// the field, the per-class costs and the blend are the same), the blocks' centre elevations
+/// guided_cost_search's coarse graph state: representative per-metre cost and crossing rates per
+/// block (kept while the field, the grid read, the per-class costs and the blend are the same;
+/// the rates filled in as the A* needs them), the blocks' centre elevations
 /// (while the field and the terrain are) and the coarse A* from the last goal towards the last
 /// start's block (kept while also those and the grade cost are the same).
 struct GuideSpace {
-    std::vector<double> rep;      ///< per block; infinity: no free cell (not a node)
-    std::uint64_t rep_field = 0;  ///< CostField::serial() rep was computed on (0: none)
+    std::vector<float> rep;                   ///< per block; infinity: no free cell (not a node)
+    std::uint64_t rep_field = 0;              ///< CostField::serial() rep was computed on (0: none)
+    const OccupancyGrid* rep_grid = nullptr;  ///< the grid the rates are read on
     std::array<double, map::kCellClassCount> rep_per_m{};
     double rep_blend = -1.0;
     BlockDijkstraState dijkstra;  ///< the A* from the goal towards the start below
-    double rep_min = 0.0;         ///< the least finite rep (the A*'s lower bound per metre)
+    /// The least per-metre cost of any block's cheapest free class (the A*'s lower bound per
+    /// metre: no rep nor crossing rate is below it).
+    double rep_min = 0.0;
+    /// Per block, computed when a coarse step first needs it (NaN: not yet; reset with rep): the
+    /// per-metre rates of the cheapest crossing of the block east-west and north-south
+    /// (Guide::rates).
+    std::vector<std::array<float, 2>> rates;
     /// Per block: the elevation at its centre cell (NaN: unknown), for coarse steps with grade;
     /// kept while the field and the terrain are the same.
     std::vector<float> z;
@@ -702,8 +710,8 @@ struct GuideSpace {
     std::array<double, map::kCellClassCount> per_m{};
     double blend = -1.0;
     std::size_t memory_bytes() const {
-        return rep.capacity() * sizeof(double) + z.capacity() * sizeof(float) +
-               dijkstra.memory_bytes();
+        return rep.capacity() * sizeof(float) + z.capacity() * sizeof(float) +
+               rates.capacity() * sizeof(std::array<float, 2>) + dijkstra.memory_bytes();
     }
 };
 
@@ -711,19 +719,25 @@ struct GuideSpace {
 /// (H per block, kept while the field, the goal's block and the per-class costs are the same).
 struct CostSpace {
     CorridorSpace corridor;
-    /// guided_cost_search's coarse graphs of the last two fields searched (the planner
-    /// alternates a leg's search on the search grid's field with its comfort re-search on the
-    /// comfort grid's): guide_for picks the one of a field.
+    /// guided_cost_search's coarse graphs of the last two (field, grid read) pairs searched: the
+    /// planner's leg search reads the search grid with its field (and so does its comfort
+    /// re-search on that field, by GuidedOptions::field_grid), the comfort re-search on the
+    /// comfort grid's own field that grid. guide_for picks the one of a pair, so the crossing
+    /// rates (read on that grid's free cells) and the coarse A* of one pair are never another's.
     std::array<GuideSpace, 2> guides;
     std::uint64_t guide_tick = 0;
     std::array<std::uint64_t, 2> guide_used{};
-    /// The guide slot of the field with this serial: the one made for it, else the least
+    /// The guide slot of this field (serial) and grid: the one made for them, else the least
     /// recently used (its memos then fail their keys and are made again).
-    GuideSpace& guide_for(std::uint64_t field_serial) {
-        std::size_t k = guides[0].rep_field == field_serial   ? 0
-                        : guides[1].rep_field == field_serial ? 1
-                        : guide_used[0] <= guide_used[1]      ? 0
-                                                              : 1;
+    GuideSpace& guide_for(std::uint64_t field_serial, const OccupancyGrid* grid) {
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < guides.size(); ++i) {
+            if (guides[i].rep_field == field_serial && guides[i].rep_grid == grid) {
+                k = i;
+                break;
+            }
+            if (guide_used[i] < guide_used[k]) k = i;
+        }
         guide_used[k] = ++guide_tick;
         return guides[k];
     }
@@ -738,7 +752,9 @@ struct CostSpace {
     std::uint32_t goal_block = kNone;
     std::array<double, map::kCellClassCount> per_m{};
     std::size_t memory_bytes() const {
-        return corridor.memory_bytes() + guides[0].memory_bytes() + guides[1].memory_bytes() +
+        std::size_t guide_bytes = 0;
+        for (const auto& g : guides) guide_bytes += g.memory_bytes();
+        return corridor.memory_bytes() + guide_bytes +
                (block_m.capacity() + block_big_m.capacity()) * sizeof(double) +
                store.memory_bytes() + heap.capacity() * sizeof(OpenEntry) + coarse.memory_bytes();
     }

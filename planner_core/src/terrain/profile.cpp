@@ -43,8 +43,7 @@ double VehicleProfile::critical_grade() const {
     return std::tan(max_slope_deg * std::numbers::pi / 180.0);
 }
 
-double VehicleProfile::grade_factor(double g) const {
-    const double gc = critical_grade();
+double VehicleProfile::grade_factor(double g, double gc) const {
     if (!(gc > 0.0) || !std::isfinite(g)) return 1.0;
     const double r = std::abs(g) / gc;
     const double weight = g >= 0.0 ? 1.0 : grade.downhill_weight;

@@ -30,7 +30,10 @@ std::string_view to_string(Objective o) {
 
 TravelCost::TravelCost(const VehicleProfile& profile, Objective objective, const Terrain* terrain,
                        double offroad_factor)
-    : profile_(profile), objective_(objective), terrain_(terrain) {
+    : profile_(profile),
+      objective_(objective),
+      terrain_(terrain),
+      critical_grade_(profile.critical_grade()) {
     min_per_m_ = kInf;
     double offroad_cost = -1.0;  // the cost of the first traversable off-road class
     for (int i = 0; i < map::kCellClassCount; ++i) {
@@ -73,7 +76,7 @@ double TravelCost::step_between(double per_a_per_m, double per_b_per_m, double l
     if (objective_ != Objective::time || terrain_ == nullptr || std::isnan(za_m) ||
         std::isnan(zb_m))
         return base;
-    return base / profile_.grade_factor((zb_m - za_m) / len_m);
+    return base / profile_.grade_factor((zb_m - za_m) / len_m, critical_grade_);
 }
 
 }  // namespace offroad::terrain

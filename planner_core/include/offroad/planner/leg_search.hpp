@@ -114,9 +114,12 @@ class LegSearcher {
     /// The comfort re-search from a to b under l (see search).
     search::SearchResult comfort_search(const search::Cell& a, const search::Cell& b,
                                         const search::SearchLimits& l, double& cost);
-    search::GuidedOptions guided(bool fallback_stages) const {
+    /// The guided search's options; on_search_field: a comfort search on the search grid's
+    /// field, whose coarse graph is then read on the search grid (the field's own).
+    search::GuidedOptions guided(bool fallback_stages, bool on_search_field) const {
         search::GuidedOptions o = pricing_.options.guided;
         o.fallback_stages = o.fallback_stages && fallback_stages;
+        if (on_search_field) o.field_grid = &grid_;
         return o;
     }
     bool uniform() const { return pricing_.field == nullptr; }

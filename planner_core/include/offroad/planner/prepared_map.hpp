@@ -31,8 +31,11 @@ struct PrepareRequest {
     double comfort_clearance_m = 0.0;  ///< a comfort grid when above clearance_m
     bool grid_only = false;            ///< the clearance grid alone (the ground check's)
     bool cost_field = false;           ///< the search grid's CostField (non-uniform cost)
-    int field_block_cells = 16;        ///< its block side, cells
-    bool trails = false;               ///< the trail network at clearance_m
+    int field_block_cells = 8;         ///< its block side, cells
+    /// The comfort grid's CostField's block side, cells (coarser: its field only serves the
+    /// comfort re-search where the search grid's field misses, and a finer one costs memory).
+    int comfort_field_block_cells = 16;
+    bool trails = false;  ///< the trail network at clearance_m
     trails::NetworkParams network;
     int wavefront_downsample = 0;  ///< > 0: also its wavefront raster of this factor
 };

@@ -84,7 +84,7 @@ class CostField {
 
     /// Throws std::invalid_argument when map and grid differ in size or block_cells is not in
     /// 2..64 (a block row of the region labelling is one 64-bit word).
-    CostField(const OccupancyGrid& grid, const map::IntermediateMap& map, int block_cells = 16);
+    CostField(const OccupancyGrid& grid, const map::IntermediateMap& map, int block_cells = 8);
     /// The field CostField(grid, map, old.block_cells()) would give (with a new serial), from
     /// `old`, the field of old_grid on the map before its cells changed only inside the cell
     /// window [c0, c1) x [r0, r1): only the blocks that window or a difference between old_grid
@@ -285,16 +285,18 @@ struct GuidedOptions {
     int radius_blocks = 2;  ///< blocks (max-norm) round the coarse path; doubled once on failure
     /// The coarse A* stops once every region with key (H + the bound from the start) <= (1 +
     /// coarse_margin) x H(start's region) is settled (an open region's H is its tentative one,
-    /// an unseen region's a lower bound from the last key settled).
-    double coarse_margin = 0.25;
-    /// [1.05] 0.5..2: weight of the coarse cost-to-go in the heuristic (> 0); below 1 the
+    /// an unseen region's a lower bound from the last key settled). [0.05] 0..1: the same
+    /// costs at 0.02, 0.05, 0.1 and 0.25 on the patchwork maps and the bench pairs; the coarse
+    /// A* settles the ellipse round the coarse path, so less is faster.
+    double coarse_margin = 0.05;
+    /// [1.1] 0.5..2: weight of the coarse cost-to-go in the heuristic (> 0); below 1 the
     /// search expands more and follows the coarse estimate less blindly, above 1 it goes
-    /// straighter for the goal. Measured (bench/results/extra/speed_28, grade in the search):
-    /// 12 Swellendam pairs with land cover: median query 0.24 s at 1.0, 0.12 s at 1.05; 40 pairs
-    /// of the Andorra window --global-only: 0.20 s and 0.04 s, the ETAs within 0.1 % median and
-    /// 0.7 % worst of weight 1's.
-    double heuristic_weight = 1.05;
-    /// A block's representative per-metre cost: its cheapest free class's plus blend x (the
+    /// straighter for the goal. Measured with the crossing rates and blocks of 8 (the test
+    /// GuidedCostSearch.WithinOnePercent…): 1.0 and 1.1 give the same costs within 0.3 %,
+    /// 1.1 with 3 to 10 times fewer fine expansions.
+    double heuristic_weight = 1.1;
+    /// Where a block has no crossing along an axis (its free cells do not span it), its rate
+    /// there is its representative per-metre cost: its cheapest free class's plus blend x (the
     /// area-weighted mean over its free cells' classes minus that), blend in [0, 1].
     double blend = 1.0;
     /// [256] 4..4096: straightening replaces stretches of the found path of up to this many
@@ -307,15 +309,24 @@ struct GuidedOptions {
     /// the field's (whose regions may join what that grid does not), and a failed comfort
     /// search only keeps the path at the required clearance.
     bool fallback_stages = true;
+    /// [null] The grid the field was built from, when the grid searched is another one with
+    /// fewer free cells (the planner's comfort re-search on the search grid's field): the
+    /// coarse graph's crossing rates are then read on it, so both searches share one coarse
+    /// graph and its A* (null: read on the grid searched). A view; it must outlive the call.
+    const OccupancyGrid* field_grid = nullptr;
 };
 
 /// Every knob of the cost searches in one place, each with its default: the block size of the
 /// CostField the planner builds and the options of the three searches (guided.fallback is the
 /// corridor search's). LegPricing carries one; the planner runs guided_cost_search with it.
 struct CostSearchOptions {
-    /// [16] 2..64: the side of a CostField block in cells (the coarse graphs' node; the planner
-    /// builds its fields at this default, cached with the clearance grid).
-    int block_cells = 16;
+    /// [8] 2..64: the side of a CostField block in cells (the coarse graphs' node; the planner
+    /// builds its fields at this default, cached with the clearance grid). Measured (issue 28,
+    /// guided search against the exact optimum on 2000 x 2000 cell patchwork maps, the test
+    /// GuidedCostSearch.WithinOnePercent…): blocks of 8 median 0.3 %, worst 2.5 %; of 10 and
+    /// 12 median 0.9 %, worst 4.7 and 6.4 %; of 16 median 1.7 %, worst 5.6 % (a block's
+    /// crossing rates misprice a track that clips it, the more so the larger the block).
+    int block_cells = 8;
     ExactOptions exact;    ///< cost_search (LegPricing::exact)
     GuidedOptions guided;  ///< guided_cost_search, the default for legs
 };
@@ -324,9 +335,11 @@ struct CostSearchOptions {
 /// non-uniform legs): (1) an A* from the goal's region towards the start's on the graph of the
 /// CostField's regions (the connected parts of each block's free cells; two regions of
 /// neighbouring blocks are joined when a legal step joins their cells), a coarse step costing the
-/// distance between the block centres times the mean of the two blocks' representative per-metre
-/// costs (GuidedOptions::blend), its bound the distance to the start's block times the least of
-/// those costs (consistent: the cost-to-go of every settled region is its exact coarse
+/// distance between the block centres times the mean of the two blocks' crossing rates along it
+/// (per metre, the cheapest way across the block's cells free in the grid east-west or
+/// north-south, a diagonal step the lesser; GuidedOptions::blend where none; and the grade
+/// between the centres), its bound the distance to the start's block times the least class cost
+/// of any block (consistent: the cost-to-go of every settled region is its exact coarse
 /// distance), settling the start's region and then every region whose key is up to (1 +
 /// coarse_margin) x the start's cost-to-go (the ellipse round the coarse path, where a Dijkstra
 /// settled the whole disc), gives a cost-to-go H per region and, descending it, the coarse path;

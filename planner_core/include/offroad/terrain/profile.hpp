@@ -40,7 +40,9 @@ struct VehicleProfile {
         return c == map::CellClass::ford ? access.ford_kmh : speed_kmh[static_cast<std::size_t>(c)];
     }
     /// The grade function above at grade g (rise / run, signed).
-    double grade_factor(double grade) const;
+    double grade_factor(double grade) const { return grade_factor(grade, critical_grade()); }
+    /// The same with g_c given (critical_grade(), computed once by a caller that asks often).
+    double grade_factor(double grade, double critical) const;
     /// g_c as a ratio (critical_grade_pct / 100, or tan(max_slope_deg) when that is 0).
     double critical_grade() const;
     /// The largest speed of any traversable class (km/h): the heuristics' bound.

@@ -57,6 +57,7 @@ class TravelCost {
     VehicleProfile profile_;
     Objective objective_;
     const Terrain* terrain_;
+    double critical_grade_;  ///< profile_.critical_grade(), once (a tan per step otherwise)
     std::array<double, map::kCellClassCount> per_m_{};
     double min_per_m_ = 1.0;
     bool uniform_offroad_ = true;
