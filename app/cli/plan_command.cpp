@@ -12,6 +12,7 @@
 
 #include "map_options.hpp"
 #include "offroad/common/error.hpp"
+#include "offroad/common/stats.hpp"
 #include "offroad/map/crossings.hpp"
 #include "offroad/planner/defaults.hpp"
 #include "offroad/planner/planner.hpp"
@@ -433,6 +434,27 @@ void report_single(const PlanOptions& o, const LoadedMap& m, const planner::Plan
     }
 }
 
+/// A batch builds the planner's structures (grids, cost fields, trail network) once before its
+/// first pair, so each pair's times are its query's alone: one line on stderr says how long that
+/// took, by stage, and the bytes the structures hold.
+void report_preparation(planner::Planner& planner, const planner::PlannerParams& params) {
+    common::StageTimes times;
+    const common::Stopwatch clock;
+    planner.prepare(params, &times);
+    std::string stages;
+    for (const auto& [stage, s] : times.stages()) {
+        if (s < 0.005) continue;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s%s %.2f s", stages.empty() ? "" : ", ", stage.c_str(), s);
+        stages += buf;
+    }
+    std::fprintf(
+        stderr,
+        "offroad-plan: prepared the map for planning in %.2f s (%s); %.0f MB of structures\n",
+        clock.elapsed_s(), stages.empty() ? "nothing to build" : stages.c_str(),
+        static_cast<double>(planner.memory_bytes()) / 1e6);
+}
+
 int run_plan(const PlanOptions& o) {
     planner::PlannerParams params = to_params(o);
     const std::vector<PairRow> rows = input_rows(o);
@@ -447,6 +469,7 @@ int run_plan(const PlanOptions& o) {
     planner::Planner planner(*m.builder);
     const auto& frame = m.builder->frame();
     const auto poses = to_poses(frame, rows, batch);
+    if (batch) report_preparation(planner, params);
     int failures = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const planner::PlanResult r = planner.plan(poses[i].first, poses[i].second, params);

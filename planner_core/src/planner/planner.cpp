@@ -63,8 +63,16 @@ Planner::~Planner() = default;
 
 void Planner::prepare(const PlannerParams& p, common::StageTimes* times,
                       const std::atomic<bool>* cancel) {
-    acquire(*first_, p, times, cancel, false);
+    const PreparedTry t = acquire(*first_, p, times, cancel, false);
     acquire(*ground_, p, times, cancel, true);  // its clearance grid checks every route
+    // The steep-free parts tell a pair only the slope separates at once: built here (timed as
+    // grid_parts), not in the first such query.
+    if (t.steep_free_parts && classes()[static_cast<std::size_t>(map::CellClass::steep)] > 0) {
+        if (cancel != nullptr && cancel->load()) throw common::Cancelled();
+        const common::Stopwatch clock;
+        t.steep_free_parts();
+        if (times != nullptr) times->add("grid_parts", clock.elapsed_s());
+    }
 }
 
 std::size_t Planner::memory_bytes() const {

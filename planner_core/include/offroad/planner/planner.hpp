@@ -214,7 +214,8 @@ class Planner {
     PlanResult plan(const Pose& start, const Pose& goal, const PlannerParams& params,
                     const std::atomic<bool>* cancel = nullptr, const ProgressFn& progress = {});
 
-    /// Builds the derived structures for these parameters now (also done lazily by plan).
+    /// Builds the derived structures for these parameters now (also done lazily by plan),
+    /// the steep-free parts too on a map with steep cells (PreparedTry::steep_free_parts).
     /// cancel: polled while the clearance grids are built; when set, throws common::Cancelled
     /// (the cache stays consistent: a later call builds what is missing).
     void prepare(const PlannerParams& params, common::StageTimes* times = nullptr,
