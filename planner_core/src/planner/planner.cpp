@@ -24,8 +24,8 @@
 namespace offroad::planner {
 
 namespace {
-/// Side of the cost searches' blocks, cells: CostSearchOptions' default (cost_search.hpp;
-/// measured in bench/README.md), what LegPricing's options assume of the cached fields.
+/// Side of the cost searches' blocks, cells: CostSearchOptions' default (cost_search.hpp, with
+/// what was measured), what LegPricing's options assume of the cached fields.
 constexpr int kFieldBlockCells = search::CostSearchOptions{}.block_cells;
 /// The comfort grid's field's: 16 cells. The comfort re-search runs on the search grid's field
 /// first; its own field only serves where that corridor misses, and blocks of 8 would cost
@@ -71,7 +71,7 @@ void Planner::prepare(const PlannerParams& p, common::StageTimes* times,
         if (cancel != nullptr && cancel->load()) throw common::Cancelled();
         const common::Stopwatch clock;
         t.steep_free_parts();
-        if (times != nullptr) times->add("grid_parts", clock.elapsed_s());
+        if (times != nullptr) times->add(time_key(TimeKey::grid_parts), clock.elapsed_s());
     }
 }
 

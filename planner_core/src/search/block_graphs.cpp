@@ -145,10 +145,10 @@ double crossing_rate(const std::vector<double>& c, int w, int h, bool by_rows,
                            static_cast<std::size_t>(i)];
     };
     const auto n = static_cast<std::size_t>(across);
-    prev.assign(n, kInf);
-    cur.assign(n, kInf);
+    prev.resize(n);
+    cur.resize(n);  // every entry written before it is read
     prev_len.assign(n, 1.0);
-    cur_len.assign(n, 1.0);
+    cur_len.resize(n);
     for (int j = 0; j < across; ++j) prev[static_cast<std::size_t>(j)] = at(0, j);
     for (int i = 1; i < along; ++i) {
         for (int j = 0; j < across; ++j) {

@@ -389,6 +389,12 @@ void check_guided(const GuidedOptions& o) {
             "coarse_margin >= 0 and straighten_window_steps >= 4");
 }
 
+/// The grid the guide reads its crossing rates on: GuidedOptions::field_grid, else the one
+/// searched.
+const OccupancyGrid& rates_grid(const OccupancyGrid& grid, const GuidedOptions& o) {
+    return o.field_grid != nullptr ? *o.field_grid : grid;
+}
+
 }  // namespace
 
 CostSearchResult guided_cost_search(const OccupancyGrid& grid, const CostField& field,
@@ -404,9 +410,8 @@ CostSearchResult guided_cost_search(const OccupancyGrid& grid, const CostField& 
     const common::Stopwatch clock;
     auto& s = workspace.impl().cost;
     const Pricing pr(field.map(), cost);
-    const OccupancyGrid& rates_grid = options.field_grid != nullptr ? *options.field_grid : grid;
-    Guide guide(rates_grid, field, pr.per, options.blend, s.guide_for(field.serial(), &rates_grid),
-                &cost);
+    const OccupancyGrid& read = rates_grid(grid, options);
+    Guide guide(read, field, pr.per, options.blend, s.guide_for(field.serial(), &read), &cost);
     guide.begin(goal, start);
     guide.run_for(start, 1.0 + options.coarse_margin);
     if (!guide.reaches(start)) return result;  // no_path: the region graph joins what the grid does
@@ -446,9 +451,8 @@ std::vector<std::uint32_t> guided_block_path(const OccupancyGrid& grid, const Co
     if (grid.blocked(start.x, start.y) || grid.blocked(goal.x, goal.y)) return {};
     auto& s = workspace.impl().cost;
     const PerM per = leg_costs(cost);
-    const OccupancyGrid& rates_grid = options.field_grid != nullptr ? *options.field_grid : grid;
-    Guide guide(rates_grid, field, per, options.blend, s.guide_for(field.serial(), &rates_grid),
-                &cost);
+    const OccupancyGrid& read = rates_grid(grid, options);
+    Guide guide(read, field, per, options.blend, s.guide_for(field.serial(), &read), &cost);
     guide.begin(goal, start);
     guide.run_for(start, 1.0 + options.coarse_margin);
     if (!guide.reaches(start)) return {};
